@@ -12,7 +12,7 @@ use std::hint::black_box;
 use common::{config, models, Cycle, Inputs, SEED, STATES};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use spacearm::dynamics::integrate::{pack_state, OdeSystem, Rk4};
-use spacearm::dynamics::simulate::FreeFloatingDynamics;
+use spacearm::dynamics::simulate::{FreeFloatingDynamics, LawError};
 use spacearm::kinematics::State;
 use spacearm::model::nalgebra::Vector3;
 use spacearm::model::{FrameId, Model, Pose};
@@ -36,7 +36,7 @@ fn rk4_step(c: &mut Criterion) {
     let mut g = c.benchmark_group("rk4_step");
     for (name, model) in &models() {
         let inp = Inputs::random(model, STATES, SEED);
-        let law = |_t: f64, s: &State, tau: &mut [f64]| -> Result<(), String> {
+        let law = |_t: f64, s: &State, tau: &mut [f64]| -> Result<(), LawError> {
             for (k, t) in tau.iter_mut().enumerate() {
                 *t = -2.0 * s.q[k] - 0.5 * s.qd[k];
             }

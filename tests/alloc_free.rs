@@ -11,7 +11,7 @@ use std::path::PathBuf;
 
 use nalgebra::{DVector, Matrix6xX, UnitQuaternion, Vector3};
 use spacearm_dynamics::integrate::{pack_state, OdeSystem, Rk4};
-use spacearm_dynamics::simulate::FreeFloatingDynamics;
+use spacearm_dynamics::simulate::{FreeFloatingDynamics, LawError};
 use spacearm_dynamics::{
     aba, crba, hybrid_dynamics_into, kinetic_energy, momentum, nonlinear_effects, rnea,
     DynamicsData, ExternalWrench,
@@ -225,7 +225,7 @@ fn algorithms_do_not_allocate_after_set_up() {
         });
         // One RK4 step of the torque-controlled free-floating simulation
         // (four ABA evaluations, the controller, the quaternion update).
-        let law = |_t: f64, s: &State, tau: &mut [f64]| -> Result<(), String> {
+        let law = |_t: f64, s: &State, tau: &mut [f64]| -> Result<(), LawError> {
             for (k, t) in tau.iter_mut().enumerate() {
                 *t = -2.0 * s.q[k] - 0.5 * s.qd[k];
             }

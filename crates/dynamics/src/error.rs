@@ -93,13 +93,22 @@ pub enum DynamicsError {
     /// An integrator option out of range.
     #[error("invalid integrator setting: {0}")]
     BadSetting(String),
-    /// A controller callback reported an error.
-    #[error("controller failed at t = {time} s: {message}")]
-    Controller {
+    /// A law (torque or rate law, wrench law, event action) failed; its
+    /// typed error is the source.
+    #[error("law failed at t = {time} s: {source}")]
+    Law {
         /// Time (s).
         time: f64,
-        /// The controller's message.
-        message: String,
+        /// The law's error (downcast it to the crate's error type).
+        source: crate::simulate::LawError,
+    },
+    /// A simulation ended without its required stop event.
+    #[error("the stop event `{event}` did not occur by t = {time} s")]
+    EventNotReached {
+        /// The event's name.
+        event: String,
+        /// The end of the run (s).
+        time: f64,
     },
 }
 

@@ -8,7 +8,9 @@
 //! - with torques, the energy changes by the work of the joint torques.
 
 use nalgebra::{DVector, UnitQuaternion, Vector3};
-use spacearm_dynamics::simulate::{FreeFloatingDynamics, SimulationConfig, Simulator, Trajectory};
+use spacearm_dynamics::simulate::{
+    FreeFloatingDynamics, LawError, SimulationConfig, Simulator, Trajectory,
+};
 use spacearm_dynamics::{momentum_about_com, DynamicsData};
 use spacearm_kinematics::State;
 use spacearm_model::Model;
@@ -33,7 +35,7 @@ fn moving_state(model: &Model) -> State {
 }
 
 /// PD toward a posture plus sinusoids: smooth and non-zero.
-fn pd_torque(t: f64, s: &State, tau: &mut [f64]) -> Result<(), String> {
+fn pd_torque(t: f64, s: &State, tau: &mut [f64]) -> Result<(), LawError> {
     let target = [0.3, -0.2, 0.4, -0.1, 0.2, 0.0];
     for k in 0..tau.len() {
         tau[k] = 2.0 * (target[k] - s.q[k]) - 1.0 * s.qd[k] + 2.0 * (0.7 * t + k as f64).sin();

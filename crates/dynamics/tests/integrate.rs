@@ -12,6 +12,7 @@ use spacearm_dynamics::integrate::{
     unpack_state, DormandPrince, DormandPrinceSettings, OdeSystem, Output, Rk4, SemiImplicitEuler,
 };
 use spacearm_dynamics::simulate::{
+    state_law, LawError,
     FreeFloatingDynamics, MomentumKinematics, PrescribedJointDynamics,
 };
 use spacearm_dynamics::DynamicsError;
@@ -70,7 +71,7 @@ fn ets7_moving_state(model: &Model) -> State {
 }
 
 /// PD toward a posture plus a sinusoid: smooth, non-zero.
-fn pd_torque(t: f64, s: &State, tau: &mut [f64]) -> Result<(), String> {
+fn pd_torque(t: f64, s: &State, tau: &mut [f64]) -> Result<(), LawError> {
     let target = [0.3, -0.2, 0.4, -0.1, 0.2, 0.0];
     for k in 0..tau.len() {
         tau[k] = 2.0 * (target[k] - s.q[k]) - 4.0 * s.qd[k] + 0.5 * (0.7 * t + k as f64).sin();
@@ -556,22 +557,22 @@ fn steps_do_not_allocate() {
     });
     let mut mk = MomentumKinematics::new(
         &model,
-        |t, _s, qd| {
+        state_law(|t, _s, qd| {
             for (k, v) in qd.iter_mut().enumerate() {
                 *v = 0.1 * (t + k as f64).cos();
             }
             Ok(())
-        },
-        nalgebra::Vector6::zeros(),
+        }),
+        spacearm_dynamics::Momentum::zero(),
     );
     let mut rl = PrescribedJointDynamics::with_rate_law(
         &model,
-        |_, s, qd| {
+        state_law(|_, s, qd| {
             for (k, v) in qd.iter_mut().enumerate() {
                 *v = -0.5 * s.q[k];
             }
             Ok(())
-        },
+        }),
         1e-5,
     );
     let mut rk1 = Rk4::new(7 + model.dof());

@@ -7,6 +7,7 @@
 use nalgebra::{DVector, Rotation3, UnitQuaternion, Vector3, Vector6};
 use spacearm_dynamics::integrate::{DormandPrinceSettings, OdeSystem};
 use spacearm_dynamics::simulate::{
+    LawError,
     momentum_about_world_origin, FreeFloatingDynamics, IntegratorChoice, PrescribedJointDynamics,
     SimulatedSystem, SimulationConfig, Simulator, Trajectory,
 };
@@ -36,7 +37,7 @@ fn moving_state(model: &Model) -> State {
     s
 }
 
-fn pd_torque(t: f64, s: &State, tau: &mut [f64]) -> Result<(), String> {
+fn pd_torque(t: f64, s: &State, tau: &mut [f64]) -> Result<(), LawError> {
     let target = [0.3, -0.2, 0.4, -0.1, 0.2, 0.0];
     for k in 0..tau.len() {
         tau[k] = 2.0 * (target[k] - s.q[k]) - 1.0 * s.qd[k] + 2.0 * (0.7 * t + k as f64).sin();
@@ -49,7 +50,7 @@ const A: [f64; 6] = [0.4, -0.3, 0.5, 0.6, -0.4, 0.7];
 const W: [f64; 6] = [0.9, 1.3, 0.7, 1.1, 1.7, 0.5];
 const Q0: [f64; 6] = [0.1, -0.4, 0.6, 0.2, -0.3, 0.5];
 
-fn joint_trajectory(t: f64, q: &mut [f64], qd: &mut [f64], qdd: &mut [f64]) -> Result<(), String> {
+fn joint_trajectory(t: f64, q: &mut [f64], qd: &mut [f64], qdd: &mut [f64]) -> Result<(), LawError> {
     for k in 0..6 {
         q[k] = Q0[k] + A[k] * (1.0 - (W[k] * t).cos());
         qd[k] = A[k] * W[k] * (W[k] * t).sin();
@@ -70,7 +71,7 @@ fn momentum_kinematics_matches_hybrid_dynamics() {
     s0.q = DVector::from_row_slice(&Q0);
     s0.qd = DVector::zeros(6);
     let mut data = DynamicsData::new(&model);
-    let m0 = momentum_about_world_origin(&model, &mut data, &s0).unwrap();
+    let m0 = momentum_about_world_origin(&model, &mut data, &s0).unwrap().to_vector();
     assert!(m0.norm() > 1.0);
 
     let cfg = SimulationConfig::rk4(1e-3, 8.0).every(100).record_all();
@@ -78,11 +79,11 @@ fn momentum_kinematics_matches_hybrid_dynamics() {
     let tf = full.run(&s0).unwrap();
     let mut kin = Simulator::rate_controlled(
         &model,
-        |t, _s, qd| {
+        spacearm_dynamics::simulate::state_law(|t, _s, qd| {
             let (mut q, mut qdd) = ([0.0; 6], [0.0; 6]);
             joint_trajectory(t, &mut q, qd, &mut qdd)
-        },
-        m0,
+        }),
+        spacearm_dynamics::Momentum::from_vector(&m0),
         cfg,
     )
     .unwrap();
@@ -120,7 +121,7 @@ fn momentum_kinematics_matches_hybrid_dynamics() {
 fn rate_law_hybrid_matches_momentum_kinematics() {
     // A configuration-dependent law: each stage must see its own configuration.
     let model = ets7();
-    let law = |t: f64, s: &State, qd: &mut [f64]| -> Result<(), String> {
+    let law = |t: f64, s: &State, qd: &mut [f64]| -> Result<(), LawError> {
         let att = s.base_orientation.scaled_axis();
         for k in 0..qd.len() {
             qd[k] =
@@ -133,7 +134,7 @@ fn rate_law_hybrid_matches_momentum_kinematics() {
     law(0.0, &s0, &mut qd0).unwrap();
     s0.qd = DVector::from_row_slice(&qd0);
     let mut data = DynamicsData::new(&model);
-    let m0 = momentum_about_world_origin(&model, &mut data, &s0).unwrap();
+    let m0 = momentum_about_world_origin(&model, &mut data, &s0).unwrap().to_vector();
     let cfg = SimulationConfig::rk4(1e-3, 4.0).every(200).record_all();
     let mut hyb = Simulator::new(
         PrescribedJointDynamics::with_rate_law(&model, law, 1e-5),
@@ -141,7 +142,7 @@ fn rate_law_hybrid_matches_momentum_kinematics() {
     )
     .unwrap();
     let th = hyb.run(&s0).unwrap();
-    let mut kin = Simulator::rate_controlled(&model, law, m0, cfg).unwrap();
+    let mut kin = Simulator::rate_controlled(&model, law, spacearm_dynamics::Momentum::from_vector(&m0), cfg).unwrap();
     let tk = kin.run(&s0).unwrap();
     let mut worst: f64 = 0.0;
     for (a, b) in th.states.iter().zip(&tk.states) {
@@ -179,11 +180,10 @@ fn hybrid_torques_reproduce_the_motion_under_torque_control() {
     let model2 = ets7();
     let mut d2 = DynamicsData::new(&model2);
     let m2 = &model2;
-    let ff = move |t: f64, s: &State, tau: &mut [f64]| -> Result<(), String> {
+    let ff = move |t: f64, s: &State, tau: &mut [f64]| -> Result<(), LawError> {
         let (mut q, mut qd, mut qdd) = ([0.0; 6], [0.0; 6], [0.0; 6]);
         joint_trajectory(t, &mut q, &mut qd, &mut qdd)?;
-        let r = hybrid_dynamics(m2, &mut d2, s, &qdd, &Vector3::zeros(), &[])
-            .map_err(|e| e.to_string())?;
+        let r = hybrid_dynamics(m2, &mut d2, s, &qdd, &Vector3::zeros(), &[])?;
         tau.copy_from_slice(r.tau.as_slice());
         Ok(())
     };
@@ -213,7 +213,7 @@ fn generalized_jacobian_gives_the_frame_velocity_at_zero_momentum() {
     s0.base_angular_velocity = tw.fixed_rows::<3>(3).into_owned();
     assert!(
         momentum_about_world_origin(&model, &mut data, &s0)
-            .unwrap()
+            .unwrap().to_vector()
             .norm()
             < 1e-12
     );
@@ -282,7 +282,7 @@ fn base_and_external_wrenches_change_the_momentum_as_applied() {
         assert_eq!(a, b);
         // Ṗ = F + M g.
         let mut data = DynamicsData::new(&model);
-        let p = momentum_about_world_origin(&model, &mut data, a).unwrap();
+        let p = momentum_about_world_origin(&model, &mut data, a).unwrap().to_vector();
         let expect = p0 + (f + g * mass) * *t;
         let e = (p.fixed_rows::<3>(0) - expect).norm() / expect.norm();
         assert!(e < 1e-10, "t = {t}: P error {e:e}");
@@ -319,7 +319,7 @@ fn base_and_external_wrenches_change_the_momentum_as_applied() {
 #[test]
 fn nan_torque_stops_with_diverged() {
     let model = ets7();
-    let law = |t: f64, s: &State, tau: &mut [f64]| -> Result<(), String> {
+    let law = |t: f64, s: &State, tau: &mut [f64]| -> Result<(), LawError> {
         pd_torque(t, s, tau)?;
         if t >= 0.5 {
             tau[2] = f64::NAN;
@@ -355,7 +355,7 @@ fn nan_torque_stops_with_diverged() {
 #[test]
 fn blowing_up_torque_stops_with_diverged() {
     let model = ets7();
-    let law = |t: f64, _s: &State, tau: &mut [f64]| -> Result<(), String> {
+    let law = |t: f64, _s: &State, tau: &mut [f64]| -> Result<(), LawError> {
         tau[5] = 1e3 * (60.0 * t).exp();
         Ok(())
     };
@@ -383,9 +383,9 @@ fn blowing_up_torque_stops_with_diverged() {
 #[test]
 fn controller_errors_and_bad_settings_are_errors() {
     let model = ets7();
-    let law = |t: f64, _s: &State, _tau: &mut [f64]| -> Result<(), String> {
+    let law = |t: f64, _s: &State, _tau: &mut [f64]| -> Result<(), LawError> {
         if t > 0.3 {
-            Err("sensor lost".into())
+            Err(LawError::message("sensor lost"))
         } else {
             Ok(())
         }
@@ -393,17 +393,17 @@ fn controller_errors_and_bad_settings_are_errors() {
     let mut sim =
         Simulator::torque_controlled(&model, law, SimulationConfig::rk4(1e-2, 1.0)).unwrap();
     match sim.run(&moving_state(&model)) {
-        Err(DynamicsError::Controller { time, message }) => {
+        Err(DynamicsError::Law { time, source }) => {
             assert!((0.3..0.32).contains(&time), "{time}");
-            assert_eq!(message, "sensor lost");
+            assert_eq!(source.to_string(), "sensor lost");
         }
-        other => panic!("expected Controller, got {other:?}"),
+        other => panic!("expected Law, got {other:?}"),
     }
     // Semi-implicit Euler needs a second-order system.
     let r = Simulator::rate_controlled(
         &model,
-        |_, _, _| Ok(()),
-        Vector6::zeros(),
+        spacearm_dynamics::simulate::state_law(|_, _, _| Ok(())),
+        spacearm_dynamics::Momentum::zero(),
         SimulationConfig::new(IntegratorChoice::SemiImplicitEuler, 1e-3, 1.0),
     );
     assert!(matches!(r, Err(DynamicsError::BadSetting(_))));

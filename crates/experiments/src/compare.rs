@@ -11,7 +11,6 @@
 //! joint motion to the inner loop's tracking (reported as `joint_mismatch`).
 
 use crate::ets7 as rns_ets7;
-use nalgebra::DVector;
 use serde::Serialize;
 use spacearm_dynamics::simulate::{SimulationConfig, Simulator, Trajectory};
 use spacearm_kinematics::State;
@@ -21,9 +20,10 @@ use spacearm_rns::linalg::RankTolerance;
 use spacearm_rns::nullspace::CouplingKind;
 use spacearm_rns::task::TaskSpace;
 
+use spacearm_flexible_base::{LawError, RateLaw};
 use spacearm_flexible_base::config::BaseParameters;
 use spacearm_flexible_base::control::{
-    Feedforward, HoldJoints, InnerLoop, JointWaypoints, QuinticProfile, RateCommand, RateTracking,
+    Feedforward, HoldJoints, InnerLoop, JointWaypoints, QuinticProfile, RateTracking,
     RnsLaw,
 };
 use spacearm_flexible_base::modes::{base_modes, BaseModes};
@@ -160,22 +160,23 @@ pub enum CompareLaw {
     /// The naive joint path.
     Line(JointWaypoints),
     /// The re-timed reactionless hand pitch.
-    Reactionless(Box<dyn RateCommand>),
+    Reactionless(Box<dyn for<'a> RateLaw<FlexibleBaseModel<'a>, Snapshot>>),
     /// Hold the joints.
     Hold(HoldJoints),
 }
 
-impl RateCommand for CompareLaw {
+impl<'a> RateLaw<FlexibleBaseModel<'a>, Snapshot> for CompareLaw {
     fn rates(
         &mut self,
-        fb: &FlexibleBaseModel<'_>,
+        fb: &FlexibleBaseModel<'a>,
+        t: f64,
         snap: &Snapshot,
-        qd: &mut DVector<f64>,
-    ) -> Result<(), FlexError> {
+        qd: &mut [f64],
+    ) -> Result<(), LawError> {
         match self {
-            CompareLaw::Line(l) => l.rates(fb, snap, qd),
-            CompareLaw::Reactionless(l) => l.rates(fb, snap, qd),
-            CompareLaw::Hold(h) => h.rates(fb, snap, qd),
+            CompareLaw::Line(l) => l.rates(fb, t, snap, qd),
+            CompareLaw::Reactionless(l) => l.rates(fb, t, snap, qd),
+            CompareLaw::Hold(h) => h.rates(fb, t, snap, qd),
         }
     }
 }
@@ -185,7 +186,7 @@ fn reactionless_law(
     pitch_rate: f64,
     path_duration: f64,
     profile: QuinticProfile,
-) -> Result<Box<dyn RateCommand>, FlexError> {
+) -> Result<Box<dyn for<'a> RateLaw<FlexibleBaseModel<'a>, Snapshot>>, FlexError> {
     let hand = model
         .frame_id("hand")
         .map_err(|e| FlexError::BadSetting(e.to_string()))?;

@@ -26,9 +26,10 @@ use spacearm_dynamics::simulate::{SimulationConfig, Simulator, Trajectory};
 use spacearm_kinematics::{forward_kinematics, KinematicsData, State};
 use spacearm_model::{FrameId, Model};
 
+use spacearm_flexible_base::{LawError, RateLaw};
 use spacearm_flexible_base::config::BaseParameters;
 use spacearm_flexible_base::control::{
-    EndEffectorLaw, Feedforward, HoldJoints, InnerLoop, PointToPoint, QuinticProfile, RateCommand,
+    EndEffectorLaw, Feedforward, HoldJoints, InnerLoop, PointToPoint, QuinticProfile,
     RateTracking, TaskMotion,
 };
 use spacearm_flexible_base::modes::{base_modes, BaseModes};
@@ -251,16 +252,17 @@ pub enum PhaseLaw {
     Hold(HoldJoints),
 }
 
-impl RateCommand for PhaseLaw {
+impl<'a> RateLaw<FlexibleBaseModel<'a>, Snapshot> for PhaseLaw {
     fn rates(
         &mut self,
-        fb: &FlexibleBaseModel<'_>,
+        fb: &FlexibleBaseModel<'a>,
+        t: f64,
         snap: &Snapshot,
-        qd: &mut DVector<f64>,
-    ) -> Result<(), FlexError> {
+        qd: &mut [f64],
+    ) -> Result<(), LawError> {
         match self {
-            PhaseLaw::Hand(l) => l.rates(fb, snap, qd),
-            PhaseLaw::Hold(h) => h.rates(fb, snap, qd),
+            PhaseLaw::Hand(l) => l.rates(fb, t, snap, qd),
+            PhaseLaw::Hold(h) => h.rates(fb, t, snap, qd),
         }
     }
 }

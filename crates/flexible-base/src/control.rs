@@ -56,36 +56,39 @@ use spacearm_rns::solve::{LinearSolver, Solver};
 use spacearm_rns::task::TaskConstrained;
 
 use crate::error::FlexError;
-use crate::system::{FlexibleBaseModel, Snapshot, TorqueLaw};
+use crate::system::{FlexibleBaseModel, Snapshot};
+use spacearm_dynamics::simulate::{LawError, RateLaw, TorqueLaw};
 
-/// A joint-rate command q̇_c(t, x) for the inner loop: a function of the
-/// time and the positions (configuration and base deflection) of the
-/// snapshot; it must not depend on the velocities (the feedforward
-/// differentiates it along the motion with the velocities held).
-pub trait RateCommand {
-    /// Writes q̇_c (n) into `qd`.
-    fn rates(
-        &mut self,
-        fb: &FlexibleBaseModel<'_>,
-        snap: &Snapshot,
-        qd: &mut DVector<f64>,
-    ) -> Result<(), FlexError>;
-}
+/// A joint-rate command q̇_c(t, x) for the inner loop is a [`RateLaw`] on
+/// the flexible base: a function of the time and the positions
+/// (configuration and base deflection) of the [`Snapshot`]; it must not
+/// depend on the velocities (the feedforward differentiates it along the
+/// motion with the velocities held).
+pub trait FlexRateLaw<'a>: RateLaw<FlexibleBaseModel<'a>, Snapshot> {}
+impl<'a, L: RateLaw<FlexibleBaseModel<'a>, Snapshot> + ?Sized> FlexRateLaw<'a> for L {}
 
-/// Any rate law of the RNS crate as a [`RateCommand`] (it sees the time and
-/// the state of the snapshot).
+/// A joint-torque law on the flexible base: a [`TorqueLaw`] that sees the
+/// [`Snapshot`] of the stage.
+pub trait FlexTorqueLaw<'a>: TorqueLaw<FlexibleBaseModel<'a>, Snapshot> {}
+impl<'a, L: TorqueLaw<FlexibleBaseModel<'a>, Snapshot> + ?Sized> FlexTorqueLaw<'a> for L {}
+
+/// Any rate law on a free-floating [`State`] (the RNS crate's laws) as a
+/// flexible-base rate law (it sees the time and the state of the snapshot).
 pub struct RnsLaw<L>(pub L);
 
-impl<L: spacearm_rns::laws::RateLaw> RateCommand for RnsLaw<L> {
+impl<'a, L: RateLaw> RateLaw<FlexibleBaseModel<'a>, Snapshot> for RnsLaw<L> {
+    fn dof(&self) -> Option<usize> {
+        self.0.dof()
+    }
+
     fn rates(
         &mut self,
-        fb: &FlexibleBaseModel<'_>,
+        fb: &FlexibleBaseModel<'a>,
+        t: f64,
         snap: &Snapshot,
-        qd: &mut DVector<f64>,
-    ) -> Result<(), FlexError> {
-        self.0
-            .rates(fb.model(), snap.t, &snap.state, qd.as_mut_slice())
-            .map_err(FlexError::from)
+        qd: &mut [f64],
+    ) -> Result<(), LawError> {
+        self.0.rates(fb.model(), t, &snap.state, qd)
     }
 }
 
@@ -98,13 +101,14 @@ pub struct HoldJoints {
     pub kp: f64,
 }
 
-impl RateCommand for HoldJoints {
+impl<'a> RateLaw<FlexibleBaseModel<'a>, Snapshot> for HoldJoints {
     fn rates(
         &mut self,
-        _fb: &FlexibleBaseModel<'_>,
+        _fb: &FlexibleBaseModel<'a>,
+        _t: f64,
         snap: &Snapshot,
-        qd: &mut DVector<f64>,
-    ) -> Result<(), FlexError> {
+        qd: &mut [f64],
+    ) -> Result<(), LawError> {
         check_len("q_hold", self.q_hold.len(), qd.len())?;
         for k in 0..qd.len() {
             qd[k] = self.kp * (self.q_hold[k] - snap.state.q[k]);
@@ -321,13 +325,14 @@ impl EndEffectorLaw {
     }
 }
 
-impl RateCommand for EndEffectorLaw {
+impl<'a> RateLaw<FlexibleBaseModel<'a>, Snapshot> for EndEffectorLaw {
     fn rates(
         &mut self,
-        fb: &FlexibleBaseModel<'_>,
+        fb: &FlexibleBaseModel<'a>,
+        _t: f64,
         snap: &Snapshot,
-        qd: &mut DVector<f64>,
-    ) -> Result<(), FlexError> {
+        qd: &mut [f64],
+    ) -> Result<(), LawError> {
         let model = fb.model();
         let n = model.dof();
         check_len("qd", qd.len(), n)?;
@@ -390,23 +395,28 @@ impl RateCommand for EndEffectorLaw {
         if !qd.iter().all(|x| x.is_finite()) {
             return Err(FlexError::Control(
                 "the end-effector law produced non-finite joint rates".into(),
-            ));
+            )
+            .into());
         }
         Ok(())
     }
 }
 
-/// Vibration suppression alone, with the joints held inside the RNS:
-/// `q̇ = H_r⁺ G Δx_b + P k_p (q_hold − q)` (the seed's superposition with
-/// ξ = k_p (q_hold − q)).
+/// The seed's base-motion laws on the flexible base (H = H_r, Δx_b the
+/// deflection, rest frame, locked directions zero): the superposition
+/// `q̇ = H_r⁺ G Δx_b + P ζ` (eq. 12) with `ζ = ζ₀ + k_p (q_hold − q)` — vibration
+/// suppression (eq. 11) with the joints held inside the RNS; with G = 0 and
+/// k_p = 0 the reactionless motion `q̇ = P ζ₀` (eq. 10).
 pub struct SuppressionRates {
     gain: DMatrix<f64>,
     q_hold: DVector<f64>,
     kp: f64,
+    xi0: DVector<f64>,
     rns: ReactionNullSpace,
     h_r: Matrix6xX<f64>,
     dx: DVector<f64>,
     xi: DVector<f64>,
+    out: DVector<f64>,
 }
 
 impl SuppressionRates {
@@ -428,7 +438,24 @@ impl SuppressionRates {
             h_r: Matrix6xX::zeros(n),
             dx: DVector::zeros(6),
             xi: DVector::zeros(n),
+            xi0: DVector::zeros(n),
+            out: DVector::zeros(n),
         })
+    }
+
+    /// Adds the constant joint-rate vector ζ₀ (n, rad/s) to ζ.
+    pub fn with_constant_xi(mut self, xi0: DVector<f64>) -> Result<Self, FlexError> {
+        check_len("xi", xi0.len(), self.q_hold.len())?;
+        if !xi0.iter().all(|x| x.is_finite()) {
+            return Err(FlexError::NonFinite { field: "xi".into() });
+        }
+        self.xi0 = xi0;
+        Ok(self)
+    }
+
+    /// The reaction null space of the last evaluation (of H_r).
+    pub fn rns(&self) -> &ReactionNullSpace {
+        &self.rns
     }
 
     /// The gain with the opposite sign, −G (for the sign check of the law).
@@ -445,13 +472,14 @@ impl SuppressionRates {
     }
 }
 
-impl RateCommand for SuppressionRates {
+impl<'a> RateLaw<FlexibleBaseModel<'a>, Snapshot> for SuppressionRates {
     fn rates(
         &mut self,
-        fb: &FlexibleBaseModel<'_>,
+        fb: &FlexibleBaseModel<'a>,
+        _t: f64,
         snap: &Snapshot,
-        qd: &mut DVector<f64>,
-    ) -> Result<(), FlexError> {
+        qd: &mut [f64],
+    ) -> Result<(), LawError> {
         let n = self.q_hold.len();
         check_len("qd", qd.len(), n)?;
         snap.coupling_rest_into(fb, &mut self.h_r);
@@ -465,10 +493,11 @@ impl RateCommand for SuppressionRates {
             };
         }
         for k in 0..n {
-            self.xi[k] = self.kp * (self.q_hold[k] - snap.state.q[k]);
+            self.xi[k] = self.xi0[k] + self.kp * (self.q_hold[k] - snap.state.q[k]);
         }
         self.rns
-            .superposition_rates_into(&self.gain, &self.dx, &self.xi, qd)?;
+            .superposition_rates_into(&self.gain, &self.dx, &self.xi, &mut self.out)?;
+        qd.copy_from_slice(self.out.as_slice());
         Ok(())
     }
 }
@@ -505,13 +534,14 @@ impl JointLine {
     }
 }
 
-impl RateCommand for JointLine {
+impl<'a> RateLaw<FlexibleBaseModel<'a>, Snapshot> for JointLine {
     fn rates(
         &mut self,
-        _fb: &FlexibleBaseModel<'_>,
+        _fb: &FlexibleBaseModel<'a>,
+        _t: f64,
         snap: &Snapshot,
-        qd: &mut DVector<f64>,
-    ) -> Result<(), FlexError> {
+        qd: &mut [f64],
+    ) -> Result<(), LawError> {
         check_len("qd", qd.len(), self.q0.len())?;
         check_len("delta", self.delta.len(), self.q0.len())?;
         let (s, sd, _) = self.profile.eval(snap.t);
@@ -581,13 +611,14 @@ impl JointWaypoints {
     }
 }
 
-impl RateCommand for JointWaypoints {
+impl<'a> RateLaw<FlexibleBaseModel<'a>, Snapshot> for JointWaypoints {
     fn rates(
         &mut self,
-        _fb: &FlexibleBaseModel<'_>,
+        _fb: &FlexibleBaseModel<'a>,
+        _t: f64,
         snap: &Snapshot,
-        qd: &mut DVector<f64>,
-    ) -> Result<(), FlexError> {
+        qd: &mut [f64],
+    ) -> Result<(), LawError> {
         check_len("qd", qd.len(), self.points[0].len())?;
         let t = snap.t;
         let k = self
@@ -650,7 +681,7 @@ pub struct RateTracking<L> {
     qdd: DVector<f64>,
 }
 
-impl<L: RateCommand> RateTracking<L> {
+impl<'a, L: RateLaw<FlexibleBaseModel<'a>, Snapshot>> RateTracking<L> {
     /// The loop for `model` around `law`.
     pub fn new(
         model: &Model,
@@ -696,7 +727,7 @@ impl<L: RateCommand> RateTracking<L> {
 
     fn probe_rates(
         &mut self,
-        fb: &FlexibleBaseModel<'_>,
+        fb: &FlexibleBaseModel<'a>,
         snap: &Snapshot,
         h: f64,
         plus: bool,
@@ -705,19 +736,25 @@ impl<L: RateCommand> RateTracking<L> {
         self.probe
             .update_from_state(fb, snap.t + h, &self.probe_state)?;
         let out = if plus { &mut self.qd_p } else { &mut self.qd_m };
-        self.law.rates(fb, &self.probe, out)
+        Ok(self
+            .law
+            .rates(fb, snap.t + h, &self.probe, out.as_mut_slice())?)
     }
 }
 
-impl<L: RateCommand> TorqueLaw for RateTracking<L> {
+impl<'a, L: RateLaw<FlexibleBaseModel<'a>, Snapshot>> TorqueLaw<FlexibleBaseModel<'a>, Snapshot>
+    for RateTracking<L>
+{
     fn torque(
         &mut self,
-        fb: &FlexibleBaseModel<'_>,
+        fb: &FlexibleBaseModel<'a>,
+        _t: f64,
         snap: &Snapshot,
-        tau: &mut DVector<f64>,
-    ) -> Result<(), FlexError> {
+        tau: &mut [f64],
+    ) -> Result<(), LawError> {
         let n = fb.dof();
-        self.law.rates(fb, snap, &mut self.qd_c)?;
+        self.law
+            .rates(fb, snap.t, snap, self.qd_c.as_mut_slice())?;
         match self.inner {
             InnerLoop::Pd { kd } => {
                 for k in 0..n {
@@ -805,13 +842,14 @@ impl AccelerationSuppression {
     }
 }
 
-impl TorqueLaw for AccelerationSuppression {
+impl<'a> TorqueLaw<FlexibleBaseModel<'a>, Snapshot> for AccelerationSuppression {
     fn torque(
         &mut self,
-        fb: &FlexibleBaseModel<'_>,
+        fb: &FlexibleBaseModel<'a>,
+        _t: f64,
         snap: &Snapshot,
-        tau: &mut DVector<f64>,
-    ) -> Result<(), FlexError> {
+        tau: &mut [f64],
+    ) -> Result<(), LawError> {
         let n = fb.dof();
         snap.coupling_rest_into(fb, &mut self.h_r);
         self.rns.update_from_matrix(&self.h_r)?;

@@ -133,7 +133,70 @@ pub enum FlexError {
     /// An error of the multibody dynamics.
     #[error(transparent)]
     Dynamics(#[from] DynamicsError),
+    /// A law (a user's torque or rate law) failed.
+    #[error(transparent)]
+    Law(spacearm_dynamics::simulate::LawError),
     /// An error of the reaction null-space computations (rank, solvers).
     #[error(transparent)]
     Rns(#[from] spacearm_rns::error::RnsError),
+}
+
+use spacearm_dynamics::simulate::LawError;
+
+/// A flexible-base law fails with its [`FlexError`], kept typed inside the
+/// simulation's [`LawError`].
+impl From<FlexError> for LawError {
+    fn from(e: FlexError) -> Self {
+        match e {
+            FlexError::Law(l) => l,
+            other => LawError::new(other),
+        }
+    }
+}
+
+/// A law's error as a [`FlexError`]: the typed one if it is one.
+impl From<LawError> for FlexError {
+    fn from(e: LawError) -> Self {
+        if let Some(f) = e.downcast_ref::<FlexError>() {
+            return f.clone();
+        }
+        if let Some(r) = e.downcast_ref::<spacearm_rns::error::RnsError>() {
+            return FlexError::Rns(r.clone());
+        }
+        if let Some(d) = e.downcast_ref::<DynamicsError>() {
+            return FlexError::Dynamics(d.clone());
+        }
+        FlexError::Law(e)
+    }
+}
+
+impl FlexError {
+    /// The dynamics error a simulation reports for this failure at time `t`:
+    /// a dynamics error as it is, anything else as the typed source of
+    /// [`DynamicsError::Law`].
+    pub fn into_dynamics(self, t: f64) -> DynamicsError {
+        match self {
+            FlexError::Dynamics(d) => d,
+            other => DynamicsError::Law {
+                time: t,
+                source: other.into(),
+            },
+        }
+    }
+
+    /// The flexible-base error a simulation failed with: the typed error of
+    /// a failing law (at any depth of [`DynamicsError::Law`]), else the
+    /// dynamics error.
+    pub fn from_simulation(e: DynamicsError) -> Self {
+        if let DynamicsError::Law { source, .. } = &e {
+            let inner: FlexError = source.clone().into();
+            return match inner {
+                FlexError::Dynamics(d) if matches!(d, DynamicsError::Law { .. }) => {
+                    Self::from_simulation(d)
+                }
+                other => other,
+            };
+        }
+        FlexError::Dynamics(e)
+    }
 }

@@ -43,5 +43,9 @@ pub use error::FlexError;
 pub use modes::{base_modes, base_modes_from, modes_at_zero, BaseMode, BaseModes, DampedMode};
 pub use system::{
     energy, Energy, FlexForward, FlexibleBaseModel, FlexibleBaseSystem, ForwardMethod,
-    PowerBalance, Snapshot, TorqueLaw, ZeroTorque,
+    PowerBalance, Snapshot,
 };
+pub use control::{FlexRateLaw, FlexTorqueLaw};
+/// The one torque-law and rate-law traits of the workspace (a flexible-base
+/// law is one on [`FlexibleBaseModel`] and [`Snapshot`]).
+pub use spacearm_dynamics::simulate::{LawError, RateLaw, TorqueLaw, ZeroTorque};

@@ -45,7 +45,10 @@ use spacearm_dynamics::integrate::{
     floating_base_configuration_rate, normalize_base_quaternion, pack_state, unpack_state,
     OdeSystem,
 };
-use spacearm_dynamics::simulate::SimulatedSystem;
+use spacearm_dynamics::simulate::{
+    check_layout, momentum_and_energy, robot_joint_names, validate_robot_state, SimulatedSystem,
+    TorqueLaw,
+};
 use spacearm_dynamics::{
     aba, crba, nonlinear_effects, DynamicsData, DynamicsError, ExternalWrench, HCholesky,
 };
@@ -396,7 +399,7 @@ impl Snapshot {
         &self,
         fb: &FlexibleBaseModel<'_>,
         qdd: &DVector<f64>,
-        tau: &mut DVector<f64>,
+        tau: &mut [f64],
     ) -> Result<Vector6<f64>, FlexError> {
         let n = self.dof();
         if qdd.len() != n || tau.len() != n {
@@ -471,48 +474,6 @@ fn padded(a: &Matrix6<f64>, mask: DirectionMask) -> Matrix6<f64> {
         }
     }
     p
-}
-
-/// A joint-torque law τ(t, state) for [`FlexibleBaseSystem`]: evaluated at
-/// every integrator stage on the [`Snapshot`] of that stage.
-pub trait TorqueLaw {
-    /// Writes τ (n) into `tau`.
-    fn torque(
-        &mut self,
-        fb: &FlexibleBaseModel<'_>,
-        snap: &Snapshot,
-        tau: &mut DVector<f64>,
-    ) -> Result<(), FlexError>;
-}
-
-/// τ = 0: the arm's joints free (a passive, torque-free arm).
-#[derive(Debug, Clone, Copy, Default)]
-pub struct ZeroTorque;
-
-impl TorqueLaw for ZeroTorque {
-    fn torque(
-        &mut self,
-        _fb: &FlexibleBaseModel<'_>,
-        _snap: &Snapshot,
-        tau: &mut DVector<f64>,
-    ) -> Result<(), FlexError> {
-        tau.fill(0.0);
-        Ok(())
-    }
-}
-
-impl<F> TorqueLaw for F
-where
-    F: FnMut(&FlexibleBaseModel<'_>, &Snapshot, &mut DVector<f64>) -> Result<(), FlexError>,
-{
-    fn torque(
-        &mut self,
-        fb: &FlexibleBaseModel<'_>,
-        snap: &Snapshot,
-        tau: &mut DVector<f64>,
-    ) -> Result<(), FlexError> {
-        self(fb, snap, tau)
-    }
 }
 
 /// Forward dynamics of the flexible-base system on a preallocated workspace
@@ -709,9 +670,10 @@ pub struct FlexibleBaseSystem<'a, C> {
     forward: FlexForward,
     tau: DVector<f64>,
     nu_dot: DVector<f64>,
+    data: DynamicsData,
 }
 
-impl<'a, C: TorqueLaw> FlexibleBaseSystem<'a, C> {
+impl<'a, C: TorqueLaw<FlexibleBaseModel<'a>, Snapshot>> FlexibleBaseSystem<'a, C> {
     /// The system of `fb` under `law`.
     pub fn new(fb: FlexibleBaseModel<'a>, law: C) -> Self {
         let model = fb.model();
@@ -721,6 +683,7 @@ impl<'a, C: TorqueLaw> FlexibleBaseSystem<'a, C> {
             forward: FlexForward::new(model),
             tau: DVector::zeros(n),
             nu_dot: DVector::zeros(6 + n),
+            data: DynamicsData::new(model),
             fb,
             law,
         }
@@ -783,7 +746,9 @@ impl<'a, C: TorqueLaw> FlexibleBaseSystem<'a, C> {
 
     fn evaluate(&mut self, t: f64, y: &[f64]) -> Result<(), FlexError> {
         self.snap.update(&self.fb, t, y)?;
-        self.law.torque(&self.fb, &self.snap, &mut self.tau)?;
+        self.tau.fill(0.0);
+        self.law
+            .torque(&self.fb, t, &self.snap, self.tau.as_mut_slice())?;
         if !self.tau.iter().all(|x| x.is_finite()) {
             return Err(FlexError::Control(format!(
                 "the torque law returned a non-finite torque at t = {t} s"
@@ -794,7 +759,7 @@ impl<'a, C: TorqueLaw> FlexibleBaseSystem<'a, C> {
     }
 }
 
-impl<C: TorqueLaw> OdeSystem for FlexibleBaseSystem<'_, C> {
+impl<'a, C: TorqueLaw<FlexibleBaseModel<'a>, Snapshot>> OdeSystem for FlexibleBaseSystem<'a, C> {
     fn dim(&self) -> usize {
         13 + 2 * self.fb.dof()
     }
@@ -808,13 +773,7 @@ impl<C: TorqueLaw> OdeSystem for FlexibleBaseSystem<'_, C> {
                 got: dy.len(),
             });
         }
-        self.evaluate(t, y).map_err(|e| match e {
-            FlexError::Dynamics(d) => d,
-            other => DynamicsError::Controller {
-                time: t,
-                message: other.to_string(),
-            },
-        })?;
+        self.evaluate(t, y).map_err(|e| e.into_dynamics(t))?;
         let (x, v) = y.split_at(7 + n);
         floating_base_configuration_rate(x, v, &mut dy[..7 + n]);
         dy[7 + n..].copy_from_slice(self.nu_dot.as_slice());
@@ -852,15 +811,25 @@ impl<C: TorqueLaw> OdeSystem for FlexibleBaseSystem<'_, C> {
     }
 }
 
-impl<C: TorqueLaw> SimulatedSystem for FlexibleBaseSystem<'_, C> {
-    fn model(&self) -> &Model {
-        self.fb.model()
+impl<'a, C: TorqueLaw<FlexibleBaseModel<'a>, Snapshot>> SimulatedSystem
+    for FlexibleBaseSystem<'a, C>
+{
+    type State = State;
+
+    fn blank_state(&self) -> State {
+        State::zero(self.fb.model())
+    }
+
+    /// Sizes and finiteness, and the base direction mask (no motion in a
+    /// locked direction).
+    fn validate_state(&self, state: &State) -> Result<(), DynamicsError> {
+        validate_robot_state(self.fb.model(), state)?;
+        self.fb
+            .check_state(state)
+            .map_err(|e| DynamicsError::BadSetting(format!("initial state: {e}")))
     }
 
     fn pack(&mut self, _t: f64, state: &State, y: &mut [f64]) -> Result<(), DynamicsError> {
-        self.fb
-            .check_state(state)
-            .map_err(|e| DynamicsError::BadSetting(format!("initial state: {e}")))?;
         pack_state(state, y);
         Ok(())
     }
@@ -870,14 +839,23 @@ impl<C: TorqueLaw> SimulatedSystem for FlexibleBaseSystem<'_, C> {
         Ok(())
     }
 
+    fn check_flat(&self, y: &[f64], bound: f64) -> Option<String> {
+        check_layout(self.fb.model(), y, bound)
+    }
+
+    fn joint_names(&self) -> Vec<String> {
+        robot_joint_names(self.fb.model())
+    }
+
+    fn momentum_and_energy(
+        &mut self,
+        state: &State,
+    ) -> Result<Option<(Vector6<f64>, f64)>, DynamicsError> {
+        momentum_and_energy(self.fb.model(), &mut self.data, state).map(Some)
+    }
+
     fn joint_torque(&mut self, t: f64, y: &[f64]) -> Result<Option<&[f64]>, DynamicsError> {
-        self.evaluate(t, y).map_err(|e| match e {
-            FlexError::Dynamics(d) => d,
-            other => DynamicsError::Controller {
-                time: t,
-                message: other.to_string(),
-            },
-        })?;
+        self.evaluate(t, y).map_err(|e| e.into_dynamics(t))?;
         Ok(Some(self.tau.as_slice()))
     }
 }

@@ -16,18 +16,13 @@ use spacearm_flexible_base::deflection::{left_jacobian, left_jacobian_inverse};
 use spacearm_flexible_base::RestDisplacement;
 use spacearm_flexible_base::{
     BaseParameters, DirectionMask, FlexError, FlexibleBaseModel, FlexibleBaseSystem, ForwardMethod,
-    Snapshot, TorqueLaw, ZeroTorque,
+    Snapshot, FlexTorqueLaw, LawError, ZeroTorque,
 };
 use spacearm_kinematics::State;
 use spacearm_model::Model;
 
-fn fixed_torque(
-    tau: DVector<f64>,
-) -> impl FnMut(&FlexibleBaseModel<'_>, &Snapshot, &mut DVector<f64>) -> Result<(), FlexError> {
-    move |_, _, out| {
-        out.copy_from(&tau);
-        Ok(())
-    }
+fn fixed_torque(tau: DVector<f64>) -> spacearm_dynamics::simulate::ConstantTorque {
+    spacearm_dynamics::simulate::ConstantTorque(tau)
 }
 
 /// K_b = D_b = 0: the flexible model is the free-floating one, to rounding,
@@ -133,7 +128,7 @@ struct WithWork<'a, C> {
     inner: FlexibleBaseSystem<'a, C>,
 }
 
-impl<C: TorqueLaw> OdeSystem for WithWork<'_, C> {
+impl<'a, C: FlexTorqueLaw<'a>> OdeSystem for WithWork<'a, C> {
     fn dim(&self) -> usize {
         self.inner.dim() + 1
     }
@@ -163,7 +158,7 @@ fn energy_balance(
     let n = model.dof();
     let fb = FlexibleBaseModel::new(model, params, &State { ..start.clone() }).expect("model");
     // Rest pose: the start pose shifted, so that the spring starts loaded.
-    let law = move |_: &FlexibleBaseModel<'_>, s: &Snapshot, tau: &mut DVector<f64>| {
+    let law = move |_t: f64, s: &Snapshot, tau: &mut [f64]| -> Result<(), LawError> {
         for k in 0..n {
             tau[k] =
                 amplitude * ((k as f64 + 1.0) * 3.0 * s.t).sin() - 0.25 * amplitude * s.state.qd[k];

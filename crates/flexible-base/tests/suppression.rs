@@ -8,12 +8,12 @@ mod common;
 use nalgebra::{DVector, Matrix6, Vector6};
 use spacearm_dynamics::integrate::Rk4;
 use spacearm_flexible_base::control::{
-    AccelerationSuppression, Feedforward, HoldJoints, InnerLoop, RateCommand, RateTracking,
+    AccelerationSuppression, Feedforward, HoldJoints, InnerLoop, RateTracking,
     SuppressionRates,
 };
 use spacearm_flexible_base::RestDisplacement;
 use spacearm_flexible_base::{
-    BaseParameters, FlexibleBaseModel, FlexibleBaseSystem, Snapshot, TorqueLaw,
+    BaseParameters, FlexibleBaseModel, FlexibleBaseSystem, Snapshot, FlexRateLaw, FlexTorqueLaw,
 };
 use spacearm_kinematics::State;
 use spacearm_model::Model;
@@ -30,7 +30,7 @@ fn base_energy(fb: &FlexibleBaseModel<'_>, snap: &Snapshot) -> f64 {
 }
 
 /// E_b(T) / E_b(0) from the deflection `dx0`, joints at `q`, under `law`.
-fn energy_ratio<C: TorqueLaw>(
+fn energy_ratio<C: for<'f> FlexTorqueLaw<'f>>(
     model: &Model,
     params: &BaseParameters,
     q: &DVector<f64>,
@@ -59,7 +59,7 @@ fn energy_ratio<C: TorqueLaw>(
     base_energy(&fb, &snap) / e0
 }
 
-fn tracked<L: RateCommand>(model: &Model, law: L) -> RateTracking<L> {
+fn tracked<L: for<'f> FlexRateLaw<'f>>(model: &Model, law: L) -> RateTracking<L> {
     RateTracking::new(
         model,
         law,
@@ -186,13 +186,14 @@ fn pd_inner_loop_tracks_a_rate_command() {
     rest.q = DVector::from_vec(vec![-0.7, 1.6, 1.2]);
     let fb = FlexibleBaseModel::new(&model, params, &rest).expect("model");
     struct Constant;
-    impl RateCommand for Constant {
+    impl<'a> spacearm_flexible_base::RateLaw<FlexibleBaseModel<'a>, Snapshot> for Constant {
         fn rates(
             &mut self,
-            _fb: &FlexibleBaseModel<'_>,
+            _fb: &FlexibleBaseModel<'a>,
+            _t: f64,
             _s: &Snapshot,
-            qd: &mut DVector<f64>,
-        ) -> Result<(), spacearm_flexible_base::FlexError> {
+            qd: &mut [f64],
+        ) -> Result<(), spacearm_flexible_base::LawError> {
             qd.copy_from_slice(&[0.2, -0.1, 0.3]);
             Ok(())
         }

@@ -78,6 +78,31 @@ pub enum RnsError {
     NotReached(String),
 }
 
+/// A rate law of this crate fails with its [`RnsError`], kept typed inside
+/// the simulation's [`LawError`](spacearm_dynamics::simulate::LawError).
+impl From<RnsError> for spacearm_dynamics::simulate::LawError {
+    fn from(e: RnsError) -> Self {
+        Self::new(e)
+    }
+}
+
+impl RnsError {
+    /// The RNS error a simulation failed with: the typed error of a failing
+    /// law of this crate (at any depth of [`DynamicsError::Law`]), else the
+    /// dynamics error itself.
+    pub fn from_simulation(e: DynamicsError) -> Self {
+        if let DynamicsError::Law { source, .. } = &e {
+            if let Some(r) = source.downcast_ref::<RnsError>() {
+                return r.clone();
+            }
+            if let Some(d) = source.downcast_ref::<DynamicsError>() {
+                return Self::from_simulation(d.clone());
+            }
+        }
+        RnsError::Dynamics(e)
+    }
+}
+
 pub(crate) fn check_len(what: &'static str, got: usize, expected: usize) -> Result<(), RnsError> {
     if got == expected {
         Ok(())

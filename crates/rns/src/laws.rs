@@ -14,21 +14,7 @@ use crate::solve::{SolveInfo, Solver};
 use crate::task::{TaskConstrained, TaskSpace};
 use crate::workspace::RnsWorkspace;
 
-/// A joint-rate law: writes q̇ (n) for time `t` and the configuration of
-/// `state` (r_b, Q_b, q; world frame). Its velocity fields must not be used:
-/// in a rate-controlled simulation they follow from the law.
-pub trait RateLaw {
-    /// n, the number of joints the law drives.
-    fn dof(&self) -> usize;
-    /// q̇ = f(t, x) into `qd` (length n).
-    fn rates(
-        &mut self,
-        model: &Model,
-        t: f64,
-        state: &State,
-        qd: &mut [f64],
-    ) -> Result<(), RnsError>;
-}
+pub use spacearm_dynamics::simulate::{LawError, RateLaw};
 
 /// Any closure `f(t, state, qd)` as a [`RateLaw`] for an n-joint model.
 pub struct FnLaw<F> {
@@ -50,8 +36,8 @@ impl<F> RateLaw for FnLaw<F>
 where
     F: FnMut(f64, &State, &mut [f64]) -> Result<(), RnsError>,
 {
-    fn dof(&self) -> usize {
-        self.n
+    fn dof(&self) -> Option<usize> {
+        Some(self.n)
     }
 
     fn rates(
@@ -60,9 +46,9 @@ where
         t: f64,
         state: &State,
         qd: &mut [f64],
-    ) -> Result<(), RnsError> {
+    ) -> Result<(), LawError> {
         check_len("qd", qd.len(), self.n)?;
-        (self.f)(t, state, qd)
+        Ok((self.f)(t, state, qd)?)
     }
 }
 
@@ -108,8 +94,8 @@ impl<F> RateLaw for ReactionlessLaw<F>
 where
     F: FnMut(f64, &State, &mut DVector<f64>),
 {
-    fn dof(&self) -> usize {
-        self.xi.len()
+    fn dof(&self) -> Option<usize> {
+        Some(self.xi.len())
     }
 
     fn rates(
@@ -118,7 +104,7 @@ where
         t: f64,
         state: &State,
         qd: &mut [f64],
-    ) -> Result<(), RnsError> {
+    ) -> Result<(), LawError> {
         check_len("qd", qd.len(), self.xi.len())?;
         self.ws.update(model, state)?;
         self.xi.fill(0.0);
@@ -250,8 +236,8 @@ impl<F: TaskCommand> TaskLaw<F> {
 }
 
 impl<F: TaskCommand> RateLaw for TaskLaw<F> {
-    fn dof(&self) -> usize {
-        self.out.len()
+    fn dof(&self) -> Option<usize> {
+        Some(self.out.len())
     }
 
     fn rates(
@@ -260,7 +246,7 @@ impl<F: TaskCommand> RateLaw for TaskLaw<F> {
         t: f64,
         state: &State,
         qd: &mut [f64],
-    ) -> Result<(), RnsError> {
+    ) -> Result<(), LawError> {
         let n = self.out.len();
         check_len("qd", qd.len(), n)?;
         self.ws.update(model, state)?;
@@ -339,8 +325,8 @@ impl AttitudeManeuverLaw {
 }
 
 impl RateLaw for AttitudeManeuverLaw {
-    fn dof(&self) -> usize {
-        self.out.len()
+    fn dof(&self) -> Option<usize> {
+        Some(self.out.len())
     }
 
     fn rates(
@@ -349,12 +335,131 @@ impl RateLaw for AttitudeManeuverLaw {
         _t: f64,
         state: &State,
         qd: &mut [f64],
-    ) -> Result<(), RnsError> {
+    ) -> Result<(), LawError> {
         check_len("qd", qd.len(), self.out.len())?;
         self.ws.update(model, state)?;
         let w = self.feedback.command(&state.base_orientation, &self.target);
         self.mc
             .rates_into(&self.ws.coupling, &w, &self.solver, &mut self.out)?;
+        qd.copy_from_slice(self.out.as_slice());
+        Ok(())
+    }
+}
+
+/// Which of the seed's base-motion laws an [`RnsRates`] evaluates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RnsMotion {
+    /// q̇ = P ζ (eq. 10).
+    Reactionless,
+    /// q̇ = H⁺ G Δx_b (eq. 11, in this crate's sign: Δx_b = x_b − x_rest).
+    Suppression,
+    /// q̇ = H⁺ G Δx_b + P ζ (eq. 12).
+    Superposed,
+}
+
+/// The seed's laws of the base motion on the free-floating base, with a
+/// constant ζ (`xi`, n) and gain G (k×k): reactionless (eq. 10), suppression
+/// (eq. 11) or their superposition (eq. 12). H is the coupling of `kind`
+/// (H̃_ωm, k = 3, or H_bm, k = 6), recomputed at every evaluation; Δx_b the
+/// base displacement from a rest pose (world frame,
+/// [`base_displacement`](crate::base::base_displacement): the rotation
+/// vector Δφ_b of the attitude change for the attitude coupling,
+/// [Δr_b; Δφ_b] for the full one).
+pub struct RnsRates {
+    motion: RnsMotion,
+    ws: RnsWorkspace,
+    gain: nalgebra::DMatrix<f64>,
+    xi: DVector<f64>,
+    dx: DVector<f64>,
+    out: DVector<f64>,
+    rest_position: Vector3<f64>,
+    rest_orientation: UnitQuaternion<f64>,
+}
+
+impl RnsRates {
+    /// The law for `model`; `gain` is k×k (k = 3 or 6 by `kind`), `xi` has n
+    /// entries; `rest_position`, `rest_orientation` the base pose x_rest
+    /// (world).
+    pub fn new(
+        model: &Model,
+        kind: CouplingKind,
+        motion: RnsMotion,
+        gain: nalgebra::DMatrix<f64>,
+        xi: DVector<f64>,
+        rest_position: Vector3<f64>,
+        rest_orientation: UnitQuaternion<f64>,
+    ) -> Result<Self, RnsError> {
+        let n = model.dof();
+        let k = kind.rows();
+        check_len("xi", xi.len(), n)?;
+        if gain.shape() != (k, k) {
+            return Err(RnsError::BadSetting(format!(
+                "the gain G is {}×{}, the {} coupling needs {k}×{k}",
+                gain.nrows(),
+                gain.ncols(),
+                if k == 3 { "attitude" } else { "full" }
+            )));
+        }
+        check_finite("gain G", gain.as_slice())?;
+        check_finite("xi", xi.as_slice())?;
+        Ok(Self {
+            motion,
+            ws: RnsWorkspace::new(model, kind, RankTolerance::DEFAULT)?,
+            gain,
+            xi,
+            dx: DVector::zeros(k),
+            out: DVector::zeros(n),
+            rest_position,
+            rest_orientation,
+        })
+    }
+
+    /// The workspace of the last evaluation (coupling, RNS and its
+    /// dimension).
+    pub fn workspace(&self) -> &RnsWorkspace {
+        &self.ws
+    }
+
+    /// Updates the workspace at `state` (for example to read the RNS
+    /// dimension before a run).
+    pub fn update(&mut self, model: &Model, state: &State) -> Result<(), RnsError> {
+        self.ws.update(model, state)
+    }
+}
+
+impl RateLaw for RnsRates {
+    fn dof(&self) -> Option<usize> {
+        Some(self.out.len())
+    }
+
+    fn rates(
+        &mut self,
+        model: &Model,
+        _t: f64,
+        state: &State,
+        qd: &mut [f64],
+    ) -> Result<(), LawError> {
+        check_len("qd", qd.len(), self.out.len())?;
+        self.ws.update(model, state)?;
+        if self.motion != RnsMotion::Reactionless {
+            let d =
+                crate::base::base_displacement(state, &self.rest_position, &self.rest_orientation)
+                    .into_vector();
+            let off = 6 - self.dx.len();
+            for k in 0..self.dx.len() {
+                self.dx[k] = d[off + k];
+            }
+        }
+        let rns = &mut self.ws.rns;
+        match self.motion {
+            RnsMotion::Reactionless => rns.reactionless_rates_into(&self.xi, &mut self.out)?,
+            RnsMotion::Suppression => {
+                rns.suppression_rates_into(&self.gain, &self.dx, &mut self.out)?
+            }
+            RnsMotion::Superposed => {
+                rns.superposition_rates_into(&self.gain, &self.dx, &self.xi, &mut self.out)?
+            }
+        }
         qd.copy_from_slice(self.out.as_slice());
         Ok(())
     }

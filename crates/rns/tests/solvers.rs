@@ -205,9 +205,9 @@ impl OdeSystem for Planar2R {
         self.x[1] = 0.1 * py / r;
         self.ls
             .solve_into(&self.a, &self.x, &self.solver, &mut self.y, "J")
-            .map_err(|e| DynamicsError::Controller {
+            .map_err(|e| DynamicsError::Law {
                 time: 0.0,
-                message: e.to_string(),
+                source: e.into(),
             })?;
         dq.copy_from_slice(self.y.as_slice());
         Ok(())

@@ -72,9 +72,9 @@ impl<'a> SpringBase<'a> {
         unpack_configuration(y, &mut self.state);
         self.ws
             .update(self.model, &self.state)
-            .map_err(|e| DynamicsError::Controller {
+            .map_err(|e| DynamicsError::Law {
                 time: 0.0,
-                message: e.to_string(),
+                source: e.into(),
             })?;
         let dx = base_displacement(&self.state, &self.rest_r, &self.rest_q);
         let dxv = DVector::from_column_slice(dx.as_slice());

@@ -23,7 +23,7 @@ use std::time::Instant;
 use clap::Args;
 use serde_json::{json, Value};
 use spacearm::dynamics::integrate::{pack_state, OdeSystem, Rk4};
-use spacearm::dynamics::simulate::FreeFloatingDynamics;
+use spacearm::dynamics::simulate::{FreeFloatingDynamics, LawError};
 use spacearm::kinematics::State;
 use spacearm::model::nalgebra::Vector3;
 use spacearm::model::{FrameId, Model, Pose};
@@ -164,7 +164,7 @@ fn end_frame(model: &Model) -> FrameId {
 /// One RK4 step (h = 1 ms) of the torque-controlled free-floating system
 /// (PD joint torques, no gravity) from each random state in turn.
 fn time_rk4(model: &Model, inp: &Inputs, rounds: usize, calls: usize) -> Timing {
-    let law = |_t: f64, s: &State, tau: &mut [f64]| -> Result<(), String> {
+    let law = |_t: f64, s: &State, tau: &mut [f64]| -> Result<(), LawError> {
         for (k, t) in tau.iter_mut().enumerate() {
             *t = -2.0 * s.q[k] - 0.5 * s.qd[k];
         }

@@ -1,8 +1,9 @@
 //! Torque-level free-floating dynamics ([`FreeFloatingDynamics`]).
 
-use super::laws::TorqueLaw;
+use super::laws::{LawError, TorqueLaw};
 use super::system::{
-    check_joint_vector, check_sizes, check_stage, controller_error, Loads, SimulatedSystem,
+    check_joint_vector, check_layout, check_sizes, check_stage, law_error, robot_joint_names,
+    validate_robot_state, Loads, SimulatedSystem,
 };
 use crate::aba::aba;
 use crate::data::DynamicsData;
@@ -34,17 +35,14 @@ pub struct FreeFloatingDynamics<'a> {
     state: State,
     tau: DVector<f64>,
     gravity: Vector3<f64>,
-    torque: TorqueLaw<'a>,
+    torque: Box<dyn TorqueLaw + 'a>,
     loads: Loads<'a>,
 }
 
 impl<'a> FreeFloatingDynamics<'a> {
     /// The system of `model` driven by the joint-torque law `torque`
     /// (see [`TorqueLaw`]); no gravity, no external wrench.
-    pub fn new(
-        model: &'a Model,
-        torque: impl FnMut(f64, &State, &mut [f64]) -> Result<(), String> + 'a,
-    ) -> Self {
+    pub fn new(model: &'a Model, torque: impl TorqueLaw + 'a) -> Self {
         Self {
             model,
             data: DynamicsData::new(model),
@@ -58,7 +56,7 @@ impl<'a> FreeFloatingDynamics<'a> {
 
     /// The unactuated system (τ = 0).
     pub fn passive(model: &'a Model) -> Self {
-        Self::new(model, |_, _, _| Ok(()))
+        Self::new(model, super::laws::state_law(|_, _, _| Ok(())))
     }
 
     /// Sets the uniform gravity g (world, m/s²).
@@ -78,7 +76,7 @@ impl<'a> FreeFloatingDynamics<'a> {
     /// Adds external wrenches computed from the state ([`WrenchLaw`](super::WrenchLaw)).
     pub fn with_wrench_law(
         mut self,
-        law: impl FnMut(f64, &State, &mut Vec<ExternalWrench>) -> Result<(), String> + 'a,
+        law: impl FnMut(f64, &State, &mut Vec<ExternalWrench>) -> Result<(), LawError> + 'a,
     ) -> Self {
         self.loads.law = Some(Box::new(law));
         self
@@ -88,18 +86,20 @@ impl<'a> FreeFloatingDynamics<'a> {
     /// ([`BaseWrenchLaw`](super::BaseWrenchLaw); world frame, T_b about the base origin).
     pub fn with_base_wrench(
         mut self,
-        law: impl FnMut(f64, &State) -> Result<Vector6<f64>, String> + 'a,
+        law: impl FnMut(f64, &State) -> Result<Vector6<f64>, LawError> + 'a,
     ) -> Self {
         self.loads.base = Some(Box::new(law));
         self
     }
 
     /// Replaces the torque law.
-    pub fn set_torque_law(
-        &mut self,
-        torque: impl FnMut(f64, &State, &mut [f64]) -> Result<(), String> + 'a,
-    ) {
+    pub fn set_torque_law(&mut self, torque: impl TorqueLaw + 'a) {
         self.torque = Box::new(torque);
+    }
+
+    /// The robot.
+    pub fn model(&self) -> &'a Model {
+        self.model
     }
 
     /// The gravity vector g (world).
@@ -119,8 +119,9 @@ impl<'a> FreeFloatingDynamics<'a> {
 
     fn eval_torque(&mut self, t: f64) -> Result<(), DynamicsError> {
         self.tau.fill(0.0);
-        (self.torque)(t, &self.state, self.tau.as_mut_slice())
-            .map_err(|m| controller_error(t, m))?;
+        self.torque
+            .torque(self.model, t, &self.state, self.tau.as_mut_slice())
+            .map_err(|m| law_error(t, m))?;
         check_joint_vector(self.model, t, self.tau.as_slice(), "joint torque τ")
     }
 }
@@ -159,8 +160,29 @@ impl OdeSystem for FreeFloatingDynamics<'_> {
 }
 
 impl SimulatedSystem for FreeFloatingDynamics<'_> {
-    fn model(&self) -> &Model {
-        self.model
+    type State = State;
+
+    fn blank_state(&self) -> State {
+        State::zero(self.model)
+    }
+
+    fn validate_state(&self, state: &State) -> Result<(), DynamicsError> {
+        validate_robot_state(self.model, state)
+    }
+
+    fn check_flat(&self, y: &[f64], bound: f64) -> Option<String> {
+        check_layout(self.model, y, bound)
+    }
+
+    fn joint_names(&self) -> Vec<String> {
+        robot_joint_names(self.model)
+    }
+
+    fn momentum_and_energy(
+        &mut self,
+        state: &State,
+    ) -> Result<Option<(Vector6<f64>, f64)>, DynamicsError> {
+        super::kinematic::momentum_and_energy(self.model, &mut self.data, state).map(Some)
     }
 
     fn pack(&mut self, _t: f64, state: &State, y: &mut [f64]) -> Result<(), DynamicsError> {

@@ -1,10 +1,13 @@
 //! Kinematic, momentum-conserving free-floating motion under a joint-rate
 //! law ([`MomentumKinematics`]), and the momentum about the world origin.
 
-use super::laws::JointRateLaw;
+use super::laws::RateLaw;
 use super::system::{
-    check_joint_vector, check_sizes, check_stage, controller_error, SimulatedSystem,
+    check_joint_vector, check_layout, check_sizes, check_stage, law_error, robot_joint_names,
+    validate_robot_state, SimulatedSystem,
 };
+use crate::momentum::base_twist_from_momentum;
+use crate::momentum_types::{AboutWorldOrigin, Momentum};
 use crate::crba::crba;
 use crate::data::DynamicsData;
 use crate::error::DynamicsError;
@@ -13,7 +16,6 @@ use crate::integrate::{
     OdeSystem,
 };
 use nalgebra::DVector;
-use nalgebra::Matrix6;
 use nalgebra::Vector3;
 use nalgebra::Vector6;
 use spacearm_kinematics::State;
@@ -29,8 +31,8 @@ pub fn momentum_about_world_origin(
     model: &Model,
     data: &mut DynamicsData,
     state: &State,
-) -> Result<Vector6<f64>, DynamicsError> {
-    Ok(momentum_and_energy(model, data, state)?.0)
+) -> Result<Momentum<AboutWorldOrigin>, DynamicsError> {
+    Ok(Momentum::from_vector(&momentum_and_energy(model, data, state)?.0))
 }
 
 /// `([P; L_O], T)`: [`momentum_about_world_origin`] and the kinetic energy
@@ -71,12 +73,13 @@ pub fn momentum_and_energy(
 
 /// Kinematic free-floating motion in the first-order layout
 /// `y = [r_b, Q_b, q]` (7 + n): the joint rates q̇ = φ(t, x) come from a rate
-/// law ([`JointRateLaw`], evaluated afresh at every integrator stage), the
+/// law ([`RateLaw`], evaluated afresh at every integrator stage), the
 /// base twist from the conservation of the system momentum without external
 /// forces. With the conserved `[P; L_O]` (L about the world origin, see
 /// [`momentum_about_world_origin`]; usually zero), at each configuration
 ///
-/// `L_b = L_O − r_b × P`, `[v_b; ω_b] = H_b⁻¹ ([P; L_b] − H_bm q̇)`,
+/// `L_b = L_O − r_b × P`, `[v_b; ω_b] = H_b⁻¹ ([P; L_b] − H_bm q̇)` (the
+/// seed's eq. 7 solved for the base, [`base_twist_from_momentum`]),
 ///
 /// and `ẏ = [v_b, ½[0; ω_b]⊗Q_b, q̇]`. (Conserving L_b, the angular momentum
 /// about the moving base origin, would be wrong as soon as P ≠ 0.) No
@@ -86,8 +89,8 @@ pub struct MomentumKinematics<'a> {
     data: DynamicsData,
     state: State,
     qd: DVector<f64>,
-    law: JointRateLaw<'a>,
-    momentum: Vector6<f64>,
+    law: Box<dyn RateLaw + 'a>,
+    momentum: Momentum<AboutWorldOrigin>,
     twist: Vector6<f64>,
 }
 
@@ -96,8 +99,8 @@ impl<'a> MomentumKinematics<'a> {
     /// momentum `momentum` = [P; L_O] (world frame, L about the world origin).
     pub fn new(
         model: &'a Model,
-        law: impl FnMut(f64, &State, &mut [f64]) -> Result<(), String> + 'a,
-        momentum: Vector6<f64>,
+        law: impl RateLaw + 'a,
+        momentum: Momentum<AboutWorldOrigin>,
     ) -> Self {
         let n = model.dof();
         Self {
@@ -111,13 +114,18 @@ impl<'a> MomentumKinematics<'a> {
         }
     }
 
+    /// The robot.
+    pub fn model(&self) -> &'a Model {
+        self.model
+    }
+
     /// The conserved momentum [P; L_O].
-    pub fn momentum(&self) -> Vector6<f64> {
+    pub fn momentum(&self) -> Momentum<AboutWorldOrigin> {
         self.momentum
     }
 
-    /// Replaces the conserved momentum [P; L_O].
-    pub fn set_momentum(&mut self, momentum: Vector6<f64>) {
+    /// Replaces the conserved momentum [P; L_O] (an impulse on the system).
+    pub fn set_momentum(&mut self, momentum: Momentum<AboutWorldOrigin>) {
         self.momentum = momentum;
     }
 
@@ -138,26 +146,13 @@ impl<'a> MomentumKinematics<'a> {
         self.state.base_angular_velocity = Vector3::zeros();
         self.state.qd.fill(0.0);
         self.qd.fill(0.0);
-        (self.law)(t, &self.state, self.qd.as_mut_slice()).map_err(|m| controller_error(t, m))?;
+        self.law
+            .rates(self.model, t, &self.state, self.qd.as_mut_slice())
+            .map_err(|m| law_error(t, m))?;
         check_joint_vector(self.model, t, self.qd.as_slice(), "joint rate law q̇")?;
-        let n = self.model.dof();
         let h = crba(self.model, &mut self.data, &self.state)?;
-        let p = self.momentum.fixed_rows::<3>(0).into_owned();
-        let lo = self.momentum.fixed_rows::<3>(3).into_owned();
-        let lb = lo - self.state.base_position.cross(&p);
-        let mut rhs = Vector6::new(p.x, p.y, p.z, lb.x, lb.y, lb.z);
-        for r in 0..6 {
-            let mut s = 0.0;
-            for j in 0..n {
-                s += h[(r, 6 + j)] * self.qd[j];
-            }
-            rhs[r] -= s;
-        }
-        let hb: Matrix6<f64> = h.fixed_view::<6, 6>(0, 0).into_owned();
-        let chol = hb
-            .cholesky()
-            .ok_or(DynamicsError::NotPositiveDefinite { what: "H_b" })?;
-        self.twist = chol.solve(&rhs);
+        let about_base = self.momentum.about_base(&self.state.base_position);
+        self.twist = base_twist_from_momentum(h, &about_base, self.qd.as_slice())?;
         self.state.base_velocity = self.twist.fixed_rows::<3>(0).into_owned();
         self.state.base_angular_velocity = self.twist.fixed_rows::<3>(3).into_owned();
         self.state.qd.copy_from(&self.qd);
@@ -172,7 +167,7 @@ impl OdeSystem for MomentumKinematics<'_> {
 
     fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), DynamicsError> {
         check_stage(self.model, t, y, dy, self.dim())?;
-        if !self.momentum.iter().all(|x| x.is_finite()) {
+        if !self.momentum.to_vector().iter().all(|x| x.is_finite()) {
             return Err(DynamicsError::NonFinite {
                 what: "conserved momentum",
             });
@@ -192,8 +187,29 @@ impl OdeSystem for MomentumKinematics<'_> {
 }
 
 impl SimulatedSystem for MomentumKinematics<'_> {
-    fn model(&self) -> &Model {
-        self.model
+    type State = State;
+
+    fn blank_state(&self) -> State {
+        State::zero(self.model)
+    }
+
+    fn validate_state(&self, state: &State) -> Result<(), DynamicsError> {
+        validate_robot_state(self.model, state)
+    }
+
+    fn check_flat(&self, y: &[f64], bound: f64) -> Option<String> {
+        check_layout(self.model, y, bound)
+    }
+
+    fn joint_names(&self) -> Vec<String> {
+        robot_joint_names(self.model)
+    }
+
+    fn momentum_and_energy(
+        &mut self,
+        state: &State,
+    ) -> Result<Option<(Vector6<f64>, f64)>, DynamicsError> {
+        momentum_and_energy(self.model, &mut self.data, state).map(Some)
     }
 
     /// The configuration of `state` (its velocities are not used: they follow

@@ -1,6 +1,9 @@
 //! Simulation of free-floating manipulators: the systems `ẏ = f(t, y)` of the
-//! flat layouts of [`crate::integrate`], a [`Simulator`] that integrates one of
-//! them and records a [`Trajectory`], and CSV output.
+//! flat layouts of [`crate::integrate`], the one driver [`Simulator`] that
+//! integrates any of them, watches [`Event`]s (stop the run, or replace the
+//! state and go on) and records a [`Trajectory`], the one torque-law and the
+//! one rate-law trait ([`TorqueLaw`], [`RateLaw`]) with their typed error
+//! ([`LawError`]), and CSV output.
 //!
 //! Systems (each owns its workspaces: evaluating it does not allocate):
 //! - [`FreeFloatingDynamics`]: torque level, second-order layout; ν̇ by the
@@ -14,11 +17,12 @@
 //!   rates come from a rate law, the base twist from the conservation of the
 //!   system momentum.
 //!
-//! Errors are [`DynamicsError`](crate::DynamicsError)s: a controller's `Err(message)` becomes
-//! [`DynamicsError::Controller`](crate::DynamicsError::Controller); a non-finite state, torque or wrench becomes
+//! Errors are [`DynamicsError`](crate::DynamicsError)s: a law's [`LawError`] becomes
+//! [`DynamicsError::Law`](crate::DynamicsError::Law) (the typed error kept as its source); a non-finite state, torque or wrench becomes
 //! [`DynamicsError::Diverged`](crate::DynamicsError::Diverged) naming the time and the part of the state.
 
 mod config;
+mod events;
 mod free_floating;
 mod kinematic;
 mod laws;
@@ -28,10 +32,16 @@ mod system;
 mod trajectory;
 
 pub use config::{IntegratorChoice, SimulationConfig};
+pub use events::{Event, EventAction, EventRecord};
 pub use free_floating::FreeFloatingDynamics;
 pub use kinematic::{momentum_about_world_origin, momentum_and_energy, MomentumKinematics};
-pub use laws::{BaseWrenchLaw, JointRateLaw, JointTrajectoryLaw, TorqueLaw, WrenchLaw};
+pub use laws::{
+    state_law, BaseWrenchLaw, JointTrajectoryLaw, LawError, LawMessage, RateLaw, TorqueLaw,
+    WrenchLaw, ZeroTorque, ConstantTorque,
+};
 pub use prescribed::{JointMotion, PrescribedJointDynamics};
 pub use simulator::Simulator;
-pub use system::{check_layout, SimulatedSystem};
+pub use system::{
+    check_layout, robot_joint_names, validate_robot_state, SimulatedSystem,
+};
 pub use trajectory::Trajectory;

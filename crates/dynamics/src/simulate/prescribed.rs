@@ -1,8 +1,9 @@
 //! Hybrid dynamics with prescribed joint motion ([`PrescribedJointDynamics`]).
 
-use super::laws::{JointRateLaw, JointTrajectoryLaw};
+use super::laws::{JointTrajectoryLaw, LawError, RateLaw};
 use super::system::{
-    check_joint_vector, check_sizes, check_stage, controller_error, Loads, SimulatedSystem,
+    check_joint_vector, check_layout, check_sizes, check_stage, law_error, robot_joint_names,
+    validate_robot_state, Loads, SimulatedSystem,
 };
 use crate::data::DynamicsData;
 use crate::data::ExternalWrench;
@@ -22,12 +23,12 @@ pub enum JointMotion<'a> {
     /// q(t), q̇(t), q̈(t) given as functions of time ([`JointTrajectoryLaw`]).
     Trajectory(JointTrajectoryLaw<'a>),
     /// A joint-rate law q̇ = φ(t, x) of time and configuration
-    /// ([`JointRateLaw`]); q̈ = dφ/dt along the motion is taken by a central
+    /// ([`RateLaw`]); q̈ = dφ/dt along the motion is taken by a central
     /// difference of step `epsilon` (s) along the flow,
     /// `q̈ ≈ [φ(t+ε, x+εẋ) − φ(t−ε, x−εẋ)] / 2ε` (error O(ε²)).
     RateLaw {
         /// φ.
-        law: JointRateLaw<'a>,
+        law: Box<dyn RateLaw + 'a>,
         /// The difference step ε (s), for example 1e-5.
         epsilon: f64,
     },
@@ -91,18 +92,14 @@ impl<'a> PrescribedJointDynamics<'a> {
     /// Joints on the trajectory `law(t, q, q̇, q̈)` ([`JointTrajectoryLaw`]).
     pub fn with_trajectory(
         model: &'a Model,
-        law: impl FnMut(f64, &mut [f64], &mut [f64], &mut [f64]) -> Result<(), String> + 'a,
+        law: impl FnMut(f64, &mut [f64], &mut [f64], &mut [f64]) -> Result<(), LawError> + 'a,
     ) -> Self {
         Self::new(model, JointMotion::Trajectory(Box::new(law)))
     }
 
-    /// Joints on the rate law q̇ = φ(t, x) ([`JointRateLaw`]), q̈ by a central
+    /// Joints on the rate law q̇ = φ(t, x) ([`RateLaw`]), q̈ by a central
     /// difference of step `epsilon` (s).
-    pub fn with_rate_law(
-        model: &'a Model,
-        law: impl FnMut(f64, &State, &mut [f64]) -> Result<(), String> + 'a,
-        epsilon: f64,
-    ) -> Self {
+    pub fn with_rate_law(model: &'a Model, law: impl RateLaw + 'a, epsilon: f64) -> Self {
         Self::new(
             model,
             JointMotion::RateLaw {
@@ -129,10 +126,15 @@ impl<'a> PrescribedJointDynamics<'a> {
     /// ([`BaseWrenchLaw`](super::BaseWrenchLaw)).
     pub fn with_base_wrench(
         mut self,
-        law: impl FnMut(f64, &State) -> Result<Vector6<f64>, String> + 'a,
+        law: impl FnMut(f64, &State) -> Result<Vector6<f64>, LawError> + 'a,
     ) -> Self {
         self.loads.base = Some(Box::new(law));
         self
+    }
+
+    /// The robot.
+    pub fn model(&self) -> &'a Model {
+        self.model
     }
 
     /// τ required by the prescribed motion at the last evaluation.
@@ -154,7 +156,7 @@ impl<'a> PrescribedJointDynamics<'a> {
                     self.qd.as_mut_slice(),
                     self.qdd.as_mut_slice(),
                 )
-                .map_err(|m| controller_error(t, m))?;
+                .map_err(|m| law_error(t, m))?;
                 check_joint_vector(self.model, t, self.q.as_slice(), "prescribed q")?;
                 check_joint_vector(self.model, t, self.qd.as_slice(), "prescribed q̇")?;
                 check_joint_vector(self.model, t, self.qdd.as_slice(), "prescribed q̈")?;
@@ -176,7 +178,8 @@ impl<'a> PrescribedJointDynamics<'a> {
                 self.state.base_angular_velocity = Vector3::zeros();
                 self.state.qd.fill(0.0);
                 self.qd.fill(0.0);
-                law(t, &self.state, self.qd.as_mut_slice()).map_err(|m| controller_error(t, m))?;
+                law.rates(self.model, t, &self.state, self.qd.as_mut_slice())
+                    .map_err(|m| law_error(t, m))?;
                 check_joint_vector(self.model, t, self.qd.as_slice(), "joint rate law q̇")?;
                 self.state.base_velocity = vb;
                 self.state.base_angular_velocity = wb;
@@ -192,8 +195,8 @@ impl<'a> PrescribedJointDynamics<'a> {
                     }
                     unpack_configuration(&self.xbuf, &mut self.pert);
                     out.fill(0.0);
-                    law(t + sign * eps, &self.pert, out.as_mut_slice())
-                        .map_err(|m| controller_error(t + sign * eps, m))?;
+                    law.rates(self.model, t + sign * eps, &self.pert, out.as_mut_slice())
+                        .map_err(|m| law_error(t + sign * eps, m))?;
                     check_joint_vector(self.model, t, out.as_slice(), "joint rate law q̇")?;
                 }
                 for i in 0..n {
@@ -238,8 +241,29 @@ impl OdeSystem for PrescribedJointDynamics<'_> {
 }
 
 impl SimulatedSystem for PrescribedJointDynamics<'_> {
-    fn model(&self) -> &Model {
-        self.model
+    type State = State;
+
+    fn blank_state(&self) -> State {
+        State::zero(self.model)
+    }
+
+    fn validate_state(&self, state: &State) -> Result<(), DynamicsError> {
+        validate_robot_state(self.model, state)
+    }
+
+    fn check_flat(&self, y: &[f64], bound: f64) -> Option<String> {
+        check_layout(self.model, y, bound)
+    }
+
+    fn joint_names(&self) -> Vec<String> {
+        robot_joint_names(self.model)
+    }
+
+    fn momentum_and_energy(
+        &mut self,
+        state: &State,
+    ) -> Result<Option<(Vector6<f64>, f64)>, DynamicsError> {
+        super::kinematic::momentum_and_energy(self.model, &mut self.data, state).map(Some)
     }
 
     /// The base part from `state`, the joint part from the prescription at

@@ -2,33 +2,84 @@
 //! ([`SimulatedSystem`]), the checks of a flat state and the external loads
 //! shared by the dynamic systems.
 
-use super::laws::{BaseWrenchLaw, WrenchLaw};
+use super::laws::{BaseWrenchLaw, LawError, WrenchLaw};
+use nalgebra::Vector6;
 use crate::data::ExternalWrench;
 use crate::error::DynamicsError;
 use crate::integrate::OdeSystem;
 use spacearm_kinematics::State;
 use spacearm_model::Model;
 
-/// What a [`Simulator`](super::Simulator) needs of a system besides `ẏ = f(t, y)`: the model,
-/// and the conversions between a [`State`] and the flat layout.
+/// What a [`Simulator`](super::Simulator) needs of a system besides `ẏ = f(t, y)`: the
+/// conversions between its state and the flat layout, the check of a flat
+/// state, and what a recording may hold (τ, momentum, energy).
+///
+/// The state type is the system's: a robot's [`State`] for the systems of
+/// this crate and of the flexible-base crate; a system of several models (a
+/// robot and a free target, say) records a struct of their states. Events
+/// ([`Event`](super::Event)) see and may replace it.
 pub trait SimulatedSystem: OdeSystem {
-    /// The robot.
-    fn model(&self) -> &Model;
+    /// One sample of the run.
+    type State: Clone;
+    /// A state of the right sizes (its values are overwritten before use).
+    fn blank_state(&self) -> Self::State;
+    /// Checks a state given by the user (sizes, finiteness) before a run.
+    fn validate_state(&self, state: &Self::State) -> Result<(), DynamicsError>;
     /// Writes the flat layout of `state` at time `t` into `y` (length
     /// [`OdeSystem::dim`]). A system that prescribes part of the state
     /// (joint motion) overrides that part.
-    fn pack(&mut self, t: f64, state: &State, y: &mut [f64]) -> Result<(), DynamicsError>;
+    fn pack(&mut self, t: f64, state: &Self::State, y: &mut [f64]) -> Result<(), DynamicsError>;
     /// Reads the full state at `(t, y)` into `state` (for a first-order
     /// system the velocities are evaluated from its laws).
-    fn read_state(&mut self, t: f64, y: &[f64], state: &mut State) -> Result<(), DynamicsError>;
+    fn read_state(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        state: &mut Self::State,
+    ) -> Result<(), DynamicsError>;
+    /// Names the first entry of the flat state `y` that is not finite or
+    /// exceeds `bound` in magnitude; `None` if all are fine.
+    fn check_flat(&self, y: &[f64], bound: f64) -> Option<String>;
+    /// Joint names (CSV columns of a recording).
+    fn joint_names(&self) -> Vec<String>;
     /// The joint torques τ at `(t, y)` if the system has them (evaluates the
     /// controller or the hybrid dynamics once more); `None` for a kinematic
     /// system.
     fn joint_torque(&mut self, t: f64, y: &[f64]) -> Result<Option<&[f64]>, DynamicsError>;
+    /// The momentum [P; L_O] about the world origin and the kinetic energy
+    /// T of `state`, if the system defines them.
+    fn momentum_and_energy(
+        &mut self,
+        state: &Self::State,
+    ) -> Result<Option<(Vector6<f64>, f64)>, DynamicsError>;
 }
 
-pub(super) fn controller_error(time: f64, message: String) -> DynamicsError {
-    DynamicsError::Controller { time, message }
+/// The [`SimulatedSystem`] checks of a one-robot system: `state` against
+/// `model`, mapping the kinematics crate's error.
+pub fn validate_robot_state(model: &Model, state: &State) -> Result<(), DynamicsError> {
+    state.validate(model).map_err(|e| match e {
+        spacearm_kinematics::StateError::Length {
+            field,
+            expected,
+            got,
+        } => DynamicsError::Length {
+            field,
+            expected,
+            got,
+        },
+        _ => DynamicsError::NonFinite {
+            what: "initial state",
+        },
+    })
+}
+
+/// The joint names of `model` in q order.
+pub fn robot_joint_names(model: &Model) -> Vec<String> {
+    model.joints().iter().map(|j| j.name.clone()).collect()
+}
+
+pub(super) fn law_error(time: f64, source: LawError) -> DynamicsError {
+    DynamicsError::Law { time, source }
 }
 
 pub(super) fn joint_label(model: &Model, k: usize) -> String {
@@ -162,10 +213,10 @@ impl<'a> Loads<'a> {
         self.buf.clear();
         self.buf.extend_from_slice(&self.fixed);
         if let Some(law) = self.law.as_mut() {
-            law(t, state, &mut self.buf).map_err(|m| controller_error(t, m))?;
+            law(t, state, &mut self.buf).map_err(|m| law_error(t, m))?;
         }
         if let Some(base) = self.base.as_mut() {
-            let w = base(t, state).map_err(|m| controller_error(t, m))?;
+            let w = base(t, state).map_err(|m| law_error(t, m))?;
             if !w.iter().all(|x| x.is_finite()) {
                 return Err(DynamicsError::Diverged {
                     time: t,

@@ -1,5 +1,6 @@
 //! The recording of a run ([`Trajectory`]) and its CSV output.
 
+use super::events::EventRecord;
 use nalgebra::DVector;
 use nalgebra::Vector6;
 use spacearm_kinematics::State;
@@ -8,40 +9,45 @@ use spacearm_model::Model;
 use std::io::{self, Write};
 use std::path::Path;
 
-/// A recorded simulation: samples at `time[k]` of the state and, when
-/// requested, τ, the momentum [P; L_O] (about the world origin) and the
-/// kinetic energy. Vectors not requested stay empty.
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct Trajectory {
+/// A recorded simulation: samples at `time[k]` of the system's state (a
+/// robot's [`State`] by default) and, when requested, τ, the momentum
+/// [P; L_O] (about the world origin) and the kinetic energy, and the events
+/// that occurred. Vectors not requested stay empty.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trajectory<X = State> {
     /// Joint names in `q` order (CSV header).
     pub joint_names: Vec<String>,
     /// t (s).
     pub time: Vec<f64>,
     /// The state at each time (world frame).
-    pub states: Vec<State>,
+    pub states: Vec<X>,
     /// τ at each time (if recorded).
     pub torque: Vec<DVector<f64>>,
     /// [P; L_O] at each time, L about the world origin (if recorded).
     pub momentum: Vec<Vector6<f64>>,
     /// Kinetic energy T (J) at each time (if recorded).
     pub energy: Vec<f64>,
+    /// The events that occurred, in time order.
+    pub events: Vec<EventRecord>,
 }
 
-fn csv_name(s: &str) -> String {
-    s.chars()
-        .map(|c| match c {
-            ',' | '"' | '\n' | '\r' => '_',
-            c => c,
-        })
-        .collect()
+impl<X> Default for Trajectory<X> {
+    fn default() -> Self {
+        Self::with_joint_names(Vec::new())
+    }
 }
 
-impl Trajectory {
-    /// An empty trajectory for `model`.
-    pub fn new(model: &Model) -> Self {
+impl<X> Trajectory<X> {
+    /// An empty trajectory with these joint names.
+    pub fn with_joint_names(joint_names: Vec<String>) -> Self {
         Self {
-            joint_names: model.joints().iter().map(|j| j.name.clone()).collect(),
-            ..Default::default()
+            joint_names,
+            time: Vec::new(),
+            states: Vec::new(),
+            torque: Vec::new(),
+            momentum: Vec::new(),
+            energy: Vec::new(),
+            events: Vec::new(),
         }
     }
 
@@ -56,8 +62,29 @@ impl Trajectory {
     }
 
     /// The last recorded state.
-    pub fn last_state(&self) -> Option<&State> {
+    pub fn last_state(&self) -> Option<&X> {
         self.states.last()
+    }
+
+    /// The event that stopped the run, if one did.
+    pub fn stopped_by(&self) -> Option<&EventRecord> {
+        self.events.last().filter(|e| e.stopped)
+    }
+}
+
+fn csv_name(s: &str) -> String {
+    s.chars()
+        .map(|c| match c {
+            ',' | '"' | '\n' | '\r' => '_',
+            c => c,
+        })
+        .collect()
+}
+
+impl Trajectory<State> {
+    /// An empty trajectory for `model`.
+    pub fn new(model: &Model) -> Self {
+        Self::with_joint_names(super::system::robot_joint_names(model))
     }
 
     /// The CSV header line's columns: `t`, `r_b_x..z`, `roll`, `pitch`, `yaw`

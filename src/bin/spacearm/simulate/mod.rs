@@ -1,0 +1,589 @@
+//! `spacearm simulate ROBOT.urdf [--flex FILE.flex.toml] --controller C
+//! --duration S --dt S --out DIR [--state STATE.json] [--params FILE.toml]
+//! [controller flags]`: a simulation from the shell.
+//!
+//! # Controllers
+//!
+//! Symbols of the seed (Nenchev, Yoshida et al.); world frame
+//! (docs/CONVENTIONS.md) unless named otherwise.
+//!
+//! - `torque`: constant joint torques τ (`tau`, default STATE.json's `tau`,
+//!   else zero) on the free-floating base (the articulated-body algorithm)
+//!   or, with `--flex`, on the flexible base (spring-damper wrench on the
+//!   base, `spacearm::flexible_base`). STATE.json's `gravity` applies.
+//! - `reactionless`: q̇ = P ξ, ξ = `xi` (n joint rates, rad/s, constant),
+//!   P = I − H⁺H the projector onto the reaction null space (RNS) of the
+//!   coupling inertia H, recomputed at every integrator stage. On the
+//!   free-floating base H is the attitude-only coupling H̃_ωm (3×n, the base
+//!   free to translate; `coupling = "full"` takes H_bm, 6×n, for a base that
+//!   must not move at all); on a flexible base H is H_r = Π Rᵀ H_bm, the
+//!   coupling restricted to the deflecting directions of the flex file's
+//!   mask (rest frame).
+//! - `suppression`: q̇ = −H⁺ G Δx_b with Δx_b = x_rest − x_b (the seed's
+//!   eq. 11; the libraries write it `H⁺ G (x_b − x_rest)`, the sign that
+//!   removes base energy), G = diag(`gain`) (a number g means g·I). On a
+//!   flexible base Δx_b is the deflection from the rest pose (rest frame,
+//!   [x y z roll pitch yaw], locked directions zero) and G adds damping; on
+//!   the free-floating base x_rest is the starting base pose (before
+//!   `deflection`) and the law drives the base attitude back to it
+//!   (Δx_b = the rotation vector of the attitude change, or with
+//!   `coupling = "full"` [Δr_b; Δφ_b]).
+//! - `superposed`: the sum, q̇ = −H⁺ G Δx_b + P ξ (eq. 12; the two
+//!   terms are orthogonal); `xi` defaults to zero.
+//!
+//! On the free-floating base the rate controllers are simulated
+//! kinematically (`spacearm::dynamics::simulate::MomentumKinematics`): the
+//! joints follow the law exactly, the base twist follows from the
+//! conservation of the system momentum [P; L_O], taken from STATE.json's
+//! velocities (zero by default; the recorded q̇ is the law's). Gravity is
+//! not supported there. On a flexible base an inner loop turns the commanded
+//! rates into torques: computed torque, q̈ = dq̇_c/dt + k_v (q̇_c − q̇)
+//! (`kv`, default 50 1/s; the feedforward by a central difference of 1e-5 s
+//! along the motion), with the exact model.
+//!
+//! `deflection` (6 numbers, [x y z roll pitch yaw]: metres and the rotation
+//! vector in rad, in the rest frame) starts the base displaced from its rest
+//! pose: the flex file's `[rest]` pose, else the STATE.json base pose (which
+//! is also the free-floating base's x_rest).
+//!
+//! # Parameters
+//!
+//! Flags, or the keys of `--params FILE.toml` (unknown keys are errors
+//! naming them; a flag overrides the file): `controller`, `duration` (s),
+//! `dt` (s; the step of `rk4` and `semi-implicit`, the output interval of
+//! `dopri`), `integrator` (`rk4` default, `dopri`, `semi-implicit`),
+//! `rtol`, `atol` (dopri, default 1e-8, 1e-10), `record_every` (k ≥ 1:
+//! record every k-th step), `gain` (a number or a list of k diagonal
+//! entries: k = 3 attitude, 6 full or flexible), `xi` (n), `tau` (n),
+//! `deflection` (6), `coupling` (`attitude` default or `full`; free-floating
+//! rate controllers), `kv` (flexible rate controllers). A setting the
+//! controller does not use is an error.
+//!
+//! # Output (in DIR, created if needed)
+//!
+//! - `trajectory.csv`: one row per recorded sample (1 + duration/dt/record_every
+//!   rows), columns `t`, `r_b_x..z`, `roll`, `pitch`, `yaw`, `Q_b_w..z`,
+//!   `q_<joint>`, `v_b_x..z`, `w_b_x..z`, `qd_<joint>`, `tau_<joint>`
+//!   (dynamic runs), `P_x..z`, `L_x..z` (momentum about the world origin),
+//!   `T` (kinetic energy); SI units, radians.
+//! - `summary.json`: the settings, `final_state` (a valid STATE.json),
+//!   the largest base deviation from the start (attitude angle, position;
+//!   on a flexible base the largest deflection per direction), the momentum
+//!   drift against the coupling momentum scale, the energy, integrator
+//!   counters and the wall time.
+//! - `joints.svg`, `base_pose.svg` (position and roll-pitch-yaw),
+//!   `momentum.svg` (P, L and the energy) against time.
+//!
+//! A progress bar is drawn on standard error when it is a terminal and the
+//! run lasts more than half a second (never with `--quiet`).
+
+use std::io::IsTerminal as _;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::time::Instant;
+
+use clap::Args;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use serde::Deserialize;
+use serde_json::{json, Value};
+use spacearm::dynamics::integrate::{DormandPrinceSettings, IntegrationStats};
+use spacearm::dynamics::simulate::{
+    momentum_about_world_origin, ConstantTorque, FreeFloatingDynamics, IntegratorChoice,
+    MomentumKinematics, RateLaw, SimulatedSystem, SimulationConfig, Simulator, Trajectory,
+};
+use spacearm::dynamics::{crba, DynamicsData, DynamicsError};
+use spacearm::flexible_base::control::{
+    Feedforward, InnerLoop, RateTracking, SuppressionRates,
+};
+use spacearm::flexible_base::system::Snapshot;
+use spacearm::flexible_base::{
+    BaseParameters, FlexError, FlexibleBaseModel, FlexibleBaseSystem, RestDisplacement, RestPose,
+};
+use spacearm::kinematics::State;
+use spacearm::model::nalgebra::{DMatrix, DVector, Matrix6, Vector3, Vector6};
+use spacearm::model::{rpy_from_rotation, Model};
+use spacearm::rns::laws::{RnsMotion, RnsRates};
+use spacearm::rns::{attitude_deviation, CouplingKind, RnsError};
+
+use crate::cli_error::CliError;
+use crate::plot::{time_series, Panel};
+use crate::rns::{num, slice_json, vec_json};
+use crate::state_json;
+
+/// The semantics printed by `spacearm simulate --help`.
+const LONG_HELP: &str = "\
+Controllers (world frame; symbols of the seed, Nenchev & Yoshida):
+  torque        constant joint torques tau (default STATE.json's tau, else 0),
+                free-floating base, or flexible base with --flex.
+  reactionless  qd = P xi: P = I - H+ H projects onto the reaction null space
+                of the coupling H, recomputed at every integrator stage.
+                Free-floating: H = the attitude-only coupling H~_wm (3xn;
+                --coupling full: H_bm, 6xn). Flexible: H = the coupling H_bm
+                restricted to the deflecting directions of the mask.
+  suppression   qd = -H+ G dx_b with dx_b = x_rest - x_b and G = diag(gain):
+                damps a flexible base; on a free-floating base it drives the
+                base attitude back to its starting value.
+  superposed    the sum: qd = -H+ G dx_b + P xi (xi default 0).
+Free-floating rate controllers are simulated kinematically (the momentum of
+STATE.json's velocities is conserved); on a flexible base a computed-torque
+inner loop (--kv, default 50 1/s) tracks the commanded rates.
+--deflection x,y,z,roll,pitch,yaw starts the base displaced from its rest pose.
+Parameters may also come from --params FILE.toml (keys: controller, duration,
+dt, integrator, rtol, atol, record_every, gain, xi, tau, deflection, coupling,
+kv); flags override the file.
+Writes DIR/trajectory.csv, DIR/summary.json, DIR/joints.svg,
+DIR/base_pose.svg and DIR/momentum.svg.";
+
+/// Arguments of `spacearm simulate`.
+#[derive(Debug, Args)]
+#[command(after_long_help = LONG_HELP)]
+pub struct SimulateArgs {
+    /// The robot description (URDF file).
+    #[arg(value_name = "ROBOT.urdf")]
+    pub robot: PathBuf,
+    /// A flexible-base file (`.flex.toml`): the base is tied to its rest
+    /// pose by a spring and a damper; without it the base floats freely.
+    #[arg(long, value_name = "FILE.flex.toml")]
+    pub flex: Option<PathBuf>,
+    /// reactionless, suppression, superposed or torque.
+    #[arg(long, value_name = "NAME")]
+    pub controller: Option<String>,
+    /// Simulated time (s).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub duration: Option<f64>,
+    /// Step (s) of rk4 / semi-implicit; output interval of dopri.
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub dt: Option<f64>,
+    /// Output directory (created if needed).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// The initial state (STATE.json; default: at rest, q = 0, base at the
+    /// origin).
+    #[arg(long, value_name = "STATE.json")]
+    pub state: Option<PathBuf>,
+    /// Parameters as a TOML file (the flags' names, `_` for `-`).
+    #[arg(long, value_name = "FILE.toml")]
+    pub params: Option<PathBuf>,
+    /// rk4 (default), dopri (adaptive Dormand-Prince 5(4)) or semi-implicit
+    /// (second-order systems only).
+    #[arg(long, value_name = "NAME")]
+    pub integrator: Option<String>,
+    /// Relative tolerance of dopri (default 1e-8).
+    #[arg(long, allow_negative_numbers = true)]
+    pub rtol: Option<f64>,
+    /// Absolute tolerance of dopri (default 1e-10).
+    #[arg(long, allow_negative_numbers = true)]
+    pub atol: Option<f64>,
+    /// Record every k-th step (default 1).
+    #[arg(long, value_name = "K")]
+    pub record_every: Option<usize>,
+    /// Suppression gain: G = gain·I.
+    #[arg(long, allow_negative_numbers = true)]
+    pub gain: Option<f64>,
+    /// ξ, the joint-rate direction projected into the RNS (n numbers, rad/s,
+    /// comma-separated).
+    #[arg(
+        long,
+        value_name = "XI,...",
+        value_delimiter = ',',
+        allow_hyphen_values = true
+    )]
+    pub xi: Option<Vec<f64>>,
+    /// Constant joint torques of the torque controller (n numbers).
+    #[arg(
+        long,
+        value_name = "TAU,...",
+        value_delimiter = ',',
+        allow_hyphen_values = true
+    )]
+    pub tau: Option<Vec<f64>>,
+    /// Initial base displacement from rest: x,y,z (m), roll,pitch,yaw
+    /// (rotation vector, rad), rest frame.
+    #[arg(
+        long,
+        value_name = "DX,...",
+        value_delimiter = ',',
+        allow_hyphen_values = true
+    )]
+    pub deflection: Option<Vec<f64>>,
+    /// attitude (default) or full: the coupling of the free-floating rate
+    /// controllers (H̃_ωm or H_bm).
+    #[arg(long, value_name = "KIND")]
+    pub coupling: Option<String>,
+    /// k_v (1/s) of the flexible-base computed-torque inner loop (default 50).
+    #[arg(long, allow_negative_numbers = true)]
+    pub kv: Option<f64>,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// The keys of `--params FILE.toml` (every one optional).
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ParamsFile {
+    controller: Option<String>,
+    duration: Option<f64>,
+    dt: Option<f64>,
+    integrator: Option<String>,
+    rtol: Option<f64>,
+    atol: Option<f64>,
+    record_every: Option<usize>,
+    gain: Option<toml::Value>,
+    xi: Option<Vec<f64>>,
+    tau: Option<Vec<f64>>,
+    deflection: Option<Vec<f64>>,
+    coupling: Option<String>,
+    kv: Option<f64>,
+}
+
+/// The four controllers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Controller {
+    Torque,
+    Reactionless,
+    Suppression,
+    Superposed,
+}
+
+impl Controller {
+    const NAMES: &'static str = "reactionless, suppression, superposed, torque";
+
+    fn parse(s: &str) -> Result<Self, CliError> {
+        match s {
+            "torque" => Ok(Self::Torque),
+            "reactionless" => Ok(Self::Reactionless),
+            "suppression" => Ok(Self::Suppression),
+            "superposed" => Ok(Self::Superposed),
+            other => Err(CliError::new(format!(
+                "unknown controller `{other}` (expected one of: {})",
+                Self::NAMES
+            ))),
+        }
+    }
+
+    fn name(&self) -> &'static str {
+        match self {
+            Self::Torque => "torque",
+            Self::Reactionless => "reactionless",
+            Self::Suppression => "suppression",
+            Self::Superposed => "superposed",
+        }
+    }
+
+    fn uses_gain(&self) -> bool {
+        matches!(self, Self::Suppression | Self::Superposed)
+    }
+
+    fn uses_xi(&self) -> bool {
+        matches!(self, Self::Reactionless | Self::Superposed)
+    }
+}
+
+/// The settings after merging flags, the TOML file and defaults, checked.
+#[derive(Debug, Clone)]
+struct Settings {
+    controller: Controller,
+    duration: f64,
+    dt: f64,
+    integrator_name: &'static str,
+    integrator: IntegratorChoice,
+    record_every: usize,
+    gain: Option<Vec<f64>>,
+    xi: Option<DVector<f64>>,
+    tau: Option<DVector<f64>>,
+    deflection: Option<Vector6<f64>>,
+    coupling: CouplingKind,
+    kv: f64,
+    flexible: bool,
+}
+
+/// Largest number of recorded samples (a bigger run should use
+/// `record_every`).
+const MAX_SAMPLES: f64 = 5e6;
+
+/// Difference step (s) of the flexible inner loop's feedforward.
+const FEEDFORWARD_STEP: f64 = 1e-5;
+
+/// Default k_v (1/s) of the flexible inner loop.
+const DEFAULT_KV: f64 = 50.0;
+
+
+mod outputs;
+mod progress;
+mod settings;
+#[cfg(test)]
+mod tests;
+
+use outputs::write_outputs;
+pub(crate) use progress::{Progress, SimProgress};
+
+// ---------------------------------------------------------------------------
+// Running: the settings pick library laws; the library's driver runs them.
+// ---------------------------------------------------------------------------
+
+fn sim_error(e: DynamicsError) -> CliError {
+    CliError::new(format!("simulation failed: {e}"))
+}
+
+/// Runs `system` from `initial` with a progress tick at every step; returns
+/// the recording and the counters.
+fn execute<S: SimulatedSystem<State = State>>(
+    system: S,
+    config: SimulationConfig,
+    initial: &State,
+    sp: &SimProgress<'_>,
+) -> Result<(Trajectory, IntegrationStats), CliError> {
+    let mut sim = Simulator::new(system, config)
+        .map_err(|e| CliError::new(format!("{e}")))?
+        .on_step(|t, _| sp.tick(t));
+    let traj = sim.run(initial).map_err(sim_error)?;
+    Ok((traj, sim.stats()))
+}
+
+/// Everything a run produced.
+struct Outcome {
+    traj: Trajectory,
+    stats: IntegrationStats,
+    wall: f64,
+    rns_dimension: Option<usize>,
+    /// Deflection Δx_b of every sample (flexible base).
+    deflections: Option<Vec<Vector6<f64>>>,
+    /// Spring energy of every sample (flexible base).
+    spring: Option<Vec<f64>>,
+    initial_momentum: Vector6<f64>,
+    rest: RestPose,
+    flex_summary: Option<Value>,
+}
+
+/// Runs the simulation and writes the outputs.
+pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
+    let model = crate::cli_error::load_robot(&args.robot)?;
+    let params = match &args.flex {
+        Some(p) => {
+            Some(BaseParameters::from_toml_file(p).map_err(|e| CliError::new(e.to_string()))?)
+        }
+        None => None,
+    };
+    let settings = Settings::resolve(args, &model, params.is_some())?;
+    let input = match &args.state {
+        Some(p) => Some(state_json::load(p, &model)?),
+        None => None,
+    };
+    let mut initial = input
+        .as_ref()
+        .map_or_else(|| State::zero(&model), |s| s.state.clone());
+    let gravity = input.as_ref().map_or_else(Vector3::zeros, |s| s.gravity);
+    let tau = settings
+        .tau
+        .clone()
+        .or_else(|| input.as_ref().map(|s| s.tau.clone()))
+        .unwrap_or_else(|| DVector::zeros(model.dof()));
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| CliError::new(format!("cannot create {}: {e}", args.out.display())))?;
+
+    let progress = Progress::new(args.quiet, "simulating");
+    let sp = SimProgress {
+        progress: &progress,
+        duration: settings.duration,
+    };
+    let outcome = match &params {
+        None => run_free(&model, &settings, &mut initial, gravity, tau, &sp),
+        Some(p) => run_flex(&model, &settings, p, &mut initial, gravity, tau, &sp),
+    };
+    progress.finish();
+    let outcome = outcome?;
+    write_outputs(args, &model, &settings, &initial, &outcome)
+}
+
+/// The seed's law the controller names (rate controllers only).
+fn rns_motion(c: Controller) -> RnsMotion {
+    match c {
+        Controller::Reactionless => RnsMotion::Reactionless,
+        Controller::Suppression => RnsMotion::Suppression,
+        Controller::Superposed | Controller::Torque => RnsMotion::Superposed,
+    }
+}
+
+/// G = diag(gain) (k×k; zero when the controller has no gain).
+fn gain_matrix(s: &Settings, k: usize) -> DMatrix<f64> {
+    let g = s.gain.clone().unwrap_or_else(|| vec![0.0; k]);
+    DMatrix::from_diagonal(&DVector::from_vec(g))
+}
+
+fn run_free(
+    model: &Model,
+    s: &Settings,
+    initial: &mut State,
+    gravity: Vector3<f64>,
+    tau: DVector<f64>,
+    sp: &SimProgress<'_>,
+) -> Result<Outcome, CliError> {
+    let rest = RestPose::from_base(initial.base_position, initial.base_orientation);
+    if let Some(d) = &s.deflection {
+        (initial.base_position, initial.base_orientation) =
+            rest.base_pose(&RestDisplacement::from_vector(*d));
+    }
+    let mut data = DynamicsData::new(model);
+    let initial_momentum =
+        momentum_about_world_origin(model, &mut data, initial).map_err(sim_error)?;
+    let started = Instant::now();
+    let (traj, stats, rns_dimension) = match s.controller {
+        Controller::Torque => {
+            let sys =
+                FreeFloatingDynamics::new(model, ConstantTorque(tau)).with_gravity(gravity);
+            let (t, st) = execute(sys, s.config(), initial, sp)?;
+            (t, st, None)
+        }
+        _ => {
+            if gravity != Vector3::zeros() {
+                return Err(CliError::new(
+                    "`gravity` (STATE.json) is not supported by the rate controllers on a \
+                     free-floating base (kinematic, momentum-conserving simulation); \
+                     use the torque controller or a flexible base",
+                ));
+            }
+            if s.integrator == IntegratorChoice::SemiImplicitEuler {
+                return Err(CliError::new(
+                    "`integrator` semi-implicit needs a second-order (dynamic) system; the rate \
+                     controllers on a free-floating base are simulated kinematically (first \
+                     order): use rk4 or dopri",
+                ));
+            }
+            let rns_error = |e: RnsError| CliError::new(format!("reaction null space: {e}"));
+            let n = model.dof();
+            let mut law = RnsRates::new(
+                model,
+                s.coupling,
+                rns_motion(s.controller),
+                gain_matrix(s, s.coupling.rows()),
+                s.xi.clone().unwrap_or_else(|| DVector::zeros(n)),
+                rest.position,
+                rest.orientation,
+            )
+            .map_err(rns_error)?;
+            law.update(model, initial).map_err(rns_error)?;
+            let dim = law.workspace().rns.dim();
+            let sys = MomentumKinematics::new(model, law, initial_momentum);
+            let (t, st) = execute(sys, s.config(), initial, sp)?;
+            (t, st, Some(dim))
+        }
+    };
+    Ok(Outcome {
+        traj,
+        stats,
+        wall: started.elapsed().as_secs_f64(),
+        rns_dimension,
+        deflections: None,
+        spring: None,
+        initial_momentum: initial_momentum.to_vector(),
+        rest,
+        flex_summary: None,
+    })
+}
+
+fn flex_error(e: FlexError) -> CliError {
+    CliError::new(format!("flexible base: {e}"))
+}
+
+fn run_flex(
+    model: &Model,
+    s: &Settings,
+    params: &BaseParameters,
+    initial: &mut State,
+    gravity: Vector3<f64>,
+    tau: DVector<f64>,
+    sp: &SimProgress<'_>,
+) -> Result<Outcome, CliError> {
+    let fb0 = FlexibleBaseModel::new(model, params.clone(), initial).map_err(flex_error)?;
+    let rest = *fb0.rest();
+    if let Some(d) = &s.deflection {
+        (initial.base_position, initial.base_orientation) =
+            rest.base_pose(&RestDisplacement::from_vector(*d));
+    }
+    let fb = fb0.with_gravity(gravity).map_err(flex_error)?;
+    fb.check_state(initial)
+        .map_err(|e| CliError::new(format!("initial state: {e}")))?;
+    let mut data = DynamicsData::new(model);
+    let initial_momentum =
+        momentum_about_world_origin(model, &mut data, initial).map_err(sim_error)?;
+    let n = model.dof();
+    let started = Instant::now();
+    let (traj, stats, rns_dimension) = match s.controller {
+        Controller::Torque => {
+            let sys = FlexibleBaseSystem::new(fb.clone(), ConstantTorque(tau));
+            let (t, st) = execute(sys, s.config(), initial, sp)?;
+            (t, st, None)
+        }
+        _ => {
+            let g = gain_matrix(s, 6);
+            let gain = Matrix6::from_fn(|i, j| g[(i, j)]);
+            let xi = s.xi.clone().unwrap_or_else(|| DVector::zeros(n));
+            let mut rates = SuppressionRates::new(gain, DVector::zeros(n), 0.0)
+                .and_then(|r| r.with_constant_xi(xi))
+                .map_err(flex_error)?;
+            let mut snap = Snapshot::new(model);
+            snap.update_from_state(&fb, 0.0, initial)
+                .map_err(flex_error)?;
+            let mut qd = vec![0.0; n];
+            rates
+                .rates(&fb, 0.0, &snap, &mut qd)
+                .map_err(|e| flex_error(e.into()))?;
+            let dim = rates.rns().dim();
+            let tracking = RateTracking::new(
+                model,
+                rates,
+                InnerLoop::ComputedTorque { kv: s.kv },
+                Feedforward::FiniteDifference {
+                    step: FEEDFORWARD_STEP,
+                },
+            )
+            .map_err(flex_error)?;
+            let (t, st) = execute(
+                FlexibleBaseSystem::new(fb.clone(), tracking),
+                s.config(),
+                initial,
+                sp,
+            )?;
+            (t, st, Some(dim))
+        }
+    };
+    let wall = started.elapsed().as_secs_f64();
+    let deflections = traj
+        .states
+        .iter()
+        .map(|st| fb.deflection(st).map(RestDisplacement::into_vector))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(flex_error)?;
+    let spring: Vec<f64> = deflections
+        .iter()
+        .map(|d| 0.5 * d.dot(&(params.stiffness() * d)))
+        .collect();
+    let mut max_abs = [0.0f64; 6];
+    for d in &deflections {
+        for k in 0..6 {
+            max_abs[k] = max_abs[k].max(d[k].abs());
+        }
+    }
+    let modes = spacearm::flexible_base::base_modes(&fb, initial).ok();
+    let flex_summary = json!({
+        "directions": fb.mask().names(),
+        "rest_position": vec_json(&rest.position),
+        "rest_rpy": slice_json(&rpy_from_rotation(&rest.rotation)),
+        "max_abs_deflection": slice_json(&max_abs),
+        "initial_deflection": deflections.first().map_or(Value::Null, vec_json),
+        "final_deflection": deflections.last().map_or(Value::Null, vec_json),
+        "base_modes_at_start": modes.map_or(Value::Null, |m| serde_json::to_value(m).unwrap_or(Value::Null)),
+    });
+    Ok(Outcome {
+        traj,
+        stats,
+        wall,
+        rns_dimension,
+        deflections: Some(deflections),
+        spring: Some(spring),
+        initial_momentum: initial_momentum.to_vector(),
+        rest,
+        flex_summary: Some(flex_summary),
+    })
+}

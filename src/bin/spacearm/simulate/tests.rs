@@ -1,0 +1,159 @@
+//! Unit tests of `spacearm simulate`'s settings.
+
+use super::settings::gain_from_toml;
+use super::*;
+
+fn model(name: &str) -> Model {
+    let path = format!("{}/robots/{name}.urdf", env!("CARGO_MANIFEST_DIR"));
+    Model::from_urdf_file(path).expect("robot")
+}
+
+fn args(extra: &[&str]) -> SimulateArgs {
+    use clap::Parser;
+    #[derive(Parser)]
+    struct Wrap {
+        #[command(flatten)]
+        a: SimulateArgs,
+    }
+    let mut v = vec!["x", "robot.urdf", "--out", "/nonexistent"];
+    v.extend_from_slice(extra);
+    Wrap::try_parse_from(v).expect("parse").a
+}
+
+#[test]
+fn settings_merge_and_check() {
+    let m = model("planar_2link");
+    let s = Settings::resolve(
+        &args(&[
+            "--controller",
+            "superposed",
+            "--duration",
+            "1",
+            "--dt",
+            "0.01",
+            "--gain",
+            "5",
+        ]),
+        &m,
+        false,
+    )
+    .expect("settings");
+    assert_eq!(s.controller, Controller::Superposed);
+    assert_eq!(s.gain, Some(vec![5.0; 3]));
+    assert_eq!(s.xi, None);
+    let err = |a: &[&str], flex: bool| {
+        Settings::resolve(&args(a), &m, flex)
+            .expect_err("must fail")
+            .line()
+    };
+    let e = err(
+        &["--controller", "fast", "--duration", "1", "--dt", "0.1"],
+        false,
+    );
+    assert!(e.contains("unknown controller `fast`"), "{e}");
+    let e = err(
+        &["--controller", "torque", "--duration", "1", "--dt", "-0.1"],
+        false,
+    );
+    assert!(e.contains("`dt` must be finite and positive"), "{e}");
+    let e = err(
+        &[
+            "--controller",
+            "reactionless",
+            "--duration",
+            "1",
+            "--dt",
+            "0.1",
+        ],
+        false,
+    );
+    assert!(e.contains("needs `xi`"), "{e}");
+    let e = err(
+        &[
+            "--controller",
+            "reactionless",
+            "--duration",
+            "1",
+            "--dt",
+            "0.1",
+            "--xi",
+            "1,2,3",
+        ],
+        false,
+    );
+    assert!(e.contains("`xi` has 3 entries, expected 2"), "{e}");
+    let e = err(
+        &[
+            "--controller",
+            "torque",
+            "--duration",
+            "1",
+            "--dt",
+            "0.1",
+            "--gain",
+            "2",
+        ],
+        false,
+    );
+    assert!(
+        e.contains("`gain` is not used by the `torque` controller"),
+        "{e}"
+    );
+    let e = err(
+        &[
+            "--controller",
+            "reactionless",
+            "--duration",
+            "1",
+            "--dt",
+            "0.1",
+            "--xi",
+            "1,2",
+            "--kv",
+            "3",
+        ],
+        false,
+    );
+    assert!(e.contains("`kv` is not used"), "{e}");
+    let e = err(
+        &[
+            "--controller",
+            "suppression",
+            "--duration",
+            "1",
+            "--dt",
+            "0.1",
+        ],
+        true,
+    );
+    assert!(e.contains("needs `gain`"), "{e}");
+    let ok = Settings::resolve(
+        &args(&[
+            "--controller",
+            "suppression",
+            "--duration",
+            "1",
+            "--dt",
+            "0.1",
+            "--gain",
+            "3",
+        ]),
+        &m,
+        true,
+    )
+    .expect("flex gain");
+    assert_eq!(ok.gain, Some(vec![3.0; 6]));
+}
+
+#[test]
+fn toml_gain_forms() {
+    let v: toml::Value = toml::from_str::<toml::Table>("g = [1, 2.5, 3]").unwrap()["g"].clone();
+    assert_eq!(gain_from_toml(&v).unwrap(), vec![1.0, 2.5, 3.0]);
+    let v = toml::Value::Integer(4);
+    assert_eq!(gain_from_toml(&v).unwrap(), vec![4.0]);
+    let v = toml::Value::String("x".into());
+    assert!(gain_from_toml(&v)
+        .unwrap_err()
+        .line()
+        .contains("`gain` must be a number"));
+}
