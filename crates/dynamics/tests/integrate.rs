@@ -12,8 +12,7 @@ use spacearm_dynamics::integrate::{
     unpack_state, DormandPrince, DormandPrinceSettings, OdeSystem, Output, Rk4, SemiImplicitEuler,
 };
 use spacearm_dynamics::simulate::{
-    state_law, LawError,
-    FreeFloatingDynamics, MomentumKinematics, PrescribedJointDynamics,
+    state_law, FreeFloatingDynamics, LawError, MomentumKinematics, PrescribedJointDynamics,
 };
 use spacearm_dynamics::DynamicsError;
 use spacearm_kinematics::State;

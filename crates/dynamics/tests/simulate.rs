@@ -7,9 +7,8 @@
 use nalgebra::{DVector, Rotation3, UnitQuaternion, Vector3, Vector6};
 use spacearm_dynamics::integrate::{DormandPrinceSettings, OdeSystem};
 use spacearm_dynamics::simulate::{
-    LawError,
-    momentum_about_world_origin, FreeFloatingDynamics, IntegratorChoice, PrescribedJointDynamics,
-    SimulatedSystem, SimulationConfig, Simulator, Trajectory,
+    momentum_about_world_origin, FreeFloatingDynamics, IntegratorChoice, LawError,
+    PrescribedJointDynamics, SimulatedSystem, SimulationConfig, Simulator, Trajectory,
 };
 use spacearm_dynamics::{
     base_coupling, crba, generalized_jacobian, hybrid_dynamics, DynamicsData, DynamicsError,
@@ -50,7 +49,12 @@ const A: [f64; 6] = [0.4, -0.3, 0.5, 0.6, -0.4, 0.7];
 const W: [f64; 6] = [0.9, 1.3, 0.7, 1.1, 1.7, 0.5];
 const Q0: [f64; 6] = [0.1, -0.4, 0.6, 0.2, -0.3, 0.5];
 
-fn joint_trajectory(t: f64, q: &mut [f64], qd: &mut [f64], qdd: &mut [f64]) -> Result<(), LawError> {
+fn joint_trajectory(
+    t: f64,
+    q: &mut [f64],
+    qd: &mut [f64],
+    qdd: &mut [f64],
+) -> Result<(), LawError> {
     for k in 0..6 {
         q[k] = Q0[k] + A[k] * (1.0 - (W[k] * t).cos());
         qd[k] = A[k] * W[k] * (W[k] * t).sin();
@@ -71,7 +75,9 @@ fn momentum_kinematics_matches_hybrid_dynamics() {
     s0.q = DVector::from_row_slice(&Q0);
     s0.qd = DVector::zeros(6);
     let mut data = DynamicsData::new(&model);
-    let m0 = momentum_about_world_origin(&model, &mut data, &s0).unwrap().to_vector();
+    let m0 = momentum_about_world_origin(&model, &mut data, &s0)
+        .unwrap()
+        .to_vector();
     assert!(m0.norm() > 1.0);
 
     let cfg = SimulationConfig::rk4(1e-3, 8.0).every(100).record_all();
@@ -134,7 +140,9 @@ fn rate_law_hybrid_matches_momentum_kinematics() {
     law(0.0, &s0, &mut qd0).unwrap();
     s0.qd = DVector::from_row_slice(&qd0);
     let mut data = DynamicsData::new(&model);
-    let m0 = momentum_about_world_origin(&model, &mut data, &s0).unwrap().to_vector();
+    let m0 = momentum_about_world_origin(&model, &mut data, &s0)
+        .unwrap()
+        .to_vector();
     let cfg = SimulationConfig::rk4(1e-3, 4.0).every(200).record_all();
     let mut hyb = Simulator::new(
         PrescribedJointDynamics::with_rate_law(&model, law, 1e-5),
@@ -142,7 +150,13 @@ fn rate_law_hybrid_matches_momentum_kinematics() {
     )
     .unwrap();
     let th = hyb.run(&s0).unwrap();
-    let mut kin = Simulator::rate_controlled(&model, law, spacearm_dynamics::Momentum::from_vector(&m0), cfg).unwrap();
+    let mut kin = Simulator::rate_controlled(
+        &model,
+        law,
+        spacearm_dynamics::Momentum::from_vector(&m0),
+        cfg,
+    )
+    .unwrap();
     let tk = kin.run(&s0).unwrap();
     let mut worst: f64 = 0.0;
     for (a, b) in th.states.iter().zip(&tk.states) {
@@ -213,7 +227,8 @@ fn generalized_jacobian_gives_the_frame_velocity_at_zero_momentum() {
     s0.base_angular_velocity = tw.fixed_rows::<3>(3).into_owned();
     assert!(
         momentum_about_world_origin(&model, &mut data, &s0)
-            .unwrap().to_vector()
+            .unwrap()
+            .to_vector()
             .norm()
             < 1e-12
     );
@@ -282,7 +297,9 @@ fn base_and_external_wrenches_change_the_momentum_as_applied() {
         assert_eq!(a, b);
         // Ṗ = F + M g.
         let mut data = DynamicsData::new(&model);
-        let p = momentum_about_world_origin(&model, &mut data, a).unwrap().to_vector();
+        let p = momentum_about_world_origin(&model, &mut data, a)
+            .unwrap()
+            .to_vector();
         let expect = p0 + (f + g * mass) * *t;
         let e = (p.fixed_rows::<3>(0) - expect).norm() / expect.norm();
         assert!(e < 1e-10, "t = {t}: P error {e:e}");

@@ -20,15 +20,14 @@ use spacearm_rns::linalg::RankTolerance;
 use spacearm_rns::nullspace::CouplingKind;
 use spacearm_rns::task::TaskSpace;
 
-use spacearm_flexible_base::{LawError, RateLaw};
 use spacearm_flexible_base::config::BaseParameters;
 use spacearm_flexible_base::control::{
-    Feedforward, HoldJoints, InnerLoop, JointWaypoints, QuinticProfile, RateTracking,
-    RnsLaw,
+    Feedforward, HoldJoints, InnerLoop, JointWaypoints, QuinticProfile, RateTracking, RnsLaw,
 };
 use spacearm_flexible_base::modes::{base_modes, BaseModes};
 use spacearm_flexible_base::system::{FlexibleBaseModel, FlexibleBaseSystem, Snapshot};
 use spacearm_flexible_base::FlexError;
+use spacearm_flexible_base::{LawError, RateLaw};
 
 /// The two joint trajectories of the comparison.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]

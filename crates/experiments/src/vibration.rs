@@ -26,15 +26,15 @@ use spacearm_dynamics::simulate::{SimulationConfig, Simulator, Trajectory};
 use spacearm_kinematics::{forward_kinematics, KinematicsData, State};
 use spacearm_model::{FrameId, Model};
 
-use spacearm_flexible_base::{LawError, RateLaw};
 use spacearm_flexible_base::config::BaseParameters;
 use spacearm_flexible_base::control::{
-    EndEffectorLaw, Feedforward, HoldJoints, InnerLoop, PointToPoint, QuinticProfile,
-    RateTracking, TaskMotion,
+    EndEffectorLaw, Feedforward, HoldJoints, InnerLoop, PointToPoint, QuinticProfile, RateTracking,
+    TaskMotion,
 };
 use spacearm_flexible_base::modes::{base_modes, BaseModes};
 use spacearm_flexible_base::system::{FlexibleBaseModel, FlexibleBaseSystem, Snapshot};
 use spacearm_flexible_base::FlexError;
+use spacearm_flexible_base::{LawError, RateLaw};
 
 /// The four cases of the vibration experiment.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]

@@ -38,14 +38,14 @@ pub mod modes;
 pub mod system;
 
 pub use config::{BaseParameters, DirectionMask, DIRECTION_NAMES};
+pub use control::{FlexRateLaw, FlexTorqueLaw};
 pub use deflection::{RestDisplacement, RestPose, WorldDisplacement};
 pub use error::FlexError;
 pub use modes::{base_modes, base_modes_from, modes_at_zero, BaseMode, BaseModes, DampedMode};
+/// The one torque-law and rate-law traits of the workspace (a flexible-base
+/// law is one on [`FlexibleBaseModel`] and [`Snapshot`]).
+pub use spacearm_dynamics::simulate::{LawError, RateLaw, TorqueLaw, ZeroTorque};
 pub use system::{
     energy, Energy, FlexForward, FlexibleBaseModel, FlexibleBaseSystem, ForwardMethod,
     PowerBalance, Snapshot,
 };
-pub use control::{FlexRateLaw, FlexTorqueLaw};
-/// The one torque-law and rate-law traits of the workspace (a flexible-base
-/// law is one on [`FlexibleBaseModel`] and [`Snapshot`]).
-pub use spacearm_dynamics::simulate::{LawError, RateLaw, TorqueLaw, ZeroTorque};

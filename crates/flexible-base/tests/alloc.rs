@@ -15,7 +15,9 @@ use spacearm_flexible_base::control::{
     RateTracking, SuppressionRates, TaskMotion,
 };
 use spacearm_flexible_base::RestDisplacement;
-use spacearm_flexible_base::{BaseParameters, FlexibleBaseModel, FlexTorqueLaw, FlexibleBaseSystem};
+use spacearm_flexible_base::{
+    BaseParameters, FlexTorqueLaw, FlexibleBaseModel, FlexibleBaseSystem,
+};
 use spacearm_kinematics::State;
 
 struct Counting;
@@ -39,7 +41,10 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-fn steps_allocate<'a, C: FlexTorqueLaw<'a>>(sys: &mut FlexibleBaseSystem<'a, C>, y: &mut [f64]) -> usize {
+fn steps_allocate<'a, C: FlexTorqueLaw<'a>>(
+    sys: &mut FlexibleBaseSystem<'a, C>,
+    y: &mut [f64],
+) -> usize {
     let mut rk = Rk4::new(sys.dim());
     // Warm up (first evaluations may size lazily).
     for k in 0..3 {

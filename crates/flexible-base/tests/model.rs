@@ -15,8 +15,8 @@ use spacearm_flexible_base::control::{Feedforward, HoldJoints, InnerLoop, RateTr
 use spacearm_flexible_base::deflection::{left_jacobian, left_jacobian_inverse};
 use spacearm_flexible_base::RestDisplacement;
 use spacearm_flexible_base::{
-    BaseParameters, DirectionMask, FlexError, FlexibleBaseModel, FlexibleBaseSystem, ForwardMethod,
-    Snapshot, FlexTorqueLaw, LawError, ZeroTorque,
+    BaseParameters, DirectionMask, FlexError, FlexTorqueLaw, FlexibleBaseModel, FlexibleBaseSystem,
+    ForwardMethod, LawError, Snapshot, ZeroTorque,
 };
 use spacearm_kinematics::State;
 use spacearm_model::Model;

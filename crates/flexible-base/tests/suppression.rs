@@ -8,12 +8,11 @@ mod common;
 use nalgebra::{DVector, Matrix6, Vector6};
 use spacearm_dynamics::integrate::Rk4;
 use spacearm_flexible_base::control::{
-    AccelerationSuppression, Feedforward, HoldJoints, InnerLoop, RateTracking,
-    SuppressionRates,
+    AccelerationSuppression, Feedforward, HoldJoints, InnerLoop, RateTracking, SuppressionRates,
 };
 use spacearm_flexible_base::RestDisplacement;
 use spacearm_flexible_base::{
-    BaseParameters, FlexibleBaseModel, FlexibleBaseSystem, Snapshot, FlexRateLaw, FlexTorqueLaw,
+    BaseParameters, FlexRateLaw, FlexTorqueLaw, FlexibleBaseModel, FlexibleBaseSystem, Snapshot,
 };
 use spacearm_kinematics::State;
 use spacearm_model::Model;

@@ -2,12 +2,7 @@
 //! law ([`MomentumKinematics`]), and the momentum about the world origin.
 
 use super::laws::RateLaw;
-use super::system::{
-    check_joint_vector, check_layout, check_sizes, check_stage, law_error, robot_joint_names,
-    validate_robot_state, SimulatedSystem,
-};
-use crate::momentum::base_twist_from_momentum;
-use crate::momentum_types::{AboutWorldOrigin, Momentum};
+use super::system::{check_joint_vector, check_sizes, check_stage, law_error, SimulatedSystem};
 use crate::crba::crba;
 use crate::data::DynamicsData;
 use crate::error::DynamicsError;
@@ -15,6 +10,8 @@ use crate::integrate::{
     normalize_base_quaternion, pack_configuration, quaternion_rate_world, unpack_configuration,
     OdeSystem,
 };
+use crate::momentum::base_twist_from_momentum;
+use crate::momentum_types::{AboutWorldOrigin, Momentum};
 use nalgebra::DVector;
 use nalgebra::Vector3;
 use nalgebra::Vector6;
@@ -32,7 +29,9 @@ pub fn momentum_about_world_origin(
     data: &mut DynamicsData,
     state: &State,
 ) -> Result<Momentum<AboutWorldOrigin>, DynamicsError> {
-    Ok(Momentum::from_vector(&momentum_and_energy(model, data, state)?.0))
+    Ok(Momentum::from_vector(
+        &momentum_and_energy(model, data, state)?.0,
+    ))
 }
 
 /// `([P; L_O], T)`: [`momentum_about_world_origin`] and the kinetic energy
@@ -187,30 +186,7 @@ impl OdeSystem for MomentumKinematics<'_> {
 }
 
 impl SimulatedSystem for MomentumKinematics<'_> {
-    type State = State;
-
-    fn blank_state(&self) -> State {
-        State::zero(self.model)
-    }
-
-    fn validate_state(&self, state: &State) -> Result<(), DynamicsError> {
-        validate_robot_state(self.model, state)
-    }
-
-    fn check_flat(&self, y: &[f64], bound: f64) -> Option<String> {
-        check_layout(self.model, y, bound)
-    }
-
-    fn joint_names(&self) -> Vec<String> {
-        robot_joint_names(self.model)
-    }
-
-    fn momentum_and_energy(
-        &mut self,
-        state: &State,
-    ) -> Result<Option<(Vector6<f64>, f64)>, DynamicsError> {
-        momentum_and_energy(self.model, &mut self.data, state).map(Some)
-    }
+    super::system::one_robot_system!(model, data);
 
     /// The configuration of `state` (its velocities are not used: they follow
     /// from the law and the conserved momentum).

@@ -36,12 +36,10 @@ pub use events::{Event, EventAction, EventRecord};
 pub use free_floating::FreeFloatingDynamics;
 pub use kinematic::{momentum_about_world_origin, momentum_and_energy, MomentumKinematics};
 pub use laws::{
-    state_law, BaseWrenchLaw, JointTrajectoryLaw, LawError, LawMessage, RateLaw, TorqueLaw,
-    WrenchLaw, ZeroTorque, ConstantTorque,
+    state_law, BaseWrenchLaw, ConstantTorque, JointTrajectoryLaw, LawError, LawMessage, RateLaw,
+    TorqueLaw, WrenchLaw, ZeroTorque,
 };
 pub use prescribed::{JointMotion, PrescribedJointDynamics};
 pub use simulator::Simulator;
-pub use system::{
-    check_layout, robot_joint_names, validate_robot_state, SimulatedSystem,
-};
+pub use system::{check_layout, robot_joint_names, validate_robot_state, SimulatedSystem};
 pub use trajectory::Trajectory;

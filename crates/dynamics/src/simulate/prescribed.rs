@@ -2,8 +2,7 @@
 
 use super::laws::{JointTrajectoryLaw, LawError, RateLaw};
 use super::system::{
-    check_joint_vector, check_layout, check_sizes, check_stage, law_error, robot_joint_names,
-    validate_robot_state, Loads, SimulatedSystem,
+    check_joint_vector, check_sizes, check_stage, law_error, Loads, SimulatedSystem,
 };
 use crate::data::DynamicsData;
 use crate::data::ExternalWrench;
@@ -241,30 +240,7 @@ impl OdeSystem for PrescribedJointDynamics<'_> {
 }
 
 impl SimulatedSystem for PrescribedJointDynamics<'_> {
-    type State = State;
-
-    fn blank_state(&self) -> State {
-        State::zero(self.model)
-    }
-
-    fn validate_state(&self, state: &State) -> Result<(), DynamicsError> {
-        validate_robot_state(self.model, state)
-    }
-
-    fn check_flat(&self, y: &[f64], bound: f64) -> Option<String> {
-        check_layout(self.model, y, bound)
-    }
-
-    fn joint_names(&self) -> Vec<String> {
-        robot_joint_names(self.model)
-    }
-
-    fn momentum_and_energy(
-        &mut self,
-        state: &State,
-    ) -> Result<Option<(Vector6<f64>, f64)>, DynamicsError> {
-        super::kinematic::momentum_and_energy(self.model, &mut self.data, state).map(Some)
-    }
+    super::system::one_robot_system!(model, data);
 
     /// The base part from `state`, the joint part from the prescription at
     /// `t` (the joint values of `state` are ignored).

@@ -87,7 +87,10 @@ pub struct Simulator<'e, S: SimulatedSystem> {
 enum StepEnd {
     Full,
     /// Event `index` at time `t` (the located state is in `y_event`).
-    Event { index: usize, t: f64 },
+    Event {
+        index: usize,
+        t: f64,
+    },
 }
 
 impl<'e, S: SimulatedSystem> Simulator<'e, S> {
@@ -263,7 +266,13 @@ impl<'e, S: SimulatedSystem> Simulator<'e, S> {
             ratio.ceil()
         }
         .max(1.0) as usize;
-        let grid = |k: usize| if k >= nsteps { t_end } else { t0 + k as f64 * cfg.dt };
+        let grid = |k: usize| {
+            if k >= nsteps {
+                t_end
+            } else {
+                t0 + k as f64 * cfg.dt
+            }
+        };
         // Output grid of the adaptive integrator (dense output).
         let interval = cfg.dt * cfg.record_every as f64;
         let mut j = 1usize;
@@ -273,9 +282,11 @@ impl<'e, S: SimulatedSystem> Simulator<'e, S> {
             dp.reset();
         }
         // A stopping event at the very start.
-        if let Some(i) = self.events.iter().position(|w| {
-            w.sign.is_none() && matches!(w.event.action, EventAction::Stop)
-        }) {
+        if let Some(i) = self
+            .events
+            .iter()
+            .position(|w| w.sign.is_none() && matches!(w.event.action, EventAction::Stop))
+        {
             self.fire(i, t0, false, traj)?;
             return Ok(true);
         }
@@ -426,10 +437,7 @@ impl<'e, S: SimulatedSystem> Simulator<'e, S> {
                 .span(&mut self.system, t_a, &mut self.y_event, hl)?;
             self.stats.evaluations += ev;
         }
-        Ok(StepEnd::Event {
-            index,
-            t: t_a + hl,
-        })
+        Ok(StepEnd::Event { index, t: t_a + hl })
     }
 
     /// The partial-step size at which event `i` occurs in the step.

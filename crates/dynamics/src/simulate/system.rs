@@ -3,10 +3,10 @@
 //! shared by the dynamic systems.
 
 use super::laws::{BaseWrenchLaw, LawError, WrenchLaw};
-use nalgebra::Vector6;
 use crate::data::ExternalWrench;
 use crate::error::DynamicsError;
 use crate::integrate::OdeSystem;
+use nalgebra::Vector6;
 use spacearm_kinematics::State;
 use spacearm_model::Model;
 
@@ -72,6 +72,39 @@ pub fn validate_robot_state(model: &Model, state: &State) -> Result<(), Dynamics
         },
     })
 }
+
+/// The [`SimulatedSystem`] methods every one-robot system of this crate
+/// shares (its state a robot [`State`]): `$model` and `$data` are the robot
+/// and a [`DynamicsData`](crate::DynamicsData) workspace, as fields of `self`.
+macro_rules! one_robot_system {
+    ($model:ident, $data:ident) => {
+        type State = State;
+
+        fn blank_state(&self) -> State {
+            State::zero(self.$model)
+        }
+
+        fn validate_state(&self, state: &State) -> Result<(), DynamicsError> {
+            super::system::validate_robot_state(self.$model, state)
+        }
+
+        fn check_flat(&self, y: &[f64], bound: f64) -> Option<String> {
+            super::system::check_layout(self.$model, y, bound)
+        }
+
+        fn joint_names(&self) -> Vec<String> {
+            super::system::robot_joint_names(self.$model)
+        }
+
+        fn momentum_and_energy(
+            &mut self,
+            state: &State,
+        ) -> Result<Option<(nalgebra::Vector6<f64>, f64)>, DynamicsError> {
+            super::kinematic::momentum_and_energy(self.$model, &mut self.$data, state).map(Some)
+        }
+    };
+}
+pub(super) use one_robot_system;
 
 /// The joint names of `model` in q order.
 pub fn robot_joint_names(model: &Model) -> Vec<String> {

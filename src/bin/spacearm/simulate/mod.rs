@@ -92,9 +92,7 @@ use spacearm::dynamics::simulate::{
     MomentumKinematics, RateLaw, SimulatedSystem, SimulationConfig, Simulator, Trajectory,
 };
 use spacearm::dynamics::{crba, DynamicsData, DynamicsError};
-use spacearm::flexible_base::control::{
-    Feedforward, InnerLoop, RateTracking, SuppressionRates,
-};
+use spacearm::flexible_base::control::{Feedforward, InnerLoop, RateTracking, SuppressionRates};
 use spacearm::flexible_base::system::Snapshot;
 use spacearm::flexible_base::{
     BaseParameters, FlexError, FlexibleBaseModel, FlexibleBaseSystem, RestDisplacement, RestPose,
@@ -308,7 +306,6 @@ const FEEDFORWARD_STEP: f64 = 1e-5;
 /// Default k_v (1/s) of the flexible inner loop.
 const DEFAULT_KV: f64 = 50.0;
 
-
 mod outputs;
 mod progress;
 mod settings;
@@ -430,8 +427,7 @@ fn run_free(
     let started = Instant::now();
     let (traj, stats, rns_dimension) = match s.controller {
         Controller::Torque => {
-            let sys =
-                FreeFloatingDynamics::new(model, ConstantTorque(tau)).with_gravity(gravity);
+            let sys = FreeFloatingDynamics::new(model, ConstantTorque(tau)).with_gravity(gravity);
             let (t, st) = execute(sys, s.config(), initial, sp)?;
             (t, st, None)
         }

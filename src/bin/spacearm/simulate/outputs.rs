@@ -260,4 +260,3 @@ fn draw_plots(out: &Path, model: &Model, s: &Settings, o: &Outcome) -> Result<()
         ],
     )
 }
-

@@ -76,4 +76,3 @@ impl SimProgress<'_> {
         self.progress.set_fraction(t / self.duration);
     }
 }
-

@@ -48,7 +48,11 @@ pub(super) fn gain_from_toml(v: &toml::Value) -> Result<Vec<f64>, CliError> {
 }
 
 impl Settings {
-    pub(super) fn resolve(args: &SimulateArgs, model: &Model, flexible: bool) -> Result<Self, CliError> {
+    pub(super) fn resolve(
+        args: &SimulateArgs,
+        model: &Model,
+        flexible: bool,
+    ) -> Result<Self, CliError> {
         let file = match &args.params {
             Some(p) => read_params(p)?,
             None => ParamsFile::default(),
@@ -269,4 +273,3 @@ impl Settings {
         v
     }
 }
-
