@@ -6,55 +6,34 @@ mod support;
 
 use nalgebra::{DMatrix, DVector, Vector3};
 use spacearm_dynamics::{
-    aba, crba, forward_dynamics_cholesky, rnea, DynamicsData, DynamicsError, ExternalWrench,
-    HCholesky,
+    aba, crba, forward_dynamics_cholesky, DynamicsData, DynamicsError, ExternalWrench, HCholesky,
 };
-use spacearm_kinematics::{Acceleration, State};
+use spacearm_kinematics::State;
 use support::*;
 
 #[test]
 fn aba_equals_the_cholesky_solve() {
     let mut err = MaxErr::new("|ABA − Cholesky FD| / |ν̇|");
     let mut rng = rng(41);
-    for (name, model) in all_models(10) {
-        let mut data = DynamicsData::new(&model);
-        let mut chol = HCholesky::for_model(&model);
-        let n = model.dof();
-        for case in 0..20 {
-            let s = random_state(&model, &mut rng, 1.0);
-            let g = if case % 2 == 0 {
-                Vector3::zeros()
-            } else {
-                random_v3(&mut rng, 10.0)
-            };
-            let tau = random_dvec(&mut rng, n, 20.0);
-            let ext = if case % 3 == 0 {
-                vec![ExternalWrench::on_base(
-                    random_v3(&mut rng, 50.0),
-                    random_v3(&mut rng, 50.0),
-                )]
-            } else {
-                vec![]
-            };
-            let fd_aba = aba(&model, &mut data, &s, tau.as_slice(), &g, &ext)
-                .unwrap()
-                .clone();
-            let fd_chol = forward_dynamics_cholesky(
-                &model,
-                &mut data,
-                &mut chol,
-                &s,
-                tau.as_slice(),
-                &g,
-                &ext,
-            )
+    for_each_case(all_models(10), 20, |c| {
+        let s = random_state(c.model, &mut rng, 1.0);
+        let g = case_gravity(c.case, &mut rng);
+        let tau = random_dvec(&mut rng, c.n, 20.0);
+        let ext = if c.case % 3 == 0 {
+            vec![ExternalWrench::on_base(
+                random_v3(&mut rng, 50.0),
+                random_v3(&mut rng, 50.0),
+            )]
+        } else {
+            vec![]
+        };
+        let t = tau.as_slice();
+        let fd_aba = aba(c.model, c.data, &s, t, &g, &ext).unwrap().clone();
+        let fd_chol = forward_dynamics_cholesky(c.model, c.data, c.chol, &s, t, &g, &ext)
             .unwrap()
             .clone();
-            err.add(rel_err_v(&fd_aba, &fd_chol, 1e-9), || {
-                format!("{name} case {case}")
-            });
-        }
-    }
+        err.add(rel_err_v(&fd_aba, &fd_chol, 1e-9), || c.at());
+    });
     err.check(1e-10);
 }
 
@@ -63,59 +42,28 @@ fn inverse_of_forward_dynamics_is_identity() {
     let mut e_free = MaxErr::new("|rnea(aba(τ)) − [0; 0; τ]| / scale");
     let mut e_base = MaxErr::new("|rnea(aba(τ, F_b, T_b)) − [F_b; T_b; τ]| / scale");
     let mut rng = rng(42);
-    for (name, model) in all_models(10) {
-        let mut data = DynamicsData::new(&model);
-        let n = model.dof();
-        for case in 0..20 {
-            let s = random_state(&model, &mut rng, 1.0);
-            let g = if case % 2 == 0 {
-                Vector3::zeros()
-            } else {
-                random_v3(&mut rng, 10.0)
-            };
-            let tau = random_dvec(&mut rng, n, 20.0);
-            let mut expected = DVector::zeros(6 + n);
-            expected.rows_mut(6, n).copy_from(&tau);
-            let fd = aba(&model, &mut data, &s, tau.as_slice(), &g, &[])
-                .unwrap()
-                .clone();
-            let id = rnea(
-                &model,
-                &mut data,
-                &s,
-                &Acceleration::from_vector(&fd),
-                &g,
-                &[],
-            )
+    for_each_case(all_models(10), 20, |c| {
+        let s = random_state(c.model, &mut rng, 1.0);
+        let g = case_gravity(c.case, &mut rng);
+        let tau = random_dvec(&mut rng, c.n, 20.0);
+        let mut expected = joint_forces(&tau);
+        let fd = aba(c.model, c.data, &s, tau.as_slice(), &g, &[])
             .unwrap()
             .clone();
-            let scale = tau.amax().max(model.total_mass() * (1.0 + g.norm()));
-            e_free.add((&id - &expected).amax() / scale, || {
-                format!("{name} case {case}")
-            });
+        let id = inverse_dynamics(c.model, c.data, &s, &fd, &g, &[]);
+        let scale = tau.amax().max(c.model.total_mass() * (1.0 + g.norm()));
+        e_free.add((&id - &expected).amax() / scale, || c.at());
 
-            let (f, t) = (random_v3(&mut rng, 50.0), random_v3(&mut rng, 50.0));
-            let ext = [ExternalWrench::on_base(f, t)];
-            let fd = aba(&model, &mut data, &s, tau.as_slice(), &g, &ext)
-                .unwrap()
-                .clone();
-            let id = rnea(
-                &model,
-                &mut data,
-                &s,
-                &Acceleration::from_vector(&fd),
-                &g,
-                &[],
-            )
+        let (f, t) = (random_v3(&mut rng, 50.0), random_v3(&mut rng, 50.0));
+        let ext = [ExternalWrench::on_base(f, t)];
+        let fd = aba(c.model, c.data, &s, tau.as_slice(), &g, &ext)
             .unwrap()
             .clone();
-            expected.fixed_rows_mut::<3>(0).copy_from(&f);
-            expected.fixed_rows_mut::<3>(3).copy_from(&t);
-            e_base.add((&id - &expected).amax() / scale.max(50.0), || {
-                format!("{name} case {case}")
-            });
-        }
-    }
+        let id = inverse_dynamics(c.model, c.data, &s, &fd, &g, &[]);
+        expected.fixed_rows_mut::<3>(0).copy_from(&f);
+        expected.fixed_rows_mut::<3>(3).copy_from(&t);
+        e_base.add((&id - &expected).amax() / scale.max(50.0), || c.at());
+    });
     e_free.check(1e-12);
     e_base.check(1e-12);
 }
@@ -125,38 +73,32 @@ fn factorization_solves_several_right_hand_sides() {
     let mut e_llt = MaxErr::new("|L Lᵀ − H| / |H|");
     let mut e_solve = MaxErr::new("|H X − B| / |B| (8 right-hand sides)");
     let mut rng = rng(43);
-    for (name, model) in all_models(4) {
-        let mut data = DynamicsData::new(&model);
-        let n = model.dof();
-        let mut chol = HCholesky::for_model(&model);
-        assert!(!chol.is_factorized());
-        for case in 0..5 {
-            let s = random_state(&model, &mut rng, 1.0);
-            let h = crba(&model, &mut data, &s).unwrap().clone();
-            chol.factorize(&h).unwrap();
-            let l = chol.lower_factor().unwrap();
-            assert_eq!(
-                l.upper_triangle() - DMatrix::from_diagonal(&l.diagonal()),
-                DMatrix::zeros(6 + n, 6 + n)
-            );
-            e_llt.add(rel_err(&(&l * l.transpose()), &h, 0.0), || {
-                format!("{name} case {case}")
-            });
-            let b = DMatrix::from_fn(6 + n, 8, |_, _| {
-                rand::Rng::random_range(&mut rng, -1.0..1.0)
-            });
-            let mut x = b.clone();
-            chol.solve_matrix_in_place(&mut x).unwrap();
-            e_solve.add(rel_err(&(&h * &x), &b, 0.0), || {
-                format!("{name} case {case}")
-            });
-            // Column-by-column solves agree with the block solve.
-            for k in 0..8 {
-                let xk = chol.solve(&b.column(k).into_owned()).unwrap();
-                assert!((xk - x.column(k)).amax() <= 1e-12 * x.amax());
-            }
+    for_each_case(all_models(4), 5, |c| {
+        let n = c.n;
+        if c.case == 0 {
+            assert!(!c.chol.is_factorized());
         }
-    }
+        let s = random_state(c.model, &mut rng, 1.0);
+        let h = crba(c.model, c.data, &s).unwrap().clone();
+        c.chol.factorize(&h).unwrap();
+        let l = c.chol.lower_factor().unwrap();
+        assert_eq!(
+            l.upper_triangle() - DMatrix::from_diagonal(&l.diagonal()),
+            DMatrix::zeros(6 + n, 6 + n)
+        );
+        e_llt.add(rel_err(&(&l * l.transpose()), &h, 0.0), || c.at());
+        let b = DMatrix::from_fn(6 + n, 8, |_, _| {
+            rand::Rng::random_range(&mut rng, -1.0..1.0)
+        });
+        let mut x = b.clone();
+        c.chol.solve_matrix_in_place(&mut x).unwrap();
+        e_solve.add(rel_err(&(&h * &x), &b, 0.0), || c.at());
+        // Column-by-column solves agree with the block solve.
+        for k in 0..8 {
+            let xk = c.chol.solve(&b.column(k).into_owned()).unwrap();
+            assert!((xk - x.column(k)).amax() <= 1e-12 * x.amax());
+        }
+    });
     e_llt.check(1e-14);
     e_solve.check(1e-10);
 }
@@ -197,52 +139,29 @@ fn non_positive_definite_and_bad_inputs_give_errors() {
         Err(DynamicsError::Length { .. })
     ));
 
-    let (_, model) = all_models(0)
-        .into_iter()
-        .find(|(n, _)| n == "planar_2link")
-        .unwrap();
+    let model = model_named("planar_2link");
     let mut data = DynamicsData::new(&model);
     let mut chol = HCholesky::for_model(&model);
+    let mut small = HCholesky::new(3);
     let s = State::zero(&model);
+    let g = Vector3::zeros();
+    let mut fd = |chol: &mut HCholesky, tau: &[f64]| {
+        forward_dynamics_cholesky(&model, &mut data, chol, &s, tau, &g, &[]).map(|_| ())
+    };
     assert!(matches!(
-        forward_dynamics_cholesky(
-            &model,
-            &mut data,
-            &mut chol,
-            &s,
-            &[1.0],
-            &Vector3::zeros(),
-            &[]
-        ),
+        fd(&mut chol, &[1.0]),
         Err(DynamicsError::Length { field: "tau", .. })
     ));
     assert!(matches!(
-        forward_dynamics_cholesky(
-            &model,
-            &mut data,
-            &mut chol,
-            &s,
-            &[1.0, f64::NAN],
-            &Vector3::zeros(),
-            &[]
-        ),
+        fd(&mut chol, &[1.0, f64::NAN]),
         Err(DynamicsError::NonFinite { .. })
     ));
-    let mut small = HCholesky::new(3);
     assert!(matches!(
-        forward_dynamics_cholesky(
-            &model,
-            &mut data,
-            &mut small,
-            &s,
-            &[1.0, 1.0],
-            &Vector3::zeros(),
-            &[]
-        ),
+        fd(&mut small, &[1.0, 1.0]),
         Err(DynamicsError::Length { .. })
     ));
     assert!(matches!(
-        aba(&model, &mut data, &s, &[1.0], &Vector3::zeros(), &[]),
+        aba(&model, &mut data, &s, &[1.0], &g, &[]),
         Err(DynamicsError::Length { field: "tau", .. })
     ));
 }
@@ -252,35 +171,24 @@ fn non_positive_definite_and_bad_inputs_give_errors() {
 #[test]
 fn cholesky_forward_dynamics_does_not_allocate() {
     let mut rng = rng(44);
-    for (name, model) in all_models(2) {
-        let mut data = DynamicsData::new(&model);
-        let mut chol = HCholesky::for_model(&model);
-        let n = model.dof();
-        let s = random_state(&model, &mut rng, 1.0);
+    for_each_case(all_models(2), 1, |c| {
+        let n = c.n;
+        let s = random_state(c.model, &mut rng, 1.0);
         let tau = random_dvec(&mut rng, n, 5.0);
         let g = Vector3::new(0.0, 0.0, -9.81);
         let ext = [ExternalWrench::on_base(Vector3::x(), Vector3::y())];
         let mut rhs = random_dvec(&mut rng, 6 + n, 1.0);
         let mut rhs_m = DMatrix::from_element(6 + n, 3, 1.0);
+        let t = tau.as_slice();
         // Warm-up call (first use of thread-locals etc.).
-        forward_dynamics_cholesky(&model, &mut data, &mut chol, &s, tau.as_slice(), &g, &ext)
-            .unwrap();
+        forward_dynamics_cholesky(c.model, c.data, c.chol, &s, t, &g, &ext).unwrap();
         let (count, ok) = alloc_count::allocations(|| {
-            let a = forward_dynamics_cholesky(
-                &model,
-                &mut data,
-                &mut chol,
-                &s,
-                tau.as_slice(),
-                &g,
-                &ext,
-            )
-            .is_ok();
-            let b = chol.solve_in_place(&mut rhs).is_ok();
-            let c = chol.solve_matrix_in_place(&mut rhs_m).is_ok();
-            a && b && c
+            let a = forward_dynamics_cholesky(c.model, c.data, c.chol, &s, t, &g, &ext).is_ok();
+            let b = c.chol.solve_in_place(&mut rhs).is_ok();
+            let d = c.chol.solve_matrix_in_place(&mut rhs_m).is_ok();
+            a && b && d
         });
         assert!(ok);
-        assert_eq!(count, 0, "{name}: {count} allocations");
-    }
+        assert_eq!(count, 0, "{}: {count} allocations", c.name);
+    });
 }

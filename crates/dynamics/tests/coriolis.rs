@@ -7,30 +7,34 @@
 
 mod support;
 
-use nalgebra::{DMatrix, Matrix3, Vector3};
+use nalgebra::{DMatrix, Vector3};
 use spacearm_dynamics::{
     coriolis_matrix, coriolis_matrix_into, crba, nonlinear_effects, DynamicsData, DynamicsError,
 };
-use spacearm_kinematics::{forward_kinematics, KinematicsData, State};
+use spacearm_kinematics::{forward_kinematics, State};
+use spacearm_model::Model;
 use support::*;
 
 #[test]
 fn c_times_nu_equals_the_nonlinear_terms() {
     let mut err = MaxErr::new("|C ν − c(g = 0)| / |c|");
     let mut rng = rng(11);
-    for (name, model) in all_models(6) {
-        let mut data = DynamicsData::new(&model);
-        for case in 0..20 {
-            // Large velocities in a few cases, so that c is far from zero.
-            let vel = if case % 4 == 0 { 3.0 } else { 1.0 };
-            let s = random_state(&model, &mut rng, vel);
-            let c_mat = coriolis_matrix(&model, &mut data, &s).unwrap();
-            let cnu = as_mat(&(&c_mat * s.nu()));
-            let c = as_mat(nonlinear_effects(&model, &mut data, &s, &Vector3::zeros()).unwrap());
-            err.add(rel_err(&cnu, &c, 1e-9), || format!("{name} case {case}"));
-        }
-    }
+    for_each_case(all_models(6), 20, |c| {
+        // Large velocities in a few cases, so that c is far from zero.
+        let vel = if c.case % 4 == 0 { 3.0 } else { 1.0 };
+        let s = random_state(c.model, &mut rng, vel);
+        let c_mat = coriolis_matrix(c.model, c.data, &s).unwrap();
+        let cnu = as_mat(&(&c_mat * s.nu()));
+        let nle = as_mat(nonlinear_effects(c.model, c.data, &s, &Vector3::zeros()).unwrap());
+        err.add(rel_err(&cnu, &nle, 1e-9), || c.at());
+    });
     err.check(1e-12);
+}
+
+/// Ḣ by fourth-order central differences of `crba` along the constant-ν
+/// motion through `s` ([`advance`]).
+fn h_dot(model: &Model, data: &mut DynamicsData, s: &State) -> DMatrix<f64> {
+    central_diff4(1e-3, |t| crba(model, data, &advance(s, t)).unwrap().clone())
 }
 
 #[test]
@@ -38,25 +42,16 @@ fn h_dot_minus_two_c_is_skew_symmetric() {
     let mut skew_err = MaxErr::new("|(Ḣ − 2C) + (Ḣ − 2C)ᵀ| / |C|");
     let mut sum_err = MaxErr::new("|C + Cᵀ − Ḣ| / |Ḣ|");
     let mut rng = rng(12);
-    for (name, model) in all_models(6) {
-        let mut data = DynamicsData::new(&model);
-        for case in 0..8 {
-            let s = random_state(&model, &mut rng, 1.0);
-            let c = coriolis_matrix(&model, &mut data, &s).unwrap();
-            let h_dot = central_diff4(1e-3, |t| {
-                crba(&model, &mut data, &advance(&s, t)).unwrap().clone()
-            });
-            let m = &h_dot - &c * 2.0;
-            let scale = max_abs(&c).max(1e-9);
-            skew_err.add(max_abs(&(&m + m.transpose())) / scale, || {
-                format!("{name} case {case}")
-            });
-            let ctc = &c + c.transpose();
-            sum_err.add(rel_err(&ctc, &h_dot, 1e-9), || {
-                format!("{name} case {case}")
-            });
-        }
-    }
+    for_each_case(all_models(6), 8, |c| {
+        let s = random_state(c.model, &mut rng, 1.0);
+        let cm = coriolis_matrix(c.model, c.data, &s).unwrap();
+        let h_dot = h_dot(c.model, c.data, &s);
+        let m = &h_dot - &cm * 2.0;
+        let scale = max_abs(&cm).max(1e-9);
+        skew_err.add(max_abs(&(&m + m.transpose())) / scale, || c.at());
+        let ctc = &cm + cm.transpose();
+        sum_err.add(rel_err(&ctc, &h_dot, 1e-9), || c.at());
+    });
     // The fourth-order difference with h = 1e-3 is accurate to ~1e-10.
     skew_err.check(1e-8);
     sum_err.check(1e-8);
@@ -68,7 +63,7 @@ fn h_dot_minus_two_c_is_skew_symmetric() {
 /// a wrong C.
 #[test]
 fn the_skew_check_rejects_a_wrong_matrix_with_the_right_product() {
-    let (_, model) = all_models(0).into_iter().find(|(n, _)| n == "ur5").unwrap();
+    let model = model_named("ur5");
     let mut data = DynamicsData::new(&model);
     let mut rng = rng(13);
     let s = random_state(&model, &mut rng, 1.0);
@@ -77,9 +72,7 @@ fn the_skew_check_rejects_a_wrong_matrix_with_the_right_product() {
         .unwrap()
         .clone();
     let wrong: DMatrix<f64> = &c * nu.transpose() / nu.norm_squared();
-    let h_dot = central_diff4(1e-3, |t| {
-        crba(&model, &mut data, &advance(&s, t)).unwrap().clone()
-    });
+    let h_dot = h_dot(&model, &mut data, &s);
     let m = &h_dot - &wrong * 2.0;
     let asym = max_abs(&(&m + m.transpose())) / max_abs(&wrong);
     println!("rank-one C: skew defect {asym:.3e}");
@@ -98,35 +91,25 @@ fn the_skew_check_rejects_a_wrong_matrix_with_the_right_product() {
 fn rigid_motion_matches_the_rigid_body_formulas() {
     let mut err = MaxErr::new("rigid motion: |C ν − [M ω×(ω×r_bg); ω×(I_O ω)]| / scale");
     let mut rng = rng(14);
-    for (name, model) in all_models(3) {
-        let mut data = DynamicsData::new(&model);
-        let mut kin = KinematicsData::new(&model);
-        for case in 0..5 {
-            let mut s = random_state(&model, &mut rng, 1.5);
-            s.qd.fill(0.0);
-            forward_kinematics(&model, &mut kin, &s);
-            let rb = s.base_position;
-            let w = s.base_angular_velocity;
-            let m_tot = model.total_mass();
-            let r_bg = kin.center_of_mass(&model) - rb;
-            let mut i_o = Matrix3::zeros();
-            for i in 0..model.nbodies() {
-                let inr = model.inertia(i);
-                let r = kin.body_pose(i).rotation;
-                let d = kin.body_centroid(&model, i) - rb;
-                i_o += r * inr.inertia * r.transpose()
-                    + (Matrix3::identity() * d.dot(&d) - d * d.transpose()) * inr.mass;
-            }
-            let f = w.cross(&w.cross(&r_bg)) * m_tot;
-            let t = w.cross(&(i_o * w));
-            let cnu = coriolis_matrix(&model, &mut data, &s).unwrap() * s.nu();
-            let scale = f.norm().max(t.norm()).max(1e-9);
-            let e = (cnu.fixed_rows::<3>(0) - f)
-                .amax()
-                .max((cnu.fixed_rows::<3>(3) - t).amax());
-            err.add(e / scale, || format!("{name} case {case}"));
-        }
-    }
+    for_each_case(all_models(3), 5, |c| {
+        let model = c.model;
+        let mut s = random_state(model, &mut rng, 1.5);
+        s.qd.fill(0.0);
+        forward_kinematics(model, c.kin, &s);
+        let rb = s.base_position;
+        let w = s.base_angular_velocity;
+        let m_tot = model.total_mass();
+        let r_bg = c.kin.center_of_mass(model) - rb;
+        let i_o = inertia_about(model, c.kin, &rb);
+        let f = w.cross(&w.cross(&r_bg)) * m_tot;
+        let t = w.cross(&(i_o * w));
+        let cnu = coriolis_matrix(model, c.data, &s).unwrap() * s.nu();
+        let scale = f.norm().max(t.norm()).max(1e-9);
+        let e = (cnu.fixed_rows::<3>(0) - f)
+            .amax()
+            .max((cnu.fixed_rows::<3>(3) - t).amax());
+        err.add(e / scale, || c.at());
+    });
     err.check(1e-12);
 }
 
@@ -134,34 +117,27 @@ fn rigid_motion_matches_the_rigid_body_formulas() {
 #[test]
 fn rest_and_translation_invariance() {
     let mut rng = rng(15);
-    for (name, model) in all_models(2) {
-        let mut data = DynamicsData::new(&model);
-        let mut s = random_state(&model, &mut rng, 1.0);
-        let c1 = coriolis_matrix(&model, &mut data, &s).unwrap();
+    for_each_case(all_models(2), 1, |c| {
+        let (model, name) = (c.model, c.name);
+        let mut s = random_state(model, &mut rng, 1.0);
+        let c1 = coriolis_matrix(model, c.data, &s).unwrap();
         s.base_position += Vector3::new(30.0, -20.0, 10.0);
-        let c2 = coriolis_matrix(&model, &mut data, &s).unwrap();
+        let c2 = coriolis_matrix(model, c.data, &s).unwrap();
         let e = rel_err(&c2, &c1, 1e-9);
         assert!(
             e < 1e-11,
             "{name}: C changed under a base translation by {e:e}"
         );
-        let rest = State {
-            base_velocity: Vector3::zeros(),
-            base_angular_velocity: Vector3::zeros(),
-            qd: s.qd.clone() * 0.0,
-            ..s.clone()
-        };
-        let c0 = coriolis_matrix(&model, &mut data, &rest).unwrap();
+        let mut rest = s.clone();
+        stop(&mut rest);
+        let c0 = coriolis_matrix(model, c.data, &rest).unwrap();
         assert!(max_abs(&c0) == 0.0, "{name}: C at rest is not zero");
-    }
+    });
 }
 
 #[test]
 fn bad_inputs_give_errors() {
-    let (_, model) = all_models(0)
-        .into_iter()
-        .find(|(n, _)| n == "dual_arm")
-        .unwrap();
+    let model = model_named("dual_arm");
     let mut data = DynamicsData::new(&model);
     let mut s = State::zero(&model);
     s.qd = nalgebra::DVector::zeros(model.dof() + 1);
@@ -187,18 +163,18 @@ fn bad_inputs_give_errors() {
 #[test]
 fn coriolis_matrix_into_does_not_allocate() {
     let mut rng = rng(16);
-    for (name, model) in all_models(2) {
-        let mut data = DynamicsData::new(&model);
-        let s = random_state(&model, &mut rng, 1.0);
-        let mut out = DMatrix::zeros(6 + model.dof(), 6 + model.dof());
-        coriolis_matrix_into(&model, &mut data, &s, &mut out).unwrap();
+    for_each_case(all_models(2), 1, |c| {
+        let (model, name) = (c.model, c.name);
+        let s = random_state(model, &mut rng, 1.0);
+        let mut out = DMatrix::zeros(6 + c.n, 6 + c.n);
+        coriolis_matrix_into(model, c.data, &s, &mut out).unwrap();
         let (count, r) =
-            alloc_count::allocations(|| coriolis_matrix_into(&model, &mut data, &s, &mut out));
+            alloc_count::allocations(|| coriolis_matrix_into(model, c.data, &s, &mut out));
         r.unwrap();
         assert_eq!(count, 0, "{name}: {count} allocations");
         // The counter works: the allocating variant is seen.
-        let (count, r) = alloc_count::allocations(|| coriolis_matrix(&model, &mut data, &s));
+        let (count, r) = alloc_count::allocations(|| coriolis_matrix(model, c.data, &s));
         assert_eq!(r.unwrap(), out);
         assert!(count >= 1);
-    }
+    });
 }

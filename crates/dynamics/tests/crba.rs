@@ -7,10 +7,8 @@
 mod support;
 
 use nalgebra::{Matrix3, SymmetricEigen};
-use spacearm_dynamics::{crba, DynamicsData, DynamicsError, GeneralizedInertia, HCholesky};
-use spacearm_kinematics::{
-    body_centroid_jacobians, forward_kinematics, forward_velocity, KinematicsData, State,
-};
+use spacearm_dynamics::{crba, DynamicsData, DynamicsError, GeneralizedInertia};
+use spacearm_kinematics::{body_centroid_jacobians, forward_kinematics, forward_velocity, State};
 use spacearm_model::skew;
 use support::*;
 
@@ -19,24 +17,19 @@ fn h_is_symmetric_positive_definite() {
     let mut sym = MaxErr::new("|H − Hᵀ| / |H|");
     let mut min_ratio = f64::INFINITY;
     let mut rng = rng(21);
-    for (name, model) in all_models(8) {
-        let mut data = DynamicsData::new(&model);
-        let mut chol = HCholesky::for_model(&model);
-        for case in 0..20 {
-            let s = random_state(&model, &mut rng, 1.0);
-            let h = crba(&model, &mut data, &s).unwrap().clone();
-            sym.add(max_abs(&(&h - h.transpose())) / max_abs(&h), || {
-                format!("{name} case {case}")
-            });
-            let eig = SymmetricEigen::new(h.clone());
-            let lmin = eig.eigenvalues.min();
-            let lmax = eig.eigenvalues.max();
-            assert!(lmin > 0.0, "{name} case {case}: λ_min(H) = {lmin:e}");
-            min_ratio = min_ratio.min(lmin / lmax);
-            chol.factorize(&h)
-                .unwrap_or_else(|e| panic!("{name} case {case}: {e}"));
-        }
-    }
+    for_each_case(all_models(8), 20, |c| {
+        let s = random_state(c.model, &mut rng, 1.0);
+        let h = crba(c.model, c.data, &s).unwrap().clone();
+        sym.add(max_abs(&(&h - h.transpose())) / max_abs(&h), || c.at());
+        let eig = SymmetricEigen::new(h.clone());
+        let lmin = eig.eigenvalues.min();
+        let lmax = eig.eigenvalues.max();
+        assert!(lmin > 0.0, "{}: λ_min(H) = {lmin:e}", c.at());
+        min_ratio = min_ratio.min(lmin / lmax);
+        c.chol
+            .factorize(&h)
+            .unwrap_or_else(|e| panic!("{}: {e}", c.at()));
+    });
     println!("min λ_min/λ_max over all cases: {min_ratio:.3e}");
     sym.check(1e-15);
 }
@@ -45,28 +38,23 @@ fn h_is_symmetric_positive_definite() {
 fn kinetic_energy_matches_the_body_sum() {
     let mut err = MaxErr::new("|½νᵀHν − Σ ½(m|v_c|² + ωᵀIω)| / T");
     let mut rng = rng(22);
-    for (name, model) in all_models(8) {
-        let mut data = DynamicsData::new(&model);
-        let mut kin = KinematicsData::new(&model);
-        for case in 0..20 {
-            let s = random_state(&model, &mut rng, 1.0);
-            let nu = s.nu();
-            let h = crba(&model, &mut data, &s).unwrap();
-            let t_h = 0.5 * nu.dot(&(h * &nu));
-            forward_velocity(&model, &mut kin, &s);
-            let mut t_b = 0.0;
-            for i in 0..model.nbodies() {
-                let inr = model.inertia(i);
-                let c = kin.body_centroid(&model, i);
-                let tw = kin.point_twist(i, &c);
-                let r = kin.body_pose(i).rotation;
-                let iw = r * inr.inertia * r.transpose();
-                t_b += 0.5
-                    * (inr.mass * tw.linear.norm_squared() + tw.angular.dot(&(iw * tw.angular)));
-            }
-            err.add((t_h - t_b).abs() / t_b, || format!("{name} case {case}"));
+    for_each_case(all_models(8), 20, |c| {
+        let model = c.model;
+        let s = random_state(model, &mut rng, 1.0);
+        let nu = s.nu();
+        let h = crba(model, c.data, &s).unwrap();
+        let t_h = 0.5 * nu.dot(&(h * &nu));
+        forward_velocity(model, c.kin, &s);
+        let mut t_b = 0.0;
+        for i in 0..model.nbodies() {
+            let inr = model.inertia(i);
+            let tw = c.kin.point_twist(i, &c.kin.body_centroid(model, i));
+            let r = c.kin.body_pose(i).rotation;
+            let iw = r * inr.inertia * r.transpose();
+            t_b += 0.5 * (inr.mass * tw.linear.norm_squared() + tw.angular.dot(&(iw * tw.angular)));
         }
-    }
+        err.add((t_h - t_b).abs() / t_b, || c.at());
+    });
     err.check(1e-13);
 }
 
@@ -77,46 +65,38 @@ fn base_block_structure() {
     let mut e_rot = MaxErr::new("H_b[3:6,3:6] = Σ R I_c Rᵀ + m [d]×ᵀ[d]×");
     let mut e_vm = MaxErr::new("H_vm = Σ m_i J_Ti");
     let mut rng = rng(23);
-    for (name, model) in all_models(8) {
-        let mut data = DynamicsData::new(&model);
-        let mut kin = KinematicsData::new(&model);
-        for case in 0..10 {
-            let s = random_state(&model, &mut rng, 1.0);
-            let h = crba(&model, &mut data, &s).unwrap().clone();
-            let blocks = GeneralizedInertia::new(&h);
-            let hb = blocks.h_b();
-            forward_kinematics(&model, &mut kin, &s);
-            let m = model.total_mass();
-            let rbg = kin.center_of_mass(&model) - s.base_position;
-            let at = || format!("{name} case {case}");
-            let mi = Matrix3::identity() * m;
-            e_mass.add((hb.fixed_view::<3, 3>(0, 0) - mi).amax() / m, at);
-            let mx = skew(&rbg) * m;
-            let scale = m * (1.0 + rbg.norm());
-            let e = (hb.fixed_view::<3, 3>(0, 3) + mx)
-                .amax()
-                .max((hb.fixed_view::<3, 3>(3, 0) - mx).amax());
-            e_cross.add(e / scale, at);
-            let mut io = Matrix3::zeros();
-            let mut hvm = nalgebra::Matrix3xX::zeros(model.dof());
-            for i in 0..model.nbodies() {
-                let inr = model.inertia(i);
-                let r = kin.body_pose(i).rotation;
-                let d = kin.body_centroid(&model, i) - s.base_position;
-                io += r * inr.inertia * r.transpose()
-                    + (Matrix3::identity() * d.dot(&d) - d * d.transpose()) * inr.mass;
-                let (jt, _) = body_centroid_jacobians(&model, &kin, i);
-                hvm += jt * inr.mass;
-            }
-            e_rot.add((hb.fixed_view::<3, 3>(3, 3) - io).amax() / io.amax(), at);
-            let hbm = blocks.h_bm();
-            let e = (hbm.rows(0, 3) - &hvm).amax() / (scale.max(hvm.amax()));
-            e_vm.add(e, at);
-            assert_eq!(blocks.h_m().shape(), (model.dof(), model.dof()));
-            // H_m is the joint block of H.
-            assert_eq!(blocks.h_m(), h.view((6, 6), (model.dof(), model.dof())));
+    for_each_case(all_models(8), 10, |c| {
+        let (model, n) = (c.model, c.n);
+        let s = random_state(model, &mut rng, 1.0);
+        let h = crba(model, c.data, &s).unwrap().clone();
+        let blocks = GeneralizedInertia::new(&h);
+        let hb = blocks.h_b();
+        forward_kinematics(model, c.kin, &s);
+        let m = model.total_mass();
+        let rbg = c.kin.center_of_mass(model) - s.base_position;
+        let at = || c.at();
+        let mi = Matrix3::identity() * m;
+        e_mass.add((hb.fixed_view::<3, 3>(0, 0) - mi).amax() / m, at);
+        let mx = skew(&rbg) * m;
+        let scale = m * (1.0 + rbg.norm());
+        let e = (hb.fixed_view::<3, 3>(0, 3) + mx)
+            .amax()
+            .max((hb.fixed_view::<3, 3>(3, 0) - mx).amax());
+        e_cross.add(e / scale, at);
+        let io = inertia_about(model, c.kin, &s.base_position);
+        let mut hvm = nalgebra::Matrix3xX::zeros(n);
+        for i in 0..model.nbodies() {
+            let (jt, _) = body_centroid_jacobians(model, c.kin, i);
+            hvm += jt * model.inertia(i).mass;
         }
-    }
+        e_rot.add((hb.fixed_view::<3, 3>(3, 3) - io).amax() / io.amax(), at);
+        let hbm = blocks.h_bm();
+        let e = (hbm.rows(0, 3) - &hvm).amax() / (scale.max(hvm.amax()));
+        e_vm.add(e, at);
+        assert_eq!(blocks.h_m().shape(), (n, n));
+        // H_m is the joint block of H.
+        assert_eq!(blocks.h_m(), h.view((6, 6), (n, n)));
+    });
     e_mass.check(1e-14);
     e_cross.check(1e-14);
     e_rot.check(1e-13);
@@ -125,10 +105,7 @@ fn base_block_structure() {
 
 #[test]
 fn wrong_sizes_give_errors() {
-    let (_, model) = all_models(0)
-        .into_iter()
-        .find(|(n, _)| n == "ets7")
-        .unwrap();
+    let model = model_named("ets7");
     let mut data = DynamicsData::new(&model);
     let mut s = State::zero(&model);
     s.q = nalgebra::DVector::zeros(2);

@@ -9,7 +9,7 @@ mod support;
 use nalgebra::{DVector, Matrix6xX, Vector3, Vector6};
 use rand::Rng;
 use spacearm_dynamics::{
-    aba, crba, nonlinear_effects, rnea, DynamicsData, DynamicsError, ExternalWrench, HCholesky,
+    aba, crba, nonlinear_effects, rnea, DynamicsData, DynamicsError, ExternalWrench,
 };
 use spacearm_kinematics::{
     base_jacobian, forward_kinematics, frame_jacobian, point_jacobian_into, Acceleration,
@@ -65,29 +65,18 @@ fn random_wrenches(
 fn rnea_with_wrenches_subtracts_their_generalized_forces() {
     let mut err = MaxErr::new("|rnea(ext) − (rnea − Σ Jᵀ F)| / scale");
     let mut rng = rng(51);
-    for (name, model) in all_models(8) {
-        let mut data = DynamicsData::new(&model);
-        let mut kin = KinematicsData::new(&model);
-        let n = model.dof();
-        for case in 0..20 {
-            let s = random_state(&model, &mut rng, 1.0);
-            forward_kinematics(&model, &mut kin, &s);
-            let g = if case % 2 == 0 {
-                Vector3::zeros()
-            } else {
-                random_v3(&mut rng, 10.0)
-            };
-            let acc = Acceleration::from_vector(&random_dvec(&mut rng, 6 + n, 2.0));
-            let (ext, gen) = random_wrenches(&model, &kin, &s, &mut rng);
-            let with = rnea(&model, &mut data, &s, &acc, &g, &ext).unwrap().clone();
-            let without = rnea(&model, &mut data, &s, &acc, &g, &[]).unwrap().clone();
-            let expected = &without - &gen;
-            let scale = expected.amax().max(gen.amax());
-            err.add((&with - &expected).amax() / scale, || {
-                format!("{name} case {case}")
-            });
-        }
-    }
+    for_each_case(all_models(8), 20, |c| {
+        let s = random_state(c.model, &mut rng, 1.0);
+        forward_kinematics(c.model, c.kin, &s);
+        let g = case_gravity(c.case, &mut rng);
+        let nu_dot = random_dvec(&mut rng, 6 + c.n, 2.0);
+        let (ext, gen) = random_wrenches(c.model, c.kin, &s, &mut rng);
+        let with = inverse_dynamics(c.model, c.data, &s, &nu_dot, &g, &ext);
+        let without = inverse_dynamics(c.model, c.data, &s, &nu_dot, &g, &[]);
+        let expected = &without - &gen;
+        let scale = expected.amax().max(gen.amax());
+        err.add((&with - &expected).amax() / scale, || c.at());
+    });
     err.check(1e-13);
 }
 
@@ -96,52 +85,30 @@ fn aba_with_wrenches_matches_the_inertia_solve() {
     let mut e_fd = MaxErr::new("|aba(τ, ext) − H⁻¹([0; τ] − c + Σ JᵀF)| / |ν̇|");
     let mut e_id = MaxErr::new("|rnea(aba(τ, ext), ext) − [0; 0; τ]| / scale");
     let mut rng = rng(52);
-    for (name, model) in all_models(8) {
-        let mut data = DynamicsData::new(&model);
-        let mut kin = KinematicsData::new(&model);
-        let mut chol = HCholesky::for_model(&model);
-        let n = model.dof();
-        for case in 0..20 {
-            let s = random_state(&model, &mut rng, 1.0);
-            forward_kinematics(&model, &mut kin, &s);
-            let g = if case % 2 == 0 {
-                Vector3::zeros()
-            } else {
-                random_v3(&mut rng, 10.0)
-            };
-            let tau = random_dvec(&mut rng, n, 20.0);
-            let (ext, gen) = random_wrenches(&model, &kin, &s, &mut rng);
-            let fd = aba(&model, &mut data, &s, tau.as_slice(), &g, &ext)
-                .unwrap()
-                .clone();
-            let c = nonlinear_effects(&model, &mut data, &s, &g)
-                .unwrap()
-                .clone();
-            let h = crba(&model, &mut data, &s).unwrap().clone();
-            chol.factorize(&h).unwrap();
-            let mut rhs = &gen - &c;
-            for k in 0..n {
-                rhs[6 + k] += tau[k];
-            }
-            chol.solve_in_place(&mut rhs).unwrap();
-            e_fd.add(rel_err_v(&fd, &rhs, 1e-9), || format!("{name} case {case}"));
-            let id = rnea(
-                &model,
-                &mut data,
-                &s,
-                &Acceleration::from_vector(&fd),
-                &g,
-                &ext,
-            )
-            .unwrap();
-            let mut expected = DVector::zeros(6 + n);
-            expected.rows_mut(6, n).copy_from(&tau);
-            let scale = gen.amax().max(tau.amax()).max(model.total_mass());
-            e_id.add((id - expected).amax() / scale, || {
-                format!("{name} case {case}")
-            });
+    for_each_case(all_models(8), 20, |c| {
+        let model = c.model;
+        let s = random_state(model, &mut rng, 1.0);
+        forward_kinematics(model, c.kin, &s);
+        let g = case_gravity(c.case, &mut rng);
+        let tau = random_dvec(&mut rng, c.n, 20.0);
+        let (ext, gen) = random_wrenches(model, c.kin, &s, &mut rng);
+        let fd = aba(model, c.data, &s, tau.as_slice(), &g, &ext)
+            .unwrap()
+            .clone();
+        let nle = nonlinear_effects(model, c.data, &s, &g).unwrap().clone();
+        let h = crba(model, c.data, &s).unwrap().clone();
+        c.chol.factorize(&h).unwrap();
+        let mut rhs = &gen - &nle;
+        for k in 0..c.n {
+            rhs[6 + k] += tau[k];
         }
-    }
+        c.chol.solve_in_place(&mut rhs).unwrap();
+        e_fd.add(rel_err_v(&fd, &rhs, 1e-9), || c.at());
+        let id = inverse_dynamics(model, c.data, &s, &fd, &g, &ext);
+        let expected = joint_forces(&tau);
+        let scale = gen.amax().max(tau.amax()).max(model.total_mass());
+        e_id.add((id - expected).amax() / scale, || c.at());
+    });
     e_fd.check(1e-10);
     e_id.check(1e-12);
 }
@@ -156,56 +123,39 @@ fn aba_with_wrenches_matches_the_inertia_solve() {
 fn force_through_the_centre_of_mass_translates_the_system() {
     let mut err = MaxErr::new("force at CoM: |ν̇ − [F/M; 0; 0]| / |F/M|");
     let mut rng = rng(53);
-    for (name, model) in all_models(4) {
-        let mut data = DynamicsData::new(&model);
-        let mut kin = KinematicsData::new(&model);
-        let n = model.dof();
-        for case in 0..5 {
-            let mut s = random_state(&model, &mut rng, 1.0);
-            s.base_velocity = Vector3::zeros();
-            s.base_angular_velocity = Vector3::zeros();
-            s.qd.fill(0.0);
-            forward_kinematics(&model, &mut kin, &s);
-            let rg = kin.center_of_mass(&model);
-            let local = kin.body_pose(0).inverse().transform_point(&rg);
-            let f = random_v3(&mut rng, 100.0);
-            let ext = [ExternalWrench {
-                body: 0,
-                point_in_body: local,
-                force: f,
-                torque: Vector3::zeros(),
-            }];
-            let a = f / model.total_mass();
-            let mut nu_dot = DVector::zeros(6 + n);
-            nu_dot.fixed_rows_mut::<3>(0).copy_from(&a);
-            let id = rnea(
-                &model,
-                &mut data,
-                &s,
-                &Acceleration::from_vector(&nu_dot),
-                &Vector3::zeros(),
-                &ext,
-            )
-            .unwrap()
-            .clone();
-            // The base wrench of this motion is zero ...
-            let base = id.rows(0, 6).amax() / f.norm();
-            // ... and with the τ it needs, aba returns the translation.
-            let tau: Vec<f64> = id.rows(6, n).iter().copied().collect();
-            let fd = aba(&model, &mut data, &s, &tau, &Vector3::zeros(), &ext).unwrap();
-            let e = (fd - &nu_dot).amax() / a.norm();
-            err.add(e.max(base), || format!("{name} case {case}"));
-        }
-    }
+    for_each_case(all_models(4), 5, |c| {
+        let (model, n) = (c.model, c.n);
+        let mut s = random_state(model, &mut rng, 1.0);
+        stop(&mut s);
+        forward_kinematics(model, c.kin, &s);
+        let rg = c.kin.center_of_mass(model);
+        let local = c.kin.body_pose(0).inverse().transform_point(&rg);
+        let f = random_v3(&mut rng, 100.0);
+        let ext = [ExternalWrench {
+            body: 0,
+            point_in_body: local,
+            force: f,
+            torque: Vector3::zeros(),
+        }];
+        let a = f / model.total_mass();
+        let mut nu_dot = DVector::zeros(6 + n);
+        nu_dot.fixed_rows_mut::<3>(0).copy_from(&a);
+        let g = Vector3::zeros();
+        let id = inverse_dynamics(model, c.data, &s, &nu_dot, &g, &ext);
+        // The base wrench of this motion is zero ...
+        let base = id.rows(0, 6).amax() / f.norm();
+        // ... and with the τ it needs, aba returns the translation.
+        let tau: Vec<f64> = id.rows(6, n).iter().copied().collect();
+        let fd = aba(model, c.data, &s, &tau, &g, &ext).unwrap();
+        let e = (fd - &nu_dot).amax() / a.norm();
+        err.add(e.max(base), || c.at());
+    });
     err.check(1e-11);
 }
 
 #[test]
 fn wrench_on_a_missing_body_is_an_error() {
-    let (_, model) = all_models(0)
-        .into_iter()
-        .find(|(n, _)| n == "ets7")
-        .unwrap();
+    let model = model_named("ets7");
     let mut data = DynamicsData::new(&model);
     let s = State::zero(&model);
     let w = ExternalWrench {

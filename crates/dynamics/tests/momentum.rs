@@ -9,7 +9,7 @@
 
 mod support;
 
-use nalgebra::{DVector, Matrix3, Matrix6, Quaternion, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{DVector, Matrix3, Quaternion, UnitQuaternion, Vector3, Vector6};
 use spacearm_dynamics::{
     aba, crba, generalized_jacobian, momentum, momentum_about_com, DynamicsData, ExternalWrench,
 };
@@ -19,58 +19,28 @@ use spacearm_kinematics::{
 use spacearm_model::{FrameId, JointSpec, JointType, LinkSpec, Model, ModelBuilder, Pose};
 use support::*;
 
-/// [P; L about `point`] summed over the bodies.
-fn body_momentum(
-    model: &Model,
-    kin: &mut KinematicsData,
-    s: &State,
-    point: &Vector3<f64>,
-) -> Vector6<f64> {
-    forward_velocity(model, kin, s);
-    let mut p = Vector3::zeros();
-    let mut l = Vector3::zeros();
-    for i in 0..model.nbodies() {
-        let inr = model.inertia(i);
-        let c = kin.body_centroid(model, i);
-        let tw = kin.point_twist(i, &c);
-        let r = kin.body_pose(i).rotation;
-        let mv = tw.linear * inr.mass;
-        p += mv;
-        l += (c - point).cross(&mv) + r * inr.inertia * r.transpose() * tw.angular;
-    }
-    Vector6::new(p.x, p.y, p.z, l.x, l.y, l.z)
-}
-
 #[test]
 fn momentum_equals_the_body_sums() {
     let mut e_b = MaxErr::new("|[P; L_b] − body sum| / |.|");
     let mut e_h = MaxErr::new("|momentum − H[0:6] ν| / |.|");
     let mut e_g = MaxErr::new("|[P; L_g] − body sum about r_g| / |.|");
     let mut rng = rng(71);
-    for (name, model) in all_models(8) {
-        let mut data = DynamicsData::new(&model);
-        let mut kin = KinematicsData::new(&model);
-        for case in 0..20 {
-            let s = random_state(&model, &mut rng, 1.0);
-            let m = momentum(&model, &mut data, &s).unwrap().to_vector();
-            let h = crba(&model, &mut data, &s).unwrap();
-            let hnu = h.rows(0, 6) * s.nu();
-            let sum = body_momentum(&model, &mut kin, &s, &s.base_position);
-            let at = || format!("{name} case {case}");
-            e_b.add((m - sum).amax() / sum.amax(), at);
-            e_h.add(
-                (m - Vector6::from_column_slice(hnu.as_slice())).amax() / sum.amax(),
-                at,
-            );
-            let mg = momentum_about_com(&model, &mut data, &s)
-                .unwrap()
-                .to_vector();
-            forward_kinematics(&model, &mut kin, &s);
-            let rg = kin.center_of_mass(&model);
-            let sum_g = body_momentum(&model, &mut kin, &s, &rg);
-            e_g.add((mg - sum_g).amax() / sum_g.amax(), at);
-        }
-    }
+    for_each_case(all_models(8), 20, |c| {
+        let model = c.model;
+        let s = random_state(model, &mut rng, 1.0);
+        let m = momentum(model, c.data, &s).unwrap().to_vector();
+        let h = crba(model, c.data, &s).unwrap();
+        let hnu = h.rows(0, 6) * s.nu();
+        let sum = body_momentum(model, c.kin, &s, &s.base_position);
+        e_b.add((m - sum).amax() / sum.amax(), || c.at());
+        let hnu = Vector6::from_column_slice(hnu.as_slice());
+        e_h.add((m - hnu).amax() / sum.amax(), || c.at());
+        let mg = momentum_about_com(model, c.data, &s).unwrap().to_vector();
+        forward_kinematics(model, c.kin, &s);
+        let rg = c.kin.center_of_mass(model);
+        let sum_g = body_momentum(model, c.kin, &s, &rg);
+        e_g.add((mg - sum_g).amax() / sum_g.amax(), || c.at());
+    });
     e_b.check(1e-14);
     e_h.check(1e-15);
     e_g.check(1e-13);
@@ -188,9 +158,7 @@ fn momentum_rate_equals_the_external_forces_along_a_simulated_motion() {
             // start); base wrench and gravity of a size that gives
             // accelerations ~ 1 too.
             let h = crba(&model, &mut data, &s0).unwrap().clone();
-            let tau: Vec<f64> = (0..n)
-                .map(|k| h[(6 + k, 6 + k)] * rand::Rng::random_range(&mut rng, -1.0..1.0))
-                .collect();
+            let tau = scaled_torques(&h, &mut rng);
             let (g, f_b, t_b) = if forced {
                 let i_w = h[(3, 3)].max(h[(4, 4)]).max(h[(5, 5)]);
                 (
@@ -361,39 +329,26 @@ fn zero_momentum_frame_twist_is_gj_q_dot() {
     let mut e_tw = MaxErr::new("zero momentum: |frame twist − GJ q̇| / |GJ q̇|");
     let mut e_m = MaxErr::new("zero momentum: |[P; L_b]| / (|H| |q̇|)");
     let mut rng = rng(74);
-    for (name, model) in all_models(6) {
-        let mut data = DynamicsData::new(&model);
-        let mut kin = KinematicsData::new(&model);
-        let n = model.dof();
-        for case in 0..6 {
-            let mut s = random_state(&model, &mut rng, 1.0);
-            let h = crba(&model, &mut data, &s).unwrap().clone();
-            let hb: Matrix6<f64> = h.fixed_view::<6, 6>(0, 0).into_owned();
-            let hbm_qd = h.view((0, 6), (6, n)) * &s.qd;
-            let nu_b = -hb
-                .cholesky()
-                .unwrap()
-                .solve(&Vector6::from_column_slice(hbm_qd.as_slice()));
-            s.base_velocity = nu_b.fixed_rows::<3>(0).into_owned();
-            s.base_angular_velocity = nu_b.fixed_rows::<3>(3).into_owned();
-            let m = momentum(&model, &mut data, &s).unwrap().to_vector();
-            e_m.add(m.amax() / (h.amax() * s.qd.amax()), || {
-                format!("{name} case {case}")
+    for_each_case(all_models(6), 6, |c| {
+        let model = c.model;
+        let mut s = random_state(model, &mut rng, 1.0);
+        let h = crba(model, c.data, &s).unwrap().clone();
+        zero_momentum_base(&mut s, &h);
+        let m = momentum(model, c.data, &s).unwrap().to_vector();
+        e_m.add(m.amax() / (h.amax() * s.qd.amax()), || c.at());
+        forward_velocity(model, c.kin, &s);
+        for k in 0..model.frames().len() {
+            let id = FrameId(k);
+            let tw = c.kin.frame_twist(model, id).to_vector();
+            let gj = generalized_jacobian(model, c.kin, c.data, &s, id).unwrap();
+            let pred = &gj * &s.qd;
+            let pred = Vector6::from_column_slice(pred.as_slice());
+            let scale = pred.amax().max(s.qd.amax() * 1e-3);
+            e_tw.add((tw - pred).amax() / scale, || {
+                format!("{} frame {k}", c.at())
             });
-            forward_velocity(&model, &mut kin, &s);
-            for k in 0..model.frames().len() {
-                let id = FrameId(k);
-                let tw = kin.frame_twist(&model, id).to_vector();
-                let gj = generalized_jacobian(&model, &mut kin, &mut data, &s, id).unwrap();
-                let pred = &gj * &s.qd;
-                let pred = Vector6::from_column_slice(pred.as_slice());
-                let scale = pred.amax().max(s.qd.amax() * 1e-3);
-                e_tw.add((tw - pred).amax() / scale, || {
-                    format!("{name} case {case} frame {k}")
-                });
-            }
         }
-    }
+    });
     e_m.check(1e-15);
     e_tw.check(1e-12);
 }
@@ -417,19 +372,10 @@ fn zero_momentum_simulated_step_moves_the_frame_by_gj_q_dot() {
         let flat = Flat { n };
         let mut s = random_state(&model, &mut rng, 1.0);
         let h = crba(&model, &mut data, &s).unwrap().clone();
-        let hb: Matrix6<f64> = h.fixed_view::<6, 6>(0, 0).into_owned();
-        let hbm_qd = h.view((0, 6), (6, n)) * &s.qd;
-        let nu_b = -hb
-            .cholesky()
-            .unwrap()
-            .solve(&Vector6::from_column_slice(hbm_qd.as_slice()));
-        s.base_velocity = nu_b.fixed_rows::<3>(0).into_owned();
-        s.base_angular_velocity = nu_b.fixed_rows::<3>(3).into_owned();
+        zero_momentum_base(&mut s, &h);
         let gj = generalized_jacobian(&model, &mut kin, &mut data, &s, frame).unwrap();
         let pred = &gj * &s.qd;
-        let tau: Vec<f64> = (0..n)
-            .map(|k| h[(6 + k, 6 + k)] * rand::Rng::random_range(&mut rng, -1.0..1.0))
-            .collect();
+        let tau = scaled_torques(&h, &mut rng);
         let dt = 1e-4;
         let mut none = |_: &State| Vector3::zeros();
         let y0 = flat.pack(&s, &Vector3::zeros());

@@ -10,37 +10,26 @@
 
 mod support;
 
-use nalgebra::{DVector, Matrix3, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{DVector, Matrix3, UnitQuaternion, Vector3};
 use spacearm_dynamics::{crba, nonlinear_effects, rnea, DynamicsData, DynamicsError};
-use spacearm_kinematics::{forward_velocity, Acceleration, KinematicsData, State};
-use spacearm_model::{skew, Model};
+use spacearm_kinematics::{forward_velocity, Acceleration, State};
+use spacearm_model::skew;
 use support::*;
 
 #[test]
 fn rnea_equals_h_nu_dot_plus_c() {
     let mut err = MaxErr::new("|rnea(ν̇) − (H ν̇ + c)| / |rnea|");
     let mut rng = rng(31);
-    for (name, model) in all_models(8) {
-        let mut data = DynamicsData::new(&model);
-        let n = model.dof();
-        for case in 0..20 {
-            let s = random_state(&model, &mut rng, 1.0);
-            let g = if case % 2 == 0 {
-                Vector3::zeros()
-            } else {
-                random_v3(&mut rng, 10.0)
-            };
-            let nu_dot = random_dvec(&mut rng, 6 + n, 2.0);
-            let acc = Acceleration::from_vector(&nu_dot);
-            let id = rnea(&model, &mut data, &s, &acc, &g, &[]).unwrap().clone();
-            let c = nonlinear_effects(&model, &mut data, &s, &g)
-                .unwrap()
-                .clone();
-            let h = crba(&model, &mut data, &s).unwrap();
-            let rhs = h * &nu_dot + c;
-            err.add(rel_err_v(&id, &rhs, 1e-9), || format!("{name} case {case}"));
-        }
-    }
+    for_each_case(all_models(8), 20, |c| {
+        let s = random_state(c.model, &mut rng, 1.0);
+        let g = case_gravity(c.case, &mut rng);
+        let nu_dot = random_dvec(&mut rng, 6 + c.n, 2.0);
+        let id = inverse_dynamics(c.model, c.data, &s, &nu_dot, &g, &[]);
+        let nle = nonlinear_effects(c.model, c.data, &s, &g).unwrap().clone();
+        let h = crba(c.model, c.data, &s).unwrap();
+        let rhs = h * &nu_dot + nle;
+        err.add(rel_err_v(&id, &rhs, 1e-9), || c.at());
+    });
     err.check(1e-13);
 }
 
@@ -74,60 +63,35 @@ fn path(s: &State, nu_dot: &DVector<f64>, t: f64) -> State {
     }
 }
 
-/// [P; L_b] from the bodies: P = Σ m v_c, L_b = Σ (c − r_b) × m v_c + I ω.
-fn body_momentum(model: &Model, kin: &mut KinematicsData, s: &State) -> Vector6<f64> {
-    forward_velocity(model, kin, s);
-    let mut p = Vector3::zeros();
-    let mut l = Vector3::zeros();
-    for i in 0..model.nbodies() {
-        let inr = model.inertia(i);
-        let c = kin.body_centroid(model, i);
-        let tw = kin.point_twist(i, &c);
-        let r = kin.body_pose(i).rotation;
-        let mv = tw.linear * inr.mass;
-        p += mv;
-        l += (c - s.base_position).cross(&mv) + r * inr.inertia * r.transpose() * tw.angular;
-    }
-    Vector6::new(p.x, p.y, p.z, l.x, l.y, l.z)
-}
-
 #[test]
 fn base_rows_are_newton_euler_of_the_whole_system() {
     let mut err = MaxErr::new("|[F_b; T_b] − Newton-Euler(Ṗ, L̇_b by differences)| / scale");
     let mut rng = rng(32);
-    for (name, model) in all_models(6) {
-        let mut data = DynamicsData::new(&model);
-        let mut kin = KinematicsData::new(&model);
-        let n = model.dof();
+    for_each_case(all_models(6), 6, |c| {
+        let model = c.model;
         let m = model.total_mass();
-        for case in 0..6 {
-            let s = random_state(&model, &mut rng, 1.0);
-            let g = if case % 2 == 0 {
-                Vector3::zeros()
-            } else {
-                random_v3(&mut rng, 10.0)
-            };
-            let nu_dot = random_dvec(&mut rng, 6 + n, 2.0);
-            let acc = Acceleration::from_vector(&nu_dot);
-            let id = rnea(&model, &mut data, &s, &acc, &g, &[]).unwrap().clone();
-            let d = central_diff4(1e-3, |t| {
-                as_mat(&DVector::from_column_slice(
-                    body_momentum(&model, &mut kin, &path(&s, &nu_dot, t)).as_slice(),
-                ))
-            });
-            let m0 = body_momentum(&model, &mut kin, &s);
-            let p = m0.fixed_rows::<3>(0).into_owned();
-            forward_velocity(&model, &mut kin, &s);
-            let rbg = kin.center_of_mass(&model) - s.base_position;
-            let f_ne = d.fixed_view::<3, 1>(0, 0) - g * m;
-            let t_ne = d.fixed_view::<3, 1>(3, 0) + s.base_velocity.cross(&p) - rbg.cross(&(g * m));
-            let scale = id.rows(0, 6).amax().max(m);
-            let e = (id.fixed_rows::<3>(0) - f_ne)
-                .amax()
-                .max((id.fixed_rows::<3>(3) - t_ne).amax());
-            err.add(e / scale, || format!("{name} case {case}"));
-        }
-    }
+        let s = random_state(model, &mut rng, 1.0);
+        let g = case_gravity(c.case, &mut rng);
+        let nu_dot = random_dvec(&mut rng, 6 + c.n, 2.0);
+        let id = inverse_dynamics(model, c.data, &s, &nu_dot, &g, &[]);
+        // [P; L_b] along the path, about its moving base origin r_b(t).
+        let mut momentum_at = |s: &State| {
+            let l = body_momentum(model, c.kin, s, &s.base_position);
+            as_mat(&DVector::from_column_slice(l.as_slice()))
+        };
+        let d = central_diff4(1e-3, |t| momentum_at(&path(&s, &nu_dot, t)));
+        let m0 = body_momentum(model, c.kin, &s, &s.base_position);
+        let p = m0.fixed_rows::<3>(0).into_owned();
+        forward_velocity(model, c.kin, &s);
+        let rbg = c.kin.center_of_mass(model) - s.base_position;
+        let f_ne = d.fixed_view::<3, 1>(0, 0) - g * m;
+        let t_ne = d.fixed_view::<3, 1>(3, 0) + s.base_velocity.cross(&p) - rbg.cross(&(g * m));
+        let scale = id.rows(0, 6).amax().max(m);
+        let e = (id.fixed_rows::<3>(0) - f_ne)
+            .amax()
+            .max((id.fixed_rows::<3>(3) - t_ne).amax());
+        err.add(e / scale, || c.at());
+    });
     // Fourth-order differences, h = 1e-3: truncation and round-off ~1e-11.
     err.check(1e-9);
 }
@@ -139,7 +103,7 @@ fn base_rows_are_newton_euler_of_the_whole_system() {
 /// xy plane, gravity (0, −g, 0) in the plane.
 #[test]
 fn planar_two_link_against_hand_formulas() {
-    let model = Model::from_urdf_file(workspace_root().join("robots/planar_2link.urdf")).unwrap();
+    let model = model_named("planar_2link");
     let mut data = DynamicsData::new(&model);
     let (j1, j2) = (
         model.joint_index("joint1").unwrap(),
@@ -206,7 +170,7 @@ fn planar_two_link_against_hand_formulas() {
 
 #[test]
 fn bad_inputs_give_errors() {
-    let (_, model) = all_models(0).into_iter().find(|(n, _)| n == "ur5").unwrap();
+    let model = model_named("ur5");
     let mut data = DynamicsData::new(&model);
     let s = State::zero(&model);
     let mut acc = Acceleration::zero(&model);

@@ -2,8 +2,9 @@
 //! built in code, random states, motions along ν, error measures.
 #![allow(dead_code, unused_imports)]
 
-use nalgebra::{DMatrix, DVector, UnitQuaternion};
-use spacearm_kinematics::State;
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
+use spacearm_dynamics::{rnea, DynamicsData, ExternalWrench, HCholesky};
+use spacearm_kinematics::{forward_velocity, Acceleration, KinematicsData, State};
 use spacearm_model::Model;
 
 pub use spacearm_test_support::{
@@ -19,6 +20,157 @@ pub fn all_models(extra: usize) -> Vec<(String, Model)> {
         v.push((format!("built_tree_{s}"), random_tree(900 + s, nlinks)));
     }
     v
+}
+
+/// `robots/NAME.urdf` (one of [`urdf_models`]).
+pub fn model_named(name: &str) -> Model {
+    spacearm_test_support::robot(name)
+}
+
+/// One case of a test's loop over models and samples: the model, its
+/// workspaces (made once per model) and where the case is, for reports.
+pub struct Case<'a> {
+    /// The model's name in [`all_models`].
+    pub name: &'a str,
+    /// The model.
+    pub model: &'a Model,
+    /// n, the number of joints.
+    pub n: usize,
+    /// The sample's index within the model.
+    pub case: usize,
+    /// The dynamics workspace.
+    pub data: &'a mut DynamicsData,
+    /// The kinematics workspace.
+    pub kin: &'a mut KinematicsData,
+    /// The factorization of H.
+    pub chol: &'a mut HCholesky,
+}
+
+impl Case<'_> {
+    /// "NAME case K".
+    pub fn at(&self) -> String {
+        format!("{} case {}", self.name, self.case)
+    }
+}
+
+/// Runs `f` on samples `0..cases` of every model of `models` (for example
+/// [`all_models`]), in that order (model by model), with fresh workspaces
+/// per model.
+pub fn for_each_case(models: Vec<(String, Model)>, cases: usize, mut f: impl FnMut(&mut Case)) {
+    for (name, model) in models {
+        let mut data = DynamicsData::new(&model);
+        let mut kin = KinematicsData::new(&model);
+        let mut chol = HCholesky::for_model(&model);
+        for case in 0..cases {
+            f(&mut Case {
+                name: &name,
+                model: &model,
+                n: model.dof(),
+                case,
+                data: &mut data,
+                kin: &mut kin,
+                chol: &mut chol,
+            });
+        }
+    }
+}
+
+/// The gravity of sample `case`: zero in even cases, uniform in ±10 m/s²
+/// per world axis in odd ones (drawn from `rng` only then).
+pub fn case_gravity(case: usize, rng: &mut TestRng) -> Vector3<f64> {
+    if case % 2 == 0 {
+        Vector3::zeros()
+    } else {
+        random_v3(rng, 10.0)
+    }
+}
+
+/// The generalized forces `rnea` gives for ν̇ = `nu_dot` (a copy).
+pub fn inverse_dynamics(
+    model: &Model,
+    data: &mut DynamicsData,
+    s: &State,
+    nu_dot: &DVector<f64>,
+    g: &Vector3<f64>,
+    ext: &[ExternalWrench],
+) -> DVector<f64> {
+    let acc = Acceleration::from_vector(nu_dot);
+    rnea(model, data, s, &acc, g, ext).unwrap().clone()
+}
+
+/// [0; 0; τ]: the generalized forces of joint torques τ with no base wrench.
+pub fn joint_forces(tau: &DVector<f64>) -> DVector<f64> {
+    let n = tau.len();
+    let mut out = DVector::zeros(6 + n);
+    out.rows_mut(6, n).copy_from(tau);
+    out
+}
+
+/// Sets every velocity of `s` to zero (v_b, ω_b, q̇): the configuration at rest.
+pub fn stop(s: &mut State) {
+    s.base_velocity = Vector3::zeros();
+    s.base_angular_velocity = Vector3::zeros();
+    s.qd.fill(0.0);
+}
+
+/// [P; L about `point`] (world) summed over the bodies from
+/// `forward_velocity`: P = Σ m v_c, L = Σ (c − point) × m v_c + R I Rᵀ ω.
+pub fn body_momentum(
+    model: &Model,
+    kin: &mut KinematicsData,
+    s: &State,
+    point: &Vector3<f64>,
+) -> Vector6<f64> {
+    forward_velocity(model, kin, s);
+    let mut p = Vector3::zeros();
+    let mut l = Vector3::zeros();
+    for i in 0..model.nbodies() {
+        let inr = model.inertia(i);
+        let c = kin.body_centroid(model, i);
+        let tw = kin.point_twist(i, &c);
+        let r = kin.body_pose(i).rotation;
+        let mv = tw.linear * inr.mass;
+        p += mv;
+        l += (c - point).cross(&mv) + r * inr.inertia * r.transpose() * tw.angular;
+    }
+    Vector6::new(p.x, p.y, p.z, l.x, l.y, l.z)
+}
+
+/// The rotational inertia of all bodies about `point` (world axes) from the
+/// body poses in `kin`: Σ R I_c Rᵀ + m ([d]×ᵀ[d]×), d = c − point.
+pub fn inertia_about(model: &Model, kin: &KinematicsData, point: &Vector3<f64>) -> Matrix3<f64> {
+    let mut io = Matrix3::zeros();
+    for i in 0..model.nbodies() {
+        let inr = model.inertia(i);
+        let r = kin.body_pose(i).rotation;
+        let d = kin.body_centroid(model, i) - point;
+        io += r * inr.inertia * r.transpose()
+            + (Matrix3::identity() * d.dot(&d) - d * d.transpose()) * inr.mass;
+    }
+    io
+}
+
+/// Sets the base twist of `s` to the one of zero momentum with its q̇:
+/// [v_b; ω_b] = −H_b⁻¹ H_bm q̇ (H the generalized inertia at `s`).
+pub fn zero_momentum_base(s: &mut State, h: &DMatrix<f64>) {
+    let n = s.qd.len();
+    let hb: Matrix6<f64> = h.fixed_view::<6, 6>(0, 0).into_owned();
+    let hbm_qd = h.view((0, 6), (6, n)) * &s.qd;
+    let nu_b = -hb
+        .cholesky()
+        .unwrap()
+        .solve(&Vector6::from_column_slice(hbm_qd.as_slice()));
+    s.base_velocity = nu_b.fixed_rows::<3>(0).into_owned();
+    s.base_angular_velocity = nu_b.fixed_rows::<3>(3).into_owned();
+}
+
+/// Joint torques for `s`: joint k's is H_m[k, k] times a number uniform in
+/// ±1 (q̈ ~ 1), `h` the generalized inertia.
+pub fn scaled_torques(h: &DMatrix<f64>, rng: &mut TestRng) -> Vec<f64> {
+    let n = h.nrows() - 6;
+    (0..n)
+        .map(|k| h[(6 + k, 6 + k)] * rand::Rng::random_range(rng, -1.0..1.0))
+        .collect()
 }
 
 /// A random state: base anywhere within ±2 m, any attitude, joints in ±π
