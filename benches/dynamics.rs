@@ -5,23 +5,4 @@
 
 mod common;
 
-use common::{bench_kernels, config, Kernels};
-use criterion::{criterion_group, criterion_main, Criterion};
-
-fn dynamics(c: &mut Criterion) {
-    bench_kernels(
-        c,
-        &[
-            ("crba", |kern: &mut Kernels, k| kern.crba(k)),
-            ("rnea", |kern: &mut Kernels, k| kern.rnea(k)),
-            ("aba", |kern: &mut Kernels, k| kern.aba(k)),
-        ],
-    );
-}
-
-criterion_group! {
-    name = benches;
-    config = config();
-    targets = dynamics
-}
-criterion_main!(benches);
+common::kernel_bench!("crba" => crba, "rnea" => rnea, "aba" => aba);

@@ -5,22 +5,4 @@
 
 mod common;
 
-use common::{bench_kernels, config, Kernels};
-use criterion::{criterion_group, criterion_main, Criterion};
-
-fn kinematics(c: &mut Criterion) {
-    bench_kernels(
-        c,
-        &[
-            ("forward_kinematics", |kern: &mut Kernels, k| kern.fk(k)),
-            ("jacobians", |kern: &mut Kernels, k| kern.jacobians(k)),
-        ],
-    );
-}
-
-criterion_group! {
-    name = benches;
-    config = config();
-    targets = kinematics
-}
-criterion_main!(benches);
+common::kernel_bench!("forward_kinematics" => fk, "jacobians" => jacobians);

@@ -13,6 +13,7 @@
 //! - [`flexible_base`]: manipulators on an inertia-spring-damper base.
 //! - [`experiments`]: the seed paper's experiments (ETS-VII Path A/B and the
 //!   pitch maneuver, the trep vibration experiment, the base comparison).
+//! - [`kernels`]: the algorithms timed by `spacearm bench` and the benches.
 //! - [`report`]: the examples' `--out DIR` arguments, output directory and
 //!   exit status, and SVG time-series charts.
 //!
@@ -37,6 +38,10 @@ pub use spacearm_flexible_base as flexible_base;
 
 /// The seed paper's experiments, run by the examples and the tests.
 pub use spacearm_experiments as experiments;
+
+/// The timed kernels of `spacearm bench` and the criterion benches
+/// (benches/): seeded inputs and one call of each algorithm.
+pub mod kernels;
 
 // Shared plumbing of the examples and of the tool's figures (documented in
 // src/report.rs).

@@ -10,7 +10,7 @@ use std::hint::black_box;
 use std::path::PathBuf;
 
 use nalgebra::{DVector, Matrix6xX, UnitQuaternion, Vector3};
-use spacearm_dynamics::integrate::{pack_state, OdeSystem, Rk4};
+use spacearm::kernels::{pd_torques, Rk4Kernel, RnsKernel};
 use spacearm_dynamics::simulate::FreeFloatingDynamics;
 use spacearm_dynamics::{
     aba, crba, hybrid_dynamics_into, kinetic_energy, momentum, nonlinear_effects, rnea,
@@ -20,10 +20,7 @@ use spacearm_kinematics::{
     forward_acceleration, forward_kinematics, forward_velocity, frame_jacobian_into,
     point_jacobian_into, Acceleration, KinematicsData, State,
 };
-use spacearm_model::{FrameId, Model, Pose};
-use spacearm_rns::laws::{RateLaw, TaskLaw};
-use spacearm_rns::task::TaskSpace;
-use spacearm_rns::{CouplingKind, RankTolerance, Solver};
+use spacearm_model::{FrameId, Model};
 
 /// The system allocator, counting the allocations of threads that asked.
 struct Counting;
@@ -224,58 +221,22 @@ fn algorithms_do_not_allocate_after_set_up() {
             black_box(aba(&model, &mut dd, &sts[pick(k)], &taus[pick(k)], &g, &ext).unwrap());
         });
         // One RK4 step of the torque-controlled free-floating simulation
-        // (four ABA evaluations, the controller, the quaternion update).
-        let law = |_t: f64, s: &State, tau: &mut [f64]| -> Result<(), String> {
-            for (k, t) in tau.iter_mut().enumerate() {
-                *t = -2.0 * s.q[k] - 0.5 * s.qd[k];
-            }
-            Ok(())
-        };
-        let mut sys = FreeFloatingDynamics::new(&model, law)
+        // (four ABA evaluations, the controller, the quaternion update): the
+        // kernel `spacearm bench` times, here with gravity and wrenches.
+        let sys = FreeFloatingDynamics::new(&model, pd_torques)
             .with_gravity(g)
             .with_external_wrenches(ext.to_vec());
-        let dim = sys.dim();
-        let ys: Vec<Vec<f64>> = sts
-            .iter()
-            .map(|s| {
-                let mut y = vec![0.0; dim];
-                pack_state(s, &mut y);
-                y
-            })
-            .collect();
-        let mut rk4 = Rk4::new(dim);
-        let mut y = vec![0.0; dim];
+        let mut rk4 = Rk4Kernel::with_system(sys, &sts);
         assert_alloc_free(&tag("Rk4::step of FreeFloatingDynamics"), |k| {
-            y.copy_from_slice(&ys[pick(k)]);
-            rk4.step(&mut sys, 0.0, &mut y, 1e-3).unwrap();
+            rk4.step(pick(k)).unwrap();
         });
         // The RNS rate command of equation 17 (attitude coupling, angular
         // task of the end frame; least squares in the RNS unless n = 6).
         if n >= 3 {
-            let solver = if n == 6 {
-                Solver::Inverse {
-                    min_inverse_condition: 1e-12,
-                }
-            } else {
-                Solver::PseudoInverse {
-                    tolerance: RankTolerance::DEFAULT,
-                }
-            };
-            let command = |_t: f64, _s: &State, _p: &Pose| Vector3::new(0.02, -0.01, 0.03);
-            let mut rns = TaskLaw::new(
-                &model,
-                CouplingKind::Attitude,
-                RankTolerance::DEFAULT,
-                tip,
-                TaskSpace::Angular,
-                solver,
-                command,
-            )
-            .unwrap();
-            let mut qd = vec![0.0; n];
+            let mut rns = RnsKernel::new(&model, tip).unwrap();
             assert_alloc_free(&tag("TaskLaw::rates (RNS, eq. 17)"), |k| {
-                rns.rates(&model, 0.0, &sts[pick(k)], &mut qd).unwrap();
-                black_box(&qd);
+                rns.solve(&sts[pick(k)]).unwrap();
+                black_box(rns.rates());
             });
         }
         // Errors are values, not allocations either.

@@ -1,6 +1,6 @@
 //! Shared set-up of the benchmarks: the robots, seeded serial chains built in
 //! code, and the kernels and 256 seeded random inputs of `spacearm bench`
-//! (src/bin/spacearm/kernels.rs) to cycle through.
+//! (`spacearm::kernels`, src/kernels.rs) to cycle through.
 #![allow(dead_code)]
 
 use std::hint::black_box;
@@ -13,10 +13,8 @@ use rand_chacha::ChaCha8Rng;
 use spacearm::model::nalgebra::{Matrix3, Rotation3, Vector3};
 use spacearm::model::{JointSpec, JointType, LinkSpec, Model, ModelBuilder, Pose};
 
-#[path = "../../src/bin/spacearm/kernels.rs"]
-mod kernels;
 #[allow(unused_imports)]
-pub use kernels::{Inputs, Kernels, SEED, STATES};
+pub use spacearm::kernels::{end_frame, Inputs, Kernels, Rk4Kernel, RnsKernel, SEED, STATES};
 
 /// One kernel: a call of an algorithm on input `k`.
 pub type Kernel = fn(&mut Kernels, usize);
@@ -36,6 +34,29 @@ pub fn bench_kernels(c: &mut Criterion, kernels: &[(&str, Kernel)]) {
         g.finish();
     }
 }
+
+/// A bench binary of [`Kernels`] methods: one criterion group per
+/// `"name" => method` (see [`bench_kernels`]), with [`config`].
+#[allow(unused_macros)]
+macro_rules! kernel_bench {
+    ($($name:literal => $method:ident),+ $(,)?) => {
+        fn kernels(c: &mut criterion::Criterion) {
+            $crate::common::bench_kernels(
+                c,
+                &[$(($name, |kern: &mut $crate::common::Kernels, k| kern.$method(k))),+],
+            );
+        }
+
+        criterion::criterion_group! {
+            name = benches;
+            config = $crate::common::config();
+            targets = kernels
+        }
+        criterion::criterion_main!(benches);
+    };
+}
+#[allow(unused_imports)]
+pub(crate) use kernel_bench;
 
 /// The URDF robots benchmarked, by file stem under robots/.
 pub const ROBOTS: [&str; 4] = ["ets7", "ur5", "iiwa7", "dual_arm"];

@@ -22,17 +22,10 @@ use std::time::Instant;
 
 use clap::Args;
 use serde_json::{json, Value};
-use spacearm::dynamics::integrate::{pack_state, OdeSystem, Rk4};
-use spacearm::dynamics::simulate::FreeFloatingDynamics;
-use spacearm::kinematics::State;
-use spacearm::model::nalgebra::Vector3;
-use spacearm::model::{FrameId, Model, Pose};
-use spacearm::rns::laws::{RateLaw, TaskLaw};
-use spacearm::rns::task::TaskSpace;
-use spacearm::rns::{CouplingKind, RankTolerance, Solver};
+use spacearm::kernels::{end_frame, Inputs, Kernels, Rk4Kernel, RnsKernel, STATES};
+use spacearm::model::Model;
 
 use crate::cli_error::CliError;
-use crate::kernels::{Inputs, Kernels, STATES};
 
 /// Arguments of `spacearm bench`.
 #[derive(Debug, Args)]
@@ -61,13 +54,6 @@ pub enum Timing {
 
 /// The timed algorithms, in report order: (JSON key, label, timing).
 pub type Report = Vec<(&'static str, &'static str, Timing)>;
-
-/// Step of the timed RK4 steps (s).
-const RK4_STEP: f64 = 1e-3;
-
-/// The commanded world angular velocity of the end frame in the timed RNS
-/// rate command (rad/s).
-const RNS_COMMAND: [f64; 3] = [0.02, -0.01, 0.03];
 
 /// Loads the robot, times the algorithms and prints the report.
 pub fn run(args: &BenchArgs) -> Result<(), CliError> {
@@ -149,92 +135,30 @@ pub fn measure(model: &Model, rounds: usize, calls: usize) -> Result<Report, Str
     Ok(report)
 }
 
-/// The frame the RNS task commands: the last frame on the last body (the
-/// end of the last branch, `hand` or `tool0` on the robots of robots/).
-fn end_frame(model: &Model) -> FrameId {
-    let last = model.nbodies() - 1;
-    let k = model
-        .frames()
-        .iter()
-        .rposition(|f| f.body == last)
-        .unwrap_or(model.frames().len().saturating_sub(1));
-    FrameId(k)
-}
-
 /// One RK4 step (h = 1 ms) of the torque-controlled free-floating system
 /// (PD joint torques, no gravity) from each random state in turn.
 fn time_rk4(model: &Model, inp: &Inputs, rounds: usize, calls: usize) -> Timing {
-    let law = |_t: f64, s: &State, tau: &mut [f64]| -> Result<(), String> {
-        for (k, t) in tau.iter_mut().enumerate() {
-            *t = -2.0 * s.q[k] - 0.5 * s.qd[k];
-        }
-        Ok(())
-    };
-    let mut sys = FreeFloatingDynamics::new(model, law);
-    let dim = sys.dim();
-    let ys: Vec<Vec<f64>> = inp
-        .states
-        .iter()
-        .map(|st| {
-            let mut y = vec![0.0; dim];
-            pack_state(st, &mut y);
-            y
-        })
-        .collect();
-    let mut rk4 = Rk4::new(dim);
-    let mut y = vec![0.0; dim];
-    for (k, y0) in ys.iter().enumerate() {
-        y.copy_from_slice(y0);
-        if let Err(e) = rk4.step(&mut sys, 0.0, &mut y, RK4_STEP) {
-            return Timing::Unavailable(format!("the RK4 step failed on random state {k}: {e}"));
-        }
+    let mut kern = Rk4Kernel::new(model, &inp.states);
+    if let Err(why) = kern.check() {
+        return Timing::Unavailable(why);
     }
     Timing::Micros(time_calls(rounds, calls, |k| {
-        y.copy_from_slice(&ys[k]);
-        let _ = black_box(rk4.step(&mut sys, 0.0, &mut y, RK4_STEP));
+        let _ = black_box(kern.step(k));
     }))
 }
 
-/// The RNS rate command of the seed's equation 17: the joint rates of
-/// reactionless motion (H̃_ωm q̇ = 0, attitude coupling) that turn the end
-/// frame at a commanded angular velocity (J_ω q̇ = ω_des), from the
-/// configuration (forward kinematics, CRBA, the coupling and the task
-/// Jacobian included). A square stacked system (n = 6) is solved exactly, a
-/// redundant one by the pseudo-inverse inside the RNS.
+/// The RNS rate command of the seed's equation 17 ([`RnsKernel`]: FK, CRBA,
+/// coupling, task Jacobian and solve) for the end frame.
 fn time_rns(model: &Model, inp: &Inputs, rounds: usize, calls: usize) -> Timing {
-    let n = model.dof();
-    let solver = if n == 6 {
-        Solver::Inverse {
-            min_inverse_condition: 1e-12,
-        }
-    } else {
-        Solver::PseudoInverse {
-            tolerance: RankTolerance::DEFAULT,
-        }
-    };
-    let command = |_t: f64, _s: &State, _p: &Pose| Vector3::from(RNS_COMMAND);
-    let mut law = match TaskLaw::new(
-        model,
-        CouplingKind::Attitude,
-        RankTolerance::DEFAULT,
-        end_frame(model),
-        TaskSpace::Angular,
-        solver,
-        command,
-    ) {
-        Ok(l) => l,
+    let mut kern = match RnsKernel::new(model, end_frame(model)) {
+        Ok(k) => k,
         Err(e) => return Timing::Unavailable(format!("the RNS task law cannot be set up: {e}")),
     };
-    let mut qd = vec![0.0; n];
-    for (k, st) in inp.states.iter().enumerate() {
-        if let Err(e) = law.rates(model, 0.0, st, &mut qd) {
-            return Timing::Unavailable(format!(
-                "the RNS rate command failed on random state {k}: {e}"
-            ));
-        }
+    if let Err(why) = kern.check(&inp.states) {
+        return Timing::Unavailable(why);
     }
     Timing::Micros(time_calls(rounds, calls, |k| {
-        let _ = black_box(law.rates(model, 0.0, &inp.states[k], &mut qd));
+        let _ = black_box(kern.solve(&inp.states[k]));
     }))
 }
 
@@ -303,7 +227,7 @@ pub fn report_text(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use spacearm::model::nalgebra::Matrix3;
+    use spacearm::model::nalgebra::{Matrix3, Vector3};
     use spacearm::model::{JointSpec, JointType, LinkSpec, ModelBuilder, Pose};
 
     fn two_link() -> Model {

@@ -10,7 +10,6 @@ mod bench;
 mod cli_error;
 mod eval;
 mod info;
-mod kernels;
 mod plot;
 mod rns;
 mod simulate;

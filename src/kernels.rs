@@ -1,0 +1,332 @@
+//! The timed kernels, one list shared by `spacearm bench`, the criterion
+//! benches (benches/) and the allocation test (tests/alloc_free.rs): seeded
+//! random inputs and one call of each algorithm on the next of them, so that
+//! all of them time (or check) the same calls on the same inputs.
+//!
+//! States are world-frame (docs/CONVENTIONS.md); the base is free-floating,
+//! gravity is zero and there are no external wrenches unless a kernel is
+//! given a system that has them ([`Rk4Kernel::with_system`]).
+
+use std::hint::black_box;
+
+use nalgebra::{DMatrix, DVector, Matrix6xX, Quaternion, UnitQuaternion, Vector3};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use spacearm_dynamics::integrate::{pack_state, OdeSystem, Rk4};
+use spacearm_dynamics::simulate::FreeFloatingDynamics;
+use spacearm_dynamics::{aba, crba, rnea, DynamicsData, DynamicsError};
+use spacearm_kinematics::{
+    forward_kinematics, point_jacobian_into, Acceleration, KinematicsData, State,
+};
+use spacearm_model::{FrameId, Model, Pose};
+use spacearm_rns::laws::{RateLaw, TaskLaw};
+use spacearm_rns::task::TaskSpace;
+use spacearm_rns::{CouplingKind, RankTolerance, RnsError, Solver};
+
+/// Number of random states cycled through (a power of two).
+pub const STATES: usize = 256;
+
+/// Seed of the random states.
+pub const SEED: u64 = 0x5eed_ba5e;
+
+/// The inputs cycled through: states (q, attitude and ν uniform in [-1, 1],
+/// the quaternion normalized), accelerations ν̇ and joint torques τ, all
+/// uniform in [-1, 1].
+pub struct Inputs {
+    /// Positions and velocities.
+    pub states: Vec<State>,
+    /// Generalized accelerations ν̇.
+    pub accelerations: Vec<Acceleration>,
+    /// Joint torques τ (n each).
+    pub torques: Vec<Vec<f64>>,
+}
+
+impl Inputs {
+    /// `count` seeded random inputs for `model`.
+    pub fn random(model: &Model, count: usize, seed: u64) -> Self {
+        let n = model.dof();
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut uni = move || rng.random_range(-1.0..1.0);
+        let mut states = Vec::with_capacity(count);
+        let mut accelerations = Vec::with_capacity(count);
+        let mut torques = Vec::with_capacity(count);
+        for _ in 0..count {
+            let mut v3 = || Vector3::new(uni(), uni(), uni());
+            let base_position = v3();
+            let base_velocity = v3();
+            let base_angular_velocity = v3();
+            let quat = Quaternion::new(uni(), uni(), uni(), uni());
+            let base_orientation = if quat.norm() > 1e-3 {
+                UnitQuaternion::from_quaternion(quat)
+            } else {
+                UnitQuaternion::identity()
+            };
+            states.push(State {
+                base_position,
+                base_orientation,
+                q: DVector::from_fn(n, |_, _| uni()),
+                base_velocity,
+                base_angular_velocity,
+                qd: DVector::from_fn(n, |_, _| uni()),
+            });
+            accelerations.push(Acceleration {
+                base_acceleration: Vector3::new(uni(), uni(), uni()),
+                base_angular_acceleration: Vector3::new(uni(), uni(), uni()),
+                qdd: DVector::from_fn(n, |_, _| uni()),
+            });
+            torques.push((0..n).map(|_| uni()).collect());
+        }
+        Self {
+            states,
+            accelerations,
+            torques,
+        }
+    }
+}
+
+/// The algorithms on one model with their workspaces and inputs: each
+/// method makes one call on input `k` (`k < STATES`). Free-floating base,
+/// no gravity, no external wrenches.
+pub struct Kernels<'m> {
+    model: &'m Model,
+    /// The inputs cycled through.
+    pub inputs: Inputs,
+    kin: KinematicsData,
+    dynd: DynamicsData,
+    jac: Vec<Matrix6xX<f64>>,
+    gravity: Vector3<f64>,
+}
+
+impl<'m> Kernels<'m> {
+    /// Workspaces and [`STATES`] inputs seeded with [`SEED`] for `model`.
+    pub fn new(model: &'m Model) -> Self {
+        Self {
+            model,
+            inputs: Inputs::random(model, STATES, SEED),
+            kin: KinematicsData::new(model),
+            dynd: DynamicsData::new(model),
+            jac: (0..model.nbodies())
+                .map(|_| Matrix6xX::zeros(model.dof()))
+                .collect(),
+            gravity: Vector3::zeros(),
+        }
+    }
+
+    /// Runs CRBA, RNEA and ABA on every input: the error of the first one
+    /// rejected (so that errors are reported, not timed).
+    pub fn check(&mut self) -> Result<(), String> {
+        for k in 0..STATES {
+            self.call_crba(k).map_err(|e| format!("CRBA: {e}"))?;
+            self.call_rnea(k).map_err(|e| format!("RNEA: {e}"))?;
+            self.call_aba(k).map_err(|e| format!("ABA: {e}"))?;
+        }
+        Ok(())
+    }
+
+    #[inline]
+    fn call_crba(&mut self, k: usize) -> Result<&DMatrix<f64>, DynamicsError> {
+        crba(self.model, &mut self.dynd, &self.inputs.states[k])
+    }
+
+    #[inline]
+    fn call_rnea(&mut self, k: usize) -> Result<&DVector<f64>, DynamicsError> {
+        let (st, acc) = (&self.inputs.states[k], &self.inputs.accelerations[k]);
+        rnea(self.model, &mut self.dynd, st, acc, &self.gravity, &[])
+    }
+
+    #[inline]
+    fn call_aba(&mut self, k: usize) -> Result<&DVector<f64>, DynamicsError> {
+        let (st, tau) = (&self.inputs.states[k], &self.inputs.torques[k]);
+        aba(self.model, &mut self.dynd, st, tau, &self.gravity, &[])
+    }
+
+    /// Forward kinematics.
+    #[inline]
+    pub fn fk(&mut self, k: usize) {
+        forward_kinematics(self.model, &mut self.kin, &self.inputs.states[k]);
+        black_box(&self.kin);
+    }
+
+    /// Forward kinematics, then J_m of every body at its origin.
+    #[inline]
+    pub fn jacobians(&mut self, k: usize) {
+        forward_kinematics(self.model, &mut self.kin, &self.inputs.states[k]);
+        for (i, j) in self.jac.iter_mut().enumerate().skip(1) {
+            let p = self.kin.joint_position(i);
+            point_jacobian_into(self.model, &self.kin, i, &p, j);
+        }
+        black_box(&self.jac);
+    }
+
+    /// CRBA (H).
+    #[inline]
+    pub fn crba(&mut self, k: usize) {
+        let _ = black_box(self.call_crba(k));
+    }
+
+    /// RNEA (inverse dynamics).
+    #[inline]
+    pub fn rnea(&mut self, k: usize) {
+        let _ = black_box(self.call_rnea(k));
+    }
+
+    /// ABA (forward dynamics).
+    #[inline]
+    pub fn aba(&mut self, k: usize) {
+        let _ = black_box(self.call_aba(k));
+    }
+}
+
+/// Step h of the timed RK4 steps (s).
+pub const RK4_STEP: f64 = 1e-3;
+
+/// The commanded world angular velocity ω_des of the end frame in the timed
+/// RNS rate command (rad/s).
+pub const RNS_COMMAND: [f64; 3] = [0.02, -0.01, 0.03];
+
+/// The joint torques of the timed RK4 step: PD toward q = 0,
+/// τ = −2 q − 0.5 q̇ (N m or N).
+pub fn pd_torques(_t: f64, s: &State, tau: &mut [f64]) -> Result<(), String> {
+    for (k, t) in tau.iter_mut().enumerate() {
+        *t = -2.0 * s.q[k] - 0.5 * s.qd[k];
+    }
+    Ok(())
+}
+
+/// One RK4 step (h = [`RK4_STEP`]) of a free-floating system from each of
+/// a list of start states in turn (packed once, so that a step is timed
+/// without the packing).
+pub struct Rk4Kernel<'m> {
+    sys: FreeFloatingDynamics<'m>,
+    rk4: Rk4,
+    starts: Vec<Vec<f64>>,
+    y: Vec<f64>,
+}
+
+impl<'m> Rk4Kernel<'m> {
+    /// The steps of the free-floating system of `model` under
+    /// [`pd_torques`] (no gravity, no external wrench) from `states`.
+    pub fn new(model: &'m Model, states: &[State]) -> Self {
+        Self::with_system(FreeFloatingDynamics::new(model, pd_torques), states)
+    }
+
+    /// The steps of `sys` from `states`.
+    pub fn with_system(sys: FreeFloatingDynamics<'m>, states: &[State]) -> Self {
+        let dim = sys.dim();
+        let starts = states
+            .iter()
+            .map(|st| {
+                let mut y = vec![0.0; dim];
+                pack_state(st, &mut y);
+                y
+            })
+            .collect();
+        Self {
+            sys,
+            rk4: Rk4::new(dim),
+            starts,
+            y: vec![0.0; dim],
+        }
+    }
+
+    /// One step from start state `k` (`k` below the number of states).
+    #[inline]
+    pub fn step(&mut self, k: usize) -> Result<(), DynamicsError> {
+        self.y.copy_from_slice(&self.starts[k]);
+        self.rk4.step(&mut self.sys, 0.0, &mut self.y, RK4_STEP)
+    }
+
+    /// One step from every start state: the first failure, with the index
+    /// of its state (so that errors are reported, not timed).
+    pub fn check(&mut self) -> Result<(), String> {
+        for k in 0..self.starts.len() {
+            self.step(k)
+                .map_err(|e| format!("the RK4 step failed on random state {k}: {e}"))?;
+        }
+        Ok(())
+    }
+}
+
+/// The frame an RNS task commands by default: the last frame on the last
+/// body (the end of the last branch, `hand` or `tool0` on the robots of
+/// robots/).
+pub fn end_frame(model: &Model) -> FrameId {
+    let last = model.nbodies() - 1;
+    let k = model
+        .frames()
+        .iter()
+        .rposition(|f| f.body == last)
+        .unwrap_or(model.frames().len().saturating_sub(1));
+    FrameId(k)
+}
+
+/// A task command ω_des(t, state, frame pose) as a plain function.
+type Command = fn(f64, &State, &Pose) -> Vector3<f64>;
+
+/// The world angular velocity command of the timed RNS law: [`RNS_COMMAND`].
+fn rns_command(_t: f64, _s: &State, _p: &Pose) -> Vector3<f64> {
+    Vector3::from(RNS_COMMAND)
+}
+
+/// The RNS rate command of the seed's equation 17: the joint rates q̇ of
+/// reactionless motion (H̃_ωm q̇ = 0, attitude coupling) that turn a frame
+/// at ω_des = [`RNS_COMMAND`] (J_ω q̇ = ω_des), from the configuration
+/// (forward kinematics, CRBA, the coupling and the task Jacobian included).
+/// A square stacked system (n = 6) is solved exactly, a redundant one by the
+/// pseudo-inverse inside the RNS.
+pub struct RnsKernel<'m> {
+    model: &'m Model,
+    law: TaskLaw<Command>,
+    qd: Vec<f64>,
+}
+
+impl<'m> RnsKernel<'m> {
+    /// The law for `model` commanding `frame` (for example [`end_frame`]).
+    pub fn new(model: &'m Model, frame: FrameId) -> Result<Self, RnsError> {
+        let n = model.dof();
+        let solver = if n == 6 {
+            Solver::Inverse {
+                min_inverse_condition: 1e-12,
+            }
+        } else {
+            Solver::PseudoInverse {
+                tolerance: RankTolerance::DEFAULT,
+            }
+        };
+        let law = TaskLaw::new(
+            model,
+            CouplingKind::Attitude,
+            RankTolerance::DEFAULT,
+            frame,
+            TaskSpace::Angular,
+            solver,
+            rns_command as Command,
+        )?;
+        Ok(Self {
+            model,
+            law,
+            qd: vec![0.0; n],
+        })
+    }
+
+    /// The joint rates q̇ at `state` (t = 0), kept in [`RnsKernel::rates`].
+    #[inline]
+    pub fn solve(&mut self, state: &State) -> Result<(), RnsError> {
+        self.law.rates(self.model, 0.0, state, &mut self.qd)
+    }
+
+    /// The joint rates q̇ of the last solve (rad/s or m/s).
+    pub fn rates(&self) -> &[f64] {
+        &self.qd
+    }
+
+    /// One solve at every state: the first failure, with the index of its
+    /// state (so that errors are reported, not timed).
+    pub fn check(&mut self, states: &[State]) -> Result<(), String> {
+        for (k, st) in states.iter().enumerate() {
+            self.solve(st)
+                .map_err(|e| format!("the RNS rate command failed on random state {k}: {e}"))?;
+        }
+        Ok(())
+    }
+}
