@@ -30,6 +30,7 @@ mod model;
 mod pose;
 mod prepass;
 mod urdf;
+mod validate;
 mod warning;
 
 pub use builder::{BaseBody, JointSpec, JointType, LinkSpec, LoadOptions, ModelBuilder};
