@@ -6,11 +6,14 @@
 //! which must load quickly and without overflowing the stack, and the same
 //! chain with a defect at its far end.
 
+mod common;
+
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 use std::time::{Duration, Instant};
 
+use common::cli::spacearm_on;
 use spacearm::model::Model;
 
 /// File -> substrings the error message must contain (the element and the
@@ -81,18 +84,7 @@ const CORPUS: &[(&str, &[&str])] = &[
 ];
 
 fn corpus_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/bad_urdf")
-}
-
-fn spacearm(args: &[&str], file: &Path) -> Output {
-    match Command::new(env!("CARGO_BIN_EXE_spacearm"))
-        .args(args)
-        .arg(file)
-        .output()
-    {
-        Ok(out) => out,
-        Err(e) => panic!("cannot run spacearm: {e}"),
-    }
+    common::cli::corpus_dir("bad_urdf")
 }
 
 /// Asserts the binary failed the way every bad input must: status 2, one
@@ -148,7 +140,7 @@ fn info_fails_cleanly_on_every_corpus_file() {
     for (file, needles) in CORPUS {
         let path = corpus_dir().join(file);
         for args in [&["info"][..], &["info", "--json"][..]] {
-            let out = spacearm(args, &path);
+            let out = spacearm_on(args, &path);
             assert_clean_failure(&out, &format!("{file} {args:?}"), needles);
             // The message names the file too.
             assert!(String::from_utf8_lossy(&out.stderr).contains(file));
@@ -159,14 +151,14 @@ fn info_fails_cleanly_on_every_corpus_file() {
 #[test]
 fn info_fails_cleanly_on_a_missing_file_and_bad_usage() {
     let missing = corpus_dir().join("no_such_robot.urdf");
-    let out = spacearm(&["info"], &missing);
+    let out = spacearm_on(&["info"], &missing);
     assert_clean_failure(&out, "missing file", &["no_such_robot.urdf", "cannot read"]);
-    let out = spacearm(&["info"], &corpus_dir());
+    let out = spacearm_on(&["info"], &corpus_dir());
     assert_clean_failure(&out, "a directory", &["cannot read"]);
     // clap's usage errors: status 2 as well.
-    let out = spacearm(&["info", "--no-such-flag"], &missing);
+    let out = spacearm_on(&["info", "--no-such-flag"], &missing);
     assert_eq!(out.status.code(), Some(2));
-    let out = spacearm(&["no-such-command"], &missing);
+    let out = spacearm_on(&["no-such-command"], &missing);
     assert_eq!(out.status.code(), Some(2));
 }
 
@@ -229,7 +221,7 @@ fn ten_thousand_body_chain_through_the_binary() {
         }
     }
     let start = Instant::now();
-    let out = spacearm(&["info", "--json"], &good);
+    let out = spacearm_on(&["info", "--json"], &good);
     assert!(start.elapsed() < QUICK, "took {:?}", start.elapsed());
     assert_eq!(
         out.status.code(),
@@ -247,7 +239,7 @@ fn ten_thousand_body_chain_through_the_binary() {
     assert!((z - 0.1 * DEPTH as f64 / 2.0).abs() < 1e-9, "com z = {z}");
 
     // The defect at the far end is found and named.
-    let out = spacearm(&["info"], &bad);
+    let out = spacearm_on(&["info"], &bad);
     assert_clean_failure(
         &out,
         "deep chain, negative tip mass",
@@ -272,6 +264,6 @@ fn deeply_nested_xml_fails_cleanly() {
     if let Err(e) = std::fs::write(&path, text) {
         panic!("{}: {e}", path.display());
     }
-    let out = spacearm(&["info"], &path);
+    let out = spacearm_on(&["info"], &path);
     assert_clean_failure(&out, "deeply nested XML", &["`<a>`", "nested"]);
 }

@@ -11,6 +11,7 @@
 //!   ω_b = −H̃_ω⁻¹ H̃_ωm v₁ with H̃_ω = H_ω + M [r_bg]×[r_bg]×.
 
 use std::path::Path;
+use std::process::Output;
 
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 use serde_json::Value;
@@ -20,6 +21,28 @@ use common::cli::{robot, skew, spacearm, stdout_ok, vecf, TempDir};
 
 fn json_ok(args: &[&str]) -> Value {
     serde_json::from_str(&stdout_ok(args, &spacearm(args))).expect("JSON")
+}
+
+/// The arguments `rns URDF --state STATE`.
+fn rns_args<'a>(urdf: &'a Path, state: &'a Path) -> Vec<&'a str> {
+    vec![
+        "rns",
+        urdf.to_str().unwrap(),
+        "--state",
+        state.to_str().unwrap(),
+    ]
+}
+
+/// Runs `spacearm rns URDF --state STATE`.
+fn rns(urdf: &Path, state: &Path) -> Output {
+    spacearm(&rns_args(urdf, state))
+}
+
+/// The JSON report of `spacearm rns URDF --state STATE --json`.
+fn rns_json(urdf: &Path, state: &Path) -> Value {
+    let mut args = rns_args(urdf, state);
+    args.push("--json");
+    json_ok(&args)
 }
 
 fn mat(v: &Value) -> DMatrix<f64> {
@@ -121,13 +144,7 @@ fn ets7_basis_coupling_conditioning_and_maximum_coupling() {
             "frame": "hand"}"#,
     );
     let r = reference(&urdf, &state, r_b);
-    let out = json_ok(&[
-        "rns",
-        urdf.to_str().unwrap(),
-        "--state",
-        state.to_str().unwrap(),
-        "--json",
-    ]);
+    let out = rns_json(&urdf, &state);
     let n = r.n;
     assert_eq!(n, 6);
     assert_eq!(out["frame"], "hand");
@@ -249,13 +266,7 @@ fn planar_and_seven_joint_robots() {
     let urdf = robot("planar_2link.urdf");
     let state = dir.write("p.json", r#"{"q": [0.4, 1.2]}"#);
     let r = reference(&urdf, &state, Vector3::zeros());
-    let out = json_ok(&[
-        "rns",
-        urdf.to_str().unwrap(),
-        "--state",
-        state.to_str().unwrap(),
-        "--json",
-    ]);
+    let out = rns_json(&urdf, &state);
     assert_eq!(out["frame"], "tip");
     let att = &out["rns_attitude"];
     assert_eq!(rank(&r.h_wm_tilde), 1);
@@ -271,13 +282,7 @@ fn planar_and_seven_joint_robots() {
         r#"{"q": [0.3, -0.4, 0.5, 0.1, 0.2, -0.6, 0.7], "base_quaternion": [1, 0.2, 0, -0.1]}"#,
     );
     let r = reference(&urdf, &state, Vector3::zeros());
-    let out = json_ok(&[
-        "rns",
-        urdf.to_str().unwrap(),
-        "--state",
-        state.to_str().unwrap(),
-        "--json",
-    ]);
+    let out = rns_json(&urdf, &state);
     let full = &out["rns_full"];
     let k = rank(&r.h_bm);
     assert_eq!(full["dimension"].as_u64(), Some((7 - k) as u64));
@@ -297,12 +302,7 @@ fn text_report_and_errors() {
     let dir = TempDir::new("text");
     let urdf = robot("ets7.urdf");
     let state = dir.write("s.json", r#"{"q": [0, -0.5, 1.0, -0.5, 0.2, 0]}"#);
-    let o = spacearm(&[
-        "rns",
-        urdf.to_str().unwrap(),
-        "--state",
-        state.to_str().unwrap(),
-    ]);
+    let o = rns(&urdf, &state);
     assert!(o.status.success());
     let text = String::from_utf8_lossy(&o.stdout);
     for needle in [
@@ -319,12 +319,7 @@ fn text_report_and_errors() {
         (r#"{"q": [1, 2]}"#, "`q`"),
     ] {
         let bad = dir.write("bad.json", text);
-        let o = spacearm(&[
-            "rns",
-            urdf.to_str().unwrap(),
-            "--state",
-            bad.to_str().unwrap(),
-        ]);
+        let o = rns(&urdf, &bad);
         let stderr = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2));
         assert_eq!(stderr.lines().count(), 1, "{stderr}");
@@ -334,12 +329,7 @@ fn text_report_and_errors() {
         );
     }
     let missing = dir.0.join("missing.json");
-    let o = spacearm(&[
-        "rns",
-        urdf.to_str().unwrap(),
-        "--state",
-        missing.to_str().unwrap(),
-    ]);
+    let o = rns(&urdf, &missing);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("missing.json"));
 }

@@ -5,10 +5,12 @@
 //! (`LoadOptions::strict`, `--strict`) turns the same file into an error
 //! naming the first defect.
 
-use std::collections::BTreeSet;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
+use std::collections::BTreeSet;
+use std::path::PathBuf;
+
+use common::cli::spacearm_on;
 use spacearm::model::{LoadOptions, Model, ModelError};
 
 /// File -> (warning kind, substrings of the first warning).
@@ -66,18 +68,7 @@ const CORPUS: &[(&str, &str, &[&str])] = &[
 ];
 
 fn corpus_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/doubtful_urdf")
-}
-
-fn spacearm(args: &[&str], file: &Path) -> Output {
-    match Command::new(env!("CARGO_BIN_EXE_spacearm"))
-        .args(args)
-        .arg(file)
-        .output()
-    {
-        Ok(out) => out,
-        Err(e) => panic!("cannot run spacearm: {e}"),
-    }
+    common::cli::corpus_dir("doubtful_urdf")
 }
 
 fn has_all(text: &str, needles: &[&str]) -> bool {
@@ -122,7 +113,7 @@ fn loader_warns_and_strict_mode_refuses_naming_the_first_defect() {
 fn info_prints_the_warnings_and_strict_fails_cleanly() {
     for (file, kind, needles) in CORPUS {
         let path = corpus_dir().join(file);
-        let out = spacearm(&["info"], &path);
+        let out = spacearm_on(&["info"], &path);
         assert_eq!(out.status.code(), Some(0), "{file}: {out:?}");
         let text = String::from_utf8_lossy(&out.stdout);
         let line = text
@@ -131,14 +122,14 @@ fn info_prints_the_warnings_and_strict_fails_cleanly() {
             .unwrap_or_else(|| panic!("{file}: no warning line in {text}"));
         assert!(has_all(line, needles), "{file}: {line:?}");
 
-        let out = spacearm(&["info", "--json"], &path);
+        let out = spacearm_on(&["info", "--json"], &path);
         assert_eq!(out.status.code(), Some(0), "{file}");
         let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
         let w = &v["warnings"][0];
         assert_eq!(w["kind"], *kind, "{file}: {v}");
         assert!(has_all(w["message"].as_str().unwrap(), needles), "{file}");
 
-        let out = spacearm(&["info", "--strict"], &path);
+        let out = spacearm_on(&["info", "--strict"], &path);
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{file}: {stderr}");
         assert_eq!(stderr.lines().count(), 1, "{file}: {stderr:?}");
@@ -156,7 +147,7 @@ fn info_prints_the_warnings_and_strict_fails_cleanly() {
 #[test]
 fn base_body_option_mounts_the_arm_on_a_satellite() {
     let path = corpus_dir().join("massless_root.urdf");
-    let out = spacearm(
+    let out = spacearm_on(
         &["info", "--json", "--base-body", "500,0,0,-1,100,120,140"],
         &path,
     );
@@ -166,10 +157,10 @@ fn base_body_option_mounts_the_arm_on_a_satellite() {
     assert_eq!(v["total_mass"], 501.0);
     assert_eq!(v["bodies"][0]["mass"], 500.0);
     assert_eq!(v["bodies"][0]["com"][2], -1.0);
-    let out = spacearm(&["info", "--base-body=-5"], &path);
+    let out = spacearm_on(&["info", "--base-body=-5"], &path);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("base body"));
-    let out = spacearm(&["info", "--base-body", "1,2"], &path);
+    let out = spacearm_on(&["info", "--base-body", "1,2"], &path);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--base-body"));
 }

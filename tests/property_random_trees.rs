@@ -17,6 +17,21 @@ use spacearm_kinematics::{Acceleration, State};
 use spacearm_model::Model;
 
 /// A random tree URDF, its total mass and its number of moving joints.
+/// A URDF `<origin xyz=".." rpy=".."/>` with xyz uniform in ±`reach` (m)
+/// and roll, pitch, yaw uniform in ±3, ±1.5, ±3 rad, drawn in that order.
+fn random_origin(rng: &mut ChaCha8Rng, reach: f64) -> String {
+    let xyz: [f64; 3] = std::array::from_fn(|_| rng.random_range(-reach..reach));
+    let rpy = [
+        rng.random_range(-3.0..3.0),
+        rng.random_range(-1.5..1.5),
+        rng.random_range(-3.0..3.0),
+    ];
+    format!(
+        "<origin xyz=\"{} {} {}\" rpy=\"{} {} {}\"/>",
+        xyz[0], xyz[1], xyz[2], rpy[0], rpy[1], rpy[2]
+    )
+}
+
 fn random_urdf(seed: u64, nlinks: usize, mass_scale: (f64, f64)) -> (String, f64, usize) {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut links = Vec::new();
@@ -64,15 +79,10 @@ fn random_urdf(seed: u64, nlinks: usize, mass_scale: (f64, f64)) -> (String, f64
             let i = rm.matrix()
                 * nalgebra::Matrix3::from_diagonal(&Vector3::new(ix, iy, iz))
                 * rm.matrix().transpose();
+            let origin = random_origin(&mut rng, 0.3);
             format!(
-                "<inertial><origin xyz=\"{} {} {}\" rpy=\"{} {} {}\"/><mass value=\"{m}\"/>\
+                "<inertial>{origin}<mass value=\"{m}\"/>\
                  <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\"/></inertial>",
-                rng.random_range(-0.3..0.3),
-                rng.random_range(-0.3..0.3),
-                rng.random_range(-0.3..0.3),
-                rng.random_range(-3.0..3.0),
-                rng.random_range(-1.5..1.5),
-                rng.random_range(-3.0..3.0),
                 i[(0, 0)],
                 i[(0, 1)],
                 i[(0, 2)],
@@ -101,15 +111,10 @@ fn random_urdf(seed: u64, nlinks: usize, mass_scale: (f64, f64)) -> (String, f64
             } else {
                 ""
             };
+            let origin = random_origin(&mut rng, 0.5);
             joints.push(format!(
                 "<joint name=\"j{k}\" type=\"{jtype}\"><parent link=\"l{p}\"/><child link=\"l{k}\"/>\
-                 <origin xyz=\"{} {} {}\" rpy=\"{} {} {}\"/><axis xyz=\"{} {} {}\"/>{limit}</joint>",
-                rng.random_range(-0.5..0.5),
-                rng.random_range(-0.5..0.5),
-                rng.random_range(-0.5..0.5),
-                rng.random_range(-3.0..3.0),
-                rng.random_range(-1.5..1.5),
-                rng.random_range(-3.0..3.0),
+                 {origin}<axis xyz=\"{} {} {}\"/>{limit}</joint>",
                 axis.x,
                 axis.y,
                 axis.z

@@ -67,6 +67,22 @@ pub fn spacearm(args: &[&str]) -> Output {
     spacearm_threads(args, None)
 }
 
+/// Runs `spacearm ARGS FILE`.
+pub fn spacearm_on(args: &[&str], file: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_spacearm"))
+        .args(args)
+        .arg(file)
+        .output()
+        .expect("run spacearm")
+}
+
+/// The folder `tests/NAME` (a corpus of URDF files).
+pub fn corpus_dir(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests")
+        .join(name)
+}
+
 /// The stdout of an `Output` that must be a success with an empty stderr.
 #[track_caller]
 pub fn stdout_ok(args: &[&str], o: &Output) -> String {

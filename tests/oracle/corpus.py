@@ -23,7 +23,7 @@ import pinocchio as pin
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-from generate import Robot, quat_to_rot  # noqa: E402
+from generate import Robot, motion_fields, quat_to_rot  # noqa: E402
 
 N_CASES = 2
 SEED = 777
@@ -102,15 +102,7 @@ def make_case(rob, rng, k):
     return dict(
         base_position=r_b.tolist(),
         base_quaternion=quat.tolist(),
-        q=q.tolist(),
-        base_velocity=nu[0:3].tolist(),
-        base_angular_velocity=nu[3:6].tolist(),
-        qd=nu[6:].tolist(),
-        base_acceleration=nudot[0:3].tolist(),
-        base_angular_acceleration=nudot[3:6].tolist(),
-        qdd=nudot[6:].tolist(),
-        tau=tau.tolist(),
-        gravity=g.tolist(),
+        **motion_fields(q, nu, nudot, tau, g),
         total_mass=float(pin.computeTotalMass(m)),
         com=np.array(pin.centerOfMass(m, rob.data, qp)).tolist(),
         H=H.tolist(),

@@ -269,6 +269,22 @@ def urdf_forward(path, r_b, R_b, q_by_name):
 
 # ----------------------------------------------------------------- one case
 
+def motion_fields(q, nu, nudot, tau, g):
+    """The case's q, nu = [v_b; w_b; qd], nudot = [a_b; dw_b; qdd] (world
+    frame), joint torques and gravity, under their fixture keys, in order."""
+    return dict(
+        q=q.tolist(),
+        base_velocity=nu[0:3].tolist(),
+        base_angular_velocity=nu[3:6].tolist(),
+        qd=nu[6:].tolist(),
+        base_acceleration=nudot[0:3].tolist(),
+        base_angular_acceleration=nudot[3:6].tolist(),
+        qdd=nudot[6:].tolist(),
+        tau=tau.tolist(),
+        gravity=g.tolist(),
+    )
+
+
 def make_case(rob, rng, k):
     n = rob.n
     quat = rng.normal(size=4)
@@ -398,15 +414,7 @@ def make_case(rob, rng, k):
         base_position=r_b.tolist(),
         base_quaternion=quat.tolist(),
         base_rotation=R.tolist(),
-        q=q.tolist(),
-        base_velocity=nu[0:3].tolist(),
-        base_angular_velocity=nu[3:6].tolist(),
-        qd=nu[6:].tolist(),
-        base_acceleration=nudot[0:3].tolist(),
-        base_angular_acceleration=nudot[3:6].tolist(),
-        qdd=nudot[6:].tolist(),
-        tau=tau.tolist(),
-        gravity=g.tolist(),
+        **motion_fields(q, nu, nudot, tau, g),
         total_mass=total_mass,
         com=com.tolist(),
         H=H.tolist(),

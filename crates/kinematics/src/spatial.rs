@@ -27,6 +27,34 @@ pub struct Force {
     pub ang: Vector3<f64>,
 }
 
+/// The `[lin; ang]` 6-vector conversions of a spatial vector type with
+/// `lin` and `ang` fields (the same for [`Motion`] and [`Force`]).
+macro_rules! six_vector_conversions {
+    ($t:ident) => {
+        impl $t {
+            /// `[lin; ang]` as a 6-vector.
+            #[inline]
+            pub fn to_vector(self) -> Vector6<f64> {
+                Vector6::new(
+                    self.lin.x, self.lin.y, self.lin.z, self.ang.x, self.ang.y, self.ang.z,
+                )
+            }
+
+            /// From a 6-vector `[lin; ang]`.
+            #[inline]
+            pub fn from_vector(v: &Vector6<f64>) -> $t {
+                $t {
+                    lin: Vector3::new(v[0], v[1], v[2]),
+                    ang: Vector3::new(v[3], v[4], v[5]),
+                }
+            }
+        }
+    };
+}
+
+six_vector_conversions!(Motion);
+six_vector_conversions!(Force);
+
 impl Motion {
     /// The zero motion.
     pub const ZERO: Motion = Motion {
@@ -69,23 +97,6 @@ impl Motion {
             ang: Vector3::zeros(),
         }
     }
-
-    /// `[lin; ang]` as a 6-vector.
-    #[inline]
-    pub fn to_vector(self) -> Vector6<f64> {
-        Vector6::new(
-            self.lin.x, self.lin.y, self.lin.z, self.ang.x, self.ang.y, self.ang.z,
-        )
-    }
-
-    /// From a 6-vector `[lin; ang]`.
-    #[inline]
-    pub fn from_vector(v: &Vector6<f64>) -> Motion {
-        Motion {
-            lin: Vector3::new(v[0], v[1], v[2]),
-            ang: Vector3::new(v[3], v[4], v[5]),
-        }
-    }
 }
 
 impl std::ops::Add for Motion {
@@ -117,23 +128,6 @@ impl Force {
         lin: Vector3::new(0.0, 0.0, 0.0),
         ang: Vector3::new(0.0, 0.0, 0.0),
     };
-
-    /// `[lin; ang]` as a 6-vector.
-    #[inline]
-    pub fn to_vector(self) -> Vector6<f64> {
-        Vector6::new(
-            self.lin.x, self.lin.y, self.lin.z, self.ang.x, self.ang.y, self.ang.z,
-        )
-    }
-
-    /// From a 6-vector `[lin; ang]`.
-    #[inline]
-    pub fn from_vector(v: &Vector6<f64>) -> Force {
-        Force {
-            lin: Vector3::new(v[0], v[1], v[2]),
-            ang: Vector3::new(v[3], v[4], v[5]),
-        }
-    }
 }
 
 impl std::ops::AddAssign for Force {

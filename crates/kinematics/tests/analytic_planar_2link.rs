@@ -24,6 +24,7 @@ use spacearm_kinematics::{
     forward_velocity, frame_bias_acceleration, frame_jacobian, Acceleration, KinematicsData, State,
 };
 use spacearm_model::Model;
+use spacearm_test_support::rel_max_err;
 
 const TOL: f64 = 1e-12;
 
@@ -37,13 +38,7 @@ fn model() -> Model {
 
 #[track_caller]
 fn close(what: &str, got: &[f64], want: &[f64]) {
-    assert_eq!(got.len(), want.len(), "{what}: sizes differ");
-    let scale = want.iter().fold(1.0f64, |m, x| m.max(x.abs()));
-    let err = got
-        .iter()
-        .zip(want)
-        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
-        / scale;
+    let err = rel_max_err(what, got, want);
     assert!(
         err <= TOL,
         "{what}: relative error {err:.3e}\n got:  {got:?}\n want: {want:?}"

@@ -36,6 +36,7 @@ use spacearm_kinematics::{
     point_jacobian_into, Acceleration, KinematicsData, State,
 };
 use spacearm_model::{FrameId, JointKind, Model};
+use spacearm_test_support::rel_max_err;
 
 /// Central-difference step.
 const EPS: f64 = 1e-6;
@@ -142,12 +143,15 @@ fn body_points(model: &Model, rng: &mut ChaCha8Rng) -> Vec<Vector3<f64>> {
     (0..model.nbodies()).map(|_| uniform3(rng, 0.5)).collect()
 }
 
-/// Everything forward kinematics gives at one configuration.
-struct Poses {
+/// Everything forward kinematics gives at one configuration (`R` =
+/// `Matrix3`: world positions and rotations), or the rates of all of it
+/// along a direction ([`Rates`], `R` = `Vector3`: linear rates in the
+/// position fields, world angular rates in the rotation fields).
+struct Poses<R = Matrix3<f64>> {
     body_pos: Vec<Vector3<f64>>,
-    body_rot: Vec<Matrix3<f64>>,
+    body_rot: Vec<R>,
     frame_pos: Vec<Vector3<f64>>,
-    frame_rot: Vec<Matrix3<f64>>,
+    frame_rot: Vec<R>,
     centroid: Vec<Vector3<f64>>,
     point: Vec<Vector3<f64>>,
     com: Vector3<f64>,
@@ -174,15 +178,7 @@ fn poses(model: &Model, st: &State, points: &[Vector3<f64>]) -> Poses {
 }
 
 /// Rates of everything in [`Poses`] along `d`, by central differences.
-struct Rates {
-    body_lin: Vec<Vector3<f64>>,
-    body_ang: Vec<Vector3<f64>>,
-    frame_lin: Vec<Vector3<f64>>,
-    frame_ang: Vec<Vector3<f64>>,
-    centroid: Vec<Vector3<f64>>,
-    point: Vec<Vector3<f64>>,
-    com: Vector3<f64>,
-}
+type Rates = Poses<Vector3<f64>>;
 
 fn rates(model: &Model, st: &State, d: &DVector<f64>, points: &[Vector3<f64>]) -> Rates {
     let p = poses(model, &advance(st, d, None, EPS), points);
@@ -200,10 +196,10 @@ fn rates(model: &Model, st: &State, d: &DVector<f64>, points: &[Vector3<f64>]) -
             .collect()
     };
     Rates {
-        body_lin: lin(&p.body_pos, &m.body_pos),
-        body_ang: ang(&p.body_rot, &m.body_rot),
-        frame_lin: lin(&p.frame_pos, &m.frame_pos),
-        frame_ang: ang(&p.frame_rot, &m.frame_rot),
+        body_pos: lin(&p.body_pos, &m.body_pos),
+        body_rot: ang(&p.body_rot, &m.body_rot),
+        frame_pos: lin(&p.frame_pos, &m.frame_pos),
+        frame_rot: ang(&p.frame_rot, &m.frame_rot),
         centroid: lin(&p.centroid, &m.centroid),
         point: lin(&p.point, &m.point),
         com: (p.com - m.com) / (2.0 * EPS),
@@ -213,13 +209,7 @@ fn rates(model: &Model, st: &State, d: &DVector<f64>, points: &[Vector3<f64>]) -
 /// Asserts `got` ≈ `want` within `TOL` relative to max(‖want‖∞, 1).
 #[track_caller]
 fn check(what: &str, got: &[f64], want: &[f64]) {
-    assert_eq!(got.len(), want.len(), "{what}: sizes differ");
-    let scale = want.iter().fold(1.0f64, |m, x| m.max(x.abs()));
-    let err = got
-        .iter()
-        .zip(want)
-        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
-        / scale;
+    let err = rel_max_err(what, got, want);
     WORST.with(|w| w.set(w.get().max(err)));
     assert!(
         err <= TOL,
@@ -293,14 +283,14 @@ fn jacobians_match_differentiated_kinematics() {
                 check(
                     &format!("{tag} frame {name} [J_b J_m] column {k}"),
                     &col,
-                    six(&fd.frame_lin[f], &fd.frame_ang[f]).as_slice(),
+                    six(&fd.frame_pos[f], &fd.frame_rot[f]).as_slice(),
                 );
                 if k >= 6 {
                     let c: Vec<f64> = frames_into[f].column(k - 6).iter().copied().collect();
                     check(
                         &format!("{tag} frame {name} frame_jacobian_into column {}", k - 6),
                         &c,
-                        six(&fd.frame_lin[f], &fd.frame_ang[f]).as_slice(),
+                        six(&fd.frame_pos[f], &fd.frame_rot[f]).as_slice(),
                     );
                 }
             }
@@ -322,7 +312,7 @@ fn jacobians_match_differentiated_kinematics() {
                 check(
                     &format!("{tag} body {i} point Jacobian column {c}"),
                     &pj,
-                    six(&fd.point[i], &fd.body_ang[i]).as_slice(),
+                    six(&fd.point[i], &fd.body_rot[i]).as_slice(),
                 );
                 let (jt, jr) = &centroid_j[i];
                 check(
@@ -333,7 +323,7 @@ fn jacobians_match_differentiated_kinematics() {
                 check(
                     &format!("{tag} body {i} J_R column {c}"),
                     jr.column(c).as_slice(),
-                    fd.body_ang[i].as_slice(),
+                    fd.body_rot[i].as_slice(),
                 );
             }
             check(
@@ -382,12 +372,12 @@ fn velocities_match_differentiated_kinematics() {
             check(
                 &format!("{tag} body {i} linear velocity"),
                 kin.linear_velocity[i].as_slice(),
-                fd.body_lin[i].as_slice(),
+                fd.body_pos[i].as_slice(),
             );
             check(
                 &format!("{tag} body {i} angular velocity"),
                 kin.angular_velocity[i].as_slice(),
-                fd.body_ang[i].as_slice(),
+                fd.body_rot[i].as_slice(),
             );
             let c = kin.body_centroid(model, i);
             let tw = kin.point_twist(i, &c);
@@ -408,7 +398,7 @@ fn velocities_match_differentiated_kinematics() {
             let id = FrameId(f);
             let name = &model.frames()[f].name;
             let tw = kin.frame_twist(model, id).to_vector();
-            let want = six(&fd.frame_lin[f], &fd.frame_ang[f]);
+            let want = six(&fd.frame_pos[f], &fd.frame_rot[f]);
             check(
                 &format!("{tag} {name} twist"),
                 tw.as_slice(),

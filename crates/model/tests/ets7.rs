@@ -5,6 +5,14 @@ use approx::assert_relative_eq;
 use spacearm_model::nalgebra::Vector3;
 use spacearm_model::Model;
 
+/// `assert_relative_eq!` with the absolute tolerance 1e-15 of exact
+/// placements and centroids.
+macro_rules! near {
+    ($got:expr, $want:expr) => {
+        assert_relative_eq!($got, $want, epsilon = 1e-15)
+    };
+}
+
 fn ets7() -> Model {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/ets7.urdf");
     match Model::from_urdf_file(path) {
@@ -44,16 +52,8 @@ fn ets7_bodies_joints_and_hand_frame() {
     // on body 6 at (0, 0.266, 0.266) in its frame (0.266 above the centroid).
     let hand = m.frame(m.frame_id("hand").expect("hand frame"));
     assert_eq!(hand.body, 6);
-    assert_relative_eq!(
-        hand.placement.translation,
-        Vector3::new(0.0, 0.266, 0.266),
-        epsilon = 1e-15
-    );
-    assert_relative_eq!(
-        m.inertia(6).com,
-        Vector3::new(0.0, 0.0, 0.266),
-        epsilon = 1e-15
-    );
+    near!(hand.placement.translation, Vector3::new(0.0, 0.266, 0.266));
+    near!(m.inertia(6).com, Vector3::new(0.0, 0.0, 0.266));
     let hand_link = m
         .links()
         .iter()

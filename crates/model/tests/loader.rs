@@ -9,6 +9,14 @@ use spacearm_model::{
     rotation_from_rpy, JointKind, LoadOptions, Mimic, Model, ModelWarning, Pose, NO_PARENT,
 };
 
+/// `assert_relative_eq!` with the absolute tolerance 1e-15 of exact
+/// placements and centroids.
+macro_rules! near {
+    ($got:expr, $want:expr) => {
+        assert_relative_eq!($got, $want, epsilon = 1e-15)
+    };
+}
+
 /// A `<link>` with an inertial: mass, centroid, inertial-frame rpy and the
 /// diagonal of the inertia in the inertial frame.
 fn link(name: &str, mass: f64, xyz: [f64; 3], rpy: [f64; 3], diag: [f64; 3]) -> String {
@@ -170,11 +178,7 @@ fn fixed_joint_merges_rotated_inertias_exactly() {
     assert_eq!(m.inertia(0).mass, 50.0);
     let fb = m.frame(m.frame_id("b").expect("frame b"));
     assert_eq!(fb.body, 1);
-    assert_relative_eq!(
-        fb.placement.translation,
-        Vector3::new(0.5, 0.2, 0.0),
-        epsilon = 1e-15
-    );
+    near!(fb.placement.translation, Vector3::new(0.5, 0.2, 0.0));
     #[rustfmt::skip]
     let rx90 = Matrix3::new(
         1.0, 0.0,  0.0,
@@ -220,38 +224,21 @@ fn massless_tool_frames_on_fixed_joints() {
     assert_eq!(m.nbodies(), 2);
     // Massless frames add nothing to the body.
     assert_eq!(m.inertia(1).mass, 2.0);
-    assert_relative_eq!(
-        m.inertia(1).com,
-        Vector3::new(0.4, 0.0, 0.0),
-        epsilon = 1e-15
-    );
+    near!(m.inertia(1).com, Vector3::new(0.4, 0.0, 0.0));
     let tool = m.frame(m.frame_id("tool").expect("tool"));
     assert_eq!(tool.body, 1);
-    assert_relative_eq!(
-        tool.placement.translation,
-        Vector3::new(0.8, 0.0, 0.0),
-        epsilon = 1e-15
-    );
+    near!(tool.placement.translation, Vector3::new(0.8, 0.0, 0.0));
     // tcp = tool ∘ (0.1, 0, 0.05): Rz(90°) maps (0.1, 0, 0.05) to (0, 0.1, 0.05).
     let tcp = m.frame(m.frame_id("tcp").expect("tcp"));
     assert_eq!(tcp.body, 1);
-    assert_relative_eq!(
-        tcp.placement.translation,
-        Vector3::new(0.8, 0.1, 0.05),
-        epsilon = 1e-15
-    );
-    assert_relative_eq!(
+    near!(tcp.placement.translation, Vector3::new(0.8, 0.1, 0.05));
+    near!(
         tcp.placement.rotation,
-        rotation_from_rpy([0.0, 0.0, FRAC_PI_2]),
-        epsilon = 1e-15
+        rotation_from_rpy([0.0, 0.0, FRAC_PI_2])
     );
     // In the base frame at q = 0: (0, 0, 0.3) + (0.8, 0.1, 0.05).
     let tcp_in_base = body_in_base(&m, 1).compose(&tcp.placement);
-    assert_relative_eq!(
-        tcp_in_base.translation,
-        Vector3::new(0.8, 0.1, 0.35),
-        epsilon = 1e-15
-    );
+    near!(tcp_in_base.translation, Vector3::new(0.8, 0.1, 0.35));
     assert_eq!(m.joints_to_frame(m.frame_id("tcp").expect("tcp")), vec![0]);
 }
 
@@ -283,11 +270,7 @@ fn joint_axis_not_z_body_frame_aligned_link_frame_kept() {
     ]);
     let j = m.joints();
     assert_relative_eq!(j[0].axis_in_link, Vector3::x(), epsilon = 1e-15);
-    assert_relative_eq!(
-        j[1].axis_in_link,
-        Vector3::new(0.0, 0.6, 0.8),
-        epsilon = 1e-15
-    );
+    near!(j[1].axis_in_link, Vector3::new(0.0, 0.6, 0.8));
     assert_eq!(m.joint_kind(1), JointKind::Revolute);
     assert_eq!(m.joint_kind(2), JointKind::Prismatic);
 
@@ -300,40 +283,26 @@ fn joint_axis_not_z_body_frame_aligned_link_frame_kept() {
     let f1 = m.frame(m.frame_id("l1").expect("l1"));
     assert_eq!(f1.body, 1);
     assert_relative_eq!(f1.placement.translation, Vector3::zeros(), epsilon = 1e-15);
-    assert_relative_eq!(
-        f1.placement.rotation * Vector3::x(),
-        Vector3::z(),
-        epsilon = 1e-15
-    );
+    near!(f1.placement.rotation * Vector3::x(), Vector3::z());
     // Body pose ∘ frame placement = the URDF joint origin.
     let l1_in_base = x1.compose(&f1.placement);
-    assert_relative_eq!(
+    near!(
         l1_in_base.rotation,
-        rotation_from_rpy([0.0, 0.0, FRAC_PI_2]),
-        epsilon = 1e-15
+        rotation_from_rpy([0.0, 0.0, FRAC_PI_2])
     );
-    assert_relative_eq!(
-        l1_in_base.translation,
-        Vector3::new(1.0, 0.0, 0.0),
-        epsilon = 1e-15
-    );
+    near!(l1_in_base.translation, Vector3::new(1.0, 0.0, 0.0));
     // The centroid (0, 0.3, 0) in l1 is (1 − 0.3, 0, 0) in the base.
     let c1 = x1.transform_point(&m.inertia(1).com);
     assert_relative_eq!(c1, Vector3::new(0.7, 0.0, 0.0), epsilon = 1e-15);
     // The inertia seen in base axes is Rz(90°) diag(0.1, 0.2, 0.3) Rz(90°)ᵀ.
     let i_base = x1.rotation * m.inertia(1).inertia * x1.rotation.transpose();
-    assert_relative_eq!(
-        i_base,
-        Matrix3::from_diagonal(&Vector3::new(0.2, 0.1, 0.3)),
-        epsilon = 1e-15
-    );
+    near!(i_base, Matrix3::from_diagonal(&Vector3::new(0.2, 0.1, 0.3)));
 
     // Body 2 slides along (0, 0.6, 0.8) of l1 = its local z.
     let f2 = m.frame(m.frame_id("l2").expect("l2"));
-    assert_relative_eq!(
+    near!(
         f2.placement.rotation * Vector3::new(0.0, 0.6, 0.8),
-        Vector3::z(),
-        epsilon = 1e-15
+        Vector3::z()
     );
     let axis2_in_base = body_in_base(&m, 2).rotation * Vector3::z();
     let expected = rotation_from_rpy([0.0, 0.0, FRAC_PI_2]) * Vector3::new(0.0, 0.6, 0.8);
@@ -413,11 +382,7 @@ fn joint_order_depth_first_children_in_document_order() {
     assert_eq!(m.parent(0), None);
     assert_eq!(m.parent(2), Some(1));
     // j_left2 sits on l1b, which is l1 shifted by 0.2: 0.5 from body 1.
-    assert_relative_eq!(
-        m.tree_placement(2).translation,
-        Vector3::new(0.5, 0.0, 0.0),
-        epsilon = 1e-15
-    );
+    near!(m.tree_placement(2).translation, Vector3::new(0.5, 0.0, 0.0));
     // Frames follow the document order of the links.
     let frames: Vec<&str> = m.frames().iter().map(|f| f.name.as_str()).collect();
     assert_eq!(frames, vec!["r2", "base", "l2", "m1", "l1", "r1", "l1b"]);
@@ -470,28 +435,15 @@ fn massless_world_root_keeps_the_root_frame_base_frame_option_moves_it() {
     assert_eq!(m.total_mass(), 12.0);
     assert!(m.warnings().is_empty(), "{:?}", m.warnings());
     // base_link's centroid (0, 0, 0.1) seen from world: (1, 2, 3 + 0.1).
-    assert_relative_eq!(
-        m.inertia(0).com,
-        Vector3::new(1.0, 2.0, 3.1),
-        epsilon = 1e-15
-    );
+    near!(m.inertia(0).com, Vector3::new(1.0, 2.0, 3.1));
     // shoulder at (0, 0, 0.5) in base_link: (1, 2, 3.5) in world.
-    assert_relative_eq!(
-        m.tree_placement(1).translation,
-        Vector3::new(1.0, 2.0, 3.5),
-        epsilon = 1e-15
-    );
+    near!(m.tree_placement(1).translation, Vector3::new(1.0, 2.0, 3.5));
     let b = m.frame(m.frame_id("base_link").expect("base_link"));
     assert_eq!(b.body, 0);
-    assert_relative_eq!(
-        b.placement.translation,
-        Vector3::new(1.0, 2.0, 3.0),
-        epsilon = 1e-15
-    );
-    assert_relative_eq!(
+    near!(b.placement.translation, Vector3::new(1.0, 2.0, 3.0));
+    near!(
         b.placement.rotation,
-        rotation_from_rpy([0.0, 0.0, FRAC_PI_2]),
-        epsilon = 1e-15
+        rotation_from_rpy([0.0, 0.0, FRAC_PI_2])
     );
     let info = |m: &Model, name: &str| {
         m.links()
@@ -508,28 +460,15 @@ fn massless_world_root_keeps_the_root_frame_base_frame_option_moves_it() {
     let m = Model::from_urdf_str_with(&text, &LoadOptions::default().base_frame("base_link"))
         .expect("base_link is rigid to world");
     assert_eq!(m.body_name(0), "base_link");
-    assert_relative_eq!(
-        m.inertia(0).com,
-        Vector3::new(0.0, 0.0, 0.1),
-        epsilon = 1e-15
-    );
-    assert_relative_eq!(
-        m.tree_placement(1).translation,
-        Vector3::new(0.0, 0.0, 0.5),
-        epsilon = 1e-15
-    );
+    near!(m.inertia(0).com, Vector3::new(0.0, 0.0, 0.1));
+    near!(m.tree_placement(1).translation, Vector3::new(0.0, 0.0, 0.5));
     // world = (Rz(90°), (1, 2, 3))⁻¹ = (Rz(−90°), −Rz(−90°)(1, 2, 3)) = (·, (−2, 1, −3)).
     let w = m.frame(m.frame_id("world").expect("world"));
     assert_eq!(w.body, 0);
-    assert_relative_eq!(
-        w.placement.translation,
-        Vector3::new(-2.0, 1.0, -3.0),
-        epsilon = 1e-15
-    );
-    assert_relative_eq!(
+    near!(w.placement.translation, Vector3::new(-2.0, 1.0, -3.0));
+    near!(
         w.placement.rotation,
-        rotation_from_rpy([0.0, 0.0, -FRAC_PI_2]),
-        epsilon = 1e-15
+        rotation_from_rpy([0.0, 0.0, -FRAC_PI_2])
     );
     assert!(info(&m, "world").merged);
     assert!(!info(&m, "base_link").merged);

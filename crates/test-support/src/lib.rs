@@ -5,6 +5,7 @@
 //!
 //! - [`robots`]: the robots of `robots/` and the random-tree URDFs of
 //!   `tests/oracle/random_trees/`, by name;
+//! - [`compare`]: error measures of comparisons;
 //! - [`random`]: seeded generators, random vectors, rotations, inertias,
 //!   states ([`random::StateSpread`]) and random kinematic trees built in code.
 //!
@@ -13,9 +14,11 @@
 
 #![warn(missing_docs)]
 
+pub mod compare;
 pub mod random;
 pub mod robots;
 
+pub use compare::rel_max_err;
 pub use random::{
     random_dvec, random_inertia, random_q, random_quaternion, random_rotation, random_state,
     random_tree, random_v3, rng, AttitudeSpread, JointSpread, StateSpread, TestRng,
