@@ -40,6 +40,11 @@ fn run_ok(args: &[&str], out: &Path) -> Value {
         .expect("summary is JSON")
 }
 
+/// [`run_ok`] of `args` for 3 s in steps of 10 ms.
+fn run_3s(args: &[&str], out: &Path) -> Value {
+    run_ok(&[args, &["--duration", "3", "--dt", "0.01"]].concat(), out)
+}
+
 /// The CSV as its header and rows of numbers.
 fn csv(out: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(out.join("trajectory.csv")).expect("csv");
@@ -129,20 +134,7 @@ fn reactionless_keeps_the_base_attitude_where_torques_turn_it() {
         let urdf = robot(name);
         let urdf = urdf.to_str().unwrap();
         let out_r = dir.path(&format!("{name}-r"));
-        let s = run_ok(
-            &[
-                urdf,
-                "--controller",
-                "reactionless",
-                "--xi",
-                xi,
-                "--duration",
-                "3",
-                "--dt",
-                "0.01",
-            ],
-            &out_r,
-        );
+        let s = run_3s(&[urdf, "--controller", "reactionless", "--xi", xi], &out_r);
         let (h, rows) = csv(&out_r);
         let dev_csv = csv_attitude_deviation(&h, &rows);
         let dev = num(&s["max_base_deviation"]["attitude_rad"]);
@@ -158,20 +150,7 @@ fn reactionless_keeps_the_base_attitude_where_torques_turn_it() {
         assert!(s["rns_dimension_at_start"].as_u64().unwrap_or(0) >= 1);
 
         let out_t = dir.path(&format!("{name}-t"));
-        let s = run_ok(
-            &[
-                urdf,
-                "--controller",
-                "torque",
-                "--tau",
-                tau,
-                "--duration",
-                "3",
-                "--dt",
-                "0.01",
-            ],
-            &out_t,
-        );
+        let s = run_3s(&[urdf, "--controller", "torque", "--tau", tau], &out_t);
         let (h, rows) = csv(&out_t);
         let dev_t = num(&s["max_base_deviation"]["attitude_rad"]);
         let dev_t_csv = csv_attitude_deviation(&h, &rows);

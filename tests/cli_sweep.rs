@@ -217,51 +217,19 @@ fn grid_mode_and_errors() {
         );
     };
     let o = out.to_str().unwrap();
-    fails(
-        &["sweep", urdf_s, "--samples", "10", "--grid", "--out", o],
-        "square",
-    );
-    fails(
-        &["sweep", urdf_s, "--samples", "0", "--out", o],
-        "--samples",
-    );
-    fails(
-        &[
-            "sweep",
-            urdf_s,
-            "--samples",
-            "4",
-            "--joints",
-            "joint1,elbow",
-            "--out",
-            o,
-        ],
-        "elbow",
-    );
-    fails(
-        &[
-            "sweep",
-            urdf_s,
-            "--samples",
-            "4",
-            "--joints",
-            "1,1",
-            "--out",
-            o,
-        ],
-        "differ",
-    );
-    fails(
-        &[
-            "sweep",
-            urdf_s,
-            "--samples",
-            "4",
-            "--frame",
-            "nose",
-            "--out",
-            o,
-        ],
-        "nose",
-    );
+    // `sweep URDF --samples N ARGS --out O` fails naming `needle`.
+    let fails_with = |samples: &str, args: &[&str], needle: &str| {
+        let cmd = [
+            &["sweep", urdf_s, "--samples", samples],
+            args,
+            &["--out", o],
+        ]
+        .concat();
+        fails(&cmd, needle)
+    };
+    fails_with("10", &["--grid"], "square");
+    fails_with("0", &[], "--samples");
+    fails_with("4", &["--joints", "joint1,elbow"], "elbow");
+    fails_with("4", &["--joints", "1,1"], "differ");
+    fails_with("4", &["--frame", "nose"], "nose");
 }

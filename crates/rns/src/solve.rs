@@ -214,19 +214,24 @@ impl LinearSolver {
                 y.axpy(c, &v.column(i), 1.0);
             }
         };
+        // The exact solvers need a square A (n × n, got m × n).
+        let not_square = || -> Result<(), RnsError> {
+            if square {
+                return Ok(());
+            }
+            Err(RnsError::Shape {
+                what,
+                rows: n,
+                cols: n,
+                got_rows: m,
+                got_cols: n,
+            })
+        };
         match *solver {
             Solver::Inverse {
                 min_inverse_condition,
             } => {
-                if !square {
-                    return Err(RnsError::Shape {
-                        what,
-                        rows: n,
-                        cols: n,
-                        got_rows: m,
-                        got_cols: n,
-                    });
-                }
+                not_square()?;
                 if rcond <= min_inverse_condition || s[0] == 0.0 {
                     return Err(RnsError::Singular {
                         what,
@@ -241,15 +246,7 @@ impl LinearSolver {
                 info.scale = 1.0;
             }
             Solver::Adjoint { k_max, sign } => {
-                if !square {
-                    return Err(RnsError::Shape {
-                        what,
-                        rows: n,
-                        cols: n,
-                        got_rows: m,
-                        got_cols: n,
-                    });
-                }
+                not_square()?;
                 // Eq. 18: x = k · adj(A) · y, adj(A) from the SVD.
                 let k = equations::eq18_adjoint_gain(det, k_max, sign);
                 for i in 0..kmin {
