@@ -15,6 +15,7 @@ use rand_chacha::ChaCha8Rng;
 use spacearm_dynamics::{aba, crba, momentum, nonlinear_effects, rnea, DynamicsData};
 use spacearm_kinematics::{Acceleration, State};
 use spacearm_model::Model;
+use spacearm_test_support::{flat_rate, flat_state, rk4_flat_step, state_from_flat};
 
 /// A random tree URDF, its total mass and its number of moving joints.
 /// A URDF `<origin xyz=".." rpy=".."/>` with xyz uniform in ±`reach` (m)
@@ -271,57 +272,17 @@ fn momentum_drift(model: &Model, st0: &State, duration: f64, steps: usize) -> f6
     };
     // Flat y = [r_b, quaternion, q, ν]; the quaternion's rate is
     // ½ [0; ω] ⊗ Q (ω world), renormalized after each step.
-    let pack = |s: &State| {
-        let mut y = DVector::zeros(13 + 2 * n);
-        y.fixed_rows_mut::<3>(0).copy_from(&s.base_position);
-        let q = s.base_orientation.quaternion();
-        y[3] = q.w;
-        y[4] = q.i;
-        y[5] = q.j;
-        y[6] = q.k;
-        y.rows_mut(7, n).copy_from(&s.q);
-        y.rows_mut(7 + n, 6 + n).copy_from(&s.nu());
-        y
-    };
-    let unpack = |y: &DVector<f64>| {
-        let mut s = State::zero(model);
-        s.base_position = y.fixed_rows::<3>(0).into_owned();
-        s.base_orientation =
-            UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(y[3], y[4], y[5], y[6]));
-        s.q.copy_from(&y.rows(7, n));
-        s.set_nu(&y.rows(7 + n, 6 + n).into_owned()).unwrap();
-        s
-    };
-    let f = |dd: &mut DynamicsData, y: &DVector<f64>, t: f64| {
-        let s = unpack(y);
-        let nud = deriv(dd, &s, t);
-        let mut dy = DVector::zeros(y.len());
-        dy.fixed_rows_mut::<3>(0).copy_from(&s.base_velocity);
-        let w = s.base_angular_velocity;
-        let qv = nalgebra::Quaternion::new(y[3], y[4], y[5], y[6]);
-        let qd = nalgebra::Quaternion::new(0.0, w.x, w.y, w.z) * qv * 0.5;
-        dy[3] = qd.w;
-        dy[4] = qd.i;
-        dy[5] = qd.j;
-        dy[6] = qd.k;
-        dy.rows_mut(7, n).copy_from(&s.qd);
-        dy.rows_mut(7 + n, 6 + n).copy_from(&nud);
-        dy
-    };
-    let mut y = pack(st0);
+    let mut y = flat_state(st0, 0);
     let mut t = 0.0;
     for _ in 0..steps {
-        let k1 = f(&mut dd, &y, t);
-        let k2 = f(&mut dd, &(&y + &k1 * (h / 2.0)), t + h / 2.0);
-        let k3 = f(&mut dd, &(&y + &k2 * (h / 2.0)), t + h / 2.0);
-        let k4 = f(&mut dd, &(&y + &k3 * h), t + h);
-        y += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
-        let norm = (y[3] * y[3] + y[4] * y[4] + y[5] * y[5] + y[6] * y[6]).sqrt();
-        for k in 3..7 {
-            y[k] /= norm;
-        }
+        y = rk4_flat_step(&y, t, h, |y, t| {
+            let s = state_from_flat(y, n);
+            let mut dy = DVector::zeros(y.len());
+            flat_rate(y, &s, &deriv(&mut dd, &s, t), &mut dy);
+            dy
+        });
         t += h;
     }
-    let m1 = world_momentum(&mut dd, &unpack(&y));
+    let m1 = world_momentum(&mut dd, &state_from_flat(&y, n));
     (m1 - m0).norm() / m0.norm().max(1e-3)
 }

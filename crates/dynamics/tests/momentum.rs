@@ -9,7 +9,7 @@
 
 mod support;
 
-use nalgebra::{DVector, Matrix3, Quaternion, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{DVector, Matrix3, Vector3, Vector6};
 use spacearm_dynamics::{
     aba, crba, generalized_jacobian, momentum, momentum_about_com, DynamicsData, ExternalWrench,
 };
@@ -53,39 +53,14 @@ struct Flat {
 }
 
 impl Flat {
-    fn len(&self) -> usize {
-        16 + 2 * self.n
-    }
     fn pack(&self, s: &State, z: &Vector3<f64>) -> DVector<f64> {
-        let n = self.n;
-        let mut y = DVector::zeros(self.len());
-        y.fixed_rows_mut::<3>(0).copy_from(&s.base_position);
-        let q = s.base_orientation.quaternion();
-        y[3] = q.w;
-        y[4] = q.i;
-        y[5] = q.j;
-        y[6] = q.k;
-        y.rows_mut(7, n).copy_from(&s.q);
-        y.fixed_rows_mut::<3>(7 + n).copy_from(&s.base_velocity);
-        y.fixed_rows_mut::<3>(10 + n)
-            .copy_from(&s.base_angular_velocity);
-        y.rows_mut(13 + n, n).copy_from(&s.qd);
-        y.fixed_rows_mut::<3>(13 + 2 * n).copy_from(z);
+        let mut y = flat_state(s, 3);
+        y.fixed_rows_mut::<3>(13 + 2 * self.n).copy_from(z);
         y
     }
     fn unpack(&self, y: &DVector<f64>) -> (State, Vector3<f64>) {
-        let n = self.n;
-        let s = State {
-            base_position: y.fixed_rows::<3>(0).into_owned(),
-            base_orientation: UnitQuaternion::from_quaternion(Quaternion::new(
-                y[3], y[4], y[5], y[6],
-            )),
-            q: y.rows(7, n).into_owned(),
-            base_velocity: y.fixed_rows::<3>(7 + n).into_owned(),
-            base_angular_velocity: y.fixed_rows::<3>(10 + n).into_owned(),
-            qd: y.rows(13 + n, n).into_owned(),
-        };
-        (s, y.fixed_rows::<3>(13 + 2 * n).into_owned())
+        let z = y.fixed_rows::<3>(13 + 2 * self.n).into_owned();
+        (state_from_flat(y, self.n), z)
     }
 }
 
@@ -105,34 +80,16 @@ fn rk4_step(
     aux: &mut dyn FnMut(&State) -> Vector3<f64>,
 ) -> DVector<f64> {
     let n = flat.n;
-    let mut f = |y: &DVector<f64>| -> DVector<f64> {
+    let f = |y: &DVector<f64>, _t: f64| -> DVector<f64> {
         // Stages are evaluated on the raw (not renormalized) quaternion.
         let (s, _) = flat.unpack(y);
-        let mut dy = DVector::zeros(flat.len());
-        dy.fixed_rows_mut::<3>(0).copy_from(&s.base_velocity);
-        let q = Quaternion::new(y[3], y[4], y[5], y[6]);
-        let w = s.base_angular_velocity;
-        let qd = Quaternion::new(0.0, w.x, w.y, w.z) * q * 0.5;
-        dy[3] = qd.w;
-        dy[4] = qd.i;
-        dy[5] = qd.j;
-        dy[6] = qd.k;
-        dy.rows_mut(7, n).copy_from(&s.qd);
+        let mut dy = DVector::zeros(y.len());
         let nu_dot = aba(model, data, &s, tau, g, ext).unwrap();
-        dy.rows_mut(7 + n, 6 + n).copy_from(nu_dot);
+        flat_rate(y, &s, nu_dot, &mut dy);
         dy.fixed_rows_mut::<3>(13 + 2 * n).copy_from(&aux(&s));
         dy
     };
-    let k1 = f(y);
-    let k2 = f(&(y + &k1 * (dt / 2.0)));
-    let k3 = f(&(y + &k2 * (dt / 2.0)));
-    let k4 = f(&(y + &k3 * dt));
-    let mut out = y + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
-    let qn = (out[3] * out[3] + out[4] * out[4] + out[5] * out[5] + out[6] * out[6]).sqrt();
-    for k in 3..7 {
-        out[k] /= qn;
-    }
-    out
+    rk4_flat_step(y, 0.0, dt, f)
 }
 
 #[test]

@@ -6,6 +6,7 @@
 //! - [`robots`]: the robots of `robots/` and the random-tree URDFs of
 //!   `tests/oracle/random_trees/`, by name;
 //! - [`compare`]: error measures of comparisons;
+//! - [`flat`]: a state as one flat vector and the tests' own RK4 step;
 //! - [`random`]: seeded generators, random vectors, rotations, inertias,
 //!   states ([`random::StateSpread`]) and random kinematic trees built in code.
 //!
@@ -15,10 +16,12 @@
 #![warn(missing_docs)]
 
 pub mod compare;
+pub mod flat;
 pub mod random;
 pub mod robots;
 
 pub use compare::rel_max_err;
+pub use flat::{flat_rate, flat_state, rk4_flat_step, state_from_flat};
 pub use random::{
     random_dvec, random_inertia, random_q, random_quaternion, random_rotation, random_state,
     random_tree, random_v3, rng, AttitudeSpread, JointSpread, StateSpread, TestRng,

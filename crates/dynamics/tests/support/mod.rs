@@ -8,8 +8,9 @@ use spacearm_kinematics::{forward_velocity, Acceleration, KinematicsData, State}
 use spacearm_model::Model;
 
 pub use spacearm_test_support::{
-    random_dvec, random_inertia, random_quaternion, random_rotation, random_tree, random_v3, rng,
-    urdf_models, workspace_root, TestRng,
+    flat_rate, flat_state, random_dvec, random_inertia, random_quaternion, random_rotation,
+    random_tree, random_v3, rk4_flat_step, rng, state_from_flat, urdf_models, workspace_root,
+    TestRng,
 };
 
 /// Every robot, every random-tree URDF and `extra` random trees built in code.
