@@ -5,7 +5,8 @@
 //!
 //! States are world-frame (docs/CONVENTIONS.md); the base is free-floating,
 //! gravity is zero and there are no external wrenches unless a kernel is
-//! given a system that has them ([`Rk4Kernel::with_system`]).
+//! given a system that has them
+//! ([`Rk4Kernel::with_system`](crate::kernels::Rk4Kernel::with_system)).
 
 use std::hint::black_box;
 
