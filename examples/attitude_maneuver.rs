@@ -6,18 +6,20 @@
 //! below 1e-7 rad.
 //!
 //! ```text
-//! cargo run --release --example attitude_maneuver [-- --out DIR]
+//! cargo run --release --example attitude_maneuver [-- --out DIR] [--no-animation]
 //! ```
 //!
 //! Writes to DIR (default `target/attitude_maneuver/`): `summary.json`
 //! (`target_deg`, `achieved_deg`, `max_off_axis_deg`, `duration_s`,
 //! `final_q_deg`), `maneuver.csv` (`t,q1..q6,roll,pitch,yaw`, seconds and
-//! degrees) and `maneuver_attitude.svg`, `maneuver_joints.svg`. Bad options
+//! degrees), `maneuver_attitude.svg`, `maneuver_joints.svg` and
+//! `animation.html` (3D, base rotation ×10; not with `--no-animation`). Bad options
 //! or an unwritable DIR: `error: ...` on stderr, exit status 2.
 
 use std::process::ExitCode;
 
 use plotters::prelude::SeriesLabelPosition;
+use spacearm::animation;
 use spacearm::report::{self, line_chart, padded_range, Panel, Stop};
 use spacearm_experiments::ets7::{attitude_maneuver, write_path_csv, ManeuverConfig};
 
@@ -88,6 +90,9 @@ fn real_main() -> Result<(), Stop> {
             .legend(SeriesLabelPosition::LowerRight),
     )
     .map_err(|e| io("maneuver_joints.svg", &e))?;
+    report::write_animation(&out, || {
+        animation::maneuver(&report::robot_file("ets7.urdf"), &model, &res)
+    })?;
     println!("wrote {}", out.display());
     Ok(())
 }

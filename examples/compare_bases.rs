@@ -15,14 +15,16 @@
 //! flexible base oscillates and returns to its rest attitude.
 //!
 //! ```text
-//! cargo run --release --example compare_bases [-- --out DIR]
+//! cargo run --release --example compare_bases [-- --out DIR] [--no-animation]
 //! ```
 //!
 //! Prints a table and writes to DIR (default `target/compare_bases/`):
 //! `summary.json`, `<trajectory>_<base>.csv`
 //! (`t,q1,q2,q3,q4,q5,q6,roll,pitch,yaw`, seconds and degrees, every 10 ms),
 //! and the plots `attitude_naive.svg`, `attitude_reactionless.svg` (the base
-//! attitude on both bases side by side) and `joints.svg`. The definitions are
+//! attitude on both bases side by side), `joints.svg` and `animation.html`
+//! (the four runs side by side in 3D, base rotation ×20; not with
+//! `--no-animation`). The definitions are
 //! in `spacearm_flexible_base::experiments`. Bad options or an unwritable
 //! DIR: `error: ...` on stderr, exit status 2.
 
@@ -31,6 +33,7 @@ use std::process::ExitCode;
 
 use plotters::prelude::SeriesLabelPosition;
 use serde_json::json;
+use spacearm::animation;
 use spacearm::report::{self, padded_range, panels, Layout, Panel, Stop};
 use spacearm_experiments::compare::{compare_bases, BaseRun, CompareConfig, CompareResult};
 use spacearm_flexible_base::BaseParameters;
@@ -212,6 +215,9 @@ fn real_main() -> Result<(), Stop> {
     }
     print_table(&result);
     write_outputs(&out, &result, &flex)?;
+    report::write_animation(&out, || {
+        animation::compare(&report::robot_file("ets7.urdf"), &model, &result, &params)
+    })?;
     println!("wrote {}", out.display());
     Ok(())
 }

@@ -5,20 +5,23 @@
 //! line), both on the free-floating base without attitude control.
 //!
 //! ```text
-//! cargo run --release --example ets7_reactionless [-- --out DIR]
+//! cargo run --release --example ets7_reactionless [-- --out DIR] [--no-animation]
 //! ```
 //!
 //! Prints a table and writes to DIR (default `target/ets7_reactionless/`):
 //! `summary.json`, `path_a.csv`, `path_b.csv` (`t,q1..q6,roll,pitch,yaw`,
 //! seconds and degrees, a row every 10 ms) and the SVG plots
 //! `path_a_joints.svg`, `path_a_attitude.svg`, `path_b_joints.svg`,
-//! `path_b_attitude.svg` (the seed's figures 4–7). The definitions (stand-by
+//! `path_b_attitude.svg` (the seed's figures 4–7), and `animation.html`
+//! (Path A and Path B side by side in 3D, base rotation ×20; not with
+//! `--no-animation`). The definitions (stand-by
 //! posture, hand pitch axis, profiles) are documented in
 //! `spacearm_experiments::ets7`. Bad options or an unwritable DIR:
 //! `error: ...` on stderr, exit status 2.
 
 use std::process::ExitCode;
 
+use spacearm::animation;
 use spacearm::report::{self, line_chart, padded_range, Panel, Stop};
 use spacearm_experiments::ets7::{run, write_path_csv, Ets7Config, PathSummary};
 use spacearm_rns::path::PathRecord;
@@ -149,6 +152,9 @@ fn real_main() -> Result<(), Stop> {
         )
         .map_err(|e| io(&format!("{name}_attitude.svg"), &e))?;
     }
+    report::write_animation(&out, || {
+        animation::ets7_paths(&report::robot_file("ets7.urdf"), &model, &res)
+    })?;
     println!("wrote {}", out.display());
     Ok(())
 }

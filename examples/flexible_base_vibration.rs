@@ -12,7 +12,7 @@
 //! - `reactionless_suppression`: both superposed, during and after the move.
 //!
 //! ```text
-//! cargo run --release --example flexible_base_vibration [-- --out DIR]
+//! cargo run --release --example flexible_base_vibration [-- --out DIR] [--no-animation]
 //! ```
 //!
 //! Prints a table and writes to DIR (default
@@ -23,7 +23,9 @@
 //! (`t,passive,suppression,reactionless,reactionless_suppression`, the base
 //! deflection Δy in m), `<case>_trajectory.csv` (the recorded states and
 //! torques, every 5 ms), and the plots `deflection.svg`, `deflection_reactionless.svg`,
-//! `hand_paths.svg`, `joints.svg`. The definitions are in
+//! `hand_paths.svg`, `joints.svg`, and `animation.html` (the four cases
+//! side by side in 3D, base translation ×10; not with `--no-animation`).
+//! The definitions are in
 //! `spacearm_flexible_base::experiments`. Bad options or an unwritable DIR:
 //! `error: ...` on stderr, exit status 2.
 
@@ -32,6 +34,7 @@ use std::process::ExitCode;
 
 use plotters::prelude::SeriesLabelPosition;
 use serde_json::json;
+use spacearm::animation;
 use spacearm::report::{self, line_chart, padded_range, Panel, Stop};
 use spacearm_experiments::vibration::{
     flexible_base_vibration, VibrationCase, VibrationConfig, VibrationResult, VibrationRun,
@@ -309,6 +312,9 @@ fn real_main() -> Result<(), Stop> {
         flexible_base_vibration(&model, &params, &VibrationConfig::trep()).map_err(Stop::failed)?;
     print_table(&result);
     write_outputs(&out, &result, &flex)?;
+    report::write_animation(&out, || {
+        animation::vibration(&report::robot_file("trep.urdf"), &model, &result, &params)
+    })?;
     println!("wrote {}", out.display());
     Ok(())
 }

@@ -15,6 +15,8 @@
 //!   pitch maneuver, the trep vibration experiment, the base comparison).
 //! - [`report`]: the examples' `--out DIR` arguments, output directory and
 //!   exit status, and SVG time-series charts.
+//! - [`viewer`]: self-contained 3D animation pages; [`animation`]: the
+//!   examples' pages.
 //!
 //! Conventions (frames, state ordering, units) are in `docs/CONVENTIONS.md`.
 
@@ -41,6 +43,12 @@ pub use spacearm_experiments as experiments;
 // Shared plumbing of the examples and of the tool's figures (documented in
 // src/report.rs).
 pub mod report;
+
+/// Self-contained 3D animation pages (one HTML file, three.js inlined).
+pub use spacearm_viewer as viewer;
+
+// The examples' animation pages (documented in src/animation.rs).
+pub mod animation;
 
 /// The user guide (docs/GUIDE.md): from loading a URDF to a reactionless
 /// path on a flexible base. Its code blocks run as doctests.

@@ -78,7 +78,7 @@ pub fn finish(result: Result<(), Stop>) -> ExitCode {
 /// `target/<name>/`) and `-h/--help`.
 pub fn usage(name: &str) -> String {
     format!(
-        "usage: {name} [--out DIR]\n  --out DIR   output directory (default target/{name}/)\n  -h, --help  this help"
+        "usage: {name} [--out DIR] [--no-animation]\n  --out DIR   output directory (default target/{name}/)\n  --no-animation  do not write animation.html (also: SPACEARM_NO_ANIMATION=1)\n  -h, --help  this help"
     )
 }
 
@@ -104,6 +104,9 @@ pub fn parse_out_args(
     while let Some(a) = args.next() {
         if a == "-h" || a == "--help" {
             return Ok(None);
+        }
+        if a == "--no-animation" {
+            continue;
         }
         let dir = if a == "--out" {
             args.next()
@@ -158,6 +161,35 @@ pub fn output_dir(name: &str) -> Result<Option<PathBuf>, Stop> {
         prepare_out_dir(dir)?;
     }
     Ok(out)
+}
+
+/// Whether an example writes its `animation.html`: not when its command
+/// line has `--no-animation`, nor when `SPACEARM_NO_ANIMATION` is set to
+/// anything but `0` or nothing.
+pub fn animation_wanted() -> bool {
+    let env_off = std::env::var("SPACEARM_NO_ANIMATION").is_ok_and(|v| !v.is_empty() && v != "0");
+    !env_off && !std::env::args().skip(1).any(|a| a == "--no-animation")
+}
+
+/// Writes `out/animation.html` from the page `build` makes (see
+/// [`crate::animation`]) unless [`animation_wanted`] says not; prints the
+/// page's warnings on stderr. A failure is a [`Stop::Usage`] naming the
+/// page.
+pub fn write_animation(
+    out: &Path,
+    build: impl FnOnce() -> Result<spacearm_viewer::Animation, spacearm_viewer::ViewerError>,
+) -> Result<(), Stop> {
+    if !animation_wanted() {
+        return Ok(());
+    }
+    let page = out.join("animation.html");
+    let warnings = build()
+        .and_then(|a| a.write_html(&page))
+        .map_err(|e| Stop::write("animation.html", &e))?;
+    for w in warnings {
+        eprintln!("warning: {w}");
+    }
+    Ok(())
 }
 
 /// The path of the file `file` of the workspace's `robots/` folder.

@@ -1,7 +1,10 @@
 // spacearm's animation page: reads the scene JSON inlined by the Rust crate
 // spacearm-viewer (element #spacearm-scene) and animates it with three.js.
-// World frame z up; poses per sample are [x, y, z, qx, qy, qz, qw] per URDF
-// link frame, already computed (forward kinematics) on the Rust side.
+// World frame z up. The scene has figures (robots and rigid bodies: their
+// frames, visuals, boxes, stick figure) and panels (one per trajectory,
+// side by side or overlaid), each with actors: a figure and, per sample,
+// the world pose [x, y, z, qx, qy, qz, qw] of each of its frames, already
+// computed (forward kinematics) on the Rust side.
 
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
@@ -35,9 +38,128 @@ function placed(obj, p) {
   return obj;
 }
 
+// The drawn objects of one actor (a figure moving along its samples) in
+// its panel's group.
+function buildActor(scene, meshes, panel, a, ri) {
+  const fig = scene.figures[a.figure];
+  const nframes = fig.frames.length;
+  const actor = {
+    label: a.label,
+    fig,
+    nframes,
+    n: a.samples,
+    time: decodeF32(a.time),
+    poses: decodeF32(a.poses),
+    rpy: a.rpy ? decodeF32(a.rpy) : null,
+    deflection: a.deflection ? decodeF32(a.deflection) : null,
+    index: 0,
+  };
+  const group = panel.group;
+  const tint = new THREE.Color(panel.color);
+  const overlayGhost = scene.layout === 'overlay' && ri > 0;
+  const material = (rgba) => {
+    const c = rgba ? new THREE.Color(rgba[0], rgba[1], rgba[2]) : new THREE.Color(0xb8c0cc);
+    if (scene.layout === 'overlay') c.lerp(tint, 0.45);
+    return new THREE.MeshStandardMaterial({
+      color: c, metalness: 0.15, roughness: 0.6, flatShading: true,
+      transparent: overlayGhost, opacity: overlayGhost ? 0.55 : 1,
+      side: THREE.DoubleSide,
+    });
+  };
+  actor.frameObjs = [];
+  for (let f = 0; f < nframes; f++) {
+    const o = new THREE.Object3D();
+    o.name = fig.frames[f];
+    group.add(o);
+    actor.frameObjs.push(o);
+  }
+  actor.meshCount = 0;
+  for (const v of fig.visuals) {
+    const g = shapeGeometry(v.shape, meshes);
+    if (!g) continue;
+    const m = placed(new THREE.Mesh(g, material(v.color)), v);
+    m.scale.set(v.scale[0], v.scale[1], v.scale[2]);
+    if (v.shape.kind === 'mesh') actor.meshCount++;
+    actor.frameObjs[v.frame].add(m);
+  }
+  const boxMat = new THREE.MeshStandardMaterial({ color: tint, transparent: true, opacity: 0.45, roughness: 0.8 });
+  for (const b of fig.boxes) {
+    const m = placed(new THREE.Mesh(new THREE.BoxGeometry(b.size[0], b.size[1], b.size[2]), boxMat), b);
+    actor.frameObjs[b.frame].add(m);
+  }
+  // Base frame axes (a body's own frame).
+  actor.baseAxes = new THREE.AxesHelper(1);
+  actor.frameObjs[fig.baseFrame].add(actor.baseAxes);
+  // End-effector trail.
+  if (fig.eeFrame !== null && fig.eeFrame !== undefined) {
+    const trail = new Float32Array(actor.n * 3);
+    for (let k = 0; k < actor.n; k++) {
+      const o = (k * nframes + fig.eeFrame) * 7;
+      trail.set(actor.poses.subarray(o, o + 3), k * 3);
+    }
+    const tg = new THREE.BufferGeometry();
+    tg.setAttribute('position', new THREE.BufferAttribute(trail, 3));
+    actor.trail = new THREE.Line(tg, new THREE.LineBasicMaterial({ color: panel.color }));
+    actor.trail.frustumCulled = false;
+    group.add(actor.trail);
+  }
+  // Stick-and-joint figure.
+  const sg = new THREE.BufferGeometry();
+  sg.setAttribute('position', new THREE.BufferAttribute(new Float32Array(fig.sticks.length * 6), 3));
+  actor.sticks = new THREE.LineSegments(sg, new THREE.LineBasicMaterial({ color: 0xffe066 }));
+  actor.sticks.frustumCulled = false;
+  actor.joints = fig.sticks.map(() => {
+    const s = new THREE.Mesh(new THREE.SphereGeometry(1, 12, 8), new THREE.MeshStandardMaterial({ color: 0xffe066 }));
+    group.add(s);
+    return s;
+  });
+  group.add(actor.sticks);
+  // A flexible base: the spring's rest frame (ghost axes) and a line from
+  // its origin to the base origin.
+  if (a.rest) {
+    actor.rest = placed(new THREE.AxesHelper(1), a.rest);
+    actor.rest.material.transparent = true;
+    actor.rest.material.opacity = 0.4;
+    group.add(actor.rest);
+    const lg = new THREE.BufferGeometry();
+    lg.setAttribute('position', new THREE.BufferAttribute(new Float32Array(6), 3));
+    actor.spring = new THREE.Line(lg, new THREE.LineBasicMaterial({ color: 0xff6b6b }));
+    actor.spring.frustumCulled = false;
+    group.add(actor.spring);
+  }
+  return actor;
+}
+
+function applyActor(actor, t) {
+  const width = actor.nframes * 7;
+  const { values, index } = sampleAt(actor.time, actor.poses, width, t);
+  for (let f = 0; f < actor.nframes; f++) {
+    const o = f * 7;
+    const obj = actor.frameObjs[f];
+    obj.position.set(values[o], values[o + 1], values[o + 2]);
+    obj.quaternion.set(values[o + 3], values[o + 4], values[o + 5], values[o + 6]).normalize();
+  }
+  if (actor.trail) actor.trail.geometry.setDrawRange(0, index + 1);
+  const sp = actor.sticks.geometry.attributes.position;
+  actor.fig.sticks.forEach(([a, b], k) => {
+    sp.setXYZ(2 * k, values[a * 7], values[a * 7 + 1], values[a * 7 + 2]);
+    sp.setXYZ(2 * k + 1, values[b * 7], values[b * 7 + 1], values[b * 7 + 2]);
+    actor.joints[k].position.set(values[b * 7], values[b * 7 + 1], values[b * 7 + 2]);
+  });
+  sp.needsUpdate = true;
+  if (actor.spring) {
+    const p = actor.spring.geometry.attributes.position;
+    const r = actor.rest.position;
+    const b = actor.fig.baseFrame * 7;
+    p.setXYZ(0, r.x, r.y, r.z);
+    p.setXYZ(1, values[b], values[b + 1], values[b + 2]);
+    p.needsUpdate = true;
+  }
+  actor.index = index;
+}
+
 function main() {
   const scene = JSON.parse(document.getElementById('spacearm-scene').textContent);
-  const nframes = scene.frames.length;
 
   const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
@@ -57,155 +179,65 @@ function main() {
   controls.enableDamping = false;
 
   // Shared mesh geometries, de-duplicated on the Rust side.
+  let meshVertexCount = 0;
   const meshes = scene.meshes.map((m) => {
     const g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.BufferAttribute(decodeF32(m.positions), 3));
+    const pos = decodeF32(m.positions);
+    meshVertexCount += pos.length / 3;
+    g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
     g.setIndex(new THREE.BufferAttribute(decodeU32(m.indices), 1));
     g.computeVertexNormals();
     g.computeBoundingSphere();
     return g;
   });
 
-  const runs = scene.runs.map((r, ri) => ({
-    label: r.label,
-    n: r.samples,
-    time: decodeF32(r.time),
-    poses: decodeF32(r.poses),
-    rpy: decodeF32(r.rpy),
-    color: PALETTE[ri % PALETTE.length],
-  }));
-  if (runs.length === 0) {
-    // A robot with no trajectory: one static sample at the origin.
-    const poses = new Float32Array(nframes * 7);
-    for (let f = 0; f < nframes; f++) poses[f * 7 + 6] = 1;
-    runs.push({ label: scene.robot, n: 1, time: new Float32Array([0]), poses, rpy: new Float32Array(3), color: PALETTE[0], static: true });
-  }
+  const panels = scene.panels.map((p, ri) => {
+    const panel = { label: p.label, color: PALETTE[ri % PALETTE.length], group: new THREE.Group() };
+    world.add(panel.group);
+    panel.actors = p.actors.map((a) => buildActor(scene, meshes, panel, a, ri));
+    // The readout follows the panel's first robot.
+    panel.main = panel.actors.find((a) => a.rpy) || panel.actors[0];
+    return panel;
+  });
+  const actors = panels.flatMap((p) => p.actors);
 
-  let sticksVisible = !!scene.showSticks;
-  const robotScale = { value: 1 };
+  let sticksVisible = scene.figures.some((f) => f.showSticks);
 
-  for (const [ri, run] of runs.entries()) {
-    const group = new THREE.Group();
-    world.add(group);
-    run.group = group;
-    const tint = new THREE.Color(run.color);
-    const overlayGhost = scene.layout === 'overlay' && ri > 0;
-    const material = (rgba) => {
-      const c = rgba ? new THREE.Color(rgba[0], rgba[1], rgba[2]) : new THREE.Color(0xb8c0cc);
-      if (scene.layout === 'overlay') c.lerp(tint, 0.45);
-      return new THREE.MeshStandardMaterial({
-        color: c, metalness: 0.15, roughness: 0.6, flatShading: true,
-        transparent: overlayGhost, opacity: overlayGhost ? 0.55 : 1,
-        side: THREE.DoubleSide,
-      });
-    };
-    run.frameObjs = [];
-    for (let f = 0; f < nframes; f++) {
-      const o = new THREE.Object3D();
-      group.add(o);
-      run.frameObjs.push(o);
-    }
-    for (const v of scene.visuals) {
-      const g = shapeGeometry(v.shape, meshes);
-      if (!g) continue;
-      const m = placed(new THREE.Mesh(g, material(v.color)), v);
-      m.scale.set(v.scale[0], v.scale[1], v.scale[2]);
-      run.frameObjs[v.frame].add(m);
-    }
-    const boxMat = new THREE.MeshStandardMaterial({ color: tint, transparent: true, opacity: 0.45, roughness: 0.8 });
-    for (const b of scene.boxes) {
-      const m = placed(new THREE.Mesh(new THREE.BoxGeometry(b.size[0], b.size[1], b.size[2]), boxMat), b);
-      run.frameObjs[b.frame].add(m);
-    }
-    // Base frame axes and end-effector trail.
-    run.baseAxes = new THREE.AxesHelper(1);
-    run.frameObjs[scene.baseFrame].add(run.baseAxes);
-    const trail = new Float32Array(run.n * 3);
-    for (let k = 0; k < run.n; k++) {
-      const o = (k * nframes + scene.eeFrame) * 7;
-      trail.set(run.poses.subarray(o, o + 3), k * 3);
-    }
-    const tg = new THREE.BufferGeometry();
-    tg.setAttribute('position', new THREE.BufferAttribute(trail, 3));
-    run.trail = new THREE.Line(tg, new THREE.LineBasicMaterial({ color: run.color }));
-    run.trail.frustumCulled = false;
-    group.add(run.trail);
-    // Stick-and-joint figure.
-    const sg = new THREE.BufferGeometry();
-    sg.setAttribute('position', new THREE.BufferAttribute(new Float32Array(scene.sticks.length * 6), 3));
-    run.sticks = new THREE.LineSegments(sg, new THREE.LineBasicMaterial({ color: 0xffe066 }));
-    run.sticks.frustumCulled = false;
-    run.joints = scene.sticks.map(() => {
-      const s = new THREE.Mesh(new THREE.SphereGeometry(1, 12, 8), new THREE.MeshStandardMaterial({ color: 0xffe066 }));
-      group.add(s);
-      return s;
-    });
-    group.add(run.sticks);
-    if (scene.restPose) {
-      run.rest = placed(new THREE.AxesHelper(1), scene.restPose);
-      run.rest.material.transparent = true;
-      run.rest.material.opacity = 0.35;
-      group.add(run.rest);
-    }
-  }
-
-  const t0 = Math.min(...runs.map((r) => r.time[0]));
-  const t1 = Math.max(...runs.map((r) => r.time[r.n - 1]));
+  const t0 = Math.min(...actors.map((a) => a.time[0]));
+  const t1 = Math.max(...actors.map((a) => a.time[a.n - 1]));
   const state = { t: t0, playing: true, speed: 1 };
-
-  function pose(run, t) {
-    return sampleAt(run.time, run.poses, nframes * 7, t);
-  }
 
   function applyTime(t) {
     state.t = Math.min(Math.max(t, t0), t1);
-    for (const run of runs) {
-      const { values, index } = pose(run, state.t);
-      for (let f = 0; f < nframes; f++) {
-        const o = f * 7;
-        const obj = run.frameObjs[f];
-        obj.position.set(values[o], values[o + 1], values[o + 2]);
-        obj.quaternion.set(values[o + 3], values[o + 4], values[o + 5], values[o + 6]).normalize();
-      }
-      run.trail.geometry.setDrawRange(0, index + 1);
-      const sp = run.sticks.geometry.attributes.position;
-      scene.sticks.forEach(([a, b], k) => {
-        sp.setXYZ(2 * k, values[a * 7], values[a * 7 + 1], values[a * 7 + 2]);
-        sp.setXYZ(2 * k + 1, values[b * 7], values[b * 7 + 1], values[b * 7 + 2]);
-        run.joints[k].position.set(values[b * 7], values[b * 7 + 1], values[b * 7 + 2]);
-      });
-      sp.needsUpdate = true;
-      run.index = index;
-    }
+    for (const a of actors) applyActor(a, state.t);
   }
 
   function setSticks(on) {
     sticksVisible = on;
-    for (const run of runs) {
-      run.sticks.visible = on;
-      run.joints.forEach((j) => { j.visible = on; });
+    for (const a of actors) {
+      a.sticks.visible = on;
+      a.joints.forEach((j) => { j.visible = on; });
     }
   }
 
   // Layout: size from the first sample, then side by side along world y.
   applyTime(t0);
   const box0 = new THREE.Box3();
-  for (const run of runs) box0.expandByObject(run.group);
+  for (const p of panels) box0.expandByObject(p.group);
   const size = box0.getSize(new THREE.Vector3());
   const extent = Math.max(size.x, size.y, size.z, 0.2);
-  robotScale.value = extent;
-  for (const run of runs) {
-    run.baseAxes.scale.setScalar(0.35 * extent);
-    if (run.rest) run.rest.scale.setScalar(0.35 * extent);
-    run.joints.forEach((j) => j.scale.setScalar(0.02 * extent));
+  for (const a of actors) {
+    a.baseAxes.scale.setScalar((a.fig.robot ? 0.35 : 0.15) * extent);
+    if (a.rest) a.rest.scale.setScalar(0.45 * extent);
+    a.joints.forEach((j) => j.scale.setScalar(0.02 * extent));
   }
   if (scene.layout !== 'overlay') {
     const spacing = Math.max(size.y, 0.5 * extent) * 1.35;
-    runs.forEach((run, ri) => { run.group.position.y = (ri - (runs.length - 1) / 2) * spacing; });
+    panels.forEach((p, ri) => { p.group.position.y = (ri - (panels.length - 1) / 2) * spacing; });
   }
   const worldAxes = new THREE.AxesHelper(0.5 * extent);
   world.add(worldAxes);
-  const grid = new THREE.GridHelper(4 * extent * Math.max(1, runs.length), 20, 0x3a4658, 0x232b38);
+  const grid = new THREE.GridHelper(4 * extent * Math.max(1, panels.length), 20, 0x3a4658, 0x232b38);
   grid.rotateX(Math.PI / 2);
   grid.position.z = box0.min.z - 0.05 * extent;
   world.add(grid);
@@ -213,7 +245,7 @@ function main() {
 
   function resetView() {
     const all = new THREE.Box3();
-    for (const run of runs) all.expandByObject(run.group);
+    for (const p of panels) all.expandByObject(p.group);
     const c = all.getCenter(new THREE.Vector3());
     const r = Math.max(all.getSize(new THREE.Vector3()).length() / 2, 0.1);
     const dist = r / Math.sin((camera.fov * Math.PI) / 360) * 0.8;
@@ -228,7 +260,7 @@ function main() {
   resetView();
 
   const ui = buildUi({
-    scene, runs, t0, t1, state,
+    scene, panels, t0, t1, state,
     onSeek: (t) => { applyTime(t); },
     onReset: resetView,
     onSticks: setSticks,
@@ -238,10 +270,10 @@ function main() {
   const labelPos = new THREE.Vector3();
   function render() {
     renderer.render(world, camera);
-    for (const run of runs) {
-      const b = new THREE.Box3().setFromObject(run.group);
+    for (const p of panels) {
+      const b = new THREE.Box3().setFromObject(p.group);
       labelPos.set((b.min.x + b.max.x) / 2, (b.min.y + b.max.y) / 2, b.max.z).project(camera);
-      ui.placeLabel(run, (labelPos.x * 0.5 + 0.5) * window.innerWidth, (-labelPos.y * 0.5 + 0.5) * window.innerHeight);
+      ui.placeLabel(p, (labelPos.x * 0.5 + 0.5) * window.innerWidth, (-labelPos.y * 0.5 + 0.5) * window.innerHeight);
     }
     ui.update();
   }
@@ -267,12 +299,48 @@ function main() {
   requestAnimationFrame(tick);
 
   // Handle for tests and for the console.
+  const pos = new THREE.Vector3();
+  const quat = new THREE.Quaternion();
+  let hidden = null;
   window.spacearm = {
     get time() { return state.t; },
     duration: [t0, t1],
     warnings: scene.warnings,
     get sticksVisible() { return sticksVisible; },
-    runs: runs.map((r) => r.label),
+    runs: panels.map((p) => p.label),
+    actors: panels.map((p) => p.actors.map((a) => a.label)),
+    // Vertices of the decoded meshes, and mesh objects drawn.
+    meshVertexCount,
+    meshObjects: actors.reduce((n, a) => n + a.meshCount, 0),
+    // The drawn world pose of frame `frame` (name) of actor `actor` of
+    // panel `panel` (indices), at the current time.
+    framePose(panel, actor, frame) {
+      const a = panels[panel].actors[actor];
+      const o = a.frameObjs[a.fig.frames.indexOf(frame)];
+      o.updateWorldMatrix(true, false);
+      o.getWorldPosition(pos);
+      o.getWorldQuaternion(quat);
+      return { position: pos.toArray(), quaternion: quat.toArray() };
+    },
+    // Draws only the base body's shapes of panel `panel` at time t (null:
+    // everything again), for pixel checks of the base alone.
+    isolateBase(panel, t) {
+      if (hidden) {
+        for (const [o, v] of hidden) o.visible = v;
+        hidden = null;
+      }
+      if (panel === null || panel === undefined) { render(); return; }
+      hidden = [];
+      const a = panels[panel].main;
+      const keep = new Set(a.frameObjs[a.fig.baseFrame].children.filter((c) => c.isMesh));
+      world.traverse((o) => {
+        if ((o.isMesh || o.isLine || o.isPoints) && !keep.has(o)) {
+          hidden.push([o, o.visible]);
+          o.visible = false;
+        }
+      });
+      this.seek(t);
+    },
     pause() { state.playing = false; ui.update(); },
     play() { state.playing = true; ui.update(); },
     seek(t) { state.playing = false; applyTime(t); render(); },

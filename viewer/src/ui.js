@@ -23,7 +23,7 @@ function el(tag, attrs, parent) {
   return e;
 }
 
-export function buildUi({ scene, runs, t0, t1, state, onSeek, onReset, onSticks, sticksVisible }) {
+export function buildUi({ scene, panels, t0, t1, state, onSeek, onReset, onSticks, sticksVisible }) {
   el('style', { textContent: CSS }, document.head);
   const info = el('div', { id: 'sa-info' }, document.body);
   if (scene.warnings.length) {
@@ -55,7 +55,7 @@ export function buildUi({ scene, runs, t0, t1, state, onSeek, onReset, onSticks,
   reset.onclick = onReset;
   sticks.onchange = () => onSticks(sticks.checked);
 
-  const labels = runs.map((r) => el('div', {
+  const labels = panels.map((r) => el('div', {
     className: 'sa-label', textContent: r.label,
     style: `background:#${r.color.toString(16).padStart(6, '0')};color:#10141c`,
   }, document.body));
@@ -63,19 +63,33 @@ export function buildUi({ scene, runs, t0, t1, state, onSeek, onReset, onSticks,
   function update() {
     play.textContent = state.playing ? 'Pause' : 'Play';
     if (duration > 0 && document.activeElement !== slider) slider.value = Math.round(((state.t - t0) / duration) * 1000);
-    const lines = [`${scene.robot}   t = ${state.t.toFixed(3)} s / ${t1.toFixed(3)} s`];
+    const lines = [`${scene.title}   t = ${state.t.toFixed(3)} s / ${t1.toFixed(3)} s`];
     if (scene.exaggeration !== 1) lines.push(`base rotation shown ×${scene.exaggeration} (readout true)`);
+    if (scene.translationExaggeration !== 1) lines.push(`base translation shown ×${scene.translationExaggeration} (readout true)`);
     lines.push('base attitude (deg)              roll     pitch       yaw');
-    for (const r of runs) {
-      const k = (r.index || 0) * 3;
-      const f = (x) => (x * DEG).toFixed(3).padStart(9);
-      lines.push(`${r.label.padEnd(28).slice(0, 28)} ${f(r.rpy[k])} ${f(r.rpy[k + 1])} ${f(r.rpy[k + 2])}`);
+    const f = (x) => (x * DEG).toFixed(3).padStart(9);
+    const mm = (x) => (x * 1000).toFixed(3).padStart(9);
+    const defl = [];
+    for (const p of panels) {
+      const a = p.main;
+      if (!a.rpy) continue;
+      const k = (a.index || 0) * 3;
+      lines.push(`${p.label.padEnd(28).slice(0, 28)} ${f(a.rpy[k])} ${f(a.rpy[k + 1])} ${f(a.rpy[k + 2])}`);
+      if (a.deflection) {
+        const d = a.deflection.subarray((a.index || 0) * 6, (a.index || 0) * 6 + 6);
+        defl.push(`${p.label.padEnd(18).slice(0, 18)} ${mm(d[0])} ${mm(d[1])} ${mm(d[2])} ${f(d[3])} ${f(d[4])} ${f(d[5])}`);
+      }
+    }
+    if (defl.length) {
+      lines.push('base deflection from rest (rest frame)');
+      lines.push('                        x mm      y mm      z mm    rx deg    ry deg    rz deg');
+      lines.push(...defl);
     }
     info.textContent = lines.join('\n');
   }
 
   function placeLabel(run, x, y) {
-    const l = labels[runs.indexOf(run)];
+    const l = labels[panels.indexOf(run)];
     l.style.left = x + 'px';
     l.style.top = y + 'px';
   }

@@ -1,13 +1,24 @@
 // Drives animation pages in headless Chromium (puppeteer-core, Debian's
 // /usr/bin/chromium) and checks them as a user would see them.
 //
-//   node viewer/test/browser.mjs --page P.html [--missing M.html] [--screenshot OUT.png]
+//   node viewer/test/browser.mjs [--page P.html] [--missing M.html]
+//        [--meshes R.html] [--tilt E.html --tilt-min DEG --tilt-max DEG]
+//        [--bodies B.html --body PANEL,ACTOR,FRAME,T,X,Y,Z]...
+//        [--screenshot OUT.png [--at T]]
 //
 // --page: a page with at least one moving trajectory. Checks: no console
 // error, no request other than file:, data:, blob:; the canvas is not
 // blank; the picture at the end differs from the start (the robot moved);
 // the time slider moves time. --missing: a page whose URDF names a mesh that
-// does not exist: a warning is shown and the stick figure is on.
+// does not exist: a warning is shown and the stick figure is on. --meshes: a
+// robot drawn from mesh files: meshes decoded (vertices > 0) and drawn, no
+// mesh warning, canvas not blank. --tilt: two panels (Path A, Path B): the
+// drawn base frame `base` of panel 0 turns by at most --tilt-max degrees
+// from its start, that of panel 1 by at least --tilt-min, over the run; and
+// the pixels of the base body region differ more in panel 1. --bodies: a
+// page with extra bodies; each --body names a frame of an actor and its
+// expected world position at time T (m, within 1 mm).
+// Every page: no console error and no request other than file:/data:/blob:.
 // Prints one `ok`/`FAIL` line per check and `N passed, N failed`; exit 1 on
 // any failure.
 
@@ -20,6 +31,7 @@ const opt = (name) => {
   const i = args.indexOf(name);
   return i >= 0 ? args[i + 1] : undefined;
 };
+const opts = (name) => args.flatMap((a, i) => (a === name ? [args[i + 1]] : []));
 const browserPath = process.env.CHROMIUM || '/usr/bin/chromium';
 let passed = 0;
 let failed = 0;
@@ -28,19 +40,18 @@ function check(name, ok, detail = '') {
   console.log(`${ok ? 'ok  ' : 'FAIL'} ${name}${detail ? ' — ' + detail : ''}`);
 }
 
-// In the page: the WebGL canvas downsampled to 160 px wide, RGBA.
-async function pixels(page) {
-  return page.evaluate(() => {
+// In the page: the WebGL canvas downsampled to `width` px wide, RGBA.
+async function pixels(page, width = 160) {
+  return page.evaluate((w) => {
     window.spacearm.render();
     const src = document.querySelector('canvas');
-    const w = 160;
     const h = Math.max(1, Math.round((src.height / src.width) * w));
     const c = document.createElement('canvas');
     c.width = w; c.height = h;
     const g = c.getContext('2d');
     g.drawImage(src, 0, 0, w, h);
     return Array.from(g.getImageData(0, 0, w, h).data);
-  });
+  }, width);
 }
 
 const background = [0x10, 0x14, 0x1c];
@@ -73,6 +84,11 @@ async function open(browser, file) {
   await page.goto(pathToFileURL(path.resolve(file)).href, { waitUntil: 'load' });
   await page.waitForFunction(() => window.spacearm && window.spacearm.ready, { timeout: 30000 });
   return { page, errors, foreign };
+}
+
+function clean(what, errors, foreign) {
+  check(`${what}: no console error`, errors.length === 0, errors.join(' | '));
+  check(`${what}: no network request`, foreign.length === 0, foreign.join(' '));
 }
 
 const browser = await puppeteer.launch({
@@ -111,6 +127,98 @@ try {
     }
     check('no console error', errors.length === 0, errors.join(' | '));
     check('no network request', foreign.length === 0, foreign.join(' '));
+    await page.close();
+  }
+  const meshes = opt('--meshes');
+  if (meshes) {
+    const { page, errors, foreign } = await open(browser, meshes);
+    const r = await page.evaluate(() => ({
+      vertices: window.spacearm.meshVertexCount,
+      objects: window.spacearm.meshObjects,
+      warnings: window.spacearm.warnings,
+    }));
+    check('meshes: vertices decoded', r.vertices > 0, `${r.vertices} vertices`);
+    check('meshes: mesh objects drawn', r.objects > 0, `${r.objects} meshes`);
+    const meshWarnings = r.warnings.filter((w) => /mesh|\.dae|\.stl|\.obj/i.test(w));
+    check('meshes: no mesh warning', meshWarnings.length === 0, meshWarnings.join(' | '));
+    const cover = nonBackground(await pixels(page));
+    check('meshes: canvas not blank', cover > 0.01, `${(100 * cover).toFixed(1)} %`);
+    clean('meshes', errors, foreign);
+    await page.close();
+  }
+  const tilt = opt('--tilt');
+  if (tilt) {
+    const { page, errors, foreign } = await open(browser, tilt);
+    // Drawn rotation (deg) of frame `base` of each panel's robot from its
+    // start, sampled along the run.
+    const r = await page.evaluate(() => {
+      const s = window.spacearm;
+      const [t0, t1] = s.duration;
+      const angle = (a, b) => {
+        const d = Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
+        return (2 * Math.acos(Math.min(1, d)) * 180) / Math.PI;
+      };
+      const out = [];
+      for (let p = 0; p < s.runs.length; p++) {
+        s.seek(t0);
+        const q0 = s.framePose(p, 0, 'base').quaternion;
+        let max = 0;
+        let tmax = t0;
+        for (let k = 1; k <= 200; k++) {
+          const t = t0 + ((t1 - t0) * k) / 200;
+          s.seek(t);
+          const a = angle(q0, s.framePose(p, 0, 'base').quaternion);
+          if (a > max) { max = a; tmax = t; }
+        }
+        out.push({ label: s.runs[p], max, tmax });
+      }
+      return { panels: out, t0, t1 };
+    });
+    const [a, b] = r.panels;
+    const lo = Number(opt('--tilt-min'));
+    const hi = Number(opt('--tilt-max'));
+    check('tilt: two panels', r.panels.length === 2, r.panels.map((p) => p.label).join(', '));
+    check(`tilt: ${a.label} base stays level (drawn)`, a.max <= hi, `max ${a.max.toFixed(4)}° (limit ${hi}°)`);
+    check(`tilt: ${b.label} base tilts (drawn)`, b.max >= lo, `max ${b.max.toFixed(3)}° at t = ${b.tmax.toFixed(2)} s (at least ${lo}°)`);
+    // Pixels: the region of each panel's base body at the start against the
+    // time of Path B's largest tilt, with every other object hidden.
+    const diff = [];
+    for (let p = 0; p < 2; p++) {
+      await page.evaluate((p, t) => window.spacearm.isolateBase(p, t), p, r.t0);
+      const start = await pixels(page, 1280);
+      await page.evaluate((p, t) => window.spacearm.isolateBase(p, t), p, b.tmax);
+      const end = await pixels(page, 1280);
+      diff.push(difference(start, end));
+    }
+    await page.evaluate(() => window.spacearm.isolateBase(null));
+    check('tilt: base pixels change more in Path B', diff[1] > 2 * diff[0] && diff[1] > 0.0005,
+      `changed pixels: ${(100 * diff[0]).toFixed(3)} % (A), ${(100 * diff[1]).toFixed(3)} % (B)`);
+    const screenshot = opt('--screenshot');
+    if (screenshot) {
+      await page.evaluate((x) => window.spacearm.seek(x), Number(opt('--at') ?? b.tmax));
+      await page.screenshot({ path: screenshot });
+      console.log(`wrote ${screenshot}`);
+    }
+    clean('tilt', errors, foreign);
+    await page.close();
+  }
+  const bodies = opt('--bodies');
+  if (bodies) {
+    const { page, errors, foreign } = await open(browser, bodies);
+    for (const spec of opts('--body')) {
+      const [p, a, frame, t, x, y, z] = spec.split(',');
+      const got = await page.evaluate((p, a, frame, t) => {
+        window.spacearm.seek(t);
+        return window.spacearm.framePose(p, a, frame).position;
+      }, Number(p), Number(a), frame, Number(t));
+      const want = [Number(x), Number(y), Number(z)];
+      const err = Math.hypot(got[0] - want[0], got[1] - want[1], got[2] - want[2]);
+      check(`bodies: ${frame} of actor ${a} in panel ${p} at t = ${t}`, err < 1e-3,
+        `at (${got.map((v) => v.toFixed(4)).join(', ')}), expected (${want.join(', ')})`);
+    }
+    const cover = nonBackground(await pixels(page));
+    check('bodies: canvas not blank', cover > 0.01, `${(100 * cover).toFixed(1)} %`);
+    clean('bodies', errors, foreign);
     await page.close();
   }
   const missing = opt('--missing');

@@ -6,7 +6,8 @@ use std::path::Path;
 
 use nalgebra::{DVector, Quaternion, UnitQuaternion, Vector3};
 use spacearm_dynamics::simulate::Trajectory;
-use spacearm_model::Model;
+use spacearm_kinematics::State;
+use spacearm_model::{Model, Pose};
 
 /// One sample of a configuration path.
 #[derive(Debug, Clone, PartialEq)]
@@ -30,11 +31,19 @@ pub struct Samples {
 
 impl From<&Trajectory> for Samples {
     fn from(t: &Trajectory) -> Self {
+        Samples::from_states(&t.time, &t.states)
+    }
+}
+
+impl Samples {
+    /// The configuration part (r_b, Q_b, q) of recorded states `states`
+    /// (world frame) at times `time` (a simulation's trajectory, an RNS
+    /// path record).
+    pub fn from_states(time: &[f64], states: &[State]) -> Samples {
         Samples {
-            samples: t
-                .time
+            samples: time
                 .iter()
-                .zip(&t.states)
+                .zip(states)
                 .map(|(&time, s)| Sample {
                     time,
                     base_position: s.base_position,
@@ -44,9 +53,29 @@ impl From<&Trajectory> for Samples {
                 .collect(),
         }
     }
-}
 
-impl Samples {
+    /// The world poses `ᵂX_B` of a rigid body at the given times: samples
+    /// with no joints, for [`crate::Animation::add_body`].
+    pub fn from_poses(poses: &[(f64, Pose)]) -> Samples {
+        Samples {
+            samples: poses
+                .iter()
+                .map(|(time, p)| Sample {
+                    time: *time,
+                    base_position: p.translation,
+                    base_orientation: UnitQuaternion::from_matrix(&p.rotation),
+                    q: DVector::zeros(0),
+                })
+                .collect(),
+        }
+    }
+
+    /// Joint positions per sample (0 for a rigid body; that of the first
+    /// sample).
+    pub fn dof(&self) -> usize {
+        self.samples.first().map_or(0, |s| s.q.len())
+    }
+
     /// Reads a trajectory.csv of `spacearm simulate` (columns `t`,
     /// `r_b_x..z`, `Q_b_w..z`, `q_<joint>` for every joint of `model`;
     /// other columns ignored). Errors name the file and line.

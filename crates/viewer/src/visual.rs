@@ -1,10 +1,14 @@
-//! The URDF's `<visual>` elements, read with urdf-rs (the model crate keeps
-//! only the dynamics today). This is the one place that reads them: a later
-//! model loader that keeps visual geometry replaces this module alone.
+//! The geometry the viewer draws: the model's visual elements
+//! ([`Model::visuals`], kept by the model crate's URDF loader, so the URDF is
+//! not parsed a second time), their colours (the only thing read from the
+//! URDF text again, by a light XML scan of `<material>`), the link tree for
+//! the stick figure, rigid bodies made in code ([`Body`]) and where mesh
+//! files are found ([`MeshSearch`]).
 
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use spacearm_model::Pose;
+use spacearm_model::{Geometry, Model, Pose};
 
 /// A visual shape in its URDF link frame, placed by `origin`.
 #[derive(Debug, Clone, PartialEq)]
@@ -29,7 +33,31 @@ pub enum Shape {
     },
 }
 
-/// One `<visual>` of a link.
+impl From<&Geometry> for Shape {
+    fn from(g: &Geometry) -> Self {
+        match g {
+            Geometry::Box { size } => Shape::Box(*size),
+            Geometry::Cylinder { radius, length } => Shape::Cylinder {
+                radius: *radius,
+                length: *length,
+            },
+            // A capsule is drawn as the cylinder spanning it (rare in robot
+            // URDFs).
+            Geometry::Capsule { radius, length } => Shape::Cylinder {
+                radius: *radius,
+                length: *length + 2.0 * radius,
+            },
+            Geometry::Sphere { radius } => Shape::Sphere(*radius),
+            Geometry::Mesh { filename, scale } => Shape::Mesh {
+                filename: filename.clone(),
+                scale: *scale,
+            },
+        }
+    }
+}
+
+/// One visual element of a link (or of a [`Body`], whose one frame is
+/// named by the body).
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinkVisual {
     /// The URDF link carrying it (a model frame of that name).
@@ -43,69 +71,136 @@ pub struct LinkVisual {
     pub color: Option<[f64; 4]>,
 }
 
-/// What the viewer takes from the URDF text beyond the model: visuals and
-/// the link tree (parent link of each link) for the stick figure.
+/// What the viewer draws of a robot: visuals and the link tree (parent
+/// link of each link) for the stick figure.
 #[derive(Debug, Clone, Default)]
 pub struct UrdfVisuals {
-    /// Every `<visual>`, in document order.
+    /// Every visual, in document order.
     pub visuals: Vec<LinkVisual>,
-    /// (parent link, child link) of every joint, fixed ones included.
+    /// (parent link, child link) of the stick figure: every movable joint,
+    /// and every link merged through fixed joints tied to the root link of
+    /// its body.
     pub edges: Vec<(String, String)>,
 }
 
-/// Reads the visuals of a URDF document. Errors are one line.
-pub fn read_visuals(text: &str) -> Result<UrdfVisuals, String> {
-    let parsed = std::panic::catch_unwind(|| urdf_rs::read_from_string(text));
-    let robot = match parsed {
-        Ok(Ok(r)) => r,
-        Ok(Err(e)) => return Err(e.to_string().replace('\n', " ")),
-        Err(_) => return Err("the XML parser failed on this input".into()),
-    };
-    let named: Vec<(String, [f64; 4])> = robot
-        .materials
-        .iter()
-        .filter_map(|m| Some((m.name.clone(), *m.color.as_ref()?.rgba)))
-        .collect();
-    let mut out = UrdfVisuals::default();
-    for link in &robot.links {
-        for v in &link.visual {
-            let shape = match &v.geometry {
-                urdf_rs::Geometry::Box { size } => Shape::Box(**size),
-                urdf_rs::Geometry::Cylinder { radius, length } => Shape::Cylinder {
-                    radius: *radius,
-                    length: *length,
-                },
-                // A capsule is drawn as its cylinder (rare in robot URDFs).
-                urdf_rs::Geometry::Capsule { radius, length } => Shape::Cylinder {
-                    radius: *radius,
-                    length: *length + 2.0 * radius,
-                },
-                urdf_rs::Geometry::Sphere { radius } => Shape::Sphere(*radius),
-                urdf_rs::Geometry::Mesh { filename, scale } => Shape::Mesh {
-                    filename: filename.clone(),
-                    scale: scale.as_ref().map(|s| **s).unwrap_or([1.0; 3]),
-                },
-            };
-            let color = v.material.as_ref().and_then(|m| {
-                m.color
-                    .as_ref()
-                    .map(|c| *c.rgba)
-                    .or_else(|| named.iter().find(|(n, _)| *n == m.name).map(|(_, c)| *c))
-            });
-            out.visuals.push(LinkVisual {
-                link: link.name.clone(),
-                origin: Pose::from_xyz_rpy(*v.origin.xyz, *v.origin.rpy),
-                shape,
-                color,
-            });
+impl UrdfVisuals {
+    /// The visuals of `model` ([`Model::visuals`]) with the colours
+    /// `colors` (per link, in the link's visual order, as
+    /// [`material_colors`] reads them; a link whose count differs gets
+    /// none), and the stick-figure edges of its tree.
+    pub fn from_model(model: &Model, colors: &HashMap<String, Vec<Option<[f64; 4]>>>) -> Self {
+        let mut count: HashMap<&str, usize> = HashMap::new();
+        for v in model.visuals() {
+            *count.entry(v.link.as_str()).or_default() += 1;
         }
+        let mut seen: HashMap<&str, usize> = HashMap::new();
+        let visuals = model
+            .visuals()
+            .iter()
+            .map(|v| {
+                let k = seen.entry(v.link.as_str()).or_default();
+                let color = colors
+                    .get(&v.link)
+                    .filter(|c| c.len() == count[v.link.as_str()])
+                    .and_then(|c| c[*k]);
+                *k += 1;
+                LinkVisual {
+                    link: v.link.clone(),
+                    origin: v.origin,
+                    shape: Shape::from(&v.geometry),
+                    color,
+                }
+            })
+            .collect();
+        let mut edges: Vec<(String, String)> = model
+            .joints()
+            .iter()
+            .map(|j| (j.parent_link.clone(), j.child_link.clone()))
+            .collect();
+        let root_of = |body: usize| {
+            model
+                .links()
+                .iter()
+                .find(|l| l.body == body && !l.merged)
+                .map(|l| l.name.clone())
+        };
+        for l in model.links().iter().filter(|l| l.merged) {
+            if let Some(root) = root_of(l.body) {
+                if root != l.name {
+                    edges.push((root, l.name.clone()));
+                }
+            }
+        }
+        Self { visuals, edges }
     }
-    out.edges = robot
-        .joints
-        .iter()
-        .map(|j| (j.parent.link.clone(), j.child.link.clone()))
+}
+
+/// The colour of every `<visual>` of a URDF document, per link in document
+/// order: the visual's `<material>` with an inline `<color rgba>`, or named
+/// after a material defined anywhere in the document; `None` without one.
+/// A document that is not XML gives an empty map (colours are cosmetic).
+pub fn material_colors(text: &str) -> HashMap<String, Vec<Option<[f64; 4]>>> {
+    let mut out = HashMap::new();
+    let Ok(doc) = roxmltree::Document::parse(text) else {
+        return out;
+    };
+    let rgba = |m: roxmltree::Node| -> Option<[f64; 4]> {
+        let c = m.children().find(|c| c.has_tag_name("color"))?;
+        let v: Vec<f64> = c
+            .attribute("rgba")?
+            .split_whitespace()
+            .map(str::parse)
+            .collect::<Result<_, _>>()
+            .ok()?;
+        let v: [f64; 4] = v.try_into().ok()?;
+        v.iter().all(|x| x.is_finite()).then_some(v)
+    };
+    let named: HashMap<&str, [f64; 4]> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("material"))
+        .filter_map(|m| Some((m.attribute("name")?, rgba(m)?)))
         .collect();
-    Ok(out)
+    for link in doc
+        .root_element()
+        .children()
+        .filter(|n| n.has_tag_name("link"))
+    {
+        let Some(name) = link.attribute("name") else {
+            continue;
+        };
+        let colors = link
+            .children()
+            .filter(|n| n.has_tag_name("visual"))
+            .map(|v| {
+                let m = v.children().find(|c| c.has_tag_name("material"))?;
+                rgba(m).or_else(|| named.get(m.attribute("name")?).copied())
+            })
+            .collect();
+        out.insert(name.to_string(), colors);
+    }
+    out
+}
+
+/// A rigid body made in code (a capture target, a tool, an obstacle): its
+/// shapes in its own frame. Shown by [`crate::Animation::add_body`] with a
+/// world pose per sample.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Body {
+    /// (`ᴮX_V`: pose in the body frame, shape, RGBA colour).
+    pub shapes: Vec<(Pose, Shape, Option<[f64; 4]>)>,
+}
+
+impl Body {
+    /// A body without shapes.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Adds a shape at `origin` (body frame).
+    pub fn shape(mut self, origin: Pose, shape: Shape, color: Option<[f64; 4]>) -> Self {
+        self.shapes.push((origin, shape, color));
+        self
+    }
 }
 
 /// Where mesh files are looked for.

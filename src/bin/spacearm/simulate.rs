@@ -133,7 +133,8 @@ Parameters may also come from --params FILE.toml (keys: controller, duration,
 dt, integrator, rtol, atol, record_every, gain, xi, tau, deflection, coupling,
 kv); flags override the file.
 Writes DIR/trajectory.csv, DIR/summary.json, DIR/joints.svg,
-DIR/base_pose.svg and DIR/momentum.svg.";
+DIR/base_pose.svg, DIR/momentum.svg and DIR/animation.html (--no-animation
+to skip).";
 
 /// Arguments of `spacearm simulate`.
 #[derive(Debug, Args)]
@@ -217,6 +218,9 @@ pub struct SimulateArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Do not write animation.html (the 3D animation page of the run).
+    #[arg(long)]
+    pub no_animation: bool,
 }
 
 /// The keys of `--params FILE.toml` (every one optional).
@@ -866,7 +870,10 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     };
     progress.finish();
     let outcome = outcome?;
-    write_outputs(args, &model, &settings, &initial, &outcome)
+    write_outputs(args, &model, &settings, &initial, &outcome)?;
+    let (out, traj, flex) = (&args.out, &outcome.traj, params.as_ref());
+    crate::view::write_run_animation(out, &args.robot, &model, traj, flex, args.no_animation)
+        .map(|_| ())
 }
 
 fn run_free(

@@ -7,14 +7,20 @@
 //! name. Runs are decimated to at most 60 samples per simulated second and
 //! 2000 per trajectory. `--exaggerate K` multiplies the base attitude's
 //! change from its start by K in the drawing (the readout stays true).
-//! Geometry problems (a missing mesh) are warnings on standard error and in
-//! the page, never failures.
+//! `--flex FILE` marks every trajectory as run on that flexible base: the
+//! spring's rest frame (the file's `[rest]` pose, else each trajectory's
+//! first base pose) is drawn as ghost axes joined to the base origin, and
+//! the deflection from it is in the readout. Geometry problems (a missing
+//! mesh) are warnings on standard error and in the page, never failures.
+//!
+//! [`write_run_animation`] is `simulate`'s `animation.html`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::Args;
+use spacearm::dynamics::simulate::Trajectory;
 use spacearm::flexible_base::BaseParameters;
-use spacearm::model::Pose;
+use spacearm::model::Model;
 use spacearm_viewer::{Animation, Layout, Samples};
 
 use crate::cli_error::{load_robot, CliError};
@@ -28,8 +34,9 @@ pub struct ViewArgs {
     /// A trajectory.csv of `spacearm simulate` (repeatable).
     #[arg(long = "trajectory", value_name = "FILE.csv")]
     trajectories: Vec<PathBuf>,
-    /// A flexible-base file (`.flex.toml`): the base's rest pose (its pose
-    /// at the start of the first trajectory) is drawn as a ghost frame.
+    /// A flexible-base file (`.flex.toml`): the spring's rest frame (the
+    /// file's `[rest]` pose, else each trajectory's first base pose) and the
+    /// deflection from it are shown.
     #[arg(long, value_name = "FILE")]
     flex: Option<PathBuf>,
     /// A folder searched first for `package://` meshes (repeatable).
@@ -63,7 +70,15 @@ pub fn run(args: &ViewArgs) -> Result<(), CliError> {
         } else {
             Layout::SideBySide
         });
-    let mut first_base: Option<Pose> = None;
+    let rest = match &args.flex {
+        Some(flex) => Some(
+            BaseParameters::from_toml_file(flex)
+                .map_err(|e| CliError::new(format!("{}: {e}", flex.display())))?
+                .rest()
+                .copied(),
+        ),
+        None => None,
+    };
     for path in &args.trajectories {
         let samples = Samples::from_csv_file(path, &model).map_err(CliError::new)?;
         let label = path
@@ -74,19 +89,10 @@ pub fn run(args: &ViewArgs) -> Result<(), CliError> {
             .or_else(|| path.file_stem().and_then(|n| n.to_str()))
             .unwrap_or("trajectory")
             .to_string();
-        if first_base.is_none() {
-            let s = &samples.samples[0];
-            first_base = Some(Pose::new(
-                *s.base_orientation.to_rotation_matrix().matrix(),
-                s.base_position,
-            ));
-        }
         anim.add_trajectory(&label, &samples);
-    }
-    if let Some(flex) = &args.flex {
-        BaseParameters::from_toml_file(flex)
-            .map_err(|e| CliError::new(format!("{}: {e}", flex.display())))?;
-        anim.base_rest_pose(first_base);
+        if let Some(rest) = rest {
+            anim.flexible_base(rest);
+        }
     }
     let warnings = anim
         .write_html(&args.out)
@@ -95,4 +101,40 @@ pub fn run(args: &ViewArgs) -> Result<(), CliError> {
         eprintln!("warning: {w}");
     }
     crate::write_stdout(&format!("wrote {}\n", args.out.display()))
+}
+
+/// `simulate`'s page: writes `out_dir/animation.html` for the recorded run
+/// `trajectory` of the robot `model` loaded from `robot_path` (on the
+/// flexible base `flex`, if any: its rest frame and deflection shown), and
+/// prints its warnings on standard error. Does nothing when `no_animation`.
+/// Returns the warnings.
+pub fn write_run_animation(
+    out_dir: &Path,
+    robot_path: &Path,
+    model: &Model,
+    trajectory: &Trajectory,
+    flex: Option<&BaseParameters>,
+    no_animation: bool,
+) -> Result<Vec<String>, CliError> {
+    if no_animation {
+        return Ok(Vec::new());
+    }
+    let label = out_dir
+        .file_name()
+        .and_then(|n| n.to_str())
+        .filter(|n| !n.is_empty())
+        .unwrap_or("run");
+    let mut anim = Animation::new(robot_path, model).map_err(|e| CliError::new(e.to_string()))?;
+    anim.add_recorded(label, trajectory);
+    if let Some(p) = flex {
+        anim.flexible_base(p.rest().copied());
+    }
+    let page = out_dir.join("animation.html");
+    let warnings = anim
+        .write_html(&page)
+        .map_err(|e| CliError::new(e.to_string()))?;
+    for w in &warnings {
+        eprintln!("warning: {w}");
+    }
+    Ok(warnings)
 }
