@@ -24,7 +24,7 @@
 //! deflection Δy in m), `<case>_trajectory.csv` (the recorded states and
 //! torques, every 5 ms), and the plots `deflection.svg`, `deflection_reactionless.svg`,
 //! `hand_paths.svg`, `joints.svg`, and `animation.html` (the four cases
-//! side by side in 3D, base translation ×10; not with `--no-animation`).
+//! side by side in 3D, base translation ×50; not with `--no-animation`).
 //! The definitions are in
 //! `spacearm_flexible_base::experiments`. Bad options or an unwritable DIR:
 //! `error: ...` on stderr, exit status 2.

@@ -28,12 +28,24 @@
 -->
 <robot name="trep">
 
+  <!-- Visuals (drawing only; the dynamics use the inertials): the platform
+       plate at its stated size, the links as tubes of the stated lengths
+       along x (radii assumed), drives as short cylinders about z. -->
+  <material name="plate"><color rgba="0.62 0.66 0.72 1"/></material>
+  <material name="tube"><color rgba="0.86 0.87 0.9 1"/></material>
+  <material name="drive"><color rgba="0.3 0.33 0.4 1"/></material>
+
   <link name="base">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="24"/>
       <inertia ixx="0.3272" ixy="0" ixz="0" iyy="0.3272" iyz="0" izz="0.64"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.40 0.40 0.06"/></geometry>
+      <material name="plate"/>
+    </visual>
   </link>
 
   <joint name="joint1" type="revolute">
@@ -50,6 +62,16 @@
       <mass value="3.0"/>
       <inertia ixx="0.002" ixy="0" ixz="0" iyy="0.045" iyz="0" izz="0.045"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.035" length="0.05"/></geometry>
+      <material name="drive"/>
+    </visual>
+    <visual>
+      <origin xyz="0.200 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.02" length="0.40"/></geometry>
+      <material name="tube"/>
+    </visual>
   </link>
 
   <joint name="joint2" type="revolute">
@@ -66,6 +88,16 @@
       <mass value="1.5"/>
       <inertia ixx="0.0008" ixy="0" ixz="0" iyy="0.018" iyz="0" izz="0.018"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.033" length="0.05"/></geometry>
+      <material name="drive"/>
+    </visual>
+    <visual>
+      <origin xyz="0.175 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.018" length="0.35"/></geometry>
+      <material name="tube"/>
+    </visual>
   </link>
 
   <joint name="joint3" type="revolute">
@@ -82,6 +114,16 @@
       <mass value="0.5"/>
       <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.003" iyz="0" izz="0.003"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.030" length="0.05"/></geometry>
+      <material name="drive"/>
+    </visual>
+    <visual>
+      <origin xyz="0.125 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.015" length="0.25"/></geometry>
+      <material name="tube"/>
+    </visual>
   </link>
 
   <joint name="hand_joint" type="fixed">

@@ -27,7 +27,7 @@ pub const MANEUVER_EXAGGERATION: f64 = 10.0;
 pub const COMPARE_EXAGGERATION: f64 = 20.0;
 /// The drawn base translation's exaggeration of the trep page (its
 /// millimetre deflections show as centimetres).
-pub const TREP_EXAGGERATION: f64 = 10.0;
+pub const TREP_EXAGGERATION: f64 = 50.0;
 
 /// ETS-VII Path A (reactionless) and Path B (joint 4, then a joint-space
 /// line) side by side, base rotation ×[`ETS7_EXAGGERATION`].

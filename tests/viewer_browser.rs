@@ -1,14 +1,22 @@
-//! The animation page in a real browser: `spacearm simulate` two short
-//! ETS-VII runs (reactionless, joint torques), `spacearm view` them side by
-//! side, and drive the page in headless Chromium with viewer/test/browser.mjs
-//! (puppeteer-core): no console error, no request other than file:/data:/
-//! blob:, canvas not blank, the robot moves between start and end, the
-//! slider moves time; and a URDF naming a missing mesh gives a warning and
-//! the stick figure. Also the `view` command's bad-input errors.
+//! The animation pages in a real browser: `spacearm simulate` two short
+//! ETS-VII runs (reactionless, joint torques; each writes its own
+//! animation.html), `spacearm view` them side by side, and drive the pages
+//! in headless Chromium with viewer/test/browser.mjs (puppeteer-core): no
+//! console error, no request other than file:/data:/blob:, canvas not
+//! blank, the robot moves between start and end, the slider moves time; a
+//! URDF naming a missing mesh gives a warning and the stick figure; the
+//! ETS-VII example's page (Path A and Path B, base rotation ×20) is under
+//! 3 MB and its drawn base tilts only in Path B (scene state and pixels of
+//! the base alone); the Panda of example-robot-data renders its Collada
+//! meshes in a page under 20 MB; a robot, a second robot and a target body
+//! share a panel at their given poses. Also the `view` command's bad-input
+//! errors and `simulate --no-animation`.
 //!
 //! Outside CI the browser part is skipped, with a message, when
-//! /usr/bin/chromium (or $CHROMIUM), node or viewer/node_modules is missing;
-//! with CI=true a missing browser is a failure.
+//! /usr/bin/chromium (or $CHROMIUM), node or viewer/node_modules is missing,
+//! and the Panda part when no Python with example-robot-data is found
+//! ($SPACEARM_PYTHON, else target/pinocchio-venv); with CI=true any of them
+//! missing is a failure.
 
 mod common;
 
@@ -16,6 +24,96 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use common::cli::{robot, spacearm, TempDir};
+use nalgebra::{DVector, UnitQuaternion, Vector3};
+use spacearm::model::{Model, Pose};
+use spacearm::viewer::{Animation, Body, Sample, Samples, Shape};
+
+fn in_ci() -> bool {
+    std::env::var("CI").as_deref() == Ok("true")
+}
+
+/// The Panda URDF of the installed example-robot-data, or why not.
+fn panda_urdf() -> Result<PathBuf, String> {
+    let py = std::env::var_os("SPACEARM_PYTHON")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| common::root().join("target/pinocchio-venv/bin/python"));
+    let out = Command::new(&py)
+        .args([
+            "-c",
+            "import importlib.metadata as md\n\
+             print(next(str(f.locate()) for f in md.files('example-robot-data') \
+             if str(f).endswith('panda_description/urdf/panda.urdf')))",
+        ])
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", py.display()))?;
+    if !out.status.success() {
+        return Err(format!(
+            "{} finds no example-robot-data Panda: {}",
+            py.display(),
+            String::from_utf8_lossy(&out.stderr).trim()
+        ));
+    }
+    Ok(PathBuf::from(String::from_utf8_lossy(&out.stdout).trim()))
+}
+
+/// The ETS-VII example's page (Path A and Path B), written to `page`;
+/// returns the drawn Path B tilt the page should show (deg).
+fn ets7_example_page(page: &Path) -> f64 {
+    let urdf = robot("ets7.urdf");
+    let model = Model::from_urdf_file(&urdf).unwrap();
+    let res = spacearm::experiments::ets7::run(&model, &Default::default()).unwrap();
+    let anim = spacearm::animation::ets7_paths(&urdf, &model, &res).unwrap();
+    let warnings = anim.write_html(page).unwrap();
+    assert!(warnings.is_empty(), "{warnings:?}");
+    res.summary.path_b.max_attitude_deviation_deg * spacearm::animation::ETS7_EXAGGERATION
+}
+
+/// One panel with the ETS-VII arm on `samples`, a second robot (trep) whose
+/// base moves along +x from (0, 6, 0) at 0.5 m/s, and a target box moving
+/// along +z from (4, 0, 0) at 0.25 m/s; returns browser.mjs's `--body`
+/// checks (positions at t = 0 and t = 2).
+fn bodies_page(page: &Path, samples: &Samples) -> Vec<String> {
+    let urdf = robot("ets7.urdf");
+    let model = Model::from_urdf_file(&urdf).unwrap();
+    let trep_urdf = robot("trep.urdf");
+    let trep = Model::from_urdf_file(&trep_urdf).unwrap();
+    let times: Vec<f64> = (0..=20).map(|k| 0.1 * k as f64).collect();
+    let trep_samples = Samples {
+        samples: times
+            .iter()
+            .map(|&t| Sample {
+                time: t,
+                base_position: Vector3::new(0.5 * t, 6.0, 0.0),
+                base_orientation: UnitQuaternion::identity(),
+                q: DVector::from_vec(vec![0.3 * t, 0.2, -0.1]),
+            })
+            .collect(),
+    };
+    let target: Vec<(f64, Pose)> = times
+        .iter()
+        .map(|&t| (t, Pose::from_translation(Vector3::new(4.0, 0.0, 0.25 * t))))
+        .collect();
+    let body = Body::new().shape(
+        Pose::default(),
+        Shape::Box([0.6, 0.6, 0.6]),
+        Some([0.9, 0.3, 0.2, 1.0]),
+    );
+    let mut anim = Animation::new(&urdf, &model).unwrap();
+    anim.add_trajectory("capture", samples).add_body(
+        "target",
+        &body,
+        &Samples::from_poses(&target),
+    );
+    anim.add_robot("trep", &trep_urdf, &trep, &trep_samples)
+        .unwrap();
+    anim.write_html(page).unwrap();
+    vec![
+        "0,1,target,0,4,0,0".into(),
+        "0,1,target,2,4,0,0.5".into(),
+        "0,2,base,0,0,6,0".into(),
+        "0,2,base,2,1,6,0".into(),
+    ]
+}
 
 fn ok(args: &[&str]) {
     let o = spacearm(args);
@@ -49,7 +147,7 @@ fn page_in_headless_chromium() {
     let (chromium, viewer) = match browser_setup() {
         Ok(s) => s,
         Err(why) => {
-            if std::env::var("CI").as_deref() == Ok("true") {
+            if in_ci() {
                 panic!("CI=true and the browser test cannot run: {why}");
             }
             println!("SKIPPED viewer browser test: {why} (apt-get install chromium; cd viewer && npm ci)");
@@ -112,6 +210,47 @@ fn page_in_headless_chromium() {
     ]);
     let size = std::fs::metadata(&page).unwrap().len();
     assert!(size < 3_000_000, "ETS-VII page of {size} bytes");
+    // simulate wrote its own page beside trajectory.csv.
+    for d in [&a, &b] {
+        assert!(d.join("animation.html").is_file(), "{}", d.display());
+    }
+
+    let example = dir.path("ets7_example.html");
+    let tilt_b = ets7_example_page(&example);
+    let size = std::fs::metadata(&example).unwrap().len();
+    println!("ETS-VII example page: {size} bytes; Path B drawn tilt expected {tilt_b:.3} deg");
+    assert!(size < 3_000_000, "ETS-VII example page of {size} bytes");
+
+    let bodies = dir.path("bodies.html");
+    let body_checks = bodies_page(
+        &bodies,
+        &spacearm::viewer::Samples::from_csv_file(
+            &ta,
+            &Model::from_urdf_file(robot("ets7.urdf")).unwrap(),
+        )
+        .unwrap(),
+    );
+
+    let panda_page = dir.path("panda.html");
+    let panda = match panda_urdf() {
+        Ok(urdf) => {
+            ok(&[
+                "view",
+                urdf.to_str().unwrap(),
+                "--out",
+                panda_page.to_str().unwrap(),
+            ]);
+            let size = std::fs::metadata(&panda_page).unwrap().len();
+            println!("Panda page ({}): {size} bytes", urdf.display());
+            assert!(size < 20_000_000, "Panda page of {size} bytes");
+            true
+        }
+        Err(why) if in_ci() => panic!("CI=true and the Panda page cannot be made: {why}"),
+        Err(why) => {
+            println!("SKIPPED the Panda mesh page: {why} (set SPACEARM_PYTHON to a Python with example-robot-data)");
+            false
+        }
+    };
 
     // A robot whose only link names a mesh that is not there.
     let urdf = dir.write(
@@ -131,21 +270,100 @@ fn page_in_headless_chromium() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(String::from_utf8_lossy(&o.stderr).contains("warning: link `a`: mesh"));
 
+    let mut args: Vec<String> = [
+        "--page",
+        page.to_str().unwrap(),
+        "--missing",
+        missing.to_str().unwrap(),
+        "--tilt",
+        example.to_str().unwrap(),
+        "--bodies",
+        bodies.to_str().unwrap(),
+    ]
+    .map(String::from)
+    .to_vec();
+    // Path A: level within 0.05°; Path B: at least 80 % of its ×20 tilt.
+    args.extend(["--tilt-max".into(), "0.05".into()]);
+    args.extend(["--tilt-min".into(), format!("{}", 0.8 * tilt_b)]);
+    for c in &body_checks {
+        args.extend(["--body".into(), c.clone()]);
+    }
+    if panda {
+        args.extend(["--meshes".into(), panda_page.display().to_string()]);
+    }
     let out = Command::new("node")
         .arg(viewer.join("test/browser.mjs"))
-        .args([
-            "--page",
-            page.to_str().unwrap(),
-            "--missing",
-            missing.to_str().unwrap(),
-        ])
+        .args(&args)
         .env("CHROMIUM", &chromium)
         .output()
         .expect("node runs");
     let text = String::from_utf8_lossy(&out.stdout);
     println!("{text}{}", String::from_utf8_lossy(&out.stderr));
     assert!(out.status.success(), "browser checks failed:\n{text}");
-    assert!(text.contains("10 passed, 0 failed"), "{text}");
+    // 5 (page) + 5 (missing) + 6 (tilt) + 4 + 3 (bodies) [+ 6 (meshes)].
+    let expected = 23 + if panda { 6 } else { 0 };
+    assert!(
+        text.contains(&format!("{expected} passed, 0 failed")),
+        "{text}"
+    );
+}
+
+#[test]
+fn simulate_writes_animation_unless_told_not_and_view_shows_the_flex_rest() {
+    let dir = TempDir::new("viewer-sim");
+    let ets7 = robot("ets7.urdf");
+    let ets7 = ets7.to_str().unwrap();
+    let flex = robot("ets7.flex.toml");
+    for (sub, extra) in [("with", None), ("without", Some("--no-animation"))] {
+        let out = dir.path(sub);
+        let mut args = vec![
+            "simulate",
+            ets7,
+            "--flex",
+            flex.to_str().unwrap(),
+            "--controller",
+            "torque",
+            "--tau",
+            "5,0,0,0,0,0",
+            "--duration",
+            "0.2",
+            "--dt",
+            "0.01",
+            "--quiet",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend(extra);
+        ok(&args);
+        assert!(out.join("trajectory.csv").is_file());
+        let page = out.join("animation.html");
+        assert_eq!(page.is_file(), extra.is_none(), "{sub}");
+        if extra.is_none() {
+            let html = std::fs::read_to_string(&page).unwrap();
+            assert!(html.contains("id=\"spacearm-scene\""));
+            assert!(
+                html.contains("\"deflection\":\""),
+                "simulate --flex page shows no deflection"
+            );
+        }
+    }
+    let page = dir.path("view.html");
+    let csv = dir.path("with").join("trajectory.csv");
+    ok(&[
+        "view",
+        ets7,
+        "--trajectory",
+        csv.to_str().unwrap(),
+        "--flex",
+        flex.to_str().unwrap(),
+        "--out",
+        page.to_str().unwrap(),
+    ]);
+    let html = std::fs::read_to_string(&page).unwrap();
+    assert!(
+        html.contains("\"rest\":{"),
+        "view --flex shows no rest frame"
+    );
 }
 
 #[test]
@@ -168,6 +386,14 @@ fn view_bad_input_is_one_error_line() {
             "view",
             ets7.to_str().unwrap(),
             "--exaggerate=-2",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        vec![
+            "view",
+            ets7.to_str().unwrap(),
+            "--flex",
+            bad.to_str().unwrap(),
             "--out",
             out.to_str().unwrap(),
         ],

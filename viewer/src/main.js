@@ -227,8 +227,8 @@ function main() {
   const size = box0.getSize(new THREE.Vector3());
   const extent = Math.max(size.x, size.y, size.z, 0.2);
   for (const a of actors) {
-    a.baseAxes.scale.setScalar((a.fig.robot ? 0.35 : 0.15) * extent);
-    if (a.rest) a.rest.scale.setScalar(0.45 * extent);
+    a.baseAxes.scale.setScalar((a.fig.robot ? 0.25 : 0.15) * extent);
+    if (a.rest) a.rest.scale.setScalar(0.3 * extent);
     a.joints.forEach((j) => j.scale.setScalar(0.02 * extent));
   }
   if (scene.layout !== 'overlay') {

@@ -67,8 +67,10 @@ export function buildUi({ scene, panels, t0, t1, state, onSeek, onReset, onStick
     if (scene.exaggeration !== 1) lines.push(`base rotation shown ×${scene.exaggeration} (readout true)`);
     if (scene.translationExaggeration !== 1) lines.push(`base translation shown ×${scene.translationExaggeration} (readout true)`);
     lines.push('base attitude (deg)              roll     pitch       yaw');
-    const f = (x) => (x * DEG).toFixed(3).padStart(9);
-    const mm = (x) => (x * 1000).toFixed(3).padStart(9);
+    // Three decimals; a small non-zero value in exponent form.
+    const num = (x) => (x !== 0 && Math.abs(x) < 5e-4 ? x.toExponential(1) : x.toFixed(3)).padStart(9);
+    const f = (x) => num(x * DEG);
+    const mm = (x) => num(x * 1000);
     const defl = [];
     for (const p of panels) {
       const a = p.main;
