@@ -57,6 +57,11 @@ pub use visual::{material_colors, Body, LinkVisual, MeshSearch, Shape, UrdfVisua
 /// `viewer/build.sh`.
 pub const BUNDLE_JS: &str = include_str!("../assets/generated/viewer.bundle.js");
 
+/// Part of the warning for a robot drawn (partly) as inertia boxes and a
+/// stick figure because it has no visual geometry: the normal case for a
+/// URDF without `<visual>`, which callers may choose not to repeat.
+pub const NO_GEOMETRY_WARNING: &str = "have no usable visual geometry";
+
 /// Default animation rate cap: samples kept per second of simulated time.
 pub const DEFAULT_RATE: f64 = 60.0;
 /// Default cap on the samples kept per trajectory.

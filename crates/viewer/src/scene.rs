@@ -216,10 +216,11 @@ fn figure_json(
     let missing = body_has_geometry.iter().filter(|h| !**h).count();
     if missing > 0 {
         warnings.push(format!(
-            "{}{missing} of {} bodies have no usable visual geometry: drawn as inertia-equivalent \
-             boxes with a stick-and-joint figure",
+            "{}{missing} of {} bodies {}: drawn as inertia-equivalent boxes with a \
+             stick-and-joint figure",
             ctx.prefix,
-            model.nbodies()
+            model.nbodies(),
+            crate::NO_GEOMETRY_WARNING
         ));
     }
 

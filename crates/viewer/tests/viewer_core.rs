@@ -288,3 +288,155 @@ fn missing_mesh_is_a_warning_and_a_box() {
     assert!(bad.to_html().is_err());
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The scene JSON of a page.
+fn scene_of(html: &str) -> serde_json::Value {
+    let start = html.find("type=\"application/json\">").unwrap() + 24;
+    let end = start + html[start..].find("</script>").unwrap();
+    serde_json::from_str(&html[start..end].replace("<\\/", "</")).unwrap()
+}
+
+/// Little-endian f32 values of a base64 string (RFC 4648).
+fn f32s(v: &serde_json::Value) -> Vec<f32> {
+    let digit = |c: u8| match c {
+        b'A'..=b'Z' => c - b'A',
+        b'a'..=b'z' => c - b'a' + 26,
+        b'0'..=b'9' => c - b'0' + 52,
+        b'+' => 62,
+        _ => 63,
+    };
+    let text = v.as_str().unwrap().trim_end_matches('=').as_bytes();
+    let mut bytes = Vec::new();
+    for chunk in text.chunks(4) {
+        let n = chunk
+            .iter()
+            .enumerate()
+            .fold(0u32, |n, (k, &c)| n | (digit(c) as u32) << (18 - 6 * k));
+        bytes.extend(&n.to_be_bytes()[1..chunk.len()]);
+    }
+    bytes
+        .chunks(4)
+        .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+        .collect()
+}
+
+const TWO_LINKS: &str = r#"<robot name="r">
+  <material name="red"><color rgba="1 0 0 1"/></material>
+  <link name="a"><inertial><mass value="2"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><geometry><box size="0.2 0.2 0.2"/></geometry><material name="red"/></visual>
+    <visual><geometry><sphere radius="0.1"/></geometry><material name="x"><color rgba="0 0 1 0.5"/></material></visual>
+  </link>
+  <joint name="j" type="revolute"><parent link="a"/><child link="b"/><origin xyz="1 0 0"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <link name="b"><inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial>
+    <visual><geometry><cylinder radius="0.05" length="0.3"/></geometry></visual></link>
+  <joint name="f" type="fixed"><parent link="b"/><child link="tip"/><origin xyz="0.5 0 0"/></joint>
+  <link name="tip"/>
+</robot>"#;
+
+#[test]
+fn model_visuals_with_material_colours_and_stick_edges() {
+    let model = Model::from_urdf_str(TWO_LINKS).unwrap();
+    let v = spacearm_viewer::UrdfVisuals::from_model(
+        &model,
+        &spacearm_viewer::material_colors(TWO_LINKS),
+    );
+    let colors: Vec<_> = v
+        .visuals
+        .iter()
+        .map(|v| (v.link.as_str(), v.color))
+        .collect();
+    assert_eq!(
+        colors,
+        [
+            ("a", Some([1.0, 0.0, 0.0, 1.0])),
+            ("a", Some([0.0, 0.0, 1.0, 0.5])),
+            ("b", None)
+        ]
+    );
+    assert!(
+        matches!(v.visuals[2].shape, spacearm_viewer::Shape::Cylinder { radius, length } if radius == 0.05 && length == 0.3)
+    );
+    // The movable joint, and the fixed-joint link tied to its body's root.
+    assert!(v.edges.contains(&("a".into(), "b".into())));
+    assert!(v.edges.contains(&("b".into(), "tip".into())));
+}
+
+#[test]
+fn bodies_robots_and_flexible_base_in_the_scene() {
+    use spacearm_model::Pose;
+    use spacearm_viewer::{Body, Shape};
+    let model = Model::from_urdf_str(TWO_LINKS).unwrap();
+    let times = [0.0, 0.5, 1.0];
+    // The robot's base translates along y and turns about z: the drawn
+    // deflection from a rest pose at the origin is [0, 0.01 t, 0, 0, 0, 0.02 t].
+    let run = Samples {
+        samples: times
+            .iter()
+            .map(|&t| Sample {
+                time: t,
+                base_position: Vector3::new(0.0, 0.01 * t, 0.0),
+                base_orientation: UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 0.02 * t),
+                q: DVector::from_vec(vec![0.1 * t]),
+            })
+            .collect(),
+    };
+    let fixed = Samples::from_poses(&[(0.0, Pose::from_translation(Vector3::new(0.0, 0.0, -2.0)))]);
+    let target: Vec<(f64, Pose)> = times
+        .iter()
+        .map(|&t| (t, Pose::from_translation(Vector3::new(3.0, t, 0.0))))
+        .collect();
+    let body = Body::new().shape(Pose::default(), Shape::Sphere(0.2), None);
+    let mut anim = Animation::from_model(&model, std::path::Path::new("."));
+    anim.add_body("floor", &Body::new(), &fixed) // before any trajectory: every panel
+        .add_trajectory("one", &run)
+        .flexible_base(Some(Pose::default()))
+        .add_body("target", &body, &Samples::from_poses(&target))
+        .add_trajectory("two", &run)
+        .exaggerate_base_translation(10.0);
+    let (html, _) = anim.to_html().unwrap();
+    let scene = scene_of(&html);
+    let names: Vec<&str> = scene["figures"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["r", "floor", "target"]);
+    let panels = scene["panels"].as_array().unwrap();
+    let actors = |p: usize| -> Vec<u64> {
+        panels[p]["actors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|a| a["figure"].as_u64().unwrap())
+            .collect()
+    };
+    assert_eq!(actors(0), [0, 2, 1]);
+    assert_eq!(actors(1), [0, 1]);
+    // The target's drawn poses are the given ones.
+    let tp = f32s(&panels[0]["actors"][1]["poses"]);
+    for (k, t) in times.iter().enumerate() {
+        assert_relative_eq!(tp[7 * k], 3.0);
+        assert_relative_eq!(tp[7 * k + 1], *t as f32);
+        assert_relative_eq!(tp[7 * k + 6].abs(), 1.0);
+    }
+    // Deflection of the flexible run (rest frame), none for the other.
+    let d = f32s(&panels[0]["actors"][0]["deflection"]);
+    for (k, t) in times.iter().enumerate() {
+        let want = [0.0, 0.01 * t, 0.0, 0.0, 0.0, 0.02 * t];
+        for i in 0..6 {
+            assert!((d[6 * k + i] as f64 - want[i]).abs() < 1e-7, "{d:?}");
+        }
+    }
+    assert!(panels[1]["actors"][0]["deflection"].is_null());
+    // Base frame `a` (frame 0) drawn at r(0) + 10 (r − r(0)).
+    let rp = f32s(&panels[1]["actors"][0]["poses"]);
+    let nframes = scene["figures"][0]["frames"].as_array().unwrap().len();
+    for (k, t) in times.iter().enumerate() {
+        assert_relative_eq!(rp[7 * nframes * k + 1] as f64, 0.1 * t, epsilon = 1e-6);
+    }
+    // A body's samples must not carry joints.
+    let mut bad = Animation::from_model(&model, std::path::Path::new("."));
+    bad.add_trajectory("one", &run).add_body("b", &body, &run);
+    assert!(bad.to_html().is_err());
+}

@@ -21,7 +21,7 @@ use clap::Args;
 use spacearm::dynamics::simulate::Trajectory;
 use spacearm::flexible_base::BaseParameters;
 use spacearm::model::Model;
-use spacearm_viewer::{Animation, Layout, Samples};
+use spacearm_viewer::{Animation, Layout, Samples, NO_GEOMETRY_WARNING};
 
 use crate::cli_error::{load_robot, CliError};
 
@@ -106,8 +106,9 @@ pub fn run(args: &ViewArgs) -> Result<(), CliError> {
 /// `simulate`'s page: writes `out_dir/animation.html` for the recorded run
 /// `trajectory` of the robot `model` loaded from `robot_path` (on the
 /// flexible base `flex`, if any: its rest frame and deflection shown), and
-/// prints its warnings on standard error. Does nothing when `no_animation`.
-/// Returns the warnings.
+/// prints its warnings on standard error — except the note that a robot
+/// without `<visual>` is drawn as boxes and sticks (it is in the page).
+/// Does nothing when `no_animation`. Returns all the warnings.
 pub fn write_run_animation(
     out_dir: &Path,
     robot_path: &Path,
@@ -133,7 +134,7 @@ pub fn write_run_animation(
     let warnings = anim
         .write_html(&page)
         .map_err(|e| CliError::new(e.to_string()))?;
-    for w in &warnings {
+    for w in warnings.iter().filter(|w| !w.contains(NO_GEOMETRY_WARNING)) {
         eprintln!("warning: {w}");
     }
     Ok(warnings)
