@@ -325,6 +325,8 @@ fn simulate_writes_animation_unless_told_not_and_view_shows_the_flex_rest() {
             "torque",
             "--tau",
             "5,0,0,0,0,0",
+            "--deflection",
+            "0.01,0,0,0,0,0",
             "--duration",
             "0.2",
             "--dt",
@@ -341,6 +343,12 @@ fn simulate_writes_animation_unless_told_not_and_view_shows_the_flex_rest() {
         if extra.is_none() {
             let html = std::fs::read_to_string(&page).unwrap();
             assert!(html.contains("id=\"spacearm-scene\""));
+            // The spring's rest pose is the start pose of STATE (the
+            // origin), not the deflected first sample.
+            assert!(
+                html.contains("\"rest\":{\"frame\":0,\"position\":[0.0,0.0,0.0]"),
+                "simulate --flex --deflection: rest frame not at the origin"
+            );
             assert!(
                 html.contains("\"deflection\":\""),
                 "simulate --flex page shows no deflection"

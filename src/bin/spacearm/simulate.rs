@@ -871,8 +871,12 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     progress.finish();
     let outcome = outcome?;
     write_outputs(args, &model, &settings, &initial, &outcome)?;
-    let (out, traj, flex) = (&args.out, &outcome.traj, params.as_ref());
-    crate::view::write_run_animation(out, &args.robot, &model, traj, flex, args.no_animation)
+    let (out, traj, rest) = (
+        &args.out,
+        &outcome.traj,
+        params.as_ref().map(|_| outcome.rest.pose()),
+    );
+    crate::view::write_run_animation(out, &args.robot, &model, traj, rest, args.no_animation)
         .map(|_| ())
 }
 

@@ -20,7 +20,7 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use spacearm::dynamics::simulate::Trajectory;
 use spacearm::flexible_base::BaseParameters;
-use spacearm::model::Model;
+use spacearm::model::{Model, Pose};
 use spacearm_viewer::{Animation, Layout, Samples, NO_GEOMETRY_WARNING};
 
 use crate::cli_error::{load_robot, CliError};
@@ -104,8 +104,9 @@ pub fn run(args: &ViewArgs) -> Result<(), CliError> {
 }
 
 /// `simulate`'s page: writes `out_dir/animation.html` for the recorded run
-/// `trajectory` of the robot `model` loaded from `robot_path` (on the
-/// flexible base `flex`, if any: its rest frame and deflection shown), and
+/// `trajectory` of the robot `model` loaded from `robot_path` (on a
+/// flexible base whose spring rest pose, world, is `flex_rest`, if any: the
+/// rest frame and the deflection are shown), and
 /// prints its warnings on standard error — except the note that a robot
 /// without `<visual>` is drawn as boxes and sticks (it is in the page).
 /// Does nothing when `no_animation`. Returns all the warnings.
@@ -114,7 +115,7 @@ pub fn write_run_animation(
     robot_path: &Path,
     model: &Model,
     trajectory: &Trajectory,
-    flex: Option<&BaseParameters>,
+    flex_rest: Option<Pose>,
     no_animation: bool,
 ) -> Result<Vec<String>, CliError> {
     if no_animation {
@@ -127,8 +128,8 @@ pub fn write_run_animation(
         .unwrap_or("run");
     let mut anim = Animation::new(robot_path, model).map_err(|e| CliError::new(e.to_string()))?;
     anim.add_recorded(label, trajectory);
-    if let Some(p) = flex {
-        anim.flexible_base(p.rest().copied());
+    if flex_rest.is_some() {
+        anim.flexible_base(flex_rest);
     }
     let page = out_dir.join("animation.html");
     let warnings = anim
