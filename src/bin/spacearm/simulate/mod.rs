@@ -130,7 +130,8 @@ Parameters may also come from --params FILE.toml (keys: controller, duration,
 dt, integrator, rtol, atol, record_every, gain, xi, tau, deflection, coupling,
 kv); flags override the file.
 Writes DIR/trajectory.csv, DIR/summary.json, DIR/joints.svg,
-DIR/base_pose.svg and DIR/momentum.svg.";
+DIR/base_pose.svg, DIR/momentum.svg and DIR/animation.html (--no-animation
+to skip).";
 
 /// Arguments of `spacearm simulate`.
 #[derive(Debug, Args)]
@@ -214,6 +215,9 @@ pub struct SimulateArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Do not write animation.html (the 3D animation page of the run).
+    #[arg(long)]
+    pub no_animation: bool,
 }
 
 /// The keys of `--params FILE.toml` (every one optional).
@@ -390,7 +394,17 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     };
     progress.finish();
     let outcome = outcome?;
-    write_outputs(args, &model, &settings, &initial, &outcome)
+    write_outputs(args, &model, &settings, &initial, &outcome)?;
+    let rest = params.as_ref().map(|_| outcome.rest.pose());
+    crate::view::write_run_animation(
+        &args.out,
+        &args.robot,
+        &model,
+        &outcome.traj,
+        rest,
+        args.no_animation,
+    )
+    .map(|_| ())
 }
 
 /// The seed's law the controller names (rate controllers only).
