@@ -12,6 +12,11 @@
 //!   (eqs. 10–12; `examples/flexible_base_vibration.rs`);
 //! - [`compare`]: the same joint paths on the free-floating and on the
 //!   flexible ETS-VII base (`examples/compare_bases.rs`).
+//!
+//! Shared by the command-line tool and the Python package (one
+//! implementation each): [`state_json`] (the STATE.json format),
+//! [`eval`] (the report of `spacearm eval`), [`posture`] (the RNS analysis
+//! of one configuration) and [`sweep`] (the posture sweep and its CSV rows).
 
 #![warn(missing_docs)]
 // Loops over joint indices address several matrices at once.
@@ -19,6 +24,10 @@
 
 pub mod compare;
 pub mod ets7;
+pub mod eval;
+pub mod posture;
+pub mod state_json;
+pub mod sweep;
 pub mod vibration;
 
 pub use compare::{compare_bases, CompareConfig, CompareResult};

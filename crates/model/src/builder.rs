@@ -128,7 +128,7 @@ impl JointSpec {
 #[derive(Debug, Clone, Default)]
 pub struct ModelBuilder {
     name: String,
-    links: Vec<LinkSpec>,
+    pub(crate) links: Vec<LinkSpec>,
     joints: Vec<JointSpec>,
     visuals: Vec<Visual>,
     options: LoadOptions,

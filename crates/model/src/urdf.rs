@@ -42,6 +42,19 @@ impl Model {
 
     /// Loads a URDF document from a string with explicit validation settings.
     pub fn from_urdf_str_with(text: &str, options: &LoadOptions) -> Result<Model, ModelError> {
+        Model::from_urdf_str_with_inertials(text, options, &[])
+    }
+
+    /// [`Model::from_urdf_str_with`], the `<inertial>` of the links named in
+    /// `inertials` replaced by theirs (mass, centre of mass in the link
+    /// frame, inertia about it in link-frame axes; checked like any URDF
+    /// inertial), for studies over mass properties. A name that is no link
+    /// of the document is an error.
+    pub fn from_urdf_str_with_inertials(
+        text: &str,
+        options: &LoadOptions,
+        inertials: &[LinkSpec],
+    ) -> Result<Model, ModelError> {
         if text.trim().is_empty() {
             return Err(ModelError::Xml("empty document".into()));
         }
@@ -66,6 +79,13 @@ impl Model {
         };
         let mut builder = builder_from_urdf(&robot);
         builder.warnings = prepared.warnings;
+        for new in inertials {
+            let link = builder.links.iter_mut().find(|l| l.name == new.name);
+            *link.ok_or_else(|| ModelError::UnknownName {
+                kind: "link",
+                name: new.name.clone(),
+            })? = new.clone();
+        }
         builder.options(options.clone()).build()
     }
 }

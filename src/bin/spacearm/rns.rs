@@ -37,11 +37,9 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use serde_json::{json, Value};
 use spacearm::kinematics::State;
-use spacearm::model::nalgebra::{DMatrix, DVector, Dim, Matrix, Matrix3xX, RawStorage, Vector3};
+use spacearm::model::nalgebra::{Dim, Matrix, RawStorage};
 use spacearm::model::{FrameId, Model};
-use spacearm::rns::linalg::Svd;
-use spacearm::rns::task::{TaskConstrained, TaskSpace};
-use spacearm::rns::{CouplingKind, RankTolerance, ReactionNullSpace, RnsError, RnsWorkspace};
+use spacearm::rns::{RankTolerance, ReactionNullSpace};
 
 use crate::cli_error::CliError;
 use crate::state_json;
@@ -98,258 +96,13 @@ pub fn run(args: &RnsArgs) -> Result<(), CliError> {
     crate::write_stdout(&text)
 }
 
-/// The task frame used when none is named: the model's last frame (the last
-/// URDF link in document order).
-pub(crate) fn default_frame(model: &Model) -> Result<FrameId, CliError> {
-    match model.frames().len() {
-        0 => Err(CliError::new("the robot has no frames")),
-        k => Ok(FrameId(k - 1)),
-    }
-}
+pub(crate) use spacearm::experiments::posture::{
+    default_frame, AnalysisError, Analyzer, MaxCoupling, PostureMetrics, SystemConditioning,
+};
 
-/// Conditioning of one linear system A (m×n): its singular values, the
-/// 2-norm condition number σ_max/σ_min, the same for A with every row scaled
-/// to unit norm, and det A when square.
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) struct SystemConditioning {
-    /// Singular values of A, non-increasing (min(m, n)).
-    pub singular_values: Vec<f64>,
-    /// σ_max / σ_min (∞ if σ_min = 0).
-    pub condition: f64,
-    /// Singular values of the row-equilibrated A.
-    pub singular_values_eq: Vec<f64>,
-    /// Condition number of the row-equilibrated A.
-    pub condition_eq: f64,
-    /// det A (square systems only).
-    pub determinant: Option<f64>,
-}
-
-impl SystemConditioning {
-    /// The smallest singular value of A.
-    pub fn sigma_min(&self) -> f64 {
-        self.singular_values.last().copied().unwrap_or(0.0)
-    }
-
-    /// The largest singular value of A.
-    pub fn sigma_max(&self) -> f64 {
-        self.singular_values.first().copied().unwrap_or(0.0)
-    }
-}
-
-/// The RNS quantities of one configuration that `rns` prints and `sweep`
-/// tabulates.
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) struct PostureMetrics {
-    /// dim RNS of H̃_ωm (attitude only) = n − rank H̃_ωm.
-    pub rns_dim_attitude: usize,
-    /// dim RNS of H_bm (whole base) = n − rank H_bm.
-    pub rns_dim_full: usize,
-    /// Singular values of H̃_ωm (min(3, n), non-increasing).
-    pub coupling_singular_values: Vec<f64>,
-    /// Equation 16: [H̃_ωm; J_v − J_Tg].
-    pub eq16: SystemConditioning,
-    /// Equation 17: [H̃_ωm; J_ω].
-    pub eq17: SystemConditioning,
-    /// ‖H̃_ω⁻¹ H̃_ωm e_j‖ per joint j: base rotation rate (rad/s) per unit
-    /// rate of joint j alone, zero angular momentum about the CoM.
-    pub base_rotation_per_joint: Vec<f64>,
-    /// ‖H̃_ω⁻¹ H̃_ωm‖₂: the largest base rotation rate per unit joint-rate
-    /// vector (along the maximum-coupling direction of the attitude
-    /// Jacobian).
-    pub base_rotation_max: f64,
-}
-
-/// Preallocated workspaces of the analysis of one configuration (reused by
-/// `sweep` across postures).
-pub(crate) struct Analyzer {
-    /// Kinematics, H, the coupling blocks and the RNS of H̃_ωm.
-    pub ws: RnsWorkspace,
-    /// The RNS of H_bm.
-    pub full: ReactionNullSpace,
-    task: TaskConstrained,
-    /// [H̃_ωm; J_v − J_Tg] of the last analysis.
-    pub eq16: DMatrix<f64>,
-    /// [H̃_ωm; J_ω] of the last analysis.
-    pub eq17: DMatrix<f64>,
-    scaled: DMatrix<f64>,
-    svd: Svd,
-    svd_att: Svd,
-    attitude_jacobian: Matrix3xX<f64>,
-    scratch: Vec<f64>,
-}
-
-fn rns_error(e: RnsError) -> CliError {
-    CliError::new(format!("cannot compute the reaction null space: {e}"))
-}
-
-impl Analyzer {
-    /// Workspaces for `model` (at least one joint).
-    pub fn new(model: &Model) -> Result<Self, CliError> {
-        let n = model.dof();
-        if n == 0 {
-            return Err(CliError::new(
-                "the robot has no moving joints: there is no reaction null space to analyze",
-            ));
-        }
-        let tol = RankTolerance::DEFAULT;
-        Ok(Self {
-            ws: RnsWorkspace::new(model, CouplingKind::Attitude, tol).map_err(rns_error)?,
-            full: ReactionNullSpace::new(n, CouplingKind::Full, tol).map_err(rns_error)?,
-            task: TaskConstrained::new(n, CouplingKind::Attitude),
-            eq16: DMatrix::zeros(6, n),
-            eq17: DMatrix::zeros(6, n),
-            scaled: DMatrix::zeros(6, n),
-            svd: Svd::new(6, n),
-            svd_att: Svd::new(3, n),
-            attitude_jacobian: Matrix3xX::zeros(n),
-            scratch: vec![0.0; 36.max(n * n)],
-        })
-    }
-
-    /// Everything at the configuration of `state`, the task frame `frame`.
-    /// Allocation only for the returned vectors.
-    pub fn analyze(
-        &mut self,
-        model: &Model,
-        state: &State,
-        frame: FrameId,
-    ) -> Result<PostureMetrics, CliError> {
-        let n = model.dof();
-        self.ws.update(model, state).map_err(rns_error)?;
-        self.full.update(&self.ws.coupling).map_err(rns_error)?;
-        let c = &self.ws.coupling;
-        for space in [TaskSpace::Linear, TaskSpace::Angular] {
-            let j = self
-                .task
-                .task_jacobian(model, &self.ws.kin, c, frame, space)
-                .map_err(rns_error)?;
-            let target = match space {
-                TaskSpace::Linear => &mut self.eq16,
-                TaskSpace::Angular => &mut self.eq17,
-            };
-            for col in 0..n {
-                for r in 0..3 {
-                    target[(r, col)] = c.h_wm_tilde[(r, col)];
-                    target[(3 + r, col)] = j[(r, col)];
-                }
-            }
-        }
-        let eq16 = conditioning(
-            &mut self.svd,
-            &mut self.scaled,
-            &self.eq16,
-            &mut self.scratch,
-        )?;
-        let eq17 = conditioning(
-            &mut self.svd,
-            &mut self.scaled,
-            &self.eq17,
-            &mut self.scratch,
-        )?;
-        c.attitude_jacobian_into(&mut self.attitude_jacobian)
-            .map_err(rns_error)?;
-        let base_rotation_per_joint = (0..n)
-            .map(|j| self.attitude_jacobian.column(j).norm())
-            .collect();
-        self.svd_att
-            .compute(&self.attitude_jacobian, "attitude Jacobian H̃_ω⁻¹ H̃_ωm")
-            .map_err(rns_error)?;
-        let base_rotation_max = self
-            .svd_att
-            .singular_values()
-            .iter()
-            .copied()
-            .fold(0.0, f64::max);
-        Ok(PostureMetrics {
-            rns_dim_attitude: self.ws.rns.dim(),
-            rns_dim_full: self.full.dim(),
-            coupling_singular_values: self.ws.rns.singular_values().iter().copied().collect(),
-            eq16,
-            eq17,
-            base_rotation_per_joint,
-            base_rotation_max,
-        })
-    }
-
-    /// The maximum-coupling direction of the last analysis; `None` if
-    /// H̃_ωm is zero.
-    pub fn max_coupling(&self) -> Result<Option<MaxCoupling>, CliError> {
-        let rns = &self.ws.rns;
-        if rns.coupling_rank() == 0 {
-            return Ok(None);
-        }
-        let mut v: DVector<f64> = rns.complement_basis().column(0).into_owned();
-        let imax = v.iamax();
-        if v[imax] < 0.0 {
-            v = -v;
-        }
-        let sigma = rns.singular_values()[0];
-        let w = self
-            .ws
-            .coupling
-            .base_angular_velocity(&Vector3::zeros(), &v)
-            .map_err(rns_error)?;
-        Ok(Some(MaxCoupling {
-            direction: v,
-            singular_value: sigma,
-            base_angular_velocity: w,
-        }))
-    }
-}
-
-/// The direction of maximum coupling of one configuration.
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) struct MaxCoupling {
-    /// v₁ (n, unit, largest entry positive): the right singular vector of
-    /// H̃_ωm of its largest singular value.
-    pub direction: DVector<f64>,
-    /// σ₁, that singular value.
-    pub singular_value: f64,
-    /// ω_b = −H̃_ω⁻¹ H̃_ωm v₁ (world, rad/s per unit joint rate), zero
-    /// angular momentum about the CoM.
-    pub base_angular_velocity: Vector3<f64>,
-}
-
-/// Conditioning of `a` (6×n), raw and row-equilibrated, on preallocated
-/// workspaces.
-fn conditioning(
-    svd: &mut Svd,
-    scaled: &mut DMatrix<f64>,
-    a: &DMatrix<f64>,
-    scratch: &mut [f64],
-) -> Result<SystemConditioning, CliError> {
-    svd.compute(a, "task-constrained system")
-        .map_err(rns_error)?;
-    let singular_values: Vec<f64> = svd.singular_values().iter().copied().collect();
-    let determinant = if a.nrows() == a.ncols() {
-        svd.determinant(scratch)
-    } else {
-        None
-    };
-    scaled.copy_from(a);
-    for r in 0..a.nrows() {
-        let norm = a.row(r).norm();
-        if norm > 0.0 {
-            scaled.row_mut(r).scale_mut(1.0 / norm);
-        }
-    }
-    svd.compute(&*scaled, "row-equilibrated task-constrained system")
-        .map_err(rns_error)?;
-    let singular_values_eq: Vec<f64> = svd.singular_values().iter().copied().collect();
-    Ok(SystemConditioning {
-        condition: condition_number(&singular_values),
-        condition_eq: condition_number(&singular_values_eq),
-        singular_values,
-        singular_values_eq,
-        determinant,
-    })
-}
-
-/// σ_max/σ_min of non-increasing singular values; ∞ if σ_min = 0.
-pub(crate) fn condition_number(s: &[f64]) -> f64 {
-    match (s.first(), s.last()) {
-        (Some(&hi), Some(&lo)) if lo > 0.0 => hi / lo,
-        _ => f64::INFINITY,
+impl From<AnalysisError> for CliError {
+    fn from(e: AnalysisError) -> Self {
+        CliError::new(e.to_string())
     }
 }
 
@@ -618,6 +371,7 @@ fn report_text(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use spacearm::experiments::posture::condition_number;
 
     fn model(name: &str) -> Model {
         let path = format!("{}/robots/{name}.urdf", env!("CARGO_MANIFEST_DIR"));

@@ -53,11 +53,10 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
-use rayon::prelude::*;
 use serde_json::json;
-use spacearm::kinematics::State;
+use spacearm::experiments::sweep::{
+    analyze_samples, csv_header, joint_range, push_csv_row, Plan, Sample,
+};
 use spacearm::model::{FrameId, JointKind, Model};
 
 use crate::cli_error::CliError;
@@ -106,21 +105,6 @@ pub struct SweepArgs {
 /// Largest log10 condition number drawn (σ_min/σ_max below round-off).
 const LOG_CONDITION_CAP: f64 = 16.0;
 
-/// The sampling range of joint k: its limits, or [−π, π] / [−1, 1] when
-/// unlimited.
-fn joint_range(model: &Model, k: usize) -> (f64, f64) {
-    let j = &model.joints()[k];
-    let (lo, hi) = (j.limits.lower, j.limits.upper);
-    if lo.is_finite() && hi.is_finite() && hi >= lo {
-        (lo, hi)
-    } else {
-        match j.kind {
-            JointKind::Revolute => (-std::f64::consts::PI, std::f64::consts::PI),
-            JointKind::Prismatic => (-1.0, 1.0),
-        }
-    }
-}
-
 /// A joint given by name or 0-based index.
 fn joint_arg(model: &Model, s: &str) -> Result<usize, CliError> {
     let s = s.trim();
@@ -140,42 +124,6 @@ fn joint_arg(model: &Model, s: &str) -> Result<usize, CliError> {
             model.joint_names().join(", ")
         ))
     })
-}
-
-/// The posture plan: how sample k's q is made.
-struct Plan {
-    ranges: Vec<(f64, f64)>,
-    seed: u64,
-    /// (joint a, joint b, K, base posture) for the grid.
-    grid: Option<(usize, usize, usize, Vec<f64>)>,
-}
-
-impl Plan {
-    fn posture(&self, k: usize, q: &mut [f64]) {
-        match &self.grid {
-            None => {
-                let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
-                rng.set_stream(k as u64);
-                for (qj, &(lo, hi)) in q.iter_mut().zip(&self.ranges) {
-                    let u: f64 = rng.random();
-                    *qj = lo + (hi - lo) * u;
-                }
-            }
-            Some((a, b, kk, base)) => {
-                q.copy_from_slice(base);
-                let at = |j: usize, i: usize| {
-                    let (lo, hi) = self.ranges[j];
-                    if *kk > 1 {
-                        lo + (hi - lo) * i as f64 / (*kk - 1) as f64
-                    } else {
-                        0.5 * (lo + hi)
-                    }
-                };
-                q[*a] = at(*a, k % kk);
-                q[*b] = at(*b, k / kk);
-            }
-        }
-    }
 }
 
 /// Runs the sweep and writes the outputs.
@@ -257,27 +205,14 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let done = std::sync::atomic::AtomicUsize::new(0);
     let started = std::time::Instant::now();
     let total = args.samples;
-    let results: Vec<Result<(Vec<f64>, PostureMetrics), CliError>> = (0..total)
-        .into_par_iter()
-        .map_init(
-            || (Analyzer::new(&model), State::zero(&model)),
-            |(analyzer, state), k| {
-                let analyzer = analyzer
-                    .as_mut()
-                    .map_err(|e| CliError::new(e.to_string()))?;
-                plan.posture(k, state.q.as_mut_slice());
-                let m = analyzer
-                    .analyze(&model, state, frame)
-                    .map_err(|e| CliError::new(format!("sample {k}: {e}")))?;
-                let d = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-                progress.set_fraction(d as f64 / total as f64);
-                Ok((state.q.as_slice().to_vec(), m))
-            },
-        )
-        .collect();
+    let on_done = || {
+        let d = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+        progress.set_fraction(d as f64 / total as f64);
+    };
+    let rows = analyze_samples(&model, &plan, frame, 0..total, &on_done);
     progress.finish();
     let wall = started.elapsed().as_secs_f64();
-    let rows: Vec<(Vec<f64>, PostureMetrics)> = results.into_iter().collect::<Result<_, _>>()?;
+    let rows: Vec<Sample> = rows?;
 
     write_csv(&args.out.join("sweep.csv"), &model, &rows)?;
     let mut notes = Vec::new();
@@ -322,70 +257,15 @@ fn min_max(xs: &[f64]) -> (f64, f64) {
         })
 }
 
-fn csv_name(s: &str) -> String {
-    s.chars()
-        .map(|c| match c {
-            ',' | '"' | '\n' | '\r' => '_',
-            c => c,
-        })
-        .collect()
-}
-
-/// The CSV header (module documentation).
-fn header(model: &Model) -> String {
-    let names: Vec<String> = model.joint_names().iter().map(|s| csv_name(s)).collect();
-    let mut h = vec!["sample".to_string()];
-    h.extend(names.iter().map(|j| format!("q_{j}")));
-    for c in [
-        "rns_dim",
-        "coupling_sigma_max",
-        "coupling_sigma_min",
-        "eq17_sigma_min",
-        "eq17_sigma_max",
-        "eq17_condition",
-        "eq17_condition_eq",
-        "eq16_sigma_min",
-        "eq16_condition",
-        "eq16_condition_eq",
-        "base_rotation_max",
-    ] {
-        h.push(c.into());
-    }
-    h.extend(names.iter().map(|j| format!("base_rotation_{j}")));
-    h.join(",")
-}
-
-fn write_csv(
-    path: &Path,
-    model: &Model,
-    rows: &[(Vec<f64>, PostureMetrics)],
-) -> Result<(), CliError> {
+fn write_csv(path: &Path, model: &Model, rows: &[Sample]) -> Result<(), CliError> {
     let fail = |e: std::io::Error| CliError::new(format!("cannot write {}: {e}", path.display()));
     let f = std::fs::File::create(path).map_err(fail)?;
     let mut w = std::io::BufWriter::new(f);
-    writeln!(w, "{}", header(model)).map_err(fail)?;
+    writeln!(w, "{}", csv_header(model)).map_err(fail)?;
     let mut line = String::new();
-    for (k, (q, m)) in rows.iter().enumerate() {
+    for (k, sample) in rows.iter().enumerate() {
         line.clear();
-        line.push_str(&k.to_string());
-        let mut push = |x: f64| {
-            line.push(',');
-            line.push_str(&x.to_string());
-        };
-        q.iter().for_each(|&x| push(x));
-        push(m.rns_dim_attitude as f64);
-        let cs = &m.coupling_singular_values;
-        push(cs.first().copied().unwrap_or(0.0));
-        push(cs.last().copied().unwrap_or(0.0));
-        push(m.eq17.sigma_min());
-        push(m.eq17.sigma_max());
-        push(m.eq17.condition);
-        push(m.eq17.condition_eq);
-        push(m.eq16.sigma_min());
-        push(m.eq16.condition);
-        push(m.eq16.condition_eq);
-        push(m.base_rotation_max);
-        m.base_rotation_per_joint.iter().for_each(|&x| push(x));
+        push_csv_row(&mut line, k, sample);
         writeln!(w, "{line}").map_err(fail)?;
     }
     w.flush().map_err(fail)
@@ -401,7 +281,7 @@ struct Cells {
     cell: Vec<usize>,
 }
 
-fn cells(plan: &Plan, (a, b): (usize, usize), rows: &[(Vec<f64>, PostureMetrics)]) -> Cells {
+fn cells(plan: &Plan, (a, b): (usize, usize), rows: &[Sample]) -> Cells {
     let (ra, rb) = (plan.ranges[a], plan.ranges[b]);
     match &plan.grid {
         Some((_, _, kk, _)) => {
@@ -470,7 +350,7 @@ fn draw_maps(
     model: &Model,
     plan: &Plan,
     (a, b): (usize, usize),
-    rows: &[(Vec<f64>, PostureMetrics)],
+    rows: &[Sample],
 ) -> Result<(), CliError> {
     let c = cells(plan, (a, b), rows);
     let (na, nb) = (&model.joints()[a].name, &model.joints()[b].name);
@@ -536,7 +416,7 @@ fn write_summary(
     frame: FrameId,
     plan: &Plan,
     pair: Option<(usize, usize)>,
-    rows: &[(Vec<f64>, PostureMetrics)],
+    rows: &[Sample],
     wall: f64,
 ) -> Result<(), CliError> {
     let stat = |f: &dyn Fn(&PostureMetrics) -> f64| {
@@ -584,40 +464,8 @@ mod tests {
     }
 
     #[test]
-    fn postures_depend_on_seed_and_sample_only() {
-        let m = model("ets7");
-        let plan = Plan {
-            ranges: (0..6).map(|k| joint_range(&m, k)).collect(),
-            seed: 7,
-            grid: None,
-        };
-        let (mut a, mut b, mut c) = (vec![0.0; 6], vec![0.0; 6], vec![0.0; 6]);
-        plan.posture(3, &mut a);
-        plan.posture(4, &mut c);
-        plan.posture(3, &mut b);
-        assert_eq!(a, b);
-        assert_ne!(a, c);
-        for (k, q) in a.iter().enumerate() {
-            let (lo, hi) = plan.ranges[k];
-            assert!(*q >= lo && *q <= hi);
-        }
-    }
-
-    #[test]
-    fn grid_points_span_the_ranges() {
+    fn joints_by_name_or_index() {
         let m = model("planar_2link");
-        let plan = Plan {
-            ranges: vec![(-1.0, 1.0), (0.0, 2.0)],
-            seed: 0,
-            grid: Some((0, 1, 3, vec![0.0, 0.0])),
-        };
-        let mut q = vec![0.0; 2];
-        plan.posture(0, &mut q);
-        assert_eq!(q, vec![-1.0, 0.0]);
-        plan.posture(5, &mut q);
-        assert_eq!(q, vec![1.0, 1.0]);
-        plan.posture(7, &mut q);
-        assert_eq!(q, vec![0.0, 2.0]);
         assert_eq!(joint_arg(&m, "joint2").unwrap(), 1);
         assert_eq!(joint_arg(&m, "0").unwrap(), 0);
         assert!(joint_arg(&m, "2").is_err());

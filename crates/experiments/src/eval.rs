@@ -1,0 +1,216 @@
+//! The report of `spacearm eval` and of the Python package's `Model.eval`:
+//! kinematics and dynamics of one floating-base state ([`state_json`]),
+//! as JSON values under fixed keys (one implementation for both).
+//!
+//! [`state_json`]: crate::state_json
+//!
+//! Everything is world-frame, SpaceDyn's convention (docs/CONVENTIONS.md),
+//! joints in the model's joint order (`joint_names`); matrices are arrays of
+//! rows; numbers are printed so that they read back to the same f64.
+//!
+//! | key | meaning | shape |
+//! |---|---|---|
+//! | `joint_names` | joint order of every per-joint entry | n |
+//! | `com` | r_g, the system centre of mass | 3 |
+//! | `H` | generalized inertia (SpaceDyn's `calc_hh`) | (6+n)×(6+n) |
+//! | `c` | r_ne at ν̇ = 0 with the state's gravity: velocity terms and gravity | 6+n |
+//! | `rne` | [F_b; T_b; τ] for the state's ν̇ (T_b about the base origin) | 6+n |
+//! | `fd` | [v̇_b; ω̇_b; q̈] for the state's τ, zero base wrench | 6+n |
+//! | `momentum` | [P; L], L about the base origin: H[0:6] ν | 6 |
+//!
+//! With `frame` in STATE.json, also `frame` (its name), `frame_position` (3),
+//! `frame_rotation` (3×3, world-from-frame), `J_b` (6×6), `J_m` (6×n, rows
+//! linear then angular) and `GJ` (6×n, the generalized Jacobian
+//! J* = J_m − J_b H_b⁻¹ H_bm, SpaceDyn's `calc_gj`).
+
+use nalgebra::{Dim, Matrix, RawStorage};
+use serde_json::Value;
+use spacearm_dynamics::{aba, base_coupling, crba, nonlinear_effects, rnea, DynamicsData};
+use spacearm_kinematics::{forward_kinematics, frame_jacobian, KinematicsData};
+use spacearm_model::Model;
+use thiserror::Error;
+
+use crate::state_json;
+
+/// Why a report could not be made: the quantity and the cause, one line.
+#[derive(Debug, Error, Clone, PartialEq)]
+#[error("{0}")]
+pub struct EvalError(pub String);
+
+/// One JSON object, a key per line in the report's order, each value on its
+/// line (compact; matrices as arrays of rows).
+pub fn to_json_text(report: &[(&'static str, Value)]) -> String {
+    let mut text = String::from("{\n");
+    for (i, (key, value)) in report.iter().enumerate() {
+        let sep = if i + 1 < report.len() { "," } else { "" };
+        // Keys are plain identifiers; values are finite numbers and strings
+        // (the Display of a Value is its compact JSON text).
+        text.push_str(&format!("  \"{key}\": {value}{sep}\n"));
+    }
+    text.push_str("}\n");
+    text
+}
+
+/// A dynamics failure, naming what was being computed.
+fn failed(what: &str) -> impl Fn(spacearm_dynamics::DynamicsError) -> EvalError + '_ {
+    move |e| EvalError(format!("cannot compute {what}: {e}"))
+}
+
+/// The report: every key of the module documentation, in that order.
+/// Refuses to give a non-finite number (JSON would show it as `null`).
+pub fn evaluate(
+    model: &Model,
+    input: &state_json::StateFile,
+) -> Result<Vec<(&'static str, Value)>, EvalError> {
+    let st = &input.state;
+    let g = &input.gravity;
+    let mut kin = KinematicsData::new(model);
+    let mut dyn_data = DynamicsData::new(model);
+    forward_kinematics(model, &mut kin, st);
+
+    let mut out = Vec::new();
+    out.push(("joint_names", Value::from(model.joint_names())));
+    put(&mut out, "com", column(&kin.center_of_mass(model)))?;
+
+    let h = crba(model, &mut dyn_data, st).map_err(failed("H"))?.clone();
+    put(&mut out, "H", rows(&h))?;
+    let c = nonlinear_effects(model, &mut dyn_data, st, g).map_err(failed("c"))?;
+    put(&mut out, "c", column(c))?;
+    let rne = rnea(model, &mut dyn_data, st, &input.acceleration, g, &[]).map_err(failed("rne"))?;
+    put(&mut out, "rne", column(rne))?;
+    let fd = aba(model, &mut dyn_data, st, input.tau.as_slice(), g, &[]).map_err(failed("fd"))?;
+    put(&mut out, "fd", column(fd))?;
+    let momentum = h.rows(0, 6) * st.nu();
+    put(&mut out, "momentum", column(&momentum))?;
+
+    if let Some(frame) = &input.frame {
+        out.push(("frame", Value::from(frame.name.as_str())));
+        let pose = kin.frame_pose(model, frame.id);
+        put(&mut out, "frame_position", column(&pose.translation))?;
+        put(&mut out, "frame_rotation", rows(&pose.rotation))?;
+        let j = frame_jacobian(model, &kin, frame.id);
+        put(&mut out, "J_b", rows(&j.j_b))?;
+        put(&mut out, "J_m", rows(&j.j_m))?;
+        let coupling = base_coupling(&h).map_err(failed("GJ"))?;
+        let gj = &j.j_m - j.j_b * coupling;
+        put(&mut out, "GJ", rows(&gj))?;
+    }
+    Ok(out)
+}
+
+/// Inserts `value` (numbers as `Option<Value>` rows: `None` marks a
+/// non-finite entry) under `key`, or fails naming the key.
+fn put(
+    out: &mut Vec<(&'static str, Value)>,
+    key: &'static str,
+    value: Option<Value>,
+) -> Result<(), EvalError> {
+    let v = value.ok_or_else(|| {
+        EvalError(format!(
+            "the result `{key}` is not finite (overflow: check the state's magnitudes)"
+        ))
+    })?;
+    out.push((key, v));
+    Ok(())
+}
+
+fn number(x: f64) -> Option<Value> {
+    // serde_json refuses non-finite floats (`from_f64` gives None).
+    serde_json::Number::from_f64(x).map(Value::Number)
+}
+
+/// A vector (any column) as a JSON array; `None` if an entry is not finite.
+fn column<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(m: &Matrix<f64, R, C, S>) -> Option<Value> {
+    m.iter()
+        .map(|&x| number(x))
+        .collect::<Option<Vec<_>>>()
+        .map(Value::Array)
+}
+
+/// A matrix as an array of rows; `None` if an entry is not finite.
+fn rows<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(m: &Matrix<f64, R, C, S>) -> Option<Value> {
+    (0..m.nrows())
+        .map(|i| {
+            (0..m.ncols())
+                .map(|j| number(m[(i, j)]))
+                .collect::<Option<Vec<_>>>()
+                .map(Value::Array)
+        })
+        .collect::<Option<Vec<_>>>()
+        .map(Value::Array)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::Map;
+
+    fn planar() -> Model {
+        spacearm_test_support::robots::robot("planar_2link")
+    }
+
+    #[test]
+    fn matrices_are_rows_and_vectors_arrays() {
+        use nalgebra::{Matrix2x3, Vector3};
+        let m = Matrix2x3::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0);
+        assert_eq!(
+            rows(&m),
+            Some(serde_json::json!([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]]))
+        );
+        assert_eq!(
+            column(&Vector3::new(0.1, -2.5, 3.0)),
+            Some(serde_json::json!([0.1, -2.5, 3.0]))
+        );
+        assert_eq!(column(&Vector3::new(0.0, f64::INFINITY, 0.0)), None);
+        assert_eq!(rows(&Matrix2x3::from_element(f64::NAN)), None);
+    }
+
+    #[test]
+    fn planar_at_rest_by_hand() {
+        // Base at the origin, q = 0, at rest, no gravity: the CoM is at
+        // 25.2 / 118 m along x (the URDF header), the tip at x = 2.3 m, and
+        // nothing moves or pushes.
+        let m = planar();
+        let input = state_json::parse(r#"{"frame": "tip"}"#, &m).expect("state");
+        let report = evaluate(&m, &input).expect("eval");
+        // The printed text reads back as one object with the same values.
+        let out: Map<String, Value> =
+            serde_json::from_str(&to_json_text(&report)).expect("one JSON object");
+        assert_eq!(out.len(), report.len());
+        let com: Vec<f64> = out["com"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        assert!(
+            (com[0] - 25.2 / 118.0).abs() < 1e-15 && com[1] == 0.0,
+            "{com:?}"
+        );
+        assert_eq!(out["frame_position"][0].as_f64(), Some(2.3));
+        for key in ["c", "rne", "fd", "momentum"] {
+            assert!(
+                out[key]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .all(|x| x.as_f64() == Some(0.0)),
+                "{key}: {}",
+                out[key]
+            );
+        }
+        // H[0][0] is the total mass.
+        assert_eq!(out["H"][0][0].as_f64(), Some(118.0));
+        assert_eq!(out["joint_names"], serde_json::json!(["joint1", "joint2"]));
+    }
+
+    #[test]
+    fn overflowing_results_are_errors_not_nulls() {
+        let m = planar();
+        let input = state_json::parse(r#"{"base_angular_velocity": [1e300, 0, 1e300]}"#, &m)
+            .expect("state");
+        let e = evaluate(&m, &input).expect_err("overflow");
+        assert!(e.to_string().contains("finite"), "{e}");
+        assert!(!e.to_string().contains('\n'), "{e}");
+    }
+}
