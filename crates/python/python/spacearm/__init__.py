@@ -1,0 +1,331 @@
+"""spacearm: dynamics and reaction-null-space control of manipulators on
+free-floating and flexible bases (Rust, through PyO3 and numpy).
+
+World frame and SpaceDyn's conventions throughout: the generalized velocity
+is nu = [v_b; w_b; qd] (6 + n), v_b the world velocity of the base origin,
+w_b the world angular velocity of the base, joints in ``model.joint_names``
+order; quaternions are [w, x, y, z], world-from-base.
+
+Every function that takes a :class:`State` also takes a batch: a State whose
+arrays have a leading dimension N (``State(q=np.zeros((N, n)))``). The loop
+over the states runs in Rust, on several threads for large N
+(:func:`set_num_threads`), with the GIL released; results get the same
+leading N.
+
+Errors: ``ValueError`` for bad input (shapes, NaN, unknown frame names),
+:class:`ModelError` (a ``ValueError``) for a robot that does not load,
+:class:`SpacearmError` (a ``RuntimeError``) for a failed computation, each
+with the one-line message of the Rust library.
+"""
+
+import json as _json
+
+import numpy as _np
+
+from . import _spacearm as _native
+from ._spacearm import ModelError, SpacearmError, num_threads, set_num_threads
+from ._state import State
+from ._spacedyn import calc_gj, calc_hh, calc_je, f_dyn, f_kin_e, r_ne
+
+__all__ = [
+    "Model",
+    "State",
+    "ModelError",
+    "SpacearmError",
+    "set_num_threads",
+    "num_threads",
+    "sweep_header",
+    "sweep_rows",
+    "ets7_run",
+    "ets7_path_b",
+    "calc_hh",
+    "r_ne",
+    "f_dyn",
+    "calc_gj",
+    "calc_je",
+    "f_kin_e",
+]
+
+__version__ = "0.1.0"
+
+
+def _wrenches(wrenches):
+    """[(frame, force, torque)] from a dict {frame: (force, torque)} or a list."""
+    if wrenches is None:
+        return []
+    items = wrenches.items() if isinstance(wrenches, dict) else wrenches
+    out = []
+    for item in items:
+        if isinstance(wrenches, dict):
+            frame, (force, torque) = item
+        else:
+            frame, force, torque = item
+        out.append((str(frame), _vec3(force, "force"), _vec3(torque, "torque")))
+    return out
+
+
+def _vec3(x, name):
+    a = _np.asarray(x, dtype=float).reshape(-1)
+    if a.shape != (3,):
+        raise ValueError(f"`{name}` must have 3 entries, got shape {_np.shape(x)}")
+    return [float(v) for v in a]
+
+
+def _arr(x, name):
+    try:
+        return _np.ascontiguousarray(x, dtype=_np.float64)
+    except (TypeError, ValueError) as e:
+        raise ValueError(f"`{name}` is not an array of numbers: {e}") from None
+
+
+class Model:
+    """A robot loaded from URDF: the constant part (Pinocchio's Model).
+
+    Picklable (the URDF text, the load options and the inertial overrides
+    travel), so it can be sent to Ray workers or processes.
+    """
+
+    __slots__ = ("_m",)
+
+    def __init__(self, native):
+        if not isinstance(native, _native.Model):
+            raise TypeError("use Model.from_urdf(path) or Model.from_urdf_string(text)")
+        self._m = native
+
+    @classmethod
+    def from_urdf(cls, path, *, strict=False, repair=False, base_frame=None,
+                  base_body=None, triangle_slack=None):
+        """Loads a URDF file; the root link is the floating base.
+
+        strict: refuse doubtful data (the first warning becomes the error).
+        repair: clamp physically impossible link inertias onto the nearest
+        valid ones (with a warning) instead of refusing the robot.
+        base_frame: express the base pose and twist at this link (rigidly
+        attached to the root) instead of the root link.
+        base_body: the satellite body replacing the root's inertial: a mass
+        (kg; inertia of a uniform 1 m cube), or (mass, com, inertia) with com
+        in the base frame (m) and inertia (3x3, about the com, kg m^2).
+        Raises ModelError with the loader's one-line message.
+        """
+        return cls(_native.Model.from_urdf(
+            str(path), strict, repair, base_frame, _base_body(base_body), triangle_slack))
+
+    @classmethod
+    def from_urdf_string(cls, text, *, strict=False, repair=False, base_frame=None,
+                         base_body=None, triangle_slack=None):
+        """Loads a URDF document from a string (options as :meth:`from_urdf`)."""
+        return cls(_native.Model.from_urdf_string(
+            text, strict, repair, base_frame, _base_body(base_body), triangle_slack))
+
+    def with_link_inertial(self, link, *, mass, com=(0.0, 0.0, 0.0), inertia):
+        """A copy with the inertial of ``link`` replaced: mass (kg), com (3,
+        link frame, m), inertia about the com in link axes (3x3 or
+        [ixx, iyy, izz, ixy, ixz, iyz], kg m^2). Checked like a URDF
+        inertial (ModelError if not physical)."""
+        return Model(self._m.with_link_inertial(
+            str(link), float(mass), _vec3(com, "com"), _arr(inertia, "inertia")))
+
+    def __reduce__(self):
+        return (Model, (self._m,))
+
+    def __repr__(self):
+        return repr(self._m)
+
+    name = property(lambda self: self._m.name, doc="The robot's name.")
+    dof = property(lambda self: self._m.dof, doc="n, the number of joints (length of q).")
+    joint_names = property(lambda self: self._m.joint_names, doc="Joint names in q order.")
+    frame_names = property(lambda self: self._m.frame_names,
+                           doc="Link and frame names accepted where a frame is named.")
+    link_names = property(lambda self: self._m.link_names, doc="The URDF link names.")
+    total_mass = property(lambda self: self._m.total_mass, doc="M, the total mass (kg).")
+    warnings = property(lambda self: self._m.warnings, doc="The loader's warnings (lines).")
+    urdf = property(lambda self: self._m.urdf, doc="The URDF text of the model.")
+
+    def zero_state(self, n_states=None):
+        """The base at the origin, identity attitude, at rest, q = 0 (a batch
+        of ``n_states`` copies if given)."""
+        return State.zero(self, n_states)
+
+    # -- kinematics --------------------------------------------------------
+    def center_of_mass(self, state):
+        """r_g, the system centre of mass (world, m): (3,) or (N, 3)."""
+        return _native.center_of_mass(self._m, state)
+
+    def frame_pose(self, state, frame):
+        """(position (3,), rotation world-from-frame (3, 3)) of ``frame``
+        (SpaceDyn's f_kin_e), with a leading N for a batch."""
+        p = _native.frame_pose(self._m, state, str(frame))
+        lead = p.shape[:-1]
+        return p[..., :3], p[..., 3:].reshape(lead + (3, 3))
+
+    def frame_jacobian(self, state, frame):
+        """(J_b (6, 6), J_m (6, n)) of ``frame``'s origin, rows linear then
+        angular: twist = J_b [v_b; w_b] + J_m qd."""
+        j = _native.frame_jacobian(self._m, state, str(frame))
+        return j[..., :6], j[..., 6:]
+
+    def generalized_jacobian(self, state, frame):
+        """J* = J_m - J_b H_b^-1 H_bm (6, n) of ``frame`` (SpaceDyn's calc_gj):
+        the frame twist per joint rate with zero momentum."""
+        return _native.generalized_jacobian(self._m, state, str(frame))
+
+    # -- dynamics ------------------------------------------------------------
+    def crba(self, state):
+        """H, the generalized inertia (6 + n, 6 + n) (SpaceDyn's calc_hh)."""
+        return _native.crba(self._m, state)
+
+    def inertia_blocks(self, state):
+        """H's blocks {"H_b" (6, 6), "H_bm" (6, n), "H_m" (n, n)} (views)."""
+        h = self.crba(state)
+        return {"H_b": h[..., :6, :6], "H_bm": h[..., :6, 6:], "H_m": h[..., 6:, 6:]}
+
+    def nonlinear_effects(self, state, gravity=(0.0, 0.0, 0.0)):
+        """c (6 + n): inverse dynamics at zero acceleration (velocity terms and
+        gravity, world m/s^2)."""
+        return _native.nonlinear_effects(self._m, state, _vec3(gravity, "gravity"))
+
+    def rnea(self, state, acceleration, gravity=(0.0, 0.0, 0.0), wrenches=None):
+        """Inverse dynamics [F_b; T_b; tau] (6 + n) for the acceleration
+        [dv_b; dw_b; qdd] (6 + n, world), T_b about the base origin.
+        wrenches: {frame: (force, torque)} (world, applied at the frame
+        origin) or [(frame, force, torque)]."""
+        return _native.rnea(self._m, state, _arr(acceleration, "acceleration"),
+                            _vec3(gravity, "gravity"), _wrenches(wrenches))
+
+    def aba(self, state, tau, gravity=(0.0, 0.0, 0.0), wrenches=None):
+        """Forward dynamics [dv_b; dw_b; qdd] (6 + n) for joint torques tau
+        (n), no base actuation, external ``wrenches`` as in :meth:`rnea`."""
+        return _native.aba(self._m, state, _arr(tau, "tau"), _vec3(gravity, "gravity"),
+                           _wrenches(wrenches))
+
+    def momentum(self, state, about="base"):
+        """[P; L] (6): linear momentum and angular momentum about the base
+        origin (``about="base"``, H[:6] nu) or the centre of mass ("com")."""
+        return _native.momentum(self._m, state, about)
+
+    # -- reaction null space ---------------------------------------------------
+    def coupling_inertia(self, state):
+        """The coupling blocks: H_b (6, 6), H_bm (6, n), H_w_tilde (3, 3, about
+        the CoM), H_wm_tilde (3, n), J_Tg (3, n), r_bg (3), total_mass."""
+        n = self.dof
+        c = _native.coupling_inertia(self._m, state)
+        lead = c.shape[:-1]
+        out, at = {}, 0
+        for key, shape in (("H_b", (6, 6)), ("H_bm", (6, n)), ("H_w_tilde", (3, 3)),
+                           ("H_wm_tilde", (3, n)), ("J_Tg", (3, n)), ("r_bg", (3,))):
+            size = int(_np.prod(shape))
+            out[key] = c[..., at:at + size].reshape(lead + shape)
+            at += size
+        out["total_mass"] = c[..., at]
+        return out
+
+    def rns_projector(self, state, kind="attitude"):
+        """P (n, n), the projector onto the RNS of H̃_ωm ("attitude") or H_bm
+        ("full")."""
+        return _native.rns_projector(self._m, state, kind)
+
+    def rns_dim(self, state, kind="attitude"):
+        """(dim RNS = n - rank H, singular values of H)."""
+        r = _native.rns_dim(self._m, state, kind)
+        return r[..., 0].astype(int), r[..., 1:]
+
+    def rns_basis(self, state, kind="attitude"):
+        """An orthonormal basis (n, dim) of the RNS of one state."""
+        return _native.rns_basis(self._m, state, kind)
+
+    def reactionless_rates(self, state, xi, kind="attitude"):
+        """Eq. 10: qd = P xi (n), joint rates that leave the base still."""
+        return _native.reactionless_rates(self._m, state, _arr(xi, "xi"), kind)
+
+    def suppression_rates(self, state, gain, delta_x_b, kind="attitude"):
+        """Eq. 11: qd = H^+ G dx_b (n); G (k, k), dx_b (k) the base deflection
+        from rest (k = 3 attitude, 6 full)."""
+        return _native.suppression_rates(self._m, state, _arr(gain, "gain"),
+                                         _arr(delta_x_b, "delta_x_b"), None, kind)
+
+    def superposition_rates(self, state, gain, delta_x_b, xi, kind="attitude"):
+        """Eq. 12: qd = H^+ G dx_b + P xi (n)."""
+        return _native.suppression_rates(self._m, state, _arr(gain, "gain"),
+                                         _arr(delta_x_b, "delta_x_b"), _arr(xi, "xi"), kind)
+
+    def task_rates(self, state, frame, task_rate, space="angular", solver="inverse",
+                   param=None):
+        """Eq. 17 (space="angular": the frame's angular rate, J_w) or eq. 16
+        ("linear": its velocity, J_v - J_Tg) with the base attitude held:
+        qd (n) solving [H̃_ωm; J] qd = [0; task_rate]. solver: "inverse"
+        (param: smallest sigma_min/sigma_max, 1e-12), "adjoint" (param: k_max),
+        "dls" (param: damping) or "pinv" (param: relative rank tolerance)."""
+        return _native.task_rates(self._m, state, str(frame), _arr(task_rate, "task_rate"),
+                                  space, solver, None if param is None else float(param))
+
+    # -- STATE.json ----------------------------------------------------------
+    def eval(self, state):
+        """``spacearm eval`` on a STATE.json dict: the same keys in and out
+        (joint_names, com, H, c, rne, fd, momentum; with "frame" also
+        frame_position, frame_rotation, J_b, J_m, GJ), numpy arrays for
+        vectors and matrices."""
+        if not isinstance(state, dict):
+            raise ValueError("eval takes a dict of STATE.json keys")
+        try:
+            text = _json.dumps({str(k): _jsonable(v) for k, v in state.items()})
+        except (TypeError, ValueError) as e:
+            raise ValueError(f"state: {e}") from None
+        out = _json.loads(_native.eval_json(self._m, text))
+        for key, value in out.items():
+            if key not in ("joint_names", "frame"):
+                out[key] = _np.asarray(value, dtype=float)
+        return out
+
+
+def _jsonable(v):
+    if isinstance(v, _np.ndarray):
+        return v.tolist()
+    if isinstance(v, (_np.floating, _np.integer)):
+        return v.item()
+    if isinstance(v, (list, tuple)):
+        return [_jsonable(x) for x in v]
+    return v
+
+
+def _base_body(b):
+    if b is None:
+        return None
+    if isinstance(b, (int, float)):
+        return (float(b), None, None)
+    mass, com, inertia = (tuple(b) + (None, None))[:3]
+    com = None if com is None else _vec3(com, "base_body com")
+    if inertia is not None:
+        i = _np.asarray(inertia, dtype=float)
+        if i.shape != (3, 3):
+            raise ValueError("base_body inertia must be 3x3")
+        inertia = [list(map(float, row)) for row in i]
+    return (float(mass), com, inertia)
+
+
+def sweep_header(model):
+    """The header line of ``spacearm sweep``'s sweep.csv (no line end)."""
+    return _native.sweep_header(model._m)
+
+
+def sweep_rows(model, seed, first, last, frame=None):
+    """The sweep.csv rows (text, one line per sample, each ending in a new
+    line) of the random samples first..last-1 with ``seed``: exactly what
+    ``spacearm sweep --seed SEED`` writes for them, so concatenated ranges
+    reproduce its file byte for byte."""
+    return _native.sweep_rows(model._m, int(seed), int(first), int(last),
+                              None if frame is None else str(frame))
+
+
+def ets7_run(model, rtol=1e-12, atol=1e-14):
+    """The ETS-VII experiment (Path A by eq. 17, then Path B) on ``model``
+    (robots/ets7.urdf or a perturbed copy): its summary dict, with
+    ``q_final`` (rad), Path A's end posture."""
+    return _json.loads(_native.ets7_run(model._m, rtol, atol))
+
+
+def ets7_path_b(model, q_final, rtol=1e-12, atol=1e-14):
+    """Path B alone (joint 4 first, then the joint-space line to q_final,
+    rad) from the stand-by posture: its summary dict (degrees), e.g.
+    ``max_attitude_deviation_deg``."""
+    return _json.loads(_native.ets7_path_b(
+        model._m, [float(x) for x in q_final], rtol, atol))

@@ -1,0 +1,280 @@
+//! Kinematics and dynamics of states (one or a batch): frame poses, J_b and
+//! J_m, the generalized Jacobian, H (CRBA), c, inverse (RNEA) and forward
+//! (ABA) dynamics with external wrenches at named frames, momentum. World
+//! frame, SpaceDyn's layout ν = [v_b; ω_b; q̇] (docs/CONVENTIONS.md).
+
+use nalgebra::{Vector3, Vector6};
+use numpy::{PyArrayDyn, PyReadonlyArrayDyn};
+use pyo3::prelude::*;
+use spacearm_dynamics::{
+    aba, crba, generalized_jacobian, momentum, momentum_about_com, nonlinear_effects, rnea,
+    ExternalWrench,
+};
+use spacearm_kinematics::{forward_kinematics, frame_jacobian_into};
+
+use crate::batch::{failed, put_rows, run, PerState, StateArgs, States};
+use crate::model::PyModel;
+use crate::value_error;
+
+/// An external wrench at a named frame: (frame, force (3, world, N),
+/// torque (3, world, N m)), the force applied at the frame origin.
+pub type WrenchArg = (String, [f64; 3], [f64; 3]);
+
+/// The wrenches, checked (frames exist, numbers finite).
+pub fn wrenches(model: &PyModel, w: &[WrenchArg]) -> PyResult<Vec<ExternalWrench>> {
+    w.iter()
+        .map(|(name, f, t)| {
+            let frame = model.frame(name)?;
+            if f.iter().chain(t).any(|x| !x.is_finite()) {
+                return Err(value_error(format!(
+                    "the wrench at `{name}` has a non-finite entry"
+                )));
+            }
+            Ok(ExternalWrench::at_frame(
+                &model.model,
+                frame,
+                Vector3::from(*f),
+                Vector3::from(*t),
+            ))
+        })
+        .collect()
+}
+
+/// The gravity vector (3, world, m/s²).
+pub fn gravity(g: [f64; 3]) -> PyResult<Vector3<f64>> {
+    if g.iter().any(|x| !x.is_finite()) {
+        return Err(value_error("`gravity` has a non-finite entry"));
+    }
+    Ok(Vector3::from(g))
+}
+
+/// r_g, the system centre of mass (world, m): (3) per state.
+#[pyfunction]
+fn center_of_mass<'py>(
+    py: Python<'py>,
+    model: &PyModel,
+    state: StateArgs<'py>,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let m = &*model.model;
+    let st = States::new(m, &state)?;
+    run(py, m, &st, &[3], |w, _, out| {
+        forward_kinematics(m, &mut w.kin, &w.state);
+        out.copy_from_slice(w.kin.center_of_mass(m).as_slice());
+        Ok(())
+    })
+}
+
+/// The world pose of `frame`: (12) per state, [position (3); rotation
+/// world-from-frame (3×3, rows)].
+#[pyfunction]
+fn frame_pose<'py>(
+    py: Python<'py>,
+    model: &PyModel,
+    state: StateArgs<'py>,
+    frame: &str,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let f = model.frame(frame)?;
+    let m = &*model.model;
+    let st = States::new(m, &state)?;
+    run(py, m, &st, &[12], |w, _, out| {
+        forward_kinematics(m, &mut w.kin, &w.state);
+        let p = w.kin.frame_pose(m, f);
+        out[..3].copy_from_slice(p.translation.as_slice());
+        put_rows(&mut out[3..], &p.rotation);
+        Ok(())
+    })
+}
+
+/// [J_b | J_m] of `frame`: (6, 6 + n) per state, rows linear then angular;
+/// the frame origin's twist is J_b [v_b; ω_b] + J_m q̇.
+#[pyfunction]
+fn frame_jacobian<'py>(
+    py: Python<'py>,
+    model: &PyModel,
+    state: StateArgs<'py>,
+    frame: &str,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let f = model.frame(frame)?;
+    let m = &*model.model;
+    let n = m.dof();
+    let st = States::new(m, &state)?;
+    run(py, m, &st, &[6, 6 + n], |w, _, out| {
+        forward_kinematics(m, &mut w.kin, &w.state);
+        let p = w.kin.frame_pose(m, f).translation;
+        let jb = spacearm_kinematics::base_jacobian(&p, &w.state.base_position);
+        frame_jacobian_into(m, &w.kin, f, &mut w.jm);
+        let j = &w.jm;
+        for r in 0..6 {
+            for c in 0..6 {
+                out[r * (6 + n) + c] = jb[(r, c)];
+            }
+            for c in 0..n {
+                out[r * (6 + n) + 6 + c] = j[(r, c)];
+            }
+        }
+        Ok(())
+    })
+}
+
+/// The generalized Jacobian J* = J_m − J_b H_b⁻¹ H_bm of `frame` (6, n).
+#[pyfunction]
+fn generalized_jacobian_<'py>(
+    py: Python<'py>,
+    model: &PyModel,
+    state: StateArgs<'py>,
+    frame: &str,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let f = model.frame(frame)?;
+    let m = &*model.model;
+    let st = States::new(m, &state)?;
+    run(py, m, &st, &[6, m.dof()], |w, _, out| {
+        let g = generalized_jacobian(m, &mut w.kin, &mut w.dynamics, &w.state, f)
+            .map_err(failed("the generalized Jacobian"))?;
+        put_rows(out, &g);
+        Ok(())
+    })
+}
+
+/// H, the generalized inertia (6 + n, 6 + n) (SpaceDyn's `calc_hh`).
+#[pyfunction]
+fn crba_<'py>(
+    py: Python<'py>,
+    model: &PyModel,
+    state: StateArgs<'py>,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let m = &*model.model;
+    let st = States::new(m, &state)?;
+    let d = 6 + m.dof();
+    run(py, m, &st, &[d, d], |w, _, out| {
+        let h = crba(m, &mut w.dynamics, &w.state).map_err(failed("H"))?;
+        // H is symmetric: its column-major storage is its row-major one.
+        out.copy_from_slice(h.as_slice());
+        Ok(())
+    })
+}
+
+/// c, the velocity and gravity terms (6 + n): inverse dynamics at ν̇ = 0.
+#[pyfunction]
+fn nonlinear_effects_<'py>(
+    py: Python<'py>,
+    model: &PyModel,
+    state: StateArgs<'py>,
+    gravity: [f64; 3],
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let m = &*model.model;
+    let g = self::gravity(gravity)?;
+    let st = States::new(m, &state)?;
+    run(py, m, &st, &[6 + m.dof()], |w, _, out| {
+        let c = nonlinear_effects(m, &mut w.dynamics, &w.state, &g).map_err(failed("c"))?;
+        out.copy_from_slice(c.as_slice());
+        Ok(())
+    })
+}
+
+/// Inverse dynamics: [F_b; T_b; τ] (6 + n) for ν̇ = `acceleration`
+/// ([v̇_b; ω̇_b; q̈], world), T_b about the base origin (SpaceDyn's `r_ne`).
+#[pyfunction]
+fn rnea_<'py>(
+    py: Python<'py>,
+    model: &PyModel,
+    state: StateArgs<'py>,
+    acceleration: PyReadonlyArrayDyn<'py, f64>,
+    gravity: [f64; 3],
+    wrenches: Vec<WrenchArg>,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let m = &*model.model;
+    let n = m.dof();
+    let g = self::gravity(gravity)?;
+    let ext = self::wrenches(model, &wrenches)?;
+    let st = States::new(m, &state)?;
+    let acc = PerState::new("acceleration", &acceleration, &[6 + n], &st)?;
+    run(py, m, &st, &[6 + n], |w, k, out| {
+        let a = acc.at(k);
+        let acc_k = &mut w.acc;
+        acc_k.base_acceleration = Vector3::new(a[0], a[1], a[2]);
+        acc_k.base_angular_acceleration = Vector3::new(a[3], a[4], a[5]);
+        acc_k.qdd.as_mut_slice().copy_from_slice(&a[6..]);
+        let f = rnea(m, &mut w.dynamics, &w.state, &w.acc, &g, &ext)
+            .map_err(failed("inverse dynamics"))?;
+        out.copy_from_slice(f.as_slice());
+        Ok(())
+    })
+}
+
+/// Forward dynamics: ν̇ = [v̇_b; ω̇_b; q̈] (6 + n) for the joint torques
+/// `tau` (n), zero base wrench besides `wrenches` (SpaceDyn's `f_dyn`).
+#[pyfunction]
+fn aba_<'py>(
+    py: Python<'py>,
+    model: &PyModel,
+    state: StateArgs<'py>,
+    tau: PyReadonlyArrayDyn<'py, f64>,
+    gravity: [f64; 3],
+    wrenches: Vec<WrenchArg>,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let m = &*model.model;
+    let n = m.dof();
+    let g = self::gravity(gravity)?;
+    let ext = self::wrenches(model, &wrenches)?;
+    let st = States::new(m, &state)?;
+    let tau = PerState::new("tau", &tau, &[n], &st)?;
+    run(py, m, &st, &[6 + n], |w, k, out| {
+        let a = aba(m, &mut w.dynamics, &w.state, tau.at(k), &g, &ext)
+            .map_err(failed("forward dynamics"))?;
+        out.copy_from_slice(a.as_slice());
+        Ok(())
+    })
+}
+
+/// Momentum [P; L] (6): L about the base origin (`about="base"`, H[0:6] ν)
+/// or about the system centre of mass (`about="com"`).
+#[pyfunction]
+fn momentum_<'py>(
+    py: Python<'py>,
+    model: &PyModel,
+    state: StateArgs<'py>,
+    about: &str,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let com = match about {
+        "base" => false,
+        "com" => true,
+        other => return Err(value_error(format!(
+            "`about` is {other:?}: give \"base\" (the base origin) or \"com\" (the centre of mass)"
+        ))),
+    };
+    let m = &*model.model;
+    let st = States::new(m, &state)?;
+    run(py, m, &st, &[6], |w, _, out| {
+        let v: Vector6<f64> = if com {
+            momentum_about_com(m, &mut w.dynamics, &w.state)
+                .map_err(failed("the momentum"))?
+                .to_vector()
+        } else {
+            momentum(m, &mut w.dynamics, &w.state)
+                .map_err(failed("the momentum"))?
+                .to_vector()
+        };
+        out.copy_from_slice(v.as_slice());
+        Ok(())
+    })
+}
+
+/// Adds the functions to the module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(center_of_mass, m)?)?;
+    m.add_function(wrap_pyfunction!(frame_pose, m)?)?;
+    m.add_function(wrap_pyfunction!(frame_jacobian, m)?)?;
+    m.add(
+        "generalized_jacobian",
+        wrap_pyfunction!(generalized_jacobian_, m)?,
+    )?;
+    m.add("crba", wrap_pyfunction!(crba_, m)?)?;
+    m.add(
+        "nonlinear_effects",
+        wrap_pyfunction!(nonlinear_effects_, m)?,
+    )?;
+    m.add("rnea", wrap_pyfunction!(rnea_, m)?)?;
+    m.add("aba", wrap_pyfunction!(aba_, m)?)?;
+    m.add("momentum", wrap_pyfunction!(momentum_, m)?)?;
+    Ok(())
+}
