@@ -180,3 +180,22 @@ def test_rns_functions_satisfy_their_equations(robots):
     np.testing.assert_allclose(Pb[10], m.rns_projector(batch[10]), atol=0)
     with pytest.raises(ValueError, match="one state"):
         m.rns_basis(batch)
+
+
+def test_free_floating_simulation_conserves_momentum(robots):
+    m = robots["ets7"]
+    rng = np.random.default_rng(8)
+    st = random_state(m, rng)
+    t, s, summary = m.simulate(st, 1.0, 1e-3, "pd", q_target=np.full(6, 0.2), kp=50.0, kd=5.0,
+                               every=10)
+    assert t.shape == (101,) and s["q"].shape == (101, 6) and s["momentum"].shape == (101, 6)
+    # No external force: the momentum about the world origin is constant
+    # (an independent check of the library's recorded drift).
+    np.testing.assert_allclose(s["momentum"], s["momentum"][0], atol=1e-6 * np.abs(s["momentum"]).max())
+    assert summary["momentum_drift"] < 1e-6 * np.abs(s["momentum"]).max()
+    _, p, _ = m.simulate(st, 0.5, 1e-3)
+    assert abs(p["energy"][-1] - p["energy"][0]) < 1e-6 * abs(p["energy"][0])
+    with pytest.raises(ValueError, match="unknown law"):
+        m.simulate(st, 1.0, 1e-3, "magic")
+    with pytest.raises(ValueError, match="one initial state"):
+        m.simulate(m.zero_state(3), 1.0, 1e-3)

@@ -258,6 +258,21 @@ class Model:
         return _native.task_rates(self._m, state, str(frame), _arr(task_rate, "task_rate"),
                                   space, solver, None if param is None else float(param))
 
+    # -- simulation ------------------------------------------------------------
+    def simulate(self, state, duration, dt, law="passive", *, tau=None, q_target=None, kp=0.0,
+                 kd=0.0, gravity=(0.0, 0.0, 0.0), every=1):
+        """Free-floating simulation from one state (RK4, steps of dt s, every
+        ``every``-th step recorded). law: "passive" (tau = 0), "constant"
+        (``tau``) or "pd" (kp (q_target - q) - kd qd). Returns (t (T,),
+        states {base_position, base_quaternion, q, base_velocity,
+        base_angular_velocity, qd, tau, momentum, energy} of (T, ...) arrays,
+        summary {momentum_drift, energy_drift, samples, duration_s, law})."""
+        return _native.simulate_free_floating(
+            self._m, state, float(duration), float(dt), str(law),
+            None if tau is None else _arr(tau, "tau"),
+            None if q_target is None else _arr(q_target, "q_target"),
+            float(kp), float(kd), _vec3(gravity, "gravity"), int(every))
+
     # -- STATE.json ----------------------------------------------------------
     def eval(self, state):
         """``spacearm eval`` on a STATE.json dict: the same keys in and out
