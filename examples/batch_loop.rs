@@ -12,7 +12,9 @@
 use std::time::Instant;
 
 use spacearm::dynamics::{aba, crba, rnea, DynamicsData};
-use spacearm::kinematics::{forward_kinematics, frame_jacobian_into, Acceleration, KinematicsData, State};
+use spacearm::kinematics::{
+    forward_kinematics, frame_jacobian_into, Acceleration, KinematicsData, State,
+};
 use spacearm::model::nalgebra::{Matrix6xX, UnitQuaternion, Vector3};
 use spacearm::model::{FrameId, Model};
 

@@ -107,6 +107,8 @@ pub struct States<'a> {
     base_angular_velocity: &'a [f64],
     qd: &'a [f64],
     n: usize,
+    /// Q_b of every state, checked and normalized once.
+    orientations: Vec<UnitQuaternion<f64>>,
 }
 
 /// Checks the shape of `name`: `item` or `[N] + item`; returns N (or None
@@ -188,7 +190,7 @@ impl<'a> States<'a> {
         }
         let batched = batch.is_some();
         let items = batch.unwrap_or(1);
-        let s = Self {
+        let mut s = Self {
             items,
             batched,
             base_position: slice("base_position", &args.base_position)?,
@@ -199,6 +201,7 @@ impl<'a> States<'a> {
             base_angular_velocity: slice("base_angular_velocity", &args.base_angular_velocity)?,
             qd: slice("qd", &args.qd)?,
             n,
+            orientations: Vec::new(),
         };
         for (name, data, item) in [
             ("base_position", s.base_position, 3),
@@ -210,15 +213,17 @@ impl<'a> States<'a> {
         ] {
             check_finite(name, data, item, batched)?;
         }
-        for k in 0..items {
-            s.orientation(k).map_err(|m| {
-                value_error(if batched {
-                    format!("state {k}: {m}")
-                } else {
-                    m
+        s.orientations = (0..items)
+            .map(|k| {
+                s.orientation(k).map_err(|m| {
+                    value_error(if batched {
+                        format!("state {k}: {m}")
+                    } else {
+                        m
+                    })
                 })
-            })?;
-        }
+            })
+            .collect::<PyResult<_>>()?;
         Ok(s)
     }
 

@@ -238,9 +238,11 @@ fn momentum_<'py>(
     let com = match about {
         "base" => false,
         "com" => true,
-        other => return Err(value_error(format!(
+        other => {
+            return Err(value_error(format!(
             "`about` is {other:?}: give \"base\" (the base origin) or \"com\" (the centre of mass)"
-        ))),
+        )))
+        }
     };
     let m = &*model.model;
     let st = States::new(m, &state)?;

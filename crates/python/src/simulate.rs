@@ -19,12 +19,20 @@ use crate::compute::gravity;
 use crate::model::PyModel;
 use crate::{compute_error, value_error};
 
-fn array<'py>(py: Python<'py>, v: Vec<f64>, shape: Vec<usize>) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+fn array<'py>(
+    py: Python<'py>,
+    v: Vec<f64>,
+    shape: Vec<usize>,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     PyArray1::from_vec(py, v).reshape(shape)
 }
 
 /// One constant vector of n numbers (or `None`: zeros).
-fn joint_vector(name: &str, a: &Option<PyReadonlyArrayDyn<'_, f64>>, n: usize) -> PyResult<Vec<f64>> {
+fn joint_vector(
+    name: &str,
+    a: &Option<PyReadonlyArrayDyn<'_, f64>>,
+    n: usize,
+) -> PyResult<Vec<f64>> {
     match a {
         None => Ok(vec![0.0; n]),
         Some(a) => {
@@ -56,7 +64,11 @@ fn simulate_free_floating<'py>(
     kd: f64,
     gravity: [f64; 3],
     every: usize,
-) -> PyResult<(Bound<'py, PyArrayDyn<f64>>, Bound<'py, PyDict>, Bound<'py, PyDict>)> {
+) -> PyResult<(
+    Bound<'py, PyArrayDyn<f64>>,
+    Bound<'py, PyDict>,
+    Bound<'py, PyDict>,
+)> {
     let m = &*model.model;
     let n = m.dof();
     let st = States::new(m, &state)?;
@@ -100,14 +112,24 @@ fn simulate_free_floating<'py>(
                 Ok(())
             };
             let system = FreeFloatingDynamics::new(m, control).with_gravity(g);
-            let config = SimulationConfig::rk4(dt, duration).every(every);
+            let config = SimulationConfig::rk4(dt, duration)
+                .every(every)
+                .record_all();
             Simulator::new(system, config)?.run(&initial)
         })
         .map_err(|e| compute_error(format!("simulation failed: {e}")))?;
     let t_len = traj.time.len();
-    let take = |f: &dyn Fn(&State) -> Vec<f64>| -> Vec<f64> { traj.states.iter().flat_map(f).collect() };
+    let take =
+        |f: &dyn Fn(&State) -> Vec<f64>| -> Vec<f64> { traj.states.iter().flat_map(f).collect() };
     let states = PyDict::new(py);
-    states.set_item("base_position", array(py, take(&|s| s.base_position.iter().copied().collect()), vec![t_len, 3])?)?;
+    states.set_item(
+        "base_position",
+        array(
+            py,
+            take(&|s| s.base_position.iter().copied().collect()),
+            vec![t_len, 3],
+        )?,
+    )?;
     states.set_item(
         "base_quaternion",
         array(
@@ -119,15 +141,56 @@ fn simulate_free_floating<'py>(
             vec![t_len, 4],
         )?,
     )?;
-    states.set_item("q", array(py, take(&|s| s.q.iter().copied().collect()), vec![t_len, n])?)?;
-    states.set_item("base_velocity", array(py, take(&|s| s.base_velocity.iter().copied().collect()), vec![t_len, 3])?)?;
+    states.set_item(
+        "q",
+        array(py, take(&|s| s.q.iter().copied().collect()), vec![t_len, n])?,
+    )?;
+    states.set_item(
+        "base_velocity",
+        array(
+            py,
+            take(&|s| s.base_velocity.iter().copied().collect()),
+            vec![t_len, 3],
+        )?,
+    )?;
     states.set_item(
         "base_angular_velocity",
-        array(py, take(&|s| s.base_angular_velocity.iter().copied().collect()), vec![t_len, 3])?,
+        array(
+            py,
+            take(&|s| s.base_angular_velocity.iter().copied().collect()),
+            vec![t_len, 3],
+        )?,
     )?;
-    states.set_item("qd", array(py, take(&|s| s.qd.iter().copied().collect()), vec![t_len, n])?)?;
-    states.set_item("tau", array(py, traj.torque.iter().flat_map(|x| x.iter().copied()).collect(), vec![t_len, n])?)?;
-    states.set_item("momentum", array(py, traj.momentum.iter().flat_map(|x| x.iter().copied()).collect(), vec![t_len, 6])?)?;
+    states.set_item(
+        "qd",
+        array(
+            py,
+            take(&|s| s.qd.iter().copied().collect()),
+            vec![t_len, n],
+        )?,
+    )?;
+    // The torque is recorded by the systems that have one per sample.
+    if traj.torque.len() == t_len {
+        states.set_item(
+            "tau",
+            array(
+                py,
+                traj.torque.iter().flat_map(|x| x.iter().copied()).collect(),
+                vec![t_len, n],
+            )?,
+        )?;
+    }
+    states.set_item(
+        "momentum",
+        array(
+            py,
+            traj.momentum
+                .iter()
+                .flat_map(|x| x.iter().copied())
+                .collect(),
+            vec![t_len, 6],
+        )?,
+    )?;
     states.set_item("energy", array(py, traj.energy.clone(), vec![t_len])?)?;
     let summary = PyDict::new(py);
     let drift = |v: &[f64]| v.iter().fold(0.0f64, |a, x| a.max(x.abs()));

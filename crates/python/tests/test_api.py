@@ -191,10 +191,10 @@ def test_free_floating_simulation_conserves_momentum(robots):
     assert t.shape == (101,) and s["q"].shape == (101, 6) and s["momentum"].shape == (101, 6)
     # No external force: the momentum about the world origin is constant
     # (an independent check of the library's recorded drift).
-    np.testing.assert_allclose(s["momentum"], s["momentum"][0], atol=1e-6 * np.abs(s["momentum"]).max())
+    np.testing.assert_allclose(s["momentum"], np.broadcast_to(s["momentum"][0], s["momentum"].shape), atol=1e-6 * np.abs(s["momentum"]).max())
     assert summary["momentum_drift"] < 1e-6 * np.abs(s["momentum"]).max()
     _, p, _ = m.simulate(st, 0.5, 1e-3)
-    assert abs(p["energy"][-1] - p["energy"][0]) < 1e-6 * abs(p["energy"][0])
+    assert abs(p["energy"][-1] - p["energy"][0]) < 1e-6 * abs(p["energy"][0])  # passive: conserved
     with pytest.raises(ValueError, match="unknown law"):
         m.simulate(st, 1.0, 1e-3, "magic")
     with pytest.raises(ValueError, match="one initial state"):
