@@ -16,7 +16,7 @@
 //! | `c` | r_ne at ν̇ = 0 with the state's gravity: velocity terms and gravity | 6+n |
 //! | `rne` | [F_b; T_b; τ] for the state's ν̇ (T_b about the base origin) | 6+n |
 //! | `fd` | [v̇_b; ω̇_b; q̈] for the state's τ, zero base wrench | 6+n |
-//! | `momentum` | [P; L], L about the base origin: H[0:6] ν | 6 |
+//! | `momentum` | [P; L], L about the base origin: H\[0:6\] ν | 6 |
 //!
 //! With `frame` in STATE.json, also `frame` (its name), `frame_position` (3),
 //! `frame_rotation` (3×3, world-from-frame), `J_b` (6×6), `J_m` (6×n, rows

@@ -6,7 +6,7 @@
 //! (one state, or a batch with a leading dimension N) and returns numpy
 //! arrays made from one Rust buffer each (no further copy). The GIL is
 //! released while Rust computes; batches of at least [`batch::PARALLEL_MIN`]
-//! states are spread over the rayon pool ([`set_num_threads`]).
+//! states are spread over the rayon pool (`spacearm.set_num_threads`).
 //!
 //! Errors: `ValueError` for bad input (shapes, non-finite numbers, unknown
 //! names), `spacearm.ModelError` (a `ValueError`) for a robot that does not

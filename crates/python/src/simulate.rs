@@ -45,6 +45,13 @@ fn joint_vector(
     }
 }
 
+/// (t, states, summary) of a simulation.
+type Simulation<'py> = (
+    Bound<'py, PyArrayDyn<f64>>,
+    Bound<'py, PyDict>,
+    Bound<'py, PyDict>,
+);
+
 /// Simulates the free-floating robot from `state` (one state) for
 /// `duration` seconds with RK4 steps of `dt`, recording every `every`-th
 /// step. Returns (t (T,), states dict of (T, …) arrays, summary dict).
@@ -64,11 +71,7 @@ fn simulate_free_floating<'py>(
     kd: f64,
     gravity: [f64; 3],
     every: usize,
-) -> PyResult<(
-    Bound<'py, PyArrayDyn<f64>>,
-    Bound<'py, PyDict>,
-    Bound<'py, PyDict>,
-)> {
+) -> PyResult<Simulation<'py>> {
     let m = &*model.model;
     let n = m.dof();
     let st = States::new(m, &state)?;
