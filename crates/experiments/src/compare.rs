@@ -154,12 +154,15 @@ pub struct CompareResult {
     pub joint_mismatch: Vec<(JointTrajectoryKind, f64)>,
 }
 
+/// A boxed rate law on the flexible base (any base-model lifetime).
+pub type BoxedFlexLaw = Box<dyn for<'a> RateLaw<FlexibleBaseModel<'a>, Snapshot>>;
+
 /// The rate command of the comparison.
 pub enum CompareLaw {
     /// The naive joint path.
     Line(JointWaypoints),
     /// The re-timed reactionless hand pitch.
-    Reactionless(Box<dyn for<'a> RateLaw<FlexibleBaseModel<'a>, Snapshot>>),
+    Reactionless(BoxedFlexLaw),
     /// Hold the joints.
     Hold(HoldJoints),
 }
@@ -185,7 +188,7 @@ fn reactionless_law(
     pitch_rate: f64,
     path_duration: f64,
     profile: QuinticProfile,
-) -> Result<Box<dyn for<'a> RateLaw<FlexibleBaseModel<'a>, Snapshot>>, FlexError> {
+) -> Result<BoxedFlexLaw, FlexError> {
     let hand = model
         .frame_id("hand")
         .map_err(|e| FlexError::BadSetting(e.to_string()))?;

@@ -11,7 +11,7 @@ use nalgebra::Vector3;
 use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use spacearm_dynamics::simulate::{FreeFloatingDynamics, SimulationConfig, Simulator};
+use spacearm_dynamics::simulate::{state_law, FreeFloatingDynamics, SimulationConfig, Simulator};
 use spacearm_kinematics::State;
 
 use crate::batch::{slice, StateArgs, States};
@@ -104,7 +104,7 @@ fn simulate_free_floating<'py>(
     st.fill(0, &mut initial);
     let traj = py
         .detach(|| {
-            let control = move |_t: f64, s: &State, out: &mut [f64]| {
+            let control = state_law(move |_t: f64, s: &State, out: &mut [f64]| {
                 for j in 0..out.len() {
                     out[j] = match kind.as_str() {
                         "constant" => tau[j],
@@ -113,7 +113,7 @@ fn simulate_free_floating<'py>(
                     };
                 }
                 Ok(())
-            };
+            });
             let system = FreeFloatingDynamics::new(m, control).with_gravity(g);
             let config = SimulationConfig::rk4(dt, duration)
                 .every(every)

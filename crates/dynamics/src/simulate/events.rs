@@ -7,6 +7,12 @@ use super::laws::LawError;
 use crate::error::DynamicsError;
 use spacearm_kinematics::State;
 
+/// The replacement of an [`EventAction::Replace`]: `f(t, x)` changes x.
+pub type ReplaceFn<'a, X> = Box<dyn FnMut(f64, &mut X) -> Result<(), LawError> + 'a>;
+
+/// An event function g(t, x).
+pub type EventFn<'a, X> = Box<dyn FnMut(f64, &X) -> f64 + 'a>;
+
 /// What an [`Event`] does where it occurs.
 pub enum EventAction<'a, X = State> {
     /// The run ends at the event (its last sample is the event point).
@@ -14,7 +20,7 @@ pub enum EventAction<'a, X = State> {
     /// `replace(t, x)` changes the state at the event — velocities after an
     /// impulse, a grasp that joins two bodies — and the run goes on from the
     /// new state (the event point is recorded twice: before and after).
-    Replace(Box<dyn FnMut(f64, &mut X) -> Result<(), LawError> + 'a>),
+    Replace(ReplaceFn<'a, X>),
 }
 
 /// An event: the run watches `g(t, x)` (x the system's state, as recorded)
@@ -26,7 +32,7 @@ pub enum EventAction<'a, X = State> {
 /// [`EventAction::Replace`], the event is re-armed once g is away from zero.
 pub struct Event<'a, X = State> {
     pub(super) name: String,
-    pub(super) g: Box<dyn FnMut(f64, &X) -> f64 + 'a>,
+    pub(super) g: EventFn<'a, X>,
     pub(super) tolerance: f64,
     pub(super) action: EventAction<'a, X>,
     pub(super) required: bool,

@@ -32,7 +32,7 @@ mod system;
 mod trajectory;
 
 pub use config::{IntegratorChoice, SimulationConfig};
-pub use events::{Event, EventAction, EventRecord};
+pub use events::{Event, EventAction, EventFn, EventRecord, ReplaceFn};
 pub use free_floating::FreeFloatingDynamics;
 pub use kinematic::{momentum_about_world_origin, momentum_and_energy, MomentumKinematics};
 pub use laws::{
