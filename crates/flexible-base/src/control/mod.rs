@@ -13,7 +13,7 @@
 //! (the base momentum stays zero, so the spring never loads). The RNS has
 //! dimension `n − rank H_r`, which must leave room for the task.
 //!
-//! # Laws (velocity level, [`RateCommand`])
+//! # Laws (velocity level, [`FlexRateLaw`])
 //!
 //! - **vibration suppression**: `q̇ = H_r⁺ G Δx_b` (G 6×6 gain, rest frame).
 //!   With `H_r q̇ = G Δx_b` the base rows become, to first order,
