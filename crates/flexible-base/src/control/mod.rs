@@ -245,14 +245,7 @@ impl<'a> RateLaw<FlexibleBaseModel<'a>, Snapshot> for EndEffectorLaw {
         // s = H_r⁺ G Δx_b (allowed directions only).
         self.s.fill(0.0);
         if let Some(g) = &self.gain {
-            let mask = fb.mask();
-            for k in 0..6 {
-                self.dx[k] = if mask.is_allowed(k) {
-                    snap.deflection[k]
-                } else {
-                    0.0
-                };
-            }
+            snap.masked_deflection_into(fb, &mut self.dx);
             self.rns.suppression_rates_into(g, &self.dx, &mut self.s)?;
         }
         frame_jacobian_into(model, &snap.kin, self.frame, &mut self.jm);
@@ -388,14 +381,7 @@ impl<'a> RateLaw<FlexibleBaseModel<'a>, Snapshot> for SuppressionRates {
         check_len("qd", qd.len(), n)?;
         snap.coupling_rest_into(fb, &mut self.h_r);
         self.rns.update_from_matrix(&self.h_r)?;
-        let mask = fb.mask();
-        for k in 0..6 {
-            self.dx[k] = if mask.is_allowed(k) {
-                snap.deflection[k]
-            } else {
-                0.0
-            };
-        }
+        snap.masked_deflection_into(fb, &mut self.dx);
         for k in 0..n {
             self.xi[k] = self.xi0[k] + self.kp * (self.q_hold[k] - snap.state.q[k]);
         }

@@ -373,6 +373,20 @@ impl Snapshot {
         r.transpose() * hb * r
     }
 
+    /// Δx_b (rest frame, [x y z roll pitch yaw]) with the locked directions
+    /// of the mask set to zero, into `out` (6): the deflection the
+    /// suppression laws (eqs. 11 and 12) act on.
+    pub fn masked_deflection_into(&self, fb: &FlexibleBaseModel<'_>, out: &mut DVector<f64>) {
+        let mask = fb.mask();
+        for k in 0..6 {
+            out[k] = if mask.is_allowed(k) {
+                self.deflection[k]
+            } else {
+                0.0
+            };
+        }
+    }
+
     /// The coupling inertia in the rest frame restricted to the allowed base
     /// directions, `Π Rᵀ H_bm` (6×n, the rows of locked directions zero; Π
     /// the mask's projector), into `out`. `H_r q̇` is the coupling momentum
