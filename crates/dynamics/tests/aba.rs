@@ -13,17 +13,13 @@ use support::*;
 
 #[test]
 fn aba_equals_the_cholesky_solve() {
-    let mut err = MaxErr::new("|ABA − Cholesky FD| / |ν̇|");
-    let mut rng = rng(41);
-    for_each_case(all_models(10), 20, |c| {
-        let s = random_state(c.model, &mut rng, 1.0);
-        let g = case_gravity(c.case, &mut rng);
-        let tau = random_dvec(&mut rng, c.n, 20.0);
+    let measures = [("|ABA − Cholesky FD| / |ν̇|", 1e-10)];
+    check_cases(measures, all_models(10), 20, 41, |c| {
+        let s = c.state(1.0);
+        let g = c.gravity();
+        let tau = c.dvec(c.n, 20.0);
         let ext = if c.case % 3 == 0 {
-            vec![ExternalWrench::on_base(
-                random_v3(&mut rng, 50.0),
-                random_v3(&mut rng, 50.0),
-            )]
+            vec![ExternalWrench::on_base(c.v3(50.0), c.v3(50.0))]
         } else {
             vec![]
         };
@@ -32,53 +28,52 @@ fn aba_equals_the_cholesky_solve() {
         let fd_chol = forward_dynamics_cholesky(c.model, c.data, c.chol, &s, t, &g, &ext)
             .unwrap()
             .clone();
-        err.add(rel_err_v(&fd_aba, &fd_chol, 1e-9), || c.at());
+        [rel_err_v(&fd_aba, &fd_chol, 1e-9)]
     });
-    err.check(1e-10);
 }
 
 #[test]
 fn inverse_of_forward_dynamics_is_identity() {
-    let mut e_free = MaxErr::new("|rnea(aba(τ)) − [0; 0; τ]| / scale");
-    let mut e_base = MaxErr::new("|rnea(aba(τ, F_b, T_b)) − [F_b; T_b; τ]| / scale");
-    let mut rng = rng(42);
-    for_each_case(all_models(10), 20, |c| {
-        let s = random_state(c.model, &mut rng, 1.0);
-        let g = case_gravity(c.case, &mut rng);
-        let tau = random_dvec(&mut rng, c.n, 20.0);
+    let measures = [
+        ("|rnea(aba(τ)) − [0; 0; τ]| / scale", 1e-12),
+        ("|rnea(aba(τ, F_b, T_b)) − [F_b; T_b; τ]| / scale", 1e-12),
+    ];
+    check_cases(measures, all_models(10), 20, 42, |c| {
+        let s = c.state(1.0);
+        let g = c.gravity();
+        let tau = c.dvec(c.n, 20.0);
         let mut expected = joint_forces(&tau);
         let fd = aba(c.model, c.data, &s, tau.as_slice(), &g, &[])
             .unwrap()
             .clone();
-        let id = inverse_dynamics(c.model, c.data, &s, &fd, &g, &[]);
+        let id = c.inverse_dynamics(&s, &fd, &g, &[]);
         let scale = tau.amax().max(c.model.total_mass() * (1.0 + g.norm()));
-        e_free.add((&id - &expected).amax() / scale, || c.at());
+        let e_free = (&id - &expected).amax() / scale;
 
-        let (f, t) = (random_v3(&mut rng, 50.0), random_v3(&mut rng, 50.0));
+        let (f, t) = (c.v3(50.0), c.v3(50.0));
         let ext = [ExternalWrench::on_base(f, t)];
         let fd = aba(c.model, c.data, &s, tau.as_slice(), &g, &ext)
             .unwrap()
             .clone();
-        let id = inverse_dynamics(c.model, c.data, &s, &fd, &g, &[]);
+        let id = c.inverse_dynamics(&s, &fd, &g, &[]);
         expected.fixed_rows_mut::<3>(0).copy_from(&f);
         expected.fixed_rows_mut::<3>(3).copy_from(&t);
-        e_base.add((&id - &expected).amax() / scale.max(50.0), || c.at());
+        [e_free, (&id - &expected).amax() / scale.max(50.0)]
     });
-    e_free.check(1e-12);
-    e_base.check(1e-12);
 }
 
 #[test]
 fn factorization_solves_several_right_hand_sides() {
-    let mut e_llt = MaxErr::new("|L Lᵀ − H| / |H|");
-    let mut e_solve = MaxErr::new("|H X − B| / |B| (8 right-hand sides)");
-    let mut rng = rng(43);
-    for_each_case(all_models(4), 5, |c| {
+    let measures = [
+        ("|L Lᵀ − H| / |H|", 1e-14),
+        ("|H X − B| / |B| (8 right-hand sides)", 1e-10),
+    ];
+    check_cases(measures, all_models(4), 5, 43, |c| {
         let n = c.n;
         if c.case == 0 {
             assert!(!c.chol.is_factorized());
         }
-        let s = random_state(c.model, &mut rng, 1.0);
+        let s = c.state(1.0);
         let h = crba(c.model, c.data, &s).unwrap().clone();
         c.chol.factorize(&h).unwrap();
         let l = c.chol.lower_factor().unwrap();
@@ -86,21 +81,19 @@ fn factorization_solves_several_right_hand_sides() {
             l.upper_triangle() - DMatrix::from_diagonal(&l.diagonal()),
             DMatrix::zeros(6 + n, 6 + n)
         );
-        e_llt.add(rel_err(&(&l * l.transpose()), &h, 0.0), || c.at());
+        let e_llt = rel_err(&(&l * l.transpose()), &h, 0.0);
         let b = DMatrix::from_fn(6 + n, 8, |_, _| {
-            rand::Rng::random_range(&mut rng, -1.0..1.0)
+            rand::Rng::random_range(&mut *c.rng, -1.0..1.0)
         });
         let mut x = b.clone();
         c.chol.solve_matrix_in_place(&mut x).unwrap();
-        e_solve.add(rel_err(&(&h * &x), &b, 0.0), || c.at());
         // Column-by-column solves agree with the block solve.
         for k in 0..8 {
             let xk = c.chol.solve(&b.column(k).into_owned()).unwrap();
             assert!((xk - x.column(k)).amax() <= 1e-12 * x.amax());
         }
+        [e_llt, rel_err(&(&h * &x), &b, 0.0)]
     });
-    e_llt.check(1e-14);
-    e_solve.check(1e-10);
 }
 
 #[test]
@@ -170,14 +163,13 @@ fn non_positive_definite_and_bad_inputs_give_errors() {
 /// allocate once the workspaces exist.
 #[test]
 fn cholesky_forward_dynamics_does_not_allocate() {
-    let mut rng = rng(44);
-    for_each_case(all_models(2), 1, |c| {
+    for_each_case(all_models(2), 1, 44, |c| {
         let n = c.n;
-        let s = random_state(c.model, &mut rng, 1.0);
-        let tau = random_dvec(&mut rng, n, 5.0);
+        let s = c.state(1.0);
+        let tau = c.dvec(n, 5.0);
         let g = Vector3::new(0.0, 0.0, -9.81);
         let ext = [ExternalWrench::on_base(Vector3::x(), Vector3::y())];
-        let mut rhs = random_dvec(&mut rng, 6 + n, 1.0);
+        let mut rhs = c.dvec(6 + n, 1.0);
         let mut rhs_m = DMatrix::from_element(6 + n, 3, 1.0);
         let t = tau.as_slice();
         // Warm-up call (first use of thread-locals etc.).

@@ -17,18 +17,16 @@ use support::*;
 
 #[test]
 fn c_times_nu_equals_the_nonlinear_terms() {
-    let mut err = MaxErr::new("|C ν − c(g = 0)| / |c|");
-    let mut rng = rng(11);
-    for_each_case(all_models(6), 20, |c| {
+    let measures = [("|C ν − c(g = 0)| / |c|", 1e-12)];
+    check_cases(measures, all_models(6), 20, 11, |c| {
         // Large velocities in a few cases, so that c is far from zero.
         let vel = if c.case % 4 == 0 { 3.0 } else { 1.0 };
-        let s = random_state(c.model, &mut rng, vel);
+        let s = c.state(vel);
         let c_mat = coriolis_matrix(c.model, c.data, &s).unwrap();
         let cnu = as_mat(&(&c_mat * s.nu()));
         let nle = as_mat(nonlinear_effects(c.model, c.data, &s, &Vector3::zeros()).unwrap());
-        err.add(rel_err(&cnu, &nle, 1e-9), || c.at());
+        [rel_err(&cnu, &nle, 1e-9)]
     });
-    err.check(1e-12);
 }
 
 /// Ḣ by fourth-order central differences of `crba` along the constant-ν
@@ -39,22 +37,23 @@ fn h_dot(model: &Model, data: &mut DynamicsData, s: &State) -> DMatrix<f64> {
 
 #[test]
 fn h_dot_minus_two_c_is_skew_symmetric() {
-    let mut skew_err = MaxErr::new("|(Ḣ − 2C) + (Ḣ − 2C)ᵀ| / |C|");
-    let mut sum_err = MaxErr::new("|C + Cᵀ − Ḣ| / |Ḣ|");
-    let mut rng = rng(12);
-    for_each_case(all_models(6), 8, |c| {
-        let s = random_state(c.model, &mut rng, 1.0);
+    // The fourth-order difference with h = 1e-3 is accurate to ~1e-10.
+    let measures = [
+        ("|(Ḣ − 2C) + (Ḣ − 2C)ᵀ| / |C|", 1e-8),
+        ("|C + Cᵀ − Ḣ| / |Ḣ|", 1e-8),
+    ];
+    check_cases(measures, all_models(6), 8, 12, |c| {
+        let s = c.state(1.0);
         let cm = coriolis_matrix(c.model, c.data, &s).unwrap();
         let h_dot = h_dot(c.model, c.data, &s);
         let m = &h_dot - &cm * 2.0;
         let scale = max_abs(&cm).max(1e-9);
-        skew_err.add(max_abs(&(&m + m.transpose())) / scale, || c.at());
         let ctc = &cm + cm.transpose();
-        sum_err.add(rel_err(&ctc, &h_dot, 1e-9), || c.at());
+        [
+            max_abs(&(&m + m.transpose())) / scale,
+            rel_err(&ctc, &h_dot, 1e-9),
+        ]
     });
-    // The fourth-order difference with h = 1e-3 is accurate to ~1e-10.
-    skew_err.check(1e-8);
-    sum_err.check(1e-8);
 }
 
 /// The skew test above must be able to fail: the classical alternative
@@ -89,11 +88,13 @@ fn the_skew_check_rejects_a_wrong_matrix_with_the_right_product() {
 /// bodies' world poses (forward kinematics), not from H.
 #[test]
 fn rigid_motion_matches_the_rigid_body_formulas() {
-    let mut err = MaxErr::new("rigid motion: |C ν − [M ω×(ω×r_bg); ω×(I_O ω)]| / scale");
-    let mut rng = rng(14);
-    for_each_case(all_models(3), 5, |c| {
+    let measures = [(
+        "rigid motion: |C ν − [M ω×(ω×r_bg); ω×(I_O ω)]| / scale",
+        1e-12,
+    )];
+    check_cases(measures, all_models(3), 5, 14, |c| {
         let model = c.model;
-        let mut s = random_state(model, &mut rng, 1.5);
+        let mut s = c.state(1.5);
         s.qd.fill(0.0);
         forward_kinematics(model, c.kin, &s);
         let rb = s.base_position;
@@ -108,18 +109,16 @@ fn rigid_motion_matches_the_rigid_body_formulas() {
         let e = (cnu.fixed_rows::<3>(0) - f)
             .amax()
             .max((cnu.fixed_rows::<3>(3) - t).amax());
-        err.add(e / scale, || c.at());
+        [e / scale]
     });
-    err.check(1e-12);
 }
 
 /// C does not depend on r_b (translation invariance) and is zero at rest.
 #[test]
 fn rest_and_translation_invariance() {
-    let mut rng = rng(15);
-    for_each_case(all_models(2), 1, |c| {
+    for_each_case(all_models(2), 1, 15, |c| {
+        let mut s = c.state(1.0);
         let (model, name) = (c.model, c.name);
-        let mut s = random_state(model, &mut rng, 1.0);
         let c1 = coriolis_matrix(model, c.data, &s).unwrap();
         s.base_position += Vector3::new(30.0, -20.0, 10.0);
         let c2 = coriolis_matrix(model, c.data, &s).unwrap();
@@ -162,10 +161,9 @@ fn bad_inputs_give_errors() {
 /// `coriolis_matrix_into` does not allocate once the workspace exists.
 #[test]
 fn coriolis_matrix_into_does_not_allocate() {
-    let mut rng = rng(16);
-    for_each_case(all_models(2), 1, |c| {
+    for_each_case(all_models(2), 1, 16, |c| {
+        let s = c.state(1.0);
         let (model, name) = (c.model, c.name);
-        let s = random_state(model, &mut rng, 1.0);
         let mut out = DMatrix::zeros(6 + c.n, 6 + c.n);
         coriolis_matrix_into(model, c.data, &s, &mut out).unwrap();
         let (count, r) =

@@ -14,33 +14,35 @@ use support::*;
 
 #[test]
 fn h_is_symmetric_positive_definite() {
-    let mut sym = MaxErr::new("|H − Hᵀ| / |H|");
     let mut min_ratio = f64::INFINITY;
-    let mut rng = rng(21);
-    for_each_case(all_models(8), 20, |c| {
-        let s = random_state(c.model, &mut rng, 1.0);
-        let h = crba(c.model, c.data, &s).unwrap().clone();
-        sym.add(max_abs(&(&h - h.transpose())) / max_abs(&h), || c.at());
-        let eig = SymmetricEigen::new(h.clone());
-        let lmin = eig.eigenvalues.min();
-        let lmax = eig.eigenvalues.max();
-        assert!(lmin > 0.0, "{}: λ_min(H) = {lmin:e}", c.at());
-        min_ratio = min_ratio.min(lmin / lmax);
-        c.chol
-            .factorize(&h)
-            .unwrap_or_else(|e| panic!("{}: {e}", c.at()));
-    });
+    check_cases(
+        [("|H − Hᵀ| / |H|", 1e-15)],
+        all_models(8),
+        20,
+        21,
+        |c| {
+            let s = c.state(1.0);
+            let h = crba(c.model, c.data, &s).unwrap().clone();
+            let eig = SymmetricEigen::new(h.clone());
+            let lmin = eig.eigenvalues.min();
+            let lmax = eig.eigenvalues.max();
+            assert!(lmin > 0.0, "{}: λ_min(H) = {lmin:e}", c.at());
+            min_ratio = min_ratio.min(lmin / lmax);
+            c.chol
+                .factorize(&h)
+                .unwrap_or_else(|e| panic!("{}: {e}", c.at()));
+            [max_abs(&(&h - h.transpose())) / max_abs(&h)]
+        },
+    );
     println!("min λ_min/λ_max over all cases: {min_ratio:.3e}");
-    sym.check(1e-15);
 }
 
 #[test]
 fn kinetic_energy_matches_the_body_sum() {
-    let mut err = MaxErr::new("|½νᵀHν − Σ ½(m|v_c|² + ωᵀIω)| / T");
-    let mut rng = rng(22);
-    for_each_case(all_models(8), 20, |c| {
+    let measures = [("|½νᵀHν − Σ ½(m|v_c|² + ωᵀIω)| / T", 1e-13)];
+    check_cases(measures, all_models(8), 20, 22, |c| {
         let model = c.model;
-        let s = random_state(model, &mut rng, 1.0);
+        let s = c.state(1.0);
         let nu = s.nu();
         let h = crba(model, c.data, &s).unwrap();
         let t_h = 0.5 * nu.dot(&(h * &nu));
@@ -53,54 +55,52 @@ fn kinetic_energy_matches_the_body_sum() {
             let iw = r * inr.inertia * r.transpose();
             t_b += 0.5 * (inr.mass * tw.linear.norm_squared() + tw.angular.dot(&(iw * tw.angular)));
         }
-        err.add((t_h - t_b).abs() / t_b, || c.at());
+        [(t_h - t_b).abs() / t_b]
     });
-    err.check(1e-13);
 }
 
 #[test]
 fn base_block_structure() {
-    let mut e_mass = MaxErr::new("H_b[0:3,0:3] = M I");
-    let mut e_cross = MaxErr::new("H_b[0:3,3:6] = −M[r_g − r_b]× (and H_b[3:6,0:3] = +)");
-    let mut e_rot = MaxErr::new("H_b[3:6,3:6] = Σ R I_c Rᵀ + m [d]×ᵀ[d]×");
-    let mut e_vm = MaxErr::new("H_vm = Σ m_i J_Ti");
-    let mut rng = rng(23);
-    for_each_case(all_models(8), 10, |c| {
+    let measures = [
+        ("H_b[0:3,0:3] = M I", 1e-14),
+        (
+            "H_b[0:3,3:6] = −M[r_g − r_b]× (and H_b[3:6,0:3] = +)",
+            1e-14,
+        ),
+        ("H_b[3:6,3:6] = Σ R I_c Rᵀ + m [d]×ᵀ[d]×", 1e-13),
+        ("H_vm = Σ m_i J_Ti", 1e-13),
+    ];
+    check_cases(measures, all_models(8), 10, 23, |c| {
         let (model, n) = (c.model, c.n);
-        let s = random_state(model, &mut rng, 1.0);
+        let s = c.state(1.0);
         let h = crba(model, c.data, &s).unwrap().clone();
         let blocks = GeneralizedInertia::new(&h);
         let hb = blocks.h_b();
         forward_kinematics(model, c.kin, &s);
         let m = model.total_mass();
         let rbg = c.kin.center_of_mass(model) - s.base_position;
-        let at = || c.at();
         let mi = Matrix3::identity() * m;
-        e_mass.add((hb.fixed_view::<3, 3>(0, 0) - mi).amax() / m, at);
+        let e_mass = (hb.fixed_view::<3, 3>(0, 0) - mi).amax() / m;
         let mx = skew(&rbg) * m;
         let scale = m * (1.0 + rbg.norm());
         let e = (hb.fixed_view::<3, 3>(0, 3) + mx)
             .amax()
             .max((hb.fixed_view::<3, 3>(3, 0) - mx).amax());
-        e_cross.add(e / scale, at);
+        let e_cross = e / scale;
         let io = inertia_about(model, c.kin, &s.base_position);
         let mut hvm = nalgebra::Matrix3xX::zeros(n);
         for i in 0..model.nbodies() {
             let (jt, _) = body_centroid_jacobians(model, c.kin, i);
             hvm += jt * model.inertia(i).mass;
         }
-        e_rot.add((hb.fixed_view::<3, 3>(3, 3) - io).amax() / io.amax(), at);
+        let e_rot = (hb.fixed_view::<3, 3>(3, 3) - io).amax() / io.amax();
         let hbm = blocks.h_bm();
-        let e = (hbm.rows(0, 3) - &hvm).amax() / (scale.max(hvm.amax()));
-        e_vm.add(e, at);
+        let e_vm = (hbm.rows(0, 3) - &hvm).amax() / (scale.max(hvm.amax()));
         assert_eq!(blocks.h_m().shape(), (n, n));
         // H_m is the joint block of H.
         assert_eq!(blocks.h_m(), h.view((6, 6), (n, n)));
+        [e_mass, e_cross, e_rot, e_vm]
     });
-    e_mass.check(1e-14);
-    e_cross.check(1e-14);
-    e_rot.check(1e-13);
-    e_vm.check(1e-13);
 }
 
 #[test]

@@ -63,35 +63,34 @@ fn random_wrenches(
 
 #[test]
 fn rnea_with_wrenches_subtracts_their_generalized_forces() {
-    let mut err = MaxErr::new("|rnea(ext) − (rnea − Σ Jᵀ F)| / scale");
-    let mut rng = rng(51);
-    for_each_case(all_models(8), 20, |c| {
-        let s = random_state(c.model, &mut rng, 1.0);
+    let measures = [("|rnea(ext) − (rnea − Σ Jᵀ F)| / scale", 1e-13)];
+    check_cases(measures, all_models(8), 20, 51, |c| {
+        let s = c.state(1.0);
         forward_kinematics(c.model, c.kin, &s);
-        let g = case_gravity(c.case, &mut rng);
-        let nu_dot = random_dvec(&mut rng, 6 + c.n, 2.0);
-        let (ext, gen) = random_wrenches(c.model, c.kin, &s, &mut rng);
-        let with = inverse_dynamics(c.model, c.data, &s, &nu_dot, &g, &ext);
-        let without = inverse_dynamics(c.model, c.data, &s, &nu_dot, &g, &[]);
+        let g = c.gravity();
+        let nu_dot = c.dvec(6 + c.n, 2.0);
+        let (ext, gen) = random_wrenches(c.model, c.kin, &s, c.rng);
+        let with = c.inverse_dynamics(&s, &nu_dot, &g, &ext);
+        let without = c.inverse_dynamics(&s, &nu_dot, &g, &[]);
         let expected = &without - &gen;
         let scale = expected.amax().max(gen.amax());
-        err.add((&with - &expected).amax() / scale, || c.at());
+        [(&with - &expected).amax() / scale]
     });
-    err.check(1e-13);
 }
 
 #[test]
 fn aba_with_wrenches_matches_the_inertia_solve() {
-    let mut e_fd = MaxErr::new("|aba(τ, ext) − H⁻¹([0; τ] − c + Σ JᵀF)| / |ν̇|");
-    let mut e_id = MaxErr::new("|rnea(aba(τ, ext), ext) − [0; 0; τ]| / scale");
-    let mut rng = rng(52);
-    for_each_case(all_models(8), 20, |c| {
+    let measures = [
+        ("|aba(τ, ext) − H⁻¹([0; τ] − c + Σ JᵀF)| / |ν̇|", 1e-10),
+        ("|rnea(aba(τ, ext), ext) − [0; 0; τ]| / scale", 1e-12),
+    ];
+    check_cases(measures, all_models(8), 20, 52, |c| {
         let model = c.model;
-        let s = random_state(model, &mut rng, 1.0);
+        let s = c.state(1.0);
         forward_kinematics(model, c.kin, &s);
-        let g = case_gravity(c.case, &mut rng);
-        let tau = random_dvec(&mut rng, c.n, 20.0);
-        let (ext, gen) = random_wrenches(model, c.kin, &s, &mut rng);
+        let g = c.gravity();
+        let tau = c.dvec(c.n, 20.0);
+        let (ext, gen) = random_wrenches(model, c.kin, &s, c.rng);
         let fd = aba(model, c.data, &s, tau.as_slice(), &g, &ext)
             .unwrap()
             .clone();
@@ -103,14 +102,11 @@ fn aba_with_wrenches_matches_the_inertia_solve() {
             rhs[6 + k] += tau[k];
         }
         c.chol.solve_in_place(&mut rhs).unwrap();
-        e_fd.add(rel_err_v(&fd, &rhs, 1e-9), || c.at());
-        let id = inverse_dynamics(model, c.data, &s, &fd, &g, &ext);
+        let id = c.inverse_dynamics(&s, &fd, &g, &ext);
         let expected = joint_forces(&tau);
         let scale = gen.amax().max(tau.amax()).max(model.total_mass());
-        e_id.add((id - expected).amax() / scale, || c.at());
+        [rel_err_v(&fd, &rhs, 1e-9), (id - expected).amax() / scale]
     });
-    e_fd.check(1e-10);
-    e_id.check(1e-12);
 }
 
 /// A force F through the system's centre of mass, on a system at rest without
@@ -121,16 +117,15 @@ fn aba_with_wrenches_matches_the_inertia_solve() {
 /// on the base body at the point that coincides with the CoM.
 #[test]
 fn force_through_the_centre_of_mass_translates_the_system() {
-    let mut err = MaxErr::new("force at CoM: |ν̇ − [F/M; 0; 0]| / |F/M|");
-    let mut rng = rng(53);
-    for_each_case(all_models(4), 5, |c| {
+    let measures = [("force at CoM: |ν̇ − [F/M; 0; 0]| / |F/M|", 1e-11)];
+    check_cases(measures, all_models(4), 5, 53, |c| {
         let (model, n) = (c.model, c.n);
-        let mut s = random_state(model, &mut rng, 1.0);
+        let mut s = c.state(1.0);
         stop(&mut s);
         forward_kinematics(model, c.kin, &s);
         let rg = c.kin.center_of_mass(model);
         let local = c.kin.body_pose(0).inverse().transform_point(&rg);
-        let f = random_v3(&mut rng, 100.0);
+        let f = c.v3(100.0);
         let ext = [ExternalWrench {
             body: 0,
             point_in_body: local,
@@ -141,16 +136,15 @@ fn force_through_the_centre_of_mass_translates_the_system() {
         let mut nu_dot = DVector::zeros(6 + n);
         nu_dot.fixed_rows_mut::<3>(0).copy_from(&a);
         let g = Vector3::zeros();
-        let id = inverse_dynamics(model, c.data, &s, &nu_dot, &g, &ext);
+        let id = c.inverse_dynamics(&s, &nu_dot, &g, &ext);
         // The base wrench of this motion is zero ...
         let base = id.rows(0, 6).amax() / f.norm();
         // ... and with the τ it needs, aba returns the translation.
         let tau: Vec<f64> = id.rows(6, n).iter().copied().collect();
         let fd = aba(model, c.data, &s, &tau, &g, &ext).unwrap();
         let e = (fd - &nu_dot).amax() / a.norm();
-        err.add(e.max(base), || c.at());
+        [e.max(base)]
     });
-    err.check(1e-11);
 }
 
 #[test]

@@ -21,29 +21,27 @@ use support::*;
 
 #[test]
 fn momentum_equals_the_body_sums() {
-    let mut e_b = MaxErr::new("|[P; L_b] − body sum| / |.|");
-    let mut e_h = MaxErr::new("|momentum − H[0:6] ν| / |.|");
-    let mut e_g = MaxErr::new("|[P; L_g] − body sum about r_g| / |.|");
-    let mut rng = rng(71);
-    for_each_case(all_models(8), 20, |c| {
+    let measures = [
+        ("|[P; L_b] − body sum| / |.|", 1e-14),
+        ("|momentum − H[0:6] ν| / |.|", 1e-15),
+        ("|[P; L_g] − body sum about r_g| / |.|", 1e-13),
+    ];
+    check_cases(measures, all_models(8), 20, 71, |c| {
         let model = c.model;
-        let s = random_state(model, &mut rng, 1.0);
+        let s = c.state(1.0);
         let m = momentum(model, c.data, &s).unwrap().to_vector();
         let h = crba(model, c.data, &s).unwrap();
         let hnu = h.rows(0, 6) * s.nu();
         let sum = body_momentum(model, c.kin, &s, &s.base_position);
-        e_b.add((m - sum).amax() / sum.amax(), || c.at());
+        let e_b = (m - sum).amax() / sum.amax();
         let hnu = Vector6::from_column_slice(hnu.as_slice());
-        e_h.add((m - hnu).amax() / sum.amax(), || c.at());
+        let e_h = (m - hnu).amax() / sum.amax();
         let mg = momentum_about_com(model, c.data, &s).unwrap().to_vector();
         forward_kinematics(model, c.kin, &s);
         let rg = c.kin.center_of_mass(model);
         let sum_g = body_momentum(model, c.kin, &s, &rg);
-        e_g.add((mg - sum_g).amax() / sum_g.amax(), || c.at());
+        [e_b, e_h, (mg - sum_g).amax() / sum_g.amax()]
     });
-    e_b.check(1e-14);
-    e_h.check(1e-15);
-    e_g.check(1e-13);
 }
 
 /// Flat state [r_b(3), Q_b(4, w x y z), q(n), v_b(3), ω_b(3), q̇(n), z(3)],
@@ -285,10 +283,9 @@ fn generalized_jacobian_tends_to_j_m_as_the_base_grows() {
 fn zero_momentum_frame_twist_is_gj_q_dot() {
     let mut e_tw = MaxErr::new("zero momentum: |frame twist − GJ q̇| / |GJ q̇|");
     let mut e_m = MaxErr::new("zero momentum: |[P; L_b]| / (|H| |q̇|)");
-    let mut rng = rng(74);
-    for_each_case(all_models(6), 6, |c| {
+    for_each_case(all_models(6), 6, 74, |c| {
         let model = c.model;
-        let mut s = random_state(model, &mut rng, 1.0);
+        let mut s = c.state(1.0);
         let h = crba(model, c.data, &s).unwrap().clone();
         zero_momentum_base(&mut s, &h);
         let m = momentum(model, c.data, &s).unwrap().to_vector();

@@ -20,26 +20,24 @@ fn models() -> Vec<(String, Model)> {
 
 #[test]
 fn reference_crba_equals_the_tuned_one() {
-    let mut err = MaxErr::new("|H_ref − H| / |H|");
-    let mut rng = rng(71);
-    for_each_case(models(), 10, |c| {
-        let s = random_state(c.model, &mut rng, 1.0);
+    check_cases([("|H_ref − H| / |H|", 1e-13)], models(), 10, 71, |c| {
+        let s = c.state(1.0);
         let h = crba(c.model, c.data, &s).unwrap();
         let r = crba_reference(c.model, &s);
-        err.add(max_abs(&(h - &r)) / max_abs(&r), || c.at());
+        [max_abs(&(h - &r)) / max_abs(&r)]
     });
-    err.check(1e-13);
 }
 
 #[test]
 fn reference_aba_equals_the_tuned_one_and_inverts_rnea() {
-    let mut err = MaxErr::new("|ν̇_ref − ν̇| / |ν̇|");
-    let mut inv = MaxErr::new("|ID(FD_ref(τ)) − [0; τ]| / |τ|");
-    let mut rng = rng(72);
+    let measures = [
+        ("|ν̇_ref − ν̇| / |ν̇|", 1e-9),
+        ("|ID(FD_ref(τ)) − [0; τ]| / |τ|", 1e-9),
+    ];
     let gravity = Vector3::new(0.3, -0.2, -9.81);
-    for_each_case(models(), 10, |c| {
-        let s = random_state(c.model, &mut rng, 1.0);
-        let tau = random_dvec(&mut rng, c.n, 5.0);
+    check_cases(measures, models(), 10, 72, |c| {
+        let s = c.state(1.0);
+        let tau = c.dvec(c.n, 5.0);
         let g = if c.case % 2 == 0 {
             gravity
         } else {
@@ -47,11 +45,9 @@ fn reference_aba_equals_the_tuned_one_and_inverts_rnea() {
         };
         let r = aba_reference(c.model, &s, tau.as_slice(), &g).unwrap();
         let a = aba(c.model, c.data, &s, tau.as_slice(), &g, &[]).unwrap();
-        err.add((a - &r).amax() / r.amax().max(1.0), || c.at());
-        let f = inverse_dynamics(c.model, c.data, &s, &r, &g, &[]);
+        let e_ref = (a - &r).amax() / r.amax().max(1.0);
+        let f = c.inverse_dynamics(&s, &r, &g, &[]);
         let want = joint_forces(&tau);
-        inv.add((f - want).amax() / tau.amax().max(1.0), || c.at());
+        [e_ref, (f - want).amax() / tau.amax().max(1.0)]
     });
-    err.check(1e-9);
-    inv.check(1e-9);
 }

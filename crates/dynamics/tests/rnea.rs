@@ -18,19 +18,17 @@ use support::*;
 
 #[test]
 fn rnea_equals_h_nu_dot_plus_c() {
-    let mut err = MaxErr::new("|rnea(ν̇) − (H ν̇ + c)| / |rnea|");
-    let mut rng = rng(31);
-    for_each_case(all_models(8), 20, |c| {
-        let s = random_state(c.model, &mut rng, 1.0);
-        let g = case_gravity(c.case, &mut rng);
-        let nu_dot = random_dvec(&mut rng, 6 + c.n, 2.0);
-        let id = inverse_dynamics(c.model, c.data, &s, &nu_dot, &g, &[]);
+    let measures = [("|rnea(ν̇) − (H ν̇ + c)| / |rnea|", 1e-13)];
+    check_cases(measures, all_models(8), 20, 31, |c| {
+        let s = c.state(1.0);
+        let g = c.gravity();
+        let nu_dot = c.dvec(6 + c.n, 2.0);
+        let id = c.inverse_dynamics(&s, &nu_dot, &g, &[]);
         let nle = nonlinear_effects(c.model, c.data, &s, &g).unwrap().clone();
         let h = crba(c.model, c.data, &s).unwrap();
         let rhs = h * &nu_dot + nle;
-        err.add(rel_err_v(&id, &rhs, 1e-9), || c.at());
+        [rel_err_v(&id, &rhs, 1e-9)]
     });
-    err.check(1e-13);
 }
 
 /// A state moving along a second-order path with constant ν̇: r_b + v_b t +
@@ -65,15 +63,18 @@ fn path(s: &State, nu_dot: &DVector<f64>, t: f64) -> State {
 
 #[test]
 fn base_rows_are_newton_euler_of_the_whole_system() {
-    let mut err = MaxErr::new("|[F_b; T_b] − Newton-Euler(Ṗ, L̇_b by differences)| / scale");
-    let mut rng = rng(32);
-    for_each_case(all_models(6), 6, |c| {
+    // Fourth-order differences, h = 1e-3: truncation and round-off ~1e-11.
+    let measures = [(
+        "|[F_b; T_b] − Newton-Euler(Ṗ, L̇_b by differences)| / scale",
+        1e-9,
+    )];
+    check_cases(measures, all_models(6), 6, 32, |c| {
         let model = c.model;
         let m = model.total_mass();
-        let s = random_state(model, &mut rng, 1.0);
-        let g = case_gravity(c.case, &mut rng);
-        let nu_dot = random_dvec(&mut rng, 6 + c.n, 2.0);
-        let id = inverse_dynamics(model, c.data, &s, &nu_dot, &g, &[]);
+        let s = c.state(1.0);
+        let g = c.gravity();
+        let nu_dot = c.dvec(6 + c.n, 2.0);
+        let id = c.inverse_dynamics(&s, &nu_dot, &g, &[]);
         // [P; L_b] along the path, about its moving base origin r_b(t).
         let mut momentum_at = |s: &State| {
             let l = body_momentum(model, c.kin, s, &s.base_position);
@@ -90,10 +91,8 @@ fn base_rows_are_newton_euler_of_the_whole_system() {
         let e = (id.fixed_rows::<3>(0) - f_ne)
             .amax()
             .max((id.fixed_rows::<3>(3) - t_ne).amax());
-        err.add(e / scale, || c.at());
+        [e / scale]
     });
-    // Fourth-order differences, h = 1e-3: truncation and round-off ~1e-11.
-    err.check(1e-9);
 }
 
 /// planar_2link with the base held at rest (zero base velocity and

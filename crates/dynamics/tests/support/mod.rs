@@ -29,7 +29,8 @@ pub fn model_named(name: &str) -> Model {
 }
 
 /// One case of a test's loop over models and samples: the model, its
-/// workspaces (made once per model) and where the case is, for reports.
+/// workspaces (made once per model), the test's random generator and where
+/// the case is, for reports.
 pub struct Case<'a> {
     /// The model's name in [`all_models`].
     pub name: &'a str,
@@ -45,6 +46,8 @@ pub struct Case<'a> {
     pub kin: &'a mut KinematicsData,
     /// The factorization of H.
     pub chol: &'a mut HCholesky,
+    /// The test's generator, seeded once and drawn from case after case.
+    pub rng: &'a mut TestRng,
 }
 
 impl Case<'_> {
@@ -52,12 +55,54 @@ impl Case<'_> {
     pub fn at(&self) -> String {
         format!("{} case {}", self.name, self.case)
     }
+
+    /// A random state of the model with velocities of order `vel`
+    /// ([`random_state`]).
+    pub fn state(&mut self, vel: f64) -> State {
+        random_state(self.model, self.rng, vel)
+    }
+
+    /// The gravity of this sample ([`case_gravity`]).
+    pub fn gravity(&mut self) -> Vector3<f64> {
+        case_gravity(self.case, self.rng)
+    }
+
+    /// `len` numbers uniform in ±`scale`.
+    pub fn dvec(&mut self, len: usize, scale: f64) -> DVector<f64> {
+        random_dvec(self.rng, len, scale)
+    }
+
+    /// A vector uniform in ±`scale` per world axis.
+    pub fn v3(&mut self, scale: f64) -> Vector3<f64> {
+        random_v3(self.rng, scale)
+    }
+
+    /// The generalized forces `rnea` gives for ν̇ = `nu_dot` at `s` under
+    /// gravity `g` and the wrenches `ext` (a copy).
+    pub fn inverse_dynamics(
+        &mut self,
+        s: &State,
+        nu_dot: &DVector<f64>,
+        g: &Vector3<f64>,
+        ext: &[ExternalWrench],
+    ) -> DVector<f64> {
+        let acc = Acceleration::from_vector(nu_dot);
+        rnea(self.model, self.data, s, &acc, g, ext)
+            .unwrap()
+            .clone()
+    }
 }
 
 /// Runs `f` on samples `0..cases` of every model of `models` (for example
 /// [`all_models`]), in that order (model by model), with fresh workspaces
-/// per model.
-pub fn for_each_case(models: Vec<(String, Model)>, cases: usize, mut f: impl FnMut(&mut Case)) {
+/// per model and one generator seeded with `seed` for the whole run.
+pub fn for_each_case(
+    models: Vec<(String, Model)>,
+    cases: usize,
+    seed: u64,
+    mut f: impl FnMut(&mut Case),
+) {
+    let mut rng = rng(seed);
     for (name, model) in models {
         let mut data = DynamicsData::new(&model);
         let mut kin = KinematicsData::new(&model);
@@ -71,8 +116,31 @@ pub fn for_each_case(models: Vec<(String, Model)>, cases: usize, mut f: impl FnM
                 data: &mut data,
                 kin: &mut kin,
                 chol: &mut chol,
+                rng: &mut rng,
             });
         }
+    }
+}
+
+/// Checks a property on the samples of [`for_each_case`]: `f` returns the
+/// case's error for each of the `measures` (name, tolerance); each measure's
+/// maximum over all cases is printed with where it occurred and must not
+/// exceed its tolerance ([`MaxErr`]).
+pub fn check_cases<const K: usize>(
+    measures: [(&'static str, f64); K],
+    models: Vec<(String, Model)>,
+    cases: usize,
+    seed: u64,
+    mut f: impl FnMut(&mut Case) -> [f64; K],
+) {
+    let mut max = measures.map(|(what, _)| MaxErr::new(what));
+    for_each_case(models, cases, seed, |c| {
+        for (m, e) in max.iter_mut().zip(f(c)) {
+            m.add(e, || c.at());
+        }
+    });
+    for (m, (_, tol)) in max.iter().zip(measures) {
+        m.check(tol);
     }
 }
 
@@ -84,19 +152,6 @@ pub fn case_gravity(case: usize, rng: &mut TestRng) -> Vector3<f64> {
     } else {
         random_v3(rng, 10.0)
     }
-}
-
-/// The generalized forces `rnea` gives for ν̇ = `nu_dot` (a copy).
-pub fn inverse_dynamics(
-    model: &Model,
-    data: &mut DynamicsData,
-    s: &State,
-    nu_dot: &DVector<f64>,
-    g: &Vector3<f64>,
-    ext: &[ExternalWrench],
-) -> DVector<f64> {
-    let acc = Acceleration::from_vector(nu_dot);
-    rnea(model, data, s, &acc, g, ext).unwrap().clone()
 }
 
 /// [0; 0; τ]: the generalized forces of joint torques τ with no base wrench.
