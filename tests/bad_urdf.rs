@@ -249,12 +249,7 @@ fn ten_thousand_body_chain_through_the_binary() {
 
 #[test]
 fn deeply_nested_xml_fails_cleanly() {
-    let depth = 200_000;
-    let text = format!(
-        "<robot name=\"nest\">{}{}</robot>",
-        "<a>".repeat(depth),
-        "</a>".repeat(depth)
-    );
+    let text = spacearm_test_support::deeply_nested_robot(200_000);
     let msg = match Model::from_urdf_str(&text) {
         Ok(_) => panic!("accepted"),
         Err(e) => e.to_string(),

@@ -5,159 +5,134 @@
 mod common;
 
 use common::*;
+use serde_json::Value;
 use spacearm_dynamics::{
     aba, crba, generalized_jacobian, kinetic_energy, momentum, momentum_about_com,
     nonlinear_effects, rnea, DynamicsData,
 };
 use spacearm_kinematics::{
-    forward_acceleration, frame_bias_acceleration, frame_jacobian, KinematicsData,
+    forward_acceleration, frame_bias_acceleration, frame_jacobian, Acceleration, KinematicsData,
+    State,
 };
+use spacearm_model::Model;
 
 const TOL: f64 = 1e-12;
 
-#[test]
-fn kinematics_and_jacobians_match_pinocchio() {
+/// One case of a fixture: where it is ("NAME#K"), its JSON record and the
+/// state and acceleration it gives, converted to SpaceDyn's convention.
+struct Sample<'a> {
+    tag: String,
+    case: &'a Value,
+    state: State,
+    acc: Acceleration,
+}
+
+impl Sample<'_> {
+    /// `got` against the reference `want` of the quantity `what` of this case.
+    #[track_caller]
+    fn check(&self, what: &str, got: &[f64], want: &[f64]) {
+        assert_close(&format!("{} {what}", self.tag), got, want, TOL);
+    }
+}
+
+/// Runs `f` on every case of every fixture, with a workspace made by `work`
+/// once per fixture.
+fn for_each_sample<W>(work: impl Fn(&Model) -> W, mut f: impl FnMut(&Fixture, &mut W, &Sample)) {
     for name in fixture_names() {
         let fx = load(&name);
-        let model = &fx.model;
-        let mut kin = KinematicsData::new(model);
-        for (k, c) in fx.cases().iter().enumerate() {
-            let st = fx.state(c);
-            let acc = fx.acceleration(c);
-            forward_acceleration(model, &mut kin, &st, &acc);
-            let com = kin.center_of_mass(model);
-            assert_close(
-                &format!("{name}#{k} com"),
-                com.as_slice(),
-                v3(&c["com"]).as_slice(),
-                TOL,
-            );
-            assert!((model.total_mass() - c["total_mass"].as_f64().unwrap()).abs() < 1e-9);
-            for (fname, f) in c["frames"].as_object().unwrap() {
-                let id = model.frame_id(fname).unwrap();
-                let tag = format!("{name}#{k} {fname}");
-                let pose = kin.frame_pose(model, id);
-                assert_close(
-                    &format!("{tag} position"),
-                    pose.translation.as_slice(),
-                    v3(&f["position"]).as_slice(),
-                    TOL,
-                );
-                let r = mat(&f["rotation"]);
-                assert_close(
-                    &format!("{tag} rotation"),
-                    pose.rotation.as_slice(),
-                    r.as_slice(),
-                    TOL,
-                );
-                let tw = kin.frame_twist(model, id).to_vector();
-                assert_close(
-                    &format!("{tag} velocity"),
-                    tw.as_slice(),
-                    &vecf(&f["velocity"]),
-                    TOL,
-                );
-                let ac = kin.frame_acceleration(model, id).to_vector();
-                assert_close(
-                    &format!("{tag} acceleration"),
-                    ac.as_slice(),
-                    &vecf(&f["acceleration"]),
-                    TOL,
-                );
-                let j = frame_jacobian(model, &kin, id);
-                let jb = mat(&f["J_b"]);
-                assert_close(&format!("{tag} J_b"), j.j_b.as_slice(), jb.as_slice(), TOL);
-                let jm = fx.joint_columns(&f["J_m"]);
-                assert_close(&format!("{tag} J_m"), j.j_m.as_slice(), jm.as_slice(), TOL);
-            }
-            // Bias accelerations need ν̇ = 0.
-            let mut kin2 = KinematicsData::new(model);
-            for (fname, f) in c["frames"].as_object().unwrap() {
-                let id = model.frame_id(fname).unwrap();
-                let b = frame_bias_acceleration(model, &mut kin2, &st, id).to_vector();
-                // The base's own bias is zero up to rounding: scale by the
-                // frame's total acceleration.
-                let scale = vecf(&f["acceleration"])
-                    .iter()
-                    .fold(0.0f64, |m, x| m.max(x.abs()));
-                let e = rel_err_floor(b.as_slice(), &vecf(&f["bias_acceleration"]), scale);
-                assert!(e <= TOL, "{name}#{k} {fname} bias: {e:.3e}");
-            }
+        let mut w = work(&fx.model);
+        for (k, case) in fx.cases().iter().enumerate() {
+            let sample = Sample {
+                tag: format!("{name}#{k}"),
+                case,
+                state: fx.state(case),
+                acc: fx.acceleration(case),
+            };
+            f(&fx, &mut w, &sample);
         }
     }
 }
 
 #[test]
-fn dynamics_match_pinocchio() {
-    for name in fixture_names() {
-        let fx = load(&name);
-        let model = &fx.model;
-        let mut dd = DynamicsData::new(model);
-        for (k, c) in fx.cases().iter().enumerate() {
-            let st = fx.state(c);
-            let acc = fx.acceleration(c);
-            let g = v3(&c["gravity"]);
-            let tag = format!("{name}#{k}");
-            let h = crba(model, &mut dd, &st).unwrap().clone();
-            let h_ref = fx.gen_matrix(&c["H"]);
-            assert_close(&format!("{tag} H"), h.as_slice(), h_ref.as_slice(), TOL);
-            let cv = nonlinear_effects(model, &mut dd, &st, &g).unwrap().clone();
-            assert_close(
-                &format!("{tag} c"),
-                cv.as_slice(),
-                fx.gen(&c["c"]).as_slice(),
-                TOL,
+fn kinematics_and_jacobians_match_pinocchio() {
+    for_each_sample(KinematicsData::new, |fx, kin, s| {
+        let (model, c) = (&fx.model, s.case);
+        forward_acceleration(model, kin, &s.state, &s.acc);
+        let com = kin.center_of_mass(model);
+        s.check("com", com.as_slice(), v3(&c["com"]).as_slice());
+        assert!((model.total_mass() - c["total_mass"].as_f64().unwrap()).abs() < 1e-9);
+        for (fname, f) in c["frames"].as_object().unwrap() {
+            let id = model.frame_id(fname).unwrap();
+            let pose = kin.frame_pose(model, id);
+            let want = v3(&f["position"]);
+            s.check(
+                &format!("{fname} position"),
+                pose.translation.as_slice(),
+                want.as_slice(),
             );
-            let rne = rnea(model, &mut dd, &st, &acc, &g, &[]).unwrap().clone();
-            assert_close(
-                &format!("{tag} rne"),
-                rne.as_slice(),
-                fx.gen(&c["rne"]).as_slice(),
-                TOL,
+            let r = mat(&f["rotation"]);
+            s.check(
+                &format!("{fname} rotation"),
+                pose.rotation.as_slice(),
+                r.as_slice(),
             );
-            let tau = fx.joints(&c["tau"]);
-            let fd = aba(model, &mut dd, &st, tau.as_slice(), &g, &[])
-                .unwrap()
-                .clone();
-            assert_close(
-                &format!("{tag} fd"),
-                fd.as_slice(),
-                fx.gen(&c["fd"]).as_slice(),
-                TOL,
+            let tw = kin.frame_twist(model, id).to_vector();
+            s.check(
+                &format!("{fname} velocity"),
+                tw.as_slice(),
+                &vecf(&f["velocity"]),
             );
-            let m = momentum(model, &mut dd, &st).unwrap().to_vector();
-            assert_close(
-                &format!("{tag} momentum"),
-                m.as_slice(),
-                &vecf(&c["momentum"]),
-                TOL,
-            );
-            let mg = momentum_about_com(model, &mut dd, &st).unwrap().to_vector();
-            assert_close(
-                &format!("{tag} momentum_com"),
-                mg.as_slice(),
-                &vecf(&c["momentum_com"]),
-                TOL,
-            );
-            let e = kinetic_energy(model, &mut dd, &st).unwrap();
-            assert_close(
-                &format!("{tag} energy"),
-                &[e],
-                &[c["kinetic_energy"].as_f64().unwrap()],
-                TOL,
-            );
-            let mut kin = KinematicsData::new(model);
-            for (fname, f) in c["frames"].as_object().unwrap() {
-                let id = model.frame_id(fname).unwrap();
-                let gj = generalized_jacobian(model, &mut kin, &mut dd, &st, id).unwrap();
-                let gj_ref = fx.joint_columns(&f["GJ"]);
-                assert_close(
-                    &format!("{tag} {fname} GJ"),
-                    gj.as_slice(),
-                    gj_ref.as_slice(),
-                    TOL,
-                );
-            }
+            let ac = kin.frame_acceleration(model, id).to_vector();
+            let want = vecf(&f["acceleration"]);
+            s.check(&format!("{fname} acceleration"), ac.as_slice(), &want);
+            let j = frame_jacobian(model, kin, id);
+            let jb = mat(&f["J_b"]);
+            s.check(&format!("{fname} J_b"), j.j_b.as_slice(), jb.as_slice());
+            let jm = fx.joint_columns(&f["J_m"]);
+            s.check(&format!("{fname} J_m"), j.j_m.as_slice(), jm.as_slice());
         }
-    }
+        // Bias accelerations need ν̇ = 0.
+        let mut kin2 = KinematicsData::new(model);
+        for (fname, f) in c["frames"].as_object().unwrap() {
+            let id = model.frame_id(fname).unwrap();
+            let b = frame_bias_acceleration(model, &mut kin2, &s.state, id).to_vector();
+            // The base's own bias is zero up to rounding: scale by the
+            // frame's total acceleration.
+            let scale = vecf(&f["acceleration"])
+                .iter()
+                .fold(0.0f64, |m, x| m.max(x.abs()));
+            let e = rel_err_floor(b.as_slice(), &vecf(&f["bias_acceleration"]), scale);
+            assert!(e <= TOL, "{} {fname} bias: {e:.3e}", s.tag);
+        }
+    });
+}
+
+#[test]
+fn dynamics_match_pinocchio() {
+    for_each_sample(DynamicsData::new, |fx, dd, s| {
+        let (model, c, st) = (&fx.model, s.case, &s.state);
+        let g = v3(&c["gravity"]);
+        let h = crba(model, dd, st).unwrap().clone();
+        s.check("H", h.as_slice(), fx.gen_matrix(&c["H"]).as_slice());
+        let cv = nonlinear_effects(model, dd, st, &g).unwrap().clone();
+        s.check("c", cv.as_slice(), fx.gen(&c["c"]).as_slice());
+        let rne = rnea(model, dd, st, &s.acc, &g, &[]).unwrap().clone();
+        s.check("rne", rne.as_slice(), fx.gen(&c["rne"]).as_slice());
+        let tau = fx.joints(&c["tau"]);
+        let fd = aba(model, dd, st, tau.as_slice(), &g, &[]).unwrap().clone();
+        s.check("fd", fd.as_slice(), fx.gen(&c["fd"]).as_slice());
+        let m = momentum(model, dd, st).unwrap().to_vector();
+        s.check("momentum", m.as_slice(), &vecf(&c["momentum"]));
+        let mg = momentum_about_com(model, dd, st).unwrap().to_vector();
+        s.check("momentum_com", mg.as_slice(), &vecf(&c["momentum_com"]));
+        let e = kinetic_energy(model, dd, st).unwrap();
+        s.check("energy", &[e], &[c["kinetic_energy"].as_f64().unwrap()]);
+        let mut kin = KinematicsData::new(model);
+        for (fname, f) in c["frames"].as_object().unwrap() {
+            let id = model.frame_id(fname).unwrap();
+            let gj = generalized_jacobian(model, &mut kin, dd, st, id).unwrap();
+            let gj_ref = fx.joint_columns(&f["GJ"]);
+            s.check(&format!("{fname} GJ"), gj.as_slice(), gj_ref.as_slice());
+        }
+    });
 }

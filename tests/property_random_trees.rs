@@ -81,15 +81,12 @@ fn random_urdf(seed: u64, nlinks: usize, mass_scale: (f64, f64)) -> (String, f64
                 * nalgebra::Matrix3::from_diagonal(&Vector3::new(ix, iy, iz))
                 * rm.matrix().transpose();
             let origin = random_origin(&mut rng, 0.3);
+            // The upper triangle, in URDF's attribute order.
+            let [ixx, ixy, ixz, iyy, iyz, izz] =
+                [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)].map(|k| i[k]);
             format!(
                 "<inertial>{origin}<mass value=\"{m}\"/>\
-                 <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\"/></inertial>",
-                i[(0, 0)],
-                i[(0, 1)],
-                i[(0, 2)],
-                i[(1, 1)],
-                i[(1, 2)],
-                i[(2, 2)],
+                 <inertia ixx=\"{ixx}\" ixy=\"{ixy}\" ixz=\"{ixz}\" iyy=\"{iyy}\" iyz=\"{iyz}\" izz=\"{izz}\"/></inertial>",
             )
         };
         links.push(format!("<link name=\"l{k}\">{inertial}</link>"));

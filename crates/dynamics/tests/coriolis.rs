@@ -106,10 +106,7 @@ fn rigid_motion_matches_the_rigid_body_formulas() {
         let t = w.cross(&(i_o * w));
         let cnu = coriolis_matrix(model, c.data, &s).unwrap() * s.nu();
         let scale = f.norm().max(t.norm()).max(1e-9);
-        let e = (cnu.fixed_rows::<3>(0) - f)
-            .amax()
-            .max((cnu.fixed_rows::<3>(3) - t).amax());
-        [e / scale]
+        [halves_err(cnu.as_slice(), &f, &t) / scale]
     });
 }
 

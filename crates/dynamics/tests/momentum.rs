@@ -152,9 +152,7 @@ fn momentum_rate_equals_the_external_forces_along_a_simulated_motion() {
                 let t = k as f64 * dt;
                 let p_pred = m0.fixed_rows::<3>(0) + (f_b + g * m_tot) * t;
                 let l_pred = m0.fixed_rows::<3>(3) + z;
-                let e = (mk.fixed_rows::<3>(0) - p_pred)
-                    .amax()
-                    .max((mk.fixed_rows::<3>(3) - l_pred).amax());
+                let e = halves_err(mk.as_slice(), &p_pred, &l_pred);
                 let at = || format!("{name} t = {t:.2}");
                 if forced {
                     e_forced.add(e / scale, at);

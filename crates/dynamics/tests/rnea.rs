@@ -88,10 +88,7 @@ fn base_rows_are_newton_euler_of_the_whole_system() {
         let f_ne = d.fixed_view::<3, 1>(0, 0) - g * m;
         let t_ne = d.fixed_view::<3, 1>(3, 0) + s.base_velocity.cross(&p) - rbg.cross(&(g * m));
         let scale = id.rows(0, 6).amax().max(m);
-        let e = (id.fixed_rows::<3>(0) - f_ne)
-            .amax()
-            .max((id.fixed_rows::<3>(3) - t_ne).amax());
-        [e / scale]
+        [halves_err(id.as_slice(), &f_ne, &t_ne) / scale]
     });
 }
 

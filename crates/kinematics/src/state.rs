@@ -48,13 +48,7 @@ impl State {
 
     /// ν = [v_b; ω_b; q̇] as one vector.
     pub fn nu(&self) -> DVector<f64> {
-        let n = self.qd.len();
-        let mut v = DVector::zeros(6 + n);
-        v.fixed_rows_mut::<3>(0).copy_from(&self.base_velocity);
-        v.fixed_rows_mut::<3>(3)
-            .copy_from(&self.base_angular_velocity);
-        v.rows_mut(6, n).copy_from(&self.qd);
-        v
+        stack(&self.base_velocity, &self.base_angular_velocity, &self.qd)
     }
 
     /// Sets ν = [v_b; ω_b; q̇] from one vector of length 6 + n.
@@ -140,12 +134,21 @@ impl Acceleration {
 
     /// As one vector [v̇_b; ω̇_b; q̈].
     pub fn to_vector(&self) -> DVector<f64> {
-        let n = self.qdd.len();
-        let mut v = DVector::zeros(6 + n);
-        v.fixed_rows_mut::<3>(0).copy_from(&self.base_acceleration);
-        v.fixed_rows_mut::<3>(3)
-            .copy_from(&self.base_angular_acceleration);
-        v.rows_mut(6, n).copy_from(&self.qdd);
-        v
+        stack(
+            &self.base_acceleration,
+            &self.base_angular_acceleration,
+            &self.qdd,
+        )
     }
+}
+
+/// [linear; angular; joints] as one vector of length 6 + n: the layout of
+/// ν = [v_b; ω_b; q̇] and ν̇ = [v̇_b; ω̇_b; q̈].
+fn stack(linear: &Vector3<f64>, angular: &Vector3<f64>, joints: &DVector<f64>) -> DVector<f64> {
+    let n = joints.len();
+    let mut v = DVector::zeros(6 + n);
+    v.fixed_rows_mut::<3>(0).copy_from(linear);
+    v.fixed_rows_mut::<3>(3).copy_from(angular);
+    v.rows_mut(6, n).copy_from(joints);
+    v
 }

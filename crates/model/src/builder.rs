@@ -629,28 +629,30 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
             return Err(ModelError::Strict(w.clone()));
         }
     }
-    let frames = links
+    // Each URDF link is a frame on its body and a record of where it went.
+    let (frames, link_infos): (Vec<Frame>, Vec<LinkInfo>) = links
         .iter()
         .enumerate()
-        .map(|(l, spec)| Frame {
-            name: spec.name.clone(),
-            body: link_body[l],
-            placement: link_in_body[l],
+        .map(|(l, spec)| {
+            let body = link_body[l];
+            let frame = Frame {
+                name: spec.name.clone(),
+                body,
+                placement: link_in_body[l],
+            };
+            let info = LinkInfo {
+                name: spec.name.clone(),
+                body,
+                mass: spec.mass,
+                parent_joint: parent_joint[l].map(|k| joints[k].name.clone()),
+                merged: l != base_link
+                    && (body == 0
+                        || parent_joint[l]
+                            .is_some_and(|k| joints[k].joint_type == JointType::Fixed)),
+            };
+            (frame, info)
         })
-        .collect();
-    let link_infos = links
-        .iter()
-        .enumerate()
-        .map(|(l, spec)| LinkInfo {
-            name: spec.name.clone(),
-            body: link_body[l],
-            mass: spec.mass,
-            parent_joint: parent_joint[l].map(|k| joints[k].name.clone()),
-            merged: l != base_link
-                && (link_body[l] == 0
-                    || parent_joint[l].is_some_and(|k| joints[k].joint_type == JointType::Fixed)),
-        })
-        .collect();
+        .unzip();
     Ok(Model {
         name: name.to_string(),
         parent,

@@ -104,13 +104,7 @@ fn xml_that_is_not_a_robot_names_its_root() {
 
 #[test]
 fn deeply_nested_xml_is_an_error_not_a_stack_overflow() {
-    let depth = 100_000;
-    let text = format!(
-        "<robot name=\"deep\">{}{}</robot>",
-        "<a>".repeat(depth),
-        "</a>".repeat(depth)
-    );
-    let e = load_text_err(&text);
+    let e = load_text_err(&spacearm_test_support::deeply_nested_robot(100_000));
     assert!(matches!(e, ModelError::Xml(_)), "{e:?}");
     assert_names(&e, &["`<a>`", "nested"]);
 }

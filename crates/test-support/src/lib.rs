@@ -29,6 +29,6 @@ pub use random::{
     random_tree, random_v3, rng, AttitudeSpread, JointSpread, StateSpread, TestRng,
 };
 pub use robots::{
-    ets7_moving_state, ets7_smooth_torque, ets7_standby, robot, robot_path, robots_dir,
-    urdf_models, workspace_root, ETS7_STANDBY_DEG, ROBOTS,
+    deeply_nested_robot, ets7_moving_state, ets7_smooth_torque, ets7_standby, robot, robot_path,
+    robots_dir, urdf_models, workspace_root, ETS7_STANDBY_DEG, ROBOTS,
 };

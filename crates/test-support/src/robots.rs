@@ -35,6 +35,17 @@ pub fn robot(name: &str) -> Model {
     Model::from_urdf_file(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
 }
 
+/// URDF text of a `<robot>` holding `depth` nested `<a>` elements and
+/// nothing else: deeper than any recursive XML parser's stack allows, which
+/// the loader must refuse with an error naming `<a>` instead of overflowing.
+pub fn deeply_nested_robot(depth: usize) -> String {
+    format!(
+        "<robot name=\"nested\">{}{}</robot>",
+        "<a>".repeat(depth),
+        "</a>".repeat(depth)
+    )
+}
+
 /// Every robot of [`ROBOTS`] and the seeded random trees
 /// `tests/oracle/random_trees/tree_0..3.urdf`, with their names.
 pub fn urdf_models() -> Vec<(String, Model)> {

@@ -1,12 +1,11 @@
 //! Torque-level free-floating dynamics ([`FreeFloatingDynamics`]).
 
-use super::laws::{LawError, TorqueLaw};
+use super::laws::TorqueLaw;
 use super::system::{
     check_joint_vector, check_sizes, check_stage, law_error, Loads, SimulatedSystem,
 };
 use crate::aba::aba;
 use crate::data::DynamicsData;
-use crate::data::ExternalWrench;
 use crate::error::DynamicsError;
 use crate::integrate::{
     floating_base_configuration_rate, normalize_base_quaternion, pack_state, unpack_state,
@@ -14,7 +13,6 @@ use crate::integrate::{
 };
 use nalgebra::DVector;
 use nalgebra::Vector3;
-use nalgebra::Vector6;
 use spacearm_kinematics::State;
 use spacearm_model::Model;
 
@@ -58,38 +56,7 @@ impl<'a> FreeFloatingDynamics<'a> {
         Self::new(model, super::laws::state_law(|_, _, _| Ok(())))
     }
 
-    /// Sets the uniform gravity g (world, m/s²).
-    pub fn with_gravity(mut self, gravity: Vector3<f64>) -> Self {
-        self.gravity = gravity;
-        self
-    }
-
-    /// Sets a fixed list of external wrenches (SpaceDyn's `Fe`, `Te`, `F0`,
-    /// `T0`), applied at every instant.
-    pub fn with_external_wrenches(mut self, wrenches: Vec<ExternalWrench>) -> Self {
-        self.loads.fixed = wrenches;
-        self.loads.reserve();
-        self
-    }
-
-    /// Adds external wrenches computed from the state ([`WrenchLaw`](super::WrenchLaw)).
-    pub fn with_wrench_law(
-        mut self,
-        law: impl FnMut(f64, &State, &mut Vec<ExternalWrench>) -> Result<(), LawError> + 'a,
-    ) -> Self {
-        self.loads.law = Some(Box::new(law));
-        self
-    }
-
-    /// Adds a base wrench [F_b; T_b] computed from the state
-    /// ([`BaseWrenchLaw`](super::BaseWrenchLaw); world frame, T_b about the base origin).
-    pub fn with_base_wrench(
-        mut self,
-        law: impl FnMut(f64, &State) -> Result<Vector6<f64>, LawError> + 'a,
-    ) -> Self {
-        self.loads.base = Some(Box::new(law));
-        self
-    }
+    super::system::load_builders!();
 
     /// Replaces the torque law.
     pub fn set_torque_law(&mut self, torque: impl TorqueLaw + 'a) {

@@ -5,7 +5,6 @@ use super::system::{
     check_joint_vector, check_sizes, check_stage, law_error, Loads, SimulatedSystem,
 };
 use crate::data::DynamicsData;
-use crate::data::ExternalWrench;
 use crate::error::DynamicsError;
 use crate::integrate::{
     floating_base_configuration_rate, normalize_base_quaternion, pack_state, quaternion_rate_world,
@@ -13,7 +12,6 @@ use crate::integrate::{
 };
 use nalgebra::DVector;
 use nalgebra::Vector3;
-use nalgebra::Vector6;
 use spacearm_kinematics::State;
 use spacearm_model::Model;
 
@@ -108,28 +106,7 @@ impl<'a> PrescribedJointDynamics<'a> {
         )
     }
 
-    /// Sets the uniform gravity g (world, m/s²).
-    pub fn with_gravity(mut self, gravity: Vector3<f64>) -> Self {
-        self.gravity = gravity;
-        self
-    }
-
-    /// Sets a fixed list of external wrenches.
-    pub fn with_external_wrenches(mut self, wrenches: Vec<ExternalWrench>) -> Self {
-        self.loads.fixed = wrenches;
-        self.loads.reserve();
-        self
-    }
-
-    /// Adds a base wrench [F_b; T_b] computed from the state
-    /// ([`BaseWrenchLaw`](super::BaseWrenchLaw)).
-    pub fn with_base_wrench(
-        mut self,
-        law: impl FnMut(f64, &State) -> Result<Vector6<f64>, LawError> + 'a,
-    ) -> Self {
-        self.loads.base = Some(Box::new(law));
-        self
-    }
+    super::system::load_builders!();
 
     /// The robot.
     pub fn model(&self) -> &'a Model {

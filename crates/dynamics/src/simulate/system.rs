@@ -106,6 +106,57 @@ macro_rules! one_robot_system {
 }
 pub(super) use one_robot_system;
 
+/// The builder methods of the loads on a robot system, for a struct with
+/// fields `gravity: Vector3<f64>` and `loads: Loads<'a>` (inside its
+/// `impl<'a>` block): gravity, fixed external wrenches, a wrench law and a
+/// base-wrench law, all gathered by [`Loads::gather`] at every evaluation.
+macro_rules! load_builders {
+    () => {
+        /// Sets the uniform gravity g (world, m/s²).
+        pub fn with_gravity(mut self, gravity: nalgebra::Vector3<f64>) -> Self {
+            self.gravity = gravity;
+            self
+        }
+
+        /// Sets a fixed list of external wrenches (SpaceDyn's `Fe`, `Te`, `F0`,
+        /// `T0`), applied at every instant.
+        pub fn with_external_wrenches(mut self, wrenches: Vec<$crate::ExternalWrench>) -> Self {
+            self.loads.fixed = wrenches;
+            self.loads.reserve();
+            self
+        }
+
+        /// Adds external wrenches computed from the state ([`WrenchLaw`](super::WrenchLaw)).
+        pub fn with_wrench_law(
+            mut self,
+            law: impl FnMut(
+                    f64,
+                    &spacearm_kinematics::State,
+                    &mut Vec<$crate::ExternalWrench>,
+                ) -> Result<(), super::LawError>
+                + 'a,
+        ) -> Self {
+            self.loads.law = Some(Box::new(law));
+            self
+        }
+
+        /// Adds a base wrench [F_b; T_b] computed from the state
+        /// ([`BaseWrenchLaw`](super::BaseWrenchLaw); world frame, T_b about the base origin).
+        pub fn with_base_wrench(
+            mut self,
+            law: impl FnMut(
+                    f64,
+                    &spacearm_kinematics::State,
+                ) -> Result<nalgebra::Vector6<f64>, super::LawError>
+                + 'a,
+        ) -> Self {
+            self.loads.base = Some(Box::new(law));
+            self
+        }
+    };
+}
+pub(super) use load_builders;
+
 /// The joint names of `model` in q order.
 pub fn robot_joint_names(model: &Model) -> Vec<String> {
     model.joints().iter().map(|j| j.name.clone()).collect()

@@ -264,6 +264,16 @@ where
     (m2 - m1 * 8.0 + p1 * 8.0 - p2) / (12.0 * h)
 }
 
+/// max|v − [top; bottom]| over the first six entries of `v`: a 6-vector
+/// such as a base wrench [F_b; T_b] or a momentum [P; L] against its two
+/// expected 3-vector halves.
+pub fn halves_err(v: &[f64], top: &Vector3<f64>, bottom: &Vector3<f64>) -> f64 {
+    (0..3).fold(0.0f64, |m, k| {
+        m.max((v[k] - top[k]).abs())
+            .max((v[3 + k] - bottom[k]).abs())
+    })
+}
+
 /// Max-norm of a matrix or vector.
 pub fn max_abs(a: &DMatrix<f64>) -> f64 {
     a.iter().fold(0.0f64, |m, x| m.max(x.abs()))
