@@ -13,8 +13,7 @@ use support::*;
 
 #[test]
 fn aba_equals_the_cholesky_solve() {
-    let measures = [("|ABA − Cholesky FD| / |ν̇|", 1e-10)];
-    check_cases(measures, all_models(10), 20, 41, |c| {
+    check_cases(all_models(10), 20, 41, |c| {
         let s = c.state(1.0);
         let g = c.gravity();
         let tau = c.dvec(c.n, 20.0);
@@ -28,17 +27,17 @@ fn aba_equals_the_cholesky_solve() {
         let fd_chol = forward_dynamics_cholesky(c.model, c.data, c.chol, &s, t, &g, &ext)
             .unwrap()
             .clone();
-        [rel_err_v(&fd_aba, &fd_chol, 1e-9)]
+        [measure(
+            "|ABA − Cholesky FD| / |ν̇|",
+            1e-10,
+            rel_err_v(&fd_aba, &fd_chol, 1e-9),
+        )]
     });
 }
 
 #[test]
 fn inverse_of_forward_dynamics_is_identity() {
-    let measures = [
-        ("|rnea(aba(τ)) − [0; 0; τ]| / scale", 1e-12),
-        ("|rnea(aba(τ, F_b, T_b)) − [F_b; T_b; τ]| / scale", 1e-12),
-    ];
-    check_cases(measures, all_models(10), 20, 42, |c| {
+    check_cases(all_models(10), 20, 42, |c| {
         let s = c.state(1.0);
         let g = c.gravity();
         let tau = c.dvec(c.n, 20.0);
@@ -58,17 +57,20 @@ fn inverse_of_forward_dynamics_is_identity() {
         let id = c.inverse_dynamics(&s, &fd, &g, &[]);
         expected.fixed_rows_mut::<3>(0).copy_from(&f);
         expected.fixed_rows_mut::<3>(3).copy_from(&t);
-        [e_free, (&id - &expected).amax() / scale.max(50.0)]
+        [
+            measure("|rnea(aba(τ)) − [0; 0; τ]| / scale", 1e-12, e_free),
+            measure(
+                "|rnea(aba(τ, F_b, T_b)) − [F_b; T_b; τ]| / scale",
+                1e-12,
+                (&id - &expected).amax() / scale.max(50.0),
+            ),
+        ]
     });
 }
 
 #[test]
 fn factorization_solves_several_right_hand_sides() {
-    let measures = [
-        ("|L Lᵀ − H| / |H|", 1e-14),
-        ("|H X − B| / |B| (8 right-hand sides)", 1e-10),
-    ];
-    check_cases(measures, all_models(4), 5, 43, |c| {
+    check_cases(all_models(4), 5, 43, |c| {
         let n = c.n;
         if c.case == 0 {
             assert!(!c.chol.is_factorized());
@@ -92,7 +94,14 @@ fn factorization_solves_several_right_hand_sides() {
             let xk = c.chol.solve(&b.column(k).into_owned()).unwrap();
             assert!((xk - x.column(k)).amax() <= 1e-12 * x.amax());
         }
-        [e_llt, rel_err(&(&h * &x), &b, 0.0)]
+        [
+            measure("|L Lᵀ − H| / |H|", 1e-14, e_llt),
+            measure(
+                "|H X − B| / |B| (8 right-hand sides)",
+                1e-10,
+                rel_err(&(&h * &x), &b, 0.0),
+            ),
+        ]
     });
 }
 

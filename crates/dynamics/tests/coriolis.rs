@@ -17,15 +17,18 @@ use support::*;
 
 #[test]
 fn c_times_nu_equals_the_nonlinear_terms() {
-    let measures = [("|C ν − c(g = 0)| / |c|", 1e-12)];
-    check_cases(measures, all_models(6), 20, 11, |c| {
+    check_cases(all_models(6), 20, 11, |c| {
         // Large velocities in a few cases, so that c is far from zero.
         let vel = if c.case % 4 == 0 { 3.0 } else { 1.0 };
         let s = c.state(vel);
         let c_mat = coriolis_matrix(c.model, c.data, &s).unwrap();
         let cnu = as_mat(&(&c_mat * s.nu()));
         let nle = as_mat(nonlinear_effects(c.model, c.data, &s, &Vector3::zeros()).unwrap());
-        [rel_err(&cnu, &nle, 1e-9)]
+        [measure(
+            "|C ν − c(g = 0)| / |c|",
+            1e-12,
+            rel_err(&cnu, &nle, 1e-9),
+        )]
     });
 }
 
@@ -38,11 +41,7 @@ fn h_dot(model: &Model, data: &mut DynamicsData, s: &State) -> DMatrix<f64> {
 #[test]
 fn h_dot_minus_two_c_is_skew_symmetric() {
     // The fourth-order difference with h = 1e-3 is accurate to ~1e-10.
-    let measures = [
-        ("|(Ḣ − 2C) + (Ḣ − 2C)ᵀ| / |C|", 1e-8),
-        ("|C + Cᵀ − Ḣ| / |Ḣ|", 1e-8),
-    ];
-    check_cases(measures, all_models(6), 8, 12, |c| {
+    check_cases(all_models(6), 8, 12, |c| {
         let s = c.state(1.0);
         let cm = coriolis_matrix(c.model, c.data, &s).unwrap();
         let h_dot = h_dot(c.model, c.data, &s);
@@ -50,8 +49,12 @@ fn h_dot_minus_two_c_is_skew_symmetric() {
         let scale = max_abs(&cm).max(1e-9);
         let ctc = &cm + cm.transpose();
         [
-            max_abs(&(&m + m.transpose())) / scale,
-            rel_err(&ctc, &h_dot, 1e-9),
+            measure(
+                "|(Ḣ − 2C) + (Ḣ − 2C)ᵀ| / |C|",
+                1e-8,
+                max_abs(&(&m + m.transpose())) / scale,
+            ),
+            measure("|C + Cᵀ − Ḣ| / |Ḣ|", 1e-8, rel_err(&ctc, &h_dot, 1e-9)),
         ]
     });
 }
@@ -88,11 +91,7 @@ fn the_skew_check_rejects_a_wrong_matrix_with_the_right_product() {
 /// bodies' world poses (forward kinematics), not from H.
 #[test]
 fn rigid_motion_matches_the_rigid_body_formulas() {
-    let measures = [(
-        "rigid motion: |C ν − [M ω×(ω×r_bg); ω×(I_O ω)]| / scale",
-        1e-12,
-    )];
-    check_cases(measures, all_models(3), 5, 14, |c| {
+    check_cases(all_models(3), 5, 14, |c| {
         let model = c.model;
         let mut s = c.state(1.5);
         s.qd.fill(0.0);
@@ -106,7 +105,11 @@ fn rigid_motion_matches_the_rigid_body_formulas() {
         let t = w.cross(&(i_o * w));
         let cnu = coriolis_matrix(model, c.data, &s).unwrap() * s.nu();
         let scale = f.norm().max(t.norm()).max(1e-9);
-        [halves_err(cnu.as_slice(), &f, &t) / scale]
+        [measure(
+            "rigid motion: |C ν − [M ω×(ω×r_bg); ω×(I_O ω)]| / scale",
+            1e-12,
+            halves_err(cnu.as_slice(), &f, &t) / scale,
+        )]
     });
 }
 

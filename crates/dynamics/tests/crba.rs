@@ -15,32 +15,29 @@ use support::*;
 #[test]
 fn h_is_symmetric_positive_definite() {
     let mut min_ratio = f64::INFINITY;
-    check_cases(
-        [("|H − Hᵀ| / |H|", 1e-15)],
-        all_models(8),
-        20,
-        21,
-        |c| {
-            let s = c.state(1.0);
-            let h = crba(c.model, c.data, &s).unwrap().clone();
-            let eig = SymmetricEigen::new(h.clone());
-            let lmin = eig.eigenvalues.min();
-            let lmax = eig.eigenvalues.max();
-            assert!(lmin > 0.0, "{}: λ_min(H) = {lmin:e}", c.at());
-            min_ratio = min_ratio.min(lmin / lmax);
-            c.chol
-                .factorize(&h)
-                .unwrap_or_else(|e| panic!("{}: {e}", c.at()));
-            [max_abs(&(&h - h.transpose())) / max_abs(&h)]
-        },
-    );
+    check_cases(all_models(8), 20, 21, |c| {
+        let s = c.state(1.0);
+        let h = crba(c.model, c.data, &s).unwrap().clone();
+        let eig = SymmetricEigen::new(h.clone());
+        let lmin = eig.eigenvalues.min();
+        let lmax = eig.eigenvalues.max();
+        assert!(lmin > 0.0, "{}: λ_min(H) = {lmin:e}", c.at());
+        min_ratio = min_ratio.min(lmin / lmax);
+        c.chol
+            .factorize(&h)
+            .unwrap_or_else(|e| panic!("{}: {e}", c.at()));
+        [measure(
+            "|H − Hᵀ| / |H|",
+            1e-15,
+            max_abs(&(&h - h.transpose())) / max_abs(&h),
+        )]
+    });
     println!("min λ_min/λ_max over all cases: {min_ratio:.3e}");
 }
 
 #[test]
 fn kinetic_energy_matches_the_body_sum() {
-    let measures = [("|½νᵀHν − Σ ½(m|v_c|² + ωᵀIω)| / T", 1e-13)];
-    check_cases(measures, all_models(8), 20, 22, |c| {
+    check_cases(all_models(8), 20, 22, |c| {
         let model = c.model;
         let s = c.state(1.0);
         let nu = s.nu();
@@ -55,22 +52,17 @@ fn kinetic_energy_matches_the_body_sum() {
             let iw = r * inr.inertia * r.transpose();
             t_b += 0.5 * (inr.mass * tw.linear.norm_squared() + tw.angular.dot(&(iw * tw.angular)));
         }
-        [(t_h - t_b).abs() / t_b]
+        [measure(
+            "|½νᵀHν − Σ ½(m|v_c|² + ωᵀIω)| / T",
+            1e-13,
+            (t_h - t_b).abs() / t_b,
+        )]
     });
 }
 
 #[test]
 fn base_block_structure() {
-    let measures = [
-        ("H_b[0:3,0:3] = M I", 1e-14),
-        (
-            "H_b[0:3,3:6] = −M[r_g − r_b]× (and H_b[3:6,0:3] = +)",
-            1e-14,
-        ),
-        ("H_b[3:6,3:6] = Σ R I_c Rᵀ + m [d]×ᵀ[d]×", 1e-13),
-        ("H_vm = Σ m_i J_Ti", 1e-13),
-    ];
-    check_cases(measures, all_models(8), 10, 23, |c| {
+    check_cases(all_models(8), 10, 23, |c| {
         let (model, n) = (c.model, c.n);
         let s = c.state(1.0);
         let h = crba(model, c.data, &s).unwrap().clone();
@@ -99,7 +91,16 @@ fn base_block_structure() {
         assert_eq!(blocks.h_m().shape(), (n, n));
         // H_m is the joint block of H.
         assert_eq!(blocks.h_m(), h.view((6, 6), (n, n)));
-        [e_mass, e_cross, e_rot, e_vm]
+        [
+            measure("H_b[0:3,0:3] = M I", 1e-14, e_mass),
+            measure(
+                "H_b[0:3,3:6] = −M[r_g − r_b]× (and H_b[3:6,0:3] = +)",
+                1e-14,
+                e_cross,
+            ),
+            measure("H_b[3:6,3:6] = Σ R I_c Rᵀ + m [d]×ᵀ[d]×", 1e-13, e_rot),
+            measure("H_vm = Σ m_i J_Ti", 1e-13, e_vm),
+        ]
     });
 }
 

@@ -63,8 +63,7 @@ fn random_wrenches(
 
 #[test]
 fn rnea_with_wrenches_subtracts_their_generalized_forces() {
-    let measures = [("|rnea(ext) − (rnea − Σ Jᵀ F)| / scale", 1e-13)];
-    check_cases(measures, all_models(8), 20, 51, |c| {
+    check_cases(all_models(8), 20, 51, |c| {
         let s = c.state(1.0);
         forward_kinematics(c.model, c.kin, &s);
         let g = c.gravity();
@@ -74,17 +73,17 @@ fn rnea_with_wrenches_subtracts_their_generalized_forces() {
         let without = c.inverse_dynamics(&s, &nu_dot, &g, &[]);
         let expected = &without - &gen;
         let scale = expected.amax().max(gen.amax());
-        [(&with - &expected).amax() / scale]
+        [measure(
+            "|rnea(ext) − (rnea − Σ Jᵀ F)| / scale",
+            1e-13,
+            (&with - &expected).amax() / scale,
+        )]
     });
 }
 
 #[test]
 fn aba_with_wrenches_matches_the_inertia_solve() {
-    let measures = [
-        ("|aba(τ, ext) − H⁻¹([0; τ] − c + Σ JᵀF)| / |ν̇|", 1e-10),
-        ("|rnea(aba(τ, ext), ext) − [0; 0; τ]| / scale", 1e-12),
-    ];
-    check_cases(measures, all_models(8), 20, 52, |c| {
+    check_cases(all_models(8), 20, 52, |c| {
         let model = c.model;
         let s = c.state(1.0);
         forward_kinematics(model, c.kin, &s);
@@ -105,7 +104,18 @@ fn aba_with_wrenches_matches_the_inertia_solve() {
         let id = c.inverse_dynamics(&s, &fd, &g, &ext);
         let expected = joint_forces(&tau);
         let scale = gen.amax().max(tau.amax()).max(model.total_mass());
-        [rel_err_v(&fd, &rhs, 1e-9), (id - expected).amax() / scale]
+        [
+            measure(
+                "|aba(τ, ext) − H⁻¹([0; τ] − c + Σ JᵀF)| / |ν̇|",
+                1e-10,
+                rel_err_v(&fd, &rhs, 1e-9),
+            ),
+            measure(
+                "|rnea(aba(τ, ext), ext) − [0; 0; τ]| / scale",
+                1e-12,
+                (id - expected).amax() / scale,
+            ),
+        ]
     });
 }
 
@@ -117,8 +127,7 @@ fn aba_with_wrenches_matches_the_inertia_solve() {
 /// on the base body at the point that coincides with the CoM.
 #[test]
 fn force_through_the_centre_of_mass_translates_the_system() {
-    let measures = [("force at CoM: |ν̇ − [F/M; 0; 0]| / |F/M|", 1e-11)];
-    check_cases(measures, all_models(4), 5, 53, |c| {
+    check_cases(all_models(4), 5, 53, |c| {
         let (model, n) = (c.model, c.n);
         let mut s = c.state(1.0);
         stop(&mut s);
@@ -143,7 +152,11 @@ fn force_through_the_centre_of_mass_translates_the_system() {
         let tau: Vec<f64> = id.rows(6, n).iter().copied().collect();
         let fd = aba(model, c.data, &s, &tau, &g, &ext).unwrap();
         let e = (fd - &nu_dot).amax() / a.norm();
-        [e.max(base)]
+        [measure(
+            "force at CoM: |ν̇ − [F/M; 0; 0]| / |F/M|",
+            1e-11,
+            e.max(base),
+        )]
     });
 }
 

@@ -12,11 +12,7 @@ use support::*;
 
 #[test]
 fn hybrid_base_acceleration_needs_no_base_wrench() {
-    let measures = [
-        ("|rnea(ν̇_h) − [0; 0; τ_h]| / scale", 1e-13),
-        ("|aba(τ_h) − ν̇_h| / |ν̇_h|", 1e-10),
-    ];
-    check_cases(measures, all_models(8), 20, 61, |c| {
+    check_cases(all_models(8), 20, 61, |c| {
         let (model, n, case) = (c.model, c.n, c.case);
         let s = c.state(1.0);
         let g = c.gravity();
@@ -43,8 +39,16 @@ fn hybrid_base_acceleration_needs_no_base_wrench() {
         let scale = id.amax().max(model.total_mass());
         let fd = aba(model, c.data, &s, hy.tau.as_slice(), &g, &ext).unwrap();
         [
-            (&id - &expected).amax() / scale,
-            rel_err_v(fd, &hy.nu_dot, 1e-9),
+            measure(
+                "|rnea(ν̇_h) − [0; 0; τ_h]| / scale",
+                1e-13,
+                (&id - &expected).amax() / scale,
+            ),
+            measure(
+                "|aba(τ_h) − ν̇_h| / |ν̇_h|",
+                1e-10,
+                rel_err_v(fd, &hy.nu_dot, 1e-9),
+            ),
         ]
     });
 }
@@ -56,8 +60,7 @@ fn hybrid_base_acceleration_needs_no_base_wrench() {
 #[test]
 fn hybrid_keeps_the_centre_of_mass_still() {
     use spacearm_kinematics::{com_jacobian, forward_kinematics};
-    let measures = [("|a_g| / |J_Tg q̈| (rest, no gravity, no wrench)", 1e-12)];
-    check_cases(measures, all_models(4), 5, 62, |c| {
+    check_cases(all_models(4), 5, 62, |c| {
         let model = c.model;
         let mut s = c.state(1.0);
         stop(&mut s);
@@ -71,7 +74,11 @@ fn hybrid_keeps_the_centre_of_mass_still() {
         let a_b = hy.nu_dot.fixed_rows::<3>(0).into_owned();
         let w_b = hy.nu_dot.fixed_rows::<3>(3).into_owned();
         let a_g = a_b + w_b.cross(&rbg) + arm;
-        [a_g.norm() / arm.norm().max(1e-12)]
+        [measure(
+            "|a_g| / |J_Tg q̈| (rest, no gravity, no wrench)",
+            1e-12,
+            a_g.norm() / arm.norm().max(1e-12),
+        )]
     });
 }
 

@@ -21,12 +21,7 @@ use support::*;
 
 #[test]
 fn momentum_equals_the_body_sums() {
-    let measures = [
-        ("|[P; L_b] − body sum| / |.|", 1e-14),
-        ("|momentum − H[0:6] ν| / |.|", 1e-15),
-        ("|[P; L_g] − body sum about r_g| / |.|", 1e-13),
-    ];
-    check_cases(measures, all_models(8), 20, 71, |c| {
+    check_cases(all_models(8), 20, 71, |c| {
         let model = c.model;
         let s = c.state(1.0);
         let m = momentum(model, c.data, &s).unwrap().to_vector();
@@ -40,7 +35,15 @@ fn momentum_equals_the_body_sums() {
         forward_kinematics(model, c.kin, &s);
         let rg = c.kin.center_of_mass(model);
         let sum_g = body_momentum(model, c.kin, &s, &rg);
-        [e_b, e_h, (mg - sum_g).amax() / sum_g.amax()]
+        [
+            measure("|[P; L_b] − body sum| / |.|", 1e-14, e_b),
+            measure("|momentum − H[0:6] ν| / |.|", 1e-15, e_h),
+            measure(
+                "|[P; L_g] − body sum about r_g| / |.|",
+                1e-13,
+                (mg - sum_g).amax() / sum_g.amax(),
+            ),
+        ]
     });
 }
 

@@ -20,22 +20,22 @@ fn models() -> Vec<(String, Model)> {
 
 #[test]
 fn reference_crba_equals_the_tuned_one() {
-    check_cases([("|H_ref − H| / |H|", 1e-13)], models(), 10, 71, |c| {
+    check_cases(models(), 10, 71, |c| {
         let s = c.state(1.0);
         let h = crba(c.model, c.data, &s).unwrap();
         let r = crba_reference(c.model, &s);
-        [max_abs(&(h - &r)) / max_abs(&r)]
+        [measure(
+            "|H_ref − H| / |H|",
+            1e-13,
+            max_abs(&(h - &r)) / max_abs(&r),
+        )]
     });
 }
 
 #[test]
 fn reference_aba_equals_the_tuned_one_and_inverts_rnea() {
-    let measures = [
-        ("|ν̇_ref − ν̇| / |ν̇|", 1e-9),
-        ("|ID(FD_ref(τ)) − [0; τ]| / |τ|", 1e-9),
-    ];
     let gravity = Vector3::new(0.3, -0.2, -9.81);
-    check_cases(measures, models(), 10, 72, |c| {
+    check_cases(models(), 10, 72, |c| {
         let s = c.state(1.0);
         let tau = c.dvec(c.n, 5.0);
         let g = if c.case % 2 == 0 {
@@ -48,6 +48,13 @@ fn reference_aba_equals_the_tuned_one_and_inverts_rnea() {
         let e_ref = (a - &r).amax() / r.amax().max(1.0);
         let f = c.inverse_dynamics(&s, &r, &g, &[]);
         let want = joint_forces(&tau);
-        [e_ref, (f - want).amax() / tau.amax().max(1.0)]
+        [
+            measure("|ν̇_ref − ν̇| / |ν̇|", 1e-9, e_ref),
+            measure(
+                "|ID(FD_ref(τ)) − [0; τ]| / |τ|",
+                1e-9,
+                (f - want).amax() / tau.amax().max(1.0),
+            ),
+        ]
     });
 }

@@ -18,8 +18,7 @@ use support::*;
 
 #[test]
 fn rnea_equals_h_nu_dot_plus_c() {
-    let measures = [("|rnea(ν̇) − (H ν̇ + c)| / |rnea|", 1e-13)];
-    check_cases(measures, all_models(8), 20, 31, |c| {
+    check_cases(all_models(8), 20, 31, |c| {
         let s = c.state(1.0);
         let g = c.gravity();
         let nu_dot = c.dvec(6 + c.n, 2.0);
@@ -27,7 +26,11 @@ fn rnea_equals_h_nu_dot_plus_c() {
         let nle = nonlinear_effects(c.model, c.data, &s, &g).unwrap().clone();
         let h = crba(c.model, c.data, &s).unwrap();
         let rhs = h * &nu_dot + nle;
-        [rel_err_v(&id, &rhs, 1e-9)]
+        [measure(
+            "|rnea(ν̇) − (H ν̇ + c)| / |rnea|",
+            1e-13,
+            rel_err_v(&id, &rhs, 1e-9),
+        )]
     });
 }
 
@@ -64,11 +67,7 @@ fn path(s: &State, nu_dot: &DVector<f64>, t: f64) -> State {
 #[test]
 fn base_rows_are_newton_euler_of_the_whole_system() {
     // Fourth-order differences, h = 1e-3: truncation and round-off ~1e-11.
-    let measures = [(
-        "|[F_b; T_b] − Newton-Euler(Ṗ, L̇_b by differences)| / scale",
-        1e-9,
-    )];
-    check_cases(measures, all_models(6), 6, 32, |c| {
+    check_cases(all_models(6), 6, 32, |c| {
         let model = c.model;
         let m = model.total_mass();
         let s = c.state(1.0);
@@ -88,7 +87,11 @@ fn base_rows_are_newton_euler_of_the_whole_system() {
         let f_ne = d.fixed_view::<3, 1>(0, 0) - g * m;
         let t_ne = d.fixed_view::<3, 1>(3, 0) + s.base_velocity.cross(&p) - rbg.cross(&(g * m));
         let scale = id.rows(0, 6).amax().max(m);
-        [halves_err(id.as_slice(), &f_ne, &t_ne) / scale]
+        [measure(
+            "|[F_b; T_b] − Newton-Euler(Ṗ, L̇_b by differences)| / scale",
+            1e-9,
+            halves_err(id.as_slice(), &f_ne, &t_ne) / scale,
+        )]
     });
 }
 

@@ -122,25 +122,48 @@ pub fn for_each_case(
     }
 }
 
+/// One error measure of a case for [`check_cases`]: what it measures, the
+/// largest value it may take over all cases, and its value in this case.
+pub struct Measure {
+    /// What is measured (the same in every case).
+    pub what: &'static str,
+    /// The tolerance of its maximum over all cases.
+    pub tol: f64,
+    /// Its value in this case.
+    pub err: f64,
+}
+
+/// The measure `what` with value `err` in this case, at most `tol` over all
+/// cases.
+pub fn measure(what: &'static str, tol: f64, err: f64) -> Measure {
+    Measure { what, tol, err }
+}
+
 /// Checks a property on the samples of [`for_each_case`]: `f` returns the
-/// case's error for each of the `measures` (name, tolerance); each measure's
+/// case's error measures, the same ones in every case; each measure's
 /// maximum over all cases is printed with where it occurred and must not
-/// exceed its tolerance ([`MaxErr`]).
+/// exceed its tolerance ([`MaxErr`]). At least one case must run.
 pub fn check_cases<const K: usize>(
-    measures: [(&'static str, f64); K],
     models: Vec<(String, Model)>,
     cases: usize,
     seed: u64,
-    mut f: impl FnMut(&mut Case) -> [f64; K],
+    mut f: impl FnMut(&mut Case) -> [Measure; K],
 ) {
-    let mut max = measures.map(|(what, _)| MaxErr::new(what));
+    let mut max: Option<[(MaxErr, f64); K]> = None;
     for_each_case(models, cases, seed, |c| {
-        for (m, e) in max.iter_mut().zip(f(c)) {
-            m.add(e, || c.at());
+        let ms = f(c);
+        let max = max.get_or_insert_with(|| ms.each_ref().map(|m| (MaxErr::new(m.what), m.tol)));
+        for ((mx, tol), m) in max.iter_mut().zip(&ms) {
+            assert_eq!(
+                (mx.what, *tol),
+                (m.what, m.tol),
+                "measures differ between cases"
+            );
+            mx.add(m.err, || c.at());
         }
     });
-    for (m, (_, tol)) in max.iter().zip(measures) {
-        m.check(tol);
+    for (mx, tol) in max.expect("no case ran") {
+        mx.check(tol);
     }
 }
 
