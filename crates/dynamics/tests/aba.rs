@@ -14,9 +14,7 @@ use support::*;
 #[test]
 fn aba_equals_the_cholesky_solve() {
     check_cases(all_models(10), 20, 41, |c| {
-        let s = c.state(1.0);
-        let g = c.gravity();
-        let tau = c.dvec(c.n, 20.0);
+        let (s, g, tau) = c.torque_sample();
         let ext = if c.case % 3 == 0 {
             vec![ExternalWrench::on_base(c.v3(50.0), c.v3(50.0))]
         } else {
@@ -38,9 +36,7 @@ fn aba_equals_the_cholesky_solve() {
 #[test]
 fn inverse_of_forward_dynamics_is_identity() {
     check_cases(all_models(10), 20, 42, |c| {
-        let s = c.state(1.0);
-        let g = c.gravity();
-        let tau = c.dvec(c.n, 20.0);
+        let (s, g, tau) = c.torque_sample();
         let mut expected = joint_forces(&tau);
         let fd = aba(c.model, c.data, &s, tau.as_slice(), &g, &[])
             .unwrap()

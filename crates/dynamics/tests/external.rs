@@ -85,10 +85,8 @@ fn rnea_with_wrenches_subtracts_their_generalized_forces() {
 fn aba_with_wrenches_matches_the_inertia_solve() {
     check_cases(all_models(8), 20, 52, |c| {
         let model = c.model;
-        let s = c.state(1.0);
+        let (s, g, tau) = c.torque_sample();
         forward_kinematics(model, c.kin, &s);
-        let g = c.gravity();
-        let tau = c.dvec(c.n, 20.0);
         let (ext, gen) = random_wrenches(model, c.kin, &s, c.rng);
         let fd = aba(model, c.data, &s, tau.as_slice(), &g, &ext)
             .unwrap()

@@ -2,15 +2,12 @@
 
 use super::laws::TorqueLaw;
 use super::system::{
-    check_joint_vector, check_sizes, check_stage, law_error, Loads, SimulatedSystem,
+    check_joint_vector, check_sizes, check_stage, law_error, pack_checked, Loads, SimulatedSystem,
 };
 use crate::aba::aba;
 use crate::data::DynamicsData;
 use crate::error::DynamicsError;
-use crate::integrate::{
-    floating_base_configuration_rate, normalize_base_quaternion, pack_state, unpack_state,
-    OdeSystem,
-};
+use crate::integrate::{floating_base_configuration_rate, unpack_state, OdeSystem};
 use nalgebra::DVector;
 use nalgebra::Vector3;
 use spacearm_kinematics::State;
@@ -93,9 +90,7 @@ impl<'a> FreeFloatingDynamics<'a> {
 }
 
 impl OdeSystem for FreeFloatingDynamics<'_> {
-    fn dim(&self) -> usize {
-        13 + 2 * self.model.dof()
-    }
+    super::system::second_order_layout!(model);
 
     fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), DynamicsError> {
         check_stage(self.model, t, y, dy, self.dim())?;
@@ -115,23 +110,13 @@ impl OdeSystem for FreeFloatingDynamics<'_> {
         dy[c..].copy_from_slice(nu_dot.as_slice());
         Ok(())
     }
-
-    fn normalize(&self, y: &mut [f64]) {
-        normalize_base_quaternion(y);
-    }
-
-    fn configuration_len(&self) -> Option<usize> {
-        Some(7 + self.model.dof())
-    }
 }
 
 impl SimulatedSystem for FreeFloatingDynamics<'_> {
     super::system::one_robot_system!(model, data);
 
     fn pack(&mut self, _t: f64, state: &State, y: &mut [f64]) -> Result<(), DynamicsError> {
-        check_sizes(self.model, state, y, self.dim())?;
-        pack_state(state, y);
-        Ok(())
+        pack_checked(self.model, state, y, self.dim())
     }
 
     fn read_state(&mut self, _t: f64, y: &[f64], state: &mut State) -> Result<(), DynamicsError> {

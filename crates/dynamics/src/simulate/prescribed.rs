@@ -2,13 +2,13 @@
 
 use super::laws::{JointTrajectoryLaw, LawError, RateLaw};
 use super::system::{
-    check_joint_vector, check_sizes, check_stage, law_error, Loads, SimulatedSystem,
+    check_joint_vector, check_sizes, check_stage, law_error, pack_checked, Loads, SimulatedSystem,
 };
 use crate::data::DynamicsData;
 use crate::error::DynamicsError;
 use crate::integrate::{
-    floating_base_configuration_rate, normalize_base_quaternion, pack_state, quaternion_rate_world,
-    unpack_configuration, unpack_state, OdeSystem,
+    floating_base_configuration_rate, quaternion_rate_world, unpack_configuration, unpack_state,
+    OdeSystem,
 };
 use nalgebra::DVector;
 use nalgebra::Vector3;
@@ -185,9 +185,7 @@ impl<'a> PrescribedJointDynamics<'a> {
 }
 
 impl OdeSystem for PrescribedJointDynamics<'_> {
-    fn dim(&self) -> usize {
-        13 + 2 * self.model.dof()
-    }
+    super::system::second_order_layout!(model);
 
     fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), DynamicsError> {
         check_stage(self.model, t, y, dy, self.dim())?;
@@ -206,14 +204,6 @@ impl OdeSystem for PrescribedJointDynamics<'_> {
             self.tau.as_mut_slice(),
         )
     }
-
-    fn normalize(&self, y: &mut [f64]) {
-        normalize_base_quaternion(y);
-    }
-
-    fn configuration_len(&self) -> Option<usize> {
-        Some(7 + self.model.dof())
-    }
 }
 
 impl SimulatedSystem for PrescribedJointDynamics<'_> {
@@ -222,8 +212,7 @@ impl SimulatedSystem for PrescribedJointDynamics<'_> {
     /// The base part from `state`, the joint part from the prescription at
     /// `t` (the joint values of `state` are ignored).
     fn pack(&mut self, t: f64, state: &State, y: &mut [f64]) -> Result<(), DynamicsError> {
-        check_sizes(self.model, state, y, self.dim())?;
-        pack_state(state, y);
+        pack_checked(self.model, state, y, self.dim())?;
         let c = 7 + self.model.dof();
         let mut dx = std::mem::take(&mut self.dx_scratch);
         let r = self.prescribe(t, y, &mut dx);

@@ -5,7 +5,7 @@
 use super::laws::{BaseWrenchLaw, LawError, WrenchLaw};
 use crate::data::ExternalWrench;
 use crate::error::{check_len, DynamicsError};
-use crate::integrate::OdeSystem;
+use crate::integrate::{pack_state, OdeSystem};
 use nalgebra::Vector6;
 use spacearm_kinematics::State;
 use spacearm_model::Model;
@@ -105,6 +105,40 @@ macro_rules! one_robot_system {
     };
 }
 pub(super) use one_robot_system;
+
+/// The [`OdeSystem`] methods of the second-order floating-base layout
+/// `y = [r_b, Q_b, q, v_b, ω_b, q̇]` (13 + 2n) of the robot in field
+/// `$model`: its dimension, the renormalization of Q_b after a step and its
+/// 7 + n configuration entries.
+macro_rules! second_order_layout {
+    ($model:ident) => {
+        fn dim(&self) -> usize {
+            13 + 2 * self.$model.dof()
+        }
+
+        fn normalize(&self, y: &mut [f64]) {
+            $crate::integrate::normalize_base_quaternion(y);
+        }
+
+        fn configuration_len(&self) -> Option<usize> {
+            Some(7 + self.$model.dof())
+        }
+    };
+}
+pub(super) use second_order_layout;
+
+/// Checks the sizes of `state` and `y` ([`check_sizes`]) and writes `state`
+/// into `y` in the second-order layout ([`pack_state`]).
+pub(super) fn pack_checked(
+    model: &Model,
+    state: &State,
+    y: &mut [f64],
+    dim: usize,
+) -> Result<(), DynamicsError> {
+    check_sizes(model, state, y, dim)?;
+    pack_state(state, y);
+    Ok(())
+}
 
 /// The builder methods of the loads on a robot system, for a struct with
 /// fields `gravity: Vector3<f64>` and `loads: Loads<'a>` (inside its

@@ -67,6 +67,15 @@ impl Case<'_> {
         case_gravity(self.case, self.rng)
     }
 
+    /// A forward-dynamics sample: a state with speeds of order 1, this
+    /// sample's gravity and joint torques τ uniform in ±20 (N m or N).
+    pub fn torque_sample(&mut self) -> (State, Vector3<f64>, DVector<f64>) {
+        let s = self.state(1.0);
+        let g = self.gravity();
+        let tau = self.dvec(self.n, 20.0);
+        (s, g, tau)
+    }
+
     /// `len` numbers uniform in ±`scale`.
     pub fn dvec(&mut self, len: usize, scale: f64) -> DVector<f64> {
         random_dvec(self.rng, len, scale)
