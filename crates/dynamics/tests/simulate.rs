@@ -321,6 +321,44 @@ fn base_and_external_wrenches_change_the_momentum_as_applied() {
     assert!(e < 1e-9, "ΔL_O vs ∫ p × F: {e:e}");
 }
 
+/// Prescribed joint motion takes the same loads as the free-floating
+/// system: a force from a wrench law gives the run of the same force in the
+/// fixed list, and whatever the joints do the linear momentum changes by
+/// (F + M g) t (Newton: joint motion is internal).
+#[test]
+fn prescribed_motion_takes_loads_from_a_wrench_law() {
+    let model = ets7();
+    let s0 = ets7_moving_state(&model);
+    let f = Vector3::new(-1.0, 2.5, 0.5);
+    let g = Vector3::new(0.0, 0.3, -0.4);
+    let on_base = ExternalWrench::on_base(f, Vector3::zeros());
+    let cfg = SimulationConfig::rk4(1e-3, 1.0).every(100).record_all();
+    let by_law = PrescribedJointDynamics::with_trajectory(&model, joint_trajectory)
+        .with_gravity(g)
+        .with_wrench_law(move |_, _, out| {
+            out.push(on_base);
+            Ok(())
+        });
+    let tl = Simulator::new(by_law, cfg).unwrap().run(&s0).unwrap();
+    let fixed = PrescribedJointDynamics::with_trajectory(&model, joint_trajectory)
+        .with_gravity(g)
+        .with_external_wrenches(vec![on_base]);
+    let tf = Simulator::new(fixed, cfg).unwrap().run(&s0).unwrap();
+    assert!(tl.states.len() > 5);
+    let mut data = DynamicsData::new(&model);
+    let mut linear = |s: &State| {
+        let m = momentum_about_world_origin(&model, &mut data, s).unwrap();
+        m.to_vector().fixed_rows::<3>(0).into_owned()
+    };
+    let p0 = linear(&tl.states[0]);
+    for ((t, a), b) in tl.time.iter().zip(&tl.states).zip(&tf.states) {
+        assert_eq!(a, b);
+        let expect = p0 + (f + g * model.total_mass()) * *t;
+        let e = (linear(a) - expect).norm() / expect.norm();
+        assert!(e < 1e-10, "t = {t}: P error {e:e}");
+    }
+}
+
 #[test]
 fn nan_torque_stops_with_diverged() {
     let model = ets7();
