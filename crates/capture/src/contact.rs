@@ -73,6 +73,13 @@ impl Surface {
         }
     }
 
+    /// The frame (of [`Surface::body`]) the surface is given in.
+    pub fn frame(&self) -> FrameId {
+        match self {
+            Surface::Plane { frame, .. } | Surface::Point { frame, .. } => *frame,
+        }
+    }
+
     /// Face `face` of the box body `body` of `scene` (0..6: +x, −x, +y, −y,
     /// +z, −z of the box frame).
     pub fn box_face(scene: &Scene, body: usize, face: usize) -> Result<Surface, CaptureError> {
@@ -143,29 +150,19 @@ impl ContactPair {
                 a.name
             )));
         }
-        let frame_ok = |m: &spacearm_model::Model, f: FrameId| f.0 < m.frames().len();
-        if !frame_ok(&a.model, self.point.frame) {
-            return Err(CaptureError::Scene(format!(
-                "contact: body `{}` has no frame #{}",
-                a.name, self.point.frame.0
-            )));
+        for (body, frame) in [(a, self.point.frame), (b, self.surface.frame())] {
+            if frame.0 >= body.model.frames().len() {
+                return Err(CaptureError::Scene(format!(
+                    "contact: body `{}` has no frame #{}",
+                    body.name, frame.0
+                )));
+            }
         }
         if !self.point.offset.iter().all(|x| x.is_finite()) {
             return Err(bad("contact point offset is not finite"));
         }
         match &mut self.surface {
-            Surface::Plane {
-                frame,
-                point,
-                normal,
-                ..
-            } => {
-                if !frame_ok(&b.model, *frame) {
-                    return Err(CaptureError::Scene(format!(
-                        "contact: body `{}` has no frame #{}",
-                        b.name, frame.0
-                    )));
-                }
+            Surface::Plane { point, normal, .. } => {
                 let len = normal.norm();
                 if !(len.is_finite() && len > 0.0 && point.iter().all(|x| x.is_finite())) {
                     return Err(bad(format!(
@@ -175,18 +172,7 @@ impl ContactPair {
                 }
                 *normal /= len;
             }
-            Surface::Point {
-                frame,
-                center,
-                radius,
-                ..
-            } => {
-                if !frame_ok(&b.model, *frame) {
-                    return Err(CaptureError::Scene(format!(
-                        "contact: body `{}` has no frame #{}",
-                        b.name, frame.0
-                    )));
-                }
+            Surface::Point { center, radius, .. } => {
                 if !(radius.is_finite() && *radius > 0.0 && center.iter().all(|x| x.is_finite())) {
                     return Err(bad(format!(
                         "contact point of `{}`: radius {radius} must be finite and positive",
@@ -549,6 +535,18 @@ pub fn predict_impact(
         effective_mass: 1.0 / nkn,
         sliding,
     })
+}
+
+/// The effective mass m_eff = 1/(nᵀ K n) (kg) of `pair` at `state`: the
+/// mass a normal contact impulse or force acts on ([`predict_impact`]'s
+/// [`Impact::effective_mass`]; it does not depend on the restitution).
+pub fn effective_mass(
+    scene: &Scene,
+    ws: &mut SceneWorkspace,
+    state: &SceneState,
+    pair: &ContactPair,
+) -> Result<f64, CaptureError> {
+    Ok(predict_impact(scene, ws, state, pair, &ImpactModel::frictionless(0.0))?.effective_mass)
 }
 
 /// Applies an impulse Λ on body A at the contact point (−Λ on body B):

@@ -33,17 +33,18 @@ pub enum CaptureError {
 
 impl CaptureError {
     /// The capture error behind a simulation failure: a law's typed
-    /// [`CaptureError`] (or [`RnsError`]) comes back as itself.
+    /// [`CaptureError`] comes back as itself, an [`RnsError`] as
+    /// [`RnsError::from_simulation`] finds it, else the dynamics error.
     pub fn from_simulation(e: DynamicsError) -> Self {
         if let DynamicsError::Law { source, .. } = &e {
             if let Some(c) = source.downcast_ref::<CaptureError>() {
                 return c.clone();
             }
-            if let Some(r) = source.downcast_ref::<RnsError>() {
-                return CaptureError::Rns(r.clone());
-            }
         }
-        CaptureError::Dynamics(e)
+        match RnsError::from_simulation(e.clone()) {
+            RnsError::Dynamics(_) => CaptureError::Dynamics(e),
+            r => CaptureError::Rns(r),
+        }
     }
 }
 

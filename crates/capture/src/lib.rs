@@ -39,8 +39,9 @@ pub mod scene_file;
 pub mod system;
 
 pub use contact::{
-    apply_impact, damping_ratio_from_restitution, predict_impact, restitution_from_damping_ratio,
-    BodyPoint, ContactGeometry, ContactPair, Impact, ImpactModel, NormalForce, Surface,
+    apply_impact, damping_ratio_from_restitution, effective_mass, predict_impact,
+    restitution_from_damping_ratio, BodyPoint, ContactGeometry, ContactPair, Impact, ImpactModel,
+    NormalForce, Surface,
 };
 pub use error::CaptureError;
 pub use grasp::{grasp, lock_joints, Grasp};

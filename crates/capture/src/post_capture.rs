@@ -88,11 +88,13 @@ pub fn limits_margin(limits: &JointLimits, joints: &[usize], state: &State, marg
     })
 }
 
-/// The eq. 9 rates of the joints `joints` alone (the others held at zero):
-/// q̇_a = H̃_ωa⁺ C_m + (E − H̃_ωa⁺ H̃_ωa) ζ, with ζ = k (q_safe − q), into the
-/// workspace's `out`.
+/// Momentum distribution by the seed's eq. 9 with the attitude coupling:
+/// q̇ = H̃_ωm⁺ L_g + (E − H̃_ωm⁺ H̃_ωm) ζ over the joints it drives (the
+/// others at rest), ζ = k (q_safe − q). `L_g` is the conserved angular
+/// momentum about the system centre of mass (world), taken at capture.
+/// Allocation-free per evaluation.
 #[derive(Debug, Clone)]
-struct Eq9Arm {
+pub struct MomentumDistribution {
     joints: Vec<usize>,
     safe: DVector<f64>,
     gain: f64,
@@ -105,8 +107,11 @@ struct Eq9Arm {
     out: DVector<f64>,
 }
 
-impl Eq9Arm {
-    fn new(
+impl MomentumDistribution {
+    /// The law for `model` (the combined system) driving `joints` (indices
+    /// in q), with the angular momentum `l_g` about the centre of mass, the
+    /// safe posture `safe` (n) and the gain `gain` (1/s).
+    pub fn new(
         model: &Model,
         joints: Vec<usize>,
         l_g: Vector3<f64>,
@@ -148,6 +153,13 @@ impl Eq9Arm {
         })
     }
 
+    /// The RNS dimension at the last evaluation (k − rank H̃_ωa).
+    pub fn null_space_dim(&self) -> usize {
+        self.rns.dim()
+    }
+
+    /// The eq. 9 rates q̇_a of the driven joints alone into `out` (k) at
+    /// `state`.
     fn update(&mut self, model: &Model, state: &State) -> Result<(), CaptureError> {
         self.coupling.update(model, &mut self.data, state)?;
         for (c, &j) in self.joints.iter().enumerate() {
@@ -163,48 +175,16 @@ impl Eq9Arm {
     }
 }
 
-/// Momentum distribution by the seed's eq. 9 with the attitude coupling:
-/// q̇ = H̃_ωm⁺ L_g + (E − H̃_ωm⁺ H̃_ωm) ζ over the joints it drives (the
-/// others at rest), ζ = k (q_safe − q). `L_g` is the conserved angular
-/// momentum about the system centre of mass (world), taken at capture.
-/// Allocation-free per evaluation.
-#[derive(Debug, Clone)]
-pub struct MomentumDistribution {
-    arm: Eq9Arm,
-}
-
-impl MomentumDistribution {
-    /// The law for `model` (the combined system) driving `joints` (indices
-    /// in q), with the angular momentum `l_g` about the centre of mass, the
-    /// safe posture `safe` (n) and the gain `gain` (1/s).
-    pub fn new(
-        model: &Model,
-        joints: Vec<usize>,
-        l_g: Vector3<f64>,
-        safe: DVector<f64>,
-        gain: f64,
-    ) -> Result<Self, CaptureError> {
-        Ok(Self {
-            arm: Eq9Arm::new(model, joints, l_g, safe, gain)?,
-        })
-    }
-
-    /// The RNS dimension at the last evaluation (k − rank H̃_ωa).
-    pub fn null_space_dim(&self) -> usize {
-        self.arm.rns.dim()
-    }
-}
-
 impl RateLaw for MomentumDistribution {
     fn dof(&self) -> Option<usize> {
-        Some(self.arm.safe.len())
+        Some(self.safe.len())
     }
 
     fn rates(&mut self, model: &Model, _t: f64, x: &State, qd: &mut [f64]) -> Result<(), LawError> {
-        self.arm.update(model, x).map_err(LawError::new)?;
+        self.update(model, x).map_err(LawError::new)?;
         qd.fill(0.0);
-        for (c, &j) in self.arm.joints.iter().enumerate() {
-            qd[j] = self.arm.out[c];
+        for (c, &j) in self.joints.iter().enumerate() {
+            qd[j] = self.out[c];
         }
         Ok(())
     }
@@ -225,7 +205,8 @@ pub fn handover_profile(t: f64, start: f64, duration: f64) -> f64 {
 /// evaluation.
 #[derive(Debug, Clone)]
 pub struct WheelHandover {
-    arm: Eq9Arm,
+    /// The arm's eq. 9 rates (before the hand-over profile).
+    arm: MomentumDistribution,
     wheels: [usize; 3],
     l_g: Vector3<f64>,
     start: f64,
@@ -264,7 +245,7 @@ impl WheelHandover {
             )));
         }
         Ok(Self {
-            arm: Eq9Arm::new(model, arm, l_g, safe, gain)?,
+            arm: MomentumDistribution::new(model, arm, l_g, safe, gain)?,
             wheels,
             l_g,
             start,

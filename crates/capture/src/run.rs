@@ -18,7 +18,9 @@ use spacearm_dynamics::{momentum_about_com, DynamicsData};
 use spacearm_kinematics::State;
 use spacearm_model::{FrameId, Model};
 
-use crate::contact::{apply_impact, predict_impact, ContactPair, Impact, ImpactModel, NormalForce};
+use crate::contact::{
+    apply_impact, effective_mass, predict_impact, ContactPair, Impact, ImpactModel, NormalForce,
+};
 use crate::error::{bad, CaptureError};
 use crate::grasp::{grasp, Grasp};
 use crate::post_capture::{
@@ -375,15 +377,8 @@ pub fn run_capture(
                 }
                 if vn < 0.0 {
                     if pred.borrow().is_none() {
-                        let m_eff = predict_impact(
-                            scene,
-                            &mut ws,
-                            s,
-                            &pair,
-                            &ImpactModel::frictionless(0.0),
-                        )
-                        .map_err(LawError::new)?
-                        .effective_mass;
+                        let m_eff =
+                            effective_mass(scene, &mut ws, s, &pair).map_err(LawError::new)?;
                         let e = force.equivalent_restitution(m_eff, -vn);
                         let impact =
                             predict_impact(scene, &mut ws, s, &pair, &ImpactModel::frictionless(e))

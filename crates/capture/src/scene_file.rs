@@ -48,7 +48,7 @@ use serde::Deserialize;
 use spacearm_kinematics::State;
 use spacearm_model::{rotation_from_rpy, Model};
 
-use crate::contact::{predict_impact, BodyPoint, ContactPair, ImpactModel, NormalForce, Surface};
+use crate::contact::{effective_mass, BodyPoint, ContactPair, ImpactModel, NormalForce, Surface};
 use crate::error::CaptureError;
 use crate::run::{
     joints_except, CaptureSettings, ContactModel, DistributionSettings, GraspSettings,
@@ -341,22 +341,14 @@ impl SceneFile {
                     .stiffness
                     .ok_or_else(|| err("contact: the compliant model needs `stiffness` (N/m)"))?;
                 let mut ws = scene.workspace();
-                let probe = predict_impact(
-                    &scene,
-                    &mut ws,
-                    &initial,
-                    &pair,
-                    &ImpactModel::frictionless(e),
-                )?;
+                let m_eff = effective_mass(&scene, &mut ws, &initial, &pair)?;
                 let force = match c.force.as_deref().unwrap_or("spring-damper") {
                     "spring-damper" => match c.damping {
                         Some(d) => NormalForce::SpringDamper {
                             stiffness: k,
                             damping: d,
                         },
-                        None => {
-                            NormalForce::spring_damper_for_restitution(k, e, probe.effective_mass)?
-                        }
+                        None => NormalForce::spring_damper_for_restitution(k, e, m_eff)?,
                     },
                     "hunt-crossley" => {
                         let p = c.exponent.unwrap_or(1.5);
@@ -367,7 +359,9 @@ impl SceneFile {
                                 damping: d,
                             },
                             None => {
-                                let v = -probe.geometry.normal_velocity();
+                                let v = -pair
+                                    .geometry(&scene, &mut ws.kinematics, &initial)
+                                    .normal_velocity();
                                 if v <= 0.0 {
                                     return Err(err(
                                         "contact: the bodies do not approach at the start; give `damping` for Hunt–Crossley",

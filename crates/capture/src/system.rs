@@ -319,13 +319,7 @@ pub fn gap_event<'e>(
     pair: ContactPair,
     replace: impl FnMut(f64, &mut SceneState) -> Result<(), LawError> + 'e,
 ) -> Event<'e, SceneState> {
-    let mut kin = scene.kinematics_data();
-    Event::replace(
-        name,
-        move |_, s: &SceneState| pair.geometry(scene, &mut kin, s).gap,
-        1e-12,
-        replace,
-    )
+    Event::replace(name, gap_function(scene, pair), GAP_TOLERANCE, replace)
 }
 
 /// Like [`gap_event`], but the run stops where the gap reaches zero.
@@ -334,10 +328,18 @@ pub fn gap_stop_event<'e>(
     scene: &'e Scene,
     pair: ContactPair,
 ) -> Event<'e, SceneState> {
+    Event::stop(name, gap_function(scene, pair), GAP_TOLERANCE)
+}
+
+/// |g| at a located gap event (m).
+const GAP_TOLERANCE: f64 = 1e-12;
+
+/// The gap g(t, x) of `pair` as an event function owning its kinematics
+/// workspace.
+fn gap_function<'e>(
+    scene: &'e Scene,
+    pair: ContactPair,
+) -> impl FnMut(f64, &SceneState) -> f64 + 'e {
     let mut kin = scene.kinematics_data();
-    Event::stop(
-        name,
-        move |_, s: &SceneState| pair.geometry(scene, &mut kin, s).gap,
-        1e-12,
-    )
+    move |_, s: &SceneState| pair.geometry(scene, &mut kin, s).gap
 }

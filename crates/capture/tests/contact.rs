@@ -6,27 +6,50 @@
 
 mod common;
 
-use common::ets7_and_box;
+use common::{apply_keeping_momentum, capture_settings, ets7_and_box, OBLIQUE};
 use nalgebra::Vector3;
 use spacearm_capture::{
-    apply_impact, damping_ratio_from_restitution, predict_impact, restitution_from_damping_ratio,
-    run_capture, BodyPoint, CaptureSettings, ContactModel, ContactPair, ImpactModel, NormalForce,
-    Scene, SceneState, Surface,
+    apply_impact, damping_ratio_from_restitution, effective_mass, predict_impact,
+    restitution_from_damping_ratio, run_capture, BodyPoint, CaptureSettings, ContactModel,
+    ContactPair, Impact, ImpactModel, NormalForce, Scene, SceneState, SceneWorkspace, Surface,
 };
 use spacearm_model::FrameId;
 
 fn settings(pair: ContactPair, model: ContactModel, duration: f64) -> CaptureSettings {
-    CaptureSettings {
-        chaser: 0,
-        target: 1,
-        contact: pair,
-        contact_model: model,
-        grasp: None,
-        duration,
-        output_dt: 0.01,
-        rtol: 1e-11,
-        atol: 1e-13,
-    }
+    capture_settings(pair, model, None, duration, 0.01)
+}
+
+/// Two boxes on the x axis: a (`ma` kg, 1.0 × 0.8 × 0.6 m) at the origin
+/// moving at `v` m/s toward b (`mb` kg, a 0.5 m cube) whose −x face is
+/// `gap` m beyond a's +x face; the pair: the centre of a's +x face against
+/// b's −x face.
+fn two_boxes(ma: f64, mb: f64, v: f64, gap: f64) -> (Scene, SceneState, ContactPair) {
+    let mut scene = Scene::new();
+    scene.add_box("a", ma, [1.0, 0.8, 0.6]).unwrap();
+    scene.add_box("b", mb, [0.5, 0.5, 0.5]).unwrap();
+    let mut s = SceneState::zero(&scene);
+    s.bodies[0].base_velocity = Vector3::new(v, 0.0, 0.0);
+    s.bodies[1].base_position = Vector3::new(0.5 + 0.25 + gap, 0.0, 0.0);
+    let pair = ContactPair {
+        point: BodyPoint {
+            body: 0,
+            frame: FrameId(0),
+            offset: Vector3::new(0.5, 0.0, 0.0),
+        },
+        surface: Surface::box_face(&scene, 1, 1).unwrap(),
+    };
+    (scene, s, pair)
+}
+
+/// The frictionless impact of restitution `e` of `pair` at `state`.
+fn frictionless(
+    scene: &Scene,
+    ws: &mut SceneWorkspace,
+    state: &SceneState,
+    pair: &ContactPair,
+    e: f64,
+) -> Impact {
+    predict_impact(scene, ws, state, pair, &ImpactModel::frictionless(e)).unwrap()
 }
 
 #[test]
@@ -45,20 +68,7 @@ fn restitution_and_damping_ratio_are_inverse() {
 #[test]
 fn two_boxes_head_on_follow_newton() {
     let (ma, mb, v, e) = (300.0, 100.0, 0.05, 0.4);
-    let mut scene = Scene::new();
-    scene.add_box("a", ma, [1.0, 0.8, 0.6]).unwrap();
-    scene.add_box("b", mb, [0.5, 0.5, 0.5]).unwrap();
-    let mut s = SceneState::zero(&scene);
-    s.bodies[0].base_velocity = Vector3::new(v, 0.0, 0.0);
-    s.bodies[1].base_position = Vector3::new(0.5 + 0.25 + 0.01, 0.0, 0.0);
-    let pair = ContactPair {
-        point: BodyPoint {
-            body: 0,
-            frame: FrameId(0),
-            offset: Vector3::new(0.5, 0.0, 0.0),
-        },
-        surface: Surface::box_face(&scene, 1, 1).unwrap(),
-    };
+    let (scene, s, pair) = two_boxes(ma, mb, v, 0.01);
     let run = run_capture(
         &scene,
         &settings(
@@ -93,27 +103,11 @@ fn two_boxes_head_on_follow_newton() {
 /// from the two G's).
 #[test]
 fn impact_loses_the_energy_restitution_predicts() {
-    let (scene, state, pair) = ets7_and_box(
-        0.0,
-        Vector3::new(1.0, 0.3, -0.2),
-        0.03,
-        Vector3::new(0.0, 0.01, 0.02),
-    );
+    let (scene, state, pair) = ets7_and_box(0.0, OBLIQUE, 0.03, Vector3::new(0.0, 0.01, 0.02));
     for e in [0.0, 0.5, 1.0] {
         let mut ws = scene.workspace();
-        let impact = predict_impact(
-            &scene,
-            &mut ws,
-            &state,
-            &pair,
-            &ImpactModel::frictionless(e),
-        )
-        .unwrap();
-        let (m0, t0) = scene.momentum_and_energy(&mut ws, &state).unwrap();
-        let mut after = state.clone();
-        apply_impact(&scene, &mut ws, &mut after, &pair, &impact).unwrap();
-        let (m1, t1) = scene.momentum_and_energy(&mut ws, &after).unwrap();
-        assert!((m1.to_vector() - m0.to_vector()).norm() < 1e-12 * m0.to_vector().norm());
+        let impact = frictionless(&scene, &mut ws, &state, &pair, e);
+        let (after, t0, t1) = apply_keeping_momentum(&scene, &mut ws, &state, &pair, &impact);
         let vn0 = impact.geometry.normal_velocity();
         assert!(vn0 < 0.0);
         let g1 = pair.geometry(&scene, &mut ws.kinematics, &after);
@@ -138,8 +132,7 @@ fn impact_loses_the_energy_restitution_predicts() {
 /// |Λ_t| = μ Λ_n; energy never grows, momentum is kept.
 #[test]
 fn friction_sticks_inside_the_cone_and_slides_outside() {
-    let (scene, mut state, pair) =
-        ets7_and_box(0.0, Vector3::new(1.0, 0.3, -0.2), 0.03, Vector3::zeros());
+    let (scene, mut state, pair) = ets7_and_box(0.0, OBLIQUE, 0.03, Vector3::zeros());
     state.bodies[1].base_velocity += Vector3::new(0.0, 0.0, 0.02);
     for (mu, sticks) in [(5.0, true), (0.05, false)] {
         let mut ws = scene.workspace();
@@ -149,11 +142,7 @@ fn friction_sticks_inside_the_cone_and_slides_outside() {
         };
         let impact = predict_impact(&scene, &mut ws, &state, &pair, &model).unwrap();
         assert_eq!(impact.sliding, !sticks, "μ = {mu}");
-        let (m0, t0) = scene.momentum_and_energy(&mut ws, &state).unwrap();
-        let mut after = state.clone();
-        apply_impact(&scene, &mut ws, &mut after, &pair, &impact).unwrap();
-        let (m1, t1) = scene.momentum_and_energy(&mut ws, &after).unwrap();
-        assert!((m1.to_vector() - m0.to_vector()).norm() < 1e-12 * m0.to_vector().norm());
+        let (after, t0, t1) = apply_keeping_momentum(&scene, &mut ws, &state, &pair, &impact);
         assert!(t1 <= t0 * (1.0 + 1e-14));
         let n = impact.geometry.normal;
         let g1 = pair.geometry(&scene, &mut ws.kinematics, &after);
@@ -178,25 +167,16 @@ fn friction_sticks_inside_the_cone_and_slides_outside() {
 #[test]
 fn compliant_contact_converges_to_the_impulsive_prediction() {
     let e = 0.5;
-    let (scene, state, pair) = ets7_and_box(
-        0.002,
-        Vector3::new(1.0, 0.3, -0.2),
-        0.03,
-        Vector3::new(0.0, 0.0, 0.01),
-    );
+    let (scene, state, pair) = ets7_and_box(0.002, OBLIQUE, 0.03, Vector3::new(0.0, 0.0, 0.01));
     let mut ws = scene.workspace();
     // The impulsive reference, at the touch (the box drifts 2 mm first:
     // take the prediction the run makes at its located contact onset).
     let mut errs = Vec::new();
-    let m_ref = predict_impact(
-        &scene,
-        &mut ws,
-        &state,
-        &pair,
-        &ImpactModel::frictionless(e),
-    )
-    .unwrap()
-    .effective_mass;
+    let m_ref = effective_mass(&scene, &mut ws, &state, &pair).unwrap();
+    assert_eq!(
+        m_ref,
+        frictionless(&scene, &mut ws, &state, &pair, e).effective_mass
+    );
     for omega in [10.0, 40.0, 160.0] {
         let k = m_ref * omega * omega;
         let force = NormalForce::spring_damper_for_restitution(k, e, m_ref).unwrap();
@@ -221,14 +201,7 @@ fn compliant_contact_converges_to_the_impulsive_prediction() {
         let k_on = run.time.iter().position(|t| *t >= onset).unwrap();
         let mut after = run.states[k_on].clone();
         let mut ws2 = scene.workspace();
-        let imp = predict_impact(
-            &scene,
-            &mut ws2,
-            &after,
-            &pair,
-            &ImpactModel::frictionless(e),
-        )
-        .unwrap();
+        let imp = frictionless(&scene, &mut ws2, &after, &pair, e);
         apply_impact(&scene, &mut ws2, &mut after, &pair, &imp).unwrap();
         let sep = run
             .events
@@ -259,20 +232,7 @@ fn compliant_contact_converges_to_the_impulsive_prediction() {
 #[test]
 fn hunt_crossley_restitution_is_near_its_estimate() {
     let (ma, mb, v) = (300.0, 100.0, 0.05);
-    let mut scene = Scene::new();
-    scene.add_box("a", ma, [1.0, 0.8, 0.6]).unwrap();
-    scene.add_box("b", mb, [0.5, 0.5, 0.5]).unwrap();
-    let mut s = SceneState::zero(&scene);
-    s.bodies[0].base_velocity = Vector3::new(v, 0.0, 0.0);
-    s.bodies[1].base_position = Vector3::new(0.5 + 0.25 + 0.001, 0.0, 0.0);
-    let pair = ContactPair {
-        point: BodyPoint {
-            body: 0,
-            frame: FrameId(0),
-            offset: Vector3::new(0.5, 0.0, 0.0),
-        },
-        surface: Surface::box_face(&scene, 1, 1).unwrap(),
-    };
+    let (scene, s, pair) = two_boxes(ma, mb, v, 0.001);
     for e in [0.9, 0.95] {
         let f = NormalForce::hunt_crossley(1e7, 1.5, e, v).unwrap();
         assert_eq!(f.force(1e-4, -10.0), 0.0, "never pulls");

@@ -5,11 +5,11 @@
 
 mod common;
 
-use common::ets7_and_box;
+use common::{capture_settings, ets7_and_box, OBLIQUE};
 use nalgebra::{DVector, Vector3};
 use spacearm_capture::{
-    grasp, lock_joints, run_capture, CaptureSettings, ContactModel, GraspSettings, GraspTrigger,
-    ImpactModel, PostCapture, Scene, SceneState,
+    grasp, lock_joints, run_capture, ContactModel, GraspSettings, GraspTrigger, ImpactModel,
+    PostCapture, Scene, SceneState,
 };
 use spacearm_dynamics::simulate::momentum_about_world_origin;
 use spacearm_dynamics::DynamicsData;
@@ -18,12 +18,7 @@ use spacearm_test_support::robot;
 
 #[test]
 fn grasp_is_a_plastic_impact_that_keeps_the_momentum() {
-    let (scene, state, _pair) = ets7_and_box(
-        0.0,
-        Vector3::new(1.0, 0.3, -0.2),
-        0.03,
-        Vector3::new(0.01, -0.005, 0.02),
-    );
+    let (scene, state, _pair) = ets7_and_box(0.0, OBLIQUE, 0.03, Vector3::new(0.01, -0.005, 0.02));
     let chaser = &scene.bodies()[0].model;
     let hand = chaser.frame_id("hand").unwrap();
     let mut ws = scene.workspace();
@@ -65,26 +60,17 @@ fn grasp_is_a_plastic_impact_that_keeps_the_momentum() {
 /// after, whatever the post-capture law.
 #[test]
 fn grasp_at_rest_leaves_everything_at_rest() {
-    let (scene, state, pair) =
-        ets7_and_box(0.0, Vector3::new(1.0, 0.3, -0.2), 0.0, Vector3::zeros());
+    let (scene, state, pair) = ets7_and_box(0.0, OBLIQUE, 0.0, Vector3::zeros());
     let hand = scene.bodies()[0].model.frame_id("hand").unwrap();
     for post in [PostCapture::Free, PostCapture::Braked] {
-        let settings = CaptureSettings {
-            chaser: 0,
-            target: 1,
-            contact: pair,
-            contact_model: ContactModel::Impulsive(ImpactModel::frictionless(0.0)),
-            grasp: Some(GraspSettings {
-                hand,
-                trigger: GraspTrigger::Time(0.5),
-                post,
-                release_at: Some(1.5),
-            }),
-            duration: 2.0,
-            output_dt: 0.1,
-            rtol: 1e-11,
-            atol: 1e-13,
+        let grasp = GraspSettings {
+            hand,
+            trigger: GraspTrigger::Time(0.5),
+            post,
+            release_at: Some(1.5),
         };
+        let plastic = ContactModel::Impulsive(ImpactModel::frictionless(0.0));
+        let settings = capture_settings(pair, plastic, Some(grasp), 2.0, 0.1);
         let run = run_capture(&scene, &settings, &state).unwrap();
         assert!(
             run.events.iter().any(|e| e.name == "grasp")
@@ -149,22 +135,14 @@ fn grasp_and_release_of_a_urdf_target_keep_the_momentum() {
             radius: 0.05,
         },
     };
-    let settings = CaptureSettings {
-        chaser: 0,
-        target: 1,
-        contact: pair,
-        contact_model: ContactModel::Impulsive(ImpactModel::frictionless(0.5)),
-        grasp: Some(GraspSettings {
-            hand,
-            trigger: GraspTrigger::Time(0.3),
-            post: PostCapture::Free,
-            release_at: Some(1.0),
-        }),
-        duration: 1.6,
-        output_dt: 0.05,
-        rtol: 1e-11,
-        atol: 1e-13,
+    let grasp = GraspSettings {
+        hand,
+        trigger: GraspTrigger::Time(0.3),
+        post: PostCapture::Free,
+        release_at: Some(1.0),
     };
+    let model = ContactModel::Impulsive(ImpactModel::frictionless(0.5));
+    let settings = capture_settings(pair, model, Some(grasp), 1.6, 0.05);
     let run = run_capture(&scene, &settings, &s).unwrap();
     assert!(run.grasped.iter().any(|g| *g) && !run.grasped.last().unwrap());
     let (dp, dl) = run.momentum_drift();

@@ -5,11 +5,11 @@
 
 mod common;
 
-use common::{ets7_and_box, ets7_and_box_with};
+use common::{capture_settings, ets7_and_box, ets7_and_box_with, OBLIQUE};
 use nalgebra::{DVector, Vector3};
 use spacearm_capture::{
-    run_capture, BrakedJoints, CaptureRun, CaptureSettings, ContactModel, DistributionSettings,
-    GraspSettings, GraspTrigger, ImpactModel, MomentumDistribution, PostCapture,
+    run_capture, BrakedJoints, CaptureRun, ContactModel, DistributionSettings, GraspSettings,
+    GraspTrigger, ImpactModel, MomentumDistribution, PostCapture,
 };
 use spacearm_dynamics::simulate::RateLaw;
 use spacearm_dynamics::{momentum_about_com, DynamicsData};
@@ -65,29 +65,20 @@ fn eq9_with_zero_momentum_is_eq10() {
 }
 
 fn capture(post: PostCapture, wheels: bool, duration: f64, spin: Vector3<f64>) -> CaptureRun {
-    let dir = Vector3::new(1.0, 0.3, -0.2);
     let (scene, state, pair) = if wheels {
-        ets7_and_box_with(robot("ets7_wheels"), 0.01, dir, 0.03, spin)
+        ets7_and_box_with(robot("ets7_wheels"), 0.01, OBLIQUE, 0.03, spin)
     } else {
-        ets7_and_box(0.01, dir, 0.03, spin)
+        ets7_and_box(0.01, OBLIQUE, 0.03, spin)
     };
     let hand = scene.bodies()[0].model.frame_id("hand").unwrap();
-    let settings = CaptureSettings {
-        chaser: 0,
-        target: 1,
-        contact: pair,
-        contact_model: ContactModel::Impulsive(ImpactModel::frictionless(0.0)),
-        grasp: Some(GraspSettings {
-            hand,
-            trigger: GraspTrigger::Contact,
-            post,
-            release_at: None,
-        }),
-        duration,
-        output_dt: 0.1,
-        rtol: 1e-11,
-        atol: 1e-13,
+    let grasp = GraspSettings {
+        hand,
+        trigger: GraspTrigger::Contact,
+        post,
+        release_at: None,
     };
+    let plastic = ContactModel::Impulsive(ImpactModel::frictionless(0.0));
+    let settings = capture_settings(pair, plastic, Some(grasp), duration, 0.1);
     run_capture(&scene, &settings, &state).unwrap()
 }
 

@@ -132,3 +132,14 @@ pub(crate) fn check_finite(what: &'static str, xs: &[f64]) -> Result<(), RnsErro
         Err(RnsError::NonFinite { what })
     }
 }
+
+/// `x` must be finite and positive (a gain, a tolerance, a duration, ...).
+pub(crate) fn check_positive(what: &str, x: f64) -> Result<(), RnsError> {
+    if x.is_finite() && x > 0.0 {
+        Ok(())
+    } else {
+        Err(RnsError::BadSetting(format!(
+            "{what} must be finite and positive, got {x}"
+        )))
+    }
+}

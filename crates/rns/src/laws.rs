@@ -16,6 +16,36 @@ use crate::workspace::RnsWorkspace;
 
 pub use spacearm_dynamics::simulate::{LawError, RateLaw};
 
+/// Implements [`RateLaw`] for a law that evaluates q̇ into its own buffer
+/// `self.out` (n entries) with an inherent
+/// `fn evaluate(&mut self, model: &Model, t: f64, state: &State) -> Result<(), RnsError>`:
+/// `dof` is the buffer's length and `rates` checks `qd`, evaluates and
+/// copies the buffer out. `[generics] Type`, e.g.
+/// `rate_law_from_buffer!([F: TaskCommand] TaskLaw<F>)`.
+macro_rules! rate_law_from_buffer {
+    ([$($generics:tt)*] $law:ty) => {
+        impl<$($generics)*> $crate::laws::RateLaw for $law {
+            fn dof(&self) -> Option<usize> {
+                Some(self.out.len())
+            }
+
+            fn rates(
+                &mut self,
+                model: &spacearm_model::Model,
+                t: f64,
+                state: &spacearm_kinematics::State,
+                qd: &mut [f64],
+            ) -> Result<(), $crate::laws::LawError> {
+                $crate::error::check_len("qd", qd.len(), self.out.len())?;
+                self.evaluate(model, t, state)?;
+                qd.copy_from_slice(self.out.as_slice());
+                Ok(())
+            }
+        }
+    };
+}
+pub(crate) use rate_law_from_buffer;
+
 /// Any closure `f(t, state, qd)` as a [`RateLaw`] for an n-joint model.
 pub struct FnLaw<F> {
     n: usize,
@@ -88,34 +118,17 @@ where
     pub fn workspace(&self) -> &RnsWorkspace {
         &self.ws
     }
-}
 
-impl<F> RateLaw for ReactionlessLaw<F>
-where
-    F: FnMut(f64, &State, &mut DVector<f64>),
-{
-    fn dof(&self) -> Option<usize> {
-        Some(self.xi.len())
-    }
-
-    fn rates(
-        &mut self,
-        model: &Model,
-        t: f64,
-        state: &State,
-        qd: &mut [f64],
-    ) -> Result<(), LawError> {
-        check_len("qd", qd.len(), self.xi.len())?;
+    /// q̇ = P ξ into `out` at the configuration of `state`.
+    fn evaluate(&mut self, model: &Model, t: f64, state: &State) -> Result<(), RnsError> {
         self.ws.update(model, state)?;
         self.xi.fill(0.0);
         (self.xi_fn)(t, state, &mut self.xi);
-        self.ws
-            .rns
-            .reactionless_rates_into(&self.xi, &mut self.out)?;
-        qd.copy_from_slice(self.out.as_slice());
-        Ok(())
+        self.ws.rns.reactionless_rates_into(&self.xi, &mut self.out)
     }
 }
+
+rate_law_from_buffer!([F: FnMut(f64, &State, &mut DVector<f64>)] ReactionlessLaw<F>);
 
 /// Running extremes of the solves of a law along a path.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -241,20 +254,11 @@ impl<F: TaskCommand> TaskLaw<F> {
     }
 }
 
-impl<F: TaskCommand> RateLaw for TaskLaw<F> {
-    fn dof(&self) -> Option<usize> {
-        Some(self.out.len())
-    }
-
-    fn rates(
-        &mut self,
-        model: &Model,
-        t: f64,
-        state: &State,
-        qd: &mut [f64],
-    ) -> Result<(), LawError> {
+impl<F: TaskCommand> TaskLaw<F> {
+    /// The stacked (or in-RNS least-squares) solve into `out` at the
+    /// configuration of `state`.
+    fn evaluate(&mut self, model: &Model, t: f64, state: &State) -> Result<(), RnsError> {
         let n = self.out.len();
-        check_len("qd", qd.len(), n)?;
         self.ws.update(model, state)?;
         let pose = self.ws.kin.frame_pose(model, self.frame);
         let v = (self.command)(t, state, &pose);
@@ -279,10 +283,11 @@ impl<F: TaskCommand> RateLaw for TaskLaw<F> {
                 .solve_in_null_space_last(&self.ws.rns, &v, &self.solver, &mut self.out)?
         };
         self.stats.push(info);
-        qd.copy_from_slice(self.out.as_slice());
         Ok(())
     }
 }
+
+rate_law_from_buffer!([F: TaskCommand] TaskLaw<F>);
 
 /// Attitude change by arm motion alone (the seed's §4.3) in closed loop: at
 /// every evaluation `ω_des = sat(K φ_err)` toward the target attitude
@@ -330,27 +335,18 @@ impl AttitudeManeuverLaw {
     }
 }
 
-impl RateLaw for AttitudeManeuverLaw {
-    fn dof(&self) -> Option<usize> {
-        Some(self.out.len())
-    }
-
-    fn rates(
-        &mut self,
-        model: &Model,
-        _t: f64,
-        state: &State,
-        qd: &mut [f64],
-    ) -> Result<(), LawError> {
-        check_len("qd", qd.len(), self.out.len())?;
+impl AttitudeManeuverLaw {
+    /// ω_des and the maximum-coupling rates into `out` at `state`.
+    fn evaluate(&mut self, model: &Model, _t: f64, state: &State) -> Result<(), RnsError> {
         self.ws.update(model, state)?;
         let w = self.feedback.command(&state.base_orientation, &self.target);
         self.mc
             .rates_into(&self.ws.coupling, &w, &self.solver, &mut self.out)?;
-        qd.copy_from_slice(self.out.as_slice());
         Ok(())
     }
 }
+
+rate_law_from_buffer!([] AttitudeManeuverLaw);
 
 /// Which of the seed's base-motion laws an [`RnsRates`] evaluates.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -433,19 +429,9 @@ impl RnsRates {
     }
 }
 
-impl RateLaw for RnsRates {
-    fn dof(&self) -> Option<usize> {
-        Some(self.out.len())
-    }
-
-    fn rates(
-        &mut self,
-        model: &Model,
-        _t: f64,
-        state: &State,
-        qd: &mut [f64],
-    ) -> Result<(), LawError> {
-        check_len("qd", qd.len(), self.out.len())?;
+impl RnsRates {
+    /// The rates of the chosen motion into `out` at `state`.
+    fn evaluate(&mut self, model: &Model, _t: f64, state: &State) -> Result<(), RnsError> {
         self.ws.update(model, state)?;
         if self.motion != RnsMotion::Reactionless {
             let d =
@@ -466,7 +452,8 @@ impl RateLaw for RnsRates {
                 rns.superposition_rates_into(&self.gain, &self.dx, &self.xi, &mut self.out)?
             }
         }
-        qd.copy_from_slice(self.out.as_slice());
         Ok(())
     }
 }
+
+rate_law_from_buffer!([] RnsRates);

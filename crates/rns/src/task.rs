@@ -164,10 +164,7 @@ impl TaskConstrained {
         solver: &Solver,
         qd: &mut DVector<f64>,
     ) -> Result<SolveInfo, RnsError> {
-        let j = std::mem::take(&mut self.task_jacobian);
-        let r = self.solve_stacked(coupling_matrix, &j, task_rate, solver, qd);
-        self.task_jacobian = j;
-        r
+        self.with_last_jacobian(|t, j| t.solve_stacked(coupling_matrix, j, task_rate, solver, qd))
     }
 
     /// [`TaskConstrained::solve_in_null_space`] with the task Jacobian of the
@@ -179,8 +176,15 @@ impl TaskConstrained {
         solver: &Solver,
         qd: &mut DVector<f64>,
     ) -> Result<SolveInfo, RnsError> {
+        self.with_last_jacobian(|t, j| t.solve_in_null_space(rns, j, task_rate, solver, qd))
+    }
+
+    /// Runs `solve` with the task Jacobian of the last
+    /// [`TaskConstrained::task_jacobian`] call, lent out of `self` for the
+    /// call (no copy, no allocation).
+    fn with_last_jacobian<T>(&mut self, solve: impl FnOnce(&mut Self, &DMatrix<f64>) -> T) -> T {
         let j = std::mem::take(&mut self.task_jacobian);
-        let r = self.solve_in_null_space(rns, &j, task_rate, solver, qd);
+        let r = solve(self, &j);
         self.task_jacobian = j;
         r
     }

@@ -4,9 +4,15 @@
 #![allow(dead_code)]
 
 use nalgebra::{UnitQuaternion, Vector3};
-use spacearm_capture::{BodyPoint, ContactPair, Scene, SceneState, Surface};
+use spacearm_capture::{
+    apply_impact, BodyPoint, CaptureSettings, ContactModel, ContactPair, GraspSettings, Impact,
+    Scene, SceneState, SceneWorkspace, Surface,
+};
 use spacearm_kinematics::{forward_kinematics, KinematicsData};
 use spacearm_test_support::{ets7_standby, robot};
+
+/// The oblique approach direction (world) of most tests.
+pub const OBLIQUE: Vector3<f64> = Vector3::new(1.0, 0.3, -0.2);
 
 /// The target box: 400 kg, 1.4 × 1.4 × 1.2 m.
 pub const BOX_MASS: f64 = 400.0;
@@ -65,4 +71,49 @@ pub fn ets7_and_box_with(
         surface: Surface::box_face(&scene, b, 1).unwrap(),
     };
     (scene, state, pair)
+}
+
+/// A run of chaser 0 and target 1 with the contact `contact`, its model,
+/// an optional grasp, the duration and output step (s); DOPRI tolerances
+/// rtol 1e-11, atol 1e-13.
+pub fn capture_settings(
+    contact: ContactPair,
+    contact_model: ContactModel,
+    grasp: Option<GraspSettings>,
+    duration: f64,
+    output_dt: f64,
+) -> CaptureSettings {
+    CaptureSettings {
+        chaser: 0,
+        target: 1,
+        contact,
+        contact_model,
+        grasp,
+        duration,
+        output_dt,
+        rtol: 1e-11,
+        atol: 1e-13,
+    }
+}
+
+/// Applies `impact` to a copy of `state` and checks that the scene's
+/// momentum is unchanged (to 1e-12 of its norm); returns the state after
+/// and the kinetic energies before and after (J).
+pub fn apply_keeping_momentum(
+    scene: &Scene,
+    ws: &mut SceneWorkspace,
+    state: &SceneState,
+    pair: &ContactPair,
+    impact: &Impact,
+) -> (SceneState, f64, f64) {
+    let (m0, t0) = scene.momentum_and_energy(ws, state).unwrap();
+    let mut after = state.clone();
+    apply_impact(scene, ws, &mut after, pair, impact).unwrap();
+    let (m1, t1) = scene.momentum_and_energy(ws, &after).unwrap();
+    let scale = m0.to_vector().norm();
+    assert!(
+        (m1.to_vector() - m0.to_vector()).norm() < 1e-12 * scale,
+        "the impact changed the momentum: {m0:?} -> {m1:?}"
+    );
+    (after, t0, t1)
 }

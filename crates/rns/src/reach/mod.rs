@@ -67,7 +67,7 @@ use spacearm_dynamics::{AboutWorldOrigin, Momentum};
 use spacearm_kinematics::ik::rotation_vector;
 use spacearm_model::Pose;
 
-use crate::error::{check_finite, check_len, RnsError};
+use crate::error::{check_finite, check_len, check_positive, RnsError};
 use crate::linalg::Svd;
 
 /// The quintic rest-to-rest time law `s(τ) = 10τ³ − 15τ⁴ + 6τ⁵` on
@@ -130,11 +130,7 @@ pub struct StraightLine {
 impl StraightLine {
     /// From the pose `start` to `goal` (world) in `duration` seconds from t = 0.
     pub fn new(start: &Pose, goal: &Pose, duration: f64) -> Result<Self, RnsError> {
-        if !(duration.is_finite() && duration > 0.0) {
-            return Err(RnsError::BadSetting(format!(
-                "the reference duration must be finite and positive, got {duration} s"
-            )));
-        }
+        check_positive("the reference duration (s)", duration)?;
         for (what, p) in [("start", start), ("goal", goal)] {
             if !(p.translation.iter().chain(p.rotation.iter())).all(|x| x.is_finite()) {
                 return Err(RnsError::BadSetting(format!(
@@ -231,15 +227,8 @@ impl SingularityDamping {
     }
 
     fn validate(&self) -> Result<(), RnsError> {
-        let ok = |x: f64| x.is_finite() && x > 0.0;
-        if ok(self.threshold) && ok(self.max_damping) {
-            Ok(())
-        } else {
-            Err(RnsError::BadSetting(format!(
-                "singularity damping: threshold {} and max_damping {} must be finite and positive",
-                self.threshold, self.max_damping
-            )))
-        }
+        check_positive("the singularity damping's threshold", self.threshold)?;
+        check_positive("the singularity damping's max_damping", self.max_damping)
     }
 }
 

@@ -11,7 +11,7 @@ use spacearm_kinematics::{KinematicsData, State};
 use spacearm_model::{FrameId, Model, Pose};
 
 use super::{check_frame, HandReference, SingularityMeter, StraightLine};
-use crate::error::{check_finite, RnsError};
+use crate::error::{check_finite, check_positive, RnsError};
 use crate::laws::TaskLaw;
 use crate::linalg::RankTolerance;
 use crate::nullspace::CouplingKind;
@@ -260,18 +260,9 @@ pub fn reactionless_reach(
     options: &ReactionlessReachOptions,
 ) -> Result<ReachOutcome, RnsError> {
     let o = options;
-    let positive = |what: &str, x: f64| {
-        if x.is_finite() && x > 0.0 {
-            Ok(())
-        } else {
-            Err(RnsError::BadSetting(format!(
-                "{what} must be finite and positive, got {x}"
-            )))
-        }
-    };
-    positive("goal_tolerance", o.goal_tolerance)?;
-    positive("min_sigma", o.min_sigma)?;
-    positive("sample_interval", o.sample_interval)?;
+    check_positive("goal_tolerance", o.goal_tolerance)?;
+    check_positive("min_sigma", o.min_sigma)?;
+    check_positive("sample_interval", o.sample_interval)?;
     if !(o.max_duration.is_finite() && o.max_duration >= o.reference_duration) {
         return Err(RnsError::BadSetting(format!(
             "max_duration ({} s) must be at least the reference duration ({} s)",

@@ -10,8 +10,8 @@ use super::{
     check_frame, sigma_min, HandReference, NullSpaceTerm, ReachJacobian, ResolvedRateOptions,
 };
 use crate::coupling::CouplingInertia;
-use crate::error::{check_finite, check_len, RnsError};
-use crate::laws::{LawError, RateLaw, SolveStats};
+use crate::error::{check_finite, RnsError};
+use crate::laws::SolveStats;
 use crate::linalg::RankTolerance;
 use crate::nullspace::CouplingKind;
 use crate::solve::{LinearSolver, Solver};
@@ -73,7 +73,7 @@ impl GeneralizedJacobian {
 
 /// Resolved-motion-rate control of a frame on the free-floating base
 /// (module documentation): `q̇ = J⁺_λ (ẋ_des + K e − drift)` with J = J*
-/// or J_m, and a null-space term for redundant tasks. A [`RateLaw`]:
+/// or J_m, and a null-space term for redundant tasks. A [`RateLaw`](crate::laws::RateLaw):
 /// evaluated afresh at every integrator stage, allocation-free.
 pub struct ResolvedRate<R> {
     reference: R,
@@ -281,21 +281,4 @@ impl<R: HandReference> ResolvedRate<R> {
     }
 }
 
-impl<R: HandReference> RateLaw for ResolvedRate<R> {
-    fn dof(&self) -> Option<usize> {
-        Some(self.out.len())
-    }
-
-    fn rates(
-        &mut self,
-        model: &Model,
-        t: f64,
-        state: &State,
-        qd: &mut [f64],
-    ) -> Result<(), LawError> {
-        check_len("qd", qd.len(), self.out.len())?;
-        self.evaluate(model, t, state)?;
-        qd.copy_from_slice(self.out.as_slice());
-        Ok(())
-    }
-}
+crate::laws::rate_law_from_buffer!([R: HandReference] ResolvedRate<R>);
