@@ -10,6 +10,7 @@ use spacearm_capture::{
 };
 use spacearm_dynamics::{crba, generalized_jacobian, DynamicsData};
 use spacearm_kinematics::{forward_kinematics, forward_velocity, frame_jacobian, KinematicsData};
+use spacearm_test_support::fixtures::ARM_TOOL_FRAMES;
 use spacearm_test_support::random::{random_state, random_v3, rng, StateSpread};
 use spacearm_test_support::robot;
 
@@ -19,11 +20,7 @@ use spacearm_test_support::robot;
 #[test]
 fn g_splits_into_composite_and_generalized_jacobian_terms() {
     let mut r = rng(16);
-    for (name, frame) in [
-        ("ets7", "hand"),
-        ("dual_arm", "left_hand"),
-        ("iiwa7", "tool0"),
-    ] {
+    for (name, frame) in ARM_TOOL_FRAMES {
         let model = robot(name);
         let f = model.frame_id(frame).unwrap();
         let n = model.dof();
@@ -31,18 +28,9 @@ fn g_splits_into_composite_and_generalized_jacobian_terms() {
             let state = random_state(&model, &mut r, &StateSpread::moving(0.3));
             let mut kin = KinematicsData::new(&model);
             let mut dd = DynamicsData::new(&model);
-            let g =
-                frame_inversed_inertia(&model, &mut kin, &mut dd, &state, f, JointCondition::Free)
-                    .unwrap();
-            let locked = frame_inversed_inertia(
-                &model,
-                &mut kin,
-                &mut dd,
-                &state,
-                f,
-                JointCondition::Locked,
-            )
-            .unwrap();
+            let [g, locked] = [JointCondition::Free, JointCondition::Locked].map(|joints| {
+                frame_inversed_inertia(&model, &mut kin, &mut dd, &state, f, joints).unwrap()
+            });
 
             let h = crba(&model, &mut dd, &state).unwrap().clone();
             let h_b = h.view((0, 0), (6, 6)).into_owned();
@@ -96,31 +84,17 @@ fn box_virtual_mass_is_analytic() {
         m / 12.0 * (size[0] * size[0] + size[1] * size[1]),
     ));
     let i_world = a * i_body * a.transpose();
+    // G of the box at the world point p.
+    let mut g_at = |p: &Vector3<f64>, joints: JointCondition| {
+        inversed_inertia(&model, &mut kin, &mut dd, &state, 0, p, joints).unwrap()
+    };
     for _ in 0..10 {
         let n = random_v3(&mut r, 1.0).normalize();
-        let g0 = inversed_inertia(
-            &model,
-            &mut kin,
-            &mut dd,
-            &state,
-            0,
-            &state.base_position,
-            JointCondition::Free,
-        )
-        .unwrap();
+        let g0 = g_at(&state.base_position, JointCondition::Free);
         assert!((g0.virtual_mass(&n).unwrap() - m).abs() < 1e-9 * m);
         let off = random_v3(&mut r, 0.7);
         let p = state.base_position + off;
-        let g = inversed_inertia(
-            &model,
-            &mut kin,
-            &mut dd,
-            &state,
-            0,
-            &p,
-            JointCondition::Free,
-        )
-        .unwrap();
+        let g = g_at(&p, JointCondition::Free);
         let rn = off.cross(&n);
         let want = 1.0 / (1.0 / m + rn.dot(&(i_world.try_inverse().unwrap() * rn)));
         assert!(
@@ -129,29 +103,11 @@ fn box_virtual_mass_is_analytic() {
             g.virtual_mass(&n).unwrap()
         );
         // Free and locked coincide on a rigid body.
-        let gl = inversed_inertia(
-            &model,
-            &mut kin,
-            &mut dd,
-            &state,
-            0,
-            &p,
-            JointCondition::Locked,
-        )
-        .unwrap();
+        let gl = g_at(&p, JointCondition::Locked);
         assert!((g.g - gl.g).norm() < 1e-12 * g.g.norm());
     }
     // Virtual mass of a zero direction is an error, not NaN.
-    let g = inversed_inertia(
-        &model,
-        &mut kin,
-        &mut dd,
-        &state,
-        0,
-        &state.base_position,
-        JointCondition::Free,
-    )
-    .unwrap();
+    let g = g_at(&state.base_position, JointCondition::Free);
     assert!(g.virtual_mass(&Vector3::zeros()).is_err());
 }
 

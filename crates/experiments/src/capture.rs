@@ -37,7 +37,7 @@
 use nalgebra::{DVector, UnitQuaternion, Vector3};
 use serde::Serialize;
 use spacearm_capture::{
-    predict_impact, run_capture, BodyPoint, CaptureError, CaptureRun, CaptureSettings,
+    effective_mass, run_capture, BodyPoint, CaptureError, CaptureRun, CaptureSettings,
     ContactModel, ContactPair, DistributionSettings, GraspSettings, GraspTrigger, ImpactModel,
     NormalForce, PostCapture, Scene, SceneState, Surface,
 };
@@ -310,15 +310,7 @@ pub fn ets7_capture(
     let ets7 = Model::from_urdf_file(robots.join("ets7.urdf"))?;
     let wheels = Model::from_urdf_file(robots.join("ets7_wheels.urdf"))?;
     let (scene, state, pair) = scene_for(ets7.clone(), c)?;
-    let mut ws = scene.workspace();
-    let probe = predict_impact(
-        &scene,
-        &mut ws,
-        &state,
-        &pair,
-        &ImpactModel::frictionless(c.restitution),
-    )?;
-    let m_eff = probe.effective_mass;
+    let m_eff = effective_mass(&scene, &mut scene.workspace(), &state, &pair)?;
     let k = m_eff * c.contact_frequency * c.contact_frequency;
     let force = NormalForce::spring_damper_for_restitution(k, c.restitution, m_eff)?;
     let NormalForce::SpringDamper { damping, .. } = force else {

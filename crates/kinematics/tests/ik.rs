@@ -189,36 +189,26 @@ fn limits_keep_the_answer_inside_or_make_the_target_unreachable() {
     // ETS-VII with joint 1 limited to ±0.1 rad: a target made with q1 = 1
     // (and no other joint able to yaw the arm) is out of reach within the
     // limits; one made with q1 = 0.05 is not.
-    let text = std::fs::read_to_string(spacearm_test_support::robot_path("ets7")).unwrap();
-    let limited = text.replacen(
-        r#"<limit lower="-3.141592653589793" upper="3.141592653589793""#,
-        r#"<limit lower="-0.1" upper="0.1""#,
-        1,
-    );
-    let model = Model::from_urdf_str(&limited).unwrap();
+    let model = spacearm_test_support::fixtures::ets7_with_joint1_limit(0.1);
     let hand = model.frame_id("hand").unwrap();
     let q = |q1: f64| vec![q1, -0.5, 1.0, -0.5, 0.2, 0.0];
     let mut solver = IkSolver::new(&model);
+    // From q1 = 0 (the other joints as the targets'), with the base at the origin.
+    let mut solve = |target: &Pose, opts: &IkOptions| {
+        solve0(
+            &mut solver,
+            &model,
+            &IkProblem::pose(hand, target),
+            &q(0.0),
+            opts,
+        )
+    };
     let opts = IkOptions::default();
     let target_in = fk0(&model, hand, &q(0.05));
-    let sol = solve0(
-        &mut solver,
-        &model,
-        &IkProblem::pose(hand, &target_in),
-        &q(0.0),
-        &opts,
-    )
-    .unwrap();
+    let sol = solve(&target_in, &opts).unwrap();
     assert!(sol.converged && sol.q[0].abs() <= 0.1);
     let target_out = fk0(&model, hand, &q(1.0));
-    let err = solve0(
-        &mut solver,
-        &model,
-        &IkProblem::pose(hand, &target_out),
-        &q(0.0),
-        &opts,
-    )
-    .unwrap_err();
+    let err = solve(&target_out, &opts).unwrap_err();
     let IkError::Unreachable { best_q, .. } = &err else {
         panic!("{err}");
     };
@@ -228,14 +218,7 @@ fn limits_keep_the_answer_inside_or_make_the_target_unreachable() {
         respect_limits: false,
         ..opts
     };
-    let sol = solve0(
-        &mut solver,
-        &model,
-        &IkProblem::pose(hand, &target_out),
-        &q(0.0),
-        &free,
-    )
-    .unwrap();
+    let sol = solve(&target_out, &free).unwrap();
     assert!(sol.converged);
 }
 

@@ -8,11 +8,11 @@ mod common;
 use common::*;
 use nalgebra::{DVector, UnitQuaternion, Vector3};
 use spacearm_kinematics::State;
-use spacearm_model::Pose;
-use spacearm_rns::laws::{AttitudeManeuverLaw, RateLaw, ReactionlessLaw, TaskLaw};
+use spacearm_rns::laws::{AttitudeManeuverLaw, RateLaw, ReactionlessLaw};
 use spacearm_rns::maneuver::{AttitudeFeedback, MaximumCoupling};
 use spacearm_rns::task::TaskSpace;
 use spacearm_rns::{CouplingKind, RankTolerance, Solver};
+use spacearm_test_support::fixtures::ARM_TOOL_FRAMES;
 
 #[global_allocator]
 static GLOBAL: spacearm_test_support::Counting = spacearm_test_support::Counting;
@@ -35,11 +35,7 @@ fn rate_laws_do_not_allocate() {
     let v = std::hint::black_box(vec![1u8; 64]);
     assert!(spacearm_test_support::allocation_count() > before && v.len() == 64);
     let mut r = rng(77);
-    for (name, frame) in [
-        ("ets7", "hand"),
-        ("iiwa7", "tool0"),
-        ("dual_arm", "right_hand"),
-    ] {
+    for (name, frame) in ARM_TOOL_FRAMES {
         let model = load(name);
         let n = model.dof();
         let f = model.frame_id(frame).unwrap();
@@ -65,16 +61,9 @@ fn rate_laws_do_not_allocate() {
         } else {
             Solver::DampedLeastSquares { damping: 1e-3 }
         };
-        let mut law = TaskLaw::new(
-            &model,
-            CouplingKind::Attitude,
-            RankTolerance::DEFAULT,
-            f,
-            TaskSpace::Angular,
-            solver,
-            |_t: f64, _s: &State, p: &Pose| p.rotation.column(1) * 0.01,
-        )
-        .unwrap();
+        let mut law = attitude_task_law(&model, f, TaskSpace::Angular, solver, |_t, _s, p| {
+            p.rotation.column(1) * 0.01
+        });
         assert_eq!(allocations_of(&mut law, &model, &states), 0, "{name} task");
         let mut law = AttitudeManeuverLaw::new(
             &model,

@@ -19,6 +19,7 @@ use spacearm_rns::reach::{
     ReactionlessReachOptions, ResolvedRate, ResolvedRateOptions, SingularityMeter, StraightLine,
     TaskRows,
 };
+use spacearm_test_support::fixtures::ets7_with_joint1_limit;
 use spacearm_test_support::{ets7_standby, robot};
 
 fn hand_pose(model: &Model, frame: FrameId, s: &State) -> Pose {
@@ -302,15 +303,11 @@ fn reactionless_reach_stops_before_a_dynamic_singularity() {
     // distance still to go. Independent check: the SVD of the system at
     // the stop point (the meter), and FK for the distance.
     let model = robot("ets7");
-    let hand = model.frame_id("hand").unwrap();
-    let s0 = ets7_standby(&model);
-    let start = hand_pose(&model, hand, &s0).translation;
-    let goal = start + Vector3::new(0.3, 0.0, 0.0);
     let opts = ReactionlessReachOptions {
         min_sigma: 1e-3,
         ..ReactionlessReachOptions::default()
     };
-    let out = reactionless_reach(&model, hand, &s0, ReachGoal::Position(goal), &opts).unwrap();
+    let (hand, _, goal, out) = ets7_reach_by(&model, Vector3::new(0.3, 0.0, 0.0), &opts);
     let r = &out.report;
     let ReachStop::Singular { sigma } = r.stop else {
         panic!("{r:?}");
@@ -353,13 +350,7 @@ fn reactionless_reach_to_an_orientation_goal_eq17() {
 
 #[test]
 fn reactionless_reach_stops_at_a_joint_limit_with_the_remaining_distance() {
-    let text = std::fs::read_to_string(spacearm_test_support::robot_path("ets7")).unwrap();
-    let limited = text.replacen(
-        r#"<limit lower="-3.141592653589793" upper="3.141592653589793""#,
-        r#"<limit lower="-0.02" upper="0.02""#,
-        1,
-    );
-    let model = Model::from_urdf_str(&limited).unwrap();
+    let model = ets7_with_joint1_limit(0.02);
     // Along −x (reachable without the limit, previous test): joint 1 turns.
     let d = Vector3::new(-0.3, 0.0, 0.0);
     let (hand, _, goal, out) = ets7_reach_by(&model, d, &ReactionlessReachOptions::default());
@@ -379,22 +370,12 @@ fn reactionless_reach_stops_at_a_joint_limit_with_the_remaining_distance() {
 #[test]
 fn unreachable_goal_gives_a_finite_report_never_nan() {
     let model = robot("ets7");
-    let hand = model.frame_id("hand").unwrap();
-    let s0 = ets7_standby(&model);
-    let start = hand_pose(&model, hand, &s0).translation;
-    let goal = start + Vector3::new(20.0, 0.0, 0.0);
-    let out = reactionless_reach(
-        &model,
-        hand,
-        &s0,
-        ReachGoal::Position(goal),
-        &ReactionlessReachOptions {
-            reference_duration: 10.0,
-            max_duration: 20.0,
-            ..ReactionlessReachOptions::default()
-        },
-    )
-    .unwrap();
+    let opts = ReactionlessReachOptions {
+        reference_duration: 10.0,
+        max_duration: 20.0,
+        ..ReactionlessReachOptions::default()
+    };
+    let (hand, s0, goal, out) = ets7_reach_by(&model, Vector3::new(20.0, 0.0, 0.0), &opts);
     let r = &out.report;
     assert_ne!(r.stop, ReachStop::Goal);
     assert!(r.remaining.is_finite() && r.remaining > 10.0, "{r:?}");

@@ -10,13 +10,14 @@ use common::*;
 use nalgebra::{DMatrix, DVector, Vector3};
 use spacearm_kinematics::{forward_kinematics, frame_jacobian, KinematicsData, State};
 use spacearm_model::{FrameId, Model, Pose};
-use spacearm_rns::laws::{FnLaw, RateLaw, TaskLaw};
+use spacearm_rns::laws::{FnLaw, RateLaw};
 use spacearm_rns::linalg::RankTolerance;
 use spacearm_rns::nullspace::CouplingKind;
 use spacearm_rns::path::{simulate_path, PathOptions, PathRecord};
 use spacearm_rns::solve::{LinearSolver, Solver};
 use spacearm_rns::task::TaskSpace;
 use spacearm_rns::workspace::RnsWorkspace;
+use spacearm_test_support::fixtures::ARM_TOOL_FRAMES;
 
 fn hand_pose(model: &Model, frame: FrameId, s: &State) -> Pose {
     let mut kin = KinematicsData::new(model);
@@ -40,16 +41,13 @@ fn linear_task_moves_the_free_floating_hand_as_commanded() {
     let s0 = ets7_standby(&model);
     let v = Vector3::new(-0.015, 0.005, -0.01);
     let t = 3.0;
-    let mut law = TaskLaw::new(
+    let mut law = attitude_task_law(
         &model,
-        CouplingKind::Attitude,
-        RankTolerance::DEFAULT,
         hand,
         TaskSpace::Linear,
         Solver::INVERSE,
-        move |_t: f64, _s: &State, _p: &Pose| v,
-    )
-    .unwrap();
+        move |_, _, _| v,
+    );
     let rec = run(&model, &mut law, &s0, t);
     let p0 = hand_pose(&model, hand, &s0).translation;
     let p1 = hand_pose(&model, hand, rec.last().unwrap()).translation;
@@ -102,11 +100,7 @@ fn linear_task_moves_the_free_floating_hand_as_commanded() {
 fn angular_task_and_least_squares_in_the_rns() {
     // ETS-VII, equation 17 (square); iiwa7 and dual_arm: 7 joints, the
     // stacked system is 6×7 and the law solves least squares in the RNS.
-    for (name, frame) in [
-        ("ets7", "hand"),
-        ("iiwa7", "tool0"),
-        ("dual_arm", "left_hand"),
-    ] {
+    for (name, frame) in ARM_TOOL_FRAMES {
         let model = load(name);
         let f = model.frame_id(frame).unwrap();
         let mut r = rng(9);
@@ -124,16 +118,7 @@ fn angular_task_and_least_squares_in_the_rns() {
                 tolerance: RankTolerance::DEFAULT,
             }
         };
-        let mut law = TaskLaw::new(
-            &model,
-            CouplingKind::Attitude,
-            RankTolerance::DEFAULT,
-            f,
-            TaskSpace::Angular,
-            solver,
-            move |_t: f64, _s: &State, _p: &Pose| w,
-        )
-        .unwrap();
+        let mut law = attitude_task_law(&model, f, TaskSpace::Angular, solver, move |_, _, _| w);
         let rec = run(&model, &mut law, &s0, t);
         assert!(rec.max_attitude_deviation() < 1e-13, "{name}");
         let r0 = hand_pose(&model, f, &s0).rotation;

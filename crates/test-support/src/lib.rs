@@ -17,6 +17,7 @@
 
 pub mod alloc;
 pub mod compare;
+pub mod fixtures;
 pub mod flat;
 pub mod random;
 pub mod robots;

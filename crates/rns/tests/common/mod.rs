@@ -2,9 +2,14 @@
 #![allow(dead_code, unused_imports)]
 
 use nalgebra::DVector;
+use nalgebra::Vector3;
 use rand_chacha::ChaCha8Rng;
 use spacearm_kinematics::State;
-use spacearm_model::Model;
+use spacearm_model::Pose;
+use spacearm_model::{FrameId, Model};
+use spacearm_rns::laws::TaskLaw;
+use spacearm_rns::task::TaskSpace;
+use spacearm_rns::{CouplingKind, RankTolerance, Solver};
 
 pub use spacearm_test_support::{
     random_dvec, random_v3 as random_vec3, rng, robot as load, robot_path, ROBOTS,
@@ -24,4 +29,25 @@ pub fn random_state(model: &Model, rng: &mut ChaCha8Rng) -> State {
 /// Frobenius norm of a matrix given by entries.
 pub fn fro<'a>(it: impl Iterator<Item = &'a f64>) -> f64 {
     it.map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// The task-constrained law of the attitude coupling H̃_ωm (default rank
+/// rule) for `frame` in `space`, solved by `solver`, commanded by `command`.
+pub fn attitude_task_law<F: FnMut(f64, &State, &Pose) -> Vector3<f64>>(
+    model: &Model,
+    frame: FrameId,
+    space: TaskSpace,
+    solver: Solver,
+    command: F,
+) -> TaskLaw<F> {
+    TaskLaw::new(
+        model,
+        CouplingKind::Attitude,
+        RankTolerance::DEFAULT,
+        frame,
+        space,
+        solver,
+        command,
+    )
+    .unwrap()
 }
