@@ -17,8 +17,6 @@ use spacearm_dynamics::simulate::{SimulationConfig, Simulator, Trajectory};
 use spacearm_kinematics::State;
 use spacearm_model::{rpy_from_rotation, Model};
 use spacearm_rns::laws::TaskLaw;
-use spacearm_rns::linalg::RankTolerance;
-use spacearm_rns::nullspace::CouplingKind;
 use spacearm_rns::task::TaskSpace;
 
 use spacearm_flexible_base::config::BaseParameters;
@@ -166,10 +164,8 @@ fn reactionless_law(
         .map_err(|e| FlexError::BadSetting(e.to_string()))?;
     // Hand pitch at ω_p σ̇(t), σ(t) = T_A s(t): the geometric Path A
     // traversed rest to rest in the profile's duration.
-    let law = TaskLaw::new(
+    let law = TaskLaw::attitude(
         model,
-        CouplingKind::Attitude,
-        RankTolerance::DEFAULT,
         hand,
         TaskSpace::Angular,
         rns_ets7::Ets7Config::default().solver,

@@ -42,9 +42,8 @@ use spacearm_rns::base::{attitude_change, attitude_deviation};
 use spacearm_rns::coupling::CouplingInertia;
 use spacearm_rns::error::RnsError;
 use spacearm_rns::laws::{AttitudeManeuverLaw, FnLaw, TaskLaw};
-use spacearm_rns::linalg::{RankTolerance, Svd};
+use spacearm_rns::linalg::Svd;
 use spacearm_rns::maneuver::{AttitudeFeedback, MaximumCoupling};
-use spacearm_rns::nullspace::CouplingKind;
 use spacearm_rns::path::{simulate_path, PathOptions, PathRecord, StopEvent};
 use spacearm_rns::solve::Solver;
 use spacearm_rns::task::TaskSpace;
@@ -288,10 +287,8 @@ pub fn path_a(model: &Model, initial: &State, config: &Ets7Config) -> Result<Pat
             "pitch rate must be finite and non-zero, got {wp}"
         )));
     }
-    let mut law = TaskLaw::new(
+    let mut law = TaskLaw::attitude(
         model,
-        CouplingKind::Attitude,
-        RankTolerance::DEFAULT,
         hand,
         TaskSpace::Angular,
         config.solver,

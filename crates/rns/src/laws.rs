@@ -232,6 +232,19 @@ impl<F: TaskCommand> TaskLaw<F> {
         })
     }
 
+    /// The law of the attitude coupling H̃_ωm (the seed's eq. 13: the base
+    /// attitude kept) with the default rank rule.
+    pub fn attitude(
+        model: &Model,
+        frame: FrameId,
+        space: TaskSpace,
+        solver: Solver,
+        command: F,
+    ) -> Result<Self, RnsError> {
+        let (kind, tol) = (CouplingKind::Attitude, RankTolerance::DEFAULT);
+        Self::new(model, kind, tol, frame, space, solver, command)
+    }
+
     /// Extremes of the solves so far (condition numbers along the path).
     pub fn stats(&self) -> SolveStats {
         self.stats

@@ -8,7 +8,8 @@ mod common;
 use common::*;
 use nalgebra::{DVector, UnitQuaternion, Vector3};
 use spacearm_kinematics::State;
-use spacearm_rns::laws::{AttitudeManeuverLaw, RateLaw, ReactionlessLaw};
+use spacearm_model::Pose;
+use spacearm_rns::laws::{AttitudeManeuverLaw, RateLaw, ReactionlessLaw, TaskLaw};
 use spacearm_rns::maneuver::{AttitudeFeedback, MaximumCoupling};
 use spacearm_rns::task::TaskSpace;
 use spacearm_rns::{CouplingKind, RankTolerance, Solver};
@@ -61,9 +62,8 @@ fn rate_laws_do_not_allocate() {
         } else {
             Solver::DampedLeastSquares { damping: 1e-3 }
         };
-        let mut law = attitude_task_law(&model, f, TaskSpace::Angular, solver, |_t, _s, p| {
-            p.rotation.column(1) * 0.01
-        });
+        let command = |_t: f64, _s: &State, p: &Pose| p.rotation.column(1) * 0.01;
+        let mut law = TaskLaw::attitude(&model, f, TaskSpace::Angular, solver, command).unwrap();
         assert_eq!(allocations_of(&mut law, &model, &states), 0, "{name} task");
         let mut law = AttitudeManeuverLaw::new(
             &model,

@@ -10,7 +10,7 @@ use common::*;
 use nalgebra::{DMatrix, DVector, Vector3};
 use spacearm_kinematics::{forward_kinematics, frame_jacobian, KinematicsData, State};
 use spacearm_model::{FrameId, Model, Pose};
-use spacearm_rns::laws::{FnLaw, RateLaw};
+use spacearm_rns::laws::{FnLaw, RateLaw, TaskLaw};
 use spacearm_rns::linalg::RankTolerance;
 use spacearm_rns::nullspace::CouplingKind;
 use spacearm_rns::path::{simulate_path, PathOptions, PathRecord};
@@ -41,13 +41,9 @@ fn linear_task_moves_the_free_floating_hand_as_commanded() {
     let s0 = ets7_standby(&model);
     let v = Vector3::new(-0.015, 0.005, -0.01);
     let t = 3.0;
-    let mut law = attitude_task_law(
-        &model,
-        hand,
-        TaskSpace::Linear,
-        Solver::INVERSE,
-        move |_, _, _| v,
-    );
+    let command = move |_t: f64, _s: &State, _p: &Pose| v;
+    let mut law =
+        TaskLaw::attitude(&model, hand, TaskSpace::Linear, Solver::INVERSE, command).unwrap();
     let rec = run(&model, &mut law, &s0, t);
     let p0 = hand_pose(&model, hand, &s0).translation;
     let p1 = hand_pose(&model, hand, rec.last().unwrap()).translation;
@@ -118,7 +114,8 @@ fn angular_task_and_least_squares_in_the_rns() {
                 tolerance: RankTolerance::DEFAULT,
             }
         };
-        let mut law = attitude_task_law(&model, f, TaskSpace::Angular, solver, move |_, _, _| w);
+        let command = move |_t: f64, _s: &State, _p: &Pose| w;
+        let mut law = TaskLaw::attitude(&model, f, TaskSpace::Angular, solver, command).unwrap();
         let rec = run(&model, &mut law, &s0, t);
         assert!(rec.max_attitude_deviation() < 1e-13, "{name}");
         let r0 = hand_pose(&model, f, &s0).rotation;

@@ -10,15 +10,12 @@ fn err(text: &str) -> StateJsonError {
     parse(text, &model("planar_2link")).expect_err(text)
 }
 
-/// For each case (text, key, defect): the message names `key` and
-/// contains `defect` (a failure names the text).
+/// The message names `key` and contains `defect`.
 #[track_caller]
-fn rejects_all(cases: &[(&str, &str, &str)]) {
-    for &(text, key, defect) in cases {
-        let msg = err(text).to_string();
-        assert!(msg.contains(&format!("`{key}`")), "{text}: {msg}");
-        assert!(msg.contains(defect), "{text}: {msg} (wanted {defect:?})");
-    }
+fn rejects(text: &str, key: &str, defect: &str) {
+    let msg = err(text).to_string();
+    assert!(msg.contains(&format!("`{key}`")), "{text}: {msg}");
+    assert!(msg.contains(defect), "{text}: {msg} (wanted {defect:?})");
 }
 
 #[test]
@@ -89,101 +86,95 @@ fn rotation_and_quaternion_give_the_same_attitude() {
 
 #[test]
 fn wrong_lengths_name_the_field() {
-    rejects_all(&[
-        (r#"{"q": [1, 2, 3]}"#, "q", "has 3 entries, expected 2"),
-        (r#"{"q": [1, 2, 3]}"#, "q", "joint1, joint2"),
-        (r#"{"qd": []}"#, "qd", "has 0 entries"),
-        (r#"{"qdd": [1]}"#, "qdd", "expected 2"),
-        (r#"{"tau": [1, 2, 3]}"#, "tau", "expected 2"),
-        (
-            r#"{"base_position": [1, 2]}"#,
-            "base_position",
-            "expected 3",
-        ),
-        (r#"{"gravity": [0, 0, -9.81, 0]}"#, "gravity", "expected 3"),
-        (
-            r#"{"base_velocity": 1.0}"#,
-            "base_velocity",
-            "must be an array of 3 numbers, got a number",
-        ),
-        (
-            r#"{"base_quaternion": [1, 0, 0]}"#,
-            "base_quaternion",
-            "expected 4 numbers",
-        ),
-        (
-            r#"{"base_rotation": [[1, 0, 0], [0, 1, 0]]}"#,
-            "base_rotation",
-            "got 2 rows",
-        ),
-        (
-            r#"{"base_rotation": [[1, 0, 0], [0, 1], [0, 0, 1]]}"#,
-            "base_rotation[1]",
-            "has 2 entries",
-        ),
-    ]);
+    rejects(r#"{"q": [1, 2, 3]}"#, "q", "has 3 entries, expected 2");
+    rejects(r#"{"q": [1, 2, 3]}"#, "q", "joint1, joint2");
+    rejects(r#"{"qd": []}"#, "qd", "has 0 entries");
+    rejects(r#"{"qdd": [1]}"#, "qdd", "expected 2");
+    rejects(r#"{"tau": [1, 2, 3]}"#, "tau", "expected 2");
+    rejects(
+        r#"{"base_position": [1, 2]}"#,
+        "base_position",
+        "expected 3",
+    );
+    rejects(r#"{"gravity": [0, 0, -9.81, 0]}"#, "gravity", "expected 3");
+    rejects(
+        r#"{"base_velocity": 1.0}"#,
+        "base_velocity",
+        "must be an array of 3 numbers, got a number",
+    );
+    rejects(
+        r#"{"base_quaternion": [1, 0, 0]}"#,
+        "base_quaternion",
+        "expected 4 numbers",
+    );
+    rejects(
+        r#"{"base_rotation": [[1, 0, 0], [0, 1, 0]]}"#,
+        "base_rotation",
+        "got 2 rows",
+    );
+    rejects(
+        r#"{"base_rotation": [[1, 0, 0], [0, 1], [0, 0, 1]]}"#,
+        "base_rotation[1]",
+        "has 2 entries",
+    );
 }
 
 #[test]
 fn non_numbers_and_non_finite_values_name_the_entry() {
-    rejects_all(&[
-        (
-            r#"{"q": [1, "a"]}"#,
-            "q[1]",
-            "must be a number, got a string \"a\"",
-        ),
-        (r#"{"q": [1, null]}"#, "q[1]", "got null"),
-        (r#"{"gravity": [0, true, 0]}"#, "gravity[1]", "boolean true"),
-        (
-            r#"{"base_position": [[0], 0, 0]}"#,
-            "base_position[0]",
-            "an array",
-        ),
-        (r#"{"frame": 3}"#, "frame", "must be a link or frame name"),
-        // JSON has no NaN or Infinity literal, and 1e999 overflows: all
-        // three are parse errors that name the key holding them.
-        (r#"{"q": [NaN, 0]}"#, "q", "malformed JSON"),
-        (r#"{"qd": [0, Infinity]}"#, "qd", "malformed JSON"),
-        (r#"{"tau": [1e999, 0]}"#, "tau", "too large"),
-        (
-            r#"{"base_rotation": [[1, 0, 0], [0, -1e400, 0], [0, 0, 1]]}"#,
-            "base_rotation",
-            "too large",
-        ),
-        // A string is not a number, even if it spells one.
-        (r#"{"q": ["NaN", 0]}"#, "q[0]", "must be a number"),
-    ]);
+    rejects(
+        r#"{"q": [1, "a"]}"#,
+        "q[1]",
+        "must be a number, got a string \"a\"",
+    );
+    rejects(r#"{"q": [1, null]}"#, "q[1]", "got null");
+    rejects(r#"{"gravity": [0, true, 0]}"#, "gravity[1]", "boolean true");
+    rejects(
+        r#"{"base_position": [[0], 0, 0]}"#,
+        "base_position[0]",
+        "an array",
+    );
+    rejects(r#"{"frame": 3}"#, "frame", "must be a link or frame name");
+    // JSON has no NaN or Infinity literal, and 1e999 overflows: all
+    // three are parse errors that name the key holding them.
+    rejects(r#"{"q": [NaN, 0]}"#, "q", "malformed JSON");
+    rejects(r#"{"qd": [0, Infinity]}"#, "qd", "malformed JSON");
+    rejects(r#"{"tau": [1e999, 0]}"#, "tau", "too large");
+    rejects(
+        r#"{"base_rotation": [[1, 0, 0], [0, -1e400, 0], [0, 0, 1]]}"#,
+        "base_rotation",
+        "too large",
+    );
+    // A string is not a number, even if it spells one.
+    rejects(r#"{"q": ["NaN", 0]}"#, "q[0]", "must be a number");
 }
 
 #[test]
 fn bad_attitudes_are_refused() {
-    rejects_all(&[
-        (
-            r#"{"base_rotation": [[1, 0, 0], [0, 1, 0], [0, 0, 1.000001]]}"#,
-            "base_rotation",
-            "not orthonormal",
-        ),
-        (
-            r#"{"base_rotation": [[2, 0, 0], [0, 1, 0], [0, 0, 1]]}"#,
-            "base_rotation",
-            "not orthonormal",
-        ),
-        (
-            r#"{"base_rotation": [[1, 0, 0], [0, 1, 0], [0, 0, -1]]}"#,
-            "base_rotation",
-            "determinant -1",
-        ),
-        (
-            r#"{"base_quaternion": [0, 0, 0, 0]}"#,
-            "base_quaternion",
-            "is zero",
-        ),
-        (
-            r#"{"base_quaternion": [1e-300, 0, 0, 0]}"#,
-            "base_quaternion",
-            "is zero",
-        ),
-    ]);
+    rejects(
+        r#"{"base_rotation": [[1, 0, 0], [0, 1, 0], [0, 0, 1.000001]]}"#,
+        "base_rotation",
+        "not orthonormal",
+    );
+    rejects(
+        r#"{"base_rotation": [[2, 0, 0], [0, 1, 0], [0, 0, 1]]}"#,
+        "base_rotation",
+        "not orthonormal",
+    );
+    rejects(
+        r#"{"base_rotation": [[1, 0, 0], [0, 1, 0], [0, 0, -1]]}"#,
+        "base_rotation",
+        "determinant -1",
+    );
+    rejects(
+        r#"{"base_quaternion": [0, 0, 0, 0]}"#,
+        "base_quaternion",
+        "is zero",
+    );
+    rejects(
+        r#"{"base_quaternion": [1e-300, 0, 0, 0]}"#,
+        "base_quaternion",
+        "is zero",
+    );
     let e = err(r#"{"base_quaternion": [1, 0, 0, 0], "base_rotation": [[1,0,0],[0,1,0],[0,0,1]]}"#);
     assert_eq!(e, StateJsonError::BothAttitudes);
     // A rotation off by 1e-12 (rounded decimals) is accepted.
@@ -203,25 +194,23 @@ fn bad_attitudes_are_refused() {
 
 #[test]
 fn unknown_keys_frames_and_duplicates() {
-    rejects_all(&[
-        (
-            r#"{"base_postion": [0, 0, 0]}"#,
-            "base_postion",
-            "did you mean `base_position`",
-        ),
-        (r#"{"Q": [1, 2]}"#, "Q", "did you mean `q`"),
-        (
-            r#"{"completely_unrelated_name": 1}"#,
-            "completely_unrelated_name",
-            "STATE.json keys",
-        ),
-    ]);
+    rejects(
+        r#"{"base_postion": [0, 0, 0]}"#,
+        "base_postion",
+        "did you mean `base_position`",
+    );
+    rejects(r#"{"Q": [1, 2]}"#, "Q", "did you mean `q`");
+    rejects(
+        r#"{"completely_unrelated_name": 1}"#,
+        "completely_unrelated_name",
+        "STATE.json keys",
+    );
     let e = err(r#"{"frame": "nose"}"#).to_string();
     assert!(
         e.contains("`frame`") && e.contains("`nose`") && e.contains("tip"),
         "{e}"
     );
-    rejects_all(&[(r#"{"q": [0, 0], "q": [1, 1]}"#, "q", "duplicate key")]);
+    rejects(r#"{"q": [0, 0], "q": [1, 1]}"#, "q", "duplicate key");
 }
 
 #[test]

@@ -14,7 +14,6 @@ use super::{check_frame, HandReference, SingularityMeter, StraightLine};
 use crate::error::{check_finite, check_positive, RnsError};
 use crate::laws::TaskLaw;
 use crate::linalg::RankTolerance;
-use crate::nullspace::CouplingKind;
 use crate::path::PathRecord;
 use crate::solve::Solver;
 use crate::task::TaskSpace;
@@ -234,15 +233,7 @@ pub fn reactionless_reach_law(
             }),
         ),
     };
-    TaskLaw::new(
-        model,
-        CouplingKind::Attitude,
-        RankTolerance::DEFAULT,
-        frame,
-        space,
-        solver,
-        command,
-    )
+    TaskLaw::attitude(model, frame, space, solver, command)
 }
 
 /// Moves `frame` reactionlessly (base attitude kept: H̃_ωm q̇ = 0) from

@@ -30,24 +30,3 @@ pub fn random_state(model: &Model, rng: &mut ChaCha8Rng) -> State {
 pub fn fro<'a>(it: impl Iterator<Item = &'a f64>) -> f64 {
     it.map(|x| x * x).sum::<f64>().sqrt()
 }
-
-/// The task-constrained law of the attitude coupling H̃_ωm (default rank
-/// rule) for `frame` in `space`, solved by `solver`, commanded by `command`.
-pub fn attitude_task_law<F: FnMut(f64, &State, &Pose) -> Vector3<f64>>(
-    model: &Model,
-    frame: FrameId,
-    space: TaskSpace,
-    solver: Solver,
-    command: F,
-) -> TaskLaw<F> {
-    TaskLaw::new(
-        model,
-        CouplingKind::Attitude,
-        RankTolerance::DEFAULT,
-        frame,
-        space,
-        solver,
-        command,
-    )
-    .unwrap()
-}
