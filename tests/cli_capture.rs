@@ -13,8 +13,21 @@ use common::cli::{robot, spacearm, stdout_ok, vecf, TempDir};
 const STANDBY: &str =
     "0.0,-0.5235987755982988,1.0471975511965976,-0.5235987755982988,0.17453292519943295,0.0";
 
-fn summary(dir: &TempDir) -> Value {
+/// Runs `args` (they must succeed, writing into `dir/out`) and returns
+/// the summary.json it wrote.
+fn run_summary(args: &[&str], dir: &TempDir) -> Value {
+    stdout_ok(args, &spacearm(args));
     serde_json::from_str(&std::fs::read_to_string(dir.path("out/summary.json")).unwrap()).unwrap()
+}
+
+/// The names of the summary's events, in order.
+fn event_names(summary: &Value) -> Vec<&str> {
+    summary["events"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["name"].as_str().unwrap())
+        .collect()
 }
 
 #[test]
@@ -53,15 +66,8 @@ fn a_box_hits_the_hand_and_the_impulse_matches_the_prediction() {
         "--out",
         out.to_str().unwrap(),
     ];
-    stdout_ok(&args, &spacearm(&args));
-    let s = summary(&dir);
-    let events: Vec<&str> = s["events"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|e| e["name"].as_str().unwrap())
-        .collect();
-    assert_eq!(events, ["contact", "separation"]);
+    let s = run_summary(&args, &dir);
+    assert_eq!(event_names(&s), ["contact", "separation"]);
     let p = vecf(&s["impulse_predicted"]);
     let q = vecf(&s["impulse_simulated"]);
     let err = ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
@@ -128,15 +134,8 @@ release_at = 4.0
         "--out",
         out.to_str().unwrap(),
     ];
-    stdout_ok(&args, &spacearm(&args));
-    let s = summary(&dir);
-    let events: Vec<&str> = s["events"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|e| e["name"].as_str().unwrap())
-        .collect();
-    assert_eq!(events, ["grasp", "release"]);
+    let s = run_summary(&args, &dir);
+    assert_eq!(event_names(&s), ["grasp", "release"]);
     assert!(s["momentum_drift"]["P"].as_f64().unwrap() < 1e-9);
     assert!(s["momentum_drift"]["L"].as_f64().unwrap() < 1e-9);
     assert_eq!(s["distribution"]["limit_reached"], Value::Bool(false));
@@ -156,44 +155,14 @@ fn bad_capture_inputs_give_one_line_errors() {
         "duration = 1.0\n[chaser]\n[target]\nbox = { mass = 400.0, size = [1, 1] }\n",
     );
     let unknown = dir.write("unknown.toml", "duration = 1.0\nwobble = 2\n");
-    let cases: Vec<(Vec<&str>, &str)> = vec![
+    // Each case: the options between `simulate ETS7` and `--out OUT`, and
+    // what the one error line must name.
+    let cases: [(&[&str], &str); 8] = [
+        (&["--scene", bad_scene.to_str().unwrap()], "line 4"),
+        (&["--scene", unknown.to_str().unwrap()], "wobble"),
+        (&["--scene", "/nonexistent/scene.toml"], "cannot read"),
         (
-            vec![
-                "simulate",
-                e,
-                "--scene",
-                bad_scene.to_str().unwrap(),
-                "--out",
-                o,
-            ],
-            "line 4",
-        ),
-        (
-            vec![
-                "simulate",
-                e,
-                "--scene",
-                unknown.to_str().unwrap(),
-                "--out",
-                o,
-            ],
-            "wobble",
-        ),
-        (
-            vec![
-                "simulate",
-                e,
-                "--scene",
-                "/nonexistent/scene.toml",
-                "--out",
-                o,
-            ],
-            "cannot read",
-        ),
-        (
-            vec![
-                "simulate",
-                e,
+            &[
                 "--target",
                 "box:400,1,1,1",
                 "--contact-frame",
@@ -203,44 +172,32 @@ fn bad_capture_inputs_give_one_line_errors() {
                 "torque",
                 "--duration",
                 "1",
-                "--out",
-                o,
             ],
             "--controller",
         ),
         (
-            vec![
-                "simulate",
-                e,
+            &[
                 "--target",
                 "box:400,1,1,1",
                 "--contact-face=-x",
                 "--duration",
                 "1",
-                "--out",
-                o,
             ],
             "--contact-frame",
         ),
         (
-            vec![
-                "simulate",
-                e,
+            &[
                 "--target",
                 "box:400,1,1",
                 "--contact-frame",
                 "hand",
                 "--duration",
                 "1",
-                "--out",
-                o,
             ],
             "box:MASS",
         ),
         (
-            vec![
-                "simulate",
-                e,
+            &[
                 "--target",
                 "box:400,1,1,1",
                 "--target-position",
@@ -250,15 +207,11 @@ fn bad_capture_inputs_give_one_line_errors() {
                 "--contact-face=-x",
                 "--duration",
                 "1",
-                "--out",
-                o,
             ],
             "paw",
         ),
         (
-            vec![
-                "simulate",
-                e,
+            &[
                 "--target",
                 "box:400,1,1,1",
                 "--target-position",
@@ -270,13 +223,12 @@ fn bad_capture_inputs_give_one_line_errors() {
                 "2",
                 "--duration",
                 "1",
-                "--out",
-                o,
             ],
             "restitution",
         ),
     ];
-    for (args, needle) in cases {
+    for (options, needle) in cases {
+        let args = [&["simulate", e], options, &["--out", o]].concat();
         let r = spacearm(&args);
         assert_eq!(r.status.code(), Some(2), "{args:?}");
         let err = String::from_utf8_lossy(&r.stderr);

@@ -97,23 +97,31 @@ pub struct Analyzer {
     scratch: Vec<f64>,
 }
 
-fn rns_error(e: RnsError) -> AnalysisError {
-    AnalysisError(format!("cannot compute the reaction null space: {e}"))
+impl From<RnsError> for AnalysisError {
+    fn from(e: RnsError) -> Self {
+        AnalysisError(format!("cannot compute the reaction null space: {e}"))
+    }
+}
+
+/// n, the number of moving joints of `model`; an error for a model without
+/// any (it has no reaction null space).
+pub(crate) fn moving_joints(model: &Model) -> Result<usize, AnalysisError> {
+    match model.dof() {
+        0 => Err(AnalysisError(
+            "the robot has no moving joints: there is no reaction null space to analyze".into(),
+        )),
+        n => Ok(n),
+    }
 }
 
 impl Analyzer {
     /// Workspaces for `model` (at least one joint).
     pub fn new(model: &Model) -> Result<Self, AnalysisError> {
-        let n = model.dof();
-        if n == 0 {
-            return Err(AnalysisError(
-                "the robot has no moving joints: there is no reaction null space to analyze".into(),
-            ));
-        }
+        let n = moving_joints(model)?;
         let tol = RankTolerance::DEFAULT;
         Ok(Self {
-            ws: RnsWorkspace::new(model, CouplingKind::Attitude, tol).map_err(rns_error)?,
-            full: ReactionNullSpace::new(n, CouplingKind::Full, tol).map_err(rns_error)?,
+            ws: RnsWorkspace::new(model, CouplingKind::Attitude, tol)?,
+            full: ReactionNullSpace::new(n, CouplingKind::Full, tol)?,
             task: TaskConstrained::new(n, CouplingKind::Attitude),
             eq16: DMatrix::zeros(6, n),
             eq17: DMatrix::zeros(6, n),
@@ -134,14 +142,13 @@ impl Analyzer {
         frame: FrameId,
     ) -> Result<PostureMetrics, AnalysisError> {
         let n = model.dof();
-        self.ws.update(model, state).map_err(rns_error)?;
-        self.full.update(&self.ws.coupling).map_err(rns_error)?;
+        self.ws.update(model, state)?;
+        self.full.update(&self.ws.coupling)?;
         let c = &self.ws.coupling;
         for space in [TaskSpace::Linear, TaskSpace::Angular] {
             let j = self
                 .task
-                .task_jacobian(model, &self.ws.kin, c, frame, space)
-                .map_err(rns_error)?;
+                .task_jacobian(model, &self.ws.kin, c, frame, space)?;
             let target = match space {
                 TaskSpace::Linear => &mut self.eq16,
                 TaskSpace::Angular => &mut self.eq17,
@@ -165,14 +172,12 @@ impl Analyzer {
             &self.eq17,
             &mut self.scratch,
         )?;
-        c.attitude_jacobian_into(&mut self.attitude_jacobian)
-            .map_err(rns_error)?;
+        c.attitude_jacobian_into(&mut self.attitude_jacobian)?;
         let base_rotation_per_joint = (0..n)
             .map(|j| self.attitude_jacobian.column(j).norm())
             .collect();
         self.svd_att
-            .compute(&self.attitude_jacobian, "attitude Jacobian H̃_ω⁻¹ H̃_ωm")
-            .map_err(rns_error)?;
+            .compute(&self.attitude_jacobian, "attitude Jacobian H̃_ω⁻¹ H̃_ωm")?;
         let base_rotation_max = self
             .svd_att
             .singular_values()
@@ -206,8 +211,7 @@ impl Analyzer {
         let w = self
             .ws
             .coupling
-            .base_angular_velocity(&Vector3::zeros(), &v)
-            .map_err(rns_error)?;
+            .base_angular_velocity(&Vector3::zeros(), &v)?;
         Ok(Some(MaxCoupling {
             direction: v,
             singular_value: sigma,
@@ -237,8 +241,7 @@ fn conditioning(
     a: &DMatrix<f64>,
     scratch: &mut [f64],
 ) -> Result<SystemConditioning, AnalysisError> {
-    svd.compute(a, "task-constrained system")
-        .map_err(rns_error)?;
+    svd.compute(a, "task-constrained system")?;
     let singular_values: Vec<f64> = svd.singular_values().iter().copied().collect();
     let determinant = if a.nrows() == a.ncols() {
         svd.determinant(scratch)
@@ -252,8 +255,7 @@ fn conditioning(
             scaled.row_mut(r).scale_mut(1.0 / norm);
         }
     }
-    svd.compute(&*scaled, "row-equilibrated task-constrained system")
-        .map_err(rns_error)?;
+    svd.compute(&*scaled, "row-equilibrated task-constrained system")?;
     let singular_values_eq: Vec<f64> = svd.singular_values().iter().copied().collect();
     Ok(SystemConditioning {
         condition: condition_number(&singular_values),
