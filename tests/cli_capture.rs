@@ -13,11 +13,18 @@ use common::cli::{robot, spacearm, stdout_ok, vecf, TempDir};
 const STANDBY: &str =
     "0.0,-0.5235987755982988,1.0471975511965976,-0.5235987755982988,0.17453292519943295,0.0";
 
-/// Runs `args` (they must succeed, writing into `dir/out`) and returns
-/// the summary.json it wrote.
-fn run_summary(args: &[&str], dir: &TempDir) -> Value {
-    stdout_ok(args, &spacearm(args));
-    serde_json::from_str(&std::fs::read_to_string(dir.path("out/summary.json")).unwrap()).unwrap()
+/// `simulate URDF OPTIONS --out OUT`.
+fn simulate_args<'a>(urdf: &'a str, options: &[&'a str], out: &'a str) -> Vec<&'a str> {
+    [&["simulate", urdf], options, &["--out", out]].concat()
+}
+
+/// Runs `spacearm simulate ETS7 OPTIONS --out DIR/out` (it must succeed)
+/// and returns the summary.json it wrote.
+fn run_summary(dir: &TempDir, options: &[&str]) -> Value {
+    let (ets7, out) = (robot("ets7.urdf"), dir.path("out"));
+    let args = simulate_args(ets7.to_str().unwrap(), options, out.to_str().unwrap());
+    stdout_ok(&args, &spacearm(&args));
+    serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
 }
 
 /// The names of the summary's events, in order.
@@ -34,11 +41,7 @@ fn event_names(summary: &Value) -> Vec<&str> {
 fn a_box_hits_the_hand_and_the_impulse_matches_the_prediction() {
     let dir = TempDir::new("cli_capture_impact");
     let state = dir.write("state.json", &format!("{{\"q\": [{STANDBY}]}}"));
-    let out = dir.path("out");
-    let ets7 = robot("ets7.urdf");
-    let args = [
-        "simulate",
-        ets7.to_str().unwrap(),
+    let options = [
         "--state",
         state.to_str().unwrap(),
         "--target",
@@ -63,10 +66,8 @@ fn a_box_hits_the_hand_and_the_impulse_matches_the_prediction() {
         "--rtol",
         "1e-11",
         "--no-animation",
-        "--out",
-        out.to_str().unwrap(),
     ];
-    let s = run_summary(&args, &dir);
+    let s = run_summary(&dir, &options);
     assert_eq!(event_names(&s), ["contact", "separation"]);
     let p = vecf(&s["impulse_predicted"]);
     let q = vecf(&s["impulse_simulated"]);
@@ -75,7 +76,7 @@ fn a_box_hits_the_hand_and_the_impulse_matches_the_prediction() {
     assert!(err < 0.01, "{p:?} vs {q:?}");
     assert!(s["momentum_drift"]["P"].as_f64().unwrap() < 1e-9);
     assert!(s["momentum_drift"]["L"].as_f64().unwrap() < 1e-9);
-    let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    let csv = std::fs::read_to_string(dir.path("out/trajectory.csv")).unwrap();
     let head = csv.lines().next().unwrap();
     assert!(
         head.starts_with("t,chaser_r_x")
@@ -124,22 +125,12 @@ release_at = 4.0
 "#
         ),
     );
-    let out = dir.path("out");
-    let ets7 = robot("ets7.urdf");
-    let args = [
-        "simulate",
-        ets7.to_str().unwrap(),
-        "--scene",
-        scene.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ];
-    let s = run_summary(&args, &dir);
+    let s = run_summary(&dir, &["--scene", scene.to_str().unwrap()]);
     assert_eq!(event_names(&s), ["grasp", "release"]);
     assert!(s["momentum_drift"]["P"].as_f64().unwrap() < 1e-9);
     assert!(s["momentum_drift"]["L"].as_f64().unwrap() < 1e-9);
     assert_eq!(s["distribution"]["limit_reached"], Value::Bool(false));
-    let html = std::fs::read_to_string(out.join("animation.html")).unwrap();
+    let html = std::fs::read_to_string(dir.path("out/animation.html")).unwrap();
     assert!(html.contains("<html"));
 }
 
@@ -228,7 +219,7 @@ fn bad_capture_inputs_give_one_line_errors() {
         ),
     ];
     for (options, needle) in cases {
-        let args = [&["simulate", e], options, &["--out", o]].concat();
+        let args = simulate_args(e, options, o);
         let r = spacearm(&args);
         assert_eq!(r.status.code(), Some(2), "{args:?}");
         let err = String::from_utf8_lossy(&r.stderr);
