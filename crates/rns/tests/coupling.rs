@@ -8,16 +8,14 @@ mod common;
 
 use common::*;
 use nalgebra::{DVector, Vector3};
-use spacearm_dynamics::{crba, momentum, momentum_about_com, DynamicsData};
+use spacearm_dynamics::{crba, momentum, momentum_about_com};
 use spacearm_kinematics::{com_jacobian, forward_kinematics, KinematicsData};
 use spacearm_rns::coupling::CouplingInertia;
 
 #[test]
 fn attitude_reduction_is_the_angular_momentum_about_the_com() {
     let mut rng = rng(11);
-    for (name, n) in ROBOTS {
-        let model = load(name);
-        let mut dd = DynamicsData::new(&model);
+    for (name, n, model, mut dd) in robots_with_dynamics() {
         let mut kin = KinematicsData::new(&model);
         for trial in 0..30 {
             let mut state = random_state(&model, &mut rng);

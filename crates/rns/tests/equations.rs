@@ -178,9 +178,7 @@ fn eq9_rejects_bad_inputs() {
 #[test]
 fn eq7_and_eq8_agree_with_the_dynamics_momentum() {
     let mut rng = rng(707);
-    for (name, n) in ROBOTS {
-        let model = load(name);
-        let mut dd = DynamicsData::new(&model);
+    for (name, n, model, mut dd) in robots_with_dynamics() {
         for _ in 0..10 {
             let mut state = random_state(&model, &mut rng);
             state.base_velocity = random_vec3(&mut rng, 0.5);

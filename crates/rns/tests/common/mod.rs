@@ -4,6 +4,7 @@
 use nalgebra::DVector;
 use nalgebra::Vector3;
 use rand_chacha::ChaCha8Rng;
+use spacearm_dynamics::DynamicsData;
 use spacearm_kinematics::State;
 use spacearm_model::Pose;
 use spacearm_model::{FrameId, Model};
@@ -29,4 +30,13 @@ pub fn random_state(model: &Model, rng: &mut ChaCha8Rng) -> State {
 /// Frobenius norm of a matrix given by entries.
 pub fn fro<'a>(it: impl Iterator<Item = &'a f64>) -> f64 {
     it.map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// Every robot of [`ROBOTS`]: (name, n, model, a fresh dynamics workspace).
+pub fn robots_with_dynamics() -> impl Iterator<Item = (&'static str, usize, Model, DynamicsData)> {
+    ROBOTS.into_iter().map(|(name, n)| {
+        let model = load(name);
+        let dd = DynamicsData::new(&model);
+        (name, n, model, dd)
+    })
 }
