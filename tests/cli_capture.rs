@@ -13,19 +13,35 @@ use common::cli::{robot, spacearm, stdout_ok, vecf, TempDir};
 const STANDBY: &str =
     "0.0,-0.5235987755982988,1.0471975511965976,-0.5235987755982988,0.17453292519943295,0.0";
 
-fn summary(dir: &TempDir) -> Value {
-    serde_json::from_str(&std::fs::read_to_string(dir.path("out/summary.json")).unwrap()).unwrap()
+/// `simulate URDF OPTIONS --out OUT`.
+fn simulate_args<'a>(urdf: &'a str, options: &[&'a str], out: &'a str) -> Vec<&'a str> {
+    [&["simulate", urdf], options, &["--out", out]].concat()
+}
+
+/// Runs `spacearm simulate ETS7 OPTIONS --out DIR/out` (it must succeed)
+/// and returns the summary.json it wrote.
+fn run_summary(dir: &TempDir, options: &[&str]) -> Value {
+    let (ets7, out) = (robot("ets7.urdf"), dir.path("out"));
+    let args = simulate_args(ets7.to_str().unwrap(), options, out.to_str().unwrap());
+    stdout_ok(&args, &spacearm(&args));
+    serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
+}
+
+/// The names of the summary's events, in order.
+fn event_names(summary: &Value) -> Vec<&str> {
+    summary["events"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["name"].as_str().unwrap())
+        .collect()
 }
 
 #[test]
 fn a_box_hits_the_hand_and_the_impulse_matches_the_prediction() {
     let dir = TempDir::new("cli_capture_impact");
     let state = dir.write("state.json", &format!("{{\"q\": [{STANDBY}]}}"));
-    let out = dir.path("out");
-    let ets7 = robot("ets7.urdf");
-    let args = [
-        "simulate",
-        ets7.to_str().unwrap(),
+    let options = [
         "--state",
         state.to_str().unwrap(),
         "--target",
@@ -50,18 +66,9 @@ fn a_box_hits_the_hand_and_the_impulse_matches_the_prediction() {
         "--rtol",
         "1e-11",
         "--no-animation",
-        "--out",
-        out.to_str().unwrap(),
     ];
-    stdout_ok(&args, &spacearm(&args));
-    let s = summary(&dir);
-    let events: Vec<&str> = s["events"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|e| e["name"].as_str().unwrap())
-        .collect();
-    assert_eq!(events, ["contact", "separation"]);
+    let s = run_summary(&dir, &options);
+    assert_eq!(event_names(&s), ["contact", "separation"]);
     let p = vecf(&s["impulse_predicted"]);
     let q = vecf(&s["impulse_simulated"]);
     let err = ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
@@ -69,7 +76,7 @@ fn a_box_hits_the_hand_and_the_impulse_matches_the_prediction() {
     assert!(err < 0.01, "{p:?} vs {q:?}");
     assert!(s["momentum_drift"]["P"].as_f64().unwrap() < 1e-9);
     assert!(s["momentum_drift"]["L"].as_f64().unwrap() < 1e-9);
-    let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    let csv = std::fs::read_to_string(dir.path("out/trajectory.csv")).unwrap();
     let head = csv.lines().next().unwrap();
     assert!(
         head.starts_with("t,chaser_r_x")
@@ -118,29 +125,12 @@ release_at = 4.0
 "#
         ),
     );
-    let out = dir.path("out");
-    let ets7 = robot("ets7.urdf");
-    let args = [
-        "simulate",
-        ets7.to_str().unwrap(),
-        "--scene",
-        scene.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ];
-    stdout_ok(&args, &spacearm(&args));
-    let s = summary(&dir);
-    let events: Vec<&str> = s["events"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|e| e["name"].as_str().unwrap())
-        .collect();
-    assert_eq!(events, ["grasp", "release"]);
+    let s = run_summary(&dir, &["--scene", scene.to_str().unwrap()]);
+    assert_eq!(event_names(&s), ["grasp", "release"]);
     assert!(s["momentum_drift"]["P"].as_f64().unwrap() < 1e-9);
     assert!(s["momentum_drift"]["L"].as_f64().unwrap() < 1e-9);
     assert_eq!(s["distribution"]["limit_reached"], Value::Bool(false));
-    let html = std::fs::read_to_string(out.join("animation.html")).unwrap();
+    let html = std::fs::read_to_string(dir.path("out/animation.html")).unwrap();
     assert!(html.contains("<html"));
 }
 
@@ -156,44 +146,14 @@ fn bad_capture_inputs_give_one_line_errors() {
         "duration = 1.0\n[chaser]\n[target]\nbox = { mass = 400.0, size = [1, 1] }\n",
     );
     let unknown = dir.write("unknown.toml", "duration = 1.0\nwobble = 2\n");
-    let cases: Vec<(Vec<&str>, &str)> = vec![
+    // Each case: the options between `simulate ETS7` and `--out OUT`, and
+    // what the one error line must name.
+    let cases: [(&[&str], &str); 8] = [
+        (&["--scene", bad_scene.to_str().unwrap()], "line 4"),
+        (&["--scene", unknown.to_str().unwrap()], "wobble"),
+        (&["--scene", "/nonexistent/scene.toml"], "cannot read"),
         (
-            vec![
-                "simulate",
-                e,
-                "--scene",
-                bad_scene.to_str().unwrap(),
-                "--out",
-                o,
-            ],
-            "line 4",
-        ),
-        (
-            vec![
-                "simulate",
-                e,
-                "--scene",
-                unknown.to_str().unwrap(),
-                "--out",
-                o,
-            ],
-            "wobble",
-        ),
-        (
-            vec![
-                "simulate",
-                e,
-                "--scene",
-                "/nonexistent/scene.toml",
-                "--out",
-                o,
-            ],
-            "cannot read",
-        ),
-        (
-            vec![
-                "simulate",
-                e,
+            &[
                 "--target",
                 "box:400,1,1,1",
                 "--contact-frame",
@@ -203,44 +163,32 @@ fn bad_capture_inputs_give_one_line_errors() {
                 "torque",
                 "--duration",
                 "1",
-                "--out",
-                o,
             ],
             "--controller",
         ),
         (
-            vec![
-                "simulate",
-                e,
+            &[
                 "--target",
                 "box:400,1,1,1",
                 "--contact-face=-x",
                 "--duration",
                 "1",
-                "--out",
-                o,
             ],
             "--contact-frame",
         ),
         (
-            vec![
-                "simulate",
-                e,
+            &[
                 "--target",
                 "box:400,1,1",
                 "--contact-frame",
                 "hand",
                 "--duration",
                 "1",
-                "--out",
-                o,
             ],
             "box:MASS",
         ),
         (
-            vec![
-                "simulate",
-                e,
+            &[
                 "--target",
                 "box:400,1,1,1",
                 "--target-position",
@@ -250,15 +198,11 @@ fn bad_capture_inputs_give_one_line_errors() {
                 "--contact-face=-x",
                 "--duration",
                 "1",
-                "--out",
-                o,
             ],
             "paw",
         ),
         (
-            vec![
-                "simulate",
-                e,
+            &[
                 "--target",
                 "box:400,1,1,1",
                 "--target-position",
@@ -270,13 +214,12 @@ fn bad_capture_inputs_give_one_line_errors() {
                 "2",
                 "--duration",
                 "1",
-                "--out",
-                o,
             ],
             "restitution",
         ),
     ];
-    for (args, needle) in cases {
+    for (options, needle) in cases {
+        let args = simulate_args(e, options, o);
         let r = spacearm(&args);
         assert_eq!(r.status.code(), Some(2), "{args:?}");
         let err = String::from_utf8_lossy(&r.stderr);

@@ -13,6 +13,7 @@ use spacearm_rns::laws::{AttitudeManeuverLaw, RateLaw, ReactionlessLaw, TaskLaw}
 use spacearm_rns::maneuver::{AttitudeFeedback, MaximumCoupling};
 use spacearm_rns::task::TaskSpace;
 use spacearm_rns::{CouplingKind, RankTolerance, Solver};
+use spacearm_test_support::fixtures::ARM_TOOL_FRAMES;
 
 #[global_allocator]
 static GLOBAL: spacearm_test_support::Counting = spacearm_test_support::Counting;
@@ -35,11 +36,7 @@ fn rate_laws_do_not_allocate() {
     let v = std::hint::black_box(vec![1u8; 64]);
     assert!(spacearm_test_support::allocation_count() > before && v.len() == 64);
     let mut r = rng(77);
-    for (name, frame) in [
-        ("ets7", "hand"),
-        ("iiwa7", "tool0"),
-        ("dual_arm", "right_hand"),
-    ] {
+    for (name, frame) in ARM_TOOL_FRAMES {
         let model = load(name);
         let n = model.dof();
         let f = model.frame_id(frame).unwrap();
@@ -65,16 +62,8 @@ fn rate_laws_do_not_allocate() {
         } else {
             Solver::DampedLeastSquares { damping: 1e-3 }
         };
-        let mut law = TaskLaw::new(
-            &model,
-            CouplingKind::Attitude,
-            RankTolerance::DEFAULT,
-            f,
-            TaskSpace::Angular,
-            solver,
-            |_t: f64, _s: &State, p: &Pose| p.rotation.column(1) * 0.01,
-        )
-        .unwrap();
+        let command = |_t: f64, _s: &State, p: &Pose| p.rotation.column(1) * 0.01;
+        let mut law = TaskLaw::attitude(&model, f, TaskSpace::Angular, solver, command).unwrap();
         assert_eq!(allocations_of(&mut law, &model, &states), 0, "{name} task");
         let mut law = AttitudeManeuverLaw::new(
             &model,

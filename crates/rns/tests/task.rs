@@ -17,6 +17,7 @@ use spacearm_rns::path::{simulate_path, PathOptions, PathRecord};
 use spacearm_rns::solve::{LinearSolver, Solver};
 use spacearm_rns::task::TaskSpace;
 use spacearm_rns::workspace::RnsWorkspace;
+use spacearm_test_support::fixtures::ARM_TOOL_FRAMES;
 
 fn hand_pose(model: &Model, frame: FrameId, s: &State) -> Pose {
     let mut kin = KinematicsData::new(model);
@@ -40,16 +41,9 @@ fn linear_task_moves_the_free_floating_hand_as_commanded() {
     let s0 = ets7_standby(&model);
     let v = Vector3::new(-0.015, 0.005, -0.01);
     let t = 3.0;
-    let mut law = TaskLaw::new(
-        &model,
-        CouplingKind::Attitude,
-        RankTolerance::DEFAULT,
-        hand,
-        TaskSpace::Linear,
-        Solver::INVERSE,
-        move |_t: f64, _s: &State, _p: &Pose| v,
-    )
-    .unwrap();
+    let command = move |_t: f64, _s: &State, _p: &Pose| v;
+    let mut law =
+        TaskLaw::attitude(&model, hand, TaskSpace::Linear, Solver::INVERSE, command).unwrap();
     let rec = run(&model, &mut law, &s0, t);
     let p0 = hand_pose(&model, hand, &s0).translation;
     let p1 = hand_pose(&model, hand, rec.last().unwrap()).translation;
@@ -102,11 +96,7 @@ fn linear_task_moves_the_free_floating_hand_as_commanded() {
 fn angular_task_and_least_squares_in_the_rns() {
     // ETS-VII, equation 17 (square); iiwa7 and dual_arm: 7 joints, the
     // stacked system is 6×7 and the law solves least squares in the RNS.
-    for (name, frame) in [
-        ("ets7", "hand"),
-        ("iiwa7", "tool0"),
-        ("dual_arm", "left_hand"),
-    ] {
+    for (name, frame) in ARM_TOOL_FRAMES {
         let model = load(name);
         let f = model.frame_id(frame).unwrap();
         let mut r = rng(9);
@@ -124,16 +114,8 @@ fn angular_task_and_least_squares_in_the_rns() {
                 tolerance: RankTolerance::DEFAULT,
             }
         };
-        let mut law = TaskLaw::new(
-            &model,
-            CouplingKind::Attitude,
-            RankTolerance::DEFAULT,
-            f,
-            TaskSpace::Angular,
-            solver,
-            move |_t: f64, _s: &State, _p: &Pose| w,
-        )
-        .unwrap();
+        let command = move |_t: f64, _s: &State, _p: &Pose| w;
+        let mut law = TaskLaw::attitude(&model, f, TaskSpace::Angular, solver, command).unwrap();
         let rec = run(&model, &mut law, &s0, t);
         assert!(rec.max_attitude_deviation() < 1e-13, "{name}");
         let r0 = hand_pose(&model, f, &s0).rotation;

@@ -11,10 +11,9 @@ use spacearm_kinematics::{KinematicsData, State};
 use spacearm_model::{FrameId, Model, Pose};
 
 use super::{check_frame, HandReference, SingularityMeter, StraightLine};
-use crate::error::{check_finite, RnsError};
+use crate::error::{check_finite, check_positive, RnsError};
 use crate::laws::TaskLaw;
 use crate::linalg::RankTolerance;
-use crate::nullspace::CouplingKind;
 use crate::path::PathRecord;
 use crate::solve::Solver;
 use crate::task::TaskSpace;
@@ -234,15 +233,7 @@ pub fn reactionless_reach_law(
             }),
         ),
     };
-    TaskLaw::new(
-        model,
-        CouplingKind::Attitude,
-        RankTolerance::DEFAULT,
-        frame,
-        space,
-        solver,
-        command,
-    )
+    TaskLaw::attitude(model, frame, space, solver, command)
 }
 
 /// Moves `frame` reactionlessly (base attitude kept: H̃_ωm q̇ = 0) from
@@ -260,18 +251,9 @@ pub fn reactionless_reach(
     options: &ReactionlessReachOptions,
 ) -> Result<ReachOutcome, RnsError> {
     let o = options;
-    let positive = |what: &str, x: f64| {
-        if x.is_finite() && x > 0.0 {
-            Ok(())
-        } else {
-            Err(RnsError::BadSetting(format!(
-                "{what} must be finite and positive, got {x}"
-            )))
-        }
-    };
-    positive("goal_tolerance", o.goal_tolerance)?;
-    positive("min_sigma", o.min_sigma)?;
-    positive("sample_interval", o.sample_interval)?;
+    check_positive("goal_tolerance", o.goal_tolerance)?;
+    check_positive("min_sigma", o.min_sigma)?;
+    check_positive("sample_interval", o.sample_interval)?;
     if !(o.max_duration.is_finite() && o.max_duration >= o.reference_duration) {
         return Err(RnsError::BadSetting(format!(
             "max_duration ({} s) must be at least the reference duration ({} s)",
