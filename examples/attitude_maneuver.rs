@@ -16,17 +16,15 @@
 //! `animation.html` (3D, base rotation ×10; not with `--no-animation`). Bad options
 //! or an unwritable DIR: `error: ...` on stderr, exit status 2.
 
+use std::path::Path;
 use std::process::ExitCode;
 
 use plotters::prelude::SeriesLabelPosition;
 use spacearm::animation;
-use spacearm::report::{self, line_chart, padded_range, Panel, Stop};
+use spacearm::report::{self, Panel, Stop};
 use spacearm_experiments::ets7::{attitude_maneuver, write_path_csv, ManeuverConfig};
 
-fn real_main() -> Result<(), Stop> {
-    let Some(out) = report::output_dir("attitude_maneuver")? else {
-        return Ok(());
-    };
+fn real_main(out: &Path) -> Result<(), Stop> {
     let model = report::load_robot("ets7.urdf")?;
     let cfg = ManeuverConfig::default();
     let res = attitude_maneuver(&model, &cfg).map_err(|e| Stop::Failed(e.to_string()))?;
@@ -38,11 +36,7 @@ fn real_main() -> Result<(), Stop> {
     println!("  duration (s)                 {:.3}", s.duration_s);
     println!(
         "  final q (deg)                {}",
-        s.final_q_deg
-            .iter()
-            .map(|x| format!("{x:9.4}"))
-            .collect::<Vec<_>>()
-            .join(" ")
+        report::join_numbers(&s.final_q_deg, " ", |x| format!("{x:9.4}"))
     );
     let io = Stop::write;
     let json =
@@ -62,14 +56,14 @@ fn real_main() -> Result<(), Stop> {
             )
         })
         .collect();
-    line_chart(
-        &out.join("maneuver_attitude.svg"),
+    report::write_line_chart(
+        out,
+        "maneuver_attitude.svg",
         "Base attitude during the 1° pitch maneuver",
         &Panel::new("base attitude (deg)", &res.path.time, &att)
-            .y_range(padded_range(&att, 0.01))
+            .padded(0.01)
             .legend(SeriesLabelPosition::LowerRight),
-    )
-    .map_err(|e| io("maneuver_attitude.svg", &e))?;
+    )?;
     let joints: Vec<(String, Vec<f64>)> = (0..6)
         .map(|k| {
             (
@@ -82,21 +76,19 @@ fn real_main() -> Result<(), Stop> {
             )
         })
         .collect();
-    line_chart(
-        &out.join("maneuver_joints.svg"),
+    report::write_line_chart(
+        out,
+        "maneuver_joints.svg",
         "Joint angles during the 1° pitch maneuver",
         &Panel::new("joint angle (deg)", &res.path.time, &joints)
-            .y_range(padded_range(&joints, 0.01))
+            .padded(0.01)
             .legend(SeriesLabelPosition::LowerRight),
-    )
-    .map_err(|e| io("maneuver_joints.svg", &e))?;
-    report::write_animation(&out, || {
+    )?;
+    report::write_animation(out, || {
         animation::maneuver(&report::robot_file("ets7.urdf"), &model, &res)
-    })?;
-    println!("wrote {}", out.display());
-    Ok(())
+    })
 }
 
 fn main() -> ExitCode {
-    report::finish(real_main())
+    report::run_example("attitude_maneuver", real_main)
 }

@@ -39,10 +39,7 @@ use spacearm_experiments::compare::{compare_bases, BaseRun, CompareConfig, Compa
 use spacearm_flexible_base::BaseParameters;
 
 fn deg3(v: &[f64; 3]) -> String {
-    v.iter()
-        .map(|x| format!("{x:+.3e}"))
-        .collect::<Vec<_>>()
-        .join(" ")
+    report::join_numbers(v, " ", |x| format!("{x:+.3e}"))
 }
 
 fn print_table(r: &CompareResult) {
@@ -57,11 +54,7 @@ fn print_table(r: &CompareResult) {
     println!(
         "stand-by q (deg): {:?}; final q (deg): [{}]",
         r.config.standby_deg,
-        r.final_q_deg
-            .iter()
-            .map(|x| format!("{x:.3}"))
-            .collect::<Vec<_>>()
-            .join(", ")
+        report::join_numbers(&r.final_q_deg, ", ", |x| format!("{x:.3}"))
     );
     println!(
         "trajectories: {} s each, then {} s with the joints held",
@@ -202,10 +195,7 @@ fn write_outputs(out: &Path, r: &CompareResult, flex: &Path) -> Result<(), Stop>
     Ok(())
 }
 
-fn real_main() -> Result<(), Stop> {
-    let Some(out) = report::output_dir("compare_bases")? else {
-        return Ok(());
-    };
+fn real_main(out: &Path) -> Result<(), Stop> {
     let model = report::load_robot("ets7.urdf")?;
     let flex = report::robot_file("ets7.flex.toml");
     let params = BaseParameters::from_toml_file(&flex).map_err(Stop::failed)?;
@@ -214,14 +204,12 @@ fn real_main() -> Result<(), Stop> {
         return Err(Stop::Failed("expected four runs".into()));
     }
     print_table(&result);
-    write_outputs(&out, &result, &flex)?;
-    report::write_animation(&out, || {
+    write_outputs(out, &result, &flex)?;
+    report::write_animation(out, || {
         animation::compare(&report::robot_file("ets7.urdf"), &model, &result, &params)
-    })?;
-    println!("wrote {}", out.display());
-    Ok(())
+    })
 }
 
 fn main() -> ExitCode {
-    report::finish(real_main())
+    report::run_example("compare_bases", real_main)
 }

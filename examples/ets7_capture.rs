@@ -17,9 +17,10 @@
 //! `animation.html` (the four cases side by side with the target). The
 //! target's figures and where they come from: `spacearm_experiments::capture`.
 
+use std::path::Path;
 use std::process::ExitCode;
 
-use spacearm::report::{self, line_chart, padded_range, Panel, Stop};
+use spacearm::report::{self, Panel, Stop};
 use spacearm::viewer::{Animation, Body, Samples, Shape};
 use spacearm_experiments::capture::{ets7_capture, write_case_csv, CaptureCase, CaptureConfig};
 use spacearm_model::Pose;
@@ -70,10 +71,7 @@ fn animation(
     Ok(anim)
 }
 
-fn real_main() -> Result<(), Stop> {
-    let Some(out) = report::output_dir("ets7_capture")? else {
-        return Ok(());
-    };
+fn real_main(out: &Path) -> Result<(), Stop> {
     let config = CaptureConfig::default();
     let robots = report::robot_file("ets7.urdf")
         .parent()
@@ -153,12 +151,12 @@ fn real_main() -> Result<(), Stop> {
         .iter()
         .map(|c| (c.name.clone(), resample(c, deviation_deg(c))))
         .collect();
-    line_chart(
-        &out.join("base_attitude.svg"),
+    report::write_line_chart(
+        out,
+        "base_attitude.svg",
         "ETS-VII base attitude change after contact / capture",
-        &Panel::new("base attitude deviation (deg)", t, &dev).y_range(padded_range(&dev, 0.01)),
-    )
-    .map_err(|e| io("base_attitude.svg", &e))?;
+        &Panel::new("base attitude deviation (deg)", t, &dev).padded(0.01),
+    )?;
     let rate: Vec<(String, Vec<f64>)> = res
         .cases
         .iter()
@@ -172,12 +170,12 @@ fn real_main() -> Result<(), Stop> {
             (c.name.clone(), resample(c, v))
         })
         .collect();
-    line_chart(
-        &out.join("base_rate.svg"),
+    report::write_line_chart(
+        out,
+        "base_rate.svg",
         "ETS-VII base angular rate",
-        &Panel::new("|ω_b| (deg/s)", t, &rate).y_range(padded_range(&rate, 0.01)),
-    )
-    .map_err(|e| io("base_rate.svg", &e))?;
+        &Panel::new("|ω_b| (deg/s)", t, &rate).padded(0.01),
+    )?;
     let dcase = &res.cases[2];
     let joints: Vec<(String, Vec<f64>)> = (0..6)
         .map(|k| {
@@ -192,13 +190,12 @@ fn real_main() -> Result<(), Stop> {
             )
         })
         .collect();
-    line_chart(
-        &out.join("distribution_joints.svg"),
+    report::write_line_chart(
+        out,
+        "distribution_joints.svg",
         "Momentum distribution (eq. 9): joint angles",
-        &Panel::new("joint angle (deg)", &dcase.run.time, &joints)
-            .y_range(padded_range(&joints, 1.0)),
-    )
-    .map_err(|e| io("distribution_joints.svg", &e))?;
+        &Panel::new("joint angle (deg)", &dcase.run.time, &joints).padded(1.0),
+    )?;
     let wcase = &res.cases[3];
     let wheels: Vec<(String, Vec<f64>)> = ["wheel_x", "wheel_y", "wheel_z"]
         .iter()
@@ -224,17 +221,15 @@ fn real_main() -> Result<(), Stop> {
                 .collect(),
         )))
         .collect();
-    line_chart(
-        &out.join("wheel_rates.svg"),
+    report::write_line_chart(
+        out,
+        "wheel_rates.svg",
         "Reaction wheels take the arm's momentum",
-        &Panel::new("rate (rad/s)", &wcase.run.time, &wheels).y_range(padded_range(&wheels, 1.0)),
-    )
-    .map_err(|e| io("wheel_rates.svg", &e))?;
-    report::write_animation(&out, || animation(&res.cases, config.target_size))?;
-    println!("wrote {}", out.display());
-    Ok(())
+        &Panel::new("rate (rad/s)", &wcase.run.time, &wheels).padded(1.0),
+    )?;
+    report::write_animation(out, || animation(&res.cases, config.target_size))
 }
 
 fn main() -> ExitCode {
-    report::finish(real_main())
+    report::run_example("ets7_capture", real_main)
 }

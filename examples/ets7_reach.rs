@@ -23,9 +23,10 @@
 //! side). The definitions are documented in `spacearm_experiments::reach`.
 //! Bad options or an unwritable DIR: `error: ...` on stderr, exit status 2.
 
+use std::path::Path;
 use std::process::ExitCode;
 
-use spacearm::report::{self, line_chart, padded_range, Panel, Stop};
+use spacearm::report::{self, Panel, Stop};
 use spacearm::viewer::{Animation, Samples};
 use spacearm_experiments::reach::{run, write_reach_csv, CaseSummary, ReachConfig};
 use spacearm_kinematics::{forward_kinematics, KinematicsData};
@@ -85,10 +86,7 @@ fn hand_positions(
         .collect()
 }
 
-fn real_main() -> Result<(), Stop> {
-    let Some(out) = report::output_dir("ets7_reach")? else {
-        return Ok(());
-    };
+fn real_main(out: &Path) -> Result<(), Stop> {
     let model = report::load_robot("ets7.urdf")?;
     let config = ReachConfig::default();
     let res = run(&model, &config).map_err(Stop::failed)?;
@@ -143,20 +141,19 @@ fn real_main() -> Result<(), Stop> {
         deviation.push((name.to_string(), fit(dev)));
         attitude.push((name.to_string(), fit(att)));
     }
-    let dev_range = padded_range(&deviation, 1e-3);
-    line_chart(
-        &out.join("hand_path.svg"),
+    report::write_line_chart(
+        out,
+        "hand_path.svg",
         "ETS-VII hand along a 0.3 m line: distance from the reference",
-        &Panel::new("distance from the reference (mm)", t, &deviation).y_range(dev_range),
-    )
-    .map_err(|e| io("hand_path.svg", &e))?;
-    line_chart(
-        &out.join("base_attitude.svg"),
+        &Panel::new("distance from the reference (mm)", t, &deviation).padded(1e-3),
+    )?;
+    report::write_line_chart(
+        out,
+        "base_attitude.svg",
         "ETS-VII base attitude deviation while reaching",
-        &Panel::new("base rotation (deg)", t, &attitude).y_range(padded_range(&attitude, 1e-3)),
-    )
-    .map_err(|e| io("base_attitude.svg", &e))?;
-    report::write_animation(&out, || {
+        &Panel::new("base rotation (deg)", t, &attitude).padded(1e-3),
+    )?;
+    report::write_animation(out, || {
         let mut anim = Animation::new(&report::robot_file("ets7.urdf"), &model)?;
         anim.title("ETS-VII: hand along a 0.3 m line (GJ, fixed-base J, reactionless)");
         for (name, rec) in res.cases() {
@@ -164,11 +161,9 @@ fn real_main() -> Result<(), Stop> {
         }
         anim.exaggerate_base_rotation(5.0);
         Ok(anim)
-    })?;
-    println!("wrote {}", out.display());
-    Ok(())
+    })
 }
 
 fn main() -> ExitCode {
-    report::finish(real_main())
+    report::run_example("ets7_reach", real_main)
 }

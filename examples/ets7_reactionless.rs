@@ -19,18 +19,16 @@
 //! `spacearm_experiments::ets7`. Bad options or an unwritable DIR:
 //! `error: ...` on stderr, exit status 2.
 
+use std::path::Path;
 use std::process::ExitCode;
 
 use spacearm::animation;
-use spacearm::report::{self, line_chart, padded_range, Panel, Stop};
+use spacearm::report::{self, padded_range, Panel, Stop};
 use spacearm_experiments::ets7::{run, write_path_csv, Ets7Config, PathSummary};
 use spacearm_rns::path::PathRecord;
 
 fn fmt3(v: &[f64]) -> String {
-    v.iter()
-        .map(|x| format!("{x:9.4}"))
-        .collect::<Vec<_>>()
-        .join(" ")
+    report::join_numbers(v, " ", |x| format!("{x:9.4}"))
 }
 
 fn print_table(s: &spacearm_experiments::ets7::Ets7Summary) {
@@ -48,11 +46,7 @@ fn print_table(s: &spacearm_experiments::ets7::Ets7Summary) {
         );
         println!(
             "  final base roll, pitch, yaw (deg) {}",
-            p.final_attitude_deg
-                .iter()
-                .map(|x| format!("{x:12.4e}"))
-                .collect::<Vec<_>>()
-                .join(" ")
+            report::join_numbers(&p.final_attitude_deg, " ", |x| format!("{x:12.4e}"))
         );
         println!(
             "  final q (deg)                     {}",
@@ -110,10 +104,7 @@ fn attitude(rec: &PathRecord) -> Vec<(String, Vec<f64>)> {
         .collect()
 }
 
-fn real_main() -> Result<(), Stop> {
-    let Some(out) = report::output_dir("ets7_reactionless")? else {
-        return Ok(());
-    };
+fn real_main(out: &Path) -> Result<(), Stop> {
     let model = report::load_robot("ets7.urdf")?;
     let res = run(&model, &Ets7Config::default()).map_err(|e| Stop::Failed(e.to_string()))?;
     print_table(&res.summary);
@@ -137,28 +128,25 @@ fn real_main() -> Result<(), Stop> {
     ] {
         let t = &rec.time;
         let j = joints(rec);
-        let j_range = padded_range(&j, 1.0);
-        line_chart(
-            &out.join(format!("{name}_joints.svg")),
+        report::write_line_chart(
+            out,
+            &format!("{name}_joints.svg"),
             &format!("{label}: joint angles"),
-            &Panel::new("joint angle (deg)", t, &j).y_range(j_range),
-        )
-        .map_err(|e| io(&format!("{name}_joints.svg"), &e))?;
+            &Panel::new("joint angle (deg)", t, &j).padded(1.0),
+        )?;
         let att = attitude(rec);
-        line_chart(
-            &out.join(format!("{name}_attitude.svg")),
+        report::write_line_chart(
+            out,
+            &format!("{name}_attitude.svg"),
             &format!("{label}: base attitude"),
             &Panel::new("base attitude (deg)", t, &att).y_range(att_range),
-        )
-        .map_err(|e| io(&format!("{name}_attitude.svg"), &e))?;
+        )?;
     }
-    report::write_animation(&out, || {
+    report::write_animation(out, || {
         animation::ets7_paths(&report::robot_file("ets7.urdf"), &model, &res)
-    })?;
-    println!("wrote {}", out.display());
-    Ok(())
+    })
 }
 
 fn main() -> ExitCode {
-    report::finish(real_main())
+    report::run_example("ets7_reactionless", real_main)
 }

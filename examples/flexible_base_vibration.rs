@@ -35,7 +35,7 @@ use std::process::ExitCode;
 use plotters::prelude::SeriesLabelPosition;
 use serde_json::json;
 use spacearm::animation;
-use spacearm::report::{self, line_chart, padded_range, Panel, Stop};
+use spacearm::report::{self, Panel, Stop};
 use spacearm_experiments::vibration::{
     flexible_base_vibration, VibrationCase, VibrationConfig, VibrationResult, VibrationRun,
 };
@@ -147,18 +147,6 @@ fn hand_plot(path: &Path, r: &VibrationResult) -> Result<(), report::DrawError> 
 
 /// A line chart of `series` against `t` on the values' range (half-span at
 /// least `min_half`).
-fn time_chart(
-    path: &Path,
-    title: &str,
-    y_label: &str,
-    t: &[f64],
-    series: &[(String, Vec<f64>)],
-    min_half: f64,
-) -> Result<(), report::DrawError> {
-    let panel = Panel::new(y_label, t, series).y_range(padded_range(series, min_half));
-    line_chart(path, title, &panel)
-}
-
 fn write_outputs(out: &Path, r: &VibrationResult, flex: &Path) -> Result<(), Stop> {
     let fail = Stop::write;
     let (speedup, ratio) = checks(r);
@@ -249,15 +237,12 @@ fn write_outputs(out: &Path, r: &VibrationResult, flex: &Path) -> Result<(), Sto
             .collect()
     };
     let all: Vec<&VibrationRun> = r.runs.iter().collect();
-    time_chart(
-        &out.join("deflection.svg"),
+    report::write_line_chart(
+        out,
+        "deflection.svg",
         "trep: base deflection after a 0.2 m hand move",
-        "base deflection y (mm)",
-        t,
-        &defl(&all),
-        1e-3,
-    )
-    .map_err(|e| fail("deflection.svg", &e))?;
+        &Panel::new("base deflection y (mm)", t, &defl(&all)).padded(1e-3),
+    )?;
     let rl: Vec<&VibrationRun> = [
         VibrationCase::Reactionless,
         VibrationCase::ReactionlessSuppression,
@@ -265,15 +250,12 @@ fn write_outputs(out: &Path, r: &VibrationResult, flex: &Path) -> Result<(), Sto
     .iter()
     .map(|c| run_of(r, *c))
     .collect();
-    time_chart(
-        &out.join("deflection_reactionless.svg"),
+    report::write_line_chart(
+        out,
+        "deflection_reactionless.svg",
         "trep: base deflection, reactionless moves (own scale)",
-        "base deflection y (mm)",
-        t,
-        &defl(&rl),
-        1e-12,
-    )
-    .map_err(|e| fail("deflection_reactionless.svg", &e))?;
+        &Panel::new("base deflection y (mm)", t, &defl(&rl)).padded(1e-12),
+    )?;
     hand_plot(&out.join("hand_paths.svg"), r).map_err(|e| fail("hand_paths.svg", &e))?;
     let mut joints = vec![];
     for c in [VibrationCase::Passive, VibrationCase::Reactionless] {
@@ -289,36 +271,28 @@ fn write_outputs(out: &Path, r: &VibrationResult, flex: &Path) -> Result<(), Sto
             ));
         }
     }
-    time_chart(
-        &out.join("joints.svg"),
+    report::write_line_chart(
+        out,
+        "joints.svg",
         "trep: joint angles, naive and reactionless moves",
-        "joint angle (deg)",
-        t,
-        &joints,
-        1.0,
-    )
-    .map_err(|e| fail("joints.svg", &e))?;
+        &Panel::new("joint angle (deg)", t, &joints).padded(1.0),
+    )?;
     Ok(())
 }
 
-fn real_main() -> Result<(), Stop> {
-    let Some(out) = report::output_dir("flexible_base_vibration")? else {
-        return Ok(());
-    };
+fn real_main(out: &Path) -> Result<(), Stop> {
     let model = report::load_robot("trep.urdf")?;
     let flex = report::robot_file("trep.flex.toml");
     let params = BaseParameters::from_toml_file(&flex).map_err(Stop::failed)?;
     let result =
         flexible_base_vibration(&model, &params, &VibrationConfig::trep()).map_err(Stop::failed)?;
     print_table(&result);
-    write_outputs(&out, &result, &flex)?;
-    report::write_animation(&out, || {
+    write_outputs(out, &result, &flex)?;
+    report::write_animation(out, || {
         animation::vibration(&report::robot_file("trep.urdf"), &model, &result, &params)
-    })?;
-    println!("wrote {}", out.display());
-    Ok(())
+    })
 }
 
 fn main() -> ExitCode {
-    report::finish(real_main())
+    report::run_example("flexible_base_vibration", real_main)
 }

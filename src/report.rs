@@ -74,6 +74,21 @@ pub fn finish(result: Result<(), Stop>) -> ExitCode {
     }
 }
 
+/// The frame of the example program `name`: its ready output directory
+/// ([`output_dir`]; nothing more when help was asked for), the example's
+/// `body` writing into it, `wrote <dir>` on stdout, and the exit code of
+/// [`finish`].
+pub fn run_example(name: &str, body: impl FnOnce(&Path) -> Result<(), Stop>) -> ExitCode {
+    finish(output_dir(name).and_then(|out| match out {
+        Some(dir) => {
+            body(&dir)?;
+            println!("wrote {}", dir.display());
+            Ok(())
+        }
+        None => Ok(()),
+    }))
+}
+
 /// The usage text of an example `name` that takes `--out DIR` (default
 /// `target/<name>/`) and `-h/--help`.
 pub fn usage(name: &str) -> String {
@@ -257,6 +272,13 @@ pub fn tick_format(range: (f64, f64)) -> impl Fn(&f64) -> String {
     }
 }
 
+/// The numbers `xs`, each written by `fmt`, joined by `sep` (a table cell
+/// of a joint vector or an attitude).
+pub fn join_numbers(xs: &[f64], sep: &str, fmt: impl Fn(&f64) -> String) -> String {
+    let cells: Vec<String> = xs.iter().map(fmt).collect();
+    cells.join(sep)
+}
+
 /// One panel of a time-series chart: named series sampled at the times `t`
 /// (s, the x axis).
 pub struct Panel<'a> {
@@ -301,11 +323,29 @@ impl<'a> Panel<'a> {
         self
     }
 
+    /// The same panel on [`padded_range`] of its own values, with the
+    /// minimum half-span `min_half_span`.
+    pub fn padded(self, min_half_span: f64) -> Self {
+        let range = padded_range(self.series, min_half_span);
+        self.y_range(range)
+    }
+
     /// The same panel with the legend at `position`.
     pub fn legend(mut self, position: SeriesLabelPosition) -> Self {
         self.legend = position;
         self
     }
+}
+
+/// [`line_chart`] written to `out/file`; a failure is a [`Stop::write`]
+/// naming `file`.
+pub fn write_line_chart(
+    out: &Path,
+    file: &str,
+    title: &str,
+    panel: &Panel<'_>,
+) -> Result<(), Stop> {
+    line_chart(&out.join(file), title, panel).map_err(|e| Stop::write(file, &e))
 }
 
 /// How [`panels`] arranges its panels.

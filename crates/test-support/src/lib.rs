@@ -8,7 +8,8 @@
 //! - [`compare`]: error measures of comparisons;
 //! - [`flat`]: a state as one flat vector and the tests' own RK4 step;
 //! - [`random`]: seeded generators, random vectors, rotations, inertias,
-//!   states ([`random::StateSpread`]) and random kinematic trees built in code.
+//!   states ([`random::StateSpread`]) and random kinematic trees built in code;
+//! - [`tables`]: small test robots written as tables of links and joints.
 //!
 //! Conventions of docs/CONVENTIONS.md: states are world-frame, the base
 //! quaternion [w, x, y, z].
@@ -20,6 +21,7 @@ pub mod compare;
 pub mod flat;
 pub mod random;
 pub mod robots;
+pub mod tables;
 
 pub use alloc::{allocation_count, Counting};
 pub use compare::rel_max_err;

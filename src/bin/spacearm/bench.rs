@@ -244,32 +244,10 @@ pub fn report_text(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use spacearm::model::nalgebra::{Matrix3, Vector3};
-    use spacearm::model::{JointSpec, JointType, LinkSpec, ModelBuilder, Pose};
 
+    /// The hand-checkable planar arm (2 joints) of `robots/`.
     fn two_link() -> Model {
-        let mut b = ModelBuilder::new("two");
-        let i = Matrix3::identity() * 0.1;
-        b.add_link(LinkSpec::new("base", 10.0, Vector3::zeros(), i));
-        b.add_link(LinkSpec::new("l1", 1.0, Vector3::new(0.5, 0.0, 0.0), i));
-        b.add_link(LinkSpec::new("l2", 1.0, Vector3::new(0.5, 0.0, 0.0), i));
-        b.add_joint(JointSpec::new(
-            "j1",
-            JointType::Revolute,
-            "base",
-            "l1",
-            Pose::IDENTITY,
-            Vector3::z(),
-        ));
-        b.add_joint(JointSpec::new(
-            "j2",
-            JointType::Prismatic,
-            "l1",
-            "l2",
-            Pose::from_translation(Vector3::new(1.0, 0.0, 0.0)),
-            Vector3::x(),
-        ));
-        b.build().unwrap()
+        spacearm_test_support::robot("planar_2link")
     }
 
     #[test]

@@ -309,8 +309,8 @@ pub fn report_text(model: &Model, path: &Path) -> String {
 mod tests {
     use std::f64::consts::FRAC_PI_2;
 
-    use spacearm::model::nalgebra::Matrix3;
-    use spacearm::model::{JointSpec, JointType, LinkSpec, ModelBuilder};
+    use spacearm::model::JointType;
+    use spacearm_test_support::tables::model_from_rows;
 
     use super::*;
 
@@ -318,37 +318,42 @@ mod tests {
     /// link 1 (10 kg) centroid 0.5 beyond, joint 2 1.0 beyond joint 1, link 2
     /// (8 kg) centroid 0.4 beyond; an optional rotation of joint 1 about x.
     fn planar(roll: f64) -> Model {
-        let mut b = ModelBuilder::new("planar");
-        let i = Matrix3::identity() * 0.1;
-        b.add_link(LinkSpec::new("base", 100.0, Vector3::zeros(), i));
-        b.add_link(LinkSpec::new("l1", 10.0, Vector3::new(0.5, 0.0, 0.0), i));
-        b.add_link(LinkSpec::new("l2", 8.0, Vector3::new(0.4, 0.0, 0.0), i));
-        b.add_link(LinkSpec::massless("tip"));
-        b.add_joint(JointSpec::new(
-            "j1",
-            JointType::Revolute,
-            "base",
-            "l1",
-            Pose::from_xyz_rpy([0.5, 0.0, 0.0], [roll, 0.0, 0.0]),
-            Vector3::z(),
-        ));
-        b.add_joint(JointSpec::new(
-            "j2",
-            JointType::Continuous,
-            "l1",
-            "l2",
-            Pose::from_translation(Vector3::new(1.0, 0.0, 0.0)),
-            Vector3::y(),
-        ));
-        b.add_joint(JointSpec::new(
-            "tip_joint",
-            JointType::Fixed,
-            "l2",
-            "tip",
-            Pose::from_translation(Vector3::new(0.8, 0.0, 0.0)),
-            Vector3::x(),
-        ));
-        b.build().expect("valid test robot")
+        let x = |d: f64| Pose::from_translation(Vector3::new(d, 0.0, 0.0));
+        model_from_rows(
+            "planar",
+            &[
+                ("base", 100.0, [0.0; 3]),
+                ("l1", 10.0, [0.5, 0.0, 0.0]),
+                ("l2", 8.0, [0.4, 0.0, 0.0]),
+                ("tip", 0.0, [0.0; 3]),
+            ],
+            &[
+                (
+                    "j1",
+                    JointType::Revolute,
+                    "base",
+                    "l1",
+                    Pose::from_xyz_rpy([0.5, 0.0, 0.0], [roll, 0.0, 0.0]),
+                    Vector3::z(),
+                ),
+                (
+                    "j2",
+                    JointType::Continuous,
+                    "l1",
+                    "l2",
+                    x(1.0),
+                    Vector3::y(),
+                ),
+                (
+                    "tip_joint",
+                    JointType::Fixed,
+                    "l2",
+                    "tip",
+                    x(0.8),
+                    Vector3::x(),
+                ),
+            ],
+        )
     }
 
     #[test]
@@ -363,19 +368,21 @@ mod tests {
     fn com_with_a_shifted_rotated_chain() {
         // Rolling joint 1 about x turns nothing on the x axis; moving the
         // link-2 centroid off the axis shows up in the y/z components.
-        let mut b = ModelBuilder::new("offset");
-        let i = Matrix3::identity() * 0.1;
-        b.add_link(LinkSpec::new("base", 2.0, Vector3::new(0.0, 0.0, 1.0), i));
-        b.add_link(LinkSpec::new("arm", 2.0, Vector3::new(0.0, 1.0, 0.0), i));
-        b.add_joint(JointSpec::new(
-            "j",
-            JointType::Revolute,
-            "base",
-            "arm",
-            Pose::from_xyz_rpy([1.0, 0.0, 0.0], [FRAC_PI_2, 0.0, 0.0]),
-            Vector3::x(),
-        ));
-        let m = b.build().expect("valid");
+        let m = model_from_rows(
+            "offset",
+            &[
+                ("base", 2.0, [0.0, 0.0, 1.0]),
+                ("arm", 2.0, [0.0, 1.0, 0.0]),
+            ],
+            &[(
+                "j",
+                JointType::Revolute,
+                "base",
+                "arm",
+                Pose::from_xyz_rpy([1.0, 0.0, 0.0], [FRAC_PI_2, 0.0, 0.0]),
+                Vector3::x(),
+            )],
+        );
         // arm centroid: (1, 0, 0) + Rx(90°)(0, 1, 0) = (1, 0, 1); base (0, 0, 1).
         let com = system_com(&m, &body_poses_at_zero(&m));
         assert!((com - Vector3::new(0.5, 0.0, 1.0)).norm() < 1e-15, "{com}");

@@ -365,11 +365,7 @@ fn report_text(r: &Report) -> String {
 mod tests {
     use super::*;
     use spacearm::experiments::posture::condition_number;
-
-    fn model(name: &str) -> Model {
-        let path = format!("{}/robots/{name}.urdf", env!("CARGO_MANIFEST_DIR"));
-        Model::from_urdf_file(path).expect("robot")
-    }
+    use spacearm_test_support::robot as model;
 
     #[test]
     fn condition_numbers() {

@@ -114,7 +114,7 @@ use spacearm::model::{rpy_from_rotation, Model};
 use spacearm::rns::laws::{RnsMotion, RnsRates};
 use spacearm::rns::{attitude_deviation, CouplingKind, RnsError};
 
-use crate::cli_error::CliError;
+use crate::cli_error::{CliError, Named};
 use crate::plot::{time_series, Panel};
 use crate::rns::{num, slice_json, vec_json};
 use crate::state_json;
@@ -357,43 +357,21 @@ struct ParamsFile {
     reach_law: Option<String>,
 }
 
-/// The controllers.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// The controllers (their names: [`Named`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 enum Controller {
-    Torque,
     Reactionless,
     Suppression,
     Superposed,
     Reach,
+    Torque,
+}
+
+impl Named for Controller {
+    const WHAT: &'static str = "controller";
 }
 
 impl Controller {
-    const NAMES: &'static str = "reactionless, suppression, superposed, reach, torque";
-
-    fn parse(s: &str) -> Result<Self, CliError> {
-        match s {
-            "torque" => Ok(Self::Torque),
-            "reactionless" => Ok(Self::Reactionless),
-            "suppression" => Ok(Self::Suppression),
-            "superposed" => Ok(Self::Superposed),
-            "reach" => Ok(Self::Reach),
-            other => Err(CliError::new(format!(
-                "unknown controller `{other}` (expected one of: {})",
-                Self::NAMES
-            ))),
-        }
-    }
-
-    fn name(&self) -> &'static str {
-        match self {
-            Self::Torque => "torque",
-            Self::Reactionless => "reactionless",
-            Self::Suppression => "suppression",
-            Self::Superposed => "superposed",
-            Self::Reach => "reach",
-        }
-    }
-
     fn uses_gain(&self) -> bool {
         matches!(self, Self::Suppression | Self::Superposed)
     }

@@ -2,6 +2,7 @@
 //! `reach_target`, `reach_law`, `gain`) and the library law they pick
 //! (`spacearm::rns::reach`).
 
+use super::settings::pick;
 use super::*;
 use spacearm::dynamics::{AboutWorldOrigin, Momentum};
 use spacearm::kinematics::{forward_kinematics, KinematicsData};
@@ -12,8 +13,8 @@ use spacearm::rns::reach::{
 };
 use spacearm::rns::{RankTolerance, Solver};
 
-/// Which reach law.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// Which reach law (its names: [`Named`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub(super) enum ReachLaw {
     Gj,
     FixedBase,
@@ -21,30 +22,8 @@ pub(super) enum ReachLaw {
     ReactionlessOrientation,
 }
 
-impl ReachLaw {
-    const NAMES: &'static str = "gj, fixed-base, reactionless, reactionless-orientation";
-
-    fn parse(s: &str) -> Result<Self, CliError> {
-        match s {
-            "gj" => Ok(Self::Gj),
-            "fixed-base" => Ok(Self::FixedBase),
-            "reactionless" => Ok(Self::Reactionless),
-            "reactionless-orientation" => Ok(Self::ReactionlessOrientation),
-            other => Err(CliError::new(format!(
-                "unknown reach law `{other}` (expected one of: {})",
-                Self::NAMES
-            ))),
-        }
-    }
-
-    fn name(&self) -> &'static str {
-        match self {
-            Self::Gj => "gj",
-            Self::FixedBase => "fixed-base",
-            Self::Reactionless => "reactionless",
-            Self::ReactionlessOrientation => "reactionless-orientation",
-        }
-    }
+impl Named for ReachLaw {
+    const WHAT: &'static str = "reach law";
 }
 
 /// The checked settings of the `reach` controller.
@@ -92,15 +71,11 @@ impl ReachSettings {
         model: &Model,
         gain: Option<&[f64]>,
     ) -> Result<Self, CliError> {
-        let frame_name = args
-            .frame
-            .clone()
-            .or_else(|| file.frame.clone())
-            .ok_or_else(|| {
-                CliError::new(
-                    "the `reach` controller needs `frame`, the link to move: give --frame NAME",
-                )
-            })?;
+        let frame_name = pick(&args.frame, &file.frame).ok_or_else(|| {
+            CliError::new(
+                "the `reach` controller needs `frame`, the link to move: give --frame NAME",
+            )
+        })?;
         let frame = model.frame_id(&frame_name).map_err(|_| {
             let names: Vec<&str> = model.frames().iter().map(|f| f.name.as_str()).collect();
             CliError::new(format!(
@@ -112,11 +87,7 @@ impl ReachSettings {
             Some(s) => ReachLaw::parse(s)?,
             None => ReachLaw::Gj,
         };
-        let target = args
-            .reach_target
-            .clone()
-            .or_else(|| file.reach_target.clone())
-            .ok_or_else(|| {
+        let target = pick(&args.reach_target, &file.reach_target).ok_or_else(|| {
                 CliError::new(
                     "the `reach` controller needs `reach_target` (world): give --reach-target x,y,z or \
                  x,y,z,roll,pitch,yaw (m, rad)",

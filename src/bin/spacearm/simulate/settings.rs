@@ -10,7 +10,7 @@ fn read_params(path: &Path) -> Result<ParamsFile, CliError> {
 }
 
 /// `flag` if given, else `file`.
-fn pick<T: Clone>(flag: &Option<T>, file: &Option<T>) -> Option<T> {
+pub(super) fn pick<T: Clone>(flag: &Option<T>, file: &Option<T>) -> Option<T> {
     flag.clone().or_else(|| file.clone())
 }
 
@@ -63,7 +63,7 @@ impl Settings {
             None => {
                 return Err(CliError::new(format!(
                     "missing `controller`: give --controller ({}) or `controller` in --params",
-                    Controller::NAMES
+                    Controller::names()
                 )))
             }
         };

@@ -2,11 +2,7 @@
 
 use super::settings::gain_from_toml;
 use super::*;
-
-fn model(name: &str) -> Model {
-    let path = format!("{}/robots/{name}.urdf", env!("CARGO_MANIFEST_DIR"));
-    Model::from_urdf_file(path).expect("robot")
-}
+use spacearm_test_support::robot as model;
 
 fn args(extra: &[&str]) -> SimulateArgs {
     use clap::Parser;
@@ -108,4 +104,30 @@ fn toml_gain_forms() {
         .unwrap_err()
         .line()
         .contains("`gain` must be a number"));
+}
+
+#[test]
+fn controller_and_reach_law_names() {
+    // The names the help and the docs give, in their order.
+    assert_eq!(
+        Controller::names(),
+        "reactionless, suppression, superposed, reach, torque"
+    );
+    assert_eq!(
+        reach::ReachLaw::names(),
+        "gj, fixed-base, reactionless, reactionless-orientation"
+    );
+    assert_eq!(
+        Controller::parse("reach").map(|c| c.name()).ok().as_deref(),
+        Some("reach")
+    );
+    assert_eq!(
+        reach::ReachLaw::parse("reactionless-orientation").ok(),
+        Some(reach::ReachLaw::ReactionlessOrientation)
+    );
+    let e = reach::ReachLaw::parse("Gj").unwrap_err().to_string();
+    assert!(
+        e.contains("unknown reach law `Gj` (expected one of: gj,"),
+        "{e}"
+    );
 }
