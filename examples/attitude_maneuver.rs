@@ -45,6 +45,13 @@ fn real_main(out: &Path) -> Result<(), Stop> {
     let file =
         std::fs::File::create(out.join("maneuver.csv")).map_err(|e| io("maneuver.csv", &e))?;
     write_path_csv(&res.path, std::io::BufWriter::new(file)).map_err(|e| io("maneuver.csv", &e))?;
+    // Both plots against the path's time, legend low on the right.
+    let chart = |file: &str, title: &str, y_label: &str, series: &[(String, Vec<f64>)]| {
+        let panel = Panel::new(y_label, &res.path.time, series)
+            .padded(0.01)
+            .legend(SeriesLabelPosition::LowerRight);
+        report::write_line_chart(out, file, title, &panel)
+    };
     let rpy = res.path.base_rpy();
     let att: Vec<(String, Vec<f64>)> = ["roll", "pitch", "yaw"]
         .iter()
@@ -56,13 +63,11 @@ fn real_main(out: &Path) -> Result<(), Stop> {
             )
         })
         .collect();
-    report::write_line_chart(
-        out,
+    chart(
         "maneuver_attitude.svg",
         "Base attitude during the 1° pitch maneuver",
-        &Panel::new("base attitude (deg)", &res.path.time, &att)
-            .padded(0.01)
-            .legend(SeriesLabelPosition::LowerRight),
+        "base attitude (deg)",
+        &att,
     )?;
     let joints: Vec<(String, Vec<f64>)> = (0..6)
         .map(|k| {
@@ -76,13 +81,11 @@ fn real_main(out: &Path) -> Result<(), Stop> {
             )
         })
         .collect();
-    report::write_line_chart(
-        out,
+    chart(
         "maneuver_joints.svg",
         "Joint angles during the 1° pitch maneuver",
-        &Panel::new("joint angle (deg)", &res.path.time, &joints)
-            .padded(0.01)
-            .legend(SeriesLabelPosition::LowerRight),
+        "joint angle (deg)",
+        &joints,
     )?;
     report::write_animation(out, || {
         animation::maneuver(&report::robot_file("ets7.urdf"), &model, &res)

@@ -145,8 +145,6 @@ fn hand_plot(path: &Path, r: &VibrationResult) -> Result<(), report::DrawError> 
     )
 }
 
-/// A line chart of `series` against `t` on the values' range (half-span at
-/// least `min_half`).
 fn write_outputs(out: &Path, r: &VibrationResult, flex: &Path) -> Result<(), Stop> {
     let fail = Stop::write;
     let (speedup, ratio) = checks(r);

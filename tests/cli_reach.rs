@@ -16,7 +16,7 @@ use nalgebra::{DMatrix, Vector3};
 use serde_json::Value;
 
 mod common;
-use common::cli::{robot, spacearm, stdout_ok, vecf, TempDir};
+use common::cli::{robot, robot_arg, spacearm, stdout_ok, vecf, TempDir};
 
 fn ets7() -> String {
     robot("ets7.urdf").to_str().unwrap().to_string()
@@ -217,8 +217,7 @@ fn simulate_reach_settings_are_checked() {
         o,
         "--quiet",
     ];
-    let flex = robot("ets7.flex.toml");
-    let flex = flex.to_str().unwrap();
+    let flex = robot_arg!("ets7.flex.toml");
     let cases: [(&[&str], &str); 6] = [
         (&["--reach-target", "0,0,2"], "needs `frame`"),
         (&["--frame", "hand"], "needs `reach_target`"),

@@ -20,7 +20,7 @@ use std::process::Output;
 use serde_json::Value;
 
 mod common;
-use common::cli::{robot, spacearm, stdout_ok, TempDir};
+use common::cli::{robot, robot_arg, spacearm, stdout_ok, TempDir};
 
 fn simulate(args: &[&str]) -> Output {
     spacearm(&[&["simulate"], args].concat())
@@ -169,8 +169,7 @@ fn full_coupling_reactionless_keeps_the_whole_base_still() {
     // neither the attitude nor the position of the base changes; with the
     // attitude-only coupling the base translates.
     let dir = TempDir::new("full");
-    let urdf = robot("dual_arm.urdf");
-    let urdf = urdf.to_str().unwrap();
+    let urdf = robot_arg!("dual_arm.urdf");
     let state = dir.write("s.json", r#"{"q": [0.3, -0.4, 0.5, 0.1, 0.2, -0.6, 0.7]}"#);
     let state = state.to_str().unwrap();
     let xi = "0.1,0.2,0.1,0.05,-0.1,0.2,0.1";
@@ -210,8 +209,7 @@ fn full_coupling_reactionless_keeps_the_whole_base_still() {
 #[test]
 fn csv_header_and_row_count_follow_duration_and_dt() {
     let dir = TempDir::new("csv");
-    let urdf = robot("planar_2link.urdf");
-    let urdf = urdf.to_str().unwrap();
+    let urdf = robot_arg!("planar_2link.urdf");
     let expected_header: Vec<&str> = vec![
         "t",
         "r_b_x",
@@ -304,8 +302,7 @@ fn csv_header_and_row_count_follow_duration_and_dt() {
 #[test]
 fn torque_controller_conserves_momentum_and_energy() {
     let dir = TempDir::new("momentum");
-    let urdf = robot("ets7.urdf");
-    let urdf = urdf.to_str().unwrap();
+    let urdf = robot_arg!("ets7.urdf");
     // Moving from the start: non-zero momentum, so that the drift is
     // measured against it.
     let state = dir.write(
@@ -380,10 +377,8 @@ fn torque_controller_conserves_momentum_and_energy() {
 #[test]
 fn flexible_base_reactionless_and_suppression() {
     let dir = TempDir::new("flex");
-    let urdf = robot("trep.urdf");
-    let urdf = urdf.to_str().unwrap();
-    let flex = robot("trep.flex.toml");
-    let flex = flex.to_str().unwrap();
+    let urdf = robot_arg!("trep.urdf");
+    let flex = robot_arg!("trep.flex.toml");
     let base = [urdf, "--flex", flex, "--duration", "1.5", "--dt", "0.001"];
     let with = |extra: &[&'static str]| -> Vec<&str> {
         let mut v = base.to_vec();
@@ -504,8 +499,7 @@ fn fails(args: &[&str], needle: &str) {
 #[test]
 fn bad_inputs_are_one_line_errors() {
     let dir = TempDir::new("errors");
-    let urdf = robot("planar_2link.urdf");
-    let urdf = urdf.to_str().unwrap();
+    let urdf = robot_arg!("planar_2link.urdf");
     let out = dir.path("out");
     let out = out.to_str().unwrap();
     let ok = ["--duration", "1", "--dt", "0.1", "--out", out];

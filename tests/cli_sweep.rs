@@ -14,7 +14,7 @@ use nalgebra::{Matrix3, Vector3};
 use serde_json::Value;
 
 mod common;
-use common::cli::{robot, skew, spacearm_threads as spacearm, stdout_ok, vecf, TempDir};
+use common::cli::{robot_arg, skew, spacearm_threads as spacearm, stdout_ok, vecf, TempDir};
 
 fn sweep_ok(args: &[&str], threads: Option<usize>) -> String {
     stdout_ok(args, &spacearm(args, threads))
@@ -57,8 +57,7 @@ fn rel(what: &str, a: f64, b: f64, tol: f64) {
 #[test]
 fn deterministic_in_parallel_and_consistent_with_rns() {
     let dir = TempDir::new("random");
-    let urdf = robot("ets7.urdf");
-    let urdf_s = urdf.to_str().unwrap();
+    let urdf_s = robot_arg!("ets7.urdf");
     let samples = 60;
     let n_s = samples.to_string();
     let mut texts = Vec::new();
@@ -168,8 +167,7 @@ fn deterministic_in_parallel_and_consistent_with_rns() {
 #[test]
 fn grid_mode_and_errors() {
     let dir = TempDir::new("grid");
-    let urdf = robot("ets7.urdf");
-    let urdf_s = urdf.to_str().unwrap();
+    let urdf_s = robot_arg!("ets7.urdf");
     let state = dir.write("s.json", r#"{"q": [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]}"#);
     let out = dir.path("g");
     sweep_ok(

@@ -23,7 +23,7 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use common::cli::{robot, spacearm, TempDir};
+use common::cli::{robot, robot_arg, spacearm, TempDir};
 use nalgebra::{DVector, UnitQuaternion, Vector3};
 use spacearm::model::{Model, Pose};
 use spacearm::viewer::{Animation, Body, Sample, Samples, Shape};
@@ -115,6 +115,31 @@ fn bodies_page(page: &Path, samples: &Samples) -> Vec<String> {
     ]
 }
 
+/// The arguments of `spacearm simulate URDF ARGS... --quiet --out DIR`.
+fn simulate_args<'a>(urdf: &'a str, args: &[&'a str], out: &'a Path) -> Vec<&'a str> {
+    let mut v = vec!["simulate", urdf];
+    v.extend_from_slice(args);
+    v.extend(["--quiet", "--out", out.to_str().unwrap()]);
+    v
+}
+
+/// The arguments of `spacearm view URDF [--trajectory CSV]... ARGS... --out
+/// PAGE`.
+fn view_args<'a>(
+    urdf: &'a str,
+    trajectories: &[&'a Path],
+    args: &[&'a str],
+    page: &'a Path,
+) -> Vec<&'a str> {
+    let mut v = vec!["view", urdf];
+    for t in trajectories {
+        v.extend(["--trajectory", t.to_str().unwrap()]);
+    }
+    v.extend_from_slice(args);
+    v.extend(["--out", page.to_str().unwrap()]);
+    v
+}
+
 fn ok(args: &[&str]) {
     let o = spacearm(args);
     assert!(
@@ -155,59 +180,41 @@ fn page_in_headless_chromium() {
         }
     };
     let dir = TempDir::new("viewer");
-    let ets7 = robot("ets7.urdf");
-    let ets7 = ets7.to_str().unwrap();
+    let ets7 = robot_arg!("ets7.urdf");
     let state = dir.write("state.json", r#"{"q":[0.0,0.6,-1.2,0.4,0.6,0.0]}"#);
     let state = state.to_str().unwrap();
     let (a, b) = (dir.path("Path A"), dir.path("Path B"));
-    let common = [
-        "--state",
-        state,
-        "--duration",
-        "2",
-        "--dt",
-        "0.01",
-        "--quiet",
-    ];
-    let mut args = vec![
-        "simulate",
-        ets7,
-        "--controller",
-        "reactionless",
-        "--xi",
-        "0.1,0.2,-0.2,0.2,0.1,0.2",
-        "--out",
-        a.to_str().unwrap(),
-    ];
-    args.extend(common);
-    ok(&args);
-    let mut args = vec![
-        "simulate",
-        ets7,
-        "--controller",
-        "torque",
-        "--tau",
-        "8,6,-1.5,0.4,1.5,0.05",
-        "--out",
-        b.to_str().unwrap(),
-    ];
-    args.extend(common);
-    ok(&args);
+    let common = ["--state", state, "--duration", "2", "--dt", "0.01"];
+    for (controller, out) in [
+        (
+            [
+                "--controller",
+                "reactionless",
+                "--xi",
+                "0.1,0.2,-0.2,0.2,0.1,0.2",
+            ],
+            &a,
+        ),
+        (
+            ["--controller", "torque", "--tau", "8,6,-1.5,0.4,1.5,0.05"],
+            &b,
+        ),
+    ] {
+        ok(&simulate_args(
+            ets7,
+            &[&controller[..], &common].concat(),
+            out,
+        ));
+    }
     let page = dir.path("animation.html");
     let ta = a.join("trajectory.csv");
     let tb = b.join("trajectory.csv");
-    ok(&[
-        "view",
+    ok(&view_args(
         ets7,
-        "--trajectory",
-        ta.to_str().unwrap(),
-        "--trajectory",
-        tb.to_str().unwrap(),
-        "--exaggerate",
-        "20",
-        "--out",
-        page.to_str().unwrap(),
-    ]);
+        &[&ta, &tb],
+        &["--exaggerate", "20"],
+        &page,
+    ));
     let size = std::fs::metadata(&page).unwrap().len();
     assert!(size < 3_000_000, "ETS-VII page of {size} bytes");
     // simulate wrote its own page beside trajectory.csv.
@@ -234,12 +241,7 @@ fn page_in_headless_chromium() {
     let panda_page = dir.path("panda.html");
     let panda = match panda_urdf() {
         Ok(urdf) => {
-            ok(&[
-                "view",
-                urdf.to_str().unwrap(),
-                "--out",
-                panda_page.to_str().unwrap(),
-            ]);
+            ok(&view_args(urdf.to_str().unwrap(), &[], &[], &panda_page));
             let size = std::fs::metadata(&panda_page).unwrap().len();
             println!("Panda page ({}): {size} bytes", urdf.display());
             assert!(size < 20_000_000, "Panda page of {size} bytes");
@@ -261,12 +263,7 @@ fn page_in_headless_chromium() {
         <link name="b"><inertial><origin xyz="0.3 0 0"/><mass value="1"/><inertia ixx="0.01" iyy="0.05" izz="0.05" ixy="0" ixz="0" iyz="0"/></inertial></link></robot>"#,
     );
     let missing = dir.path("missing.html");
-    let o = spacearm(&[
-        "view",
-        urdf.to_str().unwrap(),
-        "--out",
-        missing.to_str().unwrap(),
-    ]);
+    let o = spacearm(&view_args(urdf.to_str().unwrap(), &[], &[], &missing));
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(String::from_utf8_lossy(&o.stderr).contains("warning: link `a`: mesh"));
 
@@ -311,32 +308,15 @@ fn page_in_headless_chromium() {
 #[test]
 fn simulate_writes_animation_unless_told_not_and_view_shows_the_flex_rest() {
     let dir = TempDir::new("viewer-sim");
-    let ets7 = robot("ets7.urdf");
-    let ets7 = ets7.to_str().unwrap();
+    let ets7 = robot_arg!("ets7.urdf");
     let flex = robot("ets7.flex.toml");
     for (sub, extra) in [("with", None), ("without", Some("--no-animation"))] {
         let out = dir.path(sub);
-        let mut args = vec![
-            "simulate",
-            ets7,
-            "--flex",
-            flex.to_str().unwrap(),
-            "--controller",
-            "torque",
-            "--tau",
-            "5,0,0,0,0,0",
-            "--deflection",
-            "0.01,0,0,0,0,0",
-            "--duration",
-            "0.2",
-            "--dt",
-            "0.01",
-            "--quiet",
-            "--out",
-            out.to_str().unwrap(),
-        ];
+        let mut args = vec!["--flex", flex.to_str().unwrap(), "--controller", "torque"];
+        args.extend(["--tau", "5,0,0,0,0,0", "--deflection", "0.01,0,0,0,0,0"]);
+        args.extend(["--duration", "0.2", "--dt", "0.01"]);
         args.extend(extra);
-        ok(&args);
+        ok(&simulate_args(ets7, &args, &out));
         assert!(out.join("trajectory.csv").is_file());
         let page = out.join("animation.html");
         assert_eq!(page.is_file(), extra.is_none(), "{sub}");
@@ -357,16 +337,12 @@ fn simulate_writes_animation_unless_told_not_and_view_shows_the_flex_rest() {
     }
     let page = dir.path("view.html");
     let csv = dir.path("with").join("trajectory.csv");
-    ok(&[
-        "view",
+    ok(&view_args(
         ets7,
-        "--trajectory",
-        csv.to_str().unwrap(),
-        "--flex",
-        flex.to_str().unwrap(),
-        "--out",
-        page.to_str().unwrap(),
-    ]);
+        &[&csv],
+        &["--flex", flex.to_str().unwrap()],
+        &page,
+    ));
     let html = std::fs::read_to_string(&page).unwrap();
     assert!(
         html.contains("\"rest\":{"),
@@ -378,34 +354,18 @@ fn simulate_writes_animation_unless_told_not_and_view_shows_the_flex_rest() {
 fn view_bad_input_is_one_error_line() {
     let dir = TempDir::new("viewer-bad");
     let out = dir.path("x.html");
-    let ets7 = robot("ets7.urdf");
+    let ets7 = robot_arg!("ets7.urdf");
     let bad = dir.write("bad.csv", "t,r_b_x\n0,0\n");
-    for args in [
-        vec!["view", "no/such.urdf", "--out", out.to_str().unwrap()],
-        vec![
-            "view",
-            ets7.to_str().unwrap(),
-            "--trajectory",
-            bad.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ],
-        vec![
-            "view",
-            ets7.to_str().unwrap(),
-            "--exaggerate=-2",
-            "--out",
-            out.to_str().unwrap(),
-        ],
-        vec![
-            "view",
-            ets7.to_str().unwrap(),
-            "--flex",
-            bad.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ],
+    let bad_s = bad.to_str().unwrap();
+    // (robot, trajectories, further arguments), each refused.
+    let no_csv: &[&Path] = &[];
+    for (urdf, csvs, extra) in [
+        ("no/such.urdf", no_csv, &[][..]),
+        (ets7, &[bad.as_path()][..], &[][..]),
+        (ets7, no_csv, &["--exaggerate=-2"][..]),
+        (ets7, no_csv, &["--flex", bad_s][..]),
     ] {
+        let args = view_args(urdf, csvs, extra, &out);
         let o = spacearm(&args);
         assert_eq!(o.status.code(), Some(2), "{args:?}");
         let err = String::from_utf8_lossy(&o.stderr);

@@ -52,6 +52,18 @@ pub fn robot(name: &str) -> PathBuf {
         .join(name)
 }
 
+/// `robots/<name>` as a `&'static str` command-line argument (the path is
+/// put together at compile time; `name` is a string literal). Not every
+/// test file uses it.
+#[allow(unused_macros)]
+macro_rules! robot_arg {
+    ($name:literal) => {
+        concat!(env!("CARGO_MANIFEST_DIR"), "/robots/", $name)
+    };
+}
+#[allow(unused_imports)]
+pub(crate) use robot_arg;
+
 /// Runs `spacearm ARGS` (with `RAYON_NUM_THREADS=threads` if given).
 pub fn spacearm_threads(args: &[&str], threads: Option<usize>) -> Output {
     let mut c = Command::new(env!("CARGO_BIN_EXE_spacearm"));
