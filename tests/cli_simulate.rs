@@ -20,7 +20,7 @@ use std::process::Output;
 use serde_json::Value;
 
 mod common;
-use common::cli::{robot, robot_arg, spacearm, stdout_ok, TempDir};
+use common::cli::{read_csv, robot, robot_arg, spacearm, stdout_ok, TempDir};
 
 fn simulate(args: &[&str]) -> Output {
     spacearm(&[&["simulate"], args].concat())
@@ -45,27 +45,9 @@ fn run_3s(args: &[&str], out: &Path) -> Value {
     run_ok(&[args, &["--duration", "3", "--dt", "0.01"]].concat(), out)
 }
 
-/// The CSV as its header and rows of numbers.
+/// `out/trajectory.csv` as its header and rows of numbers.
 fn csv(out: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
-    let text = std::fs::read_to_string(out.join("trajectory.csv")).expect("csv");
-    let mut lines = text.lines();
-    let header: Vec<String> = lines
-        .next()
-        .expect("header")
-        .split(',')
-        .map(String::from)
-        .collect();
-    let rows: Vec<Vec<f64>> = lines
-        .map(|l| {
-            l.split(',')
-                .map(|x| x.parse::<f64>().expect("number"))
-                .collect()
-        })
-        .collect();
-    for r in &rows {
-        assert_eq!(r.len(), header.len());
-    }
-    (header, rows)
+    read_csv(&out.join("trajectory.csv"))
 }
 
 fn col(header: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {

@@ -14,26 +14,12 @@ use nalgebra::{Matrix3, Vector3};
 use serde_json::Value;
 
 mod common;
-use common::cli::{robot_arg, skew, spacearm_threads as spacearm, stdout_ok, vecf, TempDir};
+use common::cli::{
+    read_csv, robot_arg, skew, spacearm_threads as spacearm, stdout_ok, vecf, TempDir,
+};
 
 fn sweep_ok(args: &[&str], threads: Option<usize>) -> String {
     stdout_ok(args, &spacearm(args, threads))
-}
-
-/// Header and rows (numbers; `inf` parses as infinity).
-fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
-    let text = std::fs::read_to_string(path).expect("sweep.csv");
-    let mut lines = text.lines();
-    let header: Vec<String> = lines
-        .next()
-        .expect("header")
-        .split(',')
-        .map(String::from)
-        .collect();
-    let rows: Vec<Vec<f64>> = lines
-        .map(|l| l.split(',').map(|x| x.parse().expect("number")).collect())
-        .collect();
-    (header, rows)
 }
 
 fn col(h: &[String], name: &str) -> usize {

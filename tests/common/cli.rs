@@ -104,6 +104,26 @@ pub fn stdout_ok(args: &[&str], o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
 }
 
+/// A CSV file of numbers as its header and rows (`inf` parses as
+/// infinity); every row as long as the header.
+pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut lines = text.lines();
+    let header: Vec<String> = lines
+        .next()
+        .expect("header")
+        .split(',')
+        .map(String::from)
+        .collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().expect("number")).collect())
+        .collect();
+    for (k, r) in rows.iter().enumerate() {
+        assert_eq!(r.len(), header.len(), "{}: row {k}", path.display());
+    }
+    (header, rows)
+}
+
 /// A JSON array of numbers.
 pub fn vecf(v: &Value) -> Vec<f64> {
     v.as_array()

@@ -91,6 +91,32 @@ function clean(what, errors, foreign) {
   check(`${what}: no network request`, foreign.length === 0, foreign.join(' '));
 }
 
+// The page named by the option `flag`, if given: `body(page)`, then the
+// checks every such page gets, named `what: ...`: the canvas not blank
+// (more than `minCover` of the pixels drawn; none when null), no console
+// error, no network request.
+async function onPage(flag, what, minCover, body) {
+  const file = opt(flag);
+  if (!file) return;
+  const { page, errors, foreign } = await open(browser, file);
+  await body(page);
+  if (minCover !== null) {
+    const cover = nonBackground(await pixels(page));
+    check(`${what}: canvas not blank`, cover > minCover, `${(100 * cover).toFixed(1)} %`);
+  }
+  clean(what, errors, foreign);
+  await page.close();
+}
+
+// With --screenshot OUT: the page at time --at (default `t`) saved to OUT.
+async function screenshot(page, t) {
+  const out = opt('--screenshot');
+  if (!out) return;
+  await page.evaluate((x) => window.spacearm.seek(x), Number(opt('--at') ?? t));
+  await page.screenshot({ path: out });
+  console.log(`wrote ${out}`);
+}
+
 const browser = await puppeteer.launch({
   executablePath: browserPath,
   headless: true,
@@ -118,20 +144,12 @@ try {
     });
     const mid = (t0 + t1) / 2;
     check('slider moves time', Math.abs(t - mid) <= 0.002 * (t1 - t0) + 1e-9, `t = ${t} (expected ${mid})`);
-    const screenshot = opt('--screenshot');
-    if (screenshot) {
-      const ts = Number(opt('--at') ?? t1);
-      await page.evaluate((x) => window.spacearm.seek(x), ts);
-      await page.screenshot({ path: screenshot });
-      console.log(`wrote ${screenshot}`);
-    }
+    await screenshot(page, t1);
     check('no console error', errors.length === 0, errors.join(' | '));
     check('no network request', foreign.length === 0, foreign.join(' '));
     await page.close();
   }
-  const meshes = opt('--meshes');
-  if (meshes) {
-    const { page, errors, foreign } = await open(browser, meshes);
+  await onPage('--meshes', 'meshes', 0.01, async (page) => {
     const r = await page.evaluate(() => ({
       vertices: window.spacearm.meshVertexCount,
       objects: window.spacearm.meshObjects,
@@ -141,14 +159,8 @@ try {
     check('meshes: mesh objects drawn', r.objects > 0, `${r.objects} meshes`);
     const meshWarnings = r.warnings.filter((w) => /mesh|\.dae|\.stl|\.obj/i.test(w));
     check('meshes: no mesh warning', meshWarnings.length === 0, meshWarnings.join(' | '));
-    const cover = nonBackground(await pixels(page));
-    check('meshes: canvas not blank', cover > 0.01, `${(100 * cover).toFixed(1)} %`);
-    clean('meshes', errors, foreign);
-    await page.close();
-  }
-  const tilt = opt('--tilt');
-  if (tilt) {
-    const { page, errors, foreign } = await open(browser, tilt);
+  });
+  await onPage('--tilt', 'tilt', null, async (page) => {
     // Drawn rotation (deg) of frame `base` of each panel's robot from its
     // start, sampled along the run.
     const r = await page.evaluate(() => {
@@ -193,18 +205,9 @@ try {
     await page.evaluate(() => window.spacearm.isolateBase(null));
     check('tilt: base pixels change more in Path B', diff[1] > 2 * diff[0] && diff[1] > 0.0005,
       `changed pixels: ${(100 * diff[0]).toFixed(3)} % (A), ${(100 * diff[1]).toFixed(3)} % (B)`);
-    const screenshot = opt('--screenshot');
-    if (screenshot) {
-      await page.evaluate((x) => window.spacearm.seek(x), Number(opt('--at') ?? b.tmax));
-      await page.screenshot({ path: screenshot });
-      console.log(`wrote ${screenshot}`);
-    }
-    clean('tilt', errors, foreign);
-    await page.close();
-  }
-  const bodies = opt('--bodies');
-  if (bodies) {
-    const { page, errors, foreign } = await open(browser, bodies);
+    await screenshot(page, b.tmax);
+  });
+  await onPage('--bodies', 'bodies', 0.01, async (page) => {
     for (const spec of opts('--body')) {
       const [p, a, frame, t, x, y, z] = spec.split(',');
       const got = await page.evaluate((p, a, frame, t) => {
@@ -216,14 +219,8 @@ try {
       check(`bodies: ${frame} of actor ${a} in panel ${p} at t = ${t}`, err < 1e-3,
         `at (${got.map((v) => v.toFixed(4)).join(', ')}), expected (${want.join(', ')})`);
     }
-    const cover = nonBackground(await pixels(page));
-    check('bodies: canvas not blank', cover > 0.01, `${(100 * cover).toFixed(1)} %`);
-    clean('bodies', errors, foreign);
-    await page.close();
-  }
-  const missing = opt('--missing');
-  if (missing) {
-    const { page, errors, foreign } = await open(browser, missing);
+  });
+  await onPage('--missing', 'missing mesh', 0.01, async (page) => {
     const r = await page.evaluate(() => ({
       warnings: window.spacearm.warnings,
       shown: Array.from(document.querySelectorAll('.sa-warning')).map((e) => e.textContent),
@@ -231,12 +228,7 @@ try {
     }));
     check('missing mesh: warning shown', r.shown.some((w) => /not found/.test(w)), r.shown.join(' | '));
     check('missing mesh: stick figure on', r.sticks === true);
-    const cover = nonBackground(await pixels(page));
-    check('missing mesh: canvas not blank', cover > 0.01, `${(100 * cover).toFixed(1)} %`);
-    check('missing mesh: no console error', errors.length === 0, errors.join(' | '));
-    check('missing mesh: no network request', foreign.length === 0, foreign.join(' '));
-    await page.close();
-  }
+  });
 } finally {
   await browser.close();
 }

@@ -367,35 +367,36 @@ fn matrix6(field: &str, v: &toml::Value) -> Result<Matrix6<f64>, FlexError> {
             type_name(v)
         )));
     };
+    // Every list here has 6 entries; `message(len)` says what was wrong.
+    let six = |len: usize, message: &dyn Fn(usize) -> String| {
+        if len == 6 {
+            Ok(())
+        } else {
+            Err(shape_err(message(len)))
+        }
+    };
     let mut m = Matrix6::zeros();
     if items.iter().all(|x| matches!(x, toml::Value::Array(_))) && !items.is_empty() {
-        if items.len() != 6 {
-            return Err(shape_err(format!(
-                "expected 6 rows of 6 numbers, got {} rows",
-                items.len()
-            )));
-        }
+        six(items.len(), &|n| {
+            format!("expected 6 rows of 6 numbers, got {n} rows")
+        })?;
         for (r, row) in items.iter().enumerate() {
             let Some(row) = row.as_array() else {
                 return Err(shape_err(format!("row {r} is not an array")));
             };
-            if row.len() != 6 {
-                return Err(shape_err(format!(
-                    "row {r} has {} entries, expected 6",
-                    row.len()
-                )));
-            }
+            six(row.len(), &|n| {
+                format!("row {r} has {n} entries, expected 6")
+            })?;
             for (c, x) in row.iter().enumerate() {
                 m[(r, c)] = number(&format!("{field}[{r}][{c}]"), x)?;
             }
         }
     } else {
-        if items.len() != 6 {
-            return Err(shape_err(format!(
-                "expected 6 numbers (the diagonal, x y z roll pitch yaw) or 6 rows of 6 numbers, got {} entries",
-                items.len()
-            )));
-        }
+        six(items.len(), &|n| {
+            format!(
+                "expected 6 numbers (the diagonal, x y z roll pitch yaw) or 6 rows of 6 numbers, got {n} entries"
+            )
+        })?;
         for (k, x) in items.iter().enumerate() {
             m[(k, k)] = number(&format!("{field}[{k}]"), x)?;
         }

@@ -1,13 +1,11 @@
 //! Reaching: inverse kinematics (`spacearm ik`), the reach laws of
-//! `spacearm simulate --controller reach` (`spacearm_rns::reach`) and the
-//! opt-in dynamic-singularity columns of `spacearm sweep --metrics`. The
+//! `spacearm simulate --controller reach` (`spacearm_rns::reach`). The
 //! results cross as JSON text; the Python layer makes numpy arrays of them.
 //! World frame, metres and radians.
 
 use nalgebra::{DVector, UnitQuaternion, Vector3};
 use pyo3::prelude::*;
 use serde_json::json;
-use spacearm_experiments::sweep;
 use spacearm_kinematics::{
     forward_kinematics, IkOptions, IkProblem, IkSolver, IkWeights, KinematicsData, State,
 };
@@ -19,7 +17,7 @@ use spacearm_rns::reach::{
 };
 
 use crate::model::PyModel;
-use crate::{batch, compute_error, value_error};
+use crate::{compute_error, value_error};
 
 fn finite(name: &str, v: &[f64], lens: &[usize]) -> PyResult<()> {
     if !lens.contains(&v.len()) || v.iter().any(|x| !x.is_finite()) {
@@ -256,35 +254,9 @@ fn reach_json(
     }
 }
 
-/// `spacearm sweep --metrics`'s header line (no line end).
-#[pyfunction]
-fn sweep_header_metrics(model: &PyModel) -> String {
-    sweep::csv_header(&model.model) + &sweep::metrics_header()
-}
-
-/// The rows of `spacearm sweep --seed SEED --metrics` for the random
-/// samples `first..last` (each line ending in `\n`).
-#[pyfunction]
-#[pyo3(signature = (model, seed, first, last, frame=None))]
-fn sweep_rows_metrics(
-    py: Python<'_>,
-    model: &PyModel,
-    seed: u64,
-    first: usize,
-    last: usize,
-    frame: Option<&str>,
-) -> PyResult<String> {
-    let f = frame.map(|n| model.frame(n)).transpose()?;
-    let m = &*model.model;
-    let r = py.detach(|| batch::install(|| sweep::sweep_rows_with(m, seed, first, last, f, true)));
-    r.map_err(|e| value_error(e.to_string()))
-}
-
 /// Adds the functions to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(ik_json, m)?)?;
     m.add_function(wrap_pyfunction!(reach_json, m)?)?;
-    m.add_function(wrap_pyfunction!(sweep_header_metrics, m)?)?;
-    m.add_function(wrap_pyfunction!(sweep_rows_metrics, m)?)?;
     Ok(())
 }

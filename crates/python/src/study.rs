@@ -29,17 +29,25 @@ fn eval_json(py: Python<'_>, model: &PyModel, state: &str) -> PyResult<String> {
     })
 }
 
-/// The header line of `spacearm sweep`'s sweep.csv (no line end).
+/// The header line of `spacearm sweep`'s sweep.csv (no line end);
+/// `metrics`: with the columns of `--metrics`.
 #[pyfunction]
-fn sweep_header(model: &PyModel) -> String {
-    sweep::csv_header(&model.model)
+#[pyo3(signature = (model, metrics=false))]
+fn sweep_header(model: &PyModel, metrics: bool) -> String {
+    let header = sweep::csv_header(&model.model);
+    if metrics {
+        header + &sweep::metrics_header()
+    } else {
+        header
+    }
 }
 
 /// The sweep.csv rows of random samples `first..last` with `seed` (each
 /// line ending in `\n`), exactly as `spacearm sweep --seed SEED` writes
-/// them; `frame`: the task frame of eqs. 16/17 (default the last frame).
+/// them; `frame`: the task frame of eqs. 16/17 (default the last frame);
+/// `metrics`: with the dynamic-singularity columns of `--metrics`.
 #[pyfunction]
-#[pyo3(signature = (model, seed, first, last, frame=None))]
+#[pyo3(signature = (model, seed, first, last, frame=None, metrics=false))]
 fn sweep_rows(
     py: Python<'_>,
     model: &PyModel,
@@ -47,10 +55,12 @@ fn sweep_rows(
     first: usize,
     last: usize,
     frame: Option<&str>,
+    metrics: bool,
 ) -> PyResult<String> {
     let f = frame.map(|n| model.frame(n)).transpose()?;
     let m = &*model.model;
-    let r = py.detach(|| batch::install(|| sweep::sweep_rows(m, seed, first, last, f)));
+    let r =
+        py.detach(|| batch::install(|| sweep::sweep_rows_with(m, seed, first, last, f, metrics)));
     r.map_err(|e| value_error(e.to_string()))
 }
 

@@ -454,9 +454,7 @@ def _base_body(b):
 def sweep_header(model, metrics=False):
     """The header line of ``spacearm sweep``'s sweep.csv (no line end);
     ``metrics=True``: with the columns of ``--metrics``."""
-    if metrics:
-        return _native.sweep_header_metrics(model._m)
-    return _native.sweep_header(model._m)
+    return _native.sweep_header(model._m, bool(metrics))
 
 
 def sweep_rows(model, seed, first, last, frame=None, metrics=False):
@@ -466,9 +464,7 @@ def sweep_rows(model, seed, first, last, frame=None, metrics=False):
     reproduce its file byte for byte. ``metrics=True``: with the
     dynamic-singularity columns of ``--metrics``."""
     f = None if frame is None else str(frame)
-    if metrics:
-        return _native.sweep_rows_metrics(model._m, int(seed), int(first), int(last), f)
-    return _native.sweep_rows(model._m, int(seed), int(first), int(last), f)
+    return _native.sweep_rows(model._m, int(seed), int(first), int(last), f, bool(metrics))
 
 
 def ik(model, frame, target, *, q0=None, base_position=(0.0, 0.0, 0.0),
