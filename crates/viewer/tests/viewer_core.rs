@@ -297,6 +297,12 @@ fn scene_of(html: &str) -> serde_json::Value {
 }
 
 /// Little-endian f32 values of a base64 string (RFC 4648).
+/// The `key` of every element of the JSON array `list`.
+fn each<'a>(list: &'a serde_json::Value, key: &str) -> Vec<&'a serde_json::Value> {
+    let items = list.as_array().expect("a JSON array");
+    items.iter().map(|x| &x[key]).collect()
+}
+
 fn f32s(v: &serde_json::Value) -> Vec<f32> {
     let digit = |c: u8| match c {
         b'A'..=b'Z' => c - b'A',
@@ -395,20 +401,16 @@ fn bodies_robots_and_flexible_base_in_the_scene() {
         .exaggerate_base_translation(10.0);
     let (html, _) = anim.to_html().unwrap();
     let scene = scene_of(&html);
-    let names: Vec<&str> = scene["figures"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|f| f["name"].as_str().unwrap())
+    let names: Vec<&str> = each(&scene["figures"], "name")
+        .into_iter()
+        .map(|name| name.as_str().unwrap())
         .collect();
     assert_eq!(names, ["r", "floor", "target"]);
     let panels = scene["panels"].as_array().unwrap();
     let actors = |p: usize| -> Vec<u64> {
-        panels[p]["actors"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|a| a["figure"].as_u64().unwrap())
+        each(&panels[p]["actors"], "figure")
+            .into_iter()
+            .map(|figure| figure.as_u64().unwrap())
             .collect()
     };
     assert_eq!(actors(0), [0, 2, 1]);
