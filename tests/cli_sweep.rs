@@ -8,8 +8,6 @@
 //! - `--grid` puts the two chosen joints on a K×K grid and keeps the others
 //!   at the `--state` posture; bad arguments are one-line errors.
 
-use std::path::Path;
-
 use nalgebra::{Matrix3, Vector3};
 use serde_json::Value;
 
