@@ -8,32 +8,16 @@
 //! - `--grid` puts the two chosen joints on a K×K grid and keeps the others
 //!   at the `--state` posture; bad arguments are one-line errors.
 
-use std::path::Path;
-
 use nalgebra::{Matrix3, Vector3};
 use serde_json::Value;
 
 mod common;
-use common::cli::{robot, skew, spacearm_threads as spacearm, stdout_ok, vecf, TempDir};
+use common::cli::{
+    read_csv, robot_arg, skew, spacearm_threads as spacearm, stdout_ok, vecf, TempDir,
+};
 
 fn sweep_ok(args: &[&str], threads: Option<usize>) -> String {
     stdout_ok(args, &spacearm(args, threads))
-}
-
-/// Header and rows (numbers; `inf` parses as infinity).
-fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
-    let text = std::fs::read_to_string(path).expect("sweep.csv");
-    let mut lines = text.lines();
-    let header: Vec<String> = lines
-        .next()
-        .expect("header")
-        .split(',')
-        .map(String::from)
-        .collect();
-    let rows: Vec<Vec<f64>> = lines
-        .map(|l| l.split(',').map(|x| x.parse().expect("number")).collect())
-        .collect();
-    (header, rows)
 }
 
 fn col(h: &[String], name: &str) -> usize {
@@ -57,8 +41,7 @@ fn rel(what: &str, a: f64, b: f64, tol: f64) {
 #[test]
 fn deterministic_in_parallel_and_consistent_with_rns() {
     let dir = TempDir::new("random");
-    let urdf = robot("ets7.urdf");
-    let urdf_s = urdf.to_str().unwrap();
+    let urdf_s = robot_arg!("ets7.urdf");
     let samples = 60;
     let n_s = samples.to_string();
     let mut texts = Vec::new();
@@ -168,8 +151,7 @@ fn deterministic_in_parallel_and_consistent_with_rns() {
 #[test]
 fn grid_mode_and_errors() {
     let dir = TempDir::new("grid");
-    let urdf = robot("ets7.urdf");
-    let urdf_s = urdf.to_str().unwrap();
+    let urdf_s = robot_arg!("ets7.urdf");
     let state = dir.write("s.json", r#"{"q": [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]}"#);
     let out = dir.path("g");
     sweep_ok(

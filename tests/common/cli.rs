@@ -52,6 +52,18 @@ pub fn robot(name: &str) -> PathBuf {
         .join(name)
 }
 
+/// `robots/<name>` as a `&'static str` command-line argument (the path is
+/// put together at compile time; `name` is a string literal). Not every
+/// test file uses it.
+#[allow(unused_macros)]
+macro_rules! robot_arg {
+    ($name:literal) => {
+        concat!(env!("CARGO_MANIFEST_DIR"), "/robots/", $name)
+    };
+}
+#[allow(unused_imports)]
+pub(crate) use robot_arg;
+
 /// Runs `spacearm ARGS` (with `RAYON_NUM_THREADS=threads` if given).
 pub fn spacearm_threads(args: &[&str], threads: Option<usize>) -> Output {
     let mut c = Command::new(env!("CARGO_BIN_EXE_spacearm"));
@@ -90,6 +102,26 @@ pub fn stdout_ok(args: &[&str], o: &Output) -> String {
     assert!(o.status.success(), "{args:?}: {:?} {stderr}", o.status);
     assert!(stderr.is_empty(), "stderr: {stderr}");
     String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// A CSV file of numbers as its header and rows (`inf` parses as
+/// infinity); every row as long as the header.
+pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut lines = text.lines();
+    let header: Vec<String> = lines
+        .next()
+        .expect("header")
+        .split(',')
+        .map(String::from)
+        .collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().expect("number")).collect())
+        .collect();
+    for (k, r) in rows.iter().enumerate() {
+        assert_eq!(r.len(), header.len(), "{}: row {k}", path.display());
+    }
+    (header, rows)
 }
 
 /// A JSON array of numbers.
