@@ -9,8 +9,9 @@
 # target-cpu flags). Pinocchio side: ../shared/tools/pinocchio-bench/run.sh
 # (g++ -O3 -march=native). Robots: robots/ets7.urdf, robots/ur5.urdf, the
 # xArm7 of example-robot-data (found through $SPACEARM_PYTHON or the venv at
-# target/pinocchio-venv) and serial chains of 24 and 48 bodies written by
-# benches/chain_urdf.py. Prints a markdown table: medians (µs per call),
+# target/pinocchio-venv) and serial chains of 24, 48 and 96 bodies written by
+# benches/chain_urdf.py (96: the n = 96 target of the eq. 17 command,
+# `rns_us`). Prints a markdown table: medians (µs per call),
 # the ratio spacearm/Pinocchio of the medians and the range of the per-round
 # ratios. Raw lines go to target/compare_pinocchio/raw.txt.
 set -euo pipefail
@@ -21,10 +22,10 @@ out="$root/target/compare_pinocchio"
 mkdir -p "$out"
 py=${SPACEARM_PYTHON:-$root/target/pinocchio-venv/bin/python}
 xarm=$("$py" -c 'import os, cmeel; p = os.path.join(os.path.dirname(cmeel.__file__), "..", "cmeel.prefix", "share", "example-robot-data", "robots", "xarm_description", "urdf", "xarm7.urdf"); print(os.path.realpath(p))' 2>/dev/null || true)
-for n in 24 48; do python3 "$root/benches/chain_urdf.py" "$n" > "$out/chain$n.urdf"; done
+for n in 24 48 96; do python3 "$root/benches/chain_urdf.py" "$n" > "$out/chain$n.urdf"; done
 robots=("$root/robots/ets7.urdf" "$root/robots/ur5.urdf")
 if [ -n "$xarm" ] && [ -f "$xarm" ]; then robots+=("$xarm"); else echo "no example-robot-data: xArm7 skipped" >&2; fi
-robots+=("$out/chain24.urdf" "$out/chain48.urdf")
+robots+=("$out/chain24.urdf" "$out/chain48.urdf" "$out/chain96.urdf")
 (cd "$root/benches/downstream" && CARGO_TARGET_DIR="$root/target" cargo build --release -q)
 ours="$root/target/release/spacearm-downstream-bench"
 raw="$out/raw.txt"; : > "$raw"

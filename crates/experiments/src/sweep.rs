@@ -179,21 +179,43 @@ pub fn push_csv_row(line: &mut String, k: usize, (q, m): &Sample) {
 
 /// Appends sample k's CSV row (without the line end) to `line`, from its
 /// q and its [`SweepMetrics`]. Numbers are written in place (Rust's
-/// shortest round-trip form), without a temporary string each.
+/// shortest round-trip form), without a temporary string each; the two
+/// integer columns by [`push_integer`], the same bytes as the f64 form.
 pub fn push_metrics_row(line: &mut String, k: usize, q: &[f64], m: &SweepMetrics) {
+    push_integer(line, k);
     // Writing into a String cannot fail.
-    let _ = write!(line, "{k}");
-    let mut push = |x: f64| {
+    for x in q {
         let _ = write!(line, ",{x}");
-    };
-    q.iter().for_each(|&x| push(x));
-    push(m.rns_dim as f64);
-    push(m.coupling_sigma_max);
-    push(m.coupling_sigma_min);
-    m.eq17.iter().for_each(|&x| push(x));
-    m.eq16.iter().for_each(|&x| push(x));
-    push(m.base_rotation_max);
-    m.base_rotation_per_joint.iter().for_each(|&x| push(x));
+    }
+    line.push(',');
+    push_integer(line, m.rns_dim);
+    let [a, b, c, d] = m.eq17;
+    let [e, f, g] = m.eq16;
+    // One formatting call for the ten fixed columns.
+    let _ = write!(
+        line,
+        ",{},{},{a},{b},{c},{d},{e},{f},{g},{}",
+        m.coupling_sigma_max, m.coupling_sigma_min, m.base_rotation_max
+    );
+    for x in &m.base_rotation_per_joint {
+        let _ = write!(line, ",{x}");
+    }
+}
+
+/// Appends the decimal digits of `k` to `line` (for an integer below 2⁵³
+/// the bytes of its f64's shortest form too: `3` for 3.0).
+pub fn push_integer(line: &mut String, mut k: usize) {
+    let mut digits = [0u8; 20];
+    let mut i = digits.len();
+    loop {
+        i -= 1;
+        digits[i] = b'0' + (k % 10) as u8;
+        k /= 10;
+        if k == 0 {
+            break;
+        }
+    }
+    digits[i..].iter().for_each(|&b| line.push(char::from(b)));
 }
 
 /// The opt-in columns of `--metrics` (module documentation), in order.

@@ -11,7 +11,7 @@ use nalgebra::Matrix3xX;
 use spacearm_dynamics::DynamicsData;
 use spacearm_kinematics::State;
 use spacearm_model::{FrameId, Model};
-use spacearm_rns::linalg::singular_values_jacobi;
+use spacearm_rns::linalg::{singular_values_jacobi, singular_values_of_columns, LowerFactor};
 use spacearm_rns::task::TaskSpace;
 use spacearm_rns::task_lq::task_jacobian_rows;
 use spacearm_rns::{CouplingInertia, RankTolerance, RnsError};
@@ -147,30 +147,12 @@ impl SweepAnalyzer {
                 &mut self.jac,
             )
             .map_err(rns_error)?;
-            let mut values = [0.0; 4];
-            for (e, equilibrate) in [false, true].into_iter().enumerate() {
-                stack(&c.h_wm_tilde, &self.jac, n, &mut self.system);
-                if equilibrate {
-                    for row in self.system.chunks_exact_mut(n) {
-                        let norm = row.iter().map(|x| x * x).sum::<f64>().sqrt();
-                        if norm > 0.0 {
-                            let inv = 1.0 / norm;
-                            row.iter_mut().for_each(|x| *x *= inv);
-                        }
-                    }
-                }
-                let (count, len) = shape(6, n);
-                transpose_if_tall(&mut self.system, 6, n);
-                singular_values_jacobi(&mut self.system, count, len, &mut self.sigma);
-                let s = &self.sigma[..6.min(n)];
-                if e == 0 {
-                    values[0] = s[s.len() - 1];
-                    values[1] = s[0];
-                    values[2] = condition_number(s);
-                } else {
-                    values[3] = condition_number(s);
-                }
-            }
+            stack(&c.h_wm_tilde, &self.jac, n, &mut self.system);
+            let values = if n >= 6 {
+                system_values_wide(&mut self.system, n)
+            } else {
+                system_values_tall(&mut self.system, n, &mut self.sigma)
+            };
             match space {
                 TaskSpace::Angular => out.eq17 = values,
                 TaskSpace::Linear => out.eq16 = [values[0], values[2], values[3]],
@@ -188,6 +170,56 @@ impl SweepAnalyzer {
         out.base_rotation_max = self.sigma[0];
         Ok(())
     }
+}
+
+/// σ_min, σ_max, σ_max/σ_min of the 6×n system A (row-major in `a`,
+/// overwritten; n ≥ 6) and the condition number of D A, D scaling every
+/// row of A to unit norm: one pivoted factorization Π A = L Q serves both
+/// (Π D A = D' L Q, D' L still lower-triangular), then the Jacobi
+/// rotations on the columns of L and of D' L.
+fn system_values_wide(a: &mut [f64], n: usize) -> [f64; 4] {
+    let mut d = [1.0; 6];
+    for (di, row) in d.iter_mut().zip(a.chunks_exact(n)) {
+        let norm = row.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if norm > 0.0 {
+            *di = 1.0 / norm;
+        }
+    }
+    let l = LowerFactor::<6>::of_rows(&mut a[..6 * n], n);
+    let s = singular_values_of_columns(l.columns);
+    let se = singular_values_of_columns(l.scale_rows(&d));
+    [s[5], s[0], condition_number(&s), condition_number(&se)]
+}
+
+/// [`system_values_wide`] for n < 6 (A tall: its n columns are the
+/// vectors of the Jacobi routine, `sigma` the workspace of their values).
+fn system_values_tall(a: &mut [f64], n: usize, sigma: &mut [f64]) -> [f64; 4] {
+    let mut values = [0.0; 4];
+    let mut scaled = [0.0; 36];
+    scaled[..6 * n].copy_from_slice(&a[..6 * n]);
+    for row in scaled[..6 * n].chunks_exact_mut(n) {
+        let norm = row.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if norm > 0.0 {
+            let inv = 1.0 / norm;
+            row.iter_mut().for_each(|x| *x *= inv);
+        }
+    }
+    for (e, m) in [&mut a[..6 * n], &mut scaled[..6 * n]]
+        .into_iter()
+        .enumerate()
+    {
+        transpose_if_tall(m, 6, n);
+        singular_values_jacobi(m, n, 6, sigma);
+        let s = &sigma[..n];
+        if e == 0 {
+            values[0] = s[n - 1];
+            values[1] = s[0];
+            values[2] = condition_number(s);
+        } else {
+            values[3] = condition_number(s);
+        }
+    }
+    values
 }
 
 /// (vectors, length) for the Jacobi routine of an m×n matrix: its rows if

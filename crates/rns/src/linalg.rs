@@ -285,12 +285,10 @@ impl Svd {
 /// singular values are written non-increasing into `out` (`count` entries;
 /// for count > len the last count − len are zero to rounding).
 ///
-/// Preconditioned one-sided Jacobi: a Gram–Schmidt factorization of the
-/// vectors with pivoting (largest remaining norm first, each pivot
-/// reorthogonalized once) reduces them to a count×count lower-triangular L
-/// with the same singular values, whose columns are then rotated pairwise
-/// (Hestenes) until mutually orthogonal (|c_i·c_j| ≤ count·ε ‖c_i‖ ‖c_j‖); their
-/// norms are the singular values. No bidiagonalization and no normal
+/// Preconditioned one-sided Jacobi: [`LowerFactor::of_rows`] reduces the
+/// vectors to a count×count lower-triangular L with the same singular
+/// values, whose columns [`singular_values_of_columns`] rotates pairwise
+/// until they are mutually orthogonal. No bidiagonalization and no normal
 /// equations: each singular value to a few ulps of itself for well-scaled
 /// inputs, and for the 3×n and 6×n systems of the RNS several times faster
 /// than [`Svd::compute`] with vectors. Allocation-free; the input must be
@@ -299,93 +297,156 @@ pub fn singular_values_jacobi(vectors: &mut [f64], count: usize, len: usize, out
     let v = &mut vectors[..count * len];
     let out = &mut out[..count];
     // One instance per count, so that the small loops unroll.
+    fn run<const K: usize>(v: &mut [f64], len: usize, out: &mut [f64]) {
+        let l = LowerFactor::<K>::of_rows(v, len);
+        out.copy_from_slice(&singular_values_of_columns(l.columns));
+    }
     match count {
         0 => {}
-        1 => jacobi::<1>(v, len, out),
-        2 => jacobi::<2>(v, len, out),
-        3 => jacobi::<3>(v, len, out),
-        4 => jacobi::<4>(v, len, out),
-        5 => jacobi::<5>(v, len, out),
-        6 => jacobi::<6>(v, len, out),
+        1 => run::<1>(v, len, out),
+        2 => run::<2>(v, len, out),
+        3 => run::<3>(v, len, out),
+        4 => run::<4>(v, len, out),
+        5 => run::<5>(v, len, out),
+        6 => run::<6>(v, len, out),
         _ => panic!("singular_values_jacobi takes at most 6 vectors, got {count}"),
     }
 }
 
-/// [`singular_values_jacobi`] for K vectors.
-fn jacobi<const K: usize>(v: &mut [f64], len: usize, out: &mut [f64]) {
-    let row = |i: usize| i * len..(i + 1) * len;
-    let dot = |a: &[f64], b: &[f64]| -> f64 { a.iter().zip(b).map(|(x, y)| x * y).sum() };
-    // 1. Π A = L Q by pivoted Gram–Schmidt; l[i][j] for pivot position i.
-    let mut l = [[0.0f64; K]; K];
-    let mut perm = [0usize; K];
-    for (i, p) in perm.iter_mut().enumerate() {
-        *p = i;
+/// The lower-triangular factor of K row vectors a_i (K ≤ len): Π A = L Q
+/// with Q's rows orthonormal (pivoted Gram–Schmidt, Q discarded), L K×K
+/// lower-triangular with non-increasing |diagonal|, σ(L) = σ(A).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LowerFactor<const K: usize> {
+    /// The columns of L: `columns[j][i]` = L_ij.
+    pub columns: [[f64; K]; K],
+    /// The permutation Π: row i of L belongs to vector `order[i]`.
+    pub order: [usize; K],
+}
+
+impl<const K: usize> LowerFactor<K> {
+    /// L of the K vectors of `len` entries each in `v` (contiguous; used
+    /// as workspace and overwritten). Pivoting picks the largest remaining
+    /// norm first; each pivot is reorthogonalized once against the earlier
+    /// ones, so Q is orthonormal to rounding. A rank-deficient set gives
+    /// zero columns.
+    pub fn of_rows(v: &mut [f64], len: usize) -> Self {
+        let v = &mut v[..K * len];
+        // Fixed-size copies for the common arm sizes: the vector loops
+        // unroll.
+        fn fixed<const K: usize, const L: usize>(v: &[f64]) -> LowerFactor<K> {
+            let mut rows = [[0.0f64; L]; K];
+            for (r, src) in rows.iter_mut().zip(v.chunks_exact(L)) {
+                r.copy_from_slice(src);
+            }
+            LowerFactor::factor(&mut rows)
+        }
+        match len {
+            6 => fixed::<K, 6>(v),
+            7 => fixed::<K, 7>(v),
+            _ => Self::factor(&mut Flat { v, len }),
+        }
     }
-    let mut norm2 = [0.0f64; K];
-    for i in 0..K {
-        norm2[i] = dot(&v[row(i)], &v[row(i)]);
-    }
-    let mut rank = 0;
-    for j in 0..K {
-        let mut best = j;
-        for i in j + 1..K {
-            if norm2[perm[i]] > norm2[perm[best]] {
-                best = i;
+
+    fn factor<S: Vectors>(v: &mut S) -> Self {
+        let mut perm = [0usize; K];
+        for (i, p) in perm.iter_mut().enumerate() {
+            *p = i;
+        }
+        let mut norm2 = [0.0f64; K];
+        for (i, n2) in norm2.iter_mut().enumerate() {
+            *n2 = v.dot(i, i);
+        }
+        // l[i][j] for pivot position i (swapped with the pivots).
+        let mut l = [[0.0f64; K]; K];
+        for j in 0..K {
+            let mut best = j;
+            for i in j + 1..K {
+                if norm2[perm[i]] > norm2[perm[best]] {
+                    best = i;
+                }
+            }
+            perm.swap(j, best);
+            l.swap(j, best);
+            let r = perm[j];
+            let norm = v.dot(r, r).sqrt();
+            if norm == 0.0 {
+                break;
+            }
+            l[j][j] = norm;
+            v.scale(r, 1.0 / norm);
+            for i in j + 1..K {
+                let ri = perm[i];
+                let c = v.dot(r, ri);
+                l[i][j] = c;
+                v.sub_scaled(c, r, ri);
+                // The remaining norm, for the next pivot (recomputed, not
+                // downdated: no cancellation).
+                norm2[ri] = v.dot(ri, ri);
             }
         }
-        perm.swap(j, best);
-        l.swap(j, best);
-        let r = perm[j];
-        // Reorthogonalize the pivot row against the earlier q's.
-        for t in 0..j {
-            let qt = perm[t];
-            let (src, dst) = pair(v, qt, r, len);
-            let c = dot(src, dst);
-            l[j][t] += c;
-            dst.iter_mut().zip(src).for_each(|(d, s)| *d -= c * s);
+        let mut columns = [[0.0f64; K]; K];
+        for (j, col) in columns.iter_mut().enumerate() {
+            for (i, x) in col.iter_mut().enumerate() {
+                *x = l[i][j];
+            }
         }
-        let norm = dot(&v[row(r)], &v[row(r)]).sqrt();
-        if norm == 0.0 {
-            break;
-        }
-        l[j][j] = norm;
-        let inv = 1.0 / norm;
-        v[row(r)].iter_mut().for_each(|x| *x *= inv);
-        for i in j + 1..K {
-            let ri = perm[i];
-            let (src, dst) = pair(v, r, ri, len);
-            let c = dot(src, dst);
-            l[i][j] = c;
-            dst.iter_mut().zip(src).for_each(|(d, s)| *d -= c * s);
-            // The remaining norm, for the next pivot (recomputed, not
-            // downdated: no cancellation).
-            norm2[ri] = dot(dst, dst);
-        }
-        rank = j + 1;
-    }
-    // 2. One-sided Jacobi on the columns of L (cols[j][i] = l[i][j]).
-    let mut cols = [[0.0f64; K]; K];
-    for j in 0..K {
-        for i in 0..K {
-            cols[j][i] = l[i][j];
+        Self {
+            columns,
+            order: perm,
         }
     }
+
+    /// Scales row i of L by `d[order[i]]`: the factor of D A for a
+    /// diagonal D = diag(d) (row scaling of A; still lower-triangular, the
+    /// same Q).
+    pub fn scale_rows(&self, d: &[f64; K]) -> [[f64; K]; K] {
+        let mut out = self.columns;
+        for col in out.iter_mut() {
+            for (i, x) in col.iter_mut().enumerate() {
+                *x *= d[self.order[i]];
+            }
+        }
+        out
+    }
+}
+
+/// The largest |cos| between two columns in the last sweep of
+/// [`singular_values_of_columns`]: its rotations leave cosines of order
+/// SETTLED² ≈ 1e-18, and each singular value moves by at most K times that
+/// (relative).
+const SETTLED: f64 = 1e-9;
+
+/// The K singular values, non-increasing, of the K×K matrix whose columns
+/// are `columns` (`columns[j][i]` = entry (i, j)): one-sided Jacobi
+/// (Hestenes) rotates pairs of columns (those with |c_i·c_j| > Kε ‖c_i‖
+/// ‖c_j‖) until a sweep has rotated every pair by a cosine of at most 1e-9,
+/// which leaves them orthogonal to rounding; the singular values are then
+/// the column norms. Converges in a few sweeps on a triangular factor from
+/// [`LowerFactor`] (preconditioned Jacobi). Allocation-free, fixed size;
+/// the entries must be finite.
+#[inline]
+pub fn singular_values_of_columns<const K: usize>(columns: [[f64; K]; K]) -> [f64; K] {
+    let mut cols = columns;
     // Orthogonal to rounding: a stricter test can stall on rounding noise.
     let tol = K as f64 * f64::EPSILON;
+    let tol2 = tol * tol;
     let mut n2 = [0.0f64; K];
     for _sweep in 0..60 {
-        for j in 0..rank {
-            n2[j] = cols[j].iter().map(|x| x * x).sum();
+        for (n, c) in n2.iter_mut().zip(&cols) {
+            *n = sq(c);
         }
-        let mut rotated = false;
-        for i in 0..rank {
-            for j in i + 1..rank {
+        // Some pair had |cos| > SETTLED before its rotation.
+        let mut unsettled = false;
+        for i in 0..K {
+            for j in i + 1..K {
                 let (alpha, beta) = (n2[i], n2[j]);
-                let gamma: f64 = cols[i].iter().zip(&cols[j]).map(|(x, y)| x * y).sum();
-                if gamma == 0.0 || gamma.abs() <= tol * (alpha * beta).sqrt() {
+                let gamma = dot(&cols[i], &cols[j]);
+                let ab = alpha * beta;
+                if gamma * gamma <= tol2 * ab {
                     continue;
                 }
-                rotated = true;
+                unsettled |= gamma * gamma > SETTLED * SETTLED * ab;
                 let zeta = (beta - alpha) / (2.0 * gamma);
                 let t = zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt());
                 let c = 1.0 / (1.0 + t * t).sqrt();
@@ -399,18 +460,83 @@ fn jacobi<const K: usize>(v: &mut [f64], len: usize, out: &mut [f64]) {
                 n2[j] = beta + t * gamma;
             }
         }
-        if !rotated {
+        // Converged: every rotation of this sweep was by at most SETTLED,
+        // so what is left is of order SETTLED² (the cyclic method
+        // converges quadratically), below the rounding of the column
+        // norms; no sweep of checks only.
+        if !unsettled {
             break;
         }
     }
-    for (j, o) in out.iter_mut().enumerate() {
-        *o = if j < rank {
-            cols[j].iter().map(|x| x * x).sum::<f64>().sqrt()
-        } else {
-            0.0
-        };
+    let mut out = [0.0f64; K];
+    for (o, c) in out.iter_mut().zip(&cols) {
+        *o = sq(c).sqrt();
     }
     out.sort_unstable_by(|a, b| b.total_cmp(a));
+    out
+}
+
+#[inline(always)]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+#[inline(always)]
+fn sq(a: &[f64]) -> f64 {
+    dot(a, a)
+}
+
+#[inline(always)]
+fn axpy(c: f64, x: &[f64], y: &mut [f64]) {
+    y.iter_mut().zip(x).for_each(|(d, s)| *d += c * s);
+}
+
+/// The vectors [`LowerFactor`] orthogonalizes: rows of a flat slice or a
+/// fixed-size array.
+trait Vectors {
+    /// a_i · a_j.
+    fn dot(&self, i: usize, j: usize) -> f64;
+    /// a_to −= c a_from.
+    fn sub_scaled(&mut self, c: f64, from: usize, to: usize);
+    /// a_i *= c.
+    fn scale(&mut self, i: usize, c: f64);
+}
+
+/// Contiguous rows of `len` entries.
+struct Flat<'a> {
+    v: &'a mut [f64],
+    len: usize,
+}
+
+impl Vectors for Flat<'_> {
+    fn dot(&self, i: usize, j: usize) -> f64 {
+        let n = self.len;
+        dot(&self.v[i * n..(i + 1) * n], &self.v[j * n..(j + 1) * n])
+    }
+    fn sub_scaled(&mut self, c: f64, from: usize, to: usize) {
+        let (src, dst) = pair(self.v, from, to, self.len);
+        axpy(-c, src, dst);
+    }
+    fn scale(&mut self, i: usize, c: f64) {
+        let n = self.len;
+        self.v[i * n..(i + 1) * n].iter_mut().for_each(|x| *x *= c);
+    }
+}
+
+impl<const L: usize, const K: usize> Vectors for [[f64; L]; K] {
+    #[inline(always)]
+    fn dot(&self, i: usize, j: usize) -> f64 {
+        dot(&self[i], &self[j])
+    }
+    #[inline(always)]
+    fn sub_scaled(&mut self, c: f64, from: usize, to: usize) {
+        let src = self[from];
+        axpy(-c, &src, &mut self[to]);
+    }
+    #[inline(always)]
+    fn scale(&mut self, i: usize, c: f64) {
+        self[i].iter_mut().for_each(|x| *x *= c);
+    }
 }
 
 /// Rows `from` (shared) and `to` (mutable) of the row-major `v`.
