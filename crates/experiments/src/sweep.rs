@@ -183,21 +183,34 @@ pub fn push_csv_row(line: &mut String, k: usize, (q, m): &Sample) {
 /// integer columns by [`push_integer`], the same bytes as the f64 form.
 pub fn push_metrics_row(line: &mut String, k: usize, q: &[f64], m: &SweepMetrics) {
     push_integer(line, k);
-    // Writing into a String cannot fail.
-    for x in q {
-        let _ = write!(line, ",{x}");
-    }
+    push_floats(line, q);
     line.push(',');
     push_integer(line, m.rns_dim);
     let [a, b, c, d] = m.eq17;
     let [e, f, g] = m.eq16;
-    // One formatting call for the ten fixed columns.
+    // Writing into a String cannot fail; one formatting call for the ten
+    // fixed columns.
     let _ = write!(
         line,
         ",{},{},{a},{b},{c},{d},{e},{f},{g},{}",
         m.coupling_sigma_max, m.coupling_sigma_min, m.base_rotation_max
     );
-    for x in &m.base_rotation_per_joint {
+    push_floats(line, &m.base_rotation_per_joint);
+}
+
+/// Appends `,x` for every x of `xs` (shortest round-trip form), six to a
+/// formatting call.
+fn push_floats(line: &mut String, xs: &[f64]) {
+    // Writing into a String cannot fail.
+    let mut chunks = xs.chunks_exact(6);
+    for c in &mut chunks {
+        let _ = write!(
+            line,
+            ",{},{},{},{},{},{}",
+            c[0], c[1], c[2], c[3], c[4], c[5]
+        );
+    }
+    for x in chunks.remainder() {
         let _ = write!(line, ",{x}");
     }
 }
