@@ -314,8 +314,9 @@ pub fn singular_values_jacobi(vectors: &mut [f64], count: usize, len: usize, out
 }
 
 /// The lower-triangular factor of K row vectors a_i (K ≤ len): Π A = L Q
-/// with Q's rows orthonormal (pivoted Gram–Schmidt, Q discarded), L K×K
-/// lower-triangular with non-increasing |diagonal|, σ(L) = σ(A).
+/// with Q's rows orthonormal (pivoted modified Gram–Schmidt, Q discarded),
+/// L K×K lower-triangular with non-increasing |diagonal|, σ(L) = σ(A) to
+/// rounding.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LowerFactor<const K: usize> {
     /// The columns of L: `columns[j][i]` = L_ij.
@@ -327,9 +328,11 @@ pub struct LowerFactor<const K: usize> {
 impl<const K: usize> LowerFactor<K> {
     /// L of the K vectors of `len` entries each in `v` (contiguous; used
     /// as workspace and overwritten). Pivoting picks the largest remaining
-    /// norm first; each pivot is reorthogonalized once against the earlier
-    /// ones, so Q is orthonormal to rounding. A rank-deficient set gives
-    /// zero columns.
+    /// norm first. One Gram–Schmidt pass, no reorthogonalization: the
+    /// computed Q may lose orthogonality, but L is backward stable (the
+    /// exact factor of a matrix within a few ε ‖A‖ of Π A), which is all
+    /// the singular values need. An exactly dependent set gives zero
+    /// columns; a numerically dependent one, columns of rounding size.
     pub fn of_rows(v: &mut [f64], len: usize) -> Self {
         let v = &mut v[..K * len];
         // Fixed-size copies for the common arm sizes: the vector loops
