@@ -7,12 +7,18 @@
 //! ```text
 //! spacearm-downstream-bench ROBOT.urdf [CALLS]       one JSON line of *_us keys
 //! spacearm-downstream-bench ROBOT.urdf --count KERNEL CALLS
+//! spacearm-downstream-bench ROBOT.urdf --watch KERNEL SECONDS
 //! ```
 //!
 //! `--count` makes exactly CALLS calls of one kernel (`rnea`, `crba`, `aba`,
 //! `jacobians`, `fk`, `rns`, `rns_svd`: the same command on the SVD path) and nothing else after the set-up, for
 //! instruction counts under `valgrind --tool=callgrind` (the difference of
 //! two counts over the difference of their CALLS is the cost of one call).
+//!
+//! `--watch` re-times one kernel (or `all`: RNEA, CRBA, ABA and the joint
+//! Jacobians in turn) in blocks of about 50 ms for SECONDS seconds and
+//! prints one line per block, `t_s kernel µs_per_call`: whether a process's
+//! speed changes with time (the host) or is fixed at its start.
 
 use std::hint::black_box;
 use std::process::ExitCode;
@@ -32,7 +38,9 @@ fn main() -> ExitCode {
 
 fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let path = args.first().ok_or("usage: ROBOT.urdf [CALLS | --count KERNEL CALLS]")?;
+    let path = args
+        .first()
+        .ok_or("usage: ROBOT.urdf [CALLS | --count KERNEL CALLS]")?;
     let model = Model::from_urdf_file(path).map_err(|e| format!("{path}: {e}"))?;
     let mut kern = Kernels::new(&model);
     kern.check()?;
@@ -44,8 +52,17 @@ fn run() -> Result<(), String> {
             s.parse().map_err(|_| format!("`{s}` is not a call count"))
         })
     };
+    if args.get(1).map(String::as_str) == Some("--watch") {
+        let which = args.get(2).ok_or("--watch needs a kernel and a duration")?;
+        let secs: f64 = args.get(3).map_or(Ok(10.0), |s| {
+            s.parse().map_err(|_| format!("`{s}` is not a duration"))
+        })?;
+        return watch(&mut kern, which, secs);
+    }
     if args.get(1).map(String::as_str) == Some("--count") {
-        let kernel = args.get(2).ok_or("--count needs a kernel and a call count")?;
+        let kernel = args
+            .get(2)
+            .ok_or("--count needs a kernel and a call count")?;
         let calls = number(args.get(3), 1000)?;
         let mut k = 0usize;
         let mut next = || {
@@ -88,5 +105,42 @@ fn run() -> Result<(), String> {
         model.name(),
         model.dof()
     );
+    Ok(())
+}
+
+/// `--watch`: blocks of about 50 ms of one kernel (or of each in turn),
+/// one line per block, until `secs` seconds have passed.
+fn watch<'m>(kern: &mut Kernels<'m>, which: &str, secs: f64) -> Result<(), String> {
+    let names: &[&str] = match which {
+        "all" => &["rnea", "crba", "aba", "jacobians"],
+        "rnea" => &["rnea"],
+        "crba" => &["crba"],
+        "aba" => &["aba"],
+        "jacobians" => &["jacobians"],
+        other => return Err(format!("unknown kernel `{other}`")),
+    };
+    let start = std::time::Instant::now();
+    let mut k = 0usize;
+    while start.elapsed().as_secs_f64() < secs {
+        for name in names {
+            let f: fn(&mut Kernels<'m>, usize) = match *name {
+                "rnea" => Kernels::rnea,
+                "crba" => Kernels::crba,
+                "aba" => Kernels::aba,
+                _ => Kernels::joint_jacobians,
+            };
+            let t0 = std::time::Instant::now();
+            let mut calls = 0usize;
+            while t0.elapsed().as_secs_f64() < 0.05 {
+                for _ in 0..1000 {
+                    k = (k + 1) & (STATES - 1);
+                    f(kern, black_box(k));
+                }
+                calls += 1000;
+            }
+            let us = t0.elapsed().as_secs_f64() * 1e6 / calls as f64;
+            println!("{:.3} {name} {us:.4}", start.elapsed().as_secs_f64());
+        }
+    }
     Ok(())
 }

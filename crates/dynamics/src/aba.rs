@@ -7,8 +7,8 @@ use spacearm_kinematics::State;
 use spacearm_model::Model;
 
 use crate::data::{DynamicsData, ExternalWrench};
-use crate::error::{check_len, DynamicsError};
-use crate::passes::{all_finite, base_in_world_at_base, check_bodies, check_state};
+use crate::error::DynamicsError;
+use crate::passes::{all_finite, base_in_world_at_base, check_forward_inputs};
 use crate::spatial::{BodyInertia, Motion, Sym6};
 
 /// Forward dynamics: ν̇ = [v̇_b; ω̇_b; q̈] of the free-floating system under
@@ -39,9 +39,7 @@ pub fn aba<'a>(
     gravity: &Vector3<f64>,
     ext: &[ExternalWrench],
 ) -> Result<&'a DVector<f64>, DynamicsError> {
-    check_state(model, state)?;
-    check_len("tau", tau.len(), model.dof())?;
-    check_bodies(model, ext)?;
+    check_forward_inputs(model, state, tau, ext)?;
     // All spatial quantities are in the world-aligned frame whose origin is
     // the base origin r_b at this instant (Pinocchio's WORLD convention,
     // shifted to r_b): articulated inertias of children then add to their
@@ -75,14 +73,12 @@ pub fn aba<'a>(
     let (q, qd, tau) = (&q[..n], &qd[..n], &tau[..n]);
     let (parents, kinds, tree, inertias) =
         (&parents[..nb], &kinds[..nb], &tree[..nb], &inertias[..nb]);
-    let (world, s, v, a, c) = (
+    let (world, s, v, a, c, art, art_bias, art_u, d_inv, uu) = (
         &mut x_world[..nb],
         &mut s_world[..nb],
         &mut v_world[..nb],
         &mut a_world[..nb],
         &mut c_world[..nb],
-    );
-    let (art, art_bias, art_u, d_inv, uu) = (
         &mut art[..nb],
         &mut art_bias[..nb],
         &mut art_u[..nb],

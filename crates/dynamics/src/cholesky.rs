@@ -14,7 +14,7 @@ use spacearm_model::Model;
 use crate::crba::crba;
 use crate::data::{DynamicsData, ExternalWrench};
 use crate::error::{check_len, DynamicsError};
-use crate::passes::{all_finite, check_state};
+use crate::passes::{all_finite, check_forward_inputs};
 use crate::rnea::rnea_inner;
 
 /// A reusable Cholesky factorization `H = L Lᵀ` of a symmetric positive
@@ -229,10 +229,9 @@ pub fn forward_dynamics_cholesky<'a>(
     gravity: &Vector3<f64>,
     ext: &[ExternalWrench],
 ) -> Result<&'a DVector<f64>, DynamicsError> {
-    check_state(model, state)?;
     let n = model.dof();
-    check_len("tau", tau.len(), n)?;
     check_len("Cholesky workspace dimension", chol.dim(), 6 + n)?;
+    check_forward_inputs(model, state, tau, ext)?;
     if !all_finite(tau) {
         return Err(DynamicsError::NonFinite { what: "tau" });
     }

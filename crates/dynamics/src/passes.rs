@@ -30,6 +30,19 @@ pub(crate) fn check_state(model: &Model, state: &State) -> Result<(), DynamicsEr
     Ok(())
 }
 
+/// The checks of a forward-dynamics call: the state ([`check_state`]), n
+/// joint torques `tau`, and external wrenches on bodies of the model.
+pub(crate) fn check_forward_inputs(
+    model: &Model,
+    state: &State,
+    tau: &[f64],
+    ext: &[ExternalWrench],
+) -> Result<(), DynamicsError> {
+    check_state(model, state)?;
+    check_len("tau", tau.len(), model.dof())?;
+    check_bodies(model, ext)
+}
+
 /// `(A_b, 0)`: the base's placement in W_b, the world-aligned frame at r_b.
 #[inline]
 pub(crate) fn base_in_world_at_base(state: &State) -> Pose {
@@ -96,9 +109,17 @@ pub(crate) fn check_bodies(model: &Model, ext: &[ExternalWrench]) -> Result<(), 
     }
 }
 
-/// `true` if every entry is finite. No early exit: the and-reduction
-/// vectorizes, which is cheaper on results that are (almost always) finite.
+/// `true` if every entry is finite. No early exit, and one integer
+/// or-reduction that vectorizes: adding 1 to a number's 11-bit exponent
+/// field carries into the sign bit exactly when the field is all ones (an
+/// infinity or a NaN), so the or of `(bits & EXP) + ONE` over all entries
+/// has its top bit set iff some entry is not finite.
 #[inline]
 pub(crate) fn all_finite(v: &[f64]) -> bool {
-    v.iter().fold(true, |ok, x| ok & x.is_finite())
+    const EXP: u64 = 0x7ff0_0000_0000_0000;
+    const ONE: u64 = 0x0010_0000_0000_0000;
+    let any = v
+        .iter()
+        .fold(0u64, |acc, x| acc | ((x.to_bits() & EXP) + ONE));
+    any >> 63 == 0
 }

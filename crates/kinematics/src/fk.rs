@@ -236,17 +236,40 @@ pub fn forward_kinematics(model: &Model, data: &mut KinematicsData, state: &Stat
     );
 }
 
+/// What the velocity and acceleration steps of body i read from its parent
+/// p (world frame, after the poses and, for `wp`, the parent's velocity).
+struct Link {
+    /// The parent p.
+    p: BodyIndex,
+    /// The world joint axis of body i.
+    z: Vector3<f64>,
+    /// o_i − o_p: body i's origin from its parent's (world).
+    d: Vector3<f64>,
+    /// ω_p: the parent's world angular velocity.
+    wp: Vector3<f64>,
+}
+
+impl Link {
+    /// Body i's link to its parent.
+    #[inline]
+    fn of(model: &Model, data: &KinematicsData, i: BodyIndex) -> Link {
+        let p = model.parents()[i];
+        Link {
+            p,
+            z: data.joint_axis(i),
+            d: data.world[i].translation - data.world[p].translation,
+            wp: data.angular_velocity[p],
+        }
+    }
+}
+
 /// Poses and world velocities of every body (SpaceDyn's `calc_vel`).
 pub fn forward_velocity(model: &Model, data: &mut KinematicsData, state: &State) {
     forward_kinematics(model, data, state);
     data.linear_velocity[0] = state.base_velocity;
     data.angular_velocity[0] = state.base_angular_velocity;
-    let parents = model.parents();
     for i in 1..model.nbodies() {
-        let p = parents[i];
-        let z = data.joint_axis(i);
-        let d = data.world[i].translation - data.world[p].translation;
-        let wp = data.angular_velocity[p];
+        let Link { p, z, d, wp } = Link::of(model, data, i);
         let qd = state.qd[i - 1];
         let mut v = data.linear_velocity[p] + wp.cross(&d);
         let mut w = wp;
@@ -270,12 +293,8 @@ pub fn forward_acceleration(
     forward_velocity(model, data, state);
     data.linear_acceleration[0] = acc.base_acceleration;
     data.angular_acceleration[0] = acc.base_angular_acceleration;
-    let parents = model.parents();
     for i in 1..model.nbodies() {
-        let p = parents[i];
-        let z = data.joint_axis(i);
-        let d = data.world[i].translation - data.world[p].translation;
-        let wp = data.angular_velocity[p];
+        let Link { p, z, d, wp } = Link::of(model, data, i);
         let wdp = data.angular_acceleration[p];
         let (qd, qdd) = (state.qd[i - 1], acc.qdd[i - 1]);
         let mut a = data.linear_acceleration[p] + wdp.cross(&d) + wp.cross(&wp.cross(&d));
