@@ -44,7 +44,10 @@ else
   robots+=("$out/chain24.urdf" "$out/chain48.urdf")
 fi
 (cd "$root/benches/downstream" && CARGO_TARGET_DIR="$root/target" cargo build --release -q)
-ours="$root/target/release/spacearm-downstream-bench"
+# A copy: the binary under test stays the same for the whole sitting even if
+# target/ is rebuilt meanwhile.
+ours="$out/spacearm-downstream-bench"
+cp "$root/target/release/spacearm-downstream-bench" "$ours"
 # Pinocchio: install and compile once through run.sh, then one model dump per
 # robot (run.sh itself rewrites one shared model.txt on every call).
 if [ ! -x "$work/pinbench" ] || [ "$tools/pinbench.cpp" -nt "$work/pinbench" ]; then

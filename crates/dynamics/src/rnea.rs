@@ -4,12 +4,12 @@
 use nalgebra::{DVector, Vector3};
 use spacearm_kinematics::passes::{body_velocity, joint_placement};
 use spacearm_kinematics::{Acceleration, State};
-use spacearm_model::{JointKind, Model, Pose};
+use spacearm_model::{JointKind, Model, Pose, RigidInertia};
 
 use crate::data::{DynamicsData, ExternalWrench};
 use crate::error::{check_len, DynamicsError};
 use crate::passes::{all_finite, check_state, external_forces};
-use crate::spatial::{force_to_parent, motion_to_child, rigid_mul_motion, Motion};
+use crate::spatial::{force_to_parent, motion_to_child, rigid_mul_motion, Force, Motion};
 
 /// Inverse dynamics: the base wrench and joint torques `[F_b; T_b; τ]` that
 /// produce the acceleration `acc` (ν̇ = [v̇_b; ω̇_b; q̈]) in the state `state`,
@@ -71,80 +71,113 @@ pub(crate) fn rnea_inner(
     gravity: &Vector3<f64>,
     ext: &[ExternalWrench],
 ) -> Result<(), DynamicsError> {
-    // Body coordinates throughout: placements ᵖX_i and twists v_i by the
-    // shared passes, accelerations and forces here.
+    // Body coordinates throughout, one forward loop: placement ᵖX_i and
+    // twist v_i by the per-body steps of the shared passes, then the
+    // acceleration a_i and the net force f_i.
     let nb = model.nbodies();
-    let parents = model.parents();
-    let kinds = model.joint_kinds();
-    let tree = model.tree_placements();
-    let inertias = model.inertias();
+    let n = nb - 1;
+    let has_ext = external_forces(model, data, state, ext)?;
+    // Every slice cut to its length once, so that the loop has no bounds
+    // checks (q, q̇ and q̈ have n = nb − 1 entries, checked by the callers).
+    let (parents, kinds, tree, inertias) = (
+        &model.parents()[..nb],
+        &model.joint_kinds()[..nb],
+        &model.tree_placements()[..nb],
+        &model.inertias()[..nb],
+    );
+    let (q, qd, qdd) = (
+        &state.q.as_slice()[..n],
+        &state.qd.as_slice()[..n],
+        qdd.map(|a| &a[..n]),
+    );
+    let DynamicsData {
+        x_parent,
+        v_body,
+        a_body,
+        f_body,
+        f_ext_body,
+        tau,
+        ..
+    } = data;
+    let (x_parent, v_body, a_body, f_body) = (
+        &mut x_parent[..nb],
+        &mut v_body[..nb],
+        &mut a_body[..nb],
+        &mut f_body[..nb],
+    );
+    // The external wrenches (body coordinates) taken off the net force.
+    let net_force = |i: usize, v: &Motion, a: &Motion| {
+        let mut f = body_force(&inertias[i], v, a);
+        if has_ext {
+            f.lin -= f_ext_body[i].lin;
+            f.ang -= f_ext_body[i].ang;
+        }
+        f
+    };
     let rb = state.base_rotation();
     let rbt = rb.transpose();
-    data.x_parent[0] = Pose::new(rb, state.base_position);
+    x_parent[0] = Pose::new(rb, state.base_position);
     let v0 = Motion {
         lin: rbt * state.base_velocity,
         ang: rbt * state.base_angular_velocity,
     };
-    data.v_body[0] = v0;
-    for i in 1..nb {
-        let x = joint_placement(&tree[i], kinds[i], state.q[i - 1]);
-        data.v_body[i] = body_velocity(&x, &data.v_body[parents[i]], kinds[i], state.qd[i - 1]);
-        data.x_parent[i] = x;
-    }
-    let has_ext = external_forces(model, data, state, ext)?;
     // Spatial acceleration of the base in its frame, gravity as a fictitious
     // upward acceleration: [A_bᵀ(v̇_b − g) − ω_l × v_l; A_bᵀ ω̇_b].
-    data.a_body[0] = Motion {
+    let a0 = Motion {
         lin: rbt * (base_acceleration - gravity) - v0.ang.cross(&v0.lin),
         ang: rbt * base_angular_acceleration,
     };
-    for i in 0..nb {
-        if i > 0 {
-            let p = parents[i];
-            let qd = state.qd[i - 1];
-            let qdd = qdd.map_or(0.0, |a| a[i - 1]);
-            let mut a = motion_to_child(&data.x_parent[i], &data.a_body[p]);
-            let v = &data.v_body[i];
-            match kinds[i] {
-                JointKind::Revolute => {
-                    a = a + v.cross_revolute_z(qd);
-                    a.ang.z += qdd;
-                }
-                JointKind::Prismatic => {
-                    a = a + v.cross_prismatic_z(qd);
-                    a.lin.z += qdd;
-                }
+    v_body[0] = v0;
+    a_body[0] = a0;
+    f_body[0] = net_force(0, &v0, &a0);
+    for i in 1..nb {
+        let p = parents[i];
+        let x = joint_placement(&tree[i], kinds[i], q[i - 1]);
+        let v = body_velocity(&x, &v_body[p], kinds[i], qd[i - 1]);
+        let mut a = motion_to_child(&x, &a_body[p]);
+        let qddi = qdd.map_or(0.0, |a| a[i - 1]);
+        match kinds[i] {
+            JointKind::Revolute => {
+                a = a + v.cross_revolute_z(qd[i - 1]);
+                a.ang.z += qddi;
             }
-            data.a_body[i] = a;
+            JointKind::Prismatic => {
+                a = a + v.cross_prismatic_z(qd[i - 1]);
+                a.lin.z += qddi;
+            }
         }
-        let inertia = &inertias[i];
-        let v = &data.v_body[i];
-        let mut f = rigid_mul_motion(inertia, &data.a_body[i]);
-        f += v.cross_force(&rigid_mul_motion(inertia, v));
-        if has_ext {
-            f.lin -= data.f_ext_body[i].lin;
-            f.ang -= data.f_ext_body[i].ang;
-        }
-        data.f_body[i] = f;
+        f_body[i] = net_force(i, &v, &a);
+        x_parent[i] = x;
+        v_body[i] = v;
+        a_body[i] = a;
     }
     for i in (1..nb).rev() {
-        let f = data.f_body[i];
-        data.tau[5 + i] = match kinds[i] {
+        let f = f_body[i];
+        tau[5 + i] = match kinds[i] {
             JointKind::Revolute => f.ang.z,
             JointKind::Prismatic => f.lin.z,
         };
-        let fp = force_to_parent(&data.x_parent[i], &f);
-        data.f_body[parents[i]] += fp;
+        f_body[parents[i]] += force_to_parent(&x_parent[i], &f);
     }
-    let f0 = data.f_body[0];
-    data.tau.fixed_rows_mut::<3>(0).copy_from(&(rb * f0.lin));
-    data.tau.fixed_rows_mut::<3>(3).copy_from(&(rb * f0.ang));
-    if !all_finite(data.tau.as_slice()) {
+    let f0 = f_body[0];
+    tau.fixed_rows_mut::<3>(0).copy_from(&(rb * f0.lin));
+    tau.fixed_rows_mut::<3>(3).copy_from(&(rb * f0.ang));
+    if !all_finite(tau.as_slice()) {
         return Err(DynamicsError::NonFinite {
             what: "inverse dynamics result",
         });
     }
     Ok(())
+}
+
+/// `f = I a + v ×* (I v)`: the net force on a rigid body of inertia `r`
+/// (the Model's form) with twist `v` and spatial acceleration `a`, all in
+/// the body's frame about its origin (Newton-Euler).
+#[inline(always)]
+fn body_force(r: &RigidInertia, v: &Motion, a: &Motion) -> Force {
+    let mut f = rigid_mul_motion(r, a);
+    f += v.cross_force(&rigid_mul_motion(r, v));
+    f
 }
 
 /// c = [c_b; c_m]: Coriolis, centrifugal and (when `gravity` is non-zero)
