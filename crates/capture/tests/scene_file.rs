@@ -49,71 +49,51 @@ fn a_good_scene_file_runs() {
 
 #[test]
 fn bad_scene_files_give_one_line_errors() {
-    let cases: Vec<(String, &str)> = vec![
+    // Each bad file is GOOD with one edit: (replace this, by this, the
+    // error must name this); the last is not TOML at all.
+    const EDITS: &[(&str, &str, &str)] = &[
+        ("duration = 3.0", "duration = -1.0", "duration"),
+        ("duration = 3.0\n", "", "duration"),
+        ("rtol = 1e-11", "rtol = 1e-11\nspeed = 3", "speed"),
+        ("ets7.urdf", "missing.urdf", "missing.urdf"),
         (
-            GOOD.replace("duration = 3.0", "duration = -1.0"),
-            "duration",
-        ),
-        (GOOD.replace("duration = 3.0\n", ""), "duration"),
-        (
-            GOOD.replace("rtol = 1e-11", "rtol = 1e-11\nspeed = 3"),
-            "speed",
-        ),
-        (GOOD.replace("ets7.urdf", "missing.urdf"), "missing.urdf"),
-        (
-            GOOD.replace(
-                "q = [0.0, -0.5236, 1.0472, -0.5236, 0.1745, 0.0]",
-                "q = [0.0, 1.0]",
-            ),
+            "q = [0.0, -0.5236, 1.0472, -0.5236, 0.1745, 0.0]",
+            "q = [0.0, 1.0]",
             "chaser.q",
         ),
-        (GOOD.replace("mass = 400.0", "mass = -4.0"), "mass"),
+        ("mass = 400.0", "mass = -4.0", "mass"),
+        ("size = [1.4, 1.4, 1.2]", "size = [1.4, 1.4]", "line"),
+        ("face = \"-x\"", "face = \"-w\"", "contact.face"),
+        ("frame = \"hand\"", "frame = \"paw\"", "paw"),
+        ("model = \"impulsive\"", "model = \"sticky\"", "sticky"),
+        ("restitution = 0.3", "restitution = 1.5", "restitution"),
         (
-            GOOD.replace("size = [1.4, 1.4, 1.2]", "size = [1.4, 1.4]"),
-            "line",
-        ),
-        (
-            GOOD.replace("face = \"-x\"", "face = \"-w\""),
-            "contact.face",
-        ),
-        (GOOD.replace("frame = \"hand\"", "frame = \"paw\""), "paw"),
-        (
-            GOOD.replace("model = \"impulsive\"", "model = \"sticky\""),
-            "sticky",
-        ),
-        (
-            GOOD.replace("restitution = 0.3", "restitution = 1.5"),
-            "restitution",
-        ),
-        (
-            GOOD.replace("model = \"impulsive\"", "model = \"compliant\""),
+            "model = \"impulsive\"",
+            "model = \"compliant\"",
             "stiffness",
         ),
+        ("post = \"braked\"", "post = \"wheels\"", "wheels"),
+        ("post = \"braked\"", "post = \"dance\"", "dance"),
+        ("at = 1.0", "at = true", "grasp.at"),
         (
-            GOOD.replace("post = \"braked\"", "post = \"wheels\""),
-            "wheels",
-        ),
-        (
-            GOOD.replace("post = \"braked\"", "post = \"dance\""),
-            "dance",
-        ),
-        (GOOD.replace("at = 1.0", "at = true"), "grasp.at"),
-        (
-            GOOD.replace(
-                "base_position = [2.6, 0.0, 1.9]",
-                "base_position = [0.0, 0.0, 0.0]",
-            ),
+            "base_position = [2.6, 0.0, 1.9]",
+            "base_position = [0.0, 0.0, 0.0]",
             "inside",
         ),
         (
-            GOOD.replace(
-                "[chaser]\nurdf = \"ets7.urdf\"",
-                "[chaser]\nbox = { mass = 1.0, size = [1.0, 1.0, 1.0] }",
-            ),
+            "[chaser]\nurdf = \"ets7.urdf\"",
+            "[chaser]\nbox = { mass = 1.0, size = [1.0, 1.0, 1.0] }",
             "robot",
         ),
-        ("this is not toml".to_string(), "line 1"),
     ];
+    let mut cases: Vec<(String, &str)> = EDITS
+        .iter()
+        .map(|&(from, to, needle)| {
+            assert!(GOOD.contains(from), "GOOD has no `{from}`");
+            (GOOD.replace(from, to), needle)
+        })
+        .collect();
+    cases.push(("this is not toml".to_string(), "line 1"));
     for (text, needle) in cases {
         let e = parse(&text)
             .err()

@@ -34,6 +34,7 @@ use std::fmt::Write as _;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
+use spacearm_dynamics::simulate::csv_name;
 use spacearm_kinematics::State;
 use spacearm_model::{FrameId, JointKind, Model};
 
@@ -136,15 +137,6 @@ pub fn analyze_samples(
                 Ok((state.q.as_slice().to_vec(), m))
             },
         )
-        .collect()
-}
-
-fn csv_name(s: &str) -> String {
-    s.chars()
-        .map(|c| match c {
-            ',' | '"' | '\n' | '\r' => '_',
-            c => c,
-        })
         .collect()
 }
 

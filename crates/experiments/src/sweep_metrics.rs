@@ -14,9 +14,9 @@ use spacearm_model::{FrameId, Model};
 use spacearm_rns::linalg::{singular_values_jacobi, singular_values_of_columns, LowerFactor};
 use spacearm_rns::task::TaskSpace;
 use spacearm_rns::task_lq::task_jacobian_rows;
-use spacearm_rns::{CouplingInertia, RankTolerance, RnsError};
+use spacearm_rns::{CouplingInertia, RankTolerance};
 
-use crate::posture::{condition_number, AnalysisError, PostureMetrics};
+use crate::posture::{condition_number, moving_joints, AnalysisError, PostureMetrics};
 
 /// One sample's metrics, in CSV column order (module
 /// [`crate::sweep`] lists the columns).
@@ -88,19 +88,10 @@ pub struct SweepAnalyzer {
     n: usize,
 }
 
-fn rns_error(e: RnsError) -> AnalysisError {
-    AnalysisError(format!("cannot compute the reaction null space: {e}"))
-}
-
 impl SweepAnalyzer {
     /// Workspaces for `model` (at least one joint).
     pub fn new(model: &Model) -> Result<Self, AnalysisError> {
-        let n = model.dof();
-        if n == 0 {
-            return Err(AnalysisError(
-                "the robot has no moving joints: there is no reaction null space to analyze".into(),
-            ));
-        }
+        let n = moving_joints(model)?;
         Ok(Self {
             dynamics: DynamicsData::new(model),
             coupling: CouplingInertia::zeros(n),
@@ -124,7 +115,7 @@ impl SweepAnalyzer {
         let n = self.n;
         self.coupling
             .update_composite(model, &mut self.dynamics, state)
-            .map_err(rns_error)?;
+            .map_err(AnalysisError::from)?;
         let c = &self.coupling;
         // σ(H̃_ωm) and its rank.
         let k3 = 3.min(n);
@@ -146,7 +137,7 @@ impl SweepAnalyzer {
                 &c.j_tg,
                 &mut self.jac,
             )
-            .map_err(rns_error)?;
+            .map_err(AnalysisError::from)?;
             stack(&c.h_wm_tilde, &self.jac, n, &mut self.system);
             let values = if n >= 6 {
                 system_values_wide(&mut self.system, n)
@@ -159,7 +150,7 @@ impl SweepAnalyzer {
             }
         }
         c.attitude_jacobian_into(&mut self.attitude_jacobian)
-            .map_err(rns_error)?;
+            .map_err(AnalysisError::from)?;
         out.base_rotation_per_joint.resize(n, 0.0);
         for (j, b) in out.base_rotation_per_joint.iter_mut().enumerate() {
             *b = self.attitude_jacobian.column(j).norm();

@@ -42,4 +42,4 @@ pub use laws::{
 pub use prescribed::{JointMotion, PrescribedJointDynamics};
 pub use simulator::Simulator;
 pub use system::{check_layout, robot_joint_names, validate_robot_state, SimulatedSystem};
-pub use trajectory::Trajectory;
+pub use trajectory::{csv_name, Trajectory};

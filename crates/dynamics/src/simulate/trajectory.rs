@@ -72,7 +72,9 @@ impl<X> Trajectory<X> {
     }
 }
 
-fn csv_name(s: &str) -> String {
+/// A name made safe for a CSV header field: `,`, `"`, CR and LF become
+/// `_` (the joint names of [`Trajectory::csv_columns`] and of the sweep's columns).
+pub fn csv_name(s: &str) -> String {
     s.chars()
         .map(|c| match c {
             ',' | '"' | '\n' | '\r' => '_',
