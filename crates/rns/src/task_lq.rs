@@ -34,7 +34,7 @@ use spacearm_model::{FrameId, JointKind, Model, Pose, NO_PARENT};
 
 use crate::coupling::CouplingInertia;
 use crate::error::{check_finite, check_len, check_shape, RnsError};
-use crate::laws::{check_frame, TaskCommand};
+use crate::laws::{check_frame, LawError, RateLaw, TaskCommand};
 use crate::linalg::RankTolerance;
 use crate::lq::{LqFactorization, LqNullSpace};
 use crate::nullspace::CouplingKind;
@@ -44,7 +44,7 @@ use crate::task::TaskSpace;
 /// fast path (module docs): `q̇ = P (J P)⁺ v_des`, with H the coupling of
 /// `kind` (H̃_ωm or H_bm), J the reactionless task Jacobian of `frame` in
 /// `space` and `v_des = command(t, state, frame pose)` (world). A
-/// [`RateLaw`](crate::laws::RateLaw); allocation-free after [`LqTaskLaw::new`].
+/// [`RateLaw`]; allocation-free after [`LqTaskLaw::new`].
 pub struct LqTaskLaw<F> {
     frame: FrameId,
     space: TaskSpace,
@@ -56,8 +56,6 @@ pub struct LqTaskLaw<F> {
     jac: Vec<f64>,
     jp: Vec<f64>,
     y: Vec<f64>,
-    /// q̇ of the last evaluation (n).
-    out: Vec<f64>,
     command: F,
 }
 
@@ -85,7 +83,6 @@ impl<F: TaskCommand> LqTaskLaw<F> {
             jac: vec![0.0; 3 * n],
             jp: vec![0.0; 3 * n],
             y: vec![0.0; n],
-            out: vec![0.0; n],
             command,
         })
     }
@@ -175,10 +172,23 @@ fn frame_pose(model: &Model, data: &DynamicsData, state: &State, frame: FrameId)
     p
 }
 
-impl<F: TaskCommand> LqTaskLaw<F> {
-    /// `q̇ = P (J P)⁺ v_des` into `out` at the configuration of `state`.
-    fn evaluate(&mut self, model: &Model, t: f64, state: &State) -> Result<(), RnsError> {
+// The fast path writes q̇ straight into the caller's `qd` (no buffer of its
+// own and no copy), so it does not go through `rate_law_from_buffer!`.
+impl<F: TaskCommand> RateLaw for LqTaskLaw<F> {
+    fn dof(&self) -> Option<usize> {
+        Some(self.y.len())
+    }
+
+    /// `q̇ = P (J P)⁺ v_des` into `qd` (n) at the configuration of `state`.
+    fn rates(
+        &mut self,
+        model: &Model,
+        t: f64,
+        state: &State,
+        qd: &mut [f64],
+    ) -> Result<(), LawError> {
         let n = self.y.len();
+        check_len("qd", qd.len(), n)?;
         state
             .validate(model)
             .map_err(|e| RnsError::BadSetting(format!("state: {e}")))?;
@@ -209,9 +219,8 @@ impl<F: TaskCommand> LqTaskLaw<F> {
         self.restricted
             .min_norm_solve_into(v.as_slice(), &mut self.y)?;
         // (J P)⁺ v lies in the RNS; one more projection removes rounding.
-        self.rns.reactionless_rates_into(&self.y, &mut self.out)?;
-        check_finite("joint rates", &self.out)
+        self.rns.reactionless_rates_into(&self.y, qd)?;
+        check_finite("joint rates", qd)?;
+        Ok(())
     }
 }
-
-crate::laws::rate_law_from_buffer!([F: TaskCommand] LqTaskLaw<F>);
