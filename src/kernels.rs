@@ -386,10 +386,8 @@ impl<'m> RateKernel<'m, TaskLaw<Command>> {
                 tolerance: RankTolerance::DEFAULT,
             }
         };
-        let law = TaskLaw::new(
+        let law = TaskLaw::attitude(
             model,
-            CouplingKind::Attitude,
-            RankTolerance::DEFAULT,
             frame,
             TaskSpace::Angular,
             solver,
