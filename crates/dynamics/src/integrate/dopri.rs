@@ -118,45 +118,51 @@ pub enum Output<'a> {
     Times(&'a [f64]),
 }
 
-// Dormand–Prince 5(4) tableau (Dormand & Prince 1980; Hairer et al. §II.5).
-const C2: f64 = 1.0 / 5.0;
-const C3: f64 = 3.0 / 10.0;
-const C4: f64 = 4.0 / 5.0;
-const C5: f64 = 8.0 / 9.0;
-const A21: f64 = 1.0 / 5.0;
-const A31: f64 = 3.0 / 40.0;
-const A32: f64 = 9.0 / 40.0;
-const A41: f64 = 44.0 / 45.0;
-const A42: f64 = -56.0 / 15.0;
-const A43: f64 = 32.0 / 9.0;
-const A51: f64 = 19372.0 / 6561.0;
-const A52: f64 = -25360.0 / 2187.0;
-const A53: f64 = 64448.0 / 6561.0;
-const A54: f64 = -212.0 / 729.0;
-const A61: f64 = 9017.0 / 3168.0;
-const A62: f64 = -355.0 / 33.0;
-const A63: f64 = 46732.0 / 5247.0;
-const A64: f64 = 49.0 / 176.0;
-const A65: f64 = -5103.0 / 18656.0;
-const A71: f64 = 35.0 / 384.0;
-const A73: f64 = 500.0 / 1113.0;
-const A74: f64 = 125.0 / 192.0;
-const A75: f64 = -2187.0 / 6784.0;
-const A76: f64 = 11.0 / 84.0;
-// Error coefficients b − b̂.
-const E1: f64 = 71.0 / 57600.0;
-const E3: f64 = -71.0 / 16695.0;
-const E4: f64 = 71.0 / 1920.0;
-const E5: f64 = -17253.0 / 339200.0;
-const E6: f64 = 22.0 / 525.0;
-const E7: f64 = -1.0 / 40.0;
-// Dense output (Hairer's dopri5 continuous extension of order 4).
-const D1: f64 = -12715105075.0 / 11282082432.0;
-const D3: f64 = 87487479700.0 / 32700410799.0;
-const D4: f64 = -10690763975.0 / 1880347072.0;
-const D5: f64 = 701980252875.0 / 199316789632.0;
-const D6: f64 = -1453857185.0 / 822651844.0;
-const D7: f64 = 69997945.0 / 29380423.0;
+// Dormand–Prince 5(4) tableau (Dormand & Prince 1980; Hairer et al. §II.5),
+// one row per stage; a zero weight is a k the combination does not read.
+/// Nodes c_s of the seven stages (c_1 = 0; stage 7 is at t + h, FSAL).
+const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+/// Coefficients a_sj of stage s (row s, weights of k_1 .. k_6); row 7 is
+/// the fifth-order solution's weights b_j (the first same as last stage).
+#[rustfmt::skip]
+const A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
+    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
+    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+];
+/// Error coefficients b_j − b̂_j of k_1 .. k_7.
+#[rustfmt::skip]
+const E: [f64; 7] = [
+    71.0 / 57600.0, 0.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0,
+    -1.0 / 40.0,
+];
+/// Dense output weights of k_1 .. k_7 (Hairer's dopri5 continuous extension
+/// of order 4).
+#[rustfmt::skip]
+const D: [f64; 7] = [
+    -12715105075.0 / 11282082432.0, 0.0, 87487479700.0 / 32700410799.0,
+    -10690763975.0 / 1880347072.0, 701980252875.0 / 199316789632.0,
+    -1453857185.0 / 822651844.0, 69997945.0 / 29380423.0,
+];
+
+/// `Σ_j w_j k_j[i]` over the non-zero weights `w` (as many as given, from
+/// k_1), summed in stage order: the one combination of stage derivatives
+/// that the stages, the solution, the error estimate and the dense output
+/// all use.
+#[inline(always)]
+fn combine(k: &[Vec<f64>; 7], w: &[f64], i: usize) -> f64 {
+    let mut s = 0.0;
+    for (kj, &wj) in k.iter().zip(w) {
+        if wj != 0.0 {
+            s += wj * kj[i];
+        }
+    }
+    s
+}
 
 /// Adaptive explicit Runge–Kutta 5(4) of Dormand and Prince with error
 /// control, FSAL (the last stage of an accepted step is the first of the
@@ -248,13 +254,7 @@ impl DormandPrince {
         let k = &self.k;
         let mut s = 0.0;
         for i in 0..y0.len() {
-            let e = h
-                * (E1 * k[0][i]
-                    + E3 * k[2][i]
-                    + E4 * k[3][i]
-                    + E5 * k[4][i]
-                    + E6 * k[5][i]
-                    + E7 * k[6][i]);
+            let e = h * combine(k, &E, i);
             let sk = atol + rtol * y0[i].abs().max(y1[i].abs());
             let r = e / sk;
             s += r * r;
@@ -428,28 +428,15 @@ impl DormandPrince {
         y: &[f64],
         h: f64,
     ) -> Result<(), DynamicsError> {
-        let d = y.len();
-        macro_rules! stage {
-            ($dst:expr, $c:expr, $($a:expr => $j:expr),+) => {{
-                for i in 0..d {
-                    self.stage[i] = y[i] + h * (0.0 $(+ $a * self.k[$j][i])+);
-                }
-                sys.derivative(t + $c * h, &self.stage, &mut self.k[$dst])?;
-                self.stats.evaluations += 1;
-            }};
+        for (s, (a_s, &c_s)) in A.iter().zip(&C).enumerate().take(6).skip(1) {
+            for (i, st) in self.stage.iter_mut().enumerate() {
+                *st = y[i] + h * combine(&self.k, a_s, i);
+            }
+            sys.derivative(t + c_s * h, &self.stage, &mut self.k[s])?;
+            self.stats.evaluations += 1;
         }
-        stage!(1, C2, A21 => 0);
-        stage!(2, C3, A31 => 0, A32 => 1);
-        stage!(3, C4, A41 => 0, A42 => 1, A43 => 2);
-        stage!(4, C5, A51 => 0, A52 => 1, A53 => 2, A54 => 3);
-        stage!(5, 1.0, A61 => 0, A62 => 1, A63 => 2, A64 => 3, A65 => 4);
-        for i in 0..d {
-            self.y_new[i] = y[i]
-                + h * (A71 * self.k[0][i]
-                    + A73 * self.k[2][i]
-                    + A74 * self.k[3][i]
-                    + A75 * self.k[4][i]
-                    + A76 * self.k[5][i]);
+        for (i, yn) in self.y_new.iter_mut().enumerate() {
+            *yn = y[i] + h * combine(&self.k, &A[6], i);
         }
         sys.normalize(&mut self.y_new);
         sys.derivative(t + h, &self.y_new, &mut self.k[6])?;
@@ -471,13 +458,7 @@ impl DormandPrince {
             let dy = self.y_new[i] - y0;
             let bspl = h * k[0][i] - dy;
             let r4 = dy - h * k[6][i] - bspl;
-            let r5 = h
-                * (D1 * k[0][i]
-                    + D3 * k[2][i]
-                    + D4 * k[3][i]
-                    + D5 * k[4][i]
-                    + D6 * k[5][i]
-                    + D7 * k[6][i]);
+            let r5 = h * combine(k, &D, i);
             *o = y0 + theta * (dy + th1 * (bspl + theta * (r4 + th1 * r5)));
         }
     }
