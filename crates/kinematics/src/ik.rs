@@ -399,7 +399,11 @@ impl IkSolver {
                 self.upper[k] = j.limits.upper;
             }
         }
-        let base_rotation = *base_orientation.to_rotation_matrix().matrix();
+        // ᵂX_b: the base pose (A_b, r_b), held fixed.
+        let base = Pose::new(
+            *base_orientation.to_rotation_matrix().matrix(),
+            *base_position,
+        );
         let mut rng = options.seed;
         let mut iterations = 0;
         let mut best: Option<(f64, DVector<f64>, Vector6<f64>)> = None;
@@ -413,9 +417,9 @@ impl IkSolver {
                 }
             }
             self.clamp_q();
-            let (end, its) = self.run_start(model, problem, base_position, &base_rotation, options);
+            let (end, its) = self.run_start(model, problem, &base, options);
             iterations += its;
-            let e = self.error(model, problem, base_position, &base_rotation);
+            let e = self.error(model, problem, &base);
             let cost = weighted_cost(&e, &problem.weights);
             if best.as_ref().is_none_or(|b| cost < b.0) {
                 best = Some((cost, self.q.clone(), e));
@@ -453,15 +457,10 @@ impl IkSolver {
         }
     }
 
-    /// e at `self.q` (runs forward kinematics on `self.kin`).
-    fn error(
-        &mut self,
-        model: &Model,
-        problem: &IkProblem,
-        r_b: &Vector3<f64>,
-        a_b: &Matrix3<f64>,
-    ) -> Vector6<f64> {
-        frame_error(model, &mut self.kin, problem, r_b, a_b, self.q.as_slice())
+    /// e at `self.q` for the base at ᵂX_b = `base` (runs forward kinematics
+    /// on `self.kin`).
+    fn error(&mut self, model: &Model, problem: &IkProblem, base: &Pose) -> Vector6<f64> {
+        frame_error(model, &mut self.kin, problem, base, self.q.as_slice())
     }
 
     /// Levenberg–Marquardt from `self.q`; leaves the last accepted q there.
@@ -469,14 +468,13 @@ impl IkSolver {
         &mut self,
         model: &Model,
         problem: &IkProblem,
-        r_b: &Vector3<f64>,
-        a_b: &Matrix3<f64>,
+        base: &Pose,
         options: &IkOptions,
     ) -> (StartEnd, usize) {
         let n = model.dof();
         let w = problem.weights.vector();
         let mut lambda = options.initial_damping;
-        let mut e = self.error(model, problem, r_b, a_b);
+        let mut e = self.error(model, problem, base);
         let mut cost = weighted_cost(&e, &problem.weights);
         for it in 0..options.max_iterations {
             let (pe, oe) = residuals(&e, &problem.weights);
@@ -484,7 +482,13 @@ impl IkSolver {
                 return (StartEnd::Converged, it);
             }
             // J_m at q (the kinematics hold q's poses after `error`).
-            forward_kinematics_raw(model, &mut self.kin, r_b, a_b, self.q.as_slice());
+            forward_kinematics_raw(
+                model,
+                &mut self.kin,
+                &base.translation,
+                &base.rotation,
+                self.q.as_slice(),
+            );
             frame_jacobian_into(model, &self.kin, problem.frame, &mut self.jm);
             // A = J_mᵀ W J_m, g = J_mᵀ W e.
             for c in 0..n {
@@ -532,14 +536,8 @@ impl IkSolver {
                     for k in 0..n {
                         self.q_try[k] = self.q_try[k].clamp(self.lower[k], self.upper[k]);
                     }
-                    let e_try = frame_error(
-                        model,
-                        &mut self.kin,
-                        problem,
-                        r_b,
-                        a_b,
-                        self.q_try.as_slice(),
-                    );
+                    let e_try =
+                        frame_error(model, &mut self.kin, problem, base, self.q_try.as_slice());
                     let c_try = weighted_cost(&e_try, &problem.weights);
                     if c_try < cost {
                         let moved = (&self.q_try - &self.q).amax();
@@ -577,17 +575,16 @@ impl IkSolver {
     }
 }
 
-/// e of `problem` at q with the base at (r_b, A_b) (forward kinematics on
-/// `kin`).
+/// e of `problem` at q with the base at ᵂX_b = `base` (A_b, r_b) (forward
+/// kinematics on `kin`).
 fn frame_error(
     model: &Model,
     kin: &mut KinematicsData,
     problem: &IkProblem,
-    r_b: &Vector3<f64>,
-    a_b: &Matrix3<f64>,
+    base: &Pose,
     q: &[f64],
 ) -> Vector6<f64> {
-    forward_kinematics_raw(model, kin, r_b, a_b, q);
+    forward_kinematics_raw(model, kin, &base.translation, &base.rotation, q);
     let pose = kin.frame_pose(model, problem.frame);
     pose_error(&pose, &problem.position, &problem.rotation)
 }
@@ -614,16 +611,4 @@ fn residuals(e: &Vector6<f64>, w: &IkWeights) -> (f64, f64) {
             + 0.0
     };
     (part(&w.position, 0), part(&w.orientation, 3))
-}
-
-/// [`IkSolver::solve`] with a fresh solver.
-pub fn solve_ik(
-    model: &Model,
-    problem: &IkProblem,
-    base_position: &Vector3<f64>,
-    base_orientation: &UnitQuaternion<f64>,
-    q0: &[f64],
-    options: &IkOptions,
-) -> Result<IkSolution, IkError> {
-    IkSolver::new(model).solve(model, problem, base_position, base_orientation, q0, options)
 }

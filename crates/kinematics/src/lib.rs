@@ -43,7 +43,7 @@ pub use fk::{
     forward_acceleration, forward_kinematics, forward_kinematics_raw, forward_velocity,
     KinematicsData, PointAcceleration, Twist,
 };
-pub use ik::{solve_ik, IkError, IkOptions, IkProblem, IkSolution, IkSolver, IkWeights};
+pub use ik::{IkError, IkOptions, IkProblem, IkSolution, IkSolver, IkWeights};
 pub use jacobian::{
     base_jacobian, body_centroid_jacobians, com_jacobian, frame_jacobian, frame_jacobian_into,
     point_jacobian_into, FrameJacobian, JointJacobians,
