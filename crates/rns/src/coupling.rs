@@ -41,7 +41,7 @@ use spacearm_kinematics::State;
 use spacearm_model::{skew, Model};
 
 use crate::equations;
-use crate::error::{check_finite, check_shape, RnsError};
+use crate::error::{check_finite, check_shape, spd_cholesky, RnsError};
 
 /// The blocks of H that the reaction null-space method needs, world frame,
 /// for one configuration. Filled from H by [`CouplingInertia::update_from_h`]
@@ -259,10 +259,7 @@ impl CouplingInertia {
     /// Jacobian of §4.3). Allocation-free.
     pub fn attitude_jacobian_into(&self, out: &mut Matrix3xX<f64>) -> Result<(), RnsError> {
         check_shape("out", out.shape(), (3, self.dof()))?;
-        let chol = self
-            .h_w_tilde
-            .cholesky()
-            .ok_or(RnsError::NotPositiveDefinite { what: "H̃_ω" })?;
+        let chol = spd_cholesky(&self.h_w_tilde, "H̃_ω")?;
         for j in 0..self.dof() {
             let c: Vector3<f64> = self.h_wm_tilde.column(j).into_owned();
             out.set_column(j, &chol.solve(&c));

@@ -37,7 +37,7 @@
 use nalgebra::{DMatrix, DVector, Dim, Matrix, Matrix3, Matrix3xX, Matrix6, Matrix6xX, RawStorage};
 use nalgebra::{Vector3, Vector6};
 
-use crate::error::{check_finite, check_len, check_shape, RnsError};
+use crate::error::{check_finite, check_len, check_shape, spd_cholesky, RnsError};
 use crate::solve::AdjointSign;
 use spacearm_dynamics::{AboutBase, Momentum};
 
@@ -85,9 +85,7 @@ pub fn eq7_base_angular_velocity(
     l_about_com: &Vector3<f64>,
     qd: &DVector<f64>,
 ) -> Result<Vector3<f64>, RnsError> {
-    let chol = h_w_tilde
-        .cholesky()
-        .ok_or(RnsError::NotPositiveDefinite { what: "H̃_ω" })?;
+    let chol = spd_cholesky(h_w_tilde, "H̃_ω")?;
     Ok(chol.solve(&(l_about_com - eq13_attitude_coupling_momentum(h_wm_tilde, qd)?)))
 }
 

@@ -1,5 +1,6 @@
 //! Errors of the reaction null-space computations.
 
+use nalgebra::{Cholesky, Const, SMatrix};
 use spacearm_dynamics::{check_eq, DynamicsError};
 use spacearm_model::ModelError;
 use thiserror::Error;
@@ -131,6 +132,15 @@ pub(crate) fn check_finite(what: &'static str, xs: &[f64]) -> Result<(), RnsErro
     } else {
         Err(RnsError::NonFinite { what })
     }
+}
+
+/// The Cholesky factor of the symmetric positive definite N×N matrix `m`
+/// (`what` names it: H_b, H̃_ω), or [`RnsError::NotPositiveDefinite`].
+pub(crate) fn spd_cholesky<const N: usize>(
+    m: &SMatrix<f64, N, N>,
+    what: &'static str,
+) -> Result<Cholesky<f64, Const<N>>, RnsError> {
+    m.cholesky().ok_or(RnsError::NotPositiveDefinite { what })
 }
 
 /// `x` must be finite and positive (a gain, a tolerance, a duration, ...).

@@ -10,7 +10,7 @@ use super::{
     check_frame, sigma_min, HandReference, NullSpaceTerm, ReachJacobian, ResolvedRateOptions,
 };
 use crate::coupling::CouplingInertia;
-use crate::error::{check_finite, RnsError};
+use crate::error::{check_finite, spd_cholesky, RnsError};
 use crate::laws::SolveStats;
 use crate::linalg::RankTolerance;
 use crate::nullspace::CouplingKind;
@@ -54,10 +54,7 @@ impl GeneralizedJacobian {
         frame_jacobian_into(model, kin, frame, &mut self.j_m);
         let p = kin.frame_pose(model, frame).translation;
         self.j_b = base_jacobian(&p, &kin.body_pose(0).translation);
-        let chol = coupling
-            .h_b
-            .cholesky()
-            .ok_or(RnsError::NotPositiveDefinite { what: "H_b" })?;
+        let chol = spd_cholesky(&coupling.h_b, "H_b")?;
         // Column by column on fixed-size vectors (no heap: a dynamic gemm
         // may allocate packing buffers).
         for j in 0..self.j_m.ncols() {
