@@ -176,13 +176,13 @@ pub fn summarize_case(
         let sp = line.setpoint(*t);
         path = path.max((pose.translation - sp.position).norm());
         let turn = spacearm_kinematics::ik::rotation_vector(
-            &(line.start_rotation * pose.rotation.transpose()),
+            &(line.start.rotation * pose.rotation.transpose()),
         );
         orient = orient.max(turn.norm());
         let m = meter.measure(model, s)?;
         sigma = sigma.min(m.gj_linear);
         sigma16 = sigma16.min(m.eq16_scaled);
-        final_error = (pose.translation - line.goal).norm();
+        final_error = (pose.translation - line.goal.translation).norm();
     }
     Ok(CaseSummary {
         max_path_error_m: path,

@@ -107,20 +107,17 @@ impl<F: Fn(f64) -> HandSetpoint> HandReference for F {
     }
 }
 
-/// A straight line of the frame origin from `start` to `goal` (world, m)
-/// with the quintic time law ([`quintic`]) from `t0` over `duration`, and
-/// the attitude turning from `start_rotation` to `goal_rotation` about one
-/// fixed world axis with the same law (equal rotations: held).
+/// A straight line of the frame origin from the `start` pose's to the
+/// `goal` pose's (world, m) with the quintic time law ([`quintic`]) from
+/// `t0` over `duration`, and the attitude turning from the start rotation
+/// to the goal rotation about one fixed world axis with the same law (equal
+/// rotations: held).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StraightLine {
-    /// Start position (world, m).
-    pub start: Vector3<f64>,
-    /// Goal position (world, m).
-    pub goal: Vector3<f64>,
-    /// Start attitude (world-from-frame).
-    pub start_rotation: Matrix3<f64>,
-    /// Goal attitude (world-from-frame).
-    pub goal_rotation: Matrix3<f64>,
+    /// ᵂX_start: the frame's start pose (world-from-frame; origin in m).
+    pub start: Pose,
+    /// ᵂX_goal: the frame's goal pose (world-from-frame; origin in m).
+    pub goal: Pose,
     /// Start time (s).
     pub t0: f64,
     /// Duration (s, positive).
@@ -139,10 +136,8 @@ impl StraightLine {
             }
         }
         Ok(Self {
-            start: start.translation,
-            goal: goal.translation,
-            start_rotation: start.rotation,
-            goal_rotation: goal.rotation,
+            start: *start,
+            goal: *goal,
             t0: 0.0,
             duration,
         })
@@ -153,12 +148,13 @@ impl HandReference for StraightLine {
     fn setpoint(&self, t: f64) -> HandSetpoint {
         let (s, ds) = quintic((t - self.t0) / self.duration);
         let rate = ds / self.duration;
-        let d = self.goal - self.start;
-        let turn = rotation_vector(&(self.goal_rotation * self.start_rotation.transpose()));
+        let (start, goal) = (&self.start, &self.goal);
+        let d = goal.translation - start.translation;
+        let turn = rotation_vector(&(goal.rotation * start.rotation.transpose()));
         let partial = nalgebra::Rotation3::from_scaled_axis(turn * s);
         HandSetpoint {
-            position: self.start + d * s,
-            rotation: partial.matrix() * self.start_rotation,
+            position: start.translation + d * s,
+            rotation: partial.matrix() * start.rotation,
             linear_velocity: d * rate,
             angular_velocity: turn * rate,
         }
