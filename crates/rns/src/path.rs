@@ -14,7 +14,7 @@ use spacearm_kinematics::State;
 use spacearm_model::Model;
 
 use crate::base::attitude_deviation;
-use crate::error::RnsError;
+use crate::error::{check_finite, RnsError};
 use crate::laws::RateLaw;
 use spacearm_model::rpy_from_rotation;
 
@@ -118,11 +118,8 @@ impl PathOptions {
             }
         }
         pos("duration", self.duration)?;
-        if !self.t0.is_finite() || !self.momentum.to_vector().iter().all(|x| x.is_finite()) {
-            return Err(RnsError::BadSetting(
-                "t0 and the momentum must be finite".into(),
-            ));
-        }
+        check_finite("path start time t0", &[self.t0])?;
+        check_finite("path momentum", self.momentum.to_vector().as_slice())?;
         Ok(())
     }
 }

@@ -106,3 +106,45 @@ fn full_rns_motion_keeps_the_whole_base_still() {
         assert_eq!(rank, if n == 7 { 1 } else { 0 }, "{name}");
     }
 }
+
+/// Bad path options are one-line typed errors naming the option, before any
+/// step: a non-positive duration, a non-finite start time or momentum.
+#[test]
+fn bad_path_options_are_errors_naming_the_option() {
+    use nalgebra::Vector3;
+    use spacearm_dynamics::Momentum;
+    use spacearm_rns::RnsError;
+    let model = load("ets7");
+    let state = State::zero(&model);
+    let mut law = constant_law(&model, CouplingKind::Attitude, xi_for(6, 1));
+    let good = PathOptions::rk4(0.01, 0.1);
+    assert!(simulate_path(&model, &mut law, &state, &good, None).is_ok());
+    let cases: [(&str, PathOptions); 3] = [
+        ("duration", PathOptions::rk4(0.01, -1.0)),
+        (
+            "t0",
+            PathOptions {
+                t0: f64::NAN,
+                ..good
+            },
+        ),
+        (
+            "path momentum",
+            PathOptions {
+                momentum: Momentum::new(Vector3::new(f64::INFINITY, 0.0, 0.0), Vector3::zeros()),
+                ..good
+            },
+        ),
+    ];
+    for (needle, opts) in cases {
+        let e = simulate_path(&model, &mut law, &state, &opts, None).unwrap_err();
+        let msg = e.to_string();
+        assert!(
+            msg.contains(needle) && !msg.contains('\n'),
+            "{needle}: {msg}"
+        );
+        if needle != "duration" {
+            assert!(matches!(e, RnsError::NonFinite { .. }), "{needle}: {e:?}");
+        }
+    }
+}
