@@ -50,7 +50,8 @@ pub use opspace::{
     InversedInertia, JointCondition,
 };
 pub use post_capture::{
-    handover_profile, limits_margin, BrakedJoints, JointLimits, MomentumDistribution, WheelHandover,
+    handover_profile, limits_margin, rate_limited_joint_limits, BrakedJoints, MomentumDistribution,
+    WheelHandover,
 };
 pub use run::{
     joints_except, run_capture, CaptureEvent, CaptureRun, CaptureSettings, ContactModel,

@@ -13,7 +13,8 @@
 //!   q̇ = H̃_ωm⁺ L_g + (E − H̃_ωm⁺ H̃_ωm) ζ with ζ = k (q_safe − q) steering
 //!   toward a safe posture inside the null space: ω_b = 0 while the arm
 //!   carries the momentum — for as long as the joints stay within their
-//!   position and rate limits ([`JointLimits`], [`limits_margin`]);
+//!   position and rate limits ([`rate_limited_joint_limits`],
+//!   [`limits_margin`]);
 //! - **reaction wheels** ([`WheelHandover`], Dimitrov and Yoshida's
 //!   distributed momentum control): the arm runs eq. 9 scaled down by a
 //!   smooth profile s(t) from 1 to 0 while three wheel rotors on the base
@@ -25,7 +26,7 @@ use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 use spacearm_dynamics::simulate::{LawError, RateLaw};
 use spacearm_dynamics::DynamicsData;
 use spacearm_kinematics::State;
-use spacearm_model::Model;
+use spacearm_model::{JointLimits, Model};
 use spacearm_rns::{CouplingInertia, CouplingKind, RankTolerance, ReactionNullSpace};
 
 use crate::error::{bad, CaptureError};
@@ -41,50 +42,38 @@ impl RateLaw for BrakedJoints {
     }
 }
 
-/// Position and rate limits of the joints a law drives (rad, rad/s).
-#[derive(Debug, Clone, PartialEq)]
-pub struct JointLimits {
-    /// Lower position limits (n).
-    pub lower: DVector<f64>,
-    /// Upper position limits (n).
-    pub upper: DVector<f64>,
-    /// Rate limits |q̇| ≤ rate (n).
-    pub rate: DVector<f64>,
-}
-
-impl JointLimits {
-    /// The model's URDF limits, the rate limits replaced by `rate` where
-    /// given (an unlimited rate is +∞).
-    pub fn from_model(model: &Model, rate: Option<f64>) -> Result<Self, CaptureError> {
-        if let Some(r) = rate {
-            if !(r.is_finite() && r > 0.0) {
-                return Err(bad(format!(
-                    "joint rate limit {r} (must be finite and positive)"
-                )));
-            }
-        }
-        let j = model.joints();
-        Ok(Self {
-            lower: DVector::from_iterator(j.len(), j.iter().map(|j| j.limits.lower)),
-            upper: DVector::from_iterator(j.len(), j.iter().map(|j| j.limits.upper)),
-            rate: DVector::from_iterator(
-                j.len(),
-                j.iter().map(|j| rate.unwrap_or(j.limits.velocity)),
-            ),
-        })
+/// The limits of the joints a law drives, one per joint of `model` in its
+/// order: the URDF's [`JointLimits`] (positions in rad or m), the rate
+/// limit `velocity` replaced by `rate` where given (rad/s; an unlimited
+/// rate is +∞).
+pub fn rate_limited_joint_limits(
+    model: &Model,
+    rate: Option<f64>,
+) -> Result<Vec<JointLimits>, CaptureError> {
+    if let Some(r) = rate {
+        spacearm_dynamics::check_positive("joint rate limit", r).map_err(bad)?;
     }
+    Ok(model
+        .joints()
+        .iter()
+        .map(|j| JointLimits {
+            velocity: rate.unwrap_or(j.limits.velocity),
+            ..j.limits
+        })
+        .collect())
 }
 
-/// The smallest margin of `state` to the limits over the joints `joints`:
-/// min over k of (q_k − lower_k − margin), (upper_k − q_k − margin) in rad
-/// and (rate_k − |q̇_k|) in rad/s; negative once a limit is broken. The event
-/// function of the momentum distribution's end.
-pub fn limits_margin(limits: &JointLimits, joints: &[usize], state: &State, margin: f64) -> f64 {
+/// The smallest margin of `state` to the limits (one per joint, see
+/// [`rate_limited_joint_limits`]) over the joints `joints`: min over k of
+/// (q_k − lower_k − margin), (upper_k − q_k − margin) in rad and
+/// (velocity_k − |q̇_k|) in rad/s; negative once a limit is broken. The
+/// event function of the momentum distribution's end.
+pub fn limits_margin(limits: &[JointLimits], joints: &[usize], state: &State, margin: f64) -> f64 {
     joints.iter().fold(f64::INFINITY, |m, &k| {
-        let q = state.q[k];
-        m.min(q - limits.lower[k] - margin)
-            .min(limits.upper[k] - q - margin)
-            .min(limits.rate[k] - state.qd[k].abs())
+        let (q, l) = (state.q[k], &limits[k]);
+        m.min(q - l.lower - margin)
+            .min(l.upper - q - margin)
+            .min(l.velocity - state.qd[k].abs())
     })
 }
 

@@ -24,7 +24,7 @@ use crate::contact::{
 use crate::error::{bad, CaptureError};
 use crate::grasp::{grasp, Grasp};
 use crate::post_capture::{
-    limits_margin, BrakedJoints, JointLimits, MomentumDistribution, WheelHandover,
+    limits_margin, rate_limited_joint_limits, BrakedJoints, MomentumDistribution, WheelHandover,
 };
 use crate::scene::{Scene, SceneState};
 use crate::system::{gap_event, gap_stop_event, SceneDynamics};
@@ -494,7 +494,7 @@ pub fn run_capture(
             combined = record(&mut run, &mut ws, &tr, false)?;
         }
         PostCapture::MomentumDistribution(d) | PostCapture::Wheels { arm: d, .. } => {
-            let limits = JointLimits::from_model(&model, d.rate_limit)?;
+            let limits = rate_limited_joint_limits(&model, d.rate_limit)?;
             // The wheel hand-over law with its fade starting at `start`.
             let handover_law = |wheels: [usize; 3], handover: f64, start: f64| {
                 WheelHandover::new(

@@ -8,14 +8,53 @@ mod common;
 use common::{capture_settings, ets7_and_box, ets7_and_box_with, OBLIQUE};
 use nalgebra::{DVector, Vector3};
 use spacearm_capture::{
-    run_capture, BrakedJoints, CaptureRun, ContactModel, DistributionSettings, GraspSettings,
-    GraspTrigger, ImpactModel, MomentumDistribution, PostCapture,
+    limits_margin, rate_limited_joint_limits, run_capture, BrakedJoints, CaptureRun, ContactModel,
+    DistributionSettings, GraspSettings, GraspTrigger, ImpactModel, MomentumDistribution,
+    PostCapture,
 };
 use spacearm_dynamics::simulate::RateLaw;
 use spacearm_dynamics::{momentum_about_com, DynamicsData};
 use spacearm_rns::{CouplingInertia, CouplingKind, RankTolerance, ReactionNullSpace};
 use spacearm_test_support::random::{random_dvec, random_state, rng, StateSpread};
 use spacearm_test_support::robot;
+
+/// The limits a distribution watches are the URDF's (ETS-VII: ±π, 1 rad/s,
+/// 100 N m), the rate replaced when given; the margin is the smallest of
+/// the position and rate margins, computed here by hand; a bad rate limit
+/// is a one-line error.
+#[test]
+fn joint_limits_and_their_margin() {
+    let model = robot("ets7");
+    let urdf = rate_limited_joint_limits(&model, None).unwrap();
+    let slow = rate_limited_joint_limits(&model, Some(0.25)).unwrap();
+    assert_eq!(urdf.len(), 6);
+    for (k, (u, s)) in urdf.iter().zip(&slow).enumerate() {
+        assert_eq!(*u, model.joints()[k].limits, "joint {k}");
+        assert_eq!(
+            (u.lower, u.upper, u.velocity, u.effort),
+            (-std::f64::consts::PI, std::f64::consts::PI, 1.0, 100.0)
+        );
+        assert_eq!(
+            (s.lower, s.upper, s.velocity, s.effort),
+            (u.lower, u.upper, 0.25, u.effort)
+        );
+    }
+    let mut state = spacearm_kinematics::State::zero(&model);
+    state.q[1] = 3.0;
+    state.qd[2] = -0.2;
+    let m = limits_margin(&slow, &[1, 2], &state, 0.1);
+    // Joint 1: π − 3 − 0.1 from its upper limit; joint 2: 0.25 − 0.2 in rate.
+    let expected = (std::f64::consts::PI - 3.0 - 0.1).min(0.25 - 0.2);
+    assert!((m - expected).abs() < 1e-15, "{m} vs {expected}");
+    // No joint watched: nothing to lose.
+    assert_eq!(limits_margin(&slow, &[], &state, 0.1), f64::INFINITY);
+    for bad in [0.0, -1.0, f64::NAN] {
+        let e = rate_limited_joint_limits(&model, Some(bad))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("joint rate limit") && !e.contains('\n'), "{e}");
+    }
+}
 
 /// Eq. 9 with C_m = 0 is eq. 10: the distribution law with L_g = 0 gives
 /// the RNS projection of the same ζ; with L_g ≠ 0 it meets H̃_ωm q̇ = L_g.
