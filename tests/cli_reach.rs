@@ -119,6 +119,45 @@ fn ik_errors_are_one_line() {
     }
 }
 
+/// A comma list that does not parse is a usage error (clap's, status 2)
+/// naming the option and the entry.
+#[test]
+fn number_lists_name_the_entry_that_is_not_a_number() {
+    let model = ets7();
+    let cases: [(&[&str], &str); 3] = [
+        (
+            &["ik", &model, "--frame", "hand", "--target", "1,x,0"],
+            "'--target <X,Y,Z[,R,P,Y]>': entry 1 (\"x\") is not a number",
+        ),
+        (
+            &[
+                "ik",
+                &model,
+                "--frame",
+                "hand",
+                "--target=-1,0,2",
+                "--weights",
+                "1;1;1",
+            ],
+            "'--weights <W,...>': entry 0 (\"1;1;1\") is not a number",
+        ),
+        (
+            &["simulate", &model, "--out", "unused", "--xi", "-0.1,,0.2"],
+            "'--xi <XI,...>': entry 1 (\"\") is not a number",
+        ),
+    ];
+    for (args, want) in cases {
+        let o = spacearm(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let e = String::from_utf8_lossy(&o.stderr);
+        let first = e.lines().next().unwrap_or_default();
+        assert!(
+            first.starts_with("error: ") && first.contains(want),
+            "{args:?}: {e}"
+        );
+    }
+}
+
 fn reach_args<'a>(out: &'a str, model: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
     let mut a = vec![
         "simulate",

@@ -167,10 +167,7 @@ fn parse_base_body(text: &str) -> Result<spacearm::model::BaseBody, CliError> {
         }
         [vec![mass], com, inertia].concat()
     } else {
-        text.split(',')
-            .map(|x| x.trim().parse::<f64>())
-            .collect::<Result<_, _>>()
-            .map_err(|e| bad(e.to_string()))?
+        text.parse::<crate::numbers::Numbers>().map_err(bad)?.0
     };
     let com = match numbers.len() {
         1 => Vector3::zeros(),

@@ -21,6 +21,7 @@ use spacearm::model::nalgebra::Vector3;
 use spacearm::model::{rotation_from_rpy, rpy_from_rotation, Model};
 
 use crate::cli_error::CliError;
+use crate::numbers::Numbers;
 use crate::rns::{num, slice_json};
 use crate::state_json;
 
@@ -34,13 +35,8 @@ pub struct IkArgs {
     #[arg(long, value_name = "NAME")]
     pub frame: String,
     /// World target: x,y,z (m) or x,y,z,roll,pitch,yaw (m, rad).
-    #[arg(
-        long,
-        value_name = "X,Y,Z[,R,P,Y]",
-        value_delimiter = ',',
-        allow_hyphen_values = true
-    )]
-    pub target: Vec<f64>,
+    #[arg(long, value_name = "X,Y,Z[,R,P,Y]", allow_hyphen_values = true)]
+    pub target: Numbers,
     /// Base pose (held) and start q (STATE.json; default: base at the
     /// origin, q = 0).
     #[arg(long, value_name = "STATE.json")]
@@ -48,13 +44,8 @@ pub struct IkArgs {
     /// Weights of the error components: wx,wy,wz (position) or
     /// wx,wy,wz,wr,wp,wy (position, then orientation about world x, y, z);
     /// 0 frees a component (default 1 for each given target component).
-    #[arg(
-        long,
-        value_name = "W,...",
-        value_delimiter = ',',
-        allow_hyphen_values = true
-    )]
-    pub weights: Option<Vec<f64>>,
+    #[arg(long, value_name = "W,...", allow_hyphen_values = true)]
+    pub weights: Option<Numbers>,
     /// Iterations per start (default 200).
     #[arg(long, value_name = "N")]
     pub max_iterations: Option<usize>,

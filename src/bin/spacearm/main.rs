@@ -11,6 +11,7 @@ mod cli_error;
 mod eval;
 mod ik;
 mod info;
+mod numbers;
 mod plot;
 mod rns;
 mod simulate;

@@ -13,6 +13,7 @@ use spacearm::viewer::{Animation, Body, Samples, Shape};
 
 use super::SimulateArgs;
 use crate::cli_error::CliError;
+use crate::numbers::Numbers;
 use crate::rns::slice_json;
 
 /// Whether the arguments ask for a capture run.
@@ -24,7 +25,7 @@ fn value_list(v: &[f64]) -> toml::Value {
     toml::Value::Array(v.iter().map(|x| toml::Value::Float(*x)).collect())
 }
 
-fn three(name: &str, v: &Option<Vec<f64>>) -> Result<Option<toml::Value>, CliError> {
+fn three(name: &str, v: &Option<Numbers>) -> Result<Option<toml::Value>, CliError> {
     match v {
         None => Ok(None),
         Some(v) if v.len() == 3 => Ok(Some(value_list(v))),
@@ -72,12 +73,15 @@ fn scene_from_flags(
     root.insert("chaser".into(), toml::Value::Table(chaser));
     let mut t = toml::Table::new();
     if let Some(spec) = target.strip_prefix("box:") {
-        let nums: Result<Vec<f64>, _> = spec.split(',').map(|x| x.trim().parse::<f64>()).collect();
-        let nums = nums.ok().filter(|v| v.len() == 4).ok_or_else(|| {
-            CliError::new(format!(
-                "--target box:{spec}: expected box:MASS,SX,SY,SZ (kg, m)"
-            ))
-        })?;
+        let nums = spec
+            .parse::<Numbers>()
+            .ok()
+            .filter(|v| v.len() == 4)
+            .ok_or_else(|| {
+                CliError::new(format!(
+                    "--target box:{spec}: expected box:MASS,SX,SY,SZ (kg, m)"
+                ))
+            })?;
         let mut b = toml::Table::new();
         b.insert("mass".into(), toml::Value::Float(nums[0]));
         b.insert("size".into(), value_list(&nums[1..]));

@@ -115,6 +115,7 @@ use spacearm::rns::laws::{RnsMotion, RnsRates};
 use spacearm::rns::{attitude_deviation, CouplingKind, RnsError};
 
 use crate::cli_error::{CliError, Named};
+use crate::numbers::Numbers;
 use crate::plot::{time_series, Panel};
 use crate::rns::{num, slice_json, vec_json};
 use crate::state_json;
@@ -206,30 +207,15 @@ pub struct SimulateArgs {
     pub gain: Option<f64>,
     /// ξ, the joint-rate direction projected into the RNS (n numbers, rad/s,
     /// comma-separated).
-    #[arg(
-        long,
-        value_name = "XI,...",
-        value_delimiter = ',',
-        allow_hyphen_values = true
-    )]
-    pub xi: Option<Vec<f64>>,
+    #[arg(long, value_name = "XI,...", allow_hyphen_values = true)]
+    pub xi: Option<Numbers>,
     /// Constant joint torques of the torque controller (n numbers).
-    #[arg(
-        long,
-        value_name = "TAU,...",
-        value_delimiter = ',',
-        allow_hyphen_values = true
-    )]
-    pub tau: Option<Vec<f64>>,
+    #[arg(long, value_name = "TAU,...", allow_hyphen_values = true)]
+    pub tau: Option<Numbers>,
     /// Initial base displacement from rest: x,y,z (m), roll,pitch,yaw
     /// (rotation vector, rad), rest frame.
-    #[arg(
-        long,
-        value_name = "DX,...",
-        value_delimiter = ',',
-        allow_hyphen_values = true
-    )]
-    pub deflection: Option<Vec<f64>>,
+    #[arg(long, value_name = "DX,...", allow_hyphen_values = true)]
+    pub deflection: Option<Numbers>,
     /// attitude (default) or full: the coupling of the free-floating rate
     /// controllers (H̃_ωm or H_bm).
     #[arg(long, value_name = "KIND")]
@@ -241,13 +227,8 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "NAME")]
     pub frame: Option<String>,
     /// The `reach` target: x,y,z (m) or x,y,z,roll,pitch,yaw (m, rad), world.
-    #[arg(
-        long,
-        value_name = "X,Y,Z[,R,P,Y]",
-        value_delimiter = ',',
-        allow_hyphen_values = true
-    )]
-    pub reach_target: Option<Vec<f64>>,
+    #[arg(long, value_name = "X,Y,Z[,R,P,Y]", allow_hyphen_values = true)]
+    pub reach_target: Option<Numbers>,
     /// The `reach` law: gj (default), fixed-base, reactionless,
     /// reactionless-orientation.
     #[arg(long, value_name = "LAW")]
@@ -260,37 +241,17 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "URDF_OR_BOX")]
     pub target: Option<String>,
     /// The target's base position x,y,z (m, world).
-    #[arg(
-        long,
-        value_name = "X,Y,Z",
-        value_delimiter = ',',
-        allow_hyphen_values = true
-    )]
-    pub target_position: Option<Vec<f64>>,
+    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
+    pub target_position: Option<Numbers>,
     /// The target's base roll,pitch,yaw (rad).
-    #[arg(
-        long,
-        value_name = "R,P,Y",
-        value_delimiter = ',',
-        allow_hyphen_values = true
-    )]
-    pub target_rpy: Option<Vec<f64>>,
+    #[arg(long, value_name = "R,P,Y", allow_hyphen_values = true)]
+    pub target_rpy: Option<Numbers>,
     /// The target's base velocity (m/s, world).
-    #[arg(
-        long,
-        value_name = "VX,VY,VZ",
-        value_delimiter = ',',
-        allow_hyphen_values = true
-    )]
-    pub target_velocity: Option<Vec<f64>>,
+    #[arg(long, value_name = "VX,VY,VZ", allow_hyphen_values = true)]
+    pub target_velocity: Option<Numbers>,
     /// The target's base angular velocity (rad/s, world).
-    #[arg(
-        long,
-        value_name = "WX,WY,WZ",
-        value_delimiter = ',',
-        allow_hyphen_values = true
-    )]
-    pub target_angular_velocity: Option<Vec<f64>>,
+    #[arg(long, value_name = "WX,WY,WZ", allow_hyphen_values = true)]
+    pub target_angular_velocity: Option<Numbers>,
     /// The chaser frame whose origin touches the target (and grasps it).
     #[arg(long, value_name = "FRAME")]
     pub contact_frame: Option<String>,
@@ -299,13 +260,8 @@ pub struct SimulateArgs {
     pub contact_face: Option<String>,
     /// Or a plane through the target's base origin with this outward normal
     /// (target base frame).
-    #[arg(
-        long,
-        value_name = "NX,NY,NZ",
-        value_delimiter = ',',
-        allow_hyphen_values = true
-    )]
-    pub contact_normal: Option<Vec<f64>>,
+    #[arg(long, value_name = "NX,NY,NZ", allow_hyphen_values = true)]
+    pub contact_normal: Option<Numbers>,
     /// The contact model: impulsive (default) or compliant.
     #[arg(long, value_name = "MODEL")]
     pub contact: Option<String>,
@@ -347,13 +303,13 @@ struct ParamsFile {
     atol: Option<f64>,
     record_every: Option<usize>,
     gain: Option<toml::Value>,
-    xi: Option<Vec<f64>>,
-    tau: Option<Vec<f64>>,
-    deflection: Option<Vec<f64>>,
+    xi: Option<Numbers>,
+    tau: Option<Numbers>,
+    deflection: Option<Numbers>,
     coupling: Option<String>,
     kv: Option<f64>,
     frame: Option<String>,
-    reach_target: Option<Vec<f64>>,
+    reach_target: Option<Numbers>,
     reach_law: Option<String>,
 }
 

@@ -139,7 +139,7 @@ impl ReachSettings {
         Ok(Self {
             frame,
             frame_name,
-            target,
+            target: target.0,
             law,
             gain,
         })
