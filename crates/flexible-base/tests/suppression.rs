@@ -179,22 +179,14 @@ fn pd_inner_loop_tracks_a_rate_command() {
     let (model, params) = common::trep();
     let rest = common::trep_at(&model);
     let fb = FlexibleBaseModel::new(&model, params, &rest).expect("model");
-    struct Constant;
-    impl<'a> spacearm_flexible_base::RateLaw<FlexibleBaseModel<'a>, Snapshot> for Constant {
-        fn rates(
-            &mut self,
-            _fb: &FlexibleBaseModel<'a>,
-            _t: f64,
-            _s: &Snapshot,
-            qd: &mut [f64],
-        ) -> Result<(), spacearm_flexible_base::LawError> {
-            qd.copy_from_slice(&[0.2, -0.1, 0.3]);
-            Ok(())
-        }
-    }
+    // A constant command q̇_c, as a closure law (t, snapshot, q̇_c).
+    let constant = |_t: f64, _s: &Snapshot, qd: &mut [f64]| {
+        qd.copy_from_slice(&[0.2, -0.1, 0.3]);
+        Ok::<(), spacearm_flexible_base::LawError>(())
+    };
     let law = RateTracking::new(
         &model,
-        Constant,
+        constant,
         InnerLoop::Pd { kd: 5.0 },
         Feedforward::None,
     )
@@ -213,14 +205,14 @@ fn pd_inner_loop_tracks_a_rate_command() {
     // Bad gains are errors, not panics.
     assert!(RateTracking::new(
         &model,
-        Constant,
+        constant,
         InnerLoop::Pd { kd: -1.0 },
         Feedforward::None
     )
     .is_err());
     assert!(RateTracking::new(
         &model,
-        Constant,
+        constant,
         InnerLoop::ComputedTorque { kv: f64::NAN },
         Feedforward::None
     )
