@@ -39,9 +39,7 @@ fn real_main(out: &Path) -> Result<(), Stop> {
         report::join_numbers(&s.final_q_deg, " ", |x| format!("{x:9.4}"))
     );
     let io = Stop::write;
-    let json =
-        serde_json::to_string_pretty(s).map_err(|e| Stop::Failed(format!("summary: {e}")))?;
-    std::fs::write(out.join("summary.json"), json + "\n").map_err(|e| io("summary.json", &e))?;
+    report::write_summary(out, s)?;
     let file =
         std::fs::File::create(out.join("maneuver.csv")).map_err(|e| io("maneuver.csv", &e))?;
     write_path_csv(&res.path, std::io::BufWriter::new(file)).map_err(|e| io("maneuver.csv", &e))?;

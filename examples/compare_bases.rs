@@ -36,7 +36,6 @@ use serde_json::json;
 use spacearm::animation;
 use spacearm::report::{self, padded_range, panels, Layout, Panel, Stop};
 use spacearm_experiments::compare::{compare_bases, BaseRun, CompareConfig, CompareResult};
-use spacearm_flexible_base::BaseParameters;
 
 fn deg3(v: &[f64; 3]) -> String {
     report::join_numbers(v, " ", |x| format!("{x:+.3e}"))
@@ -166,8 +165,7 @@ fn write_outputs(out: &Path, r: &CompareResult, flex: &Path) -> Result<(), Stop>
         "runs": runs,
         "joint_mismatch_between_bases_rad": mismatch,
     });
-    let text = serde_json::to_string_pretty(&summary).map_err(Stop::failed)?;
-    std::fs::write(out.join("summary.json"), text + "\n").map_err(|e| fail("summary.json", &e))?;
+    report::write_summary(out, &summary)?;
     for run in &r.runs {
         let name = format!("{}_{}.csv", run.summary.trajectory, run.summary.base);
         let mut csv = String::from("t,q1,q2,q3,q4,q5,q6,roll,pitch,yaw\n");
@@ -196,18 +194,15 @@ fn write_outputs(out: &Path, r: &CompareResult, flex: &Path) -> Result<(), Stop>
 }
 
 fn real_main(out: &Path) -> Result<(), Stop> {
-    let model = report::load_robot("ets7.urdf")?;
-    let flex = report::robot_file("ets7.flex.toml");
-    let params = BaseParameters::from_toml_file(&flex).map_err(Stop::failed)?;
-    let result = compare_bases(&model, &params, &CompareConfig::ets7()).map_err(Stop::failed)?;
+    let robot = report::load_flexible_robot("ets7")?;
+    let result =
+        compare_bases(&robot.model, &robot.params, &CompareConfig::ets7()).map_err(Stop::failed)?;
     if result.runs.len() != 4 {
         return Err(Stop::Failed("expected four runs".into()));
     }
     print_table(&result);
-    write_outputs(out, &result, &flex)?;
-    report::write_animation(out, || {
-        animation::compare(&report::robot_file("ets7.urdf"), &model, &result, &params)
-    })
+    write_outputs(out, &result, &robot.flex)?;
+    report::write_animation(out, || animation::compare(&robot, &result))
 }
 
 fn main() -> ExitCode {

@@ -127,9 +127,7 @@ fn real_main(out: &Path) -> Result<(), Stop> {
     );
 
     let io = Stop::write;
-    let json = serde_json::to_string_pretty(&summary)
-        .map_err(|e| Stop::Failed(format!("summary: {e}")))?;
-    std::fs::write(out.join("summary.json"), json + "\n").map_err(|e| io("summary.json", &e))?;
+    report::write_summary(out, &summary)?;
     for c in &res.cases {
         let name = format!("{}.csv", c.name);
         let f = std::fs::File::create(out.join(&name)).map_err(|e| io(&name, &e))?;

@@ -93,8 +93,7 @@ fn real_main(out: &Path) -> Result<(), Stop> {
     print_table(&res.summary);
 
     let io = Stop::write;
-    let json = serde_json::to_string_pretty(&res.summary).map_err(Stop::failed)?;
-    std::fs::write(out.join("summary.json"), json + "\n").map_err(|e| io("summary.json", &e))?;
+    report::write_summary(out, &res.summary)?;
     let hand = model.frame_id("hand").map_err(Stop::failed)?;
     for (name, rec) in res.cases() {
         let file = format!("{name}.csv");

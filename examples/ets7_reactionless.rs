@@ -110,9 +110,7 @@ fn real_main(out: &Path) -> Result<(), Stop> {
     print_table(&res.summary);
 
     let io = Stop::write;
-    let json = serde_json::to_string_pretty(&res.summary)
-        .map_err(|e| Stop::Failed(format!("summary: {e}")))?;
-    std::fs::write(out.join("summary.json"), json + "\n").map_err(|e| io("summary.json", &e))?;
+    report::write_summary(out, &res.summary)?;
     for (name, rec) in [("path_a", &res.path_a), ("path_b", &res.path_b)] {
         let file = std::fs::File::create(out.join(format!("{name}.csv")))
             .map_err(|e| io(&format!("{name}.csv"), &e))?;

@@ -39,7 +39,6 @@ use spacearm::report::{self, Panel, Stop};
 use spacearm_experiments::vibration::{
     flexible_base_vibration, VibrationCase, VibrationConfig, VibrationResult, VibrationRun,
 };
-use spacearm_flexible_base::BaseParameters;
 
 fn settle_text(s: Option<f64>) -> String {
     s.map_or("not settled".into(), |t| format!("{t:.3}"))
@@ -171,8 +170,7 @@ fn write_outputs(out: &Path, r: &VibrationResult, flex: &Path) -> Result<(), Sto
         },
         "units": "deflection in m (the base's y translation, rest frame), times in s",
     });
-    let text = serde_json::to_string_pretty(&summary).map_err(Stop::failed)?;
-    std::fs::write(out.join("summary.json"), text + "\n").map_err(|e| fail("summary.json", &e))?;
+    report::write_summary(out, &summary)?;
 
     // deflection.csv: the allowed direction (y) of every case.
     let dir = r
@@ -279,16 +277,12 @@ fn write_outputs(out: &Path, r: &VibrationResult, flex: &Path) -> Result<(), Sto
 }
 
 fn real_main(out: &Path) -> Result<(), Stop> {
-    let model = report::load_robot("trep.urdf")?;
-    let flex = report::robot_file("trep.flex.toml");
-    let params = BaseParameters::from_toml_file(&flex).map_err(Stop::failed)?;
-    let result =
-        flexible_base_vibration(&model, &params, &VibrationConfig::trep()).map_err(Stop::failed)?;
+    let robot = report::load_flexible_robot("trep")?;
+    let result = flexible_base_vibration(&robot.model, &robot.params, &VibrationConfig::trep())
+        .map_err(Stop::failed)?;
     print_table(&result);
-    write_outputs(out, &result, &flex)?;
-    report::write_animation(out, || {
-        animation::vibration(&report::robot_file("trep.urdf"), &model, &result, &params)
-    })
+    write_outputs(out, &result, &robot.flex)?;
+    report::write_animation(out, || animation::vibration(&robot, &result))
 }
 
 fn main() -> ExitCode {

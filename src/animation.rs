@@ -15,8 +15,8 @@ use spacearm_viewer::{Animation, Sample, Samples, ViewerError};
 use crate::experiments::compare::{BaseRun, CompareResult};
 use crate::experiments::ets7::{Ets7Result, ManeuverResult};
 use crate::experiments::vibration::VibrationResult;
-use crate::flexible_base::BaseParameters;
 use crate::model::{rotation_from_rpy, Model};
+use crate::report::FlexibleRobot;
 
 /// The drawn base rotation's exaggeration in the ETS-VII Path A/B page: Path
 /// B's 0.25° pitch shows as 5°.
@@ -85,22 +85,17 @@ fn base_run_samples(run: &BaseRun) -> Samples {
 
 /// The four runs of `compare_bases` side by side (naive and reactionless
 /// joint trajectories, each on the free-floating and on the flexible base
-/// `flex`), base rotation ×[`COMPARE_EXAGGERATION`]; the flexible runs show
+/// of `robot`), base rotation ×[`COMPARE_EXAGGERATION`]; the flexible runs show
 /// the spring's rest frame and deflection.
-pub fn compare(
-    urdf: &Path,
-    model: &Model,
-    res: &CompareResult,
-    flex: &BaseParameters,
-) -> Result<Animation, ViewerError> {
-    let mut anim = Animation::new(urdf, model)?;
+pub fn compare(robot: &FlexibleRobot, res: &CompareResult) -> Result<Animation, ViewerError> {
+    let mut anim = Animation::new(&robot.urdf, &robot.model)?;
     anim.title("ETS-VII: free-floating vs flexible base (base position not recorded: held)");
     for run in &res.runs {
         let s = &run.summary;
         let base = s.base.replace('_', "-");
         anim.add_trajectory(&format!("{}, {base}", s.trajectory), &base_run_samples(run));
         if s.base == "flexible" {
-            anim.flexible_base(flex.rest().copied());
+            anim.flexible_base(robot.params.rest().copied());
         }
     }
     anim.exaggerate_base_rotation(COMPARE_EXAGGERATION);
@@ -108,19 +103,14 @@ pub fn compare(
 }
 
 /// The four cases of `flexible_base_vibration` on the trep test bed side by
-/// side, each on the flexible base `flex` (rest frame and deflection shown),
+/// side, each on the flexible base of `robot` (rest frame and deflection shown),
 /// base translation ×[`TREP_EXAGGERATION`].
-pub fn vibration(
-    urdf: &Path,
-    model: &Model,
-    res: &VibrationResult,
-    flex: &BaseParameters,
-) -> Result<Animation, ViewerError> {
-    let mut anim = Animation::new(urdf, model)?;
+pub fn vibration(robot: &FlexibleRobot, res: &VibrationResult) -> Result<Animation, ViewerError> {
+    let mut anim = Animation::new(&robot.urdf, &robot.model)?;
     anim.title("trep: vibration suppression and reactionless moves");
     for run in &res.runs {
         anim.add_recorded(run.summary.case, &run.trajectory)
-            .flexible_base(flex.rest().copied());
+            .flexible_base(robot.params.rest().copied());
     }
     anim.exaggerate_base_translation(TREP_EXAGGERATION);
     Ok(anim)

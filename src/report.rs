@@ -222,6 +222,45 @@ pub fn load_robot(file: &str) -> Result<crate::model::Model, Stop> {
         .map_err(|e| Stop::Failed(format!("{}: {e}", path.display())))
 }
 
+/// A robot of the workspace's `robots/` folder on its flexible base: the
+/// URDF `robots/<name>.urdf` (its path for the animation's colours, and
+/// the loaded model) and the base file `robots/<name>.flex.toml`.
+pub struct FlexibleRobot {
+    /// The URDF's path.
+    pub urdf: PathBuf,
+    /// The loaded model.
+    pub model: crate::model::Model,
+    /// The flexible-base file's path.
+    pub flex: PathBuf,
+    /// The base parameters read from it (K_b, D_b, mask, rest pose).
+    pub params: crate::flexible_base::BaseParameters,
+}
+
+/// Loads `robots/<name>.urdf` and `robots/<name>.flex.toml`; a failure is a
+/// [`Stop::Failed`] naming the file.
+pub fn load_flexible_robot(name: &str) -> Result<FlexibleRobot, Stop> {
+    let model = load_robot(&format!("{name}.urdf"))?;
+    let flex = robot_file(&format!("{name}.flex.toml"));
+    // The error names the file.
+    let params =
+        crate::flexible_base::BaseParameters::from_toml_file(&flex).map_err(Stop::failed)?;
+    Ok(FlexibleRobot {
+        urdf: robot_file(&format!("{name}.urdf")),
+        model,
+        flex,
+        params,
+    })
+}
+
+/// Writes `summary` as indented JSON, with a final newline, to
+/// `out/summary.json`.
+pub fn write_summary(out: &Path, summary: &impl serde::Serialize) -> Result<(), Stop> {
+    let text = serde_json::to_string_pretty(summary)
+        .map_err(|e| Stop::Failed(format!("summary.json: {e}")))?;
+    std::fs::write(out.join("summary.json"), text + "\n")
+        .map_err(|e| Stop::write("summary.json", &e))
+}
+
 /// A drawing failure of plotters (I/O of the SVG file or a layout error).
 pub type DrawError = Box<dyn std::error::Error>;
 
