@@ -13,27 +13,23 @@ use spacearm_flexible_base::{
     base_modes, BaseParameters, DirectionMask, FlexibleBaseModel, FlexibleBaseSystem, Snapshot,
 };
 use spacearm_kinematics::State;
-use spacearm_model::Model;
 
-/// Simulates a free vibration from the deflection `dx0` (rest frame) with
-/// the joints held at `q`, and returns the modal coordinate
-/// `c(t) = φᵀ H_r Δx_b(t)` sampled every `dt`.
+/// Simulates a free vibration of `fb` (the robot on its base, at rest with
+/// the joints at `q`) from the deflection `dx0` (rest frame) with the
+/// joints held at `q`, and returns the modal coordinate
+/// `c(t) = φᵀ H_r Δx_b(t)` (`weight` = H_r φ) sampled every `dt`.
 fn free_vibration(
-    model: &Model,
-    params: BaseParameters,
+    fb: &FlexibleBaseModel<'_>,
     q: &DVector<f64>,
     dx0: &Vector6<f64>,
     weight: &Vector6<f64>,
     duration: f64,
     dt: f64,
 ) -> Vec<f64> {
-    let mut rest = State::zero(model);
-    rest.q = q.clone();
-    let fb = FlexibleBaseModel::new(model, params, &rest).expect("model");
     let start = fb
         .state_at(q, &RestDisplacement::from_vector(*dx0))
         .expect("state");
-    let mut sys = FlexibleBaseSystem::new(fb, common::held(model, q));
+    let mut sys = FlexibleBaseSystem::new(fb.clone(), common::held(fb.model(), q));
     let mut y = sys.initial_vector(&start).expect("y0");
     let mut rk = Rk4::new(y.len());
     let mut s = start.clone();
@@ -74,7 +70,7 @@ fn trep_frequency_matches_free_vibration_and_closed_form() {
     let q = common::trep_q();
     let mut st = State::zero(&model);
     st.q = q.clone();
-    let fb = FlexibleBaseModel::new(&model, params.clone(), &st).expect("model");
+    let fb = FlexibleBaseModel::new(&model, params, &st).expect("model");
     let modes = base_modes(&fb, &st).expect("modes");
     assert_eq!(modes.directions, vec!["y"]);
     assert_eq!(modes.modes.len(), 1);
@@ -93,8 +89,7 @@ fn trep_frequency_matches_free_vibration_and_closed_form() {
     // Free vibration with the joints held: period of the damped oscillation.
     let dt = 1e-3;
     let c = free_vibration(
-        &model,
-        params,
+        &fb,
         &q,
         &Vector6::new(0.0, -1e-3, 0.0, 0.0, 0.0, 0.0),
         &Vector6::new(0.0, 1.0, 0.0, 0.0, 0.0, 0.0),
@@ -129,7 +124,7 @@ fn ets7_modes_match_free_vibrations() {
     let mut st = State::zero(&model);
     st.q = q.clone();
     let undamped = BaseParameters::new(k, Matrix6::zeros(), DirectionMask::ALL, None).expect("K");
-    let fb = FlexibleBaseModel::new(&model, undamped.clone(), &st).expect("model");
+    let fb = FlexibleBaseModel::new(&model, undamped, &st).expect("model");
     let modes = base_modes(&fb, &st).expect("modes");
     assert_eq!(modes.modes.len(), 6);
     let hb = {
@@ -153,15 +148,7 @@ fn ets7_modes_match_free_vibrations() {
         let weight = hb * phi;
         let dt = 5e-4;
         let periods = 6.0 / mode.frequency_hz;
-        let c = free_vibration(
-            &model,
-            undamped.clone(),
-            &q,
-            &(phi * amp),
-            &weight,
-            periods,
-            dt,
-        );
+        let c = free_vibration(&fb, &q, &(phi * amp), &weight, periods, dt);
         // Start at the maximum: shift to a sine-like signal by the sign.
         let t = period(&c, dt);
         let predicted = 1.0 / mode.frequency_hz;
@@ -175,7 +162,7 @@ fn ets7_modes_match_free_vibrations() {
     // free vibration of the first mode decays as exp(−ζ ω t) and oscillates
     // at Im λ.
     let damped = BaseParameters::new(k, k * 0.01, DirectionMask::ALL, None).expect("D");
-    let fb = FlexibleBaseModel::new(&model, damped.clone(), &st).expect("model");
+    let fb = FlexibleBaseModel::new(&model, damped, &st).expect("model");
     let dm = base_modes(&fb, &st).expect("modes");
     let mode = &dm.modes[0];
     let zeta = mode.damping_ratio.expect("ζ");
@@ -189,15 +176,7 @@ fn ets7_modes_match_free_vibrations() {
     let weight = hb * phi;
     let dt = 5e-4;
     let dur = 8.0 / mode.frequency_hz;
-    let c = free_vibration(
-        &model,
-        damped,
-        &q,
-        &(phi * (1e-4 / phi.amax())),
-        &weight,
-        dur,
-        dt,
-    );
+    let c = free_vibration(&fb, &q, &(phi * (1e-4 / phi.amax())), &weight, dur, dt);
     let t = period(&c, dt);
     let predicted = 2.0 * std::f64::consts::PI / exact.imag;
     assert!(
