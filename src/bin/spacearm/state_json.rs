@@ -4,7 +4,6 @@
 
 use std::path::Path;
 
-use serde_json::{Map, Value};
 pub use spacearm::experiments::state_json::*;
 use spacearm::model::Model;
 
@@ -12,18 +11,8 @@ use crate::cli_error::CliError;
 
 /// Reads and checks a STATE.json file. The error names the file.
 pub fn load(path: &Path, model: &Model) -> Result<StateFile, CliError> {
-    load_with_extra(path, model, &[]).map(|(s, _)| s)
-}
-
-/// [`load`], also accepting the keys `extra` (returned unchecked) for a
-/// subcommand that needs more than the state.
-pub fn load_with_extra(
-    path: &Path,
-    model: &Model,
-    extra: &[&str],
-) -> Result<(StateFile, Map<String, Value>), CliError> {
     let file = path.display();
     let text = std::fs::read_to_string(path)
         .map_err(|e| CliError::new(format!("cannot read {file}: {e}")))?;
-    parse_with_extra(&text, model, extra).map_err(|e| CliError::new(format!("{file}: {e}")))
+    parse(&text, model).map_err(|e| CliError::new(format!("{file}: {e}")))
 }
