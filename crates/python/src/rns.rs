@@ -17,7 +17,7 @@ use spacearm_rns::{CouplingKind, RankTolerance, RnsWorkspace, Solver};
 
 use crate::batch::{failed, put_rows, run, Fail, PerState, StateArgs, States, Work};
 use crate::model::PyModel;
-use crate::{compute_error, value_error};
+use crate::value_error;
 
 /// The coupling kind by name: `"attitude"` (H̃_ωm) or `"full"` (H_bm).
 pub fn kind(k: &str) -> PyResult<CouplingKind> {
@@ -80,9 +80,10 @@ fn coupling_inertia<'py>(
     })
 }
 
-/// The RNS of the coupling `kind` for every state, by `what`:
-/// `"projector"` (P, n×n) or `"dim"` (dim RNS = n − rank H, then the
-/// singular values of H, min(k, n)).
+/// The RNS of the coupling `kind` by `what`: for every state `"projector"`
+/// (P, n×n) or `"dim"` (dim RNS = n − rank H, then the singular values of
+/// H, min(k, n)); for one state `"basis"` (an orthonormal basis, n × dim:
+/// the dimension can differ between states).
 #[pyfunction]
 fn rns_quantity<'py>(
     py: Python<'py>,
@@ -109,42 +110,27 @@ fn rns_quantity<'py>(
                 Ok(())
             })
         }
+        "basis" => {
+            if st.batched {
+                return Err(value_error(
+                    "rns_basis takes one state (the dimension can differ between states); loop, or use rns_projector for a batch",
+                ));
+            }
+            let r = py.detach(|| {
+                let mut w = Work::new(m);
+                st.fill(0, &mut w.state);
+                let b = workspace(m, &mut w, k)?.rns.basis();
+                let mut out = vec![0.0; b.nrows() * b.ncols()];
+                put_rows(&mut out, &b);
+                Ok::<_, Fail>((out, b.nrows(), b.ncols()))
+            });
+            let (out, rows, cols) = r.map_err(|e| e.into_py(""))?;
+            PyArray1::from_vec(py, out).reshape(vec![rows, cols])
+        }
         other => Err(value_error(format!(
-            "unknown RNS quantity {other:?} (projector, dim)"
+            "unknown RNS quantity {other:?} (projector, dim, basis)"
         ))),
     }
-}
-
-/// An orthonormal basis of the RNS (n × dim) of one state.
-#[pyfunction]
-fn rns_basis<'py>(
-    py: Python<'py>,
-    model: &PyModel,
-    state: StateArgs<'py>,
-    kind: &str,
-) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-    let k = self::kind(kind)?;
-    let m = &*model.model;
-    let st = States::new(m, &state)?;
-    if st.batched {
-        return Err(value_error(
-            "rns_basis takes one state (the dimension can differ between states); loop, or use rns_projector for a batch",
-        ));
-    }
-    let r = py.detach(|| {
-        let mut w = Work::new(m);
-        st.fill(0, &mut w.state);
-        let ws = workspace(m, &mut w, k)?;
-        let b = ws.rns.basis();
-        let mut out = vec![0.0; b.nrows() * b.ncols()];
-        put_rows(&mut out, &b);
-        Ok::<_, Fail>((out, b.nrows(), b.ncols()))
-    });
-    let (out, rows, cols) = r.map_err(|e| match e {
-        Fail::Value(m) => value_error(m),
-        Fail::Compute(m) => compute_error(m),
-    })?;
-    PyArray1::from_vec(py, out).reshape(vec![rows, cols])
 }
 
 /// Eq. 10: reactionless joint rates q̇ = P ξ (n).
@@ -299,7 +285,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
         m,
         coupling_inertia,
         rns_quantity,
-        rns_basis,
         reactionless_rates,
         suppression_rates,
         task_rates

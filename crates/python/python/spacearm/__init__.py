@@ -238,7 +238,7 @@ class Model:
 
     def rns_basis(self, state, kind="attitude"):
         """An orthonormal basis (n, dim) of the RNS of one state."""
-        return _native.rns_basis(self._m, state, kind)
+        return _native.rns_quantity(self._m, state, kind, "basis")
 
     def reactionless_rates(self, state, xi, kind="attitude"):
         """Eq. 10: qd = P xi (n), joint rates that leave the base still."""
