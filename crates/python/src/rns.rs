@@ -30,6 +30,19 @@ pub fn kind(k: &str) -> PyResult<CouplingKind> {
     }
 }
 
+/// The argument `kind` of the RNS functions, read by [`kind`] when the call
+/// is made (a bad name is a `ValueError` naming the two kinds).
+#[derive(Debug, Clone, Copy)]
+pub struct KindArg(pub CouplingKind);
+
+impl<'a, 'py> FromPyObject<'a, 'py> for KindArg {
+    type Error = PyErr;
+
+    fn extract(obj: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        kind(&obj.extract::<String>()?).map(KindArg)
+    }
+}
+
 /// The workspace of `kind` in `w`, updated at `w.state`.
 fn workspace<'w>(
     model: &Model,
@@ -89,10 +102,10 @@ fn rns_quantity<'py>(
     py: Python<'py>,
     model: &PyModel,
     state: StateArgs<'py>,
-    kind: &str,
+    kind: KindArg,
     what: &str,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-    let k = self::kind(kind)?;
+    let k = kind.0;
     let m = &*model.model;
     let n = m.dof();
     let st = States::new(m, &state)?;
@@ -140,9 +153,9 @@ fn reactionless_rates<'py>(
     model: &PyModel,
     state: StateArgs<'py>,
     xi: PyReadonlyArrayDyn<'py, f64>,
-    kind: &str,
+    kind: KindArg,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-    let k = self::kind(kind)?;
+    let k = kind.0;
     let m = &*model.model;
     let n = m.dof();
     let st = States::new(m, &state)?;
@@ -168,9 +181,9 @@ fn suppression_rates<'py>(
     gain: PyReadonlyArrayDyn<'py, f64>,
     delta_x_b: PyReadonlyArrayDyn<'py, f64>,
     xi: Option<PyReadonlyArrayDyn<'py, f64>>,
-    kind: &str,
+    kind: KindArg,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-    let k = self::kind(kind)?;
+    let k = kind.0;
     let rows = k.rows();
     let m = &*model.model;
     let n = m.dof();
