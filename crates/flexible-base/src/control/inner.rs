@@ -168,10 +168,9 @@ pub fn advance_state(s: &State, h: f64, out: &mut State) {
 pub struct AccelerationSuppression {
     gain: Matrix6<f64>,
     null_damping: f64,
-    rns: ReactionNullSpace,
+    rest: RestRns,
     data: DynamicsData,
     hdot: DMatrix<f64>,
-    h_r: Matrix6xX<f64>,
     rhs: DVector<f64>,
     tmp: DVector<f64>,
     qdd: DVector<f64>,
@@ -181,20 +180,15 @@ impl AccelerationSuppression {
     /// The law for `model` with gain G (6×6, rest frame) and the damping
     /// `null_damping` (1/s, ≥ 0) of the motion inside the RNS.
     pub fn new(model: &Model, gain: Matrix6<f64>, null_damping: f64) -> Result<Self, FlexError> {
-        if !gain.iter().all(|x| x.is_finite()) {
-            return Err(FlexError::NonFinite {
-                field: "suppression gain G".into(),
-            });
-        }
+        check_suppression_gain(&gain)?;
         check_gain("null_damping", null_damping)?;
         let n = model.dof();
         Ok(Self {
             gain,
             null_damping,
-            rns: ReactionNullSpace::new(n, CouplingKind::Full, RankTolerance::DEFAULT)?,
+            rest: RestRns::new(n, RankTolerance::DEFAULT)?,
             data: DynamicsData::new(model),
             hdot: DMatrix::zeros(6 + n, 6 + n),
-            h_r: Matrix6xX::zeros(n),
             rhs: DVector::zeros(6),
             tmp: DVector::zeros(n),
             qdd: DVector::zeros(n),
@@ -203,7 +197,7 @@ impl AccelerationSuppression {
 
     /// The rank rule of H_r⁺ (see [`SuppressionRates::with_tolerance`]).
     pub fn with_tolerance(mut self, tol: RankTolerance) -> Result<Self, FlexError> {
-        self.rns = ReactionNullSpace::new(self.tmp.len(), CouplingKind::Full, tol)?;
+        self.rest = RestRns::new(self.tmp.len(), tol)?;
         Ok(self)
     }
 }
@@ -217,8 +211,7 @@ impl<'a> TorqueLaw<FlexibleBaseModel<'a>, Snapshot> for AccelerationSuppression 
         tau: &mut [f64],
     ) -> Result<(), LawError> {
         let n = fb.dof();
-        snap.coupling_rest_into(fb, &mut self.h_r);
-        self.rns.update_from_matrix(&self.h_r)?;
+        self.rest.update(fb, snap)?;
         // Ḣ = C + Cᵀ; Ḣ_r q̇ = Π Rᵀ Ḣ_bm q̇.
         coriolis_matrix_into(fb.model(), &mut self.data, &snap.state, &mut self.hdot)?;
         let mut hq = nalgebra::Vector6::zeros();
@@ -240,9 +233,9 @@ impl<'a> TorqueLaw<FlexibleBaseModel<'a>, Snapshot> for AccelerationSuppression 
             };
         }
         self.qdd
-            .gemv(1.0, self.rns.pseudo_inverse(), &self.rhs, 0.0);
+            .gemv(1.0, self.rest.rns.pseudo_inverse(), &self.rhs, 0.0);
         self.tmp
-            .gemv(1.0, self.rns.projector(), &snap.state.qd, 0.0);
+            .gemv(1.0, self.rest.rns.projector(), &snap.state.qd, 0.0);
         self.qdd.axpy(-self.null_damping, &self.tmp, 1.0);
         snap.torque_for_acceleration(fb, &self.qdd, tau)?;
         Ok(())

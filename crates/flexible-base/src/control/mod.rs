@@ -148,10 +148,9 @@ pub struct EndEffectorLaw {
     motion: TaskMotion,
     gain: Option<DMatrix<f64>>,
     solver: Solver,
-    rns: ReactionNullSpace,
+    rest: RestRns,
     task: TaskConstrained,
     naive: LinearSolver,
-    h_r: Matrix6xX<f64>,
     jm: Matrix6xX<f64>,
     jv: DMatrix<f64>,
     s: DVector<f64>,
@@ -189,10 +188,9 @@ impl EndEffectorLaw {
             solver: Solver::PseudoInverse {
                 tolerance: RankTolerance::DEFAULT,
             },
-            rns: ReactionNullSpace::new(n, CouplingKind::Full, RankTolerance::DEFAULT)?,
+            rest: RestRns::new(n, RankTolerance::DEFAULT)?,
             task: TaskConstrained::new(n, CouplingKind::Full),
             naive: LinearSolver::new(3, n),
-            h_r: Matrix6xX::zeros(n),
             jm: Matrix6xX::zeros(n),
             jv: DMatrix::zeros(3, n),
             s: DVector::zeros(n),
@@ -207,11 +205,7 @@ impl EndEffectorLaw {
     /// removes it (`None`).
     pub fn set_suppression(&mut self, gain: Option<Matrix6<f64>>) -> Result<(), FlexError> {
         if let Some(g) = &gain {
-            if !g.iter().all(|x| x.is_finite()) {
-                return Err(FlexError::NonFinite {
-                    field: "suppression gain G".into(),
-                });
-            }
+            check_suppression_gain(g)?;
         }
         self.gain = gain.map(|g| DMatrix::from_fn(6, 6, |i, j| g[(i, j)]));
         Ok(())
@@ -253,7 +247,7 @@ impl EndEffectorLaw {
 
     /// The RNS of the last evaluation (rank, projector, H_r⁺).
     pub fn rns(&self) -> &ReactionNullSpace {
-        &self.rns
+        &self.rest.rns
     }
 }
 
@@ -268,13 +262,14 @@ impl<'a> RateLaw<FlexibleBaseModel<'a>, Snapshot> for EndEffectorLaw {
         let model = fb.model();
         let n = model.dof();
         check_len("qd", qd.len(), n)?;
-        snap.coupling_rest_into(fb, &mut self.h_r);
-        self.rns.update_from_matrix(&self.h_r)?;
+        self.rest.update(fb, snap)?;
         // s = H_r⁺ G Δx_b (allowed directions only).
         self.s.fill(0.0);
         if let Some(g) = &self.gain {
             snap.masked_deflection_into(fb, &mut self.dx);
-            self.rns.suppression_rates_into(g, &self.dx, &mut self.s)?;
+            self.rest
+                .rns
+                .suppression_rates_into(g, &self.dx, &mut self.s)?;
         }
         frame_jacobian_into(model, &snap.kin, self.frame, &mut self.jm);
         for j in 0..n {
@@ -306,7 +301,7 @@ impl<'a> RateLaw<FlexibleBaseModel<'a>, Snapshot> for EndEffectorLaw {
             TaskMotion::Reactionless => {
                 let r3 = Vector3::new(self.rate[0], self.rate[1], self.rate[2]);
                 self.task.solve_in_null_space(
-                    &self.rns,
+                    &self.rest.rns,
                     &self.jv,
                     &r3,
                     &self.solver,
@@ -337,8 +332,7 @@ pub struct SuppressionRates {
     q_hold: DVector<f64>,
     kp: f64,
     xi0: DVector<f64>,
-    rns: ReactionNullSpace,
-    h_r: Matrix6xX<f64>,
+    rest: RestRns,
     dx: DVector<f64>,
     xi: DVector<f64>,
     out: DVector<f64>,
@@ -348,19 +342,14 @@ impl SuppressionRates {
     /// The law for an n-joint model with gain G (6×6, rest frame), the
     /// posture `q_hold` held in the RNS with gain `kp` (1/s, ≥ 0).
     pub fn new(gain: Matrix6<f64>, q_hold: DVector<f64>, kp: f64) -> Result<Self, FlexError> {
-        if !gain.iter().all(|x| x.is_finite()) {
-            return Err(FlexError::NonFinite {
-                field: "suppression gain G".into(),
-            });
-        }
+        check_suppression_gain(&gain)?;
         check_gain("kp", kp)?;
         let n = q_hold.len();
         Ok(Self {
             gain: DMatrix::from_fn(6, 6, |i, j| gain[(i, j)]),
             q_hold,
             kp,
-            rns: ReactionNullSpace::new(n, CouplingKind::Full, RankTolerance::DEFAULT)?,
-            h_r: Matrix6xX::zeros(n),
+            rest: RestRns::new(n, RankTolerance::DEFAULT)?,
             dx: DVector::zeros(6),
             xi: DVector::zeros(n),
             xi0: DVector::zeros(n),
@@ -380,7 +369,7 @@ impl SuppressionRates {
 
     /// The reaction null space of the last evaluation (of H_r).
     pub fn rns(&self) -> &ReactionNullSpace {
-        &self.rns
+        &self.rest.rns
     }
 
     /// The gain with the opposite sign, −G (for the sign check of the law).
@@ -392,7 +381,7 @@ impl SuppressionRates {
     /// relative tolerance drops weakly coupled base directions, where the
     /// suppression would demand large joint rates.
     pub fn with_tolerance(mut self, tol: RankTolerance) -> Result<Self, FlexError> {
-        self.rns = ReactionNullSpace::new(self.q_hold.len(), CouplingKind::Full, tol)?;
+        self.rest = RestRns::new(self.q_hold.len(), tol)?;
         Ok(self)
     }
 }
@@ -407,16 +396,52 @@ impl<'a> RateLaw<FlexibleBaseModel<'a>, Snapshot> for SuppressionRates {
     ) -> Result<(), LawError> {
         let n = self.q_hold.len();
         check_len("qd", qd.len(), n)?;
-        snap.coupling_rest_into(fb, &mut self.h_r);
-        self.rns.update_from_matrix(&self.h_r)?;
+        self.rest.update(fb, snap)?;
         snap.masked_deflection_into(fb, &mut self.dx);
         for k in 0..n {
             self.xi[k] = self.xi0[k] + self.kp * (self.q_hold[k] - snap.state.q[k]);
         }
-        self.rns
+        self.rest
+            .rns
             .superposition_rates_into(&self.gain, &self.dx, &self.xi, &mut self.out)?;
         qd.copy_from_slice(self.out.as_slice());
         Ok(())
+    }
+}
+
+/// H_r = Π Rᵀ H_bm (6×n, rest frame, locked rows zero) and its reaction
+/// null space, updated at a snapshot: the workspace of the flexible-base
+/// RNS laws (allocation-free after [`RestRns::new`]).
+struct RestRns {
+    h_r: Matrix6xX<f64>,
+    rns: ReactionNullSpace,
+}
+
+impl RestRns {
+    /// For n joints, H_r⁺ with the rank rule `tol`.
+    fn new(n: usize, tol: RankTolerance) -> Result<Self, FlexError> {
+        Ok(Self {
+            h_r: Matrix6xX::zeros(n),
+            rns: ReactionNullSpace::new(n, CouplingKind::Full, tol)?,
+        })
+    }
+
+    /// H_r and its RNS at `snap`.
+    fn update(&mut self, fb: &FlexibleBaseModel<'_>, snap: &Snapshot) -> Result<(), FlexError> {
+        snap.coupling_rest_into(fb, &mut self.h_r);
+        self.rns.update_from_matrix(&self.h_r)?;
+        Ok(())
+    }
+}
+
+/// G (6×6) must be finite.
+fn check_suppression_gain(g: &Matrix6<f64>) -> Result<(), FlexError> {
+    if g.iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(FlexError::NonFinite {
+            field: "suppression gain G".into(),
+        })
     }
 }
 
