@@ -14,7 +14,7 @@ use spacearm_kinematics::{forward_kinematics, frame_jacobian_into};
 
 use crate::batch::{failed, put_rows, run, run_out, PerState, StateArgs, States};
 use crate::model::PyModel;
-use crate::value_error;
+use crate::{unknown, value_error};
 
 /// An external wrench at a named frame: (frame, force (3, world, N),
 /// torque (3, world, N m)), the force applied at the frame origin.
@@ -113,9 +113,11 @@ fn frame_quantity<'py>(
             put_rows(out, &g);
             Ok(())
         }),
-        other => Err(value_error(format!(
-            "unknown frame quantity {other:?} (pose, jacobian, generalized_jacobian)"
-        ))),
+        other => Err(unknown(
+            "frame quantity",
+            other,
+            "pose, jacobian, generalized_jacobian",
+        )),
     }
 }
 
@@ -205,9 +207,7 @@ fn dynamics<'py>(
                 Ok(())
             })
         }
-        other => Err(value_error(format!(
-            "unknown dynamics {other:?} (rnea, aba)"
-        ))),
+        other => Err(unknown("dynamics", other, "rnea, aba")),
     }
 }
 

@@ -28,7 +28,7 @@ use spacearm_rns::laws::RnsMotion;
 use crate::batch::{Fail, StateArgs};
 use crate::model::PyModel;
 use crate::simulate::{array, execute, initial_state, put, recording, SimOptions, Simulation};
-use crate::{compute_error, value_error, ModelError};
+use crate::{compute_error, unknown, value_error, ModelError};
 
 /// The time step (s) of the inner loop's finite-difference feedforward
 /// (the one of `spacearm simulate --flex`).
@@ -167,7 +167,13 @@ impl PyFlexibleBase {
         let cfg = o.config()?;
         let mut rns_dimension = None;
         let traj: Result<Trajectory, Fail> = match o.law.as_str() {
-            "passive" => py.detach(|| execute(FlexibleBaseSystem::new(fb.clone(), ZeroTorque), cfg, &initial)),
+            "passive" => py.detach(|| {
+                execute(
+                    FlexibleBaseSystem::new(fb.clone(), ZeroTorque),
+                    cfg,
+                    &initial,
+                )
+            }),
             "constant" => {
                 let tau = ConstantTorque(o.joints("tau", &o.tau, n)?);
                 py.detach(|| execute(FlexibleBaseSystem::new(fb.clone(), tau), cfg, &initial))
@@ -211,14 +217,16 @@ impl PyFlexibleBase {
                 let ff = Feedforward::FiniteDifference {
                     step: FEEDFORWARD_STEP,
                 };
-                let tracking =
-                    RateTracking::new(m, rates, inner, ff).map_err(|e| value_error(e.to_string()))?;
+                let tracking = RateTracking::new(m, rates, inner, ff)
+                    .map_err(|e| value_error(e.to_string()))?;
                 py.detach(|| execute(FlexibleBaseSystem::new(fb.clone(), tracking), cfg, &initial))
             }
             other => {
-                return Err(value_error(format!(
-                    "unknown law {other:?} (passive, constant, pd, reactionless, suppression, superposed)"
-                )))
+                return Err(unknown(
+                    "law",
+                    other,
+                    "passive, constant, pd, reactionless, suppression, superposed",
+                ))
             }
         };
         let traj = traj.map_err(|e| e.into_py(""))?;

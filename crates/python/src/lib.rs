@@ -54,6 +54,12 @@ pub fn value_error(msg: impl Into<String>) -> PyErr {
     pyo3::exceptions::PyValueError::new_err(msg.into())
 }
 
+/// The `ValueError` for a name that is none of `choices` (a list such as
+/// `"rk4, dopri"`): `unknown {what} "{got}" ({choices})`.
+pub fn unknown(what: &str, got: &str, choices: &str) -> PyErr {
+    value_error(format!("unknown {what} {got:?} ({choices})"))
+}
+
 /// A `SpacearmError` with this message.
 pub fn compute_error(msg: impl Into<String>) -> PyErr {
     SpacearmError::new_err(msg.into())

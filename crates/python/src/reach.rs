@@ -17,7 +17,7 @@ use spacearm_rns::reach::{
 };
 
 use crate::model::PyModel;
-use crate::{compute_error, value_error};
+use crate::{compute_error, unknown, value_error};
 
 fn finite(name: &str, v: &[f64], lens: &[usize]) -> PyResult<()> {
     if !lens.contains(&v.len()) || v.iter().any(|x| !x.is_finite()) {
@@ -247,10 +247,11 @@ fn reach_json(
             });
             Ok(v.to_string())
         }
-        other => Err(value_error(format!(
-            "unknown reach law `{other}` (expected gj, fixed-base, reactionless, \
-             reactionless-orientation)"
-        ))),
+        other => Err(unknown(
+            "reach law",
+            other,
+            "gj, fixed-base, reactionless, reactionless-orientation",
+        )),
     }
 }
 

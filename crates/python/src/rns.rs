@@ -17,7 +17,7 @@ use spacearm_rns::{CouplingKind, RankTolerance, RnsWorkspace, Solver};
 
 use crate::batch::{failed, put_rows, run, Fail, PerState, StateArgs, States, Work};
 use crate::model::PyModel;
-use crate::value_error;
+use crate::{unknown, value_error};
 
 /// The coupling kind by name: `"attitude"` (H̃_ωm) or `"full"` (H_bm).
 pub fn kind(k: &str) -> PyResult<CouplingKind> {
@@ -140,9 +140,7 @@ fn rns_quantity<'py>(
             let (out, rows, cols) = r.map_err(|e| e.into_py(""))?;
             PyArray1::from_vec(py, out).reshape(vec![rows, cols])
         }
-        other => Err(value_error(format!(
-            "unknown RNS quantity {other:?} (projector, dim, basis)"
-        ))),
+        other => Err(unknown("RNS quantity", other, "projector, dim, basis")),
     }
 }
 
@@ -233,11 +231,7 @@ pub fn solver(name: &str, param: Option<f64>) -> PyResult<Solver> {
                 absolute: 0.0,
             },
         },
-        other => {
-            return Err(value_error(format!(
-                "unknown solver {other:?} (inverse, adjoint, dls, pinv)"
-            )))
-        }
+        other => return Err(unknown("solver", other, "inverse, adjoint, dls, pinv")),
     };
     s.validate().map_err(|e| value_error(e.to_string()))?;
     Ok(s)

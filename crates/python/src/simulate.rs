@@ -33,7 +33,7 @@ use crate::batch::{slice, Fail, StateArgs, States};
 use crate::compute::gravity;
 use crate::model::PyModel;
 use crate::rns::{kind, solver};
-use crate::value_error;
+use crate::{unknown, value_error};
 
 /// The options of a simulation, as the Python layer passes them (a dict
 /// with every key; `None` where not given). Units SI, angles rad.
@@ -117,11 +117,7 @@ impl SimOptions<'_> {
                 s.validate().map_err(|e| value_error(e.to_string()))?;
                 IntegratorChoice::DormandPrince(s)
             }
-            other => {
-                return Err(value_error(format!(
-                    "unknown integrator {other:?} (rk4, dopri)"
-                )))
-            }
+            other => return Err(unknown("integrator", other, "rk4, dopri")),
         };
         Ok(SimulationConfig::new(integrator, dt, duration)
             .every(self.every)
@@ -389,7 +385,11 @@ fn simulate_free_floating<'py>(
     let mut summary_dim = None;
     let traj: Result<Trajectory, Fail> = match o.law.as_str() {
         "passive" => py.detach(|| {
-            execute(FreeFloatingDynamics::new(m, ZeroTorque).with_gravity(g), cfg, &initial)
+            execute(
+                FreeFloatingDynamics::new(m, ZeroTorque).with_gravity(g),
+                cfg,
+                &initial,
+            )
         }),
         "constant" => {
             let tau = o.joints("tau", &o.tau, n)?;
@@ -400,7 +400,13 @@ fn simulate_free_floating<'py>(
         }
         "pd" => {
             let law = state_law(o.pd(n, |s: &State| s)?);
-            py.detach(|| execute(FreeFloatingDynamics::new(m, law).with_gravity(g), cfg, &initial))
+            py.detach(|| {
+                execute(
+                    FreeFloatingDynamics::new(m, law).with_gravity(g),
+                    cfg,
+                    &initial,
+                )
+            })
         }
         "task" => {
             let frame = o
@@ -449,7 +455,8 @@ fn simulate_free_floating<'py>(
             };
             let xi = o.joints("xi", &o.xi, n)?;
             let (r0, q0) = (initial.base_position, initial.base_orientation);
-            let mut law = RnsRates::new(m, k, motion, gain, xi, r0, q0).map_err(|e| value_error(e.to_string()))?;
+            let mut law = RnsRates::new(m, k, motion, gain, xi, r0, q0)
+                .map_err(|e| value_error(e.to_string()))?;
             law.update(m, &initial)
                 .map_err(|e| value_error(format!("initial state: {e}")))?;
             summary_dim = Some(law.workspace().rns.dim());
@@ -460,9 +467,11 @@ fn simulate_free_floating<'py>(
             })
         }
         other => {
-            return Err(value_error(format!(
-                "unknown law {other:?} (passive, constant, pd, reactionless, suppression, superposed, task)"
-            )))
+            return Err(unknown(
+                "law",
+                other,
+                "passive, constant, pd, reactionless, suppression, superposed, task",
+            ))
         }
     };
     let traj = traj.map_err(|e| e.into_py(""))?;
