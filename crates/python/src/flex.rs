@@ -30,6 +30,9 @@ use crate::model::PyModel;
 use crate::simulate::{array, execute, initial_state, put, recording, SimOptions, Simulation};
 use crate::{compute_error, unknown, value_error, ModelError};
 
+/// The laws of `FlexibleBase.simulate`.
+const LAWS: &str = "passive, constant, pd, reactionless, suppression, superposed";
+
 /// The time step (s) of the inner loop's finite-difference feedforward
 /// (the one of `spacearm simulate --flex`).
 pub const FEEDFORWARD_STEP: f64 = 1e-5;
@@ -221,13 +224,7 @@ impl PyFlexibleBase {
                     .map_err(|e| value_error(e.to_string()))?;
                 py.detach(|| execute(FlexibleBaseSystem::new(fb.clone(), tracking), cfg, &initial))
             }
-            other => {
-                return Err(unknown(
-                    "law",
-                    other,
-                    "passive, constant, pd, reactionless, suppression, superposed",
-                ))
-            }
+            other => return Err(unknown("law", other, LAWS)),
         };
         let traj = traj.map_err(|e| e.into_py(""))?;
         let out = recording(py, &traj, n, &o.law)?;

@@ -35,6 +35,9 @@ use crate::model::PyModel;
 use crate::rns::{kind, solver};
 use crate::{unknown, value_error};
 
+/// The laws of `Model.simulate`.
+const LAWS: &str = "passive, constant, pd, reactionless, suppression, superposed, task";
+
 /// The options of a simulation, as the Python layer passes them (a dict
 /// with every key; `None` where not given). Units SI, angles rad.
 #[derive(FromPyObject)]
@@ -466,13 +469,7 @@ fn simulate_free_floating<'py>(
                 execute(MomentumKinematics::new(m, law, p), cfg, &initial)
             })
         }
-        other => {
-            return Err(unknown(
-                "law",
-                other,
-                "passive, constant, pd, reactionless, suppression, superposed, task",
-            ))
-        }
+        other => return Err(unknown("law", other, LAWS)),
     };
     let traj = traj.map_err(|e| e.into_py(""))?;
     let out = recording(py, &traj, n, &o.law)?;
