@@ -50,6 +50,7 @@ use nalgebra::{DMatrix, DVector, Matrix6, Matrix6xX, UnitQuaternion, Vector3};
 use spacearm_dynamics::{coriolis_matrix_into, DynamicsData};
 use spacearm_kinematics::{frame_jacobian_into, State};
 use spacearm_model::{FrameId, Model};
+use spacearm_rns::error::RnsError;
 use spacearm_rns::linalg::RankTolerance;
 use spacearm_rns::nullspace::{CouplingKind, ReactionNullSpace};
 use spacearm_rns::solve::{LinearSolver, Solver};
@@ -427,10 +428,9 @@ impl RestRns {
     }
 
     /// H_r and its RNS at `snap`.
-    fn update(&mut self, fb: &FlexibleBaseModel<'_>, snap: &Snapshot) -> Result<(), FlexError> {
+    fn update(&mut self, fb: &FlexibleBaseModel<'_>, snap: &Snapshot) -> Result<(), RnsError> {
         snap.coupling_rest_into(fb, &mut self.h_r);
-        self.rns.update_from_matrix(&self.h_r)?;
-        Ok(())
+        self.rns.update_from_matrix(&self.h_r)
     }
 }
 
