@@ -17,7 +17,7 @@ use spacearm_rns::{CouplingKind, RankTolerance, RnsWorkspace, Solver};
 
 use crate::batch::{failed, put_rows, run, Fail, PerState, StateArgs, States, Work};
 use crate::model::PyModel;
-use crate::{compute_error, value_error};
+use crate::{unknown, value_error};
 
 /// The coupling kind by name: `"attitude"` (H̃_ωm) or `"full"` (H_bm).
 pub fn kind(k: &str) -> PyResult<CouplingKind> {
@@ -27,6 +27,19 @@ pub fn kind(k: &str) -> PyResult<CouplingKind> {
         other => Err(value_error(format!(
             "`kind` is {other:?}: give \"attitude\" (H̃_ωm) or \"full\" (H_bm)"
         ))),
+    }
+}
+
+/// The argument `kind` of the RNS functions, read by [`kind`] when the call
+/// is made (a bad name is a `ValueError` naming the two kinds).
+#[derive(Debug, Clone, Copy)]
+pub struct KindArg(pub CouplingKind);
+
+impl<'a, 'py> FromPyObject<'a, 'py> for KindArg {
+    type Error = PyErr;
+
+    fn extract(obj: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        kind(&obj.extract::<String>()?).map(KindArg)
     }
 }
 
@@ -80,18 +93,19 @@ fn coupling_inertia<'py>(
     })
 }
 
-/// The RNS of the coupling `kind` for every state, by `what`:
-/// `"projector"` (P, n×n) or `"dim"` (dim RNS = n − rank H, then the
-/// singular values of H, min(k, n)).
+/// The RNS of the coupling `kind` by `what`: for every state `"projector"`
+/// (P, n×n) or `"dim"` (dim RNS = n − rank H, then the singular values of
+/// H, min(k, n)); for one state `"basis"` (an orthonormal basis, n × dim:
+/// the dimension can differ between states).
 #[pyfunction]
 fn rns_quantity<'py>(
     py: Python<'py>,
     model: &PyModel,
     state: StateArgs<'py>,
-    kind: &str,
+    kind: KindArg,
     what: &str,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-    let k = self::kind(kind)?;
+    let k = kind.0;
     let m = &*model.model;
     let n = m.dof();
     let st = States::new(m, &state)?;
@@ -109,42 +123,25 @@ fn rns_quantity<'py>(
                 Ok(())
             })
         }
-        other => Err(value_error(format!(
-            "unknown RNS quantity {other:?} (projector, dim)"
-        ))),
+        "basis" => {
+            if st.batched {
+                return Err(value_error(
+                    "rns_basis takes one state (the dimension can differ between states); loop, or use rns_projector for a batch",
+                ));
+            }
+            let r = py.detach(|| {
+                let mut w = Work::new(m);
+                st.fill(0, &mut w.state);
+                let b = workspace(m, &mut w, k)?.rns.basis();
+                let mut out = vec![0.0; b.nrows() * b.ncols()];
+                put_rows(&mut out, &b);
+                Ok::<_, Fail>((out, b.nrows(), b.ncols()))
+            });
+            let (out, rows, cols) = r.map_err(|e| e.into_py(""))?;
+            PyArray1::from_vec(py, out).reshape(vec![rows, cols])
+        }
+        other => Err(unknown("RNS quantity", other, "projector, dim, basis")),
     }
-}
-
-/// An orthonormal basis of the RNS (n × dim) of one state.
-#[pyfunction]
-fn rns_basis<'py>(
-    py: Python<'py>,
-    model: &PyModel,
-    state: StateArgs<'py>,
-    kind: &str,
-) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-    let k = self::kind(kind)?;
-    let m = &*model.model;
-    let st = States::new(m, &state)?;
-    if st.batched {
-        return Err(value_error(
-            "rns_basis takes one state (the dimension can differ between states); loop, or use rns_projector for a batch",
-        ));
-    }
-    let r = py.detach(|| {
-        let mut w = Work::new(m);
-        st.fill(0, &mut w.state);
-        let ws = workspace(m, &mut w, k)?;
-        let b = ws.rns.basis();
-        let mut out = vec![0.0; b.nrows() * b.ncols()];
-        put_rows(&mut out, &b);
-        Ok::<_, Fail>((out, b.nrows(), b.ncols()))
-    });
-    let (out, rows, cols) = r.map_err(|e| match e {
-        Fail::Value(m) => value_error(m),
-        Fail::Compute(m) => compute_error(m),
-    })?;
-    PyArray1::from_vec(py, out).reshape(vec![rows, cols])
 }
 
 /// Eq. 10: reactionless joint rates q̇ = P ξ (n).
@@ -154,9 +151,9 @@ fn reactionless_rates<'py>(
     model: &PyModel,
     state: StateArgs<'py>,
     xi: PyReadonlyArrayDyn<'py, f64>,
-    kind: &str,
+    kind: KindArg,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-    let k = self::kind(kind)?;
+    let k = kind.0;
     let m = &*model.model;
     let n = m.dof();
     let st = States::new(m, &state)?;
@@ -182,9 +179,9 @@ fn suppression_rates<'py>(
     gain: PyReadonlyArrayDyn<'py, f64>,
     delta_x_b: PyReadonlyArrayDyn<'py, f64>,
     xi: Option<PyReadonlyArrayDyn<'py, f64>>,
-    kind: &str,
+    kind: KindArg,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-    let k = self::kind(kind)?;
+    let k = kind.0;
     let rows = k.rows();
     let m = &*model.model;
     let n = m.dof();
@@ -234,11 +231,7 @@ pub fn solver(name: &str, param: Option<f64>) -> PyResult<Solver> {
                 absolute: 0.0,
             },
         },
-        other => {
-            return Err(value_error(format!(
-                "unknown solver {other:?} (inverse, adjoint, dls, pinv)"
-            )))
-        }
+        other => return Err(unknown("solver", other, "inverse, adjoint, dls, pinv")),
     };
     s.validate().map_err(|e| value_error(e.to_string()))?;
     Ok(s)
@@ -299,7 +292,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
         m,
         coupling_inertia,
         rns_quantity,
-        rns_basis,
         reactionless_rates,
         suppression_rates,
         task_rates
