@@ -41,26 +41,32 @@ pub fn crba<'a>(
     // frame between the two joints.
     let ld = 6 + model.dof();
     let parents = model.parents();
-    composite_pass(model, state, data);
-    let (composite, s_world) = (&data.composite, &data.s_world);
-    let hs = data.h.as_mut_slice();
+    world_pass(
+        model,
+        state,
+        &mut data.x_world,
+        &mut data.s_world,
+        &mut data.composite,
+    );
     let serial = is_serial(parents);
+    let hs = data.h.as_mut_slice();
     if !serial {
         // Entries between joints on different branches stay zero.
         hs.fill(0.0);
     }
-    base_rows(composite, s_world, hs, ld);
-    if serial && model.dof() >= LONG_CHAIN {
+    let (composite, s_world) = (&mut data.composite, &data.s_world);
+    let norms = composite_columns(parents, composite, s_world, hs, ld);
+    write_inertia(&composite[0], hs, ld);
+    if !serial {
+        path_joint_block(parents, s_world, hs, ld);
+    } else if model.dof() >= LONG_CHAIN {
         chain_joint_block(s_world, hs, ld);
     } else {
-        // Also every entry of a short chain: its columns are too short for
-        // the vector loops of `chain_joint_block` to pay.
-        path_joint_block(parents, s_world, hs, ld);
+        // Its columns are too short for the vector loops of
+        // `chain_joint_block` to pay.
+        serial_joint_block(s_world, hs, ld);
     }
-    data.h
-        .view_mut((0, 0), (6, 6))
-        .copy_from(&composite[0].to_matrix());
-    if !all_finite(data.h.as_slice()) {
+    if !h_is_finite(&composite[0], norms, hs) {
         return Err(DynamicsError::NonFinite {
             what: "generalized inertia",
         });
@@ -138,31 +144,101 @@ fn composite_pass(model: &Model, state: &State, data: &mut DynamicsData) {
     }
 }
 
-/// The base rows and columns of H (column-major, leading dimension `ld`)
-/// for every joint i: `F_i = I^c_i S_i` in W_b (the world force and the
-/// torque about r_b) into rows 0..6 of column 6 + i − 1 and, transposed,
-/// into columns 0..6 of that row. Rows 0..6 then hold each F_i
-/// contiguous (what [`path_joint_block`] reads), columns 0..6 the F_i of all
-/// joints one component per column, contiguous in i (what
-/// [`chain_joint_block`] reads).
+/// The backward pass of CRBA in W_b: for every joint i from the tips in,
+/// `F_i = I^c_i S_i` (the world force and the torque about r_b; column i
+/// of H_bm) into rows 0..6 of column 6 + i − 1 of H (column-major, leading
+/// dimension `ld`) and, transposed, into columns 0..6 of that row, then
+/// I^c_i added to its parent's composite inertia (`composite[i]` enters
+/// holding body i's own inertia in W_b and leaves holding I^c_i). Rows 0..6
+/// then hold each F_i contiguous (what [`path_joint_block`] and
+/// [`serial_joint_block`] read), columns 0..6 the F_i of all joints one
+/// component per column, contiguous in i (what [`chain_joint_block`]
+/// reads). Returns the sums of squares `(Σ_i |S_i|², Σ_i |F_i|²)` that
+/// bound every entry of H_m ([`h_is_finite`]).
 #[inline]
-fn base_rows(composite: &[BodyInertia], s: &[Motion], hs: &mut [f64], ld: usize) {
+fn composite_columns(
+    parents: &[usize],
+    composite: &mut [BodyInertia],
+    s: &[Motion],
+    hs: &mut [f64],
+    ld: usize,
+) -> (f64, f64) {
     let nb = ld - 5;
-    let (composite, s) = (&composite[..nb], &s[..nb]);
-    for i in 1..nb {
-        let f = composite[i].mul_motion(&s[i]).to_array();
+    let (composite, s, parents) = (&mut composite[..nb], &s[..nb], &parents[..nb]);
+    let (base_cols, joint_cols) = hs.split_at_mut(6 * ld);
+    let (mut ss, mut ff) = (0.0, 0.0);
+    for i in (1..nb).rev() {
+        let c = composite[i];
+        let si = s[i].to_array();
+        let f = c.mul_motion(&s[i]).to_array();
         let col = 5 + i;
-        hs[col * ld..col * ld + 6].copy_from_slice(&f);
-        for (r, fr) in f.iter().enumerate() {
-            hs[r * ld + col] = *fr;
+        joint_cols[(col - 6) * ld..][..6].copy_from_slice(&f);
+        for (base, fr) in base_cols.chunks_exact_mut(ld).zip(f) {
+            base[col] = fr;
         }
+        composite[parents[i]].add(&c);
+        ss += sum_squares(&si);
+        ff += sum_squares(&f);
     }
+    (ss, ff)
+}
+
+/// The first six entries of `v` (at least six long).
+#[inline(always)]
+fn six(v: &[f64]) -> [f64; 6] {
+    let v = &v[..6];
+    [v[0], v[1], v[2], v[3], v[4], v[5]]
+}
+
+/// `Σ_k v_k²`.
+#[inline(always)]
+fn sum_squares(v: &[f64; 6]) -> f64 {
+    (v[0] * v[0] + v[1] * v[1]) + (v[2] * v[2] + v[3] * v[3]) + (v[4] * v[4] + v[5] * v[5])
+}
+
+/// The top-left 6×6 block of H (column-major, leading dimension `ld`):
+/// `H_b = [[m E, −[h]×], [[h]×, I_o]]` of the whole system `c` = I^c_0 in
+/// W_b (about r_b).
+#[inline]
+fn write_inertia(c: &BodyInertia, hs: &mut [f64], ld: usize) {
+    let (m, h, io) = (c.m, &c.h, &c.io);
+    let cols: [[f64; 6]; 6] = [
+        [m, 0.0, 0.0, 0.0, h.z, -h.y],
+        [0.0, m, 0.0, -h.z, 0.0, h.x],
+        [0.0, 0.0, m, h.y, -h.x, 0.0],
+        [0.0, -h.z, h.y, io[(0, 0)], io[(1, 0)], io[(2, 0)]],
+        [h.z, 0.0, -h.x, io[(0, 1)], io[(1, 1)], io[(2, 1)]],
+        [-h.y, h.x, 0.0, io[(0, 2)], io[(1, 2)], io[(2, 2)]],
+    ];
+    for (dst, col) in hs.chunks_exact_mut(ld).zip(cols) {
+        dst[..6].copy_from_slice(&col);
+    }
+}
+
+/// Whether every entry of H is finite, in O(n) rather than by reading all
+/// (6+n)² entries: H_b is I^c_0 (`total`, checked), H_bm holds the F_i
+/// and H_m the dot products S_jᵀ F_i. If the sums of squares `norms` =
+/// `(Σ|S_i|², Σ|F_i|²)` are finite, so is every S_i and F_i, and by
+/// Cauchy–Schwarz every partial sum of a dot product is at most
+/// `√(Σ|S|²) √(Σ|F|²)` in size: below half the largest double, no entry of
+/// H_m can overflow. Otherwise (a non-finite input, or entries beyond
+/// ~1e154) the entries of `hs` themselves are checked.
+#[inline]
+fn h_is_finite(total: &BodyInertia, norms: (f64, f64), hs: &[f64]) -> bool {
+    let (ss, ff) = norms;
+    let total_ok =
+        all_finite(&[total.m, total.h.x, total.h.y, total.h.z]) && all_finite(total.io.as_slice());
+    let bound = ss.sqrt() * ff.sqrt();
+    if total_ok && bound <= 0.5 * f64::MAX {
+        return true;
+    }
+    all_finite(hs)
 }
 
 /// H_m of a serial chain (every body the parent of the next): every joint
 /// k ≥ i is in the subtree of joint i, so column i below the diagonal is
 /// `H[k, i] = S_iᵀ F_k` for all k ≥ i — six contiguous columns of F_k
-/// ([`base_rows`]) combined with the six numbers of S_i, a loop the
+/// ([`composite_columns`]) combined with the six numbers of S_i, a loop the
 /// compiler vectorizes — and the upper triangle is its mirror image.
 #[inline]
 fn chain_joint_block(s: &[Motion], hs: &mut [f64], ld: usize) {
@@ -170,7 +246,8 @@ fn chain_joint_block(s: &[Motion], hs: &mut [f64], ld: usize) {
     let (f_rows, joint_cols) = hs.split_at_mut(6 * ld);
     for (i, si) in s[..nb].iter().enumerate().skip(1) {
         let col = 5 + i;
-        let f: [&[f64]; 6] = std::array::from_fn(|k| &f_rows[k * ld + col..(k + 1) * ld]);
+        let c = |k: usize| &f_rows[k * ld + col..(k + 1) * ld];
+        let f = [c(0), c(1), c(2), c(3), c(4), c(5)];
         combine6(
             &mut joint_cols[(col - 6) * ld + col..(col - 5) * ld],
             &f,
@@ -186,7 +263,15 @@ fn chain_joint_block(s: &[Motion], hs: &mut [f64], ld: usize) {
 #[inline]
 fn combine6(out: &mut [f64], f: &[&[f64]; 6], s: &[f64; 6]) {
     let len = out.len();
-    let [f0, f1, f2, f3, f4, f5] = f.map(|c| &c[..len]);
+    let [f0, f1, f2, f3, f4, f5] = f;
+    let (f0, f1, f2, f3, f4, f5) = (
+        &f0[..len],
+        &f1[..len],
+        &f2[..len],
+        &f3[..len],
+        &f4[..len],
+        &f5[..len],
+    );
     for (r, h) in out.iter_mut().enumerate() {
         *h =
             s[0] * f0[r] + s[1] * f1[r] + s[2] * f2[r] + s[3] * f3[r] + s[4] * f4[r] + s[5] * f5[r];
@@ -209,20 +294,45 @@ fn mirror_lower(cols: &mut [f64], ld: usize) {
     }
 }
 
+/// H_m of a short serial chain: the ancestors of joint i are joints
+/// 1..=i, so column i above the diagonal is `H[j, i] = S_jᵀ F_i` for
+/// j ≤ i, one contiguous run of dot products with F_i (read from the base
+/// rows, [`composite_columns`]) held in registers; each entry is also
+/// written to its mirror image H[i, j].
+#[inline]
+fn serial_joint_block(s: &[Motion], hs: &mut [f64], ld: usize) {
+    let nb = ld - 5;
+    let s = &s[..nb];
+    for i in 1..nb {
+        let c = 5 + i;
+        let (left, right) = hs.split_at_mut(c * ld);
+        let col = &mut right[..ld];
+        let f = six(col);
+        col[c] = dot(&s[i], &f);
+        // Joints j < i: column c row 5 + j, and row c of column 5 + j.
+        let rows = col[6..c].iter_mut().zip(&s[1..i]);
+        for ((h, sj), mirror) in rows.zip(left[6 * ld..].chunks_exact_mut(ld)) {
+            let v = dot(sj, &f);
+            *h = v;
+            mirror[c] = v;
+        }
+    }
+}
+
 /// The number of joints from which a serial chain's H_m is filled by
 /// [`chain_joint_block`] (long contiguous columns) rather than by
-/// [`path_joint_block`] (one dot product per pair).
+/// [`serial_joint_block`] (one dot product per pair).
 const LONG_CHAIN: usize = 12;
 
 /// H_m of any tree: for every joint i and each joint j on the path
 /// from i to the base, `H[j, i] = H[i, j] = S_jᵀ F_i`, F_i read from the
-/// base rows ([`base_rows`]); the other entries, joints on different
+/// base rows ([`composite_columns`]); the other entries, joints on different
 /// branches, are zero and left alone.
 #[inline]
 fn path_joint_block(parents: &[usize], s: &[Motion], hs: &mut [f64], ld: usize) {
     for i in 1..ld - 5 {
         let hc = (5 + i) * ld;
-        let f: [f64; 6] = std::array::from_fn(|k| hs[hc + k]);
+        let f = six(&hs[hc..]);
         hs[hc + 5 + i] = dot(&s[i], &f);
         let mut j = parents[i];
         while j != 0 {
@@ -304,6 +414,12 @@ mod tests {
     /// A serial chain of `n` revolute joints about tilted axes, with
     /// offset, rotated placements and centroids (no two links alike).
     fn chain(n: usize) -> Model {
+        tree(n, |k| k - 1, |_| JointType::Revolute)
+    }
+
+    /// A tree of `n` joints, joint k between link `parent(k)` and link k,
+    /// of kind `kind(k)`, placements as in [`chain`].
+    fn tree(n: usize, parent: impl Fn(usize) -> usize, kind: impl Fn(usize) -> JointType) -> Model {
         let mut b = ModelBuilder::new("chain");
         let inertia =
             |k: f64| Matrix3::new(0.3 + k, 0.01, -0.02, 0.01, 0.4, 0.03, -0.02, 0.03, 0.5);
@@ -318,8 +434,8 @@ mod tests {
             if k > 0 {
                 b.add_joint(JointSpec::new(
                     &format!("j{k}"),
-                    JointType::Revolute,
-                    &format!("l{}", k - 1),
+                    kind(k),
+                    &format!("l{}", parent(k)),
                     &format!("l{k}"),
                     Pose::from_xyz_rpy([0.1, 0.2 - 0.01 * f, 0.3], [0.3 * f, -0.4, 0.7 * f]),
                     Vector3::new(0.2 * f.sin(), 1.0, 0.3 * f.cos()),
@@ -327,6 +443,105 @@ mod tests {
             }
         }
         b.build().expect("chain builds")
+    }
+
+    /// A state with base pose and joint positions off zero.
+    fn posed(model: &Model) -> State {
+        let mut state = State::zero(model);
+        state.base_position = Vector3::new(0.4, -1.2, 2.0);
+        state.base_orientation = UnitQuaternion::from_euler_angles(0.3, -0.5, 1.1);
+        state.q = DVector::from_fn(model.dof(), |k, _| 0.7 * (k as f64 * 1.3).sin());
+        state
+    }
+
+    #[test]
+    fn branched_trees_equal_the_plain_crba() {
+        // Two branches from the base and one from link 2.
+        let parent = |k: usize| [0, 0, 1, 0, 3, 2, 5, 2][k - 1];
+        let model = tree(8, parent, |k| {
+            if k % 3 == 0 {
+                JointType::Prismatic
+            } else {
+                JointType::Revolute
+            }
+        });
+        assert!(!is_serial(model.parents()));
+        let mut data = DynamicsData::new(&model);
+        let state = posed(&model);
+        let h = crba(&model, &mut data, &state).unwrap().clone();
+        let r = crba_reference(&model, &state);
+        let err = (&h - &r).amax() / r.amax();
+        assert!(err < 1e-13, "|H − H_ref| / |H_ref| = {err:e}");
+        assert_eq!(h, h.transpose(), "H is not exactly symmetric");
+    }
+
+    #[test]
+    fn non_finite_entries_are_found_on_every_path() {
+        // Short and long serial chains and a tree, each with a NaN or an
+        // infinite joint position somewhere.
+        let models = [
+            chain(LONG_CHAIN - 1),
+            chain(LONG_CHAIN + 3),
+            tree(6, |k| [0, 1, 0, 3, 1, 5][k - 1], |_| JointType::Revolute),
+        ];
+        for model in &models {
+            let mut data = DynamicsData::new(model);
+            for k in 0..model.dof() {
+                for bad in [f64::NAN, f64::INFINITY] {
+                    let mut state = posed(model);
+                    state.q[k] = bad;
+                    let r = crba(model, &mut data, &state);
+                    assert!(
+                        matches!(r, Err(DynamicsError::NonFinite { .. })),
+                        "q[{k}] = {bad}: {r:?}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn huge_finite_entries_pass_and_overflow_fails() {
+        // A prismatic joint slid 1e100 m: the composite inertias about r_b
+        // reach ~1e220, so Σ|F_i|² overflows and the O(n) bound gives up;
+        // the entries themselves are finite, and no error is raised. Slid
+        // 1e160 m, I_o (~1e320) overflows: the typed error.
+        let first_prismatic = |k: usize| {
+            if k == 1 {
+                JointType::Prismatic
+            } else {
+                JointType::Revolute
+            }
+        };
+        let model = tree(4, |k| k - 1, first_prismatic);
+        let mut data = DynamicsData::new(&model);
+        let mut state = posed(&model);
+        state.q[0] = 1e100;
+        let h = crba(&model, &mut data, &state).unwrap();
+        assert!(h.iter().all(|x| x.is_finite()));
+        assert!(h.amax() > 1e200, "{}", h.amax());
+        state.q[0] = 1e160;
+        let r = crba(&model, &mut data, &state);
+        assert!(matches!(r, Err(DynamicsError::NonFinite { .. })), "{r:?}");
+    }
+
+    #[test]
+    fn the_finiteness_bound_falls_back_to_the_entries() {
+        let total = BodyInertia::from_rigid(&spacearm_model::RigidInertia::new(
+            2.0,
+            Vector3::new(0.1, 0.2, 0.3),
+            Matrix3::identity(),
+        ));
+        let mut hs = vec![1.0; 49];
+        assert!(h_is_finite(&total, (3.0, 4.0), &hs));
+        assert!(h_is_finite(&total, (f64::INFINITY, 4.0), &hs));
+        hs[17] = f64::INFINITY;
+        assert!(!h_is_finite(&total, (f64::INFINITY, 4.0), &hs));
+        assert!(!h_is_finite(&total, (3.0, f64::NAN), &hs));
+        assert!(!h_is_finite(&total, (1e308, 1e308), &hs));
+        let mut bad = total;
+        bad.io[(1, 2)] = f64::NAN;
+        assert!(!h_is_finite(&bad, (3.0, 4.0), &hs));
     }
 
     #[test]
