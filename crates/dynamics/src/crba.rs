@@ -124,8 +124,8 @@ pub fn coupling_blocks<'a>(
     Ok((&data.h_b, &data.h_bm))
 }
 
-/// The passes in W_b that CRBA and [`coupling_blocks`] start with:
-/// placements (`data.x_world`) and subspaces (`data.s_world`) of every body
+/// The passes in W_b of [`coupling_blocks`] ([`crba`] fuses the backward
+/// one with its columns, [`composite_columns`]): placements (`data.x_world`) and subspaces (`data.s_world`) of every body
 /// in W_b, and in `data.composite` the composite inertia I^c_i of every
 /// subtree in W_b, children added to their parents as they are (one frame).
 fn composite_pass(model: &Model, state: &State, data: &mut DynamicsData) {

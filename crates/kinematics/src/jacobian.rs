@@ -6,7 +6,7 @@ use nalgebra::{Matrix3xX, Matrix6, Matrix6xX, Vector3};
 use spacearm_model::{skew, BodyIndex, FrameId, JointKind, Model, NO_PARENT};
 
 use crate::fk::KinematicsData;
-use crate::passes::motion_subspace;
+use crate::passes::{motion_subspace, placed_subspace};
 
 /// J_b (6×6): base twist [v_b; ω_b] to the twist of a point p rigidly
 /// attached to the base motion, `[I, −[p − r_b]×; 0, I]`.
@@ -239,14 +239,12 @@ impl JointJacobians {
             -rb.z, 0.0, rb.x, 0.0, 1.0, 0.0, //
             rb.y, -rb.x, 0.0, 0.0, 0.0, 1.0,
         ];
-        cols[..36].copy_from_slice(&base);
-        for i in 1..nb {
-            let w = &world[i];
-            let a = Vector3::new(w.rotation[(0, 2)], w.rotation[(1, 2)], w.rotation[(2, 2)]);
-            let s = motion_subspace(kinds[i], &a, &w.translation);
-            let c = &mut cols[6 * (5 + i)..6 * (6 + i)];
-            c[..3].copy_from_slice(s.lin.as_slice());
-            c[3..].copy_from_slice(s.ang.as_slice());
+        let (base_cols, joint_cols) = cols.split_at_mut(36);
+        base_cols.copy_from_slice(&base);
+        // Column 6 + i − 1 of joint i, straight from body i's world pose.
+        let joints = world[1..].iter().zip(&kinds[1..]);
+        for ((w, kind), c) in joints.zip(joint_cols.chunks_exact_mut(6)) {
+            c.copy_from_slice(&placed_subspace(*kind, w).to_array());
         }
     }
 

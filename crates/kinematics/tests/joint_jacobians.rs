@@ -3,7 +3,8 @@
 //! columns of each body's path times ν, shifted from the world origin to the
 //! body origin, give the world twist `forward_velocity` computes by its own
 //! recursion; the per-point J_m read from the pass equals
-//! `point_jacobian_into`.
+//! `point_jacobian_into`. Forward kinematics (its own composition step)
+//! against the shared placement pass.
 
 use nalgebra::{Matrix6xX, Vector3};
 use spacearm_kinematics::{forward_velocity, point_jacobian_into, JointJacobians, KinematicsData};
@@ -57,6 +58,53 @@ fn joint_jacobians_give_the_twists_of_the_velocity_pass() {
                 jj.point_jacobian_into(&model, i, &p, &mut from_pass);
                 point_jacobian_into(&model, &kin, i, &p, &mut direct);
                 assert!((&from_pass - &direct).amax() < 1e-12 * scale, "{what}");
+            }
+        }
+    }
+}
+
+#[test]
+fn compute_equals_forward_kinematics_then_the_columns() {
+    // `compute` must leave the same poses as `forward_kinematics` and the
+    // same matrix as `update_from_poses` on those poses, bit for bit.
+    for model in [robot("ets7"), robot("dual_arm"), random_tree(23, 30)] {
+        let mut fused = KinematicsData::new(&model);
+        let mut apart = KinematicsData::new(&model);
+        let (mut jf, mut ja) = (JointJacobians::new(&model), JointJacobians::new(&model));
+        let mut r = rng(5);
+        for _ in 0..5 {
+            let st = random_state(&model, &mut r, &StateSpread::moving(2.0));
+            jf.compute(&model, &mut fused, &st);
+            spacearm_kinematics::forward_kinematics(&model, &mut apart, &st);
+            ja.update_from_poses(&model, &apart);
+            assert_eq!(fused.world, apart.world, "{}", model.name());
+            assert_eq!(jf.matrix(), ja.matrix(), "{}", model.name());
+        }
+    }
+}
+
+#[test]
+fn forward_kinematics_equals_the_placement_pass() {
+    // FK composes each placement by columns of the parent's rotation; the
+    // shared placement pass by nalgebra's product: the same poses up to
+    // rounding, on robots and random trees (with prismatic joints).
+    for model in [robot("ets7"), robot("dual_arm"), random_tree(24, 40)] {
+        let mut kin = KinematicsData::new(&model);
+        let mut poses = vec![spacearm_model::Pose::IDENTITY; model.nbodies()];
+        let mut r = rng(6);
+        for _ in 0..5 {
+            let st = random_state(&model, &mut r, &StateSpread::moving(2.0));
+            spacearm_kinematics::forward_kinematics(&model, &mut kin, &st);
+            let base = spacearm_model::Pose::new(st.base_rotation(), st.base_position);
+            spacearm_kinematics::passes::placement_pass(&model, &base, st.q.as_slice(), &mut poses);
+            for (a, b) in kin.world.iter().zip(&poses) {
+                let scale = 1.0 + b.translation.norm();
+                assert!((a.rotation - b.rotation).amax() < 1e-14, "{}", model.name());
+                assert!(
+                    (a.translation - b.translation).amax() < 1e-14 * scale,
+                    "{}",
+                    model.name()
+                );
             }
         }
     }
