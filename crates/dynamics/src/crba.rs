@@ -353,15 +353,14 @@ fn is_serial(parents: &[usize]) -> bool {
 }
 
 /// `Sᵀ f`: the power of a force `f` = `[lin; ang]` on a motion (both in
-/// one frame).
+/// one frame). Summed as two interleaved halves (entries 0, 2, 4 and
+/// 1, 3, 5), which the compiler turns into three two-lane products and
+/// adds.
 #[inline]
 fn dot(s: &Motion, f: &[f64; 6]) -> f64 {
-    s.lin.x * f[0]
-        + s.lin.y * f[1]
-        + s.lin.z * f[2]
-        + s.ang.x * f[3]
-        + s.ang.y * f[4]
-        + s.ang.z * f[5]
+    let even = s.lin.x * f[0] + s.lin.z * f[2] + s.ang.y * f[4];
+    let odd = s.lin.y * f[1] + s.ang.x * f[3] + s.ang.z * f[5];
+    even + odd
 }
 
 /// Named views of the blocks of H (the seed's notation).
