@@ -23,7 +23,8 @@
 //! [`passes`] holds the forward passes that every algorithm here and in the
 //! dynamics crate shares: placements (`ᵖX_i`, `ᵒX_i`), joint motion
 //! subspaces S_i and velocities. [`spatial`] holds the spatial motion and
-//! force vectors they produce.
+//! force vectors they produce; [`sincos`] the sine and cosine of the joint
+//! angles they all start from.
 
 #![warn(missing_docs)]
 // Algorithms are passes over the parent array indexing several per-body
@@ -35,6 +36,7 @@ mod fk;
 pub mod ik;
 mod jacobian;
 pub mod passes;
+pub mod sincos;
 pub mod spatial;
 mod state;
 

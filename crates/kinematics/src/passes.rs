@@ -17,6 +17,7 @@
 use nalgebra::Vector3;
 use spacearm_model::{JointKind, Model, Pose};
 
+use crate::sincos::sin_cos;
 use crate::spatial::{motion_to_child, Motion};
 
 /// `ᵖX_i(q_i)`: a body's placement in its parent's frame for joint position
@@ -27,7 +28,7 @@ use crate::spatial::{motion_to_child, Motion};
 pub fn joint_placement(tree: &Pose, kind: JointKind, qi: f64) -> Pose {
     match kind {
         JointKind::Revolute => {
-            let (s, c) = qi.sin_cos();
+            let (s, c) = sin_cos(qi);
             let r = &tree.rotation;
             let c0 = r.column(0);
             let c1 = r.column(1);
