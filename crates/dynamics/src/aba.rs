@@ -142,10 +142,7 @@ pub fn aba<'a>(
         let p = parents[i];
         // Parents precede their children (`p < i`).
         let (lo, hi) = art.split_at_mut(i);
-        let ia = &mut hi[0];
-        ia.sub_outer(&ui, &wi);
-        let iac = ia.mul_vec(&c[i].to_array());
-        lo[p].add(ia);
+        let iac = hi[0].articulate_into(&ui, &wi, &c[i].to_array(), &mut lo[p]);
         let pi = art_bias[i];
         let pp = &mut art_bias[p];
         for k in 0..6 {

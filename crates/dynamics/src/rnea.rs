@@ -2,14 +2,14 @@
 //! (SpaceDyn's `r_ne`).
 
 use nalgebra::{DVector, Vector3};
-use spacearm_kinematics::passes::{body_velocity, joint_placement};
+use spacearm_kinematics::passes::joint_placement;
 use spacearm_kinematics::{Acceleration, State};
 use spacearm_model::{JointKind, Model, Pose, RigidInertia};
 
 use crate::data::{DynamicsData, ExternalWrench};
 use crate::error::{check_len, DynamicsError};
 use crate::passes::{all_finite, check_state, external_forces};
-use crate::spatial::{force_to_parent, motion_to_child, rigid_mul_motion, Force, Motion};
+use crate::spatial::{force_to_parent_scalar, motions_to_child, newton_euler_force, Force, Motion};
 
 /// Inverse dynamics: the base wrench and joint torques `[F_b; T_b; τ]` that
 /// produce the acceleration `acc` (ν̇ = [v̇_b; ω̇_b; q̈]) in the state `state`,
@@ -105,15 +105,10 @@ pub(crate) fn rnea_inner(
         &mut a_body[..nb],
         &mut f_body[..nb],
     );
-    // The external wrenches (body coordinates) taken off the net force.
-    let net_force = |i: usize, v: &Motion, a: &Motion| {
-        let mut f = body_force(&inertias[i], v, a);
-        if has_ext {
-            f.lin -= f_ext_body[i].lin;
-            f.ang -= f_ext_body[i].ang;
-        }
-        f
-    };
+    let tau = &mut tau.as_mut_slice()[..6 + n];
+    // The net force f_i = I_i a_i + v_i ×* (I_i v_i), less the external
+    // wrenches (body coordinates).
+    let ext = has_ext.then_some(&f_ext_body[..nb]);
     let rb = state.base_rotation();
     let rbt = rb.transpose();
     x_parent[0] = Pose::new(rb, state.base_position);
@@ -129,24 +124,31 @@ pub(crate) fn rnea_inner(
     };
     v_body[0] = v0;
     a_body[0] = a0;
-    f_body[0] = net_force(0, &v0, &a0);
+    f_body[0] = net_force(&inertias[0], &v0, &a0, ext.map(|e| &e[0]));
     for i in 1..nb {
         let p = parents[i];
         let x = joint_placement(&tree[i], kinds[i], q[i - 1]);
-        let v = body_velocity(&x, &v_body[p], kinds[i], qd[i - 1]);
-        let mut a = motion_to_child(&x, &a_body[p]);
-        let qddi = qdd.map_or(0.0, |a| a[i - 1]);
+        // v_i = ⁱX_p v_p + S_i q̇_i and a_i = ⁱX_p a_p + v_i × S_i q̇_i +
+        // S_i q̈_i, S_i the unit z rotation (slide) in body coordinates.
+        let (mut v, mut a) = motions_to_child(&x, &v_body[p], &a_body[p]);
+        let (qdi, qddi) = (qd[i - 1], qdd.map_or(0.0, |a| a[i - 1]));
         match kinds[i] {
             JointKind::Revolute => {
-                a = a + v.cross_revolute_z(qd[i - 1]);
+                v.ang.z += qdi;
+                a.lin.x += v.lin.y * qdi;
+                a.lin.y -= v.lin.x * qdi;
+                a.ang.x += v.ang.y * qdi;
+                a.ang.y -= v.ang.x * qdi;
                 a.ang.z += qddi;
             }
             JointKind::Prismatic => {
-                a = a + v.cross_prismatic_z(qd[i - 1]);
+                v.lin.z += qdi;
+                a.lin.x += v.ang.y * qdi;
+                a.lin.y -= v.ang.x * qdi;
                 a.lin.z += qddi;
             }
         }
-        f_body[i] = net_force(i, &v, &a);
+        f_body[i] = net_force(&inertias[i], &v, &a, ext.map(|e| &e[i]));
         x_parent[i] = x;
         v_body[i] = v;
         a_body[i] = a;
@@ -157,12 +159,14 @@ pub(crate) fn rnea_inner(
             JointKind::Revolute => f.ang.z,
             JointKind::Prismatic => f.lin.z,
         };
-        f_body[parents[i]] += force_to_parent(&x_parent[i], &f);
+        let fp = force_to_parent_scalar(&x_parent[i], &f);
+        f_body[parents[i]] += fp;
     }
     let f0 = f_body[0];
-    tau.fixed_rows_mut::<3>(0).copy_from(&(rb * f0.lin));
-    tau.fixed_rows_mut::<3>(3).copy_from(&(rb * f0.ang));
-    if !all_finite(tau.as_slice()) {
+    let (fb, tb) = (rb * f0.lin, rb * f0.ang);
+    tau[..3].copy_from_slice(fb.as_slice());
+    tau[3..6].copy_from_slice(tb.as_slice());
+    if !all_finite(tau) {
         return Err(DynamicsError::NonFinite {
             what: "inverse dynamics result",
         });
@@ -170,13 +174,16 @@ pub(crate) fn rnea_inner(
     Ok(())
 }
 
-/// `f = I a + v ×* (I v)`: the net force on a rigid body of inertia `r`
-/// (the Model's form) with twist `v` and spatial acceleration `a`, all in
-/// the body's frame about its origin (Newton-Euler).
+/// `f = I a + v ×* (I v) − f_ext`: a body's net force from its inertia,
+/// twist and acceleration ([`newton_euler_force`]) less the external
+/// wrench on it, if any — all in its body coordinates.
 #[inline(always)]
-fn body_force(r: &RigidInertia, v: &Motion, a: &Motion) -> Force {
-    let mut f = rigid_mul_motion(r, a);
-    f += v.cross_force(&rigid_mul_motion(r, v));
+fn net_force(r: &RigidInertia, v: &Motion, a: &Motion, ext: Option<&Force>) -> Force {
+    let mut f = newton_euler_force(r, v, a);
+    if let Some(e) = ext {
+        f.lin -= e.lin;
+        f.ang -= e.ang;
+    }
     f
 }
 

@@ -24,6 +24,85 @@ pub fn rigid_mul_motion(r: &RigidInertia, v: &Motion) -> Force {
     }
 }
 
+/// `a × b`, written out component by component (the per-body steps of the
+/// dynamics use these scalar forms: they compile to fewer instructions than
+/// the generic vector code).
+#[inline(always)]
+pub fn cross(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector3<f64> {
+    Vector3::new(
+        a.y * b.z - a.z * b.y,
+        a.z * b.x - a.x * b.z,
+        a.x * b.y - a.y * b.x,
+    )
+}
+
+/// `R u` for a 3×3 matrix `r`, written out.
+#[inline(always)]
+pub fn mat_mul(r: &Matrix3<f64>, u: &Vector3<f64>) -> Vector3<f64> {
+    Vector3::new(
+        r[(0, 0)] * u.x + r[(0, 1)] * u.y + r[(0, 2)] * u.z,
+        r[(1, 0)] * u.x + r[(1, 1)] * u.y + r[(1, 2)] * u.z,
+        r[(2, 0)] * u.x + r[(2, 1)] * u.y + r[(2, 2)] * u.z,
+    )
+}
+
+/// `Rᵀ u` for a 3×3 matrix `r` (its columns dotted with u), written out.
+#[inline(always)]
+pub fn mat_t_mul(r: &Matrix3<f64>, u: &Vector3<f64>) -> Vector3<f64> {
+    let col_dot = |k: usize| r[(0, k)] * u.x + r[(1, k)] * u.y + r[(2, k)] * u.z;
+    Vector3::new(col_dot(0), col_dot(1), col_dot(2))
+}
+
+/// `(ⁱX_p v, ⁱX_p a)`: two motions in the parent's frame (a twist and an
+/// acceleration) seen in the child's, for `x` = `ᵖX_i` — one pass over
+/// R for both: `[Rᵀ (m_lin + m_ang × p); Rᵀ m_ang]` each.
+#[inline(always)]
+pub fn motions_to_child(x: &Pose, v: &Motion, a: &Motion) -> (Motion, Motion) {
+    let (r, p) = (&x.rotation, &x.translation);
+    let uv = v.lin + cross(&v.ang, p);
+    let ua = a.lin + cross(&a.ang, p);
+    (
+        Motion {
+            lin: mat_t_mul(r, &uv),
+            ang: mat_t_mul(r, &v.ang),
+        },
+        Motion {
+            lin: mat_t_mul(r, &ua),
+            ang: mat_t_mul(r, &a.ang),
+        },
+    )
+}
+
+/// `ᵖX_i* f`: a force in the child's frame seen in the parent's, for `x` =
+/// `ᵖX_i` — `[R f_lin; R f_ang + p × R f_lin]`, written out.
+#[inline(always)]
+pub fn force_to_parent_scalar(x: &Pose, f: &Force) -> Force {
+    let lin = mat_mul(&x.rotation, &f.lin);
+    Force {
+        lin,
+        ang: mat_mul(&x.rotation, &f.ang) + cross(&x.translation, &lin),
+    }
+}
+
+/// `f = I a + v ×* (I v)`, the net force on a rigid body of inertia `r`
+/// (the Model's form: mass m, centroid c, I_c about c) with twist `v` =
+/// [v_o; ω] and spatial acceleration `a` = [a_o; α], all in the body's
+/// frame about its origin, by Newton–Euler at the centroid: with
+/// v_c = v_o + ω × c, F = m (a_o + α × c + ω × v_c) and the moment about
+/// the origin I_c α + ω × (I_c ω) + c × F (51 products against 66 for
+/// the two spatial products).
+#[inline(always)]
+pub fn newton_euler_force(r: &RigidInertia, v: &Motion, a: &Motion) -> Force {
+    let (c, w, al) = (&r.com, &v.ang, &a.ang);
+    let vc = v.lin + cross(w, c);
+    let f = (a.lin + cross(al, c) + cross(w, &vc)) * r.mass;
+    let iw = mat_mul(&r.inertia, w);
+    Force {
+        lin: f,
+        ang: mat_mul(&r.inertia, al) + cross(w, &iw) + cross(c, &f),
+    }
+}
+
 /// Rigid-body inertia as (m, h = m·c, I_o = rotational inertia about the
 /// frame origin): the form in which spatial products are cheapest.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -261,6 +340,36 @@ impl Sym6 {
         m[20] -= u[5] * w[5];
     }
 
+    /// The articulated-inertia step of one body in one pass over its 21
+    /// entries: with `I^a = M − u wᵀ` (w a multiple of u), adds I^a to
+    /// `parent` and returns `I^a c` — the fused form of [`Sym6::sub_outer`],
+    /// [`Sym6::add`] and [`Sym6::mul_vec`] for a matrix that is not needed
+    /// afterwards (M itself is left as it is).
+    #[inline(always)]
+    pub fn articulate_into(
+        &self,
+        u: &[f64; 6],
+        w: &[f64; 6],
+        c: &[f64; 6],
+        parent: &mut Sym6,
+    ) -> [f64; 6] {
+        let (m, pm) = (&self.0, &mut parent.0);
+        let mut out = [0.0; 6];
+        let mut k = 0;
+        for r in 0..6 {
+            for col in r..6 {
+                let a = m[k] - u[r] * w[col];
+                pm[k] += a;
+                out[r] += a * c[col];
+                if col != r {
+                    out[col] += a * c[r];
+                }
+                k += 1;
+            }
+        }
+        out
+    }
+
     /// `M ← M + o`.
     #[inline(always)]
     pub fn add(&mut self, o: &Sym6) {
@@ -377,6 +486,15 @@ mod tests {
         let dmv = Vector6::from_column_slice(&mv);
         let expect = dense - dmv * dmv.transpose() * 0.5;
         assert!((t.to_matrix() - expect).norm() < 1e-13);
+        // The fused step: I^a = M − u wᵀ added to a parent, I^a c returned.
+        let mut parent = s;
+        let c = [0.7, -0.2, 1.3, -0.4, 0.9, 0.15];
+        let iac = s.articulate_into(&mv, &w, &c, &mut parent);
+        assert!((parent.to_matrix() - (dense + expect)).norm() < 1e-13);
+        let e = expect * Vector6::from_column_slice(&c);
+        for r in 0..6 {
+            assert!((iac[r] - e[r]).abs() < 1e-13, "{r}: {} {}", iac[r], e[r]);
+        }
     }
 
     #[test]
