@@ -8,7 +8,9 @@
 use nalgebra::{Matrix3, Matrix6, Vector3};
 use spacearm_model::{skew, Pose, RigidInertia};
 
-pub use spacearm_kinematics::spatial::{force_to_parent, motion_to_child, Force, Motion};
+pub use spacearm_kinematics::spatial::{
+    cross, force_to_parent, mat_mul, mat_t_mul, motion_to_child, Force, Motion,
+};
 
 /// `I v` of a rigid body whose inertia `r` (Model's form: mass, centroid
 /// c, inertia about c) and motion `v` are in the same frame: the momentum
@@ -22,35 +24,6 @@ pub fn rigid_mul_motion(r: &RigidInertia, v: &Motion) -> Force {
         lin,
         ang: r.inertia * v.ang + r.com.cross(&lin),
     }
-}
-
-/// `a × b`, written out component by component (the per-body steps of the
-/// dynamics use these scalar forms: they compile to fewer instructions than
-/// the generic vector code).
-#[inline(always)]
-pub fn cross(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector3<f64> {
-    Vector3::new(
-        a.y * b.z - a.z * b.y,
-        a.z * b.x - a.x * b.z,
-        a.x * b.y - a.y * b.x,
-    )
-}
-
-/// `R u` for a 3×3 matrix `r`, written out.
-#[inline(always)]
-pub fn mat_mul(r: &Matrix3<f64>, u: &Vector3<f64>) -> Vector3<f64> {
-    Vector3::new(
-        r[(0, 0)] * u.x + r[(0, 1)] * u.y + r[(0, 2)] * u.z,
-        r[(1, 0)] * u.x + r[(1, 1)] * u.y + r[(1, 2)] * u.z,
-        r[(2, 0)] * u.x + r[(2, 1)] * u.y + r[(2, 2)] * u.z,
-    )
-}
-
-/// `Rᵀ u` for a 3×3 matrix `r` (its columns dotted with u), written out.
-#[inline(always)]
-pub fn mat_t_mul(r: &Matrix3<f64>, u: &Vector3<f64>) -> Vector3<f64> {
-    let col_dot = |k: usize| r[(0, k)] * u.x + r[(1, k)] * u.y + r[(2, k)] * u.z;
-    Vector3::new(col_dot(0), col_dot(1), col_dot(2))
 }
 
 /// `(ⁱX_p v, ⁱX_p a)`: two motions in the parent's frame (a twist and an

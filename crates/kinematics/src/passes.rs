@@ -18,7 +18,7 @@ use nalgebra::Vector3;
 use spacearm_model::{JointKind, Model, Pose};
 
 use crate::sincos::sin_cos;
-use crate::spatial::{motion_to_child, Motion};
+use crate::spatial::{compose, motion_to_child, Motion};
 
 /// `ᵖX_i(q_i)`: a body's placement in its parent's frame for joint position
 /// `qi`, from its tree placement `tree` = `ᵖX_i(0)` (`Model::tree_placement`)
@@ -48,7 +48,7 @@ pub fn joint_placement(tree: &Pose, kind: JointKind, qi: f64) -> Pose {
 /// its parent's placement `parent` in O (one step of [`placement_pass`]).
 #[inline(always)]
 pub fn child_placement(parent: &Pose, tree: &Pose, kind: JointKind, qi: f64) -> Pose {
-    parent.compose(&joint_placement(tree, kind, qi))
+    compose(parent, &joint_placement(tree, kind, qi))
 }
 
 /// The placement pass: `out[0] = base` (the base's placement in the common

@@ -6,7 +6,7 @@
 //! of the field or variable holding it (the dynamics crate names it on every
 //! field of its workspace).
 
-use nalgebra::{Vector3, Vector6};
+use nalgebra::{Matrix3, Vector3, Vector6};
 use spacearm_model::Pose;
 
 /// A spatial motion vector (twist or acceleration) in some body frame.
@@ -136,6 +136,56 @@ impl std::ops::AddAssign for Force {
         self.lin += o.lin;
         self.ang += o.ang;
     }
+}
+
+/// `a × b`, written out component by component (the per-body steps of the
+/// passes and the dynamics use these scalar forms: they compile to fewer instructions than
+/// the generic vector code).
+#[inline(always)]
+pub fn cross(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector3<f64> {
+    Vector3::new(
+        a.y * b.z - a.z * b.y,
+        a.z * b.x - a.x * b.z,
+        a.x * b.y - a.y * b.x,
+    )
+}
+
+/// `R u` for a 3×3 matrix `r`, written out.
+#[inline(always)]
+pub fn mat_mul(r: &Matrix3<f64>, u: &Vector3<f64>) -> Vector3<f64> {
+    Vector3::new(
+        r[(0, 0)] * u.x + r[(0, 1)] * u.y + r[(0, 2)] * u.z,
+        r[(1, 0)] * u.x + r[(1, 1)] * u.y + r[(1, 2)] * u.z,
+        r[(2, 0)] * u.x + r[(2, 1)] * u.y + r[(2, 2)] * u.z,
+    )
+}
+
+/// `Rᵀ u` for a 3×3 matrix `r` (its columns dotted with u), written out.
+#[inline(always)]
+pub fn mat_t_mul(r: &Matrix3<f64>, u: &Vector3<f64>) -> Vector3<f64> {
+    let col_dot = |k: usize| r[(0, k)] * u.x + r[(1, k)] * u.y + r[(2, k)] * u.z;
+    Vector3::new(col_dot(0), col_dot(1), col_dot(2))
+}
+
+/// `ᴬX_C = ᴬX_B · ᴮX_C` written out: `[R_AB R_BC, R_AB p_BC + p_AB]`,
+/// the columns of the product one [`mat_mul`] each.
+#[inline(always)]
+pub fn compose(ab: &Pose, bc: &Pose) -> Pose {
+    let r = &ab.rotation;
+    let col = |k: usize| {
+        mat_mul(
+            r,
+            &Vector3::new(
+                bc.rotation[(0, k)],
+                bc.rotation[(1, k)],
+                bc.rotation[(2, k)],
+            ),
+        )
+    };
+    Pose::new(
+        Matrix3::from_columns(&[col(0), col(1), col(2)]),
+        mat_mul(r, &bc.translation) + ab.translation,
+    )
 }
 
 /// A motion in the parent frame seen in the child frame, for `ᵖX_c = x`.
