@@ -93,22 +93,23 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if !(x.abs() <= SIN_COS_REDUCTION_LIMIT && hi.abs() >= k.abs() * CANCELLATION) {
         return sin_cos_fallback(x);
     }
-    let (s, c) = reduced(hi, lo);
+    let [s, c] = reduced(hi, lo);
     // x = k π/2 + r: quadrant q = k mod 4 (the low bits of the shifted sum)
     // picks (sin x, cos x) = (s, c), (c, −s), (−s, −c), (−c, s).
-    let m = &QUADRANT[(shifted.to_bits() & 3) as usize];
-    (s * m[0] + c * m[1], s * m[2] + c * m[3])
+    let w = &QUADRANT[(shifted.to_bits() & 3) as usize];
+    (s * w[0] + c * w[2], c * w[1] + s * w[3])
 }
 
 /// Per quadrant q = k mod 4, the weights `[a, b, d, e]` of
-/// `sin x = a s + b c`, `cos x = d s + e c` (s, c of the reduced argument):
+/// `sin x = a s + d c`, `cos x = b c + e s` (s, c of the reduced argument;
+/// the pair (s, c) times (a, b) plus the swapped pair (c, s) times (d, e)):
 /// a multiply by ±1 or 0 is exact, and the −0 weight of quadrant 0 keeps
 /// sin(−0) = −0 (c is never 0).
 const QUADRANT: [[f64; 4]; 4] = [
-    [1.0, -0.0, 0.0, 1.0],
-    [0.0, 1.0, -1.0, 0.0],
-    [-1.0, 0.0, 0.0, -1.0],
-    [0.0, -1.0, 1.0, 0.0],
+    [1.0, 1.0, -0.0, 0.0],
+    [0.0, 0.0, 1.0, -1.0],
+    [-1.0, -1.0, 0.0, 0.0],
+    [0.0, 0.0, -1.0, 1.0],
 ];
 
 /// The library's `sin_cos`, out of line: the rare path of [`sin_cos`].
@@ -118,23 +119,27 @@ fn sin_cos_fallback(x: f64) -> (f64, f64) {
     x.sin_cos()
 }
 
-/// (sin(r + t), cos(r + t)) for |r| ≤ π/4 (a hair more after the
-/// rounding of k) and a tail |t| ≤ ulp(r). The two polynomials in z = r²
-/// are evaluated side by side (one Horner step for both: a pair the
-/// compiler keeps in one vector register). sin: r + r³ S(z) + t (1 − z/2),
-/// the large term added last as a subtraction so that sin(−0) is −0. cos:
-/// with h = 1 − z/2 rounded, h + (the rounding error of h + z² C(z) − r t).
+/// `[sin(r + t), cos(r + t)]` for |r| ≤ π/4 (a hair more after the
+/// rounding of k) and a tail |t| ≤ ulp(r), both in the form
+/// `lead − (small − m p(z))` (z = r², one operation for both at each step:
+/// a pair the compiler can keep in one vector register). sin: lead r,
+/// m = r³, p = S(z), small = t z/2 − t (the tail times 1 − z/2); the
+/// subtraction last keeps sin(−0) = −0. cos: lead h = 1 − z/2 rounded,
+/// m = z², p = C(z), small = r t − (the rounding error of h).
 #[inline(always)]
-fn reduced(r: f64, t: f64) -> (f64, f64) {
+fn reduced(r: f64, t: f64) -> [f64; 2] {
     let z = r * r;
     let mut p = [S6, C6];
     for (a, b) in [(S5, C5), (S4, C4), (S3, C3), (S2, C2), (S1, C1)] {
         p = [p[0] * z + a, p[1] * z + b];
     }
-    let r3 = z * r;
-    let sin = r - ((z * (0.5 * t) - t) - r3 * p[0]);
     let half = 0.5 * z;
     let h = 1.0 - half;
-    let cos = h + (((1.0 - h) - half) + (z * z * p[1] - r * t));
-    (sin, cos)
+    let lead = [r, h];
+    let m = [z * r, z * z];
+    let small = [half * t - t, r * t - ((1.0 - h) - half)];
+    [
+        lead[0] - (small[0] - m[0] * p[0]),
+        lead[1] - (small[1] - m[1] * p[1]),
+    ]
 }
