@@ -8,7 +8,9 @@
 use nalgebra::{Matrix3, Matrix6, Vector3};
 use spacearm_model::{skew, Pose, RigidInertia};
 
-pub use spacearm_kinematics::spatial::{force_to_parent, motion_to_child, Force, Motion};
+pub use spacearm_kinematics::spatial::{
+    cross, force_to_parent, mat_mul, mat_t_mul, motion_to_child, Force, Motion,
+};
 
 /// `I v` of a rigid body whose inertia `r` (Model's form: mass, centroid
 /// c, inertia about c) and motion `v` are in the same frame: the momentum
@@ -21,6 +23,56 @@ pub fn rigid_mul_motion(r: &RigidInertia, v: &Motion) -> Force {
     Force {
         lin,
         ang: r.inertia * v.ang + r.com.cross(&lin),
+    }
+}
+
+/// `(ⁱX_p v, ⁱX_p a)`: two motions in the parent's frame (a twist and an
+/// acceleration) seen in the child's, for `x` = `ᵖX_i` — one pass over
+/// R for both: `[Rᵀ (m_lin + m_ang × p); Rᵀ m_ang]` each.
+#[inline(always)]
+pub fn motions_to_child(x: &Pose, v: &Motion, a: &Motion) -> (Motion, Motion) {
+    let (r, p) = (&x.rotation, &x.translation);
+    let uv = v.lin + cross(&v.ang, p);
+    let ua = a.lin + cross(&a.ang, p);
+    (
+        Motion {
+            lin: mat_t_mul(r, &uv),
+            ang: mat_t_mul(r, &v.ang),
+        },
+        Motion {
+            lin: mat_t_mul(r, &ua),
+            ang: mat_t_mul(r, &a.ang),
+        },
+    )
+}
+
+/// `ᵖX_i* f`: a force in the child's frame seen in the parent's, for `x` =
+/// `ᵖX_i` — `[R f_lin; R f_ang + p × R f_lin]`, written out.
+#[inline(always)]
+pub fn force_to_parent_scalar(x: &Pose, f: &Force) -> Force {
+    let lin = mat_mul(&x.rotation, &f.lin);
+    Force {
+        lin,
+        ang: mat_mul(&x.rotation, &f.ang) + cross(&x.translation, &lin),
+    }
+}
+
+/// `f = I a + v ×* (I v)`, the net force on a rigid body of inertia `r`
+/// (the Model's form: mass m, centroid c, I_c about c) with twist `v` =
+/// [v_o; ω] and spatial acceleration `a` = [a_o; α], all in the body's
+/// frame about its origin, by Newton–Euler at the centroid: with
+/// v_c = v_o + ω × c, F = m (a_o + α × c + ω × v_c) and the moment about
+/// the origin I_c α + ω × (I_c ω) + c × F (51 products against 66 for
+/// the two spatial products).
+#[inline(always)]
+pub fn newton_euler_force(r: &RigidInertia, v: &Motion, a: &Motion) -> Force {
+    let (c, w, al) = (&r.com, &v.ang, &a.ang);
+    let vc = v.lin + cross(w, c);
+    let f = (a.lin + cross(al, c) + cross(w, &vc)) * r.mass;
+    let iw = mat_mul(&r.inertia, w);
+    Force {
+        lin: f,
+        ang: mat_mul(&r.inertia, al) + cross(w, &iw) + cross(c, &f),
     }
 }
 
@@ -261,6 +313,36 @@ impl Sym6 {
         m[20] -= u[5] * w[5];
     }
 
+    /// The articulated-inertia step of one body in one pass over its 21
+    /// entries: with `I^a = M − u wᵀ` (w a multiple of u), adds I^a to
+    /// `parent` and returns `I^a c` — the fused form of [`Sym6::sub_outer`],
+    /// [`Sym6::add`] and [`Sym6::mul_vec`] for a matrix that is not needed
+    /// afterwards (M itself is left as it is).
+    #[inline(always)]
+    pub fn articulate_into(
+        &self,
+        u: &[f64; 6],
+        w: &[f64; 6],
+        c: &[f64; 6],
+        parent: &mut Sym6,
+    ) -> [f64; 6] {
+        let (m, pm) = (&self.0, &mut parent.0);
+        let mut out = [0.0; 6];
+        let mut k = 0;
+        for r in 0..6 {
+            for col in r..6 {
+                let a = m[k] - u[r] * w[col];
+                pm[k] += a;
+                out[r] += a * c[col];
+                if col != r {
+                    out[col] += a * c[r];
+                }
+                k += 1;
+            }
+        }
+        out
+    }
+
     /// `M ← M + o`.
     #[inline(always)]
     pub fn add(&mut self, o: &Sym6) {
@@ -377,6 +459,15 @@ mod tests {
         let dmv = Vector6::from_column_slice(&mv);
         let expect = dense - dmv * dmv.transpose() * 0.5;
         assert!((t.to_matrix() - expect).norm() < 1e-13);
+        // The fused step: I^a = M − u wᵀ added to a parent, I^a c returned.
+        let mut parent = s;
+        let c = [0.7, -0.2, 1.3, -0.4, 0.9, 0.15];
+        let iac = s.articulate_into(&mv, &w, &c, &mut parent);
+        assert!((parent.to_matrix() - (dense + expect)).norm() < 1e-13);
+        let e = expect * Vector6::from_column_slice(&c);
+        for r in 0..6 {
+            assert!((iac[r] - e[r]).abs() < 1e-13, "{r}: {} {}", iac[r], e[r]);
+        }
     }
 
     #[test]
