@@ -5,7 +5,7 @@
 use nalgebra::{Matrix3, Vector3, Vector6};
 use spacearm_model::{BodyIndex, FrameId, JointKind, Model, Pose};
 
-use crate::passes::joint_placement;
+use crate::passes::child_placement;
 use crate::state::{Acceleration, State};
 
 /// Per-call workspace of the kinematics algorithms (Pinocchio's `Data`):
@@ -226,32 +226,8 @@ pub fn forward_kinematics_raw(
     let (q, out) = (&q[..nb - 1], &mut data.world[..nb]);
     out[0] = Pose::new(*base_rotation, *base_position);
     for i in 1..nb {
-        let x = joint_placement(&tree[i], kinds[i], q[i - 1]);
-        out[i] = compose_by_columns(&out[parents[i]], &x);
+        out[i] = child_placement(&out[parents[i]], &tree[i], kinds[i], q[i - 1]);
     }
-}
-
-/// `ᴬX_C = ᴬX_B · ᴮX_C` as combinations of the columns of ᴬR_B: every
-/// column of the product and its translation is `R_B v = Σ_k col_k(R_B) v_k`.
-#[inline(always)]
-fn compose_by_columns(a: &Pose, b: &Pose) -> Pose {
-    let r = &a.rotation;
-    let (c0, c1, c2) = (
-        Vector3::new(r[(0, 0)], r[(1, 0)], r[(2, 0)]),
-        Vector3::new(r[(0, 1)], r[(1, 1)], r[(2, 1)]),
-        Vector3::new(r[(0, 2)], r[(1, 2)], r[(2, 2)]),
-    );
-    let m = |x: f64, y: f64, z: f64| c0 * x + c1 * y + c2 * z;
-    let br = &b.rotation;
-    let bt = &b.translation;
-    Pose::new(
-        Matrix3::from_columns(&[
-            m(br[(0, 0)], br[(1, 0)], br[(2, 0)]),
-            m(br[(0, 1)], br[(1, 1)], br[(2, 1)]),
-            m(br[(0, 2)], br[(1, 2)], br[(2, 2)]),
-        ]),
-        m(bt.x, bt.y, bt.z) + a.translation,
-    )
 }
 
 /// Poses of every body for a state (positions only are used).
