@@ -34,6 +34,7 @@ pub mod ets7;
 pub mod eval;
 pub mod posture;
 pub mod reach;
+pub mod shortest;
 pub mod state_json;
 pub mod sweep;
 pub mod sweep_metrics;

@@ -29,8 +29,6 @@
 //! `eq16_sigma_min_scaled` and `eq17_sigma_min_scaled` (σ_min of the
 //! row-scaled eq. 16 and 17 systems).
 
-use std::fmt::Write as _;
-
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -41,6 +39,7 @@ use spacearm_model::{FrameId, JointKind, Model};
 use spacearm_rns::reach::{SingularityMeasures, SingularityMeter};
 
 use crate::posture::{default_frame, AnalysisError, Analyzer, PostureMetrics};
+use crate::shortest::push_shortest;
 use crate::sweep_metrics::{SweepAnalyzer, SweepMetrics};
 
 /// The sampling range of joint k: its limits, or [−π, π] / [−1, 1] when
@@ -170,46 +169,55 @@ pub fn push_csv_row(line: &mut String, k: usize, (q, m): &Sample) {
 }
 
 /// Appends sample k's CSV row (without the line end) to `line`, from its
-/// q and its [`SweepMetrics`]. Numbers are written in place (Rust's
-/// shortest round-trip form), without a temporary string each; the two
-/// integer columns by [`push_integer`], the same bytes as the f64 form.
+/// q and its [`SweepMetrics`] ([`push_metrics_bytes`]).
 pub fn push_metrics_row(line: &mut String, k: usize, q: &[f64], m: &SweepMetrics) {
-    push_integer(line, k);
-    push_floats(line, q);
-    line.push(',');
-    push_integer(line, m.rns_dim);
+    let mut bytes = std::mem::take(line).into_bytes();
+    push_metrics_bytes(&mut bytes, k, q, m);
+    // Only ASCII is written, so this is never lossy.
+    *line = String::from_utf8(bytes)
+        .unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned());
+}
+
+/// Appends sample k's CSV row (without the line end) to `out`, from its q
+/// and its [`SweepMetrics`]: the floats by [`push_shortest`] (Rust's
+/// shortest round-trip form, the bytes of `{}`), the two integer columns
+/// by [`push_integer`] (the same bytes as their f64 form). ASCII only.
+pub fn push_metrics_bytes(out: &mut Vec<u8>, k: usize, q: &[f64], m: &SweepMetrics) {
+    push_integer(out, k);
+    push_floats(out, q);
+    out.push(b',');
+    push_integer(out, m.rns_dim);
     let [a, b, c, d] = m.eq17;
     let [e, f, g] = m.eq16;
-    // Writing into a String cannot fail; one formatting call for the ten
-    // fixed columns.
-    let _ = write!(
-        line,
-        ",{},{},{a},{b},{c},{d},{e},{f},{g},{}",
-        m.coupling_sigma_max, m.coupling_sigma_min, m.base_rotation_max
+    push_floats(
+        out,
+        &[
+            m.coupling_sigma_max,
+            m.coupling_sigma_min,
+            a,
+            b,
+            c,
+            d,
+            e,
+            f,
+            g,
+            m.base_rotation_max,
+        ],
     );
-    push_floats(line, &m.base_rotation_per_joint);
+    push_floats(out, &m.base_rotation_per_joint);
 }
 
-/// Appends `,x` for every x of `xs` (shortest round-trip form), six to a
-/// formatting call.
-fn push_floats(line: &mut String, xs: &[f64]) {
-    // Writing into a String cannot fail.
-    let mut chunks = xs.chunks_exact(6);
-    for c in &mut chunks {
-        let _ = write!(
-            line,
-            ",{},{},{},{},{},{}",
-            c[0], c[1], c[2], c[3], c[4], c[5]
-        );
-    }
-    for x in chunks.remainder() {
-        let _ = write!(line, ",{x}");
+/// Appends `,x` for every x of `xs` (shortest round-trip form).
+fn push_floats(out: &mut Vec<u8>, xs: &[f64]) {
+    for &x in xs {
+        out.push(b',');
+        push_shortest(out, x);
     }
 }
 
-/// Appends the decimal digits of `k` to `line` (for an integer below 2⁵³
+/// Appends the decimal digits of `k` to `out` (for an integer below 2⁵³
 /// the bytes of its f64's shortest form too: `3` for 3.0).
-pub fn push_integer(line: &mut String, mut k: usize) {
+pub fn push_integer(out: &mut Vec<u8>, mut k: usize) {
     let mut digits = [0u8; 20];
     let mut i = digits.len();
     loop {
@@ -220,7 +228,7 @@ pub fn push_integer(line: &mut String, mut k: usize) {
             break;
         }
     }
-    digits[i..].iter().for_each(|&b| line.push(char::from(b)));
+    out.extend_from_slice(&digits[i..]);
 }
 
 /// The opt-in columns of `--metrics` (module documentation), in order.
@@ -302,13 +310,13 @@ pub fn stream_samples(
         SingularityMeter::new(model, frame).map_err(meter_error)?;
     }
     let n = model.dof();
-    let mut rows = String::new();
+    let mut rows = Vec::new();
     let mut summaries = Vec::new();
     let mut first = samples.start;
     while first < samples.end {
         let last = samples.end.min(first.saturating_add(STREAM_BLOCK));
         let tasks = (last - first).div_ceil(TASK);
-        let parts: Vec<(String, Vec<SampleSummary>)> = (0..tasks)
+        let parts: Vec<(Vec<u8>, Vec<SampleSummary>)> = (0..tasks)
             .into_par_iter()
             .map_init(
                 || {
@@ -322,7 +330,7 @@ pub fn stream_samples(
                 |(analyzer, state, m, meter), t| {
                     let analyzer = analyzer.as_mut().map_err(|e| e.clone())?;
                     let (a, b) = (first + t * TASK, last.min(first + (t + 1) * TASK));
-                    let mut text = String::with_capacity((b - a) * 24 * (n + 12));
+                    let mut text = Vec::with_capacity((b - a) * 24 * (n + 12));
                     let mut sums = Vec::with_capacity(b - a);
                     for k in a..b {
                         plan.posture(k, state.q.as_mut_slice());
@@ -330,7 +338,7 @@ pub fn stream_samples(
                             .analyze(model, state, frame, m)
                             .map_err(|e| AnalysisError(format!("sample {k}: {e}")))?;
                         let q = state.q.as_slice();
-                        push_metrics_row(&mut text, k, q, m);
+                        push_metrics_bytes(&mut text, k, q, m);
                         let mut singularity = [f64::NAN; 4];
                         if let Some(meter) = meter {
                             let meter = meter.as_mut().map_err(|e| meter_error(e.clone()))?;
@@ -340,7 +348,7 @@ pub fn stream_samples(
                             push_metrics(&mut text, &extra);
                             singularity = metric_values(&extra);
                         }
-                        text.push('\n');
+                        text.push(b'\n');
                         sums.push(SampleSummary {
                             q_pair: pair.map_or((0.0, 0.0), |(i, j)| (q[i], q[j])),
                             rns_dim: m.rns_dim,
@@ -358,11 +366,14 @@ pub fn stream_samples(
         rows.clear();
         summaries.clear();
         for (text, sums) in &parts {
-            rows.push_str(text);
+            rows.extend_from_slice(text);
             summaries.extend_from_slice(sums);
         }
         drop(parts);
-        sink(first, &rows, &summaries)?;
+        // The rows are ASCII (push_metrics_bytes): one check per block.
+        let text = std::str::from_utf8(&rows)
+            .map_err(|e| AnalysisError(format!("CSV rows are not UTF-8 (internal error): {e}")))?;
+        sink(first, text, &summaries)?;
         on_done(last - samples.start);
         first = last;
     }
@@ -381,11 +392,8 @@ pub fn metric_values(m: &SingularityMeasures) -> [f64; 4] {
 }
 
 /// Appends the opt-in columns of one sample (each preceded by a comma).
-pub fn push_metrics(line: &mut String, m: &SingularityMeasures) {
-    for x in metric_values(m) {
-        line.push(',');
-        line.push_str(&x.to_string());
-    }
+pub fn push_metrics(out: &mut Vec<u8>, m: &SingularityMeasures) {
+    push_floats(out, &metric_values(m));
 }
 
 /// The CSV rows of random samples `first..last` (each ending in `\n`) with
@@ -477,6 +485,37 @@ mod tests {
         assert_eq!(q, vec![1.0, 1.0]);
         plan.posture(7, &mut q);
         assert_eq!(q, vec![0.0, 2.0]);
+    }
+
+    #[test]
+    /// The row writer gives the bytes of `{}` joined by commas.
+    fn rows_are_display_joined_by_commas() {
+        let m = SweepMetrics {
+            rns_dim: 3,
+            coupling_sigma_max: 12.5,
+            coupling_sigma_min: 1e-300,
+            eq17: [0.1, 2.0 / 3.0, f64::INFINITY, 1e21],
+            eq16: [-0.0, 5e-324, 123456.789],
+            base_rotation_max: 1e-7,
+            base_rotation_per_joint: vec![0.3, 7.0, f64::MAX, f64::MIN_POSITIVE],
+        };
+        let q = [-std::f64::consts::PI, 1.0, 0.5, -2.5e-5];
+        let mut line = String::from("x");
+        push_metrics_row(&mut line, 17, &q, &m);
+        let mut expected = vec!["x17".to_string()];
+        expected.extend(q.iter().map(|x| format!("{x}")));
+        expected.push(format!("{}", m.rns_dim));
+        let fixed = [m.coupling_sigma_max, m.coupling_sigma_min];
+        expected.extend(
+            fixed
+                .iter()
+                .chain(&m.eq17)
+                .chain(&m.eq16)
+                .map(|x| format!("{x}")),
+        );
+        expected.push(format!("{}", m.base_rotation_max));
+        expected.extend(m.base_rotation_per_joint.iter().map(|x| format!("{x}")));
+        assert_eq!(line, expected.join(","));
     }
 
     #[test]
