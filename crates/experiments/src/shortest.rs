@@ -247,13 +247,33 @@ pub fn push_shortest(out: &mut Vec<u8>, x: f64) {
     layout(out, f, e);
 }
 
+/// 10⁰ … 10¹⁹.
+static POWERS: [u64; 20] = {
+    let mut t = [1u64; 20];
+    let mut i = 1;
+    while i < 20 {
+        t[i] = t[i - 1] * 10;
+        i += 1;
+    }
+    t
+};
+
 /// Writes f 10^e (f > 0, at most 17 digits) as a plain decimal: the digits
-/// without trailing zeros, the point or the zeros where e puts them.
+/// without trailing zeros, the point or the zeros where e puts them. The
+/// usual case (at most 32 bytes) is composed in a local buffer and
+/// appended with fixed-size copies, which compile to a few moves.
 #[inline]
 fn layout(out: &mut Vec<u8>, f: u64, e: i32) {
-    // The digits of f, right-aligned in `d`.
-    let mut d = [0u8; 20];
-    let mut i = d.len();
+    // The number of digits of f: ⌊log₁₀ f⌋ + 1 from its bit length
+    // (1233/4096 ≈ log₁₀ 2), corrected by one comparison.
+    let bits = 64 - f.leading_zeros() as usize;
+    let mut len = (bits * 1233) >> 12;
+    if f >= POWERS[len] {
+        len += 1;
+    }
+    // The digits left-aligned in `d`, '0' after them.
+    let mut d = [b'0'; 40];
+    let mut i = len;
     let mut v = f;
     while v >= 100 {
         let pair = (v % 100) as usize;
@@ -262,36 +282,54 @@ fn layout(out: &mut Vec<u8>, f: u64, e: i32) {
         d[i..i + 2].copy_from_slice(&PAIRS[2 * pair..2 * pair + 2]);
     }
     if v >= 10 {
-        i -= 2;
-        d[i..i + 2].copy_from_slice(&PAIRS[2 * v as usize..2 * v as usize + 2]);
+        d[..2].copy_from_slice(&PAIRS[2 * v as usize..2 * v as usize + 2]);
     } else {
-        i -= 1;
-        d[i] = b'0' + v as u8;
+        d[0] = b'0' + v as u8;
     }
     // Strip the trailing zeros (f > 0: the first digit is not one).
-    let mut end = d.len();
-    while d[end - 1] == b'0' {
-        end -= 1;
+    let mut e = e;
+    while d[len - 1] == b'0' {
+        len -= 1;
+        e += 1;
     }
-    let e = e + (d.len() - end) as i32;
-    let digits = &d[i..end];
-    let len = digits.len() as i32;
-    if e >= 0 {
-        out.extend_from_slice(digits);
-        out.extend_from_slice(&ZEROS[..e as usize]);
-    } else {
-        // The point after `point` digits.
-        let point = len + e;
-        if point > 0 {
-            let (a, b) = digits.split_at(point as usize);
-            out.extend_from_slice(a);
-            out.push(b'.');
-            out.extend_from_slice(b);
-        } else {
-            out.extend_from_slice(b"0.");
-            out.extend_from_slice(&ZEROS[..(-point) as usize]);
-            out.extend_from_slice(digits);
+    let len = len as i32;
+    // The layout in `buf` (zeros where nothing else is written) and its
+    // length, or the long cases piece by piece.
+    let mut buf = [b'0'; 64];
+    let total = if e >= 0 {
+        if len + e > 40 {
+            out.extend_from_slice(&d[..len as usize]);
+            out.extend_from_slice(&ZEROS[..e as usize]);
+            return;
         }
+        buf[..20].copy_from_slice(&d[..20]);
+        len + e
+    } else if len + e > 0 {
+        // The point after `point` digits.
+        let point = (len + e) as usize;
+        buf[..20].copy_from_slice(&d[..20]);
+        buf[point] = b'.';
+        buf[point + 1..point + 21].copy_from_slice(&d[point..point + 20]);
+        len + 1
+    } else {
+        let zeros = -(len + e);
+        if zeros > 40 {
+            out.extend_from_slice(b"0.");
+            out.extend_from_slice(&ZEROS[..zeros as usize]);
+            out.extend_from_slice(&d[..len as usize]);
+            return;
+        }
+        buf[1] = b'.';
+        let at = 2 + zeros as usize;
+        buf[at..at + 20].copy_from_slice(&d[..20]);
+        2 + zeros + len
+    } as usize;
+    if total <= 32 {
+        let old = out.len();
+        out.extend_from_slice(&buf[..32]);
+        out.truncate(old + total);
+    } else {
+        out.extend_from_slice(&buf[..total]);
     }
 }
 

@@ -11,7 +11,7 @@ use nalgebra::Matrix3xX;
 use spacearm_dynamics::DynamicsData;
 use spacearm_kinematics::State;
 use spacearm_model::{FrameId, Model};
-use spacearm_rns::linalg::{singular_values_jacobi, singular_values_of_columns, LowerFactor};
+use spacearm_rns::linalg::{singular_values_jacobi, singular_values_of_columns_batch, LowerFactor};
 use spacearm_rns::task::TaskSpace;
 use spacearm_rns::task_lq::task_jacobian_rows;
 use spacearm_rns::{CouplingInertia, RankTolerance};
@@ -117,18 +117,14 @@ impl SweepAnalyzer {
             .update_composite(model, &mut self.dynamics, state)
             .map_err(AnalysisError::from)?;
         let c = &self.coupling;
-        // σ(H̃_ωm) and its rank.
-        let k3 = 3.min(n);
-        rows3(&c.h_wm_tilde, &mut self.system[..3 * n]);
-        let (count, len) = shape(3, n);
-        transpose_if_tall(&mut self.system, 3, n);
-        singular_values_jacobi(&mut self.system, count, len, &mut self.sigma);
-        let s = &self.sigma[..k3];
-        let thr = RankTolerance::DEFAULT.threshold(s[0]);
-        out.rns_dim = n - s.iter().filter(|&&x| x > thr).count();
-        out.coupling_sigma_max = s[0];
-        out.coupling_sigma_min = s[k3 - 1];
-        for space in [TaskSpace::Angular, TaskSpace::Linear] {
+        // The eq. 17 and eq. 16 systems; for n ≥ 6 their four Jacobi runs
+        // (raw and row-scaled each) go together, so that their rotations
+        // overlap.
+        let mut wide = [None; 2];
+        for (e, space) in [TaskSpace::Angular, TaskSpace::Linear]
+            .into_iter()
+            .enumerate()
+        {
             task_jacobian_rows(
                 model,
                 self.dynamics.placements_at_base(),
@@ -139,15 +135,24 @@ impl SweepAnalyzer {
             )
             .map_err(AnalysisError::from)?;
             stack(&c.h_wm_tilde, &self.jac, n, &mut self.system);
-            let values = if n >= 6 {
-                system_values_wide(&mut self.system, n)
+            if n >= 6 {
+                wide[e] = Some(system_factor_wide(&mut self.system, n));
             } else {
-                system_values_tall(&mut self.system, n, &mut self.sigma)
-            };
-            match space {
-                TaskSpace::Angular => out.eq17 = values,
-                TaskSpace::Linear => out.eq16 = [values[0], values[2], values[3]],
+                let v = system_values_tall(&mut self.system, n, &mut self.sigma);
+                match space {
+                    TaskSpace::Angular => out.eq17 = v,
+                    TaskSpace::Linear => out.eq16 = [v[0], v[2], v[3]],
+                }
             }
+        }
+        if let [Some((l17, d17)), Some((l16, d16))] = wide {
+            let [s17, e17] =
+                singular_values_of_columns_batch(&mut [l17.columns, l17.scale_rows(&d17)]);
+            let [s16, e16] =
+                singular_values_of_columns_batch(&mut [l16.columns, l16.scale_rows(&d16)]);
+            let (c17, c16) = (condition_number(&s17), condition_number(&s16));
+            out.eq17 = [s17[5], s17[0], c17, condition_number(&e17)];
+            out.eq16 = [s16[5], c16, condition_number(&e16)];
         }
         c.attitude_jacobian_into(&mut self.attitude_jacobian)
             .map_err(AnalysisError::from)?;
@@ -155,20 +160,37 @@ impl SweepAnalyzer {
         for (j, b) in out.base_rotation_per_joint.iter_mut().enumerate() {
             *b = self.attitude_jacobian.column(j).norm();
         }
-        rows3(&self.attitude_jacobian, &mut self.system[..3 * n]);
-        transpose_if_tall(&mut self.system, 3, n);
-        singular_values_jacobi(&mut self.system, count, len, &mut self.sigma);
-        out.base_rotation_max = self.sigma[0];
+        // σ(H̃_ωm), its rank, and ‖H̃_ω⁻¹ H̃_ωm‖₂ = σ_max of the attitude
+        // Jacobian: for n ≥ 3 two 3×3 Jacobi runs together.
+        let k3 = 3.min(n);
+        let (s, base) = if n >= 3 {
+            let (h, a) = self.system[..6 * n].split_at_mut(3 * n);
+            rows3(&c.h_wm_tilde, h);
+            rows3(&self.attitude_jacobian, a);
+            let lh = LowerFactor::<3>::of_rows(h, n);
+            let la = LowerFactor::<3>::of_rows(a, n);
+            let [sh, sa] = singular_values_of_columns_batch(&mut [lh.columns, la.columns]);
+            (sh, sa[0])
+        } else {
+            let (system, sigma) = (&mut self.system, &mut self.sigma);
+            let sh = values_3xn(&c.h_wm_tilde, system, sigma);
+            (sh, values_3xn(&self.attitude_jacobian, system, sigma)[0])
+        };
+        let s = &s[..k3];
+        let thr = RankTolerance::DEFAULT.threshold(s[0]);
+        out.rns_dim = n - s.iter().filter(|&&x| x > thr).count();
+        out.coupling_sigma_max = s[0];
+        out.coupling_sigma_min = s[k3 - 1];
+        out.base_rotation_max = base;
         Ok(())
     }
 }
 
-/// σ_min, σ_max, σ_max/σ_min of the 6×n system A (row-major in `a`,
-/// overwritten; n ≥ 6) and the condition number of D A, D scaling every
-/// row of A to unit norm: one pivoted factorization Π A = L Q serves both
-/// (Π D A = D' L Q, D' L still lower-triangular), then the Jacobi
-/// rotations on the columns of L and of D' L.
-fn system_values_wide(a: &mut [f64], n: usize) -> [f64; 4] {
+/// The pivoted factorization Π A = L Q of the 6×n system A (row-major in
+/// `a`, overwritten; n ≥ 6) and the row scaling D = diag(d) that gives
+/// every row of A unit norm: L's singular values are A's, those of D' L
+/// ([`LowerFactor::scale_rows`], still lower-triangular) D A's.
+fn system_factor_wide(a: &mut [f64], n: usize) -> (LowerFactor<6>, [f64; 6]) {
     let mut d = [1.0; 6];
     for (di, row) in d.iter_mut().zip(a.chunks_exact(n)) {
         let norm = row.iter().map(|x| x * x).sum::<f64>().sqrt();
@@ -176,13 +198,11 @@ fn system_values_wide(a: &mut [f64], n: usize) -> [f64; 4] {
             *di = 1.0 / norm;
         }
     }
-    let l = LowerFactor::<6>::of_rows(&mut a[..6 * n], n);
-    let s = singular_values_of_columns(l.columns);
-    let se = singular_values_of_columns(l.scale_rows(&d));
-    [s[5], s[0], condition_number(&s), condition_number(&se)]
+    (LowerFactor::<6>::of_rows(&mut a[..6 * n], n), d)
 }
 
-/// [`system_values_wide`] for n < 6 (A tall: its n columns are the
+/// The eq. 17/16 values for n < 6: σ_min, σ_max, σ_max/σ_min of A and the
+/// condition number of its row-scaled D A (A tall: its n columns are the
 /// vectors of the Jacobi routine, `sigma` the workspace of their values).
 fn system_values_tall(a: &mut [f64], n: usize, sigma: &mut [f64]) -> [f64; 4] {
     let mut values = [0.0; 4];
@@ -211,6 +231,19 @@ fn system_values_tall(a: &mut [f64], n: usize, sigma: &mut [f64]) -> [f64; 4] {
         }
     }
     values
+}
+
+/// The min(3, n) singular values of the 3×n matrix `a` (n < 3 here),
+/// non-increasing, zero-padded; `system` and `sigma` are workspaces.
+fn values_3xn(a: &Matrix3xX<f64>, system: &mut [f64], sigma: &mut [f64]) -> [f64; 3] {
+    let n = a.ncols();
+    rows3(a, &mut system[..3 * n]);
+    transpose_if_tall(system, 3, n);
+    let (count, len) = shape(3, n);
+    singular_values_jacobi(system, count, len, sigma);
+    let mut s = [0.0; 3];
+    s[..count].copy_from_slice(&sigma[..count]);
+    s
 }
 
 /// (vectors, length) for the Jacobi routine of an m×n matrix: its rows if

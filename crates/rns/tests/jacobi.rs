@@ -10,12 +10,17 @@
 //!   case): every value within a few ε σ_max of σ (the rounding of forming
 //!   A), σ_min/σ_max to 1e-12 relative when cond ≤ 1e3;
 //! - the row-scaled factor (`LowerFactor::scale_rows`) has the singular
-//!   values of D A.
+//!   values of D A;
+//! - `singular_values_of_columns_batch` gives each matrix of a batch the
+//!   bits it gets alone.
 
 use nalgebra::DMatrix;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use spacearm_rns::linalg::{singular_values_jacobi, singular_values_of_columns, LowerFactor, Svd};
+use spacearm_rns::linalg::{
+    singular_values_jacobi, singular_values_of_columns, singular_values_of_columns_batch,
+    LowerFactor, Svd,
+};
 
 /// faer's singular values of `a`, non-increasing.
 fn faer_values(a: &DMatrix<f64>) -> Vec<f64> {
@@ -37,17 +42,18 @@ fn jacobi_values(a: &DMatrix<f64>) -> Vec<f64> {
 }
 
 /// The same through the sweep's fixed-size path (6 rows), raw and with
-/// the rows scaled by `d`.
+/// the rows scaled by `d`, both in one batch (as the sweep runs them),
+/// checked to be bit-identical to one matrix at a time.
 fn factor_values(a: &DMatrix<f64>, d: &[f64; 6]) -> ([f64; 6], [f64; 6]) {
     let n = a.ncols();
     let mut rows: Vec<f64> = (0..6)
         .flat_map(|i| (0..n).map(move |j| a[(i, j)]))
         .collect();
     let l = LowerFactor::<6>::of_rows(&mut rows, n);
-    (
-        singular_values_of_columns(l.columns),
-        singular_values_of_columns(l.scale_rows(d)),
-    )
+    let [raw, scaled] = singular_values_of_columns_batch(&mut [l.columns, l.scale_rows(d)]);
+    assert_eq!(raw, singular_values_of_columns(l.columns));
+    assert_eq!(scaled, singular_values_of_columns(l.scale_rows(d)));
+    (raw, scaled)
 }
 
 fn random_orthogonal(rng: &mut ChaCha8Rng, n: usize) -> DMatrix<f64> {
