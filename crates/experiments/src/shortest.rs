@@ -10,9 +10,9 @@
 //! R_v, k = ⌊log₁₀ of the interval width⌋ makes at most one multiple of
 //! 10^(k+1) lie in R_v and at least one multiple of 10^k; s = ⌊v 10^-k⌋ is
 //! obtained by one 126-bit × 64-bit product with a power of ten rounded up
-//! (g, [`POW10`]), rounded to odd so that the comparisons with the interval
-//! ends stay exact. Written from the paper; no loop over digits, no big
-//! integers at run time. [`push_shortest`] is allocation-free when `out`
+//! (g, a table built at compile time), rounded to odd so that the
+//! comparisons with the interval ends stay exact. Written from the paper:
+//! no digit-by-digit search, no big integers at run time. [`push_shortest`] is allocation-free when `out`
 //! has room, and several times cheaper than `write!("{}")` (the sweep
 //! prints 22 numbers per row).
 
