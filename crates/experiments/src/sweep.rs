@@ -260,8 +260,8 @@ pub struct SampleSummary {
     pub singularity: [f64; 4],
 }
 
-/// The receiver of [`stream_samples`]' blocks: `(first sample, CSV rows,
-/// summaries)`.
+/// The receiver of [`stream_samples`]' rows, piece by piece in sample
+/// order: `(first sample, CSV rows, summaries)`.
 pub type RowSink<'a> = dyn FnMut(usize, &str, &[SampleSummary]) -> Result<(), AnalysisError> + 'a;
 
 /// Samples analyzed per block of [`stream_samples`]: the rows of one block
@@ -284,7 +284,8 @@ const TASK: usize = 128;
 /// Analyzes the samples `samples` of `plan` with the task frame `frame` on
 /// the fast path ([`SweepAnalyzer`]), in parallel on the current rayon pool,
 /// and hands them on in sample order, block by block
-/// ([`STREAM_BLOCK`] samples): `sink(first, rows, summaries)` gets the
+/// ([`STREAM_BLOCK`] samples, handed on in consecutive pieces of up to 128
+/// samples): `sink(first, rows, summaries)` gets the
 /// CSV rows of samples `first..first + summaries.len()` (each ending in
 /// `\n`, [`push_metrics_row`]) and their [`SampleSummary`] (`pair`: the
 /// heat-map joints). Memory stays flat whatever the number of samples; the
@@ -310,8 +311,6 @@ pub fn stream_samples(
         SingularityMeter::new(model, frame).map_err(meter_error)?;
     }
     let n = model.dof();
-    let mut rows = Vec::new();
-    let mut summaries = Vec::new();
     let mut first = samples.start;
     while first < samples.end {
         let last = samples.end.min(first.saturating_add(STREAM_BLOCK));
@@ -330,7 +329,9 @@ pub fn stream_samples(
                 |(analyzer, state, m, meter), t| {
                     let analyzer = analyzer.as_mut().map_err(|e| e.clone())?;
                     let (a, b) = (first + t * TASK, last.min(first + (t + 1) * TASK));
-                    let mut text = Vec::with_capacity((b - a) * 24 * (n + 12));
+                    // 2n + 12 fields of at most 24 bytes (a shortest f64 in
+                    // the sweep's ranges and its comma): no reallocation.
+                    let mut text = Vec::with_capacity((b - a) * 24 * (2 * n + 12));
                     let mut sums = Vec::with_capacity(b - a);
                     for k in a..b {
                         plan.posture(k, state.q.as_mut_slice());
@@ -363,17 +364,17 @@ pub fn stream_samples(
                 },
             )
             .collect::<Result<_, AnalysisError>>()?;
-        rows.clear();
-        summaries.clear();
+        // Each task's rows in sample order, without copying them into one
+        // block. They are ASCII (push_metrics_bytes): one check each.
+        let mut at = first;
         for (text, sums) in &parts {
-            rows.extend_from_slice(text);
-            summaries.extend_from_slice(sums);
+            let text = std::str::from_utf8(text).map_err(|e| {
+                AnalysisError(format!("CSV rows are not UTF-8 (internal error): {e}"))
+            })?;
+            sink(at, text, sums)?;
+            at += sums.len();
         }
         drop(parts);
-        // The rows are ASCII (push_metrics_bytes): one check per block.
-        let text = std::str::from_utf8(&rows)
-            .map_err(|e| AnalysisError(format!("CSV rows are not UTF-8 (internal error): {e}")))?;
-        sink(first, text, &summaries)?;
         on_done(last - samples.start);
         first = last;
     }
