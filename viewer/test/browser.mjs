@@ -83,7 +83,20 @@ async function open(browser, file) {
   });
   await page.goto(pathToFileURL(path.resolve(file)).href, { waitUntil: 'load' });
   await page.waitForFunction(() => window.spacearm && window.spacearm.ready, { timeout: 30000 });
+  await firstFrame(page);
   return { page, errors, foreign };
+}
+
+// Waits (up to 30 s) until the WebGL canvas holds a drawn frame: some of
+// its pixels are the scene's background colour. A canvas read before the
+// first frame is presented comes back all transparent (every pixel "not
+// background"), which on a loaded machine made the start and the end of a
+// run look the same.
+async function firstFrame(page) {
+  for (let i = 0; i < 300; i++) {
+    if (nonBackground(await pixels(page)) < 0.99) return;
+    await new Promise((r) => setTimeout(r, 100));
+  }
 }
 
 function clean(what, errors, foreign) {
