@@ -83,7 +83,7 @@ async function open(browser, file) {
   });
   await page.goto(pathToFileURL(path.resolve(file)).href, { waitUntil: 'load' });
   await page.waitForFunction(() => window.spacearm && window.spacearm.ready, { timeout: 30000 });
-  await firstFrame(page);
+  if (!(await firstFrame(page))) check(`${path.basename(file)}: first frame drawn within 30 s`, false);
   return { page, errors, foreign };
 }
 
@@ -91,12 +91,13 @@ async function open(browser, file) {
 // its pixels are the scene's background colour. A canvas read before the
 // first frame is presented comes back all transparent (every pixel "not
 // background"), which on a loaded machine made the start and the end of a
-// run look the same.
+// run look the same. False (a failed check in `open`) if it never does.
 async function firstFrame(page) {
   for (let i = 0; i < 300; i++) {
-    if (nonBackground(await pixels(page)) < 0.99) return;
+    if (nonBackground(await pixels(page)) < 0.99) return true;
     await new Promise((r) => setTimeout(r, 100));
   }
+  return false;
 }
 
 function clean(what, errors, foreign) {

@@ -329,9 +329,11 @@ pub fn stream_samples(
                 |(analyzer, state, m, meter), t| {
                     let analyzer = analyzer.as_mut().map_err(|e| e.clone())?;
                     let (a, b) = (first + t * TASK, last.min(first + (t + 1) * TASK));
-                    // 2n + 12 fields of at most 24 bytes (a shortest f64 in
-                    // the sweep's ranges and its comma): no reallocation.
-                    let mut text = Vec::with_capacity((b - a) * 24 * (2 * n + 12));
+                    // 2n + 12 fields (4 more with the metrics) of usually at
+                    // most 24 bytes (a shortest f64 in the sweep's ranges and
+                    // its comma): as a rule no reallocation.
+                    let fields = 2 * n + 12 + if meter.is_some() { 4 } else { 0 };
+                    let mut text = Vec::with_capacity((b - a) * 24 * fields);
                     let mut sums = Vec::with_capacity(b - a);
                     for k in a..b {
                         plan.posture(k, state.q.as_mut_slice());

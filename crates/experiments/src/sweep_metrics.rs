@@ -114,8 +114,7 @@ impl SweepAnalyzer {
     ) -> Result<(), AnalysisError> {
         let n = self.n;
         self.coupling
-            .update_composite(model, &mut self.dynamics, state)
-            .map_err(AnalysisError::from)?;
+            .update_composite(model, &mut self.dynamics, state)?;
         let c = &self.coupling;
         // The eq. 17 and eq. 16 systems; for n ≥ 6 their four Jacobi runs
         // (raw and row-scaled each) go together, so that their rotations
@@ -132,8 +131,7 @@ impl SweepAnalyzer {
                 space,
                 &c.j_tg,
                 &mut self.jac,
-            )
-            .map_err(AnalysisError::from)?;
+            )?;
             stack(&c.h_wm_tilde, &self.jac, n, &mut self.system);
             if n >= 6 {
                 wide[e] = Some(system_factor_wide(&mut self.system, n));
@@ -154,8 +152,7 @@ impl SweepAnalyzer {
             out.eq17 = [s17[5], s17[0], c17, condition_number(&e17)];
             out.eq16 = [s16[5], c16, condition_number(&e16)];
         }
-        c.attitude_jacobian_into(&mut self.attitude_jacobian)
-            .map_err(AnalysisError::from)?;
+        c.attitude_jacobian_into(&mut self.attitude_jacobian)?;
         out.base_rotation_per_joint.resize(n, 0.0);
         for (j, b) in out.base_rotation_per_joint.iter_mut().enumerate() {
             *b = self.attitude_jacobian.column(j).norm();

@@ -5,7 +5,7 @@
 use nalgebra::{Matrix3, Vector3, Vector6};
 use spacearm_model::{BodyIndex, FrameId, JointKind, Model, Pose};
 
-use crate::passes::child_placement;
+use crate::passes::placement_pass;
 use crate::state::{Acceleration, State};
 
 /// Per-call workspace of the kinematics algorithms (Pinocchio's `Data`):
@@ -217,17 +217,8 @@ pub fn forward_kinematics_raw(
     base_rotation: &Matrix3<f64>,
     q: &[f64],
 ) {
-    let nb = model.nbodies();
-    let (parents, kinds, tree) = (
-        &model.parents()[..nb],
-        &model.joint_kinds()[..nb],
-        &model.tree_placements()[..nb],
-    );
-    let (q, out) = (&q[..nb - 1], &mut data.world[..nb]);
-    out[0] = Pose::new(*base_rotation, *base_position);
-    for i in 1..nb {
-        out[i] = child_placement(&out[parents[i]], &tree[i], kinds[i], q[i - 1]);
-    }
+    let base = Pose::new(*base_rotation, *base_position);
+    placement_pass(model, &base, q, &mut data.world);
 }
 
 /// Poses of every body for a state (positions only are used).

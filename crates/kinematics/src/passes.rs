@@ -58,10 +58,11 @@ pub fn child_placement(parent: &Pose, tree: &Pose, kind: JointKind, qi: f64) -> 
 #[inline]
 pub fn placement_pass(model: &Model, base: &Pose, q: &[f64], out: &mut [Pose]) {
     let nb = model.nbodies();
+    // Every slice cut to its length once: no bounds checks in the loop.
     let (parents, kinds, tree) = (
-        model.parents(),
-        model.joint_kinds(),
-        model.tree_placements(),
+        &model.parents()[..nb],
+        &model.joint_kinds()[..nb],
+        &model.tree_placements()[..nb],
     );
     let (q, out) = (&q[..nb - 1], &mut out[..nb]);
     out[0] = *base;

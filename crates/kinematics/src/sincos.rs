@@ -1,5 +1,6 @@
-//! `sin x` and `cos x` of one argument together, in about half the
-//! instructions of `f64::sin_cos` (two calls into the C library), for the
+//! `sin x` and `cos x` of one argument together, inlined (about 90
+//! instructions in the downstream release build, against ≈ 110 for
+//! `f64::sin_cos`, a call into the C library, with its spills), for the
 //! joint angles of every kinematic and dynamic pass (`ᵖX_i(q_i)`, the
 //! rotation about the joint's z axis).
 //!
@@ -28,7 +29,7 @@
 //! and in the rare case of an argument so close to a multiple of π/2 that
 //! `|r| < |k|·2⁻⁴⁴` (where the reduction's error could exceed 2⁻⁶² of r), the
 //! function returns `f64::sin_cos(x)`. Every result is within 1 ulp of
-//! `f64::sin`/`f64::cos` (tests/sincos_accuracy.rs checks 10⁷ arguments).
+//! `f64::sin`/`f64::cos` (tests/sincos_accuracy.rs checks 1.2·10⁷ arguments).
 
 // The coefficients are written as published (21 significant digits),
 // more than a double holds.

@@ -3,8 +3,9 @@
 //! columns of each body's path times ν, shifted from the world origin to the
 //! body origin, give the world twist `forward_velocity` computes by its own
 //! recursion; the per-point J_m read from the pass equals
-//! `point_jacobian_into`. Forward kinematics (its own composition step)
-//! against the shared placement pass.
+//! `point_jacobian_into`. Forward kinematics against the shared placement
+//! pass with the base pose (A_b, r_b) (FK calls that pass today; the test
+//! keeps any future FK of its own equal to it).
 
 use nalgebra::{Matrix6xX, Vector3};
 use spacearm_kinematics::{forward_velocity, point_jacobian_into, JointJacobians, KinematicsData};
@@ -85,9 +86,9 @@ fn compute_equals_forward_kinematics_then_the_columns() {
 
 #[test]
 fn forward_kinematics_equals_the_placement_pass() {
-    // FK composes each placement by columns of the parent's rotation; the
-    // shared placement pass by nalgebra's product: the same poses up to
-    // rounding, on robots and random trees (with prismatic joints).
+    // FK is the shared placement pass from the world pose of the base (it
+    // calls it today); the same poses on robots and random trees (with
+    // prismatic joints) whatever FK becomes.
     for model in [robot("ets7"), robot("dual_arm"), random_tree(24, 40)] {
         let mut kin = KinematicsData::new(&model);
         let mut poses = vec![spacearm_model::Pose::IDENTITY; model.nbodies()];

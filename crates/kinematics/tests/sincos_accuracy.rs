@@ -116,9 +116,10 @@ fn multiples_of_a_quarter_turn_and_their_neighbours() {
             t.check(down);
         }
     }
-    // Multiples far out (k up to the limit).
+    // Multiples far out: k = 26 j up to 1.3·10⁶, x up to 2.04·10⁶, just
+    // inside the reduction limit 2²¹ (not the library fallback beyond it).
     for j in 0..50_000i64 {
-        let x = (j * 26_693) as f64 * std::f64::consts::FRAC_PI_2;
+        let x = (j * 26) as f64 * std::f64::consts::FRAC_PI_2;
         t.check(x);
         t.check(f64::from_bits(ordinal_step(x, 1)));
         t.check(f64::from_bits(ordinal_step(x, -1)));

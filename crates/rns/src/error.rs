@@ -144,12 +144,7 @@ pub(crate) fn spd_cholesky<const N: usize>(
 }
 
 /// `x` must be finite and positive (a gain, a tolerance, a duration, ...).
+/// The dynamics crate's check, its message as a [`RnsError::BadSetting`].
 pub(crate) fn check_positive(what: &str, x: f64) -> Result<(), RnsError> {
-    if x.is_finite() && x > 0.0 {
-        Ok(())
-    } else {
-        Err(RnsError::BadSetting(format!(
-            "{what} must be finite and positive, got {x}"
-        )))
-    }
+    spacearm_dynamics::check_positive(what, x).map_err(RnsError::BadSetting)
 }

@@ -10,6 +10,7 @@ use faer::{Mat, Par};
 use nalgebra::{DMatrix, DVector, Dim, Matrix, RawStorage};
 
 use crate::error::RnsError;
+use crate::lq::{axpy, dot};
 
 /// The numerical-rank rule: a singular value σᵢ counts iff
 /// `σᵢ > max(absolute, relative · σ_max)`.
@@ -517,18 +518,8 @@ pub fn singular_values_of_columns_batch<const K: usize, const P: usize>(
 }
 
 #[inline(always)]
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
-}
-
-#[inline(always)]
 fn sq(a: &[f64]) -> f64 {
     dot(a, a)
-}
-
-#[inline(always)]
-fn axpy(c: f64, x: &[f64], y: &mut [f64]) {
-    y.iter_mut().zip(x).for_each(|(d, s)| *d += c * s);
 }
 
 /// The vectors [`LowerFactor`] orthogonalizes: rows of a flat slice or a

@@ -296,13 +296,13 @@ fn scene_of(html: &str) -> serde_json::Value {
     serde_json::from_str(&html[start..end].replace("<\\/", "</")).unwrap()
 }
 
-/// Little-endian f32 values of a base64 string (RFC 4648).
 /// The `key` of every element of the JSON array `list`.
 fn each<'a>(list: &'a serde_json::Value, key: &str) -> Vec<&'a serde_json::Value> {
     let items = list.as_array().expect("a JSON array");
     items.iter().map(|x| &x[key]).collect()
 }
 
+/// Little-endian f32 values of a base64 string (RFC 4648).
 fn f32s(v: &serde_json::Value) -> Vec<f32> {
     let digit = |c: u8| match c {
         b'A'..=b'Z' => c - b'A',

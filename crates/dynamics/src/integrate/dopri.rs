@@ -430,7 +430,8 @@ impl DormandPrince {
     ) -> Result<(), DynamicsError> {
         for (s, (a_s, &c_s)) in A.iter().zip(&C).enumerate().take(6).skip(1) {
             for (i, st) in self.stage.iter_mut().enumerate() {
-                *st = y[i] + h * combine(&self.k, a_s, i);
+                // Stage s reads k_1 .. k_s only.
+                *st = y[i] + h * combine(&self.k, &a_s[..s], i);
             }
             sys.derivative(t + c_s * h, &self.stage, &mut self.k[s])?;
             self.stats.evaluations += 1;
