@@ -18,12 +18,16 @@ if [ ! -x "$work/venv/bin/python" ]; then
 fi
 prefix=$("$work/venv/bin/python" -c 'import cmeel, os; print(os.path.join(os.path.dirname(cmeel.__file__), "..", "cmeel.prefix"))')
 harness="$work/pin_count"
-if [ ! -x "$harness" ] || [ "$root/benches/callgrind/pin_count.cpp" -nt "$harness" ]; then
+# Rebuilt when the source's content changed (a hash beside the binary, not
+# the file's time: a fresh checkout is newer than every cached binary).
+src_hash=$(sha256sum "$root/benches/callgrind/pin_count.cpp" | cut -d' ' -f1)
+if [ ! -x "$harness" ] || [ "$(cat "$harness.sha256" 2>/dev/null)" != "$src_hash" ]; then
   echo "compiling pin_count (a few minutes)..." >&2
   g++ -O3 -march=native -DNDEBUG -std=c++17 -w -g \
     -DBOOST_MPL_LIMIT_LIST_SIZE=30 -DBOOST_MPL_LIMIT_VECTOR_SIZE=30 \
     -DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS -DBOOST_FUSION_INVOKE_MAX_ARITY=12 \
     "$root/benches/callgrind/pin_count.cpp" -I"$prefix/include" -I"$prefix/include/eigen3" -o "$harness"
+  echo "$src_hash" >"$harness.sha256"
 fi
 (cd "$root/benches/downstream" && CARGO_TARGET_DIR="$root/target" cargo build --release -q)
 ours="$root/target/release/spacearm-downstream-bench"
