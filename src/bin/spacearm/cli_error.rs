@@ -37,6 +37,24 @@ impl CliError {
         format!("error: {msg}")
     }
 
+    /// A usage error of clap (unknown option, missing argument, bad value)
+    /// as one line: clap's own first paragraph, then its usage line, e.g.
+    /// `error: unexpected argument '--bogus' found (usage: spacearm info
+    /// <ROBOT>; see --help)`. clap prints a tip, the usage and a pointer to
+    /// `--help` on separate lines; this keeps the README's promise of one
+    /// `error:` line for every failure.
+    pub fn from_clap(e: &clap::Error) -> Self {
+        let text = e.render().to_string();
+        let (head, rest) = text.split_once("\n\n").unwrap_or((&text, ""));
+        let head = head.trim().strip_prefix("error:").unwrap_or(head).trim();
+        let usage = rest
+            .lines()
+            .find_map(|l| l.trim().strip_prefix("Usage:"))
+            .map(|u| format!(" (usage: {}; see --help)", u.trim()))
+            .unwrap_or_default();
+        Self(format!("{head}{usage}"))
+    }
+
     /// The error for a panic caught at the top level: a bug, reported in one
     /// line like any other error.
     pub fn from_panic(payload: &(dyn Any + Send)) -> Self {

@@ -99,7 +99,19 @@ pub(crate) fn write_stdout(text: &str) -> Result<(), CliError> {
 }
 
 fn main() {
-    let cli = Cli::parse();
+    // Help and version go to standard output as clap writes them; so does
+    // the help clap prints for a bare `spacearm`. Every usage error is one
+    // `error:` line (`CliError::from_clap`).
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e)
+            if !e.use_stderr()
+                || e.kind() == clap::error::ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand =>
+        {
+            e.exit()
+        }
+        Err(e) => CliError::from_clap(&e).exit(),
+    };
     cli_error::install_panic_hook();
     if let Err(e) = cli_error::set_robot_options(&cli.robot) {
         e.exit();
