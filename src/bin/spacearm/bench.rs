@@ -273,9 +273,16 @@ mod tests {
 
     #[test]
     fn report_has_every_key() {
-        let m = two_link();
-        let r = measure(&m, 1, 10).unwrap();
-        let v = report_json(&m, Path::new("two.urdf"), 1, 10, &r);
+        // A planar chain, and a branched tree with a prismatic and a
+        // continuous joint (every joint kind the kernels handle).
+        for name in ["planar_2link", "dual_arm"] {
+            report_has_every_key_on(&spacearm_test_support::robot(name));
+        }
+    }
+
+    fn report_has_every_key_on(m: &Model) {
+        let r = measure(m, 1, 10).unwrap();
+        let v = report_json(m, Path::new("two.urdf"), 1, 10, &r);
         for key in ["fk_us", "jacobians_us", "crba_us", "rnea_us", "aba_us"] {
             let t = v[key].as_f64().unwrap();
             assert!(t.is_finite() && t >= 0.0, "{key}: {t}");
@@ -292,7 +299,7 @@ mod tests {
         }
         let rk4 = &v["rk4_step_us"];
         assert!(rk4.as_f64().is_some_and(|t| t > 0.0), "{rk4}");
-        let text = report_text(&m, Path::new("two.urdf"), 1, 10, &r);
+        let text = report_text(m, Path::new("two.urdf"), 1, 10, &r);
         assert!(text.contains("rnea_us"), "{text}");
     }
 }
