@@ -37,6 +37,7 @@ mod data;
 mod error;
 mod hybrid;
 pub mod integrate;
+mod isa;
 mod momentum;
 mod momentum_types;
 mod passes;

@@ -8,6 +8,7 @@ use spacearm_model::{JointKind, Model, Pose, RigidInertia};
 
 use crate::data::{DynamicsData, ExternalWrench};
 use crate::error::{check_len, DynamicsError};
+use crate::isa::Isa;
 use crate::passes::{all_finite, check_state, external_forces};
 use crate::spatial::{force_to_parent_scalar, motions_to_child, newton_euler_force, Force, Motion};
 
@@ -59,6 +60,18 @@ pub fn rnea<'a>(
     Ok(&data.tau)
 }
 
+/// The inputs of the RNEA passes beside the model and the workspace: the
+/// state, the base acceleration (world: v̇_b, ω̇_b), q̈ (n entries, or none
+/// when the passes are instantiated without q̈) and gravity (world).
+#[derive(Clone, Copy)]
+struct PassInputs<'a> {
+    state: &'a State,
+    base_acceleration: &'a Vector3<f64>,
+    base_angular_acceleration: &'a Vector3<f64>,
+    qdd: &'a [f64],
+    gravity: &'a Vector3<f64>,
+}
+
 /// RNEA with the base acceleration given and q̈ optional (`None`: zero).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn rnea_inner(
@@ -71,12 +84,103 @@ pub(crate) fn rnea_inner(
     gravity: &Vector3<f64>,
     ext: &[ExternalWrench],
 ) -> Result<(), DynamicsError> {
-    // Body coordinates throughout, one forward loop: placement ᵖX_i and
-    // twist v_i by the per-body steps of the shared passes, then the
-    // acceleration a_i and the net force f_i.
+    rnea_on(
+        Isa::detected(),
+        model,
+        data,
+        state,
+        base_acceleration,
+        base_angular_acceleration,
+        qdd,
+        gravity,
+        ext,
+    )
+}
+
+/// [`rnea_inner`] on the instruction set `isa` (the tests run both).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn rnea_on(
+    isa: Isa,
+    model: &Model,
+    data: &mut DynamicsData,
+    state: &State,
+    base_acceleration: &Vector3<f64>,
+    base_angular_acceleration: &Vector3<f64>,
+    qdd: Option<&[f64]>,
+    gravity: &Vector3<f64>,
+    ext: &[ExternalWrench],
+) -> Result<(), DynamicsError> {
+    let has_ext = external_forces(model, data, state, ext)?;
+    let inp = PassInputs {
+        state,
+        base_acceleration,
+        base_angular_acceleration,
+        qdd: qdd.unwrap_or(&[]),
+        gravity,
+    };
+    // One instantiation per (q̈ given, wrenches present): the loops carry
+    // no Option checks.
+    match (qdd.is_some(), has_ext) {
+        (true, false) => run_passes::<true, false>(isa, model, data, inp),
+        (false, false) => run_passes::<false, false>(isa, model, data, inp),
+        (true, true) => run_passes::<true, true>(isa, model, data, inp),
+        (false, true) => run_passes::<false, true>(isa, model, data, inp),
+    }
+    if !all_finite(&data.tau.as_slice()[..6 + model.dof()]) {
+        return Err(DynamicsError::NonFinite {
+            what: "inverse dynamics result",
+        });
+    }
+    Ok(())
+}
+
+/// [`passes`] compiled for `isa`.
+#[inline(always)]
+fn run_passes<const QDD: bool, const EXT: bool>(
+    isa: Isa,
+    model: &Model,
+    data: &mut DynamicsData,
+    inp: PassInputs,
+) {
+    match isa {
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx2 => {
+            // SAFETY: `Isa::Avx2` is only made by `Isa::detected` after
+            // `is_x86_feature_detected!("avx2")`, and by the tests only
+            // where that holds: the CPU runs AVX2 instructions.
+            unsafe { passes_avx2::<QDD, EXT>(model, data, inp) }
+        }
+        _ => passes::<QDD, EXT>(model, data, inp),
+    }
+}
+
+/// [`passes`] compiled with AVX2 enabled: the same operations in the same
+/// order (no FMA: Rust never contracts a multiply and an add), so the
+/// same bits as the baseline build, in VEX three-operand form.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn passes_avx2<const QDD: bool, const EXT: bool>(
+    model: &Model,
+    data: &mut DynamicsData,
+    inp: PassInputs,
+) {
+    passes::<QDD, EXT>(model, data, inp)
+}
+
+/// The RNEA's two passes in body coordinates, into `data.tau`: one forward
+/// loop — placement ᵖX_i and twist v_i by the per-body steps of the shared
+/// passes, then the acceleration a_i and the net force f_i — and one
+/// backward loop accumulating f_i into the parent's. With `QDD` false, q̈
+/// is zero; with `EXT`, the wrenches of `data.f_ext_body` are subtracted.
+#[inline(always)]
+fn passes<const QDD: bool, const EXT: bool>(
+    model: &Model,
+    data: &mut DynamicsData,
+    inp: PassInputs,
+) {
     let nb = model.nbodies();
     let n = nb - 1;
-    let has_ext = external_forces(model, data, state, ext)?;
+    let state = inp.state;
     // Every slice cut to its length once, so that the loop has no bounds
     // checks (q, q̇ and q̈ have n = nb − 1 entries, checked by the callers).
     let (parents, kinds, tree, inertias) = (
@@ -88,7 +192,7 @@ pub(crate) fn rnea_inner(
     let (q, qd, qdd) = (
         &state.q.as_slice()[..n],
         &state.qd.as_slice()[..n],
-        qdd.map(|a| &a[..n]),
+        if QDD { &inp.qdd[..n] } else { &[][..] },
     );
     let DynamicsData {
         x_parent,
@@ -105,10 +209,8 @@ pub(crate) fn rnea_inner(
         &mut a_body[..nb],
         &mut f_body[..nb],
     );
+    let ext: &[Force] = if EXT { &f_ext_body[..nb] } else { &[] };
     let tau = &mut tau.as_mut_slice()[..6 + n];
-    // The net force f_i = I_i a_i + v_i ×* (I_i v_i), less the external
-    // wrenches (body coordinates).
-    let ext = has_ext.then_some(&f_ext_body[..nb]);
     let rb = state.base_rotation();
     let rbt = rb.transpose();
     x_parent[0] = Pose::new(rb, state.base_position);
@@ -119,19 +221,19 @@ pub(crate) fn rnea_inner(
     // Spatial acceleration of the base in its frame, gravity as a fictitious
     // upward acceleration: [A_bᵀ(v̇_b − g) − ω_l × v_l; A_bᵀ ω̇_b].
     let a0 = Motion {
-        lin: rbt * (base_acceleration - gravity) - v0.ang.cross(&v0.lin),
-        ang: rbt * base_angular_acceleration,
+        lin: rbt * (inp.base_acceleration - inp.gravity) - v0.ang.cross(&v0.lin),
+        ang: rbt * inp.base_angular_acceleration,
     };
     v_body[0] = v0;
     a_body[0] = a0;
-    f_body[0] = net_force(&inertias[0], &v0, &a0, ext.map(|e| &e[0]));
+    f_body[0] = net_force::<EXT>(&inertias[0], &v0, &a0, ext, 0);
     for i in 1..nb {
         let p = parents[i];
         let x = joint_placement(&tree[i], kinds[i], q[i - 1]);
         // v_i = ⁱX_p v_p + S_i q̇_i and a_i = ⁱX_p a_p + v_i × S_i q̇_i +
         // S_i q̈_i, S_i the unit z rotation (slide) in body coordinates.
         let (mut v, mut a) = motions_to_child(&x, &v_body[p], &a_body[p]);
-        let (qdi, qddi) = (qd[i - 1], qdd.map_or(0.0, |a| a[i - 1]));
+        let qdi = qd[i - 1];
         match kinds[i] {
             JointKind::Revolute => {
                 v.ang.z += qdi;
@@ -139,16 +241,20 @@ pub(crate) fn rnea_inner(
                 a.lin.y -= v.lin.x * qdi;
                 a.ang.x += v.ang.y * qdi;
                 a.ang.y -= v.ang.x * qdi;
-                a.ang.z += qddi;
+                if QDD {
+                    a.ang.z += qdd[i - 1];
+                }
             }
             JointKind::Prismatic => {
                 v.lin.z += qdi;
                 a.lin.x += v.ang.y * qdi;
                 a.lin.y -= v.ang.x * qdi;
-                a.lin.z += qddi;
+                if QDD {
+                    a.lin.z += qdd[i - 1];
+                }
             }
         }
-        f_body[i] = net_force(&inertias[i], &v, &a, ext.map(|e| &e[i]));
+        f_body[i] = net_force::<EXT>(&inertias[i], &v, &a, ext, i);
         x_parent[i] = x;
         v_body[i] = v;
         a_body[i] = a;
@@ -166,23 +272,23 @@ pub(crate) fn rnea_inner(
     let (fb, tb) = (rb * f0.lin, rb * f0.ang);
     tau[..3].copy_from_slice(fb.as_slice());
     tau[3..6].copy_from_slice(tb.as_slice());
-    if !all_finite(tau) {
-        return Err(DynamicsError::NonFinite {
-            what: "inverse dynamics result",
-        });
-    }
-    Ok(())
 }
 
 /// `f = I a + v ×* (I v) − f_ext`: a body's net force from its inertia,
-/// twist and acceleration ([`newton_euler_force`]) less the external
-/// wrench on it, if any — all in its body coordinates.
+/// twist and acceleration ([`newton_euler_force`]) less, with `EXT`, the
+/// external wrench `ext[i]` on it — all in body i's coordinates.
 #[inline(always)]
-fn net_force(r: &RigidInertia, v: &Motion, a: &Motion, ext: Option<&Force>) -> Force {
+fn net_force<const EXT: bool>(
+    r: &RigidInertia,
+    v: &Motion,
+    a: &Motion,
+    ext: &[Force],
+    i: usize,
+) -> Force {
     let mut f = newton_euler_force(r, v, a);
-    if let Some(e) = ext {
-        f.lin -= e.lin;
-        f.ang -= e.ang;
+    if EXT {
+        f.lin -= ext[i].lin;
+        f.ang -= ext[i].ang;
     }
     f
 }
@@ -199,4 +305,60 @@ pub fn nonlinear_effects<'a>(
     let z = Vector3::zeros();
     rnea_inner(model, data, state, &z, &z, None, gravity, &[])?;
     Ok(&data.tau)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use spacearm_test_support::{
+        random_dvec, random_state, random_tree, rng, urdf_models, StateSpread,
+    };
+
+    /// Every instruction set's build of the passes gives the same bits as
+    /// the baseline build — τ, and the per-body twists, accelerations and
+    /// forces left in the workspace — on every robot, random trees with
+    /// prismatic joints and branches, with and without q̈ and external
+    /// wrenches. (On a CPU without AVX2 only the baseline runs.)
+    #[test]
+    fn every_instruction_set_gives_the_same_bits() {
+        let mut models: Vec<Model> = urdf_models().into_iter().map(|(_, m)| m).collect();
+        models.extend((0..4).map(|k| random_tree(70 + k, 12)));
+        let bits = |d: &DynamicsData| -> Vec<u64> {
+            let mut b: Vec<u64> = d.tau.iter().map(|x| x.to_bits()).collect();
+            for i in 0..d.v_body.len() {
+                for m in [d.v_body[i].to_array(), d.a_body[i].to_array()] {
+                    b.extend(m.iter().map(|x| x.to_bits()));
+                }
+                b.extend(d.f_body[i].to_array().iter().map(|x| x.to_bits()));
+            }
+            b
+        };
+        let mut r = rng(17);
+        for model in &models {
+            let mut data = DynamicsData::new(model);
+            for trial in 0..6 {
+                let s = random_state(model, &mut r, &StateSpread::moving(1.5));
+                let qdd = random_dvec(&mut r, model.dof(), 2.0);
+                let (ab, wb) = (Vector3::new(0.3, -0.2, 0.1), Vector3::new(-0.1, 0.4, 0.2));
+                let g = Vector3::new(0.0, 0.0, -9.81);
+                let ext = [ExternalWrench {
+                    body: model.nbodies() - 1,
+                    point_in_body: Vector3::new(0.1, 0.0, -0.05),
+                    force: Vector3::new(1.0, -2.0, 0.5),
+                    torque: Vector3::new(0.2, 0.1, -0.3),
+                }];
+                let ext: &[ExternalWrench] = if trial % 2 == 0 { &ext } else { &[] };
+                let qdd = (trial % 3 != 0).then_some(qdd.as_slice());
+                let mut want = None;
+                for isa in Isa::available() {
+                    rnea_on(isa, model, &mut data, &s, &ab, &wb, qdd, &g, ext).unwrap();
+                    let got = bits(&data);
+                    match &want {
+                        None => want = Some(got),
+                        Some(w) => assert!(*w == got, "{} {isa:?} trial {trial}", model.name()),
+                    }
+                }
+            }
+        }
+    }
 }

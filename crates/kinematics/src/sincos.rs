@@ -72,7 +72,8 @@ const C6: f64 = -1.135_964_755_778_819_482_65e-11;
 
 /// `(sin x, cos x)`, each within 1 ulp of `f64::sin` and `f64::cos` (the
 /// module documentation gives the method); NaN for NaN and ±∞ arguments.
-/// `#[inline]` so that downstream crates inline it into their loops.
+/// `#[inline(always)]` so that downstream crates (and kernels compiled for
+/// another instruction set) inline it into their loops.
 ///
 /// ```
 /// use spacearm_kinematics::sincos::sin_cos;
@@ -81,7 +82,7 @@ const C6: f64 = -1.135_964_755_778_819_482_65e-11;
 /// assert!((c - 0.5f64.cos()).abs() <= f64::EPSILON * c.abs());
 /// assert!(sin_cos(f64::INFINITY).0.is_nan());
 /// ```
-#[inline]
+#[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     let shifted = x * FRAC_2_PI + SHIFT;
     let k = shifted - SHIFT;
