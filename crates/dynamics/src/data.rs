@@ -3,7 +3,7 @@
 use nalgebra::{DMatrix, DVector, Matrix6, Matrix6xX, Vector3};
 use spacearm_model::{BodyIndex, FrameId, Model, Pose};
 
-use crate::spatial::{BodyInertia, Force, Motion, Sym6};
+use crate::spatial::{BodyInertia, Force, Motion, MotionPair, Sym6};
 
 /// Workspace of the dynamics algorithms (Pinocchio's `Data`): allocated once
 /// per model by [`DynamicsData::new`]; no algorithm call allocates after that.
@@ -35,13 +35,12 @@ pub struct DynamicsData {
     pub(crate) s_world: Vec<Motion>,
     /// Ṡ_i = V_i × S_i in W_b (entry 0 unused). The Coriolis matrix.
     pub(crate) s_dot_world: Vec<Motion>,
-    /// v_i: body i's twist in body coordinates. RNEA.
-    pub(crate) v_body: Vec<Motion>,
+    /// (v_i, a_i) side by side ([`MotionPair`]: lane 0 the twist v_i, lane
+    /// 1 the spatial acceleration a_i, gravity entered as a uniform
+    /// acceleration −g): body i's, in body coordinates. RNEA.
+    pub(crate) va_body: Vec<MotionPair>,
     /// V_i: body i's spatial velocity in W_b. ABA, the Coriolis matrix.
     pub(crate) v_world: Vec<Motion>,
-    /// a_i: body i's spatial acceleration in body coordinates, gravity
-    /// entered as a uniform acceleration −g. RNEA.
-    pub(crate) a_body: Vec<Motion>,
     /// A_i: body i's spatial acceleration in W_b, gravity entered as −g. ABA.
     pub(crate) a_world: Vec<Motion>,
     /// c_i = V_i × S_i q̇_i, the velocity-product acceleration of joint i in
@@ -90,9 +89,8 @@ impl DynamicsData {
             x_world: vec![Pose::IDENTITY; nb],
             s_world: vec![Motion::ZERO; nb],
             s_dot_world: vec![Motion::ZERO; nb],
-            v_body: vec![Motion::ZERO; nb],
+            va_body: vec![MotionPair::ZERO; nb],
             v_world: vec![Motion::ZERO; nb],
-            a_body: vec![Motion::ZERO; nb],
             a_world: vec![Motion::ZERO; nb],
             c_world: vec![Motion::ZERO; nb],
             f_body: vec![Force::ZERO; nb],

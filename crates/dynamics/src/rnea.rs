@@ -10,7 +10,10 @@ use crate::data::{DynamicsData, ExternalWrench};
 use crate::error::{check_len, DynamicsError};
 use crate::isa::Isa;
 use crate::passes::{all_finite, check_state, external_forces};
-use crate::spatial::{force_to_parent_scalar, motions_to_child, newton_euler_force, Force, Motion};
+use crate::spatial::{
+    force_to_parent_scalar, motion_pair_to_child, newton_euler_force_pair, Force, Motion,
+    MotionPair,
+};
 
 /// Inverse dynamics: the base wrench and joint torques `[F_b; T_b; τ]` that
 /// produce the acceleration `acc` (ν̇ = [v̇_b; ω̇_b; q̈]) in the state `state`,
@@ -196,19 +199,13 @@ fn passes<const QDD: bool, const EXT: bool>(
     );
     let DynamicsData {
         x_parent,
-        v_body,
-        a_body,
+        va_body,
         f_body,
         f_ext_body,
         tau,
         ..
     } = data;
-    let (x_parent, v_body, a_body, f_body) = (
-        &mut x_parent[..nb],
-        &mut v_body[..nb],
-        &mut a_body[..nb],
-        &mut f_body[..nb],
-    );
+    let (x_parent, va_body, f_body) = (&mut x_parent[..nb], &mut va_body[..nb], &mut f_body[..nb]);
     let ext: &[Force] = if EXT { &f_ext_body[..nb] } else { &[] };
     let tau = &mut tau.as_mut_slice()[..6 + n];
     let rb = state.base_rotation();
@@ -224,40 +221,42 @@ fn passes<const QDD: bool, const EXT: bool>(
         lin: rbt * (inp.base_acceleration - inp.gravity) - v0.ang.cross(&v0.lin),
         ang: rbt * inp.base_angular_acceleration,
     };
-    v_body[0] = v0;
-    a_body[0] = a0;
-    f_body[0] = net_force::<EXT>(&inertias[0], &v0, &a0, ext, 0);
+    let va0 = MotionPair::new(&v0, &a0);
+    va_body[0] = va0;
+    f_body[0] = net_force::<EXT>(&inertias[0], &va0, ext, 0);
     for i in 1..nb {
         let p = parents[i];
         let x = joint_placement(&tree[i], kinds[i], q[i - 1]);
         // v_i = ⁱX_p v_p + S_i q̇_i and a_i = ⁱX_p a_p + v_i × S_i q̇_i +
         // S_i q̈_i, S_i the unit z rotation (slide) in body coordinates.
-        let (mut v, mut a) = motions_to_child(&x, &v_body[p], &a_body[p]);
+        // Both at once: (v, a) side by side, lane 0 the twist, lane 1 the
+        // acceleration.
+        let mut m = motion_pair_to_child(&x, &va_body[p]);
         let qdi = qd[i - 1];
+        let (l, w) = (&mut m.lin, &mut m.ang);
         match kinds[i] {
             JointKind::Revolute => {
-                v.ang.z += qdi;
-                a.lin.x += v.lin.y * qdi;
-                a.lin.y -= v.lin.x * qdi;
-                a.ang.x += v.ang.y * qdi;
-                a.ang.y -= v.ang.x * qdi;
+                w[2][0] += qdi;
+                l[0][1] += l[1][0] * qdi;
+                l[1][1] -= l[0][0] * qdi;
+                w[0][1] += w[1][0] * qdi;
+                w[1][1] -= w[0][0] * qdi;
                 if QDD {
-                    a.ang.z += qdd[i - 1];
+                    w[2][1] += qdd[i - 1];
                 }
             }
             JointKind::Prismatic => {
-                v.lin.z += qdi;
-                a.lin.x += v.ang.y * qdi;
-                a.lin.y -= v.ang.x * qdi;
+                l[2][0] += qdi;
+                l[0][1] += w[1][0] * qdi;
+                l[1][1] -= w[0][0] * qdi;
                 if QDD {
-                    a.lin.z += qdd[i - 1];
+                    l[2][1] += qdd[i - 1];
                 }
             }
         }
-        f_body[i] = net_force::<EXT>(&inertias[i], &v, &a, ext, i);
+        f_body[i] = net_force::<EXT>(&inertias[i], &m, ext, i);
         x_parent[i] = x;
-        v_body[i] = v;
-        a_body[i] = a;
+        va_body[i] = m;
     }
     for i in (1..nb).rev() {
         let f = f_body[i];
@@ -274,18 +273,13 @@ fn passes<const QDD: bool, const EXT: bool>(
     tau[3..6].copy_from_slice(tb.as_slice());
 }
 
-/// `f = I a + v ×* (I v) − f_ext`: a body's net force from its inertia,
-/// twist and acceleration ([`newton_euler_force`]) less, with `EXT`, the
-/// external wrench `ext[i]` on it — all in body i's coordinates.
+/// `f = I a + v ×* (I v) − f_ext`: a body's net force from its inertia and
+/// its twist and acceleration side by side in `m`
+/// ([`newton_euler_force_pair`]) less, with `EXT`, the external wrench
+/// `ext[i]` on it — all in body i's coordinates.
 #[inline(always)]
-fn net_force<const EXT: bool>(
-    r: &RigidInertia,
-    v: &Motion,
-    a: &Motion,
-    ext: &[Force],
-    i: usize,
-) -> Force {
-    let mut f = newton_euler_force(r, v, a);
+fn net_force<const EXT: bool>(r: &RigidInertia, m: &MotionPair, ext: &[Force], i: usize) -> Force {
+    let mut f = newton_euler_force_pair(r, m);
     if EXT {
         f.lin -= ext[i].lin;
         f.ang -= ext[i].ang;
@@ -325,8 +319,9 @@ mod tests {
         models.extend((0..4).map(|k| random_tree(70 + k, 12)));
         let bits = |d: &DynamicsData| -> Vec<u64> {
             let mut b: Vec<u64> = d.tau.iter().map(|x| x.to_bits()).collect();
-            for i in 0..d.v_body.len() {
-                for m in [d.v_body[i].to_array(), d.a_body[i].to_array()] {
+            for i in 0..d.va_body.len() {
+                let va = &d.va_body[i];
+                for m in [va.first().to_array(), va.second().to_array()] {
                     b.extend(m.iter().map(|x| x.to_bits()));
                 }
                 b.extend(d.f_body[i].to_array().iter().map(|x| x.to_bits()));

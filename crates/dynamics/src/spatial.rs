@@ -76,6 +76,140 @@ pub fn newton_euler_force(r: &RigidInertia, v: &Motion, a: &Motion) -> Force {
     }
 }
 
+/// Two numbers side by side — the same component of two spatial vectors
+/// that get the same linear map (one SSE2 register).
+pub type Pair = [f64; 2];
+
+/// Two motions in one frame (a twist v and an acceleration a) held
+/// componentwise side by side: `lin[k] = [v_lin_k, a_lin_k]`, `ang[k] =
+/// [v_ang_k, a_ang_k]`. A change of frame is one linear map applied to both,
+/// so each entry of R and p is read once for the two.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MotionPair {
+    /// Linear parts `[v, a]`, per component x, y, z.
+    pub lin: [Pair; 3],
+    /// Angular parts `[v, a]`, per component x, y, z.
+    pub ang: [Pair; 3],
+}
+
+impl MotionPair {
+    /// Both motions zero.
+    pub const ZERO: MotionPair = MotionPair {
+        lin: [[0.0; 2]; 3],
+        ang: [[0.0; 2]; 3],
+    };
+
+    /// `(v, a)` side by side.
+    #[inline(always)]
+    pub fn new(v: &Motion, a: &Motion) -> MotionPair {
+        let z = |x: &Vector3<f64>, y: &Vector3<f64>| [[x.x, y.x], [x.y, y.y], [x.z, y.z]];
+        MotionPair {
+            lin: z(&v.lin, &a.lin),
+            ang: z(&v.ang, &a.ang),
+        }
+    }
+
+    /// The first motion (v).
+    #[inline(always)]
+    pub fn first(&self) -> Motion {
+        self.lane(0)
+    }
+
+    /// The second motion (a).
+    #[inline(always)]
+    pub fn second(&self) -> Motion {
+        self.lane(1)
+    }
+
+    #[inline(always)]
+    fn lane(&self, k: usize) -> Motion {
+        let (l, a) = (&self.lin, &self.ang);
+        Motion {
+            lin: Vector3::new(l[0][k], l[1][k], l[2][k]),
+            ang: Vector3::new(a[0][k], a[1][k], a[2][k]),
+        }
+    }
+}
+
+#[inline(always)]
+fn p_add(a: Pair, b: Pair) -> Pair {
+    [a[0] + b[0], a[1] + b[1]]
+}
+
+#[inline(always)]
+fn p_scale(a: Pair, k: f64) -> Pair {
+    [a[0] * k, a[1] * k]
+}
+
+/// `u + a × b` for both lanes of `u` and `a` (b shared), with the cross
+/// product's operations in the order of [`cross`].
+#[inline(always)]
+fn p_add_cross(u: &[Pair; 3], a: &[Pair; 3], b: &Vector3<f64>) -> [Pair; 3] {
+    let c = |i: usize, j: usize, bj: f64, bi: f64| {
+        let (x, y) = (p_scale(a[i], bj), p_scale(a[j], bi));
+        [x[0] - y[0], x[1] - y[1]]
+    };
+    [
+        p_add(u[0], c(1, 2, b.z, b.y)),
+        p_add(u[1], c(2, 0, b.x, b.z)),
+        p_add(u[2], c(0, 1, b.y, b.x)),
+    ]
+}
+
+/// `Rᵀ u` for both lanes of `u` (operations in the order of [`mat_t_mul`]).
+#[inline(always)]
+fn p_mat_t_mul(r: &Matrix3<f64>, u: &[Pair; 3]) -> [Pair; 3] {
+    let col_dot = |k: usize| {
+        p_add(
+            p_add(p_scale(u[0], r[(0, k)]), p_scale(u[1], r[(1, k)])),
+            p_scale(u[2], r[(2, k)]),
+        )
+    };
+    [col_dot(0), col_dot(1), col_dot(2)]
+}
+
+/// `R u` for both lanes of `u` (operations in the order of [`mat_mul`]).
+#[inline(always)]
+fn p_mat_mul(r: &Matrix3<f64>, u: &[Pair; 3]) -> [Pair; 3] {
+    let row_dot = |k: usize| {
+        p_add(
+            p_add(p_scale(u[0], r[(k, 0)]), p_scale(u[1], r[(k, 1)])),
+            p_scale(u[2], r[(k, 2)]),
+        )
+    };
+    [row_dot(0), row_dot(1), row_dot(2)]
+}
+
+/// `(ⁱX_p v, ⁱX_p a)` of [`motions_to_child`] on a [`MotionPair`]: for `x`
+/// = `ᵖX_i`, `[Rᵀ (m_lin + m_ang × p); Rᵀ m_ang]` of both motions at once.
+#[inline(always)]
+pub fn motion_pair_to_child(x: &Pose, m: &MotionPair) -> MotionPair {
+    let (r, p) = (&x.rotation, &x.translation);
+    let u = p_add_cross(&m.lin, &m.ang, p);
+    MotionPair {
+        lin: p_mat_t_mul(r, &u),
+        ang: p_mat_t_mul(r, &m.ang),
+    }
+}
+
+/// [`newton_euler_force`] of the twist and acceleration of a [`MotionPair`]
+/// `m` = (v, a): v_c = v_o + ω × c and a_o + α × c are one pair
+/// operation, I_c ω and I_c α another; the rest is per component.
+#[inline(always)]
+pub fn newton_euler_force_pair(r: &RigidInertia, m: &MotionPair) -> Force {
+    let c = &r.com;
+    let vc_ac = p_add_cross(&m.lin, &m.ang, c);
+    let ii = p_mat_mul(&r.inertia, &m.ang);
+    let lane = |u: &[Pair; 3], k: usize| Vector3::new(u[0][k], u[1][k], u[2][k]);
+    let (w, vc, ac) = (lane(&m.ang, 0), lane(&vc_ac, 0), lane(&vc_ac, 1));
+    let (iw, ial) = (lane(&ii, 0), lane(&ii, 1));
+    let f = (ac + cross(&w, &vc)) * r.mass;
+    Force {
+        lin: f,
+        ang: ial + cross(&w, &iw) + cross(c, &f),
+    }
+}
+
 /// Rigid-body inertia as (m, h = m·c, I_o = rotational inertia about the
 /// frame origin): the form in which spatial products are cheapest.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -42,6 +42,7 @@ impl State {
     }
 
     /// A_b: world-from-base rotation matrix.
+    #[inline]
     pub fn base_rotation(&self) -> Matrix3<f64> {
         *self.base_orientation.to_rotation_matrix().matrix()
     }
