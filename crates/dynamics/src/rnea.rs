@@ -24,6 +24,10 @@ use crate::spatial::{
 /// F_b the world force on the base, T_b the world torque on the base about the
 /// base origin. The result lives in `data` (also [`DynamicsData::generalized_force`]).
 ///
+/// On x86-64 CPUs with AVX2 the passes run in an AVX2 build of the same
+/// source, chosen once per process: the same operations in the same order,
+/// so the same bits as the baseline build (docs/GUIDE.md §15).
+///
 /// ```
 /// use nalgebra::Vector3;
 /// use spacearm_dynamics::{rnea, DynamicsData};
@@ -113,7 +117,8 @@ pub(crate) fn rnea_on(
     gravity: &Vector3<f64>,
     ext: &[ExternalWrench],
 ) -> Result<(), DynamicsError> {
-    let has_ext = external_forces(model, data, state, ext)?;
+    // Tested here too, so that the common call without wrenches makes no call.
+    let has_ext = !ext.is_empty() && external_forces(model, data, state, ext)?;
     let inp = PassInputs {
         state,
         base_acceleration,
