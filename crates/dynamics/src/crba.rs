@@ -5,6 +5,7 @@ use nalgebra::{DMatrix, DMatrixView, Matrix6, Matrix6xX};
 use spacearm_kinematics::State;
 use spacearm_model::Model;
 
+use crate::crba_block::chain_joint_block;
 use crate::data::DynamicsData;
 use crate::error::DynamicsError;
 use crate::passes::{all_finite, check_state, world_pass};
@@ -235,65 +236,6 @@ fn h_is_finite(total: &BodyInertia, norms: (f64, f64), hs: &[f64]) -> bool {
     all_finite(hs)
 }
 
-/// H_m of a serial chain (every body the parent of the next): every joint
-/// k ≥ i is in the subtree of joint i, so column i below the diagonal is
-/// `H[k, i] = S_iᵀ F_k` for all k ≥ i — six contiguous columns of F_k
-/// ([`composite_columns`]) combined with the six numbers of S_i, a loop the
-/// compiler vectorizes — and the upper triangle is its mirror image.
-#[inline]
-fn chain_joint_block(s: &[Motion], hs: &mut [f64], ld: usize) {
-    let nb = ld - 5;
-    let (f_rows, joint_cols) = hs.split_at_mut(6 * ld);
-    for (i, si) in s[..nb].iter().enumerate().skip(1) {
-        let col = 5 + i;
-        let c = |k: usize| &f_rows[k * ld + col..(k + 1) * ld];
-        let f = [c(0), c(1), c(2), c(3), c(4), c(5)];
-        combine6(
-            &mut joint_cols[(col - 6) * ld + col..(col - 5) * ld],
-            &f,
-            &si.to_array(),
-        );
-    }
-    mirror_lower(&mut hs[6 * ld..], ld);
-}
-
-/// `out[r] = Σ_k s[k] f[k][r]` (`f[k]` at least as long as `out`): six
-/// columns combined, a loop without bounds checks that vectorizes (`out`
-/// and `f` cannot overlap, so there is no run-time alias check).
-#[inline]
-fn combine6(out: &mut [f64], f: &[&[f64]; 6], s: &[f64; 6]) {
-    let len = out.len();
-    let [f0, f1, f2, f3, f4, f5] = f;
-    let (f0, f1, f2, f3, f4, f5) = (
-        &f0[..len],
-        &f1[..len],
-        &f2[..len],
-        &f3[..len],
-        &f4[..len],
-        &f5[..len],
-    );
-    for (r, h) in out.iter_mut().enumerate() {
-        *h =
-            s[0] * f0[r] + s[1] * f1[r] + s[2] * f2[r] + s[3] * f3[r] + s[4] * f4[r] + s[5] * f5[r];
-    }
-}
-
-/// The joint columns `cols` (columns 6.. of H, leading dimension `ld`):
-/// every entry above the diagonal of rows 6.. set from its mirror image
-/// below it.
-#[inline]
-fn mirror_lower(cols: &mut [f64], ld: usize) {
-    for c in 6..ld {
-        // Column c (below its diagonal) is read, row c of the columns
-        // after it is written.
-        let (head, tail) = cols.split_at_mut((c - 5) * ld);
-        let below = &head[(c - 6) * ld + c + 1..];
-        for (v, dst) in below.iter().zip(tail.chunks_exact_mut(ld)) {
-            dst[c] = *v;
-        }
-    }
-}
-
 /// H_m of a short serial chain: the ancestors of joint i are joints
 /// 1..=i, so column i above the diagonal is `H[j, i] = S_jᵀ F_i` for
 /// j ≤ i, one contiguous run of dot products with F_i (read from the base
@@ -406,6 +348,7 @@ impl<'a> GeneralizedInertia<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::crba_block::{chain_joint_block_on, TilePath};
     use crate::reference::crba_reference;
     use nalgebra::{DVector, Matrix3, UnitQuaternion, Vector3};
     use spacearm_model::{JointSpec, JointType, LinkSpec, ModelBuilder, Pose};
@@ -541,6 +484,39 @@ mod tests {
         let mut bad = total;
         bad.io[(1, 2)] = f64::NAN;
         assert!(!h_is_finite(&bad, (3.0, 4.0), &hs));
+    }
+
+    #[test]
+    fn every_tile_path_gives_the_same_bits() {
+        // Chains long enough for the tiled block, every remainder of the
+        // four-row (AVX) and two-row (SSE2) tiles, odd and even n: the
+        // scalar, SSE2 and (when the CPU has it) AVX paths must agree to
+        // the bit, and with the plain CRBA.
+        let paths = TilePath::available();
+        for n in (LONG_CHAIN..LONG_CHAIN + 9).chain([48, 51]) {
+            let model = chain(n);
+            let mut data = DynamicsData::new(&model);
+            let state = posed(&model);
+            let h = crba(&model, &mut data, &state).unwrap().clone();
+            let r = crba_reference(&model, &state);
+            let err = (&h - &r).amax() / r.amax();
+            assert!(err < 1e-13, "n = {n}: |H − H_ref| / |H_ref| = {err:e}");
+            let ld = 6 + n;
+            for &path in &paths {
+                // The F rows and columns are those crba wrote; the joint
+                // block is cleared and filled again on this path.
+                let mut hs = h.as_slice().to_vec();
+                for col in hs.chunks_exact_mut(ld).skip(6) {
+                    col[6..].fill(f64::NAN);
+                }
+                chain_joint_block_on(path, &data.s_world, &mut hs, ld);
+                let same = hs
+                    .iter()
+                    .zip(h.as_slice())
+                    .all(|(a, b)| a.to_bits() == b.to_bits());
+                assert!(same, "n = {n}: the {path:?} path differs from crba's");
+            }
+        }
     }
 
     #[test]

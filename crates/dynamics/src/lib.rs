@@ -33,6 +33,7 @@ mod aba;
 mod cholesky;
 mod coriolis;
 mod crba;
+mod crba_block;
 mod data;
 mod error;
 mod hybrid;
