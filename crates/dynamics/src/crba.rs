@@ -396,6 +396,18 @@ mod tests {
         state
     }
 
+    /// H of `crba`, checked against the plain CRBA (1e-13 of its largest
+    /// entry) and for exact symmetry.
+    fn crba_checked(model: &Model, data: &mut DynamicsData, state: &State) -> DMatrix<f64> {
+        let h = crba(model, data, state).unwrap().clone();
+        let r = crba_reference(model, state);
+        let err = (&h - &r).amax() / r.amax();
+        let n = model.dof();
+        assert!(err < 1e-13, "n = {n}: |H − H_ref| / |H_ref| = {err:e}");
+        assert_eq!(h, h.transpose(), "n = {n}: H is not exactly symmetric");
+        h
+    }
+
     #[test]
     fn branched_trees_equal_the_plain_crba() {
         // Two branches from the base and one from link 2.
@@ -409,12 +421,7 @@ mod tests {
         });
         assert!(!is_serial(model.parents()));
         let mut data = DynamicsData::new(&model);
-        let state = posed(&model);
-        let h = crba(&model, &mut data, &state).unwrap().clone();
-        let r = crba_reference(&model, &state);
-        let err = (&h - &r).amax() / r.amax();
-        assert!(err < 1e-13, "|H − H_ref| / |H_ref| = {err:e}");
-        assert_eq!(h, h.transpose(), "H is not exactly symmetric");
+        crba_checked(&model, &mut data, &posed(&model));
     }
 
     #[test]
@@ -496,11 +503,7 @@ mod tests {
         for n in (LONG_CHAIN..LONG_CHAIN + 9).chain([48, 51]) {
             let model = chain(n);
             let mut data = DynamicsData::new(&model);
-            let state = posed(&model);
-            let h = crba(&model, &mut data, &state).unwrap().clone();
-            let r = crba_reference(&model, &state);
-            let err = (&h - &r).amax() / r.amax();
-            assert!(err < 1e-13, "n = {n}: |H − H_ref| / |H_ref| = {err:e}");
+            let h = crba_checked(&model, &mut data, &posed(&model));
             let ld = 6 + n;
             for &path in &paths {
                 // The F rows and columns are those crba wrote; the joint
@@ -529,11 +532,7 @@ mod tests {
             state.base_position = Vector3::new(0.4, -1.2, 2.0);
             state.base_orientation = UnitQuaternion::from_euler_angles(0.3, -0.5, 1.1);
             state.q = DVector::from_fn(n, |k, _| 0.7 * (k as f64 * 1.3).sin());
-            let h = crba(&model, &mut data, &state).unwrap().clone();
-            let r = crba_reference(&model, &state);
-            let err = (&h - &r).amax() / r.amax();
-            assert!(err < 1e-13, "n = {n}: |H − H_ref| / |H_ref| = {err:e}");
-            assert_eq!(h, h.transpose(), "n = {n}: H is not exactly symmetric");
+            crba_checked(&model, &mut data, &state);
         }
     }
 }

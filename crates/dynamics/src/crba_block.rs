@@ -318,8 +318,10 @@ fn store2(dst: &mut [f64], v: std::arch::x86_64::__m128d) {
     dst[1] = _mm_cvtsd_f64(_mm_unpackhi_pd(v, v));
 }
 
-/// [`tile_rows_scalar`] four rows at a time in AVX registers, the last rows by
-/// [`tile_rows_sse2`].
+/// [`tile_rows_scalar`] four rows at a time in AVX registers, the last
+/// (up to three) rows by [`tile_rows_scalar`] itself, inlined here
+/// ([`tile_rows_sse2`] is not inlined across the change of target
+/// features, and its call costs as much as it saves).
 #[cfg(target_arch = "x86_64")]
 #[inline]
 #[target_feature(enable = "avx")]
@@ -372,7 +374,7 @@ fn tile_rows_avx(
     }
     if quads < m {
         let f = cut(f, quads..m);
-        tile_rows_sse2(
+        tile_rows_scalar(
             &f,
             (sa, sb),
             (&mut ca[quads..], &mut cb[quads..]),
