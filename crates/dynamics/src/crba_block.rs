@@ -6,10 +6,10 @@
 //! s₅f₅` in this order with separate multiplies and adds (no fused
 //! multiply-add), so they give the same bits: plain scalar code (any
 //! target), SSE2 (two rows at a time; the x86_64 baseline) and AVX (four
-//! rows at a time; chosen at run time when the CPU has it).
+//! rows at a time; chosen at run time when the CPU has AVX2, see
+//! `crate::isa`).
 
-use std::sync::OnceLock;
-
+use crate::isa::Isa;
 use crate::spatial::Motion;
 
 /// The instructions that fill the tiles of [`chain_joint_block`].
@@ -40,22 +40,19 @@ impl TilePath {
         paths
     }
 
-    /// The fastest path this CPU runs, detected on the first call (CPUID)
-    /// and cached.
+    /// The fastest path this CPU runs: AVX where [`Isa::detected`] (the
+    /// crate's one CPU check, made once per process) found AVX2, which
+    /// implies AVX; SSE2 otherwise on x86_64.
+    #[inline]
     pub(crate) fn detect() -> Self {
-        static PATH: OnceLock<TilePath> = OnceLock::new();
-        *PATH.get_or_init(|| {
+        match Isa::detected() {
             #[cfg(target_arch = "x86_64")]
-            {
-                if std::arch::is_x86_feature_detected!("avx") {
-                    TilePath::Avx
-                } else {
-                    TilePath::Sse2
-                }
-            }
+            Isa::Avx2 => TilePath::Avx,
+            #[cfg(target_arch = "x86_64")]
+            Isa::Baseline => TilePath::Sse2,
             #[cfg(not(target_arch = "x86_64"))]
-            TilePath::Scalar
-        })
+            Isa::Baseline => TilePath::Scalar,
+        }
     }
 }
 
