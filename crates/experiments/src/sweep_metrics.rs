@@ -144,10 +144,12 @@ impl SweepAnalyzer {
             }
         }
         if let [Some((l17, d17)), Some((l16, d16))] = wide {
-            let [s17, e17] =
-                singular_values_of_columns_batch(&mut [l17.columns, l17.scale_rows(&d17)]);
-            let [s16, e16] =
-                singular_values_of_columns_batch(&mut [l16.columns, l16.scale_rows(&d16)]);
+            let [s17, e17, s16, e16] = singular_values_of_columns_batch(&mut [
+                l17.columns,
+                l17.scale_rows(&d17),
+                l16.columns,
+                l16.scale_rows(&d16),
+            ]);
             let (c17, c16) = (condition_number(&s17), condition_number(&s16));
             out.eq17 = [s17[5], s17[0], c17, condition_number(&e17)];
             out.eq16 = [s16[5], c16, condition_number(&e16)];

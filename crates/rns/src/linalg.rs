@@ -12,6 +12,9 @@ use nalgebra::{DMatrix, DVector, Dim, Matrix, RawStorage};
 use crate::error::RnsError;
 use crate::lq::{axpy, dot};
 
+mod jacobi;
+pub use jacobi::singular_values_of_columns_batch;
+
 /// The numerical-rank rule: a singular value σᵢ counts iff
 /// `σᵢ > max(absolute, relative · σ_max)`.
 ///
@@ -415,13 +418,6 @@ impl<const K: usize> LowerFactor<K> {
     }
 }
 
-/// The largest |cos| between two columns in the last sweep of
-/// [`singular_values_of_columns`]: its rotations leave cosines of order
-/// SETTLED² ≈ 1e-14, and each singular value moves by at most K times that
-/// (relative), below the 1e-12 of `tests/jacobi.rs` (1e-9 took one sweep
-/// more in about a third of the sweep's runs).
-const SETTLED: f64 = 1e-7;
-
 /// The K singular values, non-increasing, of the K×K matrix whose columns
 /// are `columns` (`columns[j][i]` = entry (i, j)): one-sided Jacobi
 /// (Hestenes) rotates pairs of columns (those with |c_i·c_j| > Kε ‖c_i‖
@@ -435,91 +431,6 @@ const SETTLED: f64 = 1e-7;
 pub fn singular_values_of_columns<const K: usize>(columns: [[f64; K]; K]) -> [f64; K] {
     let mut c = [columns];
     singular_values_of_columns_batch(&mut c)[0]
-}
-
-/// [`singular_values_of_columns`] of P independent K×K matrices at once
-/// (`cols[p]`, rotated in place), each with the same rotations as alone
-/// (the same results to the bit).
-///
-/// A rotation is a chain of dependent divisions and square roots; here
-/// every column pair (row-cyclic order) is rotated in all P matrices one
-/// after the other, so P independent chains are in flight and the
-/// processor overlaps them instead of waiting on each. A matrix whose
-/// sweep was settled (every rotation by a cosine ≤ 1e-7) is not swept
-/// again. (A round-robin order, three disjoint pairs at a time, took 15 %
-/// more rotations on the triangular factors of [`LowerFactor`].)
-#[inline]
-pub fn singular_values_of_columns_batch<const K: usize, const P: usize>(
-    cols: &mut [[[f64; K]; K]; P],
-) -> [[f64; K]; P] {
-    // Orthogonal to rounding: a stricter test can stall on rounding noise.
-    let tol = K as f64 * f64::EPSILON;
-    let tol2 = tol * tol;
-    let settled2 = SETTLED * SETTLED;
-    let mut n2 = [[0.0f64; K]; P];
-    // Still sweeping, per matrix.
-    let mut active = [true; P];
-    for _sweep in 0..60 {
-        for (p, n2p) in n2.iter_mut().enumerate() {
-            if active[p] {
-                for (n, c) in n2p.iter_mut().zip(&cols[p]) {
-                    *n = sq(c);
-                }
-            }
-        }
-        // Some pair had |cos| > SETTLED before its rotation, per matrix.
-        let mut unsettled = [false; P];
-        for i in 0..K {
-            for j in i + 1..K {
-                for p in 0..P {
-                    if !active[p] {
-                        continue;
-                    }
-                    let (alpha, beta) = (n2[p][i], n2[p][j]);
-                    let gamma = dot(&cols[p][i], &cols[p][j]);
-                    let ab = alpha * beta;
-                    if gamma * gamma <= tol2 * ab {
-                        continue;
-                    }
-                    unsettled[p] |= gamma * gamma > settled2 * ab;
-                    let zeta = (beta - alpha) / (2.0 * gamma);
-                    let t = zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt());
-                    let c = 1.0 / (1.0 + t * t).sqrt();
-                    let s = c * t;
-                    let (ci, cj) = (cols[p][i], cols[p][j]);
-                    for r in 0..K {
-                        cols[p][i][r] = c * ci[r] - s * cj[r];
-                        cols[p][j][r] = s * ci[r] + c * cj[r];
-                    }
-                    n2[p][i] = alpha - t * gamma;
-                    n2[p][j] = beta + t * gamma;
-                }
-            }
-        }
-        // Converged: every rotation of this sweep was by at most SETTLED,
-        // so what is left is of order SETTLED² (the cyclic method
-        // converges quadratically), below the rounding of the column
-        // norms; no sweep of checks only.
-        for (a, u) in active.iter_mut().zip(unsettled) {
-            *a &= u;
-        }
-        if !active.contains(&true) {
-            break;
-        }
-    }
-    let mut out = [[0.0f64; K]; P];
-    for (o, c) in out.iter_mut().zip(cols.iter()) {
-        for (x, col) in o.iter_mut().zip(c) {
-            *x = sq(col).sqrt();
-        }
-        o.sort_unstable_by(|a, b| b.total_cmp(a));
-    }
-    out
-}
-
-#[inline(always)]
-fn sq(a: &[f64]) -> f64 {
-    dot(a, a)
 }
 
 /// The vectors [`LowerFactor`] orthogonalizes: rows of a flat slice or a
