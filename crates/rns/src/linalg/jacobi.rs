@@ -51,13 +51,37 @@ pub fn singular_values_of_columns_batch<const K: usize, const P: usize>(
     while start < P {
         let end = P.min(start + 4);
         if end - start <= 2 {
-            batch::<Pair, K, 1>(&cols[start..end], &mut out[start..end]);
+            dispatch::<K, 1>(&cols[start..end], &mut out[start..end]);
         } else {
-            batch::<Pair, K, 2>(&cols[start..end], &mut out[start..end]);
+            dispatch::<K, 2>(&cols[start..end], &mut out[start..end]);
         }
         start = end;
     }
     out
+}
+
+/// [`batch`] compiled for AVX when the processor has it (the same
+/// operations, three-operand VEX encoding: fewer register copies; AVX
+/// alone brings no FMA, so the bits are those of the baseline build,
+/// which runs otherwise).
+#[inline(always)]
+fn dispatch<const K: usize, const G: usize>(cols: &[[[f64; K]; K]], out: &mut [[f64; K]]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx") {
+        // SAFETY: `batch_avx` only needs AVX, which the processor was just
+        // found to support.
+        unsafe { batch_avx::<K, G>(cols, out) };
+        return;
+    }
+    batch::<Pair, K, G>(cols, out);
+}
+
+/// [`batch`] on [`Pair`] lanes with AVX enabled; call only where
+/// `is_x86_feature_detected!("avx")` holds.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+fn batch_avx<const K: usize, const G: usize>(cols: &[[[f64; K]; K]], out: &mut [[f64; K]]) {
+    batch::<Pair, K, G>(cols, out);
 }
 
 /// Up to 2G matrices (`cols`, zero-padded to 2G) through [`sweeps`] on
@@ -393,6 +417,32 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The AVX build of the kernel gives the bits of the baseline one.
+    fn paths_agree<const K: usize>() {
+        let mut state = 11;
+        for trial in 0..300 {
+            let scale = [1.0, 1e-3, 1e150, 1e-150][trial % 4];
+            let m: [[[f64; K]; K]; 4] = std::array::from_fn(|_| random_lower(&mut state, scale));
+            let mut baseline = [[0.0; K]; 4];
+            batch::<Pair, K, 2>(&m, &mut baseline);
+            let mut dispatched = [[0.0; K]; 4];
+            dispatch::<K, 2>(&m, &mut dispatched);
+            for (a, b) in baseline.iter().zip(&dispatched) {
+                assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits), "trial {trial}");
+            }
+        }
+    }
+
+    #[test]
+    fn avx_and_baseline_paths_agree() {
+        #[cfg(target_arch = "x86_64")]
+        if !std::arch::is_x86_feature_detected!("avx") {
+            eprintln!("no AVX on this machine: both sides ran the baseline path");
+        }
+        paths_agree::<3>();
+        paths_agree::<6>();
     }
 
     #[test]
