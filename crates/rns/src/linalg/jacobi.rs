@@ -399,56 +399,37 @@ mod tests {
         c
     }
 
-    /// Every batch position gives the bits of the matrix alone.
-    fn batch_positions_agree<const K: usize>() {
+    /// On 300 batches of four random lower-triangular K×K matrices (entries
+    /// of scale 1, 1e-3, 1e150, 1e-150): every position of the batch gives
+    /// the bits of the matrix alone, and the dispatched (AVX) kernel the
+    /// bits of the baseline one.
+    fn bits_agree<const K: usize>() {
         let mut state = 7;
         for trial in 0..300 {
             let scale = [1.0, 1e-3, 1e150, 1e-150][trial % 4];
             let m: [[[f64; K]; K]; 4] = std::array::from_fn(|_| random_lower(&mut state, scale));
             let mut four = [[0.0; K]; 4];
             batch::<Pair, K, 2>(&m, &mut four);
+            let mut dispatched = [[0.0; K]; 4];
+            dispatch::<K, 2>(&m, &mut dispatched);
             for (p, want) in four.iter().enumerate() {
                 let mut alone = [[0.0; K]; 1];
                 batch::<Pair, K, 1>(&m[p..p + 1], &mut alone);
-                assert_eq!(
-                    alone[0].map(f64::to_bits),
-                    want.map(f64::to_bits),
-                    "trial {trial}"
-                );
-            }
-        }
-    }
-
-    /// The AVX build of the kernel gives the bits of the baseline one.
-    fn paths_agree<const K: usize>() {
-        let mut state = 11;
-        for trial in 0..300 {
-            let scale = [1.0, 1e-3, 1e150, 1e-150][trial % 4];
-            let m: [[[f64; K]; K]; 4] = std::array::from_fn(|_| random_lower(&mut state, scale));
-            let mut baseline = [[0.0; K]; 4];
-            batch::<Pair, K, 2>(&m, &mut baseline);
-            let mut dispatched = [[0.0; K]; 4];
-            dispatch::<K, 2>(&m, &mut dispatched);
-            for (a, b) in baseline.iter().zip(&dispatched) {
-                assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits), "trial {trial}");
+                let bits = |x: &[f64; K]| x.map(f64::to_bits);
+                assert_eq!(bits(&alone[0]), bits(want), "trial {trial}: alone");
+                assert_eq!(bits(&dispatched[p]), bits(want), "trial {trial}: AVX");
             }
         }
     }
 
     #[test]
-    fn avx_and_baseline_paths_agree() {
+    fn batches_and_paths_give_the_same_bits() {
         #[cfg(target_arch = "x86_64")]
         if !std::arch::is_x86_feature_detected!("avx") {
             eprintln!("no AVX on this machine: both sides ran the baseline path");
         }
-        paths_agree::<3>();
-        paths_agree::<6>();
-    }
-
-    #[test]
-    fn batch_positions_give_the_bits_of_one_matrix() {
-        batch_positions_agree::<3>();
-        batch_positions_agree::<6>();
+        bits_agree::<3>();
+        bits_agree::<6>();
     }
 
     #[test]
