@@ -288,8 +288,10 @@ const TASK: usize = 128;
 /// samples): `sink(first, rows, summaries)` gets the
 /// CSV rows of samples `first..first + summaries.len()` (each ending in
 /// `\n`, [`push_metrics_row`]) and their [`SampleSummary`] (`pair`: the
-/// heat-map joints). Memory stays flat whatever the number of samples; the
-/// bytes do not depend on the number of threads. `on_done(count)` reports
+/// heat-map joints), on the calling thread; with two threads or more in
+/// the pool, while the next block is computed. Memory stays flat whatever
+/// the number of samples (two blocks at most); the bytes do not depend on
+/// the number of threads. `on_done(count)` reports
 /// progress after each block. The error of a sample names it. With
 /// `columns.metrics` each row also gets the opt-in columns
 /// ([`METRIC_COLUMNS`]).
@@ -311,11 +313,10 @@ pub fn stream_samples(
         SingularityMeter::new(model, frame).map_err(meter_error)?;
     }
     let n = model.dof();
-    let mut first = samples.start;
-    while first < samples.end {
-        let last = samples.end.min(first.saturating_add(STREAM_BLOCK));
+    // The rows and summaries of samples first..last, one piece per task.
+    let compute = |first: usize, last: usize| -> Result<Vec<Piece>, AnalysisError> {
         let tasks = (last - first).div_ceil(TASK);
-        let parts: Vec<(Vec<u8>, Vec<SampleSummary>)> = (0..tasks)
+        (0..tasks)
             .into_par_iter()
             .map_init(
                 || {
@@ -365,9 +366,11 @@ pub fn stream_samples(
                     Ok((text, sums))
                 },
             )
-            .collect::<Result<_, AnalysisError>>()?;
-        // Each task's rows in sample order, without copying them into one
-        // block. They are ASCII (push_metrics_bytes): one check each.
+            .collect()
+    };
+    // Each task's rows in sample order, without copying them into one
+    // block. They are ASCII (push_metrics_bytes): one check each.
+    let mut write = |first: usize, last: usize, parts: Vec<Piece>| {
         let mut at = first;
         for (text, sums) in &parts {
             let text = std::str::from_utf8(text).map_err(|e| {
@@ -378,10 +381,51 @@ pub fn stream_samples(
         }
         drop(parts);
         on_done(last - samples.start);
-        first = last;
+        Ok::<(), AnalysisError>(())
+    };
+    let block = |first: usize| first..samples.end.min(first.saturating_add(STREAM_BLOCK));
+    // With two threads or more in the pool, a block is written (on this
+    // thread) while the pool computes the next one, so that the writing is
+    // not a serial phase between the parallel ones (two blocks in memory at
+    // most); with one, one block after the other, as before.
+    let overlap = rayon::current_num_threads() > 1;
+    let mut pending = if samples.is_empty() {
+        None
+    } else {
+        let r = block(samples.start);
+        Some((r.clone(), compute(r.start, r.end)?))
+    };
+    while let Some((r, parts)) = pending.take() {
+        let next = block(r.end);
+        if next.is_empty() {
+            write(r.start, r.end, parts)?;
+        } else if overlap {
+            // The next block as a task of the current pool; this thread
+            // writes meanwhile (the scope waits for the task, and passes
+            // on its panic).
+            let mut computed = None;
+            let written = rayon::in_place_scope(|s| {
+                let (slot, range) = (&mut computed, next.clone());
+                s.spawn(move |_| *slot = Some(compute(range.start, range.end)));
+                write(r.start, r.end, parts)
+            });
+            written?;
+            let computed = computed.unwrap_or_else(|| {
+                Err(AnalysisError(
+                    "sweep block task did not run (internal error)".into(),
+                ))
+            });
+            pending = Some((next, computed?));
+        } else {
+            write(r.start, r.end, parts)?;
+            pending = Some((next.clone(), compute(next.start, next.end)?));
+        }
     }
     Ok(())
 }
+
+/// The CSV rows of one task and their summaries.
+type Piece = (Vec<u8>, Vec<SampleSummary>);
 
 /// The header of the opt-in columns, each preceded by a comma (append to
 /// [`csv_header`]).
