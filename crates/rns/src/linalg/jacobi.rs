@@ -128,16 +128,14 @@ fn sweeps<L: Lane, const K: usize, const G: usize>(w: &mut [[[L; G]; K]; K]) -> 
     let mut n2 = [[zero; G]; K];
     let mut scale = [one; G];
     for (g, sg) in scale.iter_mut().enumerate() {
-        let largest = |l: usize| {
-            w.iter()
-                .flatten()
-                .map(|x| x[g].get(l).abs())
-                .fold(0.0, f64::max)
-        };
-        *sg = L::new(
-            power_of_two_scale(largest(0)),
-            power_of_two_scale(largest(1)),
-        );
+        let mut largest = zero;
+        for col in w.iter() {
+            for x in col {
+                largest = largest.max(x[g].abs());
+            }
+        }
+        let p2 = |l: usize| power_of_two_scale(largest.get(l));
+        *sg = L::new(p2(0), p2(1));
     }
     for col in w.iter_mut() {
         for x in col.iter_mut() {
@@ -275,6 +273,8 @@ trait Lane: Copy {
     fn sqrt(self) -> Self;
     /// |x|.
     fn abs(self) -> Self;
+    /// The larger of x and o (finite lanes).
+    fn max(self, o: Self) -> Self;
     /// ±1 with the sign bit of x.
     fn sign_of_one(self) -> Self;
     /// Mask of x > o.
@@ -345,6 +345,10 @@ impl Lane for Pair {
     #[inline(always)]
     fn abs(self) -> Self {
         Pair(self.0.map(f64::abs))
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        self.map2(o, |a, b| if a > b { a } else { b })
     }
     #[inline(always)]
     fn sign_of_one(self) -> Self {
