@@ -14,7 +14,10 @@
 //! are plain `[f64; 2]` pairs ([`Pair`]) whose operations the compiler
 //! emits as packed SSE2 (`mulpd`, `divpd`, `sqrtpd`, `cmpltpd`, `andpd`)
 //! in the baseline x86-64 build; the same code written per matrix with
-//! `if` on the lanes came out as branches and scalar square roots.
+//! `if` on the lanes came out as branches and scalar square roots. Where
+//! the processor has AVX, the same code compiled with AVX enabled runs
+//! instead ([`dispatch`]: three-operand encoding, the two registers fused
+//! into one `ymm`; the same bits, a test holds it).
 
 /// The largest |cos| between two columns in the last sweep: its rotations
 /// leave cosines of order SETTLED² ≈ 1e-14, and each singular value moves
@@ -35,8 +38,8 @@ const NEGLIGIBLE: f64 = 1e-200;
 /// bit what the matrix gets alone.
 ///
 /// One-sided Jacobi (Hestenes) in row-cyclic order, up to four matrices
-/// per pass (two SIMD registers of two lanes: two independent dependency
-/// chains in flight); a matrix that needs no rotation of a pair (already
+/// per pass (two SSE2 registers of two lanes, or one AVX register of
+/// four); a matrix that needs no rotation of a pair (already
 /// orthogonal to rounding, or its last sweep settled: every rotation by a
 /// cosine ≤ 1e-7) gets the identity in its lane. (A round-robin order,
 /// three disjoint pairs at a time, took 15 % more rotations on the
