@@ -3,7 +3,7 @@
 use nalgebra::{DMatrix, DVector, Matrix6, Matrix6xX, Vector3};
 use spacearm_model::{BodyIndex, FrameId, Model, Pose};
 
-use crate::spatial::{BodyInertia, Force, Motion, MotionPair, Sym6};
+use crate::spatial::{BodyInertia, Force, ForcePair, Motion, MotionPair, Sym6};
 
 /// Workspace of the dynamics algorithms (Pinocchio's `Data`): allocated once
 /// per model by [`DynamicsData::new`]; no algorithm call allocates after that.
@@ -47,8 +47,9 @@ pub struct DynamicsData {
     /// W_b (entry 0 unused). ABA.
     pub(crate) c_world: Vec<Motion>,
     /// f_i: the net force body i's subtree transmits to it through joint i
-    /// (entry 0: on the base), body coordinates. RNEA.
-    pub(crate) f_body: Vec<Force>,
+    /// (entry 0: on the base), body coordinates, in pair layout
+    /// ([`ForcePair`]: `[f_lin_k, f_ang_k]` per component). RNEA.
+    pub(crate) f_body: Vec<ForcePair>,
     /// External wrenches on each body, body coordinates about its origin. RNEA.
     pub(crate) f_ext_body: Vec<Force>,
     /// I^c_i: composite inertia of body i's subtree (entry 0: the whole
@@ -93,7 +94,7 @@ impl DynamicsData {
             v_world: vec![Motion::ZERO; nb],
             a_world: vec![Motion::ZERO; nb],
             c_world: vec![Motion::ZERO; nb],
-            f_body: vec![Force::ZERO; nb],
+            f_body: vec![ForcePair::ZERO; nb],
             f_ext_body: vec![Force::ZERO; nb],
             composite: vec![BodyInertia::ZERO; nb],
             bias_composite: vec![Matrix6::zeros(); nb],

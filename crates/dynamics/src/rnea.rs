@@ -11,8 +11,8 @@ use crate::error::{check_len, DynamicsError};
 use crate::isa::Isa;
 use crate::passes::{all_finite, check_state, external_forces};
 use crate::spatial::{
-    force_to_parent_scalar, motion_pair_to_child, newton_euler_force_pair, Force, Motion,
-    MotionPair,
+    force_pair_rotate, force_pair_to_parent, motion_pair_to_child, newton_euler_force_pair, Force,
+    ForcePair, Motion, MotionPair,
 };
 
 /// Inverse dynamics: the base wrench and joint torques `[F_b; T_b; τ]` that
@@ -263,33 +263,39 @@ fn passes<const QDD: bool, const EXT: bool>(
         x_parent[i] = x;
         va_body[i] = m;
     }
+    // The forces in pair layout ([f_lin_k, f_ang_k]): R reaches both
+    // halves in one pass.
     for i in (1..nb).rev() {
         let f = f_body[i];
         tau[5 + i] = match kinds[i] {
-            JointKind::Revolute => f.ang.z,
-            JointKind::Prismatic => f.lin.z,
+            JointKind::Revolute => f.c[2][1],
+            JointKind::Prismatic => f.c[2][0],
         };
-        let fp = force_to_parent_scalar(&x_parent[i], &f);
+        let fp = force_pair_to_parent(&x_parent[i], &f);
         f_body[parents[i]] += fp;
     }
-    let f0 = f_body[0];
-    let (fb, tb) = (rb * f0.lin, rb * f0.ang);
-    tau[..3].copy_from_slice(fb.as_slice());
-    tau[3..6].copy_from_slice(tb.as_slice());
+    // [F_b; T_b] = [A_b f_lin; A_b f_ang], f_0 about the base origin.
+    let fw = force_pair_rotate(&rb, &f_body[0]).c;
+    tau[..6].copy_from_slice(&[fw[0][0], fw[1][0], fw[2][0], fw[0][1], fw[1][1], fw[2][1]]);
 }
 
 /// `f = I a + v ×* (I v) − f_ext`: a body's net force from its inertia and
 /// its twist and acceleration side by side in `m`
 /// ([`newton_euler_force_pair`]) less, with `EXT`, the external wrench
-/// `ext[i]` on it — all in body i's coordinates.
+/// `ext[i]` on it — all in body i's coordinates, in pair layout.
 #[inline(always)]
-fn net_force<const EXT: bool>(r: &RigidInertia, m: &MotionPair, ext: &[Force], i: usize) -> Force {
+fn net_force<const EXT: bool>(
+    r: &RigidInertia,
+    m: &MotionPair,
+    ext: &[Force],
+    i: usize,
+) -> ForcePair {
     let mut f = newton_euler_force_pair(r, m);
     if EXT {
         f.lin -= ext[i].lin;
         f.ang -= ext[i].ang;
     }
-    f
+    ForcePair::new(&f.lin, &f.ang)
 }
 
 /// c = [c_b; c_m]: Coriolis, centrifugal and (when `gravity` is non-zero)
@@ -329,7 +335,13 @@ mod tests {
                 for m in [va.first().to_array(), va.second().to_array()] {
                     b.extend(m.iter().map(|x| x.to_bits()));
                 }
-                b.extend(d.f_body[i].to_array().iter().map(|x| x.to_bits()));
+                b.extend(
+                    d.f_body[i]
+                        .to_force()
+                        .to_array()
+                        .iter()
+                        .map(|x| x.to_bits()),
+                );
             }
             b
         };

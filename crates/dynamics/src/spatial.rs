@@ -131,24 +131,83 @@ impl MotionPair {
     }
 }
 
+/// Lane-wise arithmetic on [`Pair`]s: on x86-64 by SSE2 intrinsics (the
+/// baseline; VEX-encoded in an AVX build), so that LLVM keeps the two lanes
+/// of one pair in one register instead of re-pairing the scalars; elsewhere
+/// per lane. Each lane's result is the same IEEE operation either way.
+#[cfg(target_arch = "x86_64")]
+mod lanes {
+    use super::Pair;
+    use core::arch::x86_64::{
+        __m128d, _mm_add_pd, _mm_mul_pd, _mm_set_pd, _mm_storeu_pd, _mm_sub_pd,
+    };
+
+    /// `op(a, b)` lane-wise on two pairs as two SSE2 registers.
+    #[inline(always)]
+    fn lanewise(a: Pair, b: Pair, op: unsafe fn(__m128d, __m128d) -> __m128d) -> Pair {
+        let mut out = [0.0; 2];
+        // SAFETY: SSE2 is part of the x86-64 baseline, so every x86-64 CPU
+        // runs these instructions; `out` is two writable f64s and the
+        // unaligned store needs no alignment.
+        unsafe {
+            let v = op(_mm_set_pd(a[1], a[0]), _mm_set_pd(b[1], b[0]));
+            _mm_storeu_pd(out.as_mut_ptr(), v);
+        }
+        out
+    }
+
+    #[inline(always)]
+    pub(super) fn add(a: Pair, b: Pair) -> Pair {
+        lanewise(a, b, _mm_add_pd)
+    }
+
+    #[inline(always)]
+    pub(super) fn sub(a: Pair, b: Pair) -> Pair {
+        lanewise(a, b, _mm_sub_pd)
+    }
+
+    #[inline(always)]
+    pub(super) fn scale(a: Pair, k: f64) -> Pair {
+        lanewise(a, [k, k], _mm_mul_pd)
+    }
+}
+
+/// Lane-wise arithmetic on [`Pair`]s, per lane (no x86-64 intrinsics here).
+#[cfg(not(target_arch = "x86_64"))]
+mod lanes {
+    use super::Pair;
+
+    #[inline(always)]
+    pub(super) fn add(a: Pair, b: Pair) -> Pair {
+        [a[0] + b[0], a[1] + b[1]]
+    }
+
+    #[inline(always)]
+    pub(super) fn sub(a: Pair, b: Pair) -> Pair {
+        [a[0] - b[0], a[1] - b[1]]
+    }
+
+    #[inline(always)]
+    pub(super) fn scale(a: Pair, k: f64) -> Pair {
+        [a[0] * k, a[1] * k]
+    }
+}
+
 #[inline(always)]
 fn p_add(a: Pair, b: Pair) -> Pair {
-    [a[0] + b[0], a[1] + b[1]]
+    lanes::add(a, b)
 }
 
 #[inline(always)]
 fn p_scale(a: Pair, k: f64) -> Pair {
-    [a[0] * k, a[1] * k]
+    lanes::scale(a, k)
 }
 
 /// `u + a × b` for both lanes of `u` and `a` (b shared), with the cross
 /// product's operations in the order of [`cross`].
 #[inline(always)]
 fn p_add_cross(u: &[Pair; 3], a: &[Pair; 3], b: &Vector3<f64>) -> [Pair; 3] {
-    let c = |i: usize, j: usize, bj: f64, bi: f64| {
-        let (x, y) = (p_scale(a[i], bj), p_scale(a[j], bi));
-        [x[0] - y[0], x[1] - y[1]]
-    };
+    let c = |i: usize, j: usize, bj: f64, bi: f64| lanes::sub(p_scale(a[i], bj), p_scale(a[j], bi));
     [
         p_add(u[0], c(1, 2, b.z, b.y)),
         p_add(u[1], c(2, 0, b.x, b.z)),
@@ -207,6 +266,74 @@ pub fn newton_euler_force_pair(r: &RigidInertia, m: &MotionPair) -> Force {
     Force {
         lin: f,
         ang: ial + cross(&w, &iw) + cross(c, &f),
+    }
+}
+
+/// A force held componentwise as pairs: `c[k] = [f_lin_k, f_ang_k]` (the
+/// force and the moment about the frame origin, component x, y, z side by
+/// side). A change of frame applies one rotation R to both halves, so each
+/// entry of R is read once for the two; the frame is named by the holder.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ForcePair {
+    /// `[lin, ang]` per component x, y, z.
+    pub c: [Pair; 3],
+}
+
+impl ForcePair {
+    /// The zero force.
+    pub const ZERO: ForcePair = ForcePair { c: [[0.0; 2]; 3] };
+
+    /// The force `[lin; ang]` in pair layout.
+    #[inline(always)]
+    pub fn new(lin: &Vector3<f64>, ang: &Vector3<f64>) -> ForcePair {
+        ForcePair {
+            c: [[lin.x, ang.x], [lin.y, ang.y], [lin.z, ang.z]],
+        }
+    }
+
+    /// As a [`Force`].
+    #[inline(always)]
+    pub fn to_force(&self) -> Force {
+        let c = &self.c;
+        Force {
+            lin: Vector3::new(c[0][0], c[1][0], c[2][0]),
+            ang: Vector3::new(c[0][1], c[1][1], c[2][1]),
+        }
+    }
+}
+
+impl core::ops::AddAssign for ForcePair {
+    #[inline(always)]
+    fn add_assign(&mut self, o: ForcePair) {
+        for k in 0..3 {
+            self.c[k] = p_add(self.c[k], o.c[k]);
+        }
+    }
+}
+
+/// `ᵖX_i* f` of [`force_to_parent_scalar`] on a [`ForcePair`], for `x` =
+/// `ᵖX_i`: `[R f_lin; R f_ang + p × R f_lin]`, R applied to both halves in
+/// one pass (per lane in the order of [`mat_mul`]).
+#[inline(always)]
+pub fn force_pair_to_parent(x: &Pose, f: &ForcePair) -> ForcePair {
+    let u = p_mat_mul(&x.rotation, &f.c);
+    let lin = Vector3::new(u[0][0], u[1][0], u[2][0]);
+    let m = cross(&x.translation, &lin);
+    ForcePair {
+        c: [
+            [u[0][0], u[0][1] + m.x],
+            [u[1][0], u[1][1] + m.y],
+            [u[2][0], u[2][1] + m.z],
+        ],
+    }
+}
+
+/// `(R f_lin, R f_ang)` of a [`ForcePair`]: both halves rotated, no shift
+/// of the reference point (e.g. R = A_b from the base frame to W_b).
+#[inline(always)]
+pub fn force_pair_rotate(r: &Matrix3<f64>, f: &ForcePair) -> ForcePair {
+    ForcePair {
+        c: p_mat_mul(r, &f.c),
     }
 }
 
