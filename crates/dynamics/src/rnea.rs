@@ -80,7 +80,10 @@ struct PassInputs<'a> {
 }
 
 /// RNEA with the base acceleration given and q̈ optional (`None`: zero).
+/// Inlined with [`rnea_on`] into each caller (a size-independent share of
+/// the call: the passes themselves are out of line).
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 pub(crate) fn rnea_inner(
     model: &Model,
     data: &mut DynamicsData,
@@ -106,6 +109,7 @@ pub(crate) fn rnea_inner(
 
 /// [`rnea_inner`] on the instruction set `isa` (the tests run both).
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 pub(crate) fn rnea_on(
     isa: Isa,
     model: &Model,
@@ -158,8 +162,19 @@ fn run_passes<const QDD: bool, const EXT: bool>(
             // where that holds: the CPU runs AVX2 instructions.
             unsafe { passes_avx2::<QDD, EXT>(model, data, inp) }
         }
-        _ => passes::<QDD, EXT>(model, data, inp),
+        _ => passes_base::<QDD, EXT>(model, data, inp),
     }
+}
+
+/// [`passes`] in the baseline build, out of line like [`passes_avx2`] so
+/// that the callers' dispatch stays small enough to inline.
+#[inline(never)]
+fn passes_base<const QDD: bool, const EXT: bool>(
+    model: &Model,
+    data: &mut DynamicsData,
+    inp: PassInputs,
+) {
+    passes::<QDD, EXT>(model, data, inp)
 }
 
 /// [`passes`] compiled with AVX2 enabled: the same operations in the same

@@ -686,6 +686,56 @@ mod tests {
         assert!((f - g).norm() < 1e-13, "{f} {g}");
     }
 
+    /// The pair forms (two lanes in one register on x86-64) give, lane by
+    /// lane, the bits of the scalar forms they replace: the change of frame
+    /// of two motions and of a force, and the Newton–Euler force, on
+    /// placements and values with mixed signs and magnitudes.
+    #[test]
+    fn pair_forms_give_the_bits_of_the_scalar_forms() {
+        let bits = |f: &Force| f.to_array().map(f64::to_bits);
+        let mbits = |m: &Motion| m.to_array().map(f64::to_bits);
+        let r = RigidInertia::new(
+            2.5,
+            Vector3::new(0.1, -0.3, 0.7),
+            Matrix3::new(0.4, 0.01, -0.02, 0.01, 0.5, 0.03, -0.02, 0.03, 0.6),
+        );
+        for k in 0..8 {
+            let t = k as f64;
+            let x = Pose::from_xyz_rpy(
+                [0.3 * t - 1.0, -0.2, 1.1e-3 * t],
+                [0.4 + t, -0.7 * t, 2.0 - t],
+            );
+            let v = Motion {
+                lin: Vector3::new(0.3, -1.5 * t, 2.0e3),
+                ang: Vector3::new(0.5 * t, 0.25, -0.75e-2),
+            };
+            let a = Motion {
+                lin: Vector3::new(-9.81, 0.1 * t, 1.0 / 3.0),
+                ang: Vector3::new(1e-7, -2.0 * t, 0.6),
+            };
+            let (cv, ca) = motions_to_child(&x, &v, &a);
+            let m = motion_pair_to_child(&x, &MotionPair::new(&v, &a));
+            assert_eq!(mbits(&m.first()), mbits(&cv), "{k}");
+            assert_eq!(mbits(&m.second()), mbits(&ca), "{k}");
+            let pair = MotionPair::new(&v, &a);
+            let f = newton_euler_force_pair(&r, &pair);
+            assert_eq!(bits(&f), bits(&newton_euler_force(&r, &v, &a)), "{k}");
+            let fp = force_pair_to_parent(&x, &ForcePair::new(&f.lin, &f.ang));
+            assert_eq!(
+                bits(&fp.to_force()),
+                bits(&force_to_parent_scalar(&x, &f)),
+                "{k}"
+            );
+            let mut sum = ForcePair::new(&a.lin, &v.ang);
+            sum += fp;
+            let want = Force {
+                lin: a.lin + fp.to_force().lin,
+                ang: v.ang + fp.to_force().ang,
+            };
+            assert_eq!(bits(&sum.to_force()), bits(&want), "{k}");
+        }
+    }
+
     #[test]
     fn sym6_packing_round_trips() {
         let mut k = 0;
