@@ -7,9 +7,10 @@ use spacearm_model::Model;
 use crate::crba::crba;
 use crate::data::{DynamicsData, ExternalWrench};
 use crate::error::{check_len, DynamicsError};
+use crate::isa::Isa;
 use crate::momentum::h_b_cholesky;
 use crate::passes::check_state;
-use crate::rnea::rnea_inner;
+use crate::rnea::rnea_on;
 
 /// Result of [`hybrid_dynamics`].
 #[derive(Debug, Clone, PartialEq)]
@@ -69,7 +70,17 @@ pub fn hybrid_dynamics_into(
     // Base wrench needed to hold the base still while the joints accelerate:
     // [f_b; τ_0] = ID(base still, q̈).
     let z = Vector3::zeros();
-    rnea_inner(model, data, state, &z, &z, Some(qdd), gravity, ext)?;
+    rnea_on(
+        Isa::detected(),
+        model,
+        data,
+        state,
+        &z,
+        &z,
+        Some(qdd),
+        gravity,
+        ext,
+    )?;
     let fb = Vector6::from_column_slice(&data.tau.as_slice()[0..6]);
     tau.copy_from_slice(&data.tau.as_slice()[6..6 + n]);
     let h = crba(model, data, state)?;

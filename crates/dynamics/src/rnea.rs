@@ -54,7 +54,8 @@ pub fn rnea<'a>(
 ) -> Result<&'a DVector<f64>, DynamicsError> {
     check_state(model, state)?;
     check_len("qdd", acc.qdd.len(), model.dof())?;
-    rnea_inner(
+    rnea_on(
+        Isa::detected(),
         model,
         data,
         state,
@@ -79,35 +80,10 @@ struct PassInputs<'a> {
     gravity: &'a Vector3<f64>,
 }
 
-/// RNEA with the base acceleration given and q̈ optional (`None`: zero).
-/// Inlined with [`rnea_on`] into each caller (a size-independent share of
-/// the call: the passes themselves are out of line).
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-pub(crate) fn rnea_inner(
-    model: &Model,
-    data: &mut DynamicsData,
-    state: &State,
-    base_acceleration: &Vector3<f64>,
-    base_angular_acceleration: &Vector3<f64>,
-    qdd: Option<&[f64]>,
-    gravity: &Vector3<f64>,
-    ext: &[ExternalWrench],
-) -> Result<(), DynamicsError> {
-    rnea_on(
-        Isa::detected(),
-        model,
-        data,
-        state,
-        base_acceleration,
-        base_angular_acceleration,
-        qdd,
-        gravity,
-        ext,
-    )
-}
-
-/// [`rnea_inner`] on the instruction set `isa` (the tests run both).
+/// RNEA with the base acceleration given and q̈ optional (`None`: zero), on
+/// the instruction set `isa` ([`Isa::detected`] for every caller; the tests
+/// run each). Inlined into each caller (a size-independent share of the
+/// call: the passes themselves are out of line).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn rnea_on(
@@ -323,7 +299,17 @@ pub fn nonlinear_effects<'a>(
 ) -> Result<&'a DVector<f64>, DynamicsError> {
     check_state(model, state)?;
     let z = Vector3::zeros();
-    rnea_inner(model, data, state, &z, &z, None, gravity, &[])?;
+    rnea_on(
+        Isa::detected(),
+        model,
+        data,
+        state,
+        &z,
+        &z,
+        None,
+        gravity,
+        &[],
+    )?;
     Ok(&data.tau)
 }
 
