@@ -14,9 +14,8 @@ use spacearm_model::Model;
 use crate::crba::crba;
 use crate::data::{DynamicsData, ExternalWrench};
 use crate::error::{check_len, DynamicsError};
-use crate::isa::Isa;
 use crate::passes::{all_finite, check_forward_inputs};
-use crate::rnea::rnea_on;
+use crate::rnea::rnea_base_still;
 
 /// A reusable Cholesky factorization `H = L Lᵀ` of a symmetric positive
 /// definite matrix (the generalized inertia H, (6+n)×(6+n), for
@@ -236,18 +235,7 @@ pub fn forward_dynamics_cholesky<'a>(
     if !all_finite(tau) {
         return Err(DynamicsError::NonFinite { what: "tau" });
     }
-    let z = Vector3::zeros();
-    rnea_on(
-        Isa::detected(),
-        model,
-        data,
-        state,
-        &z,
-        &z,
-        None,
-        gravity,
-        ext,
-    )?;
+    rnea_base_still(model, data, state, None, gravity, ext)?;
     crba(model, data, state)?;
     // A singular H (massless subtree, massless base): name the direction.
     match chol.factorize(&data.h) {

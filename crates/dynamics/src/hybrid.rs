@@ -7,10 +7,9 @@ use spacearm_model::Model;
 use crate::crba::crba;
 use crate::data::{DynamicsData, ExternalWrench};
 use crate::error::{check_len, DynamicsError};
-use crate::isa::Isa;
 use crate::momentum::h_b_cholesky;
 use crate::passes::check_state;
-use crate::rnea::rnea_on;
+use crate::rnea::rnea_base_still;
 
 /// Result of [`hybrid_dynamics`].
 #[derive(Debug, Clone, PartialEq)]
@@ -69,18 +68,7 @@ pub fn hybrid_dynamics_into(
     check_len("tau", tau.len(), n)?;
     // Base wrench needed to hold the base still while the joints accelerate:
     // [f_b; τ_0] = ID(base still, q̈).
-    let z = Vector3::zeros();
-    rnea_on(
-        Isa::detected(),
-        model,
-        data,
-        state,
-        &z,
-        &z,
-        Some(qdd),
-        gravity,
-        ext,
-    )?;
+    rnea_base_still(model, data, state, Some(qdd), gravity, ext)?;
     let fb = Vector6::from_column_slice(&data.tau.as_slice()[0..6]);
     tau.copy_from_slice(&data.tau.as_slice()[6..6 + n]);
     let h = crba(model, data, state)?;

@@ -298,6 +298,22 @@ pub fn nonlinear_effects<'a>(
     gravity: &Vector3<f64>,
 ) -> Result<&'a DVector<f64>, DynamicsError> {
     check_state(model, state)?;
+    rnea_base_still(model, data, state, None, gravity, &[])?;
+    Ok(&data.tau)
+}
+
+/// [`rnea_on`] on this CPU's instruction set with the base held still
+/// (v̇_b = ω̇_b = 0, world): what the Coriolis/gravity vector and the
+/// hybrid and Cholesky paths need.
+#[inline(always)]
+pub(crate) fn rnea_base_still(
+    model: &Model,
+    data: &mut DynamicsData,
+    state: &State,
+    qdd: Option<&[f64]>,
+    gravity: &Vector3<f64>,
+    ext: &[ExternalWrench],
+) -> Result<(), DynamicsError> {
     let z = Vector3::zeros();
     rnea_on(
         Isa::detected(),
@@ -306,11 +322,10 @@ pub fn nonlinear_effects<'a>(
         state,
         &z,
         &z,
-        None,
+        qdd,
         gravity,
-        &[],
-    )?;
-    Ok(&data.tau)
+        ext,
+    )
 }
 
 #[cfg(test)]
