@@ -161,7 +161,7 @@ fn p_mat_t_mul(r: &Matrix3<f64>, u: &[Pair; 3]) -> [Pair; 3] {
     [col_dot(0), col_dot(1), col_dot(2)]
 }
 
-/// `R u` for both lanes of `u` (operations in the order of [`mat_mul`]).
+/// `R u` for both lanes of `u` (operations in the order of [`mat_mul`](super::mat_mul)).
 #[inline(always)]
 fn p_mat_mul(r: &Matrix3<f64>, u: &[Pair; 3]) -> [Pair; 3] {
     let row_dot = |k: usize| {
@@ -173,7 +173,7 @@ fn p_mat_mul(r: &Matrix3<f64>, u: &[Pair; 3]) -> [Pair; 3] {
     [row_dot(0), row_dot(1), row_dot(2)]
 }
 
-/// `(ⁱX_p v, ⁱX_p a)` of [`motions_to_child`] on a [`MotionPair`]: for `x`
+/// `(ⁱX_p v, ⁱX_p a)` of [`motions_to_child`](super::motions_to_child) on a [`MotionPair`]: for `x`
 /// = `ᵖX_i`, `[Rᵀ (m_lin + m_ang × p); Rᵀ m_ang]` of both motions at once.
 #[inline(always)]
 pub fn motion_pair_to_child(x: &Pose, m: &MotionPair) -> MotionPair {
@@ -185,7 +185,7 @@ pub fn motion_pair_to_child(x: &Pose, m: &MotionPair) -> MotionPair {
     }
 }
 
-/// [`newton_euler_force`] of the twist and acceleration of a [`MotionPair`]
+/// [`newton_euler_force`](super::newton_euler_force) of the twist and acceleration of a [`MotionPair`]
 /// `m` = (v, a): v_c = v_o + ω × c and a_o + α × c are one pair
 /// operation, I_c ω and I_c α another; the rest is per component.
 #[inline(always)]
@@ -245,9 +245,9 @@ impl core::ops::AddAssign for ForcePair {
     }
 }
 
-/// `ᵖX_i* f` of [`force_to_parent_scalar`] on a [`ForcePair`], for `x` =
+/// `ᵖX_i* f` of [`force_to_parent_scalar`](super::force_to_parent_scalar) on a [`ForcePair`], for `x` =
 /// `ᵖX_i`: `[R f_lin; R f_ang + p × R f_lin]`, R applied to both halves in
-/// one pass (per lane in the order of [`mat_mul`]).
+/// one pass (per lane in the order of [`mat_mul`](super::mat_mul)).
 #[inline(always)]
 pub fn force_pair_to_parent(x: &Pose, f: &ForcePair) -> ForcePair {
     let u = p_mat_mul(&x.rotation, &f.c);
