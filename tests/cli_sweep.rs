@@ -1,6 +1,7 @@
 //! `spacearm sweep`, run as a program:
 //! - the CSV is byte-identical with RAYON_NUM_THREADS=1 and 2 (and differs
-//!   for another seed), also over several stream blocks; one row per sample; postures within the joint limits;
+//!   for another seed), also over several stream blocks; one row per
+//!   sample; postures within the joint limits;
 //!   every metric finite on ets7;
 //! - one sample agrees with `spacearm rns` at the same posture, and its base
 //!   rotation per joint with ‖H̃_ω⁻¹ H̃_ωm e_j‖ recomputed from `spacearm
@@ -39,16 +40,19 @@ fn rel(what: &str, a: f64, b: f64, tol: f64) {
 }
 
 #[test]
-/// Several blocks of the stream (20 000 samples, 8192 per block): with two
+/// Several blocks of the stream (two and a half blocks of
+/// `STREAM_BLOCK` samples): with two
 /// threads each block is written while the next is computed; the CSV must
 /// be the one-thread CSV to the byte, every sample once, in order.
 fn several_blocks_are_written_in_order_with_two_threads() {
     let dir = TempDir::new("blocks");
     let urdf_s = robot_arg!("ets7.urdf");
+    let samples = 5 * spacearm::experiments::sweep::STREAM_BLOCK / 2;
+    let count = samples.to_string();
     let mut texts = Vec::new();
     for threads in [1, 2] {
         let out = dir.path(&format!("t{threads}"));
-        let args = ["sweep", urdf_s, "--samples", "20000", "--quiet"];
+        let args = ["sweep", urdf_s, "--samples", count.as_str(), "--quiet"];
         sweep_ok(
             &[&args[..], &["--out", out.to_str().unwrap()]].concat(),
             Some(threads),
@@ -60,7 +64,7 @@ fn several_blocks_are_written_in_order_with_two_threads() {
         "1 and 2 threads must give the same CSV"
     );
     let rows: Vec<&str> = texts[0].lines().skip(1).collect();
-    assert_eq!(rows.len(), 20000);
+    assert_eq!(rows.len(), samples);
     for (k, row) in rows.iter().enumerate() {
         assert!(row.starts_with(&format!("{k},")), "row {k} out of order");
     }

@@ -29,6 +29,8 @@
 //! `eq16_sigma_min_scaled` and `eq17_sigma_min_scaled` (σ_min of the
 //! row-scaled eq. 16 and 17 systems).
 
+use std::ops::Range;
+
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -314,7 +316,8 @@ pub fn stream_samples(
     }
     let n = model.dof();
     // The rows and summaries of samples first..last, one piece per task.
-    let compute = |first: usize, last: usize| -> Result<Vec<Piece>, AnalysisError> {
+    let compute = |block: Range<usize>| -> Result<Vec<Piece>, AnalysisError> {
+        let (first, last) = (block.start, block.end);
         let tasks = (last - first).div_ceil(TASK);
         (0..tasks)
             .into_par_iter()
@@ -370,8 +373,8 @@ pub fn stream_samples(
     };
     // Each task's rows in sample order, without copying them into one
     // block. They are ASCII (push_metrics_bytes): one check each.
-    let mut write = |first: usize, last: usize, parts: Vec<Piece>| {
-        let mut at = first;
+    let mut write = |block: Range<usize>, parts: Vec<Piece>| {
+        let mut at = block.start;
         for (text, sums) in &parts {
             let text = std::str::from_utf8(text).map_err(|e| {
                 AnalysisError(format!("CSV rows are not UTF-8 (internal error): {e}"))
@@ -380,7 +383,7 @@ pub fn stream_samples(
             at += sums.len();
         }
         drop(parts);
-        on_done(last - samples.start);
+        on_done(block.end - samples.start);
         Ok::<(), AnalysisError>(())
     };
     let block = |first: usize| first..samples.end.min(first.saturating_add(STREAM_BLOCK));
@@ -389,36 +392,31 @@ pub fn stream_samples(
     // not a serial phase between the parallel ones (two blocks in memory at
     // most); with one, one block after the other, as before.
     let overlap = rayon::current_num_threads() > 1;
-    let mut pending = if samples.is_empty() {
+    let first = block(samples.start);
+    let mut pending = if first.is_empty() {
         None
     } else {
-        let r = block(samples.start);
-        Some((r.clone(), compute(r.start, r.end)?))
+        Some((first.clone(), compute(first)?))
     };
     while let Some((r, parts)) = pending.take() {
         let next = block(r.end);
-        if next.is_empty() {
-            write(r.start, r.end, parts)?;
-        } else if overlap {
+        if overlap && !next.is_empty() {
             // The next block as a task of the current pool; this thread
-            // writes meanwhile (the scope waits for the task, and passes
-            // on its panic).
+            // writes meanwhile (the scope returns only after the task has
+            // run, and passes on its panic).
             let mut computed = None;
-            let written = rayon::in_place_scope(|s| {
+            rayon::in_place_scope(|s| {
                 let (slot, range) = (&mut computed, next.clone());
-                s.spawn(move |_| *slot = Some(compute(range.start, range.end)));
-                write(r.start, r.end, parts)
-            });
-            written?;
-            let computed = computed.unwrap_or_else(|| {
-                Err(AnalysisError(
-                    "sweep block task did not run (internal error)".into(),
-                ))
-            });
+                s.spawn(move |_| *slot = Some(compute(range)));
+                write(r, parts)
+            })?;
+            let computed = computed.expect("in_place_scope runs its task before it returns");
             pending = Some((next, computed?));
         } else {
-            write(r.start, r.end, parts)?;
-            pending = Some((next.clone(), compute(next.start, next.end)?));
+            write(r, parts)?;
+            if !next.is_empty() {
+                pending = Some((next.clone(), compute(next)?));
+            }
         }
     }
     Ok(())

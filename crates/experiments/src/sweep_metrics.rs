@@ -144,7 +144,7 @@ impl SweepAnalyzer {
             }
         }
         if let [Some((l17, d17)), Some((l16, d16))] = wide {
-            let [s17, e17, s16, e16] = singular_values_of_columns_batch(&mut [
+            let [s17, e17, s16, e16] = singular_values_of_columns_batch(&[
                 l17.columns,
                 l17.scale_rows(&d17),
                 l16.columns,
@@ -168,7 +168,7 @@ impl SweepAnalyzer {
             rows3(&self.attitude_jacobian, a);
             let lh = LowerFactor::<3>::of_rows(h, n);
             let la = LowerFactor::<3>::of_rows(a, n);
-            let [sh, sa] = singular_values_of_columns_batch(&mut [lh.columns, la.columns]);
+            let [sh, sa] = singular_values_of_columns_batch(&[lh.columns, la.columns]);
             (sh, sa[0])
         } else {
             let (system, sigma) = (&mut self.system, &mut self.sigma);

@@ -423,14 +423,16 @@ impl<const K: usize> LowerFactor<K> {
 /// (Hestenes) rotates pairs of columns (those with |c_i·c_j| > Kε ‖c_i‖
 /// ‖c_j‖) until a sweep has rotated every pair by a cosine of at most 1e-7,
 /// which leaves them orthogonal to rounding; the singular values are then
-/// the column norms. Converges in a few sweeps on a triangular factor from
+/// the column norms. The matrix is first scaled by an exact power of two
+/// (largest |entry| in [1, 2)), and pairs whose squared norms multiply to
+/// at most 1e-200 after it are left alone (their rotation would underflow;
+/// what they could change is below 1e-100 σ_max). Converges in a few sweeps on a triangular factor from
 /// [`LowerFactor`] (preconditioned Jacobi). Allocation-free, fixed size;
 /// the entries must be finite. [`singular_values_of_columns_batch`] with
 /// one matrix.
 #[inline]
 pub fn singular_values_of_columns<const K: usize>(columns: [[f64; K]; K]) -> [f64; K] {
-    let mut c = [columns];
-    singular_values_of_columns_batch(&mut c)[0]
+    singular_values_of_columns_batch(&[columns])[0]
 }
 
 /// The vectors [`LowerFactor`] orthogonalizes: rows of a flat slice or a

@@ -42,17 +42,20 @@ fn jacobi_values(a: &DMatrix<f64>) -> Vec<f64> {
 }
 
 /// The same through the sweep's fixed-size path (6 rows), raw and with
-/// the rows scaled by `d`, both in one batch (as the sweep runs them),
-/// checked to be bit-identical to one matrix at a time.
+/// the rows scaled by `d`, in one batch of four as the sweep runs its four
+/// factors (here the two, and the two again in the other order), checked
+/// to be bit-identical to one matrix at a time.
 fn factor_values(a: &DMatrix<f64>, d: &[f64; 6]) -> ([f64; 6], [f64; 6]) {
     let n = a.ncols();
     let mut rows: Vec<f64> = (0..6)
         .flat_map(|i| (0..n).map(move |j| a[(i, j)]))
         .collect();
     let l = LowerFactor::<6>::of_rows(&mut rows, n);
-    let [raw, scaled] = singular_values_of_columns_batch(&mut [l.columns, l.scale_rows(d)]);
+    let [raw, scaled, scaled_b, raw_b] =
+        singular_values_of_columns_batch(&[l.columns, l.scale_rows(d), l.scale_rows(d), l.columns]);
     assert_eq!(raw, singular_values_of_columns(l.columns));
     assert_eq!(scaled, singular_values_of_columns(l.scale_rows(d)));
+    assert_eq!((raw_b, scaled_b), (raw, scaled));
     (raw, scaled)
 }
 

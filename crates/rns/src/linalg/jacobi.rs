@@ -47,7 +47,7 @@ const NEGLIGIBLE: f64 = 1e-200;
 /// entries must be finite.
 #[inline]
 pub fn singular_values_of_columns_batch<const K: usize, const P: usize>(
-    cols: &mut [[[f64; K]; K]; P],
+    cols: &[[[f64; K]; K]; P],
 ) -> [[f64; K]; P] {
     let mut out = [[0.0f64; K]; P];
     let mut start = 0;
@@ -422,9 +422,17 @@ mod tests {
             for (p, want) in four.iter().enumerate() {
                 let mut alone = [[0.0; K]; 1];
                 batch::<Pair, K, 1>(&m[p..p + 1], &mut alone);
+                // The one-register (G = 1) batch through the dispatch too.
+                let mut alone_dispatched = [[0.0; K]; 1];
+                dispatch::<K, 1>(&m[p..p + 1], &mut alone_dispatched);
                 let bits = |x: &[f64; K]| x.map(f64::to_bits);
                 assert_eq!(bits(&alone[0]), bits(want), "trial {trial}: alone");
                 assert_eq!(bits(&dispatched[p]), bits(want), "trial {trial}: AVX");
+                assert_eq!(
+                    bits(&alone_dispatched[0]),
+                    bits(want),
+                    "trial {trial}: AVX alone"
+                );
             }
         }
     }
@@ -448,7 +456,7 @@ mod tests {
             for (j, col) in c.iter_mut().enumerate() {
                 col[j] = scale * [2.0, 5.0, 3.0][j];
             }
-            let [s] = singular_values_of_columns_batch(&mut [c]);
+            let [s] = singular_values_of_columns_batch(&[c]);
             assert_eq!(s, [5.0 * scale, 3.0 * scale, 2.0 * scale], "{scale}");
         }
     }
