@@ -8,7 +8,7 @@
 #   bash .ci/python.sh --install   # pip install ./crates/python[ray] into it
 #   bash .ci/python.sh --test      # pytest crates/python/tests
 #
-# The venv is target/python-venv (SPACEARM_PY_VENV for tests/python_package.rs).
+# The venv is target/python-venv (SPACEARM_PY_VENV for crates/cli/tests/python_package.rs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 VENV="$PWD/target/python-venv"
@@ -32,7 +32,7 @@ install() {
 
 run_tests() {
     if [ -z "${SPACEARM_BIN:-}" ]; then
-        cargo build --release --bin spacearm
+        cargo build --release -p spacearm-cli
         export SPACEARM_BIN="$PWD/target/release/spacearm"
     fi
     "$VENV/bin/python" -m pytest -q -rs crates/python/tests

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The viewer stage of CI: Debian's chromium, the viewer's npm packages
-# (package-lock.json), then the real-browser test tests/viewer_browser.rs.
+# (package-lock.json), then the real-browser test crates/cli/tests/viewer_browser.rs.
 #
 #   bash .ci/viewer.sh --prepare   only install (can run in the background)
 #   bash .ci/viewer.sh --test      only run the browser test
@@ -33,7 +33,7 @@ prepare_npm() {
   (cd viewer && npm ci --no-audit --no-fund --loglevel=error)
 }
 run_test() {
-  cargo test --release --test viewer_browser -- --nocapture
+  cargo test --release -p spacearm-cli --test viewer_browser -- --nocapture
 }
 case "$mode" in
   --prepare) stage chromium prepare_browser; stage npm prepare_npm ;;

@@ -20,9 +20,9 @@ use std::path::Path;
 use std::process::ExitCode;
 
 use plotters::prelude::SeriesLabelPosition;
-use spacearm::animation;
-use spacearm::report::{self, Panel, Stop};
 use spacearm_experiments::ets7::{attitude_maneuver, write_path_csv, ManeuverConfig};
+use spacearm_report::animation;
+use spacearm_report::{self as report, Panel, Stop};
 
 fn real_main(out: &Path) -> Result<(), Stop> {
     let model = report::load_robot("ets7.urdf")?;

@@ -33,9 +33,9 @@ use std::process::ExitCode;
 
 use plotters::prelude::SeriesLabelPosition;
 use serde_json::json;
-use spacearm::animation;
-use spacearm::report::{self, padded_range, panels, Layout, Panel, Stop};
 use spacearm_experiments::compare::{compare_bases, BaseRun, CompareConfig, CompareResult};
+use spacearm_report::animation;
+use spacearm_report::{self as report, padded_range, panels, Layout, Panel, Stop};
 
 fn deg3(v: &[f64; 3]) -> String {
     report::join_numbers(v, " ", |x| format!("{x:+.3e}"))

@@ -20,10 +20,10 @@
 use std::path::Path;
 use std::process::ExitCode;
 
-use spacearm::report::{self, Panel, Stop};
 use spacearm::viewer::{Animation, Body, Samples, Shape};
 use spacearm_experiments::capture::{ets7_capture, write_case_csv, CaptureCase, CaptureConfig};
 use spacearm_model::Pose;
+use spacearm_report::{self as report, Panel, Stop};
 
 fn deviation_deg(case: &CaptureCase) -> Vec<f64> {
     let q0 = case.run.states[0].bodies[0].base_orientation;

@@ -26,10 +26,10 @@
 use std::path::Path;
 use std::process::ExitCode;
 
-use spacearm::report::{self, Panel, Stop};
 use spacearm::viewer::{Animation, Samples};
 use spacearm_experiments::reach::{run, write_reach_csv, CaseSummary, ReachConfig};
 use spacearm_kinematics::{forward_kinematics, KinematicsData};
+use spacearm_report::{self as report, Panel, Stop};
 use spacearm_rns::path::PathRecord;
 use spacearm_rns::reach::HandReference;
 

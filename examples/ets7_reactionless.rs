@@ -22,9 +22,9 @@
 use std::path::Path;
 use std::process::ExitCode;
 
-use spacearm::animation;
-use spacearm::report::{self, padded_range, Panel, Stop};
 use spacearm_experiments::ets7::{run, write_path_csv, Ets7Config, PathSummary};
+use spacearm_report::animation;
+use spacearm_report::{self as report, padded_range, Panel, Stop};
 use spacearm_rns::path::PathRecord;
 
 fn fmt3(v: &[f64]) -> String {

@@ -34,11 +34,11 @@ use std::process::ExitCode;
 
 use plotters::prelude::SeriesLabelPosition;
 use serde_json::json;
-use spacearm::animation;
-use spacearm::report::{self, Panel, Stop};
 use spacearm_experiments::vibration::{
     flexible_base_vibration, VibrationCase, VibrationConfig, VibrationResult, VibrationRun,
 };
+use spacearm_report::animation;
+use spacearm_report::{self as report, Panel, Stop};
 
 fn settle_text(s: Option<f64>) -> String {
     s.map_or("not settled".into(), |t| format!("{t:.3}"))

@@ -3,7 +3,9 @@
 //! A toolbox in the spirit of SpaceDyn for manipulators whose base is not
 //! fixed: arms on a free-floating base (space robots) and arms on a passive
 //! flexible base. This facade crate re-exports the workspace's crates under
-//! short names and owns the `spacearm` command-line tool.
+//! short names. The `spacearm` command-line tool is its own package,
+//! `spacearm-cli` (crates/cli), so that depending on this library does not
+//! build clap, indicatif or plotters.
 //!
 //! - [`model`]: the robot description, URDF loading, fixed-joint merging.
 //! - [`kinematics`]: link frames, velocities, accelerations and Jacobians.
@@ -14,10 +16,11 @@
 //! - [`experiments`]: the seed paper's experiments (ETS-VII Path A/B and the
 //!   pitch maneuver, the trep vibration experiment, the base comparison).
 //! - [`kernels`]: the algorithms timed by `spacearm bench` and the benches.
-//! - [`report`]: the examples' `--out DIR` arguments, output directory and
-//!   exit status, and SVG time-series charts.
-//! - [`viewer`]: self-contained 3D animation pages; [`animation`]: the
-//!   examples' pages.
+//! - [`viewer`]: self-contained 3D animation pages.
+//!
+//! The examples' output plumbing (`--out DIR`, SVG charts, their animation
+//! pages) is the `spacearm-report` crate (crates/report), a dev-dependency
+//! here.
 //!
 //! Conventions (frames, state ordering, units) are in `docs/CONVENTIONS.md`.
 
@@ -49,15 +52,8 @@ pub use spacearm_experiments as experiments;
 /// (benches/): seeded inputs and one call of each algorithm.
 pub mod kernels;
 
-// Shared plumbing of the examples and of the tool's figures (documented in
-// src/report.rs).
-pub mod report;
-
 /// Self-contained 3D animation pages (one HTML file, three.js inlined).
 pub use spacearm_viewer as viewer;
-
-// The examples' animation pages (documented in src/animation.rs).
-pub mod animation;
 
 /// The user guide (docs/GUIDE.md): from loading a URDF to a reactionless
 /// path on a flexible base. Its code blocks run as doctests.

@@ -40,7 +40,7 @@ def spacearm_bin():
     found = shutil.which("spacearm") if not env else None
     if found:
         return found
-    need("the spacearm binary", "build it with `cargo build --release --bin spacearm` "
+    need("the spacearm binary", "build it with `cargo build --release -p spacearm-cli` "
          "or set SPACEARM_BIN")
 
 

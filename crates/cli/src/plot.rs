@@ -1,5 +1,5 @@
 //! SVG figures of the subcommands (plotters' SVG backend): stacked
-//! time-series panels (`simulate`, drawn by [`spacearm::report::panels`]) and a heat map with a colour bar
+//! time-series panels (`simulate`, drawn by [`spacearm_report::panels`]) and a heat map with a colour bar
 //! (`sweep`). Every function returns a [`CliError`] naming the file on
 //! failure; non-finite samples are left out of lines and drawn grey in heat
 //! maps, never passed to plotters.
@@ -8,7 +8,7 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use spacearm::report::{self, tick_format};
+use spacearm_report::{self as report, tick_format};
 
 use crate::cli_error::CliError;
 

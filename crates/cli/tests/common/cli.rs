@@ -1,4 +1,4 @@
-//! Shared helpers of the command-line tests (tests/cli_*.rs): a temporary
+//! Shared helpers of the command-line tests (crates/cli/tests/*.rs): a temporary
 //! directory removed on drop, the robot files, running the `spacearm`
 //! program, reading numbers out of its JSON.
 
@@ -47,9 +47,7 @@ impl Drop for TempDir {
 
 /// The path of `robots/<name>`.
 pub fn robot(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("robots")
-        .join(name)
+    super::root().join("robots").join(name)
 }
 
 /// `robots/<name>` as a `&'static str` command-line argument (the path is
@@ -58,7 +56,7 @@ pub fn robot(name: &str) -> PathBuf {
 #[allow(unused_macros)]
 macro_rules! robot_arg {
     ($name:literal) => {
-        concat!(env!("CARGO_MANIFEST_DIR"), "/robots/", $name)
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/", $name)
     };
 }
 #[allow(unused_imports)]
@@ -90,9 +88,7 @@ pub fn spacearm_on(args: &[&str], file: &Path) -> Output {
 
 /// The folder `tests/NAME` (a corpus of URDF files).
 pub fn corpus_dir(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests")
-        .join(name)
+    super::root().join("tests").join(name)
 }
 
 /// The stdout of an `Output` that must be a success with an empty stderr.

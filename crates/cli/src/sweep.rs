@@ -582,7 +582,7 @@ mod tests {
     use super::*;
 
     fn model(name: &str) -> Model {
-        let path = format!("{}/robots/{name}.urdf", env!("CARGO_MANIFEST_DIR"));
+        let path = format!("{}/../../robots/{name}.urdf", env!("CARGO_MANIFEST_DIR"));
         Model::from_urdf_file(path).expect("robot")
     }
 

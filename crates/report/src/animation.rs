@@ -1,10 +1,10 @@
 //! The examples' animation pages (`animation.html` beside their CSV and
 //! SVG files), built here so that the examples and the browser test
-//! (`tests/viewer_browser.rs`) draw the same page.
+//! (`crates/cli/tests/viewer_browser.rs`) draw the same page.
 //!
 //! Each builder takes the experiment's result and the robot (its URDF path
 //! for the material colours, the loaded [`Model`]) and returns an
-//! [`Animation`] ready to write; [`crate::report::write_animation`] writes
+//! [`Animation`] ready to write; [`crate::write_animation`] writes
 //! it unless `--no-animation` was given.
 
 use std::path::Path;
@@ -12,11 +12,11 @@ use std::path::Path;
 use nalgebra::{DVector, UnitQuaternion, Vector3};
 use spacearm_viewer::{Animation, Sample, Samples, ViewerError};
 
-use crate::experiments::compare::{BaseRun, CompareResult};
-use crate::experiments::ets7::{Ets7Result, ManeuverResult};
-use crate::experiments::vibration::VibrationResult;
-use crate::model::{rotation_from_rpy, Model};
-use crate::report::FlexibleRobot;
+use crate::FlexibleRobot;
+use spacearm_experiments::compare::{BaseRun, CompareResult};
+use spacearm_experiments::ets7::{Ets7Result, ManeuverResult};
+use spacearm_experiments::vibration::VibrationResult;
+use spacearm_model::{rotation_from_rpy, Model};
 
 /// The drawn base rotation's exaggeration in the ETS-VII Path A/B page: Path
 /// B's 0.25° pitch shows as 5°.

@@ -9,8 +9,13 @@
 //! target/python-venv). Without it the test prints what it skipped and
 //! why; under `CI=true` it fails instead.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
+
+/// The workspace's root folder (this file is in crates/cli/tests).
+fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
 
 fn in_ci() -> bool {
     std::env::var("CI").is_ok_and(|v| v == "true")
@@ -32,7 +37,8 @@ fn pytest_suite_of_the_python_package() {
         );
         return;
     };
-    let python = PathBuf::from(&venv).join("bin").join("python");
+    // A relative SPACEARM_PY_VENV is relative to the workspace's root.
+    let python = workspace_root().join(&venv).join("bin").join("python");
     if !python.is_file() {
         unavailable(&format!("{} does not exist", python.display()));
         return;
@@ -55,7 +61,7 @@ fn pytest_suite_of_the_python_package() {
             return;
         }
     }
-    let root = env!("CARGO_MANIFEST_DIR");
+    let root = workspace_root();
     let out = Command::new(&python)
         .args(["-m", "pytest", "-q", "-rs", "crates/python/tests"])
         .current_dir(root)

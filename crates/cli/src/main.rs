@@ -1,6 +1,6 @@
 //! `spacearm`: the command-line tool of the spacearm toolbox.
 //!
-//! Each subcommand lives in its own module (`src/bin/spacearm/<name>.rs`)
+//! Each subcommand lives in its own module (`crates/cli/src/<name>.rs`)
 //! with an argument struct (clap derive) and a `run(&args) -> Result<(),
 //! CliError>`; [`Command`] lists them. Any failure prints one
 //! `error: ...` line on standard error and exits with status 2, as clap does

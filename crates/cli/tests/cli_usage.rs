@@ -8,7 +8,7 @@ use common::cli::spacearm;
 
 #[test]
 fn usage_errors_are_one_line_naming_the_fault() {
-    let robot = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/ets7.urdf");
+    let robot = concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/ets7.urdf");
     for (args, needles) in [
         (
             vec!["sweep", robot, "--bogus"],

@@ -62,10 +62,10 @@ fn ets7_example_page(page: &Path) -> f64 {
     let urdf = robot("ets7.urdf");
     let model = Model::from_urdf_file(&urdf).unwrap();
     let res = spacearm::experiments::ets7::run(&model, &Default::default()).unwrap();
-    let anim = spacearm::animation::ets7_paths(&urdf, &model, &res).unwrap();
+    let anim = spacearm_report::animation::ets7_paths(&urdf, &model, &res).unwrap();
     let warnings = anim.write_html(page).unwrap();
     assert!(warnings.is_empty(), "{warnings:?}");
-    res.summary.path_b.max_attitude_deviation_deg * spacearm::animation::ETS7_EXAGGERATION
+    res.summary.path_b.max_attitude_deviation_deg * spacearm_report::animation::ETS7_EXAGGERATION
 }
 
 /// One panel with the ETS-VII arm on `samples`, a second robot (trep) whose
@@ -157,7 +157,7 @@ fn browser_setup() -> Result<(PathBuf, PathBuf), String> {
     if !chromium.is_file() {
         return Err(format!("no browser at {}", chromium.display()));
     }
-    let viewer = Path::new(env!("CARGO_MANIFEST_DIR")).join("viewer");
+    let viewer = common::root().join("viewer");
     if !viewer.join("node_modules/puppeteer-core").is_dir() {
         return Err("viewer/node_modules is missing (run `npm ci` in viewer/)".into());
     }

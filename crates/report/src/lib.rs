@@ -7,6 +7,13 @@
 //! by side or stacked ([`panels`]), and x-y lines ([`xy_chart`]).
 //!
 //! Non-finite samples are left out of the lines, never passed to plotters.
+//!
+//! [`animation`] builds the examples' animation pages. This crate is a
+//! dev-dependency of the `spacearm` library (its examples) and a dependency
+//! of the command line (`spacearm-cli`); the library itself does not pull in
+//! plotters.
+
+#![warn(missing_docs)]
 
 use std::fmt::Display;
 use std::path::{Path, PathBuf};
@@ -14,6 +21,8 @@ use std::process::ExitCode;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+
+pub mod animation;
 
 /// Why a program stops before its end: a usage error (bad option, unusable
 /// output directory, a file that cannot be written; exit status 2) or a
@@ -97,12 +106,17 @@ pub fn usage(name: &str) -> String {
     )
 }
 
+/// The spacearm workspace's root folder: two levels above this crate's
+/// manifest (`crates/report`), fixed at compile time.
+pub fn workspace_root() -> PathBuf {
+    let here = Path::new(env!("CARGO_MANIFEST_DIR"));
+    here.ancestors().nth(2).unwrap_or(here).to_path_buf()
+}
+
 /// The default output directory of the example `name`:
 /// `<workspace root>/target/<name>`.
 pub fn default_out_dir(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("target")
-        .join(name)
+    workspace_root().join("target").join(name)
 }
 
 /// Parses the command line `args` (without the program name) of the example
@@ -209,16 +223,14 @@ pub fn write_animation(
 
 /// The path of the file `file` of the workspace's `robots/` folder.
 pub fn robot_file(file: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("robots")
-        .join(file)
+    workspace_root().join("robots").join(file)
 }
 
 /// Loads the URDF `robots/<file>` of the workspace; a failure is a
 /// [`Stop::Failed`] naming the file.
-pub fn load_robot(file: &str) -> Result<crate::model::Model, Stop> {
+pub fn load_robot(file: &str) -> Result<spacearm_model::Model, Stop> {
     let path = robot_file(file);
-    crate::model::Model::from_urdf_file(&path)
+    spacearm_model::Model::from_urdf_file(&path)
         .map_err(|e| Stop::Failed(format!("{}: {e}", path.display())))
 }
 
@@ -229,11 +241,11 @@ pub struct FlexibleRobot {
     /// The URDF's path.
     pub urdf: PathBuf,
     /// The loaded model.
-    pub model: crate::model::Model,
+    pub model: spacearm_model::Model,
     /// The flexible-base file's path.
     pub flex: PathBuf,
     /// The base parameters read from it (K_b, D_b, mask, rest pose).
-    pub params: crate::flexible_base::BaseParameters,
+    pub params: spacearm_flexible_base::BaseParameters,
 }
 
 /// Loads `robots/<name>.urdf` and `robots/<name>.flex.toml`; a failure is a
@@ -243,7 +255,7 @@ pub fn load_flexible_robot(name: &str) -> Result<FlexibleRobot, Stop> {
     let flex = robot_file(&format!("{name}.flex.toml"));
     // The error names the file.
     let params =
-        crate::flexible_base::BaseParameters::from_toml_file(&flex).map_err(Stop::failed)?;
+        spacearm_flexible_base::BaseParameters::from_toml_file(&flex).map_err(Stop::failed)?;
     Ok(FlexibleRobot {
         urdf: robot_file(&format!("{name}.urdf")),
         model,
