@@ -49,7 +49,7 @@ __all__ = [
     "f_kin_e",
 ]
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 
 def _wrenches(wrenches):
