@@ -59,3 +59,9 @@ pub use spacearm_viewer as viewer;
 /// path on a flexible base. Its code blocks run as doctests.
 #[doc = include_str!("../docs/GUIDE.md")]
 pub mod guide {}
+
+// The contributors' page (docs/CONTRIBUTING.md: measuring a kernel, the
+// tuned kernels): not part of the API, but its code blocks run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../docs/CONTRIBUTING.md")]
+mod contributing {}
