@@ -18,7 +18,7 @@
 //! V_hand⁺ − V_target⁺ = V_rel + (G_c + G_t) Λ = 0.
 
 use nalgebra::{DVector, Matrix6, Rotation3, UnitQuaternion, Vector3, Vector6};
-use spacearm_dynamics::{crba, eq7_base_twist, momentum};
+use spacearm_dynamics::{base_twist_from_momentum, crba, momentum};
 use spacearm_kinematics::{base_jacobian, forward_kinematics, forward_velocity, State};
 use spacearm_model::{FrameId, Model, Pose, RigidInertia};
 
@@ -79,7 +79,7 @@ pub fn lock_joints(
     let l = momentum(model, data, state)?;
     let h = crba(model, data, state)?;
     let h_b: Matrix6<f64> = h.fixed_view::<6, 6>(0, 0).into_owned();
-    let twist = eq7_base_twist(&h_b, &l, &Vector6::zeros())?;
+    let twist = base_twist_from_momentum(&h_b, &l, &Vector6::zeros())?;
     state.base_velocity = twist.fixed_rows::<3>(0).into_owned();
     state.base_angular_velocity = twist.fixed_rows::<3>(3).into_owned();
     state.qd.fill(0.0);

@@ -92,7 +92,7 @@ pub struct MomentumDistribution {
     sub: DMatrix<f64>,
     rns: ReactionNullSpace,
     c_m: DVector<f64>,
-    zeta: DVector<f64>,
+    xi: DVector<f64>,
     out: DVector<f64>,
 }
 
@@ -136,7 +136,7 @@ impl MomentumDistribution {
             sub: DMatrix::zeros(3, k),
             rns: ReactionNullSpace::new(k, CouplingKind::Attitude, RankTolerance::default())?,
             c_m: DVector::from_column_slice(l_g.as_slice()),
-            zeta: DVector::zeros(k),
+            xi: DVector::zeros(k),
             out: DVector::zeros(k),
             joints,
         })
@@ -155,11 +155,11 @@ impl MomentumDistribution {
             for r in 0..3 {
                 self.sub[(r, c)] = self.coupling.h_wm_tilde[(r, j)];
             }
-            self.zeta[c] = self.gain * (self.safe[j] - state.q[j]);
+            self.xi[c] = self.gain * (self.safe[j] - state.q[j]);
         }
         self.rns.update_from_matrix(&self.sub)?;
         self.rns
-            .general_rates_into(&self.c_m, &self.zeta, &mut self.out)?;
+            .general_rates_into(&self.c_m, &self.xi, &mut self.out)?;
         Ok(())
     }
 }

@@ -45,7 +45,14 @@ mod passes;
 pub mod reference;
 mod rnea;
 pub mod simulate;
-pub mod spatial;
+// Internal spatial algebra (its module doc says so), not part of the API.
+// Its scalar forms that only its unit tests call (the references of the
+// pair forms' bit-identity tests) are not dead in a test build. Its `to_*`
+// methods on Copy types take `&self`; clippy let that pass while the module
+// was exported, and their receivers are left to the module's rewrite.
+#[cfg_attr(not(test), allow(dead_code))]
+#[allow(clippy::wrong_self_convention)]
+pub(crate) mod spatial;
 
 pub use aba::aba;
 pub use cholesky::*;
@@ -55,8 +62,8 @@ pub use data::{DynamicsData, ExternalWrench};
 pub use error::{check_eq, check_non_negative, check_positive, DynamicsError};
 pub use hybrid::{hybrid_dynamics, hybrid_dynamics_into, HybridResult};
 pub use momentum::{
-    base_coupling, base_twist_from_momentum, center_of_mass_offset, eq7_base_twist,
-    generalized_jacobian, kinetic_energy, momentum, momentum_about_com, split_rows,
+    base_coupling, base_twist_from_momentum, center_of_mass_offset, generalized_jacobian,
+    kinetic_energy, momentum, momentum_about_com, split_rows,
 };
 pub use momentum_types::{AboutBase, AboutCom, AboutWorldOrigin, Momentum};
 pub use rnea::{nonlinear_effects, rnea};

@@ -52,16 +52,18 @@ pub fn center_of_mass_offset(h: &DMatrix<f64>) -> Vector3<f64> {
     Vector3::new(h[(5, 1)], h[(3, 2)], h[(4, 0)]) / m
 }
 
-/// The seed's eq. 7 solved for the base twist: `ẋ_b = H_b⁻¹ (L − H_bm φ̇)`,
-/// ẋ_b = [v_b; ω_b] (world frame, v_b the velocity of the base origin), from
-/// the system momentum `momentum` = [P; L_b] (L about the base origin — a
-/// momentum about another point must be converted first, see [`Momentum`]),
-/// the joint rates `qd` (φ̇, n) and H from [`crba`] at the same
-/// configuration. With zero momentum, `ẋ_b = −H_b⁻¹ H_bm φ̇` ([`base_coupling`]).
-/// Allocation-free.
+/// The seed's eq. 7 solved for the base twist: `ẋ_b = H_b⁻¹ (L − L_m)`,
+/// ẋ_b = [v_b; ω_b] (world frame, v_b the velocity of the base origin),
+/// with `h_b` = H_b (6×6, world-aligned at r_b), `momentum` = L = [P; L_b]
+/// **about the base origin r_b** (a momentum about another point must be
+/// converted first, see [`Momentum`]) and `partial_momentum` = L_m =
+/// H_bm φ̇ (eq. 8, same point and frame; zero with the joints still). With
+/// zero momentum, `ẋ_b = −H_b⁻¹ H_bm φ̇` ([`base_coupling`]). This is the one
+/// solve of eq. 7 in the workspace (`spacearm_rns::equations::eq7_base_twist`
+/// calls it). Allocation-free.
 ///
 /// ```
-/// use spacearm_dynamics::{base_twist_from_momentum, crba, momentum, DynamicsData};
+/// use spacearm_dynamics::{base_twist_from_momentum, crba, momentum, DynamicsData, GeneralizedInertia};
 /// use spacearm_kinematics::State;
 /// use spacearm_model::Model;
 /// let model = Model::from_urdf_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/ets7.urdf"))?;
@@ -71,8 +73,10 @@ pub fn center_of_mass_offset(h: &DMatrix<f64>) -> Vector3<f64> {
 /// state.qd[1] = 0.2;
 /// let l = momentum(&model, &mut data, &state)?;
 /// let h = crba(&model, &mut data, &state)?;
+/// let blocks = GeneralizedInertia::new(h);
+/// let partial = nalgebra::Vector6::from_iterator((blocks.h_bm() * &state.qd).iter().copied());
 /// // The base twist that momentum and those joint rates give is the state's.
-/// let twist = base_twist_from_momentum(h, &l, state.qd.as_slice())?;
+/// let twist = base_twist_from_momentum(&blocks.h_b(), &l, &partial)?;
 /// assert!((twist[3] - 0.01).abs() < 1e-12 && twist.fixed_rows::<3>(0).norm() < 1e-12);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
@@ -80,7 +84,7 @@ pub fn center_of_mass_offset(h: &DMatrix<f64>) -> Vector3<f64> {
 /// A momentum about the centre of mass is a compile error:
 ///
 /// ```compile_fail
-/// use spacearm_dynamics::{base_twist_from_momentum, crba, momentum_about_com, DynamicsData};
+/// use spacearm_dynamics::{base_twist_from_momentum, crba, momentum_about_com, DynamicsData, GeneralizedInertia};
 /// use spacearm_kinematics::State;
 /// use spacearm_model::Model;
 /// let model = Model::from_urdf_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/ets7.urdf"))?;
@@ -88,33 +92,10 @@ pub fn center_of_mass_offset(h: &DMatrix<f64>) -> Vector3<f64> {
 /// let state = State::zero(&model);
 /// let l = momentum_about_com(&model, &mut data, &state)?;
 /// let h = crba(&model, &mut data, &state)?;
-/// let twist = base_twist_from_momentum(h, &l, state.qd.as_slice())?;
+/// let twist = base_twist_from_momentum(&GeneralizedInertia::new(h).h_b(), &l, &nalgebra::Vector6::zeros())?;
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn base_twist_from_momentum(
-    h: &DMatrix<f64>,
-    momentum: &Momentum<AboutBase>,
-    qd: &[f64],
-) -> Result<Vector6<f64>, DynamicsError> {
-    let n = h.nrows().saturating_sub(6);
-    check_shape("H", h.shape(), (6 + n, 6 + n))?;
-    check_len("qd", qd.len(), n)?;
-    let mut partial = Vector6::zeros();
-    for (j, qdj) in qd.iter().enumerate() {
-        partial += h.fixed_view::<6, 1>(0, 6 + j) * *qdj;
-    }
-    let h_b: Matrix6<f64> = h.fixed_view::<6, 6>(0, 0).into_owned();
-    eq7_base_twist(&h_b, momentum, &partial)
-}
-
-/// The seed's eq. 7 solved for the base, on the blocks:
-/// `ẋ_b = H_b⁻¹ (L − L_m)`, with `h_b` = H_b (6×6, world-aligned at r_b),
-/// `momentum` = L = [P; L_b] **about the base origin r_b** and
-/// `partial_momentum` = L_m = H_bm φ̇ (eq. 8, same point and frame). Returns
-/// the base twist [v_b; ω_b] (world). This is the one solve of eq. 7 in the
-/// workspace: [`base_twist_from_momentum`] and `spacearm_rns::equations`
-/// call it. Allocation-free.
-pub fn eq7_base_twist(
     h_b: &Matrix6<f64>,
     momentum: &Momentum<AboutBase>,
     partial_momentum: &Vector6<f64>,
@@ -129,6 +110,24 @@ pub fn eq7_base_twist(
         });
     }
     Ok(twist)
+}
+
+/// [`base_twist_from_momentum`] from the whole H of [`crba`] and the joint
+/// rates `qd` (φ̇, n): L_m = H_bm φ̇ summed column by column, no allocation.
+pub(crate) fn base_twist_from_inertia(
+    h: &DMatrix<f64>,
+    momentum: &Momentum<AboutBase>,
+    qd: &[f64],
+) -> Result<Vector6<f64>, DynamicsError> {
+    let n = h.nrows().saturating_sub(6);
+    check_shape("H", h.shape(), (6 + n, 6 + n))?;
+    check_len("qd", qd.len(), n)?;
+    let mut partial = Vector6::zeros();
+    for (j, qdj) in qd.iter().enumerate() {
+        partial += h.fixed_view::<6, 1>(0, 6 + j) * *qdj;
+    }
+    let h_b: Matrix6<f64> = h.fixed_view::<6, 6>(0, 0).into_owned();
+    base_twist_from_momentum(&h_b, momentum, &partial)
 }
 
 /// The Cholesky factor of H_b, the top-left 6×6 block of H.

@@ -8,14 +8,12 @@
 use nalgebra::{Matrix3, Matrix6, Vector3};
 use spacearm_model::{skew, Pose, RigidInertia};
 
-pub use spacearm_kinematics::spatial::{
-    cross, force_to_parent, mat_mul, mat_t_mul, motion_to_child, Force, Motion,
-};
+pub use spacearm_kinematics::spatial::{cross, mat_mul, mat_t_mul, Force, Motion};
 
 mod pair;
 pub use pair::{
     force_pair_rotate, force_pair_to_parent, motion_pair_to_child, newton_euler_force_pair,
-    ForcePair, MotionPair, Pair,
+    ForcePair, MotionPair,
 };
 
 /// `I v` of a rigid body whose inertia `r` (Model's form: mass, centroid
@@ -192,30 +190,6 @@ impl BodyInertia {
     }
 }
 
-/// `X* M X*ᵀ`: a 6×6 (articulated) inertia from the child frame to the
-/// parent frame, for `ᵖX_c = x`.
-#[inline]
-pub fn matrix_to_parent(x: &Pose, m: &Matrix6<f64>) -> Matrix6<f64> {
-    let r = &x.rotation;
-    let rt = r.transpose();
-    let a: Matrix3<f64> = m.fixed_view::<3, 3>(0, 0).into_owned();
-    let b: Matrix3<f64> = m.fixed_view::<3, 3>(0, 3).into_owned();
-    let d: Matrix3<f64> = m.fixed_view::<3, 3>(3, 3).into_owned();
-    let a1 = r * a * rt;
-    let b1 = r * b * rt;
-    let d1 = r * d * rt;
-    let px = skew(&x.translation);
-    // T = [[I, 0], [px, I]];  T M' Tᵀ
-    let ab = b1 - a1 * px; // A'[p]×ᵀ + B'
-    let d2 = d1 + px * b1 - b1.transpose() * px - px * a1 * px;
-    let mut out = Matrix6::zeros();
-    out.fixed_view_mut::<3, 3>(0, 0).copy_from(&a1);
-    out.fixed_view_mut::<3, 3>(0, 3).copy_from(&ab);
-    out.fixed_view_mut::<3, 3>(3, 0).copy_from(&ab.transpose());
-    out.fixed_view_mut::<3, 3>(3, 3).copy_from(&d2);
-    out
-}
-
 /// Index of entry `(r, c)`, `r ≤ c`, in the packed upper triangle of a
 /// symmetric 6×6 matrix (row by row).
 #[inline(always)]
@@ -347,14 +321,6 @@ impl Sym6 {
             }
         }
         out
-    }
-
-    /// `M ← M + o`.
-    #[inline(always)]
-    pub fn add(&mut self, o: &Sym6) {
-        for (a, b) in self.0.iter_mut().zip(o.0.iter()) {
-            *a += b;
-        }
     }
 
     /// `M⁻¹ b` by the LDLᵀ factorization of M, or `None` unless M is

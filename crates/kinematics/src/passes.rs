@@ -3,8 +3,8 @@
 //! kinematics, the Jacobians and the dynamics algorithms (RNEA, CRBA, ABA,
 //! the Coriolis matrix, momentum) all call these; each algorithm that fuses
 //! them into one loop calls the per-body step (`joint_placement`,
-//! `child_placement`, `motion_subspace`, `child_velocity`,
-//! `body_velocity`), the others the whole pass.
+//! `child_placement`, `motion_subspace`, `child_velocity`), the others the
+//! whole pass.
 //!
 //! Frames. A *placement* `ᴬX_i` is body i's frame (origin at joint i, z along
 //! the joint axis; docs/CONVENTIONS.md) described in frame A: rotation
@@ -18,7 +18,7 @@ use nalgebra::Vector3;
 use spacearm_model::{JointKind, Model, Pose};
 
 use crate::sincos::sin_cos;
-use crate::spatial::{compose, motion_to_child, Motion};
+use crate::spatial::{compose, Motion};
 
 /// `ᵖX_i(q_i)`: a body's placement in its parent's frame for joint position
 /// `qi`, from its tree placement `tree` = `ᵖX_i(0)` (`Model::tree_placement`)
@@ -126,18 +126,4 @@ pub fn velocity_pass(model: &Model, v0: &Motion, s: &[Motion], qd: &[f64], v: &m
     for i in 1..model.nbodies() {
         v[i] = child_velocity(&v[parents[i]], &s[i], qd[i - 1]);
     }
-}
-
-/// `v_i = ⁱX_p v_p + S_i q̇_i` in body coordinates: body i's twist in its own
-/// frame (at its origin) from its parent's twist `v_parent` in the parent's
-/// frame and `x` = `ᵖX_i`; in its own frame S_i is the unit z rotation
-/// (revolute) or slide (prismatic).
-#[inline(always)]
-pub fn body_velocity(x: &Pose, v_parent: &Motion, kind: JointKind, qdi: f64) -> Motion {
-    let mut v = motion_to_child(x, v_parent);
-    match kind {
-        JointKind::Revolute => v.ang.z += qdi,
-        JointKind::Prismatic => v.lin.z += qdi,
-    }
-    v
 }

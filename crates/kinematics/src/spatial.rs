@@ -79,24 +79,6 @@ impl Motion {
             ang: self.ang.cross(&f.ang) + self.lin.cross(&f.lin),
         }
     }
-
-    /// `v ×ₘ (e_z s)` for a revolute joint axis (angular z).
-    #[inline]
-    pub fn cross_revolute_z(&self, s: f64) -> Motion {
-        Motion {
-            lin: Vector3::new(self.lin.y * s, -self.lin.x * s, 0.0),
-            ang: Vector3::new(self.ang.y * s, -self.ang.x * s, 0.0),
-        }
-    }
-
-    /// `v ×ₘ (e_z s)` for a prismatic joint axis (linear z).
-    #[inline]
-    pub fn cross_prismatic_z(&self, s: f64) -> Motion {
-        Motion {
-            lin: Vector3::new(self.ang.y * s, -self.ang.x * s, 0.0),
-            ang: Vector3::zeros(),
-        }
-    }
 }
 
 impl std::ops::Add for Motion {
@@ -186,26 +168,6 @@ pub fn compose(ab: &Pose, bc: &Pose) -> Pose {
         Matrix3::from_columns(&[col(0), col(1), col(2)]),
         mat_mul(r, &bc.translation) + ab.translation,
     )
-}
-
-/// A motion in the parent frame seen in the child frame, for `ᵖX_c = x`.
-#[inline]
-pub fn motion_to_child(x: &Pose, m: &Motion) -> Motion {
-    let rt = x.rotation.transpose();
-    Motion {
-        lin: rt * (m.lin + m.ang.cross(&x.translation)),
-        ang: rt * m.ang,
-    }
-}
-
-/// A force in the child frame seen in the parent frame, for `ᵖX_c = x`.
-#[inline]
-pub fn force_to_parent(x: &Pose, f: &Force) -> Force {
-    let lin = x.rotation * f.lin;
-    Force {
-        lin,
-        ang: x.rotation * f.ang + x.translation.cross(&lin),
-    }
 }
 
 impl Motion {

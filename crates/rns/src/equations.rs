@@ -1,7 +1,7 @@
 //! The seed paper's equations 7–18, one small function each, numbered as in
 //! the paper (the numbering of `shared/reference/seed-equations.md`; its
 //! symbols beside the code's: φ is the code's `q`, ζ the arbitrary vector
-//! the code calls `xi`/`zeta`, E the identity, (.)⁺ the pseudo-inverse).
+//! the code calls `xi`, E the identity, (.)⁺ the pseudo-inverse).
 //!
 //! Every other module of this crate (and the flexible-base crate) calls
 //! these functions instead of restating the formulas. They are pure,
@@ -62,8 +62,8 @@ pub fn eq7_momentum(
 /// A momentum about another point is a compile error; shift it with
 /// [`Momentum::about_base`] first.
 ///
-/// The solve itself is [`spacearm_dynamics::eq7_base_twist`], the one
-/// solve of eq. 7 in the workspace; this forwards the blocks to it.
+/// The solve itself is [`spacearm_dynamics::base_twist_from_momentum`],
+/// the one solve of eq. 7 in the workspace; this forwards the blocks to it.
 pub fn eq7_base_twist(
     h_b: &Matrix6<f64>,
     h_bm: &Matrix6xX<f64>,
@@ -71,7 +71,9 @@ pub fn eq7_base_twist(
     qd: &DVector<f64>,
 ) -> Result<Vector6<f64>, RnsError> {
     let partial = eq8_partial_momentum(h_bm, qd)?;
-    Ok(spacearm_dynamics::eq7_base_twist(h_b, momentum, &partial)?)
+    Ok(spacearm_dynamics::base_twist_from_momentum(
+        h_b, momentum, &partial,
+    )?)
 }
 
 /// Eq. 7 reduced to the base attitude (the H̃ reduction of eq. 13, module
@@ -107,7 +109,7 @@ pub fn eq8_partial_momentum(
 /// `pinv` is H_bm⁺ (n×k) and `projector` is E − H_bm⁺ H_bm (n×n), as held by
 /// a [`ReactionNullSpace`](crate::nullspace::ReactionNullSpace) (for the
 /// attitude coupling H̃_bm, k = 3); `c_m` (k) is the prescribed partial
-/// momentum C_m (eq. 8) and `zeta` (n) the arbitrary ζ. `tmp` (n) is
+/// momentum C_m (eq. 8) and `xi` (n) the arbitrary ζ (ξ). `tmp` (n) is
 /// scratch. When C_m lies in the range of H_bm (always, at full row rank),
 /// `H_bm φ̇ = C_m` exactly; otherwise the first term is its least-squares
 /// solution. The two terms are orthogonal. C_m = 0 gives eq. 10.
@@ -115,7 +117,7 @@ pub fn eq9_general_rates_into(
     pinv: &DMatrix<f64>,
     projector: &DMatrix<f64>,
     c_m: &DVector<f64>,
-    zeta: &DVector<f64>,
+    xi: &DVector<f64>,
     tmp: &mut DVector<f64>,
     out: &mut DVector<f64>,
 ) -> Result<(), RnsError> {
@@ -125,7 +127,7 @@ pub fn eq9_general_rates_into(
     check_len("tmp", tmp.len(), n)?;
     check_len("out", out.len(), n)?;
     out.gemv(1.0, pinv, c_m, 0.0);
-    eq10_reactionless_rates_into(projector, zeta, tmp)?;
+    eq10_reactionless_rates_into(projector, xi, tmp)?;
     *out += &*tmp;
     Ok(())
 }
@@ -135,15 +137,15 @@ pub fn eq9_general_rates_into(
 /// E − H_bm⁺ H_bm (or E − H̃_bm⁺ H̃_bm for the attitude only, eq. 13).
 pub fn eq10_reactionless_rates_into(
     projector: &DMatrix<f64>,
-    zeta: &DVector<f64>,
+    xi: &DVector<f64>,
     out: &mut DVector<f64>,
 ) -> Result<(), RnsError> {
     let n = projector.nrows();
     check_shape("projector", projector.shape(), (n, n))?;
-    check_len("xi", zeta.len(), n)?;
+    check_len("xi", xi.len(), n)?;
     check_len("out", out.len(), n)?;
-    check_finite("xi", zeta.as_slice())?;
-    out.gemv(1.0, projector, zeta, 0.0);
+    check_finite("xi", xi.as_slice())?;
+    out.gemv(1.0, projector, xi, 0.0);
     Ok(())
 }
 
@@ -154,10 +156,10 @@ pub fn eq10_reactionless_rates_into(
 /// H_bm⁺ H_bm = QᵀQ. O(r n) instead of the n² of a projector.
 pub fn eq10_reactionless_rates_from_rows(
     q_rows: &[f64],
-    zeta: &[f64],
+    xi: &[f64],
     out: &mut [f64],
 ) -> Result<(), RnsError> {
-    let n = zeta.len();
+    let n = xi.len();
     check_len("out", out.len(), n)?;
     if q_rows.len() % n.max(1) != 0 {
         return Err(RnsError::BadSetting(format!(
@@ -165,12 +167,12 @@ pub fn eq10_reactionless_rates_from_rows(
             q_rows.len()
         )));
     }
-    if !zeta.iter().fold(true, |ok, x| ok & x.is_finite()) {
+    if !xi.iter().fold(true, |ok, x| ok & x.is_finite()) {
         return Err(RnsError::NonFinite { what: "xi" });
     }
-    out.copy_from_slice(zeta);
+    out.copy_from_slice(xi);
     for q in q_rows.chunks_exact(n.max(1)) {
-        let c: f64 = q.iter().zip(zeta).map(|(a, b)| a * b).sum();
+        let c: f64 = q.iter().zip(xi).map(|(a, b)| a * b).sum();
         for (o, qi) in out.iter_mut().zip(q) {
             *o -= c * qi;
         }
@@ -216,15 +218,15 @@ pub fn eq12_superposition_rates_into(
     projector: &DMatrix<f64>,
     gain: &DMatrix<f64>,
     delta_x_b: &DVector<f64>,
-    zeta: &DVector<f64>,
+    xi: &DVector<f64>,
     tmp_k: &mut DVector<f64>,
     tmp_n: &mut DVector<f64>,
     out: &mut DVector<f64>,
 ) -> Result<(), RnsError> {
-    check_len("xi", zeta.len(), pinv.nrows())?;
-    check_finite("xi", zeta.as_slice())?;
+    check_len("xi", xi.len(), pinv.nrows())?;
+    check_finite("xi", xi.as_slice())?;
     eq11_suppression_rates_into(pinv, gain, delta_x_b, tmp_k, out)?;
-    eq10_reactionless_rates_into(projector, zeta, tmp_n)?;
+    eq10_reactionless_rates_into(projector, xi, tmp_n)?;
     *out += &*tmp_n;
     Ok(())
 }

@@ -191,14 +191,14 @@ impl ReactionNullSpace {
     pub fn general_rates_into(
         &mut self,
         c_m: &DVector<f64>,
-        zeta: &DVector<f64>,
+        xi: &DVector<f64>,
         out: &mut DVector<f64>,
     ) -> Result<(), RnsError> {
         equations::eq9_general_rates_into(
             &self.pinv,
             &self.projector,
             c_m,
-            zeta,
+            xi,
             &mut self.tmp_n,
             out,
         )

@@ -82,9 +82,9 @@ fn eq9_carries_the_prescribed_partial_momentum() {
             ws.update(&model, &state).unwrap();
             assert_eq!(ws.rns.coupling_rank(), k, "{name} {kind:?}: full row rank");
             let c_m = random_dvec(&mut rng, k, 2.0);
-            let zeta = random_dvec(&mut rng, n, 1.0);
+            let xi = random_dvec(&mut rng, n, 1.0);
             let mut qd = DVector::zeros(n);
-            ws.rns.general_rates_into(&c_m, &zeta, &mut qd).unwrap();
+            ws.rns.general_rates_into(&c_m, &xi, &mut qd).unwrap();
             // H φ̇ = C_m, by the dynamics crate's momentum (base still).
             let l = momentum_with_base_still(&model, &mut dd, &state, &qd, kind);
             let scale = c_m.norm().max(1.0);
@@ -106,11 +106,11 @@ fn eq9_carries_the_prescribed_partial_momentum() {
             );
             // The ζ term lies in the null space and is orthogonal to H⁺ C_m.
             let dz = &qd - &qd0;
-            assert!((&h * &dz).norm() <= 1e-11 * h.norm() * zeta.norm());
+            assert!((&h * &dz).norm() <= 1e-11 * h.norm() * xi.norm());
             assert!(dz.dot(&qd0).abs() <= 1e-10 * dz.norm() * qd0.norm());
             // It is eq. 10's P ζ.
             let mut pz = DVector::zeros(n);
-            ws.rns.reactionless_rates_into(&zeta, &mut pz).unwrap();
+            ws.rns.reactionless_rates_into(&xi, &mut pz).unwrap();
             assert!((&dz - &pz).norm() <= 1e-13 * pz.norm().max(1.0));
         }
     }
@@ -123,20 +123,20 @@ fn eq9_with_zero_c_m_is_eq10_and_eq12_is_eq9_with_g_dx() {
         let (n, k) = (model.dof(), kind.rows());
         let state = random_state(&model, &mut rng);
         ws.update(&model, &state).unwrap();
-        let zeta = random_dvec(&mut rng, n, 1.0);
+        let xi = random_dvec(&mut rng, n, 1.0);
         let (mut a, mut b) = (DVector::zeros(n), DVector::zeros(n));
         ws.rns
-            .general_rates_into(&DVector::zeros(k), &zeta, &mut a)
+            .general_rates_into(&DVector::zeros(k), &xi, &mut a)
             .unwrap();
-        ws.rns.reactionless_rates_into(&zeta, &mut b).unwrap();
+        ws.rns.reactionless_rates_into(&xi, &mut b).unwrap();
         assert_eq!(a, b, "{name} {kind:?}: eq. 9 at C_m = 0 is eq. 10");
         // Eq. 12 = eq. 9 with C_m = G Δx_b; eq. 11 = eq. 9 with ζ = 0.
         let g = DMatrix::from_fn(k, k, |i, j| if i == j { 2.0 + i as f64 } else { 0.1 });
         let dx = random_dvec(&mut rng, k, 0.01);
         let c_m = &g * &dx;
-        ws.rns.general_rates_into(&c_m, &zeta, &mut a).unwrap();
+        ws.rns.general_rates_into(&c_m, &xi, &mut a).unwrap();
         ws.rns
-            .superposition_rates_into(&g, &dx, &zeta, &mut b)
+            .superposition_rates_into(&g, &dx, &xi, &mut b)
             .unwrap();
         assert!(
             (&a - &b).norm() <= 1e-14 * a.norm().max(1e-3),
@@ -160,16 +160,15 @@ fn eq9_rejects_bad_inputs() {
     ws.update(&model, &random_state(&model, &mut rng(1)))
         .unwrap();
     let mut out = DVector::zeros(7);
-    let zeta = DVector::zeros(7);
+    let xi = DVector::zeros(7);
     assert!(matches!(
-        ws.rns
-            .general_rates_into(&DVector::zeros(3), &zeta, &mut out),
+        ws.rns.general_rates_into(&DVector::zeros(3), &xi, &mut out),
         Err(RnsError::Length { .. })
     ));
     let mut bad = DVector::zeros(6);
     bad[2] = f64::NAN;
     assert!(matches!(
-        ws.rns.general_rates_into(&bad, &zeta, &mut out),
+        ws.rns.general_rates_into(&bad, &xi, &mut out),
         Err(RnsError::NonFinite { .. })
     ));
     assert!(out.iter().all(|x| x.is_finite()));

@@ -10,7 +10,7 @@ use crate::integrate::{
     normalize_base_quaternion, pack_configuration, quaternion_rate_world, unpack_configuration,
     OdeSystem,
 };
-use crate::momentum::base_twist_from_momentum;
+use crate::momentum::base_twist_from_inertia;
 use crate::momentum_types::{AboutWorldOrigin, Momentum};
 use nalgebra::DVector;
 use nalgebra::Vector3;
@@ -78,7 +78,7 @@ pub fn momentum_and_energy(
 /// [`momentum_about_world_origin`]; usually zero), at each configuration
 ///
 /// `L_b = L_O − r_b × P`, `[v_b; ω_b] = H_b⁻¹ ([P; L_b] − H_bm q̇)` (the
-/// seed's eq. 7 solved for the base, [`base_twist_from_momentum`]),
+/// seed's eq. 7 solved for the base, [`base_twist_from_momentum`](crate::base_twist_from_momentum)),
 ///
 /// and `ẏ = [v_b, ½[0; ω_b]⊗Q_b, q̇]`. (Conserving L_b, the angular momentum
 /// about the moving base origin, would be wrong as soon as P ≠ 0.) No
@@ -151,7 +151,7 @@ impl<'a> MomentumKinematics<'a> {
         check_joint_vector(self.model, t, self.qd.as_slice(), "joint rate law q̇")?;
         let h = crba(self.model, &mut self.data, &self.state)?;
         let about_base = self.momentum.about_base(&self.state.base_position);
-        self.twist = base_twist_from_momentum(h, &about_base, self.qd.as_slice())?;
+        self.twist = base_twist_from_inertia(h, &about_base, self.qd.as_slice())?;
         self.state.base_velocity = self.twist.fixed_rows::<3>(0).into_owned();
         self.state.base_angular_velocity = self.twist.fixed_rows::<3>(3).into_owned();
         self.state.qd.copy_from(&self.qd);

@@ -185,7 +185,7 @@ impl<R: HandReference> ResolvedRate<R> {
                 // The hand's drift J_b H_b⁻¹ [P; L_b] with the joints still.
                 let l_b = self.options.momentum.about_base(&state.base_position);
                 if l_b.to_vector() != Vector6::zeros() {
-                    let twist = spacearm_dynamics::eq7_base_twist(
+                    let twist = spacearm_dynamics::base_twist_from_momentum(
                         &self.ws.coupling.h_b,
                         &l_b,
                         &Vector6::zeros(),
