@@ -657,3 +657,49 @@ fn a_flexible_base_spring_pulls_the_base_back_and_conserves_energy() {
         "stiffness",
     );
 }
+
+#[test]
+fn one_model_serves_several_threads_each_with_its_workspace() {
+    let (r, m, s) = ets7();
+    r.set(&s);
+    let expect = r.h();
+    // The handle crosses threads as an address (C does not type it).
+    let model = r.model as usize;
+    let (x, nu) = flat(&s);
+    let results: Vec<DMatrix<f64>> = std::thread::scope(|scope| {
+        let jobs: Vec<_> = (0..4)
+            .map(|_| {
+                let (x, nu) = (x.clone(), nu.clone());
+                scope.spawn(move || {
+                    let model = model as *const SpacearmModel;
+                    let mut ws = null_mut();
+                    ok(unsafe { spacearm_workspace_new(model, &mut ws) });
+                    ok(unsafe {
+                        spacearm_workspace_set_state(ws, x.as_ptr(), x.len(), nu.as_ptr(), nu.len())
+                    });
+                    let d = 12;
+                    let mut h = vec![0.0; d * d];
+                    for _ in 0..50 {
+                        ok(unsafe { spacearm_crba(ws, h.as_mut_ptr(), h.len()) });
+                    }
+                    unsafe { spacearm_workspace_free(ws) };
+                    DMatrix::from_column_slice(d, d, &h)
+                })
+            })
+            .collect();
+        jobs.into_iter().map(|j| j.join().unwrap()).collect()
+    });
+    for h in results {
+        assert_eq!(h, expect);
+    }
+    // A workspace outlives its model handle.
+    let mut ws = null_mut();
+    ok(unsafe { spacearm_workspace_new(r.model, &mut ws) });
+    drop(r);
+    ok(unsafe { spacearm_workspace_set_state(ws, x.as_ptr(), x.len(), nu.as_ptr(), nu.len()) });
+    let mut h = vec![0.0; 144];
+    ok(unsafe { spacearm_crba(ws, h.as_mut_ptr(), h.len()) });
+    assert_eq!(DMatrix::from_column_slice(12, 12, &h), expect);
+    unsafe { spacearm_workspace_free(ws) };
+    let _ = m;
+}
