@@ -4,7 +4,6 @@
 //! library's counter), and its final state equal to the same run made
 //! through the Rust API here.
 
-use std::path::PathBuf;
 use std::process::Command;
 
 use nalgebra::DVector;
@@ -12,32 +11,14 @@ use spacearm_dynamics::integrate::{pack_state, unpack_state, OdeSystem, Rk4};
 use spacearm_dynamics::simulate::{ConstantTorque, FreeFloatingDynamics};
 use spacearm_rns::{CouplingKind, RankTolerance, RnsWorkspace};
 
+mod common;
+use common::{root, static_library};
+
 const STEP: f64 = 0.001;
 const K_P: f64 = 0.5;
 const K_D: f64 = 20.0;
 const GOAL: [f64; 6] = [0.3, -0.2, 0.4, -0.1, 0.2, 0.0];
 const SECONDS: f64 = 10.0;
-
-fn root() -> PathBuf {
-    spacearm_test_support::robots::workspace_root()
-}
-
-/// The static library cargo built with this test binary: in its directory
-/// (target/PROFILE/deps/, where `cargo test` leaves it) or in
-/// target/PROFILE/ (after `cargo build -p spacearm-capi`).
-fn static_library() -> PathBuf {
-    let exe = std::env::current_exe().expect("test binary path");
-    let deps = exe.parent().expect("target/PROFILE/deps").to_path_buf();
-    let candidates = [
-        deps.join("libspacearm_capi.a"),
-        deps.join("../libspacearm_capi.a"),
-    ];
-    candidates
-        .iter()
-        .find(|p| p.exists())
-        .cloned()
-        .unwrap_or_else(|| panic!("no libspacearm_capi.a in {} or its parent (cargo builds it with the crate's tests)", deps.display()))
-}
 
 /// Builds and runs the example; its stdout.
 fn run_example() -> String {

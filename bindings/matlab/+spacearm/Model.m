@@ -1,0 +1,114 @@
+classdef Model < handle
+  % spacearm.Model: a robot loaded from URDF, on the spacearm C library.
+  %
+  %   m = spacearm.Model('robots/ets7.urdf')
+  %   m = spacearm.Model(file, 'strict', true, 'repair', false, ...
+  %                      'base_frame', 'link', 'base_body', [mass, com(3), inertia(9)])
+  %   m = spacearm.Model(urdf_text, 'string', true)
+  %
+  % States are world frame (docs/CONVENTIONS.md): x = [r_b; Q_b; q] with
+  % the quaternion Q_b = [w; x; y; z] (7 + nq entries), nu = [v_b; w_b; qd]
+  % (6 + nv entries; [] for a state at rest). Matrices are as in SpaceDyn:
+  % H = calc_hh, c and rnea = r_ne, aba = f_dyn, generalized_jacobian =
+  % calc_gj; frames are given by name. Errors are `spacearm:error` with the
+  % library's one-line message.
+  properties (SetAccess = private)
+    nq      % joint position coordinates
+    nv      % joint velocity coordinates
+    nx      % length of x, 7 + nq
+    nnu     % length of nu, 6 + nv
+    joint_names
+    frame_names
+    warnings
+    total_mass
+  end
+  properties (Access = private)
+    h = 0
+  end
+  methods
+    function obj = Model(source, varargin)
+      p = inputParser;
+      p.FunctionName = 'spacearm.Model';
+      p.addParameter('strict', false);
+      p.addParameter('repair', false);
+      p.addParameter('base_frame', '');
+      p.addParameter('base_body', []);
+      p.addParameter('string', false);
+      p.parse(varargin{:});
+      o = p.Results;
+      obj.h = spacearm_mex('load', source, double(o.string), double(o.strict), ...
+                           double(o.repair), o.base_frame, double(o.base_body(:)'));
+      s = spacearm_mex('sizes', obj.h);
+      obj.nq = s(1); obj.nv = s(2); obj.nx = s(4); obj.nnu = s(5);
+      obj.joint_names = spacearm_mex('joint_names', obj.h);
+      obj.frame_names = spacearm_mex('frame_names', obj.h);
+      obj.warnings = spacearm_mex('warnings', obj.h);
+      obj.total_mass = spacearm_mex('mass', obj.h);
+    end
+    function delete(obj)
+      if obj.h > 0
+        spacearm_mex('free', obj.h);
+        obj.h = 0;
+      end
+    end
+    function id = frame(obj, name)
+      % The library's index of the frame (URDF link) `name`.
+      id = spacearm_mex('frame', obj.h, name);
+    end
+    function set_gravity(obj, g)
+      % Uniform gravity (3, world, m/s^2) for c, rnea, aba and step.
+      spacearm_mex('gravity', obj.h, double(g(:)));
+    end
+    function set_wrenches(obj, frames, W)
+      % External wrenches: frames a cell of names, W 6 x k ([force; torque], world).
+      ids = cellfun(@(f) obj.frame(f), frames);
+      spacearm_mex('wrenches', obj.h, double(ids), double(W));
+    end
+    function r = center_of_mass(obj, x, nu)
+      r = spacearm_mex('com', obj.h, x, nu);
+    end
+    function H = crba(obj, x, nu)
+      % H, the generalized inertia (nnu x nnu), SpaceDyn's calc_hh.
+      H = spacearm_mex('crba', obj.h, x, nu);
+    end
+    function c = nonlinear_effects(obj, x, nu)
+      % c, velocity and gravity terms (nnu): rnea at zero acceleration.
+      c = spacearm_mex('c', obj.h, x, nu);
+    end
+    function f = rnea(obj, x, nu, nu_dot)
+      % [F_b; T_b; tau] for nu_dot (T_b about the base origin), SpaceDyn's r_ne.
+      f = spacearm_mex('rnea', obj.h, x, nu, nu_dot);
+    end
+    function a = aba(obj, x, nu, tau, base_wrench)
+      % nu_dot for the joint torques tau (and [F_b; T_b]), SpaceDyn's f_dyn.
+      if nargin < 5, base_wrench = []; end
+      a = spacearm_mex('aba', obj.h, x, nu, tau, base_wrench);
+    end
+    function p = momentum(obj, x, nu, about)
+      % [P; L], L about the base origin ('base', default) or the CoM ('com').
+      if nargin < 4, about = 'base'; end
+      p = spacearm_mex('momentum', obj.h, x, nu, double(strcmp(about, 'com')));
+    end
+    function [p, R] = frame_pose(obj, x, name)
+      % Origin (3) and world-from-frame rotation (3 x 3) of a frame.
+      [p, R] = spacearm_mex('pose', obj.h, x, [], obj.frame(name));
+    end
+    function [Jb, Jm] = frame_jacobian(obj, x, name)
+      % J_b (6 x 6) and J_m (6 x nv), rows linear then angular.
+      [Jb, Jm] = spacearm_mex('jacobian', obj.h, x, [], obj.frame(name));
+    end
+    function G = generalized_jacobian(obj, x, name)
+      % J* = J_m - J_b H_b^-1 H_bm (6 x nv), SpaceDyn's calc_gj.
+      G = spacearm_mex('gj', obj.h, x, [], obj.frame(name));
+    end
+    function qd = reactionless_rates(obj, x, xi, kind)
+      % Eq. 10: qd = P xi, kind 'attitude' (default, H~_wm) or 'full' (H_bm).
+      if nargin < 4, kind = 'attitude'; end
+      qd = spacearm_mex('reactionless', obj.h, x, [], double(strcmp(kind, 'full')), xi);
+    end
+    function y = step(obj, y, tau, dt)
+      % One RK4 step of dt s of y = [x; nu] under the joint torques tau.
+      y = spacearm_mex('step', obj.h, y, tau, dt);
+    end
+  end
+end

@@ -1,0 +1,83 @@
+function failed = run_tests(reference_file, urdf_file)
+  % The Octave suite of the spacearm package: spacearm.Model on ETS-VII
+  % against reference values computed by the Rust library
+  % (crates/capi/tests/octave.rs writes `reference_file`), the identities
+  % of the equations of motion, and bad input raising `spacearm:error`
+  % with the library's one-line message. Prints "N passed, M failed" and
+  % returns the number of failures.
+  run(reference_file);  % defines x, nu, nu_dot, tau, xi and the ref_* values
+  m = spacearm.Model(urdf_file);
+  r = struct('passed', 0, 'failed', 0);
+  r = check(r, 'sizes', m.nq == 6 && m.nv == 6 && m.nx == 13 && m.nnu == 12, 'ETS-VII sizes');
+  r = check(r, 'joint names', strcmp(m.joint_names{1}, 'joint1'), m.joint_names{1});
+  H = m.crba(x, nu);
+  r = near(r, 'H', H, ref_H, 1e-12);
+  r = check(r, 'H symmetric positive definite', isequal(H, H') && all(eig(H) > 0), 'eig');
+  r = near(r, 'c', m.nonlinear_effects(x, nu), ref_c, 1e-12);
+  r = near(r, 'rnea', m.rnea(x, nu, nu_dot), ref_rnea, 1e-12);
+  a = m.aba(x, nu, tau);
+  r = near(r, 'aba', a, ref_aba, 1e-12);
+  r = near(r, 'rnea of aba gives back tau', m.rnea(x, nu, a), [zeros(6, 1); tau], 1e-10);
+  r = near(r, 'momentum', m.momentum(x, nu), ref_momentum, 1e-12);
+  r = near(r, 'momentum = H(1:6,:) nu', m.momentum(x, nu), H(1:6, :) * nu, 1e-12);
+  r = near(r, 'momentum about the CoM', m.momentum(x, nu, 'com'), ref_momentum_com, 1e-12);
+  r = near(r, 'centre of mass', m.center_of_mass(x, nu), ref_com, 1e-12);
+  [p, R] = m.frame_pose(x, 'hand');
+  r = near(r, 'hand position', p, ref_hand_position, 1e-12);
+  r = near(r, 'hand rotation', R, ref_hand_rotation, 1e-12);
+  [Jb, Jm] = m.frame_jacobian(x, 'hand');
+  r = near(r, 'J_b', Jb, ref_J_b, 1e-12);
+  r = near(r, 'J_m', Jm, ref_J_m, 1e-12);
+  G = m.generalized_jacobian(x, 'hand');
+  r = near(r, 'GJ', G, ref_GJ, 1e-12);
+  r = near(r, 'GJ maps qd at zero momentum', G * nu(7:end), ...
+       Jb * (-(H(1:6, 1:6) \ (H(1:6, 7:end) * nu(7:end)))) + Jm * nu(7:end), 1e-10);
+  qd = m.reactionless_rates(x, xi);
+  r = near(r, 'eq. 10 rates', qd, ref_reactionless, 1e-12);
+  y = m.step([x; nu], tau, 0.001);
+  r = near(r, 'one RK4 step', y, ref_step, 1e-12);
+  m.set_gravity([0; 0; -9.81]);
+  r = near(r, 'c with gravity', m.nonlinear_effects(x, nu), ref_c_gravity, 1e-12);
+  m.set_gravity([0; 0; 0]);
+
+  r = raises(r, 'wrong-sized x', @() m.crba(x(1:12), nu), '`x` has 12 entries where the model needs 13');
+  bad = x; bad(9) = NaN;
+  r = raises(r, 'NaN in x', @() m.crba(bad, nu), '`x`[8] is NaN');
+  bad = x; bad(4) = 2;
+  r = raises(r, 'non-unit quaternion', @() m.crba(bad, nu), 'quaternion');
+  r = raises(r, 'unknown frame', @() m.frame_pose(x, 'elbow'), 'no link or frame `elbow`');
+  r = raises(r, 'missing file', @() spacearm.Model('/nonexistent/robot.urdf'), '/nonexistent/robot.urdf');
+  r = raises(r, 'malformed URDF', @() spacearm.Model('<robot name="r"><link', 'string', true), 'spacearm_model_from_urdf_string');
+  r = raises(r, 'unknown base frame', @() spacearm.Model(urdf_file, 'base_frame', 'nowhere'), 'nowhere');
+  s = spacearm.Model(urdf_file, 'base_body', [1000, 0, 0, 0]);
+  r = check(r, 'base_body option', abs(s.total_mass - ref_mass_with_base_body) < 1e-9, ...
+        sprintf('%g vs %g', s.total_mass, ref_mass_with_base_body));
+  clear s
+  fprintf('%d passed, %d failed\n', r.passed, r.failed);
+  failed = r.failed;
+end
+
+function r = check(r, name, ok, detail)
+  if ok
+    r.passed = r.passed + 1;
+  else
+    r.failed = r.failed + 1;
+    fprintf('FAILED %s: %s\n', name, detail);
+  end
+end
+
+function r = near(r, name, got, want, tol)
+  err = max(abs(got(:) - want(:))) / max(1, max(abs(want(:))));
+  r = check(r, name, isequal(size(got), size(want)) && err <= tol, ...
+            sprintf('size %s vs %s, relative error %g', mat2str(size(got)), mat2str(size(want)), err));
+end
+
+function r = raises(r, name, f, needle)
+  try
+    f();
+    r = check(r, name, false, 'no error raised');
+  catch e
+    r = check(r, name, strcmp(e.identifier, 'spacearm:error') && ~isempty(strfind(e.message, needle)) ...
+              && isempty(strfind(e.message, char(10))), sprintf('%s: %s', e.identifier, e.message));
+  end
+end

@@ -1,0 +1,214 @@
+//! The Octave suite of the MATLAB/Octave package (bindings/matlab): builds
+//! the MEX gateway with `bash bindings/matlab/build.sh` (Octave's
+//! mkoctfile) against this build's static library, writes reference values
+//! computed here by the Rust library, and runs
+//! bindings/matlab/tests/run_tests.m in octave-cli. Skipped, saying so,
+//! when Octave is not installed; under CI=true that is a failure.
+
+use std::fmt::Write as _;
+use std::path::Path;
+use std::process::Command;
+
+use nalgebra::{DVector, Dim, Matrix, RawStorage, Vector3};
+use spacearm_dynamics::integrate::{pack_state, OdeSystem, Rk4};
+use spacearm_dynamics::simulate::{ConstantTorque, FreeFloatingDynamics};
+use spacearm_dynamics::{
+    aba, crba, generalized_jacobian, momentum, momentum_about_com, nonlinear_effects, rnea,
+    DynamicsData,
+};
+use spacearm_kinematics::{forward_kinematics, frame_jacobian, Acceleration, KinematicsData};
+use spacearm_rns::{CouplingKind, RankTolerance, RnsWorkspace};
+
+mod common;
+use common::{root, static_library};
+
+fn on_path(tool: &str) -> bool {
+    Command::new("sh")
+        .args(["-c", &format!("command -v {tool}")])
+        .output()
+        .is_ok_and(|o| o.status.success())
+}
+
+/// An Octave literal of a matrix (any shape), `name = [...];`.
+fn literal<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
+    out: &mut String,
+    name: &str,
+    m: &Matrix<f64, R, C, S>,
+) {
+    let rows: Vec<String> = (0..m.nrows())
+        .map(|i| {
+            (0..m.ncols())
+                .map(|j| format!("{:?}", m[(i, j)]))
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
+        .collect();
+    writeln!(out, "{name} = [{}];", rows.join("; ")).unwrap();
+}
+
+/// The reference values of run_tests.m, computed by the library.
+fn reference_values() -> String {
+    let model = spacearm_test_support::robots::robot("ets7");
+    let n = model.dof();
+    let s = spacearm_test_support::robots::ets7_moving_state(&model);
+    let mut out = String::new();
+    let q = s.base_orientation.quaternion();
+    let mut x = vec![
+        s.base_position.x,
+        s.base_position.y,
+        s.base_position.z,
+        q.w,
+        q.i,
+        q.j,
+        q.k,
+    ];
+    x.extend(s.q.iter());
+    literal(&mut out, "x", &DVector::from_vec(x));
+    literal(&mut out, "nu", &s.nu());
+    let nu_dot = DVector::from_fn(6 + n, |k, _| 0.1 * (k as f64 + 1.0).sin());
+    let tau = DVector::from_fn(n, |k, _| 0.5 * (k as f64).cos());
+    let xi = DVector::from_fn(n, |k, _| 0.1 * (k as f64 + 1.0));
+    literal(&mut out, "nu_dot", &nu_dot);
+    literal(&mut out, "tau", &tau);
+    literal(&mut out, "xi", &xi);
+
+    let mut d = DynamicsData::new(&model);
+    let mut kin = KinematicsData::new(&model);
+    let zero = Vector3::zeros();
+    literal(&mut out, "ref_H", crba(&model, &mut d, &s).unwrap());
+    literal(
+        &mut out,
+        "ref_c",
+        nonlinear_effects(&model, &mut d, &s, &zero).unwrap(),
+    );
+    let g = Vector3::new(0.0, 0.0, -9.81);
+    literal(
+        &mut out,
+        "ref_c_gravity",
+        nonlinear_effects(&model, &mut d, &s, &g).unwrap(),
+    );
+    let mut acc = Acceleration::zero(&model);
+    acc.base_acceleration = Vector3::new(nu_dot[0], nu_dot[1], nu_dot[2]);
+    acc.base_angular_acceleration = Vector3::new(nu_dot[3], nu_dot[4], nu_dot[5]);
+    acc.qdd.copy_from(&nu_dot.rows(6, n));
+    literal(
+        &mut out,
+        "ref_rnea",
+        rnea(&model, &mut d, &s, &acc, &zero, &[]).unwrap(),
+    );
+    literal(
+        &mut out,
+        "ref_aba",
+        aba(&model, &mut d, &s, tau.as_slice(), &zero, &[]).unwrap(),
+    );
+    literal(
+        &mut out,
+        "ref_momentum",
+        &momentum(&model, &mut d, &s).unwrap().to_vector(),
+    );
+    literal(
+        &mut out,
+        "ref_momentum_com",
+        &momentum_about_com(&model, &mut d, &s).unwrap().to_vector(),
+    );
+    forward_kinematics(&model, &mut kin, &s);
+    literal(&mut out, "ref_com", &kin.center_of_mass(&model));
+    let hand = model.frame_id("hand").unwrap();
+    let pose = kin.frame_pose(&model, hand);
+    literal(&mut out, "ref_hand_position", &pose.translation);
+    literal(&mut out, "ref_hand_rotation", &pose.rotation);
+    let j = frame_jacobian(&model, &kin, hand);
+    literal(&mut out, "ref_J_b", &j.j_b);
+    literal(&mut out, "ref_J_m", &j.j_m);
+    let gj = generalized_jacobian(&model, &mut kin, &mut d, &s, hand).unwrap();
+    literal(&mut out, "ref_GJ", &gj);
+    let mut rns =
+        RnsWorkspace::new(&model, CouplingKind::Attitude, RankTolerance::DEFAULT).unwrap();
+    rns.update(&model, &s).unwrap();
+    let mut qd = DVector::zeros(n);
+    rns.rns.reactionless_rates_into(&xi, &mut qd).unwrap();
+    literal(&mut out, "ref_reactionless", &qd);
+    let mut sys = FreeFloatingDynamics::new(&model, ConstantTorque(tau.clone()));
+    let mut y = vec![0.0; sys.dim()];
+    pack_state(&s, &mut y);
+    Rk4::new(sys.dim())
+        .step(&mut sys, 0.0, &mut y, 0.001)
+        .unwrap();
+    literal(&mut out, "ref_step", &DVector::from_vec(y));
+    let urdf = std::fs::read_to_string(spacearm_test_support::robots::robot_path("ets7")).unwrap();
+    let opts = spacearm_model::LoadOptions::default().base_body(
+        1000.0,
+        Vector3::zeros(),
+        nalgebra::Matrix3::identity() * (1000.0 / 6.0),
+    );
+    let with_body = spacearm_model::Model::from_urdf_str_with(&urdf, &opts).unwrap();
+    writeln!(
+        out,
+        "ref_mass_with_base_body = {:?};",
+        with_body.total_mass()
+    )
+    .unwrap();
+    out
+}
+
+fn quote(p: &Path) -> String {
+    format!("'{}'", p.display().to_string().replace('\'', "''"))
+}
+
+#[test]
+fn the_octave_suite_passes() {
+    let ci = std::env::var("CI").is_ok_and(|v| v == "true");
+    let missing: Vec<&str> = ["octave-cli", "mkoctfile"]
+        .into_iter()
+        .filter(|t| !on_path(t))
+        .collect();
+    if !missing.is_empty() {
+        let why = format!(
+            "{} not installed (Debian: apt-get install octave liboctave-dev)",
+            missing.join(" and ")
+        );
+        assert!(!ci, "the Octave suite cannot run under CI=true: {why}");
+        eprintln!("SKIPPED the Octave suite (bindings/matlab/tests): {why}");
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("spacearm-octave-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let build = Command::new("bash")
+        .arg(root().join("bindings/matlab/build.sh"))
+        .env("SPACEARM_CAPI_LIB", static_library())
+        .env("SPACEARM_MEX_OUT", &dir)
+        .output()
+        .expect("bash runs");
+    assert!(
+        build.status.success(),
+        "bindings/matlab/build.sh failed:\n{}{}",
+        String::from_utf8_lossy(&build.stdout),
+        String::from_utf8_lossy(&build.stderr)
+    );
+    let reference = dir.join("reference.m");
+    std::fs::write(&reference, reference_values()).expect("write the reference values");
+    let script = format!(
+        "addpath({}); addpath({}); addpath({}); exit(run_tests({}, {}) > 0);",
+        quote(&root().join("bindings/matlab")),
+        quote(&root().join("bindings/matlab/tests")),
+        quote(&dir),
+        quote(&reference),
+        quote(&root().join("robots/ets7.urdf")),
+    );
+    let run = Command::new("octave-cli")
+        .args(["--norc", "--quiet", "--no-history", "--eval", &script])
+        .output()
+        .expect("octave-cli runs");
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&run.stdout),
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+    eprintln!("{text}");
+    assert!(run.status.success(), "the Octave suite failed:\n{text}");
+    assert!(
+        text.contains(" passed, 0 failed"),
+        "no summary line:\n{text}"
+    );
+}
