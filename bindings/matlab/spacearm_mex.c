@@ -302,6 +302,36 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         a = doubles(prhs[5], "xi", &len);
         plhs[0] = matrix(n, 1, &o);
         check(spacearm_rns_reactionless_rates(s->ws, (int)scalar(prhs[4], "kind"), a, len, o, n));
+    } else if (!strcmp(cmd, "projector")) {
+        set_state(s, nrhs, prhs);
+        need(nrhs, 5, "spacearm_mex('projector', handle, x, nu, kind)");
+        plhs[0] = matrix(n, n, &o);
+        check(spacearm_rns_projector(s->ws, (int)scalar(prhs[4], "kind"), o, n * n));
+    } else if (!strcmp(cmd, "general")) {
+        set_state(s, nrhs, prhs);
+        need(nrhs, 7, "spacearm_mex('general', handle, x, nu, kind, c_m, zeta)");
+        a = doubles(prhs[5], "c_m", &len);
+        b = doubles(prhs[6], "zeta", &len2);
+        plhs[0] = matrix(n, 1, &o);
+        check(spacearm_rns_general_rates(s->ws, (int)scalar(prhs[4], "kind"), a, len, b, len2, o, n));
+    } else if (!strcmp(cmd, "suppression")) {
+        const double *c;
+        size_t len3;
+        set_state(s, nrhs, prhs);
+        need(nrhs, 8, "spacearm_mex('suppression', handle, x, nu, kind, G, delta_x_b, xi)");
+        a = doubles(prhs[5], "gain", &len);
+        b = doubles(prhs[6], "delta_x_b", &len2);
+        c = doubles(prhs[7], "xi", &len3);
+        plhs[0] = matrix(n, 1, &o);
+        check(spacearm_rns_suppression_rates(s->ws, (int)scalar(prhs[4], "kind"), a, len, b, len2,
+                                             len3 ? c : NULL, len3, o, n));
+    } else if (!strcmp(cmd, "task")) {
+        set_state(s, nrhs, prhs);
+        need(nrhs, 9, "spacearm_mex('task', handle, x, nu, frame, space, rate, solver, param)");
+        a = doubles(prhs[6], "task_rate", &len);
+        plhs[0] = matrix(n, 1, &o);
+        check(spacearm_rns_task_rates(s->ws, frame_arg(prhs[4]), (int)scalar(prhs[5], "space"), a, len,
+                                      (int)scalar(prhs[7], "solver"), scalar(prhs[8], "param"), o, n));
     } else if (!strcmp(cmd, "step")) {
         need(nrhs, 5, "spacearm_mex('step', handle, y, tau, h)");
         doubles(prhs[2], "y", &len); /* checks the type */

@@ -104,11 +104,49 @@ classdef Model < handle
     function qd = reactionless_rates(obj, x, xi, kind)
       % Eq. 10: qd = P xi, kind 'attitude' (default, H~_wm) or 'full' (H_bm).
       if nargin < 4, kind = 'attitude'; end
-      qd = spacearm_mex('reactionless', obj.h, x, [], double(strcmp(kind, 'full')), xi);
+      qd = spacearm_mex('reactionless', obj.h, x, [], spacearm.Model.kind(kind), xi);
+    end
+    function P = rns_projector(obj, x, kind)
+      % The RNS projector P = E - H+ H (nv x nv), kind 'attitude' or 'full'.
+      if nargin < 3, kind = 'attitude'; end
+      P = spacearm_mex('projector', obj.h, x, [], spacearm.Model.kind(kind));
+    end
+    function qd = general_rates(obj, x, c_m, zeta, kind)
+      % Eq. 9: qd = H+ C_m + P zeta (C_m: 3 for 'attitude', 6 for 'full').
+      if nargin < 5, kind = 'attitude'; end
+      qd = spacearm_mex('general', obj.h, x, [], spacearm.Model.kind(kind), c_m, zeta);
+    end
+    function qd = suppression_rates(obj, x, G, delta_x_b, xi, kind)
+      % Eq. 11, qd = H+ G delta_x_b, or with xi (not []) eq. 12, + P xi.
+      if nargin < 5, xi = []; end
+      if nargin < 6, kind = 'attitude'; end
+      qd = spacearm_mex('suppression', obj.h, x, [], spacearm.Model.kind(kind), G, delta_x_b, xi);
+    end
+    function qd = task_rates(obj, x, name, task_rate, space, solver, param)
+      % Eqs. 16 ('linear') and 17 ('angular'): [H~_wm; J] qd = [0; task_rate];
+      % solver 'inverse' (default), 'adjoint' (param k_max), 'dls' (param
+      % lambda) or 'pinv'.
+      if nargin < 5, space = 'linear'; end
+      if nargin < 6, solver = 'inverse'; end
+      if nargin < 7, param = 0; end
+      solvers = {'inverse', 'adjoint', 'dls', 'pinv'};
+      k = find(strcmp(solver, solvers)) - 1;
+      if isempty(k), error('spacearm:error', 'unknown solver `%s` (inverse, adjoint, dls, pinv)', solver); end
+      qd = spacearm_mex('task', obj.h, x, [], obj.frame(name), double(strcmp(space, 'angular')), ...
+                        task_rate, k, param);
     end
     function y = step(obj, y, tau, dt)
       % One RK4 step of dt s of y = [x; nu] under the joint torques tau.
       y = spacearm_mex('step', obj.h, y, tau, dt);
+    end
+  end
+  methods (Static, Access = private)
+    function k = kind(name)
+      switch name
+        case 'attitude', k = 0;
+        case 'full', k = 1;
+        otherwise, error('spacearm:error', 'unknown RNS kind `%s` (attitude, full)', name);
+      end
     end
   end
 end

@@ -34,6 +34,16 @@ function failed = run_tests(reference_file, urdf_file)
        Jb * (-(H(1:6, 1:6) \ (H(1:6, 7:end) * nu(7:end)))) + Jm * nu(7:end), 1e-10);
   qd = m.reactionless_rates(x, xi);
   r = near(r, 'eq. 10 rates', qd, ref_reactionless, 1e-12);
+  r = near(r, 'RNS projector', m.rns_projector(x), ref_projector, 1e-12);
+  r = near(r, 'eq. 9 rates', m.general_rates(x, c_m, xi), ref_general, 1e-12);
+  r = near(r, 'eq. 11 rates', m.suppression_rates(x, gain, delta_x_b), ref_suppression, 1e-12);
+  r = near(r, 'eq. 12 rates', m.suppression_rates(x, gain, delta_x_b, xi), ref_superposition, 1e-12);
+  r = near(r, 'eq. 12 = eq. 11 + eq. 10', ref_superposition, ref_suppression + ref_reactionless, 1e-12);
+  r = near(r, 'eq. 16 rates', m.task_rates(x, 'hand', task_rate), ref_task16, 1e-12);
+  r = near(r, 'eq. 16 meets the task', Jm(1:3, :) * ref_task16 + Jb(1:3, 1:6) * ...
+           (-(H(1:6, 1:6) \ (H(1:6, 7:end) * ref_task16))), task_rate, 1e-9);
+  r = near(r, 'eq. 17 rates', m.task_rates(x, 'hand', task_rate, 'angular', 'dls', 1e-3), ref_task17, 1e-12);
+  r = raises(r, 'unknown solver', @() m.task_rates(x, 'hand', task_rate, 'linear', 'magic'), 'unknown solver');
   y = m.step([x; nu], tau, 0.001);
   r = near(r, 'one RK4 step', y, ref_step, 1e-12);
   m.set_gravity([0; 0; -9.81]);

@@ -9,7 +9,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 use std::process::Command;
 
-use nalgebra::{DVector, Dim, Matrix, RawStorage, Vector3};
+use nalgebra::{DMatrix, DVector, Dim, Matrix, RawStorage, Vector3};
 use spacearm_dynamics::integrate::{pack_state, OdeSystem, Rk4};
 use spacearm_dynamics::simulate::{ConstantTorque, FreeFloatingDynamics};
 use spacearm_dynamics::{
@@ -17,7 +17,8 @@ use spacearm_dynamics::{
     DynamicsData,
 };
 use spacearm_kinematics::{forward_kinematics, frame_jacobian, Acceleration, KinematicsData};
-use spacearm_rns::{CouplingKind, RankTolerance, RnsWorkspace};
+use spacearm_rns::task::{TaskConstrained, TaskSpace};
+use spacearm_rns::{CouplingKind, RankTolerance, RnsWorkspace, Solver};
 
 mod common;
 use common::{root, static_library};
@@ -128,6 +129,44 @@ fn reference_values() -> String {
     let mut qd = DVector::zeros(n);
     rns.rns.reactionless_rates_into(&xi, &mut qd).unwrap();
     literal(&mut out, "ref_reactionless", &qd);
+    literal(&mut out, "ref_projector", rns.rns.projector());
+    let c_m = DVector::from_vec(vec![0.01, -0.02, 0.03]);
+    rns.rns.general_rates_into(&c_m, &xi, &mut qd).unwrap();
+    literal(&mut out, "c_m", &c_m);
+    literal(&mut out, "ref_general", &qd);
+    let gain = DMatrix::from_diagonal(&DVector::from_vec(vec![2.0, 3.0, 4.0]));
+    let dx = DVector::from_vec(vec![0.01, 0.02, -0.01]);
+    literal(&mut out, "gain", &gain);
+    literal(&mut out, "delta_x_b", &dx);
+    rns.rns.suppression_rates_into(&gain, &dx, &mut qd).unwrap();
+    literal(&mut out, "ref_suppression", &qd);
+    rns.rns
+        .superposition_rates_into(&gain, &dx, &xi, &mut qd)
+        .unwrap();
+    literal(&mut out, "ref_superposition", &qd);
+    let v = Vector3::new(0.05, -0.02, 0.01);
+    literal(&mut out, "task_rate", &v);
+    for (name, space, solver) in [
+        (
+            "ref_task16",
+            TaskSpace::Linear,
+            Solver::Inverse {
+                min_inverse_condition: 1e-12,
+            },
+        ),
+        (
+            "ref_task17",
+            TaskSpace::Angular,
+            Solver::DampedLeastSquares { damping: 1e-3 },
+        ),
+    ] {
+        let mut task = TaskConstrained::new(n, CouplingKind::Attitude);
+        task.task_jacobian(&model, &rns.kin, &rns.coupling, hand, space)
+            .unwrap();
+        task.solve_stacked_last(&rns.coupling.h_wm_tilde, &v, &solver, &mut qd)
+            .unwrap();
+        literal(&mut out, name, &qd);
+    }
     let mut sys = FreeFloatingDynamics::new(&model, ConstantTorque(tau.clone()));
     let mut y = vec![0.0; sys.dim()];
     pack_state(&s, &mut y);
