@@ -335,7 +335,9 @@ int32_t spacearm_rns_general_rates(SpacearmWorkspace *workspace,
                                    double *qd,
                                    size_t qd_len);
 
-// Eq. 10: the reactionless rates q̇ = P ξ (n) into `qd`.
+// Eq. 10: the reactionless rates q̇ = P ξ (n) into `qd`. The first RNS
+// call of a kind on a workspace makes that kind's RNS workspace
+// (allocates); later calls of this function allocate nothing.
 int32_t spacearm_rns_reactionless_rates(SpacearmWorkspace *workspace,
                                         int32_t kind,
                                         const double *xi,

@@ -130,7 +130,9 @@ pub unsafe extern "C" fn spacearm_rns_general_rates(
     )
 }
 
-/// Eq. 10: the reactionless rates q̇ = P ξ (n) into `qd`.
+/// Eq. 10: the reactionless rates q̇ = P ξ (n) into `qd`. The first RNS
+/// call of a kind on a workspace makes that kind's RNS workspace
+/// (allocates); later calls of this function allocate nothing.
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_rns_reactionless_rates(
     workspace: *mut SpacearmWorkspace,
