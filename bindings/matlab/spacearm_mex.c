@@ -20,6 +20,7 @@
 typedef struct {
     SpacearmModel *model;
     SpacearmWorkspace *ws;
+    SpacearmFlexibleBase *flex; /* set by 'flex' (NULL until then) */
 } Slot;
 
 static Slot slots[MAX_MODELS];
@@ -29,6 +30,8 @@ static void free_all(void)
 {
     int k;
     for (k = 0; k < MAX_MODELS; k++) {
+        spacearm_flexible_base_free(slots[k].flex);
+        slots[k].flex = NULL;
         spacearm_workspace_free(slots[k].ws);
         spacearm_model_free(slots[k].model);
         slots[k].ws = NULL;
@@ -201,6 +204,8 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     nnu = spacearm_model_nnu(s->model);
 
     if (!strcmp(cmd, "free")) {
+        spacearm_flexible_base_free(s->flex);
+        s->flex = NULL;
         spacearm_workspace_free(s->ws);
         spacearm_model_free(s->model);
         s->ws = NULL;
@@ -332,6 +337,34 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         plhs[0] = matrix(n, 1, &o);
         check(spacearm_rns_task_rates(s->ws, frame_arg(prhs[4]), (int)scalar(prhs[5], "space"), a, len,
                                       (int)scalar(prhs[7], "solver"), scalar(prhs[8], "param"), o, n));
+    } else if (!strcmp(cmd, "flex")) {
+        SpacearmFlexibleBase *flex = NULL;
+        const double *mask_in, *rest, *g;
+        int mask[6];
+        size_t lk, ld, lm, lr, lg, k;
+        need(nrhs, 7, "spacearm_mex('flex', handle, K, D, mask, rest, gravity)");
+        a = doubles(prhs[2], "stiffness", &lk);
+        b = doubles(prhs[3], "damping", &ld);
+        mask_in = doubles(prhs[4], "mask", &lm);
+        rest = doubles(prhs[5], "rest", &lr);
+        g = doubles(prhs[6], "gravity", &lg);
+        if (lk != 36 || ld != 36 || (lm != 0 && lm != 6) || (lr != 0 && lr != 7) || (lg != 0 && lg != 3))
+            mexErrMsgIdAndTxt("spacearm:argument",
+                              "K and D are 6 x 6, mask 6 flags or [], rest [r; Q] (7) or [], gravity 3 or []");
+        for (k = 0; k < 6; k++)
+            mask[k] = lm ? mask_in[k] != 0 : 1;
+        check(spacearm_flexible_base_new(s->model, a, b, mask, lr ? rest : NULL, lg ? g : NULL, &flex));
+        spacearm_flexible_base_free(s->flex);
+        s->flex = flex;
+    } else if (!strcmp(cmd, "flex_step")) {
+        need(nrhs, 5, "spacearm_mex('flex_step', handle, y, tau, h)");
+        if (!s->flex)
+            mexErrMsgIdAndTxt("spacearm:error", "no flexible base: call set_flexible_base first");
+        doubles(prhs[2], "y", &len); /* checks the type */
+        b = doubles(prhs[3], "tau", &len2);
+        plhs[0] = mxDuplicateArray(prhs[2]);
+        o = mxGetPr(plhs[0]);
+        check(spacearm_flexible_base_step(s->flex, o, len, b, len2, scalar(prhs[4], "h")));
     } else if (!strcmp(cmd, "step")) {
         need(nrhs, 5, "spacearm_mex('step', handle, y, tau, h)");
         doubles(prhs[2], "y", &len); /* checks the type */

@@ -135,6 +135,19 @@ classdef Model < handle
       qd = spacearm_mex('task', obj.h, x, [], obj.frame(name), double(strcmp(space, 'angular')), ...
                         task_rate, k, param);
     end
+    function set_flexible_base(obj, K, D, mask, rest, gravity)
+      % Puts the robot on a flexible base for flex_step: K_b, D_b (6 x 6,
+      % rest frame, [x y z roll pitch yaw]), mask (6 flags, [] = all free),
+      % rest pose [r; Q] (7, [] = origin), gravity (3, [] = zero).
+      if nargin < 4, mask = []; end
+      if nargin < 5, rest = []; end
+      if nargin < 6, gravity = []; end
+      spacearm_mex('flex', obj.h, double(K), double(D), double(mask), double(rest), double(gravity));
+    end
+    function y = flex_step(obj, y, tau, dt)
+      % One RK4 step of dt s of y = [x; nu] on the flexible base.
+      y = spacearm_mex('flex_step', obj.h, y, tau, dt);
+    end
     function y = step(obj, y, tau, dt)
       % One RK4 step of dt s of y = [x; nu] under the joint torques tau.
       y = spacearm_mex('step', obj.h, y, tau, dt);

@@ -46,6 +46,10 @@ function failed = run_tests(reference_file, urdf_file)
   r = raises(r, 'unknown solver', @() m.task_rates(x, 'hand', task_rate, 'linear', 'magic'), 'unknown solver');
   y = m.step([x; nu], tau, 0.001);
   r = near(r, 'one RK4 step', y, ref_step, 1e-12);
+  r = raises(r, 'flex_step before set_flexible_base', @() m.flex_step([x; nu], tau, 0.001), 'no flexible base');
+  m.set_flexible_base(flex_K, flex_D);
+  r = near(r, 'one flexible-base step', m.flex_step([x; nu], tau, 0.001), ref_flex_step, 1e-12);
+  r = raises(r, 'indefinite K_b', @() m.set_flexible_base(-flex_K, flex_D), 'stiffness');
   m.set_gravity([0; 0; -9.81]);
   r = near(r, 'c with gravity', m.nonlinear_effects(x, nu), ref_c_gravity, 1e-12);
   m.set_gravity([0; 0; 0]);

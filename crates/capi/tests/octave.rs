@@ -16,6 +16,7 @@ use spacearm_dynamics::{
     aba, crba, generalized_jacobian, momentum, momentum_about_com, nonlinear_effects, rnea,
     DynamicsData,
 };
+use spacearm_flexible_base::{BaseParameters, FlexibleBaseModel, FlexibleBaseSystem, Snapshot};
 use spacearm_kinematics::{forward_kinematics, frame_jacobian, Acceleration, KinematicsData};
 use spacearm_rns::task::{TaskConstrained, TaskSpace};
 use spacearm_rns::{CouplingKind, RankTolerance, RnsWorkspace, Solver};
@@ -174,6 +175,27 @@ fn reference_values() -> String {
         .step(&mut sys, 0.0, &mut y, 0.001)
         .unwrap();
     literal(&mut out, "ref_step", &DVector::from_vec(y));
+    let k_b =
+        nalgebra::Matrix6::from_diagonal(&nalgebra::Vector6::new(5e3, 4e3, 6e3, 2e3, 3e3, 1e3));
+    let d_b =
+        nalgebra::Matrix6::from_diagonal(&nalgebra::Vector6::new(20.0, 10.0, 30.0, 5.0, 8.0, 4.0));
+    literal(&mut out, "flex_K", &k_b);
+    literal(&mut out, "flex_D", &d_b);
+    let params =
+        BaseParameters::new(k_b, d_b, Default::default(), Some(Default::default())).unwrap();
+    let fb = FlexibleBaseModel::new(&model, params, &s).unwrap();
+    let held = tau.clone();
+    let law = move |_t: f64, _s: &Snapshot, out: &mut [f64]| {
+        out.copy_from_slice(held.as_slice());
+        Ok::<(), spacearm_flexible_base::LawError>(())
+    };
+    let mut flex = FlexibleBaseSystem::new(fb, law);
+    let mut y = vec![0.0; flex.dim()];
+    pack_state(&s, &mut y);
+    Rk4::new(flex.dim())
+        .step(&mut flex, 0.0, &mut y, 0.001)
+        .unwrap();
+    literal(&mut out, "ref_flex_step", &DVector::from_vec(y));
     let urdf = std::fs::read_to_string(spacearm_test_support::robots::robot_path("ets7")).unwrap();
     let opts = spacearm_model::LoadOptions::default().base_body(
         1000.0,
