@@ -9,7 +9,7 @@ if command -v octave-cli >/dev/null 2>&1 && command -v mkoctfile >/dev/null 2>&1
     octave-cli --version | head -n 1
     exit 0
 fi
-for attempt in 1 2 3; do
+for attempt in 1 2 3 4 5; do
     if apt-get -o DPkg::Lock::Timeout=900 update -qq \
         && DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=900 \
             install -y -qq octave liboctave-dev >/dev/null; then
