@@ -7,9 +7,12 @@
 //! 1e-10 of the largest entry of that quantity.
 //!
 //! The Python with `pin` and `example-robot-data` is `$SPACEARM_PYTHON`, or
-//! `target/pinocchio-venv/bin/python` (what `.ci/run` creates). Without it the
-//! test prints why it was skipped and passes — except under `CI=true`, where
-//! a missing interpreter or package is a failure.
+//! `target/pinocchio-venv/bin/python` (what `.ci/run` creates). Without it
+//! (no interpreter, or the package `pin` or `example-robot-data` not installed) the
+//! suite is counted as ignored, with the reason, in `cargo test`'s summary
+//! (a `harness = false` target, spacearm_test_support::external) — except
+//! under `CI=true`, where it is a failure. A corpus script that crashes is
+//! always a failure.
 
 mod common;
 
@@ -26,6 +29,7 @@ use spacearm_dynamics::{
 };
 use spacearm_kinematics::{forward_acceleration, frame_jacobian, KinematicsData};
 use spacearm_model::{LoadOptions, Model, ModelError};
+use spacearm_test_support::external::{self, Outcome};
 
 /// Agreement asked for, relative to the largest entry of each quantity.
 const TOL: f64 = 1e-10;
@@ -35,20 +39,11 @@ const KINEMATIC: [&str; 5] = ["com", "position", "rotation", "J_b", "J_m"];
 /// residual instead of entry by entry.
 const ILL_CONDITIONED: f64 = 1e4;
 
-fn python() -> Option<PathBuf> {
-    if let Some(p) = std::env::var_os("SPACEARM_PYTHON") {
-        return Some(PathBuf::from(p));
-    }
-    let p = root().join("target/pinocchio-venv/bin/python");
-    p.exists().then_some(p)
-}
-
-/// Skips (prints why) outside CI; fails under `CI=true`.
-fn skip(why: &str) {
-    if std::env::var("CI").is_ok_and(|v| v == "true") {
-        panic!("corpus test cannot run under CI=true: {why}");
-    }
-    println!("corpus_pinocchio SKIPPED: {why} (set SPACEARM_PYTHON to a Python with pin==4.1.0 and example-robot-data==6.0.0, or run .ci/run)");
+fn main() {
+    external::run(vec![external::trial(
+        "every_example_robot_data_urdf_pinocchio_loads_agrees_with_pinocchio",
+        corpus,
+    )]);
 }
 
 /// Largest relative error per quantity over the corpus.
@@ -86,10 +81,20 @@ fn flat(m: &DMatrix<f64>) -> Vec<f64> {
     m.as_slice().to_vec()
 }
 
-#[test]
-fn every_example_robot_data_urdf_pinocchio_loads_agrees_with_pinocchio() {
-    let Some(py) = python() else {
-        return skip("no Python interpreter found");
+/// The corpus against Pinocchio live; skipped (counted as ignored) when no
+/// Python with `pinocchio` and `example_robot_data` is found.
+fn corpus() -> Outcome {
+    let py = match external::python_with(
+        "SPACEARM_PYTHON",
+        &[root().join("target/pinocchio-venv/bin/python")],
+        &["pin", "example-robot-data"],
+    ) {
+        Ok(py) => py,
+        Err(why) => {
+            return external::absent(format!(
+                "{why}; pin==4.1.0 and example-robot-data==6.0.0, or run .ci/run"
+            ))
+        }
     };
     let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("corpus_pinocchio");
     let _ = std::fs::remove_dir_all(&out);
@@ -97,17 +102,14 @@ fn every_example_robot_data_urdf_pinocchio_loads_agrees_with_pinocchio() {
         .arg(root().join("tests/oracle/corpus.py"))
         .arg(&out)
         .output();
-    let run = match run {
-        Ok(r) => r,
-        Err(e) => return skip(&format!("cannot run {}: {e}", py.display())),
-    };
+    let run = run.unwrap_or_else(|e| panic!("cannot run {}: {e}", py.display()));
     if !run.status.success() {
-        return skip(&format!(
+        panic!(
             "{} tests/oracle/corpus.py failed ({}): {}",
             py.display(),
             run.status,
             String::from_utf8_lossy(&run.stderr).trim()
-        ));
+        );
     }
     let index: Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("index.json")).expect("index.json"))
@@ -221,6 +223,7 @@ fn every_example_robot_data_urdf_pinocchio_loads_agrees_with_pinocchio() {
         failures.join("\n")
     );
     assert!(!pin_loaded.is_empty(), "no robot in the corpus");
+    external::ran()
 }
 
 /// Compares one robot's cases; errors go to `errors`, a refusal to `Err`.

@@ -6,6 +6,8 @@
 //! - [`robots`]: the robots of `robots/` and the random-tree URDFs of
 //!   `tests/oracle/random_trees/`, by name;
 //! - [`compare`]: error measures of comparisons;
+//! - [`external`]: suites that need a program outside cargo, counted as
+//!   ignored (with the reason) when it is absent, failed under `CI=true`;
 //! - [`flat`]: a state as one flat vector and the tests' own RK4 step;
 //! - [`random`]: seeded generators, random vectors, rotations, inertias,
 //!   states ([`random::StateSpread`]) and random kinematic trees built in code;
@@ -18,6 +20,7 @@
 
 pub mod alloc;
 pub mod compare;
+pub mod external;
 pub mod fixtures;
 pub mod flat;
 pub mod random;
