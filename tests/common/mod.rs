@@ -21,8 +21,14 @@ pub struct Fixture {
     pub perm: Vec<usize>,
 }
 
+/// The fixtures of tests/oracle/fixtures (names without `.json`), sorted.
 pub fn fixture_names() -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(root().join("tests/oracle/fixtures"))
+    json_names("tests/oracle/fixtures")
+}
+
+/// The `.json` files of the folder `dir` (relative to the root), sorted.
+pub fn json_names(dir: &str) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(root().join(dir))
         .expect("fixtures folder")
         .filter_map(|e| {
             let p = e.ok()?.path();
@@ -34,8 +40,14 @@ pub fn fixture_names() -> Vec<String> {
     v
 }
 
+/// The fixture `tests/oracle/fixtures/<name>.json` and its model.
 pub fn load(name: &str) -> Fixture {
-    let path = root().join(format!("tests/oracle/fixtures/{name}.json"));
+    load_from("tests/oracle/fixtures", name)
+}
+
+/// The fixture `<dir>/<name>.json` (dir relative to the root) and its model.
+pub fn load_from(dir: &str, name: &str) -> Fixture {
+    let path = root().join(format!("{dir}/{name}.json"));
     let json: Value =
         serde_json::from_str(&std::fs::read_to_string(&path).expect("fixture")).expect("json");
     let model = Model::from_urdf_file(root().join(json["urdf"].as_str().unwrap())).expect("urdf");

@@ -7,7 +7,10 @@ SpaceDyn convention used by the Rust crates.
 
 Writes tests/oracle/fixtures/<robot>.json for every robot in robots/*.urdf
 listed in ROBOTS and for the seeded random trees (tests/oracle/random_trees/,
-regenerated first by random_trees.py). See tests/oracle/README.md for the
+regenerated first by random_trees.py), and tests/oracle/chains/chain_<n>.json
+(H, c, rne, fd only) for the serial chains of CHAINS joints (their URDFs
+written there first by benches/chain_urdf.py). `generate.py chains` writes
+the chains only. See tests/oracle/README.md for the
 conventions and the conversion formulas. The script checks itself and stops
 with an AssertionError if any check fails.
 """
@@ -28,6 +31,12 @@ import random_trees  # noqa: E402
 ROBOTS = ["ets7", "planar_2link", "dual_arm", "ur5", "iiwa7"]
 N_CASES = 8
 SEED = 12345
+# Serial chains long enough for the tiled CRBA paths (chains of 12 joints or
+# more), with fewer cases and no per-frame data (a 96-joint chain has 97
+# frames).
+CHAINS = [12, 24, 48, 96]
+N_CHAIN_CASES = 3
+CHAIN_SEED = 777
 
 
 # ----------------------------------------------------------------- helpers
@@ -450,7 +459,73 @@ def make_fixture(name, urdf_rel, index):
     return fx
 
 
+def make_chain_case(rob, rng, k):
+    """One random state of a serial chain: H, c, rne and fd (with the
+    self-checks of make_case that concern them)."""
+    n = rob.n
+    quat = rng.normal(size=4)
+    quat /= np.linalg.norm(quat)
+    r_b = rng.uniform(-1, 1, size=3)
+    q = np.array([rng.uniform(max(rob.urdf_joints[j]["lower"], -np.pi), min(rob.urdf_joints[j]["upper"], np.pi))
+                  for j in rob.joint_names])
+    nu = rng.uniform(-1, 1, size=6 + n)
+    nudot = rng.uniform(-1, 1, size=6 + n)
+    tau = rng.uniform(-5, 5, size=n)
+    g = [np.zeros(3), np.array([0.0, 0.0, -9.81]), rng.uniform(-10, 10, size=3)][k % 3]
+    rob.set_gravity(g)
+    R = quat_to_rot(*quat)
+    qp = rob.q_pin(r_b, quat, q)
+    H = rob.H(qp, R)
+    assert np.all(np.linalg.eigvalsh(H) > 0), "H not positive definite"
+    _, M_x, _, Hb_x = urdf_forward(rob.path, r_b, R, dict(zip(rob.joint_names, q)))
+    close(M_x, pin.computeTotalMass(rob.model), 1e-12, "total mass (XML)")
+    close(Hb_x, H[0:6, 0:6], 1e-11, "H_b (XML)")
+    c = rob.rne(qp, R, nu, np.zeros(6 + n))
+    rne = rob.rne(qp, R, nu, nudot)
+    close(rne, H @ nudot + c, 1e-9, "rne == H nudot + c")
+    fd = rob.fd(qp, R, nu, tau)
+    close(H @ fd + c, np.concatenate([np.zeros(6), tau]), 1e-9, "H fd + c == [0; tau]")
+    return dict(
+        base_position=r_b.tolist(),
+        base_quaternion=quat.tolist(),
+        **motion_fields(q, nu, nudot, tau, g),
+        H_condition=float(np.linalg.cond(H)),
+        H=H.tolist(),
+        c=c.tolist(),
+        rne=rne.tolist(),
+        fd=fd.tolist(),
+    )
+
+
+def make_chains():
+    import subprocess
+
+    out_dir = os.path.join(HERE, "chains")
+    os.makedirs(out_dir, exist_ok=True)
+    for n in CHAINS:
+        urdf_rel = f"tests/oracle/chains/chain_{n}.urdf"
+        text = subprocess.run([sys.executable, os.path.join(ROOT, "benches", "chain_urdf.py"), str(n)],
+                              check=True, capture_output=True, text=True).stdout
+        with open(os.path.join(ROOT, urdf_rel), "w") as fh:
+            fh.write(text)
+        rob = Robot(os.path.join(ROOT, urdf_rel))
+        assert rob.n == n
+        rng = np.random.default_rng(CHAIN_SEED + n)
+        cases = [make_chain_case(rob, rng, k) for k in range(N_CHAIN_CASES)]
+        fx = dict(robot=f"chain_{n}", urdf=urdf_rel, pinocchio_version=pin.__version__,
+                  joint_names=rob.joint_names, cases=cases)
+        with open(os.path.join(out_dir, f"chain_{n}.json"), "w") as fh:
+            json.dump(fx, fh)
+            fh.write("\n")
+        conds = ", ".join(f"{c['H_condition']:.2e}" for c in cases)
+        print(f"chain_{n}: dof {n}, H condition {conds}")
+
+
 def main():
+    if sys.argv[1:] == ["chains"]:
+        make_chains()
+        return
+    make_chains()
     random_trees.write_all()
     jobs = [(r, f"robots/{r}.urdf") for r in ROBOTS]
     jobs += [(f"tree_{k}", f"tests/oracle/random_trees/tree_{k}.urdf") for k in range(random_trees.N_TREES)]
