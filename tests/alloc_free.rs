@@ -14,7 +14,7 @@ use spacearm::kernels::{pd_torques, Rk4Kernel, RnsKernel, RnsSvdKernel};
 use spacearm_dynamics::simulate::FreeFloatingDynamics;
 use spacearm_dynamics::{
     aba, crba, hybrid_dynamics_into, kinetic_energy, momentum, nonlinear_effects, rnea,
-    DynamicsData, ExternalWrench,
+    DynamicsData, DynamicsError, ExternalWrench,
 };
 use spacearm_kinematics::{
     forward_acceleration, forward_kinematics, forward_velocity, frame_jacobian_into,
@@ -297,7 +297,10 @@ fn algorithms_do_not_allocate_after_set_up() {
         });
         // Errors are values, not allocations either.
         assert_alloc_free(&tag("aba rejecting a short torque vector"), |k| {
-            assert!(aba(&model, &mut dd, &sts[pick(k)], &taus[pick(k)][1..], &g, &[]).is_err());
+            assert!(matches!(
+                aba(&model, &mut dd, &sts[pick(k)], &taus[pick(k)][1..], &g, &[]),
+                Err(DynamicsError::Length { field: "tau", .. })
+            ));
         });
     }
 }

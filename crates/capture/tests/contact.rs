@@ -58,8 +58,14 @@ fn restitution_and_damping_ratio_are_inverse() {
         let z = damping_ratio_from_restitution(e).unwrap();
         assert!((restitution_from_damping_ratio(z).unwrap() - e).abs() < 1e-14);
     }
-    assert!(damping_ratio_from_restitution(0.0).is_err());
-    assert!(restitution_from_damping_ratio(1.5).is_err());
+    assert!(matches!(
+        damping_ratio_from_restitution(0.0),
+        Err(spacearm_capture::CaptureError::BadSetting(_))
+    ));
+    assert!(matches!(
+        restitution_from_damping_ratio(1.5),
+        Err(spacearm_capture::CaptureError::BadSetting(_))
+    ));
 }
 
 /// Two boxes, head on along the line of their centroids: Newton's

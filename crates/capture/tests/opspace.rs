@@ -108,7 +108,10 @@ fn box_virtual_mass_is_analytic() {
     }
     // Virtual mass of a zero direction is an error, not NaN.
     let g = g_at(&state.base_position, JointCondition::Free);
-    assert!(g.virtual_mass(&Vector3::zeros()).is_err());
+    assert!(matches!(
+        g.virtual_mass(&Vector3::zeros()),
+        Err(spacearm_capture::CaptureError::BadSetting(_))
+    ));
 }
 
 /// The hand's twist jump after a wrench impulse, measured by the velocity

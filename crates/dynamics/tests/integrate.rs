@@ -374,7 +374,10 @@ fn dormand_prince_reports_step_underflow_and_max_steps() {
             ..Default::default()
         },
     ] {
-        assert!(DormandPrince::new(1, bad).is_err());
+        assert!(matches!(
+            DormandPrince::new(1, bad),
+            Err(DynamicsError::BadSetting(_))
+        ));
     }
 }
 

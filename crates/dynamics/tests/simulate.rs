@@ -456,7 +456,10 @@ fn controller_errors_and_bad_settings_are_errors() {
         SimulationConfig::rk4(1e-3, -1.0),
         SimulationConfig::rk4(1e-3, 1.0).every(0),
     ] {
-        assert!(Simulator::torque_controlled(&model, pd_torque, cfg).is_err());
+        assert!(matches!(
+            Simulator::torque_controlled(&model, pd_torque, cfg),
+            Err(DynamicsError::BadSetting(_))
+        ));
     }
     // Wrong sizes given directly to a system or an integrator: errors.
     let mut sys = FreeFloatingDynamics::passive(&model);
@@ -472,13 +475,16 @@ fn controller_errors_and_bad_settings_are_errors() {
     ));
     let mut short = State::zero(&model);
     short.q = DVector::zeros(2);
-    assert!(sys.pack(0.0, &short, &mut [0.0; 25]).is_err());
+    assert!(matches!(
+        sys.pack(0.0, &short, &mut [0.0; 25]),
+        Err(DynamicsError::Length { field: "q", .. })
+    ));
     // Bad initial states.
     let mut sim =
         Simulator::torque_controlled(&model, pd_torque, SimulationConfig::rk4(1e-3, 0.1)).unwrap();
     let mut s = ets7_moving_state(&model);
     s.base_velocity.x = f64::NAN;
-    assert!(sim.run(&s).is_err());
+    assert!(matches!(sim.run(&s), Err(DynamicsError::NonFinite { .. })));
     let mut s = ets7_moving_state(&model);
     s.q = DVector::zeros(3);
     assert!(matches!(sim.run(&s), Err(DynamicsError::Length { .. })));

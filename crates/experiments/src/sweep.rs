@@ -576,6 +576,9 @@ mod tests {
         assert!(whole.lines().nth(4).unwrap().starts_with("4,"));
         let cols = csv_header(&m).split(',').count();
         assert!(whole.lines().all(|l| l.split(',').count() == cols));
-        assert!(sweep_rows(&m, 3, 5, 2, None).is_err());
+        assert!(matches!(
+            sweep_rows(&m, 3, 5, 2, None),
+            Err(crate::posture::AnalysisError(m)) if m.contains("reversed")
+        ));
     }
 }

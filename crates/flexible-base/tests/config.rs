@@ -141,5 +141,8 @@ fn missing_file_and_constructor_errors() {
         matches!(e, FlexError::NotSymmetric { row: 3, col: 4, .. }),
         "{e}"
     );
-    assert!(DirectionMask::from_slice(&[true; 7]).is_err());
+    assert!(matches!(
+        DirectionMask::from_slice(&[true; 7]),
+        Err(FlexError::MaskLength { got: 7 })
+    ));
 }

@@ -203,18 +203,22 @@ fn pd_inner_loop_tracks_a_rate_command() {
         assert!((got - want).abs() < 0.05 * 0.3, "q̇ = {qd:?}");
     }
     // Bad gains are errors, not panics.
-    assert!(RateTracking::new(
+    assert!(matches!(
+        RateTracking::new(
         &model,
         constant,
         InnerLoop::Pd { kd: -1.0 },
         Feedforward::None
-    )
-    .is_err());
-    assert!(RateTracking::new(
+    ),
+        Err(spacearm_flexible_base::FlexError::BadSetting(m)) if m.contains("kd")
+    ));
+    assert!(matches!(
+        RateTracking::new(
         &model,
         constant,
         InnerLoop::ComputedTorque { kv: f64::NAN },
         Feedforward::None
-    )
-    .is_err());
+    ),
+        Err(spacearm_flexible_base::FlexError::BadSetting(m)) if m.contains("kv")
+    ));
 }

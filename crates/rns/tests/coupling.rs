@@ -73,10 +73,19 @@ fn attitude_reduction_is_the_angular_momentum_about_the_com() {
 #[test]
 fn coupling_rejects_bad_h() {
     let h = nalgebra::DMatrix::<f64>::zeros(8, 8);
-    assert!(CouplingInertia::from_h(&h).is_err());
+    assert!(matches!(
+        CouplingInertia::from_h(&h),
+        Err(spacearm_rns::error::RnsError::BadSetting(_))
+    ));
     let h = nalgebra::DMatrix::<f64>::zeros(3, 3);
-    assert!(CouplingInertia::from_h(&h).is_err());
+    assert!(matches!(
+        CouplingInertia::from_h(&h),
+        Err(spacearm_rns::error::RnsError::Shape { .. })
+    ));
     let mut h = nalgebra::DMatrix::<f64>::identity(8, 8);
     h[(4, 7)] = f64::INFINITY;
-    assert!(CouplingInertia::from_h(&h).is_err());
+    assert!(matches!(
+        CouplingInertia::from_h(&h),
+        Err(spacearm_rns::error::RnsError::NonFinite { .. })
+    ));
 }

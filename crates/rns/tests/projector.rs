@@ -136,21 +136,30 @@ fn bad_inputs_are_errors() {
         RankTolerance::DEFAULT,
     )
     .unwrap();
-    assert!(rns
-        .update_from_matrix(&DMatrix::<f64>::zeros(3, 5))
-        .is_err());
+    assert!(matches!(
+        rns.update_from_matrix(&DMatrix::<f64>::zeros(3, 5)),
+        Err(spacearm_rns::error::RnsError::Shape { .. })
+    ));
     let mut h = DMatrix::zeros(3, 4);
     h[(1, 2)] = f64::NAN;
-    assert!(rns.update_from_matrix(&h).is_err());
-    assert!(spacearm_rns::nullspace::ReactionNullSpace::new(
-        4,
-        CouplingKind::Full,
-        RankTolerance {
-            relative: -1.0,
-            absolute: 0.0
-        }
-    )
-    .is_err());
+    assert!(matches!(
+        rns.update_from_matrix(&h),
+        Err(spacearm_rns::error::RnsError::NonFinite { .. })
+    ));
+    assert!(matches!(
+        spacearm_rns::nullspace::ReactionNullSpace::new(
+            4,
+            CouplingKind::Full,
+            RankTolerance {
+                relative: -1.0,
+                absolute: 0.0
+            }
+        ),
+        Err(spacearm_rns::error::RnsError::BadSetting(_))
+    ));
     let xi = nalgebra::DVector::from_element(3, 1.0);
-    assert!(rns.reactionless_rates(&xi).is_err());
+    assert!(matches!(
+        rns.reactionless_rates(&xi),
+        Err(spacearm_rns::error::RnsError::Length { what: "xi", .. })
+    ));
 }

@@ -413,15 +413,23 @@ fn bad_settings_are_errors() {
         position_gain: f64::NAN,
         ..ResolvedRateOptions::feedforward(ReachJacobian::Generalized, TaskRows::Pose)
     };
-    assert!(ResolvedRate::new(&model, hand, line, bad).is_err());
-    assert!(ResolvedRate::new(
+    assert!(matches!(
+        ResolvedRate::new(&model, hand, line, bad),
+        Err(spacearm_rns::error::RnsError::BadSetting(m)) if m.contains("position_gain")
+    ));
+    assert!(matches!(
+        ResolvedRate::new(
         &model,
         FrameId(99),
         line,
         ResolvedRateOptions::feedforward(ReachJacobian::Generalized, TaskRows::Pose)
-    )
-    .is_err());
-    assert!(StraightLine::new(&Pose::IDENTITY, &Pose::IDENTITY, 0.0).is_err());
+    ),
+        Err(spacearm_rns::error::RnsError::BadSetting(m)) if m.contains("frame id")
+    ));
+    assert!(matches!(
+        StraightLine::new(&Pose::IDENTITY, &Pose::IDENTITY, 0.0),
+        Err(spacearm_rns::error::RnsError::BadSetting(m)) if m.contains("duration")
+    ));
     let e = reactionless_reach(
         &model,
         hand,

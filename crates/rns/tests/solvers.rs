@@ -315,13 +315,15 @@ fn bad_solver_settings_are_errors() {
         ));
     }
     let bad = DMatrix::from_element(3, 3, f64::NAN);
-    assert!(ls
-        .solve_into(&bad, &x, &Solver::INVERSE, &mut y, "A")
-        .is_err());
+    assert!(matches!(
+        ls.solve_into(&bad, &x, &Solver::INVERSE, &mut y, "A"),
+        Err(spacearm_rns::error::RnsError::NonFinite { .. })
+    ));
     let mut wide = LinearSolver::new(2, 3);
     let mut y3 = DVector::zeros(3);
     let a23 = DMatrix::from_element(2, 3, 1.0);
-    assert!(wide
-        .solve_into(&a23, &DVector::zeros(2), &Solver::INVERSE, &mut y3, "A")
-        .is_err());
+    assert!(matches!(
+        wide.solve_into(&a23, &DVector::zeros(2), &Solver::INVERSE, &mut y3, "A"),
+        Err(spacearm_rns::error::RnsError::Shape { .. })
+    ));
 }

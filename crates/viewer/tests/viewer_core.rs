@@ -73,7 +73,10 @@ fn ascii_stl_cube_and_garbage() {
     let m = decode_stl(s.as_bytes()).unwrap();
     assert_eq!(m.triangles(), 12);
     assert_eq!(m.bounds(), Some(([0.0; 3], [0.5, 0.25, 2.0])));
-    assert!(decode_stl(b"not a mesh").is_err());
+    assert!(matches!(
+        decode_stl(b"not a mesh"),
+        Err(spacearm_viewer::mesh::MeshError(m)) if m.starts_with("STL")
+    ));
 }
 
 #[test]
@@ -86,7 +89,10 @@ fn obj_quads_fan_and_negative_indices() {
     assert_eq!(m.bounds(), Some(([0.0; 3], [1.0, 1.0, 2.0])));
     // The base takes the file's normal.
     assert_eq!(m.normals[0], [0.0, 0.0, -1.0]);
-    assert!(decode_obj("f 1 2 3\n").is_err());
+    assert!(matches!(
+        decode_obj("f 1 2 3\n"),
+        Err(spacearm_viewer::mesh::MeshError(m)) if m.starts_with("OBJ")
+    ));
 }
 
 /// A Collada square (polylist quad + triangles) in centimetres, Y_UP, placed
@@ -142,7 +148,10 @@ fn collada_units_up_axis_nodes_and_normals() {
     for k in 0..3 {
         assert_relative_eq!(m.normals[0][k], [0.0, -1.0, 0.0][k], epsilon = 1e-6);
     }
-    assert!(decode_dae("<COLLADA><unclosed></COLLADA>").is_err());
+    assert!(matches!(
+        decode_dae("<COLLADA><unclosed></COLLADA>"),
+        Err(spacearm_viewer::mesh::MeshError(m)) if m.starts_with("Collada")
+    ));
 }
 
 fn samples(times: &[f64], n: usize) -> Samples {
@@ -285,7 +294,10 @@ fn missing_mesh_is_a_warning_and_a_box() {
     // A trajectory of the wrong width is an error, not a page.
     let mut bad = Animation::new(&urdf, &model).unwrap();
     bad.add_trajectory("bad", &samples(&[0.0], 3));
-    assert!(bad.to_html().is_err());
+    assert!(matches!(
+        bad.to_html(),
+        Err(spacearm_viewer::ViewerError::Trajectory { .. })
+    ));
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -440,5 +452,8 @@ fn bodies_robots_and_flexible_base_in_the_scene() {
     // A body's samples must not carry joints.
     let mut bad = Animation::from_model(&model, std::path::Path::new("."));
     bad.add_trajectory("one", &run).add_body("b", &body, &run);
-    assert!(bad.to_html().is_err());
+    assert!(matches!(
+        bad.to_html(),
+        Err(spacearm_viewer::ViewerError::Trajectory { .. })
+    ));
 }
