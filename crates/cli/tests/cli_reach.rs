@@ -6,9 +6,9 @@
 //! - `simulate --controller reach`: the final state of a GJ reach, through
 //!   `spacearm eval`, has the frame at the target; a reactionless reach
 //!   keeps the base attitude; bad settings are one-line errors;
-//! - `sweep`: without `--metrics` the CSV is byte-identical to the one the
-//!   tool wrote before `--metrics` existed (tests/golden, written by that
-//!   version); with it the same columns come first and the new ones follow,
+//! - `sweep`: without `--metrics` the CSV is the one the tool wrote before
+//!   `--metrics` existed (tests/golden, written by that version): header,
+//!   samples and postures byte-identical, the other numbers within 1e-12; with it the same columns come first and the new ones follow,
 //!   the translational σ_min of J* agreeing with an SVD of `spacearm eval`'s
 //!   GJ at the sample's posture.
 
@@ -344,7 +344,8 @@ fn sweep_default_output_is_unchanged_and_metrics_are_opt_in_columns() {
     // The golden file is the output of the version before `--metrics` and
     // before the streaming sweep (whose singular values come from a
     // Jacobi routine without singular vectors): the same header, samples
-    // and postures to the byte, every other number to 1e-8 relative.
+    // and postures to the byte, every other number to 1e-12 relative (412
+    // of 960 fields differ, by at most 8.8e-14).
     assert_eq!(plain.lines().count(), golden.lines().count());
     for (new, old) in plain.lines().zip(golden.lines()) {
         let (n, o): (Vec<&str>, Vec<&str>) = (new.split(',').collect(), old.split(',').collect());
@@ -352,7 +353,7 @@ fn sweep_default_output_is_unchanged_and_metrics_are_opt_in_columns() {
         for (x, y) in n.iter().zip(&o) {
             match (x.parse::<f64>(), y.parse::<f64>()) {
                 (Ok(x), Ok(y)) if x != y => assert!(
-                    (x - y).abs() <= 1e-8 * x.abs().max(y.abs()),
+                    (x - y).abs() <= 1e-12 * x.abs().max(y.abs()),
                     "sweep.csv changed: {new}\nwas {old}"
                 ),
                 (Ok(_), Ok(_)) => {}

@@ -99,7 +99,8 @@ fn replace_event_applies_an_impulse() {
         let before = traj.momentum[ev.sample];
         let after = traj.momentum[ev.sample + 1];
         let jump = after.fixed_rows::<3>(0) - before.fixed_rows::<3>(0);
-        assert!((jump - dv * mass).norm() < 1e-9 * mass, "{jump:?}");
+        // Measured at most 7.6e-18 (Dormand–Prince), relative to M.
+        assert!((jump - dv * mass).norm() < 1e-15 * mass, "{jump:?}");
         if integrator == IntegratorChoice::SemiImplicitEuler {
             continue; // first order: conserves the momentum only to O(h)
         }
@@ -108,15 +109,18 @@ fn replace_event_applies_an_impulse() {
         let p_expect =
             p_before + Vector6::new(dv.x * mass, dv.y * mass, dv.z * mass, 0.0, 0.0, 0.0);
         // L about the world origin jumps by r_b × M Δv at the event; P only by M Δv.
+        // Measured (RK4, Dormand–Prince): P 3.8e-17, 1.5e-16 of M; the
+        // conservation after the event 1.2e-15, 4.3e-15 and before it
+        // 5.0e-15, 1.3e-14 of |[P; L]|.
         assert!(
-            (p_after.fixed_rows::<3>(0) - p_expect.fixed_rows::<3>(0)).norm() < 1e-8 * mass,
+            (p_after.fixed_rows::<3>(0) - p_expect.fixed_rows::<3>(0)).norm() < 1e-14 * mass,
             "{integrator:?}"
         );
         assert!(
-            (after - p_after).norm() < 1e-6 * after.norm().max(1.0),
+            (after - p_after).norm() < 3e-13 * after.norm().max(1.0),
             "{integrator:?}"
         );
-        assert!((before - p_before).norm() < 1e-6 * p_before.norm().max(1.0));
+        assert!((before - p_before).norm() < 1e-12 * p_before.norm().max(1.0));
     }
 }
 

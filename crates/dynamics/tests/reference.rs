@@ -48,11 +48,12 @@ fn reference_aba_equals_the_tuned_one_and_inverts_rnea() {
         let e_ref = (a - &r).amax() / r.amax().max(1.0);
         let f = c.inverse_dynamics(&s, &r, &g, &[]);
         let want = joint_forces(&tau);
+        // Measured at most 3.2e-13 (ur5) and 5.7e-13 (ets7).
         [
-            measure("|ν̇_ref − ν̇| / |ν̇|", 1e-9, e_ref),
+            measure("|ν̇_ref − ν̇| / |ν̇|", 3e-11, e_ref),
             measure(
                 "|ID(FD_ref(τ)) − [0; τ]| / |τ|",
-                1e-9,
+                5e-11,
                 (f - want).amax() / tau.amax().max(1.0),
             ),
         ]

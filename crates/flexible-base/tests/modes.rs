@@ -1,7 +1,7 @@
 //! Natural frequencies and damping ratios of the base (joints locked)
 //! against simulated free vibrations: the period measured from zero
-//! crossings matches the predicted frequency within 1 %, the decay the
-//! predicted damping ratio.
+//! crossings matches the predicted frequency within MODE_PERIOD_TOL, the
+//! decay the predicted damping ratio.
 
 mod common;
 
@@ -13,6 +13,12 @@ use spacearm_flexible_base::{
     base_modes, BaseParameters, DirectionMask, FlexibleBaseModel, FlexibleBaseSystem, Snapshot,
 };
 use spacearm_kinematics::State;
+
+/// Measured period against the predicted one, relative: the worst measured
+/// is 2.1e-9 (ets7's damped mode 0; trep 1.4e-9, the undamped ets7 modes
+/// 1e-11..3e-10: interpolated zero crossings, RK4 at 0.5–1 ms). A 2 % error
+/// in H_b would give 1 %.
+const MODE_PERIOD_TOL: f64 = 2e-7;
 
 /// Simulates a free vibration of `fb` (the robot on its base, at rest with
 /// the joints at `q`) from the deflection `dx0` (rest frame) with the
@@ -98,15 +104,11 @@ fn trep_frequency_matches_free_vibration_and_closed_form() {
     );
     let t = period(&c, dt);
     let predicted = 2.0 * std::f64::consts::PI / exact.imag;
-    eprintln!("trep: measured period {t:.9} s, predicted {predicted:.9} s");
+    let e = (t - predicted).abs() / predicted;
+    eprintln!("trep: measured period {t:.9} s, predicted {predicted:.9} s ({e:.2e})");
     assert!(
-        (t - predicted).abs() < 0.01 * predicted,
+        e < MODE_PERIOD_TOL,
         "measured period {t} s, predicted {predicted} s"
-    );
-    // Much tighter in fact (interpolation error only).
-    assert!(
-        (t - predicted).abs() < 1e-4 * predicted,
-        "{t} vs {predicted}"
     );
 }
 
@@ -152,9 +154,10 @@ fn ets7_modes_match_free_vibrations() {
         // Start at the maximum: shift to a sine-like signal by the sign.
         let t = period(&c, dt);
         let predicted = 1.0 / mode.frequency_hz;
-        eprintln!("ets7 mode {i}: measured period {t:.7} s, predicted {predicted:.7} s");
+        let e = (t - predicted).abs() / predicted;
+        eprintln!("ets7 mode {i}: measured period {t:.9} s, predicted {predicted:.9} s ({e:.2e})");
         assert!(
-            (t - predicted).abs() < 0.01 * predicted,
+            e < MODE_PERIOD_TOL,
             "mode {i}: measured period {t} s, predicted {predicted} s"
         );
     }
@@ -179,10 +182,9 @@ fn ets7_modes_match_free_vibrations() {
     let c = free_vibration(&fb, &q, &(phi * (1e-4 / phi.amax())), &weight, dur, dt);
     let t = period(&c, dt);
     let predicted = 2.0 * std::f64::consts::PI / exact.imag;
-    assert!(
-        (t - predicted).abs() < 0.01 * predicted,
-        "{t} vs {predicted}"
-    );
+    let e = (t - predicted).abs() / predicted;
+    eprintln!("ets7 damped mode 0: measured period {t:.9} s, predicted {predicted:.9} s ({e:.2e})");
+    assert!(e < MODE_PERIOD_TOL, "{t} vs {predicted}");
     // Decay: the positive peaks fall as exp(−ζ ω_n t) (least-squares slope
     // of ln peak against time).
     let mut pts = vec![];
@@ -200,8 +202,9 @@ fn ets7_modes_match_free_vibrations() {
     let slope = pts.iter().map(|p| (p.0 - mt) * (p.1 - ml)).sum::<f64>()
         / pts.iter().map(|p| (p.0 - mt).powi(2)).sum::<f64>();
     let rate = zeta * exact.omega_n_rad_s;
+    // Measured 1.7e-5 (the least-squares slope of sampled peaks).
     assert!(
-        (-slope - rate).abs() < 0.02 * rate,
+        (-slope - rate).abs() < 1e-3 * rate,
         "decay rate {} 1/s, predicted ζ ω_n = {rate}",
         -slope
     );
