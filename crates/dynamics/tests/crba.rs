@@ -1,5 +1,6 @@
-//! The generalized inertia H by the composite-rigid-body algorithm: symmetric
-//! positive definite; its kinetic energy ½ νᵀ H ν equals the sum over the
+//! The generalized inertia H by the composite-rigid-body algorithm: positive
+//! definite and equal to the body sum Σ JᵢᵀMᵢJᵢ (body Jacobians from
+//! forward kinematics); its kinetic energy ½ νᵀ H ν equals the sum over the
 //! bodies of ½ (m_i |v_ci|² + ω_iᵀ I_i ω_i) from the world twists of
 //! `forward_velocity` (an independent recursion); the H_b block structure
 //! against the centre of mass and inertia summed from forward kinematics.
@@ -26,13 +27,52 @@ fn h_is_symmetric_positive_definite() {
         c.chol
             .factorize(&h)
             .unwrap_or_else(|e| panic!("{}: {e}", c.at()));
+        // H against an independent build: Σ_i J_iᵀ M_i J_i over the bodies,
+        // J_i the 6×(6+n) Jacobian of body i's centroid from forward
+        // kinematics and its centroid Jacobians, M_i = diag(m_i 1, R I_c Rᵀ).
+        forward_kinematics(c.model, c.kin, &s);
+        let sum = body_sum_of_inertias(c.model, c.kin, &s);
         [measure(
-            "|H − Hᵀ| / |H|",
-            1e-15,
-            max_abs(&(&h - h.transpose())) / max_abs(&h),
+            "|H − Σ JᵢᵀMᵢJᵢ| / |H|",
+            1e-13,
+            max_abs(&(&h - &sum)) / max_abs(&h),
         )]
     });
     println!("min λ_min/λ_max over all cases: {min_ratio:.3e}");
+}
+
+/// Σ_i J_iᵀ M_i J_i (after forward kinematics): J_i = [[1, −[c_i − r_b]×,
+/// J_Ti], [0, 1, J_Ri]] maps ν to the world velocity of body i's centroid
+/// c_i and its angular velocity; M_i = diag(m_i 1, R_i I_i R_iᵀ).
+fn body_sum_of_inertias(
+    model: &spacearm_model::Model,
+    kin: &spacearm_kinematics::KinematicsData,
+    s: &State,
+) -> nalgebra::DMatrix<f64> {
+    let n = model.dof();
+    let mut sum = nalgebra::DMatrix::zeros(6 + n, 6 + n);
+    for i in 0..model.nbodies() {
+        let inr = model.inertia(i);
+        let ci = kin.body_centroid(model, i);
+        let (jt, jr) = body_centroid_jacobians(model, kin, i);
+        let mut j = nalgebra::DMatrix::zeros(6, 6 + n);
+        j.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&Matrix3::identity());
+        j.fixed_view_mut::<3, 3>(0, 3)
+            .copy_from(&(-skew(&(ci - s.base_position))));
+        j.fixed_view_mut::<3, 3>(3, 3)
+            .copy_from(&Matrix3::identity());
+        j.view_mut((0, 6), (3, n)).copy_from(&jt);
+        j.view_mut((3, 6), (3, n)).copy_from(&jr);
+        let r = kin.body_pose(i).rotation;
+        let mut m = nalgebra::DMatrix::zeros(6, 6);
+        m.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(Matrix3::identity() * inr.mass));
+        m.fixed_view_mut::<3, 3>(3, 3)
+            .copy_from(&(r * inr.inertia * r.transpose()));
+        sum += j.transpose() * m * j;
+    }
+    sum
 }
 
 #[test]

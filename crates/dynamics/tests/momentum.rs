@@ -1,5 +1,5 @@
 //! Momentum and the generalized Jacobian:
-//! - [P; L_b] = H[0:6] ν equals the body sums Σ m v_c and
+//! - [P; L_b] (`momentum`) and H[0:6] ν (CRBA) each equal the body sums Σ m v_c and
 //!   Σ (c − r_b) × m v_c + I ω from forward_velocity, and the about-CoM form;
 //! - along a motion integrated with ABA (RK4, fine steps), Ṗ = Σ F_ext and
 //!   the angular momentum about the world origin changes by the external
@@ -30,14 +30,16 @@ fn momentum_equals_the_body_sums() {
         let sum = body_momentum(model, c.kin, &s, &s.base_position);
         let e_b = (m - sum).amax() / sum.amax();
         let hnu = Vector6::from_column_slice(hnu.as_slice());
-        let e_h = (m - hnu).amax() / sum.amax();
+        // H[0:6] ν (CRBA) against the body sums too, not against
+        // `momentum`, which may be computed from the same rows.
+        let e_h = (hnu - sum).amax() / sum.amax();
         let mg = momentum_about_com(model, c.data, &s).unwrap().to_vector();
         forward_kinematics(model, c.kin, &s);
         let rg = c.kin.center_of_mass(model);
         let sum_g = body_momentum(model, c.kin, &s, &rg);
         [
             measure("|[P; L_b] − body sum| / |.|", 1e-14, e_b),
-            measure("|momentum − H[0:6] ν| / |.|", 1e-15, e_h),
+            measure("|H[0:6] ν − body sum| / |.|", 1e-14, e_h),
             measure(
                 "|[P; L_g] − body sum about r_g| / |.|",
                 1e-13,
@@ -102,9 +104,15 @@ fn momentum_rate_equals_the_external_forces_along_a_simulated_motion() {
     let mut rng = rng(72);
     // 0.25 s in 2000 steps: the light wrists of ur5 and iiwa7 reach ~50 rad/s,
     // where RK4's error in the (nonlinear) momentum is still ~1e-11.
-    let dt = 1.25e-4;
-    let steps = 2000;
     for (name, model) in all_models(3) {
+        // The serial chains' distal links move faster still: RK4's error at
+        // 1.25e-4 s is 2.3e-9 on built_chain_14 (1.45e-10 at half the step,
+        // the h⁴ ratio 15.9), so they take a quarter of the step.
+        let (dt, steps) = if name.starts_with("built_chain") {
+            (3.125e-5, 8000)
+        } else {
+            (1.25e-4, 2000)
+        };
         let mut data = DynamicsData::new(&model);
         let mut kin = KinematicsData::new(&model);
         let n = model.dof();

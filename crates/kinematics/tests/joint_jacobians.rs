@@ -3,12 +3,13 @@
 //! columns of each body's path times ν, shifted from the world origin to the
 //! body origin, give the world twist `forward_velocity` computes by its own
 //! recursion; the per-point J_m read from the pass equals
-//! `point_jacobian_into`. Forward kinematics against the shared placement
-//! pass with the base pose (A_b, r_b) (FK calls that pass today; the test
-//! keeps any future FK of its own equal to it).
+//! `point_jacobian_into`; every column against central differences of
+//! forward kinematics along that coordinate of ν.
 
-use nalgebra::{Matrix6xX, Vector3};
-use spacearm_kinematics::{forward_velocity, point_jacobian_into, JointJacobians, KinematicsData};
+use nalgebra::{Matrix6xX, UnitQuaternion, Vector3};
+use spacearm_kinematics::{
+    forward_kinematics, forward_velocity, point_jacobian_into, JointJacobians, KinematicsData,
+};
 use spacearm_model::Model;
 use spacearm_test_support::random::{random_state, random_tree, rng, StateSpread};
 use spacearm_test_support::robots::robot;
@@ -76,7 +77,7 @@ fn compute_equals_forward_kinematics_then_the_columns() {
         for _ in 0..5 {
             let st = random_state(&model, &mut r, &StateSpread::moving(2.0));
             jf.compute(&model, &mut fused, &st);
-            spacearm_kinematics::forward_kinematics(&model, &mut apart, &st);
+            forward_kinematics(&model, &mut apart, &st);
             ja.update_from_poses(&model, &apart);
             assert_eq!(fused.world, apart.world, "{}", model.name());
             assert_eq!(jf.matrix(), ja.matrix(), "{}", model.name());
@@ -84,29 +85,70 @@ fn compute_equals_forward_kinematics_then_the_columns() {
     }
 }
 
+/// Each column of the joint-Jacobian matrix against central differences of
+/// forward kinematics along that coordinate of ν (base position along world
+/// x, y, z; base rotation about world x, y, z; each joint): the rate of
+/// every body's origin and the rate of its rotation (R₊ R₋ᵀ's axial vector over 2ε)
+/// match the column's twist shifted to the body origin, and bodies off the
+/// joint's path do not move.
 #[test]
-fn forward_kinematics_equals_the_placement_pass() {
-    // FK is the shared placement pass from the world pose of the base (it
-    // calls it today); the same poses on robots and random trees (with
-    // prismatic joints) whatever FK becomes.
+fn joint_jacobians_are_the_derivatives_of_forward_kinematics() {
+    // ε = 1e-6: the worst error measured is 1.6e-10 (of 1 + |o|).
+    let eps = 1e-6;
     for model in [robot("ets7"), robot("dual_arm"), random_tree(24, 40)] {
+        let n = model.dof();
         let mut kin = KinematicsData::new(&model);
-        let mut poses = vec![spacearm_model::Pose::IDENTITY; model.nbodies()];
+        let (mut plus, mut minus) = (KinematicsData::new(&model), KinematicsData::new(&model));
+        let mut jj = JointJacobians::new(&model);
         let mut r = rng(6);
-        for _ in 0..5 {
+        let mut worst: f64 = 0.0;
+        for _ in 0..3 {
             let st = random_state(&model, &mut r, &StateSpread::moving(2.0));
-            spacearm_kinematics::forward_kinematics(&model, &mut kin, &st);
-            let base = spacearm_model::Pose::new(st.base_rotation(), st.base_position);
-            spacearm_kinematics::passes::placement_pass(&model, &base, st.q.as_slice(), &mut poses);
-            for (a, b) in kin.world.iter().zip(&poses) {
-                let scale = 1.0 + b.translation.norm();
-                assert!((a.rotation - b.rotation).amax() < 1e-14, "{}", model.name());
-                assert!(
-                    (a.translation - b.translation).amax() < 1e-14 * scale,
-                    "{}",
-                    model.name()
-                );
+            jj.compute(&model, &mut kin, &st);
+            for c in 0..6 + n {
+                let moved = |h: f64| {
+                    let mut s = st.clone();
+                    match c {
+                        0..=2 => s.base_position[c] += h,
+                        3..=5 => {
+                            let axis = Vector3::ith(c - 3, h);
+                            s.base_orientation =
+                                UnitQuaternion::from_scaled_axis(axis) * s.base_orientation;
+                        }
+                        _ => s.q[c - 6] += h,
+                    }
+                    s
+                };
+                forward_kinematics(&model, &mut plus, &moved(eps));
+                forward_kinematics(&model, &mut minus, &moved(-eps));
+                let col = jj.matrix().column(c);
+                let (v0, w) = (col.fixed_rows::<3>(0), col.fixed_rows::<3>(3));
+                for i in 0..model.nbodies() {
+                    let o = kin.joint_position(i);
+                    // Joint c − 6 is body c − 5's; off body i's path it
+                    // moves nothing of body i.
+                    let moves = c < 6 || model.path_to_body(i).contains(&(c - 5));
+                    let (v, w) = if moves {
+                        (v0 + w.cross(&o), w.into_owned())
+                    } else {
+                        (Vector3::zeros(), Vector3::zeros())
+                    };
+                    let dp = (plus.world[i].translation - minus.world[i].translation) / (2.0 * eps);
+                    let dr = plus.world[i].rotation * minus.world[i].rotation.transpose();
+                    // The axial vector of R₊R₋ᵀ − (R₊R₋ᵀ)ᵀ over 2: sin θ times
+                    // the axis (θ ≈ 2ε|ω|, so sin θ = θ to 1e-12), without
+                    // the acos of the trace, which loses half the digits.
+                    let dw = Vector3::new(
+                        dr[(2, 1)] - dr[(1, 2)],
+                        dr[(0, 2)] - dr[(2, 0)],
+                        dr[(1, 0)] - dr[(0, 1)],
+                    ) / (4.0 * eps);
+                    let e = (dp - v).amax().max((dw - w).amax()) / (1.0 + o.norm());
+                    worst = worst.max(e);
+                    assert!(e < 1e-8, "{} column {c} body {i}: {e:.3e}", model.name());
+                }
             }
         }
+        println!("{}: worst {worst:.2e}", model.name());
     }
 }

@@ -5,6 +5,9 @@
 //! eq. 16/17 rates of `LqTaskLaw` equal those of `TaskLaw` and
 //! P (J P)⁺ v by nalgebra's SVD within 1e-12 away from singular postures.
 
+mod common;
+
+use common::eval_coupling_and_task;
 use nalgebra::{DMatrix, DVector, Vector3};
 use spacearm_dynamics::{coupling_blocks, crba, DynamicsData};
 use spacearm_kinematics::State;
@@ -139,7 +142,10 @@ fn lq_handles_rank_deficiency_like_the_pseudo_inverse() {
     }
     // Non-finite input: a typed error.
     a[(1, 1)] = f64::NAN;
-    assert!(lq.factor(&a, "a").is_err());
+    assert!(matches!(
+        lq.factor(&a, "a"),
+        Err(spacearm_rns::error::RnsError::NonFinite { .. })
+    ));
 }
 
 type Command = fn(f64, &State, &Pose) -> Vector3<f64>;
@@ -191,10 +197,9 @@ fn lq_task_law_gives_todays_rates_and_the_pseudo_inverse_rates() {
                 if old.rates(&model, 0.0, &st, &mut a).is_err() {
                     continue;
                 }
-                // The independent reference: P (J P)⁺ v by nalgebra's SVD.
-                let ws = old.workspace();
-                let h = ws.rns.coupling_matrix().clone();
-                let j = old.task().last_task_jacobian().clone();
+                // The independent reference: P (J P)⁺ v by nalgebra's SVD,
+                // with H̃ and J recomputed from CRBA and frame_jacobian.
+                let (h, j) = eval_coupling_and_task(&model, &st, kind, frame, space);
                 let p = DMatrix::identity(n, n) - pinv(&h) * &h;
                 let jp = &j * &p;
                 // Away from singular postures: both factors far from rank
@@ -236,16 +241,28 @@ fn lq_task_law_rejects_bad_input_with_errors() {
     .unwrap();
     let mut st = State::zero(&model);
     let mut qd = vec![0.0; 6];
-    assert!(law.rates(&model, 0.0, &st, &mut qd[..5]).is_err());
+    assert!(matches!(
+        law.rates(&model, 0.0, &st, &mut qd[..5])
+            .unwrap_err()
+            .downcast_ref::<spacearm_rns::error::RnsError>(),
+        Some(spacearm_rns::error::RnsError::Length { what: "qd", .. })
+    ));
     st.q[2] = f64::NAN;
-    assert!(law.rates(&model, 0.0, &st, &mut qd).is_err());
-    assert!(LqTaskLaw::new(
-        &model,
-        CouplingKind::Attitude,
-        RankTolerance::DEFAULT,
-        FrameId(999),
-        TaskSpace::Angular,
-        command as Command,
-    )
-    .is_err());
+    assert!(matches!(
+        law.rates(&model, 0.0, &st, &mut qd)
+            .unwrap_err()
+            .downcast_ref::<spacearm_rns::error::RnsError>(),
+        Some(spacearm_rns::error::RnsError::BadSetting(_))
+    ));
+    assert!(matches!(
+        LqTaskLaw::new(
+            &model,
+            CouplingKind::Attitude,
+            RankTolerance::DEFAULT,
+            FrameId(999),
+            TaskSpace::Angular,
+            command as Command,
+        ),
+        Err(spacearm_rns::error::RnsError::BadSetting(_))
+    ));
 }

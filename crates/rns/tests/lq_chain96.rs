@@ -2,9 +2,12 @@
 //! on a seeded 96-joint serial chain (random axes and placements, like
 //! benches/chain_urdf.py), the rates of `LqTaskLaw` (O(n) coupling, LQ
 //! null space, P never formed) equal those of the SVD path `TaskLaw` and
-//! the independent P (J P)⁺ v by nalgebra's SVD pseudo-inverse within
+//! the independent P (J P)⁺ v (H̃ and J recomputed from CRBA and
+//! frame_jacobian) by nalgebra's SVD pseudo-inverse within
 //! 1e-12 (relative), away from singular postures (σ_min/σ_max of H and of
 //! J P ≥ 1e-3).
+
+mod common;
 
 use nalgebra::{DMatrix, DVector, Vector3};
 use rand::Rng;
@@ -109,8 +112,8 @@ fn lq_rates_equal_the_svd_rates_at_n96() {
             let st = random_state(&model, &mut r, &StateSpread::moving(0.5));
             svd.rates(&model, 0.0, &st, &mut a).unwrap();
             lq.rates(&model, 0.0, &st, &mut b).unwrap();
-            let h = svd.workspace().rns.coupling_matrix().clone();
-            let j = svd.task().last_task_jacobian().clone();
+            // H̃ and J recomputed from CRBA and frame_jacobian, not the law's.
+            let (h, j) = common::eval_coupling_and_task(&model, &st, kind, frame, space);
             let (ch, h_pinv) = svd_reference(&h);
             let p = DMatrix::identity(N, N) - h_pinv * &h;
             let jp = &j * &p;

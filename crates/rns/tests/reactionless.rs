@@ -79,15 +79,15 @@ fn full_rns_motion_keeps_the_whole_base_still() {
         let state = random_state(&model, &mut r);
         let xi = xi_for(n, 7);
         let mut law = constant_law(&model, CouplingKind::Full, xi);
+        // The dimension of the full RNS, n − rank(H_bm), from H by CRBA and
+        // an SVD of its own (not the law's workspace): singular values of
+        // H_bm above 1e-9 of the largest count.
         let rank = {
-            let mut ws = spacearm_rns::workspace::RnsWorkspace::new(
-                &model,
-                CouplingKind::Full,
-                RankTolerance::DEFAULT,
-            )
-            .unwrap();
-            ws.update(&model, &state).unwrap();
-            ws.rns.dim()
+            let mut dd = spacearm_dynamics::DynamicsData::new(&model);
+            let h = spacearm_dynamics::crba(&model, &mut dd, &state).unwrap();
+            let sv = h.view((0, 6), (6, n)).into_owned().singular_values();
+            let big = sv.max();
+            n - sv.iter().filter(|&&s| s > 1e-9 * big).count()
         };
         let opts = PathOptions::rk4(0.005, 1.0);
         let rec = simulate_path(&model, &mut law, &state, &opts, None).unwrap();

@@ -222,32 +222,60 @@ pub fn random_state(model: &Model, rng: &mut TestRng, spread: &StateSpread) -> S
     }
 }
 
+/// The shape of a [`random_tree_shaped`] beyond its size.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct TreeShape {
+    /// Link k's parent is link k − 1: a serial chain (CRBA's tiled kernels
+    /// take chains of 12 joints or more).
+    pub chain: bool,
+    /// About a quarter of the links on moving joints that have children are
+    /// massless (chosen after the tree is drawn). Every leaf keeps its mass,
+    /// so every moving joint still carries mass and H stays positive
+    /// definite.
+    pub massless_moving: bool,
+}
+
 /// A random tree made with the builder, `nlinks` links named `l0..`: random
 /// parents (branches), revolute, continuous, prismatic and fixed joints about
 /// random axes at random placements, rotated inertias, and a massless tool
-/// frame `tool` on the last link.
+/// frame `tool` on the last link. The same as [`random_tree_shaped`] with the
+/// default [`TreeShape`].
 pub fn random_tree(seed: u64, nlinks: usize) -> Model {
+    random_tree_shaped(seed, nlinks, TreeShape::default())
+}
+
+/// [`random_tree`] with a shape: a serial chain and/or massless bodies on
+/// moving joints. With the default shape it draws exactly what
+/// [`random_tree`] draws.
+pub fn random_tree_shaped(seed: u64, nlinks: usize, shape: TreeShape) -> Model {
     let mut rng = rng(seed);
     let mut b = ModelBuilder::new(&format!("built_tree_{seed}"));
     let m0 = rng.random_range(5.0..50.0);
     let i0 = random_inertia(&mut rng, m0);
-    b.add_link(LinkSpec {
+    let mut links = vec![LinkSpec {
         name: "l0".into(),
         mass: m0,
         inertial_origin: Pose::new(random_rotation(&mut rng), random_v3(&mut rng, 0.2)),
         inertia: i0,
-    });
+    }];
+    let mut joints = Vec::new();
+    // Per link k ≥ 1: its parent and whether its joint moves.
+    let mut above = vec![(0, false)];
     let mut moving = 0;
     for k in 1..nlinks {
         let m = rng.random_range(0.5..10.0);
         let i = random_inertia(&mut rng, m);
-        b.add_link(LinkSpec {
+        links.push(LinkSpec {
             name: format!("l{k}"),
             mass: m,
             inertial_origin: Pose::new(random_rotation(&mut rng), random_v3(&mut rng, 0.3)),
             inertia: i,
         });
-        let parent = rng.random_range(0..k);
+        let parent = if shape.chain {
+            k - 1
+        } else {
+            rng.random_range(0..k)
+        };
         let jt = match rng.random_range(0..6) {
             0 | 1 => JointType::Revolute,
             2 => JointType::Continuous,
@@ -258,11 +286,12 @@ pub fn random_tree(seed: u64, nlinks: usize) -> Model {
         if jt != JointType::Fixed {
             moving += 1;
         }
+        above.push((parent, jt != JointType::Fixed));
         let mut axis = random_v3(&mut rng, 1.0);
         if axis.norm() < 0.1 {
             axis = Vector3::z();
         }
-        b.add_joint(JointSpec::new(
+        joints.push(JointSpec::new(
             &format!("j{k}"),
             jt,
             &format!("l{parent}"),
@@ -270,6 +299,23 @@ pub fn random_tree(seed: u64, nlinks: usize) -> Model {
             Pose::new(random_rotation(&mut rng), random_v3(&mut rng, 0.6)),
             axis,
         ));
+    }
+    if shape.massless_moving {
+        let mut has_child = vec![false; nlinks];
+        for &(p, _) in &above[1..] {
+            has_child[p] = true;
+        }
+        for k in 1..nlinks {
+            if above[k].1 && has_child[k] && rng.random_bool(0.25) {
+                links[k] = LinkSpec::massless(&format!("l{k}"));
+            }
+        }
+    }
+    for link in links {
+        b.add_link(link);
+    }
+    for joint in joints {
+        b.add_joint(joint);
     }
     b.add_link(LinkSpec::massless("tool"));
     b.add_joint(JointSpec::new(

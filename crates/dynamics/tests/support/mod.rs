@@ -9,16 +9,32 @@ use spacearm_model::Model;
 
 pub use spacearm_test_support::{
     flat_rate, flat_state, random_dvec, random_inertia, random_quaternion, random_rotation,
-    random_tree, random_v3, rk4_flat_step, rng, state_from_flat, urdf_models, workspace_root,
-    TestRng,
+    random_tree, random_tree_shaped, random_v3, rk4_flat_step, rng, state_from_flat, urdf_models,
+    workspace_root, TestRng, TreeShape,
 };
 
-/// Every robot, every random-tree URDF and `extra` random trees built in code.
+/// Every robot, every random-tree URDF and `extra` random trees built in
+/// code; with `extra > 0` also a 14-joint serial chain (CRBA's tiled
+/// kernels), a tree and a 16-joint chain with massless bodies on moving
+/// joints.
 pub fn all_models(extra: usize) -> Vec<(String, Model)> {
     let mut v = urdf_models();
     for s in 0..extra as u64 {
         let nlinks = 2 + (s as usize * 5) % 12;
         v.push((format!("built_tree_{s}"), random_tree(900 + s, nlinks)));
+    }
+    if extra > 0 {
+        let shaped = |chain, massless_moving| TreeShape {
+            chain,
+            massless_moving,
+        };
+        for (name, seed, nlinks, shape) in [
+            ("built_chain_14", 950, 15, shaped(true, false)),
+            ("built_tree_massless_moving", 951, 12, shaped(false, true)),
+            ("built_chain_massless_moving", 952, 17, shaped(true, true)),
+        ] {
+            v.push((name.to_string(), random_tree_shaped(seed, nlinks, shape)));
+        }
     }
     v
 }

@@ -40,3 +40,40 @@ pub fn robots_with_dynamics() -> impl Iterator<Item = (&'static str, usize, Mode
         (name, n, model, dd)
     })
 }
+
+/// The coupling matrix of `kind` and the reactionless task Jacobian of
+/// `frame` in `space` at `st`, recomputed from what `eval` gives (H by
+/// CRBA, J_m by `frame_jacobian`), not taken from a law: `Full` H_bm =
+/// H[0:6, 6:]; `Attitude` H̃_ωm = H_ωm − H_ωv H_vv⁻¹ H_vm; `Angular` J_ωm
+/// (rows 3..6 of J_m); `Linear` J_vm − H_vm / M (the base drifts at
+/// −J_Tg q̇ with zero linear momentum, J_Tg = H_vm / M).
+pub fn eval_coupling_and_task(
+    model: &Model,
+    st: &State,
+    kind: CouplingKind,
+    frame: FrameId,
+    space: TaskSpace,
+) -> (nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>) {
+    let n = model.dof();
+    let mut dd = DynamicsData::new(model);
+    let h = spacearm_dynamics::crba(model, &mut dd, st).unwrap().clone();
+    let (h_v, h_w) = (h.view((0, 6), (3, n)), h.view((3, 6), (3, n)));
+    let coupling = match kind {
+        CouplingKind::Full => h.view((0, 6), (6, n)).into_owned(),
+        CouplingKind::Attitude => {
+            let h_vv = h.fixed_view::<3, 3>(0, 0).into_owned();
+            let h_wv = h.fixed_view::<3, 3>(3, 0).into_owned();
+            let inv = h_vv.try_inverse().expect("H_vv = M 1 is invertible");
+            let tilde = h_w - h_wv * inv * h_v;
+            nalgebra::DMatrix::from_column_slice(3, n, tilde.as_slice())
+        }
+    };
+    let mut kin = spacearm_kinematics::KinematicsData::new(model);
+    spacearm_kinematics::forward_kinematics(model, &mut kin, st);
+    let j_m = spacearm_kinematics::frame_jacobian(model, &kin, frame).j_m;
+    let task = match space {
+        TaskSpace::Angular => j_m.rows(3, 3).into_owned(),
+        TaskSpace::Linear => j_m.rows(0, 3) - h_v / model.total_mass(),
+    };
+    (coupling, task)
+}
