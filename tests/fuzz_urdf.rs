@@ -1,10 +1,14 @@
 //! Fuzzing of the URDF loader by mutation (a proptest generator under
 //! `cargo test`): every robot in robots/ and every file of the bad- and
 //! doubtful-URDF corpora, cut, spliced, with numbers replaced by NaN, inf,
-//! huge, tiny or garbage, random bytes inserted and elements duplicated. The
-//! loader must
-//! answer `Ok` or a one-line error — never panic — and whatever loads must
-//! give finite dynamics or an error at a zero state.
+//! huge, tiny or garbage, random bytes inserted and elements duplicated; and,
+//! structure-aware, the shipped robots parsed into elements and mutated as
+//! `<robot>` documents (elements dropped, duplicated, reordered or moved,
+//! attributes dropped, duplicated, reordered or given another value of the
+//! document, numbers changed, link references pointed elsewhere), so that
+//! most cases pass the XML parser and reach the loader's own checks. The
+//! loader must answer `Ok` or a one-line error — never panic — and whatever
+//! loads must give finite dynamics or an error at a zero state.
 //!
 //! The case count follows `PROPTEST_CASES` (default 256 here); `.ci/run`
 //! runs a bounded longer campaign.
@@ -12,7 +16,11 @@
 use proptest::prelude::*;
 use spacearm_dynamics::{aba, crba, DynamicsData};
 use spacearm_kinematics::State;
-use spacearm_model::Model;
+use spacearm_model::{Model, ModelError};
+
+#[path = "fuzz_urdf/xml_tree.rs"]
+mod xml_tree;
+use xml_tree::{Doc, TreeMutation};
 
 fn corpus() -> Vec<String> {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -172,7 +180,70 @@ proptest! {
     }
 
     #[test]
+    fn structurally_mutated_robots_never_panic(
+        pick in any::<usize>(),
+        muts in proptest::collection::vec(xml_tree::mutation(), 1..4),
+    ) {
+        let robots = robot_docs();
+        let mut doc = robots[pick % robots.len()].clone();
+        for m in &muts {
+            doc.apply(m);
+        }
+        check(&doc.to_xml())?;
+    }
+
+    #[test]
     fn random_bytes_never_panic(bytes in proptest::collection::vec(any::<u8>(), 0..2000)) {
         check(&String::from_utf8_lossy(&bytes))?;
     }
+}
+
+/// The shipped robots (robots/*.urdf), parsed into elements.
+fn robot_docs() -> Vec<Doc> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots");
+    let mut paths: Vec<_> = std::fs::read_dir(&dir)
+        .expect("robots/")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "urdf"))
+        .collect();
+    paths.sort();
+    let docs: Vec<Doc> = paths
+        .iter()
+        .map(|p| Doc::parse(&std::fs::read_to_string(p).expect("read")).expect("well-formed"))
+        .collect();
+    assert!(docs.len() >= 5, "robots: {}", docs.len());
+    docs
+}
+
+/// The structure-aware arm reaches the loader's checks: the unmutated
+/// documents print back to what loads as before, and of one mutation of
+/// each kind on every element of every robot, most mutated documents are
+/// still well-formed XML (their errors, where they fail, are the loader's
+/// own, not `ModelError::Xml`), and both outcomes occur. (A duplicated
+/// attribute is an XML error by definition: one kind of nine. Measured:
+/// 4872 load, 646 refused by the loader, 1736 XML errors.)
+#[test]
+fn structure_aware_mutations_reach_the_loader() {
+    let (mut loaded, mut refused, mut xml) = (0, 0, 0);
+    for doc in robot_docs() {
+        let original = Model::from_urdf_str(&doc.to_xml()).expect("round trip loads");
+        assert!(original.dof() > 0);
+        for element in 0..doc.elements() {
+            for m in TreeMutation::one_of_each(element) {
+                let mut d = doc.clone();
+                d.apply(&m);
+                match Model::from_urdf_str(&d.to_xml()) {
+                    Ok(_) => loaded += 1,
+                    Err(ModelError::Xml(_)) => xml += 1,
+                    Err(_) => refused += 1,
+                }
+            }
+        }
+    }
+    println!("structure-aware mutations: {loaded} load, {refused} refused by the loader, {xml} XML errors");
+    assert!(
+        loaded > 100 && refused > 100,
+        "{loaded} load, {refused} refused"
+    );
+    assert!(xml * 3 < loaded + refused, "{xml} XML errors");
 }
