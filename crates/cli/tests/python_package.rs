@@ -6,60 +6,55 @@
 //! Needs a virtual environment with the package built from this checkout
 //! and the test dependencies installed, named by `SPACEARM_PY_VENV`
 //! (`bash .ci/python.sh --prepare && bash .ci/python.sh --install` makes
-//! target/python-venv). Without it the test prints what it skipped and
-//! why; under `CI=true` it fails instead.
+//! target/python-venv). Without it (or without the package `spacearm` or
+//! `pytest` in it) the suite is counted as ignored, with the reason, in
+//! `cargo test`'s summary (a `harness = false` target,
+//! spacearm_test_support::external); under `CI=true` it fails instead. A
+//! failed import is a failure. pytest's own skips are listed (`-rs`) and
+//! repeated after its output.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
+
+use spacearm_test_support::external::{self, Outcome};
 
 /// The workspace's root folder (this file is in crates/cli/tests).
 fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-fn in_ci() -> bool {
-    std::env::var("CI").is_ok_and(|v| v == "true")
+fn main() {
+    external::run(vec![external::trial(
+        "pytest_suite_of_the_python_package",
+        pytest_suite,
+    )]);
 }
 
-/// Skips (prints why) or, under CI=true, fails.
-fn unavailable(why: &str) {
-    if in_ci() {
-        panic!("the Python package suite cannot run: {why} (CI=true: a missing dependency is a failure)");
-    }
-    eprintln!("skipped the Python package suite: {why}");
-}
-
-#[test]
-fn pytest_suite_of_the_python_package() {
+/// The pytest suite; counted as ignored (with the reason) when the venv,
+/// or the package `spacearm` or `pytest` in it, is absent.
+fn pytest_suite() -> Outcome {
     let Some(venv) = std::env::var_os("SPACEARM_PY_VENV") else {
-        unavailable(
+        return external::absent(
             "SPACEARM_PY_VENV is not set (make one with `bash .ci/python.sh --prepare && bash .ci/python.sh --install`, then SPACEARM_PY_VENV=target/python-venv)",
         );
-        return;
     };
     // A relative SPACEARM_PY_VENV is relative to the workspace's root.
     let python = workspace_root().join(&venv).join("bin").join("python");
     if !python.is_file() {
-        unavailable(&format!("{} does not exist", python.display()));
-        return;
+        return external::absent(format!(
+            "SPACEARM_PY_VENV: {} does not exist",
+            python.display()
+        ));
     }
-    let probe = Command::new(&python)
-        .args(["-c", "import spacearm, pytest"])
-        .output();
-    match probe {
-        Ok(o) if o.status.success() => {}
-        Ok(o) => {
-            unavailable(&format!(
-                "{} cannot import spacearm and pytest: {}",
-                python.display(),
-                String::from_utf8_lossy(&o.stderr).trim()
-            ));
-            return;
-        }
-        Err(e) => {
-            unavailable(&format!("cannot run {}: {e}", python.display()));
-            return;
-        }
+    // Absent packages are a skip; a package that is installed but fails to
+    // import fails the suite below.
+    let missing = external::missing_packages(&python, &["spacearm", "pytest"]);
+    if !missing.is_empty() {
+        return external::absent(format!(
+            "{} lacks the Python package(s) {} (bash .ci/python.sh --install)",
+            python.display(),
+            missing.join(", ")
+        ));
     }
     let root = workspace_root();
     let out = Command::new(&python)
@@ -76,4 +71,15 @@ fn pytest_suite_of_the_python_package() {
     );
     println!("{text}");
     assert!(out.status.success(), "the pytest suite failed:\n{text}");
+    // pytest's own skips (listed by -rs above), repeated where the summary
+    // is read.
+    let skipped: Vec<&str> = text.lines().filter(|l| l.starts_with("SKIPPED")).collect();
+    if !skipped.is_empty() {
+        println!(
+            "python_package: pytest skipped {} test group(s):\n  {}",
+            skipped.len(),
+            skipped.join("\n  ")
+        );
+    }
+    external::ran()
 }

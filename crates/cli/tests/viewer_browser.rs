@@ -12,9 +12,10 @@
 //! share a panel at their given poses. Also the `view` command's bad-input
 //! errors and `simulate --no-animation`.
 //!
-//! Outside CI the browser part is skipped, with a message, when
+//! A `harness = false` target (spacearm_test_support::external): outside
+//! CI the browser trial is counted as ignored, with the reason, when
 //! /usr/bin/chromium (or $CHROMIUM), node or viewer/node_modules is missing,
-//! and the Panda part when no Python with example-robot-data is found
+//! and the Panda trial when no Python with example-robot-data is found
 //! ($SPACEARM_PYTHON, else target/pinocchio-venv); with CI=true any of them
 //! missing is a failure.
 
@@ -27,16 +28,35 @@ use common::cli::{robot, robot_arg, spacearm, TempDir};
 use nalgebra::{DVector, UnitQuaternion, Vector3};
 use spacearm::model::{Model, Pose};
 use spacearm::viewer::{Animation, Body, Sample, Samples, Shape};
+use spacearm_test_support::external::{self, Outcome};
 
-fn in_ci() -> bool {
-    std::env::var("CI").as_deref() == Ok("true")
+fn main() {
+    external::run(vec![
+        external::trial("page_in_headless_chromium", page_in_headless_chromium),
+        external::trial("panda_mesh_page", panda_mesh_page),
+        external::trial(
+            "simulate_writes_animation_unless_told_not_and_view_shows_the_flex_rest",
+            || {
+                simulate_writes_animation_unless_told_not_and_view_shows_the_flex_rest();
+                external::ran()
+            },
+        ),
+        external::trial("view_bad_input_is_one_error_line", || {
+            view_bad_input_is_one_error_line();
+            external::ran()
+        }),
+    ]);
 }
 
-/// The Panda URDF of the installed example-robot-data, or why not.
+/// The Panda URDF of the installed example-robot-data, or why not (only
+/// when the interpreter or the package is absent; a Python that has the
+/// package but does not find the Panda in it panics).
 fn panda_urdf() -> Result<PathBuf, String> {
-    let py = std::env::var_os("SPACEARM_PYTHON")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| common::root().join("target/pinocchio-venv/bin/python"));
+    let py = external::python_with(
+        "SPACEARM_PYTHON",
+        &[common::root().join("target/pinocchio-venv/bin/python")],
+        &["example-robot-data"],
+    )?;
     let out = Command::new(&py)
         .args([
             "-c",
@@ -45,15 +65,30 @@ fn panda_urdf() -> Result<PathBuf, String> {
              if str(f).endswith('panda_description/urdf/panda.urdf')))",
         ])
         .output()
-        .map_err(|e| format!("cannot run {}: {e}", py.display()))?;
-    if !out.status.success() {
-        return Err(format!(
-            "{} finds no example-robot-data Panda: {}",
-            py.display(),
-            String::from_utf8_lossy(&out.stderr).trim()
-        ));
-    }
+        .unwrap_or_else(|e| panic!("cannot run {}: {e}", py.display()));
+    assert!(
+        out.status.success(),
+        "{} finds no Panda in example-robot-data: {}",
+        py.display(),
+        String::from_utf8_lossy(&out.stderr).trim()
+    );
     Ok(PathBuf::from(String::from_utf8_lossy(&out.stdout).trim()))
+}
+
+/// The Panda of example-robot-data as a page with its Collada meshes, under
+/// 20 MB (the browser trial also renders it when both are present); counted
+/// as ignored without example-robot-data.
+fn panda_mesh_page() -> Outcome {
+    let urdf = match panda_urdf() {
+        Ok(u) => u,
+        Err(why) => return external::absent(format!("{why} (the Panda page)")),
+    };
+    let dir = TempDir::new("viewer-panda");
+    let page = dir.path("panda.html");
+    ok(&view_args(urdf.to_str().unwrap(), &[], &[], &page));
+    let size = std::fs::metadata(&page).unwrap().len();
+    assert!(size < 20_000_000, "Panda page of {size} bytes");
+    external::ran()
 }
 
 /// The ETS-VII example's page (Path A and Path B), written to `page`;
@@ -167,16 +202,13 @@ fn browser_setup() -> Result<(PathBuf, PathBuf), String> {
     Ok((chromium, viewer))
 }
 
-#[test]
-fn page_in_headless_chromium() {
+fn page_in_headless_chromium() -> Outcome {
     let (chromium, viewer) = match browser_setup() {
         Ok(s) => s,
         Err(why) => {
-            if in_ci() {
-                panic!("CI=true and the browser test cannot run: {why}");
-            }
-            println!("SKIPPED viewer browser test: {why} (apt-get install chromium; cd viewer && npm ci)");
-            return;
+            return external::absent(format!(
+                "{why} (apt-get install chromium; cd viewer && npm ci)"
+            ))
         }
     };
     let dir = TempDir::new("viewer");
@@ -247,9 +279,12 @@ fn page_in_headless_chromium() {
             assert!(size < 20_000_000, "Panda page of {size} bytes");
             true
         }
-        Err(why) if in_ci() => panic!("CI=true and the Panda page cannot be made: {why}"),
+        Err(why) if external::in_ci() => {
+            panic!("CI=true and the Panda page cannot be made: {why}")
+        }
         Err(why) => {
-            println!("SKIPPED the Panda mesh page: {why} (set SPACEARM_PYTHON to a Python with example-robot-data)");
+            // The panda_mesh_page trial is counted as ignored for this.
+            println!("without the Panda mesh page: {why}");
             false
         }
     };
@@ -303,9 +338,9 @@ fn page_in_headless_chromium() {
         text.contains(&format!("{expected} passed, 0 failed")),
         "{text}"
     );
+    external::ran()
 }
 
-#[test]
 fn simulate_writes_animation_unless_told_not_and_view_shows_the_flex_rest() {
     let dir = TempDir::new("viewer-sim");
     let ets7 = robot_arg!("ets7.urdf");
@@ -350,7 +385,6 @@ fn simulate_writes_animation_unless_told_not_and_view_shows_the_flex_rest() {
     );
 }
 
-#[test]
 fn view_bad_input_is_one_error_line() {
     let dir = TempDir::new("viewer-bad");
     let out = dir.path("x.html");
