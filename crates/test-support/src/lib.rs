@@ -6,6 +6,8 @@
 //! - [`robots`]: the robots of `robots/` and the random-tree URDFs of
 //!   `tests/oracle/random_trees/`, by name;
 //! - [`compare`]: error measures of comparisons;
+//! - [`external`]: suites that need a program outside cargo, counted as
+//!   ignored (with the reason) when it is absent, failed under `CI=true`;
 //! - [`flat`]: a state as one flat vector and the tests' own RK4 step;
 //! - [`random`]: seeded generators, random vectors, rotations, inertias,
 //!   states ([`random::StateSpread`]) and random kinematic trees built in code;
@@ -18,6 +20,7 @@
 
 pub mod alloc;
 pub mod compare;
+pub mod external;
 pub mod fixtures;
 pub mod flat;
 pub mod random;
@@ -29,7 +32,8 @@ pub use compare::rel_max_err;
 pub use flat::{flat_rate, flat_state, rk4_flat_step, state_from_flat};
 pub use random::{
     random_dvec, random_inertia, random_q, random_quaternion, random_rotation, random_state,
-    random_tree, random_v3, rng, AttitudeSpread, JointSpread, StateSpread, TestRng,
+    random_tree, random_tree_shaped, random_v3, rng, AttitudeSpread, JointSpread, StateSpread,
+    TestRng, TreeShape,
 };
 pub use robots::{
     deeply_nested_robot, ets7_moving_state, ets7_smooth_torque, ets7_standby, robot, robot_path,
