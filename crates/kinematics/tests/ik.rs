@@ -1,36 +1,24 @@
 //! Inverse kinematics: targets made by forward kinematics of random joint
-//! angles on every shipped robot and on random trees, each converged answer
-//! checked by forward kinematics (the reference); out-of-reach targets give
-//! a clear error with finite numbers; limits, weights and bad input.
+//! angles on every shipped robot and on random trees, each answer checked by
+//! forward kinematics (the reference); targets beyond the reach bound give
+//! "out of reach", unreachable targets inside it "no solution found";
+//! limits, weights and bad input. (`ik_arms.rs` runs the public arms.)
 
 use nalgebra::{DVector, UnitQuaternion, Vector3};
-use spacearm_kinematics::ik::{pose_error, rotation_vector};
+use spacearm_kinematics::ik::{chain_reach, pose_error, rotation_vector};
 use spacearm_kinematics::{
     forward_kinematics_raw, IkError, IkOptions, IkProblem, IkSolution, IkSolver, IkWeights,
     KinematicsData,
 };
 use spacearm_model::{FrameId, Model, Pose};
 use spacearm_test_support::{
-    random_q, random_quaternion, random_tree, random_v3, rng, urdf_models,
+    frame_pose_at, random_q, random_quaternion, random_tree, random_v3, rng, urdf_models,
 };
-
-/// The world pose of `frame` at q with the base at (r, Q).
-fn fk(
-    model: &Model,
-    frame: FrameId,
-    r: &Vector3<f64>,
-    qb: &UnitQuaternion<f64>,
-    q: &[f64],
-) -> Pose {
-    let mut kin = KinematicsData::new(model);
-    forward_kinematics_raw(model, &mut kin, r, qb.to_rotation_matrix().matrix(), q);
-    kin.frame_pose(model, frame)
-}
 
 /// [`fk`] with the base at the world origin.
 fn fk0(model: &Model, frame: FrameId, q: &[f64]) -> Pose {
     let (r, qb) = (Vector3::zeros(), UnitQuaternion::identity());
-    fk(model, frame, &r, &qb, q)
+    frame_pose_at(model, frame, &r, &qb, q)
 }
 
 /// `IkSolver::solve` with the base held at the world origin.
@@ -74,17 +62,16 @@ fn check_pose_targets(name: &str, model: &Model, seed: u64, trials: usize) {
         let q_true = random_q(model, &mut g, 2.5);
         let r_b = random_v3(&mut g, 1.0);
         let q_b = random_quaternion(&mut g);
-        let target = fk(model, frame, &r_b, &q_b, q_true.as_slice());
+        let target = frame_pose_at(model, frame, &r_b, &q_b, q_true.as_slice());
         let perturb = random_q(model, &mut g, 0.3);
         let q0: Vec<f64> = (0..model.dof()).map(|k| q_true[k] + perturb[k]).collect();
         let problem = IkProblem::pose(frame, &target);
         let sol = solver
             .solve(model, &problem, &r_b, &q_b, &q0, &opts)
             .unwrap_or_else(|e| panic!("{name} trial {trial}: {e}"));
-        assert!(sol.converged, "{name} trial {trial}: not converged {sol:?}");
         assert!(within_limits(model, sol.q.as_slice()), "{name}: limits");
         // The reference: forward kinematics of the answer.
-        let got = fk(model, frame, &r_b, &q_b, sol.q.as_slice());
+        let got = frame_pose_at(model, frame, &r_b, &q_b, sol.q.as_slice());
         let e = pose_error(&got, &target.translation, &target.rotation);
         assert!(
             e.fixed_rows::<3>(0).norm() < 1e-8 && e.fixed_rows::<3>(3).norm() < 1e-8,
@@ -111,8 +98,8 @@ fn pose_targets_on_random_trees_built_in_code() {
 }
 
 #[test]
-fn position_targets_from_a_cold_start_with_restarts() {
-    // From q = 0 (not near the answer): restarts find a solution.
+fn position_targets_from_a_cold_start_with_the_defaults() {
+    // From q = 0 (not near the answer): the restarts find a solution.
     for (name, model) in urdf_models() {
         let Some(frame) = moving_frame(&model) else {
             continue;
@@ -123,16 +110,12 @@ fn position_targets_from_a_cold_start_with_restarts() {
             let target = fk0(&model, frame, q_true.as_slice());
             let problem = IkProblem::position(frame, target.translation);
             let q0 = vec![0.0; model.dof()];
-            let opts = IkOptions {
-                restarts: 20,
-                ..IkOptions::default()
-            };
+            let opts = IkOptions::default();
             let sol = solve0(&mut IkSolver::new(&model), &model, &problem, &q0, &opts)
                 .unwrap_or_else(|e| panic!("{name} trial {trial}: {e}"));
-            assert!(sol.converged, "{name} trial {trial}");
             let got = fk0(&model, frame, sol.q.as_slice());
             assert!(
-                (got.translation - target.translation).norm() < 1e-8,
+                (got.translation - target.translation).norm() <= opts.position_tolerance,
                 "{name}"
             );
         }
@@ -140,48 +123,163 @@ fn position_targets_from_a_cold_start_with_restarts() {
 }
 
 #[test]
-fn out_of_reach_target_is_a_clear_error_with_finite_numbers() {
+fn the_reach_bound_holds_and_far_targets_are_out_of_reach() {
     for (name, model) in urdf_models() {
         let Some(frame) = moving_frame(&model) else {
             continue;
         };
-        let far = Vector3::new(100.0, -50.0, 30.0);
+        let bound = chain_reach(&model, frame, true);
+        let j1 = bound.first_joint.expect("a moving frame has a first joint");
+        assert!(bound.reach.is_finite() && bound.reach > 0.0, "{name}");
+        // The bound holds: |p_F(q) − o_1| ≤ R at random q within the limits
+        // (o_1 from forward kinematics: body j1 + 1's origin at q_j1 = 0).
+        let mut g = rng(31);
+        let mut kin = KinematicsData::new(&model);
+        let (r, qb) = (Vector3::zeros(), UnitQuaternion::identity());
+        for _ in 0..200 {
+            let mut q = random_q(&model, &mut g, 10.0);
+            let p = fk0(&model, frame, q.as_slice()).translation;
+            q[j1] = 0.0;
+            forward_kinematics_raw(
+                &model,
+                &mut kin,
+                &r,
+                &nalgebra::Matrix3::identity(),
+                q.as_slice(),
+            );
+            let o1 = kin.joint_position(j1 + 1);
+            assert!(
+                (o1 - bound.origin_in_world(&r, &qb)).norm() < 1e-12,
+                "{name}: o_1"
+            );
+            assert!(
+                (p - o1).norm() <= bound.reach * (1.0 + 1e-12),
+                "{name}: bound"
+            );
+        }
+        // A target 1 mm beyond R, in a random direction: out of reach,
+        // without a search, the error naming the numbers.
+        let dir = random_v3(&mut g, 1.0).normalize();
+        let far = bound.origin_in_world(&r, &qb) + dir * (bound.reach + 1e-3);
         let problem = IkProblem::position(frame, far);
         let q0 = vec![0.0; model.dof()];
-        let solve = |restarts: usize| {
-            let opts = IkOptions {
-                restarts,
-                ..IkOptions::default()
-            };
-            solve0(&mut IkSolver::new(&model), &model, &problem, &q0, &opts)
-        };
-        match solve(2) {
-            Err(IkError::Unreachable {
-                position_error,
-                best_q,
-                starts,
-                ..
-            }) => {
-                assert!(
-                    position_error.is_finite() && position_error > 90.0,
-                    "{name}"
-                );
-                assert!(best_q.iter().all(|x| x.is_finite()), "{name}");
-                assert!(within_limits(&model, &best_q), "{name}");
-                assert_eq!(starts, 3);
-                // The best q is no worse than FK says.
-                let got = fk0(&model, frame, &best_q);
-                assert!(((got.translation - far).norm() - position_error).abs() < 1e-9);
+        let err = solve0(
+            &mut IkSolver::new(&model),
+            &model,
+            &problem,
+            &q0,
+            &IkOptions::default(),
+        )
+        .unwrap_err();
+        match &err {
+            IkError::OutOfReach {
+                distance,
+                reach,
+                joint,
+            } => {
+                assert!((distance - reach - 1e-3).abs() < 1e-9, "{name}: {err}");
+                assert_eq!(joint, &model.joints()[j1].name, "{name}");
             }
-            other => panic!("{name}: expected Unreachable, got {other:?}"),
+            other => panic!("{name}: expected OutOfReach, got {other:?}"),
         }
-        let msg = solve(0).unwrap_err().to_string();
+        let msg = err.to_string();
         assert!(
-            msg.starts_with("target out of reach") && !msg.contains('\n'),
+            msg.starts_with("target out of reach") && !msg.contains('\n') && !msg.contains("NaN"),
             "{msg}"
         );
-        assert!(!msg.contains("NaN"), "{msg}");
     }
+}
+
+#[test]
+fn planar_arm_reach_is_the_sum_of_its_link_lengths() {
+    // robots/planar_2link.urdf: joint 1 at (0.5, 0, 0), links 1.0 m and
+    // 0.8 m, joints about z (by hand: R = 1.8 m; the tip stays at z = 0).
+    let model = spacearm_test_support::robot("planar_2link");
+    let tip = model.frame_id("tip").unwrap();
+    let bound = chain_reach(&model, tip, true);
+    assert!((bound.reach - 1.8).abs() < 1e-15, "{bound:?}");
+    assert!((bound.origin_in_base - Vector3::new(0.5, 0.0, 0.0)).norm() < 1e-15);
+    let solve = |p: Vector3<f64>| {
+        let problem = IkProblem::position(tip, p);
+        solve0(
+            &mut IkSolver::new(&model),
+            &model,
+            &problem,
+            &[0.3, 0.4],
+            &IkOptions::default(),
+        )
+    };
+    // Just inside (almost stretched): solved; just beyond: out of reach.
+    let inside = Vector3::new(0.5, 1.8 - 1e-4, 0.0);
+    let sol = solve(inside).unwrap();
+    assert!((fk0(&model, tip, sol.q.as_slice()).translation - inside).norm() <= 1e-9);
+    let beyond = Vector3::new(0.5 + (1.8 + 1e-6) * 0.6, (1.8 + 1e-6) * 0.8, 0.0);
+    assert!(matches!(solve(beyond), Err(IkError::OutOfReach { .. })));
+    // Inside the bound but off the arm's plane (z = 0.2): unreachable, and
+    // not provably by the bound: "no solution found", the best residual at
+    // least the 0.2 m the plane is away, the restarts named.
+    let off_plane = Vector3::new(1.0, 0.5, 0.2);
+    match solve(off_plane) {
+        Err(IkError::NoSolution {
+            position_error,
+            starts,
+            restarts,
+            best_q,
+            ..
+        }) => {
+            assert!(position_error >= 0.2 - 1e-12, "{position_error}");
+            assert_eq!((starts, restarts), (301, 300));
+            let got = fk0(&model, tip, &best_q).translation;
+            assert!(((got - off_plane).norm() - position_error).abs() < 1e-12);
+        }
+        other => panic!("expected NoSolution, got {other:?}"),
+    }
+    // Position only: the orientation residual is a plain 0 (not −0).
+    let msg = solve(off_plane).unwrap_err().to_string();
+    assert!(msg.contains(" m and 0.000e0 deg "), "{msg}");
+}
+
+#[test]
+fn a_search_cut_short_says_no_solution_found_with_the_numbers() {
+    // ETS-VII, a reachable target, one iteration and no restart: the
+    // message names the residual in m and deg and the restarts used.
+    let model = spacearm_test_support::robot("ets7");
+    let hand = model.frame_id("hand").unwrap();
+    let target = fk0(&model, hand, &[0.4, -0.5, 1.0, -0.5, 0.2, 0.3]);
+    let opts = IkOptions {
+        max_iterations: 1,
+        restarts: 0,
+        ..IkOptions::default()
+    };
+    let err = solve0(
+        &mut IkSolver::new(&model),
+        &model,
+        &IkProblem::pose(hand, &target),
+        &[0.0; 6],
+        &opts,
+    )
+    .unwrap_err();
+    let msg = err.to_string();
+    assert!(
+        msg.starts_with("no solution found: best residual "),
+        "{msg}"
+    );
+    assert!(
+        msg.contains(" m and ") && msg.contains(" deg ") && msg.contains("(0 restart(s)"),
+        "{msg}"
+    );
+    assert!(!msg.contains('\n') && !msg.contains("NaN"), "{msg}");
+    let IkError::NoSolution {
+        orientation_error,
+        orientation_error_deg,
+        starts,
+        ..
+    } = err
+    else {
+        panic!("{err}");
+    };
+    assert_eq!(starts, 1);
+    assert!((orientation_error.to_degrees() - orientation_error_deg).abs() < 1e-12);
 }
 
 #[test]
@@ -206,10 +304,11 @@ fn limits_keep_the_answer_inside_or_make_the_target_unreachable() {
     let opts = IkOptions::default();
     let target_in = fk0(&model, hand, &q(0.05));
     let sol = solve(&target_in, &opts).unwrap();
-    assert!(sol.converged && sol.q[0].abs() <= 0.1);
+    assert!(sol.q[0].abs() <= 0.1);
+    // Within the reach bound, out of reach within the limits: no solution.
     let target_out = fk0(&model, hand, &q(1.0));
     let err = solve(&target_out, &opts).unwrap_err();
-    let IkError::Unreachable { best_q, .. } = &err else {
+    let IkError::NoSolution { best_q, .. } = &err else {
         panic!("{err}");
     };
     assert!(best_q[0].abs() <= 0.1 + 1e-15, "{best_q:?}");
@@ -219,7 +318,8 @@ fn limits_keep_the_answer_inside_or_make_the_target_unreachable() {
         ..opts
     };
     let sol = solve(&target_out, &free).unwrap();
-    assert!(sol.converged);
+    let got = fk0(&model, hand, sol.q.as_slice());
+    assert!((got.translation - target_out.translation).norm() <= 1e-9);
 }
 
 #[test]
@@ -241,7 +341,6 @@ fn weights_free_the_unweighted_components() {
     // Orientation only: the position is free; the attitude matches.
     let p = IkProblem::pose(frame, &target).with_weights(IkWeights::ORIENTATION);
     let sol = solve(&p);
-    assert!(sol.converged);
     let got = fk0(&model, frame, sol.q.as_slice());
     assert!(rotation_vector(&(target.rotation * got.rotation.transpose())).norm() < 1e-8);
     // Position x and y only (z free).

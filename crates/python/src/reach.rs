@@ -59,11 +59,13 @@ fn start_state(
 
 /// Inverse kinematics of `frame` to the world `target` (x, y, z or x, y, z,
 /// roll, pitch, yaw; m, rad) with the base pose held, from `q0`: the JSON
-/// text of {q, converged, position_error, orientation_error, iterations,
-/// starts}. A target out of reach raises `SpacearmError` naming the
-/// remaining distance.
+/// text of {q, converged (always true), position_error, orientation_error,
+/// iterations, starts}. `max_iterations`, `tolerance`, `restarts`: the
+/// library's defaults when `None`. No converged answer raises
+/// `SpacearmError` with the library's message (`target out of reach: ...`
+/// or `no solution found: ...`).
 #[pyfunction]
-#[pyo3(signature = (model, frame, target, q0=None, base_position=[0.0, 0.0, 0.0], base_quaternion=[1.0, 0.0, 0.0, 0.0], weights=None, max_iterations=200, tolerance=1e-9, restarts=8, respect_limits=true))]
+#[pyo3(signature = (model, frame, target, q0=None, base_position=[0.0, 0.0, 0.0], base_quaternion=[1.0, 0.0, 0.0, 0.0], weights=None, max_iterations=None, tolerance=None, restarts=None, respect_limits=true))]
 #[allow(clippy::too_many_arguments)]
 fn ik_json(
     py: Python<'_>,
@@ -74,9 +76,9 @@ fn ik_json(
     base_position: [f64; 3],
     base_quaternion: [f64; 4],
     weights: Option<Vec<f64>>,
-    max_iterations: usize,
-    tolerance: f64,
-    restarts: usize,
+    max_iterations: Option<usize>,
+    tolerance: Option<f64>,
+    restarts: Option<usize>,
     respect_limits: bool,
 ) -> PyResult<String> {
     let f = model.frame(frame)?;
@@ -95,13 +97,14 @@ fn ik_json(
             orientation: [w[3], w[4], w[5]],
         };
     }
+    let d = IkOptions::default();
     let options = IkOptions {
-        max_iterations,
-        position_tolerance: tolerance,
-        orientation_tolerance: tolerance,
-        restarts,
+        max_iterations: max_iterations.unwrap_or(d.max_iterations),
+        position_tolerance: tolerance.unwrap_or(d.position_tolerance),
+        orientation_tolerance: tolerance.unwrap_or(d.orientation_tolerance),
+        restarts: restarts.unwrap_or(d.restarts),
         respect_limits,
-        ..IkOptions::default()
+        ..d
     };
     let m = &*model.model;
     let sol = py
@@ -121,7 +124,7 @@ fn ik_json(
         })?;
     Ok(json!({
         "q": sol.q.as_slice(),
-        "converged": sol.converged,
+        "converged": true,
         "position_error": sol.position_error,
         "orientation_error": sol.orientation_error,
         "iterations": sol.iterations,

@@ -38,12 +38,24 @@ def test_ik_lands_on_the_target_by_forward_kinematics(ets7):
 
 
 def test_ik_out_of_reach_and_bad_input(ets7):
-    with pytest.raises(spacearm.SpacearmError, match="out of reach"):
+    with pytest.raises(spacearm.SpacearmError, match="^target out of reach: it is 40"):
         spacearm.ik(ets7, "hand", [40.0, 0.0, 0.0], restarts=1)
     with pytest.raises(ValueError):
         spacearm.ik(ets7, "hand", [0.0, float("nan"), 0.0])
     with pytest.raises(ValueError):
         spacearm.ik(ets7, "no_such_frame", [0.0, 0.0, 0.0])
+
+
+def test_ik_no_solution_found_for_a_pose_the_planar_arm_cannot_take():
+    # trep's three joints turn about the base z axis: the hand cannot tilt,
+    # so an FK position with a tilted attitude is within the reach bound but
+    # unreachable (by 0.5 rad at least).
+    trep = spacearm.Model.from_urdf(str(ROBOTS / "trep.urdf"))
+    s = spacearm.State(np.array([0.3, 0.8, -0.5]), np.zeros(3))
+    p, _ = trep.frame_pose(s, "hand")
+    with pytest.raises(spacearm.SpacearmError,
+                       match=r"^no solution found: best residual .* m and .* deg .*\(5 restart"):
+        spacearm.ik(trep, "hand", [p[0], p[1], p[2], 0.5, 0.0, 0.0], restarts=5)
 
 
 def test_reach_laws(ets7):

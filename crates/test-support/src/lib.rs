@@ -28,10 +28,11 @@ pub use alloc::{allocation_count, Counting};
 pub use compare::rel_max_err;
 pub use flat::{flat_rate, flat_state, rk4_flat_step, state_from_flat};
 pub use random::{
-    random_dvec, random_inertia, random_q, random_quaternion, random_rotation, random_state,
-    random_tree, random_v3, rng, AttitudeSpread, JointSpread, StateSpread, TestRng,
+    random_dvec, random_inertia, random_q, random_q_within_limits, random_quaternion,
+    random_rotation, random_state, random_tree, random_v3, rng, AttitudeSpread, JointSpread,
+    StateSpread, TestRng,
 };
 pub use robots::{
-    deeply_nested_robot, ets7_moving_state, ets7_smooth_torque, ets7_standby, robot, robot_path,
-    robots_dir, urdf_models, workspace_root, ETS7_STANDBY_DEG, ROBOTS,
+    deeply_nested_robot, ets7_moving_state, ets7_smooth_torque, ets7_standby, frame_pose_at,
+    ik_arms, robot, robot_path, robots_dir, urdf_models, workspace_root, ETS7_STANDBY_DEG, ROBOTS,
 };

@@ -64,6 +64,35 @@ pub fn random_inertia(rng: &mut TestRng, m: f64) -> Matrix3<f64> {
     r * d * r.transpose()
 }
 
+/// A joint vector drawn uniformly over the whole range of each joint: its
+/// limits, or [−π, π] rad / [−1, 1] m where it is unlimited.
+pub fn random_q_within_limits(model: &Model, rng: &mut TestRng) -> DVector<f64> {
+    DVector::from_iterator(
+        model.dof(),
+        model.joints().iter().map(|j| {
+            let free = match j.kind {
+                spacearm_model::JointKind::Revolute => std::f64::consts::PI,
+                spacearm_model::JointKind::Prismatic => 1.0,
+            };
+            let lo = if j.limits.lower.is_finite() {
+                j.limits.lower
+            } else {
+                -free
+            };
+            let hi = if j.limits.upper.is_finite() {
+                j.limits.upper
+            } else {
+                free
+            };
+            if lo < hi {
+                rng.random_range(lo..hi)
+            } else {
+                lo
+            }
+        }),
+    )
+}
+
 /// A random joint vector inside the limits clipped to ±`bound` (±`bound`
 /// when unlimited; the lower limit when the clipped range is empty).
 pub fn random_q(model: &Model, rng: &mut TestRng, bound: f64) -> DVector<f64> {

@@ -99,3 +99,38 @@ pub fn ets7_standby(model: &Model) -> spacearm_kinematics::State {
     }
     s
 }
+
+/// The inverse-kinematics corpus `tests/ik_arms/arms.txt`: (file relative
+/// to the workspace root, end frame name, loaded model), in file order.
+pub fn ik_arms() -> Vec<(String, String, Model)> {
+    let root = workspace_root();
+    let list = root.join("tests/ik_arms/arms.txt");
+    let text = std::fs::read_to_string(&list).unwrap_or_else(|e| panic!("{}: {e}", list.display()));
+    text.lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.starts_with('#'))
+        .map(|l| {
+            let (file, frame) = l
+                .split_once(' ')
+                .unwrap_or_else(|| panic!("{}: `{l}` is not `FILE FRAME`", list.display()));
+            let p = root.join(file);
+            let m = Model::from_urdf_file(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+            (file.to_string(), frame.trim().to_string(), m)
+        })
+        .collect()
+}
+
+/// The world pose of `frame` at q with the base at (r_b, Q_b) (forward
+/// kinematics on a fresh workspace).
+pub fn frame_pose_at(
+    model: &Model,
+    frame: spacearm_model::FrameId,
+    base_position: &nalgebra::Vector3<f64>,
+    base_orientation: &nalgebra::UnitQuaternion<f64>,
+    q: &[f64],
+) -> spacearm_model::Pose {
+    let mut kin = spacearm_kinematics::KinematicsData::new(model);
+    let a_b = base_orientation.to_rotation_matrix();
+    spacearm_kinematics::forward_kinematics_raw(model, &mut kin, base_position, a_b.matrix(), q);
+    kin.frame_pose(model, frame)
+}

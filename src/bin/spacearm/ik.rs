@@ -7,10 +7,14 @@
 //! Three numbers place the frame origin (orientation free), six the whole
 //! pose. STATE.json gives the base pose (held fixed) and the start q
 //! (default: base at the origin, q = 0). The solver is
-//! `spacearm::kinematics::ik` (damped least squares / Levenberg–Marquardt,
-//! joint limits of the URDF, restarts). A target out of reach is an error
-//! line naming the remaining distance (exit status 2); an answer that did
-//! not converge within the iterations is printed with `converged: false`.
+//! `spacearm::kinematics::ik` (Levenberg–Marquardt, joint limits of the
+//! URDF, restarts; its module documentation gives the exact semantics).
+//! Only a converged answer is printed (exit status 0). Otherwise one error
+//! line on stderr and a non-zero exit status: `target out of reach: ...`
+//! when the target is provably beyond the chain (farther from the first
+//! moving joint than the sum of the link lengths and prismatic strokes), or
+//! `no solution found: ...` with the best residual (m, deg) and the
+//! restarts used when it is within that bound but no start converged.
 
 use std::path::PathBuf;
 
@@ -46,13 +50,14 @@ pub struct IkArgs {
     /// 0 frees a component (default 1 for each given target component).
     #[arg(long, value_name = "W,...", allow_hyphen_values = true)]
     pub weights: Option<Numbers>,
-    /// Iterations per start (default 200).
+    /// Iterations per start (default: the library's, 100).
     #[arg(long, value_name = "N")]
     pub max_iterations: Option<usize>,
     /// Position and orientation tolerance (m, rad; default 1e-9).
     #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
     pub tolerance: Option<f64>,
-    /// Random restarts after a start stalls (default 8).
+    /// Further starts after the first, spread over the joint ranges
+    /// (default: the library's, 300).
     #[arg(long, value_name = "N")]
     pub restarts: Option<usize>,
     /// Ignore the URDF joint limits.
@@ -177,7 +182,7 @@ pub fn run(args: &IkArgs) -> Result<(), CliError> {
     let text = if args.json {
         let v = json!({
             "frame": args.frame,
-            "converged": sol.converged,
+            "converged": true,
             "position_error": num(sol.position_error),
             "orientation_error": num(sol.orientation_error),
             "iterations": sol.iterations,
@@ -192,14 +197,9 @@ pub fn run(args: &IkArgs) -> Result<(), CliError> {
             + "\n"
     } else {
         let mut s = format!(
-            "{} `{}`: {} after {} iterations ({} start{}); residual {:.3e} m, {:.3e} rad\n",
+            "{} `{}`: converged after {} iterations ({} start{}); residual {:.3e} m, {:.3e} rad\n",
             model.name(),
             args.frame,
-            if sol.converged {
-                "converged"
-            } else {
-                "NOT converged (raise --max-iterations)"
-            },
             sol.iterations,
             sol.starts,
             if sol.starts == 1 { "" } else { "s" },

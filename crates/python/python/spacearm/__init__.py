@@ -468,22 +468,30 @@ def sweep_rows(model, seed, first, last, frame=None, metrics=False):
 
 
 def ik(model, frame, target, *, q0=None, base_position=(0.0, 0.0, 0.0),
-       base_quaternion=(1.0, 0.0, 0.0, 0.0), weights=None, max_iterations=200,
-       tolerance=1e-9, restarts=8, respect_limits=True):
+       base_quaternion=(1.0, 0.0, 0.0, 0.0), weights=None, max_iterations=None,
+       tolerance=None, restarts=None, respect_limits=True):
     """Inverse kinematics of ``frame`` (``spacearm ik``): the joint angles
     that put it at the world ``target`` (x, y, z, or x, y, z, roll, pitch,
     yaw; m, rad) with the base pose held, from ``q0`` (default zero).
     ``weights``: 6 non-negative weights of the error components (position,
-    then orientation about world x, y, z). Returns a dict: ``q`` (numpy),
-    ``converged``, ``position_error`` (m), ``orientation_error`` (rad),
-    ``iterations``, ``starts``. A target out of reach raises
-    ``SpacearmError`` naming the remaining distance."""
+    then orientation about world x, y, z). ``max_iterations`` (per start),
+    ``tolerance`` (m and rad) and ``restarts``: the library's defaults (100,
+    1e-9, 300) when None. Returns a dict: ``q`` (numpy), ``converged``
+    (always True), ``position_error`` (m), ``orientation_error`` (rad),
+    ``iterations``, ``starts``. Without a converged answer it raises
+    ``SpacearmError`` with the library's one-line message: ``target out of
+    reach: ...`` when the target is provably beyond the chain (farther from
+    the first moving joint than the sum of its link lengths and prismatic
+    strokes), ``no solution found: ...`` (best residual in m and deg, the
+    restarts used) when it is within that bound but no start converged."""
     r = _json.loads(_native.ik_json(
         model._m, str(frame), [float(x) for x in target],
         None if q0 is None else [float(x) for x in q0],
         [float(x) for x in base_position], [float(x) for x in base_quaternion],
         None if weights is None else [float(x) for x in weights],
-        int(max_iterations), float(tolerance), int(restarts), bool(respect_limits)))
+        None if max_iterations is None else int(max_iterations),
+        None if tolerance is None else float(tolerance),
+        None if restarts is None else int(restarts), bool(respect_limits)))
     r["q"] = _np.asarray(r["q"], dtype=float)
     return r
 
