@@ -6,14 +6,15 @@
 //!
 //! `cargo run --release -p spacearm-kinematics --example ik_corpus [N [SEED]]`
 //! (N targets per arm and kind, default 30; SEED default 1; a third
-//! argument keeps the arms whose file name contains it).
+//! argument keeps the arms whose file name contains it;
+//! `SPACEARM_IK_ARMS=LIST` reads another list in the format of arms.txt).
 
 use std::time::Instant;
 
 use nalgebra::{UnitQuaternion, Vector3};
 use spacearm_kinematics::ik::pose_error;
 use spacearm_kinematics::{forward_kinematics_raw, IkOptions, IkProblem, IkSolver, KinematicsData};
-use spacearm_test_support::{ik_arms, random_q_within_limits, rng};
+use spacearm_test_support::{ik_arms, ik_arms_from, random_q_within_limits, rng};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -23,7 +24,11 @@ fn main() {
     let mut failures = 0;
     let only = args.get(3).cloned().unwrap_or_default();
     let mut starts_hist = [0usize; 6];
-    for (file, frame_name, model) in ik_arms().into_iter().filter(|(f, _, _)| f.contains(&only)) {
+    let arms = match std::env::var_os("SPACEARM_IK_ARMS") {
+        Some(list) => ik_arms_from(std::path::Path::new(&list)),
+        None => ik_arms(),
+    };
+    for (file, frame_name, model) in arms.into_iter().filter(|(f, _, _)| f.contains(&only)) {
         let frame = model.frame_id(&frame_name).expect("the end frame");
         let mut solver = IkSolver::new(&model);
         let mut kin = KinematicsData::new(&model);

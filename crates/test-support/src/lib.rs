@@ -34,5 +34,6 @@ pub use random::{
 };
 pub use robots::{
     deeply_nested_robot, ets7_moving_state, ets7_smooth_torque, ets7_standby, frame_pose_at,
-    ik_arms, robot, robot_path, robots_dir, urdf_models, workspace_root, ETS7_STANDBY_DEG, ROBOTS,
+    ik_arms, ik_arms_from, robot, robot_path, robots_dir, urdf_models, workspace_root,
+    ETS7_STANDBY_DEG, ROBOTS,
 };

@@ -103,8 +103,13 @@ pub fn ets7_standby(model: &Model) -> spacearm_kinematics::State {
 /// The inverse-kinematics corpus `tests/ik_arms/arms.txt`: (file relative
 /// to the workspace root, end frame name, loaded model), in file order.
 pub fn ik_arms() -> Vec<(String, String, Model)> {
+    ik_arms_from(&workspace_root().join("tests/ik_arms/arms.txt"))
+}
+
+/// A list of arms in the format of `tests/ik_arms/arms.txt` (`FILE FRAME`
+/// lines, `#` comments; a relative FILE is taken from the workspace root).
+pub fn ik_arms_from(list: &Path) -> Vec<(String, String, Model)> {
     let root = workspace_root();
-    let list = root.join("tests/ik_arms/arms.txt");
     let text = std::fs::read_to_string(&list).unwrap_or_else(|e| panic!("{}: {e}", list.display()));
     text.lines()
         .map(str::trim)
