@@ -110,7 +110,7 @@ pub fn ik_arms() -> Vec<(String, String, Model)> {
 /// lines, `#` comments; a relative FILE is taken from the workspace root).
 pub fn ik_arms_from(list: &Path) -> Vec<(String, String, Model)> {
     let root = workspace_root();
-    let text = std::fs::read_to_string(&list).unwrap_or_else(|e| panic!("{}: {e}", list.display()));
+    let text = std::fs::read_to_string(list).unwrap_or_else(|e| panic!("{}: {e}", list.display()));
     text.lines()
         .map(str::trim)
         .filter(|l| !l.is_empty() && !l.starts_with('#'))
