@@ -1,8 +1,10 @@
 //! `spacearm ik`, `spacearm simulate --controller reach` and `spacearm
 //! sweep --metrics`, run as programs:
 //! - `ik`: the answer put back through `spacearm eval` (forward kinematics
-//!   of another command) lands on the target; out-of-reach targets and bad
-//!   options are one-line errors with exit status 2;
+//!   of another command) lands on the target; a target beyond the reach
+//!   bound ("out of reach"), one inside it that no q reaches ("no solution
+//!   found") and bad options are one-line errors with exit status 2 and
+//!   nothing on stdout;
 //! - `simulate --controller reach`: the final state of a GJ reach, through
 //!   `spacearm eval`, has the frame at the target; a reactionless reach
 //!   keeps the base attitude; bad settings are one-line errors;
@@ -94,7 +96,10 @@ fn ik_answer_lands_on_the_target_by_eval() {
 fn ik_errors_are_one_line() {
     let model = ets7();
     let cases: [(&[&str], &str); 5] = [
-        (&["--frame", "hand", "--target", "40,0,0"], "out of reach"),
+        (
+            &["--frame", "hand", "--target", "40,0,0"],
+            "error: target out of reach: it is 40.",
+        ),
         (
             &["--frame", "wrist", "--target", "1,0,0"],
             "no link or frame `wrist`",
@@ -116,6 +121,35 @@ fn ik_errors_are_one_line() {
     for (extra, want) in cases {
         let e = error_line(&[&["ik", model.as_str()][..], extra].concat());
         assert!(e.contains(want), "{extra:?}: {e}");
+    }
+}
+
+/// robots/planar_2link.urdf turns about z only: its tip stays at z = 0.
+/// A target 0.2 m off that plane, 0.73 m from joint 1 (within the 1.8 m
+/// reach bound), is unreachable but not provably by the bound: "no
+/// solution found" with the best residual and the default restarts, exit
+/// status 2, nothing printed as an answer.
+#[test]
+fn ik_unreachable_inside_the_bound_is_no_solution_found() {
+    let model = robot_arg!("planar_2link.urdf");
+    for json in [false, true] {
+        let mut args = vec!["ik", model, "--frame", "tip", "--target", "1.0,0.5,0.2"];
+        if json {
+            args.push("--json");
+        }
+        let o = spacearm(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(
+            o.stdout.is_empty(),
+            "{}",
+            String::from_utf8_lossy(&o.stdout)
+        );
+        let e = error_line(&args);
+        assert!(
+            e.starts_with("error: no solution found: best residual 2.000e-1 m and 0.000e0 deg")
+                && e.contains("(300 restart(s)"),
+            "{e}"
+        );
     }
 }
 
