@@ -81,11 +81,14 @@ fn real_main(out: &Path) -> Result<(), Stop> {
 
     println!("ETS-VII capture (robots/ets7.urdf, ets7_wheels.urdf): 400 kg target, 3 cm/s, 0.2°/s tumble");
     println!(
-        "contact: virtual mass {:.3} kg, k = {:.4e} N/m, c = {:.4e} N s/m (e = {})",
+        "contact: virtual mass {:.3} kg at the start, {:.3} kg at contact; k = {:.4e} N/m, \
+         c = {:.4e} N s/m (e = {}, acting as {:.6})",
         summary.virtual_mass_kg,
+        summary.virtual_mass_at_contact_kg,
         summary.contact_stiffness_n_m,
         summary.contact_damping_n_s_m,
-        config.restitution
+        config.restitution,
+        summary.restitution_effective
     );
     println!(
         "{:<31} {:>14} {:>14} {:>11} {:>11} {:>12}",

@@ -55,7 +55,8 @@ pub use post_capture::{
 };
 pub use run::{
     joints_except, run_capture, CaptureEvent, CaptureRun, CaptureSettings, ContactModel,
-    DistributionReport, DistributionSettings, GraspSettings, GraspTrigger, PostCapture,
+    ContactTuning, DistributionReport, DistributionSettings, GraspSettings, GraspTrigger,
+    PostCapture,
 };
 pub use scene::{rigid_box, BodyShape, Scene, SceneBody, SceneState, SceneWorkspace};
 pub use scene_file::SceneFile;

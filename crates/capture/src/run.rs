@@ -19,7 +19,8 @@ use spacearm_kinematics::State;
 use spacearm_model::{FrameId, Model};
 
 use crate::contact::{
-    apply_impact, effective_mass, predict_impact, ContactPair, Impact, ImpactModel, NormalForce,
+    apply_impact, damping_ratio_from_restitution, effective_mass, predict_impact, ContactPair,
+    Impact, ImpactModel, NormalForce,
 };
 use crate::error::{bad, CaptureError};
 use crate::grasp::{grasp, Grasp};
@@ -36,6 +37,33 @@ pub enum ContactModel {
     Impulsive(ImpactModel),
     /// A normal force integrated with the dynamics.
     Compliant(NormalForce),
+    /// A linear spring-damper of stiffness k whose damping is set where the
+    /// contact begins: c = 2ζ√(k m_eff) with ζ matched to the restitution
+    /// e (e = exp(−πζ/√(1−ζ²))) and m_eff the virtual mass along the normal
+    /// at the contact instant (located by a first pass over the approach),
+    /// so that the restitution the contact acts with is e itself, not e at
+    /// the start posture's virtual mass. [`CaptureRun::contact_tuning`]
+    /// reports the values used.
+    CompliantRestitution {
+        /// k (N/m, positive).
+        stiffness: f64,
+        /// e, in (0, 1].
+        restitution: f64,
+    },
+}
+
+/// How a [`ContactModel::CompliantRestitution`] contact was tuned.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactTuning {
+    /// When the contact began (s); `None` if the bodies never touched in
+    /// the run (then tuned at the initial state, without effect).
+    pub contact_time: Option<f64>,
+    /// m_eff, the virtual mass along the normal at that instant (kg).
+    pub virtual_mass_kg: f64,
+    /// The configured restitution e (the one the contact acts with).
+    pub restitution: f64,
+    /// The spring-damper used (stiffness k, damping c).
+    pub force: NormalForce,
 }
 
 /// When the grasp closes.
@@ -171,6 +199,9 @@ pub struct CaptureRun {
     pub grasp: Option<Grasp>,
     /// The momentum distribution, if run.
     pub distribution: Option<DistributionReport>,
+    /// The contact-instant tuning of a
+    /// [`ContactModel::CompliantRestitution`] contact.
+    pub contact_tuning: Option<ContactTuning>,
 }
 
 impl CaptureRun {
@@ -281,6 +312,17 @@ impl CaptureSettings {
         match self.contact_model {
             ContactModel::Impulsive(m) => m.validate()?,
             ContactModel::Compliant(f) => f.validate()?,
+            ContactModel::CompliantRestitution {
+                stiffness,
+                restitution,
+            } => {
+                damping_ratio_from_restitution(restitution)?;
+                NormalForce::SpringDamper {
+                    stiffness,
+                    damping: 0.0,
+                }
+                .validate()?;
+            }
         }
         if let Some(g) = &self.grasp {
             if g.hand.0 >= scene.bodies()[self.chaser].model.frames().len() {
@@ -308,6 +350,40 @@ impl CaptureSettings {
     }
 }
 
+/// The spring-damper of stiffness `k` and restitution `e` tuned at the
+/// virtual mass where the contact of `settings` begins: a first pass
+/// integrates the approach (the same system and integrator settings, the
+/// contact force zero while apart) up to the gap's zero crossing.
+fn tune_at_contact(
+    scene: &Scene,
+    settings: &CaptureSettings,
+    initial: &SceneState,
+    k: f64,
+    e: f64,
+) -> Result<ContactTuning, CaptureError> {
+    let pair = settings.contact;
+    let mut ws = scene.workspace();
+    let m0 = effective_mass(scene, &mut ws, initial, &pair)?;
+    let placeholder = NormalForce::spring_damper_for_restitution(k, e, m0)?;
+    let sys = SceneDynamics::new(scene).with_contact(pair, placeholder)?;
+    let mut sim = Simulator::new(sys, settings.config(0.0, settings.duration))?;
+    sim.add_event(gap_stop_event("contact", scene, pair));
+    let mut start = initial.clone();
+    start.contact_impulse = vec![Vector3::zeros()];
+    let traj = sim.run(&start).map_err(CaptureError::from_simulation)?;
+    let (contact_time, at) = match (traj.stopped_by(), traj.last_state()) {
+        (Some(_), Some(s)) => (traj.time.last().copied(), s.clone()),
+        _ => (None, start),
+    };
+    let m_eff = effective_mass(scene, &mut ws, &at, &pair)?;
+    Ok(ContactTuning {
+        contact_time,
+        virtual_mass_kg: m_eff,
+        restitution: e,
+        force: NormalForce::spring_damper_for_restitution(k, e, m_eff)?,
+    })
+}
+
 /// Runs a capture: see the module documentation. The target is assumed
 /// apart from the chaser at the start (gap > 0).
 pub fn run_capture(
@@ -320,6 +396,22 @@ pub fn run_capture(
     let pair = settings.contact.validated(scene)?;
     let t_end = settings.duration;
     let mut run = CaptureRun::default();
+    let tuned;
+    let settings = match settings.contact_model {
+        ContactModel::CompliantRestitution {
+            stiffness,
+            restitution,
+        } => {
+            let tuning = tune_at_contact(scene, settings, initial, stiffness, restitution)?;
+            run.contact_tuning = Some(tuning);
+            tuned = CaptureSettings {
+                contact_model: ContactModel::Compliant(tuning.force),
+                ..settings.clone()
+            };
+            &tuned
+        }
+        _ => settings,
+    };
     let mut state = initial.clone();
     let predicted: Rc<RefCell<Option<Impact>>> = Rc::new(RefCell::new(None));
     let impulsive_sum: Rc<RefCell<Vector3<f64>>> = Rc::new(RefCell::new(Vector3::zeros()));
@@ -360,6 +452,9 @@ pub fn run_capture(
                 }
                 Ok(())
             }));
+        }
+        (_, ContactModel::CompliantRestitution { .. }) => {
+            return Err(bad("internal: the compliant contact was not tuned"));
         }
         (_, ContactModel::Compliant(force)) => {
             let mut ws = scene.workspace();
@@ -422,6 +517,7 @@ pub fn run_capture(
             .last_state()
             .and_then(|s| s.contact_impulse.first().copied()),
         ContactModel::Impulsive(_) => Some(*impulsive_sum.borrow()),
+        ContactModel::CompliantRestitution { .. } => None,
     };
     state.clone_from(traj.last_state().unwrap_or(initial));
     let mut t = *traj.time.last().unwrap_or(&0.0);

@@ -24,7 +24,7 @@
 //! face = "-x"              # a box face; or plane_frame/plane_point/plane_normal
 //! model = "compliant"      # or "impulsive"
 //! restitution = 0.5
-//! stiffness = 1e5          # compliant: N/m; damping from the restitution
+//! stiffness = 1e5          # compliant: N/m; damping from the restitution at the contact instant
 //! force = "spring-damper"  # or "hunt-crossley" (exponent = 1.5)
 //! friction = 0.3           # impulsive only (optional)
 //!
@@ -48,7 +48,7 @@ use serde::Deserialize;
 use spacearm_kinematics::State;
 use spacearm_model::{rotation_from_rpy, Model};
 
-use crate::contact::{effective_mass, BodyPoint, ContactPair, ImpactModel, NormalForce, Surface};
+use crate::contact::{BodyPoint, ContactPair, ImpactModel, NormalForce, Surface};
 use crate::error::CaptureError;
 use crate::run::{
     joints_except, CaptureSettings, ContactModel, DistributionSettings, GraspSettings,
@@ -341,18 +341,24 @@ impl SceneFile {
                     .stiffness
                     .ok_or_else(|| err("contact: the compliant model needs `stiffness` (N/m)"))?;
                 let mut ws = scene.workspace();
-                let m_eff = effective_mass(&scene, &mut ws, &initial, &pair)?;
-                let force = match c.force.as_deref().unwrap_or("spring-damper") {
+                let model = match c.force.as_deref().unwrap_or("spring-damper") {
                     "spring-damper" => match c.damping {
-                        Some(d) => NormalForce::SpringDamper {
+                        Some(d) => ContactModel::Compliant(NormalForce::SpringDamper {
                             stiffness: k,
                             damping: d,
-                        },
-                        None => NormalForce::spring_damper_for_restitution(k, e, m_eff)?,
+                        }),
+                        // Tuned where the contact begins (run_capture).
+                        None => {
+                            NormalForce::spring_damper_for_restitution(k, e, 1.0)?;
+                            ContactModel::CompliantRestitution {
+                                stiffness: k,
+                                restitution: e,
+                            }
+                        }
                     },
                     "hunt-crossley" => {
                         let p = c.exponent.unwrap_or(1.5);
-                        match c.damping {
+                        ContactModel::Compliant(match c.damping {
                             Some(d) => NormalForce::HuntCrossley {
                                 stiffness: k,
                                 exponent: p,
@@ -369,7 +375,7 @@ impl SceneFile {
                                 }
                                 NormalForce::hunt_crossley(k, p, e, v)?
                             }
-                        }
+                        })
                     }
                     other => {
                         return Err(err(format!(
@@ -377,8 +383,10 @@ impl SceneFile {
                         )))
                     }
                 };
-                force.validate()?;
-                ContactModel::Compliant(force)
+                if let ContactModel::Compliant(force) = &model {
+                    force.validate()?;
+                }
+                model
             }
             other => {
                 return Err(err(format!(

@@ -192,13 +192,7 @@ fn compliant_contact_converges_to_the_impulsive_prediction() {
         let j_sim = run.impulse_simulated.unwrap();
         let rel_j = (j_sim - pred.impulse).norm() / pred.impulse.norm();
         // The impulsive model's velocities after, from the onset state.
-        let onset = run
-            .events
-            .iter()
-            .find(|e| e.name == "contact")
-            .unwrap()
-            .time;
-        let k_on = run.time.iter().position(|t| *t >= onset).unwrap();
+        let k_on = onset_sample(&run);
         let mut after = run.states[k_on].clone();
         let mut ws2 = scene.workspace();
         let imp = frictionless(&scene, &mut ws2, &after, &pair, e);
@@ -245,4 +239,129 @@ fn hunt_crossley_restitution_is_near_its_estimate() {
         let (dp, _) = run.momentum_drift();
         assert!(dp < 1e-9);
     }
+}
+
+/// The index of the run's sample at the onset of its first contact.
+fn onset_sample(run: &spacearm_capture::CaptureRun) -> usize {
+    let onset = run.events.iter().find(|e| e.name == "contact").unwrap();
+    run.time.iter().position(|t| *t >= onset.time).unwrap()
+}
+
+/// e reconstructed from a simulated compliant contact, independently of the
+/// library's contact algebra: the normal impulse j the run integrated, the
+/// virtual mass m_eff = 1/(nᵀ (G_chaser + G_box) n) at the contact instant
+/// (G_chaser = J H⁻¹ Jᵀ from `crba` and the hand's `frame_jacobian`, G_box
+/// = I/M − [r]× I_w⁻¹ [r]× of the uniform box), and the approach speed v⁻
+/// from the two bodies' velocities there: j = (1 + e) m_eff v⁻ for a
+/// frictionless impact. Returns (e, m_eff).
+fn reconstructed_restitution(
+    scene: &Scene,
+    run: &spacearm_capture::CaptureRun,
+    hand: FrameId,
+) -> (f64, f64) {
+    use spacearm_dynamics::{crba, DynamicsData};
+    use spacearm_kinematics::{forward_kinematics, frame_jacobian, KinematicsData};
+    let k = onset_sample(run);
+    let s = &run.states[k];
+    let chaser = &scene.bodies()[0].model;
+    let (c, b) = (&s.bodies[0], &s.bodies[1]);
+    let mut kin = KinematicsData::new(chaser);
+    forward_kinematics(chaser, &mut kin, c);
+    let jac = frame_jacobian(chaser, &kin, hand);
+    let j = jac.full().fixed_rows::<3>(0).into_owned();
+    let h = crba(chaser, &mut DynamicsData::new(chaser), c)
+        .unwrap()
+        .clone();
+    let h_inv = h.cholesky().unwrap().inverse();
+    let g_c = &j * h_inv * j.transpose();
+    let nu = nalgebra::DVector::from_iterator(
+        6 + chaser.dof(),
+        c.base_velocity
+            .iter()
+            .chain(c.base_angular_velocity.iter())
+            .chain(c.qd.iter())
+            .copied(),
+    );
+    let v_hand = &j * nu;
+    let [sa, sb, sc] = common::BOX_SIZE;
+    let m = common::BOX_MASS;
+    let i_body = nalgebra::Matrix3::from_diagonal(&Vector3::new(
+        m * (sb * sb + sc * sc) / 12.0,
+        m * (sa * sa + sc * sc) / 12.0,
+        m * (sa * sa + sb * sb) / 12.0,
+    ));
+    let rot = b.base_rotation();
+    let i_w_inv = (rot * i_body * rot.transpose()).try_inverse().unwrap();
+    let r = jac.point - b.base_position;
+    let rx = r.cross_matrix();
+    let g_b = nalgebra::Matrix3::identity() / m - rx * i_w_inv * rx;
+    let n = -(rot * Vector3::x());
+    let m_eff = 1.0 / (n.dot(&((g_c + g_b) * n)));
+    let v_point = b.base_velocity + b.base_angular_velocity.cross(&r);
+    let v_minus = -(v_hand - v_point).dot(&n);
+    let j_n = run.impulse_simulated.unwrap().dot(&n);
+    (j_n / (m_eff * v_minus) - 1.0, m_eff)
+}
+
+/// The compliant contact tuned at the contact instant
+/// (`ContactModel::CompliantRestitution`) acts with the configured e, where
+/// the virtual mass has changed since the start (a 5 cm oblique approach of
+/// a tumbling box, as in `ets7_capture`): the e reconstructed from the
+/// simulated contact tends to e as the contact stiffens (the posture change
+/// during the contact vanishes), while tuned at the start posture's virtual
+/// mass it tends to exp(−πζ/√(1−ζ²)) with ζ = c/(2√(k m_eff)) at the contact
+/// instant's m_eff (0.4987 with these figures), not to e.
+#[test]
+fn compliant_contact_tuned_at_the_contact_instant_acts_with_the_configured_e() {
+    let e = 0.5;
+    let spin = Vector3::new(0.0, 0.55, 0.83).normalize() * 0.2f64.to_radians();
+    let (scene, state, pair) = ets7_and_box(0.05, OBLIQUE, 0.03, spin);
+    let hand = pair.point.frame;
+    let m0 = effective_mass(&scene, &mut scene.workspace(), &state, &pair).unwrap();
+    let mut rows = Vec::new();
+    for omega in [60.0, 240.0, 960.0] {
+        let k = m0 * omega * omega;
+        let tuned = ContactModel::CompliantRestitution {
+            stiffness: k,
+            restitution: e,
+        };
+        let run = run_capture(&scene, &settings(pair, tuned, 2.0), &state).unwrap();
+        let tuning = run.contact_tuning.expect("tuned");
+        let (e_tuned, m_eff) = reconstructed_restitution(&scene, &run, hand);
+        assert!((tuning.virtual_mass_kg - m_eff).abs() < 1e-9 * m_eff);
+        assert!((m_eff - m0).abs() > 1e-3 * m0, "the virtual mass changed");
+        // Tuned at the start posture, and what that damping gives at m_eff.
+        let start = NormalForce::spring_damper_for_restitution(k, e, m0).unwrap();
+        let NormalForce::SpringDamper { damping, .. } = start else {
+            unreachable!()
+        };
+        let zeta = damping / (2.0 * (k * m_eff).sqrt());
+        let e_start_expected = (-std::f64::consts::PI * zeta / (1.0 - zeta * zeta).sqrt()).exp();
+        let run0 = run_capture(
+            &scene,
+            &settings(pair, ContactModel::Compliant(start), 2.0),
+            &state,
+        )
+        .unwrap();
+        let (e_start, _) = reconstructed_restitution(&scene, &run0, hand);
+        rows.push((omega, e_tuned - e, e_start - e_start_expected, e_start - e));
+    }
+    eprintln!("(ω, e_tuned − e, e_start − expected, e_start − e): {rows:?}");
+    for w in rows.windows(2) {
+        assert!(
+            w[1].1.abs() < w[0].1.abs() && w[1].2.abs() < w[0].2.abs(),
+            "{rows:?}"
+        );
+    }
+    // The error falls like 1/ω: Richardson's extrapolation to a rigid
+    // contact from the two stiffest.
+    let (a, b) = (rows[1], rows[2]);
+    let rigid = |x: f64, y: f64| (4.0 * y - x) / 3.0;
+    let (tuned, start, start_vs_e) = (rigid(a.1, b.1), rigid(a.2, b.2), rigid(a.3, b.3));
+    eprintln!("rigid limit: e_tuned − e {tuned:e}, e_start − expected {start:e}, e_start − e {start_vs_e:e}");
+    assert!(
+        tuned.abs() < 1e-5 && start.abs() < 1e-5,
+        "{tuned:e} {start:e}"
+    );
+    assert!(start_vs_e.abs() > 1e-3, "{start_vs_e:e}");
 }

@@ -4,7 +4,8 @@
 //!
 //! - `impact`: contact and rebound without grasp, the joints torque-free,
 //!   a compliant linear spring-damper contact whose damping ratio ζ matches
-//!   the restitution e (e = exp(−πζ/√(1−ζ²))), integrated; the impulse the
+//!   the restitution e (e = exp(−πζ/√(1−ζ²))) at the virtual mass of the
+//!   contact instant, integrated; the impulse the
 //!   two extended-inversed inertias G predict, beside the integrated one;
 //! - `capture_braked`: grasp at contact, then the joints braked: chaser and
 //!   target tumble together with the angular momentum L_g of the capture;
@@ -68,7 +69,8 @@ pub struct CaptureConfig {
     /// Restitution of the `impact` case.
     pub restitution: f64,
     /// The compliant contact's natural frequency √(k/m_eff) (rad/s), m_eff
-    /// the virtual mass along the normal at t = 0; sets k.
+    /// the virtual mass along the normal at t = 0; sets k (the damping is
+    /// set at the contact instant's virtual mass, so that e holds there).
     pub contact_frequency: f64,
     /// Duration of the capture cases (s).
     pub duration: f64,
@@ -209,10 +211,16 @@ pub struct CaptureSummary {
     /// The contact stiffness of the `impact` case (N/m) and its damping
     /// (N s/m).
     pub contact_stiffness_n_m: f64,
-    /// The contact damping (N s/m).
+    /// The contact damping (N s/m), set at the contact instant.
     pub contact_damping_n_s_m: f64,
-    /// The virtual mass along the contact normal at t = 0 (kg).
+    /// The virtual mass along the contact normal at t = 0 (kg; sets k).
     pub virtual_mass_kg: f64,
+    /// The virtual mass along the normal at the contact instant (kg; sets
+    /// the damping).
+    pub virtual_mass_at_contact_kg: f64,
+    /// The restitution the spring-damper gives at that virtual mass (the
+    /// configured `restitution` up to rounding).
+    pub restitution_effective: f64,
     /// Per case.
     pub cases: std::collections::BTreeMap<String, CaseSummary>,
     /// Braked over distribution: max base attitude deviation ratio.
@@ -312,9 +320,10 @@ pub fn ets7_capture(
     let (scene, state, pair) = scene_for(ets7.clone(), c)?;
     let m_eff = effective_mass(&scene, &mut scene.workspace(), &state, &pair)?;
     let k = m_eff * c.contact_frequency * c.contact_frequency;
-    let force = NormalForce::spring_damper_for_restitution(k, c.restitution, m_eff)?;
-    let NormalForce::SpringDamper { damping, .. } = force else {
-        unreachable!("a spring-damper")
+    // The damping is set at the contact instant's virtual mass (run_capture).
+    let compliant = ContactModel::CompliantRestitution {
+        stiffness: k,
+        restitution: c.restitution,
     };
     let hand = ets7.frame_id("hand")?;
     let base =
@@ -348,9 +357,15 @@ pub fn ets7_capture(
     let mut cases = Vec::new();
 
     // impact
-    let mut impact = base(pair, ContactModel::Compliant(force), None);
+    let mut impact = base(pair, compliant, None);
     impact.duration = c.impact_duration;
     let run = run_capture(&scene, &impact, &state)?;
+    let tuning = run.contact_tuning.ok_or_else(|| {
+        CaptureError::BadSetting("internal: the compliant contact was not tuned".into())
+    })?;
+    let NormalForce::SpringDamper { damping, .. } = tuning.force else {
+        unreachable!("a spring-damper")
+    };
     let mut s = summarize(&run, 6);
     if let (Some(pred), Some(sim)) = (run.impact_predicted, run.impulse_simulated) {
         s.impulse_predicted = Some(v3(&pred.impulse));
@@ -438,6 +453,10 @@ pub fn ets7_capture(
         contact_stiffness_n_m: k,
         contact_damping_n_s_m: damping,
         virtual_mass_kg: m_eff,
+        virtual_mass_at_contact_kg: tuning.virtual_mass_kg,
+        restitution_effective: tuning
+            .force
+            .equivalent_restitution(tuning.virtual_mass_kg, 0.0),
         attitude_ratio_braked_over_distribution: braked.max_base_attitude_deviation_deg
             / by("capture_momentum_distribution").max_base_attitude_deviation_deg,
         rate_ratio_braked_over_wheels: braked.final_base_angular_rate_deg_s

@@ -199,6 +199,12 @@ fn summary(scene: &Scene, file: &SceneFile, run: &CaptureRun) -> serde_json::Val
         "impulse_predicted": run.impact_predicted.map(|i| v3(i.impulse.as_slice())),
         "impulse_simulated": run.impulse_simulated.map(|i| v3(i.as_slice())),
         "virtual_mass": run.impact_predicted.map(|i| i.effective_mass),
+        "contact_tuning": run.contact_tuning.map(|t| json!({
+            "contact_time": t.contact_time,
+            "virtual_mass_at_contact": t.virtual_mass_kg,
+            "restitution": t.restitution,
+            "restitution_effective": t.force.equivalent_restitution(t.virtual_mass_kg, 0.0),
+        })),
         "grasp_impulse": run.grasp.as_ref().map(|g| v3(g.impulse.as_slice())),
         "distribution": run.distribution.as_ref().map(|d| json!({
             "start": d.start, "end": d.end, "limit_reached": d.limit_reached,
