@@ -22,7 +22,9 @@
 //! Shared by the command-line tool and the Python package (one
 //! implementation each): [`state_json`] (the STATE.json format),
 //! [`eval`] (the report of `spacearm eval`), [`posture`] (the RNS analysis
-//! of one configuration) and [`sweep`] (the posture sweep and its CSV rows).
+//! of one configuration), [`sweep`] (the posture sweep and its CSV rows)
+//! and [`run`] (the specification of a simulation run and its one table
+//! of laws).
 
 #![warn(missing_docs)]
 // Loops over joint indices address several matrices at once.
@@ -34,6 +36,7 @@ pub mod ets7;
 pub mod eval;
 pub mod posture;
 pub mod reach;
+pub mod run;
 pub mod shortest;
 pub mod state_json;
 pub mod sweep;

@@ -75,39 +75,6 @@ impl CliError {
     }
 }
 
-/// A setting picked by name from a fixed list (the controller, the reach
-/// law): the names are clap's [`ValueEnum`](clap::ValueEnum) names of the
-/// variants (kebab-case, in declaration order), read from flags and from
-/// the TOML file alike.
-pub(crate) trait Named: clap::ValueEnum {
-    /// What the name picks, for messages (`controller`, `reach law`).
-    const WHAT: &'static str;
-
-    /// The value named `s`, or an error listing the names.
-    fn parse(s: &str) -> Result<Self, CliError> {
-        Self::from_str(s, false).map_err(|_| {
-            CliError::new(format!(
-                "unknown {} `{s}` (expected one of: {})",
-                Self::WHAT,
-                Self::names()
-            ))
-        })
-    }
-
-    /// The name of this value.
-    fn name(&self) -> String {
-        self.to_possible_value()
-            .map(|v| v.get_name().to_string())
-            .unwrap_or_default()
-    }
-
-    /// The names, comma-separated.
-    fn names() -> String {
-        let names: Vec<String> = Self::value_variants().iter().map(Self::name).collect();
-        names.join(", ")
-    }
-}
-
 /// Where the last panic happened, recorded by the hook of
 /// [`install_panic_hook`].
 static PANIC_LOCATION: Mutex<Option<String>> = Mutex::new(None);

@@ -95,26 +95,17 @@ use std::time::Instant;
 
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use serde::Deserialize;
 use serde_json::{json, Value};
-use spacearm::dynamics::integrate::{DormandPrinceSettings, IntegrationStats};
-use spacearm::dynamics::simulate::{
-    momentum_about_world_origin, ConstantTorque, FreeFloatingDynamics, IntegratorChoice,
-    MomentumKinematics, RateLaw, SimulatedSystem, SimulationConfig, Simulator, Trajectory,
-};
-use spacearm::dynamics::{crba, DynamicsData, DynamicsError};
-use spacearm::flexible_base::control::{Feedforward, InnerLoop, RateTracking, SuppressionRates};
-use spacearm::flexible_base::system::Snapshot;
-use spacearm::flexible_base::{
-    BaseParameters, FlexError, FlexibleBaseModel, FlexibleBaseSystem, RestDisplacement, RestPose,
-};
+use spacearm::dynamics::simulate::{IntegratorChoice, Trajectory};
+use spacearm::dynamics::{crba, DynamicsData};
+use spacearm::experiments::run::{Base, RunOutput, RunSpec};
+use spacearm::flexible_base::{BaseParameters, FlexibleBaseModel};
 use spacearm::kinematics::State;
-use spacearm::model::nalgebra::{DMatrix, DVector, Matrix6, Vector3, Vector6};
+use spacearm::model::nalgebra::{DVector, Vector3, Vector6};
 use spacearm::model::{rpy_from_rotation, Model};
-use spacearm::rns::laws::{RnsMotion, RnsRates};
-use spacearm::rns::{attitude_deviation, CouplingKind, RnsError};
+use spacearm::rns::{attitude_deviation, CouplingKind};
 
-use crate::cli_error::{CliError, Named};
+use crate::cli_error::CliError;
 use crate::numbers::Numbers;
 use crate::plot::{time_series, Panel};
 use crate::rns::{num, slice_json, vec_json};
@@ -291,86 +282,13 @@ pub struct SimulateArgs {
     pub no_animation: bool,
 }
 
-/// The keys of `--params FILE.toml` (every one optional).
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ParamsFile {
-    controller: Option<String>,
-    duration: Option<f64>,
-    dt: Option<f64>,
-    integrator: Option<String>,
-    rtol: Option<f64>,
-    atol: Option<f64>,
-    record_every: Option<usize>,
-    gain: Option<toml::Value>,
-    xi: Option<Numbers>,
-    tau: Option<Numbers>,
-    deflection: Option<Numbers>,
-    coupling: Option<String>,
-    kv: Option<f64>,
-    frame: Option<String>,
-    reach_target: Option<Numbers>,
-    reach_law: Option<String>,
-}
-
-/// The controllers (their names: [`Named`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-enum Controller {
-    Reactionless,
-    Suppression,
-    Superposed,
-    Reach,
-    Torque,
-}
-
-impl Named for Controller {
-    const WHAT: &'static str = "controller";
-}
-
-impl Controller {
-    fn uses_gain(&self) -> bool {
-        matches!(self, Self::Suppression | Self::Superposed)
-    }
-
-    fn uses_xi(&self) -> bool {
-        matches!(self, Self::Reactionless | Self::Superposed)
-    }
-}
-
-/// The settings after merging flags, the TOML file and defaults, checked.
-#[derive(Debug, Clone)]
-struct Settings {
-    controller: Controller,
-    duration: f64,
-    dt: f64,
-    integrator_name: &'static str,
-    integrator: IntegratorChoice,
-    record_every: usize,
-    gain: Option<Vec<f64>>,
-    xi: Option<DVector<f64>>,
-    tau: Option<DVector<f64>>,
-    deflection: Option<Vector6<f64>>,
-    coupling: CouplingKind,
-    kv: f64,
-    flexible: bool,
-    /// The `reach` controller's settings.
-    reach: Option<reach::ReachSettings>,
-}
-
 /// Largest number of recorded samples (a bigger run should use
 /// `record_every`).
 const MAX_SAMPLES: f64 = 5e6;
 
-/// Difference step (s) of the flexible inner loop's feedforward.
-const FEEDFORWARD_STEP: f64 = 1e-5;
-
-/// Default k_v (1/s) of the flexible inner loop.
-const DEFAULT_KV: f64 = 50.0;
-
 mod capture;
 mod outputs;
 mod progress;
-mod reach;
 mod settings;
 #[cfg(test)]
 mod tests;
@@ -378,42 +296,35 @@ mod tests;
 use outputs::write_outputs;
 pub(crate) use progress::{Progress, SimProgress};
 
-// ---------------------------------------------------------------------------
-// Running: the settings pick library laws; the library's driver runs them.
-// ---------------------------------------------------------------------------
-
-fn sim_error(e: DynamicsError) -> CliError {
-    CliError::new(format!("simulation failed: {e}"))
-}
-
-/// Runs `system` from `initial` with a progress tick at every step; returns
-/// the recording and the counters.
-fn execute<S: SimulatedSystem<State = State>>(
-    system: S,
-    config: SimulationConfig,
-    initial: &State,
-    sp: &SimProgress<'_>,
-) -> Result<(Trajectory, IntegrationStats), CliError> {
-    let mut sim = Simulator::new(system, config)
-        .map_err(|e| CliError::new(format!("{e}")))?
-        .on_step(|t, _| sp.tick(t));
-    let traj = sim.run(initial).map_err(sim_error)?;
-    Ok((traj, sim.stats()))
-}
-
-/// Everything a run produced.
-struct Outcome {
-    traj: Trajectory,
-    stats: IntegrationStats,
-    wall: f64,
-    rns_dimension: Option<usize>,
-    /// Deflection Δx_b of every sample (flexible base).
-    deflections: Option<Vec<Vector6<f64>>>,
-    /// Spring energy of every sample (flexible base).
-    spring: Option<Vec<f64>>,
-    initial_momentum: Vector6<f64>,
-    rest: RestPose,
-    flex_summary: Option<Value>,
+/// The flexible base's part of summary.json.
+fn flex_summary(
+    model: &Model,
+    params: &BaseParameters,
+    spec: &RunSpec,
+    out: &RunOutput,
+) -> Result<Value, CliError> {
+    let flex = |e: spacearm::flexible_base::FlexError| CliError::new(format!("flexible base: {e}"));
+    let fb = FlexibleBaseModel::new(model, params.clone(), &spec.initial)
+        .and_then(|f| f.with_gravity(spec.gravity))
+        .map_err(flex)?;
+    let d = out.flexible.as_ref().map_or(&[][..], |f| &f.deflection[..]);
+    let mut max_abs = [0.0f64; 6];
+    for x in d {
+        for k in 0..6 {
+            max_abs[k] = max_abs[k].max(x[k].abs());
+        }
+    }
+    let rest = &out.rest;
+    let modes = spacearm::flexible_base::base_modes(&fb, &out.initial).ok();
+    Ok(json!({
+        "directions": fb.mask().names(),
+        "rest_position": vec_json(&rest.position),
+        "rest_rpy": slice_json(&rpy_from_rotation(&rest.rotation)),
+        "max_abs_deflection": slice_json(&max_abs),
+        "initial_deflection": d.first().map_or(Value::Null, vec_json),
+        "final_deflection": d.last().map_or(Value::Null, vec_json),
+        "base_modes_at_start": modes.map_or(Value::Null, |m| serde_json::to_value(m).unwrap_or(Value::Null)),
+    }))
 }
 
 /// Runs the simulation and writes the outputs.
@@ -428,241 +339,55 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         }
         None => None,
     };
-    let settings = Settings::resolve(args, &model, params.is_some())?;
     let input = match &args.state {
         Some(p) => Some(state_json::load(p, &model)?),
         None => None,
     };
-    let mut initial = input
+    let initial = input
         .as_ref()
         .map_or_else(|| State::zero(&model), |s| s.state.clone());
     let gravity = input.as_ref().map_or_else(Vector3::zeros, |s| s.gravity);
-    let tau = settings
-        .tau
-        .clone()
-        .or_else(|| input.as_ref().map(|s| s.tau.clone()))
-        .unwrap_or_else(|| DVector::zeros(model.dof()));
+    let base = params.clone().map_or(Base::FreeFloating, Base::Flexible);
+    let (spec, controller) = settings::spec(
+        args,
+        &model,
+        base,
+        initial,
+        gravity,
+        input.as_ref().map(|s| &s.tau),
+    )?;
     std::fs::create_dir_all(&args.out)
         .map_err(|e| CliError::new(format!("cannot create {}: {e}", args.out.display())))?;
 
     let progress = Progress::new(args.quiet, "simulating");
     let sp = SimProgress {
         progress: &progress,
-        duration: settings.duration,
+        duration: spec.integration.duration,
     };
-    let outcome = match &params {
-        None => run_free(&model, &settings, &mut initial, gravity, tau, &sp),
-        Some(p) => run_flex(&model, &settings, p, &mut initial, gravity, tau, &sp),
-    };
+    let started = Instant::now();
+    let out = spec.run(&model, &mut |t| sp.tick(t));
     progress.finish();
-    let outcome = outcome?;
-    write_outputs(args, &model, &settings, &initial, &outcome)?;
-    let rest = params.as_ref().map(|_| outcome.rest.pose());
+    let out = out.map_err(|e| CliError::new(e.to_string()))?;
+    let wall = started.elapsed().as_secs_f64();
+    let flex = match &params {
+        Some(p) => Some(flex_summary(&model, p, &spec, &out)?),
+        None => None,
+    };
+    write_outputs(args, &model, &spec, &controller, &out, wall, flex)?;
+    if let Some(r) = out.reach.as_ref().filter(|r| !r.reached) {
+        eprintln!(
+            "warning: the reach stopped short of its target: {} m (or rad) still to go ({})",
+            r.remaining_distance, r.stop
+        );
+    }
+    let rest = params.as_ref().map(|_| out.rest.pose());
     crate::view::write_run_animation(
         &args.out,
         &args.robot,
         &model,
-        &outcome.traj,
+        &out.trajectory,
         rest,
         args.no_animation,
     )
     .map(|_| ())
-}
-
-/// The seed's law the controller names (rate controllers only).
-fn rns_motion(c: Controller) -> RnsMotion {
-    match c {
-        Controller::Reactionless => RnsMotion::Reactionless,
-        Controller::Suppression => RnsMotion::Suppression,
-        Controller::Superposed | Controller::Torque | Controller::Reach => RnsMotion::Superposed,
-    }
-}
-
-/// G = diag(gain) (k×k; zero when the controller has no gain).
-fn gain_matrix(s: &Settings, k: usize) -> DMatrix<f64> {
-    let g = s.gain.clone().unwrap_or_else(|| vec![0.0; k]);
-    DMatrix::from_diagonal(&DVector::from_vec(g))
-}
-
-fn run_free(
-    model: &Model,
-    s: &Settings,
-    initial: &mut State,
-    gravity: Vector3<f64>,
-    tau: DVector<f64>,
-    sp: &SimProgress<'_>,
-) -> Result<Outcome, CliError> {
-    let rest = RestPose::from_base(initial.base_position, initial.base_orientation);
-    if let Some(d) = &s.deflection {
-        (initial.base_position, initial.base_orientation) =
-            rest.base_pose(&RestDisplacement::from_vector(*d));
-    }
-    let mut data = DynamicsData::new(model);
-    let initial_momentum =
-        momentum_about_world_origin(model, &mut data, initial).map_err(sim_error)?;
-    let started = Instant::now();
-    let (traj, stats, rns_dimension) = match s.controller {
-        Controller::Torque => {
-            let sys = FreeFloatingDynamics::new(model, ConstantTorque(tau)).with_gravity(gravity);
-            let (t, st) = execute(sys, s.config(), initial, sp)?;
-            (t, st, None)
-        }
-        Controller::Reach => {
-            reach::check_free_run(s, gravity)?;
-            let law = reach::law(model, s, initial, initial_momentum)?;
-            let sys = MomentumKinematics::new(model, law, initial_momentum);
-            let (t, st) = execute(sys, s.config(), initial, sp)?;
-            (t, st, None)
-        }
-        _ => {
-            if gravity != Vector3::zeros() {
-                return Err(CliError::new(
-                    "`gravity` (STATE.json) is not supported by the rate controllers on a \
-                     free-floating base (kinematic, momentum-conserving simulation); \
-                     use the torque controller or a flexible base",
-                ));
-            }
-            if s.integrator == IntegratorChoice::SemiImplicitEuler {
-                return Err(CliError::new(
-                    "`integrator` semi-implicit needs a second-order (dynamic) system; the rate \
-                     controllers on a free-floating base are simulated kinematically (first \
-                     order): use rk4 or dopri",
-                ));
-            }
-            let rns_error = |e: RnsError| CliError::new(format!("reaction null space: {e}"));
-            let n = model.dof();
-            let mut law = RnsRates::new(
-                model,
-                s.coupling,
-                rns_motion(s.controller),
-                gain_matrix(s, s.coupling.rows()),
-                s.xi.clone().unwrap_or_else(|| DVector::zeros(n)),
-                rest.position,
-                rest.orientation,
-            )
-            .map_err(rns_error)?;
-            law.update(model, initial).map_err(rns_error)?;
-            let dim = law.workspace().rns.dim();
-            let sys = MomentumKinematics::new(model, law, initial_momentum);
-            let (t, st) = execute(sys, s.config(), initial, sp)?;
-            (t, st, Some(dim))
-        }
-    };
-    Ok(Outcome {
-        traj,
-        stats,
-        wall: started.elapsed().as_secs_f64(),
-        rns_dimension,
-        deflections: None,
-        spring: None,
-        initial_momentum: initial_momentum.to_vector(),
-        rest,
-        flex_summary: None,
-    })
-}
-
-fn flex_error(e: FlexError) -> CliError {
-    CliError::new(format!("flexible base: {e}"))
-}
-
-fn run_flex(
-    model: &Model,
-    s: &Settings,
-    params: &BaseParameters,
-    initial: &mut State,
-    gravity: Vector3<f64>,
-    tau: DVector<f64>,
-    sp: &SimProgress<'_>,
-) -> Result<Outcome, CliError> {
-    let fb0 = FlexibleBaseModel::new(model, params.clone(), initial).map_err(flex_error)?;
-    let rest = *fb0.rest();
-    if let Some(d) = &s.deflection {
-        (initial.base_position, initial.base_orientation) =
-            rest.base_pose(&RestDisplacement::from_vector(*d));
-    }
-    let fb = fb0.with_gravity(gravity).map_err(flex_error)?;
-    fb.check_state(initial)
-        .map_err(|e| CliError::new(format!("initial state: {e}")))?;
-    let mut data = DynamicsData::new(model);
-    let initial_momentum =
-        momentum_about_world_origin(model, &mut data, initial).map_err(sim_error)?;
-    let n = model.dof();
-    let started = Instant::now();
-    let (traj, stats, rns_dimension) = match s.controller {
-        Controller::Torque => {
-            let sys = FlexibleBaseSystem::new(fb.clone(), ConstantTorque(tau));
-            let (t, st) = execute(sys, s.config(), initial, sp)?;
-            (t, st, None)
-        }
-        _ => {
-            let g = gain_matrix(s, 6);
-            let gain = Matrix6::from_fn(|i, j| g[(i, j)]);
-            let xi = s.xi.clone().unwrap_or_else(|| DVector::zeros(n));
-            let mut rates = SuppressionRates::new(gain, DVector::zeros(n), 0.0)
-                .and_then(|r| r.with_constant_xi(xi))
-                .map_err(flex_error)?;
-            let mut snap = Snapshot::new(model);
-            snap.update_from_state(&fb, 0.0, initial)
-                .map_err(flex_error)?;
-            let mut qd = vec![0.0; n];
-            rates
-                .rates(&fb, 0.0, &snap, &mut qd)
-                .map_err(|e| flex_error(e.into()))?;
-            let dim = rates.rns().dim();
-            let tracking = RateTracking::new(
-                model,
-                rates,
-                InnerLoop::ComputedTorque { kv: s.kv },
-                Feedforward::FiniteDifference {
-                    step: FEEDFORWARD_STEP,
-                },
-            )
-            .map_err(flex_error)?;
-            let (t, st) = execute(
-                FlexibleBaseSystem::new(fb.clone(), tracking),
-                s.config(),
-                initial,
-                sp,
-            )?;
-            (t, st, Some(dim))
-        }
-    };
-    let wall = started.elapsed().as_secs_f64();
-    let deflections = traj
-        .states
-        .iter()
-        .map(|st| fb.deflection(st).map(RestDisplacement::into_vector))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(flex_error)?;
-    let spring: Vec<f64> = deflections
-        .iter()
-        .map(|d| 0.5 * d.dot(&(params.stiffness() * d)))
-        .collect();
-    let mut max_abs = [0.0f64; 6];
-    for d in &deflections {
-        for k in 0..6 {
-            max_abs[k] = max_abs[k].max(d[k].abs());
-        }
-    }
-    let modes = spacearm::flexible_base::base_modes(&fb, initial).ok();
-    let flex_summary = json!({
-        "directions": fb.mask().names(),
-        "rest_position": vec_json(&rest.position),
-        "rest_rpy": slice_json(&rpy_from_rotation(&rest.rotation)),
-        "max_abs_deflection": slice_json(&max_abs),
-        "initial_deflection": deflections.first().map_or(Value::Null, vec_json),
-        "final_deflection": deflections.last().map_or(Value::Null, vec_json),
-        "base_modes_at_start": modes.map_or(Value::Null, |m| serde_json::to_value(m).unwrap_or(Value::Null)),
-    });
-    Ok(Outcome {
-        traj,
-        stats,
-        wall,
-        rns_dimension,
-        deflections: Some(deflections),
-        spring: Some(spring),
-        initial_momentum: initial_momentum.to_vector(),
-        rest,
-        flex_summary: Some(flex_summary),
-    })
 }

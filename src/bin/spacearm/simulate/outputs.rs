@@ -2,6 +2,7 @@
 //! plots.
 
 use super::*;
+use spacearm::experiments::run::Law;
 
 // ---------------------------------------------------------------------------
 // Output
@@ -27,7 +28,8 @@ fn coupling_momentum_scale(model: &Model, traj: &Trajectory) -> Result<(f64, f64
     let n = model.dof();
     let (mut lin, mut ang) = (0.0f64, 0.0f64);
     for s in &traj.states {
-        let h = crba(model, &mut data, s).map_err(sim_error)?;
+        let h = crba(model, &mut data, s)
+            .map_err(|e| CliError::new(format!("simulation failed: {e}")))?;
         let mut m = Vector6::<f64>::zeros();
         for r in 0..6 {
             for j in 0..n {
@@ -40,14 +42,35 @@ fn coupling_momentum_scale(model: &Model, traj: &Trajectory) -> Result<(f64, f64
     Ok((lin, ang))
 }
 
+/// The reach's part of summary.json: where the frame ended, how far the
+/// target still is, the smallest σ_min along the way (of the row-scaled
+/// eq. 16/17 system [H̃_ωm; J] for the reactionless laws, of the row-scaled
+/// generalized Jacobian J* for gj and fixed-base), whether it got there and
+/// why it stopped.
+fn reach_json(r: &spacearm::experiments::run::ReachResult) -> Value {
+    json!({
+        "final_hand_position": vec_json(&r.final_hand_position),
+        "initial_distance_m": num(r.initial_distance),
+        "remaining_distance_m": num(r.remaining_distance),
+        "min_sigma": num(r.min_sigma),
+        "reached": r.reached,
+        "stop_reason": r.stop.to_string(),
+    })
+}
+
+#[allow(clippy::too_many_arguments)]
 pub(super) fn write_outputs(
     args: &SimulateArgs,
     model: &Model,
-    s: &Settings,
-    initial: &State,
-    o: &Outcome,
+    spec: &RunSpec,
+    controller: &str,
+    o: &RunOutput,
+    wall: f64,
+    flex: Option<Value>,
 ) -> Result<(), CliError> {
-    let traj = &o.traj;
+    let initial = &o.initial;
+    let traj = &o.trajectory;
+    let spring = o.flexible.as_ref().map(|f| &f.spring);
     let out = &args.out;
     let fail = |what: &Path, e: &dyn std::fmt::Display| {
         CliError::new(format!("cannot write {}: {e}", what.display()))
@@ -76,8 +99,8 @@ pub(super) fn write_outputs(
         dl = dl.max((m.fixed_rows::<3>(3) - m0.fixed_rows::<3>(3)).norm());
     }
     let (scale_lin, scale_ang) = coupling_momentum_scale(model, traj)?;
-    let total: Vec<f64> = match &o.spring {
-        Some(sp) => traj.energy.iter().zip(sp).map(|(k, v)| k + v).collect(),
+    let total: Vec<f64> = match &o.flexible {
+        Some(f) => f.total.clone(),
         None => traj.energy.clone(),
     };
     let e0 = total.first().copied().unwrap_or(0.0);
@@ -90,7 +113,7 @@ pub(super) fn write_outputs(
         "max_total_change": num(e_drift),
         "note": "total = kinetic (+ spring on a flexible base); conserved only without joint torque work, damping and gravity",
     });
-    if let Some(sp) = &o.spring {
+    if let Some(sp) = spring {
         energy["spring_initial"] = num(sp.first().copied().unwrap_or(0.0));
         energy["spring_final"] = num(sp.last().copied().unwrap_or(0.0));
     }
@@ -99,7 +122,7 @@ pub(super) fn write_outputs(
         "file": args.robot.display().to_string(),
         "flex": args.flex.as_ref().map(|p| p.display().to_string()),
         "base": if args.flex.is_some() { "flexible" } else { "free-floating" },
-        "settings": s.json(),
+        "settings": super::settings::json(spec, controller),
         "joint_names": model.joint_names(),
         "samples": traj.len(),
         "initial_state": state_json_value(initial),
@@ -127,34 +150,41 @@ pub(super) fn write_outputs(
             "rejected_steps": o.stats.rejected,
             "evaluations": o.stats.evaluations,
         },
-        "wall_time_s": o.wall,
+        "wall_time_s": wall,
         "outputs": ["trajectory.csv", "summary.json", "joints.svg", "base_pose.svg", "momentum.svg"],
     });
-    if s.controller.uses_gain() && args.flex.is_none() {
+    let uses_gain = matches!(
+        &spec.law,
+        Law::Rns { motion, .. } if *motion != spacearm::rns::laws::RnsMotion::Reactionless
+    );
+    if uses_gain && args.flex.is_none() {
         summary["reference_pose"] = json!({
             "position": vec_json(&o.rest.position),
             "rpy": slice_json(&rpy_from_rotation(&o.rest.rotation)),
         });
     }
-    if let Some(f) = &o.flex_summary {
-        summary["flexible_base"] = f.clone();
+    if let Some(f) = flex {
+        summary["flexible_base"] = f;
+    }
+    if let Some(r) = &o.reach {
+        summary["reach"] = reach_json(r);
     }
     let path = out.join("summary.json");
     let text = serde_json::to_string_pretty(&summary)
         .map_err(|e| CliError::new(format!("cannot format JSON: {e}")))?;
     std::fs::write(&path, text + "\n").map_err(|e| fail(&path, &e))?;
 
-    draw_plots(out, model, s, o)?;
+    draw_plots(out, model, controller, o)?;
 
     let mut text = format!(
         "{} on {} ({} base): {} s in {:.3} s wall, {} samples\n\
          max base attitude deviation {:.3e} rad, position {:.3e} m\n\
          momentum drift {:.3e} (linear), {:.3e} (angular); coupling momentum up to {:.3e}, {:.3e}\n",
-        s.controller.name(),
+        controller,
         model.name(),
         if args.flex.is_some() { "flexible" } else { "free-floating" },
         t_final,
-        o.wall,
+        wall,
         traj.len(),
         max_att,
         max_pos,
@@ -163,7 +193,7 @@ pub(super) fn write_outputs(
         scale_lin,
         scale_ang,
     );
-    if let Some(d) = &o.deflections {
+    if let Some(d) = o.flexible.as_ref().map(|f| &f.deflection) {
         let peak = d.iter().map(|x| x.norm()).fold(0.0, f64::max);
         text.push_str(&format!("peak base deflection |Δx_b| {peak:.3e}\n"));
     }
@@ -171,8 +201,8 @@ pub(super) fn write_outputs(
     crate::write_stdout(&text)
 }
 
-fn draw_plots(out: &Path, model: &Model, s: &Settings, o: &Outcome) -> Result<(), CliError> {
-    let traj = &o.traj;
+fn draw_plots(out: &Path, model: &Model, controller: &str, o: &RunOutput) -> Result<(), CliError> {
+    let traj = &o.trajectory;
     let t = &traj.time;
     let names = model.joint_names();
     let per_joint = |f: &dyn Fn(&State, usize) -> f64, prefix: &str| -> Vec<(String, Vec<f64>)> {
@@ -187,7 +217,7 @@ fn draw_plots(out: &Path, model: &Model, s: &Settings, o: &Outcome) -> Result<()
             })
             .collect()
     };
-    let title = format!("{}: {} controller", model.name(), s.controller.name());
+    let title = format!("{}: {controller} controller", model.name());
     time_series(
         &out.join("joints.svg"),
         &format!("{title}, joints"),
@@ -216,7 +246,7 @@ fn draw_plots(out: &Path, model: &Model, s: &Settings, o: &Outcome) -> Result<()
             ),
         ),
     ];
-    if let Some(d) = &o.deflections {
+    if let Some(d) = o.flexible.as_ref().map(|f| &f.deflection) {
         let series = spacearm::flexible_base::DIRECTION_NAMES
             .iter()
             .enumerate()
@@ -242,12 +272,9 @@ fn draw_plots(out: &Path, model: &Model, s: &Settings, o: &Outcome) -> Result<()
             .collect()
     };
     let mut energy = vec![("kinetic".to_string(), traj.energy.clone())];
-    if let Some(sp) = &o.spring {
-        energy.push(("spring".into(), sp.clone()));
-        energy.push((
-            "total".into(),
-            traj.energy.iter().zip(sp).map(|(a, b)| a + b).collect(),
-        ));
+    if let Some(f) = &o.flexible {
+        energy.push(("spring".into(), f.spring.clone()));
+        energy.push(("total".into(), f.total.clone()));
     }
     time_series(
         &out.join("momentum.svg"),

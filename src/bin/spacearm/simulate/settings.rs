@@ -1,34 +1,18 @@
-//! The settings of `spacearm simulate`: flags, the TOML file and defaults,
-//! merged and checked.
+//! The settings of `spacearm simulate`: flags and the TOML file merged
+//! into the library's named parameters (`spacearm::experiments::run`),
+//! which the library checks and turns into the run's specification.
 
 use super::*;
+use spacearm::experiments::run::{find_law, Base, Law, Params, RunSpec, Value as Param};
 
-fn read_params(path: &Path) -> Result<ParamsFile, CliError> {
+fn read_params(path: &Path) -> Result<toml::Table, CliError> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| CliError::new(format!("cannot read {}: {e}", path.display())))?;
     toml::from_str(&text).map_err(|e| CliError::new(format!("{}: {e}", path.display())))
 }
 
-/// `flag` if given, else `file`.
-pub(super) fn pick<T: Clone>(flag: &Option<T>, file: &Option<T>) -> Option<T> {
-    flag.clone().or_else(|| file.clone())
-}
-
-fn check_vector(name: &str, v: &[f64], len: usize, what: &str) -> Result<(), CliError> {
-    if v.len() != len {
-        return Err(CliError::new(format!(
-            "`{name}` has {} entries, expected {len} ({what})",
-            v.len()
-        )));
-    }
-    if let Some(k) = v.iter().position(|x| !x.is_finite()) {
-        return Err(CliError::new(format!("`{name}[{k}]` is not finite")));
-    }
-    Ok(())
-}
-
-/// The gain: a number or a list of numbers (TOML value).
-pub(super) fn gain_from_toml(v: &toml::Value) -> Result<Vec<f64>, CliError> {
+/// A TOML value as a parameter value.
+pub(super) fn value_from_toml(key: &str, v: &toml::Value) -> Result<Param, CliError> {
     let number = |x: &toml::Value, field: String| match x {
         toml::Value::Float(f) => Ok(*f),
         toml::Value::Integer(i) => Ok(*i as f64),
@@ -37,261 +21,181 @@ pub(super) fn gain_from_toml(v: &toml::Value) -> Result<Vec<f64>, CliError> {
             other.type_str()
         ))),
     };
-    match v {
-        toml::Value::Array(items) => items
-            .iter()
-            .enumerate()
-            .map(|(k, x)| number(x, format!("gain[{k}]")))
-            .collect(),
-        x => Ok(vec![number(x, "gain".into())?]),
-    }
+    Ok(match v {
+        toml::Value::String(s) => Param::Text(s.clone()),
+        toml::Value::Boolean(b) => Param::Number(f64::from(u8::from(*b))),
+        toml::Value::Array(items) if items.iter().all(|x| x.is_array()) => {
+            let rows: Vec<Vec<f64>> = items
+                .iter()
+                .enumerate()
+                .map(
+                    |(r, row)| match value_from_toml(&format!("{key}[{r}]"), row)? {
+                        Param::Numbers(v) => Ok(v),
+                        _ => Err(CliError::new(format!("`{key}[{r}]` must be numbers"))),
+                    },
+                )
+                .collect::<Result<_, _>>()?;
+            let cols = rows.first().map_or(0, Vec::len);
+            if rows.iter().any(|r| r.len() != cols) {
+                return Err(CliError::new(format!("`{key}`: rows of different lengths")));
+            }
+            Param::Matrix(rows.len(), cols, rows.concat())
+        }
+        toml::Value::Array(items) => Param::Numbers(
+            items
+                .iter()
+                .enumerate()
+                .map(|(k, x)| number(x, format!("{key}[{k}]")))
+                .collect::<Result<_, _>>()?,
+        ),
+        x => Param::Number(number(x, key.into())?),
+    })
 }
 
-impl Settings {
-    pub(super) fn resolve(
-        args: &SimulateArgs,
-        model: &Model,
-        flexible: bool,
-    ) -> Result<Self, CliError> {
-        let file = match &args.params {
-            Some(p) => read_params(p)?,
-            None => ParamsFile::default(),
-        };
-        let n = model.dof();
-        let controller = match pick(&args.controller, &file.controller) {
-            Some(c) => Controller::parse(&c)?,
-            None => {
-                return Err(CliError::new(format!(
-                    "missing `controller`: give --controller ({}) or `controller` in --params",
-                    Controller::names()
-                )))
-            }
-        };
-        let required = |name: &str, v: Option<f64>| {
-            v.ok_or_else(|| {
-                CliError::new(format!(
-                    "missing `{name}`: give --{name} S or `{name}` in --params"
-                ))
-            })
-        };
-        let duration = required("duration", pick(&args.duration, &file.duration))?;
-        let dt = required("dt", pick(&args.dt, &file.dt))?;
-        if !(duration.is_finite() && duration > 0.0) {
-            return Err(CliError::new(format!(
-                "`duration` must be finite and positive, got {duration} s"
-            )));
-        }
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(CliError::new(format!(
-                "`dt` must be finite and positive, got {dt} s"
-            )));
-        }
-        let record_every = pick(&args.record_every, &file.record_every).unwrap_or(1);
-        if record_every == 0 {
-            return Err(CliError::new("`record_every` must be at least 1"));
-        }
-        if duration / dt / record_every as f64 > MAX_SAMPLES {
-            return Err(CliError::new(format!(
-                "{duration} s at dt = {dt} s would record {:.3e} samples (at most {MAX_SAMPLES:e}): \
-                 raise dt or record_every",
-                duration / dt / record_every as f64
-            )));
-        }
-        let rtol = pick(&args.rtol, &file.rtol);
-        let atol = pick(&args.atol, &file.atol);
-        let integrator_text = pick(&args.integrator, &file.integrator).unwrap_or("rk4".into());
-        let (integrator_name, integrator) = match integrator_text.as_str() {
-            "rk4" => ("rk4", IntegratorChoice::Rk4),
-            "dopri" => {
-                let d = DormandPrinceSettings::default();
-                let s = DormandPrinceSettings::with_tolerances(
-                    rtol.unwrap_or(d.rtol),
-                    atol.unwrap_or(d.atol),
-                );
-                s.validate()
-                    .map_err(|e| CliError::new(format!("`rtol`/`atol`: {e}")))?;
-                ("dopri", IntegratorChoice::DormandPrince(s))
-            }
-            "semi-implicit" => ("semi-implicit", IntegratorChoice::SemiImplicitEuler),
-            other => {
-                return Err(CliError::new(format!(
-                    "unknown integrator `{other}` (expected one of: rk4, dopri, semi-implicit)"
-                )))
-            }
-        };
-        if integrator_name != "dopri" && (rtol.is_some() || atol.is_some()) {
-            return Err(CliError::new(
-                "`rtol`/`atol` are settings of the dopri integrator (--integrator dopri)",
-            ));
-        }
-
-        let unused = |name: &str, given: bool| {
-            if given {
-                Err(CliError::new(format!(
-                    "`{name}` is not used by the `{}` controller{}",
-                    controller.name(),
-                    if flexible {
-                        " on a flexible base"
-                    } else {
-                        " on a free-floating base"
-                    }
-                )))
+/// The parameters of `args` and of its `--params` file (a flag overrides
+/// the file; `controller` is the library's `law`), with STATE.json's `tau`
+/// as the default of the constant-torque law. Returns them and the
+/// controller's name as given.
+pub(super) fn params(
+    args: &SimulateArgs,
+    state_tau: Option<&DVector<f64>>,
+) -> Result<(Params, String), CliError> {
+    let mut p = Params::new();
+    let mut controller = args.controller.clone();
+    if let Some(path) = &args.params {
+        for (key, v) in read_params(path)? {
+            let name = if key == "controller" {
+                "law"
             } else {
-                Ok(())
+                key.as_str()
+            };
+            if let (toml::Value::String(s), "law") = (&v, name) {
+                controller = controller.or_else(|| Some(s.clone()));
             }
-        };
-        if controller == Controller::Reach && flexible {
-            return Err(CliError::new(
-                "the `reach` controller runs on a free-floating base (no --flex)",
-            ));
+            p.set(name, value_from_toml(&key, &v)?);
         }
-        let rns_law = !matches!(controller, Controller::Torque | Controller::Reach);
-        let rate_free = rns_law && !flexible;
-        let rate_flex = rns_law && flexible;
-        let coupling_text = pick(&args.coupling, &file.coupling);
-        unused("coupling", coupling_text.is_some() && !rate_free)?;
-        let coupling = match coupling_text.as_deref() {
-            None | Some("attitude") => CouplingKind::Attitude,
-            Some("full") => CouplingKind::Full,
-            Some(other) => {
-                return Err(CliError::new(format!(
-                    "unknown coupling `{other}` (expected attitude or full)"
-                )))
-            }
-        };
-        let kv = pick(&args.kv, &file.kv);
-        unused("kv", kv.is_some() && !rate_flex)?;
-        let kv = kv.unwrap_or(DEFAULT_KV);
-        if !(kv.is_finite() && kv > 0.0) {
-            return Err(CliError::new(format!(
-                "`kv` must be finite and positive, got {kv}"
-            )));
+    }
+    let Some(controller) = controller else {
+        return Err(CliError::new(format!(
+            "missing `controller`: give --controller ({}) or `controller` in --params",
+            spacearm::experiments::run::law_names()
+        )));
+    };
+    let text = |s: &Option<String>| s.clone().map(Param::Text);
+    let number = |x: Option<f64>| x.map(Param::Number);
+    let numbers = |x: &Option<Numbers>| x.as_ref().map(|v| Param::Numbers(v.0.clone()));
+    for (key, v) in [
+        ("law", Some(Param::Text(controller.clone()))),
+        ("duration", number(args.duration)),
+        ("dt", number(args.dt)),
+        ("integrator", text(&args.integrator)),
+        ("rtol", number(args.rtol)),
+        ("atol", number(args.atol)),
+        ("record_every", number(args.record_every.map(|k| k as f64))),
+        ("gain", number(args.gain)),
+        ("xi", numbers(&args.xi)),
+        ("tau", numbers(&args.tau)),
+        ("deflection", numbers(&args.deflection)),
+        ("coupling", text(&args.coupling)),
+        ("kv", number(args.kv)),
+        ("frame", text(&args.frame)),
+        ("reach_target", numbers(&args.reach_target)),
+        ("reach_law", text(&args.reach_law)),
+    ] {
+        if let Some(v) = v {
+            p.set(key, v);
         }
+    }
+    let constant = find_law(&controller).is_ok_and(|l| l.name == "constant");
+    if let (Some(tau), true, false) = (state_tau, constant, p.has("tau")) {
+        p.set("tau", Param::Numbers(tau.as_slice().to_vec()));
+    }
+    Ok((p, controller))
+}
 
-        let gain = match (&args.gain, &file.gain) {
-            (Some(g), _) => Some(vec![*g]),
-            (None, Some(v)) => Some(gain_from_toml(v)?),
-            (None, None) => None,
-        };
-        let reach = match controller {
-            Controller::Reach => Some(super::reach::ReachSettings::resolve(
-                args,
-                &file,
-                model,
-                gain.as_deref(),
-            )?),
-            _ => {
-                super::reach::check_unused(args, &file, controller)?;
-                None
-            }
-        };
-        let gain = if reach.is_some() { None } else { gain };
-        unused("gain", gain.is_some() && !controller.uses_gain())?;
-        let k = if flexible { 6 } else { coupling.rows() };
-        if let Some(g) = &gain {
-            if g.len() != 1 {
-                check_vector(
-                    "gain",
-                    g,
-                    k,
-                    "one number, or the diagonal of G: 3 for the attitude coupling, 6 for full or flexible",
-                )?;
-            } else if !g[0].is_finite() {
-                return Err(CliError::new("`gain` is not finite"));
-            }
-        }
-        if controller.uses_gain() && gain.is_none() {
-            return Err(CliError::new(format!(
-                "the `{}` controller needs `gain` (G = gain·I, or its diagonal): give --gain G",
-                controller.name()
-            )));
-        }
-        let gain = gain.map(|g| if g.len() == 1 { vec![g[0]; k] } else { g });
+/// The run of `args` on `base` from `initial`, and the controller's name
+/// as given.
+pub(super) fn spec(
+    args: &SimulateArgs,
+    model: &Model,
+    base: Base,
+    initial: State,
+    gravity: Vector3<f64>,
+    state_tau: Option<&DVector<f64>>,
+) -> Result<(RunSpec, String), CliError> {
+    let (p, controller) = params(args, state_tau)?;
+    let spec = RunSpec::from_params(model, base, initial, gravity, &p)
+        .map_err(|e| CliError::new(e.to_string()))?;
+    let i = &spec.integration;
+    let samples = i.duration / i.dt / i.record_every as f64;
+    if samples > MAX_SAMPLES {
+        return Err(CliError::new(format!(
+            "{} s at dt = {} s would record {samples:.3e} samples (at most {MAX_SAMPLES:e}): raise dt or record_every",
+            i.duration, i.dt
+        )));
+    }
+    Ok((spec, controller))
+}
 
-        let joints = model.joint_names().join(", ");
-        let xi = pick(&args.xi, &file.xi);
-        unused("xi", xi.is_some() && !controller.uses_xi())?;
-        if let Some(x) = &xi {
-            check_vector("xi", x, n, &format!("one rate per joint: {joints}"))?;
-        }
-        if controller == Controller::Reactionless && xi.is_none() {
-            return Err(CliError::new(format!(
-                "the `reactionless` controller needs `xi`, the joint-rate direction \
-                 projected into the reaction null space ({n} numbers, rad/s: --xi a,b,...)"
-            )));
-        }
-        let tau = pick(&args.tau, &file.tau);
-        unused("tau", tau.is_some() && controller != Controller::Torque)?;
-        if let Some(t) = &tau {
-            check_vector("tau", t, n, &format!("one torque per joint: {joints}"))?;
-        }
-        let deflection = pick(&args.deflection, &file.deflection);
-        if let Some(d) = &deflection {
-            check_vector("deflection", d, 6, "x, y, z (m), roll, pitch, yaw (rad)")?;
-        }
-        Ok(Self {
-            controller,
-            duration,
-            dt,
-            integrator_name,
-            integrator,
-            record_every,
+/// The settings as summary.json's `settings`.
+pub(super) fn json(spec: &RunSpec, controller: &str) -> Value {
+    let i = &spec.integration;
+    let mut v = json!({
+        "controller": controller,
+        "law": spec.law_name,
+        "duration": i.duration,
+        "dt": i.dt,
+        "integrator": i.name,
+        "record_every": i.record_every,
+    });
+    if let IntegratorChoice::DormandPrince(s) = i.integrator {
+        v["rtol"] = num(s.rtol);
+        v["atol"] = num(s.atol);
+    }
+    if let Some(d) = &spec.deflection {
+        v["deflection"] = vec_json(d);
+    }
+    let flexible = matches!(spec.base, Base::Flexible(_));
+    match &spec.law {
+        Law::Constant(tau) => v["tau"] = vec_json(tau),
+        Law::Rns {
+            motion,
             gain,
-            xi: xi.map(|x| DVector::from_vec(x.0)),
-            tau: tau.map(|t| DVector::from_vec(t.0)),
-            deflection: deflection.map(|d| Vector6::from_column_slice(&d)),
+            xi,
             coupling,
-            kv,
-            flexible,
-            reach,
-        })
-    }
-
-    pub(super) fn config(&self) -> SimulationConfig {
-        let mut c = SimulationConfig::new(self.integrator, self.dt, self.duration)
-            .every(self.record_every)
-            .record_all();
-        c.t0 = 0.0;
-        c
-    }
-
-    pub(super) fn json(&self) -> Value {
-        let mut v = json!({
-            "controller": self.controller.name(),
-            "duration": self.duration,
-            "dt": self.dt,
-            "integrator": self.integrator_name,
-            "record_every": self.record_every,
-        });
-        if let IntegratorChoice::DormandPrince(s) = self.integrator {
-            v["rtol"] = num(s.rtol);
-            v["atol"] = num(s.atol);
-        }
-        if let Some(g) = &self.gain {
-            v["gain_diagonal"] = slice_json(g);
-        }
-        if let Some(x) = &self.xi {
-            v["xi"] = vec_json(x);
-        }
-        if let Some(t) = &self.tau {
-            v["tau"] = vec_json(t);
-        }
-        if let Some(d) = &self.deflection {
-            v["deflection"] = vec_json(d);
-        }
-        if let Some(r) = &self.reach {
-            v["reach"] = r.json();
-        } else if self.controller != Controller::Torque {
-            if self.flexible {
-                v["kv"] = num(self.kv);
-                v["feedforward_step"] = num(FEEDFORWARD_STEP);
+            ..
+        } => {
+            if *motion != spacearm::rns::laws::RnsMotion::Reactionless {
+                v["gain_diagonal"] = slice_json(&gain.diagonal().as_slice().to_vec());
+            }
+            if *motion != spacearm::rns::laws::RnsMotion::Suppression {
+                v["xi"] = vec_json(xi);
+            }
+            if flexible {
+                v["kv"] = num(spec.kv);
+                v["feedforward_step"] = num(spacearm::experiments::run::FEEDFORWARD_STEP);
             } else {
-                v["coupling"] = Value::from(match self.coupling {
+                v["coupling"] = Value::from(match coupling {
                     CouplingKind::Full => "full",
                     CouplingKind::Attitude => "attitude",
                 });
             }
         }
-        v
+        Law::Reach {
+            frame_name,
+            target,
+            law,
+            gain,
+            ..
+        } => {
+            v["reach"] = json!({
+                "frame": frame_name,
+                "target": slice_json(target),
+                "reach_law": law.name(),
+                "gain": num(*gain),
+            });
+        }
+        _ => {}
     }
+    v
 }

@@ -1,7 +1,9 @@
-//! Unit tests of `spacearm simulate`'s settings.
+//! Unit tests of `spacearm simulate`'s settings: flags and the TOML file
+//! merged into the library's parameters, and its one-line refusals.
 
-use super::settings::gain_from_toml;
+use super::settings::{spec, value_from_toml};
 use super::*;
+use spacearm::experiments::run::{Law, Value as Param};
 use spacearm_test_support::robot as model;
 
 fn args(extra: &[&str]) -> SimulateArgs {
@@ -16,11 +18,31 @@ fn args(extra: &[&str]) -> SimulateArgs {
     Wrap::try_parse_from(v).expect("parse").a
 }
 
+fn base(flex: bool) -> Base {
+    if flex {
+        let p = BaseParameters::from_toml_str("stiffness = [1e4, 1e4, 1e4, 1e4, 1e4, 1e4]\n")
+            .expect("flex");
+        Base::Flexible(p)
+    } else {
+        Base::FreeFloating
+    }
+}
+
 #[test]
 fn settings_merge_and_check() {
     let m = model("planar_2link");
-    let s = Settings::resolve(
-        &args(&[
+    let run = |a: &[&str], flex: bool| {
+        spec(
+            &args(a),
+            &m,
+            base(flex),
+            State::zero(&m),
+            Vector3::zeros(),
+            None,
+        )
+    };
+    let (s, name) = run(
+        &[
             "--controller",
             "superposed",
             "--duration",
@@ -29,21 +51,19 @@ fn settings_merge_and_check() {
             "0.01",
             "--gain",
             "5",
-        ]),
-        &m,
+        ],
         false,
     )
     .expect("settings");
-    assert_eq!(s.controller, Controller::Superposed);
-    assert_eq!(s.gain, Some(vec![5.0; 3]));
-    assert_eq!(s.xi, None);
+    assert_eq!(name, "superposed");
+    let Law::Rns { gain, xi, .. } = &s.law else {
+        panic!("not an RNS law: {:?}", s.law)
+    };
+    assert_eq!(gain.diagonal().as_slice(), &[5.0; 3]);
+    assert!(xi.iter().all(|x| *x == 0.0));
     // (flags after `--duration 1`, flexible base, a part of the error).
     let refused = [
-        (
-            "--controller fast --dt 0.1",
-            false,
-            "unknown controller `fast`",
-        ),
+        ("--controller fast --dt 0.1", false, "unknown law `fast`"),
         (
             "--controller torque --dt -0.1",
             false,
@@ -58,7 +78,7 @@ fn settings_merge_and_check() {
         (
             "--controller torque --dt 0.1 --gain 2",
             false,
-            "`gain` is not used by the `torque` controller",
+            "`gain` is not used by the `constant` law",
         ),
         (
             "--controller reactionless --dt 0.1 --xi 1,2 --kv 3",
@@ -66,17 +86,20 @@ fn settings_merge_and_check() {
             "`kv` is not used",
         ),
         ("--controller suppression --dt 0.1", true, "needs `gain`"),
+        (
+            "--controller reach --dt 0.1",
+            true,
+            "does not run on a flexible base",
+        ),
     ];
     for (flags, flex, want) in refused {
         let mut a = vec!["--duration", "1"];
         a.extend(flags.split(' '));
-        let e = Settings::resolve(&args(&a), &m, flex)
-            .expect_err("must fail")
-            .line();
+        let e = run(&a, flex).expect_err("must fail").line();
         assert!(e.contains(want), "{flags}: {e}");
     }
-    let ok = Settings::resolve(
-        &args(&[
+    let (ok, _) = run(
+        &[
             "--controller",
             "suppression",
             "--duration",
@@ -85,49 +108,35 @@ fn settings_merge_and_check() {
             "0.1",
             "--gain",
             "3",
-        ]),
-        &m,
+        ],
         true,
     )
     .expect("flex gain");
-    assert_eq!(ok.gain, Some(vec![3.0; 6]));
+    let Law::Rns { gain, .. } = &ok.law else {
+        panic!("not an RNS law")
+    };
+    assert_eq!(gain.diagonal().as_slice(), &[3.0; 6]);
 }
 
 #[test]
-fn toml_gain_forms() {
-    let v: toml::Value = toml::from_str::<toml::Table>("g = [1, 2.5, 3]").unwrap()["g"].clone();
-    assert_eq!(gain_from_toml(&v).unwrap(), vec![1.0, 2.5, 3.0]);
-    let v = toml::Value::Integer(4);
-    assert_eq!(gain_from_toml(&v).unwrap(), vec![4.0]);
-    let v = toml::Value::String("x".into());
-    assert!(gain_from_toml(&v)
+fn toml_values() {
+    let t: toml::Table =
+        toml::from_str("g = [1, 2.5, 3]\nm = [[1, 2], [3, 4]]\ns = \"x\"").unwrap();
+    assert_eq!(
+        value_from_toml("g", &t["g"]).unwrap(),
+        Param::Numbers(vec![1.0, 2.5, 3.0])
+    );
+    assert_eq!(
+        value_from_toml("m", &t["m"]).unwrap(),
+        Param::Matrix(2, 2, vec![1.0, 2.0, 3.0, 4.0])
+    );
+    assert_eq!(
+        value_from_toml("s", &t["s"]).unwrap(),
+        Param::Text("x".into())
+    );
+    let v = toml::Value::Table(toml::Table::new());
+    assert!(value_from_toml("gain", &v)
         .unwrap_err()
         .line()
         .contains("`gain` must be a number"));
-}
-
-#[test]
-fn controller_and_reach_law_names() {
-    // The names the help and the docs give, in their order.
-    assert_eq!(
-        Controller::names(),
-        "reactionless, suppression, superposed, reach, torque"
-    );
-    assert_eq!(
-        reach::ReachLaw::names(),
-        "gj, fixed-base, reactionless, reactionless-orientation"
-    );
-    assert_eq!(
-        Controller::parse("reach").map(|c| c.name()).ok().as_deref(),
-        Some("reach")
-    );
-    assert_eq!(
-        reach::ReachLaw::parse("reactionless-orientation").ok(),
-        Some(reach::ReachLaw::ReactionlessOrientation)
-    );
-    let e = reach::ReachLaw::parse("Gj").unwrap_err().to_string();
-    assert!(
-        e.contains("unknown reach law `Gj` (expected one of: gj,"),
-        "{e}"
-    );
 }

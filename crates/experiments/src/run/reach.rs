@@ -1,0 +1,249 @@
+//! The `reach` law of a [`RunSpec`]: the library's reach laws
+//! (`spacearm_rns::reach`) on the momentum-conserving kinematic system with
+//! the library's stop rule — every reach law stops where a joint reaches a
+//! position limit or its rate limit; a reactionless one (eqs. 16/17) also
+//! where σ_min of its row-scaled system falls to [`REACH_MIN_SIGMA`] (the
+//! hand stops, the base attitude constraint is never traded for the task).
+
+use nalgebra::Vector3;
+use spacearm_dynamics::integrate::IntegrationStats;
+use spacearm_dynamics::simulate::{
+    Event, MomentumKinematics, RateLaw, SimulationConfig, Trajectory,
+};
+use spacearm_dynamics::{AboutWorldOrigin, Momentum};
+use spacearm_kinematics::ik::rotation_vector;
+use spacearm_kinematics::{forward_kinematics, KinematicsData, State};
+use spacearm_model::{rotation_from_rpy, FrameId, Model, Pose};
+use spacearm_rns::reach::{
+    reactionless_reach_law, ReachJacobian, ReachStop, ResolvedRate, ResolvedRateOptions,
+    SingularityMeter, StraightLine, TaskRows,
+};
+use spacearm_rns::{RankTolerance, Solver};
+
+use super::laws::{reach_goal, Law, ReachLaw};
+use super::{bad, execute, RunError, RunSpec, REACH_GOAL_TOLERANCE, REACH_MIN_SIGMA};
+
+/// How a reach ended.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReachResult {
+    /// The frame's world position at the end (m).
+    pub final_hand_position: Vector3<f64>,
+    /// The distance from the frame to the target at the start and at the
+    /// end (m; rad for an orientation target).
+    pub initial_distance: f64,
+    /// The distance at the end.
+    pub remaining_distance: f64,
+    /// The smallest σ_min over the samples: of the row-scaled eq. 16
+    /// (`reactionless`) or eq. 17 (`reactionless-orientation`) system
+    /// [H̃_ωm; J], or of the row-scaled generalized Jacobian J* (`gj`,
+    /// `fixed-base`); `spacearm_rns::reach::SingularityMeasures`.
+    pub min_sigma: f64,
+    /// Whether the frame ended within [`REACH_GOAL_TOLERANCE`] of the target.
+    pub reached: bool,
+    /// Why the run ended: [`ReachStop::Goal`], a limit or a singularity,
+    /// or [`ReachStop::TimeOut`] (the duration elapsed short of the goal).
+    pub stop: ReachStop,
+}
+
+/// The distance from `pose` to the target (position, or attitude for
+/// eq. 17).
+fn distance(law: ReachLaw, target: &[f64], pose: &Pose) -> f64 {
+    match law {
+        ReachLaw::ReactionlessOrientation => {
+            let r = rotation_from_rpy([target[0], target[1], target[2]]);
+            rotation_vector(&(r * pose.rotation.transpose())).norm()
+        }
+        _ => (Vector3::new(target[0], target[1], target[2]) - pose.translation).norm(),
+    }
+}
+
+/// The σ_min [`ReachResult::min_sigma`] names.
+fn sigma(meter: &mut SingularityMeter, m: &Model, law: ReachLaw, s: &State) -> f64 {
+    match meter.measure(m, s) {
+        Ok(x) => match law {
+            ReachLaw::Reactionless => x.eq16_scaled,
+            ReachLaw::ReactionlessOrientation => x.eq17_scaled,
+            _ => x.gj_scaled,
+        },
+        Err(_) => 0.0,
+    }
+}
+
+fn law<'m>(
+    m: &'m Model,
+    frame: FrameId,
+    target: &[f64],
+    rl: ReachLaw,
+    gain: f64,
+    duration: f64,
+    initial: &State,
+    momentum: Momentum<AboutWorldOrigin>,
+) -> Result<Box<dyn RateLaw + 'm>, RunError> {
+    let fail = |e: spacearm_rns::RnsError| bad(format!("reach: {e}"));
+    let mut kin = KinematicsData::new(m);
+    forward_kinematics(m, &mut kin, initial);
+    let start = kin.frame_pose(m, frame);
+    let t = target;
+    Ok(match rl {
+        ReachLaw::Gj | ReachLaw::FixedBase => {
+            let (rows, rotation) = if t.len() == 6 {
+                (TaskRows::Pose, rotation_from_rpy([t[3], t[4], t[5]]))
+            } else {
+                (TaskRows::Position, start.rotation)
+            };
+            let goal = Pose::new(rotation, Vector3::new(t[0], t[1], t[2]));
+            let line = StraightLine::new(&start, &goal, duration).map_err(fail)?;
+            let jacobian = if rl == ReachLaw::Gj {
+                ReachJacobian::Generalized
+            } else {
+                ReachJacobian::FixedBase
+            };
+            let options = ResolvedRateOptions {
+                position_gain: gain,
+                orientation_gain: gain,
+                momentum,
+                ..ResolvedRateOptions::feedforward(jacobian, rows)
+            };
+            Box::new(ResolvedRate::new(m, frame, line, options).map_err(fail)?)
+        }
+        ReachLaw::Reactionless | ReachLaw::ReactionlessOrientation => {
+            if momentum.to_vector().norm() > 0.0 {
+                return Err(bad(
+                    "a reactionless reach starts at rest (zero momentum): the initial state has non-zero velocities",
+                ));
+            }
+            let solver = Solver::PseudoInverse {
+                tolerance: RankTolerance::DEFAULT,
+            };
+            Box::new(
+                reactionless_reach_law(
+                    m,
+                    frame,
+                    initial,
+                    reach_goal(rl, t),
+                    duration,
+                    gain,
+                    solver,
+                )
+                .map_err(fail)?,
+            )
+        }
+    })
+}
+
+/// Runs the reach of `spec` from `initial`.
+pub(super) fn run(
+    spec: &RunSpec,
+    m: &Model,
+    initial: &State,
+    momentum: Momentum<AboutWorldOrigin>,
+    cfg: SimulationConfig,
+    on_step: &mut dyn FnMut(f64),
+) -> Result<(Trajectory, IntegrationStats, ReachResult), RunError> {
+    let Law::Reach {
+        frame,
+        target,
+        law: rl,
+        gain,
+        ..
+    } = &spec.law
+    else {
+        return Err(bad("internal: not a reach"));
+    };
+    let (frame, rl) = (*frame, *rl);
+    let rate_law = law(
+        m,
+        frame,
+        target,
+        rl,
+        *gain,
+        spec.integration.duration,
+        initial,
+        momentum,
+    )?;
+    let mut events: Vec<Event<'_, State>> = Vec::new();
+    for (j, joint) in m.joints().iter().enumerate() {
+        let l = joint.limits;
+        if l.upper.is_finite() {
+            events.push(Event::stop(
+                format!("upper:{j}"),
+                move |_t, s: &State| l.upper - s.q[j],
+                1e-12,
+            ));
+        }
+        if l.lower.is_finite() {
+            events.push(Event::stop(
+                format!("lower:{j}"),
+                move |_t, s: &State| s.q[j] - l.lower,
+                1e-12,
+            ));
+        }
+        if l.velocity.is_finite() {
+            events.push(Event::stop(
+                format!("rate:{j}"),
+                move |_t, s: &State| l.velocity - s.qd[j].abs(),
+                1e-9,
+            ));
+        }
+    }
+    if rl.reactionless() {
+        let mut meter = SingularityMeter::new(m, frame).map_err(|e| bad(e.to_string()))?;
+        events.push(Event::stop(
+            "singular",
+            move |_t, s: &State| sigma(&mut meter, m, rl, s) - REACH_MIN_SIGMA,
+            1e-6 * REACH_MIN_SIGMA,
+        ));
+    }
+    let sys = MomentumKinematics::new(m, rate_law, momentum);
+    let (traj, stats) = execute(sys, cfg, initial, events, on_step)?;
+    let mut meter = SingularityMeter::new(m, frame).map_err(|e| bad(e.to_string()))?;
+    let min_sigma = traj
+        .states
+        .iter()
+        .map(|s| sigma(&mut meter, m, rl, s))
+        .fold(f64::INFINITY, f64::min);
+    let mut kin = KinematicsData::new(m);
+    let mut pose_at = |s: &State| {
+        forward_kinematics(m, &mut kin, s);
+        kin.frame_pose(m, frame)
+    };
+    let first = pose_at(initial);
+    let last = pose_at(traj.states.last().unwrap_or(initial));
+    let remaining = distance(rl, target, &last);
+    let reached = remaining <= REACH_GOAL_TOLERANCE;
+    let stop = match traj.stopped_by() {
+        Some(ev) if ev.name == "singular" => ReachStop::Singular {
+            sigma: traj
+                .states
+                .last()
+                .map_or(0.0, |s| sigma(&mut meter, m, rl, s)),
+        },
+        Some(ev) => {
+            let (side, j) = ev.name.split_once(':').unwrap_or(("upper", "0"));
+            let j: usize = j.parse().unwrap_or(0);
+            let l = m.joints()[j].limits;
+            ReachStop::JointLimit {
+                joint: m.joints()[j].name.clone(),
+                limit: match side {
+                    "upper" => l.upper,
+                    "lower" => l.lower,
+                    _ => l.velocity,
+                },
+            }
+        }
+        None if reached => ReachStop::Goal,
+        None => ReachStop::TimeOut,
+    };
+    Ok((
+        traj,
+        stats,
+        ReachResult {
+            final_hand_position: last.translation,
+            initial_distance: distance(rl, target, &first),
+            remaining_distance: remaining,
+            min_sigma,
+            reached,
+            stop,
+        },
+    ))
+}
