@@ -204,8 +204,24 @@ fn simulate_reach_moves_the_frame_to_the_target() {
         let out = dir.path(name);
         let out_s = out.to_str().unwrap().to_string();
         let a = reach_args(&out_s, &model, &[&["--state", sp][..], extra].concat());
-        stdout_ok(&a, &spacearm(&a));
+        let o = spacearm(&a);
+        assert!(o.status.success(), "{a:?}");
         let sum = read_json(&out.join("summary.json"));
+        // A reach that stops short says so in one warning line (exit 0);
+        // one that gets there says nothing.
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        let reached = sum["reach"]["reached"].as_bool().expect("reached");
+        let remaining = sum["reach"]["remaining_distance_m"].as_f64().unwrap();
+        assert_eq!(reached, remaining <= 1e-4, "{}", sum["reach"]);
+        if reached {
+            assert!(stderr.is_empty(), "stderr: {stderr}");
+        } else {
+            assert!(
+                stderr.lines().count() == 1
+                    && stderr.starts_with("warning: the reach stopped short"),
+                "stderr: {stderr}"
+            );
+        }
         let mut fin = sum["final_state"].clone();
         fin["frame"] = Value::from("hand");
         (sum, fin)
@@ -309,7 +325,10 @@ fn simulate_reach_settings_are_checked() {
         "--frame",
         "hand",
     ]);
-    assert!(e.contains("setting of the `reach` controller"), "{e}");
+    assert!(
+        e.contains("`frame` is not used by the `constant` law"),
+        "{e}"
+    );
 }
 
 fn sweep(out: &str, extra: &[&str]) {

@@ -90,7 +90,7 @@ pub enum Base {
     /// Free-floating (no external force).
     FreeFloating,
     /// Tied to its rest pose by a spring and a damper (`.flex.toml`).
-    Flexible(BaseParameters),
+    Flexible(Box<BaseParameters>),
 }
 
 /// The integrator with its step or output interval.

@@ -268,3 +268,82 @@ def test_out_arrays_are_written_and_returned(ets7):
         ets7.crba(st, out=np.empty((5, 12, 24))[:, :, ::2])
     with pytest.raises(TypeError):
         ets7.crba(st, out=np.empty((5, 12, 12), dtype=np.float32))
+
+
+def params_file(tmp_path, params):
+    """A `--params` TOML file of `params` (numbers, names, lists)."""
+    def toml(v):
+        if isinstance(v, str):
+            return f'"{v}"'
+        if isinstance(v, (list, tuple, np.ndarray)):
+            return "[" + ", ".join(toml(x) for x in v) + "]"
+        return repr(float(v))
+    p = tmp_path / "params.toml"
+    p.write_text("".join(f"{k} = {toml(v)}\n" for k, v in params.items()))
+    return str(p)
+
+
+# Every law of the library's table with its parameters, on each base it
+# runs on: Python's keywords, which the CLI takes as --params keys.
+Q_ETS7 = [0.1, 0.4, -0.3, 0.7, 0.2, -0.5]
+FREE_LAWS = {
+    "passive": {},
+    "constant": {"tau": [0.2, -0.1, 0.05, 0.0, 0.1, -0.02]},
+    "pd": {"q_target": [0.0] * 6, "kp": 20.0, "kd": 2.0},
+    "reactionless": {"xi": [0.1, -0.2, 0.3, 0.1, 0.2, -0.1]},
+    "suppression": {"gain": [1.0, 2.0, 3.0]},
+    "superposed": {"gain": 2.0, "xi": [0.1, -0.2, 0.3, 0.1, 0.2, -0.1]},
+    "task": {"frame": "hand", "task_rate": [0.0, 0.02, 0.0], "space": "angular"},
+    "reach": {"frame": "hand", "reach_target": [2.0, 0.5, 1.0], "reach_law": "gj"},
+}
+FLEX_LAWS = {
+    "passive": {},
+    "constant": {"tau": [0.3, -0.2, 0.1]},
+    "pd": {"kp": 30.0, "kd": 3.0},
+    "reactionless": {"xi": [0.3, -0.2, 0.4], "kv": 40.0},
+    "suppression": {"gain": 300.0},
+    "superposed": {"gain": 300.0, "xi": [0.3, -0.2, 0.4]},
+}
+
+
+def test_the_cases_cover_the_library_table():
+    table = spacearm._native.laws()
+    assert sorted(FREE_LAWS) == sorted(n for n, free, _ in table if free)
+    assert sorted(FLEX_LAWS) == sorted(n for n, _, flex in table if flex)
+
+
+def assert_same(csv, t, s, joints, tau):
+    """Bit-identical (to the CSV's 17 significant digits) samples."""
+    np.testing.assert_allclose(t, csv["t"], rtol=1e-15, atol=0)
+    blocks = [("q", "q_"), ("qd", "qd_")] + ([("tau", "tau_")] if tau else [])
+    for key, prefix in blocks:
+        np.testing.assert_allclose(s[key], csv_block(csv, prefix, joints), rtol=1e-12,
+                                   atol=1e-15, err_msg=key)
+    r_b = np.column_stack([csv["r_b_x"], csv["r_b_y"], csv["r_b_z"]])
+    np.testing.assert_allclose(s["base_position"], r_b, rtol=1e-12, atol=1e-15)
+
+
+@pytest.mark.parametrize("law", sorted(FREE_LAWS))
+def test_every_free_floating_law_gives_the_cli_trajectory(ets7, law, tmp_path):
+    kw = FREE_LAWS[law]
+    params = dict(kw, controller=law, duration=0.5, dt=0.01)
+    csv = cli_simulate(tmp_path, "ets7", ["--state", state_file(tmp_path, Q_ETS7),
+                                          "--params", params_file(tmp_path, params)])
+    t, s, summary = ets7.simulate(spacearm.State(np.array(Q_ETS7)), 0.5, 0.01, law, **kw)
+    assert summary["law"] == law
+    assert_same(csv, t, s, ets7.joint_names, law in ("passive", "constant", "pd"))
+
+
+@pytest.mark.parametrize("law", sorted(FLEX_LAWS))
+def test_every_flexible_base_law_gives_the_cli_trajectory(trep, law, tmp_path):
+    kw = FLEX_LAWS[law]
+    q0 = [-0.7, 1.5, 1.2]
+    params = dict(kw, controller=law, duration=0.2, dt=1e-3,
+                  deflection=[0.0, 0.01, 0.0, 0.0, 0.0, 0.0])
+    csv = cli_simulate(tmp_path, "trep", ["--flex", str(TREP_TOML), "--state",
+                                          state_file(tmp_path, q0),
+                                          "--params", params_file(tmp_path, params)])
+    t, s, summary = trep.simulate(spacearm.State(np.array(q0)), 0.2, 1e-3, law,
+                                  deflection=[0.0, 0.01, 0.0, 0.0, 0.0, 0.0], **kw)
+    assert summary["law"] == law
+    assert_same(csv, t, s, trep.model.joint_names, law in ("passive", "constant", "pd"))

@@ -347,7 +347,9 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         .as_ref()
         .map_or_else(|| State::zero(&model), |s| s.state.clone());
     let gravity = input.as_ref().map_or_else(Vector3::zeros, |s| s.gravity);
-    let base = params.clone().map_or(Base::FreeFloating, Base::Flexible);
+    let base = params
+        .clone()
+        .map_or(Base::FreeFloating, |p| Base::Flexible(Box::new(p)));
     let (spec, controller) = settings::spec(
         args,
         &model,

@@ -166,7 +166,7 @@ pub(super) fn json(spec: &RunSpec, controller: &str) -> Value {
             ..
         } => {
             if *motion != spacearm::rns::laws::RnsMotion::Reactionless {
-                v["gain_diagonal"] = slice_json(&gain.diagonal().as_slice().to_vec());
+                v["gain_diagonal"] = slice_json(gain.diagonal().as_slice());
             }
             if *motion != spacearm::rns::laws::RnsMotion::Suppression {
                 v["xi"] = vec_json(xi);

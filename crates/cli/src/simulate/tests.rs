@@ -20,9 +20,11 @@ fn args(extra: &[&str]) -> SimulateArgs {
 
 fn base(flex: bool) -> Base {
     if flex {
-        let p = BaseParameters::from_toml_str("stiffness = [1e4, 1e4, 1e4, 1e4, 1e4, 1e4]\n")
-            .expect("flex");
-        Base::Flexible(p)
+        let p = BaseParameters::from_toml_str(
+            "stiffness = [1e4, 1e4, 1e4, 1e4, 1e4, 1e4]\ndamping = [1, 1, 1, 1, 1, 1]\n",
+        )
+        .expect("flex");
+        Base::Flexible(Box::new(p))
     } else {
         Base::FreeFloating
     }
@@ -89,7 +91,7 @@ fn settings_merge_and_check() {
         (
             "--controller reach --dt 0.1",
             true,
-            "does not run on a flexible base",
+            "runs on a free-floating base only",
         ),
     ];
     for (flags, flex, want) in refused {

@@ -300,12 +300,12 @@ impl Law {
         let flexible = matches!(base, Base::Flexible(_));
         if (flexible && !info.flexible) || (!flexible && !info.free_floating) {
             return Err(RunError::BadSetting(format!(
-                "the `{}` law does not run on a {} base",
+                "the `{}` law runs on a {} base only",
                 info.name,
                 if flexible {
-                    "flexible"
-                } else {
                     "free-floating"
+                } else {
+                    "flexible"
                 }
             )));
         }
@@ -346,6 +346,11 @@ impl Law {
                         DMatrix::from_row_slice(k, k, &g)
                     }
                 };
+                if motion == RnsMotion::Suppression && (p.has("xi") || p.has("kp")) {
+                    return Err(RunError::BadSetting(
+                        "the `suppression` law (eq. 11) takes no `xi` or `kp`: use `superposed` (eq. 12)".into(),
+                    ));
+                }
                 let xi = match motion {
                     RnsMotion::Suppression => None,
                     _ => joint_vector("xi")?,

@@ -126,9 +126,11 @@ impl Params {
             1 => (0..k).for_each(|i| g[i * k + i] = entries[0]),
             l if l == k => (0..k).for_each(|i| g[i * k + i] = entries[i]),
             l if l == k * k => g = entries,
-            l => return Err(bad(format!(
+            l => {
+                return Err(bad(format!(
                 "`{key}` has {l} entries: give a number, {k} diagonal entries or a {k}×{k} matrix"
-            ))),
+            )))
+            }
         }
         Ok(Some(g))
     }
@@ -152,7 +154,8 @@ impl Params {
             None => Ok(choices[0]),
             Some(s) => choices.iter().find(|c| **c == s).copied().ok_or_else(|| {
                 bad(format!(
-                    "unknown {key} `{s}` (expected one of: {})",
+                    "unknown {} `{s}` (`{key}`: expected one of: {})",
+                    key.replace('_', " "),
                     choices.join(", ")
                 ))
             }),

@@ -69,6 +69,7 @@ fn sigma(meter: &mut SingularityMeter, m: &Model, law: ReachLaw, s: &State) -> f
     }
 }
 
+#[allow(clippy::too_many_arguments)]
 fn law<'m>(
     m: &'m Model,
     frame: FrameId,

@@ -266,11 +266,11 @@ class Model:
                                   space, solver, None if param is None else float(param))
 
     # -- simulation ------------------------------------------------------------
-    def simulate(self, state, duration, dt, law="passive", *, tau=None, q_target=None, kp=0.0,
-                 kd=0.0, xi=None, gain=None, kind="attitude", frame=None, task_rate=None,
-                 task_axes="world", space="angular", solver="inverse", param=None,
-                 gravity=(0.0, 0.0, 0.0), every=1, integrator="rk4", rtol=1e-10,
-                 atol=1e-12):
+    def simulate(self, state, duration, dt, law="passive", *, tau=None, q_target=None, kp=None,
+                 kd=None, xi=None, gain=None, kind=None, frame=None, task_rate=None,
+                 task_axes=None, space=None, solver=None, param=None, reach_target=None,
+                 reach_law=None, gravity=(0.0, 0.0, 0.0), every=None, integrator=None,
+                 rtol=None, atol=None):
         """Free-floating simulation from one state with the library's driver.
 
         Torque laws (dynamic simulation): "passive" (tau = 0), "constant"
@@ -283,10 +283,16 @@ class Model:
         the diagonal or the matrix); "task" (eq. 17, ``space="angular"``, or
         eq. 16, "linear"): [H~_wm; J] qd = [0; task_rate] at ``frame``, the
         rate in world axes (``task_axes="world"``) or in the frame's axes
-        ("frame"), solved by ``solver``/``param`` as in :meth:`task_rates`.
+        ("frame"), solved by ``solver``/``param`` as in :meth:`task_rates`;
+        "reach": ``frame`` to ``reach_target`` by ``reach_law`` ("gj",
+        "fixed-base", "reactionless", "reactionless-orientation"; gain K =
+        ``gain``), stopping at a joint limit or near a singular eq. 16/17
+        system. The laws and their parameters are the library's one table
+        (``spacearm simulate --controller``); a keyword the law does not use
+        is a ValueError. Unset keywords take the library's defaults.
 
-        integrator: "rk4" (step dt) or "dopri" (adaptive, ``rtol``/``atol``,
-        samples every dt). Every ``every``-th step is recorded. Returns
+        integrator: "rk4" (default, step dt) or "dopri" (adaptive,
+        ``rtol``/``atol``, default 1e-8/1e-10, samples every dt). Every ``every``-th step is recorded. Returns
         (t (T,), states {base_position, base_quaternion, q, base_velocity,
         base_angular_velocity, qd, tau (torque laws), momentum [P; L_O],
         energy (kinetic)} of (T, ...) arrays, summary {momentum_drift,
@@ -313,30 +319,21 @@ class Model:
         return out
 
 
-_SIM_ARRAYS = ("tau", "q_target", "xi", "gain", "task_rate")
+_SIM_ARRAYS = ("tau", "q_target", "xi", "gain", "task_rate", "reach_target", "deflection")
 
 
 def _sim_options(args):
     """The options dict of the native simulations from a simulate call's
-    arguments (every key present, arrays as float64)."""
-    o = {k: v for k, v in args.items() if k not in ("self", "state", "deflection",
-                                                   "start_on_command")}
+    arguments: the keywords given (None dropped), arrays as float64."""
+    o = {k: v for k, v in args.items() if k not in ("self", "state") and v is not None}
     for k in _SIM_ARRAYS:
-        if o.get(k) is not None:
+        if k in o:
             o[k] = _arr(o[k], k)
-    o.setdefault("kv", 50.0)
-    for k in ("frame", "task_rate", "param"):
-        o.setdefault(k, None)
-    o.setdefault("kind", "full")
-    o.setdefault("task_axes", "world")
-    o.setdefault("space", "angular")
-    o.setdefault("solver", "inverse")
-    o["gravity"] = _vec3(o["gravity"], "gravity")
-    for k in ("duration", "dt", "kp", "kd", "rtol", "atol", "kv"):
+    o["gravity"] = _vec3(o.get("gravity", (0.0, 0.0, 0.0)), "gravity")
+    for k in ("duration", "dt"):
         o[k] = float(o[k])
-    o["every"] = int(o["every"])
-    if o["frame"] is not None:
-        o["frame"] = str(o["frame"])
+    if o.get("start_on_command") is False:
+        del o["start_on_command"]
     return o
 
 
@@ -396,9 +393,9 @@ class FlexibleBase:
         [{real, imag, omega_n_rad_s, damping_ratio}]}."""
         return _json.loads(self._f.modes_json(state))
 
-    def simulate(self, state, duration, dt, law="passive", *, tau=None, q_target=None, kp=0.0,
-                 kd=0.0, xi=None, gain=None, kv=50.0, deflection=None, start_on_command=False,
-                 gravity=(0.0, 0.0, 0.0), every=1, integrator="rk4", rtol=1e-10, atol=1e-12):
+    def simulate(self, state, duration, dt, law="passive", *, tau=None, q_target=None, kp=None,
+                 kd=None, xi=None, gain=None, kv=None, deflection=None, start_on_command=False,
+                 gravity=(0.0, 0.0, 0.0), every=None, integrator=None, rtol=None, atol=None):
         """Simulation on the flexible base (full nonlinear dynamics and the
         spring-damper wrench) from one state, the base displaced from its
         rest pose (the file's, or the state's base pose) by ``deflection``
@@ -407,7 +404,7 @@ class FlexibleBase:
         Torque laws: "passive" (tau = 0), "constant" (``tau``), "pd" (kp
         (q_target - q) - kd qd). The seed's base-motion laws with H = H_r
         (H_bm restricted to the deflecting directions, rest frame), tracked
-        by the computed-torque inner loop (k_v = ``kv``), as ``spacearm
+        by the computed-torque inner loop (k_v = ``kv``, default 50 1/s), as ``spacearm
         simulate --flex``: "suppression" (eq. 11, qd = H_r^+ G dx_b),
         "reactionless" (eq. 10, qd = P zeta), "superposed" (eq. 12, qd =
         H_r^+ G dx_b + P zeta), zeta = xi + kp (q_target - q), q_target
@@ -421,9 +418,7 @@ class FlexibleBase:
         deflecting directions), max_abs_deflection (6), initial_deflection,
         final_deflection, total_energy_initial, total_energy_final,
         rest_position, rest_quaternion, rns_dimension (eqs. 10-12)})."""
-        o = _sim_options(locals())
-        d = None if deflection is None else _arr(deflection, "deflection")
-        return self._f.simulate(state, o, d, bool(start_on_command))
+        return self._f.simulate(state, _sim_options(locals()))
 
 
 def _jsonable(v):

@@ -73,12 +73,16 @@ class Model:
                    solver: str = ..., param: Optional[float] = ...) -> F: ...
     def simulate(self, state: State, duration: float, dt: float, law: str = ..., *,
                  tau: Optional[ArrayLike] = ..., q_target: Optional[ArrayLike] = ...,
-                 kp: float = ..., kd: float = ..., xi: Optional[ArrayLike] = ...,
-                 gain: Optional[ArrayLike] = ..., kind: str = ..., frame: Optional[str] = ...,
-                 task_rate: Optional[ArrayLike] = ..., task_axes: str = ..., space: str = ...,
-                 solver: str = ..., param: Optional[float] = ..., gravity: ArrayLike = ...,
-                 every: int = ..., integrator: str = ..., rtol: float = ...,
-                 atol: float = ...) -> Tuple[F, Dict[str, F], Dict[str, Any]]: ...
+                 kp: Optional[float] = ..., kd: Optional[float] = ...,
+                 xi: Optional[ArrayLike] = ..., gain: Optional[ArrayLike] = ...,
+                 kind: Optional[str] = ..., frame: Optional[str] = ...,
+                 task_rate: Optional[ArrayLike] = ..., task_axes: Optional[str] = ...,
+                 space: Optional[str] = ..., solver: Optional[str] = ...,
+                 param: Optional[float] = ..., reach_target: Optional[ArrayLike] = ...,
+                 reach_law: Optional[str] = ..., gravity: ArrayLike = ...,
+                 every: Optional[int] = ..., integrator: Optional[str] = ...,
+                 rtol: Optional[float] = ...,
+                 atol: Optional[float] = ...) -> Tuple[F, Dict[str, F], Dict[str, Any]]: ...
     def eval(self, state: Mapping[str, Any]) -> Dict[str, Any]: ...
 
 class FlexibleBase:
@@ -102,11 +106,12 @@ class FlexibleBase:
     def modes(self, state: State) -> Dict[str, Any]: ...
     def simulate(self, state: State, duration: float, dt: float, law: str = ..., *,
                  tau: Optional[ArrayLike] = ..., q_target: Optional[ArrayLike] = ...,
-                 kp: float = ..., kd: float = ..., xi: Optional[ArrayLike] = ...,
-                 gain: Optional[ArrayLike] = ..., kv: float = ...,
-                 deflection: Optional[ArrayLike] = ..., start_on_command: bool = ...,
-                 gravity: ArrayLike = ..., every: int = ..., integrator: str = ...,
-                 rtol: float = ..., atol: float = ...) -> Tuple[F, Dict[str, F], Dict[str, Any]]: ...
+                 kp: Optional[float] = ..., kd: Optional[float] = ...,
+                 xi: Optional[ArrayLike] = ..., gain: Optional[ArrayLike] = ...,
+                 kv: Optional[float] = ..., deflection: Optional[ArrayLike] = ...,
+                 start_on_command: bool = ..., gravity: ArrayLike = ...,
+                 every: Optional[int] = ..., integrator: Optional[str] = ...,
+                 rtol: Optional[float] = ..., atol: Optional[float] = ...) -> Tuple[F, Dict[str, F], Dict[str, Any]]: ...
 
 def sweep_header(model: Model, metrics: bool = ...) -> str: ...
 def sweep_rows(model: Model, seed: int, first: int, last: int,
