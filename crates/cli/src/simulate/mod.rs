@@ -4,6 +4,11 @@
 //!
 //! # Controllers
 //!
+//! The controller is a law of the library's one table
+//! (`spacearm::experiments::run::LAWS`, built by its `RunSpec`; this
+//! module only parses flags and `--params` keys into it, so Python's
+//! `Model.simulate` runs the same law). The ones with flags:
+//!
 //! Symbols of the seed (Nenchev, Yoshida et al.); world frame
 //! (docs/CONVENTIONS.md) unless named otherwise.
 //!
@@ -113,7 +118,9 @@ use crate::state_json;
 
 /// The semantics printed by `spacearm simulate --help`.
 const LONG_HELP: &str = "\
-Controllers (world frame; symbols of the seed, Nenchev & Yoshida):
+Controllers: the library's table of laws (passive, constant = torque, pd,
+reactionless, suppression, superposed, task, reach); any law's parameters
+may be given as --params keys. World frame; symbols of the seed:
   torque        constant joint torques tau (default STATE.json's tau, else 0),
                 free-floating base, or flexible base with --flex.
   reactionless  qd = P xi: P = I - H+ H projects onto the reaction null space
