@@ -501,7 +501,7 @@ fn bad_inputs_are_one_line_errors() {
         let r: Vec<&str> = v.iter().map(String::as_str).collect();
         fails(&r, needle);
     };
-    run(&["--controller", "warp"], "unknown controller `warp`");
+    run(&["--controller", "warp"], "unknown law `warp`");
     run(
         &["--controller", "torque", "--dt", "-0.01"],
         "`dt` must be finite and positive",
@@ -518,7 +518,7 @@ fn bad_inputs_are_one_line_errors() {
         "nope.flex.toml",
     );
     let bad = dir.write("bad.toml", "controller = \"torque\"\ngian = 3\n");
-    run(&["--params", bad.to_str().unwrap()], "unknown field `gian`");
+    run(&["--params", bad.to_str().unwrap()], "`gian` is not used");
     let bad = dir.write("bad2.toml", "controller = \"torque\"\ndt = \"fast\"\n");
     run(&["--params", bad.to_str().unwrap()], "dt");
     run(&["--controller", "reactionless"], "needs `xi`");

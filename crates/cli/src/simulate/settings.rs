@@ -62,6 +62,8 @@ pub(super) fn params(
 ) -> Result<(Params, String), CliError> {
     let mut p = Params::new();
     let mut controller = args.controller.clone();
+    // Whether each file key holds a name (else numbers).
+    let mut file_is_text = std::collections::BTreeMap::new();
     if let Some(path) = &args.params {
         for (key, v) in read_params(path)? {
             let name = if key == "controller" {
@@ -72,7 +74,9 @@ pub(super) fn params(
             if let (toml::Value::String(s), "law") = (&v, name) {
                 controller = controller.or_else(|| Some(s.clone()));
             }
-            p.set(name, value_from_toml(&key, &v)?);
+            let value = value_from_toml(&key, &v)?;
+            file_is_text.insert(name.to_string(), matches!(value, Param::Text(_)));
+            p.set(name, value);
         }
     }
     let Some(controller) = controller else {
@@ -103,6 +107,16 @@ pub(super) fn params(
         ("reach_law", text(&args.reach_law)),
     ] {
         if let Some(v) = v {
+            // A flag overrides the file's value, which must still be of its kind.
+            let text = matches!(v, Param::Text(_));
+            if file_is_text.get(key).is_some_and(|t| *t != text) {
+                let what = if text {
+                    "a name"
+                } else {
+                    "a number or numbers"
+                };
+                return Err(CliError::new(format!("`{key}` in --params must be {what}")));
+            }
             p.set(key, v);
         }
     }
