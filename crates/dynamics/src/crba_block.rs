@@ -1,28 +1,34 @@
-//! The joint block H_m of CRBA for a long serial chain, in 2×2 and 4×2
+//! The joint block H_m of CRBA for a long serial chain, in 2×2 and N×2
 //! tiles that write both triangles at once (`crate::crba` fills the rest
 //! of H and calls [`chain_joint_block`]).
 //!
-//! Three paths fill the tiles, all summing `(((s₀f₀ + s₁f₁) + s₂f₂) + …) +
-//! s₅f₅` in this order with separate multiplies and adds (no fused
-//! multiply-add), so they give the same bits: plain scalar code (any
-//! target), SSE2 (two rows at a time; the x86_64 baseline) and AVX (four
-//! rows at a time; chosen at run time when the CPU has AVX2, see
-//! `crate::isa`).
+//! Below the diagonal H[p, q] = S_qᵀ F_p (F_p the composite force of joint
+//! p, S_q the subspace of joint q; every joint p ≥ q of a chain is in q's
+//! subtree), summed `(((s₀f₀ + s₁f₁) + s₂f₂) + …) + s₅f₅` in this order
+//! with separate multiplies and adds (no fused multiply-add) on every
+//! path, so they give the same bits: one row at a time in scalar
+//! arithmetic, N rows at a time in the lanes of the SIMD layer
+//! ([`crate::simd`]: [`F64x2`], two rows, on every target; [`F64x4`], four
+//! rows, chosen at run time where [`Isa::detected`] found AVX2). The tiled
+//! code is written once, generic over the lanes ([`Lanes`]).
 
-use crate::isa::Isa;
+#[cfg(target_arch = "x86_64")]
+use crate::simd::{Avx2, F64x4};
+use crate::simd::{F64x2, Isa, Lanes};
 use crate::spatial::Motion;
 
 /// The instructions that fill the tiles of [`chain_joint_block`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum TilePath {
-    /// One row at a time in scalar arithmetic.
-    // Chosen on other targets; on x86_64 only by the tests.
-    #[cfg_attr(target_arch = "x86_64", allow(dead_code))]
+    /// One row at a time in scalar arithmetic (only the tests choose it).
+    #[cfg_attr(not(test), allow(dead_code))]
     Scalar,
-    /// Two rows at a time in SSE2 registers (x86_64 only).
-    Sse2,
-    /// Four rows at a time in AVX registers (x86_64 with AVX only).
-    Avx,
+    /// Two rows at a time in [`F64x2`] lanes (SSE2 on x86_64).
+    X2,
+    /// Four rows at a time in [`F64x4`] lanes, compiled with AVX; holds the
+    /// proof that this CPU runs AVX2 (and so AVX).
+    #[cfg(target_arch = "x86_64")]
+    X4(Avx2),
 }
 
 impl TilePath {
@@ -30,28 +36,19 @@ impl TilePath {
     #[cfg(test)]
     pub(crate) fn available() -> Vec<Self> {
         let mut paths = vec![TilePath::Scalar];
-        #[cfg(target_arch = "x86_64")]
-        {
-            paths.push(TilePath::Sse2);
-            if std::arch::is_x86_feature_detected!("avx") {
-                paths.push(TilePath::Avx);
-            }
+        for isa in Isa::available() {
+            paths.push(Self::of(isa));
         }
         paths
     }
 
-    /// The fastest path this CPU runs: AVX where [`Isa::detected`] (the
-    /// crate's one CPU check, made once per process) found AVX2, which
-    /// implies AVX; SSE2 otherwise on x86_64.
+    /// The fastest path on the instruction set `isa`.
     #[inline]
-    pub(crate) fn detect() -> Self {
-        match Isa::detected() {
+    pub(crate) fn of(isa: Isa) -> Self {
+        match isa.avx2() {
             #[cfg(target_arch = "x86_64")]
-            Isa::Avx2 => TilePath::Avx,
-            #[cfg(target_arch = "x86_64")]
-            Isa::Baseline => TilePath::Sse2,
-            #[cfg(not(target_arch = "x86_64"))]
-            Isa::Baseline => TilePath::Scalar,
+            Some(avx2) => TilePath::X4(avx2),
+            _ => TilePath::X2,
         }
     }
 }
@@ -69,39 +66,32 @@ impl TilePath {
 /// registers instead of one strided entry at a time afterwards.
 #[inline]
 pub(crate) fn chain_joint_block(s: &[Motion], hs: &mut [f64], ld: usize) {
-    chain_joint_block_on(TilePath::detect(), s, hs, ld);
+    chain_joint_block_on(TilePath::of(Isa::detected()), s, hs, ld);
 }
 
-/// [`chain_joint_block`] on a given path (`path` must be one this CPU
-/// runs: [`TilePath::detect`] or a slower one).
+/// [`chain_joint_block`] on a given path.
 #[inline]
 pub(crate) fn chain_joint_block_on(path: TilePath, s: &[Motion], hs: &mut [f64], ld: usize) {
     match path {
+        TilePath::Scalar => chain_block_with(s, hs, ld, tile_rows_scalar),
+        TilePath::X2 => chain_block_with(s, hs, ld, |f, s, c, m, at| {
+            tile_rows::<F64x2>((), f, s, c, m, at)
+        }),
         #[cfg(target_arch = "x86_64")]
-        // SAFETY: SSE2 is part of the x86_64 baseline: every CPU this code
-        // runs on has it.
-        TilePath::Sse2 => unsafe { chain_block_sse2(s, hs, ld) },
-        #[cfg(target_arch = "x86_64")]
-        // SAFETY: `TilePath::Avx` is only passed when the CPU has AVX (it
-        // comes from `TilePath::detect`, or from a test that checked it).
-        TilePath::Avx => unsafe { chain_block_avx(s, hs, ld) },
-        _ => chain_block_with(s, hs, ld, tile_rows_scalar),
+        // SAFETY: the `Avx2` token is made only where the CPU check found
+        // AVX2, which implies AVX: the CPU runs `chain_block_avx`.
+        TilePath::X4(avx2) => unsafe { chain_block_avx(avx2, s, hs, ld) },
     }
 }
 
-/// [`chain_block_with`] on the SSE2 tiles, compiled for SSE2.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "sse2")]
-fn chain_block_sse2(s: &[Motion], hs: &mut [f64], ld: usize) {
-    chain_block_with(s, hs, ld, |f, s, c, m, at| tile_rows_sse2(f, s, c, m, at));
-}
-
-/// [`chain_block_with`] on the AVX tiles, compiled for AVX (every call of
-/// it inlined into this one function).
+/// [`chain_block_with`] on the [`F64x4`] tiles, compiled for AVX (every
+/// call of it inlined into this one function).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
-fn chain_block_avx(s: &[Motion], hs: &mut [f64], ld: usize) {
-    chain_block_with(s, hs, ld, |f, s, c, m, at| tile_rows_avx(f, s, c, m, at));
+fn chain_block_avx(avx2: Avx2, s: &[Motion], hs: &mut [f64], ld: usize) {
+    chain_block_with(s, hs, ld, |f, s, c, m, at| {
+        tile_rows::<F64x4>(avx2, f, s, c, m, at)
+    });
 }
 
 /// The pairs of columns of [`chain_joint_block`]: the diagonal 2×2 tile
@@ -198,23 +188,17 @@ fn row_chunks<'a, 'b>(
         .map(|(((((((f0, f1), f2), f3), f4), f5), ca), cb)| ([f0, f1, f2, f3, f4, f5], ca, cb))
 }
 
-/// `(Σ_c va[c] x_c, Σ_c vb[c] x_c)` summed left to right, `x_c = load(f[c])`
-/// loaded once for both sums, in vector registers `V` with the lane-wise
-/// `mul` and `add`.
+/// `(Σ_c sa[c] f[c], Σ_c sb[c] f[c])` summed left to right, N rows at
+/// once: `sa`, `sb` the six numbers of S_q, S_q+1 in every lane, `f[c]`
+/// component c of F for the N rows (each loaded once for both sums).
 #[inline(always)]
-fn combine_pair<V: Copy>(
-    (va, vb): (&[V; 6], &[V; 6]),
-    f: &[&[f64]; 6],
-    load: impl Fn(&[f64]) -> V,
-    mul: impl Fn(V, V) -> V,
-    add: impl Fn(V, V) -> V,
-) -> (V, V) {
-    let x = load(f[0]);
-    let (mut a, mut b) = (mul(va[0], x), mul(vb[0], x));
+fn dots_x<V: Lanes>(t: V::Token, (sa, sb): (&[V; 6], &[V; 6]), f: &[&[f64]; 6]) -> (V, V) {
+    let x = V::load(t, f[0]);
+    let (mut a, mut b) = (sa[0] * x, sb[0] * x);
     for c in 1..6 {
-        let x = load(f[c]);
-        a = add(a, mul(va[c], x));
-        b = add(b, mul(vb[c], x));
+        let x = V::load(t, f[c]);
+        a = a + sa[c] * x;
+        b = b + sb[c] * x;
     }
     (a, b)
 }
@@ -252,129 +236,41 @@ fn tile_rows_scalar(
     }
 }
 
-/// [`tile_rows_scalar`] two rows at a time in SSE2 registers, the odd row by
-/// [`tile_rows_scalar`].
-#[cfg(target_arch = "x86_64")]
-#[inline]
-#[target_feature(enable = "sse2")]
-fn tile_rows_sse2(
+/// [`tile_rows_scalar`] [`Lanes::N`] rows at a time in the lanes `V`
+/// (`t` the proof that this CPU runs them), the last rows (fewer than N)
+/// by [`tile_rows_scalar`] itself, inlined here.
+#[inline(always)]
+fn tile_rows<V: Lanes>(
+    t: V::Token,
     f: &[&[f64]; 6],
     (sa, sb): (&[f64; 6], &[f64; 6]),
     (ca, cb): (&mut [f64], &mut [f64]),
     cols: &mut [f64],
     (o, ld): (usize, usize),
 ) {
-    use std::arch::x86_64::{
-        _mm_add_pd, _mm_mul_pd, _mm_set1_pd, _mm_setr_pd, _mm_unpackhi_pd, _mm_unpacklo_pd,
-    };
     let m = ca.len();
-    let even = m - m % 2;
+    let whole = m - m % V::N;
     let [f0, f1, f2, f3, f4, f5] = cut(f, 0..m);
     let cb = &mut cb[..m];
-    let splat = |x| _mm_set1_pd(x);
+    let splat = |x| V::splat(t, x);
     let (va, vb) = (splat6(sa, splat), splat6(sb, splat));
-    // Two lanes: rows r and r + 1.
-    let load = |x: &[f64]| _mm_setr_pd(x[0], x[1]);
     let mut rest = cols;
-    for (fr, ca, cb) in row_chunks(&[f0, f1, f2, f3, f4, f5], (ca, cb), 2) {
-        let (a, b) = combine_pair(
-            (&va, &vb),
-            &fr,
-            load,
-            |s, x| _mm_mul_pd(s, x),
-            |a, p| _mm_add_pd(a, p),
-        );
-        store2(ca, a);
-        store2(cb, b);
-        let (two, tail) = std::mem::take(&mut rest).split_at_mut(2 * ld);
+    for (fr, ca, cb) in row_chunks(&[f0, f1, f2, f3, f4, f5], (ca, cb), V::N) {
+        // H[r, q] and H[r, q + 1] down columns q, q + 1 for N rows r …
+        let (a, b) = dots_x(t, (&va, &vb), &fr);
+        a.store(ca);
+        b.store(cb);
+        // … and, transposed, [H[q, r], H[q + 1, r]] in column r.
+        let (block, tail) = std::mem::take(&mut rest).split_at_mut(V::N * ld);
         rest = tail;
-        let (m0, m1) = two.split_at_mut(ld);
-        store2(&mut m0[o..], _mm_unpacklo_pd(a, b));
-        store2(&mut m1[o..], _mm_unpackhi_pd(a, b));
+        V::zip_each(a, b, |k, h| h.store(&mut block[k * ld + o..]));
     }
-    if even < m {
-        let f = cut(f, even..m);
+    if whole < m {
+        let f = cut(f, whole..m);
         tile_rows_scalar(
             &f,
             (sa, sb),
-            (&mut ca[even..], &mut cb[even..]),
-            rest,
-            (o, ld),
-        );
-    }
-}
-
-/// The two lanes of `v` into `dst[0]`, `dst[1]`.
-#[cfg(target_arch = "x86_64")]
-#[inline]
-#[target_feature(enable = "sse2")]
-fn store2(dst: &mut [f64], v: std::arch::x86_64::__m128d) {
-    use std::arch::x86_64::{_mm_cvtsd_f64, _mm_unpackhi_pd};
-    let dst = &mut dst[..2];
-    dst[0] = _mm_cvtsd_f64(v);
-    dst[1] = _mm_cvtsd_f64(_mm_unpackhi_pd(v, v));
-}
-
-/// [`tile_rows_scalar`] four rows at a time in AVX registers, the last
-/// (up to three) rows by [`tile_rows_scalar`] itself, inlined here
-/// ([`tile_rows_sse2`] is not inlined across the change of target
-/// features, and its call costs as much as it saves).
-#[cfg(target_arch = "x86_64")]
-#[inline]
-#[target_feature(enable = "avx")]
-fn tile_rows_avx(
-    f: &[&[f64]; 6],
-    (sa, sb): (&[f64; 6], &[f64; 6]),
-    (ca, cb): (&mut [f64], &mut [f64]),
-    cols: &mut [f64],
-    (o, ld): (usize, usize),
-) {
-    use std::arch::x86_64::{
-        __m256d, _mm256_add_pd, _mm256_castpd256_pd128, _mm256_extractf128_pd, _mm256_mul_pd,
-        _mm256_set1_pd, _mm256_setr_pd, _mm256_unpackhi_pd, _mm256_unpacklo_pd,
-    };
-    let m = ca.len();
-    let quads = m - m % 4;
-    let [f0, f1, f2, f3, f4, f5] = cut(f, 0..m);
-    let cb = &mut cb[..m];
-    let splat = |x| _mm256_set1_pd(x);
-    let (va, vb) = (splat6(sa, splat), splat6(sb, splat));
-    // Four lanes: rows r..r + 4.
-    let load = |x: &[f64]| _mm256_setr_pd(x[0], x[1], x[2], x[3]);
-    let store4 = |dst: &mut [f64], v: __m256d| {
-        let dst = &mut dst[..4];
-        store2(&mut dst[..2], _mm256_castpd256_pd128(v));
-        store2(&mut dst[2..], _mm256_extractf128_pd::<1>(v));
-    };
-    let mut rest = cols;
-    for (fr, ca, cb) in row_chunks(&[f0, f1, f2, f3, f4, f5], (ca, cb), 4) {
-        let (a, b) = combine_pair(
-            (&va, &vb),
-            &fr,
-            load,
-            |s, x| _mm256_mul_pd(s, x),
-            |a, p| _mm256_add_pd(a, p),
-        );
-        store4(ca, a);
-        store4(cb, b);
-        // [a0 b0 a2 b2] and [a1 b1 a3 b3]: rows q, q + 1 of columns r..r + 4.
-        let (lo, hi) = (_mm256_unpacklo_pd(a, b), _mm256_unpackhi_pd(a, b));
-        let (four, tail) = std::mem::take(&mut rest).split_at_mut(4 * ld);
-        rest = tail;
-        let (m01, m23) = four.split_at_mut(2 * ld);
-        let (m0, m1) = m01.split_at_mut(ld);
-        let (m2, m3) = m23.split_at_mut(ld);
-        store2(&mut m0[o..], _mm256_castpd256_pd128(lo));
-        store2(&mut m1[o..], _mm256_castpd256_pd128(hi));
-        store2(&mut m2[o..], _mm256_extractf128_pd::<1>(lo));
-        store2(&mut m3[o..], _mm256_extractf128_pd::<1>(hi));
-    }
-    if quads < m {
-        let f = cut(f, quads..m);
-        tile_rows_scalar(
-            &f,
-            (sa, sb),
-            (&mut ca[quads..], &mut cb[quads..]),
+            (&mut ca[whole..], &mut cb[whole..]),
             rest,
             (o, ld),
         );

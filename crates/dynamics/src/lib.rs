@@ -38,12 +38,12 @@ mod data;
 mod error;
 mod hybrid;
 pub mod integrate;
-mod isa;
 mod momentum;
 mod momentum_types;
 mod passes;
 pub mod reference;
 mod rnea;
+pub mod simd;
 pub mod simulate;
 pub mod spatial;
 

@@ -8,8 +8,10 @@ use spacearm_model::{JointKind, Model, Pose, RigidInertia};
 
 use crate::data::{DynamicsData, ExternalWrench};
 use crate::error::{check_len, DynamicsError};
-use crate::isa::Isa;
 use crate::passes::{all_finite, check_state, external_forces};
+#[cfg(target_arch = "x86_64")]
+use crate::simd::Avx2;
+use crate::simd::Isa;
 use crate::spatial::{
     force_pair_rotate, force_pair_to_parent, motion_pair_to_child, newton_euler_force_pair, Force,
     ForcePair, Motion, MotionPair,
@@ -130,13 +132,12 @@ fn run_passes<const QDD: bool, const EXT: bool>(
     data: &mut DynamicsData,
     inp: PassInputs,
 ) {
-    match isa {
+    match isa.avx2() {
         #[cfg(target_arch = "x86_64")]
-        Isa::Avx2 => {
-            // SAFETY: `Isa::Avx2` is only made by `Isa::detected` after
-            // `is_x86_feature_detected!("avx2")`, and by the tests only
-            // where that holds: the CPU runs AVX2 instructions.
-            unsafe { passes_avx2::<QDD, EXT>(model, data, inp) }
+        Some(avx2) => {
+            // SAFETY: the `Avx2` token is made only where the CPU check
+            // found AVX2: the CPU runs `passes_avx2`'s instructions.
+            unsafe { passes_avx2::<QDD, EXT>(avx2, model, data, inp) }
         }
         _ => passes_base::<QDD, EXT>(model, data, inp),
     }
@@ -159,6 +160,7 @@ fn passes_base<const QDD: bool, const EXT: bool>(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn passes_avx2<const QDD: bool, const EXT: bool>(
+    _: Avx2,
     model: &Model,
     data: &mut DynamicsData,
     inp: PassInputs,

@@ -14,8 +14,8 @@ pub use spacearm_kinematics::spatial::{
 
 mod pair;
 pub use pair::{
-    force_pair_rotate, force_pair_to_parent, motion_pair_to_child, newton_euler_force_pair,
-    ForcePair, MotionPair, Pair,
+    force_pair_rotate, force_pair_to_parent, mat_mul_x2, mat_t_mul_x2, motion_pair_to_child,
+    newton_euler_force_pair, ForcePair, MotionPair, Vector3x2,
 };
 
 /// `I v` of a rigid body whose inertia `r` (Model's form: mass, centroid

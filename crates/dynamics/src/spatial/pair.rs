@@ -1,264 +1,249 @@
-//! Spatial vectors side by side (`[f64; 2]` pairs): the twist and the
-//! acceleration of a body, or the linear and angular halves of its force,
-//! held componentwise so that one change of frame reads each entry of R and
-//! p once for both (RNEA's passes). Each lane does exactly what the scalar
-//! forms of the parent module do (`motions_to_child`, `newton_euler_force`,
-//! `force_to_parent_scalar`), so the bits are the same.
+//! Spatial vectors side by side, in the lanes of [`F64x2`]: the twist and
+//! the acceleration of a body ([`MotionPair`]), or the linear and angular
+//! halves of its force ([`ForcePair`]), held componentwise so that one
+//! change of frame reads each entry of R and p once for both (RNEA's
+//! passes). Each form is written as its scalar form in the parent module
+//! (`motions_to_child`, `newton_euler_force`, `force_to_parent_scalar`)
+//! with the same operations in the same order, lane by lane, so the bits
+//! are the same (`spatial::tests::pair_forms_give_the_bits_of_the_scalar_forms`).
+
+use core::ops::{Add, AddAssign, Index, IndexMut};
 
 use nalgebra::{Matrix3, Vector3};
 use spacearm_model::{Pose, RigidInertia};
 
 use super::{cross, Force, Motion};
+use crate::simd::F64x2;
 
-/// Two numbers side by side — the same component of two spatial vectors
-/// that get the same linear map (one SSE2 register).
-pub type Pair = [f64; 2];
+/// Two 3-vectors u, w side by side: component k of both in one [`F64x2`],
+/// `x[k] = [u_k, w_k]` (`x[k][0]` is u_k).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Vector3x2(pub [F64x2; 3]);
 
-/// Two motions in one frame (a twist v and an acceleration a) held
-/// componentwise side by side: `lin[k] = [v_lin_k, a_lin_k]`, `ang[k] =
-/// [v_ang_k, a_ang_k]`. A change of frame is one linear map applied to both,
-/// so each entry of R and p is read once for the two.
+impl Vector3x2 {
+    /// Both vectors zero.
+    pub const ZERO: Vector3x2 = Vector3x2([F64x2::ZERO; 3]);
+
+    /// `(u, w)` side by side.
+    #[inline(always)]
+    pub fn new(u: &Vector3<f64>, w: &Vector3<f64>) -> Vector3x2 {
+        Vector3x2([
+            F64x2::new(u.x, w.x),
+            F64x2::new(u.y, w.y),
+            F64x2::new(u.z, w.z),
+        ])
+    }
+
+    /// The first vector (u).
+    #[inline(always)]
+    pub fn first(&self) -> Vector3<f64> {
+        self.lane(0)
+    }
+
+    /// The second vector (w).
+    #[inline(always)]
+    pub fn second(&self) -> Vector3<f64> {
+        self.lane(1)
+    }
+
+    #[inline(always)]
+    fn lane(&self, l: usize) -> Vector3<f64> {
+        let x = &self.0;
+        Vector3::new(x[0][l], x[1][l], x[2][l])
+    }
+
+    /// `(u × b, w × b)`, the operations of [`cross`] in each lane.
+    #[inline(always)]
+    pub fn cross(&self, b: &Vector3<f64>) -> Vector3x2 {
+        let a = &self.0;
+        Vector3x2([
+            a[1].scale(b.z) - a[2].scale(b.y),
+            a[2].scale(b.x) - a[0].scale(b.z),
+            a[0].scale(b.y) - a[1].scale(b.x),
+        ])
+    }
+
+    /// `(u, w + m)`: `m` added to the second vector only (the first keeps
+    /// its bits, signed zeros included).
+    #[inline(always)]
+    pub fn add_to_second(&self, m: &Vector3<f64>) -> Vector3x2 {
+        let x = &self.0;
+        Vector3x2([
+            F64x2::new(x[0][0], x[0][1] + m.x),
+            F64x2::new(x[1][0], x[1][1] + m.y),
+            F64x2::new(x[2][0], x[2][1] + m.z),
+        ])
+    }
+}
+
+impl Index<usize> for Vector3x2 {
+    type Output = F64x2;
+    #[inline(always)]
+    fn index(&self, k: usize) -> &F64x2 {
+        &self.0[k]
+    }
+}
+
+impl IndexMut<usize> for Vector3x2 {
+    #[inline(always)]
+    fn index_mut(&mut self, k: usize) -> &mut F64x2 {
+        &mut self.0[k]
+    }
+}
+
+impl Add for Vector3x2 {
+    type Output = Vector3x2;
+    #[inline(always)]
+    fn add(self, o: Vector3x2) -> Vector3x2 {
+        let (a, b) = (&self.0, &o.0);
+        Vector3x2([a[0] + b[0], a[1] + b[1], a[2] + b[2]])
+    }
+}
+
+/// `(R u, R w)` for both vectors of `x` (the operations of
+/// [`mat_mul`](super::mat_mul) in each lane).
+#[inline(always)]
+pub fn mat_mul_x2(r: &Matrix3<f64>, x: &Vector3x2) -> Vector3x2 {
+    let u = &x.0;
+    let row_dot = |k: usize| u[0].scale(r[(k, 0)]) + u[1].scale(r[(k, 1)]) + u[2].scale(r[(k, 2)]);
+    Vector3x2([row_dot(0), row_dot(1), row_dot(2)])
+}
+
+/// `(Rᵀ u, Rᵀ w)` for both vectors of `x` (the operations of
+/// [`mat_t_mul`](super::mat_t_mul) in each lane).
+#[inline(always)]
+pub fn mat_t_mul_x2(r: &Matrix3<f64>, x: &Vector3x2) -> Vector3x2 {
+    let u = &x.0;
+    let col_dot = |k: usize| u[0].scale(r[(0, k)]) + u[1].scale(r[(1, k)]) + u[2].scale(r[(2, k)]);
+    Vector3x2([col_dot(0), col_dot(1), col_dot(2)])
+}
+
+/// Two motions in one frame, a twist v and an acceleration a, side by
+/// side: `lin = (v_lin, a_lin)`, `ang = (v_ang, a_ang)` (lane 0 the twist,
+/// lane 1 the acceleration). A change of frame is one linear map applied
+/// to both, so each entry of R and p is read once for the two.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct MotionPair {
-    /// Linear parts `[v, a]`, per component x, y, z.
-    pub lin: [Pair; 3],
-    /// Angular parts `[v, a]`, per component x, y, z.
-    pub ang: [Pair; 3],
+    /// Linear parts (v_lin, a_lin).
+    pub lin: Vector3x2,
+    /// Angular parts (v_ang = ω, a_ang = α).
+    pub ang: Vector3x2,
 }
 
 impl MotionPair {
     /// Both motions zero.
     pub const ZERO: MotionPair = MotionPair {
-        lin: [[0.0; 2]; 3],
-        ang: [[0.0; 2]; 3],
+        lin: Vector3x2::ZERO,
+        ang: Vector3x2::ZERO,
     };
 
     /// `(v, a)` side by side.
     #[inline(always)]
     pub fn new(v: &Motion, a: &Motion) -> MotionPair {
-        let z = |x: &Vector3<f64>, y: &Vector3<f64>| [[x.x, y.x], [x.y, y.y], [x.z, y.z]];
         MotionPair {
-            lin: z(&v.lin, &a.lin),
-            ang: z(&v.ang, &a.ang),
+            lin: Vector3x2::new(&v.lin, &a.lin),
+            ang: Vector3x2::new(&v.ang, &a.ang),
         }
     }
 
     /// The first motion (v).
     #[inline(always)]
     pub fn first(&self) -> Motion {
-        self.lane(0)
+        Motion {
+            lin: self.lin.first(),
+            ang: self.ang.first(),
+        }
     }
 
     /// The second motion (a).
     #[inline(always)]
     pub fn second(&self) -> Motion {
-        self.lane(1)
-    }
-
-    #[inline(always)]
-    fn lane(&self, k: usize) -> Motion {
-        let (l, a) = (&self.lin, &self.ang);
         Motion {
-            lin: Vector3::new(l[0][k], l[1][k], l[2][k]),
-            ang: Vector3::new(a[0][k], a[1][k], a[2][k]),
+            lin: self.lin.second(),
+            ang: self.ang.second(),
         }
     }
 }
 
-/// Lane-wise arithmetic on [`Pair`]s: on x86-64 by SSE2 intrinsics (the
-/// baseline; VEX-encoded in an AVX build), so that LLVM keeps the two lanes
-/// of one pair in one register instead of re-pairing the scalars; elsewhere
-/// per lane. Each lane's result is the same IEEE operation either way.
-#[cfg(target_arch = "x86_64")]
-mod lanes {
-    use super::Pair;
-    use core::arch::x86_64::{
-        __m128d, _mm_add_pd, _mm_mul_pd, _mm_set_pd, _mm_storeu_pd, _mm_sub_pd,
-    };
-
-    /// `op(a, b)` lane-wise on two pairs as two SSE2 registers.
-    #[inline(always)]
-    fn lanewise(a: Pair, b: Pair, op: unsafe fn(__m128d, __m128d) -> __m128d) -> Pair {
-        let mut out = [0.0; 2];
-        // SAFETY: SSE2 is part of the x86-64 baseline, so every x86-64 CPU
-        // runs these instructions; `out` is two writable f64s and the
-        // unaligned store needs no alignment.
-        unsafe {
-            let v = op(_mm_set_pd(a[1], a[0]), _mm_set_pd(b[1], b[0]));
-            _mm_storeu_pd(out.as_mut_ptr(), v);
-        }
-        out
-    }
-
-    #[inline(always)]
-    pub(super) fn add(a: Pair, b: Pair) -> Pair {
-        lanewise(a, b, _mm_add_pd)
-    }
-
-    #[inline(always)]
-    pub(super) fn sub(a: Pair, b: Pair) -> Pair {
-        lanewise(a, b, _mm_sub_pd)
-    }
-
-    #[inline(always)]
-    pub(super) fn scale(a: Pair, k: f64) -> Pair {
-        lanewise(a, [k, k], _mm_mul_pd)
-    }
-}
-
-/// Lane-wise arithmetic on [`Pair`]s, per lane (no x86-64 intrinsics here).
-#[cfg(not(target_arch = "x86_64"))]
-mod lanes {
-    use super::Pair;
-
-    #[inline(always)]
-    pub(super) fn add(a: Pair, b: Pair) -> Pair {
-        [a[0] + b[0], a[1] + b[1]]
-    }
-
-    #[inline(always)]
-    pub(super) fn sub(a: Pair, b: Pair) -> Pair {
-        [a[0] - b[0], a[1] - b[1]]
-    }
-
-    #[inline(always)]
-    pub(super) fn scale(a: Pair, k: f64) -> Pair {
-        [a[0] * k, a[1] * k]
-    }
-}
-
-#[inline(always)]
-fn p_add(a: Pair, b: Pair) -> Pair {
-    lanes::add(a, b)
-}
-
-#[inline(always)]
-fn p_scale(a: Pair, k: f64) -> Pair {
-    lanes::scale(a, k)
-}
-
-/// `u + a × b` for both lanes of `u` and `a` (b shared), with the cross
-/// product's operations in the order of [`cross`].
-#[inline(always)]
-fn p_add_cross(u: &[Pair; 3], a: &[Pair; 3], b: &Vector3<f64>) -> [Pair; 3] {
-    let c = |i: usize, j: usize, bj: f64, bi: f64| lanes::sub(p_scale(a[i], bj), p_scale(a[j], bi));
-    [
-        p_add(u[0], c(1, 2, b.z, b.y)),
-        p_add(u[1], c(2, 0, b.x, b.z)),
-        p_add(u[2], c(0, 1, b.y, b.x)),
-    ]
-}
-
-/// `Rᵀ u` for both lanes of `u` (operations in the order of [`mat_t_mul`]).
-#[inline(always)]
-fn p_mat_t_mul(r: &Matrix3<f64>, u: &[Pair; 3]) -> [Pair; 3] {
-    let col_dot = |k: usize| {
-        p_add(
-            p_add(p_scale(u[0], r[(0, k)]), p_scale(u[1], r[(1, k)])),
-            p_scale(u[2], r[(2, k)]),
-        )
-    };
-    [col_dot(0), col_dot(1), col_dot(2)]
-}
-
-/// `R u` for both lanes of `u` (operations in the order of [`mat_mul`](super::mat_mul)).
-#[inline(always)]
-fn p_mat_mul(r: &Matrix3<f64>, u: &[Pair; 3]) -> [Pair; 3] {
-    let row_dot = |k: usize| {
-        p_add(
-            p_add(p_scale(u[0], r[(k, 0)]), p_scale(u[1], r[(k, 1)])),
-            p_scale(u[2], r[(k, 2)]),
-        )
-    };
-    [row_dot(0), row_dot(1), row_dot(2)]
-}
-
-/// `(ⁱX_p v, ⁱX_p a)` of [`motions_to_child`](super::motions_to_child) on a [`MotionPair`]: for `x`
-/// = `ᵖX_i`, `[Rᵀ (m_lin + m_ang × p); Rᵀ m_ang]` of both motions at once.
+/// `(ⁱX_p v, ⁱX_p a)` of [`motions_to_child`](super::motions_to_child) on a
+/// [`MotionPair`], for `x` = `ᵖX_i`: `[Rᵀ (m_lin + m_ang × p); Rᵀ m_ang]`
+/// of both motions at once.
 #[inline(always)]
 pub fn motion_pair_to_child(x: &Pose, m: &MotionPair) -> MotionPair {
     let (r, p) = (&x.rotation, &x.translation);
-    let u = p_add_cross(&m.lin, &m.ang, p);
     MotionPair {
-        lin: p_mat_t_mul(r, &u),
-        ang: p_mat_t_mul(r, &m.ang),
+        lin: mat_t_mul_x2(r, &(m.lin + m.ang.cross(p))),
+        ang: mat_t_mul_x2(r, &m.ang),
     }
 }
 
-/// [`newton_euler_force`](super::newton_euler_force) of the twist and acceleration of a [`MotionPair`]
-/// `m` = (v, a): v_c = v_o + ω × c and a_o + α × c are one pair
-/// operation, I_c ω and I_c α another; the rest is per component.
+/// [`newton_euler_force`](super::newton_euler_force) of the twist v = [v_o;
+/// ω] and acceleration a = [a_o; α] of a [`MotionPair`]: v_c = v_o + ω × c
+/// and a_o + α × c are one pair operation, I_c ω and I_c α another; then F
+/// = m (a_o + α × c + ω × v_c) and the moment about the origin
+/// I_c α + ω × (I_c ω) + c × F.
 #[inline(always)]
 pub fn newton_euler_force_pair(r: &RigidInertia, m: &MotionPair) -> Force {
     let c = &r.com;
-    let vc_ac = p_add_cross(&m.lin, &m.ang, c);
-    let ii = p_mat_mul(&r.inertia, &m.ang);
-    let lane = |u: &[Pair; 3], k: usize| Vector3::new(u[0][k], u[1][k], u[2][k]);
-    let (w, vc, ac) = (lane(&m.ang, 0), lane(&vc_ac, 0), lane(&vc_ac, 1));
-    let (iw, ial) = (lane(&ii, 0), lane(&ii, 1));
-    let f = (ac + cross(&w, &vc)) * r.mass;
+    // (v_c, a_o + α × c) and (I_c ω, I_c α).
+    let at_com = m.lin + m.ang.cross(c);
+    let i_c = mat_mul_x2(&r.inertia, &m.ang);
+    let w = m.ang.first();
+    let f = (at_com.second() + cross(&w, &at_com.first())) * r.mass;
     Force {
         lin: f,
-        ang: ial + cross(&w, &iw) + cross(c, &f),
+        ang: i_c.second() + cross(&w, &i_c.first()) + cross(c, &f),
     }
 }
 
-/// A force held componentwise as pairs: `c[k] = [f_lin_k, f_ang_k]` (the
-/// force and the moment about the frame origin, component x, y, z side by
-/// side). A change of frame applies one rotation R to both halves, so each
-/// entry of R is read once for the two; the frame is named by the holder.
+/// A force side by side with itself: `c = (f_lin, f_ang)` (the force and
+/// the moment about the frame origin in the two lanes). A change of frame
+/// applies one rotation R to both halves, so each entry of R is read once
+/// for the two; the frame is named by the holder.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ForcePair {
-    /// `[lin, ang]` per component x, y, z.
-    pub c: [Pair; 3],
+    /// (f_lin, f_ang); `c[k] = [f_lin_k, f_ang_k]`.
+    pub c: Vector3x2,
 }
 
 impl ForcePair {
     /// The zero force.
-    pub const ZERO: ForcePair = ForcePair { c: [[0.0; 2]; 3] };
+    pub const ZERO: ForcePair = ForcePair { c: Vector3x2::ZERO };
 
     /// The force `[lin; ang]` in pair layout.
     #[inline(always)]
     pub fn new(lin: &Vector3<f64>, ang: &Vector3<f64>) -> ForcePair {
         ForcePair {
-            c: [[lin.x, ang.x], [lin.y, ang.y], [lin.z, ang.z]],
+            c: Vector3x2::new(lin, ang),
         }
     }
 
     /// As a [`Force`].
     #[inline(always)]
     pub fn to_force(&self) -> Force {
-        let c = &self.c;
         Force {
-            lin: Vector3::new(c[0][0], c[1][0], c[2][0]),
-            ang: Vector3::new(c[0][1], c[1][1], c[2][1]),
+            lin: self.c.first(),
+            ang: self.c.second(),
         }
     }
 }
 
-impl core::ops::AddAssign for ForcePair {
+impl AddAssign for ForcePair {
     #[inline(always)]
     fn add_assign(&mut self, o: ForcePair) {
-        for k in 0..3 {
-            self.c[k] = p_add(self.c[k], o.c[k]);
-        }
+        self.c = self.c + o.c;
     }
 }
 
-/// `ᵖX_i* f` of [`force_to_parent_scalar`](super::force_to_parent_scalar) on a [`ForcePair`], for `x` =
-/// `ᵖX_i`: `[R f_lin; R f_ang + p × R f_lin]`, R applied to both halves in
-/// one pass (per lane in the order of [`mat_mul`](super::mat_mul)).
+/// `ᵖX_i* f` of [`force_to_parent_scalar`](super::force_to_parent_scalar) on
+/// a [`ForcePair`], for `x` = `ᵖX_i`: `[R f_lin; R f_ang + p × R f_lin]`, R
+/// applied to both halves in one pass.
 #[inline(always)]
 pub fn force_pair_to_parent(x: &Pose, f: &ForcePair) -> ForcePair {
-    let u = p_mat_mul(&x.rotation, &f.c);
-    let lin = Vector3::new(u[0][0], u[1][0], u[2][0]);
-    let m = cross(&x.translation, &lin);
+    let rf = mat_mul_x2(&x.rotation, &f.c);
+    let shift = cross(&x.translation, &rf.first());
     ForcePair {
-        c: [
-            [u[0][0], u[0][1] + m.x],
-            [u[1][0], u[1][1] + m.y],
-            [u[2][0], u[2][1] + m.z],
-        ],
+        c: rf.add_to_second(&shift),
     }
 }
 
@@ -267,6 +252,6 @@ pub fn force_pair_to_parent(x: &Pose, f: &ForcePair) -> ForcePair {
 #[inline(always)]
 pub fn force_pair_rotate(r: &Matrix3<f64>, f: &ForcePair) -> ForcePair {
     ForcePair {
-        c: p_mat_mul(r, &f.c),
+        c: mat_mul_x2(r, &f.c),
     }
 }
