@@ -311,22 +311,100 @@ mod imp {
 }
 
 /// A vector of [`Lanes::N`] f64 lanes, for a kernel written once for
-/// [`F64x2`] and [`F64x4`] (the CRBA tiles): made from a token that proves
-/// the CPU runs it (`()` for [`F64x2`], [`Avx2`] for [`F64x4`]).
-pub trait Lanes: Copy + Add<Output = Self> + Mul<Output = Self> {
+/// [`F64x2`] and [`F64x4`] (the CRBA tiles, the Jacobi batch): made from a
+/// token that proves the CPU runs it (`()` for [`F64x2`], [`Avx2`] for
+/// [`F64x4`]). The operations are those of [`F64x2`]'s methods, lane-wise.
+pub trait Lanes:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self>
+{
     /// What makes a value: the proof that this CPU runs the instructions.
     type Token: Copy;
     /// The number of lanes.
     const N: usize;
     /// Every lane `x`.
     fn splat(t: Self::Token, x: f64) -> Self;
+    /// Lane l is `f(l)`.
+    fn from_fn(t: Self::Token, f: impl FnMut(usize) -> f64) -> Self;
     /// The first [`Lanes::N`] numbers of `x` (panics if it has fewer).
     fn load(t: Self::Token, x: &[f64]) -> Self;
     /// The lanes into `dst[..N]` (panics if it is shorter).
     fn store(self, dst: &mut [f64]);
+    /// Lane `l` (panics unless l < N).
+    fn lane(self, l: usize) -> f64;
     /// `f(k, [a_k, b_k])` for every lane k in order: lane k of `a` and of
     /// `b` side by side (the transpose of the 2×N block of rows a, b).
     fn zip_each(a: Self, b: Self, f: impl FnMut(usize, F64x2));
+    /// √x.
+    fn sqrt(self) -> Self;
+    /// |x|.
+    fn abs(self) -> Self;
+    /// `if x > o { x } else { o }`.
+    fn max(self, o: Self) -> Self;
+    /// ±1 with the sign bit of x.
+    fn sign_of_one(self) -> Self;
+    /// Mask of x > o.
+    fn gt(self, o: Self) -> Self;
+    /// Mask of x == o.
+    fn eq(self, o: Self) -> Self;
+    /// Bitwise and.
+    fn and(self, o: Self) -> Self;
+    /// Bitwise or.
+    fn or(self, o: Self) -> Self;
+    /// With x a mask: a where set, b elsewhere.
+    fn select(self, a: Self, b: Self) -> Self;
+    /// With x a mask: some lane set.
+    fn any(self) -> bool;
+}
+
+/// The [`Lanes`] methods that are [`F64x2`]'s inherent ones of the same
+/// name (for [`F64x2`] and [`F64x4`]).
+macro_rules! lanes_by_inherent {
+    () => {
+        #[inline(always)]
+        fn store(self, dst: &mut [f64]) {
+            Self::store(self, dst)
+        }
+        #[inline(always)]
+        fn sqrt(self) -> Self {
+            Self::sqrt(self)
+        }
+        #[inline(always)]
+        fn abs(self) -> Self {
+            Self::abs(self)
+        }
+        #[inline(always)]
+        fn max(self, o: Self) -> Self {
+            Self::max(self, o)
+        }
+        #[inline(always)]
+        fn sign_of_one(self) -> Self {
+            Self::sign_of_one(self)
+        }
+        #[inline(always)]
+        fn gt(self, o: Self) -> Self {
+            Self::gt(self, o)
+        }
+        #[inline(always)]
+        fn eq(self, o: Self) -> Self {
+            Self::eq(self, o)
+        }
+        #[inline(always)]
+        fn and(self, o: Self) -> Self {
+            Self::and(self, o)
+        }
+        #[inline(always)]
+        fn or(self, o: Self) -> Self {
+            Self::or(self, o)
+        }
+        #[inline(always)]
+        fn select(self, a: Self, b: Self) -> Self {
+            Self::select(self, a, b)
+        }
+        #[inline(always)]
+        fn any(self) -> bool {
+            Self::any(self)
+        }
+    };
 }
 
 impl Lanes for F64x2 {
@@ -337,12 +415,17 @@ impl Lanes for F64x2 {
         F64x2::splat(x)
     }
     #[inline(always)]
+    fn from_fn(_: (), mut f: impl FnMut(usize) -> f64) -> Self {
+        let a = f(0);
+        F64x2::new(a, f(1))
+    }
+    #[inline(always)]
     fn load(_: (), x: &[f64]) -> Self {
         F64x2::load(x)
     }
     #[inline(always)]
-    fn store(self, dst: &mut [f64]) {
-        F64x2::store(self, dst)
+    fn lane(self, l: usize) -> f64 {
+        self[l]
     }
     #[inline(always)]
     fn zip_each(a: Self, b: Self, mut f: impl FnMut(usize, F64x2)) {
@@ -350,6 +433,7 @@ impl Lanes for F64x2 {
         f(0, lo);
         f(1, hi);
     }
+    lanes_by_inherent!();
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -479,6 +563,65 @@ mod tests {
                 assert_eq!(m.any(), x > y || y > x, "any({x}, {y})");
                 let (lo, hi) = F64x2::zip(a, b);
                 assert!(same(lo[0], x) && same(lo[1], y) && same(hi[0], y) && same(hi[1], x));
+            }
+        }
+    }
+
+    /// Every operation of [`Lanes`] on `a`, `b` (and `c`).
+    #[cfg(target_arch = "x86_64")]
+    fn every_op<V: Lanes>(a: V, b: V, c: V) -> [V; 12] {
+        [
+            a + b,
+            a - b,
+            a * b,
+            a / b,
+            a.max(b),
+            a.gt(b),
+            a.eq(b),
+            a.sqrt(),
+            a.abs(),
+            a.sign_of_one(),
+            a.gt(b).select(a, c),
+            a.and(b).or(c),
+        ]
+    }
+
+    /// [`F64x4`]'s operations (where this CPU has AVX2) are, lane by lane,
+    /// [`F64x2`]'s, through the [`Lanes`] interface both kernels use.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn the_four_lanes_are_the_two_lanes_twice() {
+        let Some(avx2) = Isa::detected().avx2() else {
+            eprintln!("no AVX2 on this machine: F64x4 not checked");
+            return;
+        };
+        let n = VALUES.len();
+        for s in 0..n {
+            let x4 = |k: usize| F64x4::from_fn(avx2, |l| VALUES[(s + k * 3 + l) % n]);
+            let x2 =
+                |k: usize, h: usize| F64x2::from_fn((), |l| VALUES[(s + k * 3 + 2 * h + l) % n]);
+            let (a, b, c) = (x4(0), x4(1), x4(2));
+            let ops4 = every_op(a, b, c);
+            for h in 0..2 {
+                let (a, b, c) = (x2(0, h), x2(1, h), x2(2, h));
+                let ops2 = every_op(a, b, c);
+                for (k, (o4, o2)) in ops4.iter().zip(&ops2).enumerate() {
+                    for l in 0..2 {
+                        let (g, w) = (o4.lane(2 * h + l), o2.lane(l));
+                        assert!(same(g, w), "op {k} start {s} lane {}", 2 * h + l);
+                    }
+                }
+                assert_eq!(a.gt(b).any(), {
+                    let m = x4(0).gt(x4(1));
+                    m.lane(2 * h).to_bits() != 0 || m.lane(2 * h + 1).to_bits() != 0
+                });
+            }
+            let mut out = [0.0; 4];
+            a.store(&mut out);
+            let pairs = F64x4::zip(a, b);
+            for l in 0..4 {
+                assert!(same(out[l], a.lane(l)));
+                assert!(same(pairs[l][0], a.lane(l)) && same(pairs[l][1], b.lane(l)));
             }
         }
     }

@@ -5,19 +5,22 @@
 //! two square roots, a division, the column update, the next dot
 //! product); one matrix at a time, the processor waits on that chain. Here
 //! the matrices of a batch are stored with the batch as the innermost
-//! index: a [`Lane`] holds the same entry of two matrices, every pair of
-//! columns is rotated in all of them by the same lane-wise operations, and
-//! up to four matrices (two registers: two independent chains) go through
-//! one loop. Lane-wise means the same IEEE operations in the same order as
-//! for a matrix alone, so a matrix gets the same bits in any batch (a test
-//! holds it); no FMA, no intrinsics, no CPU-dependent results. The lanes
-//! are plain `[f64; 2]` pairs ([`Pair`]) whose operations the compiler
-//! emits as packed SSE2 (`mulpd`, `divpd`, `sqrtpd`, `cmpltpd`, `andpd`)
-//! in the baseline x86-64 build; the same code written per matrix with
-//! `if` on the lanes came out as branches and scalar square roots. Where
-//! the processor has AVX, the same code compiled with AVX enabled runs
-//! instead ([`dispatch`]: three-operand encoding, the two registers fused
-//! into one `ymm`; the same bits, a test holds it).
+//! index: an [`F64x2`] (the SIMD layer of `spacearm_dynamics::simd`) holds
+//! the same entry of two matrices, every pair of columns is rotated in all
+//! of them by the same lane-wise operations, and up to four matrices (two
+//! registers: two independent chains) go through one loop. Lane-wise means
+//! the same IEEE operations in the same order as for a matrix alone, so a
+//! matrix gets the same bits in any batch (a test holds it); no FMA, no
+//! CPU-dependent results. The per-lane choices are masks (`gt`, `and`,
+//! `select`), not branches: the same code written per matrix with `if` on
+//! the lanes came out as branches and scalar square roots. Where
+//! [`Isa::detected`] found AVX2, the same code compiled with AVX enabled
+//! runs instead ([`dispatch_on`]: three-operand encoding; the same bits, a
+//! test holds it).
+
+#[cfg(target_arch = "x86_64")]
+use spacearm_dynamics::simd::{Avx2, F64x4};
+use spacearm_dynamics::simd::{F64x2, Isa, Lanes};
 
 /// The largest |cos| between two columns in the last sweep: its rotations
 /// leave cosines of order SETTLED² ≈ 1e-14, and each singular value moves
@@ -53,57 +56,68 @@ pub fn singular_values_of_columns_batch<const K: usize, const P: usize>(
     let mut start = 0;
     while start < P {
         let end = P.min(start + 4);
-        if end - start <= 2 {
-            dispatch::<K, 1>(&cols[start..end], &mut out[start..end]);
-        } else {
-            dispatch::<K, 2>(&cols[start..end], &mut out[start..end]);
-        }
+        dispatch_on::<K>(Isa::detected(), &cols[start..end], &mut out[start..end]);
         start = end;
     }
     out
 }
 
-/// [`batch`] compiled for AVX when the processor has it (the same
-/// operations, three-operand VEX encoding: fewer register copies; AVX
-/// alone brings no FMA, so the bits are those of the baseline build,
-/// which runs otherwise).
+/// Up to four matrices through [`batch`] on `isa`: two [`F64x2`]
+/// registers (one for up to two matrices) in the baseline build, one
+/// [`F64x4`] register (an [`F64x2`] for up to two) compiled for AVX where
+/// `isa` is the AVX2 set (three-operand VEX encoding; AVX alone brings no
+/// FMA, so the bits are those of the baseline build).
 #[inline(always)]
-fn dispatch<const K: usize, const G: usize>(cols: &[[[f64; K]; K]], out: &mut [[f64; K]]) {
+fn dispatch_on<const K: usize>(isa: Isa, cols: &[[[f64; K]; K]], out: &mut [[f64; K]]) {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx") {
-        // SAFETY: `batch_avx` only needs AVX, which the processor was just
-        // found to support.
-        unsafe { batch_avx::<K, G>(cols, out) };
+    if let Some(avx2) = isa.avx2() {
+        // SAFETY: the `Avx2` token is made only where the CPU check found
+        // AVX2, which implies AVX: the CPU runs `batch_avx`.
+        unsafe { batch_avx::<K>(avx2, cols, out) };
         return;
     }
-    batch::<Pair, K, G>(cols, out);
+    let _ = isa;
+    if cols.len() <= 2 {
+        batch::<F64x2, K, 1>((), cols, out);
+    } else {
+        batch::<F64x2, K, 2>((), cols, out);
+    }
 }
 
-/// [`batch`] on [`Pair`] lanes with AVX enabled; call only where
-/// `is_x86_feature_detected!("avx")` holds.
+/// [`dispatch_on`]'s AVX build.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
-fn batch_avx<const K: usize, const G: usize>(cols: &[[[f64; K]; K]], out: &mut [[f64; K]]) {
-    batch::<Pair, K, G>(cols, out);
+fn batch_avx<const K: usize>(avx2: Avx2, cols: &[[[f64; K]; K]], out: &mut [[f64; K]]) {
+    if cols.len() <= 2 {
+        batch::<F64x2, K, 1>((), cols, out);
+    } else {
+        batch::<F64x4, K, 1>(avx2, cols, out);
+    }
 }
 
-/// Up to 2G matrices (`cols`, zero-padded to 2G) through [`sweeps`] on
-/// lanes `L`; their sorted singular values into `out`.
+/// Up to G·N matrices (`cols`, zero-padded) through [`sweeps`] in G
+/// registers of N lanes `V` (`t` the proof that the CPU runs them; matrix
+/// m in lane m mod N of register m / N); their sorted singular values
+/// into `out`.
 #[inline(always)]
-fn batch<L: Lane, const K: usize, const G: usize>(cols: &[[[f64; K]; K]], out: &mut [[f64; K]]) {
+fn batch<V: Lanes, const K: usize, const G: usize>(
+    t: V::Token,
+    cols: &[[[f64; K]; K]],
+    out: &mut [[f64; K]],
+) {
     let entry = |m: usize, j: usize, i: usize| cols.get(m).map_or(0.0, |c| c[j][i]);
-    let mut w = [[[L::splat(0.0); G]; K]; K];
+    let mut w = [[[V::splat(t, 0.0); G]; K]; K];
     for (j, wj) in w.iter_mut().enumerate() {
         for (i, wji) in wj.iter_mut().enumerate() {
             for (g, x) in wji.iter_mut().enumerate() {
-                *x = L::new(entry(2 * g, j, i), entry(2 * g + 1, j, i));
+                *x = V::from_fn(t, |l| entry(V::N * g + l, j, i));
             }
         }
     }
-    let norms = sweeps(&mut w);
+    let norms = sweeps(t, &mut w);
     for (m, o) in out.iter_mut().enumerate() {
         for (x, n) in o.iter_mut().zip(&norms) {
-            *x = n[m / 2].get(m % 2);
+            *x = n[m / V::N].lane(m % V::N);
         }
         o.sort_unstable_by(|a, b| b.total_cmp(a));
     }
@@ -123,11 +137,15 @@ fn batch<L: Lane, const K: usize, const G: usize>(cols: &[[[f64; K]; K]], out: &
 /// sin θ = g / q — two square roots and one division in the dependency
 /// chain instead of two and three.
 #[inline(always)]
-fn sweeps<L: Lane, const K: usize, const G: usize>(w: &mut [[[L; G]; K]; K]) -> [[L; G]; K] {
+fn sweeps<V: Lanes, const K: usize, const G: usize>(
+    t: V::Token,
+    w: &mut [[[V; G]; K]; K],
+) -> [[V; G]; K] {
     // Orthogonal to rounding: a stricter test can stall on rounding noise.
     let tol = K as f64 * f64::EPSILON;
-    let (tol2, settled2) = (L::splat(tol * tol), L::splat(SETTLED * SETTLED));
-    let (negligible, one, zero) = (L::splat(NEGLIGIBLE), L::splat(1.0), L::splat(0.0));
+    let splat = |x| V::splat(t, x);
+    let (tol2, settled2) = (splat(tol * tol), splat(SETTLED * SETTLED));
+    let (negligible, one, zero) = (splat(NEGLIGIBLE), splat(1.0), splat(0.0));
     let mut n2 = [[zero; G]; K];
     let mut scale = [one; G];
     for (g, sg) in scale.iter_mut().enumerate() {
@@ -137,13 +155,12 @@ fn sweeps<L: Lane, const K: usize, const G: usize>(w: &mut [[[L; G]; K]; K]) -> 
                 largest = largest.max(x[g].abs());
             }
         }
-        let p2 = |l: usize| power_of_two_scale(largest.get(l));
-        *sg = L::new(p2(0), p2(1));
+        *sg = V::from_fn(t, |l| power_of_two_scale(largest.lane(l)));
     }
     for col in w.iter_mut() {
         for x in col.iter_mut() {
             for (xg, sg) in x.iter_mut().zip(scale) {
-                *xg = xg.mul(sg);
+                *xg = *xg * sg;
             }
         }
     }
@@ -151,21 +168,21 @@ fn sweeps<L: Lane, const K: usize, const G: usize>(w: &mut [[[L; G]; K]; K]) -> 
     let mut active = [one.eq(one); G];
     for _sweep in 0..60 {
         for (n, c) in n2.iter_mut().zip(w.iter()) {
-            *n = dot(c, c);
+            *n = dot(t, c, c);
         }
         // Some pair had |cos| > SETTLED before its rotation, per matrix.
         let mut unsettled = [zero; G];
         for i in 0..K {
             for j in i + 1..K {
                 let (alpha, beta) = (n2[i], n2[j]);
-                let gamma = dot(&w[i], &w[j]);
+                let gamma = dot(t, &w[i], &w[j]);
                 let mut rotate = [zero; G];
                 let mut any = false;
                 for g in 0..G {
-                    let ab = alpha[g].mul(beta[g]);
-                    let g2 = gamma[g].mul(gamma[g]);
-                    let r = g2.gt(tol2.mul(ab)).and(ab.gt(negligible)).and(active[g]);
-                    unsettled[g] = unsettled[g].or(r.and(g2.gt(settled2.mul(ab))));
+                    let ab = alpha[g] * beta[g];
+                    let g2 = gamma[g] * gamma[g];
+                    let r = g2.gt(tol2 * ab).and(ab.gt(negligible)).and(active[g]);
+                    unsettled[g] = unsettled[g].or(r.and(g2.gt(settled2 * ab)));
                     rotate[g] = r;
                     any |= r.any();
                 }
@@ -176,25 +193,25 @@ fn sweeps<L: Lane, const K: usize, const G: usize>(w: &mut [[[L; G]; K]; K]) -> 
                 // stay.
                 let (mut c, mut s, mut tg) = ([one; G], [zero; G], [zero; G]);
                 for g in 0..G {
-                    let d = beta[g].sub(alpha[g]);
-                    let gg = gamma[g].add(gamma[g]).mul(d.sign_of_one());
-                    let u = d.abs().add(d.mul(d).add(gg.mul(gg)).sqrt());
-                    let r = one.div(u.mul(u).add(gg.mul(gg)).sqrt());
-                    c[g] = rotate[g].select(u.mul(r), one);
-                    s[g] = rotate[g].and(gg.mul(r));
-                    tg[g] = rotate[g].and(gg.div(u).mul(gamma[g]));
+                    let d = beta[g] - alpha[g];
+                    let gg = (gamma[g] + gamma[g]) * d.sign_of_one();
+                    let u = d.abs() + (d * d + gg * gg).sqrt();
+                    let r = one / (u * u + gg * gg).sqrt();
+                    c[g] = rotate[g].select(u * r, one);
+                    s[g] = rotate[g].and(gg * r);
+                    tg[g] = rotate[g].and(gg / u * gamma[g]);
                 }
                 let (wi, wj) = two_mut(w, i, j);
                 for (x, y) in wi.iter_mut().zip(wj.iter_mut()) {
                     for g in 0..G {
                         let (a, b) = (x[g], y[g]);
-                        x[g] = c[g].mul(a).sub(s[g].mul(b));
-                        y[g] = s[g].mul(a).add(c[g].mul(b));
+                        x[g] = c[g] * a - s[g] * b;
+                        y[g] = s[g] * a + c[g] * b;
                     }
                 }
                 for g in 0..G {
-                    n2[i][g] = alpha[g].sub(tg[g]);
-                    n2[j][g] = beta[g].add(tg[g]);
+                    n2[i][g] = alpha[g] - tg[g];
+                    n2[j][g] = beta[g] + tg[g];
                 }
             }
         }
@@ -213,9 +230,9 @@ fn sweeps<L: Lane, const K: usize, const G: usize>(w: &mut [[[L; G]; K]; K]) -> 
     }
     let mut norms = [[zero; G]; K];
     for (n, c) in norms.iter_mut().zip(w.iter()) {
-        *n = dot(c, c);
+        *n = dot(t, c, c);
         for (x, sg) in n.iter_mut().zip(scale) {
-            *x = x.sqrt().div(sg);
+            *x = x.sqrt() / sg;
         }
     }
     norms
@@ -238,14 +255,19 @@ fn power_of_two_scale(largest: f64) -> f64 {
 /// p3)) + (p4 + p5) (three levels of additions in the chain, not five),
 /// in order otherwise.
 #[inline(always)]
-fn dot<L: Lane, const K: usize, const G: usize>(a: &[[L; G]; K], b: &[[L; G]; K]) -> [L; G] {
-    let mut s = [L::splat(0.0); G];
+fn dot<V: Lanes, const K: usize, const G: usize>(
+    t: V::Token,
+    a: &[[V; G]; K],
+    b: &[[V; G]; K],
+) -> [V; G] {
+    let zero = V::splat(t, 0.0);
+    let mut s = [zero; G];
     for (g, sg) in s.iter_mut().enumerate() {
-        let p = |r: usize| a[r][g].mul(b[r][g]);
+        let p = |r: usize| a[r][g] * b[r][g];
         *sg = if K == 6 {
-            p(0).add(p(1)).add(p(2).add(p(3))).add(p(4).add(p(5)))
+            p(0) + p(1) + (p(2) + p(3)) + (p(4) + p(5))
         } else {
-            (0..K).fold(L::splat(0.0), |acc, r| acc.add(p(r)))
+            (0..K).fold(zero, |acc, r| acc + p(r))
         };
     }
     s
@@ -256,131 +278,6 @@ fn dot<L: Lane, const K: usize, const G: usize>(a: &[[L; G]; K], b: &[[L; G]; K]
 fn two_mut<T>(w: &mut [T], i: usize, j: usize) -> (&mut T, &mut T) {
     let (h, t) = w.split_at_mut(j);
     (&mut h[i], &mut t[0])
-}
-
-/// Two f64 lanes and the IEEE operations of [`sweeps`], lane-wise. A
-/// comparison gives a mask (all bits set in the lanes where it holds).
-trait Lane: Copy {
-    /// (a, b).
-    fn new(a: f64, b: f64) -> Self;
-    /// (x, x).
-    fn splat(x: f64) -> Self {
-        Self::new(x, x)
-    }
-    /// Lane `l` (0 or 1).
-    fn get(self, l: usize) -> f64;
-    fn add(self, o: Self) -> Self;
-    fn sub(self, o: Self) -> Self;
-    fn mul(self, o: Self) -> Self;
-    fn div(self, o: Self) -> Self;
-    fn sqrt(self) -> Self;
-    /// |x|.
-    fn abs(self) -> Self;
-    /// The larger of x and o (finite lanes).
-    fn max(self, o: Self) -> Self;
-    /// ±1 with the sign bit of x.
-    fn sign_of_one(self) -> Self;
-    /// Mask of x > o.
-    fn gt(self, o: Self) -> Self;
-    /// Mask of x == o.
-    fn eq(self, o: Self) -> Self;
-    /// Bitwise and (x a mask: o where set, +0 elsewhere).
-    fn and(self, o: Self) -> Self;
-    /// Bitwise or.
-    fn or(self, o: Self) -> Self;
-    /// With x a mask: a where set, b elsewhere.
-    fn select(self, a: Self, b: Self) -> Self;
-    /// With x a mask: some lane set.
-    fn any(self) -> bool;
-}
-
-/// The portable lanes: two f64, bit operations on their bits.
-#[derive(Clone, Copy)]
-#[repr(align(16))]
-struct Pair([f64; 2]);
-
-impl Pair {
-    #[inline(always)]
-    fn map2(self, o: Self, f: impl Fn(f64, f64) -> f64) -> Self {
-        Pair([f(self.0[0], o.0[0]), f(self.0[1], o.0[1])])
-    }
-    #[inline(always)]
-    fn bits2(self, o: Self, f: impl Fn(u64, u64) -> u64) -> Self {
-        self.map2(o, |a, b| f64::from_bits(f(a.to_bits(), b.to_bits())))
-    }
-}
-
-/// All bits set or none.
-#[inline(always)]
-fn mask(b: bool) -> f64 {
-    f64::from_bits(if b { u64::MAX } else { 0 })
-}
-
-impl Lane for Pair {
-    #[inline(always)]
-    fn new(a: f64, b: f64) -> Self {
-        Pair([a, b])
-    }
-    #[inline(always)]
-    fn get(self, l: usize) -> f64 {
-        self.0[l]
-    }
-    #[inline(always)]
-    fn add(self, o: Self) -> Self {
-        self.map2(o, |a, b| a + b)
-    }
-    #[inline(always)]
-    fn sub(self, o: Self) -> Self {
-        self.map2(o, |a, b| a - b)
-    }
-    #[inline(always)]
-    fn mul(self, o: Self) -> Self {
-        self.map2(o, |a, b| a * b)
-    }
-    #[inline(always)]
-    fn div(self, o: Self) -> Self {
-        self.map2(o, |a, b| a / b)
-    }
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        Pair(self.0.map(f64::sqrt))
-    }
-    #[inline(always)]
-    fn abs(self) -> Self {
-        Pair(self.0.map(f64::abs))
-    }
-    #[inline(always)]
-    fn max(self, o: Self) -> Self {
-        self.map2(o, |a, b| if a > b { a } else { b })
-    }
-    #[inline(always)]
-    fn sign_of_one(self) -> Self {
-        Pair(self.0.map(|x| 1.0f64.copysign(x)))
-    }
-    #[inline(always)]
-    fn gt(self, o: Self) -> Self {
-        self.map2(o, |a, b| mask(a > b))
-    }
-    #[inline(always)]
-    fn eq(self, o: Self) -> Self {
-        self.map2(o, |a, b| mask(a == b))
-    }
-    #[inline(always)]
-    fn and(self, o: Self) -> Self {
-        self.bits2(o, |a, b| a & b)
-    }
-    #[inline(always)]
-    fn or(self, o: Self) -> Self {
-        self.bits2(o, |a, b| a | b)
-    }
-    #[inline(always)]
-    fn select(self, a: Self, b: Self) -> Self {
-        self.and(a).or(self.bits2(b, |m, y| !m & y))
-    }
-    #[inline(always)]
-    fn any(self) -> bool {
-        self.0.iter().any(|x| x.to_bits() != 0)
-    }
 }
 
 #[cfg(test)]
@@ -416,32 +313,33 @@ mod tests {
             let scale = [1.0, 1e-3, 1e150, 1e-150][trial % 4];
             let m: [[[f64; K]; K]; 4] = std::array::from_fn(|_| random_lower(&mut state, scale));
             let mut four = [[0.0; K]; 4];
-            batch::<Pair, K, 2>(&m, &mut four);
-            let mut dispatched = [[0.0; K]; 4];
-            dispatch::<K, 2>(&m, &mut dispatched);
-            for (p, want) in four.iter().enumerate() {
-                let mut alone = [[0.0; K]; 1];
-                batch::<Pair, K, 1>(&m[p..p + 1], &mut alone);
-                // The one-register (G = 1) batch through the dispatch too.
-                let mut alone_dispatched = [[0.0; K]; 1];
-                dispatch::<K, 1>(&m[p..p + 1], &mut alone_dispatched);
-                let bits = |x: &[f64; K]| x.map(f64::to_bits);
-                assert_eq!(bits(&alone[0]), bits(want), "trial {trial}: alone");
-                assert_eq!(bits(&dispatched[p]), bits(want), "trial {trial}: AVX");
-                assert_eq!(
-                    bits(&alone_dispatched[0]),
-                    bits(want),
-                    "trial {trial}: AVX alone"
-                );
+            batch::<F64x2, K, 2>((), &m, &mut four);
+            for isa in Isa::available() {
+                let mut dispatched = [[0.0; K]; 4];
+                dispatch_on::<K>(isa, &m, &mut dispatched);
+                for (p, want) in four.iter().enumerate() {
+                    let mut alone = [[0.0; K]; 1];
+                    batch::<F64x2, K, 1>((), &m[p..p + 1], &mut alone);
+                    // The one-register (G = 1) batch through the dispatch too.
+                    let mut alone_dispatched = [[0.0; K]; 1];
+                    dispatch_on::<K>(isa, &m[p..p + 1], &mut alone_dispatched);
+                    let bits = |x: &[f64; K]| x.map(f64::to_bits);
+                    assert_eq!(bits(&alone[0]), bits(want), "trial {trial}: alone");
+                    assert_eq!(bits(&dispatched[p]), bits(want), "trial {trial}: {isa:?}");
+                    assert_eq!(
+                        bits(&alone_dispatched[0]),
+                        bits(want),
+                        "trial {trial}: {isa:?} alone"
+                    );
+                }
             }
         }
     }
 
     #[test]
     fn batches_and_paths_give_the_same_bits() {
-        #[cfg(target_arch = "x86_64")]
-        if !std::arch::is_x86_feature_detected!("avx") {
-            eprintln!("no AVX on this machine: both sides ran the baseline path");
+        if Isa::available().len() == 1 {
+            eprintln!("no AVX2 on this machine: only the baseline path ran");
         }
         bits_agree::<3>();
         bits_agree::<6>();
