@@ -40,18 +40,10 @@ const CORPUS: &[(&str, &[&str])] = &[
         &["malformed URDF", "line 2", "document type declaration"],
     ),
     (
-        "indefinite_inertia.urdf",
-        &["link `forearm`", "not positive semi-definite"],
-    ),
-    (
         "inf_origin.urdf",
         &["joint `elbow`", "non-finite", "origin"],
     ),
     ("loop.urdf", &["kinematic loop", "base", "upper", "lower"]),
-    (
-        "lower_above_upper.urdf",
-        &["joint `elbow`", "lower limit 2 above upper limit -1"],
-    ),
     ("nan_axis.urdf", &["joint `elbow`", "invalid axis"]),
     ("nan_mass.urdf", &["link `forearm`", "non-finite", "mass"]),
     (

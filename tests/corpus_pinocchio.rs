@@ -4,7 +4,12 @@
 //! on random states: CoM, H, c, inverse dynamics, forward dynamics (ABA and
 //! Cholesky; by the residual ‖H ν̇ + c − [0; τ]‖ where H is ill-conditioned),
 //! momentum, frame poses, J_b, J_m and the generalized Jacobian, each within
-//! 1e-10 of the largest entry of that quantity.
+//! 1e-10 of the largest entry of that quantity. Robots with a link inertia
+//! whose principal moment is truly negative (tiago, tiago_dual,
+//! tiago_no_hand, romeo_laas_small) load as written with a warning, as in
+//! Pinocchio; where their H is indefinite, ABA is compared with Pinocchio's
+//! ABA entry by entry and the Cholesky route must give
+//! `DynamicsError::IndefiniteInertia`.
 //!
 //! The Python with `pin` and `example-robot-data` is `$SPACEARM_PYTHON`, or
 //! `target/pinocchio-venv/bin/python` (what `.ci/run` creates). Without it the
@@ -25,12 +30,10 @@ use spacearm_dynamics::{
     DynamicsData, DynamicsError, HCholesky,
 };
 use spacearm_kinematics::{forward_acceleration, frame_jacobian, KinematicsData};
-use spacearm_model::{LoadOptions, Model, ModelError};
+use spacearm_model::{Model, ModelWarning};
 
 /// Agreement asked for, relative to the largest entry of each quantity.
 const TOL: f64 = 1e-10;
-/// Quantities that do not depend on rotational inertia.
-const KINEMATIC: [&str; 5] = ["com", "position", "rotation", "J_b", "J_m"];
 /// Above this condition number of H, forward dynamics is checked by its
 /// residual instead of entry by entry.
 const ILL_CONDITIONED: f64 = 1e4;
@@ -114,37 +117,38 @@ fn every_example_robot_data_urdf_pinocchio_loads_agrees_with_pinocchio() {
             .expect("index json");
     let robots = index["robots"].as_array().expect("robots");
     let mut errors = Errors::default();
-    let mut repaired_errors = Errors::default();
-    let mut refused_repaired = 0;
+    let mut negative_moment = 0;
+    let mut indefinite = Indefinite::default();
     let mut failures = Vec::new();
     let (mut loaded, mut warned) = (0, 0);
     let pin_loaded: Vec<&Value> = robots.iter().filter(|r| r["loaded"] == true).collect();
     for r in &pin_loaded {
         let urdf = r["urdf"].as_str().unwrap();
         let short = urdf.rsplit("robots/").next().unwrap_or(urdf).to_string();
-        // A tensor the validity policy refuses (a principal moment below
-        // −1e-9 of the largest) is loaded again with the documented repair;
-        // its dynamics then differ from Pinocchio's by the repair.
-        let (model, repaired) = match Model::from_urdf_file(urdf) {
-            Ok(m) => (m, false),
-            Err(e @ ModelError::BadInertia { .. }) => {
-                match Model::from_urdf_file_with(urdf, &LoadOptions::default().repair(true)) {
-                    Ok(m) => {
-                        println!("  {short}: refused ({e}); loaded with repair");
-                        (m, true)
-                    }
-                    Err(e) => {
-                        failures.push(format!("{short}: does not load even repaired: {e}"));
-                        continue;
-                    }
-                }
-            }
+        let model = match Model::from_urdf_file(urdf) {
+            Ok(m) => m,
             Err(e) => {
                 failures.push(format!("{short}: does not load: {e}"));
                 continue;
             }
         };
-        refused_repaired += usize::from(repaired);
+        // A link inertia with a negative principal moment loads as written,
+        // with a warning naming the link and its moments (as Pinocchio
+        // loads it), and is compared like any other robot.
+        let negative: Vec<String> = model
+            .warnings()
+            .iter()
+            .filter(|w| matches!(w, ModelWarning::NegativeMoment { .. }))
+            .map(|w| w.to_string())
+            .collect();
+        if !negative.is_empty() {
+            negative_moment += 1;
+            println!(
+                "  {short}: loaded with {} negative-moment warning(s), the first: {}",
+                negative.len(),
+                negative[0]
+            );
+        }
         loaded += 1;
         warned += usize::from(!model.warnings().is_empty());
         let json: Value = serde_json::from_str(
@@ -178,42 +182,34 @@ fn every_example_robot_data_urdf_pinocchio_loads_agrees_with_pinocchio() {
             json,
             perm,
         };
-        let errs = if repaired {
-            &mut repaired_errors
-        } else {
-            &mut errors
-        };
-        if let Err(msg) = compare(&fx, errs) {
+        if let Err(msg) = compare(&fx, &mut errors, &mut indefinite) {
             failures.push(format!("{short}: {msg}"));
         }
     }
     println!(
-        "example-robot-data {}: {} URDFs, {} loaded by Pinocchio {}, {loaded} loaded here ({warned} with warnings, {refused_repaired} only with repair)",
+        "example-robot-data {}: {} URDFs, {} loaded by Pinocchio {}, {loaded} loaded here ({warned} with warnings, {negative_moment} with a negative principal moment); {} cases with an indefinite H (ABA compared with Pinocchio's ABA, the Cholesky route's indefinite-H error checked): {}",
         index["package_version"],
         robots.len(),
         pin_loaded.len(),
-        index["pinocchio_version"]
+        index["pinocchio_version"],
+        indefinite.cases,
+        indefinite.robots.iter().cloned().collect::<Vec<_>>().join(", ")
     );
     for (what, (e, tag)) in &errors.0 {
         println!("  max relative error {what:<10} {e:.3e}  ({tag})");
-    }
-    for (what, (e, tag)) in &repaired_errors.0 {
-        println!("  repaired robots: max relative error {what:<10} {e:.3e}  ({tag})");
     }
     for (what, (e, tag)) in &errors.0 {
         if e.is_nan() || *e > TOL {
             failures.push(format!("{what}: error {e:.3e} > {TOL:e} at {tag}"));
         }
     }
-    // Repaired robots: kinematics to TOL; their dynamics differ from
-    // Pinocchio's by the repair (printed above, not asserted).
-    for (what, (e, tag)) in &repaired_errors.0 {
-        if KINEMATIC.contains(what) && (e.is_nan() || *e > TOL) {
-            failures.push(format!(
-                "{what} (repaired): error {e:.3e} > {TOL:e} at {tag}"
-            ));
-        }
-    }
+    // tiago, tiago_dual, tiago_no_hand, romeo_laas_small (their H stays
+    // positive definite on these states: the negative moments are small
+    // against what the joints carry).
+    assert!(
+        negative_moment >= 4,
+        "the corpus lost its negative-moment robots ({negative_moment} left)"
+    );
     assert!(
         failures.is_empty(),
         "{} failure(s):\n{}",
@@ -223,8 +219,15 @@ fn every_example_robot_data_urdf_pinocchio_loads_agrees_with_pinocchio() {
     assert!(!pin_loaded.is_empty(), "no robot in the corpus");
 }
 
+/// The cases whose H Pinocchio finds indefinite, and their robots.
+#[derive(Default)]
+struct Indefinite {
+    cases: usize,
+    robots: std::collections::BTreeSet<String>,
+}
+
 /// Compares one robot's cases; errors go to `errors`, a refusal to `Err`.
-fn compare(fx: &Fixture, errors: &mut Errors) -> Result<(), String> {
+fn compare(fx: &Fixture, errors: &mut Errors, indefinite: &mut Indefinite) -> Result<(), String> {
     let model = &fx.model;
     let mut dd = DynamicsData::new(model);
     let mut kin = KinematicsData::new(model);
@@ -260,12 +263,34 @@ fn compare(fx: &Fixture, errors: &mut Errors) -> Result<(), String> {
         // Forward dynamics, both paths.
         let tau = fx.joints(&c["tau"]);
         let cond = c["H_condition"].as_f64().unwrap_or(f64::INFINITY);
+        let h_indefinite = c["H_indefinite"].as_bool() == Some(true);
+        if h_indefinite {
+            indefinite.cases += 1;
+            indefinite.robots.insert(fx.name.clone());
+        }
         let fd_aba = aba(model, &mut dd, &st, tau.as_slice(), &g, &[]).cloned();
         let fd_chol =
             forward_dynamics_cholesky(model, &mut dd, &mut chol, &st, tau.as_slice(), &g, &[])
                 .cloned();
         for (path, fd) in [("fd (ABA)", fd_aba), ("fd (Cholesky)", fd_chol)] {
             match fd {
+                // An indefinite H: ABA against Pinocchio's ABA, entry by
+                // entry; the Cholesky route must name the indefiniteness.
+                Ok(fd) if h_indefinite && path == "fd (ABA)" && !c["fd"].is_null() => {
+                    errors.add(
+                        "fd (ABA, indefinite H)",
+                        &tag,
+                        fd.as_slice(),
+                        fx.gen(&c["fd"]).as_slice(),
+                    );
+                }
+                Err(DynamicsError::IndefiniteInertia { .. })
+                    if h_indefinite && path == "fd (Cholesky)" => {}
+                Ok(_) if h_indefinite => {
+                    return Err(format!(
+                        "{path}: solved an indefinite H without the indefinite-H error"
+                    ))
+                }
                 Ok(fd) if cond <= ILL_CONDITIONED && !c["fd"].is_null() => {
                     errors.add(path, &tag, fd.as_slice(), fx.gen(&c["fd"]).as_slice());
                 }

@@ -31,6 +31,30 @@ const CORPUS: &[(&str, &str, &[&str])] = &[
         &["link `forearm`", "<collision>", "scale", "3 numbers"],
     ),
     (
+        "indefinite_inertia.urdf",
+        "negative_moment",
+        &[
+            "link `forearm`",
+            "negative principal moment",
+            "-1.000000e0",
+            "3.000000e0",
+        ],
+    ),
+    (
+        "late_xml_declaration.urdf",
+        "xml_declaration",
+        &["XML declaration", "line 2", "ignored"],
+    ),
+    (
+        "lower_above_upper.urdf",
+        "reversed_limits",
+        &[
+            "joint `elbow`",
+            "lower limit 2 above upper limit -1",
+            "[-1, 2]",
+        ],
+    ),
+    (
         "massless_root.urdf",
         "massless_base",
         &["root link `world`", "massless", "--base-body"],
@@ -163,4 +187,21 @@ fn base_body_option_mounts_the_arm_on_a_satellite() {
     let out = spacearm_on(&["info", "--base-body", "1,2"], &path);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--base-body"));
+}
+
+/// What spacearm does with the doubtful data beyond the warning: reversed
+/// limits become the range between the two numbers (Pinocchio keeps them as
+/// written and samples its random configurations between them); the late
+/// XML declaration is blanked in place, so a later error keeps the file's
+/// line numbers.
+#[test]
+fn reversed_limits_are_the_range_between_them_and_lines_are_kept() {
+    let m = Model::from_urdf_file(corpus_dir().join("lower_above_upper.urdf")).expect("loads");
+    let l = m.joints()[0].limits;
+    assert_eq!((l.lower, l.upper, l.effort), (-1.0, 2.0, 10.0));
+    let broken = "\n<?xml version=\"1.0\"?>\n<robot name=\"r\">\n<link name=\"a\">\n</robot>\n";
+    let msg = Model::from_urdf_str(broken)
+        .expect_err("malformed")
+        .to_string();
+    assert!(msg.contains("line 4") && msg.contains("`<link>`"), "{msg}");
 }

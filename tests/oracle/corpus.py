@@ -82,6 +82,9 @@ def make_case(rob, rng, k):
     rne = rob.rne(qp, R, nu, nudot)
     ev = np.linalg.eigvalsh(H)
     cond = float(ev[-1] / ev[0]) if ev[0] > 0 else float("inf")
+    # A link inertia with a negative principal moment can make H indefinite
+    # (tiago's antenna links): Pinocchio's ABA still computes fd.
+    indefinite = bool(ev[0] < -1e-9 * np.abs(ev).max())
     fd = rob.fd(qp, R, nu, tau)
     kin = rob.frames_kin(qp, R, nu, nudot)
     Hb, Hbm = H[0:6, 0:6], H[0:6, 6:]
@@ -107,6 +110,7 @@ def make_case(rob, rng, k):
         com=np.array(pin.centerOfMass(m, rob.data, qp)).tolist(),
         H=H.tolist(),
         H_condition=cond if np.isfinite(cond) else None,
+        H_indefinite=indefinite,
         c=c.tolist(),
         rne=rne.tolist(),
         fd=fd.tolist() if np.all(np.isfinite(fd)) else None,

@@ -131,7 +131,13 @@ pub fn aba<'a>(
                 what: "articulated inertia (the configuration is not finite)",
             });
         }
-        if d <= 0.0 {
+        // Only a near-zero pivot D_i is singular: a negative one (an
+        // indefinite H, from a link with a negative principal moment) is
+        // solved through, as Pinocchio does. |D_i| ≤ 1e-13 |S_i|² max|I^A_i|
+        // is zero up to rounding (a massless subtree, a point mass on its
+        // own axis).
+        let scale = dot6(&si, &si) * art[i].0.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        if d.abs() <= PIVOT_RTOL * scale {
             return Err(crate::cholesky::singular_inertia(model, 5 + i));
         }
         let di = 1.0 / d;
@@ -186,6 +192,10 @@ pub fn aba<'a>(
     }
     Ok(&data.nu_dot)
 }
+
+/// A pivot `|D_i|` at most this fraction of `|S_i|² max|I^A_i|` is zero up
+/// to rounding: H is singular along joint i.
+const PIVOT_RTOL: f64 = 1e-13;
 
 /// The dot product of two 6-vectors.
 #[inline(always)]

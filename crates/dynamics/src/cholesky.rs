@@ -59,6 +59,27 @@ pub(crate) fn singular_inertia(model: &Model, row: usize) -> DynamicsError {
     }
 }
 
+/// Eigenvalues below this fraction of the largest |eigenvalue| make H
+/// indefinite rather than singular up to rounding.
+const INDEFINITE_RTOL: f64 = 1e-9;
+
+/// The error for an H whose Cholesky factorization failed or was weak at
+/// `row`: [`DynamicsError::IndefiniteInertia`] if H has a clearly negative
+/// eigenvalue, else [`DynamicsError::SingularInertia`] (error path only: the
+/// eigenvalues allocate).
+pub(crate) fn not_positive_definite(model: &Model, h: &DMatrix<f64>, row: usize) -> DynamicsError {
+    let eig = h.clone().symmetric_eigenvalues();
+    let largest = eig.amax();
+    if eig.min() < -INDEFINITE_RTOL * largest {
+        DynamicsError::IndefiniteInertia {
+            row,
+            direction: direction_name(model, row),
+        }
+    } else {
+        singular_inertia(model, row)
+    }
+}
+
 impl HCholesky {
     /// Storage for a `dim`×`dim` matrix (no factorization yet).
     pub fn new(dim: usize) -> Self {
@@ -237,16 +258,18 @@ pub fn forward_dynamics_cholesky<'a>(
     }
     rnea_base_still(model, data, state, None, gravity, ext)?;
     crba(model, data, state)?;
-    // A singular H (massless subtree, massless base): name the direction.
+    // A singular H (massless subtree, massless base) or an indefinite one
+    // (a negative principal moment): name which, and the direction.
     match chol.factorize(&data.h) {
         Err(DynamicsError::NotPositiveDefinite { .. }) => {
-            return Err(singular_inertia(model, chol.weak_row().unwrap_or(0)))
+            let row = chol.weak_row().unwrap_or(0);
+            return Err(not_positive_definite(model, &data.h, row));
         }
         Err(e) => return Err(e),
         Ok(()) => {}
     }
     if let Some(r) = chol.weak_row() {
-        return Err(singular_inertia(model, r));
+        return Err(not_positive_definite(model, &data.h, r));
     }
     for k in 0..6 {
         data.nu_dot[k] = -data.tau[k];

@@ -71,6 +71,19 @@ pub enum DynamicsError {
         /// That direction in words: `joint `name`` or `base ω_z`.
         direction: String,
     },
+    /// The generalized inertia H is indefinite (a clearly negative
+    /// eigenvalue: a link inertia with a negative principal moment, loaded
+    /// with a warning as Pinocchio does). A Cholesky (LLᵀ) route cannot
+    /// factor it; the articulated-body algorithm ([`crate::aba`]) still
+    /// solves H ν̇ = f wherever its pivots are not near zero.
+    #[error("the generalized inertia H is indefinite (its first non-positive Cholesky pivot is along {direction}): a link inertia has a negative principal moment (see the warnings of `spacearm info`); the Cholesky route cannot factor it, the articulated-body algorithm (ABA) can")]
+    IndefiniteInertia {
+        /// The row of H of the first non-positive pivot (0..6 base v_b,
+        /// ω_b; 6 + k joint k).
+        row: usize,
+        /// That direction in words.
+        direction: String,
+    },
     /// A simulation stopped because the state stopped being finite.
     #[error("simulation diverged at t = {time} s: {cause}")]
     Diverged {

@@ -173,7 +173,8 @@ pub struct LoadOptions {
     pub strict: bool,
     /// Replace an inertia that breaks the triangle inequality beyond the
     /// slack, or has a negative moment (rounding or not: an indefinite
-    /// tensor then loads instead of being refused), by the nearest valid one:
+    /// tensor is then projected instead of loading as written with a
+    /// [`ModelWarning::NegativeMoment`]), by the nearest valid one:
     /// same principal axes, negative moments clamped to 0, then the
     /// moments projected orthogonally onto the plane `I_c = I_a + I_b`
     /// (the nearest point, in the Frobenius norm, of the valid set).
@@ -381,7 +382,7 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
                     });
                 }
                 if lim.lower > lim.upper {
-                    return Err(ModelError::BadLimits {
+                    warnings.push(ModelWarning::ReversedLimits {
                         joint: j.name.clone(),
                         lower: lim.lower,
                         upper: lim.upper,
@@ -469,6 +470,12 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
                 (JointType::Continuous, Some(l)) => JointLimits {
                     lower: f64::NEG_INFINITY,
                     upper: f64::INFINITY,
+                    ..*l
+                },
+                // Reversed limits (a warning above): the range between them.
+                (_, Some(l)) if l.lower > l.upper => JointLimits {
+                    lower: l.upper,
+                    upper: l.lower,
                     ..*l
                 },
                 (_, Some(l)) => *l,

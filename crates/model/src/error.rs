@@ -127,16 +127,6 @@ pub enum ModelError {
     /// The whole robot has no mass.
     #[error("robot `{0}` has zero total mass")]
     NoMass(String),
-    /// Joint limits in the wrong order.
-    #[error("joint `{joint}`: lower limit {lower} above upper limit {upper}")]
-    BadLimits {
-        /// The joint.
-        joint: String,
-        /// Lower limit.
-        lower: f64,
-        /// Upper limit.
-        upper: f64,
-    },
     /// A mimic tag naming an unknown or non-moving joint.
     #[error("joint `{joint}`: mimic refers to unknown or fixed joint `{target}`")]
     BadMimic {

@@ -393,6 +393,20 @@ impl Model {
             &crate::builder::LoadOptions::default(),
             &mut warnings,
         )?;
+        // A payload is given in code, not read from a file: a negative
+        // principal moment is refused rather than carried along.
+        if let Some(ModelWarning::NegativeMoment { moments: m, .. }) = warnings
+            .iter()
+            .find(|w| matches!(w, ModelWarning::NegativeMoment { .. }))
+        {
+            return Err(ModelError::BadInertia {
+                link: name.to_string(),
+                reason: format!(
+                    "not positive semi-definite (principal moments {:.6e}, {:.6e}, {:.6e})",
+                    m[0], m[1], m[2]
+                ),
+            });
+        }
         let frame = self
             .frames
             .get(at.0)

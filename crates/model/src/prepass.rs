@@ -177,10 +177,36 @@ fn parse_declaring_prefixes(text: &str) -> Result<String, ModelError> {
     ))
 }
 
+/// An XML declaration after leading whitespace (a blank first line): XML
+/// allows it only at the very start, urdfdom (TinyXML2) accepts it anywhere
+/// before the root. It carries nothing a URDF needs (the text is UTF-8
+/// already), so it is blanked in place (line numbers kept), with a warning.
+fn blank_late_declaration(text: &str) -> (std::borrow::Cow<'_, str>, Option<ModelWarning>) {
+    let body = text.trim_start();
+    let lead = text.len() - body.len();
+    let end = body.find("?>").map(|e| lead + e + 2);
+    match end {
+        Some(end) if lead > 0 && body.starts_with("<?xml") => {
+            let mut out = String::with_capacity(text.len());
+            out.push_str(&text[..lead]);
+            out.extend(
+                text[lead..end]
+                    .chars()
+                    .map(|c| if c == '\n' || c == '\r' { c } else { ' ' }),
+            );
+            out.push_str(&text[end..]);
+            let line = line_of(text, lead);
+            (out.into(), Some(ModelWarning::LateXmlDeclaration { line }))
+        }
+        _ => (text.into(), None),
+    }
+}
+
 /// Runs the pre-pass (see the module documentation).
 pub(crate) fn prepare(text: &str) -> Result<Prepared, ModelError> {
     refuse_dtd(text)?;
-    let text = parse_declaring_prefixes(text)?;
+    let (text, late) = blank_late_declaration(text);
+    let text = parse_declaring_prefixes(&text)?;
     let opts = roxmltree::ParsingOptions {
         allow_dtd: false,
         ..Default::default()
@@ -188,7 +214,7 @@ pub(crate) fn prepare(text: &str) -> Result<Prepared, ModelError> {
     let doc = roxmltree::Document::parse_with_options(&text, opts)
         .map_err(|e| ModelError::Xml(crate::urdf::one_line(&e.to_string())))?;
     let mut blank: Vec<Range<usize>> = Vec::new();
-    let mut warnings = Vec::new();
+    let mut warnings: Vec<ModelWarning> = late.into_iter().collect();
     // Explicit stack: depth is bounded by the outline check, but no recursion.
     let mut stack = vec![doc.root_element()];
     while let Some(node) = stack.pop() {

@@ -91,13 +91,14 @@ pub(crate) fn check_link(
     let negligible = NEGATIVE_MOMENT_RTOL * largest.max(l.mass * 1e-6);
     let indefinite = m[0] < -negligible;
     if indefinite && !options.repair {
-        return Err(ModelError::BadInertia {
+        // Pinocchio loads such a tensor and computes with it (tiago's and
+        // romeo_laas_small's links in example-robot-data 6.0.0): so do we,
+        // with a warning; H may then be indefinite.
+        warnings.push(ModelWarning::NegativeMoment {
             link: l.name.clone(),
-            reason: format!(
-                "not positive semi-definite (principal moments {:.6e}, {:.6e}, {:.6e}; the smallest is below -1e-9 of the largest; load with the repair option, `--repair`, to clamp it onto the nearest valid inertia)",
-                m[0], m[1], m[2]
-            ),
+            moments: m,
         });
+        return Ok(());
     }
     // Published data sets do not always meet the triangle inequality: ETS-VII's
     // link 2 (Yoshida 2003, Table 1) has 0.102 + 3.378 < 3.752, 7 % short.

@@ -29,6 +29,35 @@ pub enum ModelWarning {
         /// Principal moments (kg m²), ascending.
         moments: [f64; 3],
     },
+    /// A principal moment truly negative (below −1e-9 of the largest): the
+    /// tensor is not physical, yet it loads as written, as in Pinocchio
+    /// (H may then be indefinite: ABA still works where its pivots are not
+    /// near zero, the Cholesky routes report
+    /// `DynamicsError::IndefiniteInertia`). `repair` projects it instead.
+    NegativeMoment {
+        /// The link.
+        link: String,
+        /// Principal moments (kg m²), ascending.
+        moments: [f64; 3],
+    },
+    /// A joint's lower position limit is above its upper one; the limits
+    /// are taken as the range between the two numbers (lower and upper
+    /// swapped).
+    ReversedLimits {
+        /// The joint.
+        joint: String,
+        /// The lower limit as written.
+        lower: f64,
+        /// The upper limit as written.
+        upper: f64,
+    },
+    /// The XML declaration `<?xml ...?>` is not at the very start of the
+    /// document (leading whitespace, a blank first line): XML forbids it,
+    /// urdfdom accepts it; it is ignored.
+    LateXmlDeclaration {
+        /// Its line in the file.
+        line: usize,
+    },
     /// A moving joint carries no mass at all: H is singular along it, so
     /// forward dynamics is undefined (kinematics, H and inverse dynamics are
     /// not affected).
@@ -91,7 +120,8 @@ impl ModelWarning {
     pub fn line(&self) -> Option<usize> {
         match self {
             ModelWarning::BrokenGeometry { line, .. }
-            | ModelWarning::IgnoredElement { line, .. } => Some(*line),
+            | ModelWarning::IgnoredElement { line, .. }
+            | ModelWarning::LateXmlDeclaration { line } => Some(*line),
             _ => None,
         }
     }
@@ -108,6 +138,9 @@ impl ModelWarning {
         match self {
             ModelWarning::TriangleInequality { .. } => "triangle_inequality",
             ModelWarning::ZeroMoment { .. } => "zero_moment",
+            ModelWarning::NegativeMoment { .. } => "negative_moment",
+            ModelWarning::ReversedLimits { .. } => "reversed_limits",
+            ModelWarning::LateXmlDeclaration { .. } => "xml_declaration",
             ModelWarning::MasslessSubtree { .. } => "massless_subtree",
             ModelWarning::MasslessBase { .. } => "massless_base",
             ModelWarning::UnknownMimic { .. } => "unknown_mimic",
@@ -139,6 +172,23 @@ impl fmt::Display for ModelWarning {
                 f,
                 "link `{link}`: zero principal moment (principal moments {}): a point mass or thin rod",
                 moments(m)
+            ),
+            ModelWarning::NegativeMoment { link, moments: m } => write!(
+                f,
+                "link `{link}`: negative principal moment (principal moments {}): not a physical inertia, loaded as written as Pinocchio does (H may be indefinite; `--repair` projects it onto the nearest valid inertia)",
+                moments(m)
+            ),
+            ModelWarning::ReversedLimits {
+                joint,
+                lower,
+                upper,
+            } => write!(
+                f,
+                "joint `{joint}`: lower limit {lower} above upper limit {upper}: taken as the range [{upper}, {lower}] between them"
+            ),
+            ModelWarning::LateXmlDeclaration { line } => write!(
+                f,
+                "the XML declaration `<?xml ...?>` on line {line} is not at the start of the file (leading whitespace): ignored, as urdfdom does"
             ),
             ModelWarning::MasslessSubtree { joint, link } => write!(
                 f,

@@ -171,14 +171,15 @@ refused! {
         ["link `forearm`", "-2"];
     // Eigenvalues of [[1, 2, 0], [2, 1, 0], [0, 0, 1]]: 3, −1, 1.
     indefinite_inertia: [link_with("forearm", "1", r#"ixx="1" ixy="2" ixz="0" iyy="1" iyz="0" izz="1""#)]
-        => ModelError::BadInertia { link, .. } if link == "forearm",
-        ["link `forearm`", "positive semi-definite"];
+        => ModelError::Strict(ModelWarning::NegativeMoment { link, .. }) if link == "forearm",
+        ["strict mode", "link `forearm`", "negative principal moment"];
     no_mass_at_all: ["<link name=\"ghost\"/>".into()]
         => ModelError::NoMass(r) if r == "bad", ["`bad`", "zero total mass"];
     lower_limit_above_upper: [link("base"), link("a"), joint("elbow", "revolute", "base", "a",
         &format!(r#"{AXIS_Z}<limit lower="2" upper="-1" effort="1" velocity="1"/>"#))]
-        => ModelError::BadLimits { joint, lower, upper } if joint == "elbow" && *lower == 2.0 && *upper == -1.0,
-        ["joint `elbow`", "2", "-1"];
+        => ModelError::Strict(ModelWarning::ReversedLimits { joint, lower, upper })
+            if joint == "elbow" && *lower == 2.0 && *upper == -1.0,
+        ["strict mode", "joint `elbow`", "lower limit 2 above upper limit -1"];
     control_characters_in_a_name_are_rejected_escaped: [link("base"), link("arm\nx"),
         revolute("j1", "base", "arm\nx")]
         => ModelError::BadName { kind: "link", .. }, ["arm\\nx"];
@@ -254,14 +255,40 @@ fn non_finite_mass() {
 }
 
 #[test]
-fn negative_moment_beyond_rounding_is_an_error_rounding_is_a_warning() {
-    // Principal moments (−2e-9, 1, 1): below −1e-9 of the largest, refused.
-    let e = load_err(&[link_with(
+fn negative_moment_beyond_rounding_is_a_negative_moment_rounding_a_zero_moment() {
+    // Principal moments (−2e-9, 1, 1): below −1e-9 of the largest, a
+    // negative-moment warning naming the moments (strict mode refuses it).
+    let negative = link_with(
         "forearm",
         "1",
         r#"ixx="-2e-9" ixy="0" ixz="0" iyy="1" iyz="0" izz="1""#,
-    )]);
-    assert_names(&e, &["link `forearm`", "positive semi-definite"]);
+    );
+    let e = load_err(std::slice::from_ref(&negative));
+    assert_names(&e, &["link `forearm`", "negative principal moment"]);
+    let m = Model::from_urdf_str(&format!("<robot name=\"ok\">{negative}</robot>"))
+        .expect("a negative moment loads");
+    match m.warnings() {
+        [ModelWarning::NegativeMoment { link, moments }] => {
+            assert_eq!(link, "forearm");
+            assert!((moments[0] + 2e-9).abs() < 1e-15 && (moments[2] - 1.0).abs() < 1e-12);
+        }
+        w => panic!("{w:?}"),
+    }
+    // Repair still projects it: clamped to (0, 1, 1), already on I_c = I_a + I_b.
+    let r = Model::from_urdf_str_with(
+        &format!("<robot name=\"ok\">{negative}</robot>"),
+        &LoadOptions::default().repair(true),
+    )
+    .expect("repaired");
+    match r.warnings() {
+        [ModelWarning::InertiaRepaired { after, .. }, ModelWarning::ZeroMoment { .. }] => {
+            assert!(
+                after[0] == 0.0 && (after[1] - 1.0).abs() < 1e-12,
+                "{after:?}"
+            )
+        }
+        w => panic!("{w:?}"),
+    }
     // (−2.2e-22, 1, 1): rounding, loads with a zero-moment warning.
     let m = Model::from_urdf_str(&format!(
         "<robot name=\"ok\">{}</robot>",

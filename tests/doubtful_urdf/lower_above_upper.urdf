@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Defect: joint elbow has lower limit 2 above upper limit -1. -->
+<!-- Doubtful: joint elbow has lower limit 2 above upper limit -1; loads with a warning, the limits taken as the range [-1, 2]. -->
 <robot name="bad_limits">
   <link name="base"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
   <link name="forearm"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>

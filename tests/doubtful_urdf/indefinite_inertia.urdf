@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Defect: link forearm's inertia is indefinite (principal moments 3, -1, 1). -->
+<!-- Doubtful: link forearm's inertia is indefinite (principal moments 3, -1, 1); loads as written, with a warning (Pinocchio loads it too). -->
 <robot name="indefinite">
   <link name="base"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
   <link name="forearm"><inertial><mass value="1"/><inertia ixx="1" ixy="2" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
