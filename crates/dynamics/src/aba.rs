@@ -13,7 +13,9 @@ use crate::spatial::{BodyInertia, Motion, Sym6};
 
 /// Forward dynamics: ν̇ = [v̇_b; ω̇_b; q̈] of the free-floating system under
 /// joint torques `tau`, gravity and external wrenches `ext` (a base wrench is
-/// an [`ExternalWrench::on_base`]). v̇_b and ω̇_b are world-frame time
+/// an [`ExternalWrench::on_base`]), the joint armature
+/// ([`Model::armature`]) included; joint damping is the simulators' (it is
+/// not read here). v̇_b and ω̇_b are world-frame time
 /// derivatives. Result in `data` (also [`DynamicsData::generalized_acceleration`]).
 ///
 /// ```
@@ -71,6 +73,7 @@ pub fn aba<'a>(
     // bounds checks of the loops below.
     let n = nb - 1;
     let (q, qd, tau) = (&q[..n], &qd[..n], &tau[..n]);
+    let armature = &model.armature()[..n];
     let (parents, kinds, tree, inertias) =
         (&parents[..nb], &kinds[..nb], &tree[..nb], &inertias[..nb]);
     let (world, s, v, a, c, art, art_bias, art_u, d_inv, uu) = (
@@ -125,7 +128,10 @@ pub fn aba<'a>(
     for i in (1..nb).rev() {
         let si = s[i].to_array();
         let ui = art[i].mul_vec(&si);
-        let d = dot6(&si, &ui);
+        // D_i = S_iᵀ I^A_i S_i + armature_i (the rotor's reflected inertia
+        // adds to the joint's own pivot, as in Pinocchio's ABA).
+        let arm = armature[i - 1];
+        let d = dot6(&si, &ui) + arm;
         if !d.is_finite() {
             return Err(DynamicsError::NonFinite {
                 what: "articulated inertia (the configuration is not finite)",
@@ -137,7 +143,7 @@ pub fn aba<'a>(
         // is zero up to rounding (a massless subtree, a point mass on its
         // own axis).
         let scale = dot6(&si, &si) * art[i].0.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        if d.abs() <= PIVOT_RTOL * scale {
+        if d.abs() <= PIVOT_RTOL * (scale + arm) {
             return Err(crate::cholesky::singular_inertia(model, 5 + i));
         }
         let di = 1.0 / d;

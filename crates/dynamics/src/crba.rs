@@ -12,7 +12,8 @@ use crate::passes::{all_finite, check_state, world_pass};
 use crate::spatial::{BodyInertia, Motion};
 
 /// H, (6+n)×(6+n), for ν = [v_b; ω_b; q̇] (world frame): kinetic energy
-/// `T = ½ νᵀ H ν`, blocks `H = [H_b H_bm; H_bmᵀ H_m]`. Result in `data`
+/// `T = ½ νᵀ H ν`, blocks `H = [H_b H_bm; H_bmᵀ H_m]`; the joint armature
+/// ([`Model::armature`]) is on H_m's diagonal. Result in `data`
 /// (view the blocks with [`GeneralizedInertia`]). Only the configuration of
 /// `state` is used.
 ///
@@ -71,6 +72,11 @@ pub fn crba<'a>(
         return Err(DynamicsError::NonFinite {
             what: "generalized inertia",
         });
+    }
+    // Joint armature (reflected rotor inertia, finite and ≥ 0 by the
+    // loader) on H_m's diagonal, as Pinocchio's `model.armature`.
+    for (k, a) in model.armature().iter().enumerate() {
+        hs[(6 + k) * ld + 6 + k] += a;
     }
     Ok(&data.h)
 }

@@ -5,6 +5,9 @@
 //! reading and for the tests, which hold [`crate::aba`] and [`crate::crba`]
 //! equal to them; they are several times slower.
 //!
+//! The joint armature ([`Model::armature`]) adds to ABA's pivots D_i and to
+//! H's joint diagonal, as in the optimized forms.
+//!
 //! Spatial vectors are `[linear; angular]` in each body's frame about its
 //! origin; `Xup[i]` maps motions from the parent's frame to body i's. The
 //! base's body twist is `T [v_b; ω_b]` with `T = blockdiag(A_bᵀ, A_bᵀ)`.
@@ -113,7 +116,7 @@ pub fn aba_reference(
     for i in (1..nb).rev() {
         let s = subspace(model.joint_kind(i));
         u[i] = ia[i] * s;
-        d[i] = s.dot(&u[i]);
+        d[i] = s.dot(&u[i]) + model.armature()[i - 1];
         uu[i] = tau[i - 1] - s.dot(&pa[i]);
         let iai = ia[i] - u[i] * u[i].transpose() / d[i];
         let pai = pa[i] + iai * c[i] + u[i] * (uu[i] / d[i]);
@@ -166,7 +169,7 @@ pub fn crba_reference(model: &Model, state: &State) -> DMatrix<f64> {
         .copy_from(&(t.transpose() * ic[0] * t));
     for i in 1..nb {
         let mut f = ic[i] * subspace(model.joint_kind(i));
-        h[(5 + i, 5 + i)] = subspace(model.joint_kind(i)).dot(&f);
+        h[(5 + i, 5 + i)] = subspace(model.joint_kind(i)).dot(&f) + model.armature()[i - 1];
         let mut j = i;
         while p[j] != 0 {
             f = xu[j].transpose() * f;

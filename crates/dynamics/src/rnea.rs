@@ -19,7 +19,8 @@ use crate::spatial::{
 /// produce the acceleration `acc` (ν̇ = [v̇_b; ω̇_b; q̈]) in the state `state`,
 /// under uniform gravity `gravity` (world, m/s²) and external wrenches `ext`:
 ///
-/// `H ν̇ + c = [F_b; T_b; τ] + Σ Jᵀ F_ext`,
+/// `H ν̇ + c = [F_b; T_b; τ] + Σ Jᵀ F_ext` (H with the joint armature, so
+/// τ_k includes armature_k q̈_k),
 ///
 /// F_b the world force on the base, T_b the world torque on the base about the
 /// base origin. The result lives in `data` (also [`DynamicsData::generalized_force`]).
@@ -113,6 +114,14 @@ pub(crate) fn rnea_on(
         (false, false) => run_passes::<false, false>(isa, model, data, inp),
         (true, true) => run_passes::<true, true>(isa, model, data, inp),
         (false, true) => run_passes::<false, true>(isa, model, data, inp),
+    }
+    // The rotors' reflected inertia: τ_k += armature_k q̈_k (Pinocchio's
+    // RNEA with `model.armature`).
+    if let Some(qdd) = qdd {
+        let tau = &mut data.tau.as_mut_slice()[6..];
+        for ((t, a), x) in tau.iter_mut().zip(model.armature()).zip(qdd) {
+            *t += a * x;
+        }
     }
     if !all_finite(&data.tau.as_slice()[..6 + model.dof()]) {
         return Err(DynamicsError::NonFinite {

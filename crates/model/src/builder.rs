@@ -87,6 +87,9 @@ pub struct JointSpec {
     pub limits: Option<JointLimits>,
     /// `(joint, multiplier, offset)` of a URDF `<mimic>`.
     pub mimic: Option<(String, f64, f64)>,
+    /// Viscous damping d (URDF `<dynamics damping>`; N m s/rad or N s/m),
+    /// applied in simulation as τ_damp = −d q̇; 0 when not given.
+    pub damping: f64,
 }
 
 impl JointSpec {
@@ -108,6 +111,7 @@ impl JointSpec {
             axis,
             limits: None,
             mimic: None,
+            damping: 0.0,
         }
     }
 }
@@ -184,6 +188,19 @@ pub struct LoadOptions {
     pub base_frame: Option<String>,
     /// Give the root the body of the satellite it is mounted on.
     pub base_body: Option<BaseBody>,
+    /// Joint armature by joint name (reflected rotor inertia, kg m² or kg;
+    /// Pinocchio's `model.armature`): added to H's diagonal. URDF has no
+    /// tag for it; these entries override a joints file's
+    /// ([`crate::JointParameters`]). A name that is no moving joint is an
+    /// error.
+    pub armature: Vec<(String, f64)>,
+    /// Viscous joint damping by joint name (N m s/rad or N s/m), overriding
+    /// the URDF's `<dynamics damping>` and a joints file's.
+    pub damping: Vec<(String, f64)>,
+    /// Read `ROBOT.joints.toml` beside `ROBOT.urdf` when it exists
+    /// ([`crate::JointParameters`]; default `true`, only for the file
+    /// loaders).
+    pub joints_file: bool,
 }
 
 impl Default for LoadOptions {
@@ -194,6 +211,9 @@ impl Default for LoadOptions {
             repair: false,
             base_frame: None,
             base_body: None,
+            armature: Vec::new(),
+            damping: Vec::new(),
+            joints_file: true,
         }
     }
 }
@@ -221,6 +241,29 @@ impl LoadOptions {
     /// frame, m) and inertia about it (base-frame axes, kg m²).
     pub fn base_body(mut self, mass: f64, com: Vector3<f64>, inertia: Matrix3<f64>) -> Self {
         self.base_body = Some(BaseBody { mass, com, inertia });
+        self
+    }
+}
+
+impl LoadOptions {
+    /// Adds an armature entry ([`LoadOptions::armature`]): `value` (kg m²
+    /// for a revolute joint, kg for a prismatic one) for the joint `joint`.
+    pub fn armature(mut self, joint: &str, value: f64) -> Self {
+        self.armature.push((joint.to_string(), value));
+        self
+    }
+
+    /// Adds a damping entry ([`LoadOptions::damping`]).
+    pub fn damping(mut self, joint: &str, value: f64) -> Self {
+        self.damping.push((joint.to_string(), value));
+        self
+    }
+
+    /// Adds the entries of a joints file (parsed, [`crate::JointParameters`])
+    /// before the ones already set, which therefore win.
+    pub fn with_joint_parameters(mut self, p: &crate::JointParameters) -> Self {
+        self.armature = [p.armature.clone(), self.armature].concat();
+        self.damping = [p.damping.clone(), self.damping].concat();
         self
     }
 }
@@ -494,6 +537,7 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
         }
         stack.extend(children[c].iter().rev().copied());
     }
+    let (armature, damping) = joint_parameters(joints, &joint_of_body, &mjoints, options)?;
     if let Some(l) = (0..links.len()).find(|&l| link_body[l] == NO_PARENT) {
         // Unreached links: each has one parent, so they lie on a loop
         // (or hang below one).
@@ -674,5 +718,60 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
         total_mass,
         visuals: builder.visuals.clone(),
         warnings,
+        armature,
+        damping,
     })
+}
+
+/// The armature and damping of each moving joint (q order): the URDF's
+/// damping, then the options' entries by name (later entries win). A name
+/// that is no moving joint, or a negative or non-finite value, is an error.
+fn joint_parameters(
+    joints: &[JointSpec],
+    joint_of_body: &[Option<usize>],
+    mjoints: &[Joint],
+    options: &LoadOptions,
+) -> Result<(Vec<f64>, Vec<f64>), ModelError> {
+    let bad = |what: &'static str, joint: &str, reason: String| ModelError::JointParameter {
+        what,
+        joint: joint.to_string(),
+        reason,
+    };
+    let mut damping = Vec::with_capacity(mjoints.len());
+    for k in joint_of_body.iter().skip(1).flatten() {
+        let j = &joints[*k];
+        if !j.damping.is_finite() || j.damping < 0.0 {
+            return Err(bad(
+                "damping",
+                &j.name,
+                format!("{} (must be finite and >= 0)", j.damping),
+            ));
+        }
+        damping.push(j.damping);
+    }
+    let mut armature = vec![0.0; mjoints.len()];
+    for (what, entries, out) in [
+        ("armature", &options.armature, &mut armature),
+        ("damping", &options.damping, &mut damping),
+    ] {
+        for (name, value) in entries {
+            let Some(k) = mjoints.iter().position(|j| &j.name == name) else {
+                let why = if joints.iter().any(|j| &j.name == name) {
+                    "a fixed joint has no degree of freedom"
+                } else {
+                    "no joint of that name"
+                };
+                return Err(bad(what, name, why.into()));
+            };
+            if !value.is_finite() || *value < 0.0 {
+                return Err(bad(
+                    what,
+                    name,
+                    format!("{value} (must be finite and >= 0)"),
+                ));
+            }
+            out[k] = *value;
+        }
+    }
+    Ok((armature, damping))
 }

@@ -127,6 +127,26 @@ pub enum ModelError {
     /// The whole robot has no mass.
     #[error("robot `{0}` has zero total mass")]
     NoMass(String),
+    /// A joint armature or damping (URDF `<dynamics>`, a joints file,
+    /// [`LoadOptions::armature`](crate::LoadOptions::armature)) naming no
+    /// moving joint, or a negative or non-finite value.
+    #[error("{what} of joint `{joint}`: {reason}")]
+    JointParameter {
+        /// `armature` or `damping`.
+        what: &'static str,
+        /// The joint named.
+        joint: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A joints file (`ROBOT.joints.toml`) that cannot be read.
+    #[error("joints file {path}: {reason}")]
+    JointsFile {
+        /// The file.
+        path: String,
+        /// What is wrong.
+        reason: String,
+    },
     /// A mimic tag naming an unknown or non-moving joint.
     #[error("joint `{joint}`: mimic refers to unknown or fixed joint `{target}`")]
     BadMimic {

@@ -19,11 +19,17 @@
 //!   the joint axis, so every joint turns about (slides along) local z; the
 //!   URDF link frame is the frame of the same name.
 //!
+//! - Joint armature ([`Model::armature`], added to H's diagonal) and viscous
+//!   damping ([`Model::damping`], URDF `<dynamics damping>`, applied by the
+//!   simulators) are zero unless given: [`LoadOptions::armature`] or a joints
+//!   file `ROBOT.joints.toml` beside the URDF ([`JointParameters`]).
+//!
 //! Errors are [`ModelError`]s naming the element and the defect; loading never
 //! panics.
 
 #![warn(missing_docs)]
 
+mod armature;
 mod builder;
 mod error;
 mod model;
@@ -33,6 +39,7 @@ mod urdf;
 mod validate;
 mod warning;
 
+pub use armature::JointParameters;
 pub use builder::{BaseBody, JointSpec, JointType, LinkSpec, LoadOptions, ModelBuilder};
 pub use error::ModelError;
 pub use model::{

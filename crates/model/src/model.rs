@@ -186,6 +186,10 @@ pub struct Model {
     pub(crate) total_mass: f64,
     pub(crate) visuals: Vec<Visual>,
     pub(crate) warnings: Vec<ModelWarning>,
+    /// Armature per joint, q order.
+    pub(crate) armature: Vec<f64>,
+    /// Viscous damping per joint, q order.
+    pub(crate) damping: Vec<f64>,
 }
 
 impl Model {
@@ -308,6 +312,27 @@ impl Model {
     /// The visual elements that parsed, in document order.
     pub fn visuals(&self) -> &[Visual] {
         &self.visuals
+    }
+
+    /// Joint armature, one entry per joint in q order (entry k adds to
+    /// H's diagonal entry 6 + k; Pinocchio's `model.armature` without the
+    /// free-flyer's six zeros): the reflected rotor inertia of a geared
+    /// joint, kg m² (revolute) or kg (prismatic). It enters H, ABA's
+    /// articulated pivots D_i and inverse dynamics (τ_k gains
+    /// armature_k · q̈_k), hence every forward and inverse dynamics route and
+    /// the simulators. Zero unless given (URDF has no tag:
+    /// [`LoadOptions::armature`](crate::LoadOptions::armature) or
+    /// `ROBOT.joints.toml`, [`crate::JointParameters`]).
+    pub fn armature(&self) -> &[f64] {
+        &self.armature
+    }
+
+    /// Viscous joint damping d, one entry per joint in q order (N m s/rad or
+    /// N s/m; URDF `<dynamics damping>`, Pinocchio's `model.damping`): the
+    /// simulators apply τ_damp = −d q̇ on top of the commanded torque; the
+    /// dynamics algorithms themselves (RNEA, ABA, H) do not read it.
+    pub fn damping(&self) -> &[f64] {
+        &self.damping
     }
 
     /// Total mass of the system, kg.

@@ -32,6 +32,12 @@ impl Model {
                 e.utf8_error().valid_up_to()
             ))
         })?;
+        // ROBOT.joints.toml beside ROBOT.urdf: armature and damping.
+        let joints_file = crate::JointParameters::beside(path);
+        if options.joints_file && joints_file.is_file() {
+            let p = crate::JointParameters::from_toml_file(&joints_file)?;
+            return Model::from_urdf_str_with(&text, &options.clone().with_joint_parameters(&p));
+        }
         Model::from_urdf_str_with(&text, options)
     }
 
@@ -315,6 +321,7 @@ fn builder_from_urdf(robot: &urdf_rs::Robot) -> ModelBuilder {
             v3(&j.axis.xyz),
         );
         spec.limits = Some(limits);
+        spec.damping = j.dynamics.as_ref().map_or(0.0, |d| d.damping);
         spec.mimic = j.mimic.as_ref().map(|m| {
             (
                 m.joint.clone(),

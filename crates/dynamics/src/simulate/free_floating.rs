@@ -19,7 +19,9 @@ use spacearm_model::Model;
 ///
 /// `H ν̇ + c = [F_b; T_b; τ] + Σ_k J_kᵀ F_ext,k`,
 ///
-/// τ from the controller ([`TorqueLaw`]), gravity g (world, default zero),
+/// τ from the controller ([`TorqueLaw`]) plus the viscous joint damping
+/// τ_damp = −d q̇ ([`Model::damping`]), the joint armature in H
+/// ([`Model::armature`]), gravity g (world, default zero),
 /// external wrenches F_ext (a fixed list and/or a [`WrenchLaw`](super::WrenchLaw)) and an
 /// optional base wrench [F_b; T_b] from the state ([`BaseWrenchLaw`](super::BaseWrenchLaw), for
 /// example a flexible base's spring-damper). No allocation per evaluation.
@@ -70,7 +72,9 @@ impl<'a> FreeFloatingDynamics<'a> {
         self.gravity
     }
 
-    /// τ of the last evaluation (controller output).
+    /// τ of the last evaluation: the controller's output plus the joints'
+    /// viscous damping −d q̇ ([`Model::damping`]; zero unless the URDF or a
+    /// joints file gives it).
     pub fn last_torque(&self) -> &DVector<f64> {
         &self.tau
     }
@@ -85,7 +89,14 @@ impl<'a> FreeFloatingDynamics<'a> {
         self.torque
             .torque(self.model, t, &self.state, self.tau.as_mut_slice())
             .map_err(|m| law_error(t, m))?;
-        check_joint_vector(self.model, t, self.tau.as_slice(), "joint torque τ")
+        check_joint_vector(self.model, t, self.tau.as_slice(), "joint torque τ")?;
+        // The joints' viscous damping, τ_damp = −d q̇ (Model::damping).
+        super::system::apply_joint_damping(
+            self.model,
+            self.state.qd.as_slice(),
+            self.tau.as_mut_slice(),
+        );
+        Ok(())
     }
 }
 

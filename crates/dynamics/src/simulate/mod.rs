@@ -41,5 +41,7 @@ pub use laws::{
 };
 pub use prescribed::{JointMotion, PrescribedJointDynamics};
 pub use simulator::Simulator;
-pub use system::{check_layout, robot_joint_names, validate_robot_state, SimulatedSystem};
+pub use system::{
+    apply_joint_damping, check_layout, robot_joint_names, validate_robot_state, SimulatedSystem,
+};
 pub use trajectory::{csv_name, Trajectory};

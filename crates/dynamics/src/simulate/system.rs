@@ -207,6 +207,16 @@ pub(super) fn joint_label(model: &Model, k: usize) -> String {
     }
 }
 
+/// Adds the viscous joint damping of `model` ([`Model::damping`], URDF
+/// `<dynamics damping>`) to the joint torques: τ_k ← τ_k − d_k q̇_k. What the
+/// torque-level simulators (free-floating, flexible base) apply on top of
+/// their torque law; a no-op for zero damping.
+pub fn apply_joint_damping(model: &Model, qd: &[f64], tau: &mut [f64]) {
+    for ((t, d), v) in tau.iter_mut().zip(model.damping()).zip(qd) {
+        *t -= d * v;
+    }
+}
+
 /// Finds the first entry of a flat state that is not finite or exceeds
 /// `bound` in magnitude and names it: base position r_b, base attitude Q_b,
 /// joint position `q[k]`, and for the second-order layout base velocity v_b,

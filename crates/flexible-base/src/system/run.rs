@@ -160,6 +160,14 @@ impl<'a, C: TorqueLaw<FlexibleBaseModel<'a>, Snapshot>> FlexibleBaseSystem<'a, C
                 "the torque law returned a non-finite torque at t = {t} s"
             )));
         }
+        // The joints' viscous damping, τ_damp = −d q̇ (Model::damping): τ is
+        // then the net joint torque, and the power balance's joint term
+        // q̇ · τ includes what the damping dissipates.
+        spacearm_dynamics::simulate::apply_joint_damping(
+            self.fb.model(),
+            self.snap.state.qd.as_slice(),
+            self.tau.as_mut_slice(),
+        );
         self.forward
             .accelerations(&self.fb, &self.snap, &self.tau, &mut self.nu_dot)
     }
