@@ -136,7 +136,7 @@ pub struct RobotOptions {
     pub strict: bool,
     /// Clamp every physically impossible link inertia (a negative principal
     /// moment, a broken triangle inequality) onto the nearest valid one,
-    /// with a warning, instead of refusing the robot.
+    /// with a warning, instead of loading it as written.
     #[arg(long, global = true)]
     pub repair: bool,
     /// Express the base pose and twist at this link (rigidly attached to
@@ -151,6 +151,36 @@ pub struct RobotOptions {
     /// `inertia = [ixx, iyy, izz, ixy, ixz, iyz]`.
     #[arg(long, global = true, value_name = "MASS[,COM,INERTIA]|FILE.toml")]
     pub base_body: Option<String>,
+    /// Joint armature (reflected rotor inertia, kg m² or kg, added to H's
+    /// diagonal): `JOINT=VALUE,...`, or a joints file (TOML, the schema of
+    /// `ROBOT.joints.toml`: `[armature]` and `[damping]` tables of
+    /// `joint = value`). Wins over a `ROBOT.joints.toml` beside the URDF.
+    #[arg(long, global = true, value_name = "JOINT=VALUE,...|FILE.toml")]
+    pub armature: Option<String>,
+}
+
+/// Parses `--armature` (see [`RobotOptions::armature`]).
+fn parse_armature(text: &str) -> Result<spacearm::model::JointParameters, CliError> {
+    let bad = |why: String| CliError::new(format!("--armature {text:?}: {why}"));
+    if text.ends_with(".toml") {
+        let src = std::fs::read_to_string(text).map_err(|e| bad(format!("cannot read: {e}")))?;
+        return spacearm::model::JointParameters::from_toml_str(&src).map_err(bad);
+    }
+    let mut p = spacearm::model::JointParameters::default();
+    for entry in text.split(',').map(str::trim).filter(|e| !e.is_empty()) {
+        let Some((name, value)) = entry.split_once('=') else {
+            return Err(bad(format!("`{entry}` is not JOINT=VALUE")));
+        };
+        let value: f64 = value
+            .trim()
+            .parse()
+            .map_err(|_| bad(format!("`{value}` (joint `{name}`) is not a number")))?;
+        p.armature.push((name.trim().to_string(), value));
+    }
+    if p.armature.is_empty() {
+        return Err(bad("no JOINT=VALUE entry".into()));
+    }
+    Ok(p)
 }
 
 /// The load options of this run, set once by `main`.
@@ -211,12 +241,18 @@ pub(crate) fn set_robot_options(opts: &RobotOptions) -> Result<(), CliError> {
         .repair(opts.repair);
     lo.base_frame = opts.base_frame.clone();
     lo.base_body = opts.base_body.as_deref().map(parse_base_body).transpose()?;
+    if let Some(text) = opts.armature.as_deref() {
+        let p = parse_armature(text)?;
+        lo.armature = p.armature;
+        lo.damping = p.damping;
+    }
     let _ = LOAD_OPTIONS.set(lo);
     Ok(())
 }
 
 /// Loads a URDF robot with the run's options (`--strict`, `--repair`,
-/// `--base-frame`, `--base-body`), the error naming the file (once): the one loader of
+/// `--base-frame`, `--base-body`, `--armature`; a `ROBOT.joints.toml`
+/// beside the URDF), the error naming the file (once): the one loader of
 /// every subcommand that takes `ROBOT.urdf`.
 pub(crate) fn load_robot(path: &std::path::Path) -> Result<spacearm::model::Model, CliError> {
     let opts = LOAD_OPTIONS.get().cloned().unwrap_or_default();

@@ -169,6 +169,8 @@ pub fn report_json(model: &Model, path: &Path) -> Value {
                 "upper": finite(j.limits.upper),
                 "velocity": finite(j.limits.velocity),
                 "effort": finite(j.limits.effort),
+                "armature": model.armature()[k],
+                "damping": model.damping()[k],
                 "mimic": j.mimic.as_ref().map(|m| json!({
                     "joint": m.target_name,
                     "multiplier": m.multiplier,
@@ -270,6 +272,12 @@ pub fn report_text(model: &Model, path: &Path) -> String {
                 m.target_name, m.multiplier, m.offset
             )
         });
+        let (arm, damp) = (model.armature()[k], model.damping()[k]);
+        let mimic = if arm != 0.0 || damp != 0.0 {
+            format!("{mimic}  armature {arm}, damping {damp}")
+        } else {
+            mimic
+        };
         let _ = writeln!(
             s,
             "  {k:>4}  {:<16} {:<10} {} -> {}  axis [{}, {}, {}]  {}{mimic}",
