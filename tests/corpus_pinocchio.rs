@@ -9,7 +9,9 @@
 //! tiago_no_hand, romeo_laas_small) load as written with a warning, as in
 //! Pinocchio; where their H is indefinite, ABA is compared with Pinocchio's
 //! ABA entry by entry and the Cholesky route must give
-//! `DynamicsError::IndefiniteInertia`.
+//! `DynamicsError::IndefiniteInertia`. Each robot is compared once more with
+//! a joint armature (Pinocchio's `model.armature`, `LoadOptions::armature`
+//! here): H, c, inverse and forward dynamics, momentum and the Jacobians.
 //!
 //! The Python with `pin` and `example-robot-data` is `$SPACEARM_PYTHON`, or
 //! `target/pinocchio-venv/bin/python` (what `.ci/run` creates). Without it the
@@ -30,7 +32,7 @@ use spacearm_dynamics::{
     DynamicsData, DynamicsError, HCholesky,
 };
 use spacearm_kinematics::{forward_acceleration, frame_jacobian, KinematicsData};
-use spacearm_model::{Model, ModelWarning};
+use spacearm_model::{LoadOptions, Model, ModelWarning};
 
 /// Agreement asked for, relative to the largest entry of each quantity.
 const TOL: f64 = 1e-10;
@@ -118,6 +120,8 @@ fn every_example_robot_data_urdf_pinocchio_loads_agrees_with_pinocchio() {
     let robots = index["robots"].as_array().expect("robots");
     let mut errors = Errors::default();
     let mut negative_moment = 0;
+    let mut armature_errors = Errors::default();
+    let mut armature_robots = 0;
     let mut indefinite = Indefinite::default();
     let mut failures = Vec::new();
     let (mut loaded, mut warned) = (0, 0);
@@ -185,6 +189,28 @@ fn every_example_robot_data_urdf_pinocchio_loads_agrees_with_pinocchio() {
         if let Err(msg) = compare(&fx, &mut errors, &mut indefinite) {
             failures.push(format!("{short}: {msg}"));
         }
+        // The same robot with Pinocchio's model.armature set by joint name.
+        let mut opts = LoadOptions::default();
+        for (joint, a) in fx.json["armature"].as_object().into_iter().flatten() {
+            opts = opts.armature(joint, a.as_f64().unwrap_or(f64::NAN));
+        }
+        let mut json = fx.json;
+        json["cases"] = json["armature_cases"].take();
+        let geared = match Model::from_urdf_file_with(urdf, &opts) {
+            Ok(m) => Fixture {
+                model: m,
+                json,
+                ..fx
+            },
+            Err(e) => {
+                failures.push(format!("{short}: with armature: {e}"));
+                continue;
+            }
+        };
+        armature_robots += 1;
+        if let Err(msg) = compare(&geared, &mut armature_errors, &mut indefinite) {
+            failures.push(format!("{short} (armature): {msg}"));
+        }
     }
     println!(
         "example-robot-data {}: {} URDFs, {} loaded by Pinocchio {}, {loaded} loaded here ({warned} with warnings, {negative_moment} with a negative principal moment); {} cases with an indefinite H (ABA compared with Pinocchio's ABA, the Cholesky route's indefinite-H error checked): {}",
@@ -198,7 +224,11 @@ fn every_example_robot_data_urdf_pinocchio_loads_agrees_with_pinocchio() {
     for (what, (e, tag)) in &errors.0 {
         println!("  max relative error {what:<10} {e:.3e}  ({tag})");
     }
-    for (what, (e, tag)) in &errors.0 {
+    println!("with a joint armature (Pinocchio's model.armature), {armature_robots} robots:");
+    for (what, (e, tag)) in &armature_errors.0 {
+        println!("  max relative error {what:<10} {e:.3e}  ({tag})");
+    }
+    for (what, (e, tag)) in errors.0.iter().chain(&armature_errors.0) {
         if e.is_nan() || *e > TOL {
             failures.push(format!("{what}: error {e:.3e} > {TOL:e} at {tag}"));
         }

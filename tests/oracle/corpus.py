@@ -8,7 +8,9 @@ with `pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer())` (free-flyer
 at the root link), and for each one Pinocchio loads writes
 OUT_DIR/<k>.json: random states and Pinocchio's H, c, rne, fd, momentum,
 frame poses and Jacobians J_b, J_m, GJ, converted to our (SpaceDyn)
-convention with the Robot class of generate.py (tests/oracle/README.md).
+convention with the Robot class of generate.py (tests/oracle/README.md),
+and one more case (`armature_cases`) with a joint armature set by name
+(`armature`, Pinocchio's model.armature).
 OUT_DIR/index.json lists every URDF found: {urdf, loaded, reason, fixture}.
 Exit status 3 if the package is not installed.
 """
@@ -137,7 +139,16 @@ def main():
             continue
         rng = np.random.default_rng(SEED + k)
         cases = [make_case(rob, rng, c) for c in range(N_CASES)]
+        # The same robot with a joint armature (Pinocchio's model.armature,
+        # by joint name): one more case, with gravity.
+        armature = {n: 0.05 * (1 + i % 4) for i, n in enumerate(rob.joint_names)}
+        arm = np.zeros(rob.model.nv)
+        for (iq, nq, iv), n in zip(rob.joint_slots, rob.joint_names):
+            arm[iv] = armature[n]
+        rob.model.armature = arm
+        armature_cases = [make_case(rob, rng, 1)]
         fx = dict(urdf=path, joint_names=rob.joint_names, frame_names=rob.link_names, cases=cases,
+                  armature=armature, armature_cases=armature_cases,
                   pinocchio_version=pin.__version__)
         name = f"{k:03d}.json"
         with open(os.path.join(out, name), "w") as fh:
