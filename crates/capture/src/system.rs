@@ -139,6 +139,12 @@ impl OdeSystem for SceneDynamics<'_> {
             slot.law
                 .torque(&body.model, t, &slot.state, slot.tau.as_mut_slice())
                 .map_err(|source| DynamicsError::Law { time: t, source })?;
+            // The joints' viscous damping, τ_damp = −d q̇ (Model::damping).
+            spacearm_dynamics::simulate::apply_joint_damping(
+                &body.model,
+                slot.state.qd.as_slice(),
+                slot.tau.as_mut_slice(),
+            );
         }
         let base = self.bodies_len();
         for (k, (pair, force)) in self.contacts.iter().enumerate() {

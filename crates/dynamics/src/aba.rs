@@ -170,9 +170,17 @@ pub fn aba<'a>(
         });
     }
     let Some(a0) = art[0].solve(&art_bias[0]) else {
-        return Err(DynamicsError::SingularInertia {
-            row: 0,
-            direction: "the base (its articulated inertia; a massless base?)".into(),
+        // Error path only: the base's articulated inertia is solved by an
+        // LDLᵀ that needs positive pivots; name why it has none.
+        let eig = art[0].to_matrix().symmetric_eigenvalues();
+        let direction = "the base (its articulated inertia)".to_string();
+        return Err(if eig.min() < -1e-9 * eig.amax() {
+            DynamicsError::IndefiniteInertia { row: 0, direction }
+        } else {
+            DynamicsError::SingularInertia {
+                row: 0,
+                direction: "the base (its articulated inertia; a massless base?)".into(),
+            }
         });
     };
     let a0 = -Vector6::from(a0);
