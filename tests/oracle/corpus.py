@@ -8,7 +8,9 @@ with `pin.buildModelFromUrdf(path, pin.JointModelFreeFlyer())` (free-flyer
 at the root link), and for each one Pinocchio loads writes
 OUT_DIR/<k>.json: random states and Pinocchio's H, c, rne, fd, momentum,
 frame poses and Jacobians J_b, J_m, GJ, converted to our (SpaceDyn)
-convention with the Robot class of generate.py (tests/oracle/README.md).
+convention with the Robot class of generate.py (tests/oracle/README.md),
+and one more case (`armature_cases`) with a joint armature set by name
+(`armature`, Pinocchio's model.armature).
 OUT_DIR/index.json lists every URDF found: {urdf, loaded, reason, fixture}.
 Exit status 3 if the package is not installed.
 """
@@ -82,6 +84,9 @@ def make_case(rob, rng, k):
     rne = rob.rne(qp, R, nu, nudot)
     ev = np.linalg.eigvalsh(H)
     cond = float(ev[-1] / ev[0]) if ev[0] > 0 else float("inf")
+    # A link inertia with a negative principal moment can make H indefinite
+    # (tiago's antenna links): Pinocchio's ABA still computes fd.
+    indefinite = bool(ev[0] < -1e-9 * np.abs(ev).max())
     fd = rob.fd(qp, R, nu, tau)
     kin = rob.frames_kin(qp, R, nu, nudot)
     Hb, Hbm = H[0:6, 0:6], H[0:6, 6:]
@@ -107,6 +112,7 @@ def make_case(rob, rng, k):
         com=np.array(pin.centerOfMass(m, rob.data, qp)).tolist(),
         H=H.tolist(),
         H_condition=cond if np.isfinite(cond) else None,
+        H_indefinite=indefinite,
         c=c.tolist(),
         rne=rne.tolist(),
         fd=fd.tolist() if np.all(np.isfinite(fd)) else None,
@@ -133,7 +139,16 @@ def main():
             continue
         rng = np.random.default_rng(SEED + k)
         cases = [make_case(rob, rng, c) for c in range(N_CASES)]
+        # The same robot with a joint armature (Pinocchio's model.armature,
+        # by joint name): one more case, with gravity.
+        armature = {n: 0.05 * (1 + i % 4) for i, n in enumerate(rob.joint_names)}
+        arm = np.zeros(rob.model.nv)
+        for (iq, nq, iv), n in zip(rob.joint_slots, rob.joint_names):
+            arm[iv] = armature[n]
+        rob.model.armature = arm
+        armature_cases = [make_case(rob, rng, 1)]
         fx = dict(urdf=path, joint_names=rob.joint_names, frame_names=rob.link_names, cases=cases,
+                  armature=armature, armature_cases=armature_cases,
                   pinocchio_version=pin.__version__)
         name = f"{k:03d}.json"
         with open(os.path.join(out, name), "w") as fh:

@@ -13,7 +13,9 @@ use crate::spatial::{BodyInertia, Motion, Sym6};
 
 /// Forward dynamics: ν̇ = [v̇_b; ω̇_b; q̈] of the free-floating system under
 /// joint torques `tau`, gravity and external wrenches `ext` (a base wrench is
-/// an [`ExternalWrench::on_base`]). v̇_b and ω̇_b are world-frame time
+/// an [`ExternalWrench::on_base`]), the joint armature
+/// ([`Model::armature`]) included; joint damping is the simulators' (it is
+/// not read here). v̇_b and ω̇_b are world-frame time
 /// derivatives. Result in `data` (also [`DynamicsData::generalized_acceleration`]).
 ///
 /// ```
@@ -71,6 +73,7 @@ pub fn aba<'a>(
     // bounds checks of the loops below.
     let n = nb - 1;
     let (q, qd, tau) = (&q[..n], &qd[..n], &tau[..n]);
+    let armature = &model.armature()[..n];
     let (parents, kinds, tree, inertias) =
         (&parents[..nb], &kinds[..nb], &tree[..nb], &inertias[..nb]);
     let (world, s, v, a, c, art, art_bias, art_u, d_inv, uu) = (
@@ -125,13 +128,22 @@ pub fn aba<'a>(
     for i in (1..nb).rev() {
         let si = s[i].to_array();
         let ui = art[i].mul_vec(&si);
-        let d = dot6(&si, &ui);
+        // D_i = S_iᵀ I^A_i S_i + armature_i (the rotor's reflected inertia
+        // adds to the joint's own pivot, as in Pinocchio's ABA).
+        let arm = armature[i - 1];
+        let d = dot6(&si, &ui) + arm;
         if !d.is_finite() {
             return Err(DynamicsError::NonFinite {
                 what: "articulated inertia (the configuration is not finite)",
             });
         }
-        if d <= 0.0 {
+        // Only a near-zero pivot D_i is singular: a negative one (an
+        // indefinite H, from a link with a negative principal moment) is
+        // solved through, as Pinocchio does. |D_i| ≤ 1e-13 |S_i|² max|I^A_i|
+        // is zero up to rounding (a massless subtree, a point mass on its
+        // own axis).
+        let scale = dot6(&si, &si) * art[i].0.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        if d.abs() <= PIVOT_RTOL * (scale + arm) {
             return Err(crate::cholesky::singular_inertia(model, 5 + i));
         }
         let di = 1.0 / d;
@@ -158,9 +170,17 @@ pub fn aba<'a>(
         });
     }
     let Some(a0) = art[0].solve(&art_bias[0]) else {
-        return Err(DynamicsError::SingularInertia {
-            row: 0,
-            direction: "the base (its articulated inertia; a massless base?)".into(),
+        // Error path only: the base's articulated inertia is solved by an
+        // LDLᵀ that needs positive pivots; name why it has none.
+        let eig = art[0].to_matrix().symmetric_eigenvalues();
+        let direction = "the base (its articulated inertia)".to_string();
+        return Err(if eig.min() < -1e-9 * eig.amax() {
+            DynamicsError::IndefiniteInertia { row: 0, direction }
+        } else {
+            DynamicsError::SingularInertia {
+                row: 0,
+                direction: "the base (its articulated inertia; a massless base?)".into(),
+            }
         });
     };
     let a0 = -Vector6::from(a0);
@@ -186,6 +206,10 @@ pub fn aba<'a>(
     }
     Ok(&data.nu_dot)
 }
+
+/// A pivot `|D_i|` at most this fraction of `|S_i|² max|I^A_i|` is zero up
+/// to rounding: H is singular along joint i.
+const PIVOT_RTOL: f64 = 1e-13;
 
 /// The dot product of two 6-vectors.
 #[inline(always)]
