@@ -47,7 +47,7 @@ pub fn aba<'a>(
     // fictitious acceleration −g, added back to the base at the end.
     let nb = model.nbodies();
     let parents = model.parents();
-    let kinds = model.joint_kinds();
+    let joints = model.joint_models();
     let tree = model.tree_placements();
     let inertias = model.inertias();
     let q = state.q.as_slice();
@@ -71,8 +71,8 @@ pub fn aba<'a>(
     // bounds checks of the loops below.
     let n = nb - 1;
     let (q, qd, tau) = (&q[..n], &qd[..n], &tau[..n]);
-    let (parents, kinds, tree, inertias) =
-        (&parents[..nb], &kinds[..nb], &tree[..nb], &inertias[..nb]);
+    let (parents, joints, tree, inertias) =
+        (&parents[..nb], &joints[..nb], &tree[..nb], &inertias[..nb]);
     let (world, s, v, a, c, art, art_bias, art_u, d_inv, uu) = (
         &mut x_world[..nb],
         &mut s_world[..nb],
@@ -99,12 +99,14 @@ pub fn aba<'a>(
     art_bias[0] = v0.cross_force(&i0.mul_motion(&v0)).to_array();
     for i in 1..nb {
         let p = parents[i];
-        let w = child_placement(&world[p], &tree[i], kinds[i], q[i - 1]);
-        let si = placed_subspace(kinds[i], &w);
+        let j = &joints[i];
+        let w = child_placement(&world[p], &tree[i], j, q);
+        let si = placed_subspace(j, &w);
         let ii = BodyInertia::from_rigid_placed(&inertias[i], &w);
-        let vi = child_velocity(&v[p], &si, qd[i - 1]);
+        let qdi = j.rate(qd, 0);
+        let vi = child_velocity(&v[p], &si, qdi);
         // c_i = V_i × S_i q̇_i (S_i q̇_i shared with the velocity step).
-        c[i] = vi.cross_motion(&(si * qd[i - 1]));
+        c[i] = vi.cross_motion(&(si * qdi));
         art[i] = Sym6::from_inertia(&ii);
         art_bias[i] = vi.cross_force(&ii.mul_motion(&vi)).to_array();
         world[i] = w;
@@ -132,10 +134,13 @@ pub fn aba<'a>(
             });
         }
         if d <= 0.0 {
-            return Err(crate::cholesky::singular_inertia(model, 5 + i));
+            return Err(crate::cholesky::singular_inertia(
+                model,
+                6 + joints[i].idx_v,
+            ));
         }
         let di = 1.0 / d;
-        let ui_tau = tau[i - 1] - dot6(&si, &art_bias[i]);
+        let ui_tau = joints[i].rate(tau, 0) - dot6(&si, &art_bias[i]);
         let wi: [f64; 6] = std::array::from_fn(|k| ui[k] * di);
         // I^a = I^A − U Uᵀ / D and p^a = p^A + I^a c + U u / D, both added to
         // the parent's as they are (one frame for all bodies).
@@ -171,7 +176,7 @@ pub fn aba<'a>(
         ai.lin += s[i].lin * qdd;
         ai.ang += s[i].ang * qdd;
         a[i] = ai;
-        nu_dot[5 + i] = qdd;
+        nu_dot[6 + joints[i].idx_v] = qdd;
     }
     // The base's spatial acceleration at r_b to world time derivatives:
     // v̇_b = a_lin + ω_b × v_b, plus gravity.

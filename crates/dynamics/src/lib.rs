@@ -39,6 +39,7 @@ mod error;
 mod hybrid;
 pub mod integrate;
 mod isa;
+mod joint_access;
 mod momentum;
 mod momentum_types;
 mod passes;

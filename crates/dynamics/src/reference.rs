@@ -11,7 +11,7 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3, Vector6};
 use spacearm_kinematics::{joint_placement, State};
-use spacearm_model::{skew, JointKind, Model, Pose, RigidInertia};
+use spacearm_model::{skew, Model, Pose, RigidInertia};
 
 /// The motion transform child-from-parent for `ᵖX_c = x`:
 /// `[Rᵀ, −Rᵀ[p]×; 0, Rᵀ]`.
@@ -52,12 +52,18 @@ fn inertia(r: &RigidInertia) -> Matrix6<f64> {
     m
 }
 
-/// S_i in body i's frame: the unit z rotation or slide.
-fn subspace(kind: JointKind) -> Vector6<f64> {
-    match kind {
-        JointKind::Revolute => Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 1.0),
-        JointKind::Prismatic => Vector6::new(0.0, 0.0, 1.0, 0.0, 0.0, 0.0),
-    }
+/// S_i in body i's frame (one column: these forms are the 1-DoF ones).
+fn subspace(model: &Model, i: usize) -> Vector6<f64> {
+    model.joint_kind(i).subspace().column(0).into_owned()
+}
+
+/// `ⁱX_p` of body i as a 6×6 motion transform.
+fn parent_to_child(model: &Model, state: &State, i: usize) -> Matrix6<f64> {
+    xup(&joint_placement(
+        model.tree_placement(i),
+        model.joint_model(i),
+        state.q.as_slice(),
+    ))
 }
 
 /// `blockdiag(A, A)` for a 3×3 A.
@@ -97,24 +103,21 @@ pub fn aba_reference(
     );
     for i in 0..nb {
         if i > 0 {
-            let s = subspace(model.joint_kind(i));
-            xu[i] = xup(&joint_placement(
-                model.tree_placement(i),
-                model.joint_kind(i),
-                state.q[i - 1],
-            ));
-            v[i] = xu[i] * v[p[i]] + s * state.qd[i - 1];
-            c[i] = crm(&v[i]) * s * state.qd[i - 1];
+            let s = subspace(model, i);
+            let qd = state.qd[model.idx_v(i)];
+            xu[i] = parent_to_child(model, state, i);
+            v[i] = xu[i] * v[p[i]] + s * qd;
+            c[i] = crm(&v[i]) * s * qd;
         }
         ia[i] = inertia(model.inertia(i));
         pa[i] = -crm(&v[i]).transpose() * ia[i] * v[i];
     }
     let (mut u, mut d, mut uu) = (vec![Vector6::zeros(); nb], vec![0.0; nb], vec![0.0; nb]);
     for i in (1..nb).rev() {
-        let s = subspace(model.joint_kind(i));
+        let s = subspace(model, i);
         u[i] = ia[i] * s;
         d[i] = s.dot(&u[i]);
-        uu[i] = tau[i - 1] - s.dot(&pa[i]);
+        uu[i] = tau[model.idx_v(i)] - s.dot(&pa[i]);
         let iai = ia[i] - u[i] * u[i].transpose() / d[i];
         let pai = pa[i] + iai * c[i] + u[i] * (uu[i] / d[i]);
         ia[p[i]] += xu[i].transpose() * iai * xu[i];
@@ -123,10 +126,11 @@ pub fn aba_reference(
     let mut a = vec![-ia[0].cholesky()?.solve(&pa[0]); nb];
     let mut nu_dot = DVector::zeros(6 + n);
     for i in 1..nb {
-        let s = subspace(model.joint_kind(i));
+        let s = subspace(model, i);
         let ai = xu[i] * a[p[i]] + c[i];
-        nu_dot[5 + i] = (uu[i] - u[i].dot(&ai)) / d[i];
-        a[i] = ai + s * nu_dot[5 + i];
+        let r = 6 + model.idx_v(i);
+        nu_dot[r] = (uu[i] - u[i].dot(&ai)) / d[i];
+        a[i] = ai + s * nu_dot[r];
     }
     // The base's spatial acceleration to world time derivatives.
     let (al, w, vl) = (
@@ -151,11 +155,7 @@ pub fn crba_reference(model: &Model, state: &State) -> DMatrix<f64> {
     let mut xu = vec![Matrix6::identity(); nb];
     let mut ic: Vec<Matrix6<f64>> = (0..nb).map(|i| inertia(model.inertia(i))).collect();
     for i in 1..nb {
-        xu[i] = xup(&joint_placement(
-            model.tree_placement(i),
-            model.joint_kind(i),
-            state.q[i - 1],
-        ));
+        xu[i] = parent_to_child(model, state, i);
     }
     for i in (1..nb).rev() {
         let icp = xu[i].transpose() * ic[i] * xu[i];
@@ -165,20 +165,21 @@ pub fn crba_reference(model: &Model, state: &State) -> DMatrix<f64> {
     h.fixed_view_mut::<6, 6>(0, 0)
         .copy_from(&(t.transpose() * ic[0] * t));
     for i in 1..nb {
-        let mut f = ic[i] * subspace(model.joint_kind(i));
-        h[(5 + i, 5 + i)] = subspace(model.joint_kind(i)).dot(&f);
+        let ci = 6 + model.idx_v(i);
+        let mut f = ic[i] * subspace(model, i);
+        h[(ci, ci)] = subspace(model, i).dot(&f);
         let mut j = i;
         while p[j] != 0 {
             f = xu[j].transpose() * f;
             j = p[j];
-            h[(5 + i, 5 + j)] = subspace(model.joint_kind(j)).dot(&f);
-            h[(5 + j, 5 + i)] = h[(5 + i, 5 + j)];
+            let cj = 6 + model.idx_v(j);
+            h[(ci, cj)] = subspace(model, j).dot(&f);
+            h[(cj, ci)] = h[(ci, cj)];
         }
         // Up to the base, then from the base's body twist to [v_b; ω_b].
         let fb = t.transpose() * xu[j].transpose() * f;
-        h.fixed_view_mut::<6, 1>(0, 5 + i).copy_from(&fb);
-        h.fixed_view_mut::<1, 6>(5 + i, 0)
-            .copy_from(&fb.transpose());
+        h.fixed_view_mut::<6, 1>(0, ci).copy_from(&fb);
+        h.fixed_view_mut::<1, 6>(ci, 0).copy_from(&fb.transpose());
     }
     h
 }

@@ -4,7 +4,7 @@
 use nalgebra::{DVector, Vector3};
 use spacearm_kinematics::passes::joint_placement;
 use spacearm_kinematics::{Acceleration, State};
-use spacearm_model::{JointKind, Model, Pose, RigidInertia};
+use spacearm_model::{Model, Pose, RigidInertia};
 
 use crate::data::{DynamicsData, ExternalWrench};
 use crate::error::{check_len, DynamicsError};
@@ -182,9 +182,9 @@ fn passes<const QDD: bool, const EXT: bool>(
     let state = inp.state;
     // Every slice cut to its length once, so that the loop has no bounds
     // checks (q, q̇ and q̈ have n = nb − 1 entries, checked by the callers).
-    let (parents, kinds, tree, inertias) = (
+    let (parents, joints, tree, inertias) = (
         &model.parents()[..nb],
-        &model.joint_kinds()[..nb],
+        &model.joint_models()[..nb],
         &model.tree_placements()[..nb],
         &model.inertias()[..nb],
     );
@@ -222,34 +222,13 @@ fn passes<const QDD: bool, const EXT: bool>(
     f_body[0] = net_force::<EXT>(&inertias[0], &va0, ext, 0);
     for i in 1..nb {
         let p = parents[i];
-        let x = joint_placement(&tree[i], kinds[i], q[i - 1]);
+        let j = &joints[i];
+        let x = joint_placement(&tree[i], j, q);
         // v_i = ⁱX_p v_p + S_i q̇_i and a_i = ⁱX_p a_p + v_i × S_i q̇_i +
-        // S_i q̈_i, S_i the unit z rotation (slide) in body coordinates.
-        // Both at once: (v, a) side by side, lane 0 the twist, lane 1 the
-        // acceleration.
+        // S_i q̈_i in body coordinates. Both at once: (v, a) side by side,
+        // lane 0 the twist, lane 1 the acceleration.
         let mut m = motion_pair_to_child(&x, &va_body[p]);
-        let qdi = qd[i - 1];
-        let (l, w) = (&mut m.lin, &mut m.ang);
-        match kinds[i] {
-            JointKind::Revolute => {
-                w[2][0] += qdi;
-                l[0][1] += l[1][0] * qdi;
-                l[1][1] -= l[0][0] * qdi;
-                w[0][1] += w[1][0] * qdi;
-                w[1][1] -= w[0][0] * qdi;
-                if QDD {
-                    w[2][1] += qdd[i - 1];
-                }
-            }
-            JointKind::Prismatic => {
-                l[2][0] += qdi;
-                l[0][1] += w[1][0] * qdi;
-                l[1][1] -= w[0][0] * qdi;
-                if QDD {
-                    l[2][1] += qdd[i - 1];
-                }
-            }
-        }
+        j.motion_step(&mut m, qd, QDD.then_some(qdd));
         f_body[i] = net_force::<EXT>(&inertias[i], &m, ext, i);
         x_parent[i] = x;
         va_body[i] = m;
@@ -258,10 +237,8 @@ fn passes<const QDD: bool, const EXT: bool>(
     // halves in one pass.
     for i in (1..nb).rev() {
         let f = f_body[i];
-        tau[5 + i] = match kinds[i] {
-            JointKind::Revolute => f.c[2][1],
-            JointKind::Prismatic => f.c[2][0],
-        };
+        // τ_i = S_iᵀ f_i.
+        joints[i].project_force(&f, &mut tau[6..]);
         let fp = force_pair_to_parent(&x_parent[i], &f);
         f_body[parents[i]] += fp;
     }

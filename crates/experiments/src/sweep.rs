@@ -36,7 +36,7 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use spacearm_dynamics::simulate::csv_name;
 use spacearm_kinematics::State;
-use spacearm_model::{FrameId, JointKind, Model};
+use spacearm_model::{FrameId, Model};
 
 use spacearm_rns::reach::{SingularityMeasures, SingularityMeter};
 
@@ -48,15 +48,7 @@ use crate::sweep_metrics::{SweepAnalyzer, SweepMetrics};
 /// unlimited.
 pub fn joint_range(model: &Model, k: usize) -> (f64, f64) {
     let j = &model.joints()[k];
-    let (lo, hi) = (j.limits.lower, j.limits.upper);
-    if lo.is_finite() && hi.is_finite() && hi >= lo {
-        (lo, hi)
-    } else {
-        match j.kind {
-            JointKind::Revolute => (-std::f64::consts::PI, std::f64::consts::PI),
-            JointKind::Prismatic => (-1.0, 1.0),
-        }
-    }
+    j.kind.range_within(&j.limits, false)
 }
 
 /// The posture plan: how sample k's q is made.

@@ -3,7 +3,7 @@
 //! (`calc_vel`) and accelerations (`calc_acc`).
 
 use nalgebra::{Matrix3, Vector3, Vector6};
-use spacearm_model::{BodyIndex, FrameId, JointKind, Model, Pose};
+use spacearm_model::{BodyIndex, FrameId, Model, Pose};
 
 use crate::passes::placement_pass;
 use crate::state::{Acceleration, State};
@@ -266,13 +266,11 @@ pub fn forward_velocity(model: &Model, data: &mut KinematicsData, state: &State)
     data.angular_velocity[0] = state.base_angular_velocity;
     for i in 1..model.nbodies() {
         let Link { p, z, d, wp } = Link::of(model, data, i);
-        let qd = state.qd[i - 1];
+        let j = model.joint_model(i);
+        let qd = j.rate(state.qd.as_slice(), 0);
         let mut v = data.linear_velocity[p] + wp.cross(&d);
         let mut w = wp;
-        match model.joint_kind(i) {
-            JointKind::Revolute => w += z * qd,
-            JointKind::Prismatic => v += z * qd,
-        }
+        j.kind.axis(0).add_rate(&z, qd, &mut v, &mut w);
         data.linear_velocity[i] = v;
         data.angular_velocity[i] = w;
     }
@@ -292,13 +290,16 @@ pub fn forward_acceleration(
     for i in 1..model.nbodies() {
         let Link { p, z, d, wp } = Link::of(model, data, i);
         let wdp = data.angular_acceleration[p];
-        let (qd, qdd) = (state.qd[i - 1], acc.qdd[i - 1]);
+        let j = model.joint_model(i);
+        let (qd, qdd) = (
+            j.rate(state.qd.as_slice(), 0),
+            j.rate(acc.qdd.as_slice(), 0),
+        );
         let mut a = data.linear_acceleration[p] + wdp.cross(&d) + wp.cross(&wp.cross(&d));
         let mut wd = wdp;
-        match model.joint_kind(i) {
-            JointKind::Revolute => wd += z * qdd + wp.cross(&z) * qd,
-            JointKind::Prismatic => a += z * qdd + wp.cross(&z) * (2.0 * qd),
-        }
+        j.kind
+            .axis(0)
+            .add_acceleration(&z, qd, qdd, &wp, &mut a, &mut wd);
         data.linear_acceleration[i] = a;
         data.angular_acceleration[i] = wd;
     }

@@ -45,7 +45,7 @@
 //! [`IkOptions::seed`]) after a start stalls.
 
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix6xX, UnitQuaternion, Vector3, Vector6};
-use spacearm_model::{FrameId, JointKind, Model, Pose};
+use spacearm_model::{FrameId, Model, Pose};
 use thiserror::Error;
 
 use crate::fk::{forward_kinematics_raw, KinematicsData};
@@ -301,15 +301,8 @@ pub fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
 /// limits, or [−π, π] rad / [−1, 1] m for a start of an unlimited joint
 /// (the unlimited joint itself stays free).
 fn sampling_range(model: &Model, k: usize) -> (f64, f64) {
-    let l = &model.joints()[k].limits;
-    let (lo, hi) = match model.joints()[k].kind {
-        JointKind::Revolute => (-std::f64::consts::PI, std::f64::consts::PI),
-        JointKind::Prismatic => (-1.0, 1.0),
-    };
-    (
-        if l.lower.is_finite() { l.lower } else { lo },
-        if l.upper.is_finite() { l.upper } else { hi },
-    )
+    let j = &model.joints()[k];
+    j.kind.range_within(&j.limits, true)
 }
 
 /// SplitMix64: the restarts' deterministic uniform numbers in [0, 1).

@@ -3,7 +3,7 @@
 //! world angular velocity, for ν = [v_b; ω_b; q̇].
 
 use nalgebra::{Matrix3xX, Matrix6, Matrix6xX, Vector3};
-use spacearm_model::{skew, BodyIndex, FrameId, JointKind, Model, NO_PARENT};
+use spacearm_model::{skew, BodyIndex, FrameId, Model, NO_PARENT};
 
 use crate::fk::KinematicsData;
 use crate::passes::{motion_subspace, placed_subspace};
@@ -63,7 +63,7 @@ pub fn point_jacobian_into(
 ) {
     path_columns(model, body, out, |k| {
         let s = motion_subspace(
-            model.joint_kind(k),
+            model.joint_kind(k).axis(0),
             &data.joint_axis(k),
             &(data.joint_position(k) - point),
         );
@@ -85,7 +85,7 @@ fn path_columns(
     let mut k = body;
     while k != 0 && k != NO_PARENT {
         let (lin, ang) = col(k);
-        let mut c = out.column_mut(k - 1);
+        let mut c = out.column_mut(model.idx_v(k));
         c.fixed_rows_mut::<3>(0).copy_from(&lin);
         c.fixed_rows_mut::<3>(3).copy_from(&ang);
         k = parents[k];
@@ -168,11 +168,12 @@ pub fn com_jacobian(model: &Model, data: &KinematicsData) -> Matrix3xX<f64> {
     for k in 1..nb {
         let z = data.joint_axis(k);
         let ms = model.subtree_mass(k);
-        let col = match model.joint_kind(k) {
-            JointKind::Revolute => z.cross(&(mc[k] - data.joint_position(k) * ms)),
-            JointKind::Prismatic => z * ms,
-        };
-        jtg.set_column(k - 1, &(col / m_total));
+        let col =
+            model
+                .joint_kind(k)
+                .axis(0)
+                .moment_velocity(&z, &data.joint_position(k), ms, &mc[k]);
+        jtg.set_column(model.idx_v(k), &(col / m_total));
     }
     jtg
 }
@@ -226,7 +227,7 @@ impl JointJacobians {
     /// kinematics). Allocation-free.
     pub fn update_from_poses(&mut self, model: &Model, data: &KinematicsData) {
         let nb = model.nbodies();
-        let kinds = &model.joint_kinds()[..nb];
+        let joints = &model.joint_models()[..nb];
         let world = &data.world[..nb];
         let cols = self.j.as_mut_slice();
         let rb = world[0].translation;
@@ -242,9 +243,9 @@ impl JointJacobians {
         let (base_cols, joint_cols) = cols.split_at_mut(36);
         base_cols.copy_from_slice(&base);
         // Column 6 + i − 1 of joint i, straight from body i's world pose.
-        let joints = world[1..].iter().zip(&kinds[1..]);
-        for ((w, kind), c) in joints.zip(joint_cols.chunks_exact_mut(6)) {
-            c.copy_from_slice(&placed_subspace(*kind, w).to_array());
+        let bodies = world[1..].iter().zip(&joints[1..]);
+        for ((w, joint), c) in bodies.zip(joint_cols.chunks_exact_mut(6)) {
+            c.copy_from_slice(&placed_subspace(joint, w).to_array());
         }
     }
 

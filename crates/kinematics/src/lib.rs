@@ -36,7 +36,6 @@ mod fk;
 pub mod ik;
 mod jacobian;
 pub mod passes;
-pub mod sincos;
 pub mod spatial;
 mod state;
 
@@ -51,6 +50,9 @@ pub use jacobian::{
     point_jacobian_into, FrameJacobian, JointJacobians,
 };
 pub use passes::joint_placement;
+/// The sine and cosine of the joint angles (kept in the model crate, where
+/// the joint model computes `X_J(q)`; re-exported at its old place).
+pub use spacearm_model::sincos;
 pub use state::{Acceleration, State};
 
 use spacearm_model::{FrameId, Model};

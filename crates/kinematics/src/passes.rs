@@ -15,40 +15,26 @@
 //! base origin r_b for the dynamics.
 
 use nalgebra::Vector3;
-use spacearm_model::{JointKind, Model, Pose};
+use spacearm_model::{JointModel, Model, Pose, UnitAxis};
 
-use crate::sincos::sin_cos;
 use crate::spatial::{compose, motion_to_child, Motion};
 
-/// `ᵖX_i(q_i)`: a body's placement in its parent's frame for joint position
-/// `qi`, from its tree placement `tree` = `ᵖX_i(0)` (`Model::tree_placement`)
-/// and its joint kind — the tree placement followed by a rotation about (a
-/// slide along) the body's z axis.
+/// `ᵖX_i(q)`: a body's placement in its parent's frame for the
+/// configuration `q` (all n_q coordinates; the joint reads its own at
+/// `idx_q`), from its tree placement `tree` = `ᵖX_i(0)`
+/// (`Model::tree_placement`) and its joint model — the tree placement
+/// followed by the joint's `X_J(q_j)` (for a 1-DoF joint a rotation about (a
+/// slide along) the body's z axis).
 #[inline(always)]
-pub fn joint_placement(tree: &Pose, kind: JointKind, qi: f64) -> Pose {
-    match kind {
-        JointKind::Revolute => {
-            let (s, c) = sin_cos(qi);
-            let r = &tree.rotation;
-            let c0 = r.column(0);
-            let c1 = r.column(1);
-            let mut rot = *r;
-            rot.set_column(0, &(c0 * c + c1 * s));
-            rot.set_column(1, &(c1 * c - c0 * s));
-            Pose::new(rot, tree.translation)
-        }
-        JointKind::Prismatic => Pose::new(
-            tree.rotation,
-            tree.translation + tree.rotation.column(2) * qi,
-        ),
-    }
+pub fn joint_placement(tree: &Pose, joint: &JointModel, q: &[f64]) -> Pose {
+    joint.placement(tree, q)
 }
 
-/// `ᵒX_i = ᵒX_p · ᵖX_i(q_i)`: a body's placement in the common frame O from
+/// `ᵒX_i = ᵒX_p · ᵖX_i(q)`: a body's placement in the common frame O from
 /// its parent's placement `parent` in O (one step of [`placement_pass`]).
 #[inline(always)]
-pub fn child_placement(parent: &Pose, tree: &Pose, kind: JointKind, qi: f64) -> Pose {
-    compose(parent, &joint_placement(tree, kind, qi))
+pub fn child_placement(parent: &Pose, tree: &Pose, joint: &JointModel, q: &[f64]) -> Pose {
+    compose(parent, &joint_placement(tree, joint, q))
 }
 
 /// The placement pass: `out[0] = base` (the base's placement in the common
@@ -59,52 +45,46 @@ pub fn child_placement(parent: &Pose, tree: &Pose, kind: JointKind, qi: f64) -> 
 pub fn placement_pass(model: &Model, base: &Pose, q: &[f64], out: &mut [Pose]) {
     let nb = model.nbodies();
     // Every slice cut to its length once: no bounds checks in the loop.
-    let (parents, kinds, tree) = (
+    let (parents, joints, tree) = (
         &model.parents()[..nb],
-        &model.joint_kinds()[..nb],
+        &model.joint_models()[..nb],
         &model.tree_placements()[..nb],
     );
-    let (q, out) = (&q[..nb - 1], &mut out[..nb]);
+    let out = &mut out[..nb];
     out[0] = *base;
     for i in 1..nb {
-        out[i] = child_placement(&out[parents[i]], &tree[i], kinds[i], q[i - 1]);
+        out[i] = child_placement(&out[parents[i]], &tree[i], &joints[i], q);
     }
 }
 
-/// S_i, the motion subspace (spatial axis) of a joint whose unit `axis` and
-/// `origin` are given in the frame O, about O's origin: revolute
-/// `[origin × axis; axis]`, prismatic `[axis; 0]`. Seen at any other point
-/// p, the same axis is `[axis × (p − origin); axis]`: a column of the
-/// Jacobian J_m (docs/CONVENTIONS.md) is S_i with `origin` taken relative to p.
+/// S_i, the motion subspace (spatial axis) of a one-column joint whose
+/// column `axis` ([`JointKind::axis`](spacearm_model::JointKind::axis))
+/// has the unit direction `dir` and passes through `origin`, both in the
+/// frame O, about O's origin: revolute `[origin × dir; dir]`, prismatic
+/// `[dir; 0]`. Seen at any other point p, the same axis is `[dir × (p −
+/// origin); dir]`: a column of the Jacobian J_m (docs/CONVENTIONS.md) is S_i
+/// with `origin` taken relative to p.
 #[inline(always)]
-pub fn motion_subspace(kind: JointKind, axis: &Vector3<f64>, origin: &Vector3<f64>) -> Motion {
-    match kind {
-        JointKind::Revolute => Motion {
-            lin: origin.cross(axis),
-            ang: *axis,
-        },
-        JointKind::Prismatic => Motion {
-            lin: *axis,
-            ang: Vector3::zeros(),
-        },
-    }
+pub fn motion_subspace(axis: UnitAxis, dir: &Vector3<f64>, origin: &Vector3<f64>) -> Motion {
+    let (lin, ang) = axis.spatial(dir, origin);
+    Motion { lin, ang }
 }
 
-/// S_i of body i from its placement `x` in O (the z axis of its frame and
-/// its origin): [`motion_subspace`] in O.
+/// S_i of body i (a one-DoF joint) from its placement `x` in O (the body
+/// axis of the joint's column and its origin): [`motion_subspace`] in O.
 #[inline(always)]
-pub fn placed_subspace(kind: JointKind, x: &Pose) -> Motion {
-    let z = Vector3::new(x.rotation[(0, 2)], x.rotation[(1, 2)], x.rotation[(2, 2)]);
-    motion_subspace(kind, &z, &x.translation)
+pub fn placed_subspace(joint: &JointModel, x: &Pose) -> Motion {
+    let (lin, ang) = joint.world_column(0, x);
+    Motion { lin, ang }
 }
 
 /// The subspace pass: `s[i]` = S_i in O for every body i ≥ 1, from the
 /// placements `x` in O ([`placement_pass`]). `s[0]` is left alone.
 #[inline]
 pub fn subspace_pass(model: &Model, x: &[Pose], s: &mut [Motion]) {
-    let kinds = model.joint_kinds();
+    let joints = model.joint_models();
     for i in 1..model.nbodies() {
-        s[i] = placed_subspace(kinds[i], &x[i]);
+        s[i] = placed_subspace(&joints[i], &x[i]);
     }
 }
 
@@ -121,23 +101,21 @@ pub fn child_velocity(v_parent: &Motion, s: &Motion, qdi: f64) -> Motion {
 /// subspaces `s` in O ([`subspace_pass`]).
 #[inline]
 pub fn velocity_pass(model: &Model, v0: &Motion, s: &[Motion], qd: &[f64], v: &mut [Motion]) {
-    let parents = model.parents();
+    let (parents, joints) = (model.parents(), model.joint_models());
     v[0] = *v0;
     for i in 1..model.nbodies() {
-        v[i] = child_velocity(&v[parents[i]], &s[i], qd[i - 1]);
+        v[i] = child_velocity(&v[parents[i]], &s[i], joints[i].rate(qd, 0));
     }
 }
 
 /// `v_i = ⁱX_p v_p + S_i q̇_i` in body coordinates: body i's twist in its own
 /// frame (at its origin) from its parent's twist `v_parent` in the parent's
-/// frame and `x` = `ᵖX_i`; in its own frame S_i is the unit z rotation
-/// (revolute) or slide (prismatic).
+/// frame and `x` = `ᵖX_i`; in its own frame S_i is constant (the unit z
+/// rotation of a revolute joint, the unit z slide of a prismatic one). `qd`
+/// is the whole joint-velocity vector.
 #[inline(always)]
-pub fn body_velocity(x: &Pose, v_parent: &Motion, kind: JointKind, qdi: f64) -> Motion {
+pub fn body_velocity(x: &Pose, v_parent: &Motion, joint: &JointModel, qd: &[f64]) -> Motion {
     let mut v = motion_to_child(x, v_parent);
-    match kind {
-        JointKind::Revolute => v.ang.z += qdi,
-        JointKind::Prismatic => v.lin.z += qdi,
-    }
+    joint.add_motion(&mut v, qd);
     v
 }

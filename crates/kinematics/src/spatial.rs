@@ -7,7 +7,7 @@
 //! field of its workspace).
 
 use nalgebra::{Matrix3, Vector3, Vector6};
-use spacearm_model::Pose;
+use spacearm_model::{Pose, SpatialAccess};
 
 /// A spatial motion vector (twist or acceleration) in some body frame.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -46,6 +46,27 @@ macro_rules! six_vector_conversions {
                 $t {
                     lin: Vector3::new(v[0], v[1], v[2]),
                     ang: Vector3::new(v[3], v[4], v[5]),
+                }
+            }
+        }
+
+        /// Component k of `[lin; ang]`, for the joint model's steps.
+        impl SpatialAccess for $t {
+            #[inline(always)]
+            fn component(&self, k: usize) -> f64 {
+                if k < 3 {
+                    self.lin[k]
+                } else {
+                    self.ang[k - 3]
+                }
+            }
+
+            #[inline(always)]
+            fn add_component(&mut self, k: usize, x: f64) {
+                if k < 3 {
+                    self.lin[k] += x
+                } else {
+                    self.ang[k - 3] += x
                 }
             }
         }

@@ -10,9 +10,8 @@ use std::collections::HashMap;
 use nalgebra::{Matrix3, Vector3};
 
 use crate::error::ModelError;
-use crate::model::{
-    Frame, Joint, JointKind, JointLimits, LinkInfo, Mimic, Model, Visual, NO_PARENT,
-};
+use crate::joint::{JointKind, JointModel};
+use crate::model::{Frame, Joint, JointLimits, LinkInfo, Mimic, Model, Visual, NO_PARENT};
 use crate::pose::{Pose, RigidInertia};
 use crate::validate::{check_link, finite3, finite_pose, TRIANGLE_SLACK};
 use crate::warning::ModelWarning;
@@ -653,11 +652,15 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
             (frame, info)
         })
         .unzip();
+    let (joint_model, nq, nv) = joint_models(&kind);
     Ok(Model {
         name: name.to_string(),
         parent,
         tree,
         kind,
+        joint_model,
+        nq,
+        nv,
         inertia,
         body_name,
         joints: mjoints,
@@ -668,4 +671,25 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
         visuals: builder.visuals.clone(),
         warnings,
     })
+}
+
+/// The joint models of the bodies (entry 0, the base's, is a placeholder)
+/// with their coordinates laid out in tree order, and n_q, n_v.
+fn joint_models(kind: &[JointKind]) -> (Vec<JointModel>, usize, usize) {
+    let (mut nq, mut nv) = (0, 0);
+    let mut out = vec![JointModel {
+        kind: kind[0],
+        idx_q: 0,
+        idx_v: 0,
+    }];
+    for &k in &kind[1..] {
+        out.push(JointModel {
+            kind: k,
+            idx_q: nq,
+            idx_v: nv,
+        });
+        nq += k.nq();
+        nv += k.nv();
+    }
+    (out, nq, nv)
 }

@@ -26,18 +26,21 @@
 
 mod builder;
 mod error;
+mod joint;
 mod model;
 mod pose;
 mod prepass;
+pub mod sincos;
 mod urdf;
 mod validate;
 mod warning;
 
 pub use builder::{BaseBody, JointSpec, JointType, LinkSpec, LoadOptions, ModelBuilder};
 pub use error::ModelError;
+pub use joint::{JointKind, JointModel, MotionPairAccess, SpatialAccess, UnitAxis};
 pub use model::{
-    BodyIndex, Frame, FrameId, Geometry, Joint, JointKind, JointLimits, LinkInfo, Mimic, Model,
-    Visual, NO_PARENT,
+    BodyIndex, Frame, FrameId, Geometry, Joint, JointLimits, LinkInfo, Mimic, Model, Visual,
+    NO_PARENT,
 };
 pub use pose::{rotation_from_rpy, rpy_from_rotation, skew, Pose, RigidInertia};
 pub use warning::ModelWarning;

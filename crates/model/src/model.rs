@@ -4,6 +4,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::error::ModelError;
+use crate::joint::{JointKind, JointModel};
 use crate::pose::{Pose, RigidInertia};
 use crate::warning::ModelWarning;
 
@@ -13,15 +14,6 @@ pub type BodyIndex = usize;
 
 /// Marker stored as the parent of the base.
 pub const NO_PARENT: usize = usize::MAX;
-
-/// A moving joint's kind. Every moving joint has one degree of freedom.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum JointKind {
-    /// Rotation about the axis (URDF `revolute` and `continuous`).
-    Revolute,
-    /// Translation along the axis (URDF `prismatic`).
-    Prismatic,
-}
 
 /// Position, velocity and effort limits of a joint, as written in the URDF.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -66,7 +58,7 @@ pub struct Mimic {
 pub struct Joint {
     /// The joint's name.
     pub name: String,
-    /// Revolute or prismatic.
+    /// The kind (revolute, prismatic, ...: [`JointKind`]).
     pub kind: JointKind,
     /// `true` for URDF `continuous` (revolute without position limits).
     pub continuous: bool,
@@ -177,6 +169,9 @@ pub struct Model {
     pub(crate) parent: Vec<usize>,
     pub(crate) tree: Vec<Pose>,
     pub(crate) kind: Vec<JointKind>,
+    pub(crate) joint_model: Vec<JointModel>,
+    pub(crate) nq: usize,
+    pub(crate) nv: usize,
     pub(crate) inertia: Vec<RigidInertia>,
     pub(crate) body_name: Vec<String>,
     pub(crate) joints: Vec<Joint>,
@@ -194,9 +189,54 @@ impl Model {
         &self.name
     }
 
-    /// n: the number of joints (degrees of freedom of the arm(s)).
+    /// n: the number of joint velocity coordinates, n_v = Σ n_v,j (the
+    /// degrees of freedom of the arm(s), the base's not counted). While
+    /// every joint has one degree of freedom this is also the number of
+    /// joints and of configuration coordinates ([`Model::nq`]).
     pub fn dof(&self) -> usize {
-        self.joints.len()
+        self.nv
+    }
+
+    /// n_q: the number of joint configuration coordinates, Σ n_q,j (the
+    /// length of q; a quaternion counts four).
+    pub fn nq(&self) -> usize {
+        self.nq
+    }
+
+    /// n_v: the number of joint velocity coordinates, Σ n_v,j (the length
+    /// of q̇, q̈ and τ; the same as [`Model::dof`]).
+    pub fn nv(&self) -> usize {
+        self.nv
+    }
+
+    /// The joint model of body `i ≥ 1` (kind and `idx_q`/`idx_v`; entry 0
+    /// is unused).
+    #[inline(always)]
+    pub fn joint_model(&self, i: BodyIndex) -> &JointModel {
+        &self.joint_model[i]
+    }
+
+    /// Joint models by body index (entry 0 is unused).
+    #[inline(always)]
+    pub fn joint_models(&self) -> &[JointModel] {
+        &self.joint_model
+    }
+
+    /// `idx_q` of joint `i` (body `i ≥ 1`): its first entry in q.
+    pub fn idx_q(&self, i: BodyIndex) -> usize {
+        self.joint_model[i].idx_q
+    }
+
+    /// `idx_v` of joint `i` (body `i ≥ 1`): its first entry in q̇ (entry
+    /// `6 + idx_v` of ν on the free base).
+    pub fn idx_v(&self, i: BodyIndex) -> usize {
+        self.joint_model[i].idx_v
+    }
+
+    /// `true` when every joint has one degree of freedom (n_q = n_v = the
+    /// number of joints): the tuned kernels' fast path.
+    pub fn all_single_dof(&self) -> bool {
+        self.nq == self.joints.len() && self.nv == self.joints.len()
     }
 
     /// n + 1: the number of bodies, base included.

@@ -30,7 +30,7 @@
 use nalgebra::{Matrix3xX, Vector3};
 use spacearm_dynamics::DynamicsData;
 use spacearm_kinematics::State;
-use spacearm_model::{FrameId, JointKind, Model, Pose, NO_PARENT};
+use spacearm_model::{FrameId, Model, Pose, NO_PARENT};
 
 use crate::coupling::CouplingInertia;
 use crate::error::{check_finite, check_len, check_shape, RnsError};
@@ -143,14 +143,18 @@ pub fn task_jacobian_rows(
     while k != 0 && k != NO_PARENT {
         let w = &placements[k];
         let a = Vector3::new(w.rotation[(0, 2)], w.rotation[(1, 2)], w.rotation[(2, 2)]);
-        let col = match (space, model.joint_kind(k)) {
-            (TaskSpace::Angular, JointKind::Revolute) => a,
-            (TaskSpace::Angular, JointKind::Prismatic) => Vector3::zeros(),
-            (TaskSpace::Linear, JointKind::Revolute) => a.cross(&(p - w.translation)),
-            (TaskSpace::Linear, JointKind::Prismatic) => a,
+        // The joint's column seen at the hand p: [a × (p − o); a] or [a; 0].
+        let (lin, ang) = model
+            .joint_kind(k)
+            .axis(0)
+            .spatial(&a, &(w.translation - p));
+        let col = match space {
+            TaskSpace::Angular => ang,
+            TaskSpace::Linear => lin,
         };
+        let c = model.idx_v(k);
         for r in 0..3 {
-            out[r * n + k - 1] = col[r];
+            out[r * n + c] = col[r];
         }
         k = parents[k];
     }

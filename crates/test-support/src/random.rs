@@ -6,7 +6,7 @@ use nalgebra::{DVector, Matrix3, Quaternion, UnitQuaternion, Vector3, Vector4};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use spacearm_kinematics::State;
-use spacearm_model::{JointKind, JointSpec, JointType, LinkSpec, Model, ModelBuilder, Pose};
+use spacearm_model::{JointSpec, JointType, LinkSpec, Model, ModelBuilder, Pose};
 
 /// The generator of every test: ChaCha8, reproducible across platforms.
 pub type TestRng = ChaCha8Rng;
@@ -179,9 +179,13 @@ pub fn random_state(model: &Model, rng: &mut TestRng, spread: &StateSpread) -> S
         JointSpread::ByKind {
             revolute,
             prismatic,
-        } => DVector::from_fn(n, |k, _| match model.joint_kind(k + 1) {
-            JointKind::Revolute => rng.random_range(-revolute..revolute),
-            JointKind::Prismatic => rng.random_range(-prismatic..prismatic),
+        } => DVector::from_fn(n, |k, _| {
+            // Angles ±`revolute`, lengths ±`prismatic`.
+            let spread = match model.joint_kind(k + 1).coordinate_unit(0) {
+                "rad" => revolute,
+                _ => prismatic,
+            };
+            rng.random_range(-spread..spread)
         }),
         JointSpread::WithinLimits(b) => random_q(model, rng, b),
         JointSpread::Uniform(a) => random_dvec(rng, n, a),

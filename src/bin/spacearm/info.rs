@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use serde_json::{json, Value};
 use spacearm::model::nalgebra::Vector3;
-use spacearm::model::{JointKind, Model, Pose};
+use spacearm::model::{Model, Pose};
 
 use crate::cli_error::CliError;
 
@@ -93,11 +93,7 @@ pub fn system_com(model: &Model, poses: &[Pose]) -> Vector3<f64> {
 
 /// `revolute`, `continuous` or `prismatic`, as in the URDF.
 fn joint_type(j: &spacearm::model::Joint) -> &'static str {
-    match (j.kind, j.continuous) {
-        (JointKind::Prismatic, _) => "prismatic",
-        (JointKind::Revolute, true) => "continuous",
-        (JointKind::Revolute, false) => "revolute",
-    }
+    j.kind.type_name(j.continuous)
 }
 
 /// A finite limit, or `None` (JSON `null`) when unlimited.

@@ -66,7 +66,7 @@ use spacearm::experiments::sweep::{
     csv_header, joint_range, metrics_header, stream_samples, Plan, SampleSummary, StreamColumns,
     METRIC_COLUMNS,
 };
-use spacearm::model::{FrameId, JointKind, Model};
+use spacearm::model::{FrameId, Model};
 
 use crate::cli_error::CliError;
 use crate::plot::{heat_map, Grid, HeatLabels};
@@ -497,10 +497,7 @@ fn draw_maps(
     c: &MapCells,
 ) -> Result<(), CliError> {
     let (na, nb) = (&model.joints()[a].name, &model.joints()[b].name);
-    let unit = |k: usize| match model.joints()[k].kind {
-        JointKind::Revolute => "rad",
-        JointKind::Prismatic => "m",
-    };
+    let unit = |k: usize| model.joints()[k].kind.coordinate_unit(0);
     let x = format!("{na} ({})", unit(a));
     let y = format!("{nb} ({})", unit(b));
     let how = match (&plan.grid, c.grid) {

@@ -29,7 +29,7 @@
 //! and in the rare case of an argument so close to a multiple of π/2 that
 //! `|r| < |k|·2⁻⁴⁴` (where the reduction's error could exceed 2⁻⁶² of r), the
 //! function returns `f64::sin_cos(x)`. Every result is within 1 ulp of
-//! `f64::sin`/`f64::cos` (tests/sincos_accuracy.rs checks 1.2·10⁷ arguments).
+//! `f64::sin`/`f64::cos` (crates/kinematics/tests/sincos_accuracy.rs checks 1.2·10⁷ arguments).
 
 // The coefficients are written as published (21 significant digits),
 // more than a double holds.
@@ -76,7 +76,7 @@ const C6: f64 = -1.135_964_755_778_819_482_65e-11;
 /// another instruction set) inline it into their loops.
 ///
 /// ```
-/// use spacearm_kinematics::sincos::sin_cos;
+/// use spacearm_model::sincos::sin_cos;
 /// let (s, c) = sin_cos(0.5);
 /// assert!((s - 0.5f64.sin()).abs() <= f64::EPSILON * s.abs());
 /// assert!((c - 0.5f64.cos()).abs() <= f64::EPSILON * c.abs());
