@@ -47,7 +47,7 @@ pub fn aba<'a>(
     // fictitious acceleration −g, added back to the base at the end.
     let nb = model.nbodies();
     let parents = model.parents();
-    let joints = model.joint_models();
+    let joints = model.single_dof_kinds();
     let tree = model.tree_placements();
     let inertias = model.inertias();
     let q = state.q.as_slice();
@@ -99,11 +99,12 @@ pub fn aba<'a>(
     art_bias[0] = v0.cross_force(&i0.mul_motion(&v0)).to_array();
     for i in 1..nb {
         let p = parents[i];
-        let j = &joints[i];
-        let w = child_placement(&world[p], &tree[i], j, q);
+        // The 1-DoF fast path: joint i's coordinates at i − 1.
+        let j = joints[i];
+        let w = child_placement(&world[p], &tree[i], j, q[i - 1]);
         let si = placed_subspace(j, &w);
         let ii = BodyInertia::from_rigid_placed(&inertias[i], &w);
-        let qdi = j.rate(qd, 0);
+        let qdi = qd[i - 1];
         let vi = child_velocity(&v[p], &si, qdi);
         // c_i = V_i × S_i q̇_i (S_i q̇_i shared with the velocity step).
         c[i] = vi.cross_motion(&(si * qdi));
@@ -134,13 +135,10 @@ pub fn aba<'a>(
             });
         }
         if d <= 0.0 {
-            return Err(crate::cholesky::singular_inertia(
-                model,
-                6 + joints[i].idx_v,
-            ));
+            return Err(crate::cholesky::singular_inertia(model, 5 + i));
         }
         let di = 1.0 / d;
-        let ui_tau = joints[i].rate(tau, 0) - dot6(&si, &art_bias[i]);
+        let ui_tau = tau[i - 1] - dot6(&si, &art_bias[i]);
         let wi: [f64; 6] = std::array::from_fn(|k| ui[k] * di);
         // I^a = I^A − U Uᵀ / D and p^a = p^A + I^a c + U u / D, both added to
         // the parent's as they are (one frame for all bodies).
@@ -176,7 +174,7 @@ pub fn aba<'a>(
         ai.lin += s[i].lin * qdd;
         ai.ang += s[i].ang * qdd;
         a[i] = ai;
-        nu_dot[6 + joints[i].idx_v] = qdd;
+        nu_dot[5 + i] = qdd;
     }
     // The base's spatial acceleration at r_b to world time derivatives:
     // v̇_b = a_lin + ω_b × v_b, plus gravity.

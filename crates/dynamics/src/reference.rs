@@ -10,7 +10,7 @@
 //! base's body twist is `T [v_b; ω_b]` with `T = blockdiag(A_bᵀ, A_bᵀ)`.
 
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3, Vector6};
-use spacearm_kinematics::{joint_placement, State};
+use spacearm_kinematics::State;
 use spacearm_model::{skew, Model, Pose, RigidInertia};
 
 /// The motion transform child-from-parent for `ᵖX_c = x`:
@@ -59,11 +59,10 @@ fn subspace(model: &Model, i: usize) -> Vector6<f64> {
 
 /// `ⁱX_p` of body i as a 6×6 motion transform.
 fn parent_to_child(model: &Model, state: &State, i: usize) -> Matrix6<f64> {
-    xup(&joint_placement(
-        model.tree_placement(i),
-        model.joint_model(i),
-        state.q.as_slice(),
-    ))
+    let j = model.joint_model(i);
+    xup(&j
+        .kind
+        .placement(model.tree_placement(i), j.q(state.q.as_slice())))
 }
 
 /// `blockdiag(A, A)` for a 3×3 A.

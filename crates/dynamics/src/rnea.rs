@@ -184,7 +184,7 @@ fn passes<const QDD: bool, const EXT: bool>(
     // checks (q, q̇ and q̈ have n = nb − 1 entries, checked by the callers).
     let (parents, joints, tree, inertias) = (
         &model.parents()[..nb],
-        &model.joint_models()[..nb],
+        &model.single_dof_kinds()[..nb],
         &model.tree_placements()[..nb],
         &model.inertias()[..nb],
     );
@@ -222,13 +222,13 @@ fn passes<const QDD: bool, const EXT: bool>(
     f_body[0] = net_force::<EXT>(&inertias[0], &va0, ext, 0);
     for i in 1..nb {
         let p = parents[i];
-        let j = &joints[i];
-        let x = joint_placement(&tree[i], j, q);
+        let j = joints[i];
+        let x = joint_placement(&tree[i], j, q[i - 1]);
         // v_i = ⁱX_p v_p + S_i q̇_i and a_i = ⁱX_p a_p + v_i × S_i q̇_i +
         // S_i q̈_i in body coordinates. Both at once: (v, a) side by side,
         // lane 0 the twist, lane 1 the acceleration.
         let mut m = motion_pair_to_child(&x, &va_body[p]);
-        j.motion_step(&mut m, qd, QDD.then_some(qdd));
+        j.motion_step(&mut m, qd[i - 1], QDD.then(|| qdd[i - 1]));
         f_body[i] = net_force::<EXT>(&inertias[i], &m, ext, i);
         x_parent[i] = x;
         va_body[i] = m;
@@ -238,7 +238,7 @@ fn passes<const QDD: bool, const EXT: bool>(
     for i in (1..nb).rev() {
         let f = f_body[i];
         // τ_i = S_iᵀ f_i.
-        joints[i].project_force(&f, &mut tau[6..]);
+        tau[5 + i] = joints[i].project_force(&f);
         let fp = force_pair_to_parent(&x_parent[i], &f);
         f_body[parents[i]] += fp;
     }

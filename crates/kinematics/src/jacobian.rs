@@ -227,7 +227,7 @@ impl JointJacobians {
     /// kinematics). Allocation-free.
     pub fn update_from_poses(&mut self, model: &Model, data: &KinematicsData) {
         let nb = model.nbodies();
-        let joints = &model.joint_models()[..nb];
+        let kinds = &model.single_dof_kinds()[..nb];
         let world = &data.world[..nb];
         let cols = self.j.as_mut_slice();
         let rb = world[0].translation;
@@ -243,9 +243,9 @@ impl JointJacobians {
         let (base_cols, joint_cols) = cols.split_at_mut(36);
         base_cols.copy_from_slice(&base);
         // Column 6 + i − 1 of joint i, straight from body i's world pose.
-        let bodies = world[1..].iter().zip(&joints[1..]);
-        for ((w, joint), c) in bodies.zip(joint_cols.chunks_exact_mut(6)) {
-            c.copy_from_slice(&placed_subspace(joint, w).to_array());
+        let bodies = world[1..].iter().zip(&kinds[1..]);
+        for ((w, kind), c) in bodies.zip(joint_cols.chunks_exact_mut(6)) {
+            c.copy_from_slice(&placed_subspace(*kind, w).to_array());
         }
     }
 

@@ -15,26 +15,25 @@
 //! base origin r_b for the dynamics.
 
 use nalgebra::Vector3;
-use spacearm_model::{JointModel, Model, Pose, UnitAxis};
+use spacearm_model::{Model, Pose, SingleDof, UnitAxis};
 
 use crate::spatial::{compose, motion_to_child, Motion};
 
-/// `ᵖX_i(q)`: a body's placement in its parent's frame for the
-/// configuration `q` (all n_q coordinates; the joint reads its own at
-/// `idx_q`), from its tree placement `tree` = `ᵖX_i(0)`
+/// `ᵖX_i(q_i)`: a body's placement in its parent's frame for a one-DoF
+/// joint's coordinate `qi` (the tuned kernels' fast path), from its tree placement `tree` = `ᵖX_i(0)`
 /// (`Model::tree_placement`) and its joint model — the tree placement
 /// followed by the joint's `X_J(q_j)` (for a 1-DoF joint a rotation about (a
 /// slide along) the body's z axis).
 #[inline(always)]
-pub fn joint_placement(tree: &Pose, joint: &JointModel, q: &[f64]) -> Pose {
-    joint.placement(tree, q)
+pub fn joint_placement(tree: &Pose, kind: SingleDof, qi: f64) -> Pose {
+    kind.placement(tree, qi)
 }
 
 /// `ᵒX_i = ᵒX_p · ᵖX_i(q)`: a body's placement in the common frame O from
 /// its parent's placement `parent` in O (one step of [`placement_pass`]).
 #[inline(always)]
-pub fn child_placement(parent: &Pose, tree: &Pose, joint: &JointModel, q: &[f64]) -> Pose {
-    compose(parent, &joint_placement(tree, joint, q))
+pub fn child_placement(parent: &Pose, tree: &Pose, kind: SingleDof, qi: f64) -> Pose {
+    compose(parent, &joint_placement(tree, kind, qi))
 }
 
 /// The placement pass: `out[0] = base` (the base's placement in the common
@@ -45,15 +44,16 @@ pub fn child_placement(parent: &Pose, tree: &Pose, joint: &JointModel, q: &[f64]
 pub fn placement_pass(model: &Model, base: &Pose, q: &[f64], out: &mut [Pose]) {
     let nb = model.nbodies();
     // Every slice cut to its length once: no bounds checks in the loop.
-    let (parents, joints, tree) = (
+    // The 1-DoF fast path: joint i's coordinate is q[i − 1].
+    let (parents, kinds, tree) = (
         &model.parents()[..nb],
-        &model.joint_models()[..nb],
+        &model.single_dof_kinds()[..nb],
         &model.tree_placements()[..nb],
     );
-    let out = &mut out[..nb];
+    let (q, out) = (&q[..nb - 1], &mut out[..nb]);
     out[0] = *base;
     for i in 1..nb {
-        out[i] = child_placement(&out[parents[i]], &tree[i], &joints[i], q);
+        out[i] = child_placement(&out[parents[i]], &tree[i], kinds[i], q[i - 1]);
     }
 }
 
@@ -73,8 +73,8 @@ pub fn motion_subspace(axis: UnitAxis, dir: &Vector3<f64>, origin: &Vector3<f64>
 /// S_i of body i (a one-DoF joint) from its placement `x` in O (the body
 /// axis of the joint's column and its origin): [`motion_subspace`] in O.
 #[inline(always)]
-pub fn placed_subspace(joint: &JointModel, x: &Pose) -> Motion {
-    let (lin, ang) = joint.world_column(0, x);
+pub fn placed_subspace(kind: SingleDof, x: &Pose) -> Motion {
+    let (lin, ang) = kind.world_column(x);
     Motion { lin, ang }
 }
 
@@ -82,9 +82,9 @@ pub fn placed_subspace(joint: &JointModel, x: &Pose) -> Motion {
 /// placements `x` in O ([`placement_pass`]). `s[0]` is left alone.
 #[inline]
 pub fn subspace_pass(model: &Model, x: &[Pose], s: &mut [Motion]) {
-    let joints = model.joint_models();
+    let kinds = model.single_dof_kinds();
     for i in 1..model.nbodies() {
-        s[i] = placed_subspace(&joints[i], &x[i]);
+        s[i] = placed_subspace(kinds[i], &x[i]);
     }
 }
 
@@ -112,10 +112,10 @@ pub fn velocity_pass(model: &Model, v0: &Motion, s: &[Motion], qd: &[f64], v: &m
 /// frame (at its origin) from its parent's twist `v_parent` in the parent's
 /// frame and `x` = `ᵖX_i`; in its own frame S_i is constant (the unit z
 /// rotation of a revolute joint, the unit z slide of a prismatic one). `qd`
-/// is the whole joint-velocity vector.
+/// is the joint's rate.
 #[inline(always)]
-pub fn body_velocity(x: &Pose, v_parent: &Motion, joint: &JointModel, qd: &[f64]) -> Motion {
+pub fn body_velocity(x: &Pose, v_parent: &Motion, kind: SingleDof, qdi: f64) -> Motion {
     let mut v = motion_to_child(x, v_parent);
-    joint.add_motion(&mut v, qd);
+    kind.add_motion(&mut v, qdi);
     v
 }

@@ -10,7 +10,7 @@ use std::collections::HashMap;
 use nalgebra::{Matrix3, Vector3};
 
 use crate::error::ModelError;
-use crate::joint::{JointKind, JointModel};
+use crate::joint::{JointKind, JointModel, SingleDof};
 use crate::model::{Frame, Joint, JointLimits, LinkInfo, Mimic, Model, Visual, NO_PARENT};
 use crate::pose::{Pose, RigidInertia};
 use crate::validate::{check_link, finite3, finite_pose, TRIANGLE_SLACK};
@@ -653,12 +653,18 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
         })
         .unzip();
     let (joint_model, nq, nv) = joint_models(&kind);
+    // Entry 0 (the base) is a placeholder.
+    let single_dof: Vec<SingleDof> = std::iter::once(Some(SingleDof::Revolute))
+        .chain(kind[1..].iter().map(|k| k.single_dof()))
+        .collect::<Option<_>>()
+        .unwrap_or_default();
     Ok(Model {
         name: name.to_string(),
         parent,
         tree,
         kind,
         joint_model,
+        single_dof,
         nq,
         nv,
         inertia,

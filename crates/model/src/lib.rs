@@ -37,7 +37,7 @@ mod warning;
 
 pub use builder::{BaseBody, JointSpec, JointType, LinkSpec, LoadOptions, ModelBuilder};
 pub use error::ModelError;
-pub use joint::{JointKind, JointModel, MotionPairAccess, SpatialAccess, UnitAxis};
+pub use joint::{JointKind, JointModel, MotionPairAccess, SingleDof, SpatialAccess, UnitAxis};
 pub use model::{
     BodyIndex, Frame, FrameId, Geometry, Joint, JointLimits, LinkInfo, Mimic, Model, Visual,
     NO_PARENT,

@@ -4,7 +4,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::error::ModelError;
-use crate::joint::{JointKind, JointModel};
+use crate::joint::{JointKind, JointModel, SingleDof};
 use crate::pose::{Pose, RigidInertia};
 use crate::warning::ModelWarning;
 
@@ -170,6 +170,7 @@ pub struct Model {
     pub(crate) tree: Vec<Pose>,
     pub(crate) kind: Vec<JointKind>,
     pub(crate) joint_model: Vec<JointModel>,
+    pub(crate) single_dof: Vec<SingleDof>,
     pub(crate) nq: usize,
     pub(crate) nv: usize,
     pub(crate) inertia: Vec<RigidInertia>,
@@ -231,6 +232,16 @@ impl Model {
     /// `6 + idx_v` of ν on the free base).
     pub fn idx_v(&self, i: BodyIndex) -> usize {
         self.joint_model[i].idx_v
+    }
+
+    /// The one-DoF kinds by body index (entry 0 unused) when every joint
+    /// has one degree of freedom ([`Model::all_single_dof`]): the tuned
+    /// kernels' fast path, joint i's coordinate at `q[i - 1]`. Empty
+    /// otherwise, so that a kernel without a general path fails loudly
+    /// rather than silently (no model with a multi-DoF joint loads yet).
+    #[inline(always)]
+    pub fn single_dof_kinds(&self) -> &[SingleDof] {
+        &self.single_dof
     }
 
     /// `true` when every joint has one degree of freedom (n_q = n_v = the

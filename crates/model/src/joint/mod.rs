@@ -198,7 +198,123 @@ impl UnitAxis {
     }
 }
 
+/// The kind of a one-degree-of-freedom joint: the tuned kernels' fast path,
+/// taken when every joint has one degree of freedom
+/// ([`crate::Model::all_single_dof`], [`crate::Model::single_dof_kinds`]);
+/// joint i's coordinate is then `q[i − 1]` (= `q[idx_q]` = `q̇[idx_v]`).
+/// Two arms only, so a kernel's loop carries no multi-DoF branch.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SingleDof {
+    /// Rotation about the body's z axis: S = e_ωz.
+    Revolute,
+    /// Translation along the body's z axis: S = e_vz.
+    Prismatic,
+}
+
+impl SingleDof {
+    /// The kind.
+    #[inline(always)]
+    pub const fn kind(self) -> JointKind {
+        match self {
+            SingleDof::Revolute => JointKind::Revolute,
+            SingleDof::Prismatic => JointKind::Prismatic,
+        }
+    }
+
+    /// The one column of S in the child frame.
+    #[inline(always)]
+    pub const fn axis(self) -> UnitAxis {
+        match self {
+            SingleDof::Revolute => UnitAxis::Angular(2),
+            SingleDof::Prismatic => UnitAxis::Linear(2),
+        }
+    }
+
+    /// `ᵖX_i(q_i) = ᵖX_i(0) · X_J(q_i)` ([`JointKind::placement`]).
+    #[inline(always)]
+    pub fn placement(self, tree: &Pose, qi: f64) -> Pose {
+        match self {
+            SingleDof::Revolute => {
+                let (s, c) = sin_cos(qi);
+                let r = &tree.rotation;
+                let c0 = r.column(0);
+                let c1 = r.column(1);
+                let mut rot = *r;
+                rot.set_column(0, &(c0 * c + c1 * s));
+                rot.set_column(1, &(c1 * c - c0 * s));
+                Pose::new(rot, tree.translation)
+            }
+            SingleDof::Prismatic => Pose::new(
+                tree.rotation,
+                tree.translation + tree.rotation.column(2) * qi,
+            ),
+        }
+    }
+
+    /// `m += S q̇_i` for a twist in the child frame.
+    #[inline(always)]
+    pub fn add_motion<M: SpatialAccess>(self, m: &mut M, qdi: f64) {
+        m.add_component(self.axis().component(), qdi);
+    }
+
+    /// The forward step in the child frame ([`JointModel::motion_step`]):
+    /// `v += S q̇_i`, `a += v × S q̇_i` and, with `qddi`, `a += S q̈_i`.
+    #[inline(always)]
+    pub fn motion_step<P: MotionPairAccess>(self, m: &mut P, qdi: f64, qddi: Option<f64>) {
+        let s = qdi;
+        match self {
+            SingleDof::Revolute => {
+                // u = e_ωz q̇: v × u = [v_l × u; v_ω × u].
+                m.add_velocity(5, s);
+                let (vl, vw) = (
+                    [m.velocity(0), m.velocity(1)],
+                    [m.velocity(3), m.velocity(4)],
+                );
+                m.add_acceleration(0, vl[1] * s);
+                m.add_acceleration(1, -(vl[0] * s));
+                m.add_acceleration(3, vw[1] * s);
+                m.add_acceleration(4, -(vw[0] * s));
+            }
+            SingleDof::Prismatic => {
+                // u = e_vz q̇: v × u = [v_ω × u; 0].
+                m.add_velocity(2, s);
+                let vw = [m.velocity(3), m.velocity(4)];
+                m.add_acceleration(0, vw[1] * s);
+                m.add_acceleration(1, -(vw[0] * s));
+            }
+        }
+        if let Some(a) = qddi {
+            m.add_acceleration(self.axis().component(), a);
+        }
+    }
+
+    /// `Sᵀ f`: the joint's generalized force from a force in the child frame.
+    #[inline(always)]
+    pub fn project_force<F: SpatialAccess>(self, f: &F) -> f64 {
+        f.component(self.axis().component())
+    }
+
+    /// S in a frame O about O's origin from `x` = `ᵒX_i`: `(linear,
+    /// angular)`, the body's z axis its direction.
+    #[inline(always)]
+    pub fn world_column(self, x: &Pose) -> (Vector3<f64>, Vector3<f64>) {
+        let r = &x.rotation;
+        let z = Vector3::new(r[(0, 2)], r[(1, 2)], r[(2, 2)]);
+        self.axis().spatial(&z, &x.translation)
+    }
+}
+
 impl JointKind {
+    /// The one-DoF kind, `None` for planar, floating and spherical.
+    #[inline(always)]
+    pub const fn single_dof(self) -> Option<SingleDof> {
+        match self {
+            JointKind::Revolute => Some(SingleDof::Revolute),
+            JointKind::Prismatic => Some(SingleDof::Prismatic),
+            _ => None,
+        }
+    }
+
     /// n_q,j: the number of configuration coordinates.
     #[inline(always)]
     pub const fn nq(self) -> usize {
@@ -319,22 +435,9 @@ impl JointKind {
     /// parent's frame, from the tree placement `tree`.
     #[inline(always)]
     pub fn placement(self, tree: &Pose, q: &[f64]) -> Pose {
-        match self {
-            JointKind::Revolute => {
-                let (s, c) = sin_cos(q[0]);
-                let r = &tree.rotation;
-                let c0 = r.column(0);
-                let c1 = r.column(1);
-                let mut rot = *r;
-                rot.set_column(0, &(c0 * c + c1 * s));
-                rot.set_column(1, &(c1 * c - c0 * s));
-                Pose::new(rot, tree.translation)
-            }
-            JointKind::Prismatic => Pose::new(
-                tree.rotation,
-                tree.translation + tree.rotation.column(2) * q[0],
-            ),
-            _ => manifold::multi_placement(self, tree, q),
+        match self.single_dof() {
+            Some(one) => one.placement(tree, q[0]),
+            None => manifold::multi_placement(self, tree, q),
         }
     }
 
@@ -444,35 +547,9 @@ impl JointModel {
     #[inline(always)]
     pub fn motion_step<P: MotionPairAccess>(&self, m: &mut P, qd: &[f64], qdd: Option<&[f64]>) {
         let i = self.idx_v;
-        match self.kind {
-            JointKind::Revolute => {
-                // u = e_ωz q̇: v × u = [v_l × u; v_ω × u].
-                let s = qd[i];
-                m.add_velocity(5, s);
-                let (vl, vw) = (
-                    [m.velocity(0), m.velocity(1)],
-                    [m.velocity(3), m.velocity(4)],
-                );
-                m.add_acceleration(0, vl[1] * s);
-                m.add_acceleration(1, -(vl[0] * s));
-                m.add_acceleration(3, vw[1] * s);
-                m.add_acceleration(4, -(vw[0] * s));
-                if let Some(qdd) = qdd {
-                    m.add_acceleration(5, qdd[i]);
-                }
-            }
-            JointKind::Prismatic => {
-                // u = e_vz q̇: v × u = [v_ω × u; 0].
-                let s = qd[i];
-                m.add_velocity(2, s);
-                let vw = [m.velocity(3), m.velocity(4)];
-                m.add_acceleration(0, vw[1] * s);
-                m.add_acceleration(1, -(vw[0] * s));
-                if let Some(qdd) = qdd {
-                    m.add_acceleration(2, qdd[i]);
-                }
-            }
-            k => manifold::multi_motion_step(k, i, m, qd, qdd),
+        match self.kind.single_dof() {
+            Some(one) => one.motion_step(m, qd[i], qdd.map(|a| a[i])),
+            None => manifold::multi_motion_step(self.kind, i, m, qd, qdd),
         }
     }
 
