@@ -49,7 +49,7 @@ pub fn aba<'a>(
     // fictitious acceleration −g, added back to the base at the end.
     let nb = model.nbodies();
     let parents = model.parents();
-    let kinds = model.joint_kinds();
+    let joints = model.single_dof_kinds();
     let tree = model.tree_placements();
     let inertias = model.inertias();
     let q = state.q.as_slice();
@@ -74,8 +74,8 @@ pub fn aba<'a>(
     let n = nb - 1;
     let (q, qd, tau) = (&q[..n], &qd[..n], &tau[..n]);
     let armature = &model.armature()[..n];
-    let (parents, kinds, tree, inertias) =
-        (&parents[..nb], &kinds[..nb], &tree[..nb], &inertias[..nb]);
+    let (parents, joints, tree, inertias) =
+        (&parents[..nb], &joints[..nb], &tree[..nb], &inertias[..nb]);
     let (world, s, v, a, c, art, art_bias, art_u, d_inv, uu) = (
         &mut x_world[..nb],
         &mut s_world[..nb],
@@ -102,12 +102,15 @@ pub fn aba<'a>(
     art_bias[0] = v0.cross_force(&i0.mul_motion(&v0)).to_array();
     for i in 1..nb {
         let p = parents[i];
-        let w = child_placement(&world[p], &tree[i], kinds[i], q[i - 1]);
-        let si = placed_subspace(kinds[i], &w);
+        // The 1-DoF fast path: joint i's coordinates at i − 1.
+        let j = joints[i];
+        let w = child_placement(&world[p], &tree[i], j, q[i - 1]);
+        let si = placed_subspace(j, &w);
         let ii = BodyInertia::from_rigid_placed(&inertias[i], &w);
-        let vi = child_velocity(&v[p], &si, qd[i - 1]);
+        let qdi = qd[i - 1];
+        let vi = child_velocity(&v[p], &si, qdi);
         // c_i = V_i × S_i q̇_i (S_i q̇_i shared with the velocity step).
-        c[i] = vi.cross_motion(&(si * qd[i - 1]));
+        c[i] = vi.cross_motion(&(si * qdi));
         art[i] = Sym6::from_inertia(&ii);
         art_bias[i] = vi.cross_force(&ii.mul_motion(&vi)).to_array();
         world[i] = w;

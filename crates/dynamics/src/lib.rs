@@ -38,6 +38,7 @@ mod data;
 mod error;
 mod hybrid;
 pub mod integrate;
+mod joint_access;
 mod momentum;
 mod momentum_types;
 mod passes;

@@ -6,7 +6,7 @@ use nalgebra::{DVector, Matrix3, Quaternion, UnitQuaternion, Vector3, Vector4};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use spacearm_kinematics::State;
-use spacearm_model::{JointKind, JointSpec, JointType, LinkSpec, Model, ModelBuilder, Pose};
+use spacearm_model::{JointSpec, JointType, LinkSpec, Model, ModelBuilder, Pose};
 
 /// The generator of every test: ChaCha8, reproducible across platforms.
 pub type TestRng = ChaCha8Rng;
@@ -70,20 +70,7 @@ pub fn random_q_within_limits(model: &Model, rng: &mut TestRng) -> DVector<f64> 
     DVector::from_iterator(
         model.dof(),
         model.joints().iter().map(|j| {
-            let free = match j.kind {
-                spacearm_model::JointKind::Revolute => std::f64::consts::PI,
-                spacearm_model::JointKind::Prismatic => 1.0,
-            };
-            let lo = if j.limits.lower.is_finite() {
-                j.limits.lower
-            } else {
-                -free
-            };
-            let hi = if j.limits.upper.is_finite() {
-                j.limits.upper
-            } else {
-                free
-            };
+            let (lo, hi) = j.kind.range_within(&j.limits, true);
             if lo < hi {
                 rng.random_range(lo..hi)
             } else {
@@ -208,9 +195,13 @@ pub fn random_state(model: &Model, rng: &mut TestRng, spread: &StateSpread) -> S
         JointSpread::ByKind {
             revolute,
             prismatic,
-        } => DVector::from_fn(n, |k, _| match model.joint_kind(k + 1) {
-            JointKind::Revolute => rng.random_range(-revolute..revolute),
-            JointKind::Prismatic => rng.random_range(-prismatic..prismatic),
+        } => DVector::from_fn(n, |k, _| {
+            // Angles ±`revolute`, lengths ±`prismatic`.
+            let spread = match model.joint_kind(k + 1).coordinate_unit(0) {
+                "rad" => revolute,
+                _ => prismatic,
+            };
+            rng.random_range(-spread..spread)
         }),
         JointSpread::WithinLimits(b) => random_q(model, rng, b),
         JointSpread::Uniform(a) => random_dvec(rng, n, a),

@@ -448,18 +448,11 @@ fn within_tolerances(e: &Vector6<f64>, problem: &IkProblem, options: &IkOptions)
 /// [−π, π] rad / [−1, 1] m where a limit is absent (or ignored).
 fn sampling_range(model: &Model, k: usize, respect_limits: bool) -> (f64, f64) {
     let j = &model.joints()[k];
-    let (lo, hi) = match j.kind {
-        JointKind::Revolute => (-std::f64::consts::PI, std::f64::consts::PI),
-        JointKind::Prismatic => (-1.0, 1.0),
-    };
-    if !respect_limits {
-        return (lo, hi);
+    if respect_limits {
+        j.kind.range_within(&j.limits, true)
+    } else {
+        j.kind.default_range(0)
     }
-    let l = &j.limits;
-    (
-        if l.lower.is_finite() { l.lower } else { lo },
-        if l.upper.is_finite() { l.upper } else { hi },
-    )
 }
 
 /// The first [`HALTON_DIMS`] primes: the Halton bases.
