@@ -2,8 +2,9 @@
 //! the MEX gateway with `bash bindings/matlab/build.sh` (Octave's
 //! mkoctfile) against this build's static library, writes reference values
 //! computed here by the Rust library, and runs
-//! bindings/matlab/tests/run_tests.m in octave-cli. Skipped, saying so,
-//! when Octave is not installed; under CI=true that is a failure.
+//! bindings/matlab/tests/run_tests.m in octave-cli. Counted as ignored,
+//! with the reason, when Octave is not installed; under CI=true that is a
+//! failure (a `harness = false` target on spacearm_test_support::external).
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -23,13 +24,7 @@ use spacearm_rns::{CouplingKind, RankTolerance, RnsWorkspace, Solver};
 
 mod common;
 use common::{root, static_library};
-
-fn on_path(tool: &str) -> bool {
-    Command::new("sh")
-        .args(["-c", &format!("command -v {tool}")])
-        .output()
-        .is_ok_and(|o| o.status.success())
-}
+use spacearm_test_support::external::{self, Outcome};
 
 /// An Octave literal of a matrix (any shape), `name = [...];`.
 fn literal<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
@@ -216,21 +211,25 @@ fn quote(p: &Path) -> String {
     format!("'{}'", p.display().to_string().replace('\'', "''"))
 }
 
-#[test]
-fn the_octave_suite_passes() {
-    let ci = std::env::var("CI").is_ok_and(|v| v == "true");
+fn main() {
+    external::run(vec![external::trial(
+        "the_octave_suite_passes",
+        the_octave_suite_passes,
+    )]);
+}
+
+/// Counted as ignored, with the reason, when Octave is absent (a failure
+/// under `CI=true`; spacearm_test_support::external).
+fn the_octave_suite_passes() -> Outcome {
     let missing: Vec<&str> = ["octave-cli", "mkoctfile"]
         .into_iter()
-        .filter(|t| !on_path(t))
+        .filter(|t| !external::on_path(*t))
         .collect();
     if !missing.is_empty() {
-        let why = format!(
+        return external::absent(format!(
             "{} not installed (Debian: apt-get install octave liboctave-dev)",
             missing.join(" and ")
-        );
-        assert!(!ci, "the Octave suite cannot run under CI=true: {why}");
-        eprintln!("SKIPPED the Octave suite (bindings/matlab/tests): {why}");
-        return;
+        ));
     }
     let dir = std::env::temp_dir().join(format!("spacearm-octave-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
@@ -272,4 +271,5 @@ fn the_octave_suite_passes() {
         text.contains(" passed, 0 failed"),
         "no summary line:\n{text}"
     );
+    external::ran()
 }
