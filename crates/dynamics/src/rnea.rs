@@ -29,7 +29,7 @@ use crate::spatial::{
 ///
 /// On x86-64 CPUs with AVX2 the passes run in an AVX2 build of the same
 /// source, chosen once per process: the same operations in the same order,
-/// so the same bits as the baseline build (docs/GUIDE.md §15).
+/// so the same bits as the baseline build (docs/CONTRIBUTING.md §3).
 ///
 /// ```
 /// use nalgebra::Vector3;
