@@ -84,8 +84,10 @@ def test_models_pickle_and_change(robots):
         m.with_link_inertial("nolink", mass=1.0, inertia=np.eye(3))
     with pytest.raises(spacearm.ModelError):
         m.with_link_inertial("link3", mass=-1.0, inertia=np.eye(3))
-    with pytest.raises(spacearm.ModelError):
-        m.with_link_inertial("link3", mass=1.0, inertia=np.diag([1.0, 1.0, -5.0]))
+    # A truly negative principal moment loads as written, with a warning
+    # naming the link (as Pinocchio loads it; docs/CONVENTIONS.md).
+    odd = m.with_link_inertial("link3", mass=1.0, inertia=np.diag([1.0, 1.0, -5.0]))
+    assert any("link `link3`: negative principal moment" in w for w in odd.warnings), odd.warnings
     body = spacearm.Model.from_urdf(ROBOTS / "ets7.urdf", base_body=(1000.0, [0, 0, 0.1], np.eye(3) * 200))
     assert pickle.loads(pickle.dumps(body)).total_mass == body.total_mass
     assert m.dof == 6 and len(m.frame_names) >= 7 and isinstance(m.warnings, list)
