@@ -314,9 +314,9 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         check(spacearm_rns_projector(s->ws, (int)scalar(prhs[4], "kind"), o, n * n));
     } else if (!strcmp(cmd, "general")) {
         set_state(s, nrhs, prhs);
-        need(nrhs, 7, "spacearm_mex('general', handle, x, nu, kind, c_m, zeta)");
+        need(nrhs, 7, "spacearm_mex('general', handle, x, nu, kind, c_m, xi)");
         a = doubles(prhs[5], "c_m", &len);
-        b = doubles(prhs[6], "zeta", &len2);
+        b = doubles(prhs[6], "xi", &len2);
         plhs[0] = matrix(n, 1, &o);
         check(spacearm_rns_general_rates(s->ws, (int)scalar(prhs[4], "kind"), a, len, b, len2, o, n));
     } else if (!strcmp(cmd, "suppression")) {

@@ -111,10 +111,10 @@ classdef Model < handle
       if nargin < 3, kind = 'attitude'; end
       P = spacearm_mex('projector', obj.h, x, [], spacearm.Model.kind(kind));
     end
-    function qd = general_rates(obj, x, c_m, zeta, kind)
-      % Eq. 9: qd = H+ C_m + P zeta (C_m: 3 for 'attitude', 6 for 'full').
+    function qd = general_rates(obj, x, c_m, xi, kind)
+      % Eq. 9: qd = H+ C_m + P xi (C_m: 3 for 'attitude', 6 for 'full').
       if nargin < 5, kind = 'attitude'; end
-      qd = spacearm_mex('general', obj.h, x, [], spacearm.Model.kind(kind), c_m, zeta);
+      qd = spacearm_mex('general', obj.h, x, [], spacearm.Model.kind(kind), c_m, xi);
     end
     function qd = suppression_rates(obj, x, G, delta_x_b, xi, kind)
       % Eq. 11, qd = H+ G delta_x_b, or with xi (not []) eq. 12, + P xi.

@@ -324,14 +324,14 @@ int32_t spacearm_rns_projector(SpacearmWorkspace *workspace,
                                double *projector,
                                size_t projector_len);
 
-// Eq. 9: q̇ = H⁺ C_m + P ζ (n) into `qd`, for the prescribed partial
-// momentum `c_m` (k) and the arbitrary vector `zeta` (n).
+// Eq. 9: q̇ = H⁺ C_m + P ξ (n) into `qd`, for the prescribed partial
+// momentum `c_m` (k) and the arbitrary vector `xi` (n).
 int32_t spacearm_rns_general_rates(SpacearmWorkspace *workspace,
                                    int32_t kind,
                                    const double *c_m,
                                    size_t c_m_len,
-                                   const double *zeta,
-                                   size_t zeta_len,
+                                   const double *xi,
+                                   size_t xi_len,
                                    double *qd,
                                    size_t qd_len);
 

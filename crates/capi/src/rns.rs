@@ -101,16 +101,16 @@ pub unsafe extern "C" fn spacearm_rns_projector(
     })
 }
 
-/// Eq. 9: q̇ = H⁺ C_m + P ζ (n) into `qd`, for the prescribed partial
-/// momentum `c_m` (k) and the arbitrary vector `zeta` (n).
+/// Eq. 9: q̇ = H⁺ C_m + P ξ (n) into `qd`, for the prescribed partial
+/// momentum `c_m` (k) and the arbitrary vector `xi` (n).
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_rns_general_rates(
     workspace: *mut SpacearmWorkspace,
     kind: i32,
     c_m: *const f64,
     c_m_len: usize,
-    zeta: *const f64,
-    zeta_len: usize,
+    xi: *const f64,
+    xi_len: usize,
     qd: *mut f64,
     qd_len: usize,
 ) -> i32 {
@@ -120,7 +120,7 @@ pub unsafe extern "C" fn spacearm_rns_general_rates(
         kind,
         |rns, v, n, k| {
             let c = DVector::from_column_slice(unsafe { input(c_m, c_m_len, k, "c_m") }?);
-            v[0].copy_from_slice(unsafe { input(zeta, zeta_len, n, "zeta") }?);
+            v[0].copy_from_slice(unsafe { input(xi, xi_len, n, "xi") }?);
             let out = unsafe { output(qd, qd_len, n, "qd") }?;
             let [z, _, q] = v;
             rns.rns.general_rates_into(&c, z, q).map_err(rates_failed)?;
