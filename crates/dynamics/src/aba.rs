@@ -144,8 +144,10 @@ pub fn aba<'a>(
         // indefinite H, from a link with a negative principal moment) is
         // solved through, as Pinocchio does. |D_i| ≤ 1e-13 |S_i|² max|I^A_i|
         // is zero up to rounding (a massless subtree, a point mass on its
-        // own axis).
-        let scale = dot6(&si, &si) * art[i].0.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        // own axis). max|I^A_i| is taken over the diagonal, which bounds
+        // every entry of a positive semi-definite I^A_i (six independent
+        // maxima instead of a chain of 21: ABA's time on small robots).
+        let scale = dot6(&si, &si) * art[i].max_abs_diagonal();
         if d.abs() <= PIVOT_RTOL * (scale + arm) {
             return Err(crate::cholesky::singular_inertia(model, 5 + i));
         }

@@ -213,6 +213,15 @@ impl Sym6 {
     /// The zero matrix.
     pub const ZERO: Sym6 = Sym6([0.0; 21]);
 
+    /// max |A_kk| over the six diagonal entries: for a positive
+    /// semi-definite A a bound on every entry (|A_rc| ≤ √(A_rr A_cc)), the
+    /// scale of ABA's pivot test (a tree of independent maxima, not a chain).
+    #[inline(always)]
+    pub fn max_abs_diagonal(&self) -> f64 {
+        let d = |k: usize| self.0[sym6_index(k, k)].abs();
+        (d(0).max(d(1))).max(d(2).max(d(3))).max(d(4).max(d(5)))
+    }
+
     /// Entry `(r, c)` (either order).
     #[inline(always)]
     pub fn get(&self, r: usize, c: usize) -> f64 {
