@@ -10,7 +10,7 @@ use std::collections::HashMap;
 use nalgebra::{Matrix3, Vector3};
 
 use crate::error::ModelError;
-use crate::joint::{JointKind, JointModel, SingleDof};
+use crate::joint::{JointKind, SingleDof};
 use crate::model::{Frame, Joint, JointLimits, LinkInfo, Mimic, Model, Visual, NO_PARENT};
 use crate::pose::{Pose, RigidInertia};
 use crate::validate::{check_link, finite3, finite_pose, TRIANGLE_SLACK};
@@ -703,7 +703,7 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
             (frame, info)
         })
         .unzip();
-    let (joint_model, nq, nv) = joint_models(&kind);
+    let (joint_model, nq, nv) = crate::joint::layout(&kind);
     // Entry 0 (the base) is a placeholder.
     let single_dof: Vec<SingleDof> = std::iter::once(Some(SingleDof::Revolute))
         .chain(kind[1..].iter().map(|k| k.single_dof()))
@@ -783,25 +783,4 @@ fn joint_parameters(
         }
     }
     Ok((armature, damping))
-}
-
-/// The joint models of the bodies (entry 0, the base's, is a placeholder)
-/// with their coordinates laid out in tree order, and n_q, n_v.
-fn joint_models(kind: &[JointKind]) -> (Vec<JointModel>, usize, usize) {
-    let (mut nq, mut nv) = (0, 0);
-    let mut out = vec![JointModel {
-        kind: kind[0],
-        idx_q: 0,
-        idx_v: 0,
-    }];
-    for &k in &kind[1..] {
-        out.push(JointModel {
-            kind: k,
-            idx_q: nq,
-            idx_v: nv,
-        });
-        nq += k.nq();
-        nv += k.nv();
-    }
-    (out, nq, nv)
 }

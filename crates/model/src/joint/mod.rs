@@ -578,3 +578,24 @@ impl JointModel {
         }
     }
 }
+
+/// The joint models of the bodies (entry 0, the base's, is a placeholder)
+/// with their coordinates laid out in tree order, and n_q, n_v.
+pub(crate) fn layout(kind: &[JointKind]) -> (Vec<JointModel>, usize, usize) {
+    let (mut nq, mut nv) = (0, 0);
+    let mut out = vec![JointModel {
+        kind: kind[0],
+        idx_q: 0,
+        idx_v: 0,
+    }];
+    for &k in &kind[1..] {
+        out.push(JointModel {
+            kind: k,
+            idx_q: nq,
+            idx_v: nv,
+        });
+        nq += k.nq();
+        nv += k.nv();
+    }
+    (out, nq, nv)
+}
