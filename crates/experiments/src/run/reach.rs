@@ -15,8 +15,8 @@ use spacearm_kinematics::ik::rotation_vector;
 use spacearm_kinematics::{forward_kinematics, KinematicsData, State};
 use spacearm_model::{rotation_from_rpy, FrameId, Model, Pose};
 use spacearm_rns::reach::{
-    reactionless_reach_law, ReachJacobian, ReachStop, ResolvedRate, ResolvedRateOptions,
-    SingularityMeter, StraightLine, TaskRows,
+    joint_limit_events, reactionless_reach_law, ReachJacobian, ReachStop, ResolvedRate,
+    ResolvedRateOptions, SingularityMeter, StraightLine, TaskRows,
 };
 use spacearm_rns::{RankTolerance, Solver};
 
@@ -162,31 +162,7 @@ pub(super) fn run(
         initial,
         momentum,
     )?;
-    let mut events: Vec<Event<'_, State>> = Vec::new();
-    for (j, joint) in m.joints().iter().enumerate() {
-        let l = joint.limits;
-        if l.upper.is_finite() {
-            events.push(Event::stop(
-                format!("upper:{j}"),
-                move |_t, s: &State| l.upper - s.q[j],
-                1e-12,
-            ));
-        }
-        if l.lower.is_finite() {
-            events.push(Event::stop(
-                format!("lower:{j}"),
-                move |_t, s: &State| s.q[j] - l.lower,
-                1e-12,
-            ));
-        }
-        if l.velocity.is_finite() {
-            events.push(Event::stop(
-                format!("rate:{j}"),
-                move |_t, s: &State| l.velocity - s.qd[j].abs(),
-                1e-9,
-            ));
-        }
-    }
+    let mut events: Vec<Event<'_, State>> = joint_limit_events(m, true);
     if rl.reactionless() {
         let mut meter = SingularityMeter::new(m, frame).map_err(|e| bad(e.to_string()))?;
         events.push(Event::stop(

@@ -65,7 +65,7 @@ pub use singularity::{SingularityMeasures, SingularityMeter};
 use nalgebra::{DVector, Matrix3, Vector3};
 use spacearm_dynamics::{AboutWorldOrigin, Momentum};
 use spacearm_kinematics::ik::rotation_vector;
-use spacearm_model::Pose;
+use spacearm_model::{Model, Pose};
 
 use crate::error::{check_finite, check_len, check_positive, RnsError};
 use crate::linalg::Svd;
@@ -305,4 +305,42 @@ fn sigma_min(svd: &Svd) -> f64 {
         .iter()
         .copied()
         .fold(f64::INFINITY, f64::min)
+}
+
+/// The stop events of a reach at the URDF's joint limits: `upper:k` and
+/// `lower:k` where joint k's position q_k reaches a finite limit and, with
+/// `rates`, `rate:k` where |q̇_k| reaches a finite velocity limit (the one
+/// definition of the reach's limit stop, used by [`reactionless_reach`] and
+/// by the run specification of `spacearm_experiments::run`).
+pub fn joint_limit_events<'a>(
+    model: &Model,
+    rates: bool,
+) -> Vec<spacearm_dynamics::simulate::Event<'a, spacearm_kinematics::State>> {
+    use spacearm_dynamics::simulate::Event;
+    let mut events = Vec::new();
+    for (j, joint) in model.joints().iter().enumerate() {
+        let l = joint.limits;
+        if l.upper.is_finite() {
+            events.push(Event::stop(
+                format!("upper:{j}"),
+                move |_t, s: &spacearm_kinematics::State| l.upper - s.q[j],
+                1e-12,
+            ));
+        }
+        if l.lower.is_finite() {
+            events.push(Event::stop(
+                format!("lower:{j}"),
+                move |_t, s: &spacearm_kinematics::State| s.q[j] - l.lower,
+                1e-12,
+            ));
+        }
+        if rates && l.velocity.is_finite() {
+            events.push(Event::stop(
+                format!("rate:{j}"),
+                move |_t, s: &spacearm_kinematics::State| l.velocity - s.qd[j].abs(),
+                1e-9,
+            ));
+        }
+    }
+    events
 }

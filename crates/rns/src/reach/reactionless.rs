@@ -299,23 +299,9 @@ pub fn reactionless_reach(
         move |_t, s: &State| stacked_sigma(&mut meter, model, &goal, s).unwrap_or(0.0) - threshold,
         1e-6 * threshold,
     ));
-    // The joint limits.
-    for (j, joint) in model.joints().iter().enumerate() {
-        let l = joint.limits;
-        if l.upper.is_finite() {
-            sim.add_event(Event::stop(
-                format!("upper:{j}"),
-                move |_t, s: &State| l.upper - s.q[j],
-                1e-12,
-            ));
-        }
-        if l.lower.is_finite() {
-            sim.add_event(Event::stop(
-                format!("lower:{j}"),
-                move |_t, s: &State| s.q[j] - l.lower,
-                1e-12,
-            ));
-        }
+    // The joint limits (positions; this law keeps its rates from the task).
+    for e in super::joint_limit_events(model, false) {
+        sim.add_event(e);
     }
     let traj = sim.run(initial).map_err(RnsError::from_simulation)?;
     let stats = sim.stats();
