@@ -57,10 +57,10 @@ pub const FEEDFORWARD_STEP: f64 = 1e-5;
 pub const DEFAULT_KV: f64 = 50.0;
 /// A reach counts as reached within this distance of its target (m; rad
 /// for an orientation target).
-pub const REACH_GOAL_TOLERANCE: f64 = 1e-4;
+pub const REACH_GOAL_TOLERANCE: f64 = spacearm_rns::reach::DEFAULT_GOAL_TOLERANCE;
 /// A reactionless reach stops where σ_min of its row-scaled eq. 16/17
 /// system falls to this.
-pub const REACH_MIN_SIGMA: f64 = 1e-3;
+pub const REACH_MIN_SIGMA: f64 = spacearm_rns::reach::DEFAULT_MIN_SIGMA;
 
 /// A bad specification or a failed run (one line).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -57,7 +57,7 @@ mod singularity;
 
 pub use reactionless::{
     reactionless_reach, reactionless_reach_law, ReachCommand, ReachGoal, ReachOutcome, ReachReport,
-    ReachStop, ReactionlessReachOptions,
+    ReachStop, ReactionlessReachOptions, DEFAULT_GOAL_TOLERANCE, DEFAULT_MIN_SIGMA,
 };
 pub use resolved_rate::{GeneralizedJacobian, ResolvedRate};
 pub use singularity::{SingularityMeasures, SingularityMeter};

@@ -52,6 +52,13 @@ pub struct ReactionlessReachOptions {
     pub sample_interval: f64,
 }
 
+/// The default goal tolerance of a reach (m, or rad for an orientation
+/// goal): [`ReactionlessReachOptions::goal_tolerance`].
+pub const DEFAULT_GOAL_TOLERANCE: f64 = 1e-4;
+/// The default row-scaled σ_min of the eq. 16/17 system below which a
+/// reactionless reach stops: [`ReactionlessReachOptions::min_sigma`].
+pub const DEFAULT_MIN_SIGMA: f64 = 1e-3;
+
 impl Default for ReactionlessReachOptions {
     /// 20 s reference, at most 40 s, K = 1/s, 1e-4 m (rad), σ_min ≥ 1e-3,
     /// the truncated pseudo-inverse, rtol 1e-10, atol 1e-12, samples every
@@ -61,8 +68,8 @@ impl Default for ReactionlessReachOptions {
             reference_duration: 20.0,
             max_duration: 40.0,
             gain: 1.0,
-            goal_tolerance: 1e-4,
-            min_sigma: 1e-3,
+            goal_tolerance: DEFAULT_GOAL_TOLERANCE,
+            min_sigma: DEFAULT_MIN_SIGMA,
             solver: Solver::PseudoInverse {
                 tolerance: RankTolerance::DEFAULT,
             },
