@@ -20,12 +20,15 @@ stage() {
 }
 prepare_browser() {
   if [ ! -x /usr/bin/chromium ]; then
-    apt-get update -qq
+    # .ci/octave.sh runs apt at the same time: wait for the dpkg lock
+    # instead of failing on it.
+    local lock=(-o DPkg::Lock::Timeout=900)
+    apt-get "${lock[@]}" update -qq
     # Pinned to the version this was tested with; if the mirror has moved on,
     # the version Debian serves now (printed below).
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "chromium=$CHROMIUM_VERSION" >/dev/null \
+    DEBIAN_FRONTEND=noninteractive apt-get "${lock[@]}" install -y -qq "chromium=$CHROMIUM_VERSION" >/dev/null \
       || { echo "chromium $CHROMIUM_VERSION not served; installing Debian's current chromium"; \
-           DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; }
+           DEBIAN_FRONTEND=noninteractive apt-get "${lock[@]}" install -y -qq chromium >/dev/null; }
   fi
   /usr/bin/chromium --version
 }

@@ -30,6 +30,12 @@ fn the_committed_header_is_current() {
     let path = crate_dir().join("include/spacearm.h");
     let now = generated();
     if std::env::var_os("SPACEARM_BLESS_HEADER").is_some() {
+        // Blessing compares the header with itself: never under CI, where
+        // this test is the check that the committed header is current.
+        assert!(
+            std::env::var("CI").map_or(true, |v| v != "true"),
+            "SPACEARM_BLESS_HEADER is set under CI=true: the header check would compare the header with itself"
+        );
         std::fs::write(&path, &now).expect("write the header");
     }
     let committed = std::fs::read_to_string(&path).unwrap_or_default();

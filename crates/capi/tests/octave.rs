@@ -267,9 +267,16 @@ fn the_octave_suite_passes() -> Outcome {
     let _ = std::fs::remove_dir_all(&dir);
     eprintln!("{text}");
     assert!(run.status.success(), "the Octave suite failed:\n{text}");
+    // The suite's closing line `N passed, M failed`: M = 0 and N > 0 (a
+    // suite that ran no check is a failure, not a pass).
+    let counts = text.lines().rev().find_map(|l| {
+        let (p, f) = l.trim().split_once(" passed, ")?;
+        let failed = f.strip_suffix(" failed")?;
+        Some((p.parse::<usize>().ok()?, failed.parse::<usize>().ok()?))
+    });
     assert!(
-        text.contains(" passed, 0 failed"),
-        "no summary line:\n{text}"
+        matches!(counts, Some((passed, 0)) if passed > 0),
+        "no `N passed, 0 failed` line with N > 0 (got {counts:?}):\n{text}"
     );
     external::ran()
 }
