@@ -13,6 +13,9 @@
 //!   momenta are tagged with the point their angular part is about
 //!   ([`Momentum`]`<`[`AboutBase`]`>`, [`AboutCom`], [`AboutWorldOrigin`]);
 //!   [`base_twist_from_momentum`] is the seed's eq. 7 solved for ẋ_b;
+//! - [`rnea_derivatives`], [`aba_derivatives`]: analytic ∂τ/∂(x, ν) and
+//!   ∂ν̇/∂(x, ν, τ) in the tangent convention of docs/CONVENTIONS.md
+//!   ([`derivatives`]);
 //! - [`reference`](mod@reference): plain, unoptimized ABA and CRBA (spatial_v2's length),
 //!   held equal to the tuned ones by the tests.
 //!
@@ -35,6 +38,7 @@ mod coriolis;
 mod crba;
 mod crba_block;
 mod data;
+pub mod derivatives;
 mod error;
 mod hybrid;
 pub mod integrate;
@@ -60,6 +64,10 @@ pub use cholesky::*;
 pub use coriolis::*;
 pub use crba::{coupling_blocks, crba, GeneralizedInertia};
 pub use data::{DynamicsData, ExternalWrench};
+pub use derivatives::{
+    aba_derivatives, integrate_tangent, rnea_derivatives, AbaDerivatives, DerivativesData,
+    RneaDerivatives,
+};
 pub use error::{check_eq, check_non_negative, check_positive, DynamicsError};
 pub use hybrid::{hybrid_dynamics, hybrid_dynamics_into, HybridResult};
 pub use momentum::{
