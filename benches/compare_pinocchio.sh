@@ -88,7 +88,8 @@ robots = list(dict.fromkeys(k[1] for k in vals))
 print("| robot | kernel | Pinocchio µs | spacearm µs | ratio of medians | median ratio | ratio range |")
 print("|---|---|---:|---:|---:|---:|---|")
 for robot in robots:
-    for key, label in [("rnea_us", "RNEA"), ("crba_us", "CRBA"), ("aba_us", "ABA"), ("jacobians_us", "joint Jacobians")]:
+    for key, label in [("rnea_us", "RNEA"), ("crba_us", "CRBA"), ("aba_us", "ABA"), ("jacobians_us", "joint Jacobians"),
+                       ("rnea_derivatives_us", "RNEA derivatives"), ("aba_derivatives_us", "ABA derivatives")]:
         p, o = vals.get(("pin", robot, key)), vals.get(("ours", robot, key))
         if not p or not o:
             continue

@@ -16,7 +16,10 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use spacearm_dynamics::integrate::{pack_state, OdeSystem, Rk4};
 use spacearm_dynamics::simulate::FreeFloatingDynamics;
-use spacearm_dynamics::{aba, crba, rnea, DynamicsData, DynamicsError};
+use spacearm_dynamics::{
+    aba, aba_derivatives, crba, rnea, rnea_derivatives, AbaDerivatives, DerivativesData,
+    DynamicsData, DynamicsError, RneaDerivatives,
+};
 use spacearm_kinematics::{
     forward_kinematics, point_jacobian_into, Acceleration, JointJacobians, KinematicsData, State,
 };
@@ -122,6 +125,9 @@ pub struct Kernels<'m> {
     jac: Vec<Matrix6xX<f64>>,
     joint_jac: JointJacobians,
     gravity: Vector3<f64>,
+    derivs: DerivativesData,
+    rnea_derivs: RneaDerivatives,
+    aba_derivs: AbaDerivatives,
 }
 
 impl<'m> Kernels<'m> {
@@ -137,6 +143,9 @@ impl<'m> Kernels<'m> {
                 .collect(),
             joint_jac: JointJacobians::new(model),
             gravity: Vector3::zeros(),
+            derivs: DerivativesData::new(model),
+            rnea_derivs: RneaDerivatives::new(model),
+            aba_derivs: AbaDerivatives::new(model),
         }
     }
 
@@ -147,8 +156,26 @@ impl<'m> Kernels<'m> {
             self.call_crba(k).map_err(|e| format!("CRBA: {e}"))?;
             self.call_rnea(k).map_err(|e| format!("RNEA: {e}"))?;
             self.call_aba(k).map_err(|e| format!("ABA: {e}"))?;
+            self.call_rnea_derivatives(k)
+                .map_err(|e| format!("RNEA derivatives: {e}"))?;
+            self.call_aba_derivatives(k)
+                .map_err(|e| format!("ABA derivatives: {e}"))?;
         }
         Ok(())
+    }
+
+    #[inline]
+    fn call_rnea_derivatives(&mut self, k: usize) -> Result<(), DynamicsError> {
+        let (st, acc) = (&self.inputs.states[k], &self.inputs.accelerations[k]);
+        let (d, out) = (&mut self.derivs, &mut self.rnea_derivs);
+        rnea_derivatives(self.model, d, st, acc, &self.gravity, &[], out)
+    }
+
+    #[inline]
+    fn call_aba_derivatives(&mut self, k: usize) -> Result<(), DynamicsError> {
+        let (st, tau) = (&self.inputs.states[k], &self.inputs.torques[k]);
+        let (d, out) = (&mut self.derivs, &mut self.aba_derivs);
+        aba_derivatives(self.model, d, st, tau, &self.gravity, &[], out)
     }
 
     #[inline]
@@ -213,6 +240,21 @@ impl<'m> Kernels<'m> {
     #[inline]
     pub fn aba(&mut self, k: usize) {
         let _ = black_box(self.call_aba(k));
+    }
+
+    /// ∂τ/∂x, ∂τ/∂ν and H of RNEA (Pinocchio's `computeRNEADerivatives`).
+    #[inline]
+    pub fn rnea_derivatives(&mut self, k: usize) {
+        let _ = black_box(self.call_rnea_derivatives(k));
+        black_box(&self.rnea_derivs);
+    }
+
+    /// ∂ν̇/∂x, ∂ν̇/∂ν and H⁻¹ of forward dynamics (Pinocchio's
+    /// `computeABADerivatives`).
+    #[inline]
+    pub fn aba_derivatives(&mut self, k: usize) {
+        let _ = black_box(self.call_aba_derivatives(k));
+        black_box(&self.aba_derivs);
     }
 }
 

@@ -13,8 +13,9 @@ use nalgebra::{DVector, Matrix6xX, UnitQuaternion, Vector3};
 use spacearm::kernels::{pd_torques, Rk4Kernel, RnsKernel, RnsSvdKernel};
 use spacearm_dynamics::simulate::FreeFloatingDynamics;
 use spacearm_dynamics::{
-    aba, crba, hybrid_dynamics_into, kinetic_energy, momentum, nonlinear_effects, rnea,
-    DynamicsData, DynamicsError, ExternalWrench,
+    aba, aba_derivatives, crba, hybrid_dynamics_into, kinetic_energy, momentum, nonlinear_effects,
+    rnea, rnea_derivatives, AbaDerivatives, DerivativesData, DynamicsData, DynamicsError,
+    ExternalWrench, RneaDerivatives,
 };
 use spacearm_kinematics::{
     forward_acceleration, forward_kinematics, forward_velocity, frame_jacobian_into,
@@ -189,6 +190,19 @@ fn algorithms_do_not_allocate_after_set_up() {
         });
         assert_alloc_free(&tag("rnea with external wrenches"), |k| {
             black_box(rnea(&model, &mut dd, &sts[pick(k)], &acc[pick(k)], &g, &ext).unwrap());
+        });
+        let mut der = DerivativesData::new(&model);
+        let mut rd = RneaDerivatives::new(&model);
+        let mut ad = AbaDerivatives::new(&model);
+        assert_alloc_free(&tag("rnea_derivatives with external wrenches"), |k| {
+            let s = &sts[pick(k)];
+            rnea_derivatives(&model, &mut der, s, &acc[pick(k)], &g, &ext, &mut rd).unwrap();
+            black_box(&rd);
+        });
+        assert_alloc_free(&tag("aba_derivatives with external wrenches"), |k| {
+            let s = &sts[pick(k)];
+            aba_derivatives(&model, &mut der, s, &taus[pick(k)], &g, &ext, &mut ad).unwrap();
+            black_box(&ad);
         });
         assert_alloc_free(&tag("momentum"), |k| {
             black_box(momentum(&model, &mut dd, &sts[pick(k)]).unwrap());

@@ -11,7 +11,7 @@
 //! ```
 //!
 //! `--count` makes exactly CALLS calls of one kernel (`rnea`, `crba`, `aba`,
-//! `jacobians`, `fk`, `rns`, `rns_svd`: the same command on the SVD path) and nothing else after the set-up, for
+//! `rnea_derivatives`, `aba_derivatives`, `jacobians`, `fk`, `rns`, `rns_svd`: the same command on the SVD path) and nothing else after the set-up, for
 //! instruction counts under `valgrind --tool=callgrind` (the difference of
 //! two counts over the difference of their CALLS is the cost of one call).
 //!
@@ -73,6 +73,8 @@ fn run() -> Result<(), String> {
             "rnea" => (0..calls).for_each(|_| kern.rnea(next())),
             "crba" => (0..calls).for_each(|_| kern.crba(next())),
             "aba" => (0..calls).for_each(|_| kern.aba(next())),
+            "rnea_derivatives" => (0..calls).for_each(|_| kern.rnea_derivatives(next())),
+            "aba_derivatives" => (0..calls).for_each(|_| kern.aba_derivatives(next())),
             "jacobians" => (0..calls).for_each(|_| kern.joint_jacobians(next())),
             "fk" => (0..calls).for_each(|_| kern.fk(next())),
             "rns" => (0..calls).for_each(|_| {
@@ -94,6 +96,8 @@ fn run() -> Result<(), String> {
     let rnea = time_calls(rounds, calls, |k| kern.rnea(k));
     let crba = time_calls(rounds, calls, |k| kern.crba(k));
     let aba = time_calls(rounds, calls, |k| kern.aba(k));
+    let rnea_d = time_calls(rounds, calls, |k| kern.rnea_derivatives(k));
+    let aba_d = time_calls(rounds, calls, |k| kern.aba_derivatives(k));
     let jacobians = time_calls(rounds, calls, |k| kern.joint_jacobians(k));
     let fk = time_calls(rounds, calls, |k| kern.fk(k));
     let rns_us = time_calls(rounds, calls, |k| {
@@ -101,6 +105,7 @@ fn run() -> Result<(), String> {
     });
     println!(
         "{{\"robot\": \"{}\", \"dof\": {}, \"rnea_us\": {rnea}, \"crba_us\": {crba}, \"aba_us\": {aba}, \
+         \"rnea_derivatives_us\": {rnea_d}, \"aba_derivatives_us\": {aba_d}, \
          \"jacobians_us\": {jacobians}, \"fk_us\": {fk}, \"rns_us\": {rns_us}}}",
         model.name(),
         model.dof()

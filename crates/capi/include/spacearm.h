@@ -124,6 +124,33 @@ const char *spacearm_version(void);
 // an unchanged count means the section allocated nothing.
 uint64_t spacearm_allocation_count(void);
 
+// ∂τ/∂x into `dtau_dx` and ∂τ/∂ν into `dtau_dnu` (each nnu × nnu,
+// column-major; null: not wanted) of the inverse dynamics
+// (`spacearm_inverse_dynamics`) at ν̇ = `nu_dot` (nnu), with the
+// workspace's gravity and external wrenches. ∂τ/∂ν̇ is H (`spacearm_crba`).
+int32_t spacearm_rnea_derivatives(SpacearmWorkspace *workspace,
+                                  const double *nu_dot,
+                                  size_t nu_dot_len,
+                                  double *dtau_dx,
+                                  size_t dtau_dx_len,
+                                  double *dtau_dnu,
+                                  size_t dtau_dnu_len);
+
+// ∂ν̇/∂x into `dnu_dot_dx`, ∂ν̇/∂ν into `dnu_dot_dnu` and ∂ν̇/∂τ = H⁻¹ into
+// `minv` (each nnu × nnu, column-major; null: not wanted) of the forward
+// dynamics (`spacearm_forward_dynamics` without a base wrench) at the
+// joint torques `tau` (nv), with the workspace's gravity and external
+// wrenches.
+int32_t spacearm_aba_derivatives(SpacearmWorkspace *workspace,
+                                 const double *tau,
+                                 size_t tau_len,
+                                 double *dnu_dot_dx,
+                                 size_t dnu_dot_dx_len,
+                                 double *dnu_dot_dnu,
+                                 size_t dnu_dot_dnu_len,
+                                 double *minv,
+                                 size_t minv_len);
+
 // The one-line message of the calling thread's last failed call (an empty
 // string if none failed yet). The text stays valid until the next failing
 // call on this thread; a successful call leaves it unchanged.

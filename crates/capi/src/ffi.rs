@@ -85,6 +85,20 @@ pub(crate) unsafe fn output<'a>(
     Ok(unsafe { std::slice::from_raw_parts_mut(p, len) })
 }
 
+/// An optional output array: `None` when `p` is null, else as [`output`].
+pub(crate) unsafe fn optional_output<'a>(
+    p: *mut f64,
+    len: usize,
+    expected: usize,
+    name: &str,
+) -> Result<Option<&'a mut [f64]>> {
+    if p.is_null() {
+        Ok(None)
+    } else {
+        unsafe { output(p, len, expected, name) }.map(Some)
+    }
+}
+
 /// Fails naming the first non-finite entry of `s`.
 pub(crate) fn finite(s: &[f64], name: &str) -> Result<()> {
     match s.iter().position(|x| !x.is_finite()) {

@@ -48,6 +48,7 @@
 #![allow(clippy::missing_safety_doc)]
 
 pub mod alloc;
+pub mod derivatives;
 pub mod error;
 mod ffi;
 pub mod flex;

@@ -90,6 +90,8 @@ pub struct SpacearmWorkspace {
     pub(crate) task: TaskConstrained,
     /// Joint-space scratch vectors (ξ, C_m, Δx_b, q̇ in and out).
     pub(crate) vectors: [DVector<f64>; 3],
+    /// The derivative kernels' workspace (made at their first use).
+    pub(crate) derivatives: Option<Box<crate::derivatives::DerivativeWork>>,
     pub(crate) model: Arc<Model>,
 }
 
@@ -134,6 +136,7 @@ pub unsafe extern "C" fn spacearm_workspace_new(
             rns: [None, None],
             task: TaskConstrained::new(n, CouplingKind::Attitude),
             vectors: std::array::from_fn(|_| DVector::zeros(n)),
+            derivatives: None,
             model,
         };
         unsafe { put(out, Box::into_raw(Box::new(ws)), "out") }

@@ -703,3 +703,94 @@ fn one_model_serves_several_threads_each_with_its_workspace() {
     unsafe { spacearm_workspace_free(ws) };
     let _ = m;
 }
+
+/// The derivatives through C are the library's (the same numbers,
+/// column-major), null outputs are skipped, a wrong length is an error,
+/// and a second call allocates nothing.
+#[test]
+fn derivatives_are_the_librarys() {
+    use spacearm_capi::derivatives::*;
+    use spacearm_dynamics::{
+        aba_derivatives, rnea_derivatives, AbaDerivatives, DerivativesData, RneaDerivatives,
+    };
+    use spacearm_kinematics::Acceleration;
+    let (r, m, s) = ets7();
+    r.set(&s);
+    let d = 6 + r.n;
+    let nu_dot: Vec<f64> = (0..d).map(|k| 0.1 * k as f64 - 0.4).collect();
+    let tau: Vec<f64> = (0..r.n).map(|k| 0.3 - 0.1 * k as f64).collect();
+    let (mut dx, mut dn) = (vec![0.0; d * d], vec![0.0; d * d]);
+    ok(unsafe {
+        spacearm_rnea_derivatives(
+            r.ws,
+            nu_dot.as_ptr(),
+            d,
+            dx.as_mut_ptr(),
+            d * d,
+            dn.as_mut_ptr(),
+            d * d,
+        )
+    });
+    let mut data = DerivativesData::new(&m);
+    let mut want = RneaDerivatives::new(&m);
+    let acc = Acceleration::from_vector(&DVector::from_vec(nu_dot.clone()));
+    rnea_derivatives(&m, &mut data, &s, &acc, &Vector3::zeros(), &[], &mut want).unwrap();
+    // The same up to the rounding of the state read through C (the
+    // quaternion is normalised again).
+    let same = |got: &[f64], want: &DMatrix<f64>| {
+        let scale = want.amax();
+        let e = got
+            .iter()
+            .zip(want.as_slice())
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        assert!(e <= 1e-12 * scale, "error {e:e} of {scale:e}");
+    };
+    same(&dx, &want.dtau_dx);
+    same(&dn, &want.dtau_dnu);
+    let (mut fx, mut minv) = (vec![0.0; d * d], vec![0.0; d * d]);
+    let before = spacearm_allocation_count();
+    ok(unsafe {
+        spacearm_aba_derivatives(
+            r.ws,
+            tau.as_ptr(),
+            r.n,
+            fx.as_mut_ptr(),
+            d * d,
+            null_mut(),
+            0,
+            minv.as_mut_ptr(),
+            d * d,
+        )
+    });
+    let mut fwant = AbaDerivatives::new(&m);
+    aba_derivatives(&m, &mut data, &s, &tau, &Vector3::zeros(), &[], &mut fwant).unwrap();
+    same(&fx, &fwant.dnu_dot_dx);
+    same(&minv, &fwant.dnu_dot_dtau);
+    let again = spacearm_allocation_count();
+    ok(unsafe {
+        spacearm_aba_derivatives(
+            r.ws,
+            tau.as_ptr(),
+            r.n,
+            fx.as_mut_ptr(),
+            d * d,
+            null_mut(),
+            0,
+            minv.as_mut_ptr(),
+            d * d,
+        )
+    });
+    assert_eq!(
+        spacearm_allocation_count(),
+        again,
+        "a second call allocated"
+    );
+    assert!(again >= before);
+    fails(
+        unsafe {
+            spacearm_rnea_derivatives(r.ws, nu_dot.as_ptr(), d, dx.as_mut_ptr(), d, null_mut(), 0)
+        },
+        SPACEARM_ERROR_SIZE,
+        "dtau_dx",
+    );
+}

@@ -11,6 +11,9 @@
 //! Timed: forward kinematics (`fk_us`), FK plus the joint Jacobians in one
 //! 6×(6+n) matrix (`jacobians_us`, what Pinocchio's `computeJointJacobians`
 //! computes), FK plus a 6×n J_m of every body (`body_jacobians_us`), CRBA, RNEA and ABA (`crba_us`, `rnea_us`, `aba_us`),
+//! the analytic derivatives of RNEA and ABA (`rnea_derivatives_us`,
+//! `aba_derivatives_us`: what Pinocchio's `computeRNEADerivatives` and
+//! `computeABADerivatives` compute),
 //! the RNS rate command of the seed's equation 17 (`rns_us`: reactionless
 //! joint rates turning the end frame, [H̃_ωm; J_ω] q̇ = [0; ω_des], from the
 //! configuration, on the O(n)/LQ path; `rns_svd_us` the same on the SVD
@@ -95,6 +98,8 @@ pub fn measure(model: &Model, rounds: usize, calls: usize) -> Result<Report, Str
     let crba = time_calls(rounds, calls, |k| kern.crba(k));
     let rnea = time_calls(rounds, calls, |k| kern.rnea(k));
     let aba = time_calls(rounds, calls, |k| kern.aba(k));
+    let rnea_derivatives = time_calls(rounds, calls, |k| kern.rnea_derivatives(k));
+    let aba_derivatives = time_calls(rounds, calls, |k| kern.aba_derivatives(k));
     for (key, label, us) in [
         ("fk_us", "forward kinematics", fk),
         (
@@ -110,6 +115,16 @@ pub fn measure(model: &Model, rounds: usize, calls: usize) -> Result<Report, Str
         ("crba_us", "CRBA (H)", crba),
         ("rnea_us", "RNEA (inverse dynamics)", rnea),
         ("aba_us", "ABA (forward dynamics)", aba),
+        (
+            "rnea_derivatives_us",
+            "RNEA derivatives (dtau/dx, dtau/dnu, H)",
+            rnea_derivatives,
+        ),
+        (
+            "aba_derivatives_us",
+            "ABA derivatives (dnudot/dx, dnudot/dnu, H^-1)",
+            aba_derivatives,
+        ),
     ] {
         report.push((key, label, Timing::Micros(us)));
     }
@@ -283,7 +298,15 @@ mod tests {
     fn report_has_every_key_on(m: &Model) {
         let r = measure(m, 1, 10).unwrap();
         let v = report_json(m, Path::new("two.urdf"), 1, 10, &r);
-        for key in ["fk_us", "jacobians_us", "crba_us", "rnea_us", "aba_us"] {
+        for key in [
+            "fk_us",
+            "jacobians_us",
+            "crba_us",
+            "rnea_us",
+            "aba_us",
+            "rnea_derivatives_us",
+            "aba_derivatives_us",
+        ] {
             let t = v[key].as_f64().unwrap();
             assert!(t.is_finite() && t >= 0.0, "{key}: {t}");
         }

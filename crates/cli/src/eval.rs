@@ -20,13 +20,18 @@
 //! linear then angular) and `GJ` (6×n, the generalized Jacobian
 //! J* = J_m − J_b H_b⁻¹ H_bm, SpaceDyn's `calc_gj`).
 //!
+//! With `--derivatives`, also the analytic derivatives `drne_dx`,
+//! `drne_dnu`, `dfd_dx`, `dfd_dnu`, `dfd_dtau` (each (6+n)×(6+n), in the
+//! tangent convention of docs/CONVENTIONS.md, *Derivatives*; the table is
+//! [`spacearm::experiments::eval::DERIVATIVE_KEYS`]).
+//!
 //! The report itself is [`spacearm::experiments::eval`] (shared with the
 //! Python package's `Model.eval`).
 
 use std::path::PathBuf;
 
 use clap::Args;
-use spacearm::experiments::eval::{evaluate, to_json_text};
+use spacearm::experiments::eval::{derivative_report, evaluate, to_json_text};
 
 use crate::cli_error::CliError;
 use crate::state_json;
@@ -43,12 +48,19 @@ pub struct EvalArgs {
     /// base_angular_acceleration, qdd, tau, gravity, frame).
     #[arg(long, value_name = "STATE.json")]
     pub state: PathBuf,
+    /// Also print the analytic derivatives (drne_dx, drne_dnu, dfd_dx,
+    /// dfd_dnu, dfd_dtau; docs/CONVENTIONS.md, Derivatives).
+    #[arg(long)]
+    pub derivatives: bool,
 }
 
 /// Loads the robot and the state, prints the evaluation.
 pub fn run(args: &EvalArgs) -> Result<(), CliError> {
     let model = crate::cli_error::load_robot(&args.robot)?;
     let input = state_json::load(&args.state, &model)?;
-    let report = evaluate(&model, &input).map_err(|e| CliError::new(e.to_string()))?;
+    let mut report = evaluate(&model, &input).map_err(|e| CliError::new(e.to_string()))?;
+    if args.derivatives {
+        report.extend(derivative_report(&model, &input).map_err(|e| CliError::new(e.to_string()))?);
+    }
     crate::write_stdout(&to_json_text(&report))
 }

@@ -22,6 +22,9 @@
 //! `frame_rotation` (3×3, world-from-frame), `J_b` (6×6), `J_m` (6×n, rows
 //! linear then angular) and `GJ` (6×n, the generalized Jacobian
 //! J* = J_m − J_b H_b⁻¹ H_bm, SpaceDyn's `calc_gj`).
+//!
+//! With derivatives asked for (`spacearm eval --derivatives`), the keys of
+//! [`derivatives`] follow ([`derivative_report`]).
 
 use nalgebra::{Dim, Matrix, RawStorage};
 use serde_json::Value;
@@ -31,6 +34,9 @@ use spacearm_model::Model;
 use thiserror::Error;
 
 use crate::state_json;
+
+pub mod derivatives;
+pub use derivatives::{derivative_report, DerivativeContext, DerivativeKey, DERIVATIVE_KEYS};
 
 /// Why a report could not be made: the quantity and the cause, one line.
 #[derive(Debug, Error, Clone, PartialEq)]
@@ -52,7 +58,7 @@ pub fn to_json_text(report: &[(&'static str, Value)]) -> String {
 }
 
 /// A dynamics failure, naming what was being computed.
-fn failed(what: &str) -> impl Fn(spacearm_dynamics::DynamicsError) -> EvalError + '_ {
+pub(crate) fn failed(what: &str) -> impl Fn(spacearm_dynamics::DynamicsError) -> EvalError + '_ {
     move |e| EvalError(format!("cannot compute {what}: {e}"))
 }
 
@@ -100,7 +106,7 @@ pub fn evaluate(
 
 /// Inserts `value` (numbers as `Option<Value>` rows: `None` marks a
 /// non-finite entry) under `key`, or fails naming the key.
-fn put(
+pub(crate) fn put(
     out: &mut Vec<(&'static str, Value)>,
     key: &'static str,
     value: Option<Value>,
@@ -128,7 +134,9 @@ fn column<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(m: &Matrix<f64, R, C, S>) ->
 }
 
 /// A matrix as an array of rows; `None` if an entry is not finite.
-fn rows<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(m: &Matrix<f64, R, C, S>) -> Option<Value> {
+pub(crate) fn rows<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
+    m: &Matrix<f64, R, C, S>,
+) -> Option<Value> {
     (0..m.nrows())
         .map(|i| {
             (0..m.ncols())

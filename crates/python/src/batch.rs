@@ -353,6 +353,8 @@ pub struct Work {
     pub jm: Matrix6xX<f64>,
     /// An acceleration ν̇.
     pub acc: Acceleration,
+    /// The derivative kernels' workspace, made on first use.
+    pub derivatives: Option<Box<crate::derivatives::DerivativeWork>>,
 }
 
 impl Work {
@@ -365,6 +367,7 @@ impl Work {
             rns: [None, None],
             jm: Matrix6xX::zeros(model.dof()),
             acc: Acceleration::zero(model),
+            derivatives: None,
         }
     }
 }

@@ -29,6 +29,7 @@ macro_rules! add_functions {
 
 pub mod batch;
 pub mod compute;
+pub mod derivatives;
 pub mod flex;
 pub mod model;
 pub mod reach;
@@ -87,6 +88,7 @@ fn _spacearm(m: &Bound<'_, PyModule>) -> PyResult<()> {
     add_functions!(m, set_num_threads, num_threads);
     model::register(m)?;
     compute::register(m)?;
+    derivatives::register(m)?;
     rns::register(m)?;
     study::register(m)?;
     simulate::register(m)?;

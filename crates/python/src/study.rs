@@ -11,13 +11,18 @@ use crate::model::PyModel;
 use crate::{batch, compute_error, value_error};
 
 /// `spacearm eval`'s report of the STATE.json text `state` as JSON text
-/// (the same keys, order and numbers).
+/// (the same keys, order and numbers); with `derivatives`, `spacearm eval
+/// --derivatives`'s.
 #[pyfunction]
-fn eval_json(py: Python<'_>, model: &PyModel, state: &str) -> PyResult<String> {
+#[pyo3(signature = (model, state, derivatives=false))]
+fn eval_json(py: Python<'_>, model: &PyModel, state: &str, derivatives: bool) -> PyResult<String> {
     let m = &*model.model;
     let r = py.detach(|| {
         let input = state_json::parse(state, m).map_err(|e| (true, e.to_string()))?;
-        let report = eval::evaluate(m, &input).map_err(|e| (false, e.to_string()))?;
+        let mut report = eval::evaluate(m, &input).map_err(|e| (false, e.to_string()))?;
+        if derivatives {
+            report.extend(eval::derivative_report(m, &input).map_err(|e| (false, e.to_string()))?);
+        }
         Ok::<_, (bool, String)>(eval::to_json_text(&report))
     });
     r.map_err(|(bad_input, msg)| {

@@ -201,3 +201,54 @@ def test_free_floating_simulation_conserves_momentum(robots):
         m.simulate(st, 1.0, 1e-3, "magic")
     with pytest.raises(ValueError, match="one initial state"):
         m.simulate(m.zero_state(3), 1.0, 1e-3)
+
+
+
+def test_derivatives_batch_and_equal_eval_and_finite_differences(robots):
+    """rnea_derivatives / aba_derivatives: a batch equals its states one by
+    one, the numbers equal `eval --derivatives`'s, dtau_dnu equals central
+    differences of rnea along nu, and H^-1 H = I."""
+    m = robots["ets7"]
+    rng = np.random.default_rng(27)
+    n, d, k_n = m.dof, 6 + m.dof, 3
+    q, qd = rng.uniform(-1.5, 1.5, size=(k_n, n)), rng.normal(size=(k_n, n))
+    quat = rng.normal(size=(k_n, 4))
+    quat /= np.linalg.norm(quat, axis=1)[:, None]
+    pos, vb, wb = (rng.normal(size=(k_n, 3)) for _ in range(3))
+
+    def state(k, dnu=np.zeros(d)):
+        return spacearm.State(q[k], qd[k] + dnu[6:], base_position=pos[k],
+                              base_quaternion=quat[k], base_velocity=vb[k] + dnu[:3],
+                              base_angular_velocity=wb[k] + dnu[3:6])
+
+    st = spacearm.State(q, qd, base_position=pos, base_quaternion=quat, base_velocity=vb,
+                        base_angular_velocity=wb)
+    acc = rng.normal(size=(k_n, d))
+    tau = rng.normal(size=(k_n, n))
+    g = (0.0, 0.0, -9.81)
+    dx, dnu, h = m.rnea_derivatives(st, acc, gravity=g)
+    fx, fnu, minv = m.aba_derivatives(st, tau, gravity=g)
+    assert dx.shape == (k_n, d, d) and minv.shape == (k_n, d, d)
+    np.testing.assert_allclose(h, m.crba(st), rtol=0, atol=1e-12)
+    for k in range(k_n):
+        np.testing.assert_allclose(minv[k] @ h[k], np.eye(d), atol=1e-9)
+        one = m.rnea_derivatives(state(k), acc[k], gravity=g)
+        np.testing.assert_array_equal(one[0], dx[k])
+        rep = m.eval({"q": q[k].tolist(), "qd": qd[k].tolist(),
+                      "base_position": pos[k].tolist(), "base_quaternion": quat[k].tolist(),
+                      "base_velocity": vb[k].tolist(), "base_angular_velocity": wb[k].tolist(),
+                      "base_acceleration": acc[k][:3].tolist(),
+                      "base_angular_acceleration": acc[k][3:6].tolist(),
+                      "qdd": acc[k][6:].tolist(), "tau": tau[k].tolist(), "gravity": list(g)},
+                     derivatives=True)
+        for key, want in [("drne_dx", dx), ("drne_dnu", dnu), ("dfd_dx", fx),
+                          ("dfd_dnu", fnu), ("dfd_dtau", minv)]:
+            np.testing.assert_allclose(rep[key], want[k], rtol=0, atol=1e-12 * np.abs(want[k]).max())
+        step = 1e-6
+        fd = np.empty((d, d))
+        for j in range(d):
+            e = np.zeros(d)
+            e[j] = step
+            fd[:, j] = (m.rnea(state(k, e), acc[k], gravity=g)
+                        - m.rnea(state(k, -e), acc[k], gravity=g)) / (2 * step)
+        assert np.abs(fd - dnu[k]).max() <= 1e-6 * np.abs(fd).max()

@@ -205,6 +205,27 @@ class Model:
         return _native.dynamics(self._m, state, "aba", _arr(tau, "tau"),
                                 _vec3(gravity, "gravity"), _wrenches(wrenches), out)
 
+    def rnea_derivatives(self, state, acceleration, gravity=(0.0, 0.0, 0.0), wrenches=None,
+                         out=None):
+        """(dtau_dx, dtau_dnu, H), each (6 + n, 6 + n): the analytic
+        derivatives of :meth:`rnea` in the tangent convention of
+        docs/CONVENTIONS.md (Derivatives: columns [dr_b; dtheta_b (world,
+        on the left); dq] or dnu, H's order). ``out``: a (3, 6 + n, 6 + n)
+        array (leading N when batched) the three are written into."""
+        r = _native.dynamics_derivatives(self._m, state, "rnea",
+                                         _arr(acceleration, "acceleration"),
+                                         _vec3(gravity, "gravity"), _wrenches(wrenches), out)
+        return r[..., 0, :, :], r[..., 1, :, :], r[..., 2, :, :]
+
+    def aba_derivatives(self, state, tau, gravity=(0.0, 0.0, 0.0), wrenches=None, out=None):
+        """(dfd_dx, dfd_dnu, H^-1), each (6 + n, 6 + n): the analytic
+        derivatives of :meth:`aba` (d nudot / d x, d nudot / d nu, and
+        d nudot / d [F_b; T_b; tau] = H^-1) in the convention of
+        :meth:`rnea_derivatives`."""
+        r = _native.dynamics_derivatives(self._m, state, "aba", _arr(tau, "tau"),
+                                         _vec3(gravity, "gravity"), _wrenches(wrenches), out)
+        return r[..., 0, :, :], r[..., 1, :, :], r[..., 2, :, :]
+
     def momentum(self, state, about="base"):
         """[P; L] (6): linear momentum and angular momentum about the base
         origin (``about="base"``, H[:6] nu) or the centre of mass ("com")."""
@@ -301,18 +322,20 @@ class Model:
         return _native.simulate_free_floating(self._m, state, _sim_options(locals()))
 
     # -- STATE.json ----------------------------------------------------------
-    def eval(self, state):
+    def eval(self, state, derivatives=False):
         """``spacearm eval`` on a STATE.json dict: the same keys in and out
         (joint_names, com, H, c, rne, fd, momentum; with "frame" also
         frame_position, frame_rotation, J_b, J_m, GJ), numpy arrays for
-        vectors and matrices."""
+        vectors and matrices; with ``derivatives=True`` also the keys of
+        ``spacearm eval --derivatives`` (drne_dx, drne_dnu, dfd_dx,
+        dfd_dnu, dfd_dtau; docs/CONVENTIONS.md, Derivatives)."""
         if not isinstance(state, dict):
             raise ValueError("eval takes a dict of STATE.json keys")
         try:
             text = _json.dumps({str(k): _jsonable(v) for k, v in state.items()})
         except (TypeError, ValueError) as e:
             raise ValueError(f"state: {e}") from None
-        out = _json.loads(_native.eval_json(self._m, text))
+        out = _json.loads(_native.eval_json(self._m, text, derivatives))
         for key, value in out.items():
             if key not in ("joint_names", "frame"):
                 out[key] = _np.asarray(value, dtype=float)
