@@ -10,6 +10,7 @@ use crate::error::{check_finite, check_len, RnsError};
 use crate::linalg::RankTolerance;
 use crate::maneuver::{AttitudeFeedback, MaximumCoupling};
 use crate::nullspace::CouplingKind;
+use crate::reach::SingularityDamping;
 use crate::solve::{SolveInfo, Solver};
 use crate::task::{TaskConstrained, TaskSpace};
 use crate::workspace::RnsWorkspace;
@@ -193,13 +194,18 @@ impl<F: FnMut(f64, &State, &Pose) -> Vector3<f64>> TaskCommand for F {}
 /// `v_des = command(t, state, frame pose)`. A square stacked system is solved
 /// by `solver`; a non-square one by least squares inside the RNS
 /// ([`TaskConstrained::solve_in_null_space`]; `solver` must then be
-/// [`Solver::PseudoInverse`] or [`Solver::DampedLeastSquares`]).
+/// [`Solver::PseudoInverse`] or [`Solver::DampedLeastSquares`]). With
+/// [`TaskLaw::with_task_damping`] every system, square or not, is solved
+/// inside the RNS with the constraint exact and only the task damped
+/// ([`TaskConstrained::solve_in_null_space_damped`]; the reach laws).
 pub struct TaskLaw<F> {
     ws: RnsWorkspace,
     task: TaskConstrained,
     frame: FrameId,
     space: TaskSpace,
     solver: Solver,
+    task_damping: Option<SingularityDamping>,
+    last_task_sigma: f64,
     command: F,
     out: DVector<f64>,
     stats: SolveStats,
@@ -226,10 +232,30 @@ impl<F: TaskCommand> TaskLaw<F> {
             frame,
             space,
             solver,
+            task_damping: None,
+            last_task_sigma: f64::INFINITY,
             command,
             out: DVector::zeros(n),
             stats: SolveStats::default(),
         })
+    }
+
+    /// The same law solving `q̇ = P (J P)⁺_λ v_des` at every evaluation:
+    /// the reactionless constraint exact (to rounding) and the task damped
+    /// by `damping` near a singular stacked system, whatever its shape
+    /// (`solver` is then unused). The reach laws use this: near a
+    /// singularity the hand slows, the base stays still.
+    pub fn with_task_damping(mut self, damping: SingularityDamping) -> Result<Self, RnsError> {
+        damping.validate()?;
+        self.task_damping = Some(damping);
+        Ok(self)
+    }
+
+    /// σ_min of the restricted Jacobian J P at the last evaluation of a law
+    /// [`TaskLaw::with_task_damping`] (∞ before the first, and for the other
+    /// laws).
+    pub fn last_task_sigma(&self) -> f64 {
+        self.last_task_sigma
     }
 
     /// The law of the attitude coupling H̃_ωm (the seed's eq. 13: the base
@@ -284,7 +310,13 @@ impl<F: TaskCommand> TaskLaw<F> {
             self.space,
         )?;
         let k = self.ws.rns.kind().rows();
-        let info = if k + 3 == n {
+        let info = if let Some(d) = &self.task_damping {
+            let r =
+                self.task
+                    .solve_in_null_space_damped_last(&self.ws.rns, &v, d, &mut self.out)?;
+            self.last_task_sigma = r.sigma;
+            r.info
+        } else if k + 3 == n {
             self.task.solve_stacked_last(
                 self.ws.rns.coupling_matrix(),
                 &v,

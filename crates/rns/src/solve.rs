@@ -148,6 +148,7 @@ pub struct LinearSolver {
     svd: Svd,
     scratch: Vec<f64>,
     utx: DVector<f64>,
+    what: &'static str,
 }
 
 impl LinearSolver {
@@ -157,6 +158,7 @@ impl LinearSolver {
             svd: Svd::new(m, n),
             scratch: vec![0.0; m.max(n) * m.max(n)],
             utx: DVector::zeros(m),
+            what: "matrix",
         }
     }
 
@@ -171,7 +173,8 @@ impl LinearSolver {
     }
 
     /// Solves `A y = x` by `solver` into `y` (n), without allocating.
-    /// `what` names A in errors.
+    /// `what` names A in errors. The same as [`LinearSolver::factor`]
+    /// followed by [`LinearSolver::solve_factored`].
     pub fn solve_into(
         &mut self,
         a: &DMatrix<f64>,
@@ -181,11 +184,33 @@ impl LinearSolver {
         what: &'static str,
     ) -> Result<SolveInfo, RnsError> {
         solver.validate()?;
+        self.factor(a, what)?;
+        self.solve_factored(x, solver, y)
+    }
+
+    /// The SVD of A (m×n), for one or more [`LinearSolver::solve_factored`]
+    /// calls (a solver chosen from the singular values, for example the
+    /// damping of a damped least-squares solve, without a second SVD).
+    /// `what` names A in errors.
+    pub fn factor(&mut self, a: &DMatrix<f64>, what: &'static str) -> Result<(), RnsError> {
+        self.what = what;
+        self.svd.compute(a, what)
+    }
+
+    /// Solves `A y = x` by `solver` into `y` (n) with the A of the last
+    /// [`LinearSolver::factor`] call, without allocating.
+    pub fn solve_factored(
+        &mut self,
+        x: &DVector<f64>,
+        solver: &Solver,
+        y: &mut DVector<f64>,
+    ) -> Result<SolveInfo, RnsError> {
+        solver.validate()?;
+        let what = self.what;
         let (m, n) = self.svd.shape();
         check_len("right-hand side", x.len(), m)?;
         check_len("solution", y.len(), n)?;
         check_finite("right-hand side", x.as_slice())?;
-        self.svd.compute(a, what)?;
         let rcond = self.svd.inverse_condition();
         let square = m == n;
         // Uᵀ x.

@@ -33,6 +33,7 @@ use crate::coupling::CouplingInertia;
 use crate::equations;
 use crate::error::{check_finite, check_len, check_shape, RnsError};
 use crate::nullspace::{CouplingKind, ReactionNullSpace};
+use crate::reach::SingularityDamping;
 use crate::solve::{LinearSolver, SolveInfo, Solver};
 
 /// Which half of a frame's world twist the task commands.
@@ -44,6 +45,20 @@ pub enum TaskSpace {
     /// The frame's world angular velocity (task Jacobian J_ωm of eq. 15; the
     /// system of eq. 17).
     Angular,
+}
+
+/// What [`TaskConstrained::solve_in_null_space_damped`] found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DampedTaskSolve {
+    /// σ_min of the restricted Jacobian J P: the smallest of its
+    /// min(3, dim RNS) leading singular values (the ones that can be
+    /// non-zero; units of the task Jacobian: m/rad for eq. 16, 1 for
+    /// eq. 17).
+    pub sigma: f64,
+    /// λ, the damping used for that σ_min ([`SingularityDamping::damping`]).
+    pub damping: f64,
+    /// The solve's information (determinant 0; σ_min / σ_max of J P).
+    pub info: SolveInfo,
 }
 
 /// Workspaces of the task-constrained reactionless rates for an n-joint
@@ -187,6 +202,79 @@ impl TaskConstrained {
         let r = solve(self, &j);
         self.task_jacobian = j;
         r
+    }
+
+    /// [`TaskConstrained::solve_in_null_space_damped`] with the task
+    /// Jacobian of the last [`TaskConstrained::task_jacobian`] call.
+    pub fn solve_in_null_space_damped_last(
+        &mut self,
+        rns: &ReactionNullSpace,
+        task_rate: &Vector3<f64>,
+        damping: &SingularityDamping,
+        qd: &mut DVector<f64>,
+    ) -> Result<DampedTaskSolve, RnsError> {
+        self.with_last_jacobian(|t, j| t.solve_in_null_space_damped(rns, j, task_rate, damping, qd))
+    }
+
+    /// Eqs. 16/17 with the reactionless constraint exact and only the task
+    /// damped: `q̇ = P (J P)⁺_λ task_rate`, P the RNS projector of `rns`
+    /// (so `H q̇ = H P y` is zero to rounding whatever y), and
+    /// `(J P)⁺_λ = Σ_{i<r} σᵢ/(σᵢ² + λ²) vᵢ uᵢᵀ` over the r = min(3, dim RNS)
+    /// singular values of J P that can be non-zero, with λ from its σ_min
+    /// by `damping` (zero above the threshold: away from singularities the
+    /// exact solution of the stacked system, the same as
+    /// [`TaskConstrained::solve_stacked`]'s). Near a singular stacked system the
+    /// hand slows in the direction it cannot follow; the constraint is
+    /// never traded for the task. One SVD of J P; `rns` must be updated at
+    /// the current configuration.
+    pub fn solve_in_null_space_damped(
+        &mut self,
+        rns: &ReactionNullSpace,
+        task_jacobian: &DMatrix<f64>,
+        task_rate: &Vector3<f64>,
+        damping: &SingularityDamping,
+        qd: &mut DVector<f64>,
+    ) -> Result<DampedTaskSolve, RnsError> {
+        let n = self.n;
+        check_len("RNS joints", rns.dof(), n)?;
+        check_shape("task Jacobian", task_jacobian.shape(), (3, n))?;
+        check_len("qd", qd.len(), n)?;
+        check_finite("task rate", task_rate.as_slice())?;
+        self.restricted
+            .gemm(1.0, task_jacobian, rns.projector(), 0.0);
+        self.restricted_solver
+            .factor(&self.restricted, "restricted Jacobian J P")?;
+        let svd = self.restricted_solver.svd();
+        let s = svd.singular_values();
+        let r = 3.min(rns.dim()).min(s.len());
+        let sigma = if r == 0 { 0.0 } else { s[r - 1] };
+        let lambda = damping.damping(sigma);
+        let l2 = lambda * lambda;
+        // y = Σ_{i<r} σᵢ/(σᵢ² + λ²) (uᵢᵀ v) vᵢ.
+        self.tmp.fill(0.0);
+        for i in 0..r {
+            let d = s[i] * s[i] + l2;
+            if d > 0.0 {
+                let c = s[i] / d * svd.u().column(i).dot(task_rate);
+                self.tmp.axpy(c, &svd.v().column(i), 1.0);
+            }
+        }
+        qd.gemv(1.0, rns.projector(), &self.tmp, 0.0);
+        check_finite("joint rates", qd.as_slice())?;
+        Ok(DampedTaskSolve {
+            sigma,
+            damping: lambda,
+            info: SolveInfo {
+                determinant: 0.0,
+                inverse_condition: if r > 0 && s[0] > 0.0 {
+                    sigma / s[0]
+                } else {
+                    0.0
+                },
+                k: 0.0,
+                scale: 0.0,
+            },
+        })
     }
 
     /// Least squares inside the RNS (the general, non-square case): with the

@@ -252,6 +252,27 @@ fn rates_stay_finite_at_a_singular_configuration() {
     assert!(m.gj_linear < 1e-9, "{m:?}");
 }
 
+/// The row-scaled σ_min of eq. 16's system [H̃_ωm; J_v − J_Tg] at the
+/// configuration of `s`, from the plain CRBA (`crba_reference`), central
+/// differences of the frame position for J_v, and nalgebra's SVD
+/// (`spacearm_test_support::independent`).
+fn independent_eq16_sigma(model: &Model, frame: FrameId, s: &State) -> f64 {
+    use spacearm_test_support::independent::{coupling_from_h, eq16_matrix, row_scaled_sigma_min};
+    let h = spacearm_dynamics::reference::crba_reference(model, s);
+    let n = model.dof();
+    let mut j_m = nalgebra::DMatrix::zeros(6, n);
+    let step = 1e-6;
+    for k in 0..n {
+        let (mut a, mut b) = (s.clone(), s.clone());
+        a.q[k] += step;
+        b.q[k] -= step;
+        let d = (hand_pose(model, frame, &a).translation - hand_pose(model, frame, &b).translation)
+            / (2.0 * step);
+        j_m.fixed_view_mut::<3, 1>(0, k).copy_from(&d);
+    }
+    row_scaled_sigma_min(&eq16_matrix(&coupling_from_h(&h), &j_m))
+}
+
 /// A reactionless reach of the ETS-VII `model` from the stand-by posture to
 /// the hand's start + `d` (world, m): (hand, start state, goal, outcome).
 fn ets7_reach_by(
@@ -300,8 +321,10 @@ fn reactionless_reach_to_a_position_goal_keeps_the_base_attitude() {
 fn reactionless_reach_stops_before_a_dynamic_singularity() {
     // +x from the stand-by posture: σ_min of the row-scaled eq. 16 system
     // falls toward zero; the reach stops at the threshold and reports the
-    // distance still to go. Independent check: the SVD of the system at
-    // the stop point (the meter), and FK for the distance.
+    // distance still to go. Independent check: the system at the stop
+    // point rebuilt from the plain CRBA's H and finite differences of the
+    // hand position, by nalgebra's SVD (not the SingularityMeter that
+    // stopped the run), and FK for the distance.
     let model = robot("ets7");
     let opts = ReactionlessReachOptions {
         min_sigma: 1e-3,
@@ -314,8 +337,8 @@ fn reactionless_reach_stops_before_a_dynamic_singularity() {
     };
     assert!((sigma - 1e-3).abs() < 1e-8, "{sigma}");
     let end = out.path.last().unwrap();
-    let mut meter = SingularityMeter::new(&model, hand).unwrap();
-    assert!((meter.measure(&model, end).unwrap().eq16_scaled - 1e-3).abs() < 1e-8);
+    let independent = independent_eq16_sigma(&model, hand, end);
+    assert!((independent - 1e-3).abs() < 1e-9, "{independent}");
     let left = (hand_pose(&model, hand, end).translation - goal).norm();
     assert!((left - r.remaining).abs() < 1e-12 && left > 0.1, "{r:?}");
     assert!(out.path.max_attitude_deviation() < 1e-12);

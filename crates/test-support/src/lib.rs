@@ -9,6 +9,8 @@
 //! - [`external`]: suites that need a program outside cargo, counted as
 //!   ignored (with the reason) when it is absent, failed under `CI=true`;
 //! - [`flat`]: a state as one flat vector and the tests' own RK4 step;
+//! - [`independent`]: H̃_ωm, J_Tg and the eq. 16/17 systems from a full
+//!   H and J_m, with nalgebra's SVD (references for the RNS tests);
 //! - [`random`]: seeded generators, random vectors, rotations, inertias,
 //!   states ([`random::StateSpread`]) and random kinematic trees built in code;
 //! - [`tables`]: small test robots written as tables of links and joints.
@@ -23,6 +25,7 @@ pub mod compare;
 pub mod external;
 pub mod fixtures;
 pub mod flat;
+pub mod independent;
 pub mod random;
 pub mod robots;
 pub mod tables;

@@ -15,10 +15,10 @@ use spacearm_kinematics::ik::rotation_vector;
 use spacearm_kinematics::{forward_kinematics, KinematicsData, State};
 use spacearm_model::{rotation_from_rpy, FrameId, Model, Pose};
 use spacearm_rns::reach::{
-    joint_limit_events, reactionless_reach_law, ReachJacobian, ReachStop, ResolvedRate,
-    ResolvedRateOptions, SingularityMeter, StraightLine, TaskRows,
+    joint_limit_events, reactionless_reach_law, Measure, ReachJacobian, ReachStop,
+    ReactionlessReachOptions, ResolvedRate, ResolvedRateOptions, SingularityMeter, StraightLine,
+    TaskRows,
 };
-use spacearm_rns::{RankTolerance, Solver};
 
 use super::laws::{reach_goal, Law, ReachLaw};
 use super::{bad, execute, RunError, RunSpec, REACH_GOAL_TOLERANCE, REACH_MIN_SIGMA};
@@ -57,16 +57,14 @@ fn distance(law: ReachLaw, target: &[f64], pose: &Pose) -> f64 {
     }
 }
 
-/// The σ_min [`ReachResult::min_sigma`] names.
+/// The σ_min [`ReachResult::min_sigma`] names (one SVD).
 fn sigma(meter: &mut SingularityMeter, m: &Model, law: ReachLaw, s: &State) -> f64 {
-    match meter.measure(m, s) {
-        Ok(x) => match law {
-            ReachLaw::Reactionless => x.eq16_scaled,
-            ReachLaw::ReactionlessOrientation => x.eq17_scaled,
-            _ => x.gj_scaled,
-        },
-        Err(_) => 0.0,
-    }
+    let which = match law {
+        ReachLaw::Reactionless => Measure::Eq16Scaled,
+        ReachLaw::ReactionlessOrientation => Measure::Eq17Scaled,
+        _ => Measure::GjScaled,
+    };
+    meter.measure_one(m, s, which).unwrap_or(0.0)
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -113,9 +111,6 @@ fn law<'m>(
                     "a reactionless reach starts at rest (zero momentum): the initial state has non-zero velocities",
                 ));
             }
-            let solver = Solver::PseudoInverse {
-                tolerance: RankTolerance::DEFAULT,
-            };
             Box::new(
                 reactionless_reach_law(
                     m,
@@ -124,7 +119,7 @@ fn law<'m>(
                     reach_goal(rl, t),
                     duration,
                     gain,
-                    solver,
+                    ReactionlessReachOptions::default().damping,
                 )
                 .map_err(fail)?,
             )

@@ -50,6 +50,15 @@
 //! row-scaled system's smallest singular value falls below a threshold, or
 //! when a joint reaches a limit; [`ReachReport`] says which, with the
 //! remaining distance.
+//!
+//! The constraint is never traded for the task: the system is solved as
+//! `q̇ = P (J P)⁺_λ v` with P the projector onto the null space of H̃_ωm
+//! (so H̃_ωm q̇ = 0 to rounding whatever the rest) and only the task
+//! damped, λ from σ_min of J P by [`SingularityDamping`]
+//! ([`crate::task::TaskConstrained::solve_in_null_space_damped`]). Away
+//! from singularities (λ = 0) this is the exact solution of eq. 16/17;
+//! near one the hand slows in the direction it cannot follow while the
+//! base attitude stays still.
 
 mod reactionless;
 mod resolved_rate;
@@ -60,7 +69,7 @@ pub use reactionless::{
     ReachStop, ReactionlessReachOptions, DEFAULT_GOAL_TOLERANCE, DEFAULT_MIN_SIGMA,
 };
 pub use resolved_rate::{GeneralizedJacobian, ResolvedRate};
-pub use singularity::{SingularityMeasures, SingularityMeter};
+pub use singularity::{Measure, SingularityMeasures, SingularityMeter};
 
 use nalgebra::{DVector, Matrix3, Vector3};
 use spacearm_dynamics::{AboutWorldOrigin, Momentum};
@@ -222,7 +231,8 @@ impl SingularityDamping {
         }
     }
 
-    fn validate(&self) -> Result<(), RnsError> {
+    /// Checks that both are finite and positive.
+    pub fn validate(&self) -> Result<(), RnsError> {
         check_positive("the singularity damping's threshold", self.threshold)?;
         check_positive("the singularity damping's max_damping", self.max_damping)
     }

@@ -10,10 +10,11 @@ use spacearm_kinematics::ik::rotation_vector;
 use spacearm_kinematics::{KinematicsData, State};
 use spacearm_model::{FrameId, Model, Pose};
 
-use super::{check_frame, HandReference, SingularityMeter, StraightLine};
+use super::{
+    check_frame, HandReference, Measure, SingularityDamping, SingularityMeter, StraightLine,
+};
 use crate::error::{check_finite, check_positive, RnsError};
 use crate::laws::TaskLaw;
-use crate::linalg::RankTolerance;
 use crate::path::PathRecord;
 use crate::solve::Solver;
 use crate::task::TaskSpace;
@@ -42,8 +43,10 @@ pub struct ReactionlessReachOptions {
     pub goal_tolerance: f64,
     /// Stop when σ_min of the row-scaled eq. 16/17 system falls below this.
     pub min_sigma: f64,
-    /// The solver of the stacked system (a least-squares one when n ≠ 6).
-    pub solver: Solver,
+    /// The damping of the task near a singular eq. 16/17 system (the
+    /// constraint H̃_ωm q̇ = 0 is exact whatever it is:
+    /// [`reactionless_reach_law`]).
+    pub damping: SingularityDamping,
     /// Relative tolerance of the adaptive integrator.
     pub rtol: f64,
     /// Absolute tolerance of the adaptive integrator.
@@ -61,8 +64,8 @@ pub const DEFAULT_MIN_SIGMA: f64 = 1e-3;
 
 impl Default for ReactionlessReachOptions {
     /// 20 s reference, at most 40 s, K = 1/s, 1e-4 m (rad), σ_min ≥ 1e-3,
-    /// the truncated pseudo-inverse, rtol 1e-10, atol 1e-12, samples every
-    /// 50 ms.
+    /// the default [`SingularityDamping`], rtol 1e-10, atol 1e-12, samples
+    /// every 50 ms.
     fn default() -> Self {
         Self {
             reference_duration: 20.0,
@@ -70,9 +73,7 @@ impl Default for ReactionlessReachOptions {
             gain: 1.0,
             goal_tolerance: DEFAULT_GOAL_TOLERANCE,
             min_sigma: DEFAULT_MIN_SIGMA,
-            solver: Solver::PseudoInverse {
-                tolerance: RankTolerance::DEFAULT,
-            },
+            damping: SingularityDamping::default(),
             rtol: 1e-10,
             atol: 1e-12,
             sample_interval: 0.05,
@@ -154,11 +155,18 @@ fn stacked_sigma(
     goal: &ReachGoal,
     s: &State,
 ) -> Result<f64, RnsError> {
-    let m = meter.measure(model, s)?;
-    Ok(match goal {
-        ReachGoal::Position(_) => m.eq16_scaled,
-        ReachGoal::Orientation(_) => m.eq17_scaled,
-    })
+    meter.measure_one(model, s, goal.measure())
+}
+
+impl ReachGoal {
+    /// The σ_min of its system: eq. 16's for a position, eq. 17's for an
+    /// attitude (row-scaled).
+    pub fn measure(&self) -> Measure {
+        match self {
+            ReachGoal::Position(_) => Measure::Eq16Scaled,
+            ReachGoal::Orientation(_) => Measure::Eq17Scaled,
+        }
+    }
 }
 
 /// The distance still to go from the frame pose `pose` to `goal`.
@@ -177,10 +185,12 @@ pub type ReachCommand = Box<dyn FnMut(f64, &State, &Pose) -> Vector3<f64>>;
 /// (position goal) or eq. 17 (orientation goal) with the command
 /// `ẋ_ref + K e` on a quintic reference of `reference_duration` seconds from
 /// the frame's pose at `initial` to `goal`; the attitude coupling H̃_ωm
-/// (base attitude kept, base free to translate). Square systems (n = 6) by
-/// `solver`, others by least squares inside the RNS (`solver` must then be
-/// a least-squares one). Without stop events: [`reactionless_reach`] adds
-/// them.
+/// (base attitude kept, base free to translate). Whatever n, the system is
+/// solved inside the RNS with the constraint exact and only the task
+/// damped, `q̇ = P (J P)⁺_λ v` ([`TaskLaw::with_task_damping`]): away from
+/// singularities the exact solution of eq. 16/17, near one the hand slows
+/// and H̃_ωm q̇ stays at rounding. Without stop events:
+/// [`reactionless_reach`] adds them.
 pub fn reactionless_reach_law(
     model: &Model,
     frame: FrameId,
@@ -188,7 +198,7 @@ pub fn reactionless_reach_law(
     goal: ReachGoal,
     reference_duration: f64,
     gain: f64,
-    solver: Solver,
+    damping: SingularityDamping,
 ) -> Result<TaskLaw<ReachCommand>, RnsError> {
     check_frame(model, frame)?;
     initial
@@ -198,10 +208,6 @@ pub fn reactionless_reach_law(
         return Err(RnsError::BadSetting(format!(
             "gain must be finite and non-negative, got {gain}"
         )));
-    }
-    solver.validate()?;
-    if model.dof() != 6 {
-        solver.require_least_squares("a reactionless reach with n ≠ 6")?;
     }
     match goal {
         ReachGoal::Position(p) => check_finite("goal position", p.as_slice())?,
@@ -240,7 +246,8 @@ pub fn reactionless_reach_law(
             }),
         ),
     };
-    TaskLaw::attitude(model, frame, space, solver, command)
+    let unused = Solver::DampedLeastSquares { damping: 0.0 };
+    TaskLaw::attitude(model, frame, space, unused, command)?.with_task_damping(damping)
 }
 
 /// Moves `frame` reactionlessly (base attitude kept: H̃_ωm q̇ = 0) from
@@ -274,7 +281,7 @@ pub fn reactionless_reach(
         goal,
         o.reference_duration,
         o.gain,
-        o.solver,
+        o.damping,
     )?;
     let mut kin = KinematicsData::new(model);
     let sys = MomentumKinematics::new(model, law, Momentum::zero());

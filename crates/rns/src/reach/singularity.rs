@@ -26,6 +26,31 @@ pub struct SingularityMeasures {
     pub eq17_scaled: f64,
 }
 
+/// One of the [`SingularityMeasures`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Measure {
+    /// [`SingularityMeasures::gj_linear`].
+    GjLinear,
+    /// [`SingularityMeasures::gj_scaled`].
+    GjScaled,
+    /// [`SingularityMeasures::eq16_scaled`].
+    Eq16Scaled,
+    /// [`SingularityMeasures::eq17_scaled`].
+    Eq17Scaled,
+}
+
+impl Measure {
+    /// The matrix it is the σ_min of (for error messages).
+    fn what(&self) -> &'static str {
+        match self {
+            Measure::GjLinear => "translational block of J*",
+            Measure::GjScaled => "row-scaled J*",
+            Measure::Eq16Scaled => "row-scaled eq. 16 system",
+            Measure::Eq17Scaled => "row-scaled eq. 17 system",
+        }
+    }
+}
+
 /// Computes [`SingularityMeasures`] on preallocated workspaces.
 #[derive(Debug, Clone)]
 pub struct SingularityMeter {
@@ -54,51 +79,78 @@ impl SingularityMeter {
         })
     }
 
-    /// The measures at the configuration of `state` (velocities unused).
+    /// The measures at the configuration of `state` (velocities unused):
+    /// four SVDs (one per measure).
     pub fn measure(
         &mut self,
         model: &Model,
         state: &State,
     ) -> Result<SingularityMeasures, RnsError> {
+        self.update(model, state)?;
+        Ok(SingularityMeasures {
+            gj_linear: self.sigma_of(Measure::GjLinear)?,
+            gj_scaled: self.sigma_of(Measure::GjScaled)?,
+            eq16_scaled: self.sigma_of(Measure::Eq16Scaled)?,
+            eq17_scaled: self.sigma_of(Measure::Eq17Scaled)?,
+        })
+    }
+
+    /// One of the measures at the configuration of `state`, with one SVD
+    /// (the stop events of a reach evaluate it at every step).
+    pub fn measure_one(
+        &mut self,
+        model: &Model,
+        state: &State,
+        which: Measure,
+    ) -> Result<f64, RnsError> {
+        self.update(model, state)?;
+        self.sigma_of(which)
+    }
+
+    /// The coupling blocks, J_m and J* at the configuration of `state`.
+    fn update(&mut self, model: &Model, state: &State) -> Result<(), RnsError> {
         self.ws.update(model, state)?;
         self.gj
-            .update(model, &self.ws.kin, &self.ws.coupling, self.frame)?;
-        let n = model.dof();
-        for c in 0..n {
-            for r in 0..3 {
-                self.linear[(r, c)] = self.gj.j_star[(r, c)];
+            .update(model, &self.ws.kin, &self.ws.coupling, self.frame)
+    }
+
+    /// The measure `which` of the last update.
+    fn sigma_of(&mut self, which: Measure) -> Result<f64, RnsError> {
+        let n = self.gj.j_m.ncols();
+        let (c, jm, js) = (&self.ws.coupling, &self.gj.j_m, &self.gj.j_star);
+        match which {
+            Measure::GjLinear => {
+                for col in 0..n {
+                    for r in 0..3 {
+                        self.linear[(r, col)] = js[(r, col)];
+                    }
+                }
+                self.svd3
+                    .compute(&self.linear, "translational block of J*")?;
+                return Ok(sigma_min(&self.svd3));
+            }
+            Measure::GjScaled => {
+                for col in 0..n {
+                    for r in 0..6 {
+                        self.scaled[(r, col)] = js[(r, col)];
+                    }
+                }
+            }
+            Measure::Eq16Scaled | Measure::Eq17Scaled => {
+                let linear = which == Measure::Eq16Scaled;
+                for col in 0..n {
+                    for r in 0..3 {
+                        self.scaled[(r, col)] = c.h_wm_tilde[(r, col)];
+                        self.scaled[(3 + r, col)] = if linear {
+                            jm[(r, col)] - c.j_tg[(r, col)]
+                        } else {
+                            jm[(3 + r, col)]
+                        };
+                    }
+                }
             }
         }
-        self.svd3
-            .compute(&self.linear, "translational block of J*")?;
-        let gj_linear = sigma_min(&self.svd3);
-        for c in 0..n {
-            for r in 0..6 {
-                self.scaled[(r, c)] = self.gj.j_star[(r, c)];
-            }
-        }
-        let gj_scaled = self.scaled_sigma_min("row-scaled J*")?;
-        let c = &self.ws.coupling;
-        let jm = &self.gj.j_m;
-        for col in 0..n {
-            for r in 0..3 {
-                self.scaled[(r, col)] = c.h_wm_tilde[(r, col)];
-                self.scaled[(3 + r, col)] = jm[(r, col)] - c.j_tg[(r, col)];
-            }
-        }
-        let eq16_scaled = self.scaled_sigma_min("row-scaled eq. 16 system")?;
-        for col in 0..n {
-            for r in 0..3 {
-                self.scaled[(3 + r, col)] = self.gj.j_m[(3 + r, col)];
-            }
-        }
-        let eq17_scaled = self.scaled_sigma_min("row-scaled eq. 17 system")?;
-        Ok(SingularityMeasures {
-            gj_linear,
-            gj_scaled,
-            eq16_scaled,
-            eq17_scaled,
-        })
+        self.scaled_sigma_min(which.what())
     }
 
     /// σ_min of `self.scaled` after scaling its rows to unit norm.
