@@ -16,6 +16,8 @@
 //! - [`experiments`]: the seed paper's experiments (ETS-VII Path A/B and the
 //!   pitch maneuver, the trep vibration experiment, the base comparison).
 //! - [`kernels`]: the algorithms timed by `spacearm bench` and the benches.
+//! - [`plan`]: optimal motion planning (box-constrained iLQR, augmented
+//!   Lagrangian) on the free-floating models.
 //! - [`viewer`]: self-contained 3D animation pages.
 //!
 //! The examples' output plumbing (`--out DIR`, SVG charts, their animation
@@ -51,6 +53,10 @@ pub use spacearm_experiments as experiments;
 /// The timed kernels of `spacearm bench` and the criterion benches
 /// (benches/): seeded inputs and one call of each algorithm.
 pub mod kernels;
+
+/// Optimal motion planning: box-constrained iLQR with an augmented
+/// Lagrangian on the free-floating models (`spacearm-plan`).
+pub use spacearm_plan as plan;
 
 /// Self-contained 3D animation pages (one HTML file, three.js inlined).
 pub use spacearm_viewer as viewer;
