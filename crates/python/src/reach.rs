@@ -6,18 +6,16 @@
 use nalgebra::{DVector, UnitQuaternion, Vector3};
 use pyo3::prelude::*;
 use serde_json::json;
+use spacearm_experiments::run::{Base, Params, RunSpec, Value};
 use spacearm_kinematics::{
     forward_kinematics, IkOptions, IkProblem, IkSolver, IkWeights, KinematicsData, State,
 };
-use spacearm_model::{rotation_from_rpy, rpy_from_rotation, Pose};
-use spacearm_rns::path::{simulate_path, PathOptions, PathRecord};
-use spacearm_rns::reach::{
-    reactionless_reach, ReachGoal, ReachJacobian, ReactionlessReachOptions, ResolvedRate,
-    ResolvedRateOptions, StraightLine, TaskRows,
-};
+use spacearm_model::{rotation_from_rpy, rpy_from_rotation};
+use spacearm_rns::path::PathRecord;
 
 use crate::model::PyModel;
-use crate::{compute_error, unknown, value_error};
+use crate::simulate::{run_error, run_spec};
+use crate::{compute_error, value_error};
 
 fn finite(name: &str, v: &[f64], lens: &[usize]) -> PyResult<()> {
     if !lens.contains(&v.len()) || v.iter().any(|x| !x.is_finite()) {
@@ -158,15 +156,17 @@ fn path_json(
 }
 
 /// A reach of `frame` on the free-floating base from q (at rest, zero
-/// momentum, base at the origin) to the world `target`, as `spacearm
-/// simulate --controller reach` runs it: `law` = "gj", "fixed-base"
-/// (target x, y, z or x, y, z, roll, pitch, yaw; quintic line over
-/// `duration`), "reactionless" (eq. 16, target x, y, z) or
-/// "reactionless-orientation" (eq. 17, target roll, pitch, yaw), with the
-/// gain K (1/s). JSON text of the samples (and `report` for the
-/// reactionless laws).
+/// momentum, base at the origin) to the world `target`: the run
+/// specification's `reach` law (`spacearm_experiments::run`, the one
+/// `spacearm simulate --controller reach` and `Model.simulate(law="reach")`
+/// run), with `reach_law` = `law` ("gj", "fixed-base": target x, y, z or
+/// x, y, z, roll, pitch, yaw; "reactionless": eq. 16, x, y, z;
+/// "reactionless-orientation": eq. 17, roll, pitch, yaw), the gain K
+/// (`None`: the library's default), the dopri integrator (`rtol`, `atol`)
+/// sampled every `sample_interval` over `duration`. JSON text of the
+/// samples, the σ_min per sample and the `report` (the run's reach result).
 #[pyfunction]
-#[pyo3(signature = (model, frame, target, duration, law="gj", q=None, gain=0.0, sample_interval=0.05, rtol=1e-10, atol=1e-12))]
+#[pyo3(signature = (model, frame, target, duration, law="gj", q=None, gain=None, sample_interval=0.05, rtol=1e-10, atol=1e-12))]
 #[allow(clippy::too_many_arguments)]
 fn reach_json(
     py: Python<'_>,
@@ -176,7 +176,7 @@ fn reach_json(
     duration: f64,
     law: &str,
     q: Option<Vec<f64>>,
-    gain: f64,
+    gain: Option<f64>,
     sample_interval: f64,
     rtol: f64,
     atol: f64,
@@ -184,78 +184,45 @@ fn reach_json(
     let f = model.frame(frame)?;
     let s0 = start_state(model, q, [0.0; 3], [1.0, 0.0, 0.0, 0.0])?;
     let m = &*model.model;
-    let fail = |e: spacearm_rns::RnsError| compute_error(e.to_string());
-    match law {
-        "gj" | "fixed-base" => {
-            finite("target", &target, &[3, 6])?;
-            let mut kin = KinematicsData::new(m);
-            forward_kinematics(m, &mut kin, &s0);
-            let start = kin.frame_pose(m, f);
-            let (rows, rot) = if target.len() == 6 {
-                (
-                    TaskRows::Pose,
-                    rotation_from_rpy([target[3], target[4], target[5]]),
-                )
-            } else {
-                (TaskRows::Position, start.rotation)
-            };
-            let goal = Pose::new(rot, Vector3::new(target[0], target[1], target[2]));
-            let line = StraightLine::new(&start, &goal, duration).map_err(fail)?;
-            let jacobian = if law == "gj" {
-                ReachJacobian::Generalized
-            } else {
-                ReachJacobian::FixedBase
-            };
-            let options = ResolvedRateOptions {
-                position_gain: gain,
-                orientation_gain: gain,
-                ..ResolvedRateOptions::feedforward(jacobian, rows)
-            };
-            let rec = py
-                .detach(|| {
-                    let mut l = ResolvedRate::new(m, f, line, options)?;
-                    let opts = PathOptions::dormand_prince(rtol, atol, sample_interval, duration);
-                    simulate_path(m, &mut l, &s0, &opts, None)
-                })
-                .map_err(fail)?;
-            Ok(path_json(model, f, &rec).to_string())
-        }
-        "reactionless" | "reactionless-orientation" => {
-            finite("target", &target, &[3])?;
-            let goal = if law == "reactionless" {
-                ReachGoal::Position(Vector3::new(target[0], target[1], target[2]))
-            } else {
-                ReachGoal::Orientation(rotation_from_rpy([target[0], target[1], target[2]]))
-            };
-            let options = ReactionlessReachOptions {
-                reference_duration: duration,
-                max_duration: 2.0 * duration,
-                gain,
-                rtol,
-                atol,
-                sample_interval,
-                ..ReactionlessReachOptions::default()
-            };
-            let out = py
-                .detach(|| reactionless_reach(m, f, &s0, goal, &options))
-                .map_err(fail)?;
-            let mut v = path_json(model, f, &out.path);
-            v["sigma"] = json!(out.sigma);
-            v["report"] = json!({
-                "stop": out.report.stop.to_string(),
-                "goal_reached": out.report.stop == spacearm_rns::reach::ReachStop::Goal,
-                "time": out.report.time,
-                "remaining": out.report.remaining,
-                "min_sigma": out.report.min_sigma,
-            });
-            Ok(v.to_string())
-        }
-        other => Err(unknown(
-            "reach law",
-            other,
-            "gj, fixed-base, reactionless, reactionless-orientation",
-        )),
+    let mut p = Params::new();
+    p.set("law", Value::Text("reach".into()))
+        .set("reach_law", Value::Text(law.into()))
+        .set("frame", Value::Text(frame.into()))
+        .set("reach_target", Value::Numbers(target))
+        .set("duration", Value::Number(duration))
+        .set("dt", Value::Number(sample_interval))
+        .set("integrator", Value::Text("dopri".into()))
+        .set("rtol", Value::Number(rtol))
+        .set("atol", Value::Number(atol));
+    if let Some(k) = gain {
+        p.set("gain", Value::Number(k));
     }
+    let spec =
+        RunSpec::from_params(m, Base::FreeFloating, s0, Vector3::zeros(), &p).map_err(run_error)?;
+    let out = run_spec(py, &spec, m)?;
+    let r = out
+        .reach
+        .ok_or_else(|| compute_error("the reach recorded no result"))?;
+    let traj = out.trajectory;
+    let rec = PathRecord {
+        stopped_by_event: traj.stopped_by().is_some(),
+        time: traj.time,
+        states: traj.states,
+        max_step_attitude_deviation: 0.0,
+        stats: out.stats,
+    };
+    let mut v = path_json(model, f, &rec);
+    v["sigma"] = json!(r.sigma);
+    v["report"] = json!({
+        "stop": r.stop.to_string(),
+        "goal_reached": r.reached,
+        "time": rec.time.last().copied().unwrap_or(0.0),
+        "remaining": r.remaining_distance,
+        "initial_distance": r.initial_distance,
+        "final_hand_position": r.final_hand_position.as_slice(),
+        "min_sigma": r.min_sigma,
+    });
+    Ok(v.to_string())
 }
 
 /// Adds the functions to the module.

@@ -19,15 +19,10 @@ use crate::batch::{failed, put_rows, run, Fail, PerState, StateArgs, States, Wor
 use crate::model::PyModel;
 use crate::{unknown, value_error};
 
-/// The coupling kind by name: `"attitude"` (H̃_ωm) or `"full"` (H_bm).
+/// The coupling kind by name: `"attitude"` (H̃_ωm) or `"full"` (H_bm)
+/// (the library's table, `CouplingKind::from_name`).
 pub fn kind(k: &str) -> PyResult<CouplingKind> {
-    match k {
-        "attitude" => Ok(CouplingKind::Attitude),
-        "full" => Ok(CouplingKind::Full),
-        other => Err(value_error(format!(
-            "`kind` is {other:?}: give \"attitude\" (H̃_ωm) or \"full\" (H_bm)"
-        ))),
-    }
+    CouplingKind::from_name(k).map_err(|e| value_error(format!("`kind`: {e}")))
 }
 
 /// The argument `kind` of the RNS functions, read by [`kind`] when the call
@@ -210,31 +205,12 @@ fn suppression_rates<'py>(
     })
 }
 
-/// A solver by name: `inverse` (param: the smallest σ_min/σ_max accepted,
-/// default 1e-12), `adjoint` (param: k_max, required), `dls` (param: the
-/// damping λ, required) or `pinv` (param: the relative rank tolerance,
-/// default 1e-10).
+/// A solver by name (the library's table, `Solver::from_name`): `inverse`
+/// (param: the smallest σ_min/σ_max accepted, default 1e-12), `adjoint`
+/// (param: k_max, required), `dls` (param: the damping λ, required) or
+/// `pinv` (param: the relative rank tolerance, default 1e-10).
 pub fn solver(name: &str, param: Option<f64>) -> PyResult<Solver> {
-    let need =
-        |what: &str| param.ok_or_else(|| value_error(format!("solver {name:?} needs `{what}`")));
-    let s = match name {
-        "inverse" => Solver::Inverse {
-            min_inverse_condition: param.unwrap_or(1e-12),
-        },
-        "adjoint" => Solver::adjoint(need("k_max")?),
-        "dls" => Solver::DampedLeastSquares {
-            damping: need("damping")?,
-        },
-        "pinv" => Solver::PseudoInverse {
-            tolerance: RankTolerance {
-                relative: param.unwrap_or(RankTolerance::DEFAULT.relative),
-                absolute: 0.0,
-            },
-        },
-        other => return Err(unknown("solver", other, "inverse, adjoint, dls, pinv")),
-    };
-    s.validate().map_err(|e| value_error(e.to_string()))?;
-    Ok(s)
+    Solver::from_name(name, param).map_err(|e| value_error(e.to_string()))
 }
 
 /// Eq. 16 (`space="linear"`, task J_v − J_Tg) or eq. 17 (`"angular"`, J_ω):

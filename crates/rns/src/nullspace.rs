@@ -26,6 +26,29 @@ pub enum CouplingKind {
 }
 
 impl CouplingKind {
+    /// The names of [`CouplingKind::from_name`], the first the default.
+    pub const NAMES: [&'static str; 2] = ["attitude", "full"];
+
+    /// The kind of a name (the one table, for the command line, the run
+    /// specification and Python): `attitude` (H̃_ωm) or `full` (H_bm).
+    pub fn from_name(name: &str) -> Result<CouplingKind, RnsError> {
+        match name {
+            "attitude" => Ok(CouplingKind::Attitude),
+            "full" => Ok(CouplingKind::Full),
+            other => Err(RnsError::BadSetting(format!(
+                "unknown coupling `{other}`: give \"attitude\" (H̃_ωm) or \"full\" (H_bm)"
+            ))),
+        }
+    }
+
+    /// Its name in [`CouplingKind::NAMES`].
+    pub fn name(&self) -> &'static str {
+        match self {
+            CouplingKind::Attitude => "attitude",
+            CouplingKind::Full => "full",
+        }
+    }
+
     /// Rows of the coupling matrix: 6 for [`CouplingKind::Full`], 3 for
     /// [`CouplingKind::Attitude`].
     pub fn rows(&self) -> usize {

@@ -90,6 +90,46 @@ impl Solver {
         min_inverse_condition: 1e-12,
     };
 
+    /// The names of [`Solver::from_name`], the first the default.
+    pub const NAMES: [&'static str; 4] = ["inverse", "adjoint", "dls", "pinv"];
+
+    /// The solver of a name and its one parameter (the one table of solver
+    /// names, for the command line, the run specification and Python):
+    /// `inverse` (`param`: the smallest σ_min/σ_max accepted, default
+    /// 1e-12), `adjoint` (k_max, required), `dls` (the damping λ, required)
+    /// or `pinv` (the relative rank tolerance, default
+    /// [`RankTolerance::DEFAULT`]'s). Checked by [`Solver::validate`].
+    pub fn from_name(name: &str, param: Option<f64>) -> Result<Solver, RnsError> {
+        let need = |what: &str| {
+            param.ok_or_else(|| {
+                RnsError::BadSetting(format!("solver `{name}` needs `{what}` (its `param`)"))
+            })
+        };
+        let s = match name {
+            "inverse" => Solver::Inverse {
+                min_inverse_condition: param.unwrap_or(1e-12),
+            },
+            "adjoint" => Solver::adjoint(need("k_max")?),
+            "dls" => Solver::DampedLeastSquares {
+                damping: need("damping")?,
+            },
+            "pinv" => Solver::PseudoInverse {
+                tolerance: RankTolerance {
+                    relative: param.unwrap_or(RankTolerance::DEFAULT.relative),
+                    absolute: 0.0,
+                },
+            },
+            other => {
+                return Err(RnsError::BadSetting(format!(
+                    "unknown solver `{other}` (expected one of: {})",
+                    Self::NAMES.join(", ")
+                )))
+            }
+        };
+        s.validate()?;
+        Ok(s)
+    }
+
     /// Fails with [`RnsError::BadSetting`] unless this is a least-squares
     /// solver ([`Solver::PseudoInverse`] or [`Solver::DampedLeastSquares`]),
     /// the only ones for a non-square system; `what` names the user in the

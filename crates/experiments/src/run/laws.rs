@@ -5,7 +5,7 @@ use nalgebra::{DMatrix, DVector, Vector3};
 use spacearm_model::{FrameId, Model};
 use spacearm_rns::reach::ReachGoal;
 use spacearm_rns::task::TaskSpace;
-use spacearm_rns::{CouplingKind, RankTolerance, Solver};
+use spacearm_rns::{CouplingKind, Solver};
 
 use super::params::Params;
 use super::{Base, RunError};
@@ -261,36 +261,14 @@ fn frame_of(model: &Model, p: &Params, law: &str) -> Result<(FrameId, String), R
 }
 
 fn coupling(p: &Params) -> Result<CouplingKind, RunError> {
-    Ok(match p.choice("coupling", &["attitude", "full"])? {
-        "full" => CouplingKind::Full,
-        _ => CouplingKind::Attitude,
-    })
+    let name = p.choice("coupling", &CouplingKind::NAMES)?;
+    CouplingKind::from_name(name).map_err(|e| RunError::BadSetting(e.to_string()))
 }
 
 fn solver(p: &Params) -> Result<Solver, RunError> {
-    let name = p.choice("solver", &["inverse", "adjoint", "dls", "pinv"])?;
-    let param = p.number("param")?;
-    let need = |what: &str| {
-        param.ok_or_else(|| RunError::BadSetting(format!("solver `{name}` needs `param` ({what})")))
-    };
-    let s = match name {
-        "adjoint" => Solver::adjoint(need("k_max")?),
-        "dls" => Solver::DampedLeastSquares {
-            damping: need("damping")?,
-        },
-        "pinv" => Solver::PseudoInverse {
-            tolerance: RankTolerance {
-                relative: param.unwrap_or(RankTolerance::DEFAULT.relative),
-                absolute: 0.0,
-            },
-        },
-        _ => Solver::Inverse {
-            min_inverse_condition: param.unwrap_or(1e-12),
-        },
-    };
-    s.validate()
-        .map_err(|e| RunError::BadSetting(format!("solver: {e}")))?;
-    Ok(s)
+    let name = p.choice("solver", &Solver::NAMES)?;
+    Solver::from_name(name, p.number("param")?)
+        .map_err(|e| RunError::BadSetting(format!("solver: {e}")))
 }
 
 impl Law {

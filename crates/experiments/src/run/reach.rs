@@ -38,6 +38,8 @@ pub struct ReachResult {
     /// [H̃_ωm; J], or of the row-scaled generalized Jacobian J* (`gj`,
     /// `fixed-base`); `spacearm_rns::reach::SingularityMeasures`.
     pub min_sigma: f64,
+    /// That σ_min at every recorded sample.
+    pub sigma: Vec<f64>,
     /// Whether the frame ended within [`REACH_GOAL_TOLERANCE`] of the target.
     pub reached: bool,
     /// Why the run ended: [`ReachStop::Goal`], a limit or a singularity,
@@ -169,11 +171,12 @@ pub(super) fn run(
     let sys = MomentumKinematics::new(m, rate_law, momentum);
     let (traj, stats) = execute(sys, cfg, initial, events, on_step)?;
     let mut meter = SingularityMeter::new(m, frame).map_err(|e| bad(e.to_string()))?;
-    let min_sigma = traj
+    let sigmas: Vec<f64> = traj
         .states
         .iter()
         .map(|s| sigma(&mut meter, m, rl, s))
-        .fold(f64::INFINITY, f64::min);
+        .collect();
+    let min_sigma = sigmas.iter().copied().fold(f64::INFINITY, f64::min);
     let mut kin = KinematicsData::new(m);
     let mut pose_at = |s: &State| {
         forward_kinematics(m, &mut kin, s);
@@ -185,10 +188,7 @@ pub(super) fn run(
     let reached = remaining <= REACH_GOAL_TOLERANCE;
     let stop = match traj.stopped_by() {
         Some(ev) if ev.name == "singular" => ReachStop::Singular {
-            sigma: traj
-                .states
-                .last()
-                .map_or(0.0, |s| sigma(&mut meter, m, rl, s)),
+            sigma: sigmas.last().copied().unwrap_or(0.0),
         },
         Some(ev) => {
             let (side, j) = ev.name.split_once(':').unwrap_or(("upper", "0"));
@@ -214,6 +214,7 @@ pub(super) fn run(
             initial_distance: distance(rl, target, &first),
             remaining_distance: remaining,
             min_sigma,
+            sigma: sigmas,
             reached,
             stop,
         },

@@ -491,22 +491,28 @@ def ik(model, frame, target, *, q0=None, base_position=(0.0, 0.0, 0.0),
     return r
 
 
-def reach(model, frame, target, duration, *, law="gj", q=None, gain=0.0,
+def reach(model, frame, target, duration, *, law="gj", q=None, gain=None,
           sample_interval=0.05, rtol=1e-10, atol=1e-12):
     """A reach of ``frame`` on the free-floating base from ``q`` (at rest,
-    zero momentum; base at the origin) to the world ``target``, as
-    ``spacearm simulate --controller reach`` runs it. ``law``: "gj"
-    (generalized Jacobian), "fixed-base" (target x, y, z or x, y, z, roll,
-    pitch, yaw; a quintic line over ``duration``), "reactionless" (eq. 16,
-    x, y, z) or "reactionless-orientation" (eq. 17, roll, pitch, yaw);
-    ``gain`` K in 1/s. Returns a dict of numpy arrays ``t`` (T,), ``q``
-    (T, n), ``frame_position`` (T, 3), ``base_position``, ``base_rpy``
-    (T, 3), ``max_base_attitude_deviation`` (rad) and, for the reactionless
-    laws, ``sigma`` (T,) and ``report`` (stop, goal_reached, time,
-    remaining, min_sigma)."""
+    zero momentum; base at the origin) to the world ``target``: the
+    library's run specification with the ``reach`` law, the run that
+    ``spacearm simulate --controller reach`` and ``Model.simulate(law="reach")``
+    make (dopri, samples every ``sample_interval``, over ``duration``). ``law``
+    (the ``reach_law``): "gj" (generalized Jacobian), "fixed-base" (target
+    x, y, z or x, y, z, roll, pitch, yaw; a quintic line over ``duration``),
+    "reactionless" (eq. 16, x, y, z) or "reactionless-orientation" (eq. 17,
+    roll, pitch, yaw); ``gain`` K in 1/s (None: the library's default, 1).
+    It stops at a joint limit and, for the reactionless laws, near a
+    singular eq. 16/17 system. Returns a dict of numpy arrays ``t`` (T,),
+    ``q`` (T, n), ``frame_position`` (T, 3), ``base_position``, ``base_rpy``
+    (T, 3), ``sigma`` (T,: the σ_min of the run's summary), and
+    ``max_base_attitude_deviation`` (rad) and ``report`` (stop,
+    goal_reached, time, remaining, initial_distance, final_hand_position,
+    min_sigma)."""
     r = _json.loads(_native.reach_json(
         model._m, str(frame), [float(x) for x in target], float(duration), str(law),
-        None if q is None else [float(x) for x in q], float(gain),
+        None if q is None else [float(x) for x in q],
+        None if gain is None else float(gain),
         float(sample_interval), float(rtol), float(atol)))
     for k in ("t", "q", "frame_position", "base_position", "base_rpy", "sigma"):
         if k in r:
