@@ -61,10 +61,10 @@ def test_ik_no_solution_found_for_a_pose_the_planar_arm_cannot_take():
 def test_reach_laws(ets7):
     p0 = hand_position(ets7, STANDBY)
     goal = p0 + [0.3, 0.0, 0.0]
-    gj = spacearm.reach(ets7, "hand", goal, 20.0, q=STANDBY)
+    gj = spacearm.reach(ets7, "hand", goal, 20.0, q=STANDBY, gain=0.0)
     assert np.linalg.norm(gj["frame_position"][-1] - goal) < 1e-6
     assert gj["max_base_attitude_deviation"] > 1e-3
-    fixed = spacearm.reach(ets7, "hand", goal, 20.0, law="fixed-base", q=STANDBY)
+    fixed = spacearm.reach(ets7, "hand", goal, 20.0, law="fixed-base", q=STANDBY, gain=0.0)
     assert np.linalg.norm(fixed["frame_position"][-1] - goal) > 0.01
     back = p0 - [0.3, 0.0, 0.0]
     rl = spacearm.reach(ets7, "hand", back, 20.0, law="reactionless", q=STANDBY, gain=1.0)
