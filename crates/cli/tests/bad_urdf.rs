@@ -32,10 +32,6 @@ const CORPUS: &[(&str, &[&str])] = &[
     ("duplicate_link.urdf", &["duplicate link name `forearm`"]),
     ("empty.urdf", &["empty document"]),
     (
-        "floating_joint.urdf",
-        &["joint `slider`", "unsupported joint type `floating`"],
-    ),
-    (
         "dtd_entity.urdf",
         &["malformed URDF", "line 2", "document type declaration"],
     ),
@@ -51,10 +47,6 @@ const CORPUS: &[(&str, &[&str])] = &[
         &["link `forearm`", "invalid mass -2.5"],
     ),
     ("not_a_robot.urdf", &["`<launch>`", "not `<robot>`"]),
-    (
-        "planar_joint.urdf",
-        &["joint `slider`", "unsupported joint type `planar`"],
-    ),
     (
         "spherical_joint.urdf",
         &["joint `slider`", "unsupported joint type `spherical`"],

@@ -3,8 +3,9 @@
 
 use nalgebra::{DVector, Vector3, Vector6};
 use spacearm_kinematics::passes::{child_placement, child_velocity, placed_subspace};
+use spacearm_kinematics::spatial::compose;
 use spacearm_kinematics::State;
-use spacearm_model::Model;
+use spacearm_model::{Model, Pose};
 
 use crate::data::{DynamicsData, ExternalWrench};
 use crate::error::DynamicsError;
@@ -22,7 +23,7 @@ use crate::spatial::{BodyInertia, Motion, Sym6};
 /// use nalgebra::Vector3;
 /// use spacearm_dynamics::{aba, rnea, DynamicsData};
 /// use spacearm_kinematics::{Acceleration, State};
-/// use spacearm_model::Model;
+/// use spacearm_model::{Model, Pose};
 /// let model = Model::from_urdf_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/ets7.urdf"))?;
 /// let mut data = DynamicsData::new(&model);
 /// let state = State::zero(&model);
@@ -47,13 +48,14 @@ pub fn aba<'a>(
     // shifted to r_b): articulated inertias of children then add to their
     // parent's without any transformation. Gravity enters as a uniform
     // fictitious acceleration −g, added back to the base at the end.
-    let nb = model.nbodies();
-    let parents = model.parents();
-    let joints = model.single_dof_kinds();
-    let tree = model.tree_placements();
-    let inertias = model.inertias();
-    let q = state.q.as_slice();
-    let qd = state.qd.as_slice();
+    //
+    // The backward and last forward passes run over the velocity-column
+    // tree ([`Model::column_parents`]; the body tree with 1-DoF joints
+    // only): a multi-DoF joint is a chain of massless columns at its
+    // body's placement, the body's inertia and bias force at its last
+    // column and the joint's velocity product V_p × S_j q̇_j at its first,
+    // so that every pivot D is a scalar (the n_v,j × n_v,j block
+    // eliminated one column at a time).
     let DynamicsData {
         x_world,
         s_world,
@@ -68,61 +70,54 @@ pub fn aba<'a>(
         nu_dot,
         ..
     } = data;
-    // Every workspace vector has nb entries (q, qd and tau n = nb − 1, checked
-    // above): slicing them to that length once lets the compiler drop the
-    // bounds checks of the loops below.
+    let v0 = Motion {
+        lin: state.base_velocity,
+        ang: state.base_angular_velocity,
+    };
+    let base = base_in_world_at_base(state);
+    let i0 = BodyInertia::from_rigid_placed(&model.inertias()[0], &base);
+    x_world[0] = base;
+    v_world[0] = v0;
+    art[0] = Sym6::from_inertia(&i0);
+    art_bias[0] = v0.cross_force(&i0.mul_motion(&v0)).to_array();
+    let fwd = Forward {
+        world: x_world,
+        s: s_world,
+        v: v_world,
+        c: c_world,
+        art,
+        art_bias,
+    };
+    if model.all_single_dof() {
+        forward_single_dof(model, state, fwd);
+    } else {
+        forward_general(model, state, fwd);
+    }
+    // Every node-indexed vector has nn = n_v + 1 entries (q̇, τ n_v,
+    // checked above): slicing them to that length once lets the compiler
+    // drop the bounds checks of the loops below.
+    let nb = model.dof() + 1;
     let n = nb - 1;
-    let (q, qd, tau) = (&q[..n], &qd[..n], &tau[..n]);
+    let parents = &model.column_parents()[..nb];
+    let tau = &tau[..n];
     let armature = &model.armature()[..n];
-    let (parents, joints, tree, inertias) =
-        (&parents[..nb], &joints[..nb], &tree[..nb], &inertias[..nb]);
-    let (world, s, v, a, c, art, art_bias, art_u, d_inv, uu) = (
-        &mut x_world[..nb],
-        &mut s_world[..nb],
-        &mut v_world[..nb],
+    let (world, s, a, c, art, art_bias, art_u, d_inv, uu) = (
+        &x_world[..],
+        &s_world[..nb],
         &mut a_world[..nb],
-        &mut c_world[..nb],
+        &c_world[..nb],
         &mut art[..nb],
         &mut art_bias[..nb],
         &mut art_u[..nb],
         &mut d_inv[..nb],
         &mut art_tau[..nb],
     );
-    // The placement, subspace and velocity passes fused into one loop with
-    // the articulated inertias and bias forces of each body.
-    let base = base_in_world_at_base(state);
-    world[0] = base;
-    let v0 = Motion {
-        lin: state.base_velocity,
-        ang: state.base_angular_velocity,
-    };
-    v[0] = v0;
-    let i0 = BodyInertia::from_rigid_placed(&inertias[0], &base);
-    art[0] = Sym6::from_inertia(&i0);
-    art_bias[0] = v0.cross_force(&i0.mul_motion(&v0)).to_array();
-    for i in 1..nb {
-        let p = parents[i];
-        // The 1-DoF fast path: joint i's coordinates at i − 1.
-        let j = joints[i];
-        let w = child_placement(&world[p], &tree[i], j, q[i - 1]);
-        let si = placed_subspace(j, &w);
-        let ii = BodyInertia::from_rigid_placed(&inertias[i], &w);
-        let qdi = qd[i - 1];
-        let vi = child_velocity(&v[p], &si, qdi);
-        // c_i = V_i × S_i q̇_i (S_i q̇_i shared with the velocity step).
-        c[i] = vi.cross_motion(&(si * qdi));
-        art[i] = Sym6::from_inertia(&ii);
-        art_bias[i] = vi.cross_force(&ii.mul_motion(&vi)).to_array();
-        world[i] = w;
-        s[i] = si;
-        v[i] = vi;
-    }
     for wr in ext {
         // World force at the point, moment about r_b.
         let w = &world[wr.body];
         let point = w.rotation * wr.point_in_body + w.translation;
         let moment = wr.torque + point.cross(&wr.force);
-        let pb = &mut art_bias[wr.body];
+        let pb = &mut art_bias[model.last_column_node(wr.body)];
         for k in 0..3 {
             pb[k] -= wr.force[k];
             pb[3 + k] -= moment[k];
@@ -220,4 +215,94 @@ const PIVOT_RTOL: f64 = 1e-13;
 #[inline(always)]
 fn dot6(a: &[f64; 6], b: &[f64; 6]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5]
+}
+
+/// What the first (forward) pass of ABA fills, by velocity-column node but
+/// `world` (by body): placements, columns S, velocities, velocity products
+/// c, and each body's own inertia and bias force (at its last node).
+struct Forward<'a> {
+    world: &'a mut [Pose],
+    s: &'a mut [Motion],
+    v: &'a mut [Motion],
+    c: &'a mut [Motion],
+    art: &'a mut [Sym6],
+    art_bias: &'a mut [[f64; 6]],
+}
+
+/// The first pass for 1-DoF joints (node i = body i): the placement,
+/// subspace and velocity passes fused into one loop with the articulated
+/// inertias and bias forces of each body. Entry 0 is set.
+#[inline(always)]
+fn forward_single_dof(model: &Model, state: &State, f: Forward) {
+    let nb = model.nbodies();
+    let n = nb - 1;
+    // Every slice cut to its length once: no bounds checks in the loop.
+    let (parents, joints, tree, inertias) = (
+        &model.parents()[..nb],
+        &model.single_dof_kinds()[..nb],
+        &model.tree_placements()[..nb],
+        &model.inertias()[..nb],
+    );
+    let (q, qd) = (&state.q.as_slice()[..n], &state.qd.as_slice()[..n]);
+    let (world, s, v, c, art, art_bias) = (
+        &mut f.world[..nb],
+        &mut f.s[..nb],
+        &mut f.v[..nb],
+        &mut f.c[..nb],
+        &mut f.art[..nb],
+        &mut f.art_bias[..nb],
+    );
+    for i in 1..nb {
+        let p = parents[i];
+        // The 1-DoF fast path: joint i's coordinates at i − 1.
+        let j = joints[i];
+        let w = child_placement(&world[p], &tree[i], j, q[i - 1]);
+        let si = placed_subspace(j, &w);
+        let ii = BodyInertia::from_rigid_placed(&inertias[i], &w);
+        let qdi = qd[i - 1];
+        let vi = child_velocity(&v[p], &si, qdi);
+        // c_i = V_i × S_i q̇_i (S_i q̇_i shared with the velocity step).
+        c[i] = vi.cross_motion(&(si * qdi));
+        art[i] = Sym6::from_inertia(&ii);
+        art_bias[i] = vi.cross_force(&ii.mul_motion(&vi)).to_array();
+        world[i] = w;
+        s[i] = si;
+        v[i] = vi;
+    }
+}
+
+/// The first pass for any joint kind, over the joint models: body i's
+/// placement, its columns S (nodes idx_v + 1 ..= idx_v + n_v,j), its
+/// velocity V_i = V_p + S_j q̇_j (on every node of the body), the
+/// velocity product c = V_i × S_j q̇_j (= V_p × S_j q̇_j) on its first node
+/// and zero on the others, its inertia and bias force on its last node and
+/// zero (massless columns) on the others. Entry 0 is set.
+#[cold]
+#[inline(never)]
+fn forward_general(model: &Model, state: &State, f: Forward) {
+    let (cp, tree) = (model.column_parents(), model.tree_placements());
+    let (q, qd) = (state.q.as_slice(), state.qd.as_slice());
+    for (i, j) in model.joint_models().iter().enumerate().skip(1) {
+        let (first, last) = (j.idx_v + 1, j.idx_v + j.nv());
+        let w = compose(&f.world[model.parents()[i]], &j.placement(&tree[i], q));
+        let mut u = Motion::ZERO;
+        for k in 0..j.nv() {
+            let (lin, ang) = j.world_column(k, &w);
+            let sk = Motion { lin, ang };
+            u = u + sk * qd[j.idx_v + k];
+            f.s[first + k] = sk;
+        }
+        let vi = f.v[cp[first]] + u;
+        let ii = BodyInertia::from_rigid_placed(&model.inertias()[i], &w);
+        for node in first..=last {
+            f.v[node] = vi;
+            f.c[node] = Motion::ZERO;
+            f.art[node] = Sym6::ZERO;
+            f.art_bias[node] = [0.0; 6];
+        }
+        f.c[first] = vi.cross_motion(&u);
+        f.art[last] = Sym6::from_inertia(&ii);
+        f.art_bias[last] = vi.cross_force(&ii.mul_motion(&vi)).to_array();
+        f.world[i] = w;
+    }
 }

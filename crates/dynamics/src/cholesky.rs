@@ -39,13 +39,18 @@ pub struct HCholesky {
 const PIVOT_RTOL: f64 = 1e-13;
 
 /// Row `row` of H as a direction: `base v_x` .. `base ω_z`, or
-/// `joint `name`` (q index row − 6).
+/// `joint `name`` (velocity coordinate row − 6; a multi-DoF joint's
+/// coordinate by its name in [`Model::v_names`], e.g. `float.wz`).
 pub(crate) fn direction_name(model: &Model, row: usize) -> String {
     const BASE: [&str; 6] = ["v_x", "v_y", "v_z", "ω_x", "ω_y", "ω_z"];
     match BASE.get(row) {
         Some(b) => format!("the base direction {b}"),
-        None => match model.joints().get(row - 6) {
+        None if model.all_single_dof() => match model.joints().get(row - 6) {
             Some(j) => format!("joint `{}`", j.name),
+            None => format!("row {row}"),
+        },
+        None => match model.v_names().get(row - 6) {
+            Some(name) => format!("joint coordinate `{name}`"),
             None => format!("row {row}"),
         },
     }

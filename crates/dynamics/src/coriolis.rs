@@ -70,8 +70,12 @@ pub fn coriolis_matrix_into(
     check_state(model, state)?;
     let n = model.dof();
     check_shape("coriolis output matrix", out.shape(), (6 + n, 6 + n))?;
-    let nb = model.nbodies();
-    let parents = model.parents();
+    // Over the velocity-column nodes ([`Model::column_parents`]; bodies
+    // with 1-DoF joints only): every node of a body carries its velocity
+    // V_i, so Ṡ = V_i × S for each of its columns; its inertia and B_i
+    // sit at its last node.
+    let nb = n + 1;
+    let parents = model.column_parents();
     // W_b throughout (world axes, origin r_b): placements, S_i and V_i by
     // the shared passes, then Ṡ_i, I^c_i and B^c_i.
     let v_b = state.base_velocity;

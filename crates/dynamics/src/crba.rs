@@ -42,7 +42,10 @@ pub fn crba<'a>(
     // product S_jᵀ (I^c_i S_i) instead of a force carried through every
     // frame between the two joints.
     let ld = 6 + model.dof();
-    let parents = model.parents();
+    // Over the velocity-column tree (the body tree with 1-DoF joints
+    // only): a multi-DoF joint is a chain of massless columns at one
+    // placement, its body's inertia at the last one.
+    let parents = model.column_parents();
     world_pass(
         model,
         state,
@@ -112,7 +115,8 @@ pub fn coupling_blocks<'a>(
     state: &State,
 ) -> Result<(&'a Matrix6<f64>, &'a Matrix6xX<f64>), DynamicsError> {
     check_state(model, state)?;
-    let nb = model.nbodies();
+    // Velocity-column nodes (bodies with 1-DoF joints only).
+    let nb = model.dof() + 1;
     composite_pass(model, state, data);
     let (composite, s) = (&data.composite[..nb], &data.s_world[..nb]);
     let cols = data.h_bm.as_mut_slice();
@@ -144,8 +148,8 @@ fn composite_pass(model: &Model, state: &State, data: &mut DynamicsData) {
         &mut data.s_world,
         composite,
     );
-    let parents = model.parents();
-    for i in (1..model.nbodies()).rev() {
+    let parents = model.column_parents();
+    for i in (1..parents.len()).rev() {
         let c = composite[i];
         composite[parents[i]].add(&c);
     }

@@ -31,7 +31,11 @@ pub struct DynamicsData {
     /// (A_b, 0). CRBA, ABA, the Coriolis matrix, RNEA with external wrenches.
     pub(crate) x_world: Vec<Pose>,
     /// S_i, joint i's motion subspace in W_b (entry 0 unused). CRBA, ABA,
-    /// the Coriolis matrix.
+    /// the Coriolis matrix. This and the fields of W_b below it (but
+    /// `va_body`, `f_body` and `f_ext_body`, by body) are indexed by
+    /// velocity-column node ([`Model::column_parents`]: node c + 1 is
+    /// velocity coordinate c, node i body i with 1-DoF joints only), n_v + 1
+    /// entries; a body's inertia sits at its last node.
     pub(crate) s_world: Vec<Motion>,
     /// Ṡ_i = V_i × S_i in W_b (entry 0 unused). The Coriolis matrix.
     pub(crate) s_dot_world: Vec<Motion>,
@@ -85,24 +89,26 @@ impl DynamicsData {
     pub fn new(model: &Model) -> Self {
         let nb = model.nbodies();
         let n = model.dof();
+        // Node-indexed fields: n_v + 1 entries (= nb with 1-DoF joints).
+        let nn = n + 1;
         Self {
             x_parent: vec![Pose::IDENTITY; nb],
             x_world: vec![Pose::IDENTITY; nb],
-            s_world: vec![Motion::ZERO; nb],
-            s_dot_world: vec![Motion::ZERO; nb],
+            s_world: vec![Motion::ZERO; nn],
+            s_dot_world: vec![Motion::ZERO; nn],
             va_body: vec![MotionPair::ZERO; nb],
-            v_world: vec![Motion::ZERO; nb],
-            a_world: vec![Motion::ZERO; nb],
-            c_world: vec![Motion::ZERO; nb],
+            v_world: vec![Motion::ZERO; nn],
+            a_world: vec![Motion::ZERO; nn],
+            c_world: vec![Motion::ZERO; nn],
             f_body: vec![ForcePair::ZERO; nb],
             f_ext_body: vec![Force::ZERO; nb],
-            composite: vec![BodyInertia::ZERO; nb],
-            bias_composite: vec![Matrix6::zeros(); nb],
-            art: vec![Sym6::ZERO; nb],
-            art_bias: vec![[0.0; 6]; nb],
-            art_u: vec![[0.0; 6]; nb],
-            d_inv: vec![0.0; nb],
-            art_tau: vec![0.0; nb],
+            composite: vec![BodyInertia::ZERO; nn],
+            bias_composite: vec![Matrix6::zeros(); nn],
+            art: vec![Sym6::ZERO; nn],
+            art_bias: vec![[0.0; 6]; nn],
+            art_u: vec![[0.0; 6]; nn],
+            d_inv: vec![0.0; nn],
+            art_tau: vec![0.0; nn],
             h: DMatrix::zeros(6 + n, 6 + n),
             h_b: Matrix6::zeros(),
             h_bm: Matrix6xX::zeros(n),

@@ -40,6 +40,15 @@ pub enum DynamicsError {
         /// |Q_b|².
         norm_squared: f64,
     },
+    /// A joint's quaternion in q (floating or spherical joint) that is
+    /// not a unit one.
+    #[error("joint `{joint}`: its quaternion in q is not a unit one (|q|² = {norm_squared}); normalize it")]
+    NotUnitJointQuaternion {
+        /// The joint.
+        joint: String,
+        /// |q|².
+        norm_squared: f64,
+    },
     /// An input or result that is NaN or infinite.
     #[error("non-finite {what} (check the state, torques and wrenches for NaN or inf)")]
     NonFinite {

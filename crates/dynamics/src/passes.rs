@@ -16,8 +16,8 @@ use crate::spatial::{BodyInertia, Force, Motion};
 /// world-frame result meaningless; a NaN one is non-finite. The bound is
 /// loose so that small drift from 1 is accepted.
 pub(crate) fn check_state(model: &Model, state: &State) -> Result<(), DynamicsError> {
-    check_len("q", state.q.len(), model.dof())?;
-    check_len("qd", state.qd.len(), model.dof())?;
+    check_len("q", state.q.len(), model.nq())?;
+    check_len("qd", state.qd.len(), model.nv())?;
     let n2 = state.base_orientation.coords.norm_squared();
     if !n2.is_finite() {
         return Err(DynamicsError::NonFinite {
@@ -26,6 +26,14 @@ pub(crate) fn check_state(model: &Model, state: &State) -> Result<(), DynamicsEr
     }
     if !(0.5..=2.0).contains(&n2) {
         return Err(DynamicsError::NotUnitQuaternion { norm_squared: n2 });
+    }
+    if !model.all_single_dof() {
+        if let Some((joint, n2)) = model.non_unit_quaternion(state.q.as_slice()) {
+            return Err(DynamicsError::NotUnitJointQuaternion {
+                joint: joint.to_string(),
+                norm_squared: n2,
+            });
+        }
     }
     Ok(())
 }
@@ -50,8 +58,10 @@ pub(crate) fn base_in_world_at_base(state: &State) -> Pose {
 }
 
 /// The passes in W_b shared by CRBA and the Coriolis matrix: placements
-/// `x` and subspaces `s` of every body in W_b, and each body's own inertia
-/// in W_b in `inertia` (the start of the composite-inertia backward pass).
+/// `x` of every body and subspaces `s` of every velocity-column node in
+/// W_b, and each body's own inertia in W_b in `inertia` at the body's last
+/// node (the start of the composite-inertia backward pass over
+/// [`Model::column_parents`]).
 pub(crate) fn world_pass(
     model: &Model,
     state: &State,
@@ -61,6 +71,15 @@ pub(crate) fn world_pass(
 ) {
     placement_pass(model, &base_in_world_at_base(state), state.q.as_slice(), x);
     subspace_pass(model, x, s);
+    if !model.all_single_dof() {
+        // By velocity-column node: a body's inertia at its last node, the
+        // massless columns before it zero.
+        inertia.fill(BodyInertia::ZERO);
+        for (i, r) in model.inertias().iter().enumerate() {
+            inertia[model.last_column_node(i)] = BodyInertia::from_rigid_placed(r, &x[i]);
+        }
+        return;
+    }
     for (i, r) in model.inertias().iter().enumerate() {
         inertia[i] = BodyInertia::from_rigid_placed(r, &x[i]);
     }

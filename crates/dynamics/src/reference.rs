@@ -12,7 +12,7 @@
 //! origin; `Xup[i]` maps motions from the parent's frame to body i's. The
 //! base's body twist is `T [v_b; ω_b]` with `T = blockdiag(A_bᵀ, A_bᵀ)`.
 
-use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3, Vector6};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Matrix6xX, Vector3, Vector6};
 use spacearm_kinematics::State;
 use spacearm_model::{skew, Model, Pose, RigidInertia};
 
@@ -55,9 +55,14 @@ fn inertia(r: &RigidInertia) -> Matrix6<f64> {
     m
 }
 
-/// S_i in body i's frame (one column: these forms are the 1-DoF ones).
-fn subspace(model: &Model, i: usize) -> Vector6<f64> {
-    model.joint_kind(i).subspace().column(0).into_owned()
+/// S_i in body i's frame, 6×n_v,j.
+fn subspace(model: &Model, i: usize) -> Matrix6xX<f64> {
+    model.joint_kind(i).subspace()
+}
+
+/// Joint i's entries (n_v,j) of a velocity-sized vector `x` (q̇, τ).
+fn part(model: &Model, x: &[f64], i: usize) -> DVector<f64> {
+    DVector::from_column_slice(model.joint_model(i).v(x))
 }
 
 /// `ⁱX_p` of body i as a 6×6 motion transform.
@@ -105,34 +110,43 @@ pub fn aba_reference(
     );
     for i in 0..nb {
         if i > 0 {
-            let s = subspace(model, i);
-            let qd = state.qd[model.idx_v(i)];
+            // v_i = ⁱX_p v_p + S q̇_j; c_i = v_i × S q̇_j (S is constant
+            // in the child frame: c_J = 0).
+            let u = subspace(model, i) * part(model, state.qd.as_slice(), i);
             xu[i] = parent_to_child(model, state, i);
-            v[i] = xu[i] * v[p[i]] + s * qd;
-            c[i] = crm(&v[i]) * s * qd;
+            v[i] = xu[i] * v[p[i]] + u;
+            c[i] = crm(&v[i]) * u;
         }
         ia[i] = inertia(model.inertia(i));
         pa[i] = -crm(&v[i]).transpose() * ia[i] * v[i];
     }
-    let (mut u, mut d, mut uu) = (vec![Vector6::zeros(); nb], vec![0.0; nb], vec![0.0; nb]);
+    // U_i = I^A_i S (6×n_v,j), D_i = Sᵀ U_i + armature (n_v,j × n_v,j),
+    // u_i = τ_j − Sᵀ p^A_i.
+    let (mut u, mut d_inv, mut uu) = (
+        vec![Matrix6xX::zeros(0); nb],
+        vec![DMatrix::zeros(0, 0); nb],
+        vec![DVector::zeros(0); nb],
+    );
     for i in (1..nb).rev() {
         let s = subspace(model, i);
-        u[i] = ia[i] * s;
-        d[i] = s.dot(&u[i]) + model.armature()[model.idx_v(i)];
-        uu[i] = tau[model.idx_v(i)] - s.dot(&pa[i]);
-        let iai = ia[i] - u[i] * u[i].transpose() / d[i];
-        let pai = pa[i] + iai * c[i] + u[i] * (uu[i] / d[i]);
+        u[i] = ia[i] * &s;
+        let d = s.transpose() * &u[i] + DMatrix::from_diagonal(&part(model, model.armature(), i));
+        d_inv[i] = d.try_inverse()?;
+        uu[i] = part(model, tau, i) - s.transpose() * pa[i];
+        let iai = ia[i] - &u[i] * &d_inv[i] * u[i].transpose();
+        let pai = pa[i] + iai * c[i] + &u[i] * (&d_inv[i] * &uu[i]);
         ia[p[i]] += xu[i].transpose() * iai * xu[i];
         pa[p[i]] += xu[i].transpose() * pai;
     }
     let mut a = vec![-ia[0].cholesky()?.solve(&pa[0]); nb];
     let mut nu_dot = DVector::zeros(6 + n);
     for i in 1..nb {
-        let s = subspace(model, i);
         let ai = xu[i] * a[p[i]] + c[i];
-        let r = 6 + model.idx_v(i);
-        nu_dot[r] = (uu[i] - u[i].dot(&ai)) / d[i];
-        a[i] = ai + s * nu_dot[r];
+        let qdd = &d_inv[i] * (&uu[i] - u[i].transpose() * ai);
+        nu_dot
+            .rows_mut(6 + model.idx_v(i), qdd.len())
+            .copy_from(&qdd);
+        a[i] = ai + subspace(model, i) * qdd;
     }
     // The base's spatial acceleration to world time derivatives.
     let (al, w, vl) = (
@@ -167,21 +181,27 @@ pub fn crba_reference(model: &Model, state: &State) -> DMatrix<f64> {
     h.fixed_view_mut::<6, 6>(0, 0)
         .copy_from(&(t.transpose() * ic[0] * t));
     for i in 1..nb {
-        let ci = 6 + model.idx_v(i);
-        let mut f = ic[i] * subspace(model, i);
-        h[(ci, ci)] = subspace(model, i).dot(&f) + model.armature()[model.idx_v(i)];
+        // F = I^c_i S_i (6×n_v,i), carried up the path: the block of joint
+        // j on it is S_jᵀ F.
+        let (ci, ni) = (6 + model.idx_v(i), model.joint_model(i).nv());
+        let s = subspace(model, i);
+        let mut f = ic[i] * &s;
+        let arm = DMatrix::from_diagonal(&part(model, model.armature(), i));
+        h.view_mut((ci, ci), (ni, ni))
+            .copy_from(&(s.transpose() * &f + arm));
         let mut j = i;
         while p[j] != 0 {
             f = xu[j].transpose() * f;
             j = p[j];
-            let cj = 6 + model.idx_v(j);
-            h[(ci, cj)] = subspace(model, j).dot(&f);
-            h[(cj, ci)] = h[(ci, cj)];
+            let (cj, nj) = (6 + model.idx_v(j), model.joint_model(j).nv());
+            let b = subspace(model, j).transpose() * &f;
+            h.view_mut((cj, ci), (nj, ni)).copy_from(&b);
+            h.view_mut((ci, cj), (ni, nj)).copy_from(&b.transpose());
         }
         // Up to the base, then from the base's body twist to [v_b; ω_b].
         let fb = t.transpose() * xu[j].transpose() * f;
-        h.fixed_view_mut::<6, 1>(0, ci).copy_from(&fb);
-        h.fixed_view_mut::<1, 6>(ci, 0).copy_from(&fb.transpose());
+        h.view_mut((0, ci), (6, ni)).copy_from(&fb);
+        h.view_mut((ci, 0), (ni, 6)).copy_from(&fb.transpose());
     }
     h
 }

@@ -1,7 +1,7 @@
 //! Floating-base inverse dynamics by the recursive Newton-Euler algorithm
 //! (SpaceDyn's `r_ne`).
 
-use nalgebra::{DVector, Vector3};
+use nalgebra::{DVector, Matrix3, Vector3};
 use spacearm_kinematics::passes::joint_placement;
 use spacearm_kinematics::{Acceleration, State};
 use spacearm_model::{Model, Pose, RigidInertia};
@@ -141,6 +141,9 @@ fn run_passes<const QDD: bool, const EXT: bool>(
     data: &mut DynamicsData,
     inp: PassInputs,
 ) {
+    if !model.all_single_dof() {
+        return passes_general::<QDD, EXT>(model, data, inp);
+    }
     match isa.avx2() {
         #[cfg(target_arch = "x86_64")]
         Some(avx2) => {
@@ -216,19 +219,8 @@ fn passes<const QDD: bool, const EXT: bool>(
     let ext: &[Force] = if EXT { &f_ext_body[..nb] } else { &[] };
     let tau = &mut tau.as_mut_slice()[..6 + n];
     let rb = state.base_rotation();
-    let rbt = rb.transpose();
     x_parent[0] = Pose::new(rb, state.base_position);
-    let v0 = Motion {
-        lin: rbt * state.base_velocity,
-        ang: rbt * state.base_angular_velocity,
-    };
-    // Spatial acceleration of the base in its frame, gravity as a fictitious
-    // upward acceleration: [A_bᵀ(v̇_b − g) − ω_l × v_l; A_bᵀ ω̇_b].
-    let a0 = Motion {
-        lin: rbt * (inp.base_acceleration - inp.gravity) - v0.ang.cross(&v0.lin),
-        ang: rbt * inp.base_angular_acceleration,
-    };
-    let va0 = MotionPair::new(&v0, &a0);
+    let va0 = base_motion(&rb, inp);
     va_body[0] = va0;
     f_body[0] = net_force::<EXT>(&inertias[0], &va0, ext, 0);
     for i in 1..nb {
@@ -253,9 +245,91 @@ fn passes<const QDD: bool, const EXT: bool>(
         let fp = force_pair_to_parent(&x_parent[i], &f);
         f_body[parents[i]] += fp;
     }
-    // [F_b; T_b] = [A_b f_lin; A_b f_ang], f_0 about the base origin.
-    let fw = force_pair_rotate(&rb, &f_body[0]).c;
+    base_wrench(&rb, &f_body[0], tau);
+}
+
+/// The base's twist and acceleration side by side in its own frame,
+/// gravity as a fictitious upward acceleration:
+/// v_0 = [A_bᵀ v_b; A_bᵀ ω_b], a_0 = [A_bᵀ(v̇_b − g) − ω_l × v_l; A_bᵀ ω̇_b].
+#[inline(always)]
+fn base_motion(rb: &Matrix3<f64>, inp: PassInputs) -> MotionPair {
+    let state = inp.state;
+    let rbt = rb.transpose();
+    let v0 = Motion {
+        lin: rbt * state.base_velocity,
+        ang: rbt * state.base_angular_velocity,
+    };
+    let a0 = Motion {
+        lin: rbt * (inp.base_acceleration - inp.gravity) - v0.ang.cross(&v0.lin),
+        ang: rbt * inp.base_angular_acceleration,
+    };
+    MotionPair::new(&v0, &a0)
+}
+
+/// `[F_b; T_b] = [A_b f_lin; A_b f_ang]` into `tau[..6]`, f_0 (the base's
+/// net force in pair layout) about the base origin.
+#[inline(always)]
+fn base_wrench(rb: &Matrix3<f64>, f0: &ForcePair, tau: &mut [f64]) {
+    let fw = force_pair_rotate(rb, f0).c;
     tau[..6].copy_from_slice(&[fw[0][0], fw[1][0], fw[2][0], fw[0][1], fw[1][1], fw[2][1]]);
+}
+
+/// The RNEA's two passes for any joint kind, over the joint models (one
+/// call per joint step: [`JointModel::placement`],
+/// [`JointModel::motion_step`] — `a_i` gains `(ⁱX_p v_p) × S_j q̇_j`, the
+/// whole joint's motion at once — and [`JointModel::project_force`]), in
+/// body coordinates as [`passes`]. `q` has n_q entries, q̇, q̈ and τ n_v.
+///
+/// [`JointModel::placement`]: spacearm_model::JointModel::placement
+/// [`JointModel::motion_step`]: spacearm_model::JointModel::motion_step
+/// [`JointModel::project_force`]: spacearm_model::JointModel::project_force
+#[cold]
+#[inline(never)]
+fn passes_general<const QDD: bool, const EXT: bool>(
+    model: &Model,
+    data: &mut DynamicsData,
+    inp: PassInputs,
+) {
+    let state = inp.state;
+    let (parents, joints, tree, inertias) = (
+        model.parents(),
+        model.joint_models(),
+        model.tree_placements(),
+        model.inertias(),
+    );
+    let (q, qd) = (state.q.as_slice(), state.qd.as_slice());
+    let qdd = QDD.then_some(inp.qdd);
+    let DynamicsData {
+        x_parent,
+        va_body,
+        f_body,
+        f_ext_body,
+        tau,
+        ..
+    } = data;
+    let ext: &[Force] = if EXT { f_ext_body } else { &[] };
+    let tau = tau.as_mut_slice();
+    let rb = state.base_rotation();
+    x_parent[0] = Pose::new(rb, state.base_position);
+    va_body[0] = base_motion(&rb, inp);
+    f_body[0] = net_force::<EXT>(&inertias[0], &va_body[0], ext, 0);
+    for i in 1..model.nbodies() {
+        let j = &joints[i];
+        let x = j.placement(&tree[i], q);
+        let mut m = motion_pair_to_child(&x, &va_body[parents[i]]);
+        j.motion_step(&mut m, qd, qdd);
+        f_body[i] = net_force::<EXT>(&inertias[i], &m, ext, i);
+        x_parent[i] = x;
+        va_body[i] = m;
+    }
+    for i in (1..model.nbodies()).rev() {
+        let f = f_body[i];
+        // τ_j = S_jᵀ f_i.
+        joints[i].project_force(&f, &mut tau[6..]);
+        let fp = force_pair_to_parent(&x_parent[i], &f);
+        f_body[parents[i]] += fp;
+    }
+    base_wrench(&rb, &f_body[0], tau);
 }
 
 /// `f = I a + v ×* (I v) − f_ext`: a body's net force from its inertia and

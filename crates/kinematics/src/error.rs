@@ -22,4 +22,12 @@ pub enum StateError {
         /// Field name.
         field: &'static str,
     },
+    /// A joint's quaternion in q that is not a unit one.
+    #[error("joint `{joint}`: its quaternion in `q` is not a unit one (|q|² = {norm_squared}); normalize it")]
+    NotUnitQuaternion {
+        /// The joint.
+        joint: String,
+        /// |q|².
+        norm_squared: f64,
+    },
 }

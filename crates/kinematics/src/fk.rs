@@ -264,6 +264,9 @@ pub fn forward_velocity(model: &Model, data: &mut KinematicsData, state: &State)
     forward_kinematics(model, data, state);
     data.linear_velocity[0] = state.base_velocity;
     data.angular_velocity[0] = state.base_angular_velocity;
+    if !model.all_single_dof() {
+        return general_motion(model, data, state, None);
+    }
     for i in 1..model.nbodies() {
         let Link { p, z, d, wp } = Link::of(model, data, i);
         let j = model.joint_model(i);
@@ -287,6 +290,9 @@ pub fn forward_acceleration(
     forward_velocity(model, data, state);
     data.linear_acceleration[0] = acc.base_acceleration;
     data.angular_acceleration[0] = acc.base_angular_acceleration;
+    if !model.all_single_dof() {
+        return general_motion(model, data, state, Some(acc));
+    }
     for i in 1..model.nbodies() {
         let Link { p, z, d, wp } = Link::of(model, data, i);
         let wdp = data.angular_acceleration[p];
@@ -302,5 +308,43 @@ pub fn forward_acceleration(
             .add_acceleration(&z, qd, qdd, &wp, &mut a, &mut wd);
         data.linear_acceleration[i] = a;
         data.angular_acceleration[i] = wd;
+    }
+}
+
+/// The velocity (and, with `acc`, acceleration) steps of
+/// [`forward_velocity`] and [`forward_acceleration`] for any joint kind,
+/// after the poses and the base's entries. With the joint's motion
+/// u = S_j q̇_j = (u_v, u_ω) and its rate S_j q̈_j = (a_v, a_ω) in world
+/// axes ([`JointModel::rates_in`](spacearm_model::JointModel::rates_in)),
+/// d = o_i − o_p:
+/// `ṗ_i = ṗ_p + ω_p × d + u_v`, `ω_i = ω_p + u_ω`,
+/// `p̈_i = p̈_p + ω̇_p × d + ω_p × (ω_p × d) + 2 ω_p × u_v + u_ω × u_v + a_v`,
+/// `ω̇_i = ω̇_p + ω_p × u_ω + a_ω`.
+#[cold]
+#[inline(never)]
+fn general_motion(
+    model: &Model,
+    data: &mut KinematicsData,
+    state: &State,
+    acc: Option<&Acceleration>,
+) {
+    for i in 1..model.nbodies() {
+        let Link { p, d, wp, .. } = Link::of(model, data, i);
+        let j = model.joint_model(i);
+        let rot = data.world[i].rotation;
+        let (uv, uw) = j.rates_in(&rot, state.qd.as_slice());
+        data.linear_velocity[i] = data.linear_velocity[p] + wp.cross(&d) + uv;
+        data.angular_velocity[i] = wp + uw;
+        if let Some(acc) = acc {
+            let (av, aw) = j.rates_in(&rot, acc.qdd.as_slice());
+            let wdp = data.angular_acceleration[p];
+            data.linear_acceleration[i] = data.linear_acceleration[p]
+                + wdp.cross(&d)
+                + wp.cross(&wp.cross(&d))
+                + wp.cross(&uv) * 2.0
+                + uw.cross(&uv)
+                + av;
+            data.angular_acceleration[i] = wdp + wp.cross(&uw) + aw;
+        }
     }
 }

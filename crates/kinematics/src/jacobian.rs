@@ -61,34 +61,38 @@ pub fn point_jacobian_into(
     point: &Vector3<f64>,
     out: &mut Matrix6xX<f64>,
 ) {
-    path_columns(model, body, out, |k| {
+    path_columns(model, body, out, |b, k| {
+        let j = model.joint_model(b);
         let s = motion_subspace(
-            model.joint_kind(k).axis(0),
-            &data.joint_axis(k),
-            &(data.joint_position(k) - point),
+            j.kind.axis(k),
+            &j.world_direction(k, &data.world[b].rotation),
+            &(data.joint_position(b) - point),
         );
         (s.lin, s.ang)
     });
 }
 
-/// Zeroes `out` (6×n), then writes column k − 1 = `col(k)` = (linear,
-/// angular) for every joint k between the base and `body`.
+/// Zeroes `out` (6×n_v), then writes column `idx_v + k` = `col(b, k)` =
+/// (linear, angular) for every velocity column k of every joint b between
+/// the base and `body` (a walk up the velocity-column tree,
+/// [`Model::column_parents`]).
 #[inline]
 fn path_columns(
     model: &Model,
     body: BodyIndex,
     out: &mut Matrix6xX<f64>,
-    col: impl Fn(usize) -> (Vector3<f64>, Vector3<f64>),
+    col: impl Fn(usize, usize) -> (Vector3<f64>, Vector3<f64>),
 ) {
     out.as_mut_slice().fill(0.0);
-    let parents = model.parents();
-    let mut k = body;
-    while k != 0 && k != NO_PARENT {
-        let (lin, ang) = col(k);
-        let mut c = out.column_mut(model.idx_v(k));
+    let (parents, bodies) = (model.column_parents(), model.column_bodies());
+    let mut node = model.last_column_node(body);
+    while node != 0 && node != NO_PARENT {
+        let b = bodies[node];
+        let (lin, ang) = col(b, node - 1 - model.idx_v(b));
+        let mut c = out.column_mut(node - 1);
         c.fixed_rows_mut::<3>(0).copy_from(&lin);
         c.fixed_rows_mut::<3>(3).copy_from(&ang);
-        k = parents[k];
+        node = parents[node];
     }
 }
 
@@ -165,15 +169,17 @@ pub fn com_jacobian(model: &Model, data: &KinematicsData) -> Matrix3xX<f64> {
         mc[parents[i]] += v;
     }
     let m_total = model.total_mass();
-    for k in 1..nb {
-        let z = data.joint_axis(k);
-        let ms = model.subtree_mass(k);
-        let col =
-            model
-                .joint_kind(k)
-                .axis(0)
-                .moment_velocity(&z, &data.joint_position(k), ms, &mc[k]);
-        jtg.set_column(model.idx_v(k), &(col / m_total));
+    for b in 1..nb {
+        let j = model.joint_model(b);
+        let ms = model.subtree_mass(b);
+        for k in 0..j.nv() {
+            let dir = j.world_direction(k, &data.world[b].rotation);
+            let col = j
+                .kind
+                .axis(k)
+                .moment_velocity(&dir, &data.joint_position(b), ms, &mc[b]);
+            jtg.set_column(j.idx_v + k, &(col / m_total));
+        }
     }
     jtg
 }
@@ -226,11 +232,40 @@ impl JointJacobians {
     /// Every column from the world poses of `data` (after forward
     /// kinematics). Allocation-free.
     pub fn update_from_poses(&mut self, model: &Model, data: &KinematicsData) {
+        self.base_columns(&data.world[0].translation);
+        if !model.all_single_dof() {
+            return self.joint_columns_general(model, data);
+        }
         let nb = model.nbodies();
         let kinds = &model.single_dof_kinds()[..nb];
         let world = &data.world[..nb];
         let cols = self.j.as_mut_slice();
-        let rb = world[0].translation;
+        let joint_cols = &mut cols[36..];
+        // Column 6 + i − 1 of joint i, straight from body i's world pose.
+        let bodies = world[1..].iter().zip(&kinds[1..]);
+        for ((w, kind), c) in bodies.zip(joint_cols.chunks_exact_mut(6)) {
+            c.copy_from_slice(&placed_subspace(*kind, w).to_array());
+        }
+    }
+
+    /// The joint columns of any joint kind: column 6 + idx_v + k is
+    /// column k of joint i's S in the world frame about the world origin.
+    #[cold]
+    #[inline(never)]
+    fn joint_columns_general(&mut self, model: &Model, data: &KinematicsData) {
+        for (i, j) in model.joint_models().iter().enumerate().skip(1) {
+            for k in 0..j.nv() {
+                let (lin, ang) = j.world_column(k, &data.world[i]);
+                let mut c = self.j.column_mut(6 + j.idx_v + k);
+                c.fixed_rows_mut::<3>(0).copy_from(&lin);
+                c.fixed_rows_mut::<3>(3).copy_from(&ang);
+            }
+        }
+    }
+
+    /// The base columns `[E, [r_b]×; 0, E]` for the base origin `rb`.
+    #[inline]
+    fn base_columns(&mut self, rb: &Vector3<f64>) {
         // [E, [r_b]×; 0, E], column-major.
         let base: [f64; 36] = [
             1.0, 0.0, 0.0, 0.0, 0.0, 0.0, //
@@ -240,13 +275,7 @@ impl JointJacobians {
             -rb.z, 0.0, rb.x, 0.0, 1.0, 0.0, //
             rb.y, -rb.x, 0.0, 0.0, 0.0, 1.0,
         ];
-        let (base_cols, joint_cols) = cols.split_at_mut(36);
-        base_cols.copy_from_slice(&base);
-        // Column 6 + i − 1 of joint i, straight from body i's world pose.
-        let bodies = world[1..].iter().zip(&kinds[1..]);
-        for ((w, kind), c) in bodies.zip(joint_cols.chunks_exact_mut(6)) {
-            c.copy_from_slice(&placed_subspace(*kind, w).to_array());
-        }
+        self.j.as_mut_slice()[..36].copy_from_slice(&base);
     }
 
     /// J_m (6×n, `[ṗ; ω]` of the world point `point` fixed on body `body`
@@ -261,8 +290,8 @@ impl JointJacobians {
         point: &Vector3<f64>,
         out: &mut Matrix6xX<f64>,
     ) {
-        path_columns(model, body, out, |k| {
-            let c = self.j.column(5 + k);
+        path_columns(model, body, out, |b, k| {
+            let c = self.j.column(6 + model.idx_v(b) + k);
             let v = Vector3::new(c[0], c[1], c[2]);
             let w = Vector3::new(c[3], c[4], c[5]);
             (v + w.cross(point), w)

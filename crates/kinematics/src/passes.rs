@@ -40,8 +40,14 @@ pub fn child_placement(parent: &Pose, tree: &Pose, kind: SingleDof, qi: f64) -> 
 /// frame O), then `out[i] = out[p(i)] · ᵖX_i(q_i)` for every body. With
 /// base = (A_b, r_b) this is forward kinematics in the world frame; with
 /// base = (A_b, 0) the placements in the world-aligned frame at r_b.
+///
+/// `q` holds n_q entries; with a multi-DoF joint the pass goes over the
+/// joint models ([`JointModel::placement`](spacearm_model::JointModel::placement)).
 #[inline]
 pub fn placement_pass(model: &Model, base: &Pose, q: &[f64], out: &mut [Pose]) {
+    if !model.all_single_dof() {
+        return placement_pass_general(model, base, q, out);
+    }
     let nb = model.nbodies();
     // Every slice cut to its length once: no bounds checks in the loop.
     // The 1-DoF fast path: joint i's coordinate is q[i − 1].
@@ -54,6 +60,21 @@ pub fn placement_pass(model: &Model, base: &Pose, q: &[f64], out: &mut [Pose]) {
     out[0] = *base;
     for i in 1..nb {
         out[i] = child_placement(&out[parents[i]], &tree[i], kinds[i], q[i - 1]);
+    }
+}
+
+/// [`placement_pass`] over the joint models (any joint kind).
+#[cold]
+#[inline(never)]
+fn placement_pass_general(model: &Model, base: &Pose, q: &[f64], out: &mut [Pose]) {
+    let (parents, joints, tree) = (
+        model.parents(),
+        model.joint_models(),
+        model.tree_placements(),
+    );
+    out[0] = *base;
+    for i in 1..model.nbodies() {
+        out[i] = compose(&out[parents[i]], &joints[i].placement(&tree[i], q));
     }
 }
 
@@ -78,13 +99,31 @@ pub fn placed_subspace(kind: SingleDof, x: &Pose) -> Motion {
     Motion { lin, ang }
 }
 
-/// The subspace pass: `s[i]` = S_i in O for every body i ≥ 1, from the
-/// placements `x` in O ([`placement_pass`]). `s[0]` is left alone.
+/// The subspace pass: `s[c]` = the column of velocity-column node c
+/// ([`Model::column_parents`]: node c + 1 is velocity coordinate c) in O
+/// for every node c ≥ 1, from the placements `x` in O of the bodies
+/// ([`placement_pass`]); with 1-DoF joints only node i is body i, S_i.
+/// `s` has n_v + 1 entries; `s[0]` is left alone.
 #[inline]
 pub fn subspace_pass(model: &Model, x: &[Pose], s: &mut [Motion]) {
+    if !model.all_single_dof() {
+        return subspace_pass_general(model, x, s);
+    }
     let kinds = model.single_dof_kinds();
     for i in 1..model.nbodies() {
         s[i] = placed_subspace(kinds[i], &x[i]);
+    }
+}
+
+/// [`subspace_pass`] over the velocity columns.
+#[cold]
+#[inline(never)]
+fn subspace_pass_general(model: &Model, x: &[Pose], s: &mut [Motion]) {
+    for (i, j) in model.joint_models().iter().enumerate().skip(1) {
+        for k in 0..j.nv() {
+            let (lin, ang) = j.world_column(k, &x[i]);
+            s[j.idx_v + k + 1] = Motion { lin, ang };
+        }
     }
 }
 
@@ -98,12 +137,33 @@ pub fn child_velocity(v_parent: &Motion, s: &Motion, qdi: f64) -> Motion {
 
 /// The velocity pass in one frame O: `v[0] = v0` (the base's spatial
 /// velocity in O), then [`child_velocity`] for every body, from the
-/// subspaces `s` in O ([`subspace_pass`]).
+/// column subspaces `s` in O ([`subspace_pass`]). Indexed by
+/// velocity-column node as `s` (n_v + 1 entries): every node of a body
+/// holds that body's velocity V_i = V_p + S_i q̇_i (all its columns at
+/// once, not a running sum over them).
 #[inline]
 pub fn velocity_pass(model: &Model, v0: &Motion, s: &[Motion], qd: &[f64], v: &mut [Motion]) {
-    let (parents, joints) = (model.parents(), model.joint_models());
     v[0] = *v0;
+    if !model.all_single_dof() {
+        return velocity_pass_general(model, s, qd, v);
+    }
+    let (parents, joints) = (model.parents(), model.joint_models());
     for i in 1..model.nbodies() {
         v[i] = child_velocity(&v[parents[i]], &s[i], joints[i].rate(qd, 0));
+    }
+}
+
+/// [`velocity_pass`] over the velocity columns (`v[0]` set).
+#[cold]
+#[inline(never)]
+fn velocity_pass_general(model: &Model, s: &[Motion], qd: &[f64], v: &mut [Motion]) {
+    let cp = model.column_parents();
+    for j in &model.joint_models()[1..] {
+        let first = j.idx_v + 1;
+        let mut vi = v[cp[first]];
+        for k in 0..j.nv() {
+            vi = vi + s[first + k] * qd[j.idx_v + k];
+        }
+        v[first..first + j.nv()].fill(vi);
     }
 }

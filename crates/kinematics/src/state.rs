@@ -7,34 +7,39 @@ use crate::error::StateError;
 
 /// Position and velocity of a floating-base system (SpaceDyn's state).
 ///
-/// Layout of the generalized velocity ν = [v_b; ω_b; q̇] (6 + n), all
-/// world-frame: v_b is the velocity of the base link origin, ω_b the base's
-/// angular velocity.
+/// Layout of the generalized velocity ν = [v_b; ω_b; q̇] (6 + n_v): v_b is
+/// the world velocity of the base link origin, ω_b the base's world
+/// angular velocity; q̇ holds each joint's n_v,j entries (a multi-DoF inner
+/// joint's: the child's twist relative to its parent in the child frame,
+/// linear then angular; docs/CONVENTIONS.md). q holds n_q entries (a
+/// quaternion four): n_q ≠ n_v once a joint is floating or spherical.
 #[derive(Debug, Clone, PartialEq)]
 pub struct State {
     /// r_b: world position of the base link frame origin (m).
     pub base_position: Vector3<f64>,
     /// Q_b: base attitude, world-from-base (A_b = its rotation matrix).
     pub base_orientation: UnitQuaternion<f64>,
-    /// q: joint positions (rad or m), model joint order.
+    /// q: joint configuration (n_q entries, [`Model::q_names`]), model
+    /// joint order; rad or m, quaternions [w, x, y, z].
     pub q: DVector<f64>,
     /// v_b: world velocity of the base origin (m/s).
     pub base_velocity: Vector3<f64>,
     /// ω_b: world angular velocity of the base (rad/s).
     pub base_angular_velocity: Vector3<f64>,
-    /// q̇: joint rates.
+    /// q̇: joint velocities (n_v entries, [`Model::v_names`]).
     pub qd: DVector<f64>,
 }
 
 impl State {
     /// The base at the world origin, identity attitude, everything at rest,
-    /// q = 0.
+    /// q the neutral configuration ([`Model::neutral_configuration`]: zeros,
+    /// identity quaternions).
     pub fn zero(model: &Model) -> Self {
         let n = model.dof();
         Self {
             base_position: Vector3::zeros(),
             base_orientation: UnitQuaternion::identity(),
-            q: DVector::zeros(n),
+            q: DVector::from_vec(model.neutral_configuration()),
             base_velocity: Vector3::zeros(),
             base_angular_velocity: Vector3::zeros(),
             qd: DVector::zeros(n),
@@ -52,7 +57,7 @@ impl State {
         stack(&self.base_velocity, &self.base_angular_velocity, &self.qd)
     }
 
-    /// Sets ν = [v_b; ω_b; q̇] from one vector of length 6 + n.
+    /// Sets ν = [v_b; ω_b; q̇] from one vector of length 6 + n_v.
     pub fn set_nu(&mut self, nu: &DVector<f64>) -> Result<(), StateError> {
         let n = self.qd.len();
         if nu.len() != 6 + n {
@@ -70,8 +75,10 @@ impl State {
 
     /// Checks sizes against the model and that every entry is finite.
     pub fn validate(&self, model: &Model) -> Result<(), StateError> {
-        let n = model.dof();
-        for (field, len) in [("q", self.q.len()), ("qd", self.qd.len())] {
+        for (field, len, n) in [
+            ("q", self.q.len(), model.nq()),
+            ("qd", self.qd.len(), model.nv()),
+        ] {
             if len != n {
                 return Err(StateError::Length {
                     field,
@@ -97,6 +104,12 @@ impl State {
                 return Err(StateError::NonFinite { field });
             }
         }
+        if let Some((joint, n2)) = model.non_unit_quaternion(self.q.as_slice()) {
+            return Err(StateError::NotUnitQuaternion {
+                joint: joint.to_string(),
+                norm_squared: n2,
+            });
+        }
         Ok(())
     }
 }
@@ -109,7 +122,7 @@ pub struct Acceleration {
     pub base_acceleration: Vector3<f64>,
     /// ω̇_b: world angular acceleration of the base (rad/s²).
     pub base_angular_acceleration: Vector3<f64>,
-    /// q̈.
+    /// q̈ (n_v entries).
     pub qdd: DVector<f64>,
 }
 

@@ -16,104 +16,7 @@ use crate::pose::{Pose, RigidInertia};
 use crate::validate::{check_link, finite3, finite_pose, TRIANGLE_SLACK};
 use crate::warning::ModelWarning;
 
-/// The type of a joint as declared (URDF vocabulary).
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum JointType {
-    /// Revolute with position limits.
-    Revolute,
-    /// Revolute without position limits.
-    Continuous,
-    /// Prismatic.
-    Prismatic,
-    /// Rigid connection: merged into the parent body.
-    Fixed,
-    /// Anything else (`planar`, `floating`, `spherical`, ...): rejected.
-    Unsupported(String),
-}
-
-/// A link: a name and an optional inertial.
-#[derive(Debug, Clone, PartialEq)]
-pub struct LinkSpec {
-    /// Unique name.
-    pub name: String,
-    /// Mass, kg (0 for a massless frame).
-    pub mass: f64,
-    /// Pose of the inertial frame in the link frame (URDF `<inertial><origin>`).
-    pub inertial_origin: Pose,
-    /// Rotational inertia about the centroid, in the inertial frame, kg m².
-    pub inertia: Matrix3<f64>,
-}
-
-impl LinkSpec {
-    /// A massless link (a tool or sensor frame).
-    pub fn massless(name: &str) -> Self {
-        Self {
-            name: name.to_string(),
-            mass: 0.0,
-            inertial_origin: Pose::IDENTITY,
-            inertia: Matrix3::zeros(),
-        }
-    }
-
-    /// A link with mass, centroid (link frame) and inertia about the centroid
-    /// (link-frame axes).
-    pub fn new(name: &str, mass: f64, com: Vector3<f64>, inertia: Matrix3<f64>) -> Self {
-        Self {
-            name: name.to_string(),
-            mass,
-            inertial_origin: Pose::from_translation(com),
-            inertia,
-        }
-    }
-}
-
-/// A joint between two named links.
-#[derive(Debug, Clone, PartialEq)]
-pub struct JointSpec {
-    /// Unique name.
-    pub name: String,
-    /// Declared type.
-    pub joint_type: JointType,
-    /// Parent link name.
-    pub parent: String,
-    /// Child link name.
-    pub child: String,
-    /// `ᴾX_C(0)`: child link frame in parent link frame (URDF `<origin>`).
-    pub origin: Pose,
-    /// Axis in the child link frame (need not be unit; URDF default x).
-    pub axis: Vector3<f64>,
-    /// Limits (`None`: unlimited).
-    pub limits: Option<JointLimits>,
-    /// `(joint, multiplier, offset)` of a URDF `<mimic>`.
-    pub mimic: Option<(String, f64, f64)>,
-    /// Viscous damping d (URDF `<dynamics damping>`; N m s/rad or N s/m),
-    /// applied in simulation as τ_damp = −d q̇; 0 when not given.
-    pub damping: f64,
-}
-
-impl JointSpec {
-    /// A joint with no limits and no mimic.
-    pub fn new(
-        name: &str,
-        joint_type: JointType,
-        parent: &str,
-        child: &str,
-        origin: Pose,
-        axis: Vector3<f64>,
-    ) -> Self {
-        Self {
-            name: name.to_string(),
-            joint_type,
-            parent: parent.to_string(),
-            child: child.to_string(),
-            origin,
-            axis,
-            limits: None,
-            mimic: None,
-            damping: 0.0,
-        }
-    }
-}
+pub use crate::spec::{JointSpec, JointType, LinkSpec};
 
 /// Collects links and joints, then [`build`](ModelBuilder::build)s a model.
 ///
@@ -326,10 +229,12 @@ fn align_z_to(a: &Vector3<f64>) -> Matrix3<f64> {
 
 fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
     let name = builder.name.as_str();
-    let joints = builder.joints.as_slice();
     let options = &builder.options;
     let mut warnings = builder.warnings.clone();
     let mut links = builder.links.clone();
+    let mut joints = builder.joints.clone();
+    let dropped_root = crate::free_flyer::root_free_flyer(&mut links, &mut joints, &mut warnings);
+    let joints = joints.as_slice();
     if links.is_empty() {
         return Err(ModelError::NoLinks {
             robot: name.to_string(),
@@ -351,9 +256,9 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
             });
         }
     }
-    let mut link_index: HashMap<&str, usize> = HashMap::with_capacity(links.len());
-    for (k, l) in builder.links.iter().enumerate() {
-        if link_index.insert(l.name.as_str(), k).is_some() {
+    let mut link_index: HashMap<String, usize> = HashMap::with_capacity(links.len());
+    for (k, l) in links.iter().enumerate() {
+        if link_index.insert(l.name.clone(), k).is_some() {
             return Err(ModelError::DuplicateLink(l.name.clone()));
         }
     }
@@ -406,13 +311,15 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
         let moving = j.joint_type != JointType::Fixed;
         let mut axis = Vector3::z();
         if moving {
-            if !finite3(&j.axis) || j.axis.norm() == 0.0 {
-                return Err(ModelError::BadAxis {
-                    joint: j.name.clone(),
-                    axis: [j.axis.x, j.axis.y, j.axis.z],
-                });
+            if j.joint_type.uses_axis() {
+                if !finite3(&j.axis) || j.axis.norm() == 0.0 {
+                    return Err(ModelError::BadAxis {
+                        joint: j.name.clone(),
+                        axis: [j.axis.x, j.axis.y, j.axis.z],
+                    });
+                }
+                axis = j.axis / j.axis.norm();
             }
-            axis = j.axis / j.axis.norm();
             if let Some(lim) = &j.limits {
                 if [lim.lower, lim.upper, lim.velocity, lim.effort]
                     .iter()
@@ -499,16 +406,15 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
                     .compose(&j.origin)
                     .compose(&Pose::from_rotation(ra)),
             );
-            kind.push(if j.joint_type == JointType::Prismatic {
-                JointKind::Prismatic
-            } else {
-                JointKind::Revolute
-            });
+            // Fixed and unsupported types are handled above.
+            kind.push(j.joint_type.kind().unwrap_or(JointKind::Revolute));
             body_name.push(links[c].name.clone());
             joint_of_body.push(Some(k));
             link_body[c] = b;
             link_in_body[c] = Pose::from_rotation(ra.transpose());
             let limits = match (&j.joint_type, &j.limits) {
+                // A multi-DoF joint's coordinates have no scalar limits.
+                _ if kind[b].nv() > 1 => JointLimits::NONE,
                 (JointType::Continuous, Some(l)) => JointLimits {
                     lower: f64::NEG_INFINITY,
                     upper: f64::INFINITY,
@@ -537,6 +443,15 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
         stack.extend(children[c].iter().rev().copied());
     }
     let (armature, damping) = joint_parameters(joints, &joint_of_body, &mjoints, options)?;
+    // One entry per velocity coordinate: a multi-DoF joint's value on each.
+    let per_coordinate = |x: Vec<f64>| -> Vec<f64> {
+        mjoints
+            .iter()
+            .zip(x)
+            .flat_map(|(j, a)| std::iter::repeat_n(a, j.kind.nv()))
+            .collect()
+    };
+    let (armature, damping) = (per_coordinate(armature), per_coordinate(damping));
     if let Some(l) = (0..links.len()).find(|&l| link_body[l] == NO_PARENT) {
         // Unreached links: each has one parent, so they lie on a loop
         // (or hang below one).
@@ -704,6 +619,7 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
         })
         .unzip();
     let (joint_model, nq, nv) = crate::joint::layout(&kind);
+    let (col_parent, col_body) = crate::joint::column_tree(&parent, &joint_model);
     // Entry 0 (the base) is a placeholder.
     let single_dof: Vec<SingleDof> = std::iter::once(Some(SingleDof::Revolute))
         .chain(kind[1..].iter().map(|k| k.single_dof()))
@@ -716,6 +632,8 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
         kind,
         joint_model,
         single_dof,
+        col_parent,
+        col_body,
         nq,
         nv,
         inertia,
@@ -725,7 +643,12 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
         links: link_infos,
         subtree_mass,
         total_mass,
-        visuals: builder.visuals.clone(),
+        visuals: builder
+            .visuals
+            .iter()
+            .filter(|v| Some(&v.link) != dropped_root.as_ref())
+            .cloned()
+            .collect(),
         warnings,
         armature,
         damping,

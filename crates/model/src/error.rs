@@ -77,7 +77,7 @@ pub enum ModelError {
     #[error("kinematic loop through link(s) {}", .0.join(", "))]
     Cycle(Vec<String>),
     /// A joint type outside revolute, continuous, prismatic and fixed.
-    #[error("joint `{joint}`: unsupported joint type `{kind}` (supported: revolute, continuous, prismatic, fixed)")]
+    #[error("joint `{joint}`: unsupported joint type `{kind}` (supported: revolute, continuous, prismatic, planar, floating, fixed; spherical with the builder)")]
     UnsupportedJoint {
         /// The joint.
         joint: String,

@@ -32,11 +32,13 @@
 mod armature;
 mod builder;
 mod error;
+mod free_flyer;
 mod joint;
 mod model;
 mod pose;
 mod prepass;
 pub mod sincos;
+mod spec;
 mod urdf;
 mod validate;
 mod warning;

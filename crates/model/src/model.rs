@@ -9,7 +9,9 @@ use crate::pose::{Pose, RigidInertia};
 use crate::warning::ModelWarning;
 
 /// Index of a body. Body 0 is the base (SpaceDyn's link 0); body `i ≥ 1` is
-/// moved by joint `i`, whose coordinate is `q[i - 1]`.
+/// moved by joint `i`, whose coordinates start at `q[idx_q]` and
+/// `q̇[idx_v]` ([`Model::joint_model`]; `q[i - 1]` while every joint has
+/// one degree of freedom).
 pub type BodyIndex = usize;
 
 /// Marker stored as the parent of the base.
@@ -171,6 +173,8 @@ pub struct Model {
     pub(crate) kind: Vec<JointKind>,
     pub(crate) joint_model: Vec<JointModel>,
     pub(crate) single_dof: Vec<SingleDof>,
+    pub(crate) col_parent: Vec<usize>,
+    pub(crate) col_body: Vec<usize>,
     pub(crate) nq: usize,
     pub(crate) nv: usize,
     pub(crate) inertia: Vec<RigidInertia>,
@@ -182,9 +186,9 @@ pub struct Model {
     pub(crate) total_mass: f64,
     pub(crate) visuals: Vec<Visual>,
     pub(crate) warnings: Vec<ModelWarning>,
-    /// Armature per joint, q order.
+    /// Armature per velocity coordinate (q̇ order).
     pub(crate) armature: Vec<f64>,
-    /// Viscous damping per joint, q order.
+    /// Viscous damping per velocity coordinate (q̇ order).
     pub(crate) damping: Vec<f64>,
 }
 
@@ -241,11 +245,97 @@ impl Model {
     /// The one-DoF kinds by body index (entry 0 unused) when every joint
     /// has one degree of freedom ([`Model::all_single_dof`]): the tuned
     /// kernels' fast path, joint i's coordinate at `q[i - 1]`. Empty
-    /// otherwise, so that a kernel without a general path fails loudly
-    /// rather than silently (no model with a multi-DoF joint loads yet).
+    /// otherwise: every algorithm then takes its general path, over the
+    /// joint models ([`Model::joint_models`]) or the velocity columns
+    /// ([`Model::column_parents`]).
     #[inline(always)]
     pub fn single_dof_kinds(&self) -> &[SingleDof] {
         &self.single_dof
+    }
+
+    /// The velocity-column tree, node `c + 1` for velocity coordinate c
+    /// (node 0 the base; n_v + 1 entries): each node's parent node. A
+    /// multi-DoF joint's columns are a chain (its first column hangs below
+    /// the parent body's last one), so the composite-inertia,
+    /// articulated-body and Jacobian passes written over 1-DoF nodes run
+    /// over any tree; with 1-DoF joints only it is [`Model::parents`].
+    #[inline(always)]
+    pub fn column_parents(&self) -> &[usize] {
+        &self.col_parent
+    }
+
+    /// The last velocity-column node of body `i` (`idx_v + n_v,j` for a
+    /// joint's body; 0 for the base): where the columns of the path from
+    /// body i to the base start ([`Model::column_parents`]).
+    #[inline(always)]
+    pub fn last_column_node(&self, i: BodyIndex) -> usize {
+        if i == 0 {
+            0
+        } else {
+            let j = &self.joint_model[i];
+            j.idx_v + j.nv()
+        }
+    }
+
+    /// The body owning each velocity-column node (n_v + 1 entries, node 0
+    /// the base: body 0); [`Model::column_parents`].
+    #[inline(always)]
+    pub fn column_bodies(&self) -> &[usize] {
+        &self.col_body
+    }
+
+    /// A name per configuration coordinate (n_q entries, q order): a
+    /// 1-DoF joint's name (`j1`); a multi-DoF joint's name with a suffix
+    /// per coordinate ([`JointKind::q_suffixes`]): planar `.x`, `.y`,
+    /// `.theta`; floating `.x`, `.y`, `.z`, `.qw`, `.qx`, `.qy`, `.qz`;
+    /// spherical `.qw`, `.qx`, `.qy`, `.qz`.
+    pub fn q_names(&self) -> Vec<String> {
+        self.coordinate_names(JointKind::q_suffixes)
+    }
+
+    /// A name per velocity coordinate (n_v entries, q̇ order: q̇, q̈, τ):
+    /// a 1-DoF joint's name; a multi-DoF joint's name with a suffix per
+    /// child-frame twist component ([`JointKind::v_suffixes`]): planar
+    /// `.vx`, `.vy`, `.wz`; floating `.vx`, `.vy`, `.vz`, `.wx`, `.wy`,
+    /// `.wz`; spherical `.wx`, `.wy`, `.wz`.
+    pub fn v_names(&self) -> Vec<String> {
+        self.coordinate_names(JointKind::v_suffixes)
+    }
+
+    fn coordinate_names(&self, suffixes: fn(JointKind) -> &'static [&'static str]) -> Vec<String> {
+        self.joints
+            .iter()
+            .flat_map(|j| {
+                suffixes(j.kind)
+                    .iter()
+                    .map(move |s| format!("{}{s}", j.name))
+            })
+            .collect()
+    }
+
+    /// The neutral configuration (n_q entries): zeros, every quaternion
+    /// the identity [1, 0, 0, 0] ([`JointKind::neutral`]).
+    pub fn neutral_configuration(&self) -> Vec<f64> {
+        let mut q = vec![0.0; self.nq];
+        for j in &self.joint_model[1..] {
+            j.kind.neutral(&mut q[j.idx_q..j.idx_q + j.nq()]);
+        }
+        q
+    }
+
+    /// The first joint whose unit quaternion in the configuration `q`
+    /// (n_q entries) is not one — |q|² not finite or outside [0.5, 2], the
+    /// bound the base attitude is held to (small drift from 1 is
+    /// normalised) — as (joint name, |q|²); `None` when all are.
+    pub fn non_unit_quaternion(&self, q: &[f64]) -> Option<(&str, f64)> {
+        self.joint_model[1..]
+            .iter()
+            .zip(&self.joints)
+            .find_map(|(j, joint)| {
+                let o = j.idx_q + j.kind.quaternion_offset()?;
+                let n2: f64 = q.get(o..o + 4)?.iter().map(|x| x * x).sum();
+                (!(0.5..=2.0).contains(&n2)).then_some((joint.name.as_str(), n2))
+            })
     }
 
     /// `true` when every joint has one degree of freedom (n_q = n_v = the
@@ -316,7 +406,9 @@ impl Model {
         self.joints.iter().map(|j| j.name.as_str()).collect()
     }
 
-    /// Index in `q` of the named joint.
+    /// Index of the named joint in [`Model::joints`] (its body is that + 1;
+    /// its coordinates start at [`Model::idx_q`] and [`Model::idx_v`] of the
+    /// body — the same index while every joint has one degree of freedom).
     pub fn joint_index(&self, name: &str) -> Result<usize, ModelError> {
         self.joints
             .iter()
@@ -365,9 +457,10 @@ impl Model {
         &self.visuals
     }
 
-    /// Joint armature, one entry per joint in q order (entry k adds to
-    /// H's diagonal entry 6 + k; Pinocchio's `model.armature` without the
-    /// free-flyer's six zeros): the reflected rotor inertia of a geared
+    /// Joint armature, one entry per velocity coordinate in q̇ order (n_v
+    /// entries; a multi-DoF joint's value on each of its coordinates; entry
+    /// k adds to H's diagonal entry 6 + k; Pinocchio's `model.armature`
+    /// without the free-flyer's six zeros): the reflected rotor inertia of a geared
     /// joint, kg m² (revolute) or kg (prismatic). It enters H, ABA's
     /// articulated pivots D_i and inverse dynamics (τ_k gains
     /// armature_k · q̈_k), hence every forward and inverse dynamics route and
@@ -378,7 +471,8 @@ impl Model {
         &self.armature
     }
 
-    /// Viscous joint damping d, one entry per joint in q order (N m s/rad or
+    /// Viscous joint damping d, one entry per velocity coordinate in q̇
+    /// order (n_v entries, as [`Model::armature`]; N m s/rad or
     /// N s/m; URDF `<dynamics damping>`, Pinocchio's `model.damping`): the
     /// simulators apply τ_damp = −d q̇ on top of the commanded torque; the
     /// dynamics algorithms themselves (RNEA, ABA, H) do not read it.
@@ -409,8 +503,9 @@ impl Model {
         path
     }
 
-    /// Indices in `q` of the joints between the base and the frame
-    /// (SpaceDyn's `j_num`), in base-to-tip order.
+    /// Indices in [`Model::joints`] of the joints between the base and the
+    /// frame (SpaceDyn's `j_num`), in base-to-tip order (indices in q while
+    /// every joint has one degree of freedom).
     pub fn joints_to_frame(&self, frame: FrameId) -> Vec<usize> {
         self.path_to_body(self.frames[frame.0].body)
             .into_iter()

@@ -288,8 +288,8 @@ fn builder_from_urdf(robot: &urdf_rs::Robot) -> ModelBuilder {
             U::Continuous => JointType::Continuous,
             U::Prismatic => JointType::Prismatic,
             U::Fixed => JointType::Fixed,
-            U::Floating => JointType::Unsupported("floating".into()),
-            U::Planar => JointType::Unsupported("planar".into()),
+            U::Floating => JointType::Floating,
+            U::Planar => JointType::Planar,
             U::Spherical => JointType::Unsupported("spherical".into()),
         };
         let lim = &j.limit;

@@ -102,6 +102,18 @@ pub enum ModelWarning {
         /// Why it was removed.
         reason: String,
     },
+    /// The massless root link's only child joint is floating (the common
+    /// `world → base_link` pattern): that joint is taken as the root
+    /// free-flyer, the root link is dropped, and the base (its frame the
+    /// base frame) is the joint's child link. Not a defect.
+    RootFreeFlyer {
+        /// The floating joint.
+        joint: String,
+        /// The dropped root link.
+        link: String,
+        /// The child link, now the base.
+        base: String,
+    },
     /// [`LoadOptions::repair`](crate::LoadOptions::repair) replaced an
     /// inertia by the nearest valid one (not a defect for strict mode: it was
     /// asked for).
@@ -127,9 +139,13 @@ impl ModelWarning {
     }
 
     /// `true` for a defect of the data (every variant but
-    /// [`ModelWarning::InertiaRepaired`]): what strict mode refuses.
+    /// [`ModelWarning::InertiaRepaired`] and [`ModelWarning::RootFreeFlyer`]):
+    /// what strict mode refuses.
     pub fn is_defect(&self) -> bool {
-        !matches!(self, ModelWarning::InertiaRepaired { .. })
+        !matches!(
+            self,
+            ModelWarning::InertiaRepaired { .. } | ModelWarning::RootFreeFlyer { .. }
+        )
     }
 
     /// A short machine-readable kind (`triangle_inequality`, ...), as in
@@ -147,6 +163,7 @@ impl ModelWarning {
             ModelWarning::BrokenGeometry { .. } => "broken_geometry",
             ModelWarning::IgnoredElement { .. } => "ignored_element",
             ModelWarning::InertiaRepaired { .. } => "inertia_repaired",
+            ModelWarning::RootFreeFlyer { .. } => "root_free_flyer",
         }
     }
 }
@@ -216,6 +233,10 @@ impl fmt::Display for ModelWarning {
                 line,
                 reason,
             } => write!(f, "{element} on line {line} ignored: {reason}"),
+            ModelWarning::RootFreeFlyer { joint, link, base } => write!(
+                f,
+                "floating joint `{joint}` from the massless root link `{link}` taken as the free base: the base is link `{base}` (its frame the base frame), `{link}` is dropped"
+            ),
             ModelWarning::InertiaRepaired {
                 link,
                 before,

@@ -31,9 +31,10 @@ pub use alloc::{allocation_count, Counting};
 pub use compare::rel_max_err;
 pub use flat::{flat_rate, flat_state, rk4_flat_step, state_from_flat};
 pub use random::{
-    random_dvec, random_inertia, random_q, random_q_within_limits, random_quaternion,
-    random_rotation, random_state, random_tree, random_tree_shaped, random_v3, rng, AttitudeSpread,
-    JointSpread, StateSpread, TestRng, TreeShape,
+    random_configuration, random_dvec, random_inertia, random_mixed_tree, random_q,
+    random_q_within_limits, random_quaternion, random_rotation, random_state, random_tree,
+    random_tree_shaped, random_v3, rng, AttitudeSpread, JointSpread, StateSpread, TestRng,
+    TreeShape,
 };
 pub use robots::{
     deeply_nested_robot, ets7_moving_state, ets7_smooth_torque, ets7_standby, frame_pose_at,

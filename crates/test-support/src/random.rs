@@ -64,9 +64,43 @@ pub fn random_inertia(rng: &mut TestRng, m: f64) -> Matrix3<f64> {
     r * d * r.transpose()
 }
 
+/// A random configuration (n_q entries) of a model with a multi-DoF joint:
+/// each joint's [`JointKind::random`](spacearm_model::JointKind::random)
+/// (a 1-DoF joint within its limits, planar and floating positions in
+/// [−1, 1] m and θ in [−π, π], quaternions uniform), the lengths scaled by
+/// `length` and the 1-DoF angles clamped to ±`angle`.
+pub fn random_configuration(
+    model: &Model,
+    rng: &mut TestRng,
+    angle: f64,
+    length: f64,
+) -> DVector<f64> {
+    let mut q = model.neutral_configuration();
+    for (jm, j) in model.joint_models()[1..].iter().zip(model.joints()) {
+        let out = &mut q[jm.idx_q..jm.idx_q + jm.nq()];
+        let mut uniform = || rng.random_range(0.0..1.0);
+        let limits = spacearm_model::JointLimits {
+            lower: j.limits.lower.max(-angle),
+            upper: j.limits.upper.min(angle),
+            ..j.limits
+        };
+        jm.kind.random(&limits, &mut uniform, out);
+        for (c, x) in out.iter_mut().enumerate() {
+            if jm.nq() > 1 && jm.kind.coordinate_unit(c) == "m" {
+                *x *= length;
+            }
+        }
+    }
+    DVector::from_vec(q)
+}
+
 /// A joint vector drawn uniformly over the whole range of each joint: its
-/// limits, or [−π, π] rad / [−1, 1] m where it is unlimited.
+/// limits, or [−π, π] rad / [−1, 1] m where it is unlimited; for a model
+/// with a multi-DoF joint [`random_configuration`] (n_q entries).
 pub fn random_q_within_limits(model: &Model, rng: &mut TestRng) -> DVector<f64> {
+    if !model.all_single_dof() {
+        return random_configuration(model, rng, std::f64::consts::PI, 1.0);
+    }
     DVector::from_iterator(
         model.dof(),
         model.joints().iter().map(|j| {
@@ -83,6 +117,9 @@ pub fn random_q_within_limits(model: &Model, rng: &mut TestRng) -> DVector<f64> 
 /// A random joint vector inside the limits clipped to ±`bound` (±`bound`
 /// when unlimited; the lower limit when the clipped range is empty).
 pub fn random_q(model: &Model, rng: &mut TestRng, bound: f64) -> DVector<f64> {
+    if !model.all_single_dof() {
+        return random_configuration(model, rng, bound, bound.min(1.0));
+    }
     DVector::from_iterator(
         model.dof(),
         model.joints().iter().map(|j| {
@@ -192,6 +229,17 @@ impl StateSpread {
 pub fn random_state(model: &Model, rng: &mut TestRng, spread: &StateSpread) -> State {
     let n = model.dof();
     let draw_q = |rng: &mut TestRng| match spread.joints {
+        _ if !model.all_single_dof() => {
+            let (angle, length) = match spread.joints {
+                JointSpread::ByKind {
+                    revolute,
+                    prismatic,
+                } => (revolute, prismatic),
+                JointSpread::WithinLimits(b) => (b, b.min(1.0)),
+                JointSpread::Uniform(a) => (a, a),
+            };
+            random_configuration(model, rng, angle, length)
+        }
         JointSpread::ByKind {
             revolute,
             prismatic,
@@ -268,6 +316,19 @@ pub fn random_tree(seed: u64, nlinks: usize) -> Model {
 /// moving joints. With the default shape it draws exactly what
 /// [`random_tree`] draws.
 pub fn random_tree_shaped(seed: u64, nlinks: usize, shape: TreeShape) -> Model {
+    tree(seed, nlinks, shape, false)
+}
+
+/// A random tree of `nlinks` links mixing every joint kind — revolute,
+/// continuous, prismatic, planar, floating and spherical, the multi-DoF
+/// ones also deep inside the tree — and fixed joints, in the given
+/// `shape` (a chain, or branches; massless moving bodies). The base is
+/// the free root, as for every model.
+pub fn random_mixed_tree(seed: u64, nlinks: usize, shape: TreeShape) -> Model {
+    tree(seed, nlinks, shape, true)
+}
+
+fn tree(seed: u64, nlinks: usize, shape: TreeShape, mixed: bool) -> Model {
     let mut rng = rng(seed);
     let mut b = ModelBuilder::new(&format!("built_tree_{seed}"));
     let m0 = rng.random_range(5.0..50.0);
@@ -296,12 +357,25 @@ pub fn random_tree_shaped(seed: u64, nlinks: usize, shape: TreeShape) -> Model {
         } else {
             rng.random_range(0..k)
         };
-        let jt = match rng.random_range(0..6) {
-            0 | 1 => JointType::Revolute,
-            2 => JointType::Continuous,
-            3 => JointType::Prismatic,
-            4 if moving > 0 => JointType::Fixed,
-            _ => JointType::Revolute,
+        let jt = if mixed {
+            match rng.random_range(0..8) {
+                0 => JointType::Revolute,
+                1 => JointType::Continuous,
+                2 => JointType::Prismatic,
+                3 => JointType::Planar,
+                4 => JointType::Floating,
+                5 => JointType::Spherical,
+                6 if moving > 0 => JointType::Fixed,
+                _ => JointType::Spherical,
+            }
+        } else {
+            match rng.random_range(0..6) {
+                0 | 1 => JointType::Revolute,
+                2 => JointType::Continuous,
+                3 => JointType::Prismatic,
+                4 if moving > 0 => JointType::Fixed,
+                _ => JointType::Revolute,
+            }
         };
         if jt != JointType::Fixed {
             moving += 1;
@@ -325,8 +399,24 @@ pub fn random_tree_shaped(seed: u64, nlinks: usize, shape: TreeShape) -> Model {
         for &(p, _) in &above[1..] {
             has_child[p] = true;
         }
+        // Mixed trees: a massless body only on a 1-DoF joint, under a body
+        // with mass and above no floating joint, so that no more than six
+        // degrees of freedom move one body with mass (H stays regular).
+        let mut floating_child = vec![false; nlinks];
+        for (k, j) in joints.iter().enumerate() {
+            if j.joint_type == JointType::Floating {
+                floating_child[above[k + 1].0] = true;
+            }
+        }
         for k in 1..nlinks {
-            if above[k].1 && has_child[k] && rng.random_bool(0.25) {
+            let multi = || {
+                let one = matches!(
+                    joints[k - 1].joint_type,
+                    JointType::Revolute | JointType::Continuous | JointType::Prismatic
+                );
+                !one || floating_child[k] || links[above[k].0].mass == 0.0
+            };
+            if above[k].1 && has_child[k] && !(mixed && multi()) && rng.random_bool(0.25) {
                 links[k] = LinkSpec::massless(&format!("l{k}"));
             }
         }

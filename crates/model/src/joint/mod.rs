@@ -376,6 +376,39 @@ impl JointKind {
         }
     }
 
+    /// The name suffix of each configuration coordinate (n_q,j entries;
+    /// `""` for a 1-DoF joint): [`crate::Model::q_names`].
+    pub const fn q_suffixes(self) -> &'static [&'static str] {
+        match self {
+            JointKind::Revolute | JointKind::Prismatic => &[""],
+            JointKind::Planar => &[".x", ".y", ".theta"],
+            JointKind::Floating => &[".x", ".y", ".z", ".qw", ".qx", ".qy", ".qz"],
+            JointKind::Spherical => &[".qw", ".qx", ".qy", ".qz"],
+        }
+    }
+
+    /// The name suffix of each velocity coordinate (n_v,j entries, the
+    /// child-frame twist components of S_j's columns; `""` for a 1-DoF
+    /// joint): [`crate::Model::v_names`].
+    pub const fn v_suffixes(self) -> &'static [&'static str] {
+        match self {
+            JointKind::Revolute | JointKind::Prismatic => &[""],
+            JointKind::Planar => &[".vx", ".vy", ".wz"],
+            JointKind::Floating => &[".vx", ".vy", ".vz", ".wx", ".wy", ".wz"],
+            JointKind::Spherical => &[".wx", ".wy", ".wz"],
+        }
+    }
+
+    /// Where a unit quaternion sits in the joint's coordinates (offset in
+    /// q_j), if it has one: floating 3, spherical 0.
+    pub const fn quaternion_offset(self) -> Option<usize> {
+        match self {
+            JointKind::Floating => Some(3),
+            JointKind::Spherical => Some(0),
+            JointKind::Revolute | JointKind::Prismatic | JointKind::Planar => None,
+        }
+    }
+
     /// The unit of configuration coordinate `c` (`rad`, `m`, or `""` for a
     /// quaternion component).
     pub fn coordinate_unit(self, c: usize) -> &'static str {
@@ -564,6 +597,28 @@ impl JointModel {
         }
     }
 
+    /// The joint's motion u = S_j q̇_j (child frame; `qd` the whole
+    /// joint-velocity vector) seen in a frame O, given the child body's
+    /// rotation `rot` = ᵒR_i: `(linear, angular)`, the velocity of the
+    /// child origin relative to the predecessor frame and the relative
+    /// angular velocity, both in O.
+    #[inline]
+    pub fn rates_in(&self, rot: &Matrix3<f64>, qd: &[f64]) -> (Vector3<f64>, Vector3<f64>) {
+        let (mut v, mut w) = (Vector3::zeros(), Vector3::zeros());
+        for (c, a) in self.kind.axes().iter().enumerate() {
+            let dir = rot.column(a.component() % 3).into_owned();
+            a.add_rate(&dir, qd[self.idx_v + c], &mut v, &mut w);
+        }
+        (v, w)
+    }
+
+    /// The direction in a frame O of column `k`'s body axis (the slide or
+    /// rotation axis), from the child's rotation `rot` = ᵒR_i.
+    #[inline]
+    pub fn world_direction(&self, k: usize, rot: &Matrix3<f64>) -> Vector3<f64> {
+        rot.column(self.kind.axis(k).component() % 3).into_owned()
+    }
+
     /// Column `k` of S_j in a frame O, about O's origin, from the body's
     /// placement `x` = `ᵒX_i`: `(linear, angular)`.
     #[inline(always)]
@@ -577,6 +632,31 @@ impl JointModel {
             kind => manifold::multi_world_column(kind, k, x),
         }
     }
+}
+
+/// The velocity-column tree of a model: node `c + 1` is velocity
+/// coordinate c (node 0 the base), `(col_parent, col_body)` its parent node
+/// and the body whose joint owns it. A joint's columns form a chain (its
+/// first column's parent is the last column of the parent body's joint,
+/// each next column's parent the one before), so an algorithm written
+/// over 1-DoF nodes runs over any tree, every multi-DoF joint a chain of
+/// massless columns at one placement. For a model of 1-DoF joints it is
+/// the body tree itself.
+pub(crate) fn column_tree(parent: &[usize], joints: &[JointModel]) -> (Vec<usize>, Vec<usize>) {
+    let mut col_parent = vec![parent[0]];
+    let mut col_body = vec![0];
+    // The last node of each body (the base: node 0).
+    let mut last = vec![0; parent.len()];
+    for (i, j) in joints.iter().enumerate().skip(1) {
+        let mut up = last[parent[i]];
+        for k in 0..j.nv() {
+            col_parent.push(up);
+            col_body.push(i);
+            up = j.idx_v + k + 1;
+        }
+        last[i] = up;
+    }
+    (col_parent, col_body)
 }
 
 /// The joint models of the bodies (entry 0, the base's, is a placeholder)
