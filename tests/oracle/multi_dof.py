@@ -50,10 +50,17 @@ def build_tree(bodies):
     (p, R), axis, inertia (m, com, I about com) in its link frame and name.
     The root free-flyer is joint 1 (`root_joint`), body 0's inertia on it."""
     m = pin.Model()
-    base = bodies[0]
-    jid = [m.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "root_joint")]
-    for b in bodies:
-        if b is not base:
+    # Depth-first, as Pinocchio's algorithms need (a subtree's velocity
+    # indices contiguous: its CRBA reads them so).
+    order, stack = [], [0]
+    while stack:
+        k = stack.pop()
+        order.append(k)
+        stack.extend(reversed([c for c in range(1, len(bodies)) if bodies[c]["parent"] == k]))
+    jid = {0: m.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "root_joint")}
+    for k in order:
+        b = bodies[k]
+        if k != 0:
             axis = np.array(b["axis"], dtype=float)
             axis /= np.linalg.norm(axis)
             kind = b["kind"]
@@ -64,12 +71,11 @@ def build_tree(bodies):
                 "floating": pin.JointModelFreeFlyer,
                 "spherical": pin.JointModelSpherical,
             }[kind]()
-            j = m.addJoint(jid[b["parent"]], jm, pose(b["origin_p"], b["origin_R"]), b["joint"])
-            jid.append(j)
-        j = jid[-1]
+            jid[k] = m.addJoint(jid[b["parent"]], jm, pose(b["origin_p"], b["origin_R"]), b["joint"])
+        j = jid[k]
         inertia = pin.Inertia(b["mass"], np.array(b["com"]), np.array(b["inertia"]))
         m.appendBodyToJoint(j, inertia, pin.SE3.Identity())
-        m.addBodyFrame(b["name"], j, pin.SE3.Identity(), -1)
+        m.addBodyFrame(b["name"], j, pin.SE3.Identity(), 0)
     return m
 
 
