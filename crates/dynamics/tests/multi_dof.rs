@@ -32,8 +32,62 @@ fn models() -> Vec<Model> {
         };
         v.push(random_mixed_tree(700 + s, 3 + (s as usize * 3) % 10, shape));
     }
+    // A long serial chain: CRBA's tiled joint block over the columns.
+    let chain = TreeShape {
+        chain: true,
+        massless_moving: false,
+    };
+    v.push(random_mixed_tree(760, 9, chain));
     assert!(v.iter().any(|m| !m.all_single_dof()));
     v
+}
+
+#[test]
+fn the_long_chain_is_a_serial_column_tree() {
+    let m = models().pop().unwrap();
+    let cp = m.column_parents();
+    assert!(m.nv() >= 12, "{}", m.nv());
+    assert!((1..cp.len()).all(|c| cp[c] == c - 1));
+    assert!(!m.all_single_dof());
+}
+
+#[test]
+fn a_massless_free_body_is_the_singular_error() {
+    use spacearm_model::{JointSpec, JointType, LinkSpec, ModelBuilder, Pose};
+    let mut b = ModelBuilder::new("massless_free_body");
+    let i = nalgebra::Matrix3::identity();
+    b.add_link(LinkSpec::new("base", 10.0, Vector3::zeros(), i));
+    b.add_link(LinkSpec::massless("ghost"));
+    b.add_joint(JointSpec::new(
+        "drift",
+        JointType::Floating,
+        "base",
+        "ghost",
+        Pose::IDENTITY,
+        Vector3::z(),
+    ));
+    let model = b.build().unwrap();
+    let mut data = DynamicsData::new(&model);
+    let s = State::zero(&model);
+    let e = aba(&model, &mut data, &s, &[0.0; 6], &Vector3::zeros(), &[]).unwrap_err();
+    assert!(
+        matches!(e, spacearm_dynamics::DynamicsError::SingularInertia { .. }),
+        "{e}"
+    );
+    assert!(e.to_string().contains("drift."), "{e}");
+    // A zero joint quaternion is a clear error, not a NaN.
+    let mut s = State::zero(&model);
+    s.q[3] = 0.0;
+    let e = rnea(
+        &model,
+        &mut data,
+        &s,
+        &Acceleration::zero(&model),
+        &Vector3::zeros(),
+        &[],
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("joint `drift`"), "{e}");
 }
 
 /// The largest entry of `a − b` over the largest entry of `b` (or 1).
