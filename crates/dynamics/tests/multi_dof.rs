@@ -335,7 +335,7 @@ fn accelerations_are_j_nu_dot_plus_j_dot_nu() {
             forward_kinematics(&model, &mut kin, &s);
             let j = frame_jacobian(&model, &kin, f).full();
             let want = j * &nu_dot + jd * s.nu();
-            worst = worst.max((a - want.clone()).amax() / want.amax().max(1.0));
+            worst = worst.max((a - want).amax() / want.amax().max(1.0));
         }
     }
     println!("accelerations vs J ν̇ + J̇ ν: {worst:.2e}");
