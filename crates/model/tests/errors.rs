@@ -222,7 +222,9 @@ fn cycle_detached_from_the_root() {
 
 #[test]
 fn unsupported_joint_types() {
-    for kind in ["planar", "floating", "spherical"] {
+    // planar and floating load (tests/multi_dof_urdf); spherical is not a
+    // URDF type.
+    for kind in ["spherical"] {
         let e = load_err(&[
             link("base"),
             link("a"),
