@@ -224,6 +224,7 @@ fn cycle_detached_from_the_root() {
 fn unsupported_joint_types() {
     // planar and floating load (tests/multi_dof_urdf); spherical is not a
     // URDF type.
+    #[allow(clippy::single_element_loop)]
     for kind in ["spherical"] {
         let e = load_err(&[
             link("base"),
