@@ -124,6 +124,11 @@ pub struct RobotOptions {
     /// `joint = value`). Wins over a `ROBOT.joints.toml` beside the URDF.
     #[arg(long, global = true, value_name = "JOINT=VALUE,...|FILE.toml")]
     pub armature: Option<String>,
+    /// The base's root joint: `free` (the free-floating base, default),
+    /// `planar` (an air-bearing table: world x, y and yaw about world z)
+    /// or `fixed` (a fixed base). Not with `--flex` or a capture scene.
+    #[arg(long, global = true, value_name = "free|planar|fixed")]
+    pub root: Option<String>,
 }
 
 /// Parses `--armature` (see [`RobotOptions::armature`]).
@@ -213,8 +218,43 @@ pub(crate) fn set_robot_options(opts: &RobotOptions) -> Result<(), CliError> {
         lo.armature = p.armature;
         lo.damping = p.damping;
     }
+    if let Some(text) = opts.root.as_deref() {
+        lo.root = text
+            .parse()
+            .map_err(|e: spacearm::model::UnknownRoot| CliError::new(format!("--root: {e}")))?;
+        let _ = ROOT_GIVEN.set(lo.root);
+    }
     let _ = LOAD_OPTIONS.set(lo);
     Ok(())
+}
+
+/// The `--root` of this run, when given.
+static ROOT_GIVEN: std::sync::OnceLock<spacearm::model::Root> = std::sync::OnceLock::new();
+
+/// `Ok(())` unless `--root` was given: a run that has its own base model
+/// (`what`: the flexible base's `--flex`, a capture scene) refuses it in
+/// one line.
+pub(crate) fn refuse_root(what: &str) -> Result<(), CliError> {
+    match ROOT_GIVEN.get() {
+        None => Ok(()),
+        Some(r) => Err(CliError::new(format!(
+            "--root {r} cannot be combined with {what}, which has its own base model (leave --root out)"
+        ))),
+    }
+}
+
+/// `Ok(())` on a free root, else the one-line error that `what` needs the
+/// free-floating base.
+pub(crate) fn require_free_root(
+    model: &spacearm::model::Model,
+    what: &str,
+) -> Result<(), CliError> {
+    match model.root() {
+        spacearm::model::Root::Free => Ok(()),
+        r => Err(CliError::new(format!(
+            "{what} needs the free-floating base (--root free); it does not run on the {r} root"
+        ))),
+    }
 }
 
 /// Loads a URDF robot with the run's options (`--strict`, `--repair`,

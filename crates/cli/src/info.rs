@@ -31,6 +31,9 @@ pub struct InfoArgs {
 
 /// Loads the robot and prints its report.
 pub fn run(args: &InfoArgs) -> Result<(), CliError> {
+    if args.flex.is_some() {
+        crate::cli_error::refuse_root("--flex")?;
+    }
     let model = crate::cli_error::load_robot(&args.robot)?;
     let modes = match &args.flex {
         Some(p) => Some(

@@ -55,6 +55,9 @@ pub struct ViewArgs {
 
 /// Runs `spacearm view`.
 pub fn run(args: &ViewArgs) -> Result<(), CliError> {
+    if args.flex.is_some() {
+        crate::cli_error::refuse_root("--flex")?;
+    }
     let model = load_robot(&args.robot)?;
     if !(args.exaggerate.is_finite() && args.exaggerate > 0.0) {
         return Err(CliError::new(format!(

@@ -123,6 +123,17 @@ pub enum DynamicsError {
         /// The end of the run (s).
         time: f64,
     },
+    /// A state moves the base along a direction its root joint does not
+    /// have (a planar root's v_b,z, a fixed root's any base velocity).
+    #[error("the {root} root has no {what} (the state gives {value}; docs/CONVENTIONS.md, \"Root joint\")")]
+    RootLacks {
+        /// The root's name (`planar`, `fixed`).
+        root: &'static str,
+        /// The component, in words.
+        what: &'static str,
+        /// The value given.
+        value: f64,
+    },
 }
 
 /// `Ok(())` when `got == expected`, else the error `mismatch(expected,

@@ -44,6 +44,7 @@ mod momentum_types;
 mod passes;
 pub mod reference;
 mod rnea;
+mod root;
 pub mod simd;
 pub mod simulate;
 // Internal spatial algebra (its module doc says so), not part of the API.
@@ -68,3 +69,4 @@ pub use momentum::{
 };
 pub use momentum_types::{AboutBase, AboutCom, AboutWorldOrigin, Momentum};
 pub use rnea::{nonlinear_effects, rnea};
+pub use root::*;

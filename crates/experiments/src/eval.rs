@@ -18,16 +18,30 @@
 //! | `fd` | [v̇_b; ω̇_b; q̈] for the state's τ, zero base wrench | 6+n |
 //! | `momentum` | [P; L], L about the base origin: H\[0:6\] ν | 6 |
 //!
+//! On a planar root (m_b = 3, docs/CONVENTIONS.md "Root joint") the same
+//! keys hold the root's quantities over ν_r = [ẋ_b; ẏ_b; ψ̇_b; q̇]: `H` is
+//! (3+n)×(3+n), `c`, `rne` and `fd` have 3 + n entries (`rne`'s base part
+//! the force along world x, y and the torque about world z), `momentum`
+//! is [P_x; P_y; L_z] (L_z about the world z axis through r_b) and `J_b`
+//! is 6×3. On a fixed root `H` is the joint-space inertia (n×n), `c`,
+//! `rne` and `fd` have n entries, and `momentum`, `J_b` and `GJ` are left
+//! out (a fixed base has none).
+//!
 //! With `frame` in STATE.json, also `frame` (its name), `frame_position` (3),
 //! `frame_rotation` (3×3, world-from-frame), `J_b` (6×6), `J_m` (6×n, rows
 //! linear then angular) and `GJ` (6×n, the generalized Jacobian
 //! J* = J_m − J_b H_b⁻¹ H_bm, SpaceDyn's `calc_gj`).
 
+use nalgebra::DMatrix;
 use nalgebra::{Dim, Matrix, RawStorage};
 use serde_json::Value;
 use spacearm_dynamics::{aba, base_coupling, crba, nonlinear_effects, rnea, DynamicsData};
+use spacearm_dynamics::{
+    root_forward_dynamics, root_generalized_jacobian, root_inverse_dynamics, root_momentum,
+    root_nonlinear_effects, root_select, root_select_columns, root_select_matrix,
+};
 use spacearm_kinematics::{forward_kinematics, frame_jacobian, KinematicsData};
-use spacearm_model::Model;
+use spacearm_model::{Model, Root};
 use thiserror::Error;
 
 use crate::state_json;
@@ -72,6 +86,10 @@ pub fn evaluate(
     out.push(("joint_names", Value::from(model.joint_names())));
     put(&mut out, "com", column(&kin.center_of_mass(model)))?;
 
+    if model.root() != Root::Free {
+        root_report(model, input, &mut kin, &mut dyn_data, &mut out)?;
+        return Ok(out);
+    }
     let h = crba(model, &mut dyn_data, st).map_err(failed("H"))?.clone();
     put(&mut out, "H", rows(&h))?;
     let c = nonlinear_effects(model, &mut dyn_data, st, g).map_err(failed("c"))?;
@@ -96,6 +114,53 @@ pub fn evaluate(
         put(&mut out, "GJ", rows(&gj))?;
     }
     Ok(out)
+}
+
+/// The dynamics keys on a planar or fixed root (module documentation):
+/// the free quantities reduced by the root's selection P
+/// ([`spacearm_dynamics::root_inertia`] and its siblings).
+fn root_report(
+    model: &Model,
+    input: &state_json::StateFile,
+    kin: &mut KinematicsData,
+    dyn_data: &mut DynamicsData,
+    out: &mut Vec<(&'static str, Value)>,
+) -> Result<(), EvalError> {
+    let st = &input.state;
+    let g = &input.gravity;
+    let h = crba(model, dyn_data, st).map_err(failed("H"))?.clone();
+    put(out, "H", rows(&root_select_matrix(model, &h)))?;
+    let c = root_nonlinear_effects(model, dyn_data, st, g).map_err(failed("c"))?;
+    put(out, "c", column(&c))?;
+    let nu_dot_r = root_select(model, &input.acceleration.to_vector());
+    let rne =
+        root_inverse_dynamics(model, dyn_data, st, &nu_dot_r, g, &[]).map_err(failed("rne"))?;
+    put(out, "rne", column(&rne))?;
+    let fd = root_forward_dynamics(model, dyn_data, st, input.tau.as_slice(), g, &[])
+        .map_err(failed("fd"))?;
+    put(out, "fd", column(&fd))?;
+    let fixed = model.nbase() == 0;
+    if !fixed {
+        let momentum = root_momentum(model, dyn_data, st).map_err(failed("momentum"))?;
+        put(out, "momentum", column(&momentum))?;
+    }
+    if let Some(frame) = &input.frame {
+        out.push(("frame", Value::from(frame.name.as_str())));
+        let pose = kin.frame_pose(model, frame.id);
+        put(out, "frame_position", column(&pose.translation))?;
+        put(out, "frame_rotation", rows(&pose.rotation))?;
+        let j = frame_jacobian(model, kin, frame.id);
+        if !fixed {
+            put(out, "J_b", rows(&root_select_columns(model.root(), &j.j_b)))?;
+        }
+        put(out, "J_m", rows(&j.j_m))?;
+        if !fixed {
+            let j_m = DMatrix::from_iterator(6, model.dof(), j.j_m.iter().copied());
+            let gj = root_generalized_jacobian(model, &h, &j.j_b, &j_m).map_err(failed("GJ"))?;
+            put(out, "GJ", rows(&gj))?;
+        }
+    }
+    Ok(())
 }
 
 /// Inserts `value` (numbers as `Option<Value>` rows: `None` marks a

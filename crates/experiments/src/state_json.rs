@@ -24,6 +24,13 @@
 //! | `gravity` | uniform gravity, world (m/s²) | 3 |
 //! | `frame` | a link or frame name | string |
 //!
+//! On a planar root ([`spacearm_model::Root`]) the base keys are
+//! `base_position` [x, y], `base_yaw`, `base_velocity` [ẋ, ẏ],
+//! `base_yaw_rate`, `base_acceleration` [ẍ, ÿ] and
+//! `base_yaw_acceleration` (world; the base at height 0, zero roll and
+//! pitch); a fixed root has none (the base at the world origin). A key the
+//! root lacks is an error naming it.
+//!
 //! Rejected, with an error naming the key and the defect: broken JSON, a top
 //! level that is not an object, unknown or duplicate keys, wrong lengths,
 //! non-numbers, numbers that are not finite (JSON has no NaN literal, and a
@@ -180,7 +187,7 @@ pub fn parse_with_extra(
     for (key, v) in &map {
         if extra.contains(&key.as_str()) {
             extras.insert(key.clone(), v.clone());
-        } else if !KEYS.contains(&key.as_str()) {
+        } else if !KEYS.contains(&key.as_str()) && !root::PLANAR_KEYS.contains(&key.as_str()) {
             return Err(StateJsonError::UnknownKey {
                 key: key.clone(),
                 hint: hint(key, extra),
@@ -204,11 +211,21 @@ pub fn parse_with_extra(
             Some(v) => Ok(DVector::from_vec(vector(k, v, n, Some(model))?)),
         }
     };
-    let base_orientation = match (get("base_rotation"), get("base_quaternion")) {
-        (Some(_), Some(_)) => return Err(StateJsonError::BothAttitudes),
-        (Some(r), None) => rotation(r)?,
-        (None, Some(q)) => quaternion(q)?,
-        (None, None) => UnitQuaternion::identity(),
+    let base = match root::base(model, &map)? {
+        Some(b) => b,
+        None => root::Base {
+            position: v3("base_position")?,
+            orientation: match (get("base_rotation"), get("base_quaternion")) {
+                (Some(_), Some(_)) => return Err(StateJsonError::BothAttitudes),
+                (Some(r), None) => rotation(r)?,
+                (None, Some(q)) => quaternion(q)?,
+                (None, None) => UnitQuaternion::identity(),
+            },
+            velocity: v3("base_velocity")?,
+            angular_velocity: v3("base_angular_velocity")?,
+            acceleration: v3("base_acceleration")?,
+            angular_acceleration: v3("base_angular_acceleration")?,
+        },
     };
     let frame = match get("frame") {
         None => None,
@@ -240,16 +257,16 @@ pub fn parse_with_extra(
         }
     };
     let state = State {
-        base_position: v3("base_position")?,
-        base_orientation,
+        base_position: base.position,
+        base_orientation: base.orientation,
         q: joints("q")?,
-        base_velocity: v3("base_velocity")?,
-        base_angular_velocity: v3("base_angular_velocity")?,
+        base_velocity: base.velocity,
+        base_angular_velocity: base.angular_velocity,
         qd: joints("qd")?,
     };
     let acceleration = Acceleration {
-        base_acceleration: v3("base_acceleration")?,
-        base_angular_acceleration: v3("base_angular_acceleration")?,
+        base_acceleration: base.acceleration,
+        base_angular_acceleration: base.angular_acceleration,
         qdd: joints("qdd")?,
     };
     let file = StateFile {
@@ -544,6 +561,9 @@ impl<'de> Deserialize<'de> for NoDuplicateKeys {
         d.deserialize_map(V)
     }
 }
+
+mod root;
+pub use root::PLANAR_KEYS;
 
 #[cfg(test)]
 mod tests;

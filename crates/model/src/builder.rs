@@ -200,6 +200,9 @@ pub struct LoadOptions {
     /// ([`crate::JointParameters`]; default `true`, only for the file
     /// loaders).
     pub joints_file: bool,
+    /// The base's root joint: free (default), planar or fixed
+    /// ([`crate::Root`]).
+    pub root: crate::Root,
 }
 
 impl Default for LoadOptions {
@@ -213,6 +216,7 @@ impl Default for LoadOptions {
             armature: Vec::new(),
             damping: Vec::new(),
             joints_file: true,
+            root: crate::Root::Free,
         }
     }
 }
@@ -655,7 +659,7 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
     for i in (1..nb).rev() {
         subtree_mass[parent[i]] += subtree_mass[i];
     }
-    if nb > 1 && inertia[0].mass <= 0.0 {
+    if nb > 1 && inertia[0].mass <= 0.0 && options.root != crate::Root::Fixed {
         warnings.push(ModelWarning::MasslessBase {
             link: links[root].name.clone(),
         });
@@ -729,6 +733,7 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
         warnings,
         armature,
         damping,
+        root: options.root,
     })
 }
 

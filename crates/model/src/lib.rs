@@ -36,6 +36,7 @@ mod joint;
 mod model;
 mod pose;
 mod prepass;
+mod root;
 pub mod sincos;
 mod urdf;
 mod validate;
@@ -50,6 +51,7 @@ pub use model::{
     NO_PARENT,
 };
 pub use pose::{rotation_from_rpy, rpy_from_rotation, skew, Pose, RigidInertia};
+pub use root::{Root, UnknownRoot};
 pub use warning::ModelWarning;
 
 /// Re-export of the linear-algebra crate used in the public API.

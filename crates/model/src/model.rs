@@ -186,6 +186,8 @@ pub struct Model {
     pub(crate) armature: Vec<f64>,
     /// Viscous damping per joint, q order.
     pub(crate) damping: Vec<f64>,
+    /// The root joint of the base.
+    pub(crate) root: crate::Root,
 }
 
 impl Model {

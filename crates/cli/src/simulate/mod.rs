@@ -337,7 +337,11 @@ fn flex_summary(
 /// Runs the simulation and writes the outputs.
 pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     if capture::wanted(args) {
+        crate::cli_error::refuse_root("a capture scene")?;
         return capture::run(args);
+    }
+    if args.flex.is_some() {
+        crate::cli_error::refuse_root("--flex")?;
     }
     let model = crate::cli_error::load_robot(&args.robot)?;
     let params = match &args.flex {

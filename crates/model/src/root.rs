@@ -1,0 +1,156 @@
+//! The root joint: how the base (body 0) moves in the world — free (the
+//! 6-DoF free-floating base of a space robot), planar (an air-bearing
+//! table: x, y and yaw about the world z axis) or fixed (a ground test, a
+//! fixed arm). docs/CONVENTIONS.md, "Root joint".
+//!
+//! The planar and fixed roots are the free root constrained: with the
+//! free base's generalized velocity ν = [v_b; ω_b; q̇] (world frame, 6 + n)
+//! and the root's ν_r = [the root's m_b base entries; q̇] (m_b + n),
+//! ν = P ν_r with a constant selection P: column k of P is the unit vector
+//! of ν's entry [`Root::base_indices`]`[k]` (then the joints). Every
+//! root quantity is the free one reduced by P: H_r = Pᵀ H P,
+//! c_r = Pᵀ c, τ_r = Pᵀ [F_b; T_b; τ], J_b,r = J_b P, the momentum
+//! Pᵀ H P ν_r — exact, since P is constant and selects world-frame
+//! components, so ν̇ = P ν̇_r too.
+
+use std::fmt;
+use std::str::FromStr;
+
+/// The root joint of the base ([`crate::LoadOptions::root`],
+/// [`crate::Model::root`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Root {
+    /// The free-floating base (m_b = 6): ν = [v_b; ω_b; q̇], world frame.
+    #[default]
+    Free,
+    /// A base on a horizontal plane (m_b = 3), like an air-bearing table:
+    /// it translates along world x and y and turns about world z;
+    /// ν_r = [ẋ_b; ẏ_b; ψ̇_b; q̇] (world). The base height, roll and pitch
+    /// stay at the values the state gives (the identity pose by default).
+    Planar,
+    /// A fixed base (m_b = 0): ν_r = q̇; the base stays where the state
+    /// puts it (the world origin, identity attitude by default).
+    Fixed,
+}
+
+impl Root {
+    /// Every root, in the order of [`Root::name`]s in messages.
+    pub const ALL: [Root; 3] = [Root::Free, Root::Planar, Root::Fixed];
+
+    /// m_b: the base's degrees of freedom (6, 3 or 0).
+    pub const fn nbase(self) -> usize {
+        self.base_indices().len()
+    }
+
+    /// The entries of the free base twist [v_b; ω_b] (0..6) that the root
+    /// keeps, in ν_r order: free 0..6, planar [0, 1, 5] (ẋ, ẏ and the yaw
+    /// rate ω_z), fixed none. The selection P of the module documentation.
+    pub const fn base_indices(self) -> &'static [usize] {
+        match self {
+            Root::Free => &[0, 1, 2, 3, 4, 5],
+            Root::Planar => &[0, 1, 5],
+            Root::Fixed => &[],
+        }
+    }
+
+    /// The name used by `--root`, Python's `root=` and the C and Octave
+    /// interfaces: `free`, `planar` or `fixed`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Root::Free => "free",
+            Root::Planar => "planar",
+            Root::Fixed => "fixed",
+        }
+    }
+
+    /// The names of ν_r's base entries (world frame): `vx` ... `wz`.
+    pub fn base_velocity_names(self) -> Vec<&'static str> {
+        const NAMES: [&str; 6] = ["vx", "vy", "vz", "wx", "wy", "wz"];
+        self.base_indices().iter().map(|&k| NAMES[k]).collect()
+    }
+
+    /// Indices into the free ν (6 + n) of ν_r's entries (m_b + n): the
+    /// base entries, then 6..6 + n.
+    pub fn velocity_indices(self, n: usize) -> Vec<usize> {
+        self.base_indices()
+            .iter()
+            .copied()
+            .chain(6..6 + n)
+            .collect()
+    }
+}
+
+impl fmt::Display for Root {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A root name that is not `free`, `planar` or `fixed`.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown root `{0}` (expected free, planar or fixed)")]
+pub struct UnknownRoot(pub String);
+
+impl FromStr for Root {
+    type Err = UnknownRoot;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Root::ALL
+            .into_iter()
+            .find(|r| r.name() == s.trim())
+            .ok_or_else(|| UnknownRoot(s.to_string()))
+    }
+}
+
+impl crate::LoadOptions {
+    /// Sets [`LoadOptions::root`](crate::LoadOptions::root): the base's root
+    /// joint (free by default).
+    pub fn root(mut self, root: Root) -> Self {
+        self.root = root;
+        self
+    }
+}
+
+impl crate::Model {
+    /// The base's root joint (free, planar or fixed).
+    pub fn root(&self) -> Root {
+        self.root
+    }
+
+    /// m_b: the base's degrees of freedom, 6 (free), 3 (planar) or 0
+    /// (fixed); ν_r has m_b + n entries.
+    pub fn nbase(&self) -> usize {
+        self.root.nbase()
+    }
+
+    /// Indices into the free ν (6 + n) of the root's ν_r (m_b + n)
+    /// ([`Root::velocity_indices`]).
+    pub fn root_velocity_indices(&self) -> Vec<usize> {
+        self.root.velocity_indices(self.nv)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_sizes_and_selection() {
+        assert_eq!(Root::default(), Root::Free);
+        for r in Root::ALL {
+            assert_eq!(r.name().parse::<Root>(), Ok(r));
+            assert_eq!(r.base_velocity_names().len(), r.nbase());
+        }
+        assert_eq!(
+            [
+                Root::Free.nbase(),
+                Root::Planar.nbase(),
+                Root::Fixed.nbase()
+            ],
+            [6, 3, 0]
+        );
+        assert_eq!(Root::Planar.velocity_indices(2), vec![0, 1, 5, 6, 7]);
+        assert_eq!(Root::Fixed.velocity_indices(2), vec![6, 7]);
+        let e = "rolling".parse::<Root>().unwrap_err().to_string();
+        assert!(e.contains("rolling") && e.contains("planar"), "{e}");
+    }
+}
