@@ -138,6 +138,27 @@ pub unsafe extern "C" fn spacearm_options_set_triangle_slack(
     })
 }
 
+/// The base's root joint (docs/CONVENTIONS.md, "Root joint"): `root` =
+/// "free" (the free-floating base, default), "planar" (an air-bearing
+/// table: world x, y and yaw) or "fixed"; [`spacearm_model_nbase`] then
+/// gives m_b = 6, 3 or 0. The workspace queries compute on the free root
+/// only: on a planar or fixed root they return an argument error naming
+/// the root (`spacearm eval` and Python's `Model.eval` give the root's
+/// quantities).
+#[no_mangle]
+pub unsafe extern "C" fn spacearm_options_set_root(
+    options: *mut SpacearmOptions,
+    root: *const c_char,
+) -> i32 {
+    with_options("spacearm_options_set_root", options, |o| {
+        let name = unsafe { text(root, "root") }?;
+        o.root = name
+            .parse()
+            .map_err(|e: spacearm_model::UnknownRoot| Error::argument(e.to_string()))?;
+        Ok(())
+    })
+}
+
 /// Expresses the base pose and twist at `link` (rigidly attached to the
 /// root) instead of the root link; null: the root link again.
 #[no_mangle]
@@ -281,11 +302,11 @@ pub unsafe extern "C" fn spacearm_model_nv(model: *const SpacearmModel) -> usize
     size_of(model, 0, |m| m.model.dof())
 }
 
-/// m_b, the number of base velocity coordinates: 6 (free-floating base;
-/// 0 for a null model).
+/// m_b, the number of base velocity coordinates: 6 (free-floating base),
+/// 3 (planar root), 0 (fixed root; also for a null model).
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_model_nbase(model: *const SpacearmModel) -> usize {
-    size_of(model, 0, |_| 6)
+    size_of(model, 0, |m| m.model.nbase())
 }
 
 /// Length of the configuration x = [r_b (3); Q_b (4, [w, x, y, z]); q (nq)]:

@@ -24,6 +24,12 @@ pub(crate) fn with_ws(
     guard(name, || {
         let ws = unsafe { handle_mut(workspace, "workspace") }?;
         let n = ws.model().dof();
+        let root = ws.model().root();
+        if root != spacearm_model::Root::Free {
+            return Err(Error::argument(format!(
+                "{name}: the C workspace computes on the free root; the model has the {root} root (its quantities: `spacearm eval --root {root}` or Python's Model.eval)"
+            )));
+        }
         body(ws, n)
     })
 }

@@ -243,20 +243,6 @@ pub(crate) fn refuse_root(what: &str) -> Result<(), CliError> {
     }
 }
 
-/// `Ok(())` on a free root, else the one-line error that `what` needs the
-/// free-floating base.
-pub(crate) fn require_free_root(
-    model: &spacearm::model::Model,
-    what: &str,
-) -> Result<(), CliError> {
-    match model.root() {
-        spacearm::model::Root::Free => Ok(()),
-        r => Err(CliError::new(format!(
-            "{what} needs the free-floating base (--root free); it does not run on the {r} root"
-        ))),
-    }
-}
-
 /// Loads a URDF robot with the run's options (`--strict`, `--repair`,
 /// `--base-frame`, `--base-body`, `--armature`; a `ROBOT.joints.toml`
 /// beside the URDF), the error naming the file (once): the one loader of

@@ -233,3 +233,49 @@ pub fn root_generalized_jacobian(
     let k = chol.solve(&h_r.view((0, mb), (mb, n)).into_owned());
     Ok(j_m - root_select_columns(model.root(), j_b) * k)
 }
+
+/// Eq. 7 on the model's root: the base twist [v_b; ω_b] (world, the free
+/// layout, zero where the root has no freedom) that the momentum
+/// `momentum` [P; L_b] about the base origin imposes while the joints move
+/// at q̇ — ν_b,r = H_b,r⁻¹ (Pᵀ_b [P; L_b] − H_bm,r q̇) with the root's
+/// m_b rows (planar: P_x, P_y, L_z), zero on a fixed root. `h` is the free
+/// H ((6+n)²). On a free root the 6×6 solve of
+/// [`crate::base_twist_from_momentum`].
+pub fn root_base_twist(
+    root: Root,
+    h: &DMatrix<f64>,
+    momentum: &crate::Momentum<crate::AboutBase>,
+    qd: &[f64],
+) -> Result<nalgebra::Vector6<f64>, DynamicsError> {
+    if root == Root::Free {
+        return crate::momentum::base_twist_from_inertia(h, momentum, qd);
+    }
+    let rows = root.base_indices();
+    let mb = rows.len();
+    let mut twist = nalgebra::Vector6::zeros();
+    if mb == 0 {
+        return Ok(twist);
+    }
+    let m = momentum.to_vector();
+    let h_b = DMatrix::from_fn(mb, mb, |i, j| h[(rows[i], rows[j])]);
+    let rhs = DVector::from_fn(mb, |i, _| {
+        m[rows[i]]
+            - qd.iter()
+                .enumerate()
+                .map(|(k, x)| h[(rows[i], 6 + k)] * x)
+                .sum::<f64>()
+    });
+    let x = h_b
+        .cholesky()
+        .ok_or(DynamicsError::NotPositiveDefinite { what: "H_b (root)" })?
+        .solve(&rhs);
+    for (i, &r) in rows.iter().enumerate() {
+        twist[r] = x[i];
+    }
+    if !twist.iter().all(|v| v.is_finite()) {
+        return Err(DynamicsError::NonFinite {
+            what: "base twist from momentum (eq. 7, root)",
+        });
+    }
+    Ok(twist)
+}

@@ -30,6 +30,7 @@
 // Loops over joint indices address several matrices at once.
 #![allow(clippy::needless_range_loop)]
 
+pub mod airbearing;
 pub mod capture;
 pub mod compare;
 pub mod ets7;

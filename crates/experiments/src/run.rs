@@ -296,6 +296,22 @@ impl RunSpec {
 
     /// Runs it; `on_step` sees the time after every step.
     pub fn run(&self, model: &Model, on_step: &mut dyn FnMut(f64)) -> Result<RunOutput, RunError> {
+        // A planar or fixed root (docs/CONVENTIONS.md, "Root joint"): the
+        // torque laws, the reactionless rates and the task law run on it;
+        // the flexible base and the reach have their own base model.
+        let root = model.root();
+        if root != spacearm_model::Root::Free {
+            if matches!(self.base, Base::Flexible(_)) {
+                return Err(bad(format!(
+                    "the flexible base has its own base model: load the robot with the free root, not the {root} root"
+                )));
+            }
+            if matches!(self.law, Law::Reach { .. }) {
+                return Err(bad(format!(
+                    "the reach law runs on the free root only, not on the {root} root"
+                )));
+            }
+        }
         match &self.base {
             Base::FreeFloating => self.run_free(model, on_step),
             Base::Flexible(params) => self.run_flex(model, params, on_step),

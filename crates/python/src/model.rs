@@ -48,8 +48,14 @@ fn options(
     base_frame: Option<String>,
     base_body: Option<BaseBodyArg>,
     triangle_slack: Option<f64>,
-) -> LoadOptions {
+    root: Option<String>,
+) -> PyResult<LoadOptions> {
     let mut o = LoadOptions::default().strict(strict).repair(repair);
+    if let Some(r) = root {
+        o.root = r
+            .parse::<spacearm_model::Root>()
+            .map_err(|e| value_error(format!("root: {e}")))?;
+    }
     o.base_frame = base_frame;
     o.base_body = base_body.map(|(mass, com, inertia)| BaseBody {
         mass,
@@ -63,7 +69,7 @@ fn options(
     if let Some(s) = triangle_slack {
         o.triangle_slack = s;
     }
-    o
+    Ok(o)
 }
 
 /// A 3×3 inertia from (3, 3) or the six [ixx, iyy, izz, ixy, ixz, iyz].
@@ -107,7 +113,8 @@ impl PyModel {
 impl PyModel {
     /// Loads a URDF file (see `spacearm.Model.from_urdf`).
     #[staticmethod]
-    #[pyo3(signature = (path, strict=false, repair=false, base_frame=None, base_body=None, triangle_slack=None))]
+    #[pyo3(signature = (path, strict=false, repair=false, base_frame=None, base_body=None, triangle_slack=None, root=None))]
+    #[allow(clippy::too_many_arguments)]
     fn from_urdf(
         path: std::path::PathBuf,
         strict: bool,
@@ -115,11 +122,12 @@ impl PyModel {
         base_frame: Option<String>,
         base_body: Option<BaseBodyArg>,
         triangle_slack: Option<f64>,
+        root: Option<String>,
     ) -> PyResult<Self> {
         let file = path.display().to_string();
         let urdf = std::fs::read_to_string(&path)
             .map_err(|e| ModelError::new_err(format!("cannot read {file}: {e}")))?;
-        let o = options(strict, repair, base_frame, base_body, triangle_slack);
+        let o = options(strict, repair, base_frame, base_body, triangle_slack, root)?;
         build(Source {
             urdf,
             options: o,
@@ -133,7 +141,8 @@ impl PyModel {
 
     /// Loads a URDF document from a string.
     #[staticmethod]
-    #[pyo3(signature = (text, strict=false, repair=false, base_frame=None, base_body=None, triangle_slack=None))]
+    #[pyo3(signature = (text, strict=false, repair=false, base_frame=None, base_body=None, triangle_slack=None, root=None))]
+    #[allow(clippy::too_many_arguments)]
     fn from_urdf_string(
         text: String,
         strict: bool,
@@ -141,8 +150,9 @@ impl PyModel {
         base_frame: Option<String>,
         base_body: Option<BaseBodyArg>,
         triangle_slack: Option<f64>,
+        root: Option<String>,
     ) -> PyResult<Self> {
-        let o = options(strict, repair, base_frame, base_body, triangle_slack);
+        let o = options(strict, repair, base_frame, base_body, triangle_slack, root)?;
         build(Source {
             urdf: text,
             options: o,
@@ -184,6 +194,18 @@ impl PyModel {
     #[getter]
     fn dof(&self) -> usize {
         self.model.dof()
+    }
+
+    /// The base's root joint: "free", "planar" or "fixed".
+    #[getter]
+    fn root(&self) -> &'static str {
+        self.model.root().name()
+    }
+
+    /// m_b, the base's degrees of freedom: 6 (free), 3 (planar), 0 (fixed).
+    #[getter]
+    fn nbase(&self) -> usize {
+        self.model.nbase()
     }
 
     /// The joint names, in q order.
@@ -264,6 +286,7 @@ impl PyModel {
             base_body,
             o.triangle_slack,
             inertials,
+            o.root.name(),
         );
         let restore = py.get_type::<PyModel>().getattr("_restore")?;
         PyTuple::new(py, [restore, args.into_pyobject(py)?.into_any()])
@@ -280,8 +303,16 @@ impl PyModel {
         base_body: Option<BaseBodyArg>,
         triangle_slack: f64,
         inertials: Vec<(String, f64, [f64; 12])>,
+        root: String,
     ) -> PyResult<Self> {
-        let o = options(strict, repair, base_frame, base_body, Some(triangle_slack));
+        let o = options(
+            strict,
+            repair,
+            base_frame,
+            base_body,
+            Some(triangle_slack),
+            Some(root),
+        )?;
         let inertials = inertials
             .into_iter()
             .map(|(name, mass, v)| {

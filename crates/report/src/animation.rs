@@ -46,6 +46,29 @@ pub fn ets7_paths(urdf: &Path, model: &Model, res: &Ets7Result) -> Result<Animat
     Ok(anim)
 }
 
+/// The air-bearing experiment (spacearm_experiments::airbearing): the
+/// yaw-only reactionless hand line and the joint-space line side by side,
+/// on the planar root (no exaggeration: the joint-space path turns the base
+/// by degrees).
+pub fn airbearing(
+    urdf: &Path,
+    model: &Model,
+    res: &spacearm_experiments::airbearing::AirBearingResult,
+) -> Result<Animation, ViewerError> {
+    let mut anim = Animation::new(urdf, model)?;
+    anim.title("Air-bearing table: yaw-only reactionless reach and a joint-space move")
+        .add_trajectory(
+            "reactionless (yaw kept)",
+            &Samples::from_states(&res.reactionless.time, &res.reactionless.states),
+        )
+        .add_trajectory(
+            "joint-space line",
+            &Samples::from_states(&res.joint_space.time, &res.joint_space.states),
+        )
+        .end_effector("hand");
+    Ok(anim)
+}
+
 /// The ETS-VII 1° pitch maneuver by arm motion, base rotation
 /// ×[`MANEUVER_EXAGGERATION`].
 pub fn maneuver(

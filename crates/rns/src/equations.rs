@@ -359,3 +359,36 @@ pub fn eq18_adjugate_weight(sigma: &[f64], i: usize) -> f64 {
         .map(|(_, s)| s)
         .product()
 }
+
+/// Eq. 16 on a planar root (docs/CONVENTIONS.md, "Root joint"): the
+/// stacked system `[H̃_ωz,m; J_vm,xy] φ̇ = [0; v_xy]` into `a` ((1+2)×n) and
+/// `y` (3): the **yaw-only coupling** H̃_ωz,m (1×n,
+/// [`CouplingInertia::yaw_coupling`](crate::coupling::CouplingInertia::yaw_coupling),
+/// the planar analogue of eq. 13's H̃_bm) above the world x and y rows of
+/// eq. 14's partial Jacobian J_vm = J_v − J_Tg (`task_jacobian`, 3×n), and
+/// the hand's planar velocity v_xy (world). Square for a three-joint planar
+/// arm: its solution moves the hand at v_xy with the base yaw kept, while
+/// the base translates.
+pub fn eq16_planar_yaw_stacked_into<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
+    yaw_coupling: &Matrix<f64, R, C, S>,
+    task_jacobian: &DMatrix<f64>,
+    task_rate_xy: &nalgebra::Vector2<f64>,
+    a: &mut DMatrix<f64>,
+    y: &mut DVector<f64>,
+) -> Result<(), RnsError> {
+    let n = yaw_coupling.ncols();
+    check_shape("yaw coupling H̃_ωz,m", (yaw_coupling.nrows(), n), (1, n))?;
+    check_shape("task Jacobian", task_jacobian.shape(), (3, n))?;
+    check_shape("stacked matrix [H̃_ωz,m; J_xy]", a.shape(), (3, n))?;
+    check_len("stacked right-hand side", y.len(), 3)?;
+    check_finite("task rate", task_rate_xy.as_slice())?;
+    for j in 0..n {
+        a[(0, j)] = yaw_coupling[(0, j)];
+        a[(1, j)] = task_jacobian[(0, j)];
+        a[(2, j)] = task_jacobian[(1, j)];
+    }
+    y[0] = 0.0;
+    y[1] = task_rate_xy[0];
+    y[2] = task_rate_xy[1];
+    Ok(())
+}

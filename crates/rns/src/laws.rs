@@ -283,8 +283,8 @@ impl<F: TaskCommand> TaskLaw<F> {
             self.frame,
             self.space,
         )?;
-        let k = self.ws.rns.kind().rows();
-        let info = if k + 3 == n {
+        let k = self.ws.rns.rows();
+        let info = if k + 3 == n && k == self.task.rows() {
             self.task.solve_stacked_last(
                 self.ws.rns.coupling_matrix(),
                 &v,
@@ -405,14 +405,17 @@ impl RnsRates {
         rest_orientation: UnitQuaternion<f64>,
     ) -> Result<Self, RnsError> {
         let n = model.dof();
-        let k = kind.rows();
+        let k = kind.rows_on(model.root());
         check_len("xi", xi.len(), n)?;
         if gain.shape() != (k, k) {
             return Err(RnsError::BadSetting(format!(
                 "the gain G is {}×{}, the {} coupling needs {k}×{k}",
                 gain.nrows(),
                 gain.ncols(),
-                if k == 3 { "attitude" } else { "full" }
+                match kind {
+                    CouplingKind::Attitude => "attitude",
+                    CouplingKind::Full => "full",
+                }
             )));
         }
         check_finite("gain G", gain.as_slice())?;
@@ -450,9 +453,18 @@ impl RnsRates {
             let d =
                 crate::base::base_displacement(state, &self.rest_position, &self.rest_orientation)
                     .into_vector();
-            let off = 6 - self.dx.len();
-            for k in 0..self.dx.len() {
-                self.dx[k] = d[off + k];
+            // The displacement components the coupling's rows stand for
+            // (the last k of [Δr; Δφ]: the attitude, or the planar yaw; the
+            // planar root's full coupling takes x, y and yaw).
+            let k = self.dx.len();
+            let planar_full = [0, 1, 5];
+            for i in 0..k {
+                let idx = if model.root() == spacearm_model::Root::Planar && k == 3 {
+                    planar_full[i]
+                } else {
+                    6 - k + i
+                };
+                self.dx[i] = d[idx];
             }
         }
         let rns = &mut self.ws.rns;

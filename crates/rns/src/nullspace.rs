@@ -11,6 +11,7 @@ use crate::coupling::CouplingInertia;
 use crate::equations;
 use crate::error::{check_len, check_shape, RnsError};
 use crate::linalg::{RankTolerance, Svd};
+use spacearm_model::Root;
 
 /// Which momentum the reaction null space annihilates.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -26,12 +27,23 @@ pub enum CouplingKind {
 }
 
 impl CouplingKind {
-    /// Rows of the coupling matrix: 6 for [`CouplingKind::Full`], 3 for
-    /// [`CouplingKind::Attitude`].
+    /// Rows of the coupling matrix on the free root: 6 for
+    /// [`CouplingKind::Full`], 3 for [`CouplingKind::Attitude`].
     pub fn rows(&self) -> usize {
-        match self {
-            CouplingKind::Full => 6,
-            CouplingKind::Attitude => 3,
+        self.rows_on(Root::Free)
+    }
+
+    /// Rows of the coupling matrix on a root (docs/CONVENTIONS.md, "Root
+    /// joint"): the full coupling has the root's m_b rows (6, 3: x, y and
+    /// ω_z, 0), the attitude-only coupling 3 on the free root, 1 on the
+    /// planar root (the **yaw-only coupling** H̃_ωz,m, the planar analogue
+    /// of eq. 13) and 0 on a fixed root.
+    pub fn rows_on(&self, root: Root) -> usize {
+        match (self, root) {
+            (CouplingKind::Full, r) => r.nbase(),
+            (CouplingKind::Attitude, Root::Free) => 3,
+            (CouplingKind::Attitude, Root::Planar) => 1,
+            (CouplingKind::Attitude, Root::Fixed) => 0,
         }
     }
 }
@@ -48,6 +60,7 @@ impl CouplingKind {
 #[derive(Debug, Clone)]
 pub struct ReactionNullSpace {
     kind: CouplingKind,
+    root: Root,
     n: usize,
     tol: RankTolerance,
     svd: Svd,
@@ -62,10 +75,24 @@ pub struct ReactionNullSpace {
 impl ReactionNullSpace {
     /// A workspace for an n-joint model.
     pub fn new(n: usize, kind: CouplingKind, tol: RankTolerance) -> Result<Self, RnsError> {
+        Self::on_root(n, kind, Root::Free, tol)
+    }
+
+    /// A workspace for an n-joint model on the root `root`: the coupling
+    /// has [`CouplingKind::rows_on`] rows (on a planar root the full
+    /// coupling H_bm's rows x, y and ω_z, 3×n, and the yaw-only coupling
+    /// H̃_ωz,m, 1×n; none on a fixed root, whose RNS is every joint rate).
+    pub fn on_root(
+        n: usize,
+        kind: CouplingKind,
+        root: Root,
+        tol: RankTolerance,
+    ) -> Result<Self, RnsError> {
         tol.validate()?;
-        let k = kind.rows();
+        let k = kind.rows_on(root);
         Ok(Self {
             kind,
+            root,
             n,
             tol,
             svd: Svd::new(k, n),
@@ -81,10 +108,30 @@ impl ReactionNullSpace {
     /// Recomputes everything from the coupling blocks (H_bm or H̃_ωm,
     /// according to [`ReactionNullSpace::kind`]).
     pub fn update(&mut self, coupling: &CouplingInertia) -> Result<(), RnsError> {
-        match self.kind {
-            CouplingKind::Full => self.update_from_matrix(&coupling.h_bm),
-            CouplingKind::Attitude => self.update_from_matrix(&coupling.h_wm_tilde),
+        match (self.kind, self.root) {
+            (CouplingKind::Full, Root::Free) => self.update_from_matrix(&coupling.h_bm),
+            (CouplingKind::Attitude, Root::Free) => self.update_from_matrix(&coupling.h_wm_tilde),
+            (CouplingKind::Full, root) => {
+                let rows = root.base_indices();
+                self.update_from_matrix(&coupling.h_bm.select_rows(rows))
+            }
+            (CouplingKind::Attitude, Root::Planar) => {
+                self.update_from_matrix(&coupling.yaw_coupling())
+            }
+            (CouplingKind::Attitude, Root::Fixed) => {
+                self.update_from_matrix(&DMatrix::<f64>::zeros(0, self.n))
+            }
         }
+    }
+
+    /// The root whose base the coupling is of.
+    pub fn root(&self) -> Root {
+        self.root
+    }
+
+    /// k, the rows of the coupling matrix ([`CouplingKind::rows_on`]).
+    pub fn rows(&self) -> usize {
+        self.kind.rows_on(self.root)
     }
 
     /// Recomputes everything from a k×n coupling matrix given directly.
@@ -92,8 +139,14 @@ impl ReactionNullSpace {
         &mut self,
         h: &Matrix<f64, R, C, S>,
     ) -> Result<(), RnsError> {
-        let k = self.kind.rows();
+        let k = self.rows();
         check_shape("coupling matrix", (h.nrows(), h.ncols()), (k, self.n))?;
+        if k == 0 {
+            // A fixed root: nothing couples, every joint rate is reactionless.
+            self.rank = 0;
+            self.projector.fill_with_identity();
+            return Ok(());
+        }
         for j in 0..self.n {
             for i in 0..k {
                 self.matrix[(i, j)] = h[(i, j)];

@@ -83,6 +83,11 @@ impl TaskConstrained {
         }
     }
 
+    /// k, the coupling rows the stacked system of eqs. 16/17 was sized for.
+    pub fn rows(&self) -> usize {
+        self.k
+    }
+
     /// The reactionless task Jacobian (3×n, world frame) of a frame's origin
     /// (module docs): `J_v − J_Tg` for [`TaskSpace::Linear`]
     /// ([`equations::eq14_linear_partial_jacobian_into`]), `J_ω` for

@@ -32,7 +32,7 @@ impl RnsWorkspace {
             kin: KinematicsData::new(model),
             dynamics: DynamicsData::new(model),
             coupling: CouplingInertia::zeros(model.dof()),
-            rns: ReactionNullSpace::new(model.dof(), kind, tol)?,
+            rns: ReactionNullSpace::on_root(model.dof(), kind, model.root(), tol)?,
         })
     }
 

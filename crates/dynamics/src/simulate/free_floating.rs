@@ -108,17 +108,33 @@ impl OdeSystem for FreeFloatingDynamics<'_> {
         unpack_state(y, &mut self.state);
         self.eval_torque(t)?;
         self.loads.gather(t, &self.state)?;
-        let nu_dot = aba(
-            self.model,
-            &mut self.data,
-            &self.state,
-            self.tau.as_slice(),
-            &self.gravity,
-            &self.loads.buf,
-        )?;
         let c = 7 + self.model.dof();
+        if self.model.root() == spacearm_model::Root::Free {
+            let nu_dot = aba(
+                self.model,
+                &mut self.data,
+                &self.state,
+                self.tau.as_slice(),
+                &self.gravity,
+                &self.loads.buf,
+            )?;
+            dy[c..].copy_from_slice(nu_dot.as_slice());
+        } else {
+            // A planar or fixed root: ν̇ = P ν̇_r (docs/CONVENTIONS.md,
+            // "Root joint"), the base staying on its plane (or still).
+            let nu_dot_r = crate::root_forward_dynamics(
+                self.model,
+                &mut self.data,
+                &self.state,
+                self.tau.as_slice(),
+                &self.gravity,
+                &self.loads.buf,
+            )?;
+            let nu_dot = crate::root_expand(self.model, &nu_dot_r)?;
+            self.data.nu_dot.copy_from(&nu_dot);
+            dy[c..].copy_from_slice(nu_dot.as_slice());
+        }
         floating_base_configuration_rate(&y[..c], &y[c..], &mut dy[..c]);
-        dy[c..].copy_from_slice(nu_dot.as_slice());
         Ok(())
     }
 }

@@ -10,7 +10,6 @@ use crate::integrate::{
     normalize_base_quaternion, pack_configuration, quaternion_rate_world, unpack_configuration,
     OdeSystem,
 };
-use crate::momentum::base_twist_from_inertia;
 use crate::momentum_types::{AboutWorldOrigin, Momentum};
 use nalgebra::DVector;
 use nalgebra::Vector3;
@@ -151,7 +150,9 @@ impl<'a> MomentumKinematics<'a> {
         check_joint_vector(self.model, t, self.qd.as_slice(), "joint rate law q̇")?;
         let h = crba(self.model, &mut self.data, &self.state)?;
         let about_base = self.momentum.about_base(&self.state.base_position);
-        self.twist = base_twist_from_inertia(h, &about_base, self.qd.as_slice())?;
+        // On a planar or fixed root only the root's m_b rows of the momentum
+        // are conserved (and the base moves only along them).
+        self.twist = crate::root_base_twist(self.model.root(), h, &about_base, self.qd.as_slice())?;
         self.state.base_velocity = self.twist.fixed_rows::<3>(0).into_owned();
         self.state.base_angular_velocity = self.twist.fixed_rows::<3>(3).into_owned();
         self.state.qd.copy_from(&self.qd);

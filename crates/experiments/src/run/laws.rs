@@ -333,7 +333,11 @@ impl Law {
                 } else {
                     coupling(p)?
                 };
-                let k = if flexible { 6 } else { coupling.rows() };
+                let k = if flexible {
+                    6
+                } else {
+                    coupling.rows_on(model.root())
+                };
                 let gain = match motion {
                     RnsMotion::Reactionless => DMatrix::zeros(k, k),
                     _ => {

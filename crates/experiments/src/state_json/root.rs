@@ -138,9 +138,12 @@ mod tests {
             &m,
         )
         .unwrap();
-        assert_eq!(s.state.base_position, [1.0, 2.0, 0.0].into());
+        assert_eq!(s.state.base_position, nalgebra::Vector3::new(1.0, 2.0, 0.0));
         assert!((s.state.base_orientation.angle() - 0.5).abs() < 1e-15);
-        assert_eq!(s.state.base_angular_velocity, [0.0, 0.0, 0.3].into());
+        assert_eq!(
+            s.state.base_angular_velocity,
+            nalgebra::Vector3::new(0.0, 0.0, 0.3)
+        );
         for bad in [
             r#"{"base_quaternion": [1, 0, 0, 0]}"#,
             r#"{"base_angular_velocity": [0, 0, 1]}"#,

@@ -97,9 +97,12 @@ class Model:
 
     @classmethod
     def from_urdf(cls, path, *, strict=False, repair=False, base_frame=None,
-                  base_body=None, triangle_slack=None):
+                  base_body=None, triangle_slack=None, root=None):
         """Loads a URDF file; the root link is the floating base.
 
+        root: the base's root joint, "free" (default: the free-floating
+        base), "planar" (an air-bearing table: world x, y and yaw) or
+        "fixed" (docs/CONVENTIONS.md, "Root joint"); ``nbase`` gives m_b.
         strict: refuse doubtful data (the first warning becomes the error).
         repair: clamp physically impossible link inertias onto the nearest
         valid ones (with a warning) instead of refusing the robot.
@@ -111,14 +114,15 @@ class Model:
         Raises ModelError with the loader's one-line message.
         """
         return cls(_native.Model.from_urdf(
-            str(path), strict, repair, base_frame, _base_body(base_body), triangle_slack))
+            str(path), strict, repair, base_frame, _base_body(base_body), triangle_slack,
+            root))
 
     @classmethod
     def from_urdf_string(cls, text, *, strict=False, repair=False, base_frame=None,
-                         base_body=None, triangle_slack=None):
+                         base_body=None, triangle_slack=None, root=None):
         """Loads a URDF document from a string (options as :meth:`from_urdf`)."""
         return cls(_native.Model.from_urdf_string(
-            text, strict, repair, base_frame, _base_body(base_body), triangle_slack))
+            text, strict, repair, base_frame, _base_body(base_body), triangle_slack, root))
 
     def with_link_inertial(self, link, *, mass, com=(0.0, 0.0, 0.0), inertia):
         """A copy with the inertial of ``link`` replaced: mass (kg), com (3,
@@ -136,6 +140,10 @@ class Model:
 
     name = property(lambda self: self._m.name, doc="The robot's name.")
     dof = property(lambda self: self._m.dof, doc="n, the number of joints (length of q).")
+    root = property(lambda self: self._m.root,
+                    doc='The base\'s root joint: "free", "planar" or "fixed".')
+    nbase = property(lambda self: self._m.nbase,
+                     doc="m_b, the base's degrees of freedom: 6 (free), 3 (planar), 0 (fixed).")
     joint_names = property(lambda self: self._m.joint_names, doc="Joint names in q order.")
     frame_names = property(lambda self: self._m.frame_names,
                            doc="Link and frame names accepted where a frame is named.")
