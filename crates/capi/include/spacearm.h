@@ -175,6 +175,15 @@ int32_t spacearm_options_set_repair(SpacearmOptions *options, int32_t on);
 // principal moment (default 0.1); finite and non-negative.
 int32_t spacearm_options_set_triangle_slack(SpacearmOptions *options, double slack);
 
+// The base's root joint (docs/CONVENTIONS.md, "Root joint"): `root` =
+// "free" (the free-floating base, default), "planar" (an air-bearing
+// table: world x, y and yaw) or "fixed"; [`spacearm_model_nbase`] then
+// gives m_b = 6, 3 or 0. The workspace queries compute on the free root
+// only: on a planar or fixed root they return an argument error naming
+// the root (`spacearm eval` and Python's `Model.eval` give the root's
+// quantities).
+int32_t spacearm_options_set_root(SpacearmOptions *options, const char *root);
+
 // Expresses the base pose and twist at `link` (rigidly attached to the
 // root) instead of the root link; null: the root link again.
 int32_t spacearm_options_set_base_frame(SpacearmOptions *options, const char *link);
@@ -211,8 +220,8 @@ size_t spacearm_model_nq(const SpacearmModel *model);
 // nv, the number of joint velocity coordinates (0 for a null model).
 size_t spacearm_model_nv(const SpacearmModel *model);
 
-// m_b, the number of base velocity coordinates: 6 (free-floating base;
-// 0 for a null model).
+// m_b, the number of base velocity coordinates: 6 (free-floating base),
+// 3 (planar root), 0 (fixed root; also for a null model).
 size_t spacearm_model_nbase(const SpacearmModel *model);
 
 // Length of the configuration x = [r_b (3); Q_b (4, [w, x, y, z]); q (nq)]:
