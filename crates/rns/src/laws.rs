@@ -490,13 +490,9 @@ impl RnsRates {
             // planar root's full coupling takes x, y and yaw).
             let k = self.dx.len();
             let planar_full = [0, 1, 5];
-            for i in 0..k {
-                let idx = if model.root() == spacearm_model::Root::Planar && k == 3 {
-                    planar_full[i]
-                } else {
-                    6 - k + i
-                };
-                self.dx[i] = d[idx];
+            let planar = model.root() == spacearm_model::Root::Planar && k == 3;
+            for (i, dx) in self.dx.iter_mut().enumerate() {
+                *dx = d[if planar { planar_full[i] } else { 6 - k + i }];
             }
         }
         let rns = &mut self.ws.rns;
