@@ -37,6 +37,7 @@ mod joint;
 mod model;
 mod pose;
 mod prepass;
+mod root;
 pub mod sincos;
 mod spec;
 mod urdf;
@@ -52,6 +53,7 @@ pub use model::{
     NO_PARENT,
 };
 pub use pose::{rotation_from_rpy, rpy_from_rotation, skew, Pose, RigidInertia};
+pub use root::{Root, UnknownRoot};
 pub use warning::ModelWarning;
 
 /// Re-export of the linear-algebra crate used in the public API.

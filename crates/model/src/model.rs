@@ -190,6 +190,8 @@ pub struct Model {
     pub(crate) armature: Vec<f64>,
     /// Viscous damping per velocity coordinate (q̇ order).
     pub(crate) damping: Vec<f64>,
+    /// The root joint of the base.
+    pub(crate) root: crate::Root,
 }
 
 impl Model {

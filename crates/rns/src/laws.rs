@@ -309,14 +309,14 @@ impl<F: TaskCommand> TaskLaw<F> {
             self.frame,
             self.space,
         )?;
-        let k = self.ws.rns.kind().rows();
+        let k = self.ws.rns.rows();
         let info = if let Some(d) = &self.task_damping {
             let r =
                 self.task
                     .solve_in_null_space_damped_last(&self.ws.rns, &v, d, &mut self.out)?;
             self.last_task_sigma = r.sigma;
             r.info
-        } else if k + 3 == n {
+        } else if k + 3 == n && k == self.task.rows() {
             self.task.solve_stacked_last(
                 self.ws.rns.coupling_matrix(),
                 &v,
@@ -437,14 +437,17 @@ impl RnsRates {
         rest_orientation: UnitQuaternion<f64>,
     ) -> Result<Self, RnsError> {
         let n = model.dof();
-        let k = kind.rows();
+        let k = kind.rows_on(model.root());
         check_len("xi", xi.len(), n)?;
         if gain.shape() != (k, k) {
             return Err(RnsError::BadSetting(format!(
                 "the gain G is {}×{}, the {} coupling needs {k}×{k}",
                 gain.nrows(),
                 gain.ncols(),
-                if k == 3 { "attitude" } else { "full" }
+                match kind {
+                    CouplingKind::Attitude => "attitude",
+                    CouplingKind::Full => "full",
+                }
             )));
         }
         check_finite("gain G", gain.as_slice())?;
@@ -482,9 +485,14 @@ impl RnsRates {
             let d =
                 crate::base::base_displacement(state, &self.rest_position, &self.rest_orientation)
                     .into_vector();
-            let off = 6 - self.dx.len();
-            for k in 0..self.dx.len() {
-                self.dx[k] = d[off + k];
+            // The displacement components the coupling's rows stand for
+            // (the last k of [Δr; Δφ]: the attitude, or the planar yaw; the
+            // planar root's full coupling takes x, y and yaw).
+            let k = self.dx.len();
+            let planar_full = [0, 1, 5];
+            let planar = model.root() == spacearm_model::Root::Planar && k == 3;
+            for (i, dx) in self.dx.iter_mut().enumerate() {
+                *dx = d[if planar { planar_full[i] } else { 6 - k + i }];
             }
         }
         let rns = &mut self.ws.rns;
