@@ -332,6 +332,30 @@ impl JointKind {
         self.axes().len()
     }
 
+    /// Where the joint's unit quaternion [w, x, y, z] starts in its q_j
+    /// (floating: 3, after the position; spherical: 0), `None` for the kinds
+    /// without one. The quaternion must be unit: states are checked
+    /// (`State::validate`), integration keeps it unit.
+    #[inline]
+    pub const fn quaternion(self) -> Option<usize> {
+        match self {
+            JointKind::Floating => Some(3),
+            JointKind::Spherical => Some(0),
+            JointKind::Revolute | JointKind::Prismatic | JointKind::Planar => None,
+        }
+    }
+
+    /// Whether a motor drives the joint: revolute, prismatic and spherical
+    /// joints are actuated; a planar or floating joint inside the tree (a
+    /// second free body, a target drifting in the same URDF, a body on a
+    /// table) is passive — its generalized force is zero unless a
+    /// simulation is given one, and a control law that assumes every joint
+    /// is actuated refuses it ([`crate::Model::passive_joints`]).
+    #[inline]
+    pub const fn actuated(self) -> bool {
+        !matches!(self, JointKind::Planar | JointKind::Floating)
+    }
+
     /// The columns of S_j in the child frame, in velocity order.
     #[inline(always)]
     pub const fn axes(self) -> &'static [UnitAxis] {
@@ -384,6 +408,40 @@ impl JointKind {
             (JointKind::Prismatic, _) | (JointKind::Planar, _) => "m",
             (JointKind::Floating, 0..=2) => "m",
             (JointKind::Floating, _) | (JointKind::Spherical, _) => "",
+        }
+    }
+
+    /// The suffix naming configuration coordinate `c` of a multi-DoF joint
+    /// (`x`, `y`, `theta` for planar; `x`, `y`, `z`, `qw`, `qx`, `qy`, `qz`
+    /// for floating; `qw` .. `qz` for spherical); `""` for a one-DoF joint,
+    /// whose coordinate is named by the joint alone.
+    pub const fn coordinate_suffix(self, c: usize) -> &'static str {
+        const QUAT: [&str; 4] = ["qw", "qx", "qy", "qz"];
+        match (self, c) {
+            (JointKind::Revolute | JointKind::Prismatic, _) => "",
+            (JointKind::Planar, 0) | (JointKind::Floating, 0) => "x",
+            (JointKind::Planar, 1) | (JointKind::Floating, 1) => "y",
+            (JointKind::Planar, _) => "theta",
+            (JointKind::Floating, 2) => "z",
+            (JointKind::Floating, _) => QUAT[(c - 3) % 4],
+            (JointKind::Spherical, _) => QUAT[c % 4],
+        }
+    }
+
+    /// The suffix naming velocity coordinate `k` of a multi-DoF joint:
+    /// `vx`, `vy`, `vz` for a slide along a child-frame axis, `wx`, `wy`,
+    /// `wz` for a rotation about one (`""` for a one-DoF joint).
+    pub const fn velocity_suffix(self, k: usize) -> &'static str {
+        if self.nv() == 1 {
+            return "";
+        }
+        match self.axis(k) {
+            UnitAxis::Linear(0) => "vx",
+            UnitAxis::Linear(1) => "vy",
+            UnitAxis::Linear(_) => "vz",
+            UnitAxis::Angular(0) => "wx",
+            UnitAxis::Angular(1) => "wy",
+            UnitAxis::Angular(_) => "wz",
         }
     }
 
