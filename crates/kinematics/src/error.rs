@@ -16,6 +16,19 @@ pub enum StateError {
         /// Given length.
         got: usize,
     },
+    /// A joint quaternion that is not unit.
+    #[error(
+        "joint `{joint}`'s quaternion q[{first}..{}] has norm {norm} (must be 1 within 1e-6)",
+        first + 4
+    )]
+    Quaternion {
+        /// The joint's name.
+        joint: String,
+        /// Index in q of the quaternion's w.
+        first: usize,
+        /// Its norm.
+        norm: f64,
+    },
     /// NaN or infinity.
     #[error("`{field}` contains a NaN or infinite value")]
     NonFinite {

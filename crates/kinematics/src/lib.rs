@@ -53,7 +53,7 @@ pub use passes::joint_placement;
 /// The sine and cosine of the joint angles (kept in the model crate, where
 /// the joint model computes `X_J(q)`; re-exported at its old place).
 pub use spacearm_model::sincos;
-pub use state::{Acceleration, State};
+pub use state::{check_joint_quaternions, Acceleration, State, QUATERNION_TOLERANCE};
 
 use spacearm_model::{FrameId, Model};
 

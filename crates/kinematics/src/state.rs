@@ -7,37 +7,42 @@ use crate::error::StateError;
 
 /// Position and velocity of a floating-base system (SpaceDyn's state).
 ///
-/// Layout of the generalized velocity ν = [v_b; ω_b; q̇] (6 + n), all
+/// Layout of the generalized velocity ν = [v_b; ω_b; q̇] (6 + n_v), all
 /// world-frame: v_b is the velocity of the base link origin, ω_b the base's
-/// angular velocity.
+/// angular velocity. q has n_q entries ([`Model::nq`], each joint's
+/// configuration in tree order, a quaternion [w, x, y, z] as four), q̇ n_v
+/// ([`Model::nv`]; a multi-DoF inner joint's velocity is the child's twist
+/// relative to the parent in the child's frame, linear then angular).
 #[derive(Debug, Clone, PartialEq)]
 pub struct State {
     /// r_b: world position of the base link frame origin (m).
     pub base_position: Vector3<f64>,
     /// Q_b: base attitude, world-from-base (A_b = its rotation matrix).
     pub base_orientation: UnitQuaternion<f64>,
-    /// q: joint positions (rad or m), model joint order.
+    /// q: joint configuration (n_q entries: rad or m, and the unit
+    /// quaternions [w, x, y, z] of floating and spherical joints), model
+    /// joint order.
     pub q: DVector<f64>,
     /// v_b: world velocity of the base origin (m/s).
     pub base_velocity: Vector3<f64>,
     /// ω_b: world angular velocity of the base (rad/s).
     pub base_angular_velocity: Vector3<f64>,
-    /// q̇: joint rates.
+    /// q̇: joint velocities (n_v entries).
     pub qd: DVector<f64>,
 }
 
 impl State {
     /// The base at the world origin, identity attitude, everything at rest,
-    /// q = 0.
+    /// q the neutral configuration ([`Model::neutral_configuration`]: zeros,
+    /// identity joint quaternions).
     pub fn zero(model: &Model) -> Self {
-        let n = model.dof();
         Self {
             base_position: Vector3::zeros(),
             base_orientation: UnitQuaternion::identity(),
-            q: DVector::zeros(n),
+            q: DVector::from_vec(model.neutral_configuration()),
             base_velocity: Vector3::zeros(),
             base_angular_velocity: Vector3::zeros(),
-            qd: DVector::zeros(n),
+            qd: DVector::zeros(model.nv()),
         }
     }
 
@@ -68,10 +73,16 @@ impl State {
         Ok(())
     }
 
-    /// Checks sizes against the model and that every entry is finite.
+    /// Checks sizes against the model (q: n_q entries, q̇: n_v), that every
+    /// entry is finite and that every joint quaternion is unit within
+    /// [`QUATERNION_TOLERANCE`] (the algorithms use it normalised; a
+    /// quaternion further off is an error naming the joint, not a silent
+    /// rescaling).
     pub fn validate(&self, model: &Model) -> Result<(), StateError> {
-        let n = model.dof();
-        for (field, len) in [("q", self.q.len()), ("qd", self.qd.len())] {
+        for (field, len, n) in [
+            ("q", self.q.len(), model.nq()),
+            ("qd", self.qd.len(), model.nv()),
+        ] {
             if len != n {
                 return Err(StateError::Length {
                     field,
@@ -97,8 +108,33 @@ impl State {
                 return Err(StateError::NonFinite { field });
             }
         }
-        Ok(())
+        check_joint_quaternions(model, self.q.as_slice())
     }
+}
+
+/// How far from 1 the norm of a joint quaternion in a state may be
+/// (`State::validate`): 1e-6, room for a quaternion written with seven
+/// significant digits.
+pub const QUATERNION_TOLERANCE: f64 = 1e-6;
+
+/// Checks that every joint quaternion in the configuration `q` (n_q
+/// entries) has unit norm within [`QUATERNION_TOLERANCE`].
+pub fn check_joint_quaternions(model: &Model, q: &[f64]) -> Result<(), StateError> {
+    for (k, jm) in model.joint_models().iter().enumerate().skip(1) {
+        let Some(o) = jm.kind.quaternion() else {
+            continue;
+        };
+        let at = jm.idx_q + o;
+        let norm = q[at..at + 4].iter().map(|x| x * x).sum::<f64>().sqrt();
+        if (norm - 1.0).abs() > QUATERNION_TOLERANCE {
+            return Err(StateError::Quaternion {
+                joint: model.joints()[k - 1].name.clone(),
+                first: at,
+                norm,
+            });
+        }
+    }
+    Ok(())
 }
 
 /// Generalized acceleration ν̇ = [v̇_b; ω̇_b; q̈]: world-frame time

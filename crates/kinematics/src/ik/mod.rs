@@ -303,9 +303,9 @@ impl IkOptions {
 /// A converged solution of an [`IkProblem`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct IkSolution {
-    /// The joint positions (rad or m), within the limits when
-    /// [`IkOptions::respect_limits`]; an unlimited revolute joint on the
-    /// path is wrapped into [−π, π].
+    /// The joint configuration (n_q entries: rad or m, unit joint
+    /// quaternions), within the limits when [`IkOptions::respect_limits`];
+    /// an unlimited revolute joint on the path is wrapped into [−π, π].
     pub q: DVector<f64>,
     /// Remaining position distance (m) on the weighted axes (within the
     /// tolerance).

@@ -7,7 +7,9 @@
 //! distance from the origin of body b_{i−1} to joint j_i (i ≥ 2; a link
 //! length), d_F the distance from body b_m's origin to F's origin and s_i
 //! the stroke of a prismatic joint (max(|lower|, |upper|) within its limits,
-//! unbounded without them). A revolute joint turns about its own origin and
+//! unbounded without them; a planar or floating joint on the path, which
+//! translates without limits, makes R unbounded, a spherical one turns
+//! about its origin as a revolute one does). A revolute joint turns about its own origin and
 //! a prismatic one moves its body by q_i along its axis, so by the triangle
 //! inequality
 //!
@@ -19,7 +21,7 @@
 //! provably out of reach of the chain, whatever the joint angles.
 
 use nalgebra::{UnitQuaternion, Vector3};
-use spacearm_model::{FrameId, JointKind, Model};
+use spacearm_model::{FrameId, JointKind, Model, UnitAxis};
 
 /// The reach bound of a frame's chain (see the module documentation).
 #[derive(Debug, Clone, PartialEq)]
@@ -71,13 +73,17 @@ pub fn chain_reach(model: &Model, frame: FrameId, respect_limits: bool) -> Chain
         if k > 0 {
             reach += model.tree_placement(b).translation.norm();
         }
-        if model.joint_kind(b) == JointKind::Prismatic {
+        let kind = model.joint_kind(b);
+        if kind == JointKind::Prismatic {
             let l = &model.joints()[b - 1].limits;
             reach += if respect_limits {
                 l.lower.abs().max(l.upper.abs())
             } else {
                 f64::INFINITY
             };
+        } else if kind.axes().iter().any(|a| matches!(a, UnitAxis::Linear(_))) {
+            // A planar or floating joint translates without bound.
+            reach = f64::INFINITY;
         }
     }
     ChainReach {

@@ -27,8 +27,16 @@ const HALTON_DIMS: usize = 16;
 pub struct IkSolver {
     kin: KinematicsData,
     jm: Matrix6xX<f64>,
-    /// Indices in `q` of the joints between the base and the frame.
+    /// Joint indices (body − 1) of the joints between the base and the
+    /// frame.
     path: Vec<usize>,
+    /// The velocity columns of the path joints (indices in q̇ and of J_m's
+    /// columns), and for each the index in q of its coordinate and its
+    /// joint index when its joint has one degree of freedom (limits apply
+    /// to those only).
+    cols: Vec<usize>,
+    col_q: Vec<Option<(usize, usize)>>,
+    /// Limits by joint index (±inf for multi-DoF joints and when ignored).
     lower: Vec<f64>,
     upper: Vec<f64>,
     q: DVector<f64>,
@@ -53,16 +61,18 @@ struct StartEnd {
 impl IkSolver {
     /// Workspaces for `model`.
     pub fn new(model: &Model) -> Self {
-        let n = model.dof();
+        let (n, nq, nj) = (model.nv(), model.nq(), model.joints().len());
         Self {
             kin: KinematicsData::new(model),
             jm: Matrix6xX::zeros(n),
-            path: Vec::with_capacity(n),
-            lower: vec![f64::NEG_INFINITY; n],
-            upper: vec![f64::INFINITY; n],
-            q: DVector::zeros(n),
-            q_try: DVector::zeros(n),
-            best_q: DVector::zeros(n),
+            path: Vec::with_capacity(nj),
+            cols: Vec::with_capacity(n),
+            col_q: Vec::with_capacity(n),
+            lower: vec![f64::NEG_INFINITY; nj],
+            upper: vec![f64::INFINITY; nj],
+            q: DVector::zeros(nq),
+            q_try: DVector::zeros(nq),
+            best_q: DVector::zeros(nq),
             a: vec![0.0; n * n],
             chol: vec![0.0; n * n],
             g: vec![0.0; n],
@@ -72,8 +82,12 @@ impl IkSolver {
     }
 
     /// Solves `problem` for the base at the world pose (`base_position`,
-    /// `base_orientation`), held fixed, from the start `q0` (n; clamped into
-    /// the limits). Returns a converged solution or says why there is none
+    /// `base_orientation`), held fixed, from the start `q0` (n_q entries,
+    /// unit joint quaternions; clamped into the limits). A step moves each
+    /// path joint on its manifold (q_j ⊕ Δq_j, `JointKind::integrate`;
+    /// Δq over the velocity columns of J_m); limits bound one-DoF
+    /// coordinates only, and restarts draw a multi-DoF joint by
+    /// `JointKind::random`. Returns a converged solution or says why there is none
     /// (the parent module's documentation gives the exact semantics).
     pub fn solve(
         &mut self,
@@ -84,12 +98,12 @@ impl IkSolver {
         q0: &[f64],
         options: &IkOptions,
     ) -> Result<IkSolution, IkError> {
-        let n = model.dof();
+        let n = model.nq();
         options.validate()?;
         problem.validate(model)?;
         if q0.len() != n {
             return Err(IkError::BadInput(format!(
-                "the start q has {} entries, the model has {n} joints",
+                "the start q has {} entries, the model has {n} configuration coordinates (n_q)",
                 q0.len()
             )));
         }
@@ -102,6 +116,10 @@ impl IkSolver {
                 "the start q or the base pose is not finite".into(),
             ));
         }
+        if finite(q0) {
+            crate::state::check_joint_quaternions(model, q0)
+                .map_err(|e| IkError::BadInput(format!("the start q: {e}")))?;
+        }
         self.path = model.joints_to_frame(problem.frame);
         if self.path.is_empty() {
             return Err(IkError::BadInput(format!(
@@ -109,8 +127,18 @@ impl IkSolver {
                 model.frame(problem.frame).name
             )));
         }
+        self.cols.clear();
+        self.col_q.clear();
+        for &k in &self.path {
+            let jm = model.joint_model(k + 1);
+            let one = (jm.nv() == 1).then_some((jm.idx_q, k));
+            for c in 0..jm.nv() {
+                self.cols.push(jm.idx_v + c);
+                self.col_q.push(one);
+            }
+        }
         for (k, j) in model.joints().iter().enumerate() {
-            let (lo, hi) = if options.respect_limits {
+            let (lo, hi) = if options.respect_limits && j.kind.nv() == 1 {
                 (j.limits.lower, j.limits.upper)
             } else {
                 (f64::NEG_INFINITY, f64::INFINITY)
@@ -133,21 +161,33 @@ impl IkSolver {
         let mut best_cost = f64::INFINITY;
         for start in 0..=options.restarts {
             // q0 clamped into the limits (all joints: off-path ones keep it).
-            for (k, x) in q0.iter().enumerate() {
-                self.q[k] = x.clamp(self.lower[k], self.upper[k]);
+            self.q.copy_from_slice(q0);
+            for (k, jm) in model.joint_models()[1..].iter().enumerate() {
+                if jm.nv() == 1 {
+                    let x = &mut self.q[jm.idx_q];
+                    *x = x.clamp(self.lower[k], self.upper[k]);
+                }
             }
             if start > 0 {
                 for (d, &k) in self.path.iter().enumerate() {
+                    let jm = model.joint_model(k + 1);
+                    if jm.nv() != 1 {
+                        let j = &model.joints()[k];
+                        let out = &mut self.q.as_mut_slice()[jm.idx_q..jm.idx_q + jm.nq()];
+                        jm.kind
+                            .random(&j.limits, &mut || next_uniform(&mut rng), out);
+                        continue;
+                    }
                     let (lo, hi) = sampling_range(model, k, options.respect_limits);
                     let u = if d < HALTON_DIMS {
                         (halton(start, PRIMES[d]) + shift[d]).fract()
                     } else {
                         next_uniform(&mut rng)
                     };
-                    self.q[k] = lo + (hi - lo) * u;
+                    self.q[jm.idx_q] = lo + (hi - lo) * u;
                 }
             }
-            self.clamp_try_or_start(false);
+            self.clamp_try_or_start(model, false);
             let end = self.run_start(model, problem, &base, options);
             iterations += end.iterations;
             let e = self.error_at_q(model, problem, &base);
@@ -215,15 +255,20 @@ impl IkSolver {
         Ok(())
     }
 
-    /// The path joints of `q_try` (or of `q`) clamped into the limits.
-    fn clamp_try_or_start(&mut self, try_step: bool) {
+    /// The one-DoF path joints of `q_try` (or of `q`) clamped into the
+    /// limits.
+    fn clamp_try_or_start(&mut self, model: &Model, try_step: bool) {
         let q = if try_step {
             &mut self.q_try
         } else {
             &mut self.q
         };
         for &k in &self.path {
-            q[k] = q[k].clamp(self.lower[k], self.upper[k]);
+            let jm = model.joint_model(k + 1);
+            if jm.nv() == 1 {
+                let i = jm.idx_q;
+                q[i] = q[i].clamp(self.lower[k], self.upper[k]);
+            }
         }
     }
 
@@ -234,7 +279,8 @@ impl IkSolver {
         for &k in &self.path {
             let unlimited = self.lower[k] == f64::NEG_INFINITY && self.upper[k] == f64::INFINITY;
             if unlimited && model.joints()[k].kind == JointKind::Revolute {
-                self.q[k] -= TAU * ((self.q[k] + PI) / TAU).floor();
+                let i = model.idx_q(k + 1);
+                self.q[i] -= TAU * ((self.q[i] + PI) / TAU).floor();
             }
         }
     }
@@ -252,7 +298,7 @@ impl IkSolver {
         base: &Pose,
         options: &IkOptions,
     ) -> StartEnd {
-        let m = self.path.len();
+        let m = self.cols.len();
         let w = problem.weights.vector();
         let mut e = self.error_at_q(model, problem, base);
         let mut cost = weighted_cost(&e, problem);
@@ -276,10 +322,16 @@ impl IkSolver {
             self.normal_equations(&w, &e);
             // A joint on a limit whose steepest-descent step points outward
             // is held for this iteration.
-            for (d, &k) in self.path.iter().enumerate() {
+            for d in 0..m {
                 let g = self.g[d];
-                self.held[d] = (self.q[k] <= self.lower[k] && g < 0.0)
-                    || (self.q[k] >= self.upper[k] && g > 0.0);
+                // Only a one-DoF coordinate has limits (joint k's, body k + 1).
+                self.held[d] = match self.col_q[d] {
+                    Some((i, k)) => {
+                        (self.q[i] <= self.lower[k] && g < 0.0)
+                            || (self.q[i] >= self.upper[k] && g > 0.0)
+                    }
+                    None => false,
+                };
             }
             if (0..m).all(|d| self.held[d] || self.g[d] == 0.0) {
                 return stop(false, it);
@@ -288,10 +340,24 @@ impl IkSolver {
                 let lambda = mu * cost + options.damping;
                 if self.damped_step(lambda) {
                     self.q_try.copy_from(&self.q);
-                    for (d, &k) in self.path.iter().enumerate() {
-                        self.q_try[k] += self.dq[d];
+                    let mut d = 0;
+                    for &k in &self.path {
+                        let jm = model.joint_model(k + 1);
+                        let (a, nv) = (jm.idx_q, jm.nv());
+                        if nv == 1 {
+                            self.q_try[a] += self.dq[d];
+                        } else {
+                            // q_j ⊕ Δq_j on the joint's manifold.
+                            let range = a..a + jm.nq();
+                            jm.kind.integrate(
+                                &self.q.as_slice()[range.clone()],
+                                &self.dq[d..d + nv],
+                                &mut self.q_try.as_mut_slice()[range],
+                            );
+                        }
+                        d += nv;
                     }
-                    self.clamp_try_or_start(true);
+                    self.clamp_try_or_start(model, true);
                     let e_try =
                         frame_error(model, &mut self.kin, problem, base, self.q_try.as_slice());
                     let c_try = weighted_cost(&e_try, problem);
@@ -317,13 +383,13 @@ impl IkSolver {
         )
     }
 
-    /// A = J_mᵀ W J_m and g = J_mᵀ W e over the path joints.
+    /// A = J_mᵀ W J_m and g = J_mᵀ W e over the path's velocity columns.
     fn normal_equations(&mut self, w: &Vector6<f64>, e: &Vector6<f64>) {
-        let m = self.path.len();
-        for (c, &kc) in self.path.iter().enumerate() {
+        let m = self.cols.len();
+        for (c, &kc) in self.cols.iter().enumerate() {
             let jc = self.jm.column(kc);
             self.g[c] = (0..6).map(|r| jc[r] * w[r] * e[r]).sum();
-            for (c2, &kc2) in self.path.iter().enumerate().take(c + 1) {
+            for (c2, &kc2) in self.cols.iter().enumerate().take(c + 1) {
                 let jc2 = self.jm.column(kc2);
                 let s: f64 = (0..6).map(|r| jc[r] * w[r] * jc2[r]).sum();
                 self.a[c * m + c2] = s;
@@ -336,7 +402,7 @@ impl IkSolver {
     /// ones), into `self.dq`; false when the system is not positive definite
     /// to rounding or the step is not finite.
     fn damped_step(&mut self, lambda: f64) -> bool {
-        let m = self.path.len();
+        let m = self.cols.len();
         for r in 0..m {
             for c in 0..m {
                 let held = self.held[r] || self.held[c];
