@@ -40,6 +40,10 @@ pub enum DynamicsError {
         /// |Q_b|².
         norm_squared: f64,
     },
+    /// A state that does not fit the model in another way than its lengths
+    /// and finiteness (a joint quaternion that is not unit).
+    #[error("{0}")]
+    State(spacearm_kinematics::StateError),
     /// An input or result that is NaN or infinite.
     #[error("non-finite {what} (check the state, torques and wrenches for NaN or inf)")]
     NonFinite {

@@ -179,7 +179,16 @@ fn combine(k: &[Vec<f64>; 7], w: &[f64], i: usize) -> f64 {
 #[derive(Debug, Clone)]
 pub struct DormandPrince {
     settings: DormandPrinceSettings,
+    /// Stage derivatives (tangent size); k[6] corrected for the step
+    /// ([`OdeSystem::correct_stage`]), `k7` as evaluated (the next step's
+    /// first stage, FSAL).
     k: [Vec<f64>; 7],
+    k7: Vec<f64>,
+    /// A stage's tangent, the accepted step's tangent and two magnitude
+    /// buffers (tangent size).
+    u: Vec<f64>,
+    u_last: Vec<f64>,
+    mag: [Vec<f64>; 2],
     stage: Vec<f64>,
     y_old: Vec<f64>,
     y_new: Vec<f64>,
@@ -199,12 +208,35 @@ pub struct DormandPrince {
 }
 
 impl DormandPrince {
-    /// Buffers for systems of dimension `dim`; the settings are checked.
+    /// Buffers for systems of dimension `dim` whose tangents have the same
+    /// size; the settings are checked.
     pub fn new(dim: usize, settings: DormandPrinceSettings) -> Result<Self, DynamicsError> {
+        Self::with_dims(dim, dim, settings)
+    }
+
+    /// Buffers for `sys` ([`OdeSystem::dim`], [`OdeSystem::tangent_dim`]).
+    pub fn for_system<S: OdeSystem + ?Sized>(
+        sys: &S,
+        settings: DormandPrinceSettings,
+    ) -> Result<Self, DynamicsError> {
+        Self::with_dims(sys.dim(), sys.tangent_dim(), settings)
+    }
+
+    /// Buffers for systems of point dimension `dim` and tangent dimension
+    /// `tangent`; the settings are checked.
+    pub fn with_dims(
+        dim: usize,
+        tangent: usize,
+        settings: DormandPrinceSettings,
+    ) -> Result<Self, DynamicsError> {
         settings.validate()?;
         Ok(Self {
             settings,
-            k: std::array::from_fn(|_| vec![0.0; dim]),
+            k: std::array::from_fn(|_| vec![0.0; tangent]),
+            k7: vec![0.0; tangent],
+            u: vec![0.0; tangent],
+            u_last: vec![0.0; tangent],
+            mag: std::array::from_fn(|_| vec![0.0; tangent]),
             stage: vec![0.0; dim],
             y_old: vec![0.0; dim],
             y_new: vec![0.0; dim],
@@ -249,17 +281,21 @@ impl DormandPrince {
         self.attempts = 0;
     }
 
-    fn err_norm(&self, y0: &[f64], y1: &[f64], h: f64) -> f64 {
+    /// Hairer's error norm of the step from `y0` to `self.y_new`.
+    fn err_norm<S: OdeSystem + ?Sized>(&mut self, sys: &S, y0: &[f64], h: f64) -> f64 {
         let (rtol, atol) = (self.settings.rtol, self.settings.atol);
+        let [m0, m1] = &mut self.mag;
+        sys.tangent_magnitude(y0, m0);
+        sys.tangent_magnitude(&self.y_new, m1);
         let k = &self.k;
         let mut s = 0.0;
-        for i in 0..y0.len() {
+        for i in 0..m0.len() {
             let e = h * combine(k, &E, i);
-            let sk = atol + rtol * y0[i].abs().max(y1[i].abs());
+            let sk = atol + rtol * m0[i].max(m1[i]);
             let r = e / sk;
             s += r * r;
         }
-        (s / y0.len().max(1) as f64).sqrt()
+        (s / m0.len().max(1) as f64).sqrt()
     }
 
     /// Hairer's starting step (needs k[0] = f(t, y)); uses k[1] as scratch.
@@ -271,10 +307,12 @@ impl DormandPrince {
         dir: f64,
     ) -> Result<f64, DynamicsError> {
         let (rtol, atol) = (self.settings.rtol, self.settings.atol);
-        let n = y.len().max(1) as f64;
+        let n = self.u.len().max(1) as f64;
         let (mut d0, mut d1) = (0.0, 0.0);
-        for (&yi, &fi) in y.iter().zip(&self.k[0]) {
-            let sk = atol + rtol * yi.abs();
+        let m = &mut self.mag[0];
+        sys.tangent_magnitude(y, m);
+        for (&yi, &fi) in m.iter().zip(&self.k[0]) {
+            let sk = atol + rtol * yi;
             d0 += (yi / sk) * (yi / sk);
             d1 += (fi / sk) * (fi / sk);
         }
@@ -285,14 +323,17 @@ impl DormandPrince {
             0.01 * d0 / d1
         };
         h0 = h0.min(self.settings.h_max);
-        for ((s, &yi), &fi) in self.stage.iter_mut().zip(y).zip(&self.k[0]) {
-            *s = yi + dir * h0 * fi;
+        for (u, &fi) in self.u.iter_mut().zip(&self.k[0]) {
+            *u = dir * h0 * fi;
         }
+        sys.retract(y, &self.u, &mut self.stage);
         sys.derivative(t + dir * h0, &self.stage, &mut self.k[1])?;
+        sys.correct_stage(&self.u, &mut self.k[1]);
         self.stats.evaluations += 1;
         let mut d2 = 0.0;
-        for ((&yi, &f0), &f1) in y.iter().zip(&self.k[0]).zip(&self.k[1]) {
-            let sk = atol + rtol * yi.abs();
+        let m = &self.mag[0];
+        for ((&yi, &f0), &f1) in m.iter().zip(&self.k[0]).zip(&self.k[1]) {
+            let sk = atol + rtol * yi;
             let r = (f1 - f0) / sk;
             d2 += r * r;
         }
@@ -323,7 +364,7 @@ impl DormandPrince {
         y: &mut [f64],
         t_end: f64,
     ) -> Result<f64, DynamicsError> {
-        check_dims(sys, y, self.dim())?;
+        check_dims(sys, y, (self.dim(), self.u.len()))?;
         let span = t_end - *t;
         if !span.is_finite() || span == 0.0 {
             return Err(DynamicsError::BadSetting(format!(
@@ -333,8 +374,8 @@ impl DormandPrince {
         }
         let dir = span.signum();
         if self.fsal {
-            // k[6] of the previous accepted step is f(t, y).
-            self.k.swap(0, 6);
+            // k7 of the previous accepted step is f(t, y).
+            std::mem::swap(&mut self.k[0], &mut self.k7);
             self.fsal = false;
             self.k0_valid = true;
         }
@@ -368,7 +409,7 @@ impl DormandPrince {
             }
             // On error k[0] = f(t, y) stays valid for a retry.
             self.try_stages(sys, *t, y, h)?;
-            let err = self.err_norm(y, &self.y_new, h);
+            let err = self.err_norm(sys, y, h);
             let s = &self.settings;
             if err <= 1.0 {
                 // Accepted.
@@ -420,7 +461,8 @@ impl DormandPrince {
     }
 
     /// Stages 2..7 of a step of size h from (t, y) (k[0] = f(t, y) given);
-    /// y_new = 5th-order solution, normalized, and k[6] = f(t + h, y_new).
+    /// y_new = 5th-order solution y ⊕ u_last, normalized, k7 = f(t + h,
+    /// y_new) and k[6] the same corrected for the step.
     fn try_stages<S: OdeSystem + ?Sized>(
         &mut self,
         sys: &mut S,
@@ -429,39 +471,47 @@ impl DormandPrince {
         h: f64,
     ) -> Result<(), DynamicsError> {
         for (s, (a_s, &c_s)) in A.iter().zip(&C).enumerate().take(6).skip(1) {
-            for (i, st) in self.stage.iter_mut().enumerate() {
+            for (i, u) in self.u.iter_mut().enumerate() {
                 // Stage s reads k_1 .. k_s only.
-                *st = y[i] + h * combine(&self.k, &a_s[..s], i);
+                *u = h * combine(&self.k, &a_s[..s], i);
             }
+            sys.retract(y, &self.u, &mut self.stage);
             sys.derivative(t + c_s * h, &self.stage, &mut self.k[s])?;
+            sys.correct_stage(&self.u, &mut self.k[s]);
             self.stats.evaluations += 1;
         }
-        for (i, yn) in self.y_new.iter_mut().enumerate() {
-            *yn = y[i] + h * combine(&self.k, &A[6], i);
+        for (i, u) in self.u_last.iter_mut().enumerate() {
+            *u = h * combine(&self.k, &A[6], i);
         }
+        sys.retract(y, &self.u_last, &mut self.y_new);
         sys.normalize(&mut self.y_new);
-        sys.derivative(t + h, &self.y_new, &mut self.k[6])?;
+        sys.derivative(t + h, &self.y_new, &mut self.k7)?;
+        self.k[6].copy_from_slice(&self.k7);
+        sys.correct_stage(&self.u_last, &mut self.k[6]);
         self.stats.evaluations += 1;
         Ok(())
     }
 
     /// The state at time `t` inside the last accepted step (fourth-order
-    /// continuous extension), written into `out`; `t` outside the step is
-    /// extrapolated. Not normalized (call [`OdeSystem::normalize`] if needed).
-    /// Valid until the next [`advance`](Self::advance).
-    pub fn dense_output(&self, t: f64, out: &mut [f64]) {
+    /// continuous extension, in the step's tangent coordinates: y_old ⊕
+    /// w(θ)), written into `out`; `t` outside the step is extrapolated. Not
+    /// normalized (call [`OdeSystem::normalize`] if needed). Valid until
+    /// the next [`advance`](Self::advance); `sys` is the system stepped.
+    pub fn dense_output<S: OdeSystem + ?Sized>(&mut self, sys: &S, t: f64, out: &mut [f64]) {
         let h = self.h_last;
         let theta = if h == 0.0 { 1.0 } else { (t - self.t_old) / h };
         let th1 = 1.0 - theta;
+        // dy = y_new ⊖ y_old (the step's tangent).
+        sys.difference(&self.y_old, &self.y_new, &mut self.mag[1]);
         let k = &self.k;
-        for (i, o) in out.iter_mut().enumerate().take(self.dim()) {
-            let y0 = self.y_old[i];
-            let dy = self.y_new[i] - y0;
+        for (i, w) in self.u.iter_mut().enumerate() {
+            let dy = self.mag[1][i];
             let bspl = h * k[0][i] - dy;
             let r4 = dy - h * k[6][i] - bspl;
             let r5 = h * combine(k, &D, i);
-            *o = y0 + theta * (dy + th1 * (bspl + theta * (r4 + th1 * r5)));
+            *w = theta * (dy + th1 * (bspl + theta * (r4 + th1 * r5)));
         }
+        sys.retract(&self.y_old, &self.u, out);
     }
 
     /// Integrates from `(t0, y)` to `t1` (either direction), `y` updated in
@@ -482,7 +532,7 @@ impl DormandPrince {
         F: FnMut(&mut S, f64, &[f64]) -> Result<(), DynamicsError>,
     {
         self.reset();
-        check_dims(sys, y, self.dim())?;
+        check_dims(sys, y, (self.dim(), self.u.len()))?;
         if !(t0.is_finite() && t1.is_finite()) {
             return Err(DynamicsError::BadSetting(format!(
                 "integration interval [{t0}, {t1}] is not finite"
@@ -535,7 +585,7 @@ impl DormandPrince {
                             observer(sys, tk, y)?;
                         } else {
                             let mut buf = std::mem::take(&mut self.dense);
-                            self.dense_output(tk, &mut buf);
+                            self.dense_output(sys, tk, &mut buf);
                             sys.normalize(&mut buf);
                             let r = observer(sys, tk, &buf);
                             self.dense = buf;

@@ -67,6 +67,8 @@ impl<'a> FreeFloatingDynamics<'a> {
         self.model
     }
 
+    super::system::robot_manifold_of!(model, true);
+
     /// The gravity vector g (world).
     pub fn gravity(&self) -> Vector3<f64> {
         self.gravity
@@ -104,7 +106,7 @@ impl OdeSystem for FreeFloatingDynamics<'_> {
     super::system::second_order_layout!(model);
 
     fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), DynamicsError> {
-        check_stage(self.model, t, y, dy, self.dim())?;
+        check_stage(self.model, t, y, dy, (self.dim(), self.tangent_dim()))?;
         unpack_state(y, &mut self.state);
         self.eval_torque(t)?;
         self.loads.gather(t, &self.state)?;
@@ -116,9 +118,9 @@ impl OdeSystem for FreeFloatingDynamics<'_> {
             &self.gravity,
             &self.loads.buf,
         )?;
-        let c = 7 + self.model.dof();
-        floating_base_configuration_rate(&y[..c], &y[c..], &mut dy[..c]);
-        dy[c..].copy_from_slice(nu_dot.as_slice());
+        let (c, ct) = (7 + self.model.nq(), 7 + self.model.nv());
+        floating_base_configuration_rate(&y[..c], &y[c..], &mut dy[..ct]);
+        dy[ct..].copy_from_slice(nu_dot.as_slice());
         Ok(())
     }
 }

@@ -118,6 +118,8 @@ impl<'a> MomentumKinematics<'a> {
         self.model
     }
 
+    super::system::robot_manifold_of!(model, false);
+
     /// The conserved momentum [P; L_O].
     pub fn momentum(&self) -> Momentum<AboutWorldOrigin> {
         self.momentum
@@ -161,11 +163,13 @@ impl<'a> MomentumKinematics<'a> {
 
 impl OdeSystem for MomentumKinematics<'_> {
     fn dim(&self) -> usize {
-        7 + self.model.dof()
+        7 + self.model.nq()
     }
 
+    crate::robot_manifold_methods!();
+
     fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), DynamicsError> {
-        check_stage(self.model, t, y, dy, self.dim())?;
+        check_stage(self.model, t, y, dy, (self.dim(), self.tangent_dim()))?;
         if !self.momentum.to_vector().iter().all(|x| x.is_finite()) {
             return Err(DynamicsError::NonFinite {
                 what: "conserved momentum",

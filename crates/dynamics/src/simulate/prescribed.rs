@@ -7,8 +7,8 @@ use super::system::{
 use crate::data::DynamicsData;
 use crate::error::DynamicsError;
 use crate::integrate::{
-    floating_base_configuration_rate, quaternion_rate_world, unpack_configuration, unpack_state,
-    OdeSystem,
+    floating_base_configuration_rate, quaternion_rate_world, retract_configuration,
+    unpack_configuration, unpack_state, OdeSystem,
 };
 use nalgebra::DVector;
 use nalgebra::Vector3;
@@ -54,6 +54,7 @@ pub struct PrescribedJointDynamics<'a> {
     qd_plus: DVector<f64>,
     qd_minus: DVector<f64>,
     xbuf: Vec<f64>,
+    ubuf: Vec<f64>,
     dx_scratch: Vec<f64>,
     dy_scratch: Vec<f64>,
     tau: DVector<f64>,
@@ -65,19 +66,20 @@ impl<'a> PrescribedJointDynamics<'a> {
     /// The system of `model` with the joints on `motion`; no gravity, no
     /// external wrench.
     pub fn new(model: &'a Model, motion: JointMotion<'a>) -> Self {
-        let n = model.dof();
+        let (nq, n) = (model.nq(), model.nv());
         Self {
             model,
             data: DynamicsData::new(model),
             state: State::zero(model),
             pert: State::zero(model),
             motion,
-            q: DVector::zeros(n),
+            q: DVector::from_vec(model.neutral_configuration()),
             qd: DVector::zeros(n),
             qdd: DVector::zeros(n),
             qd_plus: DVector::zeros(n),
             qd_minus: DVector::zeros(n),
-            xbuf: vec![0.0; 7 + n],
+            xbuf: vec![0.0; 7 + nq],
+            ubuf: vec![0.0; 7 + n],
             dx_scratch: vec![0.0; 7 + n],
             dy_scratch: vec![0.0; 13 + 2 * n],
             tau: DVector::zeros(n),
@@ -113,16 +115,18 @@ impl<'a> PrescribedJointDynamics<'a> {
         self.model
     }
 
+    super::system::robot_manifold_of!(model, true);
+
     /// τ required by the prescribed motion at the last evaluation.
     pub fn last_torque(&self) -> &DVector<f64> {
         &self.tau
     }
 
     /// Fills `self.state` from `y` and the prescription at `t`, and
-    /// `self.qdd`; writes the configuration rate into `dx` (7 + n).
+    /// `self.qdd`; writes the configuration tangent into `dx` (7 + n_v).
     fn prescribe(&mut self, t: f64, y: &[f64], dx: &mut [f64]) -> Result<(), DynamicsError> {
-        let n = self.model.dof();
-        let c = 7 + n;
+        let n = self.model.nv();
+        let (cq, c) = (7 + self.model.nq(), 7 + n);
         unpack_state(y, &mut self.state);
         match &mut self.motion {
             JointMotion::Trajectory(law) => {
@@ -138,7 +142,7 @@ impl<'a> PrescribedJointDynamics<'a> {
                 check_joint_vector(self.model, t, self.qdd.as_slice(), "prescribed q̈")?;
                 self.state.q.copy_from(&self.q);
                 self.state.qd.copy_from(&self.qd);
-                floating_base_configuration_rate(&y[..c], &y[c..], dx);
+                floating_base_configuration_rate(&y[..cq], &y[cq..], dx);
                 dx[7..c].copy_from_slice(self.qd.as_slice());
             }
             JointMotion::RateLaw { law, epsilon } => {
@@ -167,8 +171,9 @@ impl<'a> PrescribedJointDynamics<'a> {
                 dx[7..c].copy_from_slice(self.qd.as_slice());
                 for (sign, out) in [(1.0, &mut self.qd_plus), (-1.0, &mut self.qd_minus)] {
                     for i in 0..c {
-                        self.xbuf[i] = y[i] + sign * eps * dx[i];
+                        self.ubuf[i] = sign * eps * dx[i];
                     }
+                    retract_configuration(self.model, &y[..cq], &self.ubuf, &mut self.xbuf);
                     unpack_configuration(&self.xbuf, &mut self.pert);
                     out.fill(0.0);
                     law.rates(self.model, t + sign * eps, &self.pert, out.as_mut_slice())
@@ -188,8 +193,8 @@ impl OdeSystem for PrescribedJointDynamics<'_> {
     super::system::second_order_layout!(model);
 
     fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), DynamicsError> {
-        check_stage(self.model, t, y, dy, self.dim())?;
-        let c = 7 + self.model.dof();
+        check_stage(self.model, t, y, dy, (self.dim(), self.tangent_dim()))?;
+        let c = 7 + self.model.nv();
         let (dx, dv) = dy.split_at_mut(c);
         self.prescribe(t, y, dx)?;
         self.loads.gather(t, &self.state)?;
@@ -213,7 +218,7 @@ impl SimulatedSystem for PrescribedJointDynamics<'_> {
     /// `t` (the joint values of `state` are ignored).
     fn pack(&mut self, t: f64, state: &State, y: &mut [f64]) -> Result<(), DynamicsError> {
         pack_checked(self.model, state, y, self.dim())?;
-        let c = 7 + self.model.dof();
+        let c = 7 + self.model.nq();
         let mut dx = std::mem::take(&mut self.dx_scratch);
         let r = self.prescribe(t, y, &mut dx);
         self.dx_scratch = dx;

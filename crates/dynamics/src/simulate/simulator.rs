@@ -101,9 +101,9 @@ impl<'e, S: SimulatedSystem> Simulator<'e, S> {
         config.validate()?;
         let dim = system.dim();
         let stepper = match config.integrator {
-            IntegratorChoice::Rk4 => Stepper::Rk4(Rk4::new(dim)),
+            IntegratorChoice::Rk4 => Stepper::Rk4(Rk4::for_system(&system)),
             IntegratorChoice::DormandPrince(s) => {
-                Stepper::Dp(Box::new(DormandPrince::new(dim, s)?))
+                Stepper::Dp(Box::new(DormandPrince::for_system(&system, s)?))
             }
             IntegratorChoice::SemiImplicitEuler => {
                 if system.configuration_len().is_none() {
@@ -113,7 +113,7 @@ impl<'e, S: SimulatedSystem> Simulator<'e, S> {
                             .into(),
                     ));
                 }
-                Stepper::Semi(SemiImplicitEuler::new(dim))
+                Stepper::Semi(SemiImplicitEuler::for_system(&system))
             }
         };
         let state = system.blank_state();
@@ -330,8 +330,8 @@ impl<'e, S: SimulatedSystem> Simulator<'e, S> {
                     if tj >= t_end - 1e-9 * interval || tj >= t_stop {
                         break;
                     }
-                    if let Stepper::Dp(dp) = &self.stepper {
-                        dp.dense_output(tj, &mut self.ybuf);
+                    if let Stepper::Dp(dp) = &mut self.stepper {
+                        dp.dense_output(&self.system, tj, &mut self.ybuf);
                     }
                     self.record_probe(tj, traj)?;
                     j += 1;

@@ -67,6 +67,7 @@ pub fn validate_robot_state(model: &Model, state: &State) -> Result<(), Dynamics
             expected,
             got,
         },
+        e @ spacearm_kinematics::StateError::Quaternion { .. } => DynamicsError::State(e),
         _ => DynamicsError::NonFinite {
             what: "initial state",
         },
@@ -107,13 +108,15 @@ macro_rules! one_robot_system {
 pub(super) use one_robot_system;
 
 /// The [`OdeSystem`] methods of the second-order floating-base layout
-/// `y = [r_b, Q_b, q, v_b, ω_b, q̇]` (13 + 2n) of the robot in field
-/// `$model`: its dimension, the renormalization of Q_b after a step and its
-/// 7 + n configuration entries.
+/// `y = [r_b, Q_b, q, v_b, ω_b, q̇]` (13 + n_q + n_v) of the robot in field
+/// `$model`: its dimensions, the manifold moves of its joints
+/// ([`RobotManifold`](crate::integrate::RobotManifold)), the
+/// renormalization of Q_b after a step and its 7 + n_q configuration
+/// entries.
 macro_rules! second_order_layout {
     ($model:ident) => {
         fn dim(&self) -> usize {
-            13 + 2 * self.$model.dof()
+            13 + self.$model.nq() + self.$model.nv()
         }
 
         fn normalize(&self, y: &mut [f64]) {
@@ -121,10 +124,26 @@ macro_rules! second_order_layout {
         }
 
         fn configuration_len(&self) -> Option<usize> {
-            Some(7 + self.$model.dof())
+            Some(7 + self.$model.nq())
+        }
+
+        $crate::robot_manifold_methods!();
+    };
+}
+/// The [`RobotManifold`](crate::integrate::RobotManifold) of a one-robot
+/// system (`manifold()`, which `robot_manifold_methods!` calls), its model
+/// in field `$model`, second order or not.
+macro_rules! robot_manifold_of {
+    ($model:ident, $second:expr) => {
+        fn manifold(&self) -> $crate::integrate::RobotManifold<'_> {
+            $crate::integrate::RobotManifold {
+                model: self.$model,
+                second_order: $second,
+            }
         }
     };
 }
+pub(super) use robot_manifold_of;
 pub(super) use second_order_layout;
 
 /// Checks the sizes of `state` and `y` ([`check_sizes`]) and writes `state`
@@ -201,10 +220,7 @@ pub(super) fn law_error(time: f64, source: LawError) -> DynamicsError {
 }
 
 pub(super) fn joint_label(model: &Model, k: usize) -> String {
-    match model.joints().get(k) {
-        Some(j) => format!("{} ({})", k, j.name),
-        None => k.to_string(),
-    }
+    coordinate_label(model, k, true)
 }
 
 /// Adds the viscous joint damping of `model` ([`Model::damping`], URDF
@@ -219,26 +235,32 @@ pub fn apply_joint_damping(model: &Model, qd: &[f64], tau: &mut [f64]) {
 
 /// Finds the first entry of a flat state that is not finite or exceeds
 /// `bound` in magnitude and names it: base position r_b, base attitude Q_b,
-/// joint position `q[k]`, and for the second-order layout base velocity v_b,
-/// base angular velocity ω_b, joint rate `q̇[k]`. `None` if all are fine.
+/// joint configuration `q[k]`, and for the second-order layout base
+/// velocity v_b, base angular velocity ω_b, joint velocity `q̇[k]` (each
+/// with its joint's name). `None` if all are fine.
 pub fn check_layout(model: &Model, y: &[f64], bound: f64) -> Option<String> {
-    let n = model.dof();
     let bad = |v: f64| !v.is_finite() || v.abs() > bound;
     let idx = y.iter().position(|&v| bad(v))?;
     let v = y[idx];
-    let c = 7 + n;
+    let c = 7 + model.nq();
     let part = if idx < 3 {
         format!("base position r_b[{idx}]")
     } else if idx < 7 {
         format!("base attitude Q_b[{}]", idx - 3)
     } else if idx < c {
-        format!("joint position q[{}]", joint_label(model, idx - 7))
+        format!(
+            "joint position q[{}]",
+            coordinate_label(model, idx - 7, false)
+        )
     } else if idx < c + 3 {
         format!("base velocity v_b[{}]", idx - c)
     } else if idx < c + 6 {
         format!("base angular velocity ω_b[{}]", idx - c - 3)
     } else {
-        format!("joint rate q̇[{}]", joint_label(model, idx - c - 6))
+        format!(
+            "joint rate q̇[{}]",
+            coordinate_label(model, idx - c - 6, true)
+        )
     };
     Some(if v.is_finite() {
         format!("{part} = {v:e} exceeds the state bound {bound:e}")
@@ -247,26 +269,44 @@ pub fn check_layout(model: &Model, y: &[f64], bound: f64) -> Option<String> {
     })
 }
 
+/// `k (name)` for entry `k` of q (or of q̇ with `velocity`), named by the
+/// joint it belongs to.
+pub(super) fn coordinate_label(model: &Model, k: usize, velocity: bool) -> String {
+    let joint = model.joint_models().iter().skip(1).position(|jm| {
+        let (first, len) = if velocity {
+            (jm.idx_v, jm.nv())
+        } else {
+            (jm.idx_q, jm.nq())
+        };
+        (first..first + len).contains(&k)
+    });
+    match joint.and_then(|j| model.joints().get(j)) {
+        Some(j) => format!("{} ({})", k, j.name),
+        None => k.to_string(),
+    }
+}
+
 pub(super) fn check_sizes(
     model: &Model,
     state: &State,
     y: &[f64],
     dim: usize,
 ) -> Result<(), DynamicsError> {
-    let n = model.dof();
-    check_len("q", state.q.len(), n)?;
-    check_len("qd", state.qd.len(), n)?;
+    check_len("q", state.q.len(), model.nq())?;
+    check_len("qd", state.qd.len(), model.nv())?;
     check_len("y", y.len(), dim)
 }
 
+/// Checks a stage's `y` (point size `dims.0`) and `dy` (tangent size
+/// `dims.1`) and that `y` is finite.
 pub(super) fn check_stage(
     model: &Model,
     t: f64,
     y: &[f64],
     dy: &[f64],
-    dim: usize,
+    dims: (usize, usize),
 ) -> Result<(), DynamicsError> {
-    for (field, len) in [("y", y.len()), ("dy", dy.len())] {
+    for (field, len, dim) in [("y", y.len(), dims.0), ("dy", dy.len(), dims.1)] {
         if len != dim {
             return Err(DynamicsError::Length {
                 field,
