@@ -107,6 +107,7 @@ impl MomentumDistribution {
         safe: DVector<f64>,
         gain: f64,
     ) -> Result<Self, CaptureError> {
+        spacearm_rns::error::check_actuated(model, "the momentum distribution (eq. 9)")?;
         let n = model.dof();
         if joints.is_empty() || joints.iter().any(|&k| k >= n) {
             return Err(bad(format!(
@@ -218,6 +219,7 @@ impl WheelHandover {
         start: f64,
         duration: f64,
     ) -> Result<Self, CaptureError> {
+        spacearm_rns::error::check_actuated(model, "the reaction-wheel hand-over")?;
         let n = model.dof();
         if wheels.iter().any(|&w| w >= n || arm.contains(&w))
             || wheels[0] == wheels[1]

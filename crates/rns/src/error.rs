@@ -71,6 +71,19 @@ pub enum RnsError {
         /// Which matrix.
         what: &'static str,
     },
+    /// A control law that assumes every joint is actuated, given a model
+    /// with a passive joint (a planar or floating joint inside the tree:
+    /// `Model::passive_joints`).
+    #[error(
+        "{law} assumes every joint is actuated, but joint {joint} is passive (no motor drives \
+         a planar or floating joint inside the tree)"
+    )]
+    PassiveJoint {
+        /// The law or method refusing the model.
+        law: &'static str,
+        /// The passive joint, `` `name` (kind) ``.
+        joint: String,
+    },
     /// A setting out of range (gain, tolerance, step, ...).
     #[error("invalid setting: {0}")]
     BadSetting(String),
@@ -101,6 +114,16 @@ impl RnsError {
             }
         }
         RnsError::Dynamics(e)
+    }
+}
+
+/// [`RnsError::PassiveJoint`] naming the first passive joint of `model`
+/// (`Model::first_passive_joint`), for a law (`law`) that assumes every
+/// joint is actuated; `Ok` when all are.
+pub fn check_actuated(model: &spacearm_model::Model, law: &'static str) -> Result<(), RnsError> {
+    match model.first_passive_joint() {
+        None => Ok(()),
+        Some((_, joint)) => Err(RnsError::PassiveJoint { law, joint }),
     }
 }
 

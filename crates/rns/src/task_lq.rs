@@ -71,6 +71,7 @@ impl<F: TaskCommand> LqTaskLaw<F> {
         space: TaskSpace,
         command: F,
     ) -> Result<Self, RnsError> {
+        crate::error::check_actuated(model, "the task-constrained RNS law (eqs. 16/17)")?;
         check_frame(model, frame)?;
         let n = model.dof();
         Ok(Self {

@@ -26,8 +26,11 @@ pub struct RnsWorkspace {
 }
 
 impl RnsWorkspace {
-    /// A workspace for `model` and the RNS of the coupling `kind`.
+    /// A workspace for `model` and the RNS of the coupling `kind`. The
+    /// reaction null space is a space of joint rates a motor commands:
+    /// a model with a passive joint is [`RnsError::PassiveJoint`].
     pub fn new(model: &Model, kind: CouplingKind, tol: RankTolerance) -> Result<Self, RnsError> {
+        crate::error::check_actuated(model, "the reaction null-space method")?;
         Ok(Self {
             kin: KinematicsData::new(model),
             dynamics: DynamicsData::new(model),

@@ -104,6 +104,16 @@ impl<'a> FlexibleBaseModel<'a> {
         initial
             .validate(model)
             .map_err(|e| FlexError::BadSetting(e.to_string()))?;
+        if let Some(jm) = model.joint_models()[1..].iter().position(|jm| jm.nv() != 1) {
+            let j = &model.joints()[jm];
+            return Err(FlexError::BadSetting(format!(
+                "joint `{}` ({}) has {} velocity coordinates: the flexible base takes arms \
+                 whose joints have one degree of freedom each",
+                j.name,
+                j.kind.type_name(j.continuous),
+                j.kind.nv()
+            )));
+        }
         let rest = match params.rest() {
             Some(p) => RestPose::from_pose(p),
             None => RestPose::from_base(initial.base_position, initial.base_orientation),

@@ -102,6 +102,7 @@ impl<R: HandReference> ResolvedRate<R> {
         options: ResolvedRateOptions,
     ) -> Result<Self, RnsError> {
         let n = model.dof();
+        crate::error::check_actuated(model, "resolved-rate reach")?;
         check_frame(model, frame)?;
         options.validate(n)?;
         if n == 0 {
