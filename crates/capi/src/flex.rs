@@ -144,7 +144,7 @@ pub unsafe extern "C" fn spacearm_flexible_base_step(
         let n = fx.model.dof();
         let tau = unsafe { input(tau, tau_len, n, "tau") }?;
         let y = unsafe { output(y, y_len, 13 + 2 * n, "y") }?;
-        check_flat_state(y, n)?;
+        check_flat_state(y, 2 * n)?;
         check_step(h)?;
         fx.tau
             .lock()

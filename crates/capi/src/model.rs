@@ -272,13 +272,13 @@ fn size_of<T>(model: *const SpacearmModel, none: T, f: impl FnOnce(&SpacearmMode
 /// nq, the number of joint position coordinates (0 for a null model).
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_model_nq(model: *const SpacearmModel) -> usize {
-    size_of(model, 0, |m| m.model.dof())
+    size_of(model, 0, |m| m.model.nq())
 }
 
 /// nv, the number of joint velocity coordinates (0 for a null model).
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_model_nv(model: *const SpacearmModel) -> usize {
-    size_of(model, 0, |m| m.model.dof())
+    size_of(model, 0, |m| m.model.nv())
 }
 
 /// m_b, the number of base velocity coordinates: 6 (free-floating base;
@@ -292,7 +292,7 @@ pub unsafe extern "C" fn spacearm_model_nbase(model: *const SpacearmModel) -> us
 /// 7 + nq (0 for a null model).
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_model_nx(model: *const SpacearmModel) -> usize {
-    size_of(model, 0, |m| 7 + m.model.dof())
+    size_of(model, 0, |m| 7 + m.model.nq())
 }
 
 /// Length of the generalized velocity ν = [v_b; ω_b; q̇]: m_b + nv (0 for a
@@ -300,7 +300,7 @@ pub unsafe extern "C" fn spacearm_model_nx(model: *const SpacearmModel) -> usize
 /// dynamics, and the column count of [J_b | J_m].
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_model_nnu(model: *const SpacearmModel) -> usize {
-    size_of(model, 0, |m| 6 + m.model.dof())
+    size_of(model, 0, |m| 6 + m.model.nv())
 }
 
 /// The number of frames (every URDF link, merged or not; 0 for a null

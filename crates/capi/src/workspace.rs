@@ -164,10 +164,10 @@ fn unit_quaternion(q: &[f64], name: &str) -> Result<UnitQuaternion<f64>> {
 /// Reads x = [r_b; Q_b; q] (7 + n) and ν = [v_b; ω_b; q̇] (6 + n) into
 /// `state` (unchanged on error; nothing is allocated).
 pub(crate) fn read_state(x: &[f64], nu: Option<&[f64]>, state: &mut State) -> Result<()> {
-    let n = state.q.len();
+    let (nq, n) = (state.q.len(), state.qd.len());
     state.base_orientation = unit_quaternion(&x[3..7], "x")?;
     state.base_position = Vector3::new(x[0], x[1], x[2]);
-    state.q.copy_from_slice(&x[7..7 + n]);
+    state.q.copy_from_slice(&x[7..7 + nq]);
     match nu {
         Some(v) => {
             state.base_velocity = Vector3::new(v[0], v[1], v[2]);
@@ -198,9 +198,11 @@ pub unsafe extern "C" fn spacearm_workspace_set_state(
 ) -> i32 {
     guard("spacearm_workspace_set_state", || {
         let ws = unsafe { handle_mut(workspace, "workspace") }?;
-        let n = ws.model().dof();
-        let x = unsafe { input(x, x_len, 7 + n, "x") }?;
+        let (nq, n) = (ws.model().nq(), ws.model().nv());
+        let x = unsafe { input(x, x_len, 7 + nq, "x") }?;
         let nu = unsafe { optional(nu, nu_len, 6 + n, "nu") }?;
+        spacearm_kinematics::check_joint_quaternions(ws.model(), &x[7..])
+            .map_err(|e| Error::argument(format!("x: {e}")))?;
         read_state(x, nu, &mut ws.state)
     })
 }
@@ -285,11 +287,11 @@ pub unsafe extern "C" fn spacearm_free_floating_step(
 ) -> i32 {
     guard("spacearm_free_floating_step", || {
         let ws = unsafe { handle_mut(workspace, "workspace") }?;
-        let n = ws.model().dof();
+        let (nq, n) = (ws.model().nq(), ws.model().nv());
         let tau = unsafe { input(tau, tau_len, n, "tau") }?;
         let base = unsafe { optional(base_wrench, 6, 6, "base_wrench") }?;
-        let y = unsafe { crate::ffi::output(y, y_len, 13 + 2 * n, "y") }?;
-        check_flat_state(y, n)?;
+        let y = unsafe { crate::ffi::output(y, y_len, 13 + nq + n, "y") }?;
+        check_flat_state(y, nq + n)?;
         check_step(h)?;
         let ff = &mut ws.free_floating;
         {
@@ -307,8 +309,9 @@ pub unsafe extern "C" fn spacearm_free_floating_step(
 }
 
 /// Checks a flat state y = [x; ν]: finite, unit quaternion.
+/// Checks a second-order flat state y of length 13 + `n` (n = n_q + n_v).
 pub(crate) fn check_flat_state(y: &[f64], n: usize) -> Result<()> {
-    if y.len() != 13 + 2 * n {
+    if y.len() != 13 + n {
         return Err(Error::new(SPACEARM_ERROR_SIZE, "y has the wrong length"));
     }
     crate::ffi::finite(y, "y")?;

@@ -182,7 +182,7 @@ fn every_key_of_spacearm_eval_comes_out_of_the_c_interface() {
     ];
     for key in report.keys() {
         assert!(
-            compared.contains(key) || ["joint_names", "frame"].contains(key),
+            compared.contains(key) || ["joint_names", "q_names", "v_names", "frame"].contains(key),
             "the report has a key `{key}` the C interface was not checked for"
         );
     }

@@ -8,6 +8,8 @@
 //! | key | meaning | shape |
 //! |---|---|---|
 //! | `joint_names` | joint order of every per-joint entry | n |
+//! | `q_names` | a name per configuration coordinate, q order | n_q |
+//! | `v_names` | a name per velocity coordinate (q̇, τ, joint rows of H) | n_v |
 //! | `com` | r_g, the system centre of mass | 3 |
 //! | `H` | generalized inertia (SpaceDyn's `calc_hh`) | (6+n)×(6+n) |
 //! | `c` | r_ne at ν̇ = 0 with the state's gravity: velocity terms and gravity | 6+n |

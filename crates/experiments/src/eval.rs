@@ -11,6 +11,8 @@
 //! | key | meaning | shape |
 //! |---|---|---|
 //! | `joint_names` | joint order of every per-joint entry | n |
+//! | `q_names` | a name per configuration coordinate, q order (`Model::q_names`) | n_q |
+//! | `v_names` | a name per velocity coordinate, the order of q̇, τ and the joint rows of H (`Model::v_names`) | n_v |
 //! | `com` | r_g, the system centre of mass | 3 |
 //! | `H` | generalized inertia (SpaceDyn's `calc_hh`) | (6+n)×(6+n) |
 //! | `c` | r_ne at ν̇ = 0 with the state's gravity: velocity terms and gravity | 6+n |
@@ -70,6 +72,8 @@ pub fn evaluate(
 
     let mut out = Vec::new();
     out.push(("joint_names", Value::from(model.joint_names())));
+    out.push(("q_names", Value::from(model.q_names())));
+    out.push(("v_names", Value::from(model.v_names())));
     put(&mut out, "com", column(&kin.center_of_mass(model)))?;
 
     let h = crba(model, &mut dyn_data, st).map_err(failed("H"))?.clone();

@@ -6,21 +6,28 @@
 //! One JSON object; every key is optional and defaults to zero (identity for
 //! the attitude). World frame throughout, SpaceDyn's convention
 //! (docs/CONVENTIONS.md); joint vectors have n entries in the model's joint
-//! order (`spacearm info` lists it):
+//! order (`spacearm info` lists it): q has n_q entries, each joint's
+//! configuration in tree order (`q_names` of `spacearm info --json`: a
+//! planar joint x, y, θ; a floating joint its position then its unit
+//! quaternion [w, x, y, z]; a spherical joint its quaternion; absent, the
+//! neutral configuration with identity quaternions), and `qd`, `qdd`,
+//! `tau` n_v entries (`v_names`; a multi-DoF joint's child-frame twist,
+//! linear then angular). A joint quaternion must be unit within 1e-6
+//! (else an error naming the joint); it is not normalized silently:
 //!
 //! | key | meaning | shape |
 //! |---|---|---|
 //! | `base_position` | r_b, world position of the base link origin (m) | 3 |
 //! | `base_rotation` | A_b, world-from-base rotation, rows | 3×3 |
 //! | `base_quaternion` | Q_b = [w, x, y, z] (normalized on reading) | 4 |
-//! | `q` | joint positions | n |
+//! | `q` | joint configuration | n_q |
 //! | `base_velocity` | v_b, world velocity of the base origin | 3 |
 //! | `base_angular_velocity` | ω_b, world angular velocity of the base | 3 |
-//! | `qd` | q̇ | n |
+//! | `qd` | q̇ | n_v |
 //! | `base_acceleration` | v̇_b (world-frame derivative of v_b) | 3 |
 //! | `base_angular_acceleration` | ω̇_b | 3 |
-//! | `qdd` | q̈ | n |
-//! | `tau` | τ, joint torques (forces for prismatic joints) | n |
+//! | `qdd` | q̈ | n_v |
+//! | `tau` | τ, joint torques (forces for prismatic joints) | n_v |
 //! | `gravity` | uniform gravity, world (m/s²) | 3 |
 //! | `frame` | a link or frame name | string |
 //!
@@ -187,7 +194,6 @@ pub fn parse_with_extra(
             });
         }
     }
-    let n = model.dof();
     let get = |k: &str| map.get(k);
     let v3 = |k: &str| -> Result<Vector3<f64>, StateJsonError> {
         match get(k) {
@@ -198,10 +204,24 @@ pub fn parse_with_extra(
             }
         }
     };
+    // q has n_q entries (absent: the neutral configuration, identity joint
+    // quaternions), the other joint vectors n_v.
     let joints = |k: &str| -> Result<DVector<f64>, StateJsonError> {
+        let configuration = k == "q";
+        let n = if configuration {
+            model.nq()
+        } else {
+            model.nv()
+        };
         match get(k) {
+            None if configuration => Ok(DVector::from_vec(model.neutral_configuration())),
             None => Ok(DVector::zeros(n)),
-            Some(v) => Ok(DVector::from_vec(vector(k, v, n, Some(model))?)),
+            Some(v) => Ok(DVector::from_vec(vector(
+                k,
+                v,
+                n,
+                Some((model, configuration)),
+            )?)),
         }
     };
     let base_orientation = match (get("base_rotation"), get("base_quaternion")) {
@@ -247,6 +267,8 @@ pub fn parse_with_extra(
         base_angular_velocity: v3("base_angular_velocity")?,
         qd: joints("qd")?,
     };
+    spacearm_kinematics::check_joint_quaternions(model, state.q.as_slice())
+        .map_err(|e| field("q", e.to_string()))?;
     let acceleration = Acceleration {
         base_acceleration: v3("base_acceleration")?,
         base_angular_acceleration: v3("base_angular_acceleration")?,
@@ -306,16 +328,20 @@ fn describe(v: &Value) -> String {
 
 /// An array of `len` finite numbers; `model` is given for joint vectors (the
 /// message then names the joint order).
+/// An array of `len` finite numbers; `model` with `true` for q (one per
+/// configuration coordinate) or `false` for the joint velocity-sized
+/// vectors, for the messages.
 fn vector(
     name: &str,
     v: &Value,
     len: usize,
-    model: Option<&Model>,
+    model: Option<(&Model, bool)>,
 ) -> Result<Vec<f64>, StateJsonError> {
-    let what = if model.is_some() {
-        format!("{len} numbers (one per joint)")
-    } else {
-        format!("{len} numbers")
+    let what = match model {
+        Some((m, _)) if m.all_single_dof() => format!("{len} numbers (one per joint)"),
+        Some((_, true)) => format!("{len} numbers (one per configuration coordinate, n_q)"),
+        Some((_, false)) => format!("{len} numbers (one per velocity coordinate, n_v)"),
+        None => format!("{len} numbers"),
     };
     let Value::Array(items) = v else {
         return Err(field(
@@ -324,9 +350,14 @@ fn vector(
         ));
     };
     if items.len() != len {
-        let order = model
-            .map(|m| format!("; joints in model order: {}", m.joint_names().join(", ")))
-            .unwrap_or_default();
+        let order = match model {
+            Some((m, _)) if m.all_single_dof() => {
+                format!("; joints in model order: {}", m.joint_names().join(", "))
+            }
+            Some((m, true)) => format!("; coordinates in order: {}", m.q_names().join(", ")),
+            Some((m, false)) => format!("; coordinates in order: {}", m.v_names().join(", ")),
+            None => String::new(),
+        };
         return Err(field(
             name,
             format!(

@@ -111,6 +111,8 @@ pub struct States<'a> {
     base_angular_velocity: &'a [f64],
     qd: &'a [f64],
     n: usize,
+    /// n_q (the length of each q).
+    nq: usize,
     /// Q_b of every state given by a rotation matrix, converted once
     /// (quaternions are normalized as each state is read: cheaper).
     orientations: Vec<UnitQuaternion<f64>>,
@@ -155,10 +157,10 @@ impl<'a> States<'a> {
     /// Checks `args` against `model`: shapes, one batch size, finite
     /// numbers, a unit-able quaternion or a rotation matrix.
     pub fn new(model: &Model, args: &'a StateArgs<'_>) -> PyResult<Self> {
-        let n = model.dof();
+        let n = model.nv();
         let fields: [(&str, &PyReadonlyArrayDyn<'_, f64>, Vec<usize>); 5] = [
             ("base_position", &args.base_position, vec![3]),
-            ("q", &args.q, vec![n]),
+            ("q", &args.q, vec![model.nq()]),
             ("base_velocity", &args.base_velocity, vec![3]),
             (
                 "base_angular_velocity",
@@ -210,12 +212,13 @@ impl<'a> States<'a> {
             base_angular_velocity: slice("base_angular_velocity", &args.base_angular_velocity)?,
             qd: slice("qd", &args.qd)?,
             n,
+            nq: model.nq(),
             orientations: Vec::new(),
         };
         for (name, data, item) in [
             ("base_position", s.base_position, 3),
             ("attitude", s.attitude, if quaternion { 4 } else { 9 }),
-            ("q", s.q, n),
+            ("q", s.q, model.nq()),
             ("base_velocity", s.base_velocity, 3),
             ("base_angular_velocity", s.base_angular_velocity, 3),
             ("qd", s.qd, n),
@@ -229,6 +232,11 @@ impl<'a> States<'a> {
                 m
             })
         };
+        let nq = model.nq();
+        for k in 0..items {
+            spacearm_kinematics::check_joint_quaternions(model, &s.q[nq * k..nq * k + nq])
+                .map_err(|e| at(k, format!("`q`: {e}")))?;
+        }
         if quaternion {
             // Only a zero quaternion is refused (normalized in `fill`).
             for k in 0..items {
@@ -284,7 +292,7 @@ impl<'a> States<'a> {
                 .unwrap_or_else(|_| UnitQuaternion::identity()),
         };
         s.q.as_mut_slice()
-            .copy_from_slice(&self.q[n * k..n * k + n]);
+            .copy_from_slice(&self.q[self.nq * k..self.nq * k + self.nq]);
         s.base_velocity = v3(self.base_velocity);
         s.base_angular_velocity = v3(self.base_angular_velocity);
         s.qd.as_mut_slice()

@@ -180,10 +180,40 @@ impl PyModel {
         self.model.name().to_string()
     }
 
-    /// n, the number of joints (length of q).
+    /// n = n_v, the number of joint velocity coordinates (length of q̇, τ).
     #[getter]
     fn dof(&self) -> usize {
         self.model.dof()
+    }
+
+    /// n_q, the length of q (a joint quaternion counts four).
+    #[getter]
+    fn nq(&self) -> usize {
+        self.model.nq()
+    }
+
+    /// n_v, the length of q̇, q̈ and τ.
+    #[getter]
+    fn nv(&self) -> usize {
+        self.model.nv()
+    }
+
+    /// A name per entry of q.
+    #[getter]
+    fn q_names(&self) -> Vec<String> {
+        self.model.q_names()
+    }
+
+    /// A name per entry of q̇ and τ.
+    #[getter]
+    fn v_names(&self) -> Vec<String> {
+        self.model.v_names()
+    }
+
+    /// The neutral configuration (n_q): zeros, identity joint quaternions.
+    #[getter]
+    fn neutral_configuration(&self) -> Vec<f64> {
+        self.model.neutral_configuration()
     }
 
     /// The joint names, in q order.

@@ -135,7 +135,15 @@ class Model:
         return repr(self._m)
 
     name = property(lambda self: self._m.name, doc="The robot's name.")
-    dof = property(lambda self: self._m.dof, doc="n, the number of joints (length of q).")
+    dof = property(lambda self: self._m.dof,
+                   doc="n = n_v, the joint velocity coordinates (length of qd, tau).")
+    nq = property(lambda self: self._m.nq, doc="n_q, the length of q (a quaternion counts 4).")
+    nv = property(lambda self: self._m.nv, doc="n_v, the length of qd, qdd and tau.")
+    q_names = property(lambda self: self._m.q_names, doc="A name per entry of q.")
+    v_names = property(lambda self: self._m.v_names, doc="A name per entry of qd and tau.")
+    neutral_configuration = property(
+        lambda self: self._m.neutral_configuration,
+        doc="The neutral q (n_q,): zeros, identity joint quaternions [1, 0, 0, 0].")
     joint_names = property(lambda self: self._m.joint_names, doc="Joint names in q order.")
     frame_names = property(lambda self: self._m.frame_names,
                            doc="Link and frame names accepted where a frame is named.")

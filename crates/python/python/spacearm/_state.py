@@ -8,8 +8,11 @@ _FIELDS = ("base_position", "attitude", "q", "base_velocity", "base_angular_velo
 class State:
     """Position and velocity of a floating-base system (world frame).
 
-    q: joint positions (n,) — or (N, n) for a batch of N states.
-    qd: joint rates (default zero).
+    q: joint configuration (n_q,) — or (N, n_q) for a batch of N states
+    (each joint's coordinates in tree order; a floating joint's position
+    then unit quaternion [w, x, y, z], a spherical joint's quaternion).
+    qd: joint velocities (n_v,) (default zero, of q's length: give it for
+    a model whose n_v differs from n_q, ``Model.zero_state`` does).
     base_position: r_b, world position of the base origin (3,) (default 0).
     base_rotation: A_b, world-from-base rotation (3, 3), or
     base_quaternion: [w, x, y, z] (4,) (normalized) — at most one of the two
@@ -32,6 +35,7 @@ class State:
         if q.ndim not in (1, 2):
             raise ValueError(f"`q` has shape {q.shape}: expected (n,) or (N, n)")
         n = q.shape[-1]
+        nv = n if qd is None else _array("qd", qd).shape[-1]
         if base_rotation is not None:
             att, item = _array("base_rotation", base_rotation), (3, 3)
         elif base_quaternion is not None:
@@ -44,7 +48,7 @@ class State:
             "q": (q, (n,)),
             "base_velocity": (base_velocity, (3,)),
             "base_angular_velocity": (base_angular_velocity, (3,)),
-            "qd": (qd, (n,)),
+            "qd": (qd, (nv,)),
         }
         arrays, lead = {}, None
         for name, (value, shape) in given.items():
@@ -70,9 +74,14 @@ class State:
 
     @classmethod
     def zero(cls, model, n_states=None):
-        """The base at the origin, identity attitude, at rest, q = 0."""
-        shape = (model.dof,) if n_states is None else (int(n_states), model.dof)
-        return cls(np.zeros(shape))
+        """The base at the origin, identity attitude, at rest, q the neutral
+        configuration (zeros, identity joint quaternions)."""
+        q = np.asarray(model.neutral_configuration, dtype=np.float64)
+        qd = np.zeros(model.nv)
+        if n_states is not None:
+            q = np.tile(q, (int(n_states), 1))
+            qd = np.zeros((int(n_states), model.nv))
+        return cls(q, qd)
 
     @property
     def batched(self):
