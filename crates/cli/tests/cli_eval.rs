@@ -210,10 +210,11 @@ fn eval_matches_pinocchio_fixtures() {
                     for key in frame_keys {
                         assert!(!out.contains_key(key), "{tag}: {key} without a frame");
                     }
-                    assert_eq!(out.len(), 7, "{tag}: keys {:?}", out.keys());
+                    // joint_names, q_names, v_names and the six quantities.
+                    assert_eq!(out.len(), 9, "{tag}: keys {:?}", out.keys());
                     continue;
                 };
-                assert_eq!(out.len(), 7 + frame_keys.len(), "{tag}: {:?}", out.keys());
+                assert_eq!(out.len(), 9 + frame_keys.len(), "{tag}: {:?}", out.keys());
                 assert_eq!(out["frame"], json!(f));
                 let r = &c["frames"][f];
                 assert_close(
