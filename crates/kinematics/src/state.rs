@@ -35,14 +35,13 @@ impl State {
     /// q the neutral configuration ([`Model::neutral_configuration`]: zeros,
     /// identity quaternions).
     pub fn zero(model: &Model) -> Self {
-        let n = model.dof();
         Self {
             base_position: Vector3::zeros(),
             base_orientation: UnitQuaternion::identity(),
             q: DVector::from_vec(model.neutral_configuration()),
             base_velocity: Vector3::zeros(),
             base_angular_velocity: Vector3::zeros(),
-            qd: DVector::zeros(n),
+            qd: DVector::zeros(model.nv()),
         }
     }
 
@@ -73,7 +72,11 @@ impl State {
         Ok(())
     }
 
-    /// Checks sizes against the model and that every entry is finite.
+    /// Checks sizes against the model (q: n_q entries, q̇: n_v), that every
+    /// entry is finite and that every joint quaternion is unit within
+    /// [`QUATERNION_TOLERANCE`] (the algorithms use it normalised; a
+    /// quaternion further off is an error naming the joint, not a silent
+    /// rescaling).
     pub fn validate(&self, model: &Model) -> Result<(), StateError> {
         for (field, len, n) in [
             ("q", self.q.len(), model.nq()),
@@ -104,14 +107,33 @@ impl State {
                 return Err(StateError::NonFinite { field });
             }
         }
-        if let Some((joint, n2)) = model.non_unit_quaternion(self.q.as_slice()) {
-            return Err(StateError::NotUnitQuaternion {
-                joint: joint.to_string(),
-                norm_squared: n2,
+        check_joint_quaternions(model, self.q.as_slice())
+    }
+}
+
+/// How far from 1 the norm of a joint quaternion in a state may be
+/// (`State::validate`): 1e-6, room for a quaternion written with seven
+/// significant digits.
+pub const QUATERNION_TOLERANCE: f64 = 1e-6;
+
+/// Checks that every joint quaternion in the configuration `q` (n_q
+/// entries) has unit norm within [`QUATERNION_TOLERANCE`].
+pub fn check_joint_quaternions(model: &Model, q: &[f64]) -> Result<(), StateError> {
+    for (k, jm) in model.joint_models().iter().enumerate().skip(1) {
+        let Some(o) = jm.kind.quaternion() else {
+            continue;
+        };
+        let at = jm.idx_q + o;
+        let norm = q[at..at + 4].iter().map(|x| x * x).sum::<f64>().sqrt();
+        if (norm - 1.0).abs() > QUATERNION_TOLERANCE {
+            return Err(StateError::Quaternion {
+                joint: model.joints()[k - 1].name.clone(),
+                first: at,
+                norm,
             });
         }
-        Ok(())
     }
+    Ok(())
 }
 
 /// Generalized acceleration ν̇ = [v̇_b; ω̇_b; q̈]: world-frame time

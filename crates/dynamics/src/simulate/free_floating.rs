@@ -67,6 +67,8 @@ impl<'a> FreeFloatingDynamics<'a> {
         self.model
     }
 
+    super::system::robot_manifold_of!(model, true);
+
     /// The gravity vector g (world).
     pub fn gravity(&self) -> Vector3<f64> {
         self.gravity
@@ -104,11 +106,11 @@ impl OdeSystem for FreeFloatingDynamics<'_> {
     super::system::second_order_layout!(model);
 
     fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), DynamicsError> {
-        check_stage(self.model, t, y, dy, self.dim())?;
+        check_stage(self.model, t, y, dy, (self.dim(), self.tangent_dim()))?;
         unpack_state(y, &mut self.state);
         self.eval_torque(t)?;
         self.loads.gather(t, &self.state)?;
-        let c = 7 + self.model.dof();
+        let (c, ct) = (7 + self.model.nq(), 7 + self.model.nv());
         if self.model.root() == spacearm_model::Root::Free {
             let nu_dot = aba(
                 self.model,
@@ -118,7 +120,7 @@ impl OdeSystem for FreeFloatingDynamics<'_> {
                 &self.gravity,
                 &self.loads.buf,
             )?;
-            dy[c..].copy_from_slice(nu_dot.as_slice());
+            dy[ct..].copy_from_slice(nu_dot.as_slice());
         } else {
             // A planar or fixed root: ν̇ = P ν̇_r (docs/CONVENTIONS.md,
             // "Root joint"), the base staying on its plane (or still).
@@ -132,9 +134,9 @@ impl OdeSystem for FreeFloatingDynamics<'_> {
             )?;
             let nu_dot = crate::root_expand(self.model, &nu_dot_r)?;
             self.data.nu_dot.copy_from(&nu_dot);
-            dy[c..].copy_from_slice(nu_dot.as_slice());
+            dy[ct..].copy_from_slice(nu_dot.as_slice());
         }
-        floating_base_configuration_rate(&y[..c], &y[c..], &mut dy[..c]);
+        floating_base_configuration_rate(&y[..c], &y[c..], &mut dy[..ct]);
         Ok(())
     }
 }
