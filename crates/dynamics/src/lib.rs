@@ -13,6 +13,10 @@
 //!   momenta are tagged with the point their angular part is about
 //!   ([`Momentum`]`<`[`AboutBase`]`>`, [`AboutCom`], [`AboutWorldOrigin`]);
 //!   [`base_twist_from_momentum`] is the seed's eq. 7 solved for ẋ_b;
+//! - [`KinematicModelDerivatives`]: ∂ of eq. 7's base twist and of a frame's
+//!   twist (∂(J* q̇)/∂x) w.r.t. the configuration under the kinematic model;
+//! - [`joint_torque_regressor`], [`momentum_regressor`]: the inertial-parameter
+//!   regressors, τ = Y π and [P; L] = Y_h π (π: [`inertial_parameters`]);
 //! - [`reference`](mod@reference): plain, unoptimized ABA and CRBA (spatial_v2's length),
 //!   held equal to the tuned ones by the tests.
 //!
@@ -39,10 +43,12 @@ mod error;
 mod hybrid;
 pub mod integrate;
 mod joint_access;
+mod kinematic_derivatives;
 mod momentum;
 mod momentum_types;
 mod passes;
 pub mod reference;
+mod regressor;
 mod rnea;
 pub mod simd;
 pub mod simulate;
@@ -62,9 +68,15 @@ pub use crba::{coupling_blocks, crba, GeneralizedInertia};
 pub use data::{DynamicsData, ExternalWrench};
 pub use error::{check_eq, check_non_negative, check_positive, DynamicsError};
 pub use hybrid::{hybrid_dynamics, hybrid_dynamics_into, HybridResult};
+pub use kinematic_derivatives::KinematicModelDerivatives;
 pub use momentum::{
     base_coupling, base_twist_from_momentum, center_of_mass_offset, generalized_jacobian,
     kinetic_energy, momentum, momentum_about_com, split_rows,
 };
 pub use momentum_types::{AboutBase, AboutCom, AboutWorldOrigin, Momentum};
+pub use regressor::{
+    body_parameters, inertial_parameters, joint_torque_regressor, joint_torque_regressor_into,
+    momentum_regressor, momentum_regressor_into, rigid_inertia_from_parameters,
+    PARAMETERS_PER_BODY,
+};
 pub use rnea::{nonlinear_effects, rnea};

@@ -17,6 +17,9 @@
 //! - inverse kinematics of a frame with the base pose held ([`ik`]:
 //!   SpaceDyn's `i_kine`, damped least squares with joint limits).
 //!
+//! - derivatives w.r.t. the configuration on its manifold ([`derivatives`]):
+//!   frame poses, frame twists (∂(Jν)/∂x) and the momentum.
+//!
 //! The model is immutable; [`KinematicsData`] is the per-call workspace,
 //! allocated once per model.
 //!
@@ -31,6 +34,7 @@
 // arrays by the body index: range loops are the clear form.
 #![allow(clippy::needless_range_loop)]
 
+pub mod derivatives;
 mod error;
 mod fk;
 pub mod ik;
