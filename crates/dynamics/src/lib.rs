@@ -15,6 +15,8 @@
 //!   [`base_twist_from_momentum`] is the seed's eq. 7 solved for ẋ_b;
 //! - [`KinematicModelDerivatives`]: ∂ of eq. 7's base twist and of a frame's
 //!   twist (∂(J* q̇)/∂x) w.r.t. the configuration under the kinematic model;
+//! - [`discrete`]: discrete-time steps (RK4, semi-implicit Euler) exactly as the
+//!   Simulator runs them, with A = ∂x₊/∂x and B = ∂x₊/∂u in tangent coordinates;
 //! - [`joint_torque_regressor`], [`momentum_regressor`]: the inertial-parameter
 //!   regressors, τ = Y π and [P; L] = Y_h π (π: [`inertial_parameters`]);
 //! - [`reference`](mod@reference): plain, unoptimized ABA and CRBA (spatial_v2's length),
@@ -39,6 +41,7 @@ mod coriolis;
 mod crba;
 mod crba_block;
 mod data;
+pub mod discrete;
 mod error;
 mod hybrid;
 pub mod integrate;

@@ -1,0 +1,185 @@
+//! The free-floating kinematic model as a [`StepModel`]: the control is the
+//! joint rates u = q̇, the base twist follows from the conserved momentum
+//! (eq. 7) — what [`crate::simulate::MomentumKinematics`] integrates, with
+//! its rate law replaced by u.
+
+use nalgebra::{DMatrix, Vector3};
+use spacearm_kinematics::State;
+use spacearm_model::Model;
+
+use super::layout::{
+    flat_to_tangent_into, half_omega_left, omega_to_quaternion_rate, quaternion_to_rotation,
+    tangent_to_flat_into,
+};
+use super::StepModel;
+use crate::crba::crba;
+use crate::data::DynamicsData;
+use crate::error::{check_len, DynamicsError};
+use crate::integrate::{normalize_base_quaternion, quaternion_rate_world, unpack_configuration};
+use crate::kinematic_derivatives::KinematicModelDerivatives;
+use crate::momentum::base_twist_from_inertia;
+use crate::momentum_types::{AboutWorldOrigin, Momentum};
+
+/// The kinematic model's step: flat state `[r_b, Q_b, q]` (7 + n, the
+/// first-order layout of [`crate::integrate`]), tangent `[δr_b, δθ_b, δq]`
+/// (6 + n), control u = q̇ (n), a conserved momentum about the world origin.
+/// RK4 only (a first-order model). Models whose joints all have one
+/// coordinate (q flat = its tangent).
+#[derive(Debug, Clone)]
+pub struct KinematicStep<'a> {
+    model: &'a Model,
+    momentum: Momentum<AboutWorldOrigin>,
+    state: State,
+    data: DynamicsData,
+    derivs: KinematicModelDerivatives,
+}
+
+impl<'a> KinematicStep<'a> {
+    /// The model of `model` with the conserved momentum `momentum` (about
+    /// the world origin, as `MomentumKinematics` takes it). A model with a
+    /// multi-coordinate joint is an error (its flat layout is not q's
+    /// tangent).
+    pub fn new(
+        model: &'a Model,
+        momentum: Momentum<AboutWorldOrigin>,
+    ) -> Result<Self, DynamicsError> {
+        one_coordinate_joints(model)?;
+        Ok(Self {
+            model,
+            momentum,
+            state: State::zero(model),
+            data: DynamicsData::new(model),
+            derivs: KinematicModelDerivatives::new(model),
+        })
+    }
+
+    /// The conserved momentum.
+    pub fn momentum(&self) -> Momentum<AboutWorldOrigin> {
+        self.momentum
+    }
+
+    fn load(&mut self, y: &[f64], u: &[f64]) -> Result<(), DynamicsError> {
+        let n = self.model.nv();
+        check_len("y", y.len(), 7 + n)?;
+        check_len("u", u.len(), n)?;
+        unpack_configuration(y, &mut self.state);
+        self.state.qd.copy_from_slice(u);
+        self.state.base_velocity = Vector3::zeros();
+        self.state.base_angular_velocity = Vector3::zeros();
+        Ok(())
+    }
+}
+
+/// Refuses a model with a joint of more than one coordinate.
+pub(super) fn one_coordinate_joints(model: &Model) -> Result<(), DynamicsError> {
+    if model.all_single_dof() {
+        Ok(())
+    } else {
+        Err(DynamicsError::BadSetting(
+            "discrete-step derivatives take one-coordinate joints only (revolute, prismatic) for now"
+                .into(),
+        ))
+    }
+}
+
+/// The flat rate of the configuration `[ṙ_b, Q̇_b, q̇]` from the base twist.
+fn configuration_rate(y: &[f64], twist: &[f64], qd: &[f64], dy: &mut [f64]) {
+    dy[0..3].copy_from_slice(&twist[0..3]);
+    let qr = quaternion_rate_world(&[y[3], y[4], y[5], y[6]], &[twist[3], twist[4], twist[5]]);
+    dy[3..7].copy_from_slice(&qr);
+    dy[7..7 + qd.len()].copy_from_slice(qd);
+}
+
+impl StepModel for KinematicStep<'_> {
+    fn flat_dim(&self) -> usize {
+        7 + self.model.nv()
+    }
+
+    fn tangent_dim(&self) -> usize {
+        6 + self.model.nv()
+    }
+
+    fn control_dim(&self) -> usize {
+        self.model.nv()
+    }
+
+    fn configuration_len(&self) -> Option<usize> {
+        None
+    }
+
+    /// `MomentumKinematics::derivative` with q̇ = u.
+    fn rate(&mut self, y: &[f64], u: &[f64], dy: &mut [f64]) -> Result<(), DynamicsError> {
+        self.load(y, u)?;
+        let h = crba(self.model, &mut self.data, &self.state)?;
+        let about_base = self.momentum.about_base(&self.state.base_position);
+        let twist = base_twist_from_inertia(h, &about_base, u)?;
+        configuration_rate(y, twist.as_slice(), u, dy);
+        Ok(())
+    }
+
+    fn rate_jacobians(
+        &mut self,
+        y: &[f64],
+        u: &[f64],
+        dy: &mut [f64],
+        fy: &mut DMatrix<f64>,
+        fu: &mut DMatrix<f64>,
+    ) -> Result<(), DynamicsError> {
+        self.load(y, u)?;
+        self.derivs
+            .compute(self.model, &self.state, &self.momentum)?;
+        let twist = self.derivs.base_twist();
+        configuration_rate(y, twist.as_slice(), u, dy);
+        let n = self.model.nv();
+        let (dx, dqd) = (self.derivs.dbase_twist_dx(), self.derivs.dbase_twist_dqd());
+        let e = quaternion_to_rotation(y);
+        let wq = omega_to_quaternion_rate(y);
+        fy.fill(0.0);
+        fu.fill(0.0);
+        // ∂ν_b/∂y (flat): the tangent columns, the attitude's through E(Q).
+        let dnub = |r: usize, c: usize| -> f64 {
+            match c {
+                0..=2 => dx[(r, c)],
+                3..=6 => (0..3).map(|k| dx[(r, 3 + k)] * e[k][c - 3]).sum(),
+                _ => dx[(r, c - 1)],
+            }
+        };
+        for c in 0..7 + n {
+            for r in 0..3 {
+                fy[(r, c)] = dnub(r, c);
+            }
+            for i in 0..4 {
+                fy[(3 + i, c)] = (0..3).map(|k| wq[i][k] * dnub(3 + k, c)).sum();
+            }
+        }
+        // Q̇'s own dependence on Q: ½ L([0; ω]).
+        let ql = half_omega_left(&[twist[3], twist[4], twist[5]]);
+        for i in 0..4 {
+            for j in 0..4 {
+                fy[(3 + i, 3 + j)] += ql[(i, j)];
+            }
+        }
+        for c in 0..n {
+            for r in 0..3 {
+                fu[(r, c)] = dqd[(r, c)];
+            }
+            for i in 0..4 {
+                fu[(3 + i, c)] = (0..3).map(|k| wq[i][k] * dqd[(3 + k, c)]).sum();
+            }
+            fu[(7 + c, c)] = 1.0;
+        }
+        Ok(())
+    }
+
+    fn tangent_to_flat(&self, y: &[f64], out: &mut DMatrix<f64>) {
+        tangent_to_flat_into(y, out);
+    }
+
+    fn flat_to_tangent(&self, y: &[f64], out: &mut DMatrix<f64>) {
+        flat_to_tangent_into(y, out);
+    }
+
+    fn normalize(&self, y: &mut [f64]) {
+        normalize_base_quaternion(y);
+    }
+}

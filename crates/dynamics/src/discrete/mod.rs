@@ -1,0 +1,377 @@
+//! Discrete-time steps and their derivatives, for planners (DDP, iLQR,
+//! MPC) and estimators: `x_{k+1} = f(x_k, u_k, h)` with
+//!
+//! `A = ∂x_{k+1}/∂x_k`, `B = ∂x_{k+1}/∂u_k`
+//!
+//! in tangent coordinates (docs/CONVENTIONS.md, *Derivatives*: a state's
+//! tangent is `[δx; δν]`, δx = [δr_b; δθ_b (world, left); δq], δν on ν
+//! directly; a first-order model's state is the configuration alone), the
+//! control u held over the step.
+//!
+//! The step is **exactly the one the [`crate::simulate::Simulator`] runs**:
+//! the same flat layout (`[r_b, Q_b, q, ν]`, [`crate::integrate`]), the
+//! same stage arithmetic as [`crate::integrate::Rk4`] and
+//! [`crate::integrate::SemiImplicitEuler`] (tests compare the two), the
+//! quaternion renormalized at the end. Its derivative is the chain rule
+//! through that arithmetic on the flat coordinates, with the flat rate
+//! Jacobians `∂ẏ/∂y`, `∂ẏ/∂u` of the model ([`StepModel::rate_jacobians`],
+//! from the analytic derivatives of the dynamics), entered from the tangent
+//! at x_k (`δQ = ½ [0; δθ] ⊗ Q`) and read back into the tangent at x_{k+1}
+//! (`δθ = 2 vec(δQ ⊗ Q*) / |Q|²`, which also differentiates the
+//! renormalization).
+//!
+//! The API: a model implements [`StepModel`] (a small trait: dimensions, the
+//! rate, its flat Jacobians, the tangent maps); [`DiscreteStep`] owns the
+//! buffers of one integration method ([`StepMethod`]) and gives the step
+//! ([`DiscreteStep::step`]) and the step with A and B
+//! ([`DiscreteStep::derivatives`]), allocation-free after construction.
+//! Models: [`KinematicStep`] (the free-floating kinematic model, u = q̇,
+//! the base from conserved momentum, eq. 7).
+
+mod kinematic;
+mod layout;
+
+use nalgebra::DMatrix;
+
+use crate::error::{check_len, check_shape, DynamicsError};
+
+pub use kinematic::KinematicStep;
+pub use layout::{flat_to_tangent_into, tangent_to_flat_into};
+
+/// The integration method of a step, as the Simulator's
+/// [`crate::simulate::IntegratorChoice`] fixed-step rules.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepMethod {
+    /// Classic fourth-order Runge–Kutta ([`crate::integrate::Rk4`]).
+    Rk4,
+    /// Semi-implicit Euler ([`crate::integrate::SemiImplicitEuler`]):
+    /// ν first, then x from the new ν. Second-order models only.
+    SemiImplicitEuler,
+}
+
+/// A continuous-time model on the Simulator's flat layout, with the
+/// derivatives a discrete step needs. The control `u` is what the model
+/// takes in place of its law (joint torques, or joint rates).
+pub trait StepModel {
+    /// Length of the flat state y.
+    fn flat_dim(&self) -> usize;
+    /// Length of the tangent of the state.
+    fn tangent_dim(&self) -> usize;
+    /// Length of the control u.
+    fn control_dim(&self) -> usize;
+    /// For a second-order model `y = [x; ν]`, the flat configuration length
+    /// (`Some(7 + n_q)`); `None` for a first-order model.
+    fn configuration_len(&self) -> Option<usize>;
+    /// `ẏ = f(y, u)` into `dy`.
+    fn rate(&mut self, y: &[f64], u: &[f64], dy: &mut [f64]) -> Result<(), DynamicsError>;
+    /// `ẏ` into `dy` and the flat Jacobians `fy = ∂ẏ/∂y` (flat × flat) and
+    /// `fu = ∂ẏ/∂u` (flat × control).
+    fn rate_jacobians(
+        &mut self,
+        y: &[f64],
+        u: &[f64],
+        dy: &mut [f64],
+        fy: &mut DMatrix<f64>,
+        fu: &mut DMatrix<f64>,
+    ) -> Result<(), DynamicsError>;
+    /// `∂y/∂(tangent)` at `y` (flat × tangent).
+    fn tangent_to_flat(&self, y: &[f64], out: &mut DMatrix<f64>);
+    /// The tangent at the normalized `y` of a flat variation at `y` (tangent
+    /// × flat).
+    fn flat_to_tangent(&self, y: &[f64], out: &mut DMatrix<f64>);
+    /// Projects y back onto the manifold (renormalizes the quaternion), as
+    /// the Simulator's system does after each step.
+    fn normalize(&self, y: &mut [f64]);
+    /// For a second-order model, the configuration rate `ẋ = g(x, ν)` the
+    /// semi-implicit step uses ([`crate::integrate::OdeSystem::configuration_rate`]);
+    /// the default is the floating-base layout's
+    /// ([`crate::integrate::floating_base_configuration_rate`]).
+    fn configuration_rate(&self, x: &[f64], v: &[f64], dx: &mut [f64]) {
+        crate::integrate::floating_base_configuration_rate(x, v, dx);
+    }
+    /// `∂g/∂(x, ν)` (configuration × flat) of [`StepModel::configuration_rate`];
+    /// the default is the floating-base layout's.
+    fn configuration_rate_jacobian(&self, x: &[f64], v: &[f64], out: &mut DMatrix<f64>) {
+        layout::configuration_rate_jacobian(x, v, out);
+    }
+}
+
+/// One integration method's buffers for a model's dimensions: the step and
+/// its derivatives without allocation.
+#[derive(Debug, Clone)]
+pub struct DiscreteStep {
+    method: StepMethod,
+    ny: usize,
+    /// The flat configuration length (0 for a first-order model).
+    nc: usize,
+    nt: usize,
+    nu: usize,
+    k: [Vec<f64>; 4],
+    tmp: Vec<f64>,
+    fy: DMatrix<f64>,
+    fu: DMatrix<f64>,
+    /// d k_i / d(y₀, u), flat × (flat + control).
+    dk: [DMatrix<f64>; 4],
+    /// d(stage point)/d(y₀, u).
+    dtmp: DMatrix<f64>,
+    e: DMatrix<f64>,
+    p: DMatrix<f64>,
+    py: DMatrix<f64>,
+    /// ∂g/∂(x, ν) (semi-implicit Euler).
+    g: DMatrix<f64>,
+    /// d x₁/d(y₀, u) (semi-implicit Euler).
+    gx: DMatrix<f64>,
+}
+
+impl DiscreteStep {
+    /// Buffers for `model`'s dimensions and the method `method`.
+    pub fn new(model: &impl StepModel, method: StepMethod) -> Self {
+        let (ny, nt, nu) = (model.flat_dim(), model.tangent_dim(), model.control_dim());
+        let z = || DMatrix::zeros(ny, ny + nu);
+        let nc = model.configuration_len().unwrap_or(0);
+        Self {
+            method,
+            ny,
+            nc,
+            nt,
+            nu,
+            k: std::array::from_fn(|_| vec![0.0; ny]),
+            tmp: vec![0.0; ny],
+            fy: DMatrix::zeros(ny, ny),
+            fu: DMatrix::zeros(ny, nu),
+            dk: std::array::from_fn(|_| z()),
+            dtmp: z(),
+            e: DMatrix::zeros(ny, nt),
+            p: DMatrix::zeros(nt, ny),
+            py: DMatrix::zeros(nt, ny + nu),
+            g: DMatrix::zeros(nc, ny),
+            gx: DMatrix::zeros(nc, ny + nu),
+        }
+    }
+
+    /// The method.
+    pub fn method(&self) -> StepMethod {
+        self.method
+    }
+
+    fn check<M: StepModel + ?Sized>(
+        &self,
+        model: &M,
+        y: &[f64],
+        u: &[f64],
+        h: f64,
+        y_next: &[f64],
+    ) -> Result<(), DynamicsError> {
+        check_len("y", model.flat_dim(), self.ny)?;
+        check_len("y", y.len(), self.ny)?;
+        check_len("y_next", y_next.len(), self.ny)?;
+        check_len("u", u.len(), self.nu)?;
+        if !(h.is_finite() && h != 0.0) {
+            return Err(DynamicsError::BadSetting(format!(
+                "step size h = {h} (must be finite and non-zero)"
+            )));
+        }
+        if self.method == StepMethod::SemiImplicitEuler && model.configuration_len().is_none() {
+            return Err(DynamicsError::BadSetting(
+                "semi-implicit Euler needs a second-order model (the kinematic model is first order: use RK4)".into(),
+            ));
+        }
+        Ok(())
+    }
+
+    /// One step from `y` (flat, on the manifold) under the control `u` held
+    /// for `h` seconds, into `y_next`: the Simulator's step.
+    pub fn step<M: StepModel + ?Sized>(
+        &mut self,
+        model: &mut M,
+        y: &[f64],
+        u: &[f64],
+        h: f64,
+        y_next: &mut [f64],
+    ) -> Result<(), DynamicsError> {
+        self.check(model, y, u, h, y_next)?;
+        self.run(model, y, u, h, y_next, false)
+    }
+
+    /// The step of [`DiscreteStep::step`] into `y_next` and its tangent
+    /// derivatives: `a` (tangent × tangent) = ∂x_{k+1}/∂x_k, `b` (tangent ×
+    /// control) = ∂x_{k+1}/∂u_k.
+    #[allow(clippy::too_many_arguments)]
+    pub fn derivatives<M: StepModel + ?Sized>(
+        &mut self,
+        model: &mut M,
+        y: &[f64],
+        u: &[f64],
+        h: f64,
+        y_next: &mut [f64],
+        a: &mut DMatrix<f64>,
+        b: &mut DMatrix<f64>,
+    ) -> Result<(), DynamicsError> {
+        self.check(model, y, u, h, y_next)?;
+        check_shape("A", a.shape(), (self.nt, self.nt))?;
+        check_shape("B", b.shape(), (self.nt, self.nu))?;
+        self.run(model, y, u, h, y_next, true)?;
+        // dtmp holds d y_next (before renormalization) / d(y₀, u).
+        model.tangent_to_flat(y, &mut self.e);
+        model.flat_to_tangent(y_next, &mut self.p);
+        self.py.gemm(1.0, &self.p, &self.dtmp, 0.0);
+        a.gemm(1.0, &self.py.columns(0, self.ny), &self.e, 0.0);
+        b.copy_from(&self.py.columns(self.ny, self.nu));
+        model.normalize(y_next);
+        if !crate::passes::all_finite(a.as_slice()) || !crate::passes::all_finite(b.as_slice()) {
+            return Err(DynamicsError::NonFinite {
+                what: "step derivatives A, B",
+            });
+        }
+        Ok(())
+    }
+
+    /// The step's arithmetic, with (`diff`) the flat derivative of the
+    /// unnormalized result in `dtmp`; `y_next` is normalized unless `diff`
+    /// (the caller reads the tangent map at the unnormalized point first).
+    fn run<M: StepModel + ?Sized>(
+        &mut self,
+        model: &mut M,
+        y: &[f64],
+        u: &[f64],
+        h: f64,
+        y_next: &mut [f64],
+        diff: bool,
+    ) -> Result<(), DynamicsError> {
+        match self.method {
+            StepMethod::Rk4 => self.rk4(model, y, u, h, y_next, diff)?,
+            StepMethod::SemiImplicitEuler => self.semi_implicit(model, y, u, h, y_next, diff)?,
+        }
+        if !diff {
+            model.normalize(y_next);
+        }
+        Ok(())
+    }
+
+    /// One stage: k = f(point), and with `diff` dk = fy d(point) + [0 fu].
+    fn stage<M: StepModel + ?Sized>(
+        &mut self,
+        model: &mut M,
+        i: usize,
+        point_is_y: bool,
+        y: &[f64],
+        u: &[f64],
+        diff: bool,
+    ) -> Result<(), DynamicsError> {
+        let point: &[f64] = if point_is_y { y } else { &self.tmp };
+        if diff {
+            model.rate_jacobians(point, u, &mut self.k[i], &mut self.fy, &mut self.fu)?;
+            let ny = self.ny;
+            if point_is_y {
+                self.dk[i].columns_mut(0, ny).copy_from(&self.fy);
+                self.dk[i].columns_mut(ny, self.nu).copy_from(&self.fu);
+            } else {
+                self.dk[i].gemm(1.0, &self.fy, &self.dtmp, 0.0);
+                let mut du = self.dk[i].columns_mut(ny, self.nu);
+                du += &self.fu;
+            }
+        } else {
+            model.rate(point, u, &mut self.k[i])?;
+        }
+        Ok(())
+    }
+
+    /// `tmp = y + a k_i` and with `diff` `dtmp = [I 0] + a dk_i`.
+    fn stage_point(&mut self, y: &[f64], a: f64, i: usize, diff: bool) {
+        for ((o, &y), &k) in self.tmp.iter_mut().zip(y).zip(&self.k[i]) {
+            *o = y + a * k;
+        }
+        if diff {
+            self.dtmp.copy_from(&self.dk[i]);
+            self.dtmp.scale_mut(a);
+            for r in 0..self.ny {
+                self.dtmp[(r, r)] += 1.0;
+            }
+        }
+    }
+
+    fn rk4<M: StepModel + ?Sized>(
+        &mut self,
+        model: &mut M,
+        y: &[f64],
+        u: &[f64],
+        h: f64,
+        y_next: &mut [f64],
+        diff: bool,
+    ) -> Result<(), DynamicsError> {
+        // The arithmetic of crate::integrate::Rk4Stages::run.
+        let hh = 0.5 * h;
+        self.stage(model, 0, true, y, u, diff)?;
+        self.stage_point(y, hh, 0, diff);
+        self.stage(model, 1, false, y, u, diff)?;
+        self.stage_point(y, hh, 1, diff);
+        self.stage(model, 2, false, y, u, diff)?;
+        self.stage_point(y, h, 2, diff);
+        self.stage(model, 3, false, y, u, diff)?;
+        let h6 = h / 6.0;
+        let [k1, k2, k3, k4] = &self.k;
+        for i in 0..y.len() {
+            y_next[i] = y[i] + h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+        }
+        if diff {
+            let [d1, d2, d3, d4] = &self.dk;
+            for ((((o, a), b), c), d) in self
+                .dtmp
+                .iter_mut()
+                .zip(d1.iter())
+                .zip(d2.iter())
+                .zip(d3.iter())
+                .zip(d4.iter())
+            {
+                *o = h6 * (a + 2.0 * (b + c) + d);
+            }
+            for r in 0..self.ny {
+                self.dtmp[(r, r)] += 1.0;
+            }
+        }
+        Ok(())
+    }
+
+    fn semi_implicit<M: StepModel + ?Sized>(
+        &mut self,
+        model: &mut M,
+        y: &[f64],
+        u: &[f64],
+        h: f64,
+        y_next: &mut [f64],
+        diff: bool,
+    ) -> Result<(), DynamicsError> {
+        // The arithmetic of crate::integrate::SemiImplicitStages::run:
+        // ν₁ = ν₀ + h ν̇(x₀, ν₀, u), then x₁ = x₀ + h g(x₀, ν₁) with the
+        // layout's configuration rate g.
+        let c = self.nc;
+        self.stage(model, 0, true, y, u, diff)?;
+        y_next.copy_from_slice(y);
+        for i in c..y.len() {
+            y_next[i] += h * self.k[0][i];
+        }
+        let (x, v) = y_next.split_at_mut(c);
+        model.configuration_rate(x, v, &mut self.tmp[..c]);
+        if diff {
+            // d(x₀, ν₁)/d(y₀, u): x rows [I 0], ν rows [0 I] + h dk₁.
+            self.dtmp.copy_from(&self.dk[0]);
+            self.dtmp.scale_mut(h);
+            self.dtmp.rows_mut(0, c).fill(0.0);
+            for r in 0..self.ny {
+                self.dtmp[(r, r)] += 1.0;
+            }
+            // d x₁ = [I 0] + h G d(x₀, ν₁), G = ∂g/∂(x, ν) at (x₀, ν₁).
+            model.configuration_rate_jacobian(x, v, &mut self.g);
+            self.gx.copy_from(&self.dtmp.rows(0, c));
+            self.gx.gemm(h, &self.g, &self.dtmp, 1.0);
+            self.dtmp.rows_mut(0, c).copy_from(&self.gx);
+        }
+        for (xi, d) in x.iter_mut().zip(&self.tmp[..c]) {
+            *xi += h * d;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests;
