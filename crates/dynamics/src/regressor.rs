@@ -172,7 +172,8 @@ fn block_to_world(y: &Block, r: &Matrix3<f64>, p: &Vector3<f64>) -> Block {
 /// let mut y = DMatrix::zeros(6 + model.dof(), 10 * model.nbodies());
 /// let mut kin = KinematicsData::new(&model);
 /// joint_torque_regressor_into(&model, &mut kin, &state, &acc, &Vector3::zeros(), &mut y)?;
-/// let tau = rnea(&model, &mut DynamicsData::new(&model), &state, &acc, &Vector3::zeros(), &[])?;
+/// let mut data = DynamicsData::new(&model);
+/// let tau = rnea(&model, &mut data, &state, &acc, &Vector3::zeros(), &[])?;
 /// assert!((&y * inertial_parameters(&model) - tau).amax() < 1e-9);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
