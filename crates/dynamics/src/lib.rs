@@ -16,6 +16,12 @@
 //! - [`rnea_derivatives`], [`aba_derivatives`]: analytic ∂τ/∂(x, ν) and
 //!   ∂ν̇/∂(x, ν, τ) in the tangent convention of docs/CONVENTIONS.md
 //!   ([`derivatives`]);
+//! - [`KinematicModelDerivatives`]: ∂ of eq. 7's base twist and of a frame's
+//!   twist (∂(J* q̇)/∂x) w.r.t. the configuration under the kinematic model;
+//! - [`discrete`]: discrete-time steps (RK4, semi-implicit Euler) exactly as the
+//!   Simulator runs them, with A = ∂x₊/∂x and B = ∂x₊/∂u in tangent coordinates;
+//! - [`joint_torque_regressor`], [`momentum_regressor`]: the inertial-parameter
+//!   regressors, τ = Y π and [P; L] = Y_h π (π: [`inertial_parameters`]);
 //! - [`reference`](mod@reference): plain, unoptimized ABA and CRBA (spatial_v2's length),
 //!   held equal to the tuned ones by the tests.
 //!
@@ -39,14 +45,17 @@ mod crba;
 mod crba_block;
 mod data;
 pub mod derivatives;
+pub mod discrete;
 mod error;
 mod hybrid;
 pub mod integrate;
 mod joint_access;
+mod kinematic_derivatives;
 mod momentum;
 mod momentum_types;
 mod passes;
 pub mod reference;
+mod regressor;
 mod rnea;
 mod root;
 pub mod simd;
@@ -71,10 +80,16 @@ pub use derivatives::{
 };
 pub use error::{check_eq, check_non_negative, check_positive, DynamicsError};
 pub use hybrid::{hybrid_dynamics, hybrid_dynamics_into, HybridResult};
+pub use kinematic_derivatives::KinematicModelDerivatives;
 pub use momentum::{
     base_coupling, base_twist_from_momentum, center_of_mass_offset, generalized_jacobian,
     kinetic_energy, momentum, momentum_about_com, split_rows,
 };
 pub use momentum_types::{AboutBase, AboutCom, AboutWorldOrigin, Momentum};
+pub use regressor::{
+    body_parameters, inertial_parameters, joint_torque_regressor, joint_torque_regressor_into,
+    momentum_regressor, momentum_regressor_into, rigid_inertia_from_parameters,
+    PARAMETERS_PER_BODY,
+};
 pub use rnea::{nonlinear_effects, rnea};
 pub use root::*;
