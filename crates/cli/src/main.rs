@@ -12,6 +12,7 @@ mod eval;
 mod ik;
 mod info;
 mod numbers;
+mod plan;
 mod plot;
 mod rns;
 mod simulate;
@@ -67,6 +68,10 @@ enum Command {
     /// RNS conditioning and base rotation over many postures, in parallel:
     /// sweep.csv and an SVG heat map.
     Sweep(sweep::SweepArgs),
+    /// Solve an optimal motion plan (PROBLEM.toml) on a free-floating robot:
+    /// plan.csv, plan_replayed.csv, summary.json, SVG plots, animation.html;
+    /// exit status 1 when it does not converge.
+    Plan(plan::PlanArgs),
     /// A 3D animation of trajectories (simulate's trajectory.csv) in one
     /// self-contained HTML page.
     View(view::ViewArgs),
@@ -83,6 +88,7 @@ impl Command {
             Command::Simulate(args) => simulate::run(args),
             Command::Rns(args) => rns::run(args),
             Command::Sweep(args) => sweep::run(args),
+            Command::Plan(args) => plan::run(args),
             Command::View(args) => view::run(args),
         }
     }

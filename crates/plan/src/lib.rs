@@ -65,10 +65,13 @@
 pub mod boxqp;
 pub mod cost;
 mod error;
+pub mod ets7;
 pub mod floating;
 pub mod problem;
 pub mod residuals;
+pub mod run;
 pub mod solver;
+pub mod spec;
 pub mod step;
 pub mod warm;
 

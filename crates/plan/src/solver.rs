@@ -108,6 +108,8 @@ pub struct IterationRecord {
     pub penalty: f64,
     /// The expected reduction of a full step.
     pub expected_reduction: f64,
+    /// Wall-clock time since the solve started (s).
+    pub time_s: f64,
 }
 
 /// The result of [`solve`]: the best iterate and the report.
@@ -167,6 +169,7 @@ pub fn solve(
     let mut mu = settings.regularization;
     let mut outer = 0;
     let mut prev_ratio = f64::INFINITY;
+    ws.started = t_start;
     let stop = loop {
         outer += 1;
         let inner = inner_solve(
@@ -384,6 +387,7 @@ struct Workspace {
     q: Vec<Quadratic>,
     k_ff: Vec<DVector<f64>>,
     k_fb: Vec<DMatrix<f64>>,
+    started: Instant,
 }
 
 impl Workspace {
@@ -395,6 +399,7 @@ impl Workspace {
             q: vec![Quadratic::new(ndx, nu); n + 1],
             k_ff: vec![DVector::zeros(nu); n],
             k_fb: vec![DMatrix::zeros(nu, ndx); n],
+            started: Instant::now(),
         }
     }
 }
@@ -459,7 +464,7 @@ fn inner_solve(
         let expected = -(dv1 + dv2);
         let threshold = s.tolerance * (1.0 + m.abs());
         if expected <= threshold {
-            record(p, al, traj, history, m, 0.0, *mu, expected)?;
+            record(p, al, traj, history, ws.started, m, 0.0, *mu, expected)?;
             return Ok(Inner::Stationary);
         }
         // 3. Forward pass with line search.
@@ -483,14 +488,14 @@ fn inner_solve(
                 *traj = cand;
                 m = mc;
                 *mu = (*mu / 10.0).max(s.regularization);
-                record(p, al, traj, history, m, alpha, *mu, expected)?;
+                record(p, al, traj, history, ws.started, m, alpha, *mu, expected)?;
                 if drop <= threshold {
                     return Ok(Inner::Stationary);
                 }
             }
             None => {
                 *mu *= 10.0;
-                record(p, al, traj, history, m, 0.0, *mu, expected)?;
+                record(p, al, traj, history, ws.started, m, 0.0, *mu, expected)?;
                 if *mu > s.max_regularization {
                     return Ok(Inner::NoDescent);
                 }
@@ -505,6 +510,7 @@ fn record(
     al: &Lagrangian,
     traj: &Trajectory,
     history: &mut Vec<IterationRecord>,
+    started: Instant,
     merit: f64,
     step: f64,
     mu: f64,
@@ -520,6 +526,7 @@ fn record(
         regularization: mu,
         penalty: al.rho,
         expected_reduction: expected,
+        time_s: started.elapsed().as_secs_f64(),
     });
     Ok(())
 }

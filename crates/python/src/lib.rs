@@ -31,6 +31,7 @@ pub mod batch;
 pub mod compute;
 pub mod flex;
 pub mod model;
+pub mod plan;
 pub mod reach;
 pub mod rns;
 pub mod simulate;
@@ -92,5 +93,6 @@ fn _spacearm(m: &Bound<'_, PyModule>) -> PyResult<()> {
     simulate::register(m)?;
     flex::register(m)?;
     reach::register(m)?;
+    plan::register(m)?;
     Ok(())
 }

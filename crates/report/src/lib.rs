@@ -23,6 +23,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 pub mod animation;
+pub mod plan;
 
 /// Why a program stops before its end: a usage error (bad option, unusable
 /// output directory, a file that cannot be written; exit status 2) or a

@@ -514,6 +514,25 @@ def reach(model, frame, target, duration, *, law="gj", q=None, gain=0.0,
     return r
 
 
+def plan(problem):
+    """Solves the optimal motion plan of the problem file ``problem`` (TOML,
+    the schema of ``spacearm plan``; its robot path relative to the file)
+    with the library's planner, as ``spacearm plan`` does. Returns a dict:
+    ``summary`` (the dict of ``summary.json``: ``converged``,
+    ``iterations``, ``cost``, terminal errors, ``replayed``...) and numpy
+    arrays ``t`` (N+1,), ``q``, ``qd`` (N+1, n; rad, rad/s),
+    ``base_position`` (N+1, 3; m), ``base_quaternion`` (N+1, 4; w, x, y, z),
+    ``controls`` (N, n; rad/s², rad/s or N m), ``replayed_q`` (N+1, n). A
+    plan that does not converge is returned with
+    ``summary["converged"]`` false."""
+    import pathlib
+    path = pathlib.Path(problem)
+    r = _json.loads(_native.plan_json(path.read_text(), str(path.resolve().parent)))
+    for k in ("t", "q", "qd", "base_position", "base_quaternion", "controls", "replayed_q"):
+        r[k] = _np.asarray(r[k], dtype=float)
+    return r
+
+
 def ets7_run(model, rtol=1e-12, atol=1e-14):
     """The ETS-VII experiment (Path A by eq. 17, then Path B) on ``model``
     (robots/ets7.urdf or a perturbed copy): its summary dict, with
