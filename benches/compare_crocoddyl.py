@@ -78,6 +78,7 @@ def goal():
 
 def crocoddyl_problem(p_goal, r_goal):
     model = pin.buildModelFromUrdf(str(URDF), pin.JointModelFreeFlyer())
+    model.gravity = pin.Motion.Zero()  # in orbit: no gravity (Pinocchio's default is 9.81 m/s² down)
     state = crocoddyl.StateMultibody(model)
     act = crocoddyl.ActuationModelFloatingBase(state)
     nu = act.nu
@@ -158,8 +159,8 @@ q_deg = {STANDBY_DEG}
 
 [goal]
 constraints = false
-hand_position = [{p_goal[0]!r}, {p_goal[1]!r}, {p_goal[2]!r}]
-hand_rpy_deg = [{rpy_goal_deg[0]!r}, {rpy_goal_deg[1]!r}, {rpy_goal_deg[2]!r}]
+hand_position = [{float(p_goal[0])!r}, {float(p_goal[1])!r}, {float(p_goal[2])!r}]
+hand_rpy_deg = [{float(rpy_goal_deg[0])!r}, {float(rpy_goal_deg[1])!r}, {float(rpy_goal_deg[2])!r}]
 rest = false
 
 [weights]

@@ -640,7 +640,7 @@ impl PlanSpec {
                     t.len()
                 )));
             }
-            if let Some(b) = t.iter().find(|b| !(**b >= 0.0) || b.is_nan()) {
+            if let Some(b) = t.iter().find(|b| b.is_nan() || **b < 0.0) {
                 return Err(bad(format!(
                     "limits.joint_torques must be non-negative, got {b}"
                 )));
