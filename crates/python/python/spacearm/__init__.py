@@ -205,6 +205,27 @@ class Model:
         return _native.dynamics(self._m, state, "aba", _arr(tau, "tau"),
                                 _vec3(gravity, "gravity"), _wrenches(wrenches), out)
 
+    def rnea_derivatives(self, state, acceleration, gravity=(0.0, 0.0, 0.0), wrenches=None,
+                         out=None):
+        """(dtau_dx, dtau_dnu, H), each (6 + n, 6 + n): the analytic
+        derivatives of :meth:`rnea` in the tangent convention of
+        docs/CONVENTIONS.md (Derivatives: columns [dr_b; dtheta_b (world,
+        on the left); dq] or dnu, H's order). ``out``: a (3, 6 + n, 6 + n)
+        array (leading N when batched) the three are written into."""
+        r = _native.dynamics_derivatives(self._m, state, "rnea",
+                                         _arr(acceleration, "acceleration"),
+                                         _vec3(gravity, "gravity"), _wrenches(wrenches), out)
+        return r[..., 0, :, :], r[..., 1, :, :], r[..., 2, :, :]
+
+    def aba_derivatives(self, state, tau, gravity=(0.0, 0.0, 0.0), wrenches=None, out=None):
+        """(dfd_dx, dfd_dnu, H^-1), each (6 + n, 6 + n): the analytic
+        derivatives of :meth:`aba` (d nudot / d x, d nudot / d nu, and
+        d nudot / d [F_b; T_b; tau] = H^-1) in the convention of
+        :meth:`rnea_derivatives`."""
+        r = _native.dynamics_derivatives(self._m, state, "aba", _arr(tau, "tau"),
+                                         _vec3(gravity, "gravity"), _wrenches(wrenches), out)
+        return r[..., 0, :, :], r[..., 1, :, :], r[..., 2, :, :]
+
     def momentum(self, state, about="base"):
         """[P; L] (6): linear momentum and angular momentum about the base
         origin (``about="base"``, H[:6] nu) or the centre of mass ("com")."""
@@ -301,18 +322,20 @@ class Model:
         return _native.simulate_free_floating(self._m, state, _sim_options(locals()))
 
     # -- STATE.json ----------------------------------------------------------
-    def eval(self, state):
+    def eval(self, state, derivatives=False):
         """``spacearm eval`` on a STATE.json dict: the same keys in and out
         (joint_names, com, H, c, rne, fd, momentum; with "frame" also
         frame_position, frame_rotation, J_b, J_m, GJ), numpy arrays for
-        vectors and matrices."""
+        vectors and matrices; with ``derivatives=True`` also the keys of
+        ``spacearm eval --derivatives`` (drne_dx, drne_dnu, dfd_dx,
+        dfd_dnu, dfd_dtau; docs/CONVENTIONS.md, Derivatives)."""
         if not isinstance(state, dict):
             raise ValueError("eval takes a dict of STATE.json keys")
         try:
             text = _json.dumps({str(k): _jsonable(v) for k, v in state.items()})
         except (TypeError, ValueError) as e:
             raise ValueError(f"state: {e}") from None
-        out = _json.loads(_native.eval_json(self._m, text))
+        out = _json.loads(_native.eval_json(self._m, text, derivatives))
         for key, value in out.items():
             if key not in ("joint_names", "frame"):
                 out[key] = _np.asarray(value, dtype=float)
@@ -491,22 +514,28 @@ def ik(model, frame, target, *, q0=None, base_position=(0.0, 0.0, 0.0),
     return r
 
 
-def reach(model, frame, target, duration, *, law="gj", q=None, gain=0.0,
+def reach(model, frame, target, duration, *, law="gj", q=None, gain=None,
           sample_interval=0.05, rtol=1e-10, atol=1e-12):
     """A reach of ``frame`` on the free-floating base from ``q`` (at rest,
-    zero momentum; base at the origin) to the world ``target``, as
-    ``spacearm simulate --controller reach`` runs it. ``law``: "gj"
-    (generalized Jacobian), "fixed-base" (target x, y, z or x, y, z, roll,
-    pitch, yaw; a quintic line over ``duration``), "reactionless" (eq. 16,
-    x, y, z) or "reactionless-orientation" (eq. 17, roll, pitch, yaw);
-    ``gain`` K in 1/s. Returns a dict of numpy arrays ``t`` (T,), ``q``
-    (T, n), ``frame_position`` (T, 3), ``base_position``, ``base_rpy``
-    (T, 3), ``max_base_attitude_deviation`` (rad) and, for the reactionless
-    laws, ``sigma`` (T,) and ``report`` (stop, goal_reached, time,
-    remaining, min_sigma)."""
+    zero momentum; base at the origin) to the world ``target``: the
+    library's run specification with the ``reach`` law, the run that
+    ``spacearm simulate --controller reach`` and ``Model.simulate(law="reach")``
+    make (dopri, samples every ``sample_interval``, over ``duration``). ``law``
+    (the ``reach_law``): "gj" (generalized Jacobian), "fixed-base" (target
+    x, y, z or x, y, z, roll, pitch, yaw; a quintic line over ``duration``),
+    "reactionless" (eq. 16, x, y, z) or "reactionless-orientation" (eq. 17,
+    roll, pitch, yaw); ``gain`` K in 1/s (None: the library's default, 1).
+    It stops at a joint limit and, for the reactionless laws, near a
+    singular eq. 16/17 system. Returns a dict of numpy arrays ``t`` (T,),
+    ``q`` (T, n), ``frame_position`` (T, 3), ``base_position``, ``base_rpy``
+    (T, 3), ``sigma`` (T,: the σ_min of the run's summary), and
+    ``max_base_attitude_deviation`` (rad) and ``report`` (stop,
+    goal_reached, time, remaining, initial_distance, final_hand_position,
+    min_sigma)."""
     r = _json.loads(_native.reach_json(
         model._m, str(frame), [float(x) for x in target], float(duration), str(law),
-        None if q is None else [float(x) for x in q], float(gain),
+        None if q is None else [float(x) for x in q],
+        None if gain is None else float(gain),
         float(sample_interval), float(rtol), float(atol)))
     for k in ("t", "q", "frame_position", "base_position", "base_rpy", "sigma"):
         if k in r:
