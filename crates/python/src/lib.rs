@@ -32,6 +32,7 @@ pub mod compute;
 pub mod derivatives;
 pub mod flex;
 pub mod model;
+pub mod plan;
 pub mod reach;
 pub mod rns;
 pub mod simulate;
@@ -94,5 +95,6 @@ fn _spacearm(m: &Bound<'_, PyModule>) -> PyResult<()> {
     simulate::register(m)?;
     flex::register(m)?;
     reach::register(m)?;
+    plan::register(m)?;
     Ok(())
 }
