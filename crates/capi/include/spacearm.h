@@ -325,7 +325,8 @@ int32_t spacearm_rns_projector(SpacearmWorkspace *workspace,
                                size_t projector_len);
 
 // Eq. 9: q̇ = H⁺ C_m + P ξ (n) into `qd`, for the prescribed partial
-// momentum `c_m` (k) and the arbitrary vector `xi` (n).
+// momentum `c_m` (k) and the arbitrary vector `xi` (n). Allocates nothing
+// after the first RNS call of the kind (as eq. 10).
 int32_t spacearm_rns_general_rates(SpacearmWorkspace *workspace,
                                    int32_t kind,
                                    const double *c_m,
@@ -348,6 +349,7 @@ int32_t spacearm_rns_reactionless_rates(SpacearmWorkspace *workspace,
 // Eq. 11, q̇ = H⁺ G Δx_b, or (with `xi` non-null) eq. 12, q̇ = H⁺ G Δx_b +
 // P ξ, into `qd` (n): `gain` G (k×k column-major), `delta_x_b` Δx_b (k) the
 // base displacement from rest in the frame of H, `xi` (n, or null).
+// Allocates nothing after the first RNS call of the kind (as eq. 10).
 int32_t spacearm_rns_suppression_rates(SpacearmWorkspace *workspace,
                                        int32_t kind,
                                        const double *gain,
@@ -372,6 +374,62 @@ int32_t spacearm_rns_task_rates(SpacearmWorkspace *workspace,
                                 double param,
                                 double *qd,
                                 size_t qd_len);
+
+// The number of bodies, the base included (n + 1 for n one-DoF joints; 0
+// for a null model). Bodies are indexed 0 (the base) .. nbodies − 1, body
+// i moved by joint i (docs/CONVENTIONS.md).
+size_t spacearm_model_nbodies(const SpacearmModel *model);
+
+// Body `body`'s structure: `*parent` its parent body (−1 for the base),
+// `*kind` its joint's kind (0 for the base, 1 revolute, 2 prismatic, 3
+// planar, 4 floating, 5 spherical; the joint moves the body about or along
+// its frame's z axis), `translation` (3) and `rotation` (9, column-major)
+// the body frame in the parent's body frame at q = 0 (`ᵖX_i(0)`; the
+// identity for the base), `*mass` (kg), `com` (3, m) the centroid in the
+// body frame and `inertia` (9, kg m²) the rotational inertia about it in
+// body-frame axes (fixed links merged in).
+int32_t spacearm_model_body(const SpacearmModel *model,
+                            size_t body,
+                            int32_t *parent,
+                            int32_t *kind,
+                            double *translation,
+                            size_t translation_len,
+                            double *rotation,
+                            size_t rotation_len,
+                            double *mass,
+                            double *com,
+                            size_t com_len,
+                            double *inertia,
+                            size_t inertia_len);
+
+// Frame `frame`'s place: `*body` the body carrying it, `translation` (3)
+// and `rotation` (9, column-major) its pose in that body's frame, and
+// `*massless_end` 1 when its URDF link was merged into the body by a fixed
+// joint, has no mass of its own and no moving joint below it (a tool or
+// end point, such as SpaceDyn's end points), else 0.
+int32_t spacearm_model_frame_placement(const SpacearmModel *model,
+                                       int32_t frame,
+                                       int32_t *body,
+                                       double *translation,
+                                       size_t translation_len,
+                                       double *rotation,
+                                       size_t rotation_len,
+                                       int32_t *massless_end);
+
+// The motion of frame `frame`'s origin at the workspace's state (SpaceDyn's
+// `calc_vel` and `calc_acc`): `twist` (6) = [v; ω], its world velocity and
+// the body's angular velocity, and `acceleration` (6) = [p̈; ω̇], its
+// classical world acceleration for `nu_dot` = [v̇_b; ω̇_b; q̈] (nnu, world;
+// null: zero). Each `*_len` must be 6; `nu_dot_len` nnu (0 with null).
+// Allocates nothing.
+int32_t spacearm_frame_motion(SpacearmWorkspace *workspace,
+                              int32_t frame,
+                              const double *nu_dot,
+                              size_t nu_dot_len,
+                              double *twist,
+                              size_t twist_len,
+                              double *acceleration,
+                              size_t acceleration_len);
 
 // Makes a workspace for `model` into `*out` (its state: base at the
 // origin, identity attitude, q = 0, at rest; gravity zero; no wrenches).

@@ -54,6 +54,7 @@ pub mod flex;
 pub mod model;
 pub mod query;
 pub mod rns;
+pub mod structure;
 pub mod workspace;
 
 /// The library version ("0.1.0"), a static string.

@@ -66,18 +66,31 @@ fn updated<'a>(
     Ok(ws)
 }
 
-/// Runs `body` with the updated RNS of `kind`, the joint-space scratch
-/// vectors and n.
+/// The scratch of the rate laws: the joint-space vectors, and C_m or Δx_b
+/// (k) with the gain G (k×k) of the RNS kind in use.
+struct Scratch<'a> {
+    v: &'a mut [DVector<f64>; 3],
+    k_vector: &'a mut DVector<f64>,
+    gain: &'a mut DMatrix<f64>,
+}
+
+/// Runs `body` with the updated RNS of `kind`, the scratch, n and k.
 fn with_rns(
     name: &str,
     workspace: *mut SpacearmWorkspace,
     kind: i32,
-    body: impl FnOnce(&mut RnsWorkspace, &mut [DVector<f64>; 3], usize, usize) -> Result<()>,
+    body: impl FnOnce(&mut RnsWorkspace, Scratch<'_>, usize, usize) -> Result<()>,
 ) -> i32 {
     with_ws(name, workspace, |ws, n| {
         let kind = coupling(kind)?;
         let rns = updated(&mut ws.rns, &ws.model, &ws.state, kind)?;
-        body(rns, &mut ws.vectors, n, kind.rows())
+        let (k_vector, gain) = &mut ws.rate_scratch[usize::from(kind == CouplingKind::Full)];
+        let scratch = Scratch {
+            v: &mut ws.vectors,
+            k_vector,
+            gain,
+        };
+        body(rns, scratch, n, kind.rows())
     })
 }
 
@@ -102,7 +115,8 @@ pub unsafe extern "C" fn spacearm_rns_projector(
 }
 
 /// Eq. 9: q̇ = H⁺ C_m + P ξ (n) into `qd`, for the prescribed partial
-/// momentum `c_m` (k) and the arbitrary vector `xi` (n).
+/// momentum `c_m` (k) and the arbitrary vector `xi` (n). Allocates nothing
+/// after the first RNS call of the kind (as eq. 10).
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_rns_general_rates(
     workspace: *mut SpacearmWorkspace,
@@ -118,12 +132,15 @@ pub unsafe extern "C" fn spacearm_rns_general_rates(
         "spacearm_rns_general_rates",
         workspace,
         kind,
-        |rns, v, n, k| {
-            let c = DVector::from_column_slice(unsafe { input(c_m, c_m_len, k, "c_m") }?);
-            v[0].copy_from_slice(unsafe { input(xi, xi_len, n, "xi") }?);
+        |rns, s, n, k| {
+            s.k_vector
+                .copy_from_slice(unsafe { input(c_m, c_m_len, k, "c_m") }?);
+            s.v[0].copy_from_slice(unsafe { input(xi, xi_len, n, "xi") }?);
             let out = unsafe { output(qd, qd_len, n, "qd") }?;
-            let [z, _, q] = v;
-            rns.rns.general_rates_into(&c, z, q).map_err(rates_failed)?;
+            let [z, _, q] = s.v;
+            rns.rns
+                .general_rates_into(s.k_vector, z, q)
+                .map_err(rates_failed)?;
             out.copy_from_slice(q.as_slice());
             Ok(())
         },
@@ -146,10 +163,10 @@ pub unsafe extern "C" fn spacearm_rns_reactionless_rates(
         "spacearm_rns_reactionless_rates",
         workspace,
         kind,
-        |rns, v, n, _| {
-            v[0].copy_from_slice(unsafe { input(xi, xi_len, n, "xi") }?);
+        |rns, s, n, _| {
+            s.v[0].copy_from_slice(unsafe { input(xi, xi_len, n, "xi") }?);
             let out = unsafe { output(qd, qd_len, n, "qd") }?;
-            let [x, _, q] = v;
+            let [x, _, q] = s.v;
             rns.rns
                 .reactionless_rates_into(x, q)
                 .map_err(rates_failed)?;
@@ -162,6 +179,7 @@ pub unsafe extern "C" fn spacearm_rns_reactionless_rates(
 /// Eq. 11, q̇ = H⁺ G Δx_b, or (with `xi` non-null) eq. 12, q̇ = H⁺ G Δx_b +
 /// P ξ, into `qd` (n): `gain` G (k×k column-major), `delta_x_b` Δx_b (k) the
 /// base displacement from rest in the frame of H, `xi` (n, or null).
+/// Allocates nothing after the first RNS call of the kind (as eq. 10).
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_rns_suppression_rates(
     workspace: *mut SpacearmWorkspace,
@@ -179,20 +197,20 @@ pub unsafe extern "C" fn spacearm_rns_suppression_rates(
         "spacearm_rns_suppression_rates",
         workspace,
         kind,
-        |rns, v, n, k| {
-            let g =
-                DMatrix::from_column_slice(k, k, unsafe { input(gain, gain_len, k * k, "gain") }?);
-            let d = DVector::from_column_slice(unsafe {
-                input(delta_x_b, delta_x_b_len, k, "delta_x_b")
-            }?);
+        |rns, s, n, k| {
+            s.gain
+                .as_mut_slice()
+                .copy_from_slice(unsafe { input(gain, gain_len, k * k, "gain") }?);
+            s.k_vector
+                .copy_from_slice(unsafe { input(delta_x_b, delta_x_b_len, k, "delta_x_b") }?);
             let xi = unsafe { optional(xi, xi_len, n, "xi") }?;
             let out = unsafe { output(qd, qd_len, n, "qd") }?;
-            let [x, _, q] = v;
+            let [x, _, q] = s.v;
             match xi {
-                None => rns.rns.suppression_rates_into(&g, &d, q),
-                Some(s) => {
-                    x.copy_from_slice(s);
-                    rns.rns.superposition_rates_into(&g, &d, x, q)
+                None => rns.rns.suppression_rates_into(s.gain, s.k_vector, q),
+                Some(xi) => {
+                    x.copy_from_slice(xi);
+                    rns.rns.superposition_rates_into(s.gain, s.k_vector, x, q)
                 }
             }
             .map_err(rates_failed)?;

@@ -6,7 +6,7 @@
 
 use std::sync::{Arc, Mutex};
 
-use nalgebra::{DVector, Matrix6xX, Quaternion, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{DMatrix, DVector, Matrix6xX, Quaternion, UnitQuaternion, Vector3, Vector6};
 use spacearm_dynamics::integrate::{OdeSystem, Rk4};
 use spacearm_dynamics::simulate::{state_law, FreeFloatingDynamics, LawError};
 use spacearm_dynamics::{DynamicsData, ExternalWrench};
@@ -90,6 +90,10 @@ pub struct SpacearmWorkspace {
     pub(crate) task: TaskConstrained,
     /// Joint-space scratch vectors (ξ, C_m, Δx_b, q̇ in and out).
     pub(crate) vectors: [DVector<f64>; 3],
+    /// Scratch of the rate laws by RNS kind (attitude, k = 3; full, k = 6):
+    /// C_m or Δx_b (k) and the gain G (k×k), so eqs. 9, 11 and 12 allocate
+    /// nothing per call.
+    pub(crate) rate_scratch: [(DVector<f64>, DMatrix<f64>); 2],
     pub(crate) model: Arc<Model>,
 }
 
@@ -134,6 +138,10 @@ pub unsafe extern "C" fn spacearm_workspace_new(
             rns: [None, None],
             task: TaskConstrained::new(n, CouplingKind::Attitude),
             vectors: std::array::from_fn(|_| DVector::zeros(n)),
+            rate_scratch: [
+                (DVector::zeros(3), DMatrix::zeros(3, 3)),
+                (DVector::zeros(6), DMatrix::zeros(6, 6)),
+            ],
             model,
         };
         unsafe { put(out, Box::into_raw(Box::new(ws)), "out") }

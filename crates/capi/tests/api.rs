@@ -444,6 +444,47 @@ fn rns_rates_keep_the_base_still() {
     let gdx = Vector3::new(0.02, 0.06, -0.04);
     assert!((&coupling.h_wm_tilde * &q11 - gdx).norm() < 1e-12);
     assert!((&q12 - &q11 - &qd).amax() < 1e-12);
+    // Eqs. 9, 11 and 12 allocate nothing once the kind's RNS exists.
+    let mut out = vec![0.0; n];
+    let before = spacearm_allocation_count();
+    for _ in 0..10 {
+        ok(unsafe {
+            spacearm_rns_general_rates(r.ws, 0, cm.as_ptr(), 3, xi.as_ptr(), n, out.as_mut_ptr(), n)
+        });
+        ok(unsafe {
+            spacearm_rns_suppression_rates(
+                r.ws,
+                0,
+                gain.as_ptr(),
+                9,
+                dx.as_ptr(),
+                3,
+                null(),
+                0,
+                out.as_mut_ptr(),
+                n,
+            )
+        });
+        ok(unsafe {
+            spacearm_rns_suppression_rates(
+                r.ws,
+                0,
+                gain.as_ptr(),
+                9,
+                dx.as_ptr(),
+                3,
+                xi.as_ptr(),
+                n,
+                out.as_mut_ptr(),
+                n,
+            )
+        });
+    }
+    assert_eq!(
+        spacearm_allocation_count() - before,
+        0,
+        "eqs. 9, 11, 12 allocated"
+    );
     // Eqs. 16 and 17: the task velocity is met and the attitude untouched.
     let hand = r.frame("hand");
     let v = [0.05, -0.02, 0.01];
@@ -565,6 +606,40 @@ fn free_floating_steps_conserve_momentum_allocate_nothing_and_match_the_library(
         });
     }
     assert_eq!(spacearm_allocation_count() - before, 0);
+    // Nor with a base wrench [F_b; T_b] (the step's and the forward
+    // dynamics' extra wrench uses the workspace's reserved slot).
+    let base = [0.3, -0.2, 0.1, 0.05, -0.02, 0.01];
+    let mut yb = y.clone();
+    let before = spacearm_allocation_count();
+    for _ in 0..10 {
+        ok(unsafe {
+            spacearm_forward_dynamics(
+                r.ws,
+                tau.as_ptr(),
+                n,
+                base.as_ptr(),
+                out.as_mut_ptr(),
+                6 + n,
+            )
+        });
+        ok(unsafe {
+            spacearm_free_floating_step(
+                r.ws,
+                yb.as_mut_ptr(),
+                yb.len(),
+                tau.as_ptr(),
+                n,
+                base.as_ptr(),
+                0.002,
+            )
+        });
+    }
+    assert_eq!(
+        spacearm_allocation_count() - before,
+        0,
+        "a base wrench allocated"
+    );
+    assert!(yb != y, "the base wrench moved nothing");
     // A bad step is refused and leaves y unchanged.
     let kept = y.clone();
     fails(

@@ -12,7 +12,7 @@ use spacearm_dynamics::simulate::{ConstantTorque, FreeFloatingDynamics};
 use spacearm_rns::{CouplingKind, RankTolerance, RnsWorkspace};
 
 mod common;
-use common::{root, static_library};
+use common::{c_compiler, root, static_library};
 
 const STEP: f64 = 0.001;
 const K_P: f64 = 0.5;
@@ -20,12 +20,13 @@ const K_D: f64 = 20.0;
 const GOAL: [f64; 6] = [0.3, -0.2, 0.4, -0.1, 0.2, 0.0];
 const SECONDS: f64 = 10.0;
 
-/// Builds and runs the example; its stdout.
-fn run_example() -> String {
+/// Builds and runs the example; its stdout (`None`: no C compiler, the
+/// test skips, saying so).
+fn run_example() -> Option<String> {
     let dir = std::env::temp_dir().join(format!("spacearm-capi-example-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let exe = dir.join("ets7_loop");
-    let out = Command::new("cc")
+    let out = c_compiler()?
         .args(["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-I"])
         .arg(root().join("crates/capi/include"))
         .arg(root().join("examples/c/ets7_loop.c"))
@@ -33,10 +34,10 @@ fn run_example() -> String {
         .args(["-lm", "-ldl", "-lpthread", "-o"])
         .arg(&exe)
         .output()
-        .expect("the system C compiler `cc` runs");
+        .expect("the system C compiler ($CC or cc) runs");
     assert!(
         out.status.success(),
-        "cc failed on examples/c/ets7_loop.c:\n{}",
+        "the C compiler failed on examples/c/ets7_loop.c:\n{}",
         String::from_utf8_lossy(&out.stderr)
     );
     let run = Command::new(&exe)
@@ -52,7 +53,7 @@ fn run_example() -> String {
         String::from_utf8_lossy(&run.stdout),
         String::from_utf8_lossy(&run.stderr)
     );
-    String::from_utf8(run.stdout).expect("UTF-8 output")
+    Some(String::from_utf8(run.stdout).expect("UTF-8 output"))
 }
 
 /// The same loop through the Rust API: the final y.
@@ -86,7 +87,9 @@ fn rust_run() -> Vec<f64> {
 
 #[test]
 fn the_c_loop_runs_allocation_free_and_equals_the_rust_run() {
-    let text = run_example();
+    let Some(text) = run_example() else {
+        return;
+    };
     let mut y = Vec::new();
     let mut allocations = None;
     let mut rotation = None;

@@ -6,7 +6,8 @@
 //! spacearm-capi --release --test header` writes the new header.
 
 use std::path::PathBuf;
-use std::process::Command;
+
+mod common;
 
 fn crate_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -63,7 +64,10 @@ fn the_header_compiles_as_c99_with_all_warnings_as_errors() {
         "#include \"spacearm.h\"\nint main(void) { return spacearm_version() == 0; }\n",
     )
     .expect("write C source");
-    let out = Command::new("cc")
+    let Some(mut cc) = common::c_compiler() else {
+        return;
+    };
+    let out = cc
         .args([
             "-std=c99",
             "-pedantic",
@@ -78,10 +82,10 @@ fn the_header_compiles_as_c99_with_all_warnings_as_errors() {
         .arg(crate_dir().join("include"))
         .arg(&src)
         .output()
-        .expect("the system C compiler `cc` runs");
+        .expect("the system C compiler ($CC or cc) runs");
     assert!(
         out.status.success(),
-        "cc -std=c99 -Wall -Werror failed on spacearm.h:\n{}",
+        "the C compiler with -std=c99 -Wall -Werror failed on spacearm.h:\n{}",
         String::from_utf8_lossy(&out.stderr)
     );
     let _ = std::fs::remove_dir_all(&dir);

@@ -1,4 +1,6 @@
 //! Helpers of the tests that build C code against the library.
+// Each test target uses a part of this module.
+#![allow(dead_code)]
 
 use std::path::PathBuf;
 
@@ -25,4 +27,35 @@ pub fn static_library() -> PathBuf {
             deps.display()
         )
     })
+}
+
+/// The system C compiler as a command: `$CC` when set (its first word the
+/// program, the rest arguments), else `cc` on the PATH. `None`, after
+/// saying so on stderr, when there is none (the test then skips); under
+/// `CI=true` a missing compiler is a failure.
+pub fn c_compiler() -> Option<std::process::Command> {
+    let cc = std::env::var("CC")
+        .ok()
+        .filter(|s| !s.trim().is_empty())
+        .unwrap_or_else(|| "cc".to_string());
+    let mut words = cc.split_whitespace();
+    let program = words.next().unwrap_or("cc").to_string();
+    if !spacearm_test_support::external::on_path(program.as_str())
+        && !std::path::Path::new(&program).is_file()
+    {
+        let why = format!(
+            "no C compiler: `{program}` (from {}) is not on the PATH; set CC or install cc",
+            if std::env::var_os("CC").is_some() {
+                "$CC"
+            } else {
+                "the default `cc`"
+            }
+        );
+        assert!(!spacearm_test_support::external::in_ci(), "{why} (CI=true)");
+        eprintln!("skipped: {why}");
+        return None;
+    }
+    let mut cmd = std::process::Command::new(program);
+    cmd.args(words);
+    Some(cmd)
 }
