@@ -6,6 +6,8 @@
 #   SPACEARM_CAPI_LIB=path/libspacearm_capi.a bash bindings/matlab/build.sh
 #   SPACEARM_MEX_OUT=DIR ...                 # writes DIR/spacearm_mex.mex
 # Then in Octave: addpath('bindings/matlab'); m = spacearm.Model('robots/ets7.urdf');
+# and, for SpaceDyn's own function names on its LP/SV structs (the gateway's
+# spacedyn_mex.c part), addpath('bindings/matlab/spacedyn').
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"

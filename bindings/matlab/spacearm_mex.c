@@ -4,7 +4,9 @@
  * builds with `mkoctfile --mex` in Octave (bash bindings/matlab/build.sh)
  * and with `mex` in MATLAB (untested here; README).
  *
- * Called as spacearm_mex(COMMAND, ...) by +spacearm/Model.m, never by users.
+ * Called as spacearm_mex(COMMAND, ...) by +spacearm/Model.m and, for the
+ * commands `sd_*` (spacedyn_mex.c, included below), by the SpaceDyn-
+ * compatible functions in spacedyn/; never by users.
  * A model is an integer handle into the table below, each with its own
  * workspace (MEX functions run on MATLAB's one interpreter thread). Every
  * library error becomes an error `spacearm:error` with the library's
@@ -25,10 +27,12 @@ typedef struct {
 
 static Slot slots[MAX_MODELS];
 static int exit_registered = 0;
+static void lp_free_all(void); /* spacedyn_mex.c */
 
 static void free_all(void)
 {
     int k;
+    lp_free_all();
     for (k = 0; k < MAX_MODELS; k++) {
         spacearm_flexible_base_free(slots[k].flex);
         slots[k].flex = NULL;
@@ -183,6 +187,8 @@ static int frame_arg(const mxArray *a)
     return (int)scalar(a, "frame");
 }
 
+#include "spacedyn_mex.c"
+
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     char *cmd;
@@ -196,6 +202,11 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     if (!strcmp(cmd, "load")) {
         mxFree(cmd);
         load(nlhs, plhs, nrhs, prhs);
+        return;
+    }
+    if (!strncmp(cmd, "sd_", 3)) {
+        spacedyn_command(cmd, nlhs, plhs, nrhs, prhs);
+        mxFree(cmd);
         return;
     }
     need(nrhs, 2, "spacearm_mex(command, handle, ...)");
@@ -235,6 +246,35 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         mxFree(name);
         check(status);
         plhs[0] = mxCreateDoubleScalar(id);
+    } else if (!strcmp(cmd, "structure")) {
+        /* [parent, kind, T (3 x nb), R (3 x 3nb), mass, com (3 x nb), I (3 x 3nb)] of the bodies, then
+           [body, T (3 x nf), R (3 x 3nf), massless_end] of the frames */
+        size_t nb = spacearm_model_nbodies(s->model), nf = spacearm_model_nframes(s->model), k;
+        double *par, *kind, *t, *r, *mass, *com, *in, *fb, *ft, *fr, *fe;
+        plhs[0] = matrix(1, nb, &par);
+        plhs[1] = matrix(1, nb, &kind);
+        plhs[2] = matrix(3, nb, &t);
+        plhs[3] = matrix(3, 3 * nb, &r);
+        plhs[4] = matrix(1, nb, &mass);
+        plhs[5] = matrix(3, nb, &com);
+        plhs[6] = matrix(3, 3 * nb, &in);
+        plhs[7] = matrix(1, nf, &fb);
+        plhs[8] = matrix(3, nf, &ft);
+        plhs[9] = matrix(3, 3 * nf, &fr);
+        plhs[10] = matrix(1, nf, &fe);
+        for (k = 0; k < nb; k++) {
+            int p, kd;
+            check(spacearm_model_body(s->model, k, &p, &kd, t + 3 * k, 3, r + 9 * k, 9, mass + k, com + 3 * k, 3,
+                                      in + 9 * k, 9));
+            par[k] = p;
+            kind[k] = kd;
+        }
+        for (k = 0; k < nf; k++) {
+            int b, end;
+            check(spacearm_model_frame_placement(s->model, (int)k, &b, ft + 3 * k, 3, fr + 9 * k, 9, &end));
+            fb[k] = b;
+            fe[k] = end;
+        }
     } else if (!strcmp(cmd, "gravity")) {
         need(nrhs, 3, "spacearm_mex('gravity', handle, g)");
         a = doubles(prhs[2], "gravity", &len);

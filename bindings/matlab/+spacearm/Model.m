@@ -51,6 +51,10 @@ classdef Model < handle
         obj.h = 0;
       end
     end
+    function h = mex_handle(obj)
+      % The gateway's handle of this model (for spacearm_mex; urdf2lp).
+      h = obj.h;
+    end
     function id = frame(obj, name)
       % The library's index of the frame (URDF link) `name`.
       id = spacearm_mex('frame', obj.h, name);

@@ -70,28 +70,3 @@ function failed = run_tests(reference_file, urdf_file)
   fprintf('%d passed, %d failed\n', r.passed, r.failed);
   failed = r.failed;
 end
-
-function r = check(r, name, ok, detail)
-  if ok
-    r.passed = r.passed + 1;
-  else
-    r.failed = r.failed + 1;
-    fprintf('FAILED %s: %s\n', name, detail);
-  end
-end
-
-function r = near(r, name, got, want, tol)
-  err = max(abs(got(:) - want(:))) / max(1, max(abs(want(:))));
-  r = check(r, name, isequal(size(got), size(want)) && err <= tol, ...
-            sprintf('size %s vs %s, relative error %g', mat2str(size(got)), mat2str(size(want)), err));
-end
-
-function r = raises(r, name, f, needle)
-  try
-    f();
-    r = check(r, name, false, 'no error raised');
-  catch e
-    r = check(r, name, strcmp(e.identifier, 'spacearm:error') && ~isempty(strfind(e.message, needle)) ...
-              && isempty(strfind(e.message, char(10))), sprintf('%s: %s', e.identifier, e.message));
-  end
-end

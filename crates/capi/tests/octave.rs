@@ -2,7 +2,10 @@
 //! the MEX gateway with `bash bindings/matlab/build.sh` (Octave's
 //! mkoctfile) against this build's static library, writes reference values
 //! computed here by the Rust library, and runs
-//! bindings/matlab/tests/run_tests.m in octave-cli. Counted as ignored,
+//! bindings/matlab/tests/run_tests.m in octave-cli, then the SpaceDyn-
+//! compatible suite bindings/matlab/tests/run_spacedyn_tests.m (with
+//! `spacearm eval` values from octave_spacedyn/, which also compares the
+//! URDFs that suite writes with the repository's). Counted as ignored,
 //! with the reason, when Octave is not installed; under CI=true that is a
 //! failure (a `harness = false` target on spacearm_test_support::external).
 
@@ -23,6 +26,7 @@ use spacearm_rns::task::{TaskConstrained, TaskSpace};
 use spacearm_rns::{CouplingKind, RankTolerance, RnsWorkspace, Solver};
 
 mod common;
+mod octave_spacedyn;
 use common::{root, static_library};
 use spacearm_test_support::external::{self, Outcome};
 
@@ -247,13 +251,20 @@ fn the_octave_suite_passes() -> Outcome {
     );
     let reference = dir.join("reference.m");
     std::fs::write(&reference, reference_values()).expect("write the reference values");
+    let sd_reference = dir.join("spacedyn_reference.m");
+    std::fs::write(&sd_reference, octave_spacedyn::reference_values())
+        .expect("write the SpaceDyn reference values");
     let script = format!(
-        "addpath({}); addpath({}); addpath({}); exit(run_tests({}, {}) > 0);",
+        "addpath({}); addpath({}); addpath({}); addpath({}); \
+         f = run_tests({}, {}); f = f + run_spacedyn_tests({}, {}); exit(f > 0);",
         quote(&root().join("bindings/matlab")),
+        quote(&root().join("bindings/matlab/spacedyn")),
         quote(&root().join("bindings/matlab/tests")),
         quote(&dir),
         quote(&reference),
         quote(&root().join("robots/ets7.urdf")),
+        quote(&sd_reference),
+        quote(&dir),
     );
     let run = Command::new("octave-cli")
         .args(["--norc", "--quiet", "--no-history", "--eval", &script])
@@ -264,19 +275,27 @@ fn the_octave_suite_passes() -> Outcome {
         String::from_utf8_lossy(&run.stdout),
         String::from_utf8_lossy(&run.stderr)
     );
-    let _ = std::fs::remove_dir_all(&dir);
     eprintln!("{text}");
     assert!(run.status.success(), "the Octave suite failed:\n{text}");
-    // The suite's closing line `N passed, M failed`: M = 0 and N > 0 (a
-    // suite that ran no check is a failure, not a pass).
-    let counts = text.lines().rev().find_map(|l| {
-        let (p, f) = l.trim().split_once(" passed, ")?;
-        let failed = f.strip_suffix(" failed")?;
-        Some((p.parse::<usize>().ok()?, failed.parse::<usize>().ok()?))
-    });
+    // Each suite's closing line `N passed, M failed`: both suites report,
+    // each with M = 0 and N > 0 (a suite that ran no check is a failure,
+    // not a pass).
+    let counts: Vec<(usize, usize)> = text
+        .lines()
+        .filter_map(|l| {
+            let (p, f) = l.trim().split_once(" passed, ")?;
+            let failed = f.strip_suffix(" failed")?;
+            Some((p.parse::<usize>().ok()?, failed.parse::<usize>().ok()?))
+        })
+        .collect();
     assert!(
-        matches!(counts, Some((passed, 0)) if passed > 0),
-        "no `N passed, 0 failed` line with N > 0 (got {counts:?}):\n{text}"
+        counts.len() == 2
+            && counts
+                .iter()
+                .all(|&(passed, failed)| passed > 0 && failed == 0),
+        "not two `N passed, 0 failed` lines with N > 0 (got {counts:?}):\n{text}"
     );
+    octave_spacedyn::compare_written_urdfs(&dir, &root());
+    let _ = std::fs::remove_dir_all(&dir);
     external::ran()
 }
