@@ -22,19 +22,23 @@ function time_spacedyn(calls)
   for k = 1:numel(fns)
     f = fns{k};
     for i = 1:10, f(); end  % warm: the LP is converted and cached on the first call
-    best = inf;
-    for round = 1:3
-      t0 = tic;
-      for i = 1:calls, f(); end
-      best = min(best, toc(t0) / calls);
-    end
-    fprintf('%-8s %10.2f us per call (best of 3 rounds of %d calls)\n', names{k}, 1e6 * best, calls);
+    report(names{k}, f, calls);
   end
-  g = @() nothing(LP, SV);
-  t0 = tic;
-  for i = 1:calls, g(); end
-  fprintf('%-8s %10.2f us per call (an empty Octave function of (LP, SV), the interpreter''s share)\n', ...
-          'empty', 1e6 * toc(t0) / calls);
+  report('empty', @() nothing(LP, SV), calls);
+  fprintf('(empty: an Octave function of (LP, SV) doing nothing, the interpreter''s share)\n');
+end
+
+function report(name, f, calls)
+  % Best of 3 rounds, wall clock (tic/toc) and this process's CPU time
+  % (cputime: on a loaded box the wall clock includes waiting for a core).
+  wall = inf; cpu = inf;
+  for round = 1:3
+    c0 = cputime; t0 = tic;
+    for i = 1:calls, f(); end
+    wall = min(wall, toc(t0) / calls);
+    cpu = min(cpu, (cputime - c0) / calls);
+  end
+  fprintf('%-8s %9.2f us per call wall, %9.2f us CPU (best of 3 rounds of %d calls)\n', name, 1e6 * wall, 1e6 * cpu, calls);
 end
 
 function x = nothing(LP, SV)
