@@ -94,6 +94,8 @@ pub struct SpacearmWorkspace {
     /// C_m or Δx_b (k) and the gain G (k×k), so eqs. 9, 11 and 12 allocate
     /// nothing per call.
     pub(crate) rate_scratch: [(DVector<f64>, DMatrix<f64>); 2],
+    /// The derivative kernels' workspace (made at their first use).
+    pub(crate) derivatives: Option<Box<crate::derivatives::DerivativeWork>>,
     pub(crate) model: Arc<Model>,
 }
 
@@ -142,6 +144,7 @@ pub unsafe extern "C" fn spacearm_workspace_new(
                 (DVector::zeros(3), DMatrix::zeros(3, 3)),
                 (DVector::zeros(6), DMatrix::zeros(6, 6)),
             ],
+            derivatives: None,
             model,
         };
         unsafe { put(out, Box::into_raw(Box::new(ws)), "out") }
