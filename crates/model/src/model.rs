@@ -378,49 +378,6 @@ impl Model {
         ))
     }
 
-    /// A name per configuration coordinate (n_q, q order): the joint's name
-    /// for a one-DoF joint, `joint.suffix` for the coordinates of a
-    /// multi-DoF one ([`JointKind::coordinate_suffix`]: `x`, `y`, `theta`;
-    /// `x`, `y`, `z`, `qw`, `qx`, `qy`, `qz`; `qw` .. `qz`).
-    pub fn q_names(&self) -> Vec<String> {
-        self.coordinate_names(JointKind::nq, JointKind::coordinate_suffix)
-    }
-
-    /// A name per velocity coordinate (n_v, the order of q̇, q̈ and τ):
-    /// the joint's name for a one-DoF joint, `joint.suffix` for a
-    /// multi-DoF one ([`JointKind::velocity_suffix`]: `vx` .. `vz` along,
-    /// `wx` .. `wz` about the child frame's axes).
-    pub fn v_names(&self) -> Vec<String> {
-        self.coordinate_names(JointKind::nv, JointKind::velocity_suffix)
-    }
-
-    fn coordinate_names(
-        &self,
-        len: fn(JointKind) -> usize,
-        suffix: fn(JointKind, usize) -> &'static str,
-    ) -> Vec<String> {
-        let mut out = Vec::new();
-        for j in &self.joints {
-            for c in 0..len(j.kind) {
-                out.push(match suffix(j.kind, c) {
-                    "" => j.name.clone(),
-                    s => format!("{}.{s}", j.name),
-                });
-            }
-        }
-        out
-    }
-
-    /// The neutral configuration q₀ (n_q entries): every joint's
-    /// [`JointKind::neutral`] (zeros, identity quaternions [1, 0, 0, 0]).
-    pub fn neutral_configuration(&self) -> Vec<f64> {
-        let mut q = vec![0.0; self.nq];
-        for jm in &self.joint_model[1..] {
-            jm.kind.neutral(&mut q[jm.idx_q..jm.idx_q + jm.nq()]);
-        }
-        q
-    }
-
     /// n + 1: the number of bodies, base included.
     pub fn nbodies(&self) -> usize {
         self.parent.len()
