@@ -190,7 +190,7 @@ fn pinocchio() -> Outcome {
                 .zip(&reordered)
                 .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
             let e = if scale > 0.0 { diff / scale } else { diff };
-            if !(e <= TOL) {
+            if e.is_nan() || e > TOL {
                 failures.push(format!("{tag} {key}: relative error {e:.3e}"));
             }
             if e > worst.0 {
