@@ -73,9 +73,9 @@ impl CouplingInertia {
     /// of eq. 13's attitude-only H̃_bm: on a base that translates along
     /// world x, y and turns about world z, eliminating ẋ_b, ẏ_b from the
     /// momentum rows [P_x; P_y; L_z] (as H̃_ω eliminates v_b) leaves
-    /// L_g,z = H̃_ωz ψ̇_b + H̃_ωz,m q̇ with H̃_ωz = H̃_ω[z][z] =
+    /// L_g,z = H̃_ωz ψ̇_b + H̃_ωz,m q̇ with H̃_ωz = H̃_ω\[z]\[z] =
     /// H_ω,zz − M (r_bg,x² + r_bg,y²) and H̃_ωz,m the z row of H̃_ωm
-    /// (the z row of [r_bg]× H_vm reads only H_vm's x and y rows, so the
+    /// (the z row of \[r_bg]× H_vm reads only H_vm's x and y rows, so the
     /// P_z of the free elimination never enters). Joint rates in its null
     /// space keep the yaw while the base translates.
     pub fn yaw_coupling(&self) -> nalgebra::RowDVector<f64> {
