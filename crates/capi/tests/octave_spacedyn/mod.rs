@@ -97,7 +97,12 @@ pub fn reference_values() -> String {
             .collect();
         writeln!(out, "{s}.A_b = [{}];", rows.join("; ")).unwrap();
         for (key, value) in &report {
-            if value.is_array() && *key != "joint_names" {
+            // Numeric keys only (the name lists joint_names, q_names and
+            // v_names are strings).
+            let numeric = value
+                .as_array()
+                .is_some_and(|a| !a.first().is_some_and(Value::is_string));
+            if numeric {
                 writeln!(out, "{s}.{key} = {};", octave(value)).unwrap();
             }
         }
@@ -120,7 +125,12 @@ fn same_model(what: &str, got: &Model, got_frame: &str, want: &Model, want_frame
         let mut keys = 0;
         for ((key, wv), (key2, gv)) in a.iter().zip(&b) {
             assert_eq!(key, key2, "{what}: the reports' keys differ");
-            if *key == "joint_names" || !wv.is_array() {
+            // Numbers only: the name lists (joint_names, q_names, v_names)
+            // are strings, and a converter may rename joints.
+            let numeric = wv
+                .as_array()
+                .is_some_and(|a| !a.first().is_some_and(Value::is_string));
+            if !numeric {
                 continue;
             }
             let flat = |v: &Value| -> Vec<f64> {
