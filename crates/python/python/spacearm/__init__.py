@@ -340,7 +340,8 @@ class Model:
     # -- STATE.json ----------------------------------------------------------
     def eval(self, state, derivatives=False):
         """``spacearm eval`` on a STATE.json dict: the same keys in and out
-        (joint_names, com, H, c, rne, fd, momentum; with "frame" also
+        (joint_names, q_names, v_names (lists of str), com, H, c, rne, fd,
+        momentum; with "frame" also
         frame_position, frame_rotation, J_b, J_m, GJ), numpy arrays for
         vectors and matrices; with ``derivatives=True`` also the keys of
         ``spacearm eval --derivatives`` (drne_dx, drne_dnu, dfd_dx,
@@ -353,7 +354,7 @@ class Model:
             raise ValueError(f"state: {e}") from None
         out = _json.loads(_native.eval_json(self._m, text, derivatives))
         for key, value in out.items():
-            if key not in ("joint_names", "frame"):
+            if key not in ("joint_names", "q_names", "v_names", "frame"):
                 out[key] = _np.asarray(value, dtype=float)
         return out
 
