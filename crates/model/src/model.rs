@@ -334,7 +334,7 @@ impl Model {
             .iter()
             .zip(&self.joints)
             .find_map(|(j, joint)| {
-                let o = j.idx_q + j.kind.quaternion_offset()?;
+                let o = j.idx_q + j.kind.quaternion()?;
                 let n2: f64 = q.get(o..o + 4)?.iter().map(|x| x * x).sum();
                 (!(0.5..=2.0).contains(&n2)).then_some((joint.name.as_str(), n2))
             })

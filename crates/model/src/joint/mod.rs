@@ -423,16 +423,6 @@ impl JointKind {
         }
     }
 
-    /// Where a unit quaternion sits in the joint's coordinates (offset in
-    /// q_j), if it has one: floating 3, spherical 0.
-    pub const fn quaternion_offset(self) -> Option<usize> {
-        match self {
-            JointKind::Floating => Some(3),
-            JointKind::Spherical => Some(0),
-            JointKind::Revolute | JointKind::Prismatic | JointKind::Planar => None,
-        }
-    }
-
     /// The unit of configuration coordinate `c` (`rad`, `m`, or `""` for a
     /// quaternion component).
     pub fn coordinate_unit(self, c: usize) -> &'static str {
@@ -441,40 +431,6 @@ impl JointKind {
             (JointKind::Prismatic, _) | (JointKind::Planar, _) => "m",
             (JointKind::Floating, 0..=2) => "m",
             (JointKind::Floating, _) | (JointKind::Spherical, _) => "",
-        }
-    }
-
-    /// The suffix naming configuration coordinate `c` of a multi-DoF joint
-    /// (`x`, `y`, `theta` for planar; `x`, `y`, `z`, `qw`, `qx`, `qy`, `qz`
-    /// for floating; `qw` .. `qz` for spherical); `""` for a one-DoF joint,
-    /// whose coordinate is named by the joint alone.
-    pub const fn coordinate_suffix(self, c: usize) -> &'static str {
-        const QUAT: [&str; 4] = ["qw", "qx", "qy", "qz"];
-        match (self, c) {
-            (JointKind::Revolute | JointKind::Prismatic, _) => "",
-            (JointKind::Planar, 0) | (JointKind::Floating, 0) => "x",
-            (JointKind::Planar, 1) | (JointKind::Floating, 1) => "y",
-            (JointKind::Planar, _) => "theta",
-            (JointKind::Floating, 2) => "z",
-            (JointKind::Floating, _) => QUAT[(c - 3) % 4],
-            (JointKind::Spherical, _) => QUAT[c % 4],
-        }
-    }
-
-    /// The suffix naming velocity coordinate `k` of a multi-DoF joint:
-    /// `vx`, `vy`, `vz` for a slide along a child-frame axis, `wx`, `wy`,
-    /// `wz` for a rotation about one (`""` for a one-DoF joint).
-    pub const fn velocity_suffix(self, k: usize) -> &'static str {
-        if self.nv() == 1 {
-            return "";
-        }
-        match self.axis(k) {
-            UnitAxis::Linear(0) => "vx",
-            UnitAxis::Linear(1) => "vy",
-            UnitAxis::Linear(_) => "vz",
-            UnitAxis::Angular(0) => "wx",
-            UnitAxis::Angular(1) => "wy",
-            UnitAxis::Angular(_) => "wz",
         }
     }
 
