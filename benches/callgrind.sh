@@ -6,6 +6,7 @@
 #
 # usage: benches/callgrind.sh ROBOT.urdf...      (run from the repository root)
 # prints one line per robot and kernel: robot kernel Ir_spacearm Ir_pinocchio ratio
+# CALLGRIND_KERNELS="rnea_derivatives aba_derivatives" limits the kernels.
 # Per-call counts are (Ir(N2) − Ir(N1)) / (N2 − N1), which removes the set-up.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -17,10 +18,11 @@ if [ ! -x "$work/venv/bin/python" ]; then
   echo "run $tools/run.sh once first (it installs Pinocchio into $work)" >&2; exit 1
 fi
 prefix=$("$work/venv/bin/python" -c 'import cmeel, os; print(os.path.join(os.path.dirname(cmeel.__file__), "..", "cmeel.prefix"))')
-harness="$work/pin_count"
 # Rebuilt when the source's content changed (a hash beside the binary, not
 # the file's time: a fresh checkout is newer than every cached binary).
 src_hash=$(sha256sum "$root/benches/callgrind/pin_count.cpp" | cut -d' ' -f1)
+# One binary per source version (worktrees with different versions share $work).
+harness="$work/pin_count-${src_hash:0:12}"
 if [ ! -x "$harness" ] || [ "$(cat "$harness.sha256" 2>/dev/null)" != "$src_hash" ]; then
   echo "compiling pin_count (a few minutes)..." >&2
   g++ -O3 -march=native -DNDEBUG -std=c++17 -w -g \
@@ -44,7 +46,7 @@ for urdf in "$@"; do
   name=$(basename "$urdf" .urdf)
   model="$work/model-$name.txt"
   "$work/venv/bin/python" "$tools/dump_model.py" "$urdf" > "$model"
-  for kernel in rnea crba aba jacobians fk rns; do
+  for kernel in ${CALLGRIND_KERNELS:-rnea crba aba rnea_derivatives aba_derivatives jacobians fk rns}; do
     us=$(per_call "$ours" "$urdf" --count "$kernel")
     if [ "$kernel" = rns ]; then pin=-; ratio=-; else
       pin=$(per_call "$harness" "$model" "$kernel")

@@ -1,7 +1,8 @@
 // Pinocchio's side of the instruction-count comparison (benches/callgrind.sh):
 // builds the model dumped by ../shared/tools/pinocchio-bench/dump_model.py,
 // draws 256 random states, then makes exactly CALLS calls of one algorithm.
-// usage: pin_count MODEL.txt KERNEL CALLS   (KERNEL: rnea crba aba jacobians fk)
+// usage: pin_count MODEL.txt KERNEL CALLS
+//        (KERNEL: rnea crba aba jacobians fk rnea_derivatives aba_derivatives)
 #include <pinocchio/multibody.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
@@ -9,6 +10,8 @@
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
+#include <pinocchio/algorithm/rnea-derivatives.hpp>
+#include <pinocchio/algorithm/aba-derivatives.hpp>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -70,8 +73,11 @@ int main(int argc, char **argv) {
     else if (kernel == "aba") aba(model, data, qs[k], vs[k], ts[k], Convention::WORLD);
     else if (kernel == "jacobians") computeJointJacobians(model, data, qs[k]);
     else if (kernel == "fk") forwardKinematics(model, data, qs[k]);
+    else if (kernel == "rnea_derivatives") computeRNEADerivatives(model, data, qs[k], vs[k], ts[k]);
+    else if (kernel == "aba_derivatives") computeABADerivatives(model, data, qs[k], vs[k], ts[k]);
     else { std::cerr << "unknown kernel " << kernel << "\n"; return 2; }
   }
-  double sink = data.tau.sum() + data.ddq.sum() + data.M.sum() + data.J.sum() + data.oMi[1].translation().sum();
+  double sink = data.tau.sum() + data.ddq.sum() + data.M.sum() + data.J.sum() + data.oMi[1].translation().sum() +
+               data.dtau_dq.sum() + data.ddq_dq.sum() + data.Minv.sum();
   return sink == 12345.678 ? 1 : 0;
 }

@@ -2,16 +2,25 @@
 //! Carpentier and Mansard (RSS 2018, §IV): at ν̇ = FD(x, ν, τ),
 //! RNEA(x, ν, ν̇) = τ for every x, ν, so ∂ν̇/∂(x, ν) = −H⁻¹ ∂τ/∂(x, ν)
 //! ([`super::rnea_derivatives`]'s, which also gives H), and ∂ν̇/∂τ = H⁻¹.
+//!
+//! ν̇ itself comes from the same passes: at ν̇ = 0 they give the bias
+//! τ_0 = c − Jᵀ F_ext and H, so ν̇ = H⁻¹ ([0; τ] − τ_0) by H = L D Lᵀ;
+//! the accelerations and subtree forces of the passes are then moved to
+//! that ν̇ (a_i gains J_i ν̇, F_j gains I^c_j J_λ ν̇ plus the I^c S q̈ of its
+//! subtree's columns) before the column sweep, and the same factors give
+//! H⁻¹ — one set of passes, no separate articulated-body run.
 
 use nalgebra::{DMatrix, Vector3};
 use spacearm_kinematics::State;
 use spacearm_model::Model;
 
-use super::rnea::derivatives_at;
+use super::dense::{ldl_factor, ldl_inverse, ldl_solve, neg_mul};
+use super::rnea::{inertia_rows, passes, sweep, ROWS};
 use super::{AbaDerivatives, DerivativesData, RneaDerivatives};
 use crate::data::ExternalWrench;
 use crate::error::{check_len, check_shape, DynamicsError};
-use crate::passes::all_finite;
+use crate::passes::{all_finite, check_bodies, check_state};
+use crate::spatial::{Force, Motion};
 
 /// ∂ν̇/∂x, ∂ν̇/∂ν and ∂ν̇/∂τ = H⁻¹ of forward dynamics ([`crate::aba`]: joint
 /// torques `tau` (n_v), gravity `gravity` (world), world-frame external
@@ -50,35 +59,72 @@ pub fn aba_derivatives(
         check_shape(field, m.shape(), (d, d))?;
     }
     check_len("nu_dot", out.nu_dot.len(), d)?;
-    crate::aba(model, &mut data.dynamics, state, tau, gravity, ext)?;
-    out.nu_dot.copy_from(&data.dynamics.nu_dot);
-    let nd = &out.nu_dot;
-    let base_acc = [
-        Vector3::new(nd[0], nd[1], nd[2]),
-        Vector3::new(nd[3], nd[4], nd[5]),
-    ];
+    check_state(model, state)?;
+    check_len("tau", tau.len(), model.nv())?;
+    check_bodies(model, ext)?;
+    check_len("workspace columns", data.s.len(), d)?;
+    check_len("workspace bodies", data.x.len(), model.nbodies())?;
     // The RNEA results live in the workspace; moved out for the call
     // (an empty placeholder allocates nothing).
     let mut r = std::mem::replace(&mut data.rnea, RneaDerivatives::empty());
-    let res = derivatives_at(
-        model,
-        data,
-        state,
-        &base_acc,
-        &nd.as_slice()[6..],
-        gravity,
-        ext,
-        &mut r,
-    );
-    let res = res.and_then(|()| {
-        invert_symmetric(model, &r.h, &mut data.ldl, &mut out.dnu_dot_dtau)?;
-        neg_mul(&out.dnu_dot_dtau, &r.dtau_dx, &mut out.dnu_dot_dx);
-        neg_mul(&out.dnu_dot_dtau, &r.dtau_dnu, &mut out.dnu_dot_dnu);
-        Ok(())
-    });
+    let res = derivatives(model, data, state, tau, gravity, ext, &mut r, out);
     data.rnea = r;
-    res?;
-    let finite = all_finite(out.dnu_dot_dx.as_slice()) && all_finite(out.dnu_dot_dnu.as_slice());
+    res
+}
+
+/// [`aba_derivatives`] once the sizes are checked, the RNEA results in `r`.
+#[allow(clippy::too_many_arguments)]
+fn derivatives(
+    model: &Model,
+    data: &mut DerivativesData,
+    state: &State,
+    tau: &[f64],
+    gravity: &Vector3<f64>,
+    ext: &[ExternalWrench],
+    r: &mut RneaDerivatives,
+    out: &mut AbaDerivatives,
+) -> Result<(), DynamicsError> {
+    let d = 6 + model.nv();
+    let nu = out.nu_dot.as_mut_slice();
+    // The passes at ν̇ = 0: the bias τ_0 in F, and H.
+    nu.fill(0.0);
+    let zero = Vector3::zeros();
+    passes(model, data, state, &[zero, zero], &nu[6..], gravity, ext);
+    inertia_rows(model, data, &mut r.h);
+    // [0; τ] − τ_0, then ν̇ = H⁻¹ of it.
+    let f0 = data.f[0].to_array();
+    for (n, f) in nu.iter_mut().zip(f0) {
+        *n = -f;
+    }
+    for c in 6..d {
+        let f = &data.f[data.owner[c]];
+        nu[c] = tau[c - 6] - (data.s[c].lin.dot(&f.lin) + data.s[c].ang.dot(&f.ang));
+    }
+    let hs = r.h.as_slice();
+    let scale = (0..d).map(|k| hs[k * d + k].abs()).fold(0.0, f64::max);
+    ldl_factor(
+        hs,
+        d,
+        PIVOT_RTOL * scale,
+        data.ldl.as_mut_slice(),
+        &mut data.scratch,
+    )
+    .map_err(|j| crate::cholesky::singular_inertia(model, j))?;
+    ldl_solve(data.ldl.as_slice(), d, nu);
+    if !all_finite(nu) {
+        return Err(DynamicsError::NonFinite {
+            what: "forward dynamics result",
+        });
+    }
+    accelerate(model, data, nu);
+    sweep(model, data, ext, r);
+    ldl_inverse(data.ldl.as_slice(), d, out.dnu_dot_dtau.as_mut_slice());
+    let minv = out.dnu_dot_dtau.as_slice();
+    neg_mul(minv, r.dtau_dx.as_slice(), d, 3, out.dnu_dot_dx.as_mut_slice());
+    neg_mul(minv, r.dtau_dnu.as_slice(), d, 3, out.dnu_dot_dnu.as_mut_slice());
+    let finite = all_finite(out.dnu_dot_dx.as_slice())
+        && all_finite(out.dnu_dot_dnu.as_slice())
+        && all_finite(out.dnu_dot_dtau.as_slice());
     if !finite {
         return Err(DynamicsError::NonFinite {
             what: "forward dynamics derivatives",
@@ -91,74 +137,55 @@ pub fn aba_derivatives(
 /// zero up to rounding (the pivot test of [`crate::aba`]).
 const PIVOT_RTOL: f64 = 1e-13;
 
-/// `inv = H⁻¹` of a symmetric, nonsingular H by LDLᵀ without pivoting
-/// (an indefinite H, from a negative principal moment, is solved through
-/// as by [`crate::aba`]); `ldl` holds L below its diagonal and D on it.
-fn invert_symmetric(
-    model: &Model,
-    h: &DMatrix<f64>,
-    ldl: &mut DMatrix<f64>,
-    inv: &mut DMatrix<f64>,
-) -> Result<(), DynamicsError> {
-    let d = h.nrows();
-    let scale = (0..d).map(|k| h[(k, k)].abs()).fold(0.0, f64::max);
-    // Column by column: D_j = H_jj − Σ L_jk² D_k, L_ij = (H_ij − Σ L_ik L_jk D_k) / D_j.
-    for j in 0..d {
-        let mut dj = h[(j, j)];
-        for k in 0..j {
-            let l = ldl[(j, k)];
-            dj -= l * l * ldl[(k, k)];
-        }
-        if dj.abs() <= PIVOT_RTOL * scale || !dj.is_finite() {
-            return Err(crate::cholesky::singular_inertia(model, j));
-        }
-        ldl[(j, j)] = dj;
-        for i in j + 1..d {
-            let mut x = h[(i, j)];
-            for k in 0..j {
-                x -= ldl[(i, k)] * ldl[(j, k)] * ldl[(k, k)];
+/// The passes' accelerations and subtree forces moved from ν̇ = 0 to `nu`
+/// (W_b): a_i += J_i ν̇ (Δa_i = Δa_λ + S_i ν̇_i, Δa_0 = [v̇_b; ω̇_b]) and
+/// F_j += I^c_j Δa_λ + Σ_{k in T(j)} (I^c S)_k ν̇_k (the base: I^c_0 Δa_0
+/// plus every joint column's), which is Σ_{i in T(j)} I_i Δa_i.
+fn accelerate(model: &Model, data: &mut DerivativesData, nu: &[f64]) {
+    let nb = model.nbodies();
+    let d = 6 + model.nv();
+    let parents = model.parents();
+    let DerivativesData {
+        a,
+        ic,
+        f,
+        s,
+        rows,
+        da,
+        dy,
+        ..
+    } = data;
+    let rows = &rows[..ROWS * d];
+    da[0] = Motion {
+        lin: Vector3::new(nu[0], nu[1], nu[2]),
+        ang: Vector3::new(nu[3], nu[4], nu[5]),
+    };
+    dy[0] = Force::ZERO;
+    for i in 1..nb {
+        let jm = model.joint_model(i);
+        let (mut m, mut y) = (da[parents[i]], [0.0; 6]);
+        for c in 6 + jm.idx_v..6 + jm.idx_v + jm.nv() {
+            m = m + s[c] * nu[c];
+            for (q, yq) in y.iter_mut().enumerate() {
+                *yq += rows[q * d + c] * nu[c];
             }
-            ldl[(i, j)] = x / dj;
         }
+        da[i] = m;
+        dy[i] = Force {
+            lin: Vector3::new(y[0], y[1], y[2]),
+            ang: Vector3::new(y[3], y[4], y[5]),
+        };
     }
-    // inv = L⁻ᵀ D⁻¹ L⁻¹, column by column: solve L y = e_c, y /= D, then Lᵀ x = y.
-    for c in 0..d {
-        let mut col = inv.column_mut(c);
-        col.fill(0.0);
-        col[c] = 1.0;
-        for i in c + 1..d {
-            let mut x = 0.0;
-            for k in c..i {
-                x -= ldl[(i, k)] * col[k];
-            }
-            col[i] = x;
-        }
-        for i in c..d {
-            col[i] /= ldl[(i, i)];
-        }
-        for i in (0..d).rev() {
-            let mut x = col[i];
-            for k in i + 1..d {
-                x -= ldl[(k, i)] * col[k];
-            }
-            col[i] = x;
-        }
+    for i in (1..nb).rev() {
+        let yi = dy[i];
+        dy[parents[i]] += yi;
     }
-    Ok(())
-}
-
-/// `out = −a b` (all square, the same size), column by column.
-fn neg_mul(a: &DMatrix<f64>, b: &DMatrix<f64>, out: &mut DMatrix<f64>) {
-    let d = a.nrows();
-    for c in 0..d {
-        let mut oc = out.column_mut(c);
-        oc.fill(0.0);
-        for k in 0..d {
-            let bk = b[(k, c)];
-            if bk != 0.0 {
-                oc.axpy(-bk, &a.column(k), 1.0);
-            }
-        }
+    for i in 0..nb {
+        let lam = if i == 0 { da[0] } else { da[parents[i]] };
+        let df = ic[i].mul_motion(&lam);
+        f[i].lin += df.lin + dy[i].lin;
+        f[i].ang += df.ang + dy[i].ang;
+        a[i] = a[i] + da[i];
     }
 }
 

@@ -27,6 +27,7 @@
 //! that holds for every joint kind.
 
 mod aba;
+mod dense;
 mod rnea;
 #[cfg(test)]
 mod tests;
@@ -35,7 +36,6 @@ use nalgebra::{DMatrix, DVector, Matrix3, UnitQuaternion, Vector3};
 use spacearm_kinematics::State;
 use spacearm_model::{Model, Pose};
 
-use crate::data::DynamicsData;
 use crate::spatial::{BodyInertia, Force, Motion};
 
 pub use aba::aba_derivatives;
@@ -135,10 +135,13 @@ pub struct DerivativesData {
     /// columns are 6 + idx_v(i) .. sub_end[i] (bodies are numbered depth
     /// first, so a subtree's bodies and columns are contiguous).
     pub(crate) sub_end: Vec<usize>,
-    /// B^c_jᵀ S_k's angular half (its linear half is zero), per column.
-    pub(crate) bts: Vec<Vector3<f64>>,
-    /// I^c_j S_k, per column.
-    pub(crate) ics: Vec<Force>,
+    /// Every body's parent is the body before it (a serial chain): a
+    /// column's ancestor rows are then 6..its first row, all of them.
+    pub(crate) chain: bool,
+    /// The per-row vectors of the column sweep in component rows of 6 + n_v
+    /// entries each (I^c_j S_r, B^c_jᵀ S_r's angular half and S_r; see
+    /// `rnea::ROWS`): the rows of a subtree are contiguous in each.
+    pub(crate) rows: Vec<f64>,
     /// u_k = S_k × v_λ, per column (v_λ the twist of the owner's parent).
     pub(crate) u: Vec<Motion>,
     /// z_k = S_k × a_λ + v_λ × u_k, per column.
@@ -152,10 +155,15 @@ pub struct DerivativesData {
     pub(crate) k: Vec<Force>,
     /// The RNEA derivatives the forward-dynamics composition uses.
     pub(crate) rnea: RneaDerivatives,
-    /// The forward dynamics workspace ([`crate::aba`]).
-    pub(crate) dynamics: DynamicsData,
-    /// LDLᵀ scratch of H ((6+n_v)², lower triangle and diagonal).
+    /// J_i ν̇, body i's acceleration change from ν̇ = 0 to forward
+    /// dynamics' ν̇ (forward dynamics only).
+    pub(crate) da: Vec<Motion>,
+    /// Σ (I^c S)_k ν̇_k over the columns of body i's subtree (the same).
+    pub(crate) dy: Vec<Force>,
+    /// H = L D Lᵀ ((6+n_v)², L strictly below the diagonal, D on it).
     pub(crate) ldl: DMatrix<f64>,
+    /// The factorization's scratch (6 + n_v).
+    pub(crate) scratch: Vec<f64>,
 }
 
 impl DerivativesData {
@@ -188,16 +196,18 @@ impl DerivativesData {
             s: vec![Motion::ZERO; d],
             owner,
             sub_end,
-            bts: vec![Vector3::zeros(); d],
-            ics: vec![Force::ZERO; d],
+            chain: (1..nb).all(|i| model.parents()[i] == i - 1),
+            rows: vec![0.0; rnea::ROWS * d],
             u: vec![Motion::ZERO; d],
             z: vec![Motion::ZERO; d],
             psi: vec![Motion::ZERO; d],
             g: vec![Force::ZERO; d],
             k: vec![Force::ZERO; d],
             rnea: RneaDerivatives::new(model),
-            dynamics: DynamicsData::new(model),
+            da: vec![Motion::ZERO; nb],
+            dy: vec![Force::ZERO; nb],
             ldl: DMatrix::zeros(d, d),
+            scratch: vec![0.0; d],
         }
     }
 }

@@ -22,7 +22,7 @@
 //! gravity included). B^c = [[0, 2[P^c]×], [0, M^c]] (P^c the subtree's
 //! linear momentum), so it is carried as a 3-vector and a 3×3.
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{DMatrix, Matrix3, Vector3};
 use spacearm_kinematics::{Acceleration, State};
 use spacearm_model::{skew, Model, Pose};
 
@@ -98,9 +98,9 @@ pub(crate) fn derivatives_at(
     out: &mut RneaDerivatives,
 ) -> Result<(), DynamicsError> {
     passes(model, data, state, base_acc, qdd, gravity, ext);
-    fill(model, data, ext, out);
+    inertia_rows(model, data, &mut out.h);
+    sweep(model, data, ext, out);
     for (k, a) in model.armature().iter().enumerate() {
-        out.h[(6 + k, 6 + k)] += a;
         out.tau[6 + k] += a * qdd[k];
     }
     let finite = all_finite(out.dtau_dx.as_slice())
@@ -141,7 +141,7 @@ fn bias_mul(p: &Vector3<f64>, m: &Matrix3<f64>, u: &Motion) -> Force {
 
 /// The forward and backward passes: placements, columns, twists,
 /// accelerations, and every subtree's I^c, F, P^c and M^c.
-fn passes(
+pub(crate) fn passes(
     model: &Model,
     data: &mut DerivativesData,
     state: &State,
@@ -283,8 +283,80 @@ fn body_terms(
     *ic = ii;
 }
 
-/// The column sweep: per-column vectors, then the three matrices and τ.
-fn fill(
+/// The per-row vectors of the column sweep into [`DerivativesData::rows`]
+/// (I^c_j S_r, B^c_jᵀ S_r's angular half, S_r) and H = ∂τ/∂ν̇ into `h`
+/// (d×d, the joint armature on its diagonal): the base block I^c_0, the
+/// base columns' joint rows (I^c_r S_r)_c (I^c symmetric), the joint
+/// block's lower triangle H_rk = S_k·(I^c_j S_r) for r in T(j), its upper
+/// one by symmetry. Depends on the placements and twists only (not on ν̇).
+pub(crate) fn inertia_rows(model: &Model, data: &mut DerivativesData, h: &mut DMatrix<f64>) {
+    let d = 6 + model.nv();
+    let DerivativesData {
+        ic,
+        p,
+        m,
+        s,
+        owner,
+        sub_end,
+        chain,
+        rows,
+        ..
+    } = data;
+    let rows = &mut rows[..ROWS * d];
+    for c in 6..d {
+        let j = owner[c];
+        let sc = s[c];
+        let icsc = ic[j].mul_motion(&sc);
+        let btsc = m[j].transpose() * sc.ang - p[j].cross(&sc.lin) * 2.0;
+        let (ia, sa) = (icsc.to_array(), sc.to_array());
+        for q in 0..6 {
+            rows[q * d + c] = ia[q];
+            rows[(ROW_S + q) * d + c] = sa[q];
+        }
+        for q in 0..3 {
+            rows[(ROW_BTS + q) * d + c] = btsc[q];
+        }
+    }
+    let h = &mut h.as_mut_slice()[..d * d];
+    let i0 = ic[0].to_matrix();
+    for c in 0..6 {
+        let col = &mut h[c * d..(c + 1) * d];
+        for r in 0..6 {
+            col[r] = i0[(r, c)];
+        }
+        col[6..].copy_from_slice(&rows[c * d + 6..(c + 1) * d]);
+    }
+    for c in 6..d {
+        let j = owner[c];
+        let (lo, hi) = (6 + model.joint_model(j).idx_v, sub_end[j]);
+        let col = &mut h[c * d..(c + 1) * d];
+        if !*chain {
+            col[6..].fill(0.0);
+        }
+        col[..6].copy_from_slice(&rows_column(rows, d, c));
+        let sc = s[c].to_array();
+        let n = hi - lo;
+        let row = |q: usize| &rows[q * d + lo..q * d + lo + n];
+        let (i0, i1, i2, i3, i4, i5) = (row(0), row(1), row(2), row(3), row(4), row(5));
+        for (t, x) in col[lo..lo + n].iter_mut().enumerate() {
+            *x = dot6(&sc, &[i0[t], i1[t], i2[t], i3[t], i4[t], i5[t]]);
+        }
+    }
+    // The joint block above the diagonal: its transpose below.
+    for c in 7..d {
+        for r in 6..c {
+            h[c * d + r] = h[r * d + c];
+        }
+    }
+    for (k, a) in model.armature().iter().enumerate() {
+        h[(6 + k) * d + 6 + k] += a;
+    }
+}
+
+/// The column sweep: per-column vectors, then ∂τ/∂x and ∂τ/∂ν column by
+/// column (each column's rows in T(j) in one loop over the contiguous
+/// component rows of [`inertia_rows`]), and τ.
+pub(crate) fn sweep(
     model: &Model,
     data: &mut DerivativesData,
     ext: &[ExternalWrench],
@@ -303,8 +375,8 @@ fn fill(
         s,
         owner,
         sub_end,
-        bts,
-        ics,
+        chain,
+        rows,
         u,
         z,
         psi,
@@ -312,6 +384,8 @@ fn fill(
         k,
         ..
     } = data;
+    let chain = *chain;
+    let rows = &rows[..ROWS * d];
     let (v0, a0) = (v[0], a[0]);
     for c in 3..d {
         let j = owner[c];
@@ -334,8 +408,6 @@ fn fill(
             (v[j] + vl).cross_motion(&sc)
         };
         let icj = &ic[j];
-        ics[c] = icj.mul_motion(&sc);
-        bts[c] = m[j].transpose() * sc.ang - p[j].cross(&sc.lin) * 2.0;
         let gp = fsub(&bias_mul(&p[j], &m[j], &uc), &icj.mul_motion(&zc));
         let sf = sc.cross_force(&f[j]);
         g[c] = Force {
@@ -347,64 +419,53 @@ fn fill(
         z[c] = zc;
         psi[c] = psic;
     }
-    let (dx, dn, h) = (&mut out.dtau_dx, &mut out.dtau_dnu, &mut out.h);
-    dx.columns_mut(0, 3).fill(0.0);
-    dn.columns_mut(0, 3).fill(0.0);
-    // H's base block: the whole system's composite inertia.
-    let i0 = ic[0].to_matrix();
-    h.view_mut((0, 0), (6, 6)).copy_from(&i0);
-    for c in 0..d {
+    let (dx, dn) = (
+        &mut out.dtau_dx.as_mut_slice()[..d * d],
+        &mut out.dtau_dnu.as_mut_slice()[..d * d],
+    );
+    // The δr_b and v_b columns are zero.
+    dx[..3 * d].fill(0.0);
+    dn[..3 * d].fill(0.0);
+    for c in 3..d {
         let j = owner[c];
         let (lo, hi) = if c < 6 {
             (6, d)
         } else {
             (6 + model.joint_model(j).idx_v, sub_end[j])
         };
-        let (gc, kc, icc) = (g[c].to_vector(), k[c].to_vector(), ics[c].to_vector());
-        let mut col_x = dx.column_mut(c);
-        if c >= 3 {
-            col_x.rows_mut(0, 6).copy_from(&gc);
+        let span = c * d..(c + 1) * d;
+        let (cx, cn) = (&mut dx[span.clone()], &mut dn[span]);
+        if !chain && c >= 6 {
+            // Rows outside T(j) and its ancestors are zero.
+            cx[6..].fill(0.0);
+            cn[6..].fill(0.0);
         }
-        let mut col_n = dn.column_mut(c);
-        if c >= 3 {
-            col_n.rows_mut(0, 6).copy_from(&kc);
-        }
-        if c >= 6 {
-            h.column_mut(c).rows_mut(0, 6).copy_from(&icc);
-        }
-        // Rows outside T(j) and its ancestors are zero.
-        for r in 6..lo {
-            dx[(r, c)] = 0.0;
-            dn[(r, c)] = 0.0;
-            h[(r, c)] = 0.0;
-        }
-        for r in hi..d {
-            dx[(r, c)] = 0.0;
-            dn[(r, c)] = 0.0;
-            h[(r, c)] = 0.0;
-        }
-        // Rows in T(j): the descendant formula.
-        for r in lo..hi {
-            let (bt, icr) = (&bts[r], &ics[r]);
-            h[(r, c)] = dot(&s[c], icr);
-            if c >= 3 {
-                dx[(r, c)] = bt.dot(&u[c].ang) - dot(&z[c], icr);
-                dn[(r, c)] = dot(&psi[c], icr) - bt.dot(&s[c].ang);
-            } else {
-                dx[(r, c)] = 0.0;
-                dn[(r, c)] = 0.0;
-            }
+        // The base rows: the column's change of F_0.
+        cx[..6].copy_from_slice(&g[c].to_array());
+        cn[..6].copy_from_slice(&k[c].to_array());
+        let coef = Coefficients {
+            ua: u[c].ang.into(),
+            z: z[c].to_array(),
+            psi: psi[c].to_array(),
+            sa: s[c].ang.into(),
+        };
+        descendants(rows, d, lo, hi, &coef, cx, cn);
+        if c < 6 {
+            continue;
         }
         // Rows of the strict ancestors' joints: S_rᵀ times the column's
         // subtree change.
-        if c >= 6 {
+        let (gc, kc) = (g[c].to_array(), k[c].to_array());
+        if chain {
+            ancestors(rows, d, lo, &gc, &kc, cx, cn);
+        } else {
             let mut anc = parents[j];
-            while anc != 0 && anc < j {
+            while anc != 0 {
                 let jm = model.joint_model(anc);
                 for r in 6 + jm.idx_v..6 + jm.idx_v + jm.nv() {
-                    dx[(r, c)] = dot(&s[r], &g[c]);
-                    dn[(r, c)] = dot(&s[r], &k[c]);
-                    h[(r, c)] = dot(&s[r], &ics[c]);
+                    let sr = s[r].to_array();
+                    cx[r] = dot6(&sr, &gc);
+                    cn[r] = dot6(&sr, &kc);
                 }
                 anc = parents[anc];
             }
@@ -431,17 +492,17 @@ fn fill(
                     lin: sf,
                     ang: sw.cross(&w.torque) + point.cross(&sf),
                 };
-                let cv = corr.to_vector();
-                for r in 0..6 {
-                    dx[(r, c)] += cv[r];
+                let col = &mut dx[c * d..(c + 1) * d];
+                for (x, cv) in col.iter_mut().zip(corr.to_array()) {
+                    *x += cv;
                 }
-                let mut rows = w.body;
-                while rows != 0 {
-                    let jm = model.joint_model(rows);
+                let mut body = w.body;
+                while body != 0 {
+                    let jm = model.joint_model(body);
                     for r in 6 + jm.idx_v..6 + jm.idx_v + jm.nv() {
-                        dx[(r, c)] += dot(&s[r], &corr);
+                        col[r] += dot(&s[r], &corr);
                     }
-                    rows = parents[rows];
+                    body = parents[body];
                 }
             }
             if cols == 0 {
@@ -451,9 +512,95 @@ fn fill(
         }
     }
     // τ itself: [F_b; T_b] = F_0, τ_r = S_rᵀ F_j.
-    let tau = &mut out.tau;
-    tau.rows_mut(0, 6).copy_from(&f[0].to_vector());
+    let tau = out.tau.as_mut_slice();
+    tau[..6].copy_from_slice(&f[0].to_array());
     for r in 6..d {
         tau[r] = dot(&s[r], &f[owner[r]]);
+    }
+}
+
+/// The per-row vectors of [`DerivativesData::rows`], one component row of
+/// d entries each (entry r for velocity column r ≥ 6): I^c_j S_r (six
+/// rows from 0), B^c_jᵀ S_r's angular half (three from [`ROW_BTS`]), S_r
+/// (six from [`ROW_S`]).
+pub(super) const ROWS: usize = 15;
+/// The first row of B^c_jᵀ S_r in [`ROWS`].
+const ROW_BTS: usize = 6;
+/// The first row of S_r in [`ROWS`].
+const ROW_S: usize = 9;
+
+/// I^c_j S_c of column c from the component rows.
+#[inline(always)]
+fn rows_column(rows: &[f64], d: usize, c: usize) -> [f64; 6] {
+    [0, 1, 2, 3, 4, 5].map(|q| rows[q * d + c])
+}
+
+/// `a · b` of two 6-vectors, summed in order.
+#[inline(always)]
+fn dot6(a: &[f64; 6], b: &[f64; 6]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5]
+}
+
+/// What a column contributes to its rows in T(j): u_k's angular half,
+/// z_k, ψ_k and S_k's angular half.
+struct Coefficients {
+    ua: [f64; 3],
+    z: [f64; 6],
+    psi: [f64; 6],
+    sa: [f64; 3],
+}
+
+/// The rows lo..hi of T(j) of one column (`cx`, `cn` its entries of
+/// ∂τ/∂x and ∂τ/∂ν): ∂τ_r/∂q_k = (B^c ᵀS_r)·u_k − (I^c S_r)·z_k and
+/// ∂τ_r/∂ν_k = (I^c S_r)·ψ_k − (B^c ᵀS_r)·S_k — one pass over the
+/// component rows, which the compiler runs in vector lanes (every row
+/// independent).
+#[inline(always)]
+fn descendants(
+    rows: &[f64],
+    d: usize,
+    lo: usize,
+    hi: usize,
+    c: &Coefficients,
+    cx: &mut [f64],
+    cn: &mut [f64],
+) {
+    let n = hi - lo;
+    let row = |q: usize| &rows[q * d + lo..q * d + lo + n];
+    let (i0, i1, i2, i3, i4, i5) = (row(0), row(1), row(2), row(3), row(4), row(5));
+    let (b0, b1, b2) = (row(ROW_BTS), row(ROW_BTS + 1), row(ROW_BTS + 2));
+    let (cx, cn) = (&mut cx[lo..lo + n], &mut cn[lo..lo + n]);
+    let (ua, z, psi, sa) = (&c.ua, &c.z, &c.psi, &c.sa);
+    for t in 0..n {
+        let i = [i0[t], i1[t], i2[t], i3[t], i4[t], i5[t]];
+        let b = [b0[t], b1[t], b2[t]];
+        let bu = ua[0] * b[0] + ua[1] * b[1] + ua[2] * b[2];
+        let bs = sa[0] * b[0] + sa[1] * b[1] + sa[2] * b[2];
+        cx[t] = bu - dot6(z, &i);
+        cn[t] = dot6(psi, &i) - bs;
+    }
+}
+
+/// The rows 6..lo of a column of a serial chain, every one a strict
+/// ancestor's: S_r·g_k and S_r·k_k.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn ancestors(
+    rows: &[f64],
+    d: usize,
+    lo: usize,
+    g: &[f64; 6],
+    k: &[f64; 6],
+    cx: &mut [f64],
+    cn: &mut [f64],
+) {
+    let n = lo - 6;
+    let row = |q: usize| &rows[(ROW_S + q) * d + 6..(ROW_S + q) * d + 6 + n];
+    let (s0, s1, s2, s3, s4, s5) = (row(0), row(1), row(2), row(3), row(4), row(5));
+    let (cx, cn) = (&mut cx[6..6 + n], &mut cn[6..6 + n]);
+    for t in 0..n {
+        let sr = [s0[t], s1[t], s2[t], s3[t], s4[t], s5[t]];
+        cx[t] = dot6(&sr, g);
+        cn[t] = dot6(&sr, k);
     }
 }
