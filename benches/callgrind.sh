@@ -18,14 +18,16 @@ if [ ! -x "$work/venv/bin/python" ]; then
   echo "run $tools/run.sh once first (it installs Pinocchio into $work)" >&2; exit 1
 fi
 prefix=$("$work/venv/bin/python" -c 'import cmeel, os; print(os.path.join(os.path.dirname(cmeel.__file__), "..", "cmeel.prefix"))')
-# Rebuilt when the source's content changed (a hash beside the binary, not
+# Rebuilt when the source's content or the flags changed (a hash beside the binary, not
 # the file's time: a fresh checkout is newer than every cached binary).
-src_hash=$(sha256sum "$root/benches/callgrind/pin_count.cpp" | cut -d' ' -f1)
+src_hash=$( (cat "$root/benches/callgrind/pin_count.cpp"; echo no-avx512) | sha256sum | cut -d' ' -f1)
 # One binary per source version (worktrees with different versions share $work).
 harness="$work/pin_count-${src_hash:0:12}"
 if [ ! -x "$harness" ] || [ "$(cat "$harness.sha256" 2>/dev/null)" != "$src_hash" ]; then
   echo "compiling pin_count (a few minutes)..." >&2
-  g++ -O3 -march=native -DNDEBUG -std=c++17 -w -g \
+  # -mno-avx512f: valgrind (3.19) cannot decode AVX-512 (EVEX) instructions,
+  # which -march=native emits on CPUs that have them; Pinocchio keeps AVX2/FMA.
+  g++ -O3 -march=native -mno-avx512f -DNDEBUG -std=c++17 -w -g \
     -DBOOST_MPL_LIMIT_LIST_SIZE=30 -DBOOST_MPL_LIMIT_VECTOR_SIZE=30 \
     -DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS -DBOOST_FUSION_INVOKE_MAX_ARITY=12 \
     "$root/benches/callgrind/pin_count.cpp" -I"$prefix/include" -I"$prefix/include/eigen3" -o "$harness"

@@ -14,7 +14,6 @@ use nalgebra::{DMatrix, Vector3};
 use spacearm_kinematics::State;
 use spacearm_model::Model;
 
-use super::dense::{ldl_factor, ldl_inverse, ldl_solve, neg_mul};
 use super::rnea::{inertia_rows, passes, sweep, ROWS};
 use super::{AbaDerivatives, DerivativesData, RneaDerivatives};
 use crate::data::ExternalWrench;
@@ -102,15 +101,10 @@ fn derivatives(
     }
     let hs = r.h.as_slice();
     let scale = (0..d).map(|k| hs[k * d + k].abs()).fold(0.0, f64::max);
-    ldl_factor(
-        hs,
-        d,
-        PIVOT_RTOL * scale,
-        data.ldl.as_mut_slice(),
-        &mut data.scratch,
-    )
-    .map_err(|j| crate::cholesky::singular_inertia(model, j))?;
-    ldl_solve(data.ldl.as_slice(), d, nu);
+    data.ldl
+        .factor(hs, PIVOT_RTOL * scale)
+        .map_err(|j| crate::cholesky::singular_inertia(model, j))?;
+    data.ldl.solve(nu);
     if !all_finite(nu) {
         return Err(DynamicsError::NonFinite {
             what: "forward dynamics result",
@@ -118,10 +112,11 @@ fn derivatives(
     }
     accelerate(model, data, nu);
     sweep(model, data, ext, r);
-    ldl_inverse(data.ldl.as_slice(), d, out.dnu_dot_dtau.as_mut_slice());
-    let minv = out.dnu_dot_dtau.as_slice();
-    neg_mul(minv, r.dtau_dx.as_slice(), d, 3, out.dnu_dot_dx.as_mut_slice());
-    neg_mul(minv, r.dtau_dnu.as_slice(), d, 3, out.dnu_dot_dnu.as_mut_slice());
+    data.ldl.inverse(out.dnu_dot_dtau.as_mut_slice());
+    data.ldl
+        .neg_mul(r.dtau_dx.as_slice(), 3, out.dnu_dot_dx.as_mut_slice());
+    data.ldl
+        .neg_mul(r.dtau_dnu.as_slice(), 3, out.dnu_dot_dnu.as_mut_slice());
     let finite = all_finite(out.dnu_dot_dx.as_slice())
         && all_finite(out.dnu_dot_dnu.as_slice())
         && all_finite(out.dnu_dot_dtau.as_slice());

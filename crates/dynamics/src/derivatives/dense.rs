@@ -1,149 +1,221 @@
-//! The dense steps of the forward-dynamics derivatives, on column-major
-//! (6 + n_v)² slices: H = L D Lᵀ without pivoting, ν̇ from it, H⁻¹ from
-//! it, and the products −H⁻¹ ∂τ/∂(x, ν). Every inner loop runs down a
-//! contiguous column (an axpy over independent entries, which the
-//! compiler runs in vector lanes) or over a register tile of the product;
-//! each entry is summed in one fixed order, so every instruction set gives
-//! the same bits.
+//! The dense steps of the forward-dynamics derivatives: H = L D Lᵀ without
+//! pivoting, ν̇ from it, H⁻¹ from it, and the products −H⁻¹ ∂τ/∂(x, ν).
+//!
+//! The factors and H⁻¹ are kept padded to p = d rounded up to a multiple
+//! of four (H extended by the identity), column-major, so that every inner
+//! step works on whole blocks of four rows (`[f64; 4]`: straight vector
+//! instructions, no loop remainder) instead of on columns of varying
+//! length: for d of a dozen, the loop overhead of the short columns costs
+//! more than their arithmetic. L is stored twice, by columns (`l`) and by
+//! rows (`u` = Lᵀ by columns), zero on and above its diagonal, so a block
+//! that straddles the diagonal is updated by zeros. Every entry is summed
+//! in one fixed order, so every instruction set gives the same bits.
 
-/// H = L D Lᵀ of the symmetric `h` (d×d, column-major; its lower triangle
-/// is read) into `ldl` (L strictly below the diagonal, D on it), left-
-/// looking, column by column: with w_k = L_jk D_k,
-/// `L_{j+1.., j} = (H_{j+1.., j} − Σ_{k<j} L_{j+1.., k} w_k) / D_j`.
-/// `w` is scratch (d entries). On a pivot |D_j| ≤ `tol` (or not finite),
-/// `Err(j)`.
-pub(super) fn ldl_factor(
-    h: &[f64],
+/// Four rows.
+type Block = [f64; 4];
+
+/// The four entries of `x` from `at`.
+#[inline(always)]
+fn block(x: &[f64], at: usize) -> Block {
+    let b = &x[at..at + 4];
+    [b[0], b[1], b[2], b[3]]
+}
+
+/// `x[at..at + 4] −= a · k`.
+#[inline(always)]
+fn sub_block(x: &mut [f64], at: usize, a: &Block, k: f64) {
+    let b = &mut x[at..at + 4];
+    for i in 0..4 {
+        b[i] -= a[i] * k;
+    }
+}
+
+/// H = L D Lᵀ of a (6 + n_v)² symmetric matrix and H⁻¹ from it, padded
+/// (module docs). Allocated once per model.
+#[derive(Debug, Clone)]
+pub(crate) struct Ldl {
+    /// d, H's size.
     d: usize,
-    tol: f64,
-    ldl: &mut [f64],
-    w: &mut [f64],
-) -> Result<(), usize> {
-    let (h, ldl, w) = (&h[..d * d], &mut ldl[..d * d], &mut w[..d]);
-    for j in 0..d {
-        let (done, rest) = ldl.split_at_mut(j * d);
-        let col = &mut rest[j..d];
-        col.copy_from_slice(&h[j * d + j..(j + 1) * d]);
-        for k in 0..j {
-            let lk = &done[k * d + j..(k + 1) * d];
-            let wk = lk[0] * done[k * d + k];
-            w[k] = wk;
-            for (c, l) in col.iter_mut().zip(lk) {
-                *c -= l * wk;
+    /// p, d rounded up to a multiple of four.
+    p: usize,
+    /// L by columns (p×p), zero on and above the diagonal.
+    l: Vec<f64>,
+    /// Lᵀ by columns (p×p), zero on and below the diagonal.
+    u: Vec<f64>,
+    /// D (p).
+    dd: Vec<f64>,
+    /// The column being factored (p).
+    w: Vec<f64>,
+    /// H⁻¹ (p×p, column-major).
+    minv: Vec<f64>,
+}
+
+impl Ldl {
+    /// A factorization of d×d matrices.
+    pub(crate) fn new(d: usize) -> Self {
+        let p = d.div_ceil(4) * 4;
+        Self {
+            d,
+            p,
+            l: vec![0.0; p * p],
+            u: vec![0.0; p * p],
+            dd: vec![1.0; p],
+            w: vec![0.0; p],
+            minv: vec![0.0; p * p],
+        }
+    }
+
+    /// Factors `h` (d×d, column-major, symmetric), left-looking, column by
+    /// column: with w_k = L_jk D_k, `L_{·j} D_j = H_{·j} − Σ_{k<j} L_{·k} w_k`
+    /// below the diagonal. On a pivot |D_j| ≤ `tol` (or not finite), `Err(j)`.
+    pub(crate) fn factor(&mut self, h: &[f64], tol: f64) -> Result<(), usize> {
+        let (d, p) = (self.d, self.p);
+        let (h, l, u, dd, w) = (
+            &h[..d * d],
+            &mut self.l[..p * p],
+            &mut self.u[..p * p],
+            &mut self.dd[..p],
+            &mut self.w[..p],
+        );
+        for j in 0..d {
+            let first = j / 4 * 4;
+            w[first..d].copy_from_slice(&h[j * d + first..(j + 1) * d]);
+            w[d..].fill(0.0);
+            for k in 0..j {
+                let ljk = l[k * p + j];
+                if ljk == 0.0 {
+                    continue;
+                }
+                let wk = ljk * dd[k];
+                for b in (first..p).step_by(4) {
+                    let lk = block(l, k * p + b);
+                    sub_block(w, b, &lk, wk);
+                }
+            }
+            let dj = w[j];
+            if dj.abs() <= tol || !dj.is_finite() {
+                return Err(j);
+            }
+            dd[j] = dj;
+            for r in j + 1..d {
+                let x = w[r] / dj;
+                l[j * p + r] = x;
+                u[r * p + j] = x;
             }
         }
-        let dj = col[0];
-        if dj.abs() <= tol || !dj.is_finite() {
-            return Err(j);
-        }
-        for c in &mut col[1..] {
-            *c /= dj;
-        }
+        Ok(())
     }
-    Ok(())
-}
 
-/// `x ← H⁻¹ x` from [`ldl_factor`]'s `ldl`: L y = x, y /= D, Lᵀ x = y.
-pub(super) fn ldl_solve(ldl: &[f64], d: usize, x: &mut [f64]) {
-    let (ldl, x) = (&ldl[..d * d], &mut x[..d]);
-    for k in 0..d {
-        let xk = x[k];
-        for (xi, l) in x[k + 1..].iter_mut().zip(&ldl[k * d + k + 1..(k + 1) * d]) {
-            *xi -= l * xk;
-        }
-    }
-    for k in 0..d {
-        x[k] /= ldl[k * d + k];
-    }
-    for k in (0..d).rev() {
-        let col = &ldl[k * d + k + 1..(k + 1) * d];
-        let s = col.iter().zip(&x[k + 1..]).fold(0.0, |s, (l, xi)| s + l * xi);
-        x[k] -= s;
-    }
-}
-
-/// `inv = H⁻¹` (d×d, column-major, both triangles) from [`ldl_factor`]'s
-/// `ldl`: column c's rows c.. by L y = e_c (y zero above c), y /= D and
-/// Lᵀ x = y from the bottom up to row c; the rows above c from the
-/// columns before (H⁻¹ symmetric).
-pub(super) fn ldl_inverse(ldl: &[f64], d: usize, inv: &mut [f64]) {
-    let (ldl, inv) = (&ldl[..d * d], &mut inv[..d * d]);
-    for c in 0..d {
-        let (before, col) = inv.split_at_mut(c * d);
-        let col = &mut col[..d];
-        for r in 0..c {
-            col[r] = before[r * d + c];
-        }
-        let y = &mut col[c..];
-        y.fill(0.0);
-        y[0] = 1.0;
-        for k in 0..y.len() {
-            let yk = y[k];
-            let lk = &ldl[(c + k) * d + c + k + 1..(c + k + 1) * d];
-            for (yi, l) in y[k + 1..].iter_mut().zip(lk) {
-                *yi -= l * yk;
+    /// `x ← H⁻¹ x` (d entries): L y = x, y /= D, Lᵀ x = y.
+    pub(crate) fn solve(&self, x: &mut [f64]) {
+        let (d, p) = (self.d, self.p);
+        let (l, u, x) = (&self.l[..p * p], &self.u[..p * p], &mut x[..d]);
+        for k in 0..d {
+            let xk = x[k];
+            for r in k + 1..d {
+                x[r] -= l[k * p + r] * xk;
             }
         }
-        for (k, yk) in y.iter_mut().enumerate() {
-            *yk /= ldl[(c + k) * d + c + k];
+        for k in 0..d {
+            x[k] /= self.dd[k];
         }
-        for k in (0..y.len()).rev() {
-            let lk = &ldl[(c + k) * d + c + k + 1..(c + k + 1) * d];
-            let s = lk.iter().zip(&y[k + 1..]).fold(0.0, |s, (l, yi)| s + l * yi);
-            y[k] -= s;
+        for k in (0..d).rev() {
+            let xk = x[k];
+            for r in 0..k {
+                x[r] -= u[k * p + r] * xk;
+            }
         }
     }
-}
 
-/// The rows of a product tile.
-const TR: usize = 4;
-/// The columns of a product tile.
-const TC: usize = 4;
+    /// H⁻¹ from the factors into the padded `minv`, and into `inv` (d×d):
+    /// column c's rows c.. by L y = e_c, y /= D and Lᵀ x = y (from the
+    /// bottom up), the rows above c from the columns before (H⁻¹
+    /// symmetric).
+    pub(crate) fn inverse(&mut self, inv: &mut [f64]) {
+        let (d, p) = (self.d, self.p);
+        let (l, u, dd, minv) = (
+            &self.l[..p * p],
+            &self.u[..p * p],
+            &self.dd[..p],
+            &mut self.minv[..p * p],
+        );
+        for c in 0..d {
+            let (before, y) = minv.split_at_mut(c * p);
+            let y = &mut y[..p];
+            let first = c / 4 * 4;
+            y[first..].fill(0.0);
+            y[c] = 1.0;
+            for k in c..d {
+                let yk = y[k];
+                for b in (k / 4 * 4..p).step_by(4) {
+                    let lk = block(l, k * p + b);
+                    sub_block(y, b, &lk, yk);
+                }
+            }
+            for b in (first..p).step_by(4) {
+                let db = block(dd, b);
+                for i in 0..4 {
+                    y[b + i] /= db[i];
+                }
+            }
+            for k in (c..d).rev() {
+                let xk = y[k];
+                for b in (first..=k / 4 * 4).step_by(4) {
+                    let uk = block(u, k * p + b);
+                    sub_block(y, b, &uk, xk);
+                }
+            }
+            for r in 0..c {
+                y[r] = before[r * p + c];
+            }
+            inv[c * d..(c + 1) * d].copy_from_slice(&y[..d]);
+        }
+    }
 
-/// `out[:, c] = −a · b[:, c]` for the columns c in `from..d` of the d×d
-/// column-major `b`, and `out[:, c] = 0` before `from` (b's zero columns):
-/// register tiles of [`TR`] rows × [`TC`] columns, each entry summed over
-/// k = 0..d in order.
-pub(super) fn neg_mul(a: &[f64], b: &[f64], d: usize, from: usize, out: &mut [f64]) {
-    let (a, b, out) = (&a[..d * d], &b[..d * d], &mut out[..d * d]);
-    out[..from * d].fill(0.0);
-    let mut c = from;
-    while c + TC <= d {
+    /// `out[:, c] = −H⁻¹ · b[:, c]` for the columns c in `from..d` of the
+    /// d×d column-major `b`, `out[:, c] = 0` before `from` (b's zero
+    /// columns), from the padded H⁻¹ of [`Ldl::inverse`]: tiles of four
+    /// rows × four columns (the last columns one by one), each entry
+    /// summed over k = 0..d in order.
+    pub(crate) fn neg_mul(&self, b: &[f64], from: usize, out: &mut [f64]) {
+        let d = self.d;
+        let (b, out) = (&b[..d * d], &mut out[..d * d]);
+        out[..from * d].fill(0.0);
+        let mut c = from;
+        while c + 4 <= d {
+            self.tile::<4>(b, c, out);
+            c += 4;
+        }
+        while c < d {
+            self.tile::<1>(b, c, out);
+            c += 1;
+        }
+    }
+
+    /// The columns c..c + TC of [`Ldl::neg_mul`].
+    #[inline(always)]
+    fn tile<const TC: usize>(&self, b: &[f64], c: usize, out: &mut [f64]) {
+        let (d, p) = (self.d, self.p);
+        let a = &self.minv[..p * p];
         let bc: [&[f64]; TC] = std::array::from_fn(|t| &b[(c + t) * d..(c + t + 1) * d]);
-        let mut r = 0;
-        while r + TR <= d {
-            let mut acc = [[0.0f64; TR]; TC];
+        for r in (0..p).step_by(4) {
+            let mut acc = [[0.0f64; 4]; TC];
             for k in 0..d {
-                let ak: &[f64; TR] = a[k * d + r..k * d + r + TR].try_into().unwrap_or(&[0.0; TR]);
+                let ak = block(a, k * p + r);
                 for t in 0..TC {
                     let bk = bc[t][k];
-                    for i in 0..TR {
+                    for i in 0..4 {
                         acc[t][i] += ak[i] * bk;
                     }
                 }
             }
             for (t, col) in acc.iter().enumerate() {
+                let o = &mut out[(c + t) * d..(c + t + 1) * d];
                 for (i, x) in col.iter().enumerate() {
-                    out[(c + t) * d + r + i] = -x;
+                    if r + i < d {
+                        o[r + i] = -x;
+                    }
                 }
-            }
-            r += TR;
-        }
-        for r in r..d {
-            for t in 0..TC {
-                let s = (0..d).fold(0.0, |s, k| s + a[k * d + r] * bc[t][k]);
-                out[(c + t) * d + r] = -s;
-            }
-        }
-        c += TC;
-    }
-    for c in c..d {
-        let bc = &b[c * d..(c + 1) * d];
-        let oc = &mut out[c * d..(c + 1) * d];
-        oc.fill(0.0);
-        for (k, bk) in bc.iter().enumerate() {
-            for (o, x) in oc.iter_mut().zip(&a[k * d..(k + 1) * d]) {
-                *o -= x * bk;
             }
         }
     }

@@ -160,10 +160,8 @@ pub struct DerivativesData {
     pub(crate) da: Vec<Motion>,
     /// Σ (I^c S)_k ν̇_k over the columns of body i's subtree (the same).
     pub(crate) dy: Vec<Force>,
-    /// H = L D Lᵀ ((6+n_v)², L strictly below the diagonal, D on it).
-    pub(crate) ldl: DMatrix<f64>,
-    /// The factorization's scratch (6 + n_v).
-    pub(crate) scratch: Vec<f64>,
+    /// H = L D Lᵀ and H⁻¹ (forward dynamics).
+    pub(crate) ldl: dense::Ldl,
 }
 
 impl DerivativesData {
@@ -206,8 +204,7 @@ impl DerivativesData {
             rnea: RneaDerivatives::new(model),
             da: vec![Motion::ZERO; nb],
             dy: vec![Force::ZERO; nb],
-            ldl: DMatrix::zeros(d, d),
-            scratch: vec![0.0; d],
+            ldl: dense::Ldl::new(d),
         }
     }
 }
