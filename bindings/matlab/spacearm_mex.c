@@ -111,18 +111,18 @@ static mxArray *names(const char *(*get)(const SpacearmModel *, size_t), const S
     return c;
 }
 
-/* load: spacearm_mex('load', TEXT, IS_STRING, STRICT, REPAIR, BASE_FRAME, BASE_BODY) */
+/* load: spacearm_mex('load', TEXT, IS_STRING, STRICT, REPAIR, BASE_FRAME, BASE_BODY, ROOT) */
 static void load(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     SpacearmOptions *opts = NULL;
     SpacearmModel *model = NULL;
     SpacearmWorkspace *ws = NULL;
-    char *src, *frame;
+    char *src, *frame, *root;
     size_t blen;
     const double *body;
     int k, status;
     (void)nlhs;
-    need(nrhs, 7, "spacearm_mex('load', text, is_string, strict, repair, base_frame, base_body)");
+    need(nrhs, 8, "spacearm_mex('load', text, is_string, strict, repair, base_frame, base_body, root)");
     for (k = 0; k < MAX_MODELS && slots[k].model; k++)
         ;
     if (k == MAX_MODELS)
@@ -135,6 +135,10 @@ static void load(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     if (status == SPACEARM_OK && frame[0])
         status = spacearm_options_set_base_frame(opts, frame);
     mxFree(frame);
+    root = text(prhs[7], "root");
+    if (status == SPACEARM_OK && root[0])
+        status = spacearm_options_set_root(opts, root);
+    mxFree(root);
     body = doubles(prhs[6], "base_body", &blen);
     if (status == SPACEARM_OK && blen) {
         if (blen != 1 && blen != 4 && blen != 13) {
@@ -233,6 +237,14 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         plhs[0] = mxCreateDoubleScalar(spacearm_model_total_mass(s->model));
     } else if (!strcmp(cmd, "joint_names")) {
         plhs[0] = names(spacearm_model_joint_name, s->model, n);
+    } else if (!strcmp(cmd, "q_names")) {
+        plhs[0] = names(spacearm_model_q_name, s->model, spacearm_model_nq(s->model));
+    } else if (!strcmp(cmd, "v_names")) {
+        plhs[0] = names(spacearm_model_v_name, s->model, n);
+    } else if (!strcmp(cmd, "base_names")) {
+        plhs[0] = names(spacearm_model_base_name, s->model, spacearm_model_nbase(s->model));
+    } else if (!strcmp(cmd, "root")) {
+        plhs[0] = mxCreateString(spacearm_model_root(s->model));
     } else if (!strcmp(cmd, "frame_names")) {
         plhs[0] = names(spacearm_model_frame_name, s->model, spacearm_model_nframes(s->model));
     } else if (!strcmp(cmd, "warnings")) {
@@ -322,8 +334,8 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     } else if (!strcmp(cmd, "momentum")) {
         set_state(s, nrhs, prhs);
         need(nrhs, 5, "spacearm_mex('momentum', handle, x, nu, about_com)");
-        plhs[0] = matrix(6, 1, &o);
-        check(spacearm_momentum(s->ws, scalar(prhs[4], "about_com") != 0, o, 6));
+        plhs[0] = matrix(spacearm_model_nbase(s->model), 1, &o);
+        check(spacearm_momentum(s->ws, scalar(prhs[4], "about_com") != 0, o, spacearm_model_nbase(s->model)));
     } else if (!strcmp(cmd, "pose")) {
         set_state(s, nrhs, prhs);
         need(nrhs, 5, "spacearm_mex('pose', handle, x, nu, frame)");
@@ -333,9 +345,9 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     } else if (!strcmp(cmd, "jacobian")) {
         set_state(s, nrhs, prhs);
         need(nrhs, 5, "spacearm_mex('jacobian', handle, x, nu, frame)");
-        plhs[0] = matrix(6, 6, &o);
+        plhs[0] = matrix(6, spacearm_model_nbase(s->model), &o);
         plhs[1] = matrix(6, n, &o2);
-        check(spacearm_frame_jacobian(s->ws, frame_arg(prhs[4]), o, 36, o2, 6 * n));
+        check(spacearm_frame_jacobian(s->ws, frame_arg(prhs[4]), o, 6 * spacearm_model_nbase(s->model), o2, 6 * n));
     } else if (!strcmp(cmd, "gj")) {
         set_state(s, nrhs, prhs);
         need(nrhs, 5, "spacearm_mex('gj', handle, x, nu, frame)");

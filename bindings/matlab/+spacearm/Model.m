@@ -4,20 +4,31 @@ classdef Model < handle
   %   m = spacearm.Model('robots/ets7.urdf')
   %   m = spacearm.Model(file, 'strict', true, 'repair', false, ...
   %                      'base_frame', 'link', 'base_body', [mass, com(3), inertia(9)])
+  %   m = spacearm.Model(file, 'root', 'planar')   % or 'fixed' ('free' is the default)
   %   m = spacearm.Model(urdf_text, 'string', true)
   %
   % States are world frame (docs/CONVENTIONS.md): x = [r_b; Q_b; q] with
   % the quaternion Q_b = [w; x; y; z] (7 + nq entries), nu = [v_b; w_b; qd]
-  % (6 + nv entries; [] for a state at rest). Matrices are as in SpaceDyn:
+  % (6 + nv entries; [] for a state at rest). On a planar root (an
+  % air-bearing table, docs/CONVENTIONS.md "Root joint") nu = [xd_b; yd_b;
+  % psid_b; qd] (3 + nv), on a fixed root nu = qd: nnu = nbase + nv, and H,
+  % c, rnea, aba, momentum (nbase) and J_b (6 x nbase) are the root's, as
+  % `spacearm eval --root`; x keeps 7 + nq entries (the base pose where
+  % the root holds it). Matrices are as in SpaceDyn:
   % H = calc_hh, c and rnea = r_ne, aba = f_dyn, generalized_jacobian =
   % calc_gj; frames are given by name. Errors are `spacearm:error` with the
   % library's one-line message.
   properties (SetAccess = private)
     nq      % joint position coordinates
     nv      % joint velocity coordinates
+    nbase   % m_b, the base's velocity coordinates: 6 (free), 3 (planar), 0 (fixed)
     nx      % length of x, 7 + nq
-    nnu     % length of nu, 6 + nv
+    nnu     % length of nu, nbase + nv
+    root    % the root joint: 'free', 'planar' or 'fixed'
     joint_names
+    q_names     % a name per joint configuration coordinate (nq)
+    v_names     % a name per joint velocity coordinate (nv)
+    base_names  % the names of nu's base entries (nbase): vx, vy, vz, wx, wy, wz
     frame_names
     warnings
     total_mass
@@ -34,13 +45,18 @@ classdef Model < handle
       p.addParameter('base_frame', '');
       p.addParameter('base_body', []);
       p.addParameter('string', false);
+      p.addParameter('root', 'free');
       p.parse(varargin{:});
       o = p.Results;
       obj.h = spacearm_mex('load', source, double(o.string), double(o.strict), ...
-                           double(o.repair), o.base_frame, double(o.base_body(:)'));
+                           double(o.repair), o.base_frame, double(o.base_body(:)'), o.root);
       s = spacearm_mex('sizes', obj.h);
-      obj.nq = s(1); obj.nv = s(2); obj.nx = s(4); obj.nnu = s(5);
+      obj.nq = s(1); obj.nv = s(2); obj.nbase = s(3); obj.nx = s(4); obj.nnu = s(5);
+      obj.root = spacearm_mex('root', obj.h);
       obj.joint_names = spacearm_mex('joint_names', obj.h);
+      obj.q_names = spacearm_mex('q_names', obj.h);
+      obj.v_names = spacearm_mex('v_names', obj.h);
+      obj.base_names = spacearm_mex('base_names', obj.h);
       obj.frame_names = spacearm_mex('frame_names', obj.h);
       obj.warnings = spacearm_mex('warnings', obj.h);
       obj.total_mass = spacearm_mex('mass', obj.h);
@@ -89,7 +105,8 @@ classdef Model < handle
       a = spacearm_mex('aba', obj.h, x, nu, tau, base_wrench);
     end
     function p = momentum(obj, x, nu, about)
-      % [P; L], L about the base origin ('base', default) or the CoM ('com').
+      % [P; L], L about the base origin ('base', default) or the CoM ('com');
+      % [P_x; P_y; L_z] on a planar root, [] on a fixed one.
       if nargin < 4, about = 'base'; end
       p = spacearm_mex('momentum', obj.h, x, nu, double(strcmp(about, 'com')));
     end
@@ -98,7 +115,7 @@ classdef Model < handle
       [p, R] = spacearm_mex('pose', obj.h, x, [], obj.frame(name));
     end
     function [Jb, Jm] = frame_jacobian(obj, x, name)
-      % J_b (6 x 6) and J_m (6 x nv), rows linear then angular.
+      % J_b (6 x nbase) and J_m (6 x nv), rows linear then angular.
       [Jb, Jm] = spacearm_mex('jacobian', obj.h, x, [], obj.frame(name));
     end
     function G = generalized_jacobian(obj, x, name)

@@ -67,6 +67,45 @@ function failed = run_tests(reference_file, urdf_file)
   r = check(r, 'base_body option', abs(s.total_mass - ref_mass_with_base_body) < 1e-9, ...
         sprintf('%g vs %g', s.total_mass, ref_mass_with_base_body));
   clear s
+
+  % The root choice (docs/CONVENTIONS.md, "Root joint"): planar and fixed
+  % roots give `spacearm eval --root`'s numbers (root_planar, root_fixed).
+  for c = {{'planar', root_planar, 3}, {'fixed', root_fixed, 0}}
+    [name, ref, mb] = deal(c{1}{:});
+    t = ['root ' name ': '];
+    mr = spacearm.Model(urdf_file, 'root', name);
+    r = check(r, [t 'sizes'], mr.nbase == mb && mr.nnu == mb + 6 && mr.nx == 13 && ...
+              mr.nq == 6 && mr.nv == 6 && strcmp(mr.root, name), sprintf('nbase %d, nnu %d', mr.nbase, mr.nnu));
+    r = check(r, [t 'q_names, v_names'], isequal(mr.q_names(:)', ref.q_names) && ...
+              isequal(mr.v_names(:)', ref.v_names), strjoin(mr.q_names, ','));
+    r = check(r, [t 'base_names'], numel(mr.base_names) == mb && (mb == 0 || strcmp(mr.base_names{3}, 'wz')), ...
+              strjoin(mr.base_names, ','));
+    H = mr.crba(ref.x, ref.nu);
+    r = near(r, [t 'H'], H, ref.H, 1e-12);
+    r = near(r, [t 'c'], mr.nonlinear_effects(ref.x, ref.nu), ref.c, 1e-12);
+    r = near(r, [t 'rnea'], mr.rnea(ref.x, ref.nu, ref.nu_dot), ref.rne, 1e-12);
+    a = mr.aba(ref.x, ref.nu, ref.tau);
+    r = near(r, [t 'aba'], a, ref.fd, 1e-12);
+    r = near(r, [t 'rnea of aba gives back tau'], mr.rnea(ref.x, ref.nu, a), [zeros(mb, 1); ref.tau], 1e-10);
+    [p, R] = mr.frame_pose(ref.x, 'hand');
+    r = near(r, [t 'hand pose'], [p R], [ref.frame_position ref.frame_rotation], 1e-12);
+    [Jb, Jm] = mr.frame_jacobian(ref.x, 'hand');
+    r = near(r, [t 'J_m'], Jm, ref.J_m, 1e-12);
+    if mb > 0
+      r = near(r, [t 'momentum'], mr.momentum(ref.x, ref.nu), ref.momentum, 1e-12);
+      r = near(r, [t 'J_b'], Jb, ref.J_b, 1e-12);
+      r = near(r, [t 'GJ'], mr.generalized_jacobian(ref.x, 'hand'), ref.GJ, 1e-12);
+    else
+      r = check(r, [t 'no momentum, no J_b'], isempty(mr.momentum(ref.x, ref.nu)) && isempty(Jb), 'not empty');
+      r = near(r, [t 'GJ = J_m'], mr.generalized_jacobian(ref.x, 'hand'), ref.J_m, 1e-12);
+    end
+    y = mr.step([ref.x; ref.nu], ref.tau, 0.001);
+    r = check(r, [t 'step keeps the layout [x; nu]'], numel(y) == 13 + mb + 6 && y(3) == ref.x(3), 'size');
+    r = raises(r, [t 'the RNS is a free-root law'], @() mr.reactionless_rates(ref.x, xi), 'free root');
+    r = raises(r, [t 'nu of the free root'], @() mr.crba(ref.x, zeros(12, 1)), sprintf('`nu` has 12 entries where the model needs %d', mb + 6));
+    clear mr
+  end
+  r = raises(r, 'unknown root', @() spacearm.Model(urdf_file, 'root', 'rolling'), 'unknown root `rolling`');
   fprintf('%d passed, %d failed\n', r.passed, r.failed);
   failed = r.failed;
 end

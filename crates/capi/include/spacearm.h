@@ -13,9 +13,13 @@
  *    (spacearm_model_nx = 7 + nq), the generalized velocity
  *    nu = [v_b (3); w_b (3); qd (nv)] (spacearm_model_nnu = m_b + nv, m_b =
  *    spacearm_model_nbase = 6), the integrator state y = [x; nu]
- *    (13 + nq + nv). Today nq = nv = n, one coordinate per joint; size
- *    every array by the size queries, since multi-DoF joints will make them
- *    differ.
+ *    (13 + nq + nv). A multi-DoF joint makes nq and nv differ; size every
+ *    array by the size queries.
+ *  - Root joint (spacearm_options_set_root): on a planar root m_b = 3 and
+ *    nu = [xd_b; yd_b; psid_b (about world z); qd], on a fixed root m_b = 0
+ *    and nu = qd; x keeps its 7 + nq entries (the base pose where the root
+ *    holds it), y = [x; nu]. H, c, the forces and accelerations are the
+ *    root's (m_b + nv), as `spacearm eval --root`.
  *  - Matrices are column-major: entry (i, j) of an r x c matrix is at
  *    i + r * j. Every array argument is followed by its length (entries),
  *    which must equal the documented size.
@@ -205,10 +209,11 @@ int32_t spacearm_options_set_triangle_slack(SpacearmOptions *options, double sla
 // The base's root joint (docs/CONVENTIONS.md, "Root joint"): `root` =
 // "free" (the free-floating base, default), "planar" (an air-bearing
 // table: world x, y and yaw) or "fixed"; [`spacearm_model_nbase`] then
-// gives m_b = 6, 3 or 0. The workspace queries compute on the free root
-// only: on a planar or fixed root they return an argument error naming
-// the root (`spacearm eval` and Python's `Model.eval` give the root's
-// quantities).
+// gives m_b = 6, 3 or 0 and every ν, H and force vector of the workspace
+// has m_b + nv entries (`spacearm_model_nnu`): the root's quantities, as
+// `spacearm eval --root`. The RNS laws, the derivatives and the flexible
+// base compute on the free root only (another is an argument error
+// naming it).
 int32_t spacearm_options_set_root(SpacearmOptions *options, const char *root);
 
 // Expresses the base pose and twist at `link` (rigidly attached to the
@@ -255,9 +260,10 @@ size_t spacearm_model_nbase(const SpacearmModel *model);
 // 7 + nq (0 for a null model).
 size_t spacearm_model_nx(const SpacearmModel *model);
 
-// Length of the generalized velocity ν = [v_b; ω_b; q̇]: m_b + nv (0 for a
-// null model). Also the size of H (nnu × nnu), c, the inverse and forward
-// dynamics, and the column count of [J_b | J_m].
+// Length of the generalized velocity ν_r: m_b + nv (0 for a null model);
+// ν = [v_b; ω_b; q̇] on the free root, [ẋ_b; ẏ_b; ψ̇_b; q̇] on a planar
+// one, q̇ on a fixed one. Also the size of H (nnu × nnu), c, the inverse
+// and forward dynamics, and the column count of [J_b | J_m].
 size_t spacearm_model_nnu(const SpacearmModel *model);
 
 // The number of frames (every URDF link, merged or not; 0 for a null
@@ -278,6 +284,27 @@ const char *spacearm_model_frame_name(const SpacearmModel *model, size_t k);
 // the model lives.
 const char *spacearm_model_joint_name(const SpacearmModel *model, size_t k);
 
+// The name of joint configuration coordinate `k` (0 .. nq − 1, q order:
+// a 1-DoF joint's name, a multi-DoF joint's name with a suffix per
+// coordinate, as `spacearm eval`'s `q_names`; null when out of range);
+// valid while the model lives.
+const char *spacearm_model_q_name(const SpacearmModel *model, size_t k);
+
+// The name of joint velocity coordinate `k` (0 .. nv − 1, the order of
+// q̇, q̈ and τ, as `spacearm eval`'s `v_names`; null when out of range);
+// valid while the model lives. The base entries of ν_r come first in
+// every ν: `spacearm_model_base_name`.
+const char *spacearm_model_v_name(const SpacearmModel *model, size_t k);
+
+// The name of ν_r's base entry `k` (0 .. m_b − 1, world frame): "vx",
+// "vy", "vz", "wx", "wy", "wz" on the free root, "vx", "vy", "wz" on a
+// planar root (null when out of range; a static string).
+const char *spacearm_model_base_name(const SpacearmModel *model, size_t k);
+
+// The root joint's name, "free", "planar" or "fixed" (a static string;
+// null for a null model).
+const char *spacearm_model_root(const SpacearmModel *model);
+
 // The number of loader warnings (0 for a null model).
 size_t spacearm_model_warning_count(const SpacearmModel *model);
 
@@ -289,17 +316,21 @@ const char *spacearm_model_warning(const SpacearmModel *model, size_t k);
 int32_t spacearm_center_of_mass(SpacearmWorkspace *workspace, double *com, size_t com_len);
 
 // H, the generalized inertia (SpaceDyn's `calc_hh`), nnu × nnu
-// column-major (symmetric), into `h` (`h_len` = nnu²).
+// column-major (symmetric), into `h` (`h_len` = nnu²). On a planar or
+// fixed root H_r = Pᵀ H P (the joint-space inertia H_m on a fixed one).
 int32_t spacearm_crba(SpacearmWorkspace *workspace, double *h, size_t h_len);
 
 // c, the velocity and gravity terms (nnu): the inverse dynamics at ν̇ = 0
-// with the workspace's gravity and no external wrench.
+// with the workspace's gravity and no external wrench (c_r = Pᵀ c on a
+// planar or fixed root).
 int32_t spacearm_nonlinear_effects(SpacearmWorkspace *workspace, double *c, size_t c_len);
 
 // Inverse dynamics (SpaceDyn's `r_ne`): the generalized forces [F_b; T_b;
 // τ] (nnu; world, T_b about the base origin) that give the acceleration
 // `nu_dot` = [v̇_b; ω̇_b; q̈] (nnu) with the workspace's gravity and
-// external wrenches, into `forces`.
+// external wrenches, into `forces`. On a planar root ν̇_r = [ẍ_b; ÿ_b;
+// ψ̈_b; q̈] and the base part of τ_r is the force along world x, y and the
+// torque about world z; on a fixed root both are joint-space (nv).
 int32_t spacearm_inverse_dynamics(SpacearmWorkspace *workspace,
                                   const double *nu_dot,
                                   size_t nu_dot_len,
@@ -310,7 +341,10 @@ int32_t spacearm_inverse_dynamics(SpacearmWorkspace *workspace,
 // ν̇ = [v̇_b; ω̇_b; q̈] (nnu) into `nu_dot`, for the joint torques `tau`
 // (nv), the base wrench `base_wrench` ([F_b; T_b], 6, world, T_b about the
 // base origin; null: none), the workspace's gravity and external wrenches.
-// Allocates nothing.
+// Allocates nothing on the free root. On a planar or fixed root ν̇_r
+// (m_b + nv), the Cholesky solve of H_r (the library's
+// `root_forward_dynamics`); of the base wrench only what the root lets
+// move the base acts (planar: F_x, F_y, T_z; fixed: nothing).
 int32_t spacearm_forward_dynamics(SpacearmWorkspace *workspace,
                                   const double *tau,
                                   size_t tau_len,
@@ -318,9 +352,12 @@ int32_t spacearm_forward_dynamics(SpacearmWorkspace *workspace,
                                   double *nu_dot,
                                   size_t nu_dot_len);
 
-// The momentum [P; L] (6, world) into `momentum`: L about the base origin
-// r_b when `about_com` = 0 (then [P; L] is the first six rows of H times
-// ν), about the system centre of mass otherwise.
+// The momentum into `momentum` (`momentum_len` = m_b): on the free root
+// [P; L] (6, world), L about the base origin r_b when `about_com` = 0
+// (then [P; L] is the first six rows of H times ν), about the system
+// centre of mass otherwise; on a planar root [P_x; P_y; L_z] (L_z about
+// the world z axis through r_b; `about_com` must be 0); on a fixed root
+// nothing (length 0).
 int32_t spacearm_momentum(SpacearmWorkspace *workspace,
                           int32_t about_com,
                           double *momentum_out,
@@ -336,8 +373,10 @@ int32_t spacearm_frame_pose(SpacearmWorkspace *workspace,
                             size_t rotation_len);
 
 // The Jacobian of frame `frame`, rows linear then angular, world frame:
-// the frame origin's twist is J_b [v_b; ω_b] + J_m q̇. J_b (6×6) into
-// `j_b` (36) and J_m (6×nv) into `j_m` (6 nv), both column-major.
+// the frame origin's twist is J_b ν_b + J_m q̇. J_b (6×m_b: 6×6 on the
+// free root, the columns of ẋ_b, ẏ_b, ψ̇_b on a planar one, none on a
+// fixed one) into `j_b` (6 m_b) and J_m (6×nv) into `j_m` (6 nv), both
+// column-major.
 int32_t spacearm_frame_jacobian(SpacearmWorkspace *workspace,
                                 int32_t frame,
                                 double *j_b,
@@ -347,7 +386,8 @@ int32_t spacearm_frame_jacobian(SpacearmWorkspace *workspace,
 
 // The generalized Jacobian J* = J_m − J_b H_b⁻¹ H_bm of frame `frame`
 // (SpaceDyn's `calc_gj`; 6×nv column-major, rows linear then angular) into
-// `gj`: the frame's twist for joint rates q̇ at zero momentum.
+// `gj`: the frame's twist for joint rates q̇ at zero momentum. On a planar
+// root with the root's blocks (zero [P_x; P_y; L_z]); J_m on a fixed one.
 int32_t spacearm_generalized_jacobian(SpacearmWorkspace *workspace,
                                       int32_t frame,
                                       double *gj,
@@ -476,10 +516,14 @@ int32_t spacearm_workspace_new(const SpacearmModel *model, SpacearmWorkspace **o
 void spacearm_workspace_free(SpacearmWorkspace *workspace);
 
 // Sets the state every query reads: `x` = [r_b (3, world, m); Q_b (4,
-// [w, x, y, z], unit); q (nq)] of length `x_len` = 7 + nq, and `nu` =
-// [v_b (3); ω_b (3), world; q̇ (nv)] of length `nu_len` = 6 + nv (null: at
-// rest). Every entry finite, the quaternion of norm 1 within 1e-6. On error
-// the workspace's state is unchanged. Allocates nothing.
+// [w, x, y, z], unit); q (nq)] of length `x_len` = 7 + nq, and `nu` = ν_r
+// of length `nu_len` = nnu = m_b + nv (null: at rest): on the free root
+// [v_b (3); ω_b (3), world; q̇ (nv)], on a planar root [ẋ_b; ẏ_b; ψ̇_b
+// (world z); q̇], on a fixed root q̇. On a planar root x holds the base
+// pose where the table holds it (its height, roll and pitch stay); on a
+// fixed root where the base is fixed. Every entry finite, the quaternion
+// of norm 1 within 1e-6. On error the workspace's state is unchanged.
+// Allocates nothing.
 int32_t spacearm_workspace_set_state(SpacearmWorkspace *workspace,
                                      const double *x,
                                      size_t x_len,
@@ -502,13 +546,16 @@ int32_t spacearm_workspace_set_wrenches(SpacearmWorkspace *workspace,
                                         size_t wrenches_len);
 
 // One RK4 step of h seconds of the free-floating robot (SpaceDyn's
-// `f_dyn_rk2`), in place on `y` = [x; ν] = [r_b (3); Q_b (4); q (nq); v_b
-// (3); ω_b (3); q̇ (nv)] (`y_len` = 13 + nq + nv), with the joint torques
-// `tau` (nv, N m or N) and the base wrench `base_wrench` ([F_b; T_b], 6,
-// world, T_b about the base origin; null: none) held over the step, the
-// workspace's gravity and external wrenches. The quaternion is
-// renormalized after the step. Allocates nothing. On error `y` is
-// unchanged. Does not change the workspace's state.
+// `f_dyn_rk2`), in place on `y` = [x; ν_r] = [r_b (3); Q_b (4); q (nq);
+// ν_r (m_b + nv), the layout of `spacearm_workspace_set_state`] (`y_len` =
+// nx + nnu; on the free root [r_b; Q_b; q; v_b; ω_b; q̇], 13 + nq + nv),
+// with the joint torques `tau` (nv, N m or N) and the base wrench
+// `base_wrench` ([F_b; T_b], 6, world, T_b about the base origin; null:
+// none) held over the step, the workspace's gravity and external
+// wrenches. On a planar or fixed root the base stays on its plane (or
+// still). The quaternion is renormalized after the step. Allocates
+// nothing. On error `y` is unchanged. Does not change the workspace's
+// state.
 int32_t spacearm_free_floating_step(SpacearmWorkspace *workspace,
                                     double *y,
                                     size_t y_len,

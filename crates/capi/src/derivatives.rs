@@ -4,9 +4,10 @@
 //! arrays, in the tangent convention of docs/CONVENTIONS.md
 //! (*Derivatives*): columns δx = [δr_b; δθ_b (world, on the left); δq] or
 //! δν, rows and columns in H's order. The kernels' workspace is made at
-//! the first call; later calls allocate nothing.
+//! the first call; later calls allocate nothing. On the free root only (a
+//! planar or fixed root is an argument error naming it).
 
-use nalgebra::{DMatrix, Vector3};
+use nalgebra::DMatrix;
 use spacearm_dynamics::{
     aba_derivatives, rnea_derivatives, AbaDerivatives, DerivativesData, RneaDerivatives,
 };
@@ -14,7 +15,7 @@ use spacearm_model::Model;
 
 use crate::error::Error;
 use crate::ffi::{input, optional_output};
-use crate::query::with_ws;
+use crate::query::with_free_ws;
 use crate::workspace::SpacearmWorkspace;
 
 /// The derivative kernels' workspace and results (one per C workspace).
@@ -55,14 +56,12 @@ pub unsafe extern "C" fn spacearm_rnea_derivatives(
     dtau_dnu: *mut f64,
     dtau_dnu_len: usize,
 ) -> i32 {
-    with_ws("spacearm_rnea_derivatives", workspace, |ws, n| {
+    with_free_ws("spacearm_rnea_derivatives", workspace, |ws, n| {
         let d = 6 + n;
         let a = unsafe { input(nu_dot, nu_dot_len, d, "nu_dot") }?;
         let dx = unsafe { optional_output(dtau_dx, dtau_dx_len, d * d, "dtau_dx") }?;
         let dn = unsafe { optional_output(dtau_dnu, dtau_dnu_len, d * d, "dtau_dnu") }?;
-        ws.acc.base_acceleration = Vector3::new(a[0], a[1], a[2]);
-        ws.acc.base_angular_acceleration = Vector3::new(a[3], a[4], a[5]);
-        ws.acc.qdd.as_mut_slice().copy_from_slice(&a[6..]);
+        crate::workspace::set_acceleration(&ws.model, a, &mut ws.acc);
         let model = std::sync::Arc::clone(&ws.model);
         let w = ws
             .derivatives
@@ -101,7 +100,7 @@ pub unsafe extern "C" fn spacearm_aba_derivatives(
     minv: *mut f64,
     minv_len: usize,
 ) -> i32 {
-    with_ws("spacearm_aba_derivatives", workspace, |ws, n| {
+    with_free_ws("spacearm_aba_derivatives", workspace, |ws, n| {
         let d = 6 + n;
         let tau = unsafe { input(tau, tau_len, n, "tau") }?;
         let dx = unsafe { optional_output(dnu_dot_dx, dnu_dot_dx_len, d * d, "dnu_dot_dx") }?;

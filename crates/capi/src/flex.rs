@@ -64,6 +64,12 @@ pub unsafe extern "C" fn spacearm_flexible_base_new(
 ) -> i32 {
     guard("spacearm_flexible_base_new", || {
         let model = Arc::clone(&unsafe { handle(model, "model") }?.model);
+        let root = model.root();
+        if root != spacearm_model::Root::Free {
+            return Err(Error::argument(format!(
+                "the flexible base has its own base model: load the robot with the free root, not the {root} root"
+            )));
+        }
         let k = unsafe { input(stiffness, 36, 36, "stiffness") }?;
         let d = unsafe { input(damping, 36, 36, "damping") }?;
         let flags: [bool; 6] = if mask.is_null() {
@@ -141,10 +147,10 @@ pub unsafe extern "C" fn spacearm_flexible_base_step(
 ) -> i32 {
     guard("spacearm_flexible_base_step", || {
         let fx = unsafe { handle_mut(flex, "flex") }?;
-        let n = fx.model.dof();
+        let (nq, n) = (fx.model.nq(), fx.model.nv());
         let tau = unsafe { input(tau, tau_len, n, "tau") }?;
-        let y = unsafe { output(y, y_len, 13 + 2 * n, "y") }?;
-        check_flat_state(y, 2 * n)?;
+        let y = unsafe { output(y, y_len, 13 + nq + n, "y") }?;
+        check_flat_state(y, nq + n)?;
         check_step(h)?;
         fx.tau
             .lock()

@@ -18,8 +18,13 @@
 //!   (`spacearm_model_nx` = 7 + nq entries), the generalized velocity
 //!   `nu = [v_b (3); ω_b (3); q̇ (nv)]` (`spacearm_model_nnu` = m_b + nv, m_b
 //!   = 6 for the free-floating base), the integrator state `y = [x; nu]`.
-//!   Today nq = nv = n (one coordinate per joint); they differ once
-//!   multi-DoF joints exist, so size every array by the size queries.
+//!   A multi-DoF joint makes nq and nv differ: size every array by the
+//!   size queries.
+//! - On a planar root (`spacearm_options_set_root`) m_b = 3 and
+//!   `nu = [ẋ_b; ẏ_b; ψ̇_b; q̇]`, on a fixed root m_b = 0 and `nu = q̇`; x
+//!   keeps 7 + nq entries (the base pose where the root holds it). H, c,
+//!   the forces and accelerations are then the root's (m_b + nv), as
+//!   `spacearm eval --root` gives them.
 //! - Matrices are **column-major** (entry (i, j) of an r×c matrix at
 //!   `i + r * j`), as Fortran, MATLAB and Eigen's default.
 //! - Wrenches are [force (3); torque (3)] in the world frame, the torque

@@ -28,6 +28,8 @@ pub struct SpacearmOptions {
 pub struct SpacearmModel {
     pub(crate) model: Arc<Model>,
     joint_names: Vec<CString>,
+    q_names: Vec<CString>,
+    v_names: Vec<CString>,
     frame_names: Vec<CString>,
     warnings: Vec<CString>,
 }
@@ -43,6 +45,8 @@ impl SpacearmModel {
     fn new(model: Model) -> Self {
         Self {
             joint_names: c_strings(model.joint_names()),
+            q_names: c_strings(model.q_names()),
+            v_names: c_strings(model.v_names()),
             frame_names: c_strings(model.frames().iter().map(|f| f.name.as_str())),
             warnings: c_strings(model.warnings()),
             model: Arc::new(model),
@@ -141,10 +145,11 @@ pub unsafe extern "C" fn spacearm_options_set_triangle_slack(
 /// The base's root joint (docs/CONVENTIONS.md, "Root joint"): `root` =
 /// "free" (the free-floating base, default), "planar" (an air-bearing
 /// table: world x, y and yaw) or "fixed"; [`spacearm_model_nbase`] then
-/// gives m_b = 6, 3 or 0. The workspace queries compute on the free root
-/// only: on a planar or fixed root they return an argument error naming
-/// the root (`spacearm eval` and Python's `Model.eval` give the root's
-/// quantities).
+/// gives m_b = 6, 3 or 0 and every ν, H and force vector of the workspace
+/// has m_b + nv entries (`spacearm_model_nnu`): the root's quantities, as
+/// `spacearm eval --root`. The RNS laws, the derivatives and the flexible
+/// base compute on the free root only (another is an argument error
+/// naming it).
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_options_set_root(
     options: *mut SpacearmOptions,
@@ -316,12 +321,13 @@ pub unsafe extern "C" fn spacearm_model_nx(model: *const SpacearmModel) -> usize
     size_of(model, 0, |m| 7 + m.model.nq())
 }
 
-/// Length of the generalized velocity ν = [v_b; ω_b; q̇]: m_b + nv (0 for a
-/// null model). Also the size of H (nnu × nnu), c, the inverse and forward
-/// dynamics, and the column count of [J_b | J_m].
+/// Length of the generalized velocity ν_r: m_b + nv (0 for a null model);
+/// ν = [v_b; ω_b; q̇] on the free root, [ẋ_b; ẏ_b; ψ̇_b; q̇] on a planar
+/// one, q̇ on a fixed one. Also the size of H (nnu × nnu), c, the inverse
+/// and forward dynamics, and the column count of [J_b | J_m].
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_model_nnu(model: *const SpacearmModel) -> usize {
-    size_of(model, 0, |m| 6 + m.model.nv())
+    size_of(model, 0, |m| m.model.nbase() + m.model.nv())
 }
 
 /// The number of frames (every URDF link, merged or not; 0 for a null
@@ -388,6 +394,62 @@ pub unsafe extern "C" fn spacearm_model_joint_name(
     k: usize,
 ) -> *const c_char {
     nth(model, k, |m| &m.joint_names)
+}
+
+/// The name of joint configuration coordinate `k` (0 .. nq − 1, q order:
+/// a 1-DoF joint's name, a multi-DoF joint's name with a suffix per
+/// coordinate, as `spacearm eval`'s `q_names`; null when out of range);
+/// valid while the model lives.
+#[no_mangle]
+pub unsafe extern "C" fn spacearm_model_q_name(
+    model: *const SpacearmModel,
+    k: usize,
+) -> *const c_char {
+    nth(model, k, |m| &m.q_names)
+}
+
+/// The name of joint velocity coordinate `k` (0 .. nv − 1, the order of
+/// q̇, q̈ and τ, as `spacearm eval`'s `v_names`; null when out of range);
+/// valid while the model lives. The base entries of ν_r come first in
+/// every ν: `spacearm_model_base_name`.
+#[no_mangle]
+pub unsafe extern "C" fn spacearm_model_v_name(
+    model: *const SpacearmModel,
+    k: usize,
+) -> *const c_char {
+    nth(model, k, |m| &m.v_names)
+}
+
+/// The name of ν_r's base entry `k` (0 .. m_b − 1, world frame): "vx",
+/// "vy", "vz", "wx", "wy", "wz" on the free root, "vx", "vy", "wz" on a
+/// planar root (null when out of range; a static string).
+#[no_mangle]
+pub unsafe extern "C" fn spacearm_model_base_name(
+    model: *const SpacearmModel,
+    k: usize,
+) -> *const c_char {
+    const NAMES: [&std::ffi::CStr; 6] = [c"vx", c"vy", c"vz", c"wx", c"wy", c"wz"];
+    size_of(model, std::ptr::null(), |m| {
+        m.model
+            .root()
+            .base_indices()
+            .get(k)
+            .map_or(std::ptr::null(), |&i| NAMES[i].as_ptr())
+    })
+}
+
+/// The root joint's name, "free", "planar" or "fixed" (a static string;
+/// null for a null model).
+#[no_mangle]
+pub unsafe extern "C" fn spacearm_model_root(model: *const SpacearmModel) -> *const c_char {
+    const NAMES: [&std::ffi::CStr; 3] = [c"free", c"planar", c"fixed"];
+    size_of(model, std::ptr::null(), |m| {
+        let k = spacearm_model::Root::ALL
+            .iter()
+            .position(|r| *r == m.model.root())
+            .unwrap_or(0);
+        NAMES[k].as_ptr()
+    })
 }
 
 /// The number of loader warnings (0 for a null model).

@@ -2,20 +2,31 @@
 //! caller-owned arrays (column-major): centre of mass, H, c, inverse and
 //! forward dynamics with wrenches, momentum, frame poses, J_b and J_m, the
 //! generalized Jacobian J*. Each is one call of the library's function.
+//!
+//! On a planar or fixed root (docs/CONVENTIONS.md, "Root joint") they give
+//! the root's quantities over ν_r = [the root's m_b base entries; q̇]
+//! (nnu = m_b + nv entries), as `spacearm eval --root`: H_r = Pᵀ H P, c_r,
+//! τ_r = Pᵀ [F_b; T_b; τ], ν̇_r, the root's momentum (m_b), J_b P (6×m_b)
+//! and the root's generalized Jacobian (J_m on a fixed root) — the
+//! library's `spacearm_dynamics::root_*` functions. The free root keeps
+//! its allocation-free path.
 
-use nalgebra::Vector3;
+use nalgebra::{DMatrix, DVector, Vector3};
 use spacearm_dynamics::{
     aba, crba, generalized_jacobian, momentum, momentum_about_com, nonlinear_effects, rnea,
-    ExternalWrench,
+    root_forward_dynamics, root_generalized_jacobian, root_inverse_dynamics, root_momentum,
+    root_nonlinear_effects, root_select_columns, root_select_matrix, ExternalWrench,
 };
 use spacearm_kinematics::{base_jacobian, forward_kinematics, frame_jacobian_into};
+use spacearm_model::Root;
 
 use crate::error::{guard, Error, Result};
 use crate::ffi::{handle_mut, input, optional, output};
 use crate::model::frame_index;
-use crate::workspace::SpacearmWorkspace;
+use crate::workspace::{set_acceleration, SpacearmWorkspace};
 
-/// Runs `body` on the workspace behind `workspace` and its n.
+/// Runs `body` on the workspace behind `workspace` and its n (= nv), on
+/// any root.
 pub(crate) fn with_ws(
     name: &str,
     workspace: *mut SpacearmWorkspace,
@@ -24,10 +35,23 @@ pub(crate) fn with_ws(
     guard(name, || {
         let ws = unsafe { handle_mut(workspace, "workspace") }?;
         let n = ws.model().dof();
+        body(ws, n)
+    })
+}
+
+/// As [`with_ws`], for the quantities the library computes on the free
+/// root only (the RNS laws, the derivatives): another root is an argument
+/// error naming it.
+pub(crate) fn with_free_ws(
+    name: &str,
+    workspace: *mut SpacearmWorkspace,
+    body: impl FnOnce(&mut SpacearmWorkspace, usize) -> Result<()>,
+) -> i32 {
+    with_ws(name, workspace, |ws, n| {
         let root = ws.model().root();
-        if root != spacearm_model::Root::Free {
+        if root != Root::Free {
             return Err(Error::argument(format!(
-                "{name}: the C workspace computes on the free root; the model has the {root} root (its quantities: `spacearm eval --root {root}` or Python's Model.eval)"
+                "computed on the free root only; the model has the {root} root (load it with the free root)"
             )));
         }
         body(ws, n)
@@ -50,35 +74,49 @@ pub unsafe extern "C" fn spacearm_center_of_mass(
 }
 
 /// H, the generalized inertia (SpaceDyn's `calc_hh`), nnu × nnu
-/// column-major (symmetric), into `h` (`h_len` = nnu²).
+/// column-major (symmetric), into `h` (`h_len` = nnu²). On a planar or
+/// fixed root H_r = Pᵀ H P (the joint-space inertia H_m on a fixed one).
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_crba(
     workspace: *mut SpacearmWorkspace,
     h: *mut f64,
     h_len: usize,
 ) -> i32 {
-    with_ws("spacearm_crba", workspace, |ws, n| {
-        let out = unsafe { output(h, h_len, (6 + n) * (6 + n), "H") }?;
+    with_ws("spacearm_crba", workspace, |ws, _| {
+        let d = ws.nnu();
+        let out = unsafe { output(h, h_len, d * d, "H") }?;
         let m =
             crba(&ws.model, &mut ws.dynamics, &ws.state).map_err(|e| Error::compute("H")(&e))?;
-        out.copy_from_slice(m.as_slice());
+        if ws.model.root() == Root::Free {
+            out.copy_from_slice(m.as_slice());
+        } else {
+            out.copy_from_slice(root_select_matrix(&ws.model, m).as_slice());
+        }
         Ok(())
     })
 }
 
 /// c, the velocity and gravity terms (nnu): the inverse dynamics at ν̇ = 0
-/// with the workspace's gravity and no external wrench.
+/// with the workspace's gravity and no external wrench (c_r = Pᵀ c on a
+/// planar or fixed root).
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_nonlinear_effects(
     workspace: *mut SpacearmWorkspace,
     c: *mut f64,
     c_len: usize,
 ) -> i32 {
-    with_ws("spacearm_nonlinear_effects", workspace, |ws, n| {
-        let out = unsafe { output(c, c_len, 6 + n, "c") }?;
-        let v = nonlinear_effects(&ws.model, &mut ws.dynamics, &ws.state, &ws.gravity)
-            .map_err(|e| Error::compute("c")(&e))?;
-        out.copy_from_slice(v.as_slice());
+    with_ws("spacearm_nonlinear_effects", workspace, |ws, _| {
+        let out = unsafe { output(c, c_len, ws.nnu(), "c") }?;
+        let fail = |e: spacearm_dynamics::DynamicsError| Error::compute("c")(&e);
+        if ws.model.root() == Root::Free {
+            let v = nonlinear_effects(&ws.model, &mut ws.dynamics, &ws.state, &ws.gravity)
+                .map_err(fail)?;
+            out.copy_from_slice(v.as_slice());
+        } else {
+            let v = root_nonlinear_effects(&ws.model, &mut ws.dynamics, &ws.state, &ws.gravity)
+                .map_err(fail)?;
+            out.copy_from_slice(v.as_slice());
+        }
         Ok(())
     })
 }
@@ -86,7 +124,9 @@ pub unsafe extern "C" fn spacearm_nonlinear_effects(
 /// Inverse dynamics (SpaceDyn's `r_ne`): the generalized forces [F_b; T_b;
 /// τ] (nnu; world, T_b about the base origin) that give the acceleration
 /// `nu_dot` = [v̇_b; ω̇_b; q̈] (nnu) with the workspace's gravity and
-/// external wrenches, into `forces`.
+/// external wrenches, into `forces`. On a planar root ν̇_r = [ẍ_b; ÿ_b;
+/// ψ̈_b; q̈] and the base part of τ_r is the force along world x, y and the
+/// torque about world z; on a fixed root both are joint-space (nv).
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_inverse_dynamics(
     workspace: *mut SpacearmWorkspace,
@@ -95,22 +135,35 @@ pub unsafe extern "C" fn spacearm_inverse_dynamics(
     forces: *mut f64,
     forces_len: usize,
 ) -> i32 {
-    with_ws("spacearm_inverse_dynamics", workspace, |ws, n| {
-        let a = unsafe { input(nu_dot, nu_dot_len, 6 + n, "nu_dot") }?;
-        let out = unsafe { output(forces, forces_len, 6 + n, "forces") }?;
-        ws.acc.base_acceleration = Vector3::new(a[0], a[1], a[2]);
-        ws.acc.base_angular_acceleration = Vector3::new(a[3], a[4], a[5]);
-        ws.acc.qdd.as_mut_slice().copy_from_slice(&a[6..]);
-        let f = rnea(
-            &ws.model,
-            &mut ws.dynamics,
-            &ws.state,
-            &ws.acc,
-            &ws.gravity,
-            &ws.wrenches,
-        )
-        .map_err(|e| Error::compute("the inverse dynamics")(&e))?;
-        out.copy_from_slice(f.as_slice());
+    with_ws("spacearm_inverse_dynamics", workspace, |ws, _| {
+        let d = ws.nnu();
+        let a = unsafe { input(nu_dot, nu_dot_len, d, "nu_dot") }?;
+        let out = unsafe { output(forces, forces_len, d, "forces") }?;
+        let fail = |e: spacearm_dynamics::DynamicsError| Error::compute("the inverse dynamics")(&e);
+        if ws.model.root() == Root::Free {
+            set_acceleration(&ws.model, a, &mut ws.acc);
+            let f = rnea(
+                &ws.model,
+                &mut ws.dynamics,
+                &ws.state,
+                &ws.acc,
+                &ws.gravity,
+                &ws.wrenches,
+            )
+            .map_err(fail)?;
+            out.copy_from_slice(f.as_slice());
+        } else {
+            let f = root_inverse_dynamics(
+                &ws.model,
+                &mut ws.dynamics,
+                &ws.state,
+                &DVector::from_column_slice(a),
+                &ws.gravity,
+                &ws.wrenches,
+            )
+            .map_err(fail)?;
+            out.copy_from_slice(f.as_slice());
+        }
         Ok(())
     })
 }
@@ -119,7 +172,10 @@ pub unsafe extern "C" fn spacearm_inverse_dynamics(
 /// ν̇ = [v̇_b; ω̇_b; q̈] (nnu) into `nu_dot`, for the joint torques `tau`
 /// (nv), the base wrench `base_wrench` ([F_b; T_b], 6, world, T_b about the
 /// base origin; null: none), the workspace's gravity and external wrenches.
-/// Allocates nothing.
+/// Allocates nothing on the free root. On a planar or fixed root ν̇_r
+/// (m_b + nv), the Cholesky solve of H_r (the library's
+/// `root_forward_dynamics`); of the base wrench only what the root lets
+/// move the base acts (planar: F_x, F_y, T_z; fixed: nothing).
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_forward_dynamics(
     workspace: *mut SpacearmWorkspace,
@@ -132,7 +188,7 @@ pub unsafe extern "C" fn spacearm_forward_dynamics(
     with_ws("spacearm_forward_dynamics", workspace, |ws, n| {
         let tau = unsafe { input(tau, tau_len, n, "tau") }?;
         let base = unsafe { optional(base_wrench, 6, 6, "base_wrench") }?;
-        let out = unsafe { output(nu_dot, nu_dot_len, 6 + n, "nu_dot") }?;
+        let out = unsafe { output(nu_dot, nu_dot_len, ws.nnu(), "nu_dot") }?;
         let extra = base.is_some();
         if let Some(b) = base {
             // The room for it was reserved with the wrenches: no allocation.
@@ -141,16 +197,30 @@ pub unsafe extern "C" fn spacearm_forward_dynamics(
                 Vector3::new(b[3], b[4], b[5]),
             ));
         }
-        let r = aba(
-            &ws.model,
-            &mut ws.dynamics,
-            &ws.state,
-            tau,
-            &ws.gravity,
-            &ws.wrenches,
-        )
-        .map(|v| out.copy_from_slice(v.as_slice()))
-        .map_err(|e| Error::compute("the forward dynamics")(&e));
+        let fail = |e: spacearm_dynamics::DynamicsError| Error::compute("the forward dynamics")(&e);
+        let r = if ws.model.root() == Root::Free {
+            aba(
+                &ws.model,
+                &mut ws.dynamics,
+                &ws.state,
+                tau,
+                &ws.gravity,
+                &ws.wrenches,
+            )
+            .map(|v| out.copy_from_slice(v.as_slice()))
+            .map_err(fail)
+        } else {
+            root_forward_dynamics(
+                &ws.model,
+                &mut ws.dynamics,
+                &ws.state,
+                tau,
+                &ws.gravity,
+                &ws.wrenches,
+            )
+            .map(|v| out.copy_from_slice(v.as_slice()))
+            .map_err(fail)
+        };
         if extra {
             ws.wrenches.pop();
         }
@@ -158,9 +228,12 @@ pub unsafe extern "C" fn spacearm_forward_dynamics(
     })
 }
 
-/// The momentum [P; L] (6, world) into `momentum`: L about the base origin
-/// r_b when `about_com` = 0 (then [P; L] is the first six rows of H times
-/// ν), about the system centre of mass otherwise.
+/// The momentum into `momentum` (`momentum_len` = m_b): on the free root
+/// [P; L] (6, world), L about the base origin r_b when `about_com` = 0
+/// (then [P; L] is the first six rows of H times ν), about the system
+/// centre of mass otherwise; on a planar root [P_x; P_y; L_z] (L_z about
+/// the world z axis through r_b; `about_com` must be 0); on a fixed root
+/// nothing (length 0).
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_momentum(
     workspace: *mut SpacearmWorkspace,
@@ -169,8 +242,19 @@ pub unsafe extern "C" fn spacearm_momentum(
     momentum_len: usize,
 ) -> i32 {
     with_ws("spacearm_momentum", workspace, |ws, _| {
-        let out = unsafe { output(momentum_out, momentum_len, 6, "momentum") }?;
+        let out = unsafe { output(momentum_out, momentum_len, ws.model.nbase(), "momentum") }?;
         let fail = |e: spacearm_dynamics::DynamicsError| Error::compute("the momentum")(&e);
+        let root = ws.model.root();
+        if root != Root::Free {
+            if about_com != 0 {
+                return Err(Error::argument(format!(
+                    "the momentum about the centre of mass is a free-root quantity; the model has the {root} root (give about_com = 0)"
+                )));
+            }
+            let v = root_momentum(&ws.model, &mut ws.dynamics, &ws.state).map_err(fail)?;
+            out.copy_from_slice(v.as_slice());
+            return Ok(());
+        }
         let v = if about_com != 0 {
             momentum_about_com(&ws.model, &mut ws.dynamics, &ws.state)
                 .map_err(fail)?
@@ -184,7 +268,6 @@ pub unsafe extern "C" fn spacearm_momentum(
         Ok(())
     })
 }
-
 /// The pose of frame `frame`: its origin (3, world, m) into `position` and
 /// its world-from-frame rotation (3×3 column-major) into `rotation`.
 #[no_mangle]
@@ -209,8 +292,10 @@ pub unsafe extern "C" fn spacearm_frame_pose(
 }
 
 /// The Jacobian of frame `frame`, rows linear then angular, world frame:
-/// the frame origin's twist is J_b [v_b; ω_b] + J_m q̇. J_b (6×6) into
-/// `j_b` (36) and J_m (6×nv) into `j_m` (6 nv), both column-major.
+/// the frame origin's twist is J_b ν_b + J_m q̇. J_b (6×m_b: 6×6 on the
+/// free root, the columns of ẋ_b, ẏ_b, ψ̇_b on a planar one, none on a
+/// fixed one) into `j_b` (6 m_b) and J_m (6×nv) into `j_m` (6 nv), both
+/// column-major.
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_frame_jacobian(
     workspace: *mut SpacearmWorkspace,
@@ -222,11 +307,17 @@ pub unsafe extern "C" fn spacearm_frame_jacobian(
 ) -> i32 {
     with_ws("spacearm_frame_jacobian", workspace, |ws, n| {
         let f = frame_index(&ws.model, frame)?;
-        let jb = unsafe { output(j_b, j_b_len, 36, "j_b") }?;
+        let root = ws.model.root();
+        let jb = unsafe { output(j_b, j_b_len, 6 * root.nbase(), "j_b") }?;
         let jm = unsafe { output(j_m, j_m_len, 6 * n, "j_m") }?;
         forward_kinematics(&ws.model, &mut ws.kin, &ws.state);
         let p = ws.kin.frame_pose(&ws.model, f).translation;
-        jb.copy_from_slice(base_jacobian(&p, &ws.state.base_position).as_slice());
+        let full = base_jacobian(&p, &ws.state.base_position);
+        if root == Root::Free {
+            jb.copy_from_slice(full.as_slice());
+        } else {
+            jb.copy_from_slice(root_select_columns(root, &full).as_slice());
+        }
         frame_jacobian_into(&ws.model, &ws.kin, f, &mut ws.jm);
         jm.copy_from_slice(ws.jm.as_slice());
         Ok(())
@@ -235,7 +326,8 @@ pub unsafe extern "C" fn spacearm_frame_jacobian(
 
 /// The generalized Jacobian J* = J_m − J_b H_b⁻¹ H_bm of frame `frame`
 /// (SpaceDyn's `calc_gj`; 6×nv column-major, rows linear then angular) into
-/// `gj`: the frame's twist for joint rates q̇ at zero momentum.
+/// `gj`: the frame's twist for joint rates q̇ at zero momentum. On a planar
+/// root with the root's blocks (zero [P_x; P_y; L_z]); J_m on a fixed one.
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_generalized_jacobian(
     workspace: *mut SpacearmWorkspace,
@@ -246,8 +338,21 @@ pub unsafe extern "C" fn spacearm_generalized_jacobian(
     with_ws("spacearm_generalized_jacobian", workspace, |ws, n| {
         let f = frame_index(&ws.model, frame)?;
         let out = unsafe { output(gj, gj_len, 6 * n, "gj") }?;
-        let g = generalized_jacobian(&ws.model, &mut ws.kin, &mut ws.dynamics, &ws.state, f)
-            .map_err(|e| Error::compute("the generalized Jacobian")(&e))?;
+        let fail =
+            |e: spacearm_dynamics::DynamicsError| Error::compute("the generalized Jacobian")(&e);
+        if ws.model.root() == Root::Free {
+            let g = generalized_jacobian(&ws.model, &mut ws.kin, &mut ws.dynamics, &ws.state, f)
+                .map_err(fail)?;
+            out.copy_from_slice(g.as_slice());
+            return Ok(());
+        }
+        forward_kinematics(&ws.model, &mut ws.kin, &ws.state);
+        let p = ws.kin.frame_pose(&ws.model, f).translation;
+        let j_b = base_jacobian(&p, &ws.state.base_position);
+        frame_jacobian_into(&ws.model, &ws.kin, f, &mut ws.jm);
+        let j_m = DMatrix::from_column_slice(6, n, ws.jm.as_slice());
+        let h = crba(&ws.model, &mut ws.dynamics, &ws.state).map_err(fail)?;
+        let g = root_generalized_jacobian(&ws.model, h, &j_b, &j_m).map_err(fail)?;
         out.copy_from_slice(g.as_slice());
         Ok(())
     })

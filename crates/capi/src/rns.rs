@@ -7,6 +7,9 @@
 //! `kind`: `SPACEARM_RNS_ATTITUDE` (H = H̃_ωm, k = 3 rows: the base
 //! attitude, zero angular momentum about the centre of mass) or
 //! `SPACEARM_RNS_FULL` (H = H_bm, k = 6 rows [linear; angular about r_b]).
+//!
+//! On the free root only: on a planar or fixed root each is an argument
+//! error naming the root.
 
 use nalgebra::{DMatrix, DVector, Vector3};
 use spacearm_kinematics::State;
@@ -17,7 +20,7 @@ use spacearm_rns::{CouplingKind, RankTolerance, RnsWorkspace, Solver};
 use crate::error::{Error, Result};
 use crate::ffi::{input, optional, output};
 use crate::model::frame_index;
-use crate::query::with_ws;
+use crate::query::with_free_ws;
 use crate::workspace::SpacearmWorkspace;
 
 /// The attitude RNS: H = H̃_ωm (3×n).
@@ -81,7 +84,7 @@ fn with_rns(
     kind: i32,
     body: impl FnOnce(&mut RnsWorkspace, Scratch<'_>, usize, usize) -> Result<()>,
 ) -> i32 {
-    with_ws(name, workspace, |ws, n| {
+    with_free_ws(name, workspace, |ws, n| {
         let kind = coupling(kind)?;
         let rns = updated(&mut ws.rns, &ws.model, &ws.state, kind)?;
         let (k_vector, gain) = &mut ws.rate_scratch[usize::from(kind == CouplingKind::Full)];
@@ -263,7 +266,7 @@ pub unsafe extern "C" fn spacearm_rns_task_rates(
     qd: *mut f64,
     qd_len: usize,
 ) -> i32 {
-    with_ws("spacearm_rns_task_rates", workspace, |ws, n| {
+    with_free_ws("spacearm_rns_task_rates", workspace, |ws, n| {
         let f = frame_index(&ws.model, frame)?;
         let space = match space {
             SPACEARM_TASK_LINEAR => TaskSpace::Linear,

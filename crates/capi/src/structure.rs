@@ -145,17 +145,13 @@ pub unsafe extern "C" fn spacearm_frame_motion(
     acceleration: *mut f64,
     acceleration_len: usize,
 ) -> i32 {
-    with_ws("spacearm_frame_motion", workspace, |ws, n| {
+    with_ws("spacearm_frame_motion", workspace, |ws, _| {
         let id = frame_index(&ws.model, frame)?;
-        let a = unsafe { optional(nu_dot, nu_dot_len, 6 + n, "nu_dot") }?;
+        let a = unsafe { optional(nu_dot, nu_dot_len, ws.nnu(), "nu_dot") }?;
         let tw = unsafe { output(twist, twist_len, 6, "twist") }?;
         let ac = unsafe { output(acceleration, acceleration_len, 6, "acceleration") }?;
         match a {
-            Some(a) => {
-                ws.acc.base_acceleration = Vector3::new(a[0], a[1], a[2]);
-                ws.acc.base_angular_acceleration = Vector3::new(a[3], a[4], a[5]);
-                ws.acc.qdd.as_mut_slice().copy_from_slice(&a[6..]);
-            }
+            Some(a) => crate::workspace::set_acceleration(&ws.model, a, &mut ws.acc),
             None => {
                 ws.acc.base_acceleration = Vector3::zeros();
                 ws.acc.base_angular_acceleration = Vector3::zeros();

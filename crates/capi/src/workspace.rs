@@ -85,6 +85,8 @@ pub struct SpacearmWorkspace {
     /// room for one more (the base wrench of the forward dynamics).
     pub(crate) wrenches: Vec<ExternalWrench>,
     pub(crate) jm: Matrix6xX<f64>,
+    /// The integrator's state [x; ν] (13 + nq + nv) of a step.
+    y_full: Vec<f64>,
     /// The RNS of H̃_ωm and of H_bm (made at their first use).
     pub(crate) rns: [Option<RnsWorkspace>; 2],
     pub(crate) task: TaskConstrained,
@@ -103,6 +105,11 @@ impl SpacearmWorkspace {
     /// The model.
     pub(crate) fn model(&self) -> &Model {
         &self.model
+    }
+
+    /// nnu = m_b + nv, the length of ν_r and the size of H.
+    pub(crate) fn nnu(&self) -> usize {
+        self.model.nbase() + self.model.nv()
     }
 
     /// Rebuilds the integrator after a change of gravity or wrenches.
@@ -137,6 +144,7 @@ pub unsafe extern "C" fn spacearm_workspace_new(
             gravity: Vector3::zeros(),
             wrenches: Vec::with_capacity(1),
             jm: Matrix6xX::zeros(n),
+            y_full: vec![0.0; 13 + model.nq() + n],
             rns: [None, None],
             task: TaskConstrained::new(n, CouplingKind::Attitude),
             vectors: std::array::from_fn(|_| DVector::zeros(n)),
@@ -172,33 +180,56 @@ fn unit_quaternion(q: &[f64], name: &str) -> Result<UnitQuaternion<f64>> {
     Ok(UnitQuaternion::from_quaternion(quat))
 }
 
-/// Reads x = [r_b; Q_b; q] (7 + n) and ν = [v_b; ω_b; q̇] (6 + n) into
-/// `state` (unchanged on error; nothing is allocated).
-pub(crate) fn read_state(x: &[f64], nu: Option<&[f64]>, state: &mut State) -> Result<()> {
+/// Reads x = [r_b; Q_b; q] (7 + nq) and ν_r = [the root's m_b base
+/// entries; q̇] (m_b + nv; docs/CONVENTIONS.md, "Root joint": ν = P ν_r)
+/// into `state` (unchanged on error; nothing is allocated).
+pub(crate) fn read_state(
+    model: &Model,
+    x: &[f64],
+    nu: Option<&[f64]>,
+    state: &mut State,
+) -> Result<()> {
     let (nq, n) = (state.q.len(), state.qd.len());
     state.base_orientation = unit_quaternion(&x[3..7], "x")?;
     state.base_position = Vector3::new(x[0], x[1], x[2]);
     state.q.copy_from_slice(&x[7..7 + nq]);
-    match nu {
-        Some(v) => {
-            state.base_velocity = Vector3::new(v[0], v[1], v[2]);
-            state.base_angular_velocity = Vector3::new(v[3], v[4], v[5]);
-            state.qd.copy_from_slice(&v[6..6 + n]);
+    let mut twist = [0.0; 6];
+    let base = model.root().base_indices();
+    if let Some(v) = nu {
+        for (k, &i) in base.iter().enumerate() {
+            twist[i] = v[k];
         }
-        None => {
-            state.base_velocity = Vector3::zeros();
-            state.base_angular_velocity = Vector3::zeros();
-            state.qd.fill(0.0);
-        }
+        state.qd.copy_from_slice(&v[base.len()..base.len() + n]);
+    } else {
+        state.qd.fill(0.0);
     }
+    state.base_velocity = Vector3::new(twist[0], twist[1], twist[2]);
+    state.base_angular_velocity = Vector3::new(twist[3], twist[4], twist[5]);
     Ok(())
 }
 
+/// Reads ν̇_r = [the root's m_b base entries; q̈] (m_b + nv) into `acc`
+/// (ν̇ = P ν̇_r; zero where the root has no freedom).
+pub(crate) fn set_acceleration(model: &Model, a: &[f64], acc: &mut Acceleration) {
+    let base = model.root().base_indices();
+    let mut twist = [0.0; 6];
+    for (k, &i) in base.iter().enumerate() {
+        twist[i] = a[k];
+    }
+    acc.base_acceleration = Vector3::new(twist[0], twist[1], twist[2]);
+    acc.base_angular_acceleration = Vector3::new(twist[3], twist[4], twist[5]);
+    acc.qdd.as_mut_slice().copy_from_slice(&a[base.len()..]);
+}
+
 /// Sets the state every query reads: `x` = [r_b (3, world, m); Q_b (4,
-/// [w, x, y, z], unit); q (nq)] of length `x_len` = 7 + nq, and `nu` =
-/// [v_b (3); ω_b (3), world; q̇ (nv)] of length `nu_len` = 6 + nv (null: at
-/// rest). Every entry finite, the quaternion of norm 1 within 1e-6. On error
-/// the workspace's state is unchanged. Allocates nothing.
+/// [w, x, y, z], unit); q (nq)] of length `x_len` = 7 + nq, and `nu` = ν_r
+/// of length `nu_len` = nnu = m_b + nv (null: at rest): on the free root
+/// [v_b (3); ω_b (3), world; q̇ (nv)], on a planar root [ẋ_b; ẏ_b; ψ̇_b
+/// (world z); q̇], on a fixed root q̇. On a planar root x holds the base
+/// pose where the table holds it (its height, roll and pitch stay); on a
+/// fixed root where the base is fixed. Every entry finite, the quaternion
+/// of norm 1 within 1e-6. On error the workspace's state is unchanged.
+/// Allocates nothing.
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_workspace_set_state(
     workspace: *mut SpacearmWorkspace,
@@ -211,10 +242,10 @@ pub unsafe extern "C" fn spacearm_workspace_set_state(
         let ws = unsafe { handle_mut(workspace, "workspace") }?;
         let (nq, n) = (ws.model().nq(), ws.model().nv());
         let x = unsafe { input(x, x_len, 7 + nq, "x") }?;
-        let nu = unsafe { optional(nu, nu_len, 6 + n, "nu") }?;
+        let nu = unsafe { optional(nu, nu_len, ws.model().nbase() + n, "nu") }?;
         spacearm_kinematics::check_joint_quaternions(ws.model(), &x[7..])
             .map_err(|e| Error::argument(format!("x: {e}")))?;
-        read_state(x, nu, &mut ws.state)
+        read_state(&ws.model, x, nu, &mut ws.state)
     })
 }
 
@@ -279,13 +310,16 @@ pub unsafe extern "C" fn spacearm_workspace_set_wrenches(
 }
 
 /// One RK4 step of h seconds of the free-floating robot (SpaceDyn's
-/// `f_dyn_rk2`), in place on `y` = [x; ν] = [r_b (3); Q_b (4); q (nq); v_b
-/// (3); ω_b (3); q̇ (nv)] (`y_len` = 13 + nq + nv), with the joint torques
-/// `tau` (nv, N m or N) and the base wrench `base_wrench` ([F_b; T_b], 6,
-/// world, T_b about the base origin; null: none) held over the step, the
-/// workspace's gravity and external wrenches. The quaternion is
-/// renormalized after the step. Allocates nothing. On error `y` is
-/// unchanged. Does not change the workspace's state.
+/// `f_dyn_rk2`), in place on `y` = [x; ν_r] = [r_b (3); Q_b (4); q (nq);
+/// ν_r (m_b + nv), the layout of `spacearm_workspace_set_state`] (`y_len` =
+/// nx + nnu; on the free root [r_b; Q_b; q; v_b; ω_b; q̇], 13 + nq + nv),
+/// with the joint torques `tau` (nv, N m or N) and the base wrench
+/// `base_wrench` ([F_b; T_b], 6, world, T_b about the base origin; null:
+/// none) held over the step, the workspace's gravity and external
+/// wrenches. On a planar or fixed root the base stays on its plane (or
+/// still). The quaternion is renormalized after the step. Allocates
+/// nothing. On error `y` is unchanged. Does not change the workspace's
+/// state.
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_free_floating_step(
     workspace: *mut SpacearmWorkspace,
@@ -299,11 +333,22 @@ pub unsafe extern "C" fn spacearm_free_floating_step(
     guard("spacearm_free_floating_step", || {
         let ws = unsafe { handle_mut(workspace, "workspace") }?;
         let (nq, n) = (ws.model().nq(), ws.model().nv());
+        let base = ws.model().root().base_indices();
         let tau = unsafe { input(tau, tau_len, n, "tau") }?;
-        let base = unsafe { optional(base_wrench, 6, 6, "base_wrench") }?;
-        let y = unsafe { crate::ffi::output(y, y_len, 13 + nq + n, "y") }?;
-        check_flat_state(y, nq + n)?;
+        let wrench = unsafe { optional(base_wrench, 6, 6, "base_wrench") }?;
+        let y = unsafe { crate::ffi::output(y, y_len, 7 + nq + base.len() + n, "y") }?;
+        crate::ffi::finite(y, "y")?;
+        unit_quaternion(&y[3..7], "y")?;
         check_step(h)?;
+        // y = [x; ν_r] into the integrator's [x; ν] (ν = P ν_r).
+        let c = 7 + nq;
+        let full = &mut ws.y_full;
+        full.fill(0.0);
+        full[..c].copy_from_slice(&y[..c]);
+        for (k, &i) in base.iter().enumerate() {
+            full[c + i] = y[c + k];
+        }
+        full[c + 6..].copy_from_slice(&y[c + base.len()..]);
         let ff = &mut ws.free_floating;
         {
             let mut i = ff
@@ -311,11 +356,17 @@ pub unsafe extern "C" fn spacearm_free_floating_step(
                 .lock()
                 .map_err(|_| Error::argument("step input lock poisoned"))?;
             i.tau.as_mut_slice().copy_from_slice(tau);
-            i.base_wrench = base.map_or_else(Vector6::zeros, Vector6::from_column_slice);
+            i.base_wrench = wrench.map_or_else(Vector6::zeros, Vector6::from_column_slice);
         }
         ff.rk4
-            .step(&mut ff.system, 0.0, y, h)
-            .map_err(|e| Error::compute("the free-floating step")(&e))
+            .step(&mut ff.system, 0.0, full, h)
+            .map_err(|e| Error::compute("the free-floating step")(&e))?;
+        y[..c].copy_from_slice(&full[..c]);
+        for (k, &i) in base.iter().enumerate() {
+            y[c + k] = full[c + i];
+        }
+        y[c + base.len()..].copy_from_slice(&full[c + 6..]);
+        Ok(())
     })
 }
 

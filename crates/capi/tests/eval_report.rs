@@ -72,26 +72,105 @@ fn same(key: &str, report: &Value, c: &[f64]) {
     }
 }
 
+/// The planar root's STATE.json (docs/CONVENTIONS.md, "Root joint").
+const PLANAR_STATE: &str = r#"{
+  "base_position": [0.4, -0.3],
+  "base_yaw": 0.7,
+  "q": [0.1, -0.4, 0.6, 0.2, -0.3, 0.5],
+  "base_velocity": [0.01, -0.02],
+  "base_yaw_rate": 0.003,
+  "qd": [0.05, -0.04, 0.06, 0.08, -0.05, 0.07],
+  "base_acceleration": [0.1, -0.2],
+  "base_yaw_acceleration": 0.02,
+  "qdd": [0.3, -0.1, 0.2, 0.0, 0.4, -0.5],
+  "tau": [1.0, -2.0, 0.5, 0.3, -0.1, 0.2],
+  "gravity": [0.0, 0.0, -1.62],
+  "frame": "hand"
+}"#;
+
+/// The fixed root's STATE.json: no base field.
+const FIXED_STATE: &str = r#"{
+  "q": [0.1, -0.4, 0.6, 0.2, -0.3, 0.5],
+  "qd": [0.05, -0.04, 0.06, 0.08, -0.05, 0.07],
+  "qdd": [0.3, -0.1, 0.2, 0.0, 0.4, -0.5],
+  "tau": [1.0, -2.0, 0.5, 0.3, -0.1, 0.2],
+  "gravity": [0.0, 0.0, -9.81],
+  "frame": "hand"
+}"#;
+
 #[test]
 fn every_key_of_spacearm_eval_comes_out_of_the_c_interface() {
-    let model = robot("ets7");
-    let input = state_json::parse(STATE, &model).expect("state");
+    same_report("free", STATE);
+}
+
+#[test]
+fn every_key_of_spacearm_eval_on_a_planar_root_comes_out_of_the_c_interface() {
+    same_report("planar", PLANAR_STATE);
+}
+
+#[test]
+fn every_key_of_spacearm_eval_on_a_fixed_root_comes_out_of_the_c_interface() {
+    same_report("fixed", FIXED_STATE);
+}
+
+/// ETS-VII on `root`: the report of `spacearm eval --root ROOT` for the
+/// STATE.json `text` equals the C interface's numbers, key by key, and the
+/// C sizes are the root's (nnu = m_b + nv).
+fn same_report(root: &str, text: &str) {
+    let opts = spacearm_model::LoadOptions::default().root(root.parse().unwrap());
+    let model = spacearm_model::Model::from_urdf_file_with(robot_path("ets7"), &opts).unwrap();
+    assert_eq!(model.dof(), robot("ets7").dof());
+    let input = state_json::parse(text, &model).expect("state");
     let report: std::collections::HashMap<&str, Value> = evaluate(&model, &input)
         .expect("eval")
         .into_iter()
         .collect();
     let n = model.dof();
+    let mb = model.nbase();
+    let d = mb + n;
     let path = CString::new(robot_path("ets7").to_str().unwrap()).unwrap();
-    let (mut m, mut ws) = (null_mut(), null_mut());
+    let root_c = CString::new(root).unwrap();
+    let (mut m, mut ws, mut o) = (null_mut(), null_mut(), null_mut());
+    let mut compared = Vec::new();
     unsafe {
-        ok(spacearm_model_from_urdf_file(path.as_ptr(), null(), &mut m));
+        ok(spacearm_options_new(&mut o));
+        ok(spacearm_options_set_root(o, root_c.as_ptr()));
+        ok(spacearm_model_from_urdf_file(path.as_ptr(), o, &mut m));
+        spacearm_options_free(o);
+        assert_eq!(spacearm_model_nbase(m), mb, "{root}: m_b");
+        assert_eq!(spacearm_model_nnu(m), d, "{root}: nnu");
+        assert_eq!(spacearm_model_nx(m), 7 + n, "{root}: nx");
+        let name = |p: *const std::ffi::c_char| std::ffi::CStr::from_ptr(p).to_str().unwrap();
+        assert_eq!(name(spacearm_model_root(m)), root);
+        let names =
+            |get: unsafe extern "C" fn(*const SpacearmModel, usize) -> *const std::ffi::c_char,
+             count: usize| {
+                (0..count)
+                    .map(|k| name(get(m, k)).to_string())
+                    .collect::<Vec<_>>()
+            };
+        for (key, got) in [
+            ("joint_names", names(spacearm_model_joint_name, n)),
+            ("q_names", names(spacearm_model_q_name, model.nq())),
+            ("v_names", names(spacearm_model_v_name, n)),
+        ] {
+            let want: Vec<String> = serde_json::from_value(report[key].clone()).unwrap();
+            assert_eq!(got, want, "{root}: {key}");
+            compared.push(key);
+        }
+        assert_eq!(
+            names(spacearm_model_base_name, mb),
+            model.root().base_velocity_names(),
+            "{root}: base names"
+        );
+        assert!(spacearm_model_base_name(m, mb).is_null());
         ok(spacearm_workspace_new(m, &mut ws));
         let s = &input.state;
         let q = s.base_orientation.quaternion();
         let mut x = s.base_position.as_slice().to_vec();
         x.extend([q.w, q.i, q.j, q.k]);
         x.extend(s.q.iter());
-        let nu = s.nu();
+        let nu = spacearm_dynamics::root_select(&model, &s.nu());
         ok(spacearm_workspace_set_state(
             ws,
             x.as_ptr(),
@@ -100,18 +179,18 @@ fn every_key_of_spacearm_eval_comes_out_of_the_c_interface() {
             nu.len(),
         ));
         ok(spacearm_workspace_set_gravity(ws, input.gravity.as_ptr()));
-        let d = 6 + n;
         let mut out = vec![0.0; d * d];
+        let mut check = |key: &'static str, c: &[f64]| {
+            same(&format!("{root}: {key}"), &report[key], c);
+            compared.push(key);
+        };
         ok(spacearm_center_of_mass(ws, out.as_mut_ptr(), 3));
-        same("com", &report["com"], &out[..3]);
+        check("com", &out[..3]);
         ok(spacearm_crba(ws, out.as_mut_ptr(), d * d));
-        same("H", &report["H"], &out);
+        check("H", &out);
         ok(spacearm_nonlinear_effects(ws, out.as_mut_ptr(), d));
-        same("c", &report["c"], &out[..d]);
-        let a = &input.acceleration;
-        let mut acc = a.base_acceleration.as_slice().to_vec();
-        acc.extend(a.base_angular_acceleration.iter());
-        acc.extend(a.qdd.iter());
+        check("c", &out[..d]);
+        let acc = spacearm_dynamics::root_select(&model, &input.acceleration.to_vector());
         ok(spacearm_inverse_dynamics(
             ws,
             acc.as_ptr(),
@@ -119,7 +198,7 @@ fn every_key_of_spacearm_eval_comes_out_of_the_c_interface() {
             out.as_mut_ptr(),
             d,
         ));
-        same("rne", &report["rne"], &out[..d]);
+        check("rne", &out[..d]);
         ok(spacearm_forward_dynamics(
             ws,
             input.tau.as_ptr(),
@@ -128,12 +207,14 @@ fn every_key_of_spacearm_eval_comes_out_of_the_c_interface() {
             out.as_mut_ptr(),
             d,
         ));
-        same("fd", &report["fd"], &out[..d]);
-        ok(spacearm_momentum(ws, 0, out.as_mut_ptr(), 6));
-        same("momentum", &report["momentum"], &out[..6]);
-        let name = CString::new("hand").unwrap();
+        check("fd", &out[..d]);
+        ok(spacearm_momentum(ws, 0, out.as_mut_ptr(), mb));
+        if mb > 0 {
+            check("momentum", &out[..mb]);
+        }
+        let hand = CString::new("hand").unwrap();
         let mut f = -1;
-        ok(spacearm_model_frame_id(m, name.as_ptr(), &mut f));
+        ok(spacearm_model_frame_id(m, hand.as_ptr(), &mut f));
         let mut rot = [0.0; 9];
         ok(spacearm_frame_pose(
             ws,
@@ -143,47 +224,126 @@ fn every_key_of_spacearm_eval_comes_out_of_the_c_interface() {
             rot.as_mut_ptr(),
             9,
         ));
-        same("frame_position", &report["frame_position"], &out[..3]);
-        same("frame_rotation", &report["frame_rotation"], &rot);
-        let mut jb = [0.0; 36];
+        check("frame_position", &out[..3]);
+        check("frame_rotation", &rot);
+        let mut jb = vec![0.0; 6 * mb];
         ok(spacearm_frame_jacobian(
             ws,
             f,
             jb.as_mut_ptr(),
-            36,
+            6 * mb,
             out.as_mut_ptr(),
             6 * n,
         ));
-        same("J_b", &report["J_b"], &jb);
-        same("J_m", &report["J_m"], &out[..6 * n]);
+        if mb > 0 {
+            check("J_b", &jb);
+        }
+        check("J_m", &out[..6 * n]);
         ok(spacearm_generalized_jacobian(
             ws,
             f,
             out.as_mut_ptr(),
             6 * n,
         ));
-        same("GJ", &report["GJ"], &out[..6 * n]);
+        if mb > 0 {
+            check("GJ", &out[..6 * n]);
+        }
         spacearm_workspace_free(ws);
         spacearm_model_free(m);
     }
-    // Every numeric key of the report was compared above.
-    let compared = [
-        "com",
-        "H",
-        "c",
-        "rne",
-        "fd",
-        "momentum",
-        "frame_position",
-        "frame_rotation",
-        "J_b",
-        "J_m",
-        "GJ",
-    ];
+    // Every key of the report was compared above.
     for key in report.keys() {
         assert!(
-            compared.contains(key) || ["joint_names", "q_names", "v_names", "frame"].contains(key),
-            "the report has a key `{key}` the C interface was not checked for"
+            compared.contains(key) || *key == "frame",
+            "{root}: the report has a key `{key}` the C interface was not checked for"
         );
+    }
+}
+
+/// A step on a planar root through the C interface keeps the base on its
+/// plane (height, roll and pitch as they were) and conserves the planar
+/// momentum [P_x; P_y; L_z] (L_z about the world z axis through the
+/// origin; no force in the plane, no gravity); on a fixed
+/// root y = [x; q̇] and the base pose stays.
+#[test]
+fn the_c_step_keeps_a_planar_base_on_its_plane_and_its_momentum() {
+    let path = CString::new(robot_path("ets7").to_str().unwrap()).unwrap();
+    for (root, mb) in [("planar", 3), ("fixed", 0)] {
+        let root_c = CString::new(root).unwrap();
+        let (mut m, mut ws, mut o) = (null_mut(), null_mut(), null_mut());
+        unsafe {
+            ok(spacearm_options_new(&mut o));
+            ok(spacearm_options_set_root(o, root_c.as_ptr()));
+            ok(spacearm_model_from_urdf_file(path.as_ptr(), o, &mut m));
+            spacearm_options_free(o);
+            ok(spacearm_workspace_new(m, &mut ws));
+            let n = spacearm_model_nv(m);
+            // x: the base at (0.4, -0.3, 0) turned 0.7 rad about world z.
+            let (c, s) = (0.35f64.cos(), 0.35f64.sin());
+            let mut y = vec![0.4, -0.3, 0.0, c, 0.0, 0.0, s];
+            y.extend([0.1, -0.4, 0.6, 0.2, -0.3, 0.5]);
+            let nu0: Vec<f64> = [0.01, -0.02, 0.003][..mb]
+                .iter()
+                .copied()
+                .chain([0.5, -0.4, 0.6, 0.8, -0.5, 0.7])
+                .collect();
+            y.extend(&nu0);
+            let momentum = |ws: *mut SpacearmWorkspace, y: &[f64]| {
+                ok(spacearm_workspace_set_state(
+                    ws,
+                    y.as_ptr(),
+                    7 + n,
+                    y[7 + n..].as_ptr(),
+                    mb + n,
+                ));
+                let mut p = vec![0.0; mb];
+                ok(spacearm_momentum(ws, 0, p.as_mut_ptr(), mb));
+                if mb == 3 {
+                    // L_z about the world z axis through the origin (the
+                    // one conserved): L_z,b + (r_b × P)_z.
+                    p[2] += y[0] * p[1] - y[1] * p[0];
+                }
+                p
+            };
+            let p0 = momentum(ws, &y);
+            let tau = vec![0.0; n];
+            for _ in 0..200 {
+                ok(spacearm_free_floating_step(
+                    ws,
+                    y.as_mut_ptr(),
+                    y.len(),
+                    tau.as_ptr(),
+                    n,
+                    null(),
+                    0.005,
+                ));
+            }
+            assert!(
+                (y[7..7 + n].iter().zip([0.1, -0.4, 0.6, 0.2, -0.3, 0.5]))
+                    .any(|(a, b)| (a - b).abs() > 0.1),
+                "{root}: the joints moved"
+            );
+            // Height, roll and pitch: z = 0 and a quaternion about z only.
+            assert_eq!([y[2], y[4], y[5]], [0.0; 3], "{root}: base off its plane");
+            if mb == 0 {
+                assert_eq!(
+                    y[..7],
+                    [0.4, -0.3, 0.0, c, 0.0, 0.0, s],
+                    "{root}: base moved"
+                );
+            } else {
+                assert!((y[0] - 0.4).abs() > 1e-4, "{root}: the base translates");
+            }
+            let p1 = momentum(ws, &y);
+            let scale = p0.iter().fold(1e-3f64, |a, x| a.max(x.abs()));
+            for (a, b) in p0.iter().zip(&p1) {
+                assert!(
+                    (a - b).abs() <= 1e-10 * scale,
+                    "{root}: momentum {p0:?} -> {p1:?}"
+                );
+            }
+            spacearm_workspace_free(ws);
+            spacearm_model_free(m);
+        }
     }
 }

@@ -208,6 +208,66 @@ fn reference_values() -> String {
         with_body.total_mass()
     )
     .unwrap();
+    out.push_str(&root_reference("planar", PLANAR_STATE));
+    out.push_str(&root_reference("fixed", FIXED_STATE));
+    out
+}
+
+/// The planar root's STATE.json (docs/CONVENTIONS.md, "Root joint").
+const PLANAR_STATE: &str = r#"{"base_position": [0.4, -0.3], "base_yaw": 0.7,
+  "q": [0.1, -0.4, 0.6, 0.2, -0.3, 0.5], "base_velocity": [0.01, -0.02], "base_yaw_rate": 0.003,
+  "qd": [0.05, -0.04, 0.06, 0.08, -0.05, 0.07], "base_acceleration": [0.1, -0.2],
+  "base_yaw_acceleration": 0.02, "qdd": [0.3, -0.1, 0.2, 0.0, 0.4, -0.5],
+  "tau": [1.0, -2.0, 0.5, 0.3, -0.1, 0.2], "frame": "hand"}"#;
+
+/// The fixed root's STATE.json (no base field).
+const FIXED_STATE: &str = r#"{"q": [0.1, -0.4, 0.6, 0.2, -0.3, 0.5],
+  "qd": [0.05, -0.04, 0.06, 0.08, -0.05, 0.07], "qdd": [0.3, -0.1, 0.2, 0.0, 0.4, -0.5],
+  "tau": [1.0, -2.0, 0.5, 0.3, -0.1, 0.2], "frame": "hand"}"#;
+
+/// `root_<root>.x`, `.nu`, `.nu_dot`, `.tau` (the C layout: x = [r_b; Q_b;
+/// q], ν_r and ν̇_r of the root) and every numeric key of `spacearm eval
+/// --root ROOT` on robots/ets7.urdf for the STATE.json `text`, as
+/// `root_<root>.<key>`.
+fn root_reference(root: &str, text: &str) -> String {
+    let opts = spacearm_model::LoadOptions::default().root(root.parse().unwrap());
+    let model = spacearm_model::Model::from_urdf_file_with(
+        spacearm_test_support::robots::robot_path("ets7"),
+        &opts,
+    )
+    .unwrap();
+    let input = spacearm_experiments::state_json::parse(text, &model).expect("state");
+    let report = spacearm_experiments::eval::evaluate(&model, &input).expect("eval");
+    let mut out = String::new();
+    let s = &input.state;
+    let q = s.base_orientation.quaternion();
+    let mut x = s.base_position.as_slice().to_vec();
+    x.extend([q.w, q.i, q.j, q.k]);
+    x.extend(s.q.iter());
+    let name = format!("root_{root}");
+    literal(&mut out, &format!("{name}.x"), &DVector::from_vec(x));
+    let select = |v: &DVector<f64>| spacearm_dynamics::root_select(&model, v);
+    literal(&mut out, &format!("{name}.nu"), &select(&s.nu()));
+    literal(
+        &mut out,
+        &format!("{name}.nu_dot"),
+        &select(&input.acceleration.to_vector()),
+    );
+    literal(&mut out, &format!("{name}.tau"), &input.tau);
+    for (key, value) in &report {
+        let numeric = value
+            .as_array()
+            .is_some_and(|a| !a.first().is_some_and(serde_json::Value::is_string));
+        if numeric {
+            writeln!(out, "{name}.{key} = {};", octave_spacedyn::octave(value)).unwrap();
+        } else if let Some(names) = value.as_array() {
+            let items: Vec<String> = names
+                .iter()
+                .map(|v| format!("'{}'", v.as_str().unwrap()))
+                .collect();
+            writeln!(out, "{name}.{key} = {{{}}};", items.join(", ")).unwrap();
+        }
+    }
     out
 }
 

@@ -53,7 +53,7 @@ fn state_text(k: usize, n: usize, frame: &str) -> String {
 }
 
 /// An Octave literal of a report value: rows `[a, b; c, d]`, a vector a column.
-fn octave(v: &Value) -> String {
+pub fn octave(v: &Value) -> String {
     let a = v.as_array().expect("array");
     let row = |r: &[Value]| {
         r.iter()
