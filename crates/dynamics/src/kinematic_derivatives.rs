@@ -84,7 +84,12 @@ impl KinematicModelDerivatives {
         momentum: &Momentum<AboutWorldOrigin>,
     ) -> Result<(), DynamicsError> {
         check_state(model, state)?;
-        self.state.clone_from(state);
+        // Field by field: State's clone_from reallocates q and q̇.
+        let s = &mut self.state;
+        s.base_position = state.base_position;
+        s.base_orientation = state.base_orientation;
+        s.q.copy_from(&state.q);
+        s.qd.copy_from(&state.qd);
         let h = crba(model, &mut self.data, &self.state)?;
         let about_base = momentum.about_base(&state.base_position);
         let twist = base_twist_from_inertia(h, &about_base, state.qd.as_slice())?;

@@ -563,3 +563,41 @@ fn steps_do_not_allocate() {
         "hybrid / kinematic steps allocated"
     );
 }
+
+/// The discrete steps and their A, B (dynamics::discrete) allocate nothing
+/// once their buffers exist, both methods.
+#[test]
+fn discrete_step_derivatives_do_not_allocate() {
+    use nalgebra::DMatrix;
+    use spacearm_dynamics::discrete::{
+        DiscreteStep, FreeFloatingStep, KinematicStep, StepMethod, StepModel,
+    };
+    let model = ets7();
+    let (_, y) = ets7_packed(&model);
+    let n = model.dof();
+    let u = vec![0.3; n];
+    let mut sys = FreeFloatingStep::new(&model).unwrap();
+    let mut kin = KinematicStep::new(&model, spacearm_dynamics::Momentum::zero()).unwrap();
+    let mut steps = [StepMethod::Rk4, StepMethod::SemiImplicitEuler]
+        .map(|m| DiscreteStep::new(&sys, m));
+    let mut ks = DiscreteStep::new(&kin, StepMethod::Rk4);
+    let (nt, mut y1) = (sys.tangent_dim(), vec![0.0; y.len()]);
+    let (mut a, mut b) = (DMatrix::zeros(nt, nt), DMatrix::zeros(nt, n));
+    let (mut ka, mut kb) = (DMatrix::zeros(6 + n, 6 + n), DMatrix::zeros(6 + n, n));
+    let mut yk1 = vec![0.0; 7 + n];
+    let mut run = |sys: &mut FreeFloatingStep, kin: &mut KinematicStep| {
+        for s in &mut steps {
+            s.derivatives(sys, &y, &u, 0.01, &mut y1, &mut a, &mut b)
+                .unwrap();
+            s.step(sys, &y, &u, 0.01, &mut y1).unwrap();
+        }
+        ks.derivatives(kin, &y[..7 + n], &u, 0.01, &mut yk1, &mut ka, &mut kb)
+            .unwrap();
+    };
+    run(&mut sys, &mut kin);
+    let before = allocations();
+    for _ in 0..5 {
+        run(&mut sys, &mut kin);
+    }
+    assert_eq!(allocations() - before, 0, "discrete steps allocated");
+}

@@ -26,8 +26,23 @@
 //! ([`DiscreteStep::step`]) and the step with A and B
 //! ([`DiscreteStep::derivatives`]), allocation-free after construction.
 //! Models: [`KinematicStep`] (the free-floating kinematic model, u = q̇,
-//! the base from conserved momentum, eq. 7).
+//! the base from conserved momentum, eq. 7) and [`FreeFloatingStep`] (the
+//! torque-driven free-floating robot, u = τ_m).
+//!
+//! **Semi-implicit Euler in the tangent.** A model that gives ν̇'s tangent
+//! Jacobians F_x, F_ν, F_u ([`StepModel::tangent_velocity_jacobians`])
+//! gets A and B without flat products: with ν₁ = ν₀ + h F and
+//! x₁ = x₀ ⊕ h g(x₀, ν₁),
+//!
+//! `δν₁ = h F_x δx₀ + (I + h F_ν) δν₀ + h F_u δu`,
+//! `δx₁ = D δx₀ + h W δν₁`,
+//!
+//! D = blockdiag(I, R(M̂), I) and W = blockdiag(I, (I + [c]×)/(1 + |c|²), I)
+//! with c = h ω_b,1 / 2 and M̂ the unit quaternion of [1; c] (the base
+//! attitude's update Q₁ ∝ [1; c] ⊗ Q₀, renormalized; R(M̂) =
+//! ((1 − |c|²) I + 2 c cᵀ + 2 [c]×)/(1 + |c|²)).
 
+mod free_floating;
 mod kinematic;
 mod layout;
 
@@ -35,6 +50,7 @@ use nalgebra::DMatrix;
 
 use crate::error::{check_len, check_shape, DynamicsError};
 
+pub use free_floating::FreeFloatingStep;
 pub use kinematic::KinematicStep;
 pub use layout::{flat_to_tangent_into, tangent_to_flat_into};
 
@@ -94,6 +110,25 @@ pub trait StepModel {
     fn configuration_rate_jacobian(&self, x: &[f64], v: &[f64], out: &mut DMatrix<f64>) {
         layout::configuration_rate_jacobian(x, v, out);
     }
+    /// For a second-order model on the floating-base layout with
+    /// one-coordinate joints (configuration tangent [δr_b; δθ_b; δq] of
+    /// the same length as ν, and the default configuration rate): ν̇ into
+    /// `nu_dot` and its tangent Jacobians `fx` = ∂ν̇/∂x (ν × configuration
+    /// tangent), `fnu` = ∂ν̇/∂ν, `fu` = ∂ν̇/∂u, which let the semi-implicit
+    /// step form A and B in the tangent directly. `Ok(false)` (the
+    /// default): the model gives none, and the step uses the flat route.
+    /// ν̇ must be the very numbers [`StepModel::rate`] gives.
+    fn tangent_velocity_jacobians(
+        &mut self,
+        _y: &[f64],
+        _u: &[f64],
+        _nu_dot: &mut [f64],
+        _fx: &mut DMatrix<f64>,
+        _fnu: &mut DMatrix<f64>,
+        _fu: &mut DMatrix<f64>,
+    ) -> Result<bool, DynamicsError> {
+        Ok(false)
+    }
 }
 
 /// One integration method's buffers for a model's dimensions: the step and
@@ -121,6 +156,11 @@ pub struct DiscreteStep {
     g: DMatrix<f64>,
     /// d x₁/d(y₀, u) (semi-implicit Euler).
     gx: DMatrix<f64>,
+    /// ∂ν̇/∂x, ∂ν̇/∂ν, ∂ν̇/∂u in the tangent (semi-implicit Euler's tangent
+    /// route; empty for a first-order model).
+    vx: DMatrix<f64>,
+    vnu: DMatrix<f64>,
+    vu: DMatrix<f64>,
 }
 
 impl DiscreteStep {
@@ -129,6 +169,8 @@ impl DiscreteStep {
         let (ny, nt, nu) = (model.flat_dim(), model.tangent_dim(), model.control_dim());
         let z = || DMatrix::zeros(ny, ny + nu);
         let nc = model.configuration_len().unwrap_or(0);
+        // ν's length (second order): the flat entries past the configuration.
+        let nv = if nc > 0 { ny - nc } else { 0 };
         Self {
             method,
             ny,
@@ -146,6 +188,9 @@ impl DiscreteStep {
             py: DMatrix::zeros(nt, ny + nu),
             g: DMatrix::zeros(nc, ny),
             gx: DMatrix::zeros(nc, ny + nu),
+            vx: DMatrix::zeros(nv, nt.saturating_sub(nv)),
+            vnu: DMatrix::zeros(nv, nv),
+            vu: DMatrix::zeros(nv, nu),
         }
     }
 
@@ -210,20 +255,106 @@ impl DiscreteStep {
         self.check(model, y, u, h, y_next)?;
         check_shape("A", a.shape(), (self.nt, self.nt))?;
         check_shape("B", b.shape(), (self.nt, self.nu))?;
+        if self.method == StepMethod::SemiImplicitEuler
+            && self.semi_implicit_tangent(model, y, u, h, y_next, a, b)?
+        {
+            model.normalize(y_next);
+            return check_finite(a, b);
+        }
         self.run(model, y, u, h, y_next, true)?;
         // dtmp holds d y_next (before renormalization) / d(y₀, u).
         model.tangent_to_flat(y, &mut self.e);
         model.flat_to_tangent(y_next, &mut self.p);
-        self.py.gemm(1.0, &self.p, &self.dtmp, 0.0);
-        a.gemm(1.0, &self.py.columns(0, self.ny), &self.e, 0.0);
+        mul_into(&mut self.py, &self.p, &self.dtmp, 0.0);
+        let ny = self.ny;
+        mul_slices(
+            a.as_mut_slice(),
+            &self.py.as_slice()[..self.nt * ny],
+            self.e.as_slice(),
+            (self.nt, ny, self.nt),
+            0.0,
+        );
         b.copy_from(&self.py.columns(self.ny, self.nu));
         model.normalize(y_next);
-        if !crate::passes::all_finite(a.as_slice()) || !crate::passes::all_finite(b.as_slice()) {
-            return Err(DynamicsError::NonFinite {
-                what: "step derivatives A, B",
-            });
+        check_finite(a, b)
+    }
+
+    /// Semi-implicit Euler's A and B in the tangent (the module's formula)
+    /// when the model gives ν̇'s tangent Jacobians; `Ok(false)` (nothing
+    /// written) when it does not. `y_next` is left unnormalized.
+    #[allow(clippy::too_many_arguments)]
+    fn semi_implicit_tangent<M: StepModel + ?Sized>(
+        &mut self,
+        model: &mut M,
+        y: &[f64],
+        u: &[f64],
+        h: f64,
+        y_next: &mut [f64],
+        a: &mut DMatrix<f64>,
+        b: &mut DMatrix<f64>,
+    ) -> Result<bool, DynamicsError> {
+        let (c, nv) = (self.nc, self.ny - self.nc);
+        let nx = self.nt - nv;
+        if nx != nv || c != nx + 1 {
+            return Ok(false);
         }
-        Ok(())
+        let nu_dot = &mut self.k[0][c..];
+        if !model.tangent_velocity_jacobians(
+            y,
+            u,
+            nu_dot,
+            &mut self.vx,
+            &mut self.vnu,
+            &mut self.vu,
+        )? {
+            return Ok(false);
+        }
+        // The step itself: the arithmetic of Self::semi_implicit.
+        y_next.copy_from_slice(y);
+        for i in c..y.len() {
+            y_next[i] += h * self.k[0][i];
+        }
+        let (x, v) = y_next.split_at_mut(c);
+        model.configuration_rate(x, v, &mut self.tmp[..c]);
+        for (xi, d) in x.iter_mut().zip(&self.tmp[..c]) {
+            *xi += h * d;
+        }
+        // The ν rows: [h F_x, I + h F_ν | h F_u].
+        let mut av = a.rows_mut(nx, nv);
+        av.columns_mut(0, nx).copy_from(&self.vx);
+        av.columns_mut(nx, nv).copy_from(&self.vnu);
+        av.scale_mut(h);
+        for k in 0..nv {
+            av[(k, nx + k)] += 1.0;
+        }
+        let mut bv = b.rows_mut(nx, nv);
+        bv.copy_from(&self.vu);
+        bv.scale_mut(h);
+        // The x rows: h W (ν rows), plus D in the x columns.
+        let w1 = [v[3], v[4], v[5]].map(|w| 0.5 * h * w);
+        let (wm, dm) = attitude_update_maps(w1);
+        for m in [&mut *a, &mut *b] {
+            let cols = m.ncols();
+            for col in 0..cols {
+                for r in 0..nx {
+                    m[(r, col)] = h * m[(nx + r, col)];
+                }
+                let t = [3, 4, 5].map(|r| m[(r, col)]);
+                for (i, row) in wm.iter().enumerate() {
+                    m[(3 + i, col)] = row[0] * t[0] + row[1] * t[1] + row[2] * t[2];
+                }
+            }
+        }
+        for k in 0..nx {
+            a[(k, k)] += 1.0;
+        }
+        for i in 0..3 {
+            a[(3 + i, 3 + i)] -= 1.0;
+            for j in 0..3 {
+                a[(3 + i, 3 + j)] += dm[i][j];
+            }
+        }
+        Ok(true)
     }
 
     /// The step's arithmetic, with (`diff`) the flat derivative of the
@@ -266,7 +397,7 @@ impl DiscreteStep {
                 self.dk[i].columns_mut(0, ny).copy_from(&self.fy);
                 self.dk[i].columns_mut(ny, self.nu).copy_from(&self.fu);
             } else {
-                self.dk[i].gemm(1.0, &self.fy, &self.dtmp, 0.0);
+                mul_into(&mut self.dk[i], &self.fy, &self.dtmp, 0.0);
                 let mut du = self.dk[i].columns_mut(ny, self.nu);
                 du += &self.fu;
             }
@@ -363,7 +494,8 @@ impl DiscreteStep {
             // d x₁ = [I 0] + h G d(x₀, ν₁), G = ∂g/∂(x, ν) at (x₀, ν₁).
             model.configuration_rate_jacobian(x, v, &mut self.g);
             self.gx.copy_from(&self.dtmp.rows(0, c));
-            self.gx.gemm(h, &self.g, &self.dtmp, 1.0);
+            self.g.scale_mut(h);
+            mul_into(&mut self.gx, &self.g, &self.dtmp, 1.0);
             self.dtmp.rows_mut(0, c).copy_from(&self.gx);
         }
         for (xi, d) in x.iter_mut().zip(&self.tmp[..c]) {
@@ -371,6 +503,74 @@ impl DiscreteStep {
         }
         Ok(())
     }
+}
+
+/// For the base attitude's semi-implicit update Q₁ ∝ [1; c] ⊗ Q₀ (c =
+/// h ω₁ / 2): W = (I + [c]×)/(1 + |c|²), the tangent's response to h δω₁,
+/// and R(M̂) = ((1 − |c|²) I + 2 c cᵀ + 2 [c]×)/(1 + |c|²), its response
+/// to δθ₀.
+fn attitude_update_maps(c: [f64; 3]) -> ([[f64; 3]; 3], [[f64; 3]; 3]) {
+    let c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    let s = 1.0 / (1.0 + c2);
+    // [c]× entry (i, j).
+    let cx = |i: usize, j: usize| -> f64 {
+        match (i, j) {
+            (0, 1) => -c[2],
+            (0, 2) => c[1],
+            (1, 0) => c[2],
+            (1, 2) => -c[0],
+            (2, 0) => -c[1],
+            (2, 1) => c[0],
+            _ => 0.0,
+        }
+    };
+    let id = |i: usize, j: usize| if i == j { 1.0 } else { 0.0 };
+    let w = std::array::from_fn(|i| std::array::from_fn(|j| s * (id(i, j) + cx(i, j))));
+    let d = std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            s * ((1.0 - c2) * id(i, j) + 2.0 * c[i] * c[j] + 2.0 * cx(i, j))
+        })
+    });
+    (w, d)
+}
+
+/// `out = a b + beta out` (column-major, no allocation: nalgebra's gemm
+/// packs through the allocator at these sizes). Zero entries of `b` are
+/// skipped (the tangent maps and the early stage derivatives are sparse).
+fn mul_into(out: &mut DMatrix<f64>, a: &DMatrix<f64>, b: &DMatrix<f64>, beta: f64) {
+    let dims = (a.nrows(), a.ncols(), b.ncols());
+    debug_assert_eq!(b.nrows(), dims.1);
+    debug_assert_eq!(out.shape(), (dims.0, dims.2));
+    mul_slices(out.as_mut_slice(), a.as_slice(), b.as_slice(), dims, beta);
+}
+
+/// [`mul_into`] on column-major slices, `(m, k, n)` the dimensions.
+fn mul_slices(out: &mut [f64], a: &[f64], b: &[f64], (m, k, n): (usize, usize, usize), beta: f64) {
+    for j in 0..n {
+        let oc = &mut out[j * m..(j + 1) * m];
+        if beta == 0.0 {
+            oc.fill(0.0);
+        } else if beta != 1.0 {
+            oc.iter_mut().for_each(|o| *o *= beta);
+        }
+        for l in 0..k {
+            let s = b[l + j * k];
+            if s != 0.0 {
+                for (o, &x) in oc.iter_mut().zip(&a[l * m..(l + 1) * m]) {
+                    *o += x * s;
+                }
+            }
+        }
+    }
+}
+
+fn check_finite(a: &DMatrix<f64>, b: &DMatrix<f64>) -> Result<(), DynamicsError> {
+    if !crate::passes::all_finite(a.as_slice()) || !crate::passes::all_finite(b.as_slice()) {
+        return Err(DynamicsError::NonFinite {
+            what: "step derivatives A, B",
+        });
+    }
+    Ok(())
 }
 
 #[cfg(test)]

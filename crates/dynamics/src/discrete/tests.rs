@@ -7,7 +7,8 @@ use super::*;
 use crate::integrate::{pack_configuration, pack_state, Rk4, SemiImplicitEuler};
 use crate::simulate::{momentum_about_world_origin, state_law, MomentumKinematics};
 use crate::DynamicsData;
-use nalgebra::{UnitQuaternion, Vector3};
+use crate::data::ExternalWrench;
+use nalgebra::{DVector, UnitQuaternion, Vector3};
 use spacearm_model::Model;
 use spacearm_test_support::{
     random_dvec, random_state, random_tree, rng, urdf_models, StateSpread,
@@ -101,6 +102,7 @@ pub(super) fn check_against_differences<M: StepModel>(
     }
     let ea = (&a - &fd_a).amax() / fd_a.amax();
     let eb = (&b - &fd_b).amax() / fd_b.amax();
+    println!("{name} {:?}: A off by {ea:.1e}, B by {eb:.1e}", step.method());
     assert!(ea < 1e-6, "{name} {:?}: A off by {ea:.3e}", step.method());
     assert!(eb < 1e-6, "{name} {:?}: B off by {eb:.3e}", step.method());
 }
@@ -199,4 +201,183 @@ fn kinematic_model_linearization_reaches_nine_of_twelve_directions() {
     let rank = |s: &[f64]| s.iter().filter(|&&x| x > 1e-12).count();
     assert_eq!(rank(&rest), 6);
     assert_eq!(rank(&moving), 9);
+}
+
+/// ETS-VII with damping and armature on two joints (so the damping's
+/// ∂ν̇/∂q̇ term and the armature in H are exercised), the shipped robots
+/// and random trees.
+fn torque_models() -> Vec<Model> {
+    let opts = spacearm_model::LoadOptions::default()
+        .damping("joint2", 0.7)
+        .damping("joint5", 0.3)
+        .armature("joint3", 0.2);
+    let path = spacearm_test_support::robot_path("ets7");
+    let mut m = vec![Model::from_urdf_file_with(path, &opts).unwrap()];
+    m.extend(models());
+    m
+}
+
+fn torque_step_setup(
+    model: &Model,
+    seed: u64,
+) -> (FreeFloatingStep<'_>, Vec<f64>, DVector<f64>, Vector3<f64>) {
+    let mut r = rng(seed);
+    let n = model.nv();
+    let s = random_state(model, &mut r, &StateSpread::moving(1.5));
+    let u = random_dvec(&mut r, n, 2.0);
+    let g = Vector3::new(0.3, -9.81, 1.2);
+    let w = vec![
+        ExternalWrench {
+            body: model.nbodies() - 1,
+            point_in_body: Vector3::new(0.1, -0.2, 0.05),
+            force: Vector3::new(1.0, -2.0, 0.5),
+            torque: Vector3::new(0.2, 0.1, -0.3),
+        },
+        ExternalWrench::on_base(Vector3::new(-0.4, 0.3, 0.9), Vector3::new(0.05, 0.0, 0.1)),
+    ];
+    let sys = FreeFloatingStep::new(model)
+        .unwrap()
+        .with_gravity(g)
+        .unwrap()
+        .with_external_wrenches(w)
+        .unwrap();
+    let mut y = vec![0.0; 13 + 2 * n];
+    pack_state(&s, &mut y);
+    (sys, y, u, g)
+}
+
+/// The torque-driven step is the Simulator's (FreeFloatingDynamics under a
+/// constant torque law, the same gravity and wrenches, crate::integrate's
+/// Rk4 and SemiImplicitEuler) bit for bit, and A, B match central
+/// differences of the step, both methods.
+#[test]
+fn free_floating_step_is_the_simulators_and_its_derivatives_match_differences() {
+    for (i, model) in torque_models().iter().enumerate() {
+        let n = model.nv();
+        let (mut sys, y, u, g) = torque_step_setup(model, 300 + i as u64);
+        let dt = 0.02;
+        for method in [StepMethod::Rk4, StepMethod::SemiImplicitEuler] {
+            let mut step = DiscreteStep::new(&sys, method);
+            let mut ours = vec![0.0; 13 + 2 * n];
+            step.step(&mut sys, &y, u.as_slice(), dt, &mut ours)
+                .unwrap();
+            let uu = u.clone();
+            let law = state_law(move |_, _, tau: &mut [f64]| {
+                tau.copy_from_slice(uu.as_slice());
+                Ok(())
+            });
+            let mut sim = crate::simulate::FreeFloatingDynamics::new(model, law)
+                .with_gravity(g)
+                .with_external_wrenches(sys.external_wrenches().to_vec());
+            let mut theirs = y.clone();
+            match method {
+                StepMethod::Rk4 => Rk4::new(y.len()).step(&mut sim, 0.0, &mut theirs, dt),
+                StepMethod::SemiImplicitEuler => {
+                    SemiImplicitEuler::new(y.len()).step(&mut sim, 0.0, &mut theirs, dt)
+                }
+            }
+            .unwrap();
+            assert!(
+                ours == theirs,
+                "{} {method:?}: the step differs from the Simulator's",
+                model.name()
+            );
+            check_against_differences(model.name(), &mut sys, &mut step, &y, u.as_slice(), dt);
+        }
+    }
+}
+
+/// The model without its tangent Jacobians: semi-implicit Euler then takes
+/// the flat route, an independent check of the tangent formula.
+struct FlatOnly<'a>(FreeFloatingStep<'a>);
+
+impl StepModel for FlatOnly<'_> {
+    fn flat_dim(&self) -> usize {
+        self.0.flat_dim()
+    }
+    fn tangent_dim(&self) -> usize {
+        self.0.tangent_dim()
+    }
+    fn control_dim(&self) -> usize {
+        self.0.control_dim()
+    }
+    fn configuration_len(&self) -> Option<usize> {
+        self.0.configuration_len()
+    }
+    fn rate(&mut self, y: &[f64], u: &[f64], dy: &mut [f64]) -> Result<(), DynamicsError> {
+        self.0.rate(y, u, dy)
+    }
+    fn rate_jacobians(
+        &mut self,
+        y: &[f64],
+        u: &[f64],
+        dy: &mut [f64],
+        fy: &mut DMatrix<f64>,
+        fu: &mut DMatrix<f64>,
+    ) -> Result<(), DynamicsError> {
+        self.0.rate_jacobians(y, u, dy, fy, fu)
+    }
+    fn tangent_to_flat(&self, y: &[f64], out: &mut DMatrix<f64>) {
+        self.0.tangent_to_flat(y, out)
+    }
+    fn flat_to_tangent(&self, y: &[f64], out: &mut DMatrix<f64>) {
+        self.0.flat_to_tangent(y, out)
+    }
+    fn normalize(&self, y: &mut [f64]) {
+        self.0.normalize(y)
+    }
+}
+
+/// Semi-implicit Euler's tangent formula (D, W of the attitude update)
+/// against the chain rule through the flat layout: the same A and B to
+/// 1e-12 of their largest entry, the same step bit for bit, at a large
+/// step (h ω = 0.5 rad) where the attitude maps differ well from I.
+#[test]
+fn semi_implicit_tangent_route_equals_the_flat_route() {
+    for (i, model) in torque_models().iter().enumerate() {
+        let n = model.nv();
+        let (sys, mut y, u, _) = torque_step_setup(model, 400 + i as u64);
+        let c = 7 + n;
+        y[c + 3..c + 6].copy_from_slice(&[2.0, -3.0, 1.5]);
+        let nt = 12 + 2 * n;
+        let dt = 0.12;
+        let mut flat = FlatOnly(sys.clone());
+        let mut sys = sys;
+        let mut step = DiscreteStep::new(&sys, StepMethod::SemiImplicitEuler);
+        let (mut a1, mut b1) = (DMatrix::zeros(nt, nt), DMatrix::zeros(nt, n));
+        let (mut a2, mut b2) = (DMatrix::zeros(nt, nt), DMatrix::zeros(nt, n));
+        let (mut y1, mut y2) = (vec![0.0; y.len()], vec![0.0; y.len()]);
+        step.derivatives(&mut sys, &y, u.as_slice(), dt, &mut y1, &mut a1, &mut b1)
+            .unwrap();
+        step.derivatives(&mut flat, &y, u.as_slice(), dt, &mut y2, &mut a2, &mut b2)
+            .unwrap();
+        assert!(y1 == y2, "{}: the two routes step differently", model.name());
+        let ea = (&a1 - &a2).amax() / a2.amax();
+        let eb = (&b1 - &b2).amax() / b2.amax();
+        println!("{}: tangent vs flat A {ea:.1e}, B {eb:.1e}", model.name());
+        assert!(ea < 1e-12 && eb < 1e-12, "{}: A off by {ea:.2e}, B by {eb:.2e}", model.name());
+    }
+}
+
+/// A planar or fixed root and an inner multi-DoF joint are one-line
+/// errors, not wrong derivatives.
+#[test]
+fn free_floating_step_refuses_what_it_cannot_differentiate() {
+    let path = spacearm_test_support::robot_path("ets7");
+    for root in [spacearm_model::Root::Planar, spacearm_model::Root::Fixed] {
+        let opts = spacearm_model::LoadOptions {
+            root,
+            ..Default::default()
+        };
+        let m = Model::from_urdf_file_with(&path, &opts).unwrap();
+        let e = FreeFloatingStep::new(&m).unwrap_err().to_string();
+        assert!(e.contains("free root") && !e.contains('\n'), "{e}");
+    }
+    let shape = spacearm_test_support::TreeShape::default();
+    let m = spacearm_test_support::random_mixed_tree(7, 6, shape);
+    assert!(!m.all_single_dof());
+    {
+        let e = FreeFloatingStep::new(&m).unwrap_err().to_string();
+        assert!(e.contains("one-coordinate"), "{e}");
+    }
 }
