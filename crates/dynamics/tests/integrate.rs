@@ -578,8 +578,8 @@ fn discrete_step_derivatives_do_not_allocate() {
     let u = vec![0.3; n];
     let mut sys = FreeFloatingStep::new(&model).unwrap();
     let mut kin = KinematicStep::new(&model, spacearm_dynamics::Momentum::zero()).unwrap();
-    let mut steps = [StepMethod::Rk4, StepMethod::SemiImplicitEuler]
-        .map(|m| DiscreteStep::new(&sys, m));
+    let mut steps =
+        [StepMethod::Rk4, StepMethod::SemiImplicitEuler].map(|m| DiscreteStep::new(&sys, m));
     let mut ks = DiscreteStep::new(&kin, StepMethod::Rk4);
     let (nt, mut y1) = (sys.tangent_dim(), vec![0.0; y.len()]);
     let (mut a, mut b) = (DMatrix::zeros(nt, nt), DMatrix::zeros(nt, n));

@@ -14,9 +14,7 @@ use super::StepModel;
 use crate::data::{DynamicsData, ExternalWrench};
 use crate::derivatives::{aba_derivatives, AbaDerivatives, DerivativesData};
 use crate::error::{check_len, DynamicsError};
-use crate::integrate::{
-    floating_base_configuration_rate, normalize_base_quaternion, unpack_state,
-};
+use crate::integrate::{floating_base_configuration_rate, normalize_base_quaternion, unpack_state};
 use crate::simulate::apply_joint_damping;
 
 /// The free-floating model's step: flat state `[r_b, Q_b, q, v_b, ω_b, q̇]`

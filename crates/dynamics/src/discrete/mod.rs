@@ -527,9 +527,7 @@ fn attitude_update_maps(c: [f64; 3]) -> ([[f64; 3]; 3], [[f64; 3]; 3]) {
     let id = |i: usize, j: usize| if i == j { 1.0 } else { 0.0 };
     let w = std::array::from_fn(|i| std::array::from_fn(|j| s * (id(i, j) + cx(i, j))));
     let d = std::array::from_fn(|i| {
-        std::array::from_fn(|j| {
-            s * ((1.0 - c2) * id(i, j) + 2.0 * c[i] * c[j] + 2.0 * cx(i, j))
-        })
+        std::array::from_fn(|j| s * ((1.0 - c2) * id(i, j) + 2.0 * c[i] * c[j] + 2.0 * cx(i, j)))
     });
     (w, d)
 }

@@ -4,10 +4,10 @@
 //! largest entry.
 
 use super::*;
+use crate::data::ExternalWrench;
 use crate::integrate::{pack_configuration, pack_state, Rk4, SemiImplicitEuler};
 use crate::simulate::{momentum_about_world_origin, state_law, MomentumKinematics};
 use crate::DynamicsData;
-use crate::data::ExternalWrench;
 use nalgebra::{DVector, UnitQuaternion, Vector3};
 use spacearm_model::Model;
 use spacearm_test_support::{
@@ -102,7 +102,10 @@ pub(super) fn check_against_differences<M: StepModel>(
     }
     let ea = (&a - &fd_a).amax() / fd_a.amax();
     let eb = (&b - &fd_b).amax() / fd_b.amax();
-    println!("{name} {:?}: A off by {ea:.1e}, B by {eb:.1e}", step.method());
+    println!(
+        "{name} {:?}: A off by {ea:.1e}, B by {eb:.1e}",
+        step.method()
+    );
     assert!(ea < 1e-6, "{name} {:?}: A off by {ea:.3e}", step.method());
     assert!(eb < 1e-6, "{name} {:?}: B off by {eb:.3e}", step.method());
 }
@@ -351,11 +354,19 @@ fn semi_implicit_tangent_route_equals_the_flat_route() {
             .unwrap();
         step.derivatives(&mut flat, &y, u.as_slice(), dt, &mut y2, &mut a2, &mut b2)
             .unwrap();
-        assert!(y1 == y2, "{}: the two routes step differently", model.name());
+        assert!(
+            y1 == y2,
+            "{}: the two routes step differently",
+            model.name()
+        );
         let ea = (&a1 - &a2).amax() / a2.amax();
         let eb = (&b1 - &b2).amax() / b2.amax();
         println!("{}: tangent vs flat A {ea:.1e}, B {eb:.1e}", model.name());
-        assert!(ea < 1e-12 && eb < 1e-12, "{}: A off by {ea:.2e}, B by {eb:.2e}", model.name());
+        assert!(
+            ea < 1e-12 && eb < 1e-12,
+            "{}: A off by {ea:.2e}, B by {eb:.2e}",
+            model.name()
+        );
     }
 }
 
