@@ -417,6 +417,61 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         plhs[0] = mxDuplicateArray(prhs[2]);
         o = mxGetPr(plhs[0]);
         check(spacearm_flexible_base_step(s->flex, o, len, b, len2, scalar(prhs[4], "h")));
+    } else if (!strcmp(cmd, "simulate")) {
+        /* [y, T] = spacearm_mex('simulate', handle, y, keys, values): the
+           library's run specification; T = [t; y] per recorded sample */
+        SpacearmParams *p = NULL;
+        size_t k, count = 0;
+        int status;
+        need(nrhs, 5, "spacearm_mex('simulate', handle, y, keys, values)");
+        doubles(prhs[2], "y", &len);
+        if (!mxIsCell(prhs[3]) || !mxIsCell(prhs[4]) ||
+            mxGetNumberOfElements(prhs[3]) != mxGetNumberOfElements(prhs[4]))
+            mexErrMsgIdAndTxt("spacearm:argument", "simulate: keys and values must be cells of one length");
+        check(spacearm_params_new(&p));
+        status = SPACEARM_OK;
+        for (k = 0; k < mxGetNumberOfElements(prhs[3]) && status == SPACEARM_OK; k++) {
+            const mxArray *v = mxGetCell(prhs[4], k);
+            char *key = mxIsChar(mxGetCell(prhs[3], k)) ? mxArrayToString(mxGetCell(prhs[3], k)) : NULL;
+            if (!key) {
+                spacearm_params_free(p);
+                mexErrMsgIdAndTxt("spacearm:argument", "simulate: parameter names must be strings");
+            }
+            if (mxIsChar(v)) {
+                char *t = mxArrayToString(v);
+                status = spacearm_params_set_text(p, key, t);
+                mxFree(t);
+            } else if (mxIsLogical(v) && mxGetNumberOfElements(v) == 1) {
+                status = spacearm_params_set_number(p, key, mxIsLogicalScalarTrue(v) ? 1.0 : 0.0);
+            } else if (mxIsDouble(v) && !mxIsComplex(v) && mxGetNumberOfElements(v) == 1) {
+                status = spacearm_params_set_number(p, key, mxGetScalar(v));
+            } else if (mxIsDouble(v) && !mxIsComplex(v) && (mxGetM(v) == 1 || mxGetN(v) == 1)) {
+                status = spacearm_params_set_numbers(p, key, mxGetPr(v), mxGetNumberOfElements(v));
+            } else if (mxIsDouble(v) && !mxIsComplex(v)) {
+                status = spacearm_params_set_matrix(p, key, mxGetM(v), mxGetN(v), mxGetPr(v),
+                                                    mxGetNumberOfElements(v));
+            } else {
+                mxFree(key);
+                spacearm_params_free(p);
+                mexErrMsgIdAndTxt("spacearm:argument", "simulate: each value is a number, numbers or a name");
+            }
+            mxFree(key);
+        }
+        plhs[0] = mxDuplicateArray(prhs[2]);
+        o = mxGetPr(plhs[0]);
+        if (status == SPACEARM_OK && nlhs > 1) {
+            /* a first run sizes the recording (a run is deterministic), the second fills it */
+            status = spacearm_simulate(s->ws, p, o, len, NULL, 0, &count);
+            if (status == SPACEARM_OK) {
+                memcpy(o, mxGetPr(prhs[2]), len * sizeof(double));
+                plhs[1] = matrix(1 + len, count, &o2);
+                status = spacearm_simulate(s->ws, p, o, len, o2, (1 + len) * count, &count);
+            }
+        } else if (status == SPACEARM_OK) {
+            status = spacearm_simulate(s->ws, p, o, len, NULL, 0, NULL);
+        }
+        spacearm_params_free(p);
+        check(status);
     } else if (!strcmp(cmd, "step")) {
         need(nrhs, 5, "spacearm_mex('step', handle, y, tau, h)");
         doubles(prhs[2], "y", &len); /* checks the type */

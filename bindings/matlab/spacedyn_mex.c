@@ -421,6 +421,32 @@ static void cross3(const double *a, const double *b, double *out)
     out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
+/* One RK4 step of h s from y through the library's run specification
+ * (spacearm_simulate: the law `constant` with tau, the base wrench held,
+ * the workspace's gravity and end-point wrenches), as SpaceDyn's
+ * f_dyn_rk2 steps. */
+static void sd_run_step(Slot *s, double *y, size_t y_len, const double *tau, size_t n, const double *base, double h)
+{
+    SpacearmParams *p = NULL;
+    int status;
+    check(spacearm_params_new(&p));
+    status = spacearm_params_set_text(p, "law", "constant");
+    if (status == SPACEARM_OK)
+        status = spacearm_params_set_numbers(p, "tau", tau, n);
+    if (status == SPACEARM_OK)
+        status = spacearm_params_set_numbers(p, "base_wrench", base, 6);
+    if (status == SPACEARM_OK)
+        status = spacearm_params_set_text(p, "integrator", "rk4");
+    if (status == SPACEARM_OK)
+        status = spacearm_params_set_number(p, "duration", h);
+    if (status == SPACEARM_OK)
+        status = spacearm_params_set_number(p, "dt", h);
+    if (status == SPACEARM_OK)
+        status = spacearm_simulate(s->ws, p, y, y_len, NULL, 0, NULL);
+    spacearm_params_free(p);
+    check(status);
+}
+
 static void spacedyn_command(const char *cmd, int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     LpEntry *e;
@@ -560,7 +586,7 @@ static void spacedyn_command(const char *cmd, int nlhs, mxArray *plhs[], int nrh
             const double *h = global_value("d_time", 1);
             if (!h)
                 mexErrMsgIdAndTxt("spacearm:error", "the global `d_time` (the step, s) is not set");
-            check(spacearm_free_floating_step(s->ws, y, 13 + 2 * n, tau, n, base, h[0]));
+            sd_run_step(s, y, 13 + 2 * n, tau, n, base, h[0]);
             plhs[0] = matrix(3, 1, &o);
             memcpy(o, y, 3 * sizeof(double));
             plhs[1] = matrix(3, 3, &o);

@@ -169,6 +169,25 @@ classdef Model < handle
       % One RK4 step of dt s of y = [x; nu] on the flexible base.
       y = spacearm_mex('flex_step', obj.h, y, tau, dt);
     end
+    function [y, T] = simulate(obj, y, varargin)
+      % A simulation by the library's one run specification (as `spacearm
+      % simulate` and Python's Model.simulate), from y = [x; nu]:
+      %   [y, T] = m.simulate(y0, 'law', 'pd', 'kp', 5, 'kd', 1, 'duration', 2, 'dt', 1e-3)
+      % with the keys of `spacearm simulate --params` (law, duration, dt,
+      % integrator, the law's parameters, base_wrench, ...), the model's
+      % gravity and wrenches (set_gravity, set_wrenches; held by the torque
+      % laws). y: the final state; T: (1 + numel(y)) x samples, column k =
+      % [t_k; y_k].
+      if mod(numel(varargin), 2)
+        error('spacearm:error', 'simulate: give the parameters as name, value pairs');
+      end
+      keys = varargin(1:2:end); values = varargin(2:2:end);
+      if nargout > 1
+        [y, T] = spacearm_mex('simulate', obj.h, double(y(:)), keys, values);
+      else
+        y = spacearm_mex('simulate', obj.h, double(y(:)), keys, values);
+      end
+    end
     function y = step(obj, y, tau, dt)
       % One RK4 step of dt s of y = [x; nu] under the joint torques tau.
       y = spacearm_mex('step', obj.h, y, tau, dt);

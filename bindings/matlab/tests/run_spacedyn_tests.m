@@ -89,6 +89,19 @@ function failed = run_spacedyn_tests(reference_file, out_dir)
   r = near(r, 'SpaceDyn v2r1 f_dyn_rk2, 1 s: its scheme on f_dyn + its defect', flat(Sb), want, 1e-8);
   r = near(r, 'f_dyn_rk2 steps as SpaceDyn''s scheme (1 s)', flat(Sa), flat(Sc), 1e-10);
   r = check(r, 'the defect moves the 1 s trajectory', max(abs(flat(Sa) - want)) > 1e-6, 'no difference');
+  % ... with the loads SpaceDyn holds over a step: F0, T0 on the base and
+  % Fe, Te on the end points (the run specification's base_wrench and
+  % external wrenches), 0.2 s.
+  Sa = SV; Sa.F0 = [0.5; -0.3; 0.2]; Sa.T0 = [0.05; 0.1; -0.02];
+  Sa.Fe(:, 3) = [1; -2; 0.5]; Sa.Te(:, 6) = [0.2; 0.1; -0.3]; Sc = Sa; Sb = SV;
+  for i = 1:100
+    Sa.tau = tau(i * d_time); Sc.tau = Sa.tau; Sb.tau = Sa.tau;
+    Sa = f_dyn_rk2(LP, Sa);
+    Sb = f_dyn_rk2(LP, Sb);
+    Sc = spacedyn_rk4(LP, Sc, @f_dyn);
+  end
+  r = near(r, 'f_dyn_rk2 with F0, T0, Fe, Te held steps as SpaceDyn''s scheme', flat(Sa), flat(Sc), 1e-10);
+  r = check(r, 'the loads move the trajectory', max(abs(flat(Sa) - flat(Sb))) > 1e-4, 'no difference');
 
   % --- calc_vel / calc_acc / f_kin_j against finite differences of the poses ---
   c = jsondecode(lines{1});

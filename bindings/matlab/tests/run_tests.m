@@ -46,6 +46,26 @@ function failed = run_tests(reference_file, urdf_file)
   r = raises(r, 'unknown solver', @() m.task_rates(x, 'hand', task_rate, 'linear', 'magic'), 'unknown solver');
   y = m.step([x; nu], tau, 0.001);
   r = near(r, 'one RK4 step', y, ref_step, 1e-12);
+  % simulate: the run specification; the constant law over 10 RK4 steps is
+  % 10 steps of `step` (the Simulator against the bare integrator), a base
+  % wrench held moves the base, T records [t; y] per step.
+  w = [0.5; -0.2; 0.1; 0.02; 0; -0.03];
+  y10 = [x; nu];
+  for k = 1:10, y10 = m.step(y10, tau, 0.001); end
+  [ys, T] = m.simulate([x; nu], 'law', 'constant', 'tau', tau, 'duration', 0.01, 'dt', 0.001);
+  r = near(r, 'simulate constant = 10 steps', ys, y10, 1e-12);
+  r = check(r, 'simulate records [t; y] per step', isequal(size(T), [1 + numel(y10), 11]), mat2str(size(T)));
+  r = near(r, 'simulate: the recorded times', T(1, :), 0:0.001:0.01, 1e-15);
+  r = near(r, 'simulate: the first sample is y0, the last the final y', T(2:end, [1 end]), [[x; nu] ys], 1e-15);
+  yw = m.simulate([x; nu], 'law', 'constant', 'tau', tau, 'duration', 0.01, 'dt', 0.001, 'base_wrench', w);
+  acc = m.aba(x, nu, tau, w) - m.aba(x, nu, tau);
+  r = check(r, 'simulate holds base_wrench', abs((yw(1) - ys(1)) / (0.5 * 0.01^2) - acc(1)) < 1e-3 * abs(acc(1)), ...
+            sprintf('%g vs %g', (yw(1) - ys(1)) / (0.5 * 0.01^2), acc(1)));
+  yp = m.simulate([x; nu], 'law', 'pd', 'kp', 2, 'kd', 0.5, 'duration', 0.01, 'dt', 0.001, 'integrator', 'rk4');
+  r = check(r, 'simulate pd moves the joints', numel(yp) == numel(ys) && all(isfinite(yp)), 'pd');
+  r = raises(r, 'simulate with an unknown key', @() m.simulate([x; nu], 'law', 'passive', 'duration', 0.01, ...
+             'dt', 0.001, 'gian', 2), '`gian`');
+  r = raises(r, 'simulate with an unknown law', @() m.simulate([x; nu], 'law', 'magic', 'duration', 1, 'dt', 0.1), 'magic');
   r = raises(r, 'flex_step before set_flexible_base', @() m.flex_step([x; nu], tau, 0.001), 'no flexible base');
   m.set_flexible_base(flex_K, flex_D);
   r = near(r, 'one flexible-base step', m.flex_step([x; nu], tau, 0.001), ref_flex_step, 1e-12);

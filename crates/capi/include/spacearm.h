@@ -112,6 +112,11 @@ typedef struct SpacearmModel SpacearmModel;
 // `spacearm_options_free`. The defaults are the loader's.
 typedef struct SpacearmOptions SpacearmOptions;
 
+// Named run parameters: made by `spacearm_params_new`, set by
+// `spacearm_params_set_*` (a later value of a key replaces the earlier),
+// read by `spacearm_simulate`, freed by `spacearm_params_free`.
+typedef struct SpacearmParams SpacearmParams;
+
 // Scratch space of one thread: create one per thread (or lock it), with
 // `spacearm_workspace_new`; free it with `spacearm_workspace_free`.
 typedef struct SpacearmWorkspace SpacearmWorkspace;
@@ -450,6 +455,54 @@ int32_t spacearm_rns_task_rates(SpacearmWorkspace *workspace,
                                 double param,
                                 double *qd,
                                 size_t qd_len);
+
+// Makes an empty parameter set into `*out`.
+int32_t spacearm_params_new(SpacearmParams **out);
+
+// Frees a parameter set (null: nothing).
+void spacearm_params_free(SpacearmParams *params);
+
+// Sets `key` to the number `value` (`duration`, `dt`, `kp`, ...).
+int32_t spacearm_params_set_number(SpacearmParams *params, const char *key, double value);
+
+// Sets `key` to the `len` numbers at `values` (`tau`, `xi`,
+// `base_wrench`, ...).
+int32_t spacearm_params_set_numbers(SpacearmParams *params,
+                                    const char *key,
+                                    const double *values,
+                                    size_t len);
+
+// Sets `key` to the `rows` × `cols` matrix `values` (column-major,
+// `values_len` = rows cols; the gain G of eqs. 11 and 12, ...).
+int32_t spacearm_params_set_matrix(SpacearmParams *params,
+                                   const char *key,
+                                   size_t rows,
+                                   size_t cols,
+                                   const double *values,
+                                   size_t values_len);
+
+// Sets `key` to the name `value` (`law`, `integrator`, `coupling`,
+// `frame`, ...).
+int32_t spacearm_params_set_text(SpacearmParams *params, const char *key, const char *value);
+
+// Runs the simulation `params` (the keys of `spacearm simulate --params`,
+// at least `law`, `duration` and `dt`; the free-floating base) on the
+// workspace's model from `y` = [x; ν_r] (`y_len` = nx + nnu, the layout of
+// `spacearm_free_floating_step`), with the workspace's gravity and
+// external wrenches (held; torque laws only), and writes the final state
+// into `y`. `trajectory` (null: not wanted) receives the recorded samples,
+// column k = [t_k; y_k] ((1 + y_len) × samples, column-major; the first
+// the initial state); `*samples` (null: not wanted) their number. When
+// `trajectory_len` is too small the call fails with
+// `SPACEARM_ERROR_SIZE`, `*samples` set to the number needed and `y`
+// unchanged. Does not change the workspace's state. Allocates.
+int32_t spacearm_simulate(SpacearmWorkspace *workspace,
+                          const SpacearmParams *params,
+                          double *y,
+                          size_t y_len,
+                          double *trajectory,
+                          size_t trajectory_len,
+                          size_t *samples);
 
 // The number of bodies, the base included (n + 1 for n one-DoF joints; 0
 // for a null model). Bodies are indexed 0 (the base) .. nbodies − 1, body

@@ -8,7 +8,9 @@
 //!
 //! Every function is a thin wrapper over the library's own algorithms
 //! (`spacearm_dynamics`, `spacearm_kinematics`, `spacearm_rns`,
-//! `spacearm_flexible_base`); none is a second implementation.
+//! `spacearm_flexible_base`) and of the run specification
+//! (`spacearm_experiments::run`, `spacearm_simulate`); none is a second
+//! implementation.
 //!
 //! # Conventions (docs/CONVENTIONS.md)
 //!
@@ -60,6 +62,7 @@ pub mod flex;
 pub mod model;
 pub mod query;
 pub mod rns;
+pub mod run;
 pub mod structure;
 pub mod workspace;
 

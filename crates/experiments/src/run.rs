@@ -38,7 +38,7 @@ use spacearm_dynamics::simulate::{
     IntegratorChoice, LawError, MomentumKinematics, RateLaw as _, SimulatedSystem,
     SimulationConfig, Simulator, Trajectory, ZeroTorque,
 };
-use spacearm_dynamics::DynamicsData;
+use spacearm_dynamics::{DynamicsData, ExternalWrench};
 use spacearm_flexible_base::control::{Feedforward, InnerLoop, RateTracking, SuppressionRates};
 use spacearm_flexible_base::{
     energy, BaseParameters, FlexibleBaseModel, FlexibleBaseSystem, RestDisplacement, RestPose,
@@ -130,6 +130,13 @@ pub struct RunSpec {
     pub kv: f64,
     /// Flexible rate laws: the joints start at the commanded rates.
     pub start_on_command: bool,
+    /// The base wrench [F_b; T_b] held over the run (world, T_b about the
+    /// base origin; SpaceDyn's `F0`, `T0`): the `base_wrench` parameter,
+    /// torque laws on the free-floating base.
+    pub base_wrench: Option<Vector6<f64>>,
+    /// External wrenches held over the run (SpaceDyn's `Fe`, `Te`; torque
+    /// laws on the free-floating base): [`RunSpec::with_external_wrenches`].
+    pub external_wrenches: Vec<ExternalWrench>,
 }
 
 /// Everything a run produced.
@@ -171,8 +178,10 @@ impl RunSpec {
     /// `integrator` (rk4 default, dopri, semi-implicit), `rtol`, `atol`
     /// (dopri; default 1e-8, 1e-10), `record_every` (1), `deflection` (6),
     /// `kv` (flexible rate laws; [`DEFAULT_KV`]), `start_on_command`
-    /// (flexible rate laws; 0 or 1) and the law's parameters). A key the
-    /// run does not use is an error naming it.
+    /// (flexible rate laws; 0 or 1), `base_wrench` (6: [F_b; T_b], world,
+    /// T_b about the base origin, held; torque laws on the free-floating
+    /// base) and the law's parameters). A key the run does not use is an
+    /// error naming it.
     pub fn from_params(
         model: &Model,
         base: Base,
@@ -241,6 +250,20 @@ impl RunSpec {
         let deflection = p
             .numbers("deflection", 6, "x, y, z (m), roll, pitch, yaw (rad)")?
             .map(|d| Vector6::from_column_slice(&d));
+        let base_wrench = p
+            .numbers(
+                "base_wrench",
+                6,
+                "F_b (3, N), T_b (3, N m, about the base origin), world",
+            )?
+            .map(|w| Vector6::from_column_slice(&w));
+        if base_wrench.is_some() && (flexible || law.is_rate_law()) {
+            return Err(bad(format!(
+                "`base_wrench` is held by the torque laws on a free-floating base, not by the `{}` law on a {} base",
+                info.name,
+                if flexible { "flexible" } else { "free-floating" }
+            )));
+        }
         if !flexible && law.is_rate_law() {
             if gravity != Vector3::zeros() {
                 return Err(bad(format!(
@@ -283,7 +306,32 @@ impl RunSpec {
             },
             kv,
             start_on_command,
+            base_wrench,
+            external_wrenches: Vec::new(),
         })
+    }
+
+    /// The run with the external wrenches `wrenches` held over it
+    /// (SpaceDyn's end-point loads `Fe`, `Te`; world frame). Torque laws on
+    /// the free-floating base only ([`RunSpec::run`] refuses them with
+    /// another law or base).
+    pub fn with_external_wrenches(mut self, wrenches: Vec<ExternalWrench>) -> Self {
+        self.external_wrenches = wrenches;
+        self
+    }
+
+    /// `system` with the run's held loads (the base wrench, the external
+    /// wrenches).
+    fn loaded<'m>(&self, system: FreeFloatingDynamics<'m>) -> FreeFloatingDynamics<'m> {
+        let system = if self.external_wrenches.is_empty() {
+            system
+        } else {
+            system.with_external_wrenches(self.external_wrenches.clone())
+        };
+        match self.base_wrench {
+            Some(w) => system.with_base_wrench(move |_t, _s| Ok(w)),
+            None => system,
+        }
     }
 
     /// The driver's settings (every sample with τ, momentum and energy).
@@ -312,6 +360,14 @@ impl RunSpec {
                 )));
             }
         }
+        if !self.external_wrenches.is_empty()
+            && (matches!(self.base, Base::Flexible(_)) || self.law.is_rate_law())
+        {
+            return Err(bad(format!(
+                "external wrenches are held by the torque laws on a free-floating base, not by the `{}` law on this base",
+                self.law_name
+            )));
+        }
         match &self.base {
             Base::FreeFloating => self.run_free(model, on_step),
             Base::Flexible(params) => self.run_flex(model, params, on_step),
@@ -333,14 +389,16 @@ impl RunSpec {
         let mut reach = None;
         let (trajectory, stats) = match &self.law {
             Law::Passive => execute(
-                FreeFloatingDynamics::new(m, ZeroTorque).with_gravity(g),
+                self.loaded(FreeFloatingDynamics::new(m, ZeroTorque).with_gravity(g)),
                 cfg,
                 &initial,
                 Vec::new(),
                 on_step,
             )?,
             Law::Constant(tau) => execute(
-                FreeFloatingDynamics::new(m, ConstantTorque(tau.clone())).with_gravity(g),
+                self.loaded(
+                    FreeFloatingDynamics::new(m, ConstantTorque(tau.clone())).with_gravity(g),
+                ),
                 cfg,
                 &initial,
                 Vec::new(),
@@ -348,7 +406,7 @@ impl RunSpec {
             )?,
             Law::Pd { q_target, kp, kd } => {
                 let law = state_law(pd(q_target, *kp, *kd, &initial));
-                let sys = FreeFloatingDynamics::new(m, law).with_gravity(g);
+                let sys = self.loaded(FreeFloatingDynamics::new(m, law).with_gravity(g));
                 execute(sys, cfg, &initial, Vec::new(), on_step)?
             }
             Law::Rns {
