@@ -17,6 +17,14 @@
  * `link<i>` sits at joint i (slid by q_i for a prismatic joint), its
  * centroid at -cc(:,i,i) in it, and the frame `sd_end<i>` at link i's end
  * point (ce(:,i), Qe(:,i)).
+ *
+ * spacearm numbers its joints depth-first; a SpaceDyn LP may number its
+ * links in another order (two arms' links interleaved: SpaceDyn needs only
+ * each link's parent before it). Joint i of the LP is then joint sp[i] of
+ * spacearm (found by its name `joint<i>`), and every joint-space array
+ * (q, qd, qdd, tau, the joint rows and columns of HH, the columns of the
+ * Jacobians) is mapped through sp[] on the way in and out, so that SV and
+ * the results keep SpaceDyn's numbering.
  */
 #include <math.h>
 #include <stdio.h>
@@ -32,10 +40,12 @@ typedef struct {
     int *end_frame;   /* frame `sd_end<i>` */
     int *se;          /* LP.SE(i) == 1 */
     int *prismatic;   /* LP.J_type(i) == 'P' */
+    size_t *sp;       /* spacearm's joint index of the LP's joint i */
     double *cc;       /* cc(:,i,i), 3 x n */
     double *wrench;   /* scratch: 6 x n wrenches */
     int *ids;         /* scratch: their frames */
     double *scratch;  /* scratch: 36 + 6 (6 + n) doubles */
+    double *mapped;   /* scratch: (6 + n)^2 + 2 (6 + n) doubles, arrays in spacearm's order */
 } LpEntry;
 
 static LpEntry lps[MAX_LP];
@@ -98,10 +108,12 @@ static void lp_entry_free(LpEntry *e)
     free(e->end_frame);
     free(e->se);
     free(e->prismatic);
+    free(e->sp);
     free(e->cc);
     free(e->wrench);
     free(e->ids);
     free(e->scratch);
+    free(e->mapped);
     memset(e, 0, sizeof *e);
     e->slot = -1;
 }
@@ -168,19 +180,22 @@ static void lp_load(LpEntry *e, const mxArray *lp)
     e->end_frame = sd_alloc(n, sizeof(int));
     e->se = sd_alloc(n, sizeof(int));
     e->prismatic = sd_alloc(n, sizeof(int));
+    e->sp = sd_alloc(n, sizeof(size_t));
     e->cc = sd_alloc(3 * n, sizeof(double));
     e->wrench = sd_alloc(6 * n, sizeof(double));
     e->ids = sd_alloc(n, sizeof(int));
     e->scratch = sd_alloc(36 + 6 * (6 + n), sizeof(double));
-    for (i = 0; i < n; i++) { /* spacearm numbers bodies depth-first */
+    e->mapped = sd_alloc((6 + n) * (6 + n) + 2 * (6 + n), sizeof(double));
+    for (i = 0; i < n; i++) { /* spacearm numbers its joints depth-first */
+        size_t k;
         sprintf(name, "joint%d", (int)i + 1);
-        if (strcmp(spacearm_model_joint_name(model, i), name)) {
+        for (k = 0; k < n && strcmp(spacearm_model_joint_name(model, k), name); k++)
+            ;
+        if (k == n) {
             lp_entry_free(e);
-            mexErrMsgIdAndTxt("spacearm:error",
-                              "LP numbers its links so that joint %d is not the %d-th depth-first: number each link's "
-                              "subtree right after it (as SpaceDyn's examples do)",
-                              (int)i + 1, (int)i + 1);
+            mexErrMsgIdAndTxt("spacearm:error", "the model of the LP has no joint `%s`", name);
         }
+        e->sp[i] = k;
     }
     f = lp_field(lp, "SE");
     for (i = 0; i < n; i++) {
@@ -225,6 +240,36 @@ static LpEntry *lp_entry(const mxArray *lp)
     lp_load(e, lp);
     lp_count++;
     return e;
+}
+
+/* SpaceDyn's joint-space vector `in` (n, the LP's order) into spacearm's order. */
+static void to_spacearm(const LpEntry *e, const double *in, double *out)
+{
+    size_t i;
+    for (i = 0; i < e->n; i++)
+        out[e->sp[i]] = in[i];
+}
+
+/* spacearm's joint-space vector `in` (n) into the LP's order. */
+static void from_spacearm(const LpEntry *e, const double *in, double *out)
+{
+    size_t i;
+    for (i = 0; i < e->n; i++)
+        out[i] = in[e->sp[i]];
+}
+
+/* The columns of a 6 x n matrix (column-major, spacearm's joint order) in the LP's order. */
+static void columns_from_spacearm(const LpEntry *e, const double *in, double *out)
+{
+    size_t i;
+    for (i = 0; i < e->n; i++)
+        memcpy(out + 6 * i, in + 6 * e->sp[i], 6 * sizeof(double));
+}
+
+/* The entry of spacearm's [base (6); joints (n)] vector holding the LP's entry a. */
+static size_t sd_index(const LpEntry *e, size_t a)
+{
+    return a < 6 ? a : 6 + e->sp[a - 6];
 }
 
 /* SV.<name>, a finite real vector or matrix of `count` entries. */
@@ -334,11 +379,11 @@ static void sv_state(const LpEntry *e, const mxArray *sv, double *y, int moving)
     size_t n = e->n;
     memcpy(y, sv_field(sv, "R0", 3, "3 x 1"), 3 * sizeof(double));
     quaternion_of(sv_field(sv, "A0", 9, "3 x 3"), y + 3);
-    memcpy(y + 7, sv_field(sv, "q", n, "LP.num_q x 1"), n * sizeof(double));
+    to_spacearm(e, sv_field(sv, "q", n, "LP.num_q x 1"), y + 7);
     if (moving) {
         memcpy(y + 7 + n, sv_field(sv, "v0", 3, "3 x 1"), 3 * sizeof(double));
         memcpy(y + 10 + n, sv_field(sv, "w0", 3, "3 x 1"), 3 * sizeof(double));
-        memcpy(y + 13 + n, sv_field(sv, "qd", n, "LP.num_q x 1"), n * sizeof(double));
+        to_spacearm(e, sv_field(sv, "qd", n, "LP.num_q x 1"), y + 13 + n);
     }
 }
 
@@ -421,6 +466,24 @@ static void cross3(const double *a, const double *b, double *out)
     out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
+/* [AA, RR] at the workspace's state into out[0], out[1]: each link's
+ * link-to-inertial rotation (3 x 3n) and centroid (3 x n), inertial. */
+static void sd_aa_rr(const LpEntry *e, Slot *s, mxArray *out[])
+{
+    double p[3], rot[9], off[3], *o, *o2;
+    size_t i;
+    int r;
+    out[0] = matrix(3, 3 * e->n, &o);
+    out[1] = matrix(3, e->n, &o2);
+    for (i = 0; i < e->n; i++) {
+        check(spacearm_frame_pose(s->ws, e->link_frame[i], p, 3, rot, 9));
+        memcpy(o + 9 * i, rot, sizeof rot);
+        rotate(rot, e->cc + 3 * i, off);
+        for (r = 0; r < 3; r++)
+            o2[3 * i + r] = p[r] - off[r];
+    }
+}
+
 /* One RK4 step of h s from y through the library's run specification
  * (spacearm_simulate: the law `constant` with tau, the base wrench held,
  * the workspace's gravity and end-point wrenches), as SpaceDyn's
@@ -461,21 +524,16 @@ static void spacedyn_command(const char *cmd, int nlhs, mxArray *plhs[], int nrh
     nnu = 6 + n;
     y = mxCalloc(13 + 2 * n, sizeof(double));
     if (!strcmp(cmd, "sd_aa_pos")) { /* [AA, RR] */
-        double p[3], rot[9], off[3];
         s = sd_state(e, prhs[2], 0, y);
-        plhs[0] = matrix(3, 3 * n, &o);
-        plhs[1] = matrix(3, n, &o2);
-        for (i = 0; i < n; i++) {
-            check(spacearm_frame_pose(s->ws, e->link_frame[i], p, 3, rot, 9));
-            memcpy(o + 9 * i, rot, sizeof rot);
-            rotate(rot, e->cc + 3 * i, off);
-            for (r = 0; r < 3; r++)
-                o2[3 * i + r] = p[r] - off[r];
-        }
+        sd_aa_rr(e, s, plhs);
     } else if (!strcmp(cmd, "sd_hh")) {
         s = sd_state(e, prhs[2], 0, y);
+        size_t a, b;
         plhs[0] = matrix(nnu, nnu, &o);
-        check(spacearm_crba(s->ws, o, nnu * nnu));
+        check(spacearm_crba(s->ws, e->mapped, nnu * nnu));
+        for (b = 0; b < nnu; b++)
+            for (a = 0; a < nnu; a++)
+                o[a + nnu * b] = e->mapped[sd_index(e, a) + nnu * sd_index(e, b)];
     } else if (!strcmp(cmd, "sd_je") || !strcmp(cmd, "sd_kin_e") || !strcmp(cmd, "sd_gj")) {
         size_t k;
         need(nrhs, 4, "spacearm_mex(command, LP, SV, joints or num_e)");
@@ -487,7 +545,8 @@ static void spacedyn_command(const char *cmd, int nlhs, mxArray *plhs[], int nrh
             check(spacearm_frame_pose(s->ws, e->end_frame[k], o, 3, o2, 9));
         } else if (!strcmp(cmd, "sd_gj")) {
             plhs[0] = matrix(6, n, &o);
-            check(spacearm_generalized_jacobian(s->ws, e->end_frame[k], o, 6 * n));
+            check(spacearm_generalized_jacobian(s->ws, e->end_frame[k], e->mapped, 6 * n));
+            columns_from_spacearm(e, e->mapped, o);
         } else { /* calc_je: the columns of the listed joints */
             size_t len, c;
             const double *j = doubles(prhs[3], "joints", &len);
@@ -498,7 +557,7 @@ static void spacedyn_command(const char *cmd, int nlhs, mxArray *plhs[], int nrh
                 if (j[c] != floor(j[c]) || j[c] < 1 || col >= n)
                     mexErrMsgIdAndTxt("spacearm:error", "joints must list link numbers 1 .. LP.num_q = %d",
                                       (int)n);
-                memcpy(o + 6 * col, e->scratch + 36 + 6 * col, 6 * sizeof(double));
+                memcpy(o + 6 * col, e->scratch + 36 + 6 * e->sp[col], 6 * sizeof(double));
             }
         }
     } else if (!strcmp(cmd, "sd_kin_j")) { /* [POS_j, ORI_j] of the listed joints */
@@ -518,7 +577,7 @@ static void spacedyn_command(const char *cmd, int nlhs, mxArray *plhs[], int nrh
             check(spacearm_frame_pose(s->ws, e->link_frame[k], p, 3, rot, 9));
             /* a prismatic joint's point is before the slide: p - A_i Ez q_i */
             for (r = 0; r < 3; r++)
-                o[3 * c + r] = p[r] - (e->prismatic[k] ? rot[6 + r] * y[7 + k] : 0);
+                o[3 * c + r] = p[r] - (e->prismatic[k] ? rot[6 + r] * y[7 + e->sp[k]] : 0);
             memcpy(o2 + 9 * c, rot, sizeof rot);
         }
     } else if (!strcmp(cmd, "sd_vel") || !strcmp(cmd, "sd_acc")) {
@@ -530,7 +589,7 @@ static void spacedyn_command(const char *cmd, int nlhs, mxArray *plhs[], int nrh
             acc = e->scratch;
             memcpy(acc, sv_field(prhs[2], "vd0", 3, "3 x 1"), 3 * sizeof(double));
             memcpy(acc + 3, sv_field(prhs[2], "wd0", 3, "3 x 1"), 3 * sizeof(double));
-            memcpy(acc + 6, sv_field(prhs[2], "qdd", n, "LP.num_q x 1"), n * sizeof(double));
+            to_spacearm(e, sv_field(prhs[2], "qdd", n, "LP.num_q x 1"), acc + 6);
         }
         plhs[0] = matrix(3, n, &o);
         plhs[1] = matrix(3, n, &o2);
@@ -561,19 +620,22 @@ static void spacedyn_command(const char *cmd, int nlhs, mxArray *plhs[], int nrh
         s = sd_state(e, prhs[2], 1, y);
         memcpy(acc, sv_field(prhs[2], "vd0", 3, "3 x 1"), 3 * sizeof(double));
         memcpy(acc + 3, sv_field(prhs[2], "wd0", 3, "3 x 1"), 3 * sizeof(double));
-        memcpy(acc + 6, sv_field(prhs[2], "qdd", n, "LP.num_q x 1"), n * sizeof(double));
+        to_spacearm(e, sv_field(prhs[2], "qdd", n, "LP.num_q x 1"), acc + 6);
         sd_wrenches(e, s, prhs[2], -1);
         plhs[0] = matrix(nnu, 1, &o);
-        check(spacearm_inverse_dynamics(s->ws, acc, nnu, o, nnu));
+        check(spacearm_inverse_dynamics(s->ws, acc, nnu, e->mapped, nnu));
+        memcpy(o, e->mapped, 6 * sizeof(double));
+        from_spacearm(e, e->mapped + 6, o + 6);
     } else if (!strcmp(cmd, "sd_fdyn") || !strcmp(cmd, "sd_rk")) {
         double base[6];
         const double *tau;
         s = sd_state(e, prhs[2], 1, y);
-        tau = sv_field(prhs[2], "tau", n, "LP.num_q x 1");
+        to_spacearm(e, sv_field(prhs[2], "tau", n, "LP.num_q x 1"), e->mapped);
+        tau = e->mapped;
         memcpy(base, sv_field(prhs[2], "F0", 3, "3 x 1"), 3 * sizeof(double));
         memcpy(base + 3, sv_field(prhs[2], "T0", 3, "3 x 1"), 3 * sizeof(double));
         sd_wrenches(e, s, prhs[2], 1);
-        if (!strcmp(cmd, "sd_fdyn")) { /* [vd0, wd0, qdd] */
+        if (!strcmp(cmd, "sd_fdyn")) { /* [vd0, wd0, qdd, AA, RR] */
             double *acc = e->scratch;
             check(spacearm_forward_dynamics(s->ws, tau, n, base, acc, nnu));
             plhs[0] = matrix(3, 1, &o);
@@ -581,24 +643,32 @@ static void spacedyn_command(const char *cmd, int nlhs, mxArray *plhs[], int nrh
             plhs[1] = matrix(3, 1, &o);
             memcpy(o, acc + 3, 3 * sizeof(double));
             plhs[2] = matrix(n, 1, &o);
-            memcpy(o, acc + 6, n * sizeof(double));
-        } else { /* one step of d_time: [R0, A0, q, v0, w0, qd] */
+            from_spacearm(e, acc + 6, o);
+            if (nlhs > 3) /* SpaceDyn's f_dyn refreshes SV.AA and SV.RR (its calc_aa, calc_pos) */
+                sd_aa_rr(e, s, plhs + 3);
+        } else { /* one step of d_time: [R0, A0, q, v0, w0, qd, Q_end, Q_start] */
             const double *h = global_value("d_time", 1);
+            double q_start[4];
             if (!h)
                 mexErrMsgIdAndTxt("spacearm:error", "the global `d_time` (the step, s) is not set");
+            memcpy(q_start, y + 3, sizeof q_start);
             sd_run_step(s, y, 13 + 2 * n, tau, n, base, h[0]);
             plhs[0] = matrix(3, 1, &o);
             memcpy(o, y, 3 * sizeof(double));
             plhs[1] = matrix(3, 3, &o);
             rotation_of(y + 3, o);
             plhs[2] = matrix(n, 1, &o);
-            memcpy(o, y + 7, n * sizeof(double));
+            from_spacearm(e, y + 7, o);
             plhs[3] = matrix(3, 1, &o);
             memcpy(o, y + 7 + n, 3 * sizeof(double));
             plhs[4] = matrix(3, 1, &o);
             memcpy(o, y + 10 + n, 3 * sizeof(double));
             plhs[5] = matrix(n, 1, &o);
-            memcpy(o, y + 13 + n, n * sizeof(double));
+            from_spacearm(e, y + 13 + n, o);
+            plhs[6] = matrix(4, 1, &o); /* the base quaternions [w; x; y; z] after and before */
+            memcpy(o, y + 3, 4 * sizeof(double));
+            plhs[7] = matrix(4, 1, &o);
+            memcpy(o, q_start, 4 * sizeof(double));
         }
     } else {
         mexErrMsgIdAndTxt("spacearm:usage", "spacearm_mex: unknown command `%s`", cmd);

@@ -103,6 +103,67 @@ function failed = run_spacedyn_tests(reference_file, out_dir)
   r = near(r, 'f_dyn_rk2 with F0, T0, Fe, Te held steps as SpaceDyn''s scheme', flat(Sa), flat(Sc), 1e-10);
   r = check(r, 'the loads move the trajectory', max(abs(flat(Sa) - flat(Sb))) > 1e-4, 'no difference');
 
+  % --- the SV fields SpaceDyn's functions set ---
+  % f_dyn refreshes SV.AA and SV.RR (SpaceDyn's calls calc_aa and calc_pos);
+  % f_dyn_rk2 sets SV.Qtn0 (qtn2dc(Qtn0) = A0', [x; y; z; w]) and SV.dQtn0
+  % (its rate at the start of the step); calc_vel sets vv, ww; calc_acc vd, wd.
+  c = jsondecode(lines{2});
+  SV = init_SV(LP); SV.R0 = c.R0(:); SV.A0 = c.A0; SV.q = c.q(:); SV.v0 = c.v0(:); SV.w0 = c.w0(:); SV.qd = c.qd(:);
+  SV.tau = c.fdyn_tau(:);
+  SVf = f_dyn(LP, SV);
+  SVp = calc_pos(LP, calc_aa(LP, SV));
+  r = check(r, 'f_dyn refreshes SV.AA and SV.RR', max(abs(SVf.AA(:) - SVp.AA(:))) < 1e-15 && ...
+            max(abs(SVf.RR(:) - SVp.RR(:))) < 1e-15 && any(SVp.AA(:) ~= SV.AA(:)), 'AA/RR');
+  S1 = f_dyn_rk2(LP, SV); S2 = f_dyn_rk2(LP, S1);
+  Qrot = @(Q) quat_rotation([Q(4); Q(1:3)]);
+  r = near(r, 'f_dyn_rk2 sets SV.Qtn0 of A0 (SpaceDyn''s order)', [Qrot(S1.Qtn0) Qrot(S2.Qtn0)], [S1.A0 S2.A0], 1e-14);
+  r = near(r, 'f_dyn_rk2 sets SV.dQtn0, the quaternion rate', S2.dQtn0, (S2.Qtn0 - S1.Qtn0) / d_time, ...
+           1e-3 * max(abs(S2.dQtn0)));
+  r = check(r, 'f_dyn_rk2 leaves SV.AA as SpaceDyn does', isequal(S1.AA, SV.AA), 'AA changed');
+  Sv = calc_acc(LP, calc_vel(LP, SV));
+  r = check(r, 'calc_vel and calc_acc set vv, ww, vd, wd', all(isfield(Sv, {'vv', 'ww', 'vd', 'wd'})) && ...
+            isequal(size(Sv.vv), [3 6]) && any(Sv.ww(:)), 'fields');
+
+  % --- an LP numbered otherwise than depth-first (the arms' links alternating) ---
+  % Link k of L is link p(k) of the two-arm LP: every output is SpaceDyn's
+  % of the original LP in the new numbering.
+  p = [1 4 2 5 3 6];
+  L = renumbered_lp(LP, p);
+  for k = [1 3]
+    c = jsondecode(lines{k});
+    tag = sprintf('alternating links, case %d: ', k);
+    SV = init_SV(L); SV.R0 = c.R0(:); SV.A0 = c.A0; SV.q = c.q(p); SV.v0 = c.v0(:); SV.w0 = c.w0(:); SV.qd = c.qd(p);
+    SV.vd0 = c.vd0(:); SV.wd0 = c.wd0(:); SV.qdd = c.qdd(p); SV.Fe = c.Fe(:, p); SV.Te = c.Te(:, p);
+    SO = init_SV(LP); SO.R0 = c.R0(:); SO.A0 = c.A0; SO.q = c.q(:); SO.v0 = c.v0(:); SO.w0 = c.w0(:); SO.qd = c.qd(:);
+    SO.vd0 = c.vd0(:); SO.wd0 = c.wd0(:); SO.qdd = c.qdd(:); SO.Fe = c.Fe; SO.Te = c.Te;
+    b = [1:6, 6 + p];
+    r = near(r, [tag 'calc_hh'], calc_hh(L, SV), c.HH(b, b), 1e-10);
+    r = near(r, [tag 'calc_gj 1, 2'], [calc_gj(L, SV, 1) calc_gj(L, SV, 2)], [c.GJ1(:, p) c.GJ2(:, p)], 1e-10);
+    j1 = j_num(L, 1);
+    r = check(r, [tag 'j_num'], isequal(p(j1), c.joints1(:)'), mat2str(j1));
+    r = near(r, [tag 'calc_je'], calc_je(L, SV, j1), c.Jm1(:, p), 1e-10);
+    [pe, Ae] = f_kin_e(L, SV, j1);
+    r = near(r, [tag 'f_kin_e'], [pe Ae], [c.pe1(:) c.Ae1], 1e-10);
+    [Pj, Oj] = f_kin_j(L, SV, 1:6);
+    [Po, Oo] = f_kin_j(LP, SO, p);
+    r = near(r, [tag 'f_kin_j'], [Pj Oj], [Po Oo], 1e-12);
+    SA = calc_acc(L, calc_vel(L, calc_pos(L, calc_aa(L, SV))));
+    SB = calc_acc(LP, calc_vel(LP, calc_pos(LP, calc_aa(LP, SO))));
+    blocks = reshape(1:18, 3, 6);
+    r = near(r, [tag 'AA, RR, vv, ww, vd, wd'], [SA.AA SA.RR SA.vv SA.ww SA.vd SA.wd], ...
+             [SB.AA(:, reshape(blocks(:, p), 1, [])) SB.RR(:, p) SB.vv(:, p) SB.ww(:, p) SB.vd(:, p) SB.wd(:, p)], 1e-12);
+    F = r_ne(LP, SO);
+    r = near(r, [tag 'r_ne'], r_ne(L, SV), F(b), 1e-12);
+    SV.tau = c.fdyn_tau(p); SO.tau = c.fdyn_tau(:);
+    Sf = f_dyn(L, SV); So = f_dyn(LP, SO);
+    r = near(r, [tag 'f_dyn'], [Sf.vd0; Sf.wd0; Sf.qdd], [So.vd0; So.wd0; So.qdd(p)], 1e-12);
+    for i = 1:5, SV = f_dyn_rk2(L, SV); SO = f_dyn_rk2(LP, SO); end
+    r = near(r, [tag 'f_dyn_rk2, 5 steps'], [SV.R0; SV.A0(:); SV.q; SV.v0; SV.w0; SV.qd], ...
+             [SO.R0; SO.A0(:); SO.q(p); SO.v0; SO.w0; SO.qd(p)], 1e-12);
+  end
+  r = near(r, 'alternating links: LP -> URDF -> LP is the depth-first LP', double(urdf2lp_text(lp2urdf(L)).J_type), ...
+           double(LP.J_type), 0);
+
   % --- calc_vel / calc_acc / f_kin_j against finite differences of the poses ---
   c = jsondecode(lines{1});
   SV = init_SV(LP); SV.R0 = c.R0(:); SV.A0 = c.A0; SV.q = c.q(:); SV.v0 = c.v0(:); SV.w0 = c.w0(:); SV.qd = c.qd(:);
@@ -260,4 +321,14 @@ function S = moved(SV, t)
   if isfield(SV, 'qdd') && isfield(SV, 'vd0')
     S.v0 = SV.v0 + t * SV.vd0; S.w0 = SV.w0 + t * SV.wd0; S.qd = SV.qd + t * SV.qdd;
   end
+end
+
+function R = quat_rotation(Q)
+  % The rotation matrix of a unit quaternion Q = [w; x; y; z].
+  w = Q(1); v = Q(2:4);
+  R = (w^2 - v' * v) * eye(3) + 2 * (v * v') + 2 * w * tilde(v);
+end
+
+function L = urdf2lp_text(text)
+  L = urdf2lp(text, 'string', true);
 end
