@@ -12,7 +12,7 @@
 //! for a rotation residual in radians, and so on.
 
 use crate::error::PlanError;
-use crate::step::{StepModel, FD_STEP};
+use crate::step::{PlanStep, FD_STEP};
 use nalgebra::{DMatrix, DVector};
 
 /// A residual r(x, u) of dimension [`dim`](Residual::dim). Its Jacobians
@@ -30,7 +30,7 @@ pub trait Residual {
     /// ∂r/∂δx (dim × ndx) and ∂r/∂u (dim × nu) at (x, u).
     fn jacobians(
         &mut self,
-        space: &dyn StepModel,
+        space: &dyn PlanStep,
         x: &[f64],
         u: &[f64],
         rx: &mut DMatrix<f64>,
@@ -43,15 +43,15 @@ pub trait Residual {
 /// The central differences of a residual (the default of [`Residual::jacobians`]).
 pub fn residual_differences<R: Residual + ?Sized>(
     res: &mut R,
-    space: &dyn StepModel,
+    space: &dyn PlanStep,
     x: &[f64],
     u: &[f64],
     rx: &mut DMatrix<f64>,
     ru: &mut DMatrix<f64>,
 ) -> Result<(), PlanError> {
     let (m, ndx, nu) = (res.dim(), space.ndx(), u.len());
-    rx.resize_mut(m, ndx, 0.0);
-    ru.resize_mut(m, nu, 0.0);
+    shape(rx, m, ndx);
+    shape(ru, m, nu);
     let h = FD_STEP;
     let mut dx = vec![0.0; ndx];
     let mut xp = vec![0.0; x.len()];
@@ -255,7 +255,7 @@ impl Residual for ControlEffort {
     }
     fn jacobians(
         &mut self,
-        space: &dyn StepModel,
+        space: &dyn PlanStep,
         _x: &[f64],
         u: &[f64],
         rx: &mut DMatrix<f64>,
@@ -309,7 +309,7 @@ impl Residual for StateCoordinates {
     }
     fn jacobians(
         &mut self,
-        space: &dyn StepModel,
+        space: &dyn PlanStep,
         _x: &[f64],
         u: &[f64],
         rx: &mut DMatrix<f64>,
@@ -324,9 +324,22 @@ impl Residual for StateCoordinates {
 }
 
 /// Sizes the Jacobians of a residual of `m` entries and zeroes them.
-fn zeroed(rx: &mut DMatrix<f64>, ru: &mut DMatrix<f64>, m: usize, ndx: usize, nu: usize) {
-    rx.resize_mut(m, ndx, 0.0);
+pub(crate) fn zeroed(
+    rx: &mut DMatrix<f64>,
+    ru: &mut DMatrix<f64>,
+    m: usize,
+    ndx: usize,
+    nu: usize,
+) {
+    shape(rx, m, ndx);
     rx.fill(0.0);
-    ru.resize_mut(m, nu, 0.0);
+    shape(ru, m, nu);
     ru.fill(0.0);
+}
+
+/// Gives `a` the shape (r, c), reallocating only when it differs.
+fn shape(a: &mut DMatrix<f64>, r: usize, c: usize) {
+    if a.shape() != (r, c) {
+        *a = DMatrix::zeros(r, c);
+    }
 }

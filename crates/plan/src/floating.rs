@@ -1,17 +1,19 @@
-//! The free-floating models a plan is solved on, both on the library's own
-//! systems and integrators (so a plan replays exactly in the
+//! The free-floating models a plan is solved on, each a
+//! [`spacearm_dynamics::discrete`] step model behind [`Discrete`] (so a
+//! plan is the Simulator's own step and replays exactly in the
 //! [`Simulator`](spacearm_dynamics::simulate::Simulator)):
 //!
 //! - [`KinematicFloating`]: the free-floating kinematic model. Controls are
 //!   the joint rates q̇ (rad/s, [`JointControl::Rates`], held over a knot
-//!   interval) or the joint accelerations q̈ (rad/s², [`JointControl::Accelerations`],
-//!   held over a knot interval, q̇ then linear in time); the base twist
-//!   follows from eq. 7 at the given, conserved momentum
-//!   ([`MomentumKinematics`]); one classic RK4 step per knot interval.
+//!   interval: [`KinematicStep`] itself) or the joint accelerations q̈
+//!   (rad/s², [`JointControl::Accelerations`], held over a knot interval,
+//!   q̇ in the state: [`JointKinematics`] extends [`KinematicStep`] by
+//!   q̇' = u); the base twist follows from eq. 7 at the given, conserved
+//!   momentum; one classic RK4 step per knot interval.
 //! - [`TorqueFloating`]: the torque-driven free-floating model, controls
 //!   the joint torques τ (N m, held over a knot interval), the base
-//!   unactuated ([`FreeFloatingDynamics`], ν̇ by ABA); one semi-implicit
-//!   Euler or RK4 step per knot interval.
+//!   unactuated (ν̇ by ABA); one semi-implicit Euler or RK4 step per knot
+//!   interval.
 //!
 //! # State layouts (flat x) and tangent vectors (δx)
 //!
@@ -26,12 +28,19 @@
 //! Q_b ⊕ δθ_b = exp(δθ_b) ⊗ Q_b, v_b and ω_b the world base twist.
 
 use crate::error::PlanError;
-use crate::step::StepModel;
-use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
-use spacearm_dynamics::integrate::{unpack_configuration, unpack_state, Rk4, SemiImplicitEuler};
-use spacearm_dynamics::simulate::{FreeFloatingDynamics, LawError, MomentumKinematics};
+pub(crate) use crate::step::base_quaternion as quat;
+use crate::step::{central_differences, check_dt, Discrete, Manifold, PlanStep};
+use nalgebra::{DMatrix, Vector3, Vector6};
+use spacearm_dynamics::discrete::{
+    flat_to_tangent_into, tangent_to_flat_into, KinematicStep, StepMethod, StepModel,
+};
+use spacearm_dynamics::integrate::{
+    normalize_base_quaternion, unpack_configuration, unpack_state, Rk4, SemiImplicitEuler,
+};
+use spacearm_dynamics::simulate::{FreeFloatingDynamics, LawError};
 use spacearm_dynamics::{
-    base_twist_from_momentum, crba, AboutWorldOrigin, DynamicsData, GeneralizedInertia, Momentum,
+    base_twist_from_momentum, crba, AboutWorldOrigin, DynamicsData, DynamicsError,
+    GeneralizedInertia, Momentum,
 };
 use spacearm_kinematics::State;
 use spacearm_model::Model;
@@ -110,34 +119,14 @@ impl FloatingLayout {
         }
     }
 
-    /// `out = x ⊕ δx`.
+    /// `out = x ⊕ δx` ([`Manifold::FloatingBase`]).
     pub fn integrate(&self, x: &[f64], dx: &[f64], out: &mut [f64]) {
-        for i in 0..3 {
-            out[i] = x[i] + dx[i];
-        }
-        let q = quat(x);
-        let r = UnitQuaternion::from_scaled_axis(Vector3::new(dx[3], dx[4], dx[5])) * q;
-        out[3] = r.w;
-        out[4] = r.i;
-        out[5] = r.j;
-        out[6] = r.k;
-        for i in 7..x.len() {
-            out[i] = x[i] + dx[i - 1];
-        }
+        Manifold::FloatingBase.integrate(x, dx, out)
     }
 
-    /// `out = x1 ⊖ x0`.
+    /// `out = x1 ⊖ x0` ([`Manifold::FloatingBase`]).
     pub fn difference(&self, x0: &[f64], x1: &[f64], out: &mut [f64]) {
-        for i in 0..3 {
-            out[i] = x1[i] - x0[i];
-        }
-        let d = (quat(x1) * quat(x0).inverse()).scaled_axis();
-        out[3] = d.x;
-        out[4] = d.y;
-        out[5] = d.z;
-        for i in 7..x0.len() {
-            out[i - 1] = x1[i] - x0[i];
-        }
+        Manifold::FloatingBase.difference(x0, x1, out)
     }
 
     /// The flat state of a robot state (its velocity part as the layout has it).
@@ -160,11 +149,6 @@ impl FloatingLayout {
             }
         }
     }
-}
-
-/// The base attitude Q_b of a flat state.
-pub(crate) fn quat(x: &[f64]) -> UnitQuaternion<f64> {
-    UnitQuaternion::from_quaternion(Quaternion::new(x[3], x[4], x[5], x[6]))
 }
 
 /// Reads a flat state into a full robot [`State`] (world frame). The
@@ -253,68 +237,6 @@ pub struct HeldControl {
 /// A shared [`HeldControl`].
 pub type SharedControl = Rc<RefCell<HeldControl>>;
 
-/// The kinematic free-floating model (see the module docs).
-pub struct KinematicFloating<'a> {
-    layout: FloatingLayout,
-    control: JointControl,
-    dt: f64,
-    system: MomentumKinematics<'a>,
-    rk4: Rk4,
-    held: SharedControl,
-    y: Vec<f64>,
-}
-
-impl<'a> KinematicFloating<'a> {
-    /// `model` under joint-rate or joint-acceleration controls with knot
-    /// interval `dt` (s) at the conserved momentum `momentum` ([P; L_O]).
-    pub fn new(
-        model: &'a Model,
-        control: JointControl,
-        dt: f64,
-        momentum: Momentum<AboutWorldOrigin>,
-    ) -> Result<Self, PlanError> {
-        check_dt(dt)?;
-        let n = model.dof();
-        let held: SharedControl = Rc::new(RefCell::new(HeldControl {
-            value: vec![0.0; n],
-            slope: vec![0.0; n],
-            t0: 0.0,
-        }));
-        let law = held_rate_law(held.clone());
-        let system = MomentumKinematics::new(model, law, momentum);
-        Ok(Self {
-            layout: FloatingLayout {
-                n,
-                velocity: match control {
-                    JointControl::Rates => VelocityPart::None,
-                    JointControl::Accelerations => VelocityPart::JointRates,
-                },
-            },
-            control,
-            dt,
-            system,
-            rk4: Rk4::new(7 + n),
-            held,
-            y: vec![0.0; 7 + n],
-        })
-    }
-
-    /// The layout of x.
-    pub fn layout(&self) -> FloatingLayout {
-        self.layout
-    }
-
-    /// The controls' kind.
-    pub fn control(&self) -> JointControl {
-        self.control
-    }
-
-    /// The conserved momentum [P; L_O].
-    pub fn momentum(&self) -> Momentum<AboutWorldOrigin> {
-        self.system.momentum()
-    }
-}
-
 /// The rate law of a [`HeldControl`]: q̇(t) = value + (t − t0) slope.
 pub fn held_rate_law(
     held: SharedControl,
@@ -338,87 +260,162 @@ pub fn held_torque_law(
     }
 }
 
-fn check_dt(dt: f64) -> Result<(), PlanError> {
-    if dt.is_finite() && dt > 0.0 {
-        Ok(())
-    } else {
-        Err(PlanError::BadProblem(format!(
-            "the knot interval must be positive and finite, got {dt} s"
-        )))
+/// The free-floating kinematic model as a discrete step model: with
+/// [`JointControl::Rates`] exactly [`KinematicStep`] (y = [r_b, Q_b, q],
+/// u = q̇); with [`JointControl::Accelerations`] y = [r_b, Q_b, q, q̇],
+/// u = q̈ and ẏ = [ṙ_b, Q̇_b, q̇ (from [`KinematicStep`] at q̇), u] — RK4 on
+/// it is RK4 of the kinematic model with q̇(t) = q̇₀ + t q̈ over the step,
+/// what the Simulator integrates with the held rate law of the replay.
+#[derive(Debug, Clone)]
+pub struct JointKinematics<'a> {
+    inner: KinematicStep<'a>,
+    control: JointControl,
+    n: usize,
+    /// ∂ẏ_c/∂y_c and ∂ẏ_c/∂q̇ of the configuration part (accelerations).
+    fy_c: DMatrix<f64>,
+    fu_c: DMatrix<f64>,
+}
+
+impl<'a> JointKinematics<'a> {
+    /// `model` under `control` at the conserved `momentum` ([P; L_O]).
+    pub fn new(
+        model: &'a Model,
+        control: JointControl,
+        momentum: Momentum<AboutWorldOrigin>,
+    ) -> Result<Self, PlanError> {
+        let inner = KinematicStep::new(model, momentum)
+            .map_err(|e| PlanError::BadProblem(e.to_string()))?;
+        let n = model.nv();
+        Ok(Self {
+            inner,
+            control,
+            n,
+            fy_c: DMatrix::zeros(7 + n, 7 + n),
+            fu_c: DMatrix::zeros(7 + n, n),
+        })
+    }
+
+    fn accel(&self) -> bool {
+        self.control == JointControl::Accelerations
     }
 }
 
-/// The [`StepModel`] methods a free-floating model takes from its layout
-/// (fields `layout: FloatingLayout`, `dt: f64`).
-macro_rules! layout_methods {
-    () => {
-        fn nx(&self) -> usize {
-            self.layout.nx()
+impl StepModel for JointKinematics<'_> {
+    fn flat_dim(&self) -> usize {
+        7 + self.n + if self.accel() { self.n } else { 0 }
+    }
+    fn tangent_dim(&self) -> usize {
+        self.flat_dim() - 1
+    }
+    fn control_dim(&self) -> usize {
+        self.n
+    }
+    fn configuration_len(&self) -> Option<usize> {
+        None
+    }
+    fn rate(&mut self, y: &[f64], u: &[f64], dy: &mut [f64]) -> Result<(), DynamicsError> {
+        if !self.accel() {
+            return self.inner.rate(y, u, dy);
         }
-        fn ndx(&self) -> usize {
-            self.layout.ndx()
+        let c = 7 + self.n;
+        self.inner.rate(&y[..c], &y[c..], &mut dy[..c])?;
+        dy[c..].copy_from_slice(u);
+        Ok(())
+    }
+    fn rate_jacobians(
+        &mut self,
+        y: &[f64],
+        u: &[f64],
+        dy: &mut [f64],
+        fy: &mut DMatrix<f64>,
+        fu: &mut DMatrix<f64>,
+    ) -> Result<(), DynamicsError> {
+        if !self.accel() {
+            return self.inner.rate_jacobians(y, u, dy, fy, fu);
         }
-        fn nu(&self) -> usize {
-            self.layout.n
-        }
-        fn dt(&self) -> f64 {
-            self.dt
-        }
-        fn integrate(&self, x: &[f64], dx: &[f64], out: &mut [f64]) {
-            self.layout.integrate(x, dx, out)
-        }
-        fn difference(&self, x0: &[f64], x1: &[f64], out: &mut [f64]) {
-            self.layout.difference(x0, x1, out)
-        }
-    };
-}
-
-impl StepModel for KinematicFloating<'_> {
-    layout_methods!();
-
-    fn step(&mut self, x: &[f64], u: &[f64], next: &mut [f64]) -> Result<(), PlanError> {
-        let n = self.layout.n;
-        {
-            let mut h = self.held.borrow_mut();
-            h.t0 = 0.0;
-            match self.control {
-                JointControl::Rates => {
-                    h.value.copy_from_slice(&u[..n]);
-                    h.slope.iter_mut().for_each(|s| *s = 0.0);
-                }
-                JointControl::Accelerations => {
-                    h.value.copy_from_slice(&x[7 + n..7 + 2 * n]);
-                    h.slope.copy_from_slice(&u[..n]);
-                }
-            }
-        }
-        self.y.copy_from_slice(&x[..7 + n]);
-        self.rk4
-            .step(&mut self.system, 0.0, &mut self.y, self.dt)
-            .map_err(|source| PlanError::Step { knot: 0, source })?;
-        next[..7 + n].copy_from_slice(&self.y);
-        if self.control == JointControl::Accelerations {
-            for k in 0..n {
-                next[7 + n + k] = x[7 + n + k] + self.dt * u[k];
-            }
+        let (n, c) = (self.n, 7 + self.n);
+        self.inner.rate_jacobians(
+            &y[..c],
+            &y[c..],
+            &mut dy[..c],
+            &mut self.fy_c,
+            &mut self.fu_c,
+        )?;
+        dy[c..].copy_from_slice(u);
+        fy.fill(0.0);
+        fu.fill(0.0);
+        fy.view_mut((0, 0), (c, c)).copy_from(&self.fy_c);
+        fy.view_mut((0, c), (c, n)).copy_from(&self.fu_c);
+        for i in 0..n {
+            fu[(c + i, i)] = 1.0;
         }
         Ok(())
     }
+    fn tangent_to_flat(&self, y: &[f64], out: &mut DMatrix<f64>) {
+        tangent_to_flat_into(y, out);
+    }
+    fn flat_to_tangent(&self, y: &[f64], out: &mut DMatrix<f64>) {
+        flat_to_tangent_into(y, out);
+    }
+    fn normalize(&self, y: &mut [f64]) {
+        normalize_base_quaternion(y);
+    }
+}
 
-    fn control_names(&self) -> Vec<String> {
-        let m = self.system.model();
-        let unit = match self.control {
+/// The kinematic free-floating model (see the module docs): RK4 steps of
+/// [`JointKinematics`].
+pub type KinematicFloating<'a> = Discrete<JointKinematics<'a>>;
+
+impl<'a> Discrete<JointKinematics<'a>> {
+    /// `model` under joint-rate or joint-acceleration controls with knot
+    /// interval `dt` (s) at the conserved momentum `momentum` ([P; L_O]).
+    pub fn new(
+        model: &'a Model,
+        control: JointControl,
+        dt: f64,
+        momentum: Momentum<AboutWorldOrigin>,
+    ) -> Result<Self, PlanError> {
+        let unit = match control {
             JointControl::Rates => "qd",
             JointControl::Accelerations => "qdd",
         };
-        m.joints()
+        let names = model
+            .joints()
             .iter()
             .map(|j| format!("{unit}_{}", j.name))
-            .collect()
+            .collect();
+        let m = JointKinematics::new(model, control, momentum)?;
+        Self::from_model(m, StepMethod::Rk4, dt, Manifold::FloatingBase, names)
+    }
+
+    /// The layout of x.
+    pub fn layout(&self) -> FloatingLayout {
+        FloatingLayout {
+            n: self.model().n,
+            velocity: match self.model().control {
+                JointControl::Rates => VelocityPart::None,
+                JointControl::Accelerations => VelocityPart::JointRates,
+            },
+        }
+    }
+
+    /// The controls' kind.
+    pub fn control(&self) -> JointControl {
+        self.model().control
+    }
+
+    /// The conserved momentum [P; L_O].
+    pub fn momentum(&self) -> Momentum<AboutWorldOrigin> {
+        self.model().inner.momentum()
     }
 }
 
 /// The torque-driven free-floating model (see the module docs).
+///
+/// TEMPORARY: until `spacearm_dynamics::discrete` has the torque-driven
+/// free-floating step model, this steps the Simulator's own system and
+/// integrator and takes A, B by central differences
+/// ([`central_differences`]); it becomes a [`Discrete`] of that model.
 pub struct TorqueFloating<'a> {
     layout: FloatingLayout,
     dt: f64,
@@ -467,8 +464,36 @@ impl<'a> TorqueFloating<'a> {
     }
 }
 
-impl StepModel for TorqueFloating<'_> {
-    layout_methods!();
+impl PlanStep for TorqueFloating<'_> {
+    fn nx(&self) -> usize {
+        self.layout.nx()
+    }
+    fn ndx(&self) -> usize {
+        self.layout.ndx()
+    }
+    fn nu(&self) -> usize {
+        self.layout.n
+    }
+    fn dt(&self) -> f64 {
+        self.dt
+    }
+    fn integrate(&self, x: &[f64], dx: &[f64], out: &mut [f64]) {
+        self.layout.integrate(x, dx, out)
+    }
+    fn difference(&self, x0: &[f64], x1: &[f64], out: &mut [f64]) {
+        self.layout.difference(x0, x1, out)
+    }
+    fn derivatives(
+        &mut self,
+        x: &[f64],
+        u: &[f64],
+        next: &mut [f64],
+        a: &mut DMatrix<f64>,
+        b: &mut DMatrix<f64>,
+    ) -> Result<(), PlanError> {
+        self.step(x, u, next)?;
+        central_differences(self, x, u, a, b)
+    }
 
     fn step(&mut self, x: &[f64], u: &[f64], next: &mut [f64]) -> Result<(), PlanError> {
         self.held.borrow_mut().value.copy_from_slice(u);

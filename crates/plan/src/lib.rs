@@ -5,11 +5,11 @@
 //! disturbance under joint, rate and torque limits, base reorientation by
 //! arm motion alone, rest-to-rest moves that leave no residual vibration.
 //!
-//! - [`step`]: the discrete dynamics a plan is solved on ([`StepModel`]):
+//! - [`step`]: the discrete dynamics a plan is solved on ([`PlanStep`]):
 //!   step, the state manifold's ⊕/⊖ and the step's tangent-space
-//!   derivatives A, B — central differences of the library's own step
-//!   until the analytic step derivatives land (a stop-gap, tested; a model
-//!   overrides [`StepModel::step_derivatives`] and nothing else changes).
+//!   derivatives A, B — a [`spacearm_dynamics::discrete`] step model
+//!   stepped by its [`DiscreteStep`](spacearm_dynamics::discrete::DiscreteStep)
+//!   ([`step::Discrete`]): the Simulator's own step, analytic derivatives.
 //! - [`floating`]: the free-floating kinematic model (joint rates or
 //!   accelerations as controls, the base from eq. 7 at the given momentum)
 //!   and the torque-driven free-floating model, on the library's own
@@ -67,6 +67,8 @@ pub mod cost;
 mod error;
 pub mod ets7;
 pub mod floating;
+mod ilqr;
+mod lagrangian;
 pub mod problem;
 pub mod residuals;
 pub mod run;
@@ -79,4 +81,4 @@ pub use cost::{Constraint, Knots, Residual, Term};
 pub use error::PlanError;
 pub use problem::{Problem, Trajectory};
 pub use solver::{solve, IterationRecord, Solution, SolverSettings, StopReason};
-pub use step::StepModel;
+pub use step::{Discrete, Manifold, PlanStep};

@@ -11,13 +11,13 @@
 
 use crate::cost::{Constraint, Knots, Term};
 use crate::error::{check_finite, check_len, PlanError};
-use crate::step::StepModel;
+use crate::step::PlanStep;
 use nalgebra::{DMatrix, DVector};
 
 /// An optimal control problem (see the module docs).
 pub struct Problem<'a> {
     /// The discrete dynamics.
-    pub model: Box<dyn StepModel + 'a>,
+    pub model: Box<dyn PlanStep + 'a>,
     /// N, the number of knot intervals (≥ 1): states x_0 … x_N, controls
     /// u_0 … u_{N−1}.
     pub knots: usize,
@@ -47,7 +47,7 @@ pub struct Trajectory {
 impl<'a> Problem<'a> {
     /// A problem on `model` with `knots` intervals from `start`, no costs,
     /// no constraints, unbounded controls.
-    pub fn new(model: impl StepModel + 'a, knots: usize, start: Vec<f64>) -> Self {
+    pub fn new(model: impl PlanStep + 'a, knots: usize, start: Vec<f64>) -> Self {
         let nu = model.nu();
         Self {
             model: Box::new(model),
@@ -189,6 +189,34 @@ impl<'a> Problem<'a> {
         Ok((total, shares))
     }
 
+    /// The running cost of one knot, Δt Σ_running ½ Σᵢ wᵢ rᵢ(x, u)² (`r` scratch).
+    pub(crate) fn running_cost(
+        &mut self,
+        x: &[f64],
+        u: &[f64],
+        r: &mut Vec<f64>,
+    ) -> Result<f64, PlanError> {
+        let dt = self.model.dt();
+        let mut s = 0.0;
+        for t in &mut self.running {
+            r.resize(t.residual.dim(), 0.0);
+            t.residual.evaluate(x, u, r)?;
+            s += dt * half_weighted(&t.weights, r);
+        }
+        Ok(s)
+    }
+
+    /// The terminal cost Σ_terminal ½ Σᵢ wᵢ rᵢ(x_N)² (`r` scratch).
+    pub(crate) fn terminal_cost(&mut self, x: &[f64], r: &mut Vec<f64>) -> Result<f64, PlanError> {
+        let mut s = 0.0;
+        for t in &mut self.terminal {
+            r.resize(t.residual.dim(), 0.0);
+            t.residual.evaluate(x, &[], r)?;
+            s += half_weighted(&t.weights, r);
+        }
+        Ok(s)
+    }
+
     /// The largest violation of each constraint over its knots, divided by
     /// its tolerance's scale: (name, largest violation).
     pub fn violations(&mut self, traj: &Trajectory) -> Result<Vec<(String, f64)>, PlanError> {
@@ -223,13 +251,14 @@ impl<'a> Problem<'a> {
         let mut grads = vec![DVector::zeros(nu); n];
         let mut a = DMatrix::zeros(ndx, ndx);
         let mut b = DMatrix::zeros(ndx, nu);
+        let mut next = vec![0.0; self.model.nx()];
         for k in (0..n).rev() {
             self.running_quadratic(&traj.states[k], &traj.controls[k], &mut q)?;
             self.model
-                .step_derivatives(
+                .derivatives(
                     &traj.states[k],
                     &traj.controls[k],
-                    &traj.states[k + 1],
+                    &mut next,
                     &mut a,
                     &mut b,
                 )
@@ -360,7 +389,7 @@ impl Quadratic {
 }
 
 fn accumulate(
-    model: &dyn StepModel,
+    model: &dyn PlanStep,
     t: &mut Term<'_>,
     x: &[f64],
     u: &[f64],

@@ -11,12 +11,15 @@
 //! and, from [`crate::cost`], [`ControlEffort`](crate::cost::ControlEffort)
 //! (the controls' units) and
 //! [`StateCoordinates`](crate::cost::StateCoordinates) (joint positions in
-//! rad, joint rates in rad/s). Jacobians by central differences on the
+//! rad, joint rates in rad/s). [`BaseAttitude`]'s Jacobian is exact; the
+//! others are central differences on the
 //! tangent space (forward kinematics only).
 
 use crate::cost::Residual;
 use crate::error::PlanError;
 use crate::floating::{quat, FloatingLayout, StateReader};
+use crate::step::PlanStep;
+use nalgebra::DMatrix;
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 use spacearm_dynamics::{AboutWorldOrigin, Momentum};
 use spacearm_kinematics::{forward_kinematics, KinematicsData, State};
@@ -154,6 +157,35 @@ impl Residual for BaseAttitude {
     fn uses_control(&self) -> bool {
         false
     }
+    /// Exact: Q_b ⊕ δθ = exp(δθ) ⊗ Q_b turns r = φ into log(exp(δθ) exp(φ))
+    /// = φ + J_l(φ)⁻¹ δθ + O(δθ²), with the left Jacobian's inverse
+    /// J_l⁻¹(φ) = I − ½[φ]× + (1/θ² − (1 + cos θ)/(2θ sin θ)) [φ]×², θ = |φ|.
+    fn jacobians(
+        &mut self,
+        space: &dyn PlanStep,
+        x: &[f64],
+        u: &[f64],
+        rx: &mut DMatrix<f64>,
+        ru: &mut DMatrix<f64>,
+    ) -> Result<(), PlanError> {
+        crate::cost::zeroed(rx, ru, 3, space.ndx(), u.len());
+        let phi = (quat(x) * self.target.inverse()).scaled_axis();
+        let j = left_jacobian_inverse(&phi);
+        rx.view_mut((0, 3), (3, 3)).copy_from(&j);
+        Ok(())
+    }
+}
+
+/// J_l⁻¹(φ) of SO(3) (see [`BaseAttitude`]'s Jacobian); series below 1e-4 rad.
+pub fn left_jacobian_inverse(phi: &Vector3<f64>) -> Matrix3<f64> {
+    let t = phi.norm();
+    let k = phi.cross_matrix();
+    let c = if t < 1e-4 {
+        1.0 / 12.0 + t * t / 720.0
+    } else {
+        1.0 / (t * t) - (1.0 + t.cos()) / (2.0 * t * t.sin())
+    };
+    Matrix3::identity() - 0.5 * k + c * k * k
 }
 
 /// r = ω_b, the base angular rate (rad/s, world): from the state on the

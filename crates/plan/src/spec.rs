@@ -364,7 +364,7 @@ impl PlanSpec {
         for (k, d) in self.start.q_deg.iter().enumerate() {
             start.q[k] = d.to_radians();
         }
-        let (model_box, layout): (Box<dyn crate::step::StepModel + 'a>, FloatingLayout) =
+        let (model_box, layout): (Box<dyn crate::step::PlanStep + 'a>, FloatingLayout) =
             match self.model {
                 ModelKind::Kinematic => {
                     let c = match self.controls {

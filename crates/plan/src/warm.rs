@@ -118,7 +118,7 @@ pub fn track_path(
             }
             problem
                 .model
-                .step_derivatives(&states[k], &u, &next, &mut a, &mut b)
+                .derivatives(&states[k], &u, &mut next, &mut a, &mut b)
                 .map_err(|e| at_knot(e, k))?;
             let bt = DMatrix::from_fn(track.len(), nu, |i, j| b[(track[i], j)]);
             let mut h = bt.transpose() * &bt;

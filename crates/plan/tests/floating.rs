@@ -1,6 +1,6 @@
 //! The free-floating models and residuals of the planner on ETS-VII: the
-//! step derivatives (central differences, the stop-gap) predict the step to
-//! second order; the solver's gradient equals finite differences of the
+//! analytic step derivatives equal central differences of the step and
+//! predict it to second order; the solver's gradient equals finite differences of the
 //! total cost; bad problems give one-line errors or a not-converged report
 //! with a finite best iterate.
 
@@ -10,7 +10,8 @@ use spacearm_model::Model;
 use spacearm_plan::cost::{Constraint, ControlEffort, StateCoordinates, Term};
 use spacearm_plan::floating::{JointControl, KinematicFloating, StepIntegrator, TorqueFloating};
 use spacearm_plan::residuals::{BaseAngularRate, BaseAttitude, FramePosition};
-use spacearm_plan::{solve, Problem, SolverSettings, StepModel, StopReason};
+use spacearm_plan::step::central_differences;
+use spacearm_plan::{solve, PlanStep, Problem, SolverSettings, StopReason};
 use spacearm_test_support::robots::{ets7_standby, robot};
 
 fn start_state(model: &Model, layout: spacearm_plan::floating::FloatingLayout) -> Vec<f64> {
@@ -26,15 +27,28 @@ fn start_state(model: &Model, layout: spacearm_plan::floating::FloatingLayout) -
     x
 }
 
+/// The model's A, B equal central differences of its step (to 1e-6 of their
+/// scale), its derivative step equals its step, and
 /// ‖f(x ⊕ εd, u + εe) ⊖ f(x, u) − ε(A d + B e)‖ falls as ε² (second-order
 /// agreement): a wrong A or B leaves a first-order error.
-fn check_step_derivatives(m: &mut dyn StepModel, x: &[f64], u: &[f64]) {
+fn check_step_derivatives(m: &mut dyn PlanStep, x: &[f64], u: &[f64]) {
     let (nx, ndx, nu) = (m.nx(), m.ndx(), m.nu());
     let mut next = vec![0.0; nx];
     m.step(x, u, &mut next).unwrap();
     let mut a = DMatrix::zeros(ndx, ndx);
     let mut b = DMatrix::zeros(ndx, nu);
-    m.step_derivatives(x, u, &next, &mut a, &mut b).unwrap();
+    let mut next_d = vec![0.0; nx];
+    m.derivatives(x, u, &mut next_d, &mut a, &mut b).unwrap();
+    assert_eq!(next, next_d, "the derivative step is not the step");
+    let (mut fa, mut fb) = (DMatrix::zeros(ndx, ndx), DMatrix::zeros(ndx, nu));
+    central_differences(m, x, u, &mut fa, &mut fb).unwrap();
+    let scale = a.amax().max(b.amax()).max(1.0);
+    assert!(
+        (&a - &fa).amax() <= 1e-6 * scale && (&b - &fb).amax() <= 1e-6 * scale,
+        "A off by {:e}, B by {:e} (scale {scale:e})",
+        (&a - &fa).amax(),
+        (&b - &fb).amax()
+    );
     let d = DVector::from_fn(ndx, |i, _| ((i * 7 % 5) as f64 - 2.0) * 0.3);
     let e = DVector::from_fn(nu, |i, _| ((i * 3 % 4) as f64 - 1.5) * 0.4);
     let mut errs = Vec::new();
@@ -246,4 +260,31 @@ fn binding_joint_bound_is_met() {
         "the bound should bind ({})",
         top - q2
     );
+}
+
+/// The exact Jacobian of the base attitude residual equals central
+/// differences of the residual, at a 40° error (far from the small-angle
+/// series) and at 1e-6 rad (inside it).
+#[test]
+fn base_attitude_jacobian_matches_differences() {
+    use spacearm_plan::cost::{residual_differences, Residual};
+    let model = robot("ets7");
+    let m = TorqueFloating::new(&model, 0.05, StepIntegrator::SemiImplicitEuler).unwrap();
+    let x = start_state(&model, m.layout());
+    for angle in [0.7, 1e-6] {
+        let target = UnitQuaternion::from_scaled_axis(
+            nalgebra::Vector3::new(0.3, -0.5, 0.8).normalize() * angle,
+        );
+        let mut r = BaseAttitude::new(target);
+        let (mut rx, mut ru) = (DMatrix::zeros(0, 0), DMatrix::zeros(0, 0));
+        let (mut fx, mut fu) = (DMatrix::zeros(0, 0), DMatrix::zeros(0, 0));
+        r.jacobians(&m, &x, &[], &mut rx, &mut ru).unwrap();
+        residual_differences(&mut r, &m, &x, &[], &mut fx, &mut fu).unwrap();
+        assert!(
+            (&rx - &fx).amax() < 1e-8,
+            "{angle}: {:e}",
+            (&rx - &fx).amax()
+        );
+        assert!(rx.view((0, 3), (3, 3)).amax() > 0.9);
+    }
 }

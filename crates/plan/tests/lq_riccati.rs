@@ -4,7 +4,7 @@
 
 use nalgebra::{DMatrix, DVector};
 use spacearm_plan::cost::{ControlEffort, FnResidual, Term};
-use spacearm_plan::{solve, PlanError, Problem, SolverSettings, StepModel};
+use spacearm_plan::{solve, PlanError, PlanStep, Problem, SolverSettings};
 
 /// A double integrator per axis, x = [p; v] (2 axes), u = acceleration,
 /// exact discretization x⁺ = A x + B u with A = [I, Δt I; 0, I],
@@ -28,7 +28,7 @@ impl DoubleIntegrator {
     }
 }
 
-impl StepModel for DoubleIntegrator {
+impl PlanStep for DoubleIntegrator {
     fn nx(&self) -> usize {
         2 * self.axes
     }
@@ -45,6 +45,20 @@ impl StepModel for DoubleIntegrator {
         let (a, b) = self.matrices();
         let y = a * DVector::from_column_slice(x) + b * DVector::from_column_slice(u);
         next.copy_from_slice(y.as_slice());
+        Ok(())
+    }
+    fn derivatives(
+        &mut self,
+        x: &[f64],
+        u: &[f64],
+        next: &mut [f64],
+        a: &mut DMatrix<f64>,
+        b: &mut DMatrix<f64>,
+    ) -> Result<(), PlanError> {
+        self.step(x, u, next)?;
+        let (am, bm) = self.matrices();
+        a.copy_from(&am);
+        b.copy_from(&bm);
         Ok(())
     }
     fn integrate(&self, x: &[f64], dx: &[f64], out: &mut [f64]) {
