@@ -35,6 +35,7 @@ pub mod control;
 pub mod deflection;
 mod error;
 pub mod modes;
+pub mod step;
 pub mod system;
 
 pub use config::{BaseParameters, DirectionMask, DIRECTION_NAMES};
@@ -45,6 +46,7 @@ pub use modes::{base_modes, base_modes_from, modes_at_zero, BaseMode, BaseModes,
 /// The one torque-law and rate-law traits of the workspace (a flexible-base
 /// law is one on [`FlexibleBaseModel`] and [`Snapshot`]).
 pub use spacearm_dynamics::simulate::{LawError, RateLaw, TorqueLaw, ZeroTorque};
+pub use step::spring_damper_jacobians;
 pub use system::{
     energy, Energy, FlexForward, FlexibleBaseModel, FlexibleBaseSystem, ForwardMethod,
     PowerBalance, Snapshot,

@@ -4,7 +4,7 @@
 //! [`crate::simulate::FreeFloatingDynamics`] integrates under a constant
 //! torque law and a fixed wrench list.
 
-use nalgebra::{DMatrix, Vector3};
+use nalgebra::{DMatrix, Matrix6, Vector3, Vector6};
 use spacearm_kinematics::State;
 use spacearm_model::{Model, Root};
 
@@ -31,22 +31,57 @@ use crate::simulate::apply_joint_damping;
 /// tangent directly ([`StepModel::tangent_velocity_jacobians`]); RK4 goes
 /// through the flat rate Jacobians.
 ///
+/// A base wrench that depends on the state ([`FreeFloatingStep::with_base_wrench`],
+/// a flexible base's spring-damper for instance) enters through its
+/// derivatives w.r.t. the base pose and twist, through H⁻¹'s base columns.
+///
 /// Limits: a free root (a planar or fixed root is a one-line error: its
 /// state's tangent is the root's, not the flat layout's), and joints of one
 /// coordinate each (revolute, prismatic; an inner floating, spherical or
 /// planar joint is a one-line error — its flat coordinates are not its
 /// tangent, and the Simulator's Munthe-Kaas stage corrections would have to
 /// be differentiated too).
-#[derive(Debug, Clone)]
 pub struct FreeFloatingStep<'a> {
     model: &'a Model,
     gravity: Vector3<f64>,
     wrenches: Vec<ExternalWrench>,
+    /// The fixed wrenches and the base wrench of the state, per evaluation.
+    loads: Vec<ExternalWrench>,
+    base: Option<Box<dyn BaseWrenchModel + 'a>>,
+    /// ∂[F_b; T_b]/∂[δr_b; δθ_b] and ∂[F_b; T_b]/∂[v_b; ω_b] of the base wrench.
+    base_dx: Matrix6<f64>,
+    base_dnu: Matrix6<f64>,
     state: State,
     tau: Vec<f64>,
     data: DynamicsData,
     derivs: DerivativesData,
     out: AbaDerivatives,
+}
+
+/// A base wrench [F_b; T_b] (world, T_b about r_b) that depends on the
+/// base's pose and twist, with its derivatives: the spring-damper of a
+/// flexible base (crates/flexible-base) for [`FreeFloatingStep::with_base_wrench`].
+pub trait BaseWrenchModel {
+    /// The wrench at `state` into `w`; with `jac`, its derivatives
+    /// ∂w/∂[δr_b; δθ_b] (δθ_b world, on the left; docs/CONVENTIONS.md,
+    /// *Derivatives*) and ∂w/∂[v_b; ω_b] (world) into the two matrices.
+    fn base_wrench(
+        &mut self,
+        state: &State,
+        w: &mut Vector6<f64>,
+        jac: Option<(&mut Matrix6<f64>, &mut Matrix6<f64>)>,
+    ) -> Result<(), DynamicsError>;
+}
+
+impl std::fmt::Debug for FreeFloatingStep<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("FreeFloatingStep")
+            .field("model", &self.model.name())
+            .field("gravity", &self.gravity)
+            .field("wrenches", &self.wrenches)
+            .field("base_wrench", &self.base.is_some())
+            .finish()
+    }
 }
 
 impl<'a> FreeFloatingStep<'a> {
@@ -65,6 +100,10 @@ impl<'a> FreeFloatingStep<'a> {
             model,
             gravity: Vector3::zeros(),
             wrenches: Vec::new(),
+            loads: Vec::with_capacity(1),
+            base: None,
+            base_dx: Matrix6::zeros(),
+            base_dnu: Matrix6::zeros(),
             state: State::zero(model),
             tau: vec![0.0; model.nv()],
             data: DynamicsData::new(model),
@@ -106,8 +145,32 @@ impl<'a> FreeFloatingStep<'a> {
                 });
             }
         }
+        self.loads = Vec::with_capacity(wrenches.len() + 1);
         self.wrenches = wrenches;
         Ok(self)
+    }
+
+    /// The same with a base wrench of the state (added to the fixed ones at
+    /// every evaluation, as the Simulator's base-wrench hook; differentiated
+    /// through [`BaseWrenchModel`]'s Jacobians).
+    pub fn with_base_wrench(mut self, base: Box<dyn BaseWrenchModel + 'a>) -> Self {
+        self.base = Some(base);
+        self
+    }
+
+    /// ν̇ = [v̇_b; ω̇_b; q̈] (world) at the flat state `y` under the joint
+    /// torques `u`, with ∂ν̇/∂x, ∂ν̇/∂ν (the joint damping and the base
+    /// wrench's dependence on the state included) and ∂ν̇/∂τ = H⁻¹ (its last
+    /// n columns are ∂ν̇/∂u): the model's forward-dynamics derivatives in
+    /// the tangent of docs/CONVENTIONS.md (*Derivatives*).
+    pub fn dynamics_derivatives(
+        &mut self,
+        y: &[f64],
+        u: &[f64],
+    ) -> Result<&AbaDerivatives, DynamicsError> {
+        self.load(y, u, true)?;
+        self.differentiate()?;
+        Ok(&self.out)
     }
 
     /// The robot.
@@ -125,8 +188,10 @@ impl<'a> FreeFloatingStep<'a> {
         &self.wrenches
     }
 
-    /// Reads `y` and forms τ = u − d q̇ (the Simulator's order of operations).
-    fn load(&mut self, y: &[f64], u: &[f64]) -> Result<(), DynamicsError> {
+    /// Reads `y`, forms τ = u − d q̇ (the Simulator's order of operations)
+    /// and the loads (the fixed wrenches, then the base wrench; with `jac`
+    /// its Jacobians).
+    fn load(&mut self, y: &[f64], u: &[f64], jac: bool) -> Result<(), DynamicsError> {
         let n = self.model.nv();
         check_len("y", y.len(), 13 + 2 * n)?;
         check_len("u", u.len(), n)?;
@@ -138,6 +203,22 @@ impl<'a> FreeFloatingStep<'a> {
         unpack_state(y, &mut self.state);
         self.tau.copy_from_slice(u);
         apply_joint_damping(self.model, self.state.qd.as_slice(), &mut self.tau);
+        self.loads.clear();
+        self.loads.extend_from_slice(&self.wrenches);
+        if let Some(base) = self.base.as_mut() {
+            let mut w = Vector6::zeros();
+            let j = jac.then_some((&mut self.base_dx, &mut self.base_dnu));
+            base.base_wrench(&self.state, &mut w, j)?;
+            if !w.iter().all(|x| x.is_finite()) {
+                return Err(DynamicsError::NonFinite {
+                    what: "base wrench",
+                });
+            }
+            self.loads.push(ExternalWrench::on_base(
+                w.fixed_rows::<3>(0).into_owned(),
+                w.fixed_rows::<3>(3).into_owned(),
+            ));
+        }
         Ok(())
     }
 
@@ -150,14 +231,30 @@ impl<'a> FreeFloatingStep<'a> {
             &self.state,
             &self.tau,
             &self.gravity,
-            &self.wrenches,
+            &self.loads,
             &mut self.out,
         )?;
         let d = 6 + self.model.nv();
+        let o = &mut self.out;
         for (k, &dk) in self.model.damping().iter().enumerate() {
             if dk != 0.0 {
                 for r in 0..d {
-                    self.out.dnu_dot_dnu[(r, 6 + k)] -= dk * self.out.dnu_dot_dtau[(r, 6 + k)];
+                    o.dnu_dot_dnu[(r, 6 + k)] -= dk * o.dnu_dot_dtau[(r, 6 + k)];
+                }
+            }
+        }
+        if self.base.is_some() {
+            // ν̇ += H⁻¹[:, base] δ[F_b; T_b], the wrench's own variation.
+            for r in 0..d {
+                for c in 0..6 {
+                    let (mut sx, mut sv) = (0.0, 0.0);
+                    for j in 0..6 {
+                        let hinv = o.dnu_dot_dtau[(r, j)];
+                        sx += hinv * self.base_dx[(j, c)];
+                        sv += hinv * self.base_dnu[(j, c)];
+                    }
+                    o.dnu_dot_dx[(r, c)] += sx;
+                    o.dnu_dot_dnu[(r, c)] += sv;
                 }
             }
         }
@@ -184,14 +281,14 @@ impl StepModel for FreeFloatingStep<'_> {
 
     /// `FreeFloatingDynamics::derivative` with τ_m = u.
     fn rate(&mut self, y: &[f64], u: &[f64], dy: &mut [f64]) -> Result<(), DynamicsError> {
-        self.load(y, u)?;
+        self.load(y, u, false)?;
         let nu_dot = crate::aba(
             self.model,
             &mut self.data,
             &self.state,
             &self.tau,
             &self.gravity,
-            &self.wrenches,
+            &self.loads,
         )?;
         let c = 7 + self.model.nv();
         dy[c..].copy_from_slice(nu_dot.as_slice());
@@ -207,7 +304,7 @@ impl StepModel for FreeFloatingStep<'_> {
         fy: &mut DMatrix<f64>,
         fu: &mut DMatrix<f64>,
     ) -> Result<(), DynamicsError> {
-        self.load(y, u)?;
+        self.load(y, u, true)?;
         self.differentiate()?;
         let n = self.model.nv();
         let c = 7 + n;
@@ -247,7 +344,7 @@ impl StepModel for FreeFloatingStep<'_> {
         fnu: &mut DMatrix<f64>,
         fu: &mut DMatrix<f64>,
     ) -> Result<bool, DynamicsError> {
-        self.load(y, u)?;
+        self.load(y, u, true)?;
         self.differentiate()?;
         let n = self.model.nv();
         nu_dot.copy_from_slice(self.out.nu_dot.as_slice());

@@ -50,7 +50,7 @@ use nalgebra::DMatrix;
 
 use crate::error::{check_len, check_shape, DynamicsError};
 
-pub use free_floating::FreeFloatingStep;
+pub use free_floating::{BaseWrenchModel, FreeFloatingStep};
 pub use kinematic::KinematicStep;
 pub use layout::{flat_to_tangent_into, tangent_to_flat_into};
 

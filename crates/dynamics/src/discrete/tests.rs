@@ -344,7 +344,7 @@ fn semi_implicit_tangent_route_equals_the_flat_route() {
         y[c + 3..c + 6].copy_from_slice(&[2.0, -3.0, 1.5]);
         let nt = 12 + 2 * n;
         let dt = 0.12;
-        let mut flat = FlatOnly(sys.clone());
+        let mut flat = FlatOnly(torque_step_setup(model, 400 + i as u64).0);
         let mut sys = sys;
         let mut step = DiscreteStep::new(&sys, StepMethod::SemiImplicitEuler);
         let (mut a1, mut b1) = (DMatrix::zeros(nt, nt), DMatrix::zeros(nt, n));
