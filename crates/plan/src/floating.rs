@@ -29,15 +29,14 @@
 
 use crate::error::PlanError;
 pub(crate) use crate::step::base_quaternion as quat;
-use crate::step::{central_differences, check_dt, Discrete, Manifold, PlanStep};
+use crate::step::{Discrete, Manifold};
 use nalgebra::{DMatrix, Vector3, Vector6};
 use spacearm_dynamics::discrete::{
-    flat_to_tangent_into, tangent_to_flat_into, KinematicStep, StepMethod, StepModel,
+    flat_to_tangent_into, tangent_to_flat_into, FreeFloatingStep, KinematicStep, StepMethod,
+    StepModel,
 };
-use spacearm_dynamics::integrate::{
-    normalize_base_quaternion, unpack_configuration, unpack_state, Rk4, SemiImplicitEuler,
-};
-use spacearm_dynamics::simulate::{FreeFloatingDynamics, LawError};
+use spacearm_dynamics::integrate::{normalize_base_quaternion, unpack_configuration, unpack_state};
+use spacearm_dynamics::simulate::LawError;
 use spacearm_dynamics::{
     base_twist_from_momentum, crba, AboutWorldOrigin, DynamicsData, DynamicsError,
     GeneralizedInertia, Momentum,
@@ -410,109 +409,41 @@ impl<'a> Discrete<JointKinematics<'a>> {
     }
 }
 
-/// The torque-driven free-floating model (see the module docs).
-///
-/// TEMPORARY: until `spacearm_dynamics::discrete` has the torque-driven
-/// free-floating step model, this steps the Simulator's own system and
-/// integrator and takes A, B by central differences
-/// ([`central_differences`]); it becomes a [`Discrete`] of that model.
-pub struct TorqueFloating<'a> {
-    layout: FloatingLayout,
-    dt: f64,
-    integrator: StepIntegrator,
-    system: FreeFloatingDynamics<'a>,
-    euler: SemiImplicitEuler,
-    rk4: Rk4,
-    held: SharedControl,
-}
+/// The torque-driven free-floating model (see the module docs): steps of
+/// [`FreeFloatingStep`] (u = τ_m, no gravity, no external wrench).
+pub type TorqueFloating<'a> = Discrete<FreeFloatingStep<'a>>;
 
-impl<'a> TorqueFloating<'a> {
+impl<'a> Discrete<FreeFloatingStep<'a>> {
     /// `model` driven by joint torques with knot interval `dt` (s), one step
     /// of `integrator` per interval, no gravity, no external wrench.
     pub fn new(model: &'a Model, dt: f64, integrator: StepIntegrator) -> Result<Self, PlanError> {
-        check_dt(dt)?;
-        let n = model.dof();
-        let held: SharedControl = Rc::new(RefCell::new(HeldControl {
-            value: vec![0.0; n],
-            slope: vec![0.0; n],
-            t0: 0.0,
-        }));
-        let system = FreeFloatingDynamics::new(model, held_torque_law(held.clone()));
-        let layout = FloatingLayout {
-            n,
-            velocity: VelocityPart::Full,
+        let step =
+            FreeFloatingStep::new(model).map_err(|e| PlanError::BadProblem(e.to_string()))?;
+        let names = model
+            .joints()
+            .iter()
+            .map(|j| format!("tau_{}", j.name))
+            .collect();
+        let method = match integrator {
+            StepIntegrator::SemiImplicitEuler => StepMethod::SemiImplicitEuler,
+            StepIntegrator::Rk4 => StepMethod::Rk4,
         };
-        Ok(Self {
-            layout,
-            dt,
-            integrator,
-            system,
-            euler: SemiImplicitEuler::new(layout.nx()),
-            rk4: Rk4::new(layout.nx()),
-            held,
-        })
+        Self::from_model(step, method, dt, Manifold::FloatingBase, names)
     }
 
     /// The layout of x.
     pub fn layout(&self) -> FloatingLayout {
-        self.layout
+        FloatingLayout {
+            n: self.model().model().nv(),
+            velocity: VelocityPart::Full,
+        }
     }
 
     /// The integrator of a knot interval.
     pub fn integrator(&self) -> StepIntegrator {
-        self.integrator
-    }
-}
-
-impl PlanStep for TorqueFloating<'_> {
-    fn nx(&self) -> usize {
-        self.layout.nx()
-    }
-    fn ndx(&self) -> usize {
-        self.layout.ndx()
-    }
-    fn nu(&self) -> usize {
-        self.layout.n
-    }
-    fn dt(&self) -> f64 {
-        self.dt
-    }
-    fn integrate(&self, x: &[f64], dx: &[f64], out: &mut [f64]) {
-        self.layout.integrate(x, dx, out)
-    }
-    fn difference(&self, x0: &[f64], x1: &[f64], out: &mut [f64]) {
-        self.layout.difference(x0, x1, out)
-    }
-    fn derivatives(
-        &mut self,
-        x: &[f64],
-        u: &[f64],
-        next: &mut [f64],
-        a: &mut DMatrix<f64>,
-        b: &mut DMatrix<f64>,
-    ) -> Result<(), PlanError> {
-        self.step(x, u, next)?;
-        central_differences(self, x, u, a, b)
-    }
-
-    fn step(&mut self, x: &[f64], u: &[f64], next: &mut [f64]) -> Result<(), PlanError> {
-        self.held.borrow_mut().value.copy_from_slice(u);
-        next.copy_from_slice(x);
-        let r = match self.integrator {
-            StepIntegrator::SemiImplicitEuler => {
-                self.euler.step(&mut self.system, 0.0, next, self.dt)
-            }
-            StepIntegrator::Rk4 => self.rk4.step(&mut self.system, 0.0, next, self.dt),
-        };
-        r.map_err(|source| PlanError::Step { knot: 0, source })
-    }
-
-    fn control_names(&self) -> Vec<String> {
-        self.system
-            .model()
-            .joints()
-            .iter()
-            .map(|j| format!("tau_{}", j.name))
-            .collect()
+        match self.method() {
+            StepMethod::SemiImplicitEuler => StepIntegrator::SemiImplicitEuler,
+            StepMethod::Rk4 => StepIntegrator::Rk4,
+        }
     }
 }

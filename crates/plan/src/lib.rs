@@ -12,8 +12,9 @@
 //!   ([`step::Discrete`]): the Simulator's own step, analytic derivatives.
 //! - [`floating`]: the free-floating kinematic model (joint rates or
 //!   accelerations as controls, the base from eq. 7 at the given momentum)
-//!   and the torque-driven free-floating model, on the library's own
-//!   systems and integrators.
+//!   and the torque-driven free-floating model, the
+//!   [`spacearm_dynamics::discrete`] step models (`KinematicStep`,
+//!   `FreeFloatingStep`) behind [`step::Discrete`].
 //! - [`cost`]: residuals, weighted least-squares terms (each documented
 //!   with its units), state constraints; [`residuals`]: the free-floating
 //!   ones (hand pose, base attitude and rate, joint coordinates).
