@@ -82,8 +82,8 @@ pub use error::{check_eq, check_non_negative, check_positive, DynamicsError};
 pub use hybrid::{hybrid_dynamics, hybrid_dynamics_into, HybridResult};
 pub use kinematic_derivatives::KinematicModelDerivatives;
 pub use momentum::{
-    base_coupling, base_twist_from_momentum, center_of_mass_offset, generalized_jacobian,
-    kinetic_energy, momentum, momentum_about_com, split_rows,
+    base_coupling, base_rates_from_momentum, base_twist_from_momentum, center_of_mass_offset,
+    generalized_jacobian, kinetic_energy, momentum, momentum_about_com, split_rows,
 };
 pub use momentum_types::{AboutBase, AboutCom, AboutWorldOrigin, Momentum};
 pub use regressor::{

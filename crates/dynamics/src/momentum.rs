@@ -1,7 +1,11 @@
 //! Momentum, kinetic energy and the generalized Jacobian (SpaceDyn's
 //! `calc_gj`).
 
-use nalgebra::{Cholesky, DMatrix, Matrix3xX, Matrix6, Matrix6xX, Vector3, Vector6, U6};
+use nalgebra::allocator::Allocator;
+use nalgebra::{
+    Cholesky, DMatrix, DefaultAllocator, Dim, Matrix3xX, Matrix6, Matrix6xX, OMatrix, OVector,
+    Vector3, Vector6, U6,
+};
 use spacearm_kinematics::{frame_jacobian, KinematicsData, State};
 use spacearm_model::{FrameId, Model};
 
@@ -100,16 +104,46 @@ pub fn base_twist_from_momentum(
     momentum: &Momentum<AboutBase>,
     partial_momentum: &Vector6<f64>,
 ) -> Result<Vector6<f64>, DynamicsError> {
+    base_rates_from_momentum(h_b, &momentum.to_vector(), partial_momentum, "H_b")
+}
+
+/// Eq. 7 solved for the base on any root (docs/CONVENTIONS.md, "Root
+/// joint"), generic in m_b: `ν_b,r = H_b,r⁻¹ (L_r − L_m,r)` with `h_b` =
+/// H_b,r = P_bᵀ H_b P_b (m_b×m_b), `momentum_rows` = L_r the root's m_b
+/// rows of [P; L_b] (L_b **about the base origin r_b**; planar: P_x, P_y
+/// and L_z) and `partial_momentum` = L_m,r = H_bm,r φ̇ (m_b, eq. 8). m_b = 6
+/// is [`base_twist_from_momentum`] (which calls this), m_b = 3 the planar
+/// base rates [ẋ_b; ẏ_b; ψ̇_b], m_b = 0 (a fixed root) the empty vector.
+/// `what` names H_b,r in the not-positive-definite error. The one
+/// Cholesky solve of eq. 7 in the workspace.
+pub fn base_rates_from_momentum<B: Dim>(
+    h_b: &OMatrix<f64, B, B>,
+    momentum_rows: &OVector<f64, B>,
+    partial_momentum: &OVector<f64, B>,
+    what: &'static str,
+) -> Result<OVector<f64, B>, DynamicsError>
+where
+    DefaultAllocator: Allocator<B, B> + Allocator<B>,
+{
+    let mb = h_b.nrows();
+    check_shape("H_b", h_b.shape(), (mb, mb))?;
+    check_len("momentum (m_b rows)", momentum_rows.len(), mb)?;
+    check_len("partial momentum (m_b rows)", partial_momentum.len(), mb)?;
+    let rhs = momentum_rows - partial_momentum;
+    if mb == 0 {
+        return Ok(rhs);
+    }
     let chol = h_b
+        .clone()
         .cholesky()
-        .ok_or(DynamicsError::NotPositiveDefinite { what: "H_b" })?;
-    let twist = chol.solve(&(momentum.to_vector() - partial_momentum));
-    if !all_finite(twist.as_slice()) {
+        .ok_or(DynamicsError::NotPositiveDefinite { what })?;
+    let rates = chol.solve(&rhs);
+    if !all_finite(rates.as_slice()) {
         return Err(DynamicsError::NonFinite {
             what: "base twist from momentum (eq. 7)",
         });
     }
-    Ok(twist)
+    Ok(rates)
 }
 
 /// [`base_twist_from_momentum`] from the whole H of [`crba`] and the joint

@@ -258,24 +258,16 @@ pub fn root_base_twist(
     }
     let m = momentum.to_vector();
     let h_b = DMatrix::from_fn(mb, mb, |i, j| h[(rows[i], rows[j])]);
-    let rhs = DVector::from_fn(mb, |i, _| {
-        m[rows[i]]
-            - qd.iter()
-                .enumerate()
-                .map(|(k, x)| h[(rows[i], 6 + k)] * x)
-                .sum::<f64>()
+    let l_r = DVector::from_fn(mb, |i, _| m[rows[i]]);
+    let partial = DVector::from_fn(mb, |i, _| {
+        qd.iter()
+            .enumerate()
+            .map(|(k, x)| h[(rows[i], 6 + k)] * x)
+            .sum::<f64>()
     });
-    let x = h_b
-        .cholesky()
-        .ok_or(DynamicsError::NotPositiveDefinite { what: "H_b (root)" })?
-        .solve(&rhs);
+    let x = crate::momentum::base_rates_from_momentum(&h_b, &l_r, &partial, "H_b (root)")?;
     for (i, &r) in rows.iter().enumerate() {
         twist[r] = x[i];
-    }
-    if !twist.iter().all(|v| v.is_finite()) {
-        return Err(DynamicsError::NonFinite {
-            what: "base twist from momentum (eq. 7, root)",
-        });
     }
     Ok(twist)
 }

@@ -7,7 +7,8 @@
 //! - **Reactionless path**: the hand moves along a straight line in the
 //!   plane while the base yaw is kept by the yaw-only reaction null space,
 //!   `[H̃_ωz,m; J_vm,xy] q̇ = [0; v]` (eq. 16 on the planar root,
-//!   [`spacearm_rns::equations::eq16_planar_yaw_stacked_into`]; v the
+//!   [`spacearm_rns::equations::eq16_17_stacked_system_into`] with the
+//!   yaw-only coupling (k = 1) over the hand's x and y rows (t = 2); v the
 //!   hand's planar velocity, a cosine profile plus a proportional term on
 //!   the hand's position error). The base translates (the linear momentum
 //!   stays zero) but does not turn.
@@ -207,7 +208,7 @@ impl YawReactionless {
         let p = self.ws.kin.frame_pose(model, self.hand).translation;
         let target = self.start + self.delta * s;
         let v = self.delta * ds + (target - Vector2::new(p.x, p.y)) * self.cfg.kp;
-        equations::eq16_planar_yaw_stacked_into(
+        equations::eq16_17_stacked_system_into(
             self.ws.rns.coupling_matrix(),
             j,
             &v,
@@ -244,7 +245,7 @@ pub fn run(model: &Model, cfg: &AirBearingConfig) -> Result<AirBearingResult, Rn
     // Path A: the yaw-only reactionless hand line.
     let law_a = YawReactionless {
         ws: RnsWorkspace::new(model, CouplingKind::Attitude, RankTolerance::DEFAULT)?,
-        task: TaskConstrained::new(n, CouplingKind::Attitude),
+        task: TaskConstrained::on_root(n, CouplingKind::Attitude, Root::Planar),
         hand,
         start: Vector2::from(start),
         delta,

@@ -38,7 +38,7 @@
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix3xX, Matrix6, Matrix6xX, Vector3, Vector6};
 use spacearm_dynamics::{coupling_blocks, crba, AboutBase, DynamicsData, Momentum};
 use spacearm_kinematics::State;
-use spacearm_model::{skew, Model};
+use spacearm_model::{skew, Model, Root};
 
 use crate::equations;
 use crate::error::{check_finite, check_shape, spd_cholesky, RnsError};
@@ -231,7 +231,8 @@ impl CouplingInertia {
         base_twist: &Vector6<f64>,
         qd: &DVector<f64>,
     ) -> Result<Momentum<AboutBase>, RnsError> {
-        equations::eq7_momentum(&self.h_b, &self.h_bm, base_twist, qd)
+        let l = equations::eq7_momentum(&self.h_b, &self.h_bm, base_twist, qd)?;
+        Ok(Momentum::from_vector(&l))
     }
 
     /// Eq. 8, the coupling (partial) momentum `H_bm q̇` = `[linear; angular
@@ -270,7 +271,47 @@ impl CouplingInertia {
         momentum_about_base: &Momentum<AboutBase>,
         qd: &DVector<f64>,
     ) -> Result<Vector6<f64>, RnsError> {
-        equations::eq7_base_twist(&self.h_b, &self.h_bm, momentum_about_base, qd)
+        equations::eq7_base_twist(Root::Free, &self.h_b, &self.h_bm, momentum_about_base, qd)
+    }
+
+    /// The root's blocks of H (docs/CONVENTIONS.md, "Root joint"):
+    /// H_b,r = P_bᵀ H_b P_b (m_b×m_b) and H_bm,r = P_bᵀ H_bm (m_b×n), the
+    /// rows and columns [`Root::base_indices`] of the free blocks (planar:
+    /// x, y and ω_z; fixed: none). The seed's eqs. 7 and 8 on that root
+    /// take these (allocating).
+    pub fn root_blocks(&self, root: Root) -> (DMatrix<f64>, DMatrix<f64>) {
+        let rows = root.base_indices();
+        let h_b = DMatrix::from_fn(rows.len(), rows.len(), |i, j| self.h_b[(rows[i], rows[j])]);
+        (h_b, self.h_bm.select_rows(rows))
+    }
+
+    /// Eq. 7 on a root, the momentum rows `H_b,r ẋ_b,r + H_bm,r q̇` (world,
+    /// m_b: [P; L_b] on the free root, [P_x; P_y; L_z] on a planar one, L
+    /// about the base origin r_b; empty on a fixed root) for the root's
+    /// base rates `base_rates` (m_b) and the joint rates `qd`
+    /// ([`equations::eq7_momentum`]).
+    pub fn root_momentum(
+        &self,
+        root: Root,
+        base_rates: &DVector<f64>,
+        qd: &DVector<f64>,
+    ) -> Result<DVector<f64>, RnsError> {
+        let (h_b, h_bm) = self.root_blocks(root);
+        equations::eq7_momentum(&h_b, &h_bm, base_rates, qd)
+    }
+
+    /// Eq. 7 on a root solved for the base: the root's base rates
+    /// H_b,r⁻¹ (P_bᵀ [P; L_b] − H_bm,r q̇) (m_b, world: [v_b; ω_b] free,
+    /// [ẋ_b; ẏ_b; ψ̇_b] planar, empty fixed) for a momentum **about the
+    /// base origin r_b** ([`equations::eq7_base_twist`]).
+    pub fn root_base_rates(
+        &self,
+        root: Root,
+        momentum_about_base: &Momentum<AboutBase>,
+        qd: &DVector<f64>,
+    ) -> Result<DVector<f64>, RnsError> {
+        let (h_b, h_bm) = self.root_blocks(root);
+        equations::eq7_base_twist(root, &h_b, &h_bm, momentum_about_base, qd)
     }
 
     /// H̃_ω⁻¹ H̃_ωm (3×n) into `out`: with zero angular momentum about the

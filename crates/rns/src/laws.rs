@@ -12,7 +12,7 @@ use crate::maneuver::{AttitudeFeedback, MaximumCoupling};
 use crate::nullspace::CouplingKind;
 use crate::reach::SingularityDamping;
 use crate::solve::{SolveInfo, Solver};
-use crate::task::{TaskConstrained, TaskSpace};
+use crate::task::{task_axes, TaskConstrained, TaskSpace};
 use crate::workspace::RnsWorkspace;
 
 pub use spacearm_dynamics::simulate::{LawError, RateLaw};
@@ -207,6 +207,8 @@ pub struct TaskLaw<F> {
     task_damping: Option<SingularityDamping>,
     last_task_sigma: f64,
     command: F,
+    /// The root's task rows of the last command ([`task_axes`]).
+    command_rows: DVector<f64>,
     out: DVector<f64>,
     stats: SolveStats,
 }
@@ -228,13 +230,14 @@ impl<F: TaskCommand> TaskLaw<F> {
         let n = model.dof();
         Ok(Self {
             ws: RnsWorkspace::new(model, kind, tol)?,
-            task: TaskConstrained::new(n, kind),
+            task: TaskConstrained::on_root(n, kind, model.root()),
             frame,
             space,
             solver,
             task_damping: None,
             last_task_sigma: f64::INFINITY,
             command,
+            command_rows: DVector::zeros(task_axes(model.root(), space).len()),
             out: DVector::zeros(n),
             stats: SolveStats::default(),
         })
@@ -300,8 +303,8 @@ impl<F: TaskCommand> TaskLaw<F> {
         let n = self.out.len();
         self.ws.update(model, state)?;
         let pose = self.ws.kin.frame_pose(model, self.frame);
-        let v = (self.command)(t, state, &pose);
-        check_finite("task command", v.as_slice())?;
+        let command = (self.command)(t, state, &pose);
+        check_finite("task command", command.as_slice())?;
         self.task.task_jacobian(
             model,
             &self.ws.kin,
@@ -309,23 +312,30 @@ impl<F: TaskCommand> TaskLaw<F> {
             self.frame,
             self.space,
         )?;
+        // The root's task rows of the world command (all three, or x, y /
+        // the yaw rate on a planar root).
+        let axes = task_axes(model.root(), self.space);
+        for (r, &a) in axes.iter().enumerate() {
+            self.command_rows[r] = command[a];
+        }
+        let v = &self.command_rows;
         let k = self.ws.rns.rows();
         let info = if let Some(d) = &self.task_damping {
-            let r =
-                self.task
-                    .solve_in_null_space_damped_last(&self.ws.rns, &v, d, &mut self.out)?;
+            let r = self
+                .task
+                .solve_in_null_space_damped_last(&self.ws.rns, v, d, &mut self.out)?;
             self.last_task_sigma = r.sigma;
             r.info
-        } else if k + 3 == n && k == self.task.rows() {
+        } else if k + axes.len() == n && k == self.task.rows() {
             self.task.solve_stacked_last(
                 self.ws.rns.coupling_matrix(),
-                &v,
+                v,
                 &self.solver,
                 &mut self.out,
             )?
         } else {
             self.task
-                .solve_in_null_space_last(&self.ws.rns, &v, &self.solver, &mut self.out)?
+                .solve_in_null_space_last(&self.ws.rns, v, &self.solver, &mut self.out)?
         };
         self.stats.push(info);
         Ok(())

@@ -25,9 +25,9 @@
 //! Jacobian applies. A non-zero initial linear momentum adds the drift P/M
 //! to the hand velocity: the command is then relative to the centre of mass.
 
-use nalgebra::{DMatrix, DVector, Dim, Matrix, Matrix6xX, RawStorage, Vector3};
+use nalgebra::{DMatrix, DVector, Dim, Matrix, Matrix6xX, RawStorage, U1};
 use spacearm_kinematics::{frame_jacobian_into, KinematicsData};
-use spacearm_model::{FrameId, Model};
+use spacearm_model::{FrameId, Model, Root};
 
 use crate::coupling::CouplingInertia;
 use crate::equations;
@@ -47,6 +47,23 @@ pub enum TaskSpace {
     Angular,
 }
 
+/// The world axes (0 x, 1 y, 2 z) a task in `space` commands on `root`:
+/// all three on the free and the fixed root; on a planar root (an
+/// air-bearing table, docs/CONVENTIONS.md "Root joint") the hand's x and
+/// y velocity for [`TaskSpace::Linear`] and its yaw rate about world z for
+/// [`TaskSpace::Angular`] — the motions in the plane the base moves in.
+pub fn task_axes(root: Root, space: TaskSpace) -> &'static [usize] {
+    const XY: [usize; 2] = [0, 1];
+    const Z: [usize; 1] = [2];
+    if root != Root::Planar {
+        return &equations::ALL_AXES;
+    }
+    match space {
+        TaskSpace::Linear => &XY,
+        TaskSpace::Angular => &Z,
+    }
+}
+
 /// What [`TaskConstrained::solve_in_null_space_damped`] found.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DampedTaskSolve {
@@ -62,12 +79,16 @@ pub struct DampedTaskSolve {
 }
 
 /// Workspaces of the task-constrained reactionless rates for an n-joint
-/// model, a coupling of k rows (3 or 6) and a 3-row task. Allocation-free
-/// after [`TaskConstrained::new`].
+/// model on a root, a coupling of k rows ([`CouplingKind::rows_on`]: 6 or
+/// 3 on the free root, 3 or 1 on a planar one, 0 on a fixed one) and a
+/// task of t rows ([`task_axes`]: 3; on a planar root 2 for the hand's x,
+/// y velocity, 1 for its yaw rate). Allocation-free after
+/// [`TaskConstrained::new`] while the task space stays the same.
 #[derive(Debug, Clone)]
 pub struct TaskConstrained {
     n: usize,
     k: usize,
+    root: Root,
     jm: Matrix6xX<f64>,
     task_jacobian: DMatrix<f64>,
     stacked: DMatrix<f64>,
@@ -80,12 +101,20 @@ pub struct TaskConstrained {
 }
 
 impl TaskConstrained {
-    /// Workspaces for an n-joint model and a coupling of the given kind.
+    /// Workspaces for an n-joint model on the free root and a coupling of
+    /// the given kind.
     pub fn new(n: usize, kind: CouplingKind) -> Self {
-        let k = kind.rows();
+        Self::on_root(n, kind, Root::Free)
+    }
+
+    /// Workspaces for an n-joint model on `root` and a coupling of the
+    /// given kind (k = [`CouplingKind::rows_on`] rows).
+    pub fn on_root(n: usize, kind: CouplingKind, root: Root) -> Self {
+        let k = kind.rows_on(root);
         Self {
             n,
             k,
+            root,
             jm: Matrix6xX::zeros(n),
             task_jacobian: DMatrix::zeros(3, n),
             stacked: DMatrix::zeros(k + 3, n),
@@ -103,11 +132,56 @@ impl TaskConstrained {
         self.k
     }
 
-    /// The reactionless task Jacobian (3×n, world frame) of a frame's origin
-    /// (module docs): `J_v − J_Tg` for [`TaskSpace::Linear`]
-    /// ([`equations::eq14_linear_partial_jacobian_into`]), `J_ω` for
-    /// [`TaskSpace::Angular`] ([`equations::eq15_angular_partial_jacobian_into`]). `kin` must hold the forward kinematics of the
-    /// configuration `coupling` was computed at.
+    /// t, the task rows of the last [`TaskConstrained::task_jacobian`] (3
+    /// before the first).
+    pub fn task_rows(&self) -> usize {
+        self.rhs3.len()
+    }
+
+    /// The root the workspaces are for.
+    pub fn root(&self) -> Root {
+        self.root
+    }
+
+    /// Sizes the task-dependent buffers for a task of t rows (allocates
+    /// only when t changes).
+    fn size_for_task(&mut self, t: usize) {
+        if self.rhs3.len() == t {
+            return;
+        }
+        let (n, k) = (self.n, self.k);
+        self.task_jacobian = DMatrix::zeros(t, n);
+        self.stacked = DMatrix::zeros(k + t, n);
+        self.rhs = DVector::zeros(k + t);
+        self.stacked_solver = LinearSolver::new(k + t, n);
+        self.restricted = DMatrix::zeros(t, n);
+        self.restricted_solver = LinearSolver::new(t, n);
+        self.rhs3 = DVector::zeros(t);
+    }
+
+    /// Checks the task Jacobian (t×n) and rate (t, finite) and copies the
+    /// rate into the t-row buffer.
+    fn copy_task_rate<V: Dim, SV: RawStorage<f64, V, U1>>(
+        &mut self,
+        task_jacobian: &DMatrix<f64>,
+        task_rate: &Matrix<f64, V, U1, SV>,
+    ) -> Result<(), RnsError> {
+        let t = self.rhs3.len();
+        check_shape("task Jacobian", task_jacobian.shape(), (t, self.n))?;
+        check_len("task rate", task_rate.nrows(), t)?;
+        for i in 0..t {
+            self.rhs3[i] = task_rate[i];
+        }
+        check_finite("task rate", self.rhs3.as_slice())
+    }
+
+    /// The reactionless task Jacobian (t×n, world frame) of a frame's
+    /// origin (module docs), the rows [`task_axes`] of: `J_v − J_Tg` for
+    /// [`TaskSpace::Linear`] ([`equations::eq14_linear_partial_jacobian_into`];
+    /// `J_v` alone on a fixed root, whose base does not drift), `J_ω` for
+    /// [`TaskSpace::Angular`] ([`equations::eq15_angular_partial_jacobian_into`]).
+    /// `kin` must hold the forward kinematics of the configuration
+    /// `coupling` was computed at.
     pub fn task_jacobian(
         &mut self,
         model: &Model,
@@ -117,16 +191,22 @@ impl TaskConstrained {
         space: TaskSpace,
     ) -> Result<&DMatrix<f64>, RnsError> {
         check_len("coupling joints", coupling.dof(), self.n)?;
+        let axes = task_axes(self.root, space);
+        self.size_for_task(axes.len());
         frame_jacobian_into(model, kin, frame, &mut self.jm);
+        let drift = (self.root != Root::Fixed).then_some(&coupling.j_tg);
         match space {
             TaskSpace::Linear => equations::eq14_linear_partial_jacobian_into(
                 &self.jm,
-                Some(&coupling.j_tg),
+                drift,
+                axes,
                 &mut self.task_jacobian,
             )?,
-            TaskSpace::Angular => {
-                equations::eq15_angular_partial_jacobian_into(&self.jm, &mut self.task_jacobian)?
-            }
+            TaskSpace::Angular => equations::eq15_angular_partial_jacobian_into(
+                &self.jm,
+                axes,
+                &mut self.task_jacobian,
+            )?,
         }
         Ok(&self.task_jacobian)
     }
@@ -136,7 +216,7 @@ impl TaskConstrained {
         &self.task_jacobian
     }
 
-    /// The stacked system `[H; J]` of the last solve ((k+3)×n).
+    /// The stacked system `[H; J]` of the last solve ((k+t)×n).
     pub fn stacked_matrix(&self) -> &DMatrix<f64> {
         &self.stacked
     }
@@ -144,21 +224,27 @@ impl TaskConstrained {
     /// Solves the stacked system `[H; J] q̇ = [0; task_rate]` (the seed's
     /// eqs. 16 and 17 for `H = H̃_ωm` and `J = J_v − J_Tg` or `J_ω`;
     /// [`equations::eq16_17_stacked_system_into`])
-    /// into `qd`. For a square system (k + 3 = n, e.g. H̃_ωm and a 6-DOF
-    /// arm) any [`Solver`] applies; otherwise only the least-squares ones.
-    pub fn solve_stacked<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
+    /// into `qd`. `task_rate` has the task's t rows ([`task_axes`]). For a
+    /// square system (k + t = n, e.g. H̃_ωm and a 6-DOF arm, or the
+    /// yaw-only coupling and a three-joint arm on a planar root) any
+    /// [`Solver`] applies; otherwise only the least-squares ones.
+    pub fn solve_stacked<R: Dim, C: Dim, S: RawStorage<f64, R, C>, V: Dim, SV>(
         &mut self,
         coupling_matrix: &Matrix<f64, R, C, S>,
         task_jacobian: &DMatrix<f64>,
-        task_rate: &Vector3<f64>,
+        task_rate: &Matrix<f64, V, U1, SV>,
         solver: &Solver,
         qd: &mut DVector<f64>,
-    ) -> Result<SolveInfo, RnsError> {
+    ) -> Result<SolveInfo, RnsError>
+    where
+        SV: RawStorage<f64, V, U1>,
+    {
         check_shape(
             "coupling matrix",
             (coupling_matrix.nrows(), coupling_matrix.ncols()),
             (self.k, self.n),
         )?;
+        self.size_for_task(task_jacobian.nrows());
         equations::eq16_17_stacked_system_into(
             coupling_matrix,
             task_jacobian,
@@ -177,22 +263,25 @@ impl TaskConstrained {
 
     /// [`TaskConstrained::solve_stacked`] with the task Jacobian of the last
     /// [`TaskConstrained::task_jacobian`] call.
-    pub fn solve_stacked_last<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
+    pub fn solve_stacked_last<R: Dim, C: Dim, S: RawStorage<f64, R, C>, V: Dim, SV>(
         &mut self,
         coupling_matrix: &Matrix<f64, R, C, S>,
-        task_rate: &Vector3<f64>,
+        task_rate: &Matrix<f64, V, U1, SV>,
         solver: &Solver,
         qd: &mut DVector<f64>,
-    ) -> Result<SolveInfo, RnsError> {
+    ) -> Result<SolveInfo, RnsError>
+    where
+        SV: RawStorage<f64, V, U1>,
+    {
         self.with_last_jacobian(|t, j| t.solve_stacked(coupling_matrix, j, task_rate, solver, qd))
     }
 
     /// [`TaskConstrained::solve_in_null_space`] with the task Jacobian of the
     /// last [`TaskConstrained::task_jacobian`] call.
-    pub fn solve_in_null_space_last(
+    pub fn solve_in_null_space_last<V: Dim, SV: RawStorage<f64, V, U1>>(
         &mut self,
         rns: &ReactionNullSpace,
-        task_rate: &Vector3<f64>,
+        task_rate: &Matrix<f64, V, U1, SV>,
         solver: &Solver,
         qd: &mut DVector<f64>,
     ) -> Result<SolveInfo, RnsError> {
@@ -211,10 +300,10 @@ impl TaskConstrained {
 
     /// [`TaskConstrained::solve_in_null_space_damped`] with the task
     /// Jacobian of the last [`TaskConstrained::task_jacobian`] call.
-    pub fn solve_in_null_space_damped_last(
+    pub fn solve_in_null_space_damped_last<V: Dim, SV: RawStorage<f64, V, U1>>(
         &mut self,
         rns: &ReactionNullSpace,
-        task_rate: &Vector3<f64>,
+        task_rate: &Matrix<f64, V, U1, SV>,
         damping: &SingularityDamping,
         qd: &mut DVector<f64>,
     ) -> Result<DampedTaskSolve, RnsError> {
@@ -232,26 +321,26 @@ impl TaskConstrained {
     /// hand slows in the direction it cannot follow; the constraint is
     /// never traded for the task. One SVD of J P; `rns` must be updated at
     /// the current configuration.
-    pub fn solve_in_null_space_damped(
+    pub fn solve_in_null_space_damped<V: Dim, SV: RawStorage<f64, V, U1>>(
         &mut self,
         rns: &ReactionNullSpace,
         task_jacobian: &DMatrix<f64>,
-        task_rate: &Vector3<f64>,
+        task_rate: &Matrix<f64, V, U1, SV>,
         damping: &SingularityDamping,
         qd: &mut DVector<f64>,
     ) -> Result<DampedTaskSolve, RnsError> {
         let n = self.n;
         check_len("RNS joints", rns.dof(), n)?;
-        check_shape("task Jacobian", task_jacobian.shape(), (3, n))?;
+        self.size_for_task(task_jacobian.nrows());
+        self.copy_task_rate(task_jacobian, task_rate)?;
         check_len("qd", qd.len(), n)?;
-        check_finite("task rate", task_rate.as_slice())?;
         self.restricted
             .gemm(1.0, task_jacobian, rns.projector(), 0.0);
         self.restricted_solver
             .factor(&self.restricted, "restricted Jacobian J P")?;
         let svd = self.restricted_solver.svd();
         let s = svd.singular_values();
-        let r = 3.min(rns.dim()).min(s.len());
+        let r = self.rhs3.len().min(rns.dim()).min(s.len());
         let sigma = if r == 0 { 0.0 } else { s[r - 1] };
         let lambda = damping.damping(sigma);
         let l2 = lambda * lambda;
@@ -260,7 +349,7 @@ impl TaskConstrained {
         for i in 0..r {
             let d = s[i] * s[i] + l2;
             if d > 0.0 {
-                let c = s[i] / d * svd.u().column(i).dot(task_rate);
+                let c = s[i] / d * svd.u().column(i).dot(&self.rhs3);
                 self.tmp.axpy(c, &svd.v().column(i), 1.0);
             }
         }
@@ -288,23 +377,22 @@ impl TaskConstrained {
     /// [`Solver::DampedLeastSquares`]), the reactionless joint rates that
     /// best realise the task; minimum-norm among them. `rns` must be updated
     /// at the current configuration.
-    pub fn solve_in_null_space(
+    pub fn solve_in_null_space<V: Dim, SV: RawStorage<f64, V, U1>>(
         &mut self,
         rns: &ReactionNullSpace,
         task_jacobian: &DMatrix<f64>,
-        task_rate: &Vector3<f64>,
+        task_rate: &Matrix<f64, V, U1, SV>,
         solver: &Solver,
         qd: &mut DVector<f64>,
     ) -> Result<SolveInfo, RnsError> {
         let n = self.n;
         check_len("RNS joints", rns.dof(), n)?;
-        check_shape("task Jacobian", task_jacobian.shape(), (3, n))?;
+        self.size_for_task(task_jacobian.nrows());
+        self.copy_task_rate(task_jacobian, task_rate)?;
         check_len("qd", qd.len(), n)?;
-        check_finite("task rate", task_rate.as_slice())?;
         solver.require_least_squares("least squares in the RNS")?;
         self.restricted
             .gemm(1.0, task_jacobian, rns.projector(), 0.0);
-        self.rhs3.copy_from(task_rate);
         let info = self.restricted_solver.solve_into(
             &self.restricted,
             &self.rhs3,

@@ -15,7 +15,7 @@ use spacearm_dynamics::{
     generalized_jacobian, momentum, momentum_about_com, DynamicsData, DynamicsError, Momentum,
 };
 use spacearm_kinematics::{frame_jacobian, KinematicsData};
-use spacearm_model::Model;
+use spacearm_model::{Model, Root};
 use spacearm_rns::coupling::CouplingInertia;
 use spacearm_rns::equations::*;
 use spacearm_rns::linalg::RankTolerance;
@@ -196,11 +196,11 @@ fn eq7_and_eq8_agree_with_the_dynamics_momentum() {
             let ours = eq7_momentum(&c.h_b, &c.h_bm, &twist, &state.qd).unwrap();
             let scale = l.to_vector().norm().max(1.0);
             assert!(
-                (ours.to_vector() - l.to_vector()).norm() <= 1e-11 * scale,
+                (ours - l.to_vector()).norm() <= 1e-11 * scale,
                 "{name}: eq. 7"
             );
             // Solved for the base, eq. 7 gives the twist back.
-            let back = eq7_base_twist(&c.h_b, &c.h_bm, &l, &state.qd).unwrap();
+            let back = eq7_base_twist(Root::Free, &c.h_b, &c.h_bm, &l, &state.qd).unwrap();
             assert!((back - twist).norm() <= 1e-9 * twist.norm(), "{name}: ẋ_b");
             // Its attitude reduction gives ω_b from L_g.
             let lg: Vector3<f64> = momentum_about_com(&model, &mut dd, &state).unwrap().angular;
@@ -224,7 +224,7 @@ fn eq7_reports_a_non_positive_definite_base_inertia() {
     let h_bm = Matrix6xX::zeros(2);
     let qd = DVector::zeros(2);
     assert_eq!(
-        eq7_base_twist(&h_b, &h_bm, &Momentum::zero(), &qd),
+        eq7_base_twist(Root::Free, &h_b, &h_bm, &Momentum::zero(), &qd),
         Err(RnsError::Dynamics(DynamicsError::NotPositiveDefinite {
             what: "H_b"
         }))
@@ -263,8 +263,9 @@ fn eq14_and_eq15_are_the_generalized_jacobian_on_the_attitude_rns() {
             let want = &jstar * &qd;
             let jm = frame_jacobian(&model, &ws.kin, f).j_m;
             let (mut jv, mut jw) = (DMatrix::zeros(3, n), DMatrix::zeros(3, n));
-            eq14_linear_partial_jacobian_into(&jm, Some(&ws.coupling.j_tg), &mut jv).unwrap();
-            eq15_angular_partial_jacobian_into(&jm, &mut jw).unwrap();
+            eq14_linear_partial_jacobian_into(&jm, Some(&ws.coupling.j_tg), &ALL_AXES, &mut jv)
+                .unwrap();
+            eq15_angular_partial_jacobian_into(&jm, &ALL_AXES, &mut jw).unwrap();
             let (v, w) = (&jv * &qd, &jw * &qd);
             let scale = want.norm().max(1e-6);
             assert!(
@@ -276,7 +277,7 @@ fn eq14_and_eq15_are_the_generalized_jacobian_on_the_attitude_rns() {
                 "{name}: eq. 15"
             );
             // The fixed-base J_vm (no J_Tg) misses the base's drift.
-            eq14_linear_partial_jacobian_into(&jm, None, &mut jv).unwrap();
+            eq14_linear_partial_jacobian_into(&jm, None, &ALL_AXES, &mut jv).unwrap();
             assert!(
                 (&jv * &qd - want.rows(0, 3)).norm() > 1e-6 * scale,
                 "{name}"
