@@ -11,11 +11,14 @@
 //! - `sweep`: without `--metrics` the CSV is the one the tool wrote before
 //!   `--metrics` existed (tests/golden, written by that version): header,
 //!   samples and postures byte-identical, the other numbers within 1e-12; with it the same columns come first and the new ones follow,
-//!   the translational σ_min of J* agreeing with an SVD of `spacearm eval`'s
-//!   GJ at the sample's posture.
+//!   the four metric columns agreeing with SVDs of `spacearm eval`'s GJ and
+//!   of the eq. 16/17 systems rebuilt from its H and J_m (nalgebra's SVD).
 
 use nalgebra::{DMatrix, Vector3};
 use serde_json::Value;
+use spacearm_test_support::independent::{
+    coupling_from_h, eq16_matrix, eq17_matrix, row_scaled_sigma_min, sigma_min,
+};
 
 mod common;
 use common::cli::{robot, robot_arg, spacearm, stdout_ok, vecf, TempDir};
@@ -41,18 +44,29 @@ fn error_line(args: &[&str]) -> String {
     e
 }
 
-/// `spacearm eval` of a state with `frame`: (frame position, GJ).
-fn eval_frame(dir: &TempDir, model: &str, state: &Value) -> (Vector3<f64>, DMatrix<f64>) {
+/// `spacearm eval` of a state (JSON).
+fn eval_json(dir: &TempDir, model: &str, state: &Value) -> Value {
     let p = dir.write("state.json", &state.to_string());
     let out = stdout_ok(
         &[],
         &spacearm(&["eval", model, "--state", p.to_str().unwrap()]),
     );
-    let v: Value = serde_json::from_str(&out).unwrap();
-    let pos = Vector3::from_vec(vecf(&v["frame_position"]));
-    let rows: Vec<Vec<f64>> = v["GJ"].as_array().unwrap().iter().map(vecf).collect();
-    let gj = DMatrix::from_fn(rows.len(), rows[0].len(), |i, j| rows[i][j]);
-    (pos, gj)
+    serde_json::from_str(&out).unwrap()
+}
+
+/// A matrix of `eval`'s JSON (an array of rows).
+fn matrix(v: &Value) -> DMatrix<f64> {
+    let rows: Vec<Vec<f64>> = v.as_array().unwrap().iter().map(vecf).collect();
+    DMatrix::from_fn(rows.len(), rows[0].len(), |i, j| rows[i][j])
+}
+
+/// `spacearm eval` of a state with `frame`: (frame position, GJ).
+fn eval_frame(dir: &TempDir, model: &str, state: &Value) -> (Vector3<f64>, DMatrix<f64>) {
+    let v = eval_json(dir, model, state);
+    (
+        Vector3::from_vec(vecf(&v["frame_position"])),
+        matrix(&v["GJ"]),
+    )
 }
 
 #[test]
@@ -443,19 +457,32 @@ fn sweep_default_output_is_unchanged_and_metrics_are_opt_in_columns() {
     assert!(sum["gj_sigma_min_linear"]["min"].is_number());
     let sum = read_json(&a.join("summary.json"));
     assert!(sum.get("gj_sigma_min_linear").is_none());
-    // Sample 3's σ_min of J*'s translational block against an SVD of the GJ
-    // that `spacearm eval` reports at its posture.
-    let line = with.lines().nth(4).unwrap();
-    let fields: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
-    let q = &fields[1..7];
-    let n = fields.len();
-    let state = serde_json::json!({"q": q, "frame": "hand"});
-    let (_, gj) = eval_frame(&dir, &ets7(), &state);
-    let sv = gj.rows(0, 3).into_owned().singular_values();
-    let want = sv.iter().copied().fold(f64::INFINITY, f64::min);
-    let got = fields[n - 4];
-    assert!(
-        (got - want).abs() < 1e-10 * want.max(1.0),
-        "{got} vs {want}"
-    );
+    // Every fourth sample's four metric columns against `spacearm eval`'s
+    // GJ, H and J_m at the sample's posture, with nalgebra's SVD
+    // (spacearm_test_support::independent: none of the library's coupling,
+    // task or singularity code).
+    let mut checked = 0;
+    for line in with.lines().skip(1).step_by(4) {
+        let fields: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        let q = &fields[1..7];
+        let n = fields.len();
+        let v = eval_json(&dir, &ets7(), &serde_json::json!({"q": q, "frame": "hand"}));
+        let (gj, h, j_m) = (matrix(&v["GJ"]), matrix(&v["H"]), matrix(&v["J_m"]));
+        let c = coupling_from_h(&h);
+        let want = [
+            sigma_min(&gj.rows(0, 3).into_owned()),
+            row_scaled_sigma_min(&gj),
+            row_scaled_sigma_min(&eq16_matrix(&c, &j_m)),
+            row_scaled_sigma_min(&eq17_matrix(&c, &j_m)),
+        ];
+        for (k, (got, want)) in fields[n - 4..].iter().zip(want).enumerate() {
+            assert!(
+                (got - want).abs() <= 1e-10 * want.max(1e-3),
+                "{}: {got} vs an SVD's {want} ({line})",
+                extra[k]
+            );
+        }
+        checked += 1;
+    }
+    assert_eq!(checked, 10);
 }

@@ -26,6 +26,7 @@
 mod laws;
 mod params;
 mod reach;
+mod summary;
 
 pub use laws::{find_law, law_names, Law, LawInfo, ReachLaw, LAWS};
 pub use params::{Params, Value};

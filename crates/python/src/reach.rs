@@ -213,15 +213,9 @@ fn reach_json(
     };
     let mut v = path_json(model, f, &rec);
     v["sigma"] = json!(r.sigma);
-    v["report"] = json!({
-        "stop": r.stop.to_string(),
-        "goal_reached": r.reached,
-        "time": rec.time.last().copied().unwrap_or(0.0),
-        "remaining": r.remaining_distance,
-        "initial_distance": r.initial_distance,
-        "final_hand_position": r.final_hand_position.as_slice(),
-        "min_sigma": r.min_sigma,
-    });
+    let mut report = r.to_json();
+    report["time"] = json!(rec.time.last().copied().unwrap_or(0.0));
+    v["report"] = report;
     Ok(v.to_string())
 }
 

@@ -100,19 +100,17 @@ pub fn simulate_on<'py>(
     if let Some(d) = out.rns_dimension {
         sim.2.set_item("rns_dimension", d)?;
     }
+    sim.2
+        .set_item("settings", json_value(py, &spec.settings_json())?)?;
     if let Some(r) = &out.reach {
-        let s = &sim.2;
-        s.set_item(
-            "final_hand_position",
-            r.final_hand_position.as_slice().to_vec(),
-        )?;
-        s.set_item("initial_distance", r.initial_distance)?;
-        s.set_item("remaining_distance", r.remaining_distance)?;
-        s.set_item("min_sigma", r.min_sigma)?;
-        s.set_item("reached", r.reached)?;
-        s.set_item("stop_reason", r.stop.to_string())?;
+        sim.2.set_item("reach", json_value(py, &r.to_json())?)?;
     }
     Ok((spec, out, sim))
+}
+
+/// A JSON value of the library's as the Python object `json.loads` makes.
+pub fn json_value<'py>(py: Python<'py>, v: &serde_json::Value) -> PyResult<Bound<'py, PyAny>> {
+    py.import("json")?.call_method1("loads", (v.to_string(),))
 }
 
 /// A (rows, cols) array from row-major numbers.

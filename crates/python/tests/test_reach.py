@@ -68,8 +68,8 @@ def test_reach_laws(ets7):
     assert np.linalg.norm(fixed["frame_position"][-1] - goal) > 0.01
     back = p0 - [0.3, 0.0, 0.0]
     rl = spacearm.reach(ets7, "hand", back, 20.0, law="reactionless", q=STANDBY, gain=1.0)
-    assert rl["report"]["remaining"] < 1e-3
-    assert rl["report"]["goal_reached"] == (rl["report"]["remaining"] <= 1e-4)
+    assert rl["report"]["remaining_distance_m"] < 1e-3
+    assert rl["report"]["reached"] == (rl["report"]["remaining_distance_m"] <= 1e-4)
     assert rl["max_base_attitude_deviation"] < 1e-10
     with pytest.raises(ValueError, match="unknown reach law"):
         spacearm.reach(ets7, "hand", goal, 1.0, law="fast")
@@ -80,7 +80,9 @@ def test_reach_laws(ets7):
                                        integrator="dopri", rtol=1e-10, atol=1e-12)
     assert np.array_equal(t, rl["t"])
     assert np.array_equal(states["q"], rl["q"])
-    assert summary["remaining_distance"] == rl["report"]["remaining"]
+    assert summary["reach"] == {k: v for k, v in rl["report"].items() if k != "time"}
+    assert summary["settings"]["law"] == "reach"
+    assert summary["settings"]["reach"]["reach_law"] == "reactionless"
 
 
 def test_sweep_metrics_rows_are_the_cli_ones(ets7, tmp_path):

@@ -101,14 +101,14 @@ use std::time::Instant;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde_json::{json, Value};
-use spacearm::dynamics::simulate::{IntegratorChoice, Trajectory};
+use spacearm::dynamics::simulate::Trajectory;
 use spacearm::dynamics::{crba, DynamicsData};
 use spacearm::experiments::run::{Base, RunOutput, RunSpec};
 use spacearm::flexible_base::{BaseParameters, FlexibleBaseModel};
 use spacearm::kinematics::State;
 use spacearm::model::nalgebra::{DVector, Vector3, Vector6};
 use spacearm::model::{rpy_from_rotation, Model};
-use spacearm::rns::{attitude_deviation, CouplingKind};
+use spacearm::rns::attitude_deviation;
 
 use crate::cli_error::CliError;
 use crate::numbers::Numbers;

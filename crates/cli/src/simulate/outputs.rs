@@ -42,22 +42,6 @@ fn coupling_momentum_scale(model: &Model, traj: &Trajectory) -> Result<(f64, f64
     Ok((lin, ang))
 }
 
-/// The reach's part of summary.json: where the frame ended, how far the
-/// target still is, the smallest σ_min along the way (of the row-scaled
-/// eq. 16/17 system [H̃_ωm; J] for the reactionless laws, of the row-scaled
-/// generalized Jacobian J* for gj and fixed-base), whether it got there and
-/// why it stopped.
-fn reach_json(r: &spacearm::experiments::run::ReachResult) -> Value {
-    json!({
-        "final_hand_position": vec_json(&r.final_hand_position),
-        "initial_distance_m": num(r.initial_distance),
-        "remaining_distance_m": num(r.remaining_distance),
-        "min_sigma": num(r.min_sigma),
-        "reached": r.reached,
-        "stop_reason": r.stop.to_string(),
-    })
-}
-
 #[allow(clippy::too_many_arguments)]
 pub(super) fn write_outputs(
     args: &SimulateArgs,
@@ -122,7 +106,7 @@ pub(super) fn write_outputs(
         "file": args.robot.display().to_string(),
         "flex": args.flex.as_ref().map(|p| p.display().to_string()),
         "base": if args.flex.is_some() { "flexible" } else { "free-floating" },
-        "settings": super::settings::json(spec, controller),
+        "settings": settings_json(spec, controller),
         "joint_names": model.joint_names(),
         "samples": traj.len(),
         "initial_state": state_json_value(initial),
@@ -167,7 +151,7 @@ pub(super) fn write_outputs(
         summary["flexible_base"] = f;
     }
     if let Some(r) = &o.reach {
-        summary["reach"] = reach_json(r);
+        summary["reach"] = r.to_json();
     }
     let path = out.join("summary.json");
     let text = serde_json::to_string_pretty(&summary)
@@ -286,4 +270,12 @@ fn draw_plots(out: &Path, model: &Model, controller: &str, o: &RunOutput) -> Res
             Panel::new("energy (J)", energy),
         ],
     )
+}
+
+/// summary.json's `settings`: the library's ([`RunSpec::settings_json`])
+/// with the controller's name as given on the command line.
+fn settings_json(spec: &RunSpec, controller: &str) -> Value {
+    let mut v = spec.settings_json();
+    v["controller"] = Value::from(controller);
+    v
 }

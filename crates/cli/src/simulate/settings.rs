@@ -3,7 +3,7 @@
 //! which the library checks and turns into the run's specification.
 
 use super::*;
-use spacearm::experiments::run::{find_law, Base, Law, Params, RunSpec, Value as Param};
+use spacearm::experiments::run::{find_law, Base, Params, RunSpec, Value as Param};
 
 fn read_params(path: &Path) -> Result<toml::Table, CliError> {
     let text = std::fs::read_to_string(path)
@@ -149,67 +149,4 @@ pub(super) fn spec(
         )));
     }
     Ok((spec, controller))
-}
-
-/// The settings as summary.json's `settings`.
-pub(super) fn json(spec: &RunSpec, controller: &str) -> Value {
-    let i = &spec.integration;
-    let mut v = json!({
-        "controller": controller,
-        "law": spec.law_name,
-        "duration": i.duration,
-        "dt": i.dt,
-        "integrator": i.name,
-        "record_every": i.record_every,
-    });
-    if let IntegratorChoice::DormandPrince(s) = i.integrator {
-        v["rtol"] = num(s.rtol);
-        v["atol"] = num(s.atol);
-    }
-    if let Some(d) = &spec.deflection {
-        v["deflection"] = vec_json(d);
-    }
-    let flexible = matches!(spec.base, Base::Flexible(_));
-    match &spec.law {
-        Law::Constant(tau) => v["tau"] = vec_json(tau),
-        Law::Rns {
-            motion,
-            gain,
-            xi,
-            coupling,
-            ..
-        } => {
-            if *motion != spacearm::rns::laws::RnsMotion::Reactionless {
-                v["gain_diagonal"] = slice_json(gain.diagonal().as_slice());
-            }
-            if *motion != spacearm::rns::laws::RnsMotion::Suppression {
-                v["xi"] = vec_json(xi);
-            }
-            if flexible {
-                v["kv"] = num(spec.kv);
-                v["feedforward_step"] = num(spacearm::experiments::run::FEEDFORWARD_STEP);
-            } else {
-                v["coupling"] = Value::from(match coupling {
-                    CouplingKind::Full => "full",
-                    CouplingKind::Attitude => "attitude",
-                });
-            }
-        }
-        Law::Reach {
-            frame_name,
-            target,
-            law,
-            gain,
-            ..
-        } => {
-            v["reach"] = json!({
-                "frame": frame_name,
-                "target": slice_json(target),
-                "reach_law": law.name(),
-                "gain": num(*gain),
-            });
-        }
-        _ => {}
-    }
-    v
 }

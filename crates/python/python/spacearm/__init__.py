@@ -546,9 +546,11 @@ def reach(model, frame, target, duration, *, law="gj", q=None, gain=None,
     singular eq. 16/17 system. Returns a dict of numpy arrays ``t`` (T,),
     ``q`` (T, n), ``frame_position`` (T, 3), ``base_position``, ``base_rpy``
     (T, 3), ``sigma`` (T,: the σ_min of the run's summary), and
-    ``max_base_attitude_deviation`` (rad) and ``report`` (stop,
-    goal_reached, time, remaining, initial_distance, final_hand_position,
-    min_sigma)."""
+    ``max_base_attitude_deviation`` (rad) and ``report``: the library's
+    reach result (as ``summary.json``'s ``reach`` of ``spacearm simulate``:
+    ``final_hand_position`` m, ``initial_distance_m``,
+    ``remaining_distance_m``, ``min_sigma``, ``reached``, ``stop_reason``)
+    and ``time`` (s, the last sample)."""
     r = _json.loads(_native.reach_json(
         model._m, str(frame), [float(x) for x in target], float(duration), str(law),
         None if q is None else [float(x) for x in q],
