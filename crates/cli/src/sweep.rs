@@ -588,8 +588,13 @@ mod tests {
         let m = model("planar_2link");
         assert_eq!(joint_arg(&m, "joint2").unwrap(), 1);
         assert_eq!(joint_arg(&m, "0").unwrap(), 0);
-        assert!(joint_arg(&m, "2").is_err());
-        assert!(joint_arg(&m, "elbow").is_err());
+        let msg = |s: &str| joint_arg(&m, s).unwrap_err().to_string();
+        assert!(msg("2").contains("index 2 out of range"), "{}", msg("2"));
+        assert!(
+            msg("elbow").contains("no joint `elbow`"),
+            "{}",
+            msg("elbow")
+        );
     }
 
     #[test]

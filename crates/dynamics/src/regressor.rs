@@ -376,8 +376,14 @@ mod tests {
             }
         }
         let mut bad = [0.0; 10];
-        assert!(rigid_inertia_from_parameters(&bad).is_err());
+        assert!(matches!(
+            rigid_inertia_from_parameters(&bad),
+            Err(DynamicsError::BadSetting(_))
+        ));
         bad[0] = f64::NAN;
-        assert!(rigid_inertia_from_parameters(&bad).is_err());
+        assert!(matches!(
+            rigid_inertia_from_parameters(&bad),
+            Err(DynamicsError::NonFinite { .. })
+        ));
     }
 }

@@ -167,7 +167,10 @@ fn urdf_planar_and_floating_load_and_spherical_is_refused() {
 fn a_massless_root_with_one_floating_child_is_the_free_flyer() {
     let m = Model::from_urdf_file(corpus("multi_dof_urdf", "world_floating_base.urdf")).unwrap();
     assert_eq!(m.body_name(0), "base_link");
-    assert!(m.frame_id("world").is_err());
+    assert!(matches!(
+        m.frame_id("world"),
+        Err(spacearm_model::ModelError::UnknownName { kind: "frame", .. })
+    ));
     assert_eq!(m.joint_names(), ["j1", "glide"]);
     let w: Vec<&ModelWarning> = m
         .warnings()
