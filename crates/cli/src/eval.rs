@@ -23,8 +23,10 @@
 //! J* = J_m − J_b H_b⁻¹ H_bm, SpaceDyn's `calc_gj`).
 //!
 //! With `--derivatives`, also the analytic derivatives `drne_dx`,
-//! `drne_dnu`, `dfd_dx`, `dfd_dnu`, `dfd_dtau` (each (6+n)×(6+n), in the
-//! tangent convention of docs/CONVENTIONS.md, *Derivatives*; the table is
+//! `drne_dnu`, `dfd_dx`, `dfd_dnu`, `dfd_dtau` (each (6+n)×(6+n)),
+//! `dmomentum_dx`, `dbase_twist_dx` and with a `frame` `dframe_pose_dx`,
+//! `dframe_twist_dx`, `dgj_qd_dx` (each 6×(6+n)), in the tangent convention
+//! of docs/CONVENTIONS.md, *Derivatives* (the table is
 //! [`spacearm::experiments::eval::DERIVATIVE_KEYS`]).
 //!
 //! The report itself is [`spacearm::experiments::eval`] (shared with the
@@ -51,7 +53,9 @@ pub struct EvalArgs {
     #[arg(long, value_name = "STATE.json")]
     pub state: PathBuf,
     /// Also print the analytic derivatives (drne_dx, drne_dnu, dfd_dx,
-    /// dfd_dnu, dfd_dtau; docs/CONVENTIONS.md, Derivatives).
+    /// dfd_dnu, dfd_dtau, dmomentum_dx, dbase_twist_dx; with a frame
+    /// dframe_pose_dx, dframe_twist_dx, dgj_qd_dx; docs/CONVENTIONS.md,
+    /// Derivatives).
     #[arg(long)]
     pub derivatives: bool,
 }

@@ -204,6 +204,38 @@ def test_free_floating_simulation_conserves_momentum(robots):
 
 
 
+def test_eval_kinematic_derivative_keys(robots):
+    """eval(derivatives=True) with a frame: dmomentum_dx, dbase_twist_dx,
+    dframe_pose_dx, dframe_twist_dx, dgj_qd_dx are 6 x (6+n); the pose
+    derivative is [J_b J_m]; along each joint the momentum's and GJ qd's
+    columns equal central differences of eval's own momentum and GJ."""
+    m = robots["ets7"]
+    rng = np.random.default_rng(28)
+    n, d = m.dof, 6 + m.dof
+    q, qd = rng.uniform(-1.5, 1.5, size=n), rng.normal(size=n)
+    base = {"base_velocity": [0.1, -0.2, 0.3], "base_angular_velocity": [0.2, 0.1, -0.3],
+            "base_quaternion": [0.9, 0.1, -0.3, 0.2], "frame": "hand"}
+
+    def ev(qq, derivatives=False):
+        return m.eval({"q": list(qq), "qd": list(qd), **base}, derivatives=derivatives)
+
+    rep = ev(q, True)
+    for key in ["dmomentum_dx", "dbase_twist_dx", "dframe_pose_dx", "dframe_twist_dx", "dgj_qd_dx"]:
+        assert rep[key].shape == (6, d), key
+    np.testing.assert_allclose(rep["dframe_pose_dx"], np.hstack([rep["J_b"], rep["J_m"]]),
+                               rtol=0, atol=1e-12)
+    step = 1e-6
+    for j in range(n):
+        e = np.zeros(n)
+        e[j] = step
+        p, mi = ev(q + e), ev(q - e)
+        dmom = (p["momentum"] - mi["momentum"]) / (2 * step)
+        dgj = (p["GJ"] @ qd - mi["GJ"] @ qd) / (2 * step)
+        for key, want in [("dmomentum_dx", dmom), ("dgj_qd_dx", dgj)]:
+            got = rep[key][:, 6 + j]
+            assert np.abs(got - want).max() <= 1e-6 * np.abs(rep[key]).max(), key
+
+
 def test_derivatives_batch_and_equal_eval_and_finite_differences(robots):
     """rnea_derivatives / aba_derivatives: a batch equals its states one by
     one, the numbers equal `eval --derivatives`'s, dtau_dnu equals central

@@ -16,13 +16,29 @@
 //! | `dfd_dx` | ∂ν̇/∂x of `fd` (ν̇ at the state's τ, zero base wrench) | (6+n)×(6+n) |
 //! | `dfd_dnu` | ∂ν̇/∂ν of `fd` | (6+n)×(6+n) |
 //! | `dfd_dtau` | ∂ν̇/∂τ = H⁻¹ (τ = [F_b; T_b; τ_m]) | (6+n)×(6+n) |
+//! | `dmomentum_dx` | ∂[P; L]/∂x at fixed ν (`momentum`'s: L about r_b; eq. 7's left side) | 6×(6+n) |
+//! | `dbase_twist_dx` | ∂ν_b/∂x of eq. 7's base twist at fixed q̇ and the state's total momentum (P, and L about the world origin, held) | 6×(6+n) |
+//! | `dframe_pose_dx` | ∂ of the frame pose, rows [δp; δθ] (world; δθ on the left) = [J_b J_m] | 6×(6+n) |
+//! | `dframe_twist_dx` | ∂(J ν)/∂x of the frame twist [ṗ; ω] at fixed ν (times ν: J̇ ν) | 6×(6+n) |
+//! | `dgj_qd_dx` | ∂(J* q̇)/∂x of the generalized Jacobian's hand velocity (`GJ` q̇) at fixed q̇ | 6×(6+n) |
+//!
+//! The last three only with a `frame`. At the state, eq. 7's base twist is
+//! the state's own (its momentum is the one held), so `dbase_twist_dx` is
+//! how the base twist of momentum conservation moves with the posture.
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, Matrix6xX};
 use serde_json::Value;
+use spacearm_dynamics::simulate::momentum_about_world_origin;
 use spacearm_dynamics::{
-    aba_derivatives, rnea_derivatives, AbaDerivatives, DerivativesData, RneaDerivatives,
+    aba_derivatives, rnea_derivatives, AbaDerivatives, DerivativesData, DynamicsData,
+    KinematicModelDerivatives, Momentum, RneaDerivatives,
 };
-use spacearm_model::Model;
+use spacearm_kinematics::derivatives::{
+    frame_pose_derivative_into, frame_twist_derivative_into, momentum_derivative_into,
+    MomentumDerivativeData,
+};
+use spacearm_kinematics::{forward_velocity, KinematicsData};
+use spacearm_model::{FrameId, Model};
 
 use super::{failed, put, rows, EvalError};
 use crate::state_json::StateFile;
@@ -37,6 +53,7 @@ pub struct DerivativeContext<'a> {
     data: DerivativesData,
     rnea: Option<RneaDerivatives>,
     aba: Option<AbaDerivatives>,
+    kin: Option<KinematicsData>,
 }
 
 impl<'a> DerivativeContext<'a> {
@@ -48,7 +65,44 @@ impl<'a> DerivativeContext<'a> {
             data: DerivativesData::new(model),
             rnea: None,
             aba: None,
+            kin: None,
         }
+    }
+
+    /// The poses and velocities of the state ([`forward_velocity`]).
+    pub fn kinematics(&mut self) -> &KinematicsData {
+        let (model, state) = (self.model, &self.input.state);
+        self.kin.get_or_insert_with(|| {
+            let mut kin = KinematicsData::new(model);
+            forward_velocity(model, &mut kin, state);
+            kin
+        })
+    }
+
+    /// The frame of the STATE.json (the frame keys are asked for only with
+    /// one).
+    fn frame(&self) -> Result<FrameId, EvalError> {
+        self.input
+            .frame
+            .as_ref()
+            .map(|f| f.id)
+            .ok_or_else(|| EvalError("this derivative needs a `frame` in the STATE.json".into()))
+    }
+
+    /// The kinematic model's derivatives (eq. 7's base twist from the
+    /// momentum `zero` or the state's own, about the world origin).
+    fn kinematic_model(&self, zero: bool) -> Result<KinematicModelDerivatives, EvalError> {
+        let (model, state) = (self.model, &self.input.state);
+        let h = if zero {
+            Momentum::zero()
+        } else {
+            momentum_about_world_origin(model, &mut DynamicsData::new(model), state)
+                .map_err(failed("the momentum"))?
+        };
+        let mut kd = KinematicModelDerivatives::new(model);
+        kd.compute(model, state, &h)
+            .map_err(failed("the kinematic model's derivatives"))?;
+        Ok(kd)
     }
 
     /// RNEA's derivatives at the state's ν̇ and gravity.
@@ -92,6 +146,13 @@ impl<'a> DerivativeContext<'a> {
     }
 }
 
+/// A 6 × (6 + n_v) matrix filled by `f`.
+fn six_rows(model: &Model, f: impl FnOnce(&mut Matrix6xX<f64>)) -> DMatrix<f64> {
+    let mut m = Matrix6xX::zeros(6 + model.nv());
+    f(&mut m);
+    DMatrix::from_column_slice(6, m.ncols(), m.as_slice())
+}
+
 /// One key of the derivative report.
 pub struct DerivativeKey {
     /// The JSON key.
@@ -128,6 +189,61 @@ pub const DERIVATIVE_KEYS: &[DerivativeKey] = &[
         key: "dfd_dtau",
         needs_frame: false,
         compute: |c| Ok(c.aba()?.dnu_dot_dtau.clone()),
+    },
+    DerivativeKey {
+        key: "dmomentum_dx",
+        needs_frame: false,
+        compute: |c| {
+            let model = c.model;
+            let kin = c.kinematics();
+            let mut ws = MomentumDerivativeData::new(model);
+            Ok(six_rows(model, |m| {
+                momentum_derivative_into(model, kin, &mut ws, m)
+            }))
+        },
+    },
+    DerivativeKey {
+        key: "dbase_twist_dx",
+        needs_frame: false,
+        compute: |c| {
+            let kd = c.kinematic_model(false)?;
+            Ok(six_rows(c.model, |m| m.copy_from(kd.dbase_twist_dx())))
+        },
+    },
+    DerivativeKey {
+        key: "dframe_pose_dx",
+        needs_frame: true,
+        compute: |c| {
+            let (model, frame) = (c.model, c.frame()?);
+            let kin = c.kinematics();
+            Ok(six_rows(model, |m| {
+                frame_pose_derivative_into(model, kin, frame, m)
+            }))
+        },
+    },
+    DerivativeKey {
+        key: "dframe_twist_dx",
+        needs_frame: true,
+        compute: |c| {
+            let (model, frame) = (c.model, c.frame()?);
+            let kin = c.kinematics();
+            Ok(six_rows(model, |m| {
+                frame_twist_derivative_into(model, kin, frame, m)
+            }))
+        },
+    },
+    DerivativeKey {
+        key: "dgj_qd_dx",
+        needs_frame: true,
+        compute: |c| {
+            let (model, frame) = (c.model, c.frame()?);
+            let mut kd = c.kinematic_model(true)?;
+            let mut dqd = Matrix6xX::zeros(model.nv());
+            let mut dx = Matrix6xX::zeros(6 + model.nv());
+            kd.frame_twist_into(model, frame, &mut dx, &mut dqd)
+                .map_err(failed("the generalized Jacobian's derivative"))?;
+            Ok(DMatrix::from_column_slice(6, dx.ncols(), dx.as_slice()))
+        },
     },
 ];
 

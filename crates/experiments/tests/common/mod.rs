@@ -18,7 +18,8 @@ pub struct Eval {
     pub frame_position: Vector3<f64>,
 }
 
-fn matrix(v: &Value) -> DMatrix<f64> {
+/// A JSON array of rows as a matrix.
+pub fn matrix(v: &Value) -> DMatrix<f64> {
     let rows: Vec<Vec<f64>> = v
         .as_array()
         .unwrap()

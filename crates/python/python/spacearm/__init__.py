@@ -345,7 +345,9 @@ class Model:
         frame_position, frame_rotation, J_b, J_m, GJ), numpy arrays for
         vectors and matrices; with ``derivatives=True`` also the keys of
         ``spacearm eval --derivatives`` (drne_dx, drne_dnu, dfd_dx,
-        dfd_dnu, dfd_dtau; docs/CONVENTIONS.md, Derivatives)."""
+        dfd_dnu, dfd_dtau, dmomentum_dx, dbase_twist_dx; with "frame" also
+        dframe_pose_dx, dframe_twist_dx, dgj_qd_dx; docs/CONVENTIONS.md,
+        Derivatives)."""
         if not isinstance(state, dict):
             raise ValueError("eval takes a dict of STATE.json keys")
         try:
