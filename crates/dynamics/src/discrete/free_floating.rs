@@ -1,0 +1,368 @@
+//! The torque-driven free-floating model as a [`StepModel`]: the control is
+//! the joint torques u = τ_m (the base unactuated), optionally gravity and
+//! world-frame external wrenches held over the step — what
+//! [`crate::simulate::FreeFloatingDynamics`] integrates under a constant
+//! torque law and a fixed wrench list.
+
+use nalgebra::{DMatrix, Matrix6, Vector3, Vector6};
+use spacearm_kinematics::State;
+use spacearm_model::{Model, Root};
+
+use super::kinematic::one_coordinate_joints;
+use super::layout::{flat_to_tangent_into, quaternion_to_rotation, tangent_to_flat_into};
+use super::StepModel;
+use crate::data::{DynamicsData, ExternalWrench};
+use crate::derivatives::{aba_derivatives, AbaDerivatives, DerivativesData};
+use crate::error::{check_len, DynamicsError};
+use crate::integrate::{floating_base_configuration_rate, normalize_base_quaternion, unpack_state};
+use crate::simulate::apply_joint_damping;
+
+/// The free-floating model's step: flat state `[r_b, Q_b, q, v_b, ω_b, q̇]`
+/// (13 + 2n, the second-order layout of [`crate::integrate`]), tangent
+/// `[δr_b, δθ_b, δq, δv_b, δω_b, δq̇]` (12 + 2n; δθ_b world, on the left),
+/// control u = τ_m (n joint torques). The rate is
+/// `ẏ = [v_b, ½ [0; ω_b] ⊗ Q_b, q̇, ν̇]` with ν̇ = FD(x, ν, τ_m − d q̇) by
+/// [`crate::aba`] (the joints' viscous damping d of [`Model::damping`], as
+/// the Simulator adds it), gravity g and the fixed external wrenches.
+///
+/// Its derivatives come from [`aba_derivatives`]: ∂ν̇/∂x, ∂ν̇/∂ν (minus
+/// H⁻¹'s joint columns times d for the damping) and ∂ν̇/∂τ_m, the last n
+/// columns of H⁻¹. The semi-implicit step forms A and B from them in the
+/// tangent directly ([`StepModel::tangent_velocity_jacobians`]); RK4 goes
+/// through the flat rate Jacobians.
+///
+/// A base wrench that depends on the state ([`FreeFloatingStep::with_base_wrench`],
+/// a flexible base's spring-damper for instance) enters through its
+/// derivatives w.r.t. the base pose and twist, through H⁻¹'s base columns.
+///
+/// Limits: a free root (a planar or fixed root is a one-line error: its
+/// state's tangent is the root's, not the flat layout's), and joints of one
+/// coordinate each (revolute, prismatic; an inner floating, spherical or
+/// planar joint is a one-line error — its flat coordinates are not its
+/// tangent, and the Simulator's Munthe-Kaas stage corrections would have to
+/// be differentiated too).
+pub struct FreeFloatingStep<'a> {
+    model: &'a Model,
+    gravity: Vector3<f64>,
+    wrenches: Vec<ExternalWrench>,
+    /// The fixed wrenches and the base wrench of the state, per evaluation.
+    loads: Vec<ExternalWrench>,
+    base: Option<Box<dyn BaseWrenchModel + 'a>>,
+    /// ∂[F_b; T_b]/∂[δr_b; δθ_b] and ∂[F_b; T_b]/∂[v_b; ω_b] of the base wrench.
+    base_dx: Matrix6<f64>,
+    base_dnu: Matrix6<f64>,
+    state: State,
+    tau: Vec<f64>,
+    data: DynamicsData,
+    derivs: DerivativesData,
+    out: AbaDerivatives,
+}
+
+/// A base wrench [F_b; T_b] (world, T_b about r_b) that depends on the
+/// base's pose and twist, with its derivatives: the spring-damper of a
+/// flexible base (crates/flexible-base) for [`FreeFloatingStep::with_base_wrench`].
+pub trait BaseWrenchModel {
+    /// The wrench at `state` into `w`; with `jac`, its derivatives
+    /// ∂w/∂[δr_b; δθ_b] (δθ_b world, on the left; docs/CONVENTIONS.md,
+    /// *Derivatives*) and ∂w/∂[v_b; ω_b] (world) into the two matrices.
+    fn base_wrench(
+        &mut self,
+        state: &State,
+        w: &mut Vector6<f64>,
+        jac: Option<(&mut Matrix6<f64>, &mut Matrix6<f64>)>,
+    ) -> Result<(), DynamicsError>;
+}
+
+impl std::fmt::Debug for FreeFloatingStep<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("FreeFloatingStep")
+            .field("model", &self.model.name())
+            .field("gravity", &self.gravity)
+            .field("wrenches", &self.wrenches)
+            .field("base_wrench", &self.base.is_some())
+            .finish()
+    }
+}
+
+impl<'a> FreeFloatingStep<'a> {
+    /// The step model of `model` (free root, one-coordinate joints), no
+    /// gravity, no external wrench.
+    pub fn new(model: &'a Model) -> Result<Self, DynamicsError> {
+        if model.root() != Root::Free {
+            return Err(DynamicsError::BadSetting(format!(
+                "the free-floating discrete step needs a free root (this model's is {}): \
+                 its state and tangent are the free base's",
+                model.root().name()
+            )));
+        }
+        one_coordinate_joints(model)?;
+        Ok(Self {
+            model,
+            gravity: Vector3::zeros(),
+            wrenches: Vec::new(),
+            loads: Vec::with_capacity(1),
+            base: None,
+            base_dx: Matrix6::zeros(),
+            base_dnu: Matrix6::zeros(),
+            state: State::zero(model),
+            tau: vec![0.0; model.nv()],
+            data: DynamicsData::new(model),
+            derivs: DerivativesData::new(model),
+            out: AbaDerivatives::new(model),
+        })
+    }
+
+    /// The same with a uniform gravity g (world, m/s²).
+    pub fn with_gravity(mut self, gravity: Vector3<f64>) -> Result<Self, DynamicsError> {
+        if !gravity.iter().all(|x| x.is_finite()) {
+            return Err(DynamicsError::NonFinite { what: "gravity" });
+        }
+        self.gravity = gravity;
+        Ok(self)
+    }
+
+    /// The same with world-frame external wrenches held over every step
+    /// (the force and pure torque keep their world components, the point of
+    /// application moves with its body; docs/CONVENTIONS.md, *Derivatives*).
+    pub fn with_external_wrenches(
+        mut self,
+        wrenches: Vec<ExternalWrench>,
+    ) -> Result<Self, DynamicsError> {
+        for w in &wrenches {
+            if w.body >= self.model.nbodies() {
+                return Err(DynamicsError::BadSetting(format!(
+                    "external wrench on body {} (the model has {} bodies)",
+                    w.body,
+                    self.model.nbodies()
+                )));
+            }
+            let finite = [w.point_in_body, w.force, w.torque]
+                .iter()
+                .all(|v| v.iter().all(|x| x.is_finite()));
+            if !finite {
+                return Err(DynamicsError::NonFinite {
+                    what: "external wrench",
+                });
+            }
+        }
+        self.loads = Vec::with_capacity(wrenches.len() + 1);
+        self.wrenches = wrenches;
+        Ok(self)
+    }
+
+    /// The same with a base wrench of the state (added to the fixed ones at
+    /// every evaluation, as the Simulator's base-wrench hook; differentiated
+    /// through [`BaseWrenchModel`]'s Jacobians).
+    pub fn with_base_wrench(mut self, base: Box<dyn BaseWrenchModel + 'a>) -> Self {
+        self.base = Some(base);
+        self
+    }
+
+    /// ν̇ = [v̇_b; ω̇_b; q̈] (world) at the flat state `y` under the joint
+    /// torques `u`, with ∂ν̇/∂x, ∂ν̇/∂ν (the joint damping and the base
+    /// wrench's dependence on the state included) and ∂ν̇/∂τ = H⁻¹ (its last
+    /// n columns are ∂ν̇/∂u): the model's forward-dynamics derivatives in
+    /// the tangent of docs/CONVENTIONS.md (*Derivatives*).
+    pub fn dynamics_derivatives(
+        &mut self,
+        y: &[f64],
+        u: &[f64],
+    ) -> Result<&AbaDerivatives, DynamicsError> {
+        self.load(y, u, true)?;
+        self.differentiate()?;
+        Ok(&self.out)
+    }
+
+    /// The robot.
+    pub fn model(&self) -> &'a Model {
+        self.model
+    }
+
+    /// The gravity g (world).
+    pub fn gravity(&self) -> Vector3<f64> {
+        self.gravity
+    }
+
+    /// The fixed external wrenches.
+    pub fn external_wrenches(&self) -> &[ExternalWrench] {
+        &self.wrenches
+    }
+
+    /// Reads `y`, forms τ = u − d q̇ (the Simulator's order of operations)
+    /// and the loads (the fixed wrenches, then the base wrench; with `jac`
+    /// its Jacobians).
+    fn load(&mut self, y: &[f64], u: &[f64], jac: bool) -> Result<(), DynamicsError> {
+        let n = self.model.nv();
+        check_len("y", y.len(), 13 + 2 * n)?;
+        check_len("u", u.len(), n)?;
+        if !u.iter().all(|x| x.is_finite()) {
+            return Err(DynamicsError::NonFinite {
+                what: "joint torques u",
+            });
+        }
+        unpack_state(y, &mut self.state);
+        self.tau.copy_from_slice(u);
+        apply_joint_damping(self.model, self.state.qd.as_slice(), &mut self.tau);
+        self.loads.clear();
+        self.loads.extend_from_slice(&self.wrenches);
+        if let Some(base) = self.base.as_mut() {
+            let mut w = Vector6::zeros();
+            let j = jac.then_some((&mut self.base_dx, &mut self.base_dnu));
+            base.base_wrench(&self.state, &mut w, j)?;
+            if !w.iter().all(|x| x.is_finite()) {
+                return Err(DynamicsError::NonFinite {
+                    what: "base wrench",
+                });
+            }
+            self.loads.push(ExternalWrench::on_base(
+                w.fixed_rows::<3>(0).into_owned(),
+                w.fixed_rows::<3>(3).into_owned(),
+            ));
+        }
+        Ok(())
+    }
+
+    /// ν̇ and its derivatives at the loaded state into `self.out`, the
+    /// damping folded into ∂ν̇/∂q̇.
+    fn differentiate(&mut self) -> Result<(), DynamicsError> {
+        aba_derivatives(
+            self.model,
+            &mut self.derivs,
+            &self.state,
+            &self.tau,
+            &self.gravity,
+            &self.loads,
+            &mut self.out,
+        )?;
+        let d = 6 + self.model.nv();
+        let o = &mut self.out;
+        for (k, &dk) in self.model.damping().iter().enumerate() {
+            if dk != 0.0 {
+                for r in 0..d {
+                    o.dnu_dot_dnu[(r, 6 + k)] -= dk * o.dnu_dot_dtau[(r, 6 + k)];
+                }
+            }
+        }
+        if self.base.is_some() {
+            // ν̇ += H⁻¹[:, base] δ[F_b; T_b], the wrench's own variation.
+            for r in 0..d {
+                for c in 0..6 {
+                    let (mut sx, mut sv) = (0.0, 0.0);
+                    for j in 0..6 {
+                        let hinv = o.dnu_dot_dtau[(r, j)];
+                        sx += hinv * self.base_dx[(j, c)];
+                        sv += hinv * self.base_dnu[(j, c)];
+                    }
+                    o.dnu_dot_dx[(r, c)] += sx;
+                    o.dnu_dot_dnu[(r, c)] += sv;
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+impl StepModel for FreeFloatingStep<'_> {
+    fn flat_dim(&self) -> usize {
+        13 + 2 * self.model.nv()
+    }
+
+    fn tangent_dim(&self) -> usize {
+        12 + 2 * self.model.nv()
+    }
+
+    fn control_dim(&self) -> usize {
+        self.model.nv()
+    }
+
+    fn configuration_len(&self) -> Option<usize> {
+        Some(7 + self.model.nv())
+    }
+
+    /// `FreeFloatingDynamics::derivative` with τ_m = u.
+    fn rate(&mut self, y: &[f64], u: &[f64], dy: &mut [f64]) -> Result<(), DynamicsError> {
+        self.load(y, u, false)?;
+        let nu_dot = crate::aba(
+            self.model,
+            &mut self.data,
+            &self.state,
+            &self.tau,
+            &self.gravity,
+            &self.loads,
+        )?;
+        let c = 7 + self.model.nv();
+        dy[c..].copy_from_slice(nu_dot.as_slice());
+        floating_base_configuration_rate(&y[..c], &y[c..], &mut dy[..c]);
+        Ok(())
+    }
+
+    fn rate_jacobians(
+        &mut self,
+        y: &[f64],
+        u: &[f64],
+        dy: &mut [f64],
+        fy: &mut DMatrix<f64>,
+        fu: &mut DMatrix<f64>,
+    ) -> Result<(), DynamicsError> {
+        self.load(y, u, true)?;
+        self.differentiate()?;
+        let n = self.model.nv();
+        let c = 7 + n;
+        dy[c..].copy_from_slice(self.out.nu_dot.as_slice());
+        floating_base_configuration_rate(&y[..c], &y[c..], &mut dy[..c]);
+        // The configuration rows (fills the rest with zeros).
+        super::layout::configuration_rate_jacobian(&y[..c], &y[c..], fy);
+        // The ν̇ rows: the tangent columns, the attitude's through E(Q).
+        let e = quaternion_to_rotation(y);
+        let (dx, dnu) = (&self.out.dnu_dot_dx, &self.out.dnu_dot_dnu);
+        for r in 0..6 + n {
+            for k in 0..3 {
+                fy[(c + r, k)] = dx[(r, k)];
+            }
+            for j in 0..4 {
+                fy[(c + r, 3 + j)] = (0..3).map(|k| dx[(r, 3 + k)] * e[k][j]).sum();
+            }
+            for k in 0..n {
+                fy[(c + r, 7 + k)] = dx[(r, 6 + k)];
+            }
+            for k in 0..6 + n {
+                fy[(c + r, c + k)] = dnu[(r, k)];
+            }
+        }
+        fu.fill(0.0);
+        fu.view_mut((c, 0), (6 + n, n))
+            .copy_from(&self.out.dnu_dot_dtau.columns(6, n));
+        Ok(())
+    }
+
+    fn tangent_velocity_jacobians(
+        &mut self,
+        y: &[f64],
+        u: &[f64],
+        nu_dot: &mut [f64],
+        fx: &mut DMatrix<f64>,
+        fnu: &mut DMatrix<f64>,
+        fu: &mut DMatrix<f64>,
+    ) -> Result<bool, DynamicsError> {
+        self.load(y, u, true)?;
+        self.differentiate()?;
+        let n = self.model.nv();
+        nu_dot.copy_from_slice(self.out.nu_dot.as_slice());
+        fx.copy_from(&self.out.dnu_dot_dx);
+        fnu.copy_from(&self.out.dnu_dot_dnu);
+        fu.copy_from(&self.out.dnu_dot_dtau.columns(6, n));
+        Ok(true)
+    }
+
+    fn tangent_to_flat(&self, y: &[f64], out: &mut DMatrix<f64>) {
+        tangent_to_flat_into(y, out);
+    }
+
+    fn flat_to_tangent(&self, y: &[f64], out: &mut DMatrix<f64>) {
+        flat_to_tangent_into(y, out);
+    }
+
+    fn normalize(&self, y: &mut [f64]) {
+        normalize_base_quaternion(y);
+    }
+}
