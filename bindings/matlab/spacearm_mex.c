@@ -213,6 +213,16 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         mxFree(cmd);
         return;
     }
+    if (!strcmp(cmd, "derivative_keys")) { /* no model needed */
+        size_t count = 0, k;
+        while (spacearm_derivative_key(count))
+            count++;
+        plhs[0] = mxCreateCellMatrix(count, 1);
+        for (k = 0; k < count; k++)
+            mxSetCell(plhs[0], k, mxCreateString(spacearm_derivative_key(k)));
+        mxFree(cmd);
+        return;
+    }
     need(nrhs, 2, "spacearm_mex(command, handle, ...)");
     s = slot_of(prhs[1]);
     n = spacearm_model_nv(s->model);
@@ -417,6 +427,24 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         plhs[0] = mxDuplicateArray(prhs[2]);
         o = mxGetPr(plhs[0]);
         check(spacearm_flexible_base_step(s->flex, o, len, b, len2, scalar(prhs[4], "h")));
+    } else if (!strcmp(cmd, "derivative")) {
+        /* spacearm_mex('derivative', handle, x, nu, key, frame, nu_dot, tau) */
+        char *key;
+        size_t rows = 0, cols = 0;
+        int status;
+        set_state(s, nrhs, prhs);
+        need(nrhs, 8, "spacearm_mex('derivative', handle, x, nu, key, frame, nu_dot, tau)");
+        a = doubles(prhs[6], "nu_dot", &len);
+        b = doubles(prhs[7], "tau", &len2);
+        key = text(prhs[4], "key");
+        status = spacearm_eval_derivative(s->ws, key, frame_arg(prhs[5]), a, len, b, len2, NULL, 0, &rows, &cols);
+        if (status == SPACEARM_OK) {
+            plhs[0] = matrix(rows, cols, &o);
+            status = spacearm_eval_derivative(s->ws, key, frame_arg(prhs[5]), a, len, b, len2, o, rows * cols,
+                                              NULL, NULL);
+        }
+        mxFree(key);
+        check(status);
     } else if (!strcmp(cmd, "simulate")) {
         /* [y, T] = spacearm_mex('simulate', handle, y, keys, values): the
            library's run specification; T = [t; y] per recorded sample */

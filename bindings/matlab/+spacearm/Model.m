@@ -169,6 +169,26 @@ classdef Model < handle
       % One RK4 step of dt s of y = [x; nu] on the flexible base.
       y = spacearm_mex('flex_step', obj.h, y, tau, dt);
     end
+    function D = derivative(obj, x, nu, key, varargin)
+      % A derivative of `spacearm eval --derivatives` (free root):
+      %   D = m.derivative(x, nu, 'dfd_dx', 'tau', tau)
+      %   D = m.derivative(x, nu, 'dframe_pose_dx', 'frame', 'hand')
+      % key: one of spacearm.Model.derivative_keys() (drne_dx, drne_dnu,
+      % dfd_dx, dfd_dnu, dfd_dtau, dmomentum_dx, ...); options 'nu_dot'
+      % (nnu, default zero), 'tau' (nv, default zero), 'frame' (a name, for
+      % the frame keys). Tangent columns [dr_b; dtheta_b; dq] or dnu, H's
+      % row order (docs/CONVENTIONS.md, Derivatives); the model's gravity.
+      p = inputParser;
+      p.FunctionName = 'spacearm.Model.derivative';
+      p.addParameter('nu_dot', []);
+      p.addParameter('tau', []);
+      p.addParameter('frame', '');
+      p.parse(varargin{:});
+      o = p.Results;
+      f = -1;
+      if ~isempty(o.frame), f = obj.frame(o.frame); end
+      D = spacearm_mex('derivative', obj.h, x, nu, key, f, double(o.nu_dot(:)), double(o.tau(:)));
+    end
     function [y, T] = simulate(obj, y, varargin)
       % A simulation by the library's one run specification (as `spacearm
       % simulate` and Python's Model.simulate), from y = [x; nu]:
@@ -191,6 +211,12 @@ classdef Model < handle
     function y = step(obj, y, tau, dt)
       % One RK4 step of dt s of y = [x; nu] under the joint torques tau.
       y = spacearm_mex('step', obj.h, y, tau, dt);
+    end
+  end
+  methods (Static)
+    function k = derivative_keys()
+      % The keys of `spacearm eval --derivatives` (the library's table).
+      k = spacearm_mex('derivative_keys', 0);
     end
   end
   methods (Static, Access = private)

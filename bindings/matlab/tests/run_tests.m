@@ -46,6 +46,16 @@ function failed = run_tests(reference_file, urdf_file)
   r = raises(r, 'unknown solver', @() m.task_rates(x, 'hand', task_rate, 'linear', 'magic'), 'unknown solver');
   y = m.step([x; nu], tau, 0.001);
   r = near(r, 'one RK4 step', y, ref_step, 1e-12);
+  % Every derivative of `spacearm eval --derivatives` (the library's table).
+  keys = spacearm.Model.derivative_keys();
+  r = check(r, 'derivative keys', numel(keys) == numel(fieldnames(ref_deriv)) && any(strcmp(keys, 'dfd_dx')), ...
+            strjoin(keys', ','));
+  for k = 1:numel(keys)
+    D = m.derivative(x, nu, keys{k}, 'nu_dot', nu_dot, 'tau', tau, 'frame', 'hand');
+    r = near(r, ['derivative ' keys{k}], D, ref_deriv.(keys{k}), 1e-12);
+  end
+  r = raises(r, 'a frame key without a frame', @() m.derivative(x, nu, 'dframe_pose_dx'), 'give a frame');
+  r = raises(r, 'an unknown derivative key', @() m.derivative(x, nu, 'dfoo'), 'unknown derivative key');
   % simulate: the run specification; the constant law over 10 RK4 steps is
   % 10 steps of `step` (the Simulator against the bare integrator), a base
   % wrench held moves the base, T records [t; y] per step.

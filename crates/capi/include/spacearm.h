@@ -160,6 +160,33 @@ int32_t spacearm_aba_derivatives(SpacearmWorkspace *workspace,
                                  double *minv,
                                  size_t minv_len);
 
+// The name of key `k` of `spacearm eval --derivatives` (the library's one
+// table, `spacearm_experiments::eval::DERIVATIVE_KEYS`: "drne_dx",
+// "drne_dnu", "dfd_dx", "dfd_dnu", "dfd_dtau", "dmomentum_dx", ...), or
+// null past the last; a static string.
+const char *spacearm_derivative_key(size_t k);
+
+// The derivative `key` of `spacearm eval --derivatives` (a name of
+// `spacearm_derivative_key`; docs in spacearm_experiments::eval::derivatives:
+// tangent columns δx = [δr_b; δθ_b; δq] or δν, H's row order) at the
+// workspace's state and gravity, with ν̇ `nu_dot` (nnu; null: zero), τ
+// `tau` (nv; null: zero) and, for the frame keys, the frame `frame` (−1:
+// none), computed as `eval` computes it (no external wrench). `*rows`
+// and `*cols` (each may be null) receive its shape; `out` (null: only the
+// shape) receives it column-major, `out_len` = rows × cols. Allocates.
+// Free root only.
+int32_t spacearm_eval_derivative(SpacearmWorkspace *workspace,
+                                 const char *key,
+                                 int32_t frame,
+                                 const double *nu_dot,
+                                 size_t nu_dot_len,
+                                 const double *tau,
+                                 size_t tau_len,
+                                 double *out,
+                                 size_t out_len,
+                                 size_t *rows,
+                                 size_t *cols);
+
 // The one-line message of the calling thread's last failed call (an empty
 // string if none failed yet). The text stays valid until the next failing
 // call on this thread; a successful call leaves it unchanged.

@@ -347,3 +347,98 @@ fn the_c_step_keeps_a_planar_base_on_its_plane_and_its_momentum() {
         }
     }
 }
+
+/// Every key of `spacearm eval --derivatives` comes out of
+/// `spacearm_eval_derivative`, named by `spacearm_derivative_key`, equal to
+/// the report's (the same library table), with its shape.
+#[test]
+fn every_derivative_key_of_spacearm_eval_comes_out_of_the_c_interface() {
+    use spacearm_capi::derivatives::{spacearm_derivative_key, spacearm_eval_derivative};
+    let model = robot("ets7");
+    let input = state_json::parse(STATE, &model).expect("state");
+    let report = spacearm_experiments::eval::derivative_report(&model, &input).expect("report");
+    let n = model.dof();
+    let path = CString::new(robot_path("ets7").to_str().unwrap()).unwrap();
+    let (mut m, mut ws) = (null_mut(), null_mut());
+    unsafe {
+        ok(spacearm_model_from_urdf_file(path.as_ptr(), null(), &mut m));
+        ok(spacearm_workspace_new(m, &mut ws));
+        let s = &input.state;
+        let q = s.base_orientation.quaternion();
+        let mut x = s.base_position.as_slice().to_vec();
+        x.extend([q.w, q.i, q.j, q.k]);
+        x.extend(s.q.iter());
+        let nu = s.nu();
+        ok(spacearm_workspace_set_state(
+            ws,
+            x.as_ptr(),
+            x.len(),
+            nu.as_ptr(),
+            nu.len(),
+        ));
+        ok(spacearm_workspace_set_gravity(ws, input.gravity.as_ptr()));
+        let hand = CString::new("hand").unwrap();
+        let mut f = -1;
+        ok(spacearm_model_frame_id(m, hand.as_ptr(), &mut f));
+        let acc = input.acceleration.to_vector();
+        let mut names = Vec::new();
+        while let Some(p) = spacearm_derivative_key(names.len()).as_ref() {
+            names.push(std::ffi::CStr::from_ptr(p).to_str().unwrap().to_string());
+        }
+        assert_eq!(names.len(), report.len(), "keys {names:?}");
+        for (key, value) in &report {
+            assert!(names.iter().any(|k| k == key), "`{key}` not listed");
+            let c_key = CString::new(*key).unwrap();
+            let (mut r, mut c) = (0usize, 0usize);
+            ok(spacearm_eval_derivative(
+                ws,
+                c_key.as_ptr(),
+                f,
+                acc.as_ptr(),
+                6 + n,
+                input.tau.as_ptr(),
+                n,
+                null_mut(),
+                0,
+                &mut r,
+                &mut c,
+            ));
+            let mut out = vec![0.0; r * c];
+            ok(spacearm_eval_derivative(
+                ws,
+                c_key.as_ptr(),
+                f,
+                acc.as_ptr(),
+                6 + n,
+                input.tau.as_ptr(),
+                n,
+                out.as_mut_ptr(),
+                out.len(),
+                null_mut(),
+                null_mut(),
+            ));
+            same(key, value, &out);
+        }
+        let bad = CString::new("dfoo_dx").unwrap();
+        let status = spacearm_eval_derivative(
+            ws,
+            bad.as_ptr(),
+            -1,
+            null(),
+            0,
+            null(),
+            0,
+            null_mut(),
+            0,
+            null_mut(),
+            null_mut(),
+        );
+        assert_eq!(status, spacearm_capi::error::SPACEARM_ERROR_ARGUMENT);
+        let msg = std::ffi::CStr::from_ptr(spacearm_capi::error::spacearm_last_error())
+            .to_string_lossy()
+            .into_owned();
+        assert!(msg.contains("dfoo_dx") && msg.contains("drne_dx"), "{msg}");
+        spacearm_workspace_free(ws);
+        spacearm_model_free(m);
+    }
+}

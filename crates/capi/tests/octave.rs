@@ -208,6 +208,27 @@ fn reference_values() -> String {
         with_body.total_mass()
     )
     .unwrap();
+    // Every derivative of `spacearm eval --derivatives` at (x, nu, nu_dot,
+    // tau), frame `hand`, as ref_deriv.<key>.
+    let input = spacearm_experiments::state_json::StateFile {
+        state: s.clone(),
+        acceleration: acc.clone(),
+        tau: tau.clone(),
+        gravity: zero,
+        frame: Some(spacearm_experiments::state_json::NamedFrame {
+            name: "hand".into(),
+            id: hand,
+        }),
+    };
+    out.push_str("ref_deriv = struct();\n");
+    for (key, value) in spacearm_experiments::eval::derivative_report(&model, &input).unwrap() {
+        writeln!(
+            out,
+            "ref_deriv.{key} = {};",
+            octave_spacedyn::octave(&value)
+        )
+        .unwrap();
+    }
     out.push_str(&root_reference("planar", PLANAR_STATE));
     out.push_str(&root_reference("fixed", FIXED_STATE));
     out
