@@ -49,6 +49,12 @@
 #include <stddef.h>
 #include <stdint.h>
 
+// The integration method of `spacearm_discrete_step`: RK4.
+#define SPACEARM_STEP_RK4 0
+
+// The integration method of `spacearm_discrete_step`: semi-implicit Euler.
+#define SPACEARM_STEP_SEMI_IMPLICIT_EULER 1
+
 // Success.
 #define SPACEARM_OK 0
 
@@ -186,6 +192,31 @@ int32_t spacearm_eval_derivative(SpacearmWorkspace *workspace,
                                  size_t out_len,
                                  size_t *rows,
                                  size_t *cols);
+
+// One discrete step of the torque-driven free-floating robot
+// (`spacearm_dynamics::discrete`, the step the Simulator takes) and its
+// tangent derivatives, for planners and estimators: from `y` = [r_b; Q_b;
+// q; v_b; ω_b; q̇] (`y_len` = 13 + nq + nv) under the joint torques `tau`
+// (nv) held for `h` s, with the workspace's gravity and external
+// wrenches, `method` `SPACEARM_STEP_RK4` or
+// `SPACEARM_STEP_SEMI_IMPLICIT_EULER`, into `y_next` (`y_len`); `a` =
+// ∂x_{k+1}/∂x_k (nt × nt, nt = 12 + 2 nv, the tangent [δr_b; δθ_b (world,
+// left); δq; δv_b; δω_b; δq̇]) and `b` = ∂x_{k+1}/∂τ (nt × nv), both
+// column-major, each null when not wanted. Free root, one-coordinate
+// joints. Allocates (the step's buffers).
+int32_t spacearm_discrete_step(SpacearmWorkspace *workspace,
+                               int32_t method,
+                               const double *y,
+                               size_t y_len,
+                               const double *tau,
+                               size_t tau_len,
+                               double h,
+                               double *y_next,
+                               size_t y_next_len,
+                               double *a,
+                               size_t a_len,
+                               double *b,
+                               size_t b_len);
 
 // The one-line message of the calling thread's last failed call (an empty
 // string if none failed yet). The text stays valid until the next failing

@@ -233,3 +233,72 @@ pub unsafe extern "C" fn spacearm_eval_derivative(
         Ok(())
     })
 }
+
+/// The integration method of `spacearm_discrete_step`: RK4.
+pub const SPACEARM_STEP_RK4: i32 = 0;
+/// The integration method of `spacearm_discrete_step`: semi-implicit Euler.
+pub const SPACEARM_STEP_SEMI_IMPLICIT_EULER: i32 = 1;
+
+/// One discrete step of the torque-driven free-floating robot
+/// (`spacearm_dynamics::discrete`, the step the Simulator takes) and its
+/// tangent derivatives, for planners and estimators: from `y` = [r_b; Q_b;
+/// q; v_b; ω_b; q̇] (`y_len` = 13 + nq + nv) under the joint torques `tau`
+/// (nv) held for `h` s, with the workspace's gravity and external
+/// wrenches, `method` `SPACEARM_STEP_RK4` or
+/// `SPACEARM_STEP_SEMI_IMPLICIT_EULER`, into `y_next` (`y_len`); `a` =
+/// ∂x_{k+1}/∂x_k (nt × nt, nt = 12 + 2 nv, the tangent [δr_b; δθ_b (world,
+/// left); δq; δv_b; δω_b; δq̇]) and `b` = ∂x_{k+1}/∂τ (nt × nv), both
+/// column-major, each null when not wanted. Free root, one-coordinate
+/// joints. Allocates (the step's buffers).
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn spacearm_discrete_step(
+    workspace: *mut SpacearmWorkspace,
+    method: i32,
+    y: *const f64,
+    y_len: usize,
+    tau: *const f64,
+    tau_len: usize,
+    h: f64,
+    y_next: *mut f64,
+    y_next_len: usize,
+    a: *mut f64,
+    a_len: usize,
+    b: *mut f64,
+    b_len: usize,
+) -> i32 {
+    use spacearm_dynamics::discrete::{DiscreteStep, FreeFloatingStep, StepMethod};
+    with_free_ws("spacearm_discrete_step", workspace, |ws, n| {
+        let method = match method {
+            SPACEARM_STEP_RK4 => StepMethod::Rk4,
+            SPACEARM_STEP_SEMI_IMPLICIT_EULER => StepMethod::SemiImplicitEuler,
+            k => return Err(Error::argument(format!(
+                "method {k} (give SPACEARM_STEP_RK4 = 0 or SPACEARM_STEP_SEMI_IMPLICIT_EULER = 1)"
+            ))),
+        };
+        let model = std::sync::Arc::clone(&ws.model);
+        let len = 13 + model.nq() + n;
+        let nt = 12 + 2 * n;
+        let y = unsafe { input(y, y_len, len, "y") }?;
+        let tau = unsafe { input(tau, tau_len, n, "tau") }?;
+        let next = unsafe { crate::ffi::output(y_next, y_next_len, len, "y_next") }?;
+        let a = unsafe { optional_output(a, a_len, nt * nt, "a") }?;
+        let b = unsafe { optional_output(b, b_len, nt * n, "b") }?;
+        crate::workspace::check_step(h)?;
+        let fail = |e: spacearm_dynamics::DynamicsError| Error::compute("the discrete step")(&e);
+        let mut sys = FreeFloatingStep::new(&model)
+            .and_then(|s| s.with_gravity(ws.gravity))
+            .and_then(|s| s.with_external_wrenches(ws.wrenches.clone()))
+            .map_err(fail)?;
+        let mut step = DiscreteStep::new(&sys, method);
+        if a.is_none() && b.is_none() {
+            return step.step(&mut sys, y, tau, h, next).map_err(fail);
+        }
+        let (mut am, mut bm) = (DMatrix::zeros(nt, nt), DMatrix::zeros(nt, n));
+        step.derivatives(&mut sys, y, tau, h, next, &mut am, &mut bm)
+            .map_err(fail)?;
+        put(a, &am);
+        put(b, &bm);
+        Ok(())
+    })
+}

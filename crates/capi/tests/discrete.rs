@@ -1,0 +1,157 @@
+//! `spacearm_discrete_step`: its step is `spacearm_free_floating_step`'s
+//! (RK4), and its B = ∂x_{k+1}/∂τ and the q̇ columns of A equal central
+//! finite differences of that step, read in the tangent (δθ_b = 2 vec(δQ ⊗
+//! Q*), world, on the left).
+
+use std::ffi::{CStr, CString};
+use std::ptr::{null, null_mut};
+
+use nalgebra::Quaternion;
+use spacearm_capi::derivatives::*;
+use spacearm_capi::error::*;
+use spacearm_capi::model::*;
+use spacearm_capi::workspace::*;
+use spacearm_test_support::robots::{ets7_moving_state, robot, robot_path};
+
+fn ok(status: i32) {
+    assert_eq!(status, SPACEARM_OK, "{}", unsafe {
+        CStr::from_ptr(spacearm_last_error()).to_string_lossy()
+    });
+}
+
+/// The tangent difference (12 + 2n) of two flat states: δθ_b from the
+/// quaternions, the rest entry by entry.
+fn tangent(a: &[f64], b: &[f64], n: usize) -> Vec<f64> {
+    let qa = Quaternion::new(a[3], a[4], a[5], a[6]);
+    let qb = Quaternion::new(b[3], b[4], b[5], b[6]);
+    let d = (qa - qb) * qb.conjugate();
+    let mut t: Vec<f64> = (0..3).map(|k| a[k] - b[k]).collect();
+    t.extend([2.0 * d.i, 2.0 * d.j, 2.0 * d.k]);
+    t.extend((7..13 + 2 * n).map(|k| a[k] - b[k]));
+    t
+}
+
+#[test]
+fn the_discrete_step_is_the_step_and_its_derivatives_are_its_differences() {
+    let model = robot("ets7");
+    let n = model.dof();
+    let s = ets7_moving_state(&model);
+    let q = s.base_orientation.quaternion();
+    let mut y = s.base_position.as_slice().to_vec();
+    y.extend([q.w, q.i, q.j, q.k]);
+    y.extend(s.q.iter());
+    y.extend(s.nu().iter());
+    let tau: Vec<f64> = (0..n).map(|k| 0.5 * (k as f64).cos()).collect();
+    let (h, nt) = (0.01, 12 + 2 * n);
+    let path = CString::new(robot_path("ets7").to_str().unwrap()).unwrap();
+    let (mut m, mut ws) = (null_mut(), null_mut());
+    unsafe {
+        ok(spacearm_model_from_urdf_file(path.as_ptr(), null(), &mut m));
+        ok(spacearm_workspace_new(m, &mut ws));
+        ok(spacearm_workspace_set_gravity(
+            ws,
+            [0.0, 0.0, -1.0].as_ptr(),
+        ));
+        let step = |y: &[f64], tau: &[f64]| {
+            let mut out = y.to_vec();
+            ok(spacearm_free_floating_step(
+                ws,
+                out.as_mut_ptr(),
+                out.len(),
+                tau.as_ptr(),
+                n,
+                null(),
+                h,
+            ));
+            out
+        };
+        let mut next = vec![0.0; y.len()];
+        let (mut a, mut b) = (vec![0.0; nt * nt], vec![0.0; nt * n]);
+        ok(spacearm_discrete_step(
+            ws,
+            SPACEARM_STEP_RK4,
+            y.as_ptr(),
+            y.len(),
+            tau.as_ptr(),
+            n,
+            h,
+            next.as_mut_ptr(),
+            next.len(),
+            a.as_mut_ptr(),
+            a.len(),
+            b.as_mut_ptr(),
+            b.len(),
+        ));
+        let plain = step(&y, &tau);
+        for (k, (x, w)) in next.iter().zip(&plain).enumerate() {
+            assert!(
+                (x - w).abs() <= 1e-14 * w.abs().max(1.0),
+                "y_next[{k}]: {x} vs {w}"
+            );
+        }
+        let eps = 1e-6;
+        let mut worst: f64 = 0.0;
+        // B: a column per joint torque.
+        for j in 0..n {
+            let (mut up, mut dn) = (tau.clone(), tau.clone());
+            up[j] += eps;
+            dn[j] -= eps;
+            let d = tangent(&step(&y, &up), &step(&y, &dn), n);
+            for i in 0..nt {
+                let fd = d[i] / (2.0 * eps);
+                let err =
+                    (b[i + nt * j] - fd).abs() / b.iter().fold(1e-12f64, |m, x| m.max(x.abs()));
+                worst = worst.max(err);
+            }
+        }
+        // A: the columns of δq̇ (flat and tangent coordinates agree there).
+        for j in 0..n {
+            let (mut up, mut dn) = (y.clone(), y.clone());
+            up[13 + n + j] += eps;
+            dn[13 + n + j] -= eps;
+            let d = tangent(&step(&up, &tau), &step(&dn, &tau), n);
+            let col = 12 + n + j;
+            for i in 0..nt {
+                let fd = d[i] / (2.0 * eps);
+                let err =
+                    (a[i + nt * col] - fd).abs() / a.iter().fold(1e-12f64, |m, x| m.max(x.abs()));
+                worst = worst.max(err);
+            }
+        }
+        assert!(worst < 1e-7, "A/B against finite differences: {worst:e}");
+        // Semi-implicit Euler steps too; a bad method is a one-line error.
+        ok(spacearm_discrete_step(
+            ws,
+            SPACEARM_STEP_SEMI_IMPLICIT_EULER,
+            y.as_ptr(),
+            y.len(),
+            tau.as_ptr(),
+            n,
+            h,
+            next.as_mut_ptr(),
+            next.len(),
+            null_mut(),
+            0,
+            null_mut(),
+            0,
+        ));
+        let status = spacearm_discrete_step(
+            ws,
+            7,
+            y.as_ptr(),
+            y.len(),
+            tau.as_ptr(),
+            n,
+            h,
+            next.as_mut_ptr(),
+            next.len(),
+            null_mut(),
+            0,
+            null_mut(),
+            0,
+        );
+        assert_eq!(status, SPACEARM_ERROR_ARGUMENT);
+        spacearm_workspace_free(ws);
+        spacearm_model_free(m);
+    }
+}
