@@ -272,9 +272,11 @@ pub unsafe extern "C" fn spacearm_discrete_step(
         let method = match method {
             SPACEARM_STEP_RK4 => StepMethod::Rk4,
             SPACEARM_STEP_SEMI_IMPLICIT_EULER => StepMethod::SemiImplicitEuler,
-            k => return Err(Error::argument(format!(
+            k => {
+                return Err(Error::argument(format!(
                 "method {k} (give SPACEARM_STEP_RK4 = 0 or SPACEARM_STEP_SEMI_IMPLICIT_EULER = 1)"
-            ))),
+            )))
+            }
         };
         let model = std::sync::Arc::clone(&ws.model);
         let len = 13 + model.nq() + n;

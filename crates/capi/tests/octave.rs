@@ -292,6 +292,48 @@ fn root_reference(root: &str, text: &str) -> String {
     out
 }
 
+/// The README's SpaceDyn-style script (`LP = ...; SV = init_SV(LP);
+/// disp(calc_hh(LP, SV))`, its `octave-cli --eval` command under "SpaceDyn
+/// scripts, unchanged"), run as written from the repository root with the
+/// MEX of `mex_dir` on the path: it succeeds and prints the (6+n)² matrix.
+fn readme_spacedyn_script_runs(mex_dir: &Path) {
+    let readme = std::fs::read_to_string(root().join("README.md")).expect("README.md");
+    let section = readme
+        .split("**SpaceDyn scripts, unchanged**")
+        .nth(1)
+        .expect("the README's SpaceDyn section");
+    let start = section
+        .find("octave-cli --eval \"")
+        .expect("an octave-cli command");
+    let command = section[start..].replace("\\\n", " ");
+    let script = command
+        .split('"')
+        .nth(1)
+        .expect("the quoted script")
+        .to_string();
+    assert!(script.contains("calc_hh(LP, SV)"), "{script}");
+    let run = Command::new("octave-cli")
+        .current_dir(root())
+        .args(["--norc", "--quiet", "--no-history", "--eval"])
+        .arg(format!("addpath({}); {script}", quote(mex_dir)))
+        .output()
+        .expect("octave-cli runs");
+    let text = String::from_utf8_lossy(&run.stdout);
+    assert!(
+        run.status.success(),
+        "the README's script failed: {script}\n{text}{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let numbers = text
+        .split_whitespace()
+        .filter(|w| w.parse::<f64>().is_ok())
+        .count();
+    assert!(
+        numbers >= 144,
+        "the README's script printed {numbers} numbers:\n{text}"
+    );
+}
+
 fn quote(p: &Path) -> String {
     format!("'{}'", p.display().to_string().replace('\'', "''"))
 }
@@ -377,6 +419,7 @@ fn the_octave_suite_passes() -> Outcome {
         "not two `N passed, 0 failed` lines with N > 0 (got {counts:?}):\n{text}"
     );
     octave_spacedyn::compare_written_urdfs(&dir, &root());
+    readme_spacedyn_script_runs(&dir);
     let _ = std::fs::remove_dir_all(&dir);
     external::ran()
 }
