@@ -252,6 +252,30 @@ int32_t spacearm_flexible_base_step(SpacearmFlexibleBase *flex,
                                     size_t tau_len,
                                     double h);
 
+// One discrete step of the robot on its flexible base
+// (`FlexibleBaseModel::step_model`: the free-floating step with the
+// spring-damper as a base wrench of the state) and its tangent
+// derivatives: from `y` (13 + nq + nv, the layout of
+// `spacearm_flexible_base_step`) under the joint torques `tau` (nv) held
+// for `h` s, `method` `SPACEARM_STEP_RK4` or
+// `SPACEARM_STEP_SEMI_IMPLICIT_EULER`, into `y_next`; `a` (nt × nt, nt =
+// 12 + 2 nv) and `b` (nt × nv), column-major, each null when not wanted,
+// as `spacearm_discrete_step`. An unmasked base (all six directions free).
+// Allocates.
+int32_t spacearm_flexible_base_discrete_step(SpacearmFlexibleBase *flex,
+                                             int32_t method,
+                                             const double *y,
+                                             size_t y_len,
+                                             const double *tau,
+                                             size_t tau_len,
+                                             double h,
+                                             double *y_next,
+                                             size_t y_next_len,
+                                             double *a,
+                                             size_t a_len,
+                                             double *b,
+                                             size_t b_len);
+
 // Makes a handle of the default load options into `*out`.
 int32_t spacearm_options_new(SpacearmOptions **out);
 

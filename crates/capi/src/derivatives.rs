@@ -15,6 +15,7 @@ use spacearm_dynamics::{
 };
 use spacearm_model::Model;
 
+use spacearm_dynamics::discrete::{DiscreteStep, FreeFloatingStep, StepMethod};
 use spacearm_experiments::eval::{DerivativeContext, DERIVATIVE_KEYS};
 use spacearm_experiments::state_json::{NamedFrame, StateFile};
 use spacearm_kinematics::Acceleration;
@@ -267,40 +268,81 @@ pub unsafe extern "C" fn spacearm_discrete_step(
     b: *mut f64,
     b_len: usize,
 ) -> i32 {
-    use spacearm_dynamics::discrete::{DiscreteStep, FreeFloatingStep, StepMethod};
-    with_free_ws("spacearm_discrete_step", workspace, |ws, n| {
-        let method = match method {
-            SPACEARM_STEP_RK4 => StepMethod::Rk4,
-            SPACEARM_STEP_SEMI_IMPLICIT_EULER => StepMethod::SemiImplicitEuler,
-            k => {
-                return Err(Error::argument(format!(
-                "method {k} (give SPACEARM_STEP_RK4 = 0 or SPACEARM_STEP_SEMI_IMPLICIT_EULER = 1)"
-            )))
-            }
-        };
+    with_free_ws("spacearm_discrete_step", workspace, |ws, _| {
         let model = std::sync::Arc::clone(&ws.model);
-        let len = 13 + model.nq() + n;
-        let nt = 12 + 2 * n;
-        let y = unsafe { input(y, y_len, len, "y") }?;
-        let tau = unsafe { input(tau, tau_len, n, "tau") }?;
-        let next = unsafe { crate::ffi::output(y_next, y_next_len, len, "y_next") }?;
-        let a = unsafe { optional_output(a, a_len, nt * nt, "a") }?;
-        let b = unsafe { optional_output(b, b_len, nt * n, "b") }?;
-        crate::workspace::check_step(h)?;
         let fail = |e: spacearm_dynamics::DynamicsError| Error::compute("the discrete step")(&e);
         let mut sys = FreeFloatingStep::new(&model)
             .and_then(|s| s.with_gravity(ws.gravity))
             .and_then(|s| s.with_external_wrenches(ws.wrenches.clone()))
             .map_err(fail)?;
-        let mut step = DiscreteStep::new(&sys, method);
-        if a.is_none() && b.is_none() {
-            return step.step(&mut sys, y, tau, h, next).map_err(fail);
-        }
-        let (mut am, mut bm) = (DMatrix::zeros(nt, nt), DMatrix::zeros(nt, n));
-        step.derivatives(&mut sys, y, tau, h, next, &mut am, &mut bm)
-            .map_err(fail)?;
-        put(a, &am);
-        put(b, &bm);
-        Ok(())
+        let io = StepIo {
+            y,
+            y_len,
+            tau,
+            tau_len,
+            h,
+            y_next,
+            y_next_len,
+            a,
+            a_len,
+            b,
+            b_len,
+        };
+        unsafe { discrete_step(&model, &mut sys, method, io) }
     })
+}
+
+/// The C arguments of a discrete step (`spacearm_discrete_step`,
+/// `spacearm_flexible_base_discrete_step`).
+pub(crate) struct StepIo {
+    pub y: *const f64,
+    pub y_len: usize,
+    pub tau: *const f64,
+    pub tau_len: usize,
+    pub h: f64,
+    pub y_next: *mut f64,
+    pub y_next_len: usize,
+    pub a: *mut f64,
+    pub a_len: usize,
+    pub b: *mut f64,
+    pub b_len: usize,
+}
+
+/// One discrete step of `sys` (the torque-driven free-floating step of
+/// `model`, with its loads) with `method`, and A, B when wanted.
+pub(crate) unsafe fn discrete_step(
+    model: &Model,
+    sys: &mut FreeFloatingStep<'_>,
+    method: i32,
+    io: StepIo,
+) -> crate::error::Result<()> {
+    let method = match method {
+        SPACEARM_STEP_RK4 => StepMethod::Rk4,
+        SPACEARM_STEP_SEMI_IMPLICIT_EULER => StepMethod::SemiImplicitEuler,
+        k => {
+            return Err(Error::argument(format!(
+                "method {k} (give SPACEARM_STEP_RK4 = 0 or SPACEARM_STEP_SEMI_IMPLICIT_EULER = 1)"
+            )))
+        }
+    };
+    let n = model.nv();
+    let len = 13 + model.nq() + n;
+    let nt = 12 + 2 * n;
+    let y = unsafe { input(io.y, io.y_len, len, "y") }?;
+    let tau = unsafe { input(io.tau, io.tau_len, n, "tau") }?;
+    let next = unsafe { crate::ffi::output(io.y_next, io.y_next_len, len, "y_next") }?;
+    let a = unsafe { optional_output(io.a, io.a_len, nt * nt, "a") }?;
+    let b = unsafe { optional_output(io.b, io.b_len, nt * n, "b") }?;
+    crate::workspace::check_step(io.h)?;
+    let fail = |e: spacearm_dynamics::DynamicsError| Error::compute("the discrete step")(&e);
+    let mut step = DiscreteStep::new(sys, method);
+    if a.is_none() && b.is_none() {
+        return step.step(sys, y, tau, io.h, next).map_err(fail);
+    }
+    let (mut am, mut bm) = (DMatrix::zeros(nt, nt), DMatrix::zeros(nt, n));
+    step.derivatives(sys, y, tau, io.h, next, &mut am, &mut bm)
+        .map_err(fail)?;
+    put(a, &am);
+    put(b, &bm);
+    Ok(())
 }

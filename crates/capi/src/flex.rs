@@ -28,6 +28,8 @@ type HeldTorque = Box<dyn TorqueLaw<FlexibleBaseModel<'static>, Snapshot>>;
 pub struct SpacearmFlexibleBase {
     // Borrows `model`'s allocation: declared first, so dropped first.
     system: FlexibleBaseSystem<'static, HeldTorque>,
+    /// The base model (for its discrete step).
+    base: FlexibleBaseModel<'static>,
     rk4: Rk4,
     tau: Arc<Mutex<DVector<f64>>>,
     model: Arc<Model>,
@@ -110,10 +112,11 @@ pub unsafe extern "C" fn spacearm_flexible_base_new(
             out.copy_from_slice(t.as_slice());
             Ok::<(), LawError>(())
         });
-        let system = FlexibleBaseSystem::new(fb, law);
+        let system = FlexibleBaseSystem::new(fb.clone(), law);
         let rk4 = Rk4::new(system.dim());
         let handle = SpacearmFlexibleBase {
             system,
+            base: fb,
             rk4,
             tau,
             model,
@@ -160,5 +163,55 @@ pub unsafe extern "C" fn spacearm_flexible_base_step(
         fx.rk4
             .step(&mut fx.system, 0.0, y, h)
             .map_err(|e| Error::compute("the flexible-base step")(&e))
+    })
+}
+
+/// One discrete step of the robot on its flexible base
+/// (`FlexibleBaseModel::step_model`: the free-floating step with the
+/// spring-damper as a base wrench of the state) and its tangent
+/// derivatives: from `y` (13 + nq + nv, the layout of
+/// `spacearm_flexible_base_step`) under the joint torques `tau` (nv) held
+/// for `h` s, `method` `SPACEARM_STEP_RK4` or
+/// `SPACEARM_STEP_SEMI_IMPLICIT_EULER`, into `y_next`; `a` (nt × nt, nt =
+/// 12 + 2 nv) and `b` (nt × nv), column-major, each null when not wanted,
+/// as `spacearm_discrete_step`. An unmasked base (all six directions free).
+/// Allocates.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn spacearm_flexible_base_discrete_step(
+    flex: *mut SpacearmFlexibleBase,
+    method: i32,
+    y: *const f64,
+    y_len: usize,
+    tau: *const f64,
+    tau_len: usize,
+    h: f64,
+    y_next: *mut f64,
+    y_next_len: usize,
+    a: *mut f64,
+    a_len: usize,
+    b: *mut f64,
+    b_len: usize,
+) -> i32 {
+    guard("spacearm_flexible_base_discrete_step", || {
+        let fx = unsafe { handle_mut(flex, "flex") }?;
+        let mut sys = fx
+            .base
+            .step_model()
+            .map_err(|e| Error::argument(e.to_string()))?;
+        let io = crate::derivatives::StepIo {
+            y,
+            y_len,
+            tau,
+            tau_len,
+            h,
+            y_next,
+            y_next_len,
+            a,
+            a_len,
+            b,
+            b_len,
+        };
+        unsafe { crate::derivatives::discrete_step(&fx.model, &mut sys, method, io) }
     })
 }

@@ -155,3 +155,102 @@ fn the_discrete_step_is_the_step_and_its_derivatives_are_its_differences() {
         spacearm_model_free(m);
     }
 }
+
+/// The flexible base's discrete step: its step is
+/// `spacearm_flexible_base_step`'s (RK4) and its B equals central
+/// differences of that step in τ.
+#[test]
+fn the_flexible_base_discrete_step_is_its_step_and_b_its_difference() {
+    use spacearm_capi::flex::*;
+    let model = robot("ets7");
+    let n = model.dof();
+    let s = ets7_moving_state(&model);
+    let q = s.base_orientation.quaternion();
+    let mut y = s.base_position.as_slice().to_vec();
+    y.extend([q.w, q.i, q.j, q.k]);
+    y.extend(s.q.iter());
+    y.extend(s.nu().iter());
+    let tau: Vec<f64> = (0..n).map(|k| 0.5 * (k as f64).cos()).collect();
+    let (h, nt) = (0.01, 12 + 2 * n);
+    let mut k = [0.0; 36];
+    let mut d = [0.0; 36];
+    for (i, (kk, dd)) in [
+        (5e3, 20.0),
+        (4e3, 10.0),
+        (6e3, 30.0),
+        (2e3, 5.0),
+        (3e3, 8.0),
+        (1e3, 4.0),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        k[7 * i] = kk;
+        d[7 * i] = dd;
+    }
+    let path = CString::new(robot_path("ets7").to_str().unwrap()).unwrap();
+    let (mut m, mut fx) = (null_mut(), null_mut());
+    unsafe {
+        ok(spacearm_model_from_urdf_file(path.as_ptr(), null(), &mut m));
+        ok(spacearm_flexible_base_new(
+            m,
+            k.as_ptr(),
+            d.as_ptr(),
+            null(),
+            null(),
+            null(),
+            &mut fx,
+        ));
+        let step = |y: &[f64], tau: &[f64]| {
+            let mut out = y.to_vec();
+            ok(spacearm_flexible_base_step(
+                fx,
+                out.as_mut_ptr(),
+                out.len(),
+                tau.as_ptr(),
+                n,
+                h,
+            ));
+            out
+        };
+        let mut next = vec![0.0; y.len()];
+        let mut b = vec![0.0; nt * n];
+        ok(spacearm_flexible_base_discrete_step(
+            fx,
+            SPACEARM_STEP_RK4,
+            y.as_ptr(),
+            y.len(),
+            tau.as_ptr(),
+            n,
+            h,
+            next.as_mut_ptr(),
+            next.len(),
+            null_mut(),
+            0,
+            b.as_mut_ptr(),
+            b.len(),
+        ));
+        let plain = step(&y, &tau);
+        for (i, (x, w)) in next.iter().zip(&plain).enumerate() {
+            assert!(
+                (x - w).abs() <= 1e-13 * w.abs().max(1.0),
+                "y_next[{i}]: {x} vs {w}"
+            );
+        }
+        let eps = 1e-6;
+        let scale = b.iter().fold(1e-12f64, |a, x| a.max(x.abs()));
+        let mut worst: f64 = 0.0;
+        for j in 0..n {
+            let (mut up, mut dn) = (tau.clone(), tau.clone());
+            up[j] += eps;
+            dn[j] -= eps;
+            let t = tangent(&step(&y, &up), &step(&y, &dn), n);
+            for i in 0..nt {
+                worst = worst.max((b[i + nt * j] - t[i] / (2.0 * eps)).abs() / scale);
+            }
+        }
+        assert!(worst < 1e-7, "B against finite differences: {worst:e}");
+        spacearm_flexible_base_free(fx);
+        spacearm_model_free(m);
+    }
+}
