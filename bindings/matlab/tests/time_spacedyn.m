@@ -1,5 +1,5 @@
 function time_spacedyn(calls)
-  % Times calc_hh, r_ne and f_dyn on ETS-VII (tests/ets7_lp.m) per call,
+  % Times calc_hh, r_ne, f_dyn and f_dyn_rk2 on ETS-VII (tests/ets7_lp.m) per call,
   % with whichever SpaceDyn-compatible functions are first on the path:
   % spacearm's (bindings/matlab/spacedyn) or plain Octave code such as
   % SpaceDyn v2r1's own. Reported in docs/PERFORMANCE.md. Usage:
@@ -17,8 +17,8 @@ function time_spacedyn(calls)
   SV.tau = [1; -2; 0.5; 0.3; -0.1; 0.2];
   SV = calc_aa(LP, SV); SV = calc_pos(LP, SV);
   fprintf('calc_hh from %s\n', which('calc_hh'));
-  names = {'calc_hh', 'r_ne', 'f_dyn'};
-  fns = {@() calc_hh(LP, SV), @() r_ne(LP, SV), @() f_dyn(LP, SV)};
+  names = {'calc_hh', 'r_ne', 'f_dyn', 'f_dyn_rk2'};
+  fns = {@() calc_hh(LP, SV), @() r_ne(LP, SV), @() f_dyn(LP, SV), @() f_dyn_rk2(LP, SV)};
   for k = 1:numel(fns)
     f = fns{k};
     for i = 1:10, f(); end  % warm: the LP is converted and cached on the first call
