@@ -52,7 +52,9 @@ use thiserror::Error;
 use crate::state_json;
 
 pub mod derivatives;
-pub use derivatives::{derivative_report, DerivativeContext, DerivativeKey, DERIVATIVE_KEYS};
+pub use derivatives::{
+    derivative_report, DerivativeContext, DerivativeKey, Roots, DERIVATIVE_KEYS,
+};
 
 /// Why a report could not be made: the quantity and the cause, one line.
 #[derive(Debug, Error, Clone, PartialEq)]

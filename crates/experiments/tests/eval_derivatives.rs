@@ -4,7 +4,10 @@
 //! `frame_position` / `frame_rotation`, `J_b`, `J_m`, `GJ`, `H`) through the
 //! tangent ⊕ (`integrate_tangent`, both signs, step 1e-6), within 1e-6 of
 //! the largest entry: the shipped robots, random trees and random trees
-//! mixing every joint kind (multi-DoF inner joints), at moving states.
+//! mixing every joint kind (multi-DoF inner joints), at moving states; and
+//! every key on planar and fixed roots against the root's plain keys.
+
+#![allow(clippy::needless_range_loop)]
 
 // The eval_state helper of the reach tests is unused here.
 #[allow(dead_code)]
@@ -159,5 +162,174 @@ fn frame_keys_need_a_frame() {
     }
     for key in ["dframe_pose_dx", "dframe_twist_dx", "dgj_qd_dx"] {
         assert!(!rep.contains_key(key), "{key} without a frame");
+    }
+}
+
+/// The report's vectors at `input` on a planar or fixed root: rne, fd,
+/// momentum (planar), frame position, rotation and twist [J_b J_m] ν_r.
+fn root_plain(model: &Model, input: &StateFile) -> (Vec<DVector<f64>>, Matrix3<f64>) {
+    let r = report(model, input, false);
+    let s = &input.state;
+    let idx = model.root_velocity_indices();
+    let nu = s.nu();
+    let nu_r = DVector::from_iterator(idx.len(), idx.iter().map(|&k| nu[k]));
+    let nb = model.root().base_indices().len();
+    let mut j = mat(&r["J_m"]);
+    if nb > 0 {
+        j = mat(&r["J_b"]).columns(0, nb).into_owned();
+        j = DMatrix::from_fn(6, idx.len(), |i, c| {
+            if c < nb {
+                j[(i, c)]
+            } else {
+                mat(&r["J_m"])[(i, c - nb)]
+            }
+        });
+    }
+    let mut out = vec![
+        col(&r["rne"]),
+        col(&r["fd"]),
+        col(&r["frame_position"]),
+        &j * nu_r,
+    ];
+    if nb > 0 {
+        out.push(col(&r["momentum"]));
+    }
+    let rot = mat(&r["frame_rotation"]);
+    (out, Matrix3::from_fn(|i, j| rot[(i, j)]))
+}
+
+/// On planar and fixed roots the keys are the root's (rows and columns in
+/// H_r's order) and match central differences of the root's own plain
+/// keys (rne, fd, momentum, frame pose and twist) along the root's
+/// tangent and ν_r; H_r⁻¹ H_r = I; the free-base keys are left out.
+#[test]
+fn derivative_keys_on_planar_and_fixed_roots_match_differences() {
+    use spacearm_model::{LoadOptions, Root};
+    let mut r = rng(91);
+    let eps = 1e-6;
+    for robot in ["ets7", "ur5"] {
+        for root in [Root::Planar, Root::Fixed] {
+            let path = spacearm_test_support::robot_path(robot);
+            let opts = LoadOptions {
+                root,
+                ..Default::default()
+            };
+            let model = Model::from_urdf_file_with(path, &opts).unwrap();
+            let n = model.nv();
+            let frame = &model.frames().last().unwrap().name;
+            let mut text = serde_json::json!({
+                "frame": frame,
+                "qdd": (0..n).map(|k| (k as f64 * 0.9).sin()).collect::<Vec<_>>(),
+                "tau": (0..n).map(|k| (k as f64 * 1.7).cos() * 3.0).collect::<Vec<_>>(),
+                "gravity": [0.5, -0.3, -9.81],
+            });
+            if root == Root::Planar {
+                text["base_acceleration"] = serde_json::json!([0.3, -0.2]);
+                text["base_yaw_acceleration"] = serde_json::json!(0.4);
+            }
+            let mut input = state_json::parse(&text.to_string(), &model).unwrap();
+            let mut s = random_state(&model, &mut r, &StateSpread::moving(1.5));
+            let allowed = root.base_indices();
+            for k in 0..6 {
+                if !allowed.contains(&k) {
+                    if k < 3 {
+                        s.base_velocity[k] = 0.0;
+                    } else {
+                        s.base_angular_velocity[k - 3] = 0.0;
+                    }
+                }
+            }
+            input.state = s;
+            let rep = report(&model, &input, true);
+            let name = format!("{robot} {root:?}");
+            let idx = model.root_velocity_indices();
+            let d = idx.len();
+            let nb = allowed.len();
+            for key in ["dbase_twist_dx", "dgj_qd_dx"] {
+                assert!(!rep.contains_key(key), "{name}: {key} on a non-free root");
+            }
+            assert_eq!(rep.contains_key("dmomentum_dx"), nb > 0, "{name}");
+            let h = mat(&rep["H"]);
+            let hinv = mat(&rep["dfd_dtau"]);
+            assert!(
+                (&hinv * &h - DMatrix::<f64>::identity(d, d)).amax() < 1e-9,
+                "{name}"
+            );
+            let (at, _) = root_plain(&model, &input);
+            let rows = at.len();
+            let mut fdx: Vec<DMatrix<f64>> =
+                at.iter().map(|v| DMatrix::zeros(v.len(), d)).collect();
+            let mut fdv = fdx.clone();
+            let mut fd_pose = DMatrix::zeros(6, d);
+            let mut fd_tau = DMatrix::zeros(d, n);
+            for c in 0..d {
+                let side = |sign: f64, velocity: bool| {
+                    let mut i = input.clone();
+                    let k = idx[c];
+                    if velocity {
+                        match k {
+                            0..=2 => i.state.base_velocity[k] += sign * eps,
+                            3..=5 => i.state.base_angular_velocity[k - 3] += sign * eps,
+                            _ => i.state.qd[k - 6] += sign * eps,
+                        }
+                    } else {
+                        let mut dx = vec![0.0; 6 + n];
+                        dx[k] = sign * eps;
+                        i.state = integrate_tangent(&model, &input.state, &dx);
+                    }
+                    root_plain(&model, &i)
+                };
+                let ((xp, rp), (xm, rm)) = (side(1.0, false), side(-1.0, false));
+                let ((vp, _), (vm, _)) = (side(1.0, true), side(-1.0, true));
+                for q in 0..rows {
+                    fdx[q].set_column(c, &((&xp[q] - &xm[q]) / (2.0 * eps)));
+                    fdv[q].set_column(c, &((&vp[q] - &vm[q]) / (2.0 * eps)));
+                }
+                let m = rp * rm.transpose();
+                let dth = Vector3::new(
+                    m[(2, 1)] - m[(1, 2)],
+                    m[(0, 2)] - m[(2, 0)],
+                    m[(1, 0)] - m[(0, 1)],
+                ) / (4.0 * eps);
+                let dp = (&xp[2] - &xm[2]) / (2.0 * eps);
+                fd_pose.set_column(
+                    c,
+                    &DVector::from_column_slice(&[dp[0], dp[1], dp[2], dth.x, dth.y, dth.z]),
+                );
+            }
+            for k in 0..n {
+                let side = |sign: f64| {
+                    let mut i = input.clone();
+                    i.tau[k] += sign * eps;
+                    root_plain(&model, &i).0[1].clone()
+                };
+                fd_tau.set_column(k, &((side(1.0) - side(-1.0)) / (2.0 * eps)));
+            }
+            check(&name, "drne_dx", &mat(&rep["drne_dx"]), &fdx[0]);
+            check(&name, "drne_dnu", &mat(&rep["drne_dnu"]), &fdv[0]);
+            check(&name, "dfd_dx", &mat(&rep["dfd_dx"]), &fdx[1]);
+            check(&name, "dfd_dnu", &mat(&rep["dfd_dnu"]), &fdv[1]);
+            check(
+                &name,
+                "dfd_dtau (joint columns)",
+                &hinv.columns(nb, n).into_owned(),
+                &fd_tau,
+            );
+            check(
+                &name,
+                "dframe_pose_dx",
+                &mat(&rep["dframe_pose_dx"]),
+                &fd_pose,
+            );
+            check(
+                &name,
+                "dframe_twist_dx",
+                &mat(&rep["dframe_twist_dx"]),
+                &fdx[3],
+            );
+            if nb > 0 {
+                check(&name, "dmomentum_dx", &mat(&rep["dmomentum_dx"]), &fdx[4]);
+            }
+        }
     }
 }

@@ -22,6 +22,14 @@
 //! | `dframe_twist_dx` | ∂(J ν)/∂x of the frame twist [ṗ; ω] at fixed ν (times ν: J̇ ν) | 6×(6+n) |
 //! | `dgj_qd_dx` | ∂(J* q̇)/∂x of the generalized Jacobian's hand velocity (`GJ` q̇) at fixed q̇ | 6×(6+n) |
 //!
+//! On a planar or fixed root (docs/CONVENTIONS.md, "Root joint") rows
+//! and columns are the root's, as `H`'s: the tangent δx_r = [δx; δy; δψ;
+//! δq] (planar) or δq (fixed), ν_r, τ_r; `dfd_*` differentiate the root's
+//! forward dynamics (−H_r⁻¹ Pᵀ ∂τ/∂(x, ν) P at ν̇ = P ν̇_r, and H_r⁻¹),
+//! `dmomentum_dx` has the root's momentum rows ([P_x; P_y; L_z]; left out
+//! on a fixed root, as `momentum`), and `dbase_twist_dx`, `dgj_qd_dx`
+//! (the free base's momentum conservation) are left out.
+//!
 //! The last three only with a `frame`. At the state, eq. 7's base twist is
 //! the state's own (its momentum is the one held), so `dbase_twist_dx` is
 //! how the base twist of momentum conservation moves with the posture.
@@ -30,15 +38,17 @@ use nalgebra::{DMatrix, Matrix6xX};
 use serde_json::Value;
 use spacearm_dynamics::simulate::momentum_about_world_origin;
 use spacearm_dynamics::{
-    aba_derivatives, rnea_derivatives, AbaDerivatives, DerivativesData, DynamicsData,
-    KinematicModelDerivatives, Momentum, RneaDerivatives,
+    aba_derivatives, rnea_derivatives, root_expand, root_forward_dynamics, root_select,
+    AbaDerivatives, DerivativesData, DynamicsData, KinematicModelDerivatives, Momentum,
+    RneaDerivatives,
 };
 use spacearm_kinematics::derivatives::{
     frame_pose_derivative_into, frame_twist_derivative_into, momentum_derivative_into,
     MomentumDerivativeData,
 };
+use spacearm_kinematics::Acceleration;
 use spacearm_kinematics::{forward_velocity, KinematicsData};
-use spacearm_model::{FrameId, Model};
+use spacearm_model::{FrameId, Model, Root};
 
 use super::{failed, put, rows, EvalError};
 use crate::state_json::StateFile;
@@ -53,7 +63,11 @@ pub struct DerivativeContext<'a> {
     data: DerivativesData,
     rnea: Option<RneaDerivatives>,
     aba: Option<AbaDerivatives>,
+    /// On a planar or fixed root: [∂ν̇_r/∂x_r, ∂ν̇_r/∂ν_r, H_r⁻¹].
+    root_fd: Option<[DMatrix<f64>; 3]>,
     kin: Option<KinematicsData>,
+    /// The root's velocity columns (all 6 + n on a free root).
+    idx: Vec<usize>,
 }
 
 impl<'a> DerivativeContext<'a> {
@@ -65,8 +79,75 @@ impl<'a> DerivativeContext<'a> {
             data: DerivativesData::new(model),
             rnea: None,
             aba: None,
+            root_fd: None,
             kin: None,
+            idx: model.root_velocity_indices(),
         }
+    }
+
+    /// `m`'s rows `rows` and the root's columns (P's selection).
+    fn select(&self, m: &DMatrix<f64>, rows: &[usize]) -> DMatrix<f64> {
+        DMatrix::from_fn(rows.len(), self.idx.len(), |i, j| m[(rows[i], self.idx[j])])
+    }
+
+    /// Pᵀ M P: the root's rows and columns of a free (6+n)×(6+n) matrix.
+    fn square(&self, m: &DMatrix<f64>) -> DMatrix<f64> {
+        self.select(m, &self.idx)
+    }
+
+    /// The root's columns of a 6 × (6+n) matrix (all six rows).
+    fn columns(&self, m: &DMatrix<f64>) -> DMatrix<f64> {
+        self.select(m, &[0, 1, 2, 3, 4, 5])
+    }
+
+    /// Forward dynamics' derivatives on a planar or fixed root, by the
+    /// composition on the root: Pᵀ RNEA(x, P ν_r, P ν̇_r) = τ_r for all x,
+    /// ν_r, so ∂ν̇_r/∂(x_r, ν_r) = −H_r⁻¹ Pᵀ ∂τ/∂(x, ν) P at ν̇ = P FD_r,
+    /// and ∂ν̇_r/∂τ_r = H_r⁻¹.
+    fn root_fd(&mut self) -> Result<&[DMatrix<f64>; 3], EvalError> {
+        if self.root_fd.is_none() {
+            let (model, i) = (self.model, self.input);
+            let fd = root_forward_dynamics(
+                model,
+                &mut DynamicsData::new(model),
+                &i.state,
+                i.tau.as_slice(),
+                &i.gravity,
+                &[],
+            )
+            .map_err(failed("fd"))?;
+            let acc = Acceleration::from_vector(&root_expand(model, &fd).map_err(failed("fd"))?);
+            let mut out = RneaDerivatives::new(model);
+            rnea_derivatives(
+                model,
+                &mut self.data,
+                &i.state,
+                &acc,
+                &i.gravity,
+                &[],
+                &mut out,
+            )
+            .map_err(failed("the forward dynamics derivatives"))?;
+            let hinv = self
+                .square(&out.h)
+                .cholesky()
+                .ok_or_else(|| EvalError("the root's H_r is not positive definite".into()))?
+                .inverse();
+            let dx = -(&hinv * self.square(&out.dtau_dx));
+            let dnu = -(&hinv * self.square(&out.dtau_dnu));
+            self.root_fd = Some([dx, dnu, hinv]);
+        }
+        Ok(self.root_fd.as_ref().expect("computed above"))
+    }
+
+    /// `k` of forward dynamics' derivatives (0: ∂ν̇/∂x, 1: ∂ν̇/∂ν, 2:
+    /// ∂ν̇/∂τ), on the model's root.
+    fn fd(&mut self, k: usize) -> Result<DMatrix<f64>, EvalError> {
+        if self.model.root() != Root::Free {
+            return Ok(self.root_fd()?[k].clone());
+        }
+        let a = self.aba()?;
+        Ok([&a.dnu_dot_dx, &a.dnu_dot_dnu, &a.dnu_dot_dtau][k].clone())
     }
 
     /// The poses and velocities of the state ([`forward_velocity`]).
@@ -110,11 +191,20 @@ impl<'a> DerivativeContext<'a> {
         if self.rnea.is_none() {
             let mut out = RneaDerivatives::new(self.model);
             let i = self.input;
+            // On a planar or fixed root, ν̇ = P ν̇_r (as `rne`'s).
+            let acc = if self.model.root() == Root::Free {
+                i.acceleration.clone()
+            } else {
+                let nu_dot_r = root_select(self.model, &i.acceleration.to_vector());
+                Acceleration::from_vector(
+                    &root_expand(self.model, &nu_dot_r).map_err(failed("rne"))?,
+                )
+            };
             rnea_derivatives(
                 self.model,
                 &mut self.data,
                 &i.state,
-                &i.acceleration,
+                &acc,
                 &i.gravity,
                 &[],
                 &mut out,
@@ -153,12 +243,37 @@ fn six_rows(model: &Model, f: impl FnOnce(&mut Matrix6xX<f64>)) -> DMatrix<f64> 
     DMatrix::from_column_slice(6, m.ncols(), m.as_slice())
 }
 
+/// The roots a key is given on (as the plain keys: a fixed base has no
+/// momentum; eq. 7's base twist is the free base's).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Roots {
+    /// Free, planar and fixed.
+    All,
+    /// Free and planar.
+    NotFixed,
+    /// The free root only.
+    Free,
+}
+
+impl Roots {
+    /// Whether a model with root `root` has the key.
+    pub fn admits(self, root: Root) -> bool {
+        match self {
+            Roots::All => true,
+            Roots::NotFixed => root != Root::Fixed,
+            Roots::Free => root == Root::Free,
+        }
+    }
+}
+
 /// One key of the derivative report.
 pub struct DerivativeKey {
     /// The JSON key.
     pub key: &'static str,
     /// Given only when the STATE.json names a `frame`.
     pub needs_frame: bool,
+    /// The roots it is given on.
+    pub roots: Roots,
     /// The matrix (rows and columns in the convention of the module).
     pub compute: fn(&mut DerivativeContext) -> Result<DMatrix<f64>, EvalError>,
 }
@@ -168,43 +283,55 @@ pub const DERIVATIVE_KEYS: &[DerivativeKey] = &[
     DerivativeKey {
         key: "drne_dx",
         needs_frame: false,
-        compute: |c| Ok(c.rnea()?.dtau_dx.clone()),
+        roots: Roots::All,
+        compute: |c| {
+            let m = c.rnea()?.dtau_dx.clone();
+            Ok(c.square(&m))
+        },
     },
     DerivativeKey {
         key: "drne_dnu",
         needs_frame: false,
-        compute: |c| Ok(c.rnea()?.dtau_dnu.clone()),
+        roots: Roots::All,
+        compute: |c| {
+            let m = c.rnea()?.dtau_dnu.clone();
+            Ok(c.square(&m))
+        },
     },
     DerivativeKey {
         key: "dfd_dx",
         needs_frame: false,
-        compute: |c| Ok(c.aba()?.dnu_dot_dx.clone()),
+        roots: Roots::All,
+        compute: |c| c.fd(0),
     },
     DerivativeKey {
         key: "dfd_dnu",
         needs_frame: false,
-        compute: |c| Ok(c.aba()?.dnu_dot_dnu.clone()),
+        roots: Roots::All,
+        compute: |c| c.fd(1),
     },
     DerivativeKey {
         key: "dfd_dtau",
         needs_frame: false,
-        compute: |c| Ok(c.aba()?.dnu_dot_dtau.clone()),
+        roots: Roots::All,
+        compute: |c| c.fd(2),
     },
     DerivativeKey {
         key: "dmomentum_dx",
         needs_frame: false,
+        roots: Roots::NotFixed,
         compute: |c| {
             let model = c.model;
             let kin = c.kinematics();
             let mut ws = MomentumDerivativeData::new(model);
-            Ok(six_rows(model, |m| {
-                momentum_derivative_into(model, kin, &mut ws, m)
-            }))
+            let m = six_rows(model, |m| momentum_derivative_into(model, kin, &mut ws, m));
+            Ok(c.select(&m, model.root().base_indices()))
         },
     },
     DerivativeKey {
         key: "dbase_twist_dx",
         needs_frame: false,
+        roots: Roots::Free,
         compute: |c| {
             let kd = c.kinematic_model(false)?;
             Ok(six_rows(c.model, |m| m.copy_from(kd.dbase_twist_dx())))
@@ -213,28 +340,29 @@ pub const DERIVATIVE_KEYS: &[DerivativeKey] = &[
     DerivativeKey {
         key: "dframe_pose_dx",
         needs_frame: true,
+        roots: Roots::All,
         compute: |c| {
             let (model, frame) = (c.model, c.frame()?);
             let kin = c.kinematics();
-            Ok(six_rows(model, |m| {
-                frame_pose_derivative_into(model, kin, frame, m)
-            }))
+            let m = six_rows(model, |m| frame_pose_derivative_into(model, kin, frame, m));
+            Ok(c.columns(&m))
         },
     },
     DerivativeKey {
         key: "dframe_twist_dx",
         needs_frame: true,
+        roots: Roots::All,
         compute: |c| {
             let (model, frame) = (c.model, c.frame()?);
             let kin = c.kinematics();
-            Ok(six_rows(model, |m| {
-                frame_twist_derivative_into(model, kin, frame, m)
-            }))
+            let m = six_rows(model, |m| frame_twist_derivative_into(model, kin, frame, m));
+            Ok(c.columns(&m))
         },
     },
     DerivativeKey {
         key: "dgj_qd_dx",
         needs_frame: true,
+        roots: Roots::Free,
         compute: |c| {
             let (model, frame) = (c.model, c.frame()?);
             let mut kd = c.kinematic_model(true)?;
@@ -257,7 +385,7 @@ pub fn derivative_report(
     let mut ctx = DerivativeContext::new(model, input);
     let mut out = Vec::new();
     for k in DERIVATIVE_KEYS {
-        if k.needs_frame && input.frame.is_none() {
+        if (k.needs_frame && input.frame.is_none()) || !k.roots.admits(model.root()) {
             continue;
         }
         let m = (k.compute)(&mut ctx)?;
