@@ -330,24 +330,27 @@ pub fn joint_limit_events<'a>(
     let mut events = Vec::new();
     for (j, joint) in model.joints().iter().enumerate() {
         let l = joint.limits;
+        // Joint j (body j + 1): its coordinate in q and its rate in q̇
+        // (the scalar limits are those of a one-coordinate joint).
+        let (iq, iv) = (model.idx_q(j + 1), model.idx_v(j + 1));
         if l.upper.is_finite() {
             events.push(Event::stop(
                 format!("upper:{j}"),
-                move |_t, s: &spacearm_kinematics::State| l.upper - s.q[j],
+                move |_t, s: &spacearm_kinematics::State| l.upper - s.q[iq],
                 1e-12,
             ));
         }
         if l.lower.is_finite() {
             events.push(Event::stop(
                 format!("lower:{j}"),
-                move |_t, s: &spacearm_kinematics::State| s.q[j] - l.lower,
+                move |_t, s: &spacearm_kinematics::State| s.q[iq] - l.lower,
                 1e-12,
             ));
         }
         if rates && l.velocity.is_finite() {
             events.push(Event::stop(
                 format!("rate:{j}"),
-                move |_t, s: &spacearm_kinematics::State| l.velocity - s.qd[j].abs(),
+                move |_t, s: &spacearm_kinematics::State| l.velocity - s.qd[iv].abs(),
                 1e-9,
             ));
         }
