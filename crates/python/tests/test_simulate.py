@@ -333,6 +333,13 @@ def test_every_free_floating_law_gives_the_cli_trajectory(ets7, law, tmp_path):
     t, s, summary = ets7.simulate(spacearm.State(np.array(Q_ETS7)), 0.5, 0.01, law, **kw)
     assert summary["law"] == law
     assert_same(csv, t, s, ets7.joint_names, law in ("passive", "constant", "pd"))
+    # The settings echo is the library's, the same through both interfaces
+    # (the CLI adds the controller's name as given).
+    import json
+    cli = json.loads((tmp_path / "cli" / "summary.json").read_text())
+    assert {k: v for k, v in cli["settings"].items() if k != "controller"} == summary["settings"]
+    if law == "reach":
+        assert cli["reach"] == summary["reach"]
 
 
 @pytest.mark.parametrize("law", sorted(FLEX_LAWS))
