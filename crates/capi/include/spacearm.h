@@ -49,6 +49,12 @@
 #include <stddef.h>
 #include <stdint.h>
 
+// The integration method of `spacearm_discrete_step`: RK4.
+#define SPACEARM_STEP_RK4 0
+
+// The integration method of `spacearm_discrete_step`: semi-implicit Euler.
+#define SPACEARM_STEP_SEMI_IMPLICIT_EULER 1
+
 // Success.
 #define SPACEARM_OK 0
 
@@ -112,6 +118,11 @@ typedef struct SpacearmModel SpacearmModel;
 // `spacearm_options_free`. The defaults are the loader's.
 typedef struct SpacearmOptions SpacearmOptions;
 
+// Named run parameters: made by `spacearm_params_new`, set by
+// `spacearm_params_set_*` (a later value of a key replaces the earlier),
+// read by `spacearm_simulate`, freed by `spacearm_params_free`.
+typedef struct SpacearmParams SpacearmParams;
+
 // Scratch space of one thread: create one per thread (or lock it), with
 // `spacearm_workspace_new`; free it with `spacearm_workspace_free`.
 typedef struct SpacearmWorkspace SpacearmWorkspace;
@@ -154,6 +165,58 @@ int32_t spacearm_aba_derivatives(SpacearmWorkspace *workspace,
                                  size_t dnu_dot_dnu_len,
                                  double *minv,
                                  size_t minv_len);
+
+// The name of key `k` of `spacearm eval --derivatives` (the library's one
+// table, `spacearm_experiments::eval::DERIVATIVE_KEYS`: "drne_dx",
+// "drne_dnu", "dfd_dx", "dfd_dnu", "dfd_dtau", "dmomentum_dx", ...), or
+// null past the last; a static string.
+const char *spacearm_derivative_key(size_t k);
+
+// The derivative `key` of `spacearm eval --derivatives` (a name of
+// `spacearm_derivative_key`; docs in spacearm_experiments::eval::derivatives:
+// tangent columns δx = [δr_b; δθ_b; δq] or δν, H's row order) at the
+// workspace's state and gravity, with ν̇ `nu_dot` (nnu; null: zero), τ
+// `tau` (nv; null: zero) and, for the frame keys, the frame `frame` (−1:
+// none), computed as `eval` computes it (no external wrench). `*rows`
+// and `*cols` (each may be null) receive its shape; `out` (null: only the
+// shape) receives it column-major, `out_len` = rows × cols. Allocates.
+// Free root only.
+int32_t spacearm_eval_derivative(SpacearmWorkspace *workspace,
+                                 const char *key,
+                                 int32_t frame,
+                                 const double *nu_dot,
+                                 size_t nu_dot_len,
+                                 const double *tau,
+                                 size_t tau_len,
+                                 double *out,
+                                 size_t out_len,
+                                 size_t *rows,
+                                 size_t *cols);
+
+// One discrete step of the torque-driven free-floating robot
+// (`spacearm_dynamics::discrete`, the step the Simulator takes) and its
+// tangent derivatives, for planners and estimators: from `y` = [r_b; Q_b;
+// q; v_b; ω_b; q̇] (`y_len` = 13 + nq + nv) under the joint torques `tau`
+// (nv) held for `h` s, with the workspace's gravity and external
+// wrenches, `method` `SPACEARM_STEP_RK4` or
+// `SPACEARM_STEP_SEMI_IMPLICIT_EULER`, into `y_next` (`y_len`); `a` =
+// ∂x_{k+1}/∂x_k (nt × nt, nt = 12 + 2 nv, the tangent [δr_b; δθ_b (world,
+// left); δq; δv_b; δω_b; δq̇]) and `b` = ∂x_{k+1}/∂τ (nt × nv), both
+// column-major, each null when not wanted. Free root, one-coordinate
+// joints. Allocates (the step's buffers).
+int32_t spacearm_discrete_step(SpacearmWorkspace *workspace,
+                               int32_t method,
+                               const double *y,
+                               size_t y_len,
+                               const double *tau,
+                               size_t tau_len,
+                               double h,
+                               double *y_next,
+                               size_t y_next_len,
+                               double *a,
+                               size_t a_len,
+                               double *b,
+                               size_t b_len);
 
 // The one-line message of the calling thread's last failed call (an empty
 // string if none failed yet). The text stays valid until the next failing
@@ -450,6 +513,54 @@ int32_t spacearm_rns_task_rates(SpacearmWorkspace *workspace,
                                 double param,
                                 double *qd,
                                 size_t qd_len);
+
+// Makes an empty parameter set into `*out`.
+int32_t spacearm_params_new(SpacearmParams **out);
+
+// Frees a parameter set (null: nothing).
+void spacearm_params_free(SpacearmParams *params);
+
+// Sets `key` to the number `value` (`duration`, `dt`, `kp`, ...).
+int32_t spacearm_params_set_number(SpacearmParams *params, const char *key, double value);
+
+// Sets `key` to the `len` numbers at `values` (`tau`, `xi`,
+// `base_wrench`, ...).
+int32_t spacearm_params_set_numbers(SpacearmParams *params,
+                                    const char *key,
+                                    const double *values,
+                                    size_t len);
+
+// Sets `key` to the `rows` × `cols` matrix `values` (column-major,
+// `values_len` = rows cols; the gain G of eqs. 11 and 12, ...).
+int32_t spacearm_params_set_matrix(SpacearmParams *params,
+                                   const char *key,
+                                   size_t rows,
+                                   size_t cols,
+                                   const double *values,
+                                   size_t values_len);
+
+// Sets `key` to the name `value` (`law`, `integrator`, `coupling`,
+// `frame`, ...).
+int32_t spacearm_params_set_text(SpacearmParams *params, const char *key, const char *value);
+
+// Runs the simulation `params` (the keys of `spacearm simulate --params`,
+// at least `law`, `duration` and `dt`; the free-floating base) on the
+// workspace's model from `y` = [x; ν_r] (`y_len` = nx + nnu, the layout of
+// `spacearm_free_floating_step`), with the workspace's gravity and
+// external wrenches (held; torque laws only), and writes the final state
+// into `y`. `trajectory` (null: not wanted) receives the recorded samples,
+// column k = [t_k; y_k] ((1 + y_len) × samples, column-major; the first
+// the initial state); `*samples` (null: not wanted) their number. When
+// `trajectory_len` is too small the call fails with
+// `SPACEARM_ERROR_SIZE`, `*samples` set to the number needed and `y`
+// unchanged. Does not change the workspace's state. Allocates.
+int32_t spacearm_simulate(SpacearmWorkspace *workspace,
+                          const SpacearmParams *params,
+                          double *y,
+                          size_t y_len,
+                          double *trajectory,
+                          size_t trajectory_len,
+                          size_t *samples);
 
 // The number of bodies, the base included (n + 1 for n one-DoF joints; 0
 // for a null model). Bodies are indexed 0 (the base) .. nbodies − 1, body

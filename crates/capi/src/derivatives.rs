@@ -7,14 +7,20 @@
 //! the first call; later calls allocate nothing. On the free root only (a
 //! planar or fixed root is an argument error naming it).
 
-use nalgebra::DMatrix;
+use std::ffi::c_char;
+
+use nalgebra::{DMatrix, DVector};
 use spacearm_dynamics::{
     aba_derivatives, rnea_derivatives, AbaDerivatives, DerivativesData, RneaDerivatives,
 };
 use spacearm_model::Model;
 
+use spacearm_experiments::eval::{DerivativeContext, DERIVATIVE_KEYS};
+use spacearm_experiments::state_json::{NamedFrame, StateFile};
+use spacearm_kinematics::Acceleration;
+
 use crate::error::Error;
-use crate::ffi::{input, optional_output};
+use crate::ffi::{input, optional, optional_output, text};
 use crate::query::with_free_ws;
 use crate::workspace::SpacearmWorkspace;
 
@@ -123,6 +129,176 @@ pub unsafe extern "C" fn spacearm_aba_derivatives(
         put(dx, &w.aba.dnu_dot_dx);
         put(dn, &w.aba.dnu_dot_dnu);
         put(mi, &w.aba.dnu_dot_dtau);
+        Ok(())
+    })
+}
+
+/// The keys of `spacearm eval --derivatives`, as C strings.
+fn key_names() -> &'static [std::ffi::CString] {
+    static NAMES: std::sync::OnceLock<Vec<std::ffi::CString>> = std::sync::OnceLock::new();
+    NAMES.get_or_init(|| {
+        DERIVATIVE_KEYS
+            .iter()
+            .map(|k| std::ffi::CString::new(k.key).unwrap_or_default())
+            .collect()
+    })
+}
+
+/// The name of key `k` of `spacearm eval --derivatives` (the library's one
+/// table, `spacearm_experiments::eval::DERIVATIVE_KEYS`: "drne_dx",
+/// "drne_dnu", "dfd_dx", "dfd_dnu", "dfd_dtau", "dmomentum_dx", ...), or
+/// null past the last; a static string.
+#[no_mangle]
+pub extern "C" fn spacearm_derivative_key(k: usize) -> *const c_char {
+    key_names().get(k).map_or(std::ptr::null(), |s| s.as_ptr())
+}
+
+/// The derivative `key` of `spacearm eval --derivatives` (a name of
+/// `spacearm_derivative_key`; docs in spacearm_experiments::eval::derivatives:
+/// tangent columns δx = [δr_b; δθ_b; δq] or δν, H's row order) at the
+/// workspace's state and gravity, with ν̇ `nu_dot` (nnu; null: zero), τ
+/// `tau` (nv; null: zero) and, for the frame keys, the frame `frame` (−1:
+/// none), computed as `eval` computes it (no external wrench). `*rows`
+/// and `*cols` (each may be null) receive its shape; `out` (null: only the
+/// shape) receives it column-major, `out_len` = rows × cols. Allocates.
+/// Free root only.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn spacearm_eval_derivative(
+    workspace: *mut SpacearmWorkspace,
+    key: *const c_char,
+    frame: i32,
+    nu_dot: *const f64,
+    nu_dot_len: usize,
+    tau: *const f64,
+    tau_len: usize,
+    out: *mut f64,
+    out_len: usize,
+    rows: *mut usize,
+    cols: *mut usize,
+) -> i32 {
+    with_free_ws("spacearm_eval_derivative", workspace, |ws, n| {
+        let name = unsafe { text(key, "key") }?;
+        let entry = DERIVATIVE_KEYS
+            .iter()
+            .find(|k| k.key == name)
+            .ok_or_else(|| {
+                let all: Vec<&str> = DERIVATIVE_KEYS.iter().map(|k| k.key).collect();
+                Error::argument(format!(
+                    "unknown derivative key `{name}` (one of: {})",
+                    all.join(", ")
+                ))
+            })?;
+        let model = std::sync::Arc::clone(&ws.model);
+        let frame = if frame < 0 {
+            None
+        } else {
+            let id = crate::model::frame_index(&model, frame)?;
+            Some(NamedFrame {
+                name: model.frame(id).name.clone(),
+                id,
+            })
+        };
+        if entry.needs_frame && frame.is_none() {
+            return Err(Error::argument(format!(
+                "`{name}` is a frame's derivative: give a frame (spacearm_model_frame_id)"
+            )));
+        }
+        let mut acceleration = Acceleration::zero(&model);
+        if let Some(a) = unsafe { optional(nu_dot, nu_dot_len, 6 + n, "nu_dot") }? {
+            crate::workspace::set_acceleration(&model, a, &mut acceleration);
+        }
+        let tau = unsafe { optional(tau, tau_len, n, "tau") }?
+            .map_or_else(|| DVector::zeros(n), DVector::from_column_slice);
+        let input = StateFile {
+            state: ws.state.clone(),
+            acceleration,
+            tau,
+            gravity: ws.gravity,
+            frame,
+        };
+        let mut ctx = DerivativeContext::new(&model, &input);
+        let m = (entry.compute)(&mut ctx)
+            .map_err(|e| Error::new(crate::error::SPACEARM_ERROR_COMPUTE, e.to_string()))?;
+        if !rows.is_null() {
+            unsafe { crate::ffi::put(rows, m.nrows(), "rows") }?;
+        }
+        if !cols.is_null() {
+            unsafe { crate::ffi::put(cols, m.ncols(), "cols") }?;
+        }
+        put(
+            unsafe { optional_output(out, out_len, m.len(), "out") }?,
+            &m,
+        );
+        Ok(())
+    })
+}
+
+/// The integration method of `spacearm_discrete_step`: RK4.
+pub const SPACEARM_STEP_RK4: i32 = 0;
+/// The integration method of `spacearm_discrete_step`: semi-implicit Euler.
+pub const SPACEARM_STEP_SEMI_IMPLICIT_EULER: i32 = 1;
+
+/// One discrete step of the torque-driven free-floating robot
+/// (`spacearm_dynamics::discrete`, the step the Simulator takes) and its
+/// tangent derivatives, for planners and estimators: from `y` = [r_b; Q_b;
+/// q; v_b; ω_b; q̇] (`y_len` = 13 + nq + nv) under the joint torques `tau`
+/// (nv) held for `h` s, with the workspace's gravity and external
+/// wrenches, `method` `SPACEARM_STEP_RK4` or
+/// `SPACEARM_STEP_SEMI_IMPLICIT_EULER`, into `y_next` (`y_len`); `a` =
+/// ∂x_{k+1}/∂x_k (nt × nt, nt = 12 + 2 nv, the tangent [δr_b; δθ_b (world,
+/// left); δq; δv_b; δω_b; δq̇]) and `b` = ∂x_{k+1}/∂τ (nt × nv), both
+/// column-major, each null when not wanted. Free root, one-coordinate
+/// joints. Allocates (the step's buffers).
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn spacearm_discrete_step(
+    workspace: *mut SpacearmWorkspace,
+    method: i32,
+    y: *const f64,
+    y_len: usize,
+    tau: *const f64,
+    tau_len: usize,
+    h: f64,
+    y_next: *mut f64,
+    y_next_len: usize,
+    a: *mut f64,
+    a_len: usize,
+    b: *mut f64,
+    b_len: usize,
+) -> i32 {
+    use spacearm_dynamics::discrete::{DiscreteStep, FreeFloatingStep, StepMethod};
+    with_free_ws("spacearm_discrete_step", workspace, |ws, n| {
+        let method = match method {
+            SPACEARM_STEP_RK4 => StepMethod::Rk4,
+            SPACEARM_STEP_SEMI_IMPLICIT_EULER => StepMethod::SemiImplicitEuler,
+            k => return Err(Error::argument(format!(
+                "method {k} (give SPACEARM_STEP_RK4 = 0 or SPACEARM_STEP_SEMI_IMPLICIT_EULER = 1)"
+            ))),
+        };
+        let model = std::sync::Arc::clone(&ws.model);
+        let len = 13 + model.nq() + n;
+        let nt = 12 + 2 * n;
+        let y = unsafe { input(y, y_len, len, "y") }?;
+        let tau = unsafe { input(tau, tau_len, n, "tau") }?;
+        let next = unsafe { crate::ffi::output(y_next, y_next_len, len, "y_next") }?;
+        let a = unsafe { optional_output(a, a_len, nt * nt, "a") }?;
+        let b = unsafe { optional_output(b, b_len, nt * n, "b") }?;
+        crate::workspace::check_step(h)?;
+        let fail = |e: spacearm_dynamics::DynamicsError| Error::compute("the discrete step")(&e);
+        let mut sys = FreeFloatingStep::new(&model)
+            .and_then(|s| s.with_gravity(ws.gravity))
+            .and_then(|s| s.with_external_wrenches(ws.wrenches.clone()))
+            .map_err(fail)?;
+        let mut step = DiscreteStep::new(&sys, method);
+        if a.is_none() && b.is_none() {
+            return step.step(&mut sys, y, tau, h, next).map_err(fail);
+        }
+        let (mut am, mut bm) = (DMatrix::zeros(nt, nt), DMatrix::zeros(nt, n));
+        step.derivatives(&mut sys, y, tau, h, next, &mut am, &mut bm)
+            .map_err(fail)?;
+        put(a, &am);
+        put(b, &bm);
         Ok(())
     })
 }
