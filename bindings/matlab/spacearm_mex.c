@@ -445,6 +445,28 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         }
         mxFree(key);
         check(status);
+    } else if (!strcmp(cmd, "discrete") || !strcmp(cmd, "flex_discrete")) {
+        /* [y_next, A, B] = spacearm_mex('discrete' | 'flex_discrete', handle, y, tau, h, method) */
+        size_t nt = 12 + 2 * n;
+        int flex = !strcmp(cmd, "flex_discrete");
+        double *am = NULL, *bm = NULL;
+        need(nrhs, 6, "spacearm_mex('discrete', handle, y, tau, h, method)");
+        if (flex && !s->flex)
+            mexErrMsgIdAndTxt("spacearm:error", "no flexible base: call set_flexible_base first");
+        a = doubles(prhs[2], "y", &len);
+        b = doubles(prhs[3], "tau", &len2);
+        plhs[0] = matrix(len, 1, &o);
+        if (nlhs > 1)
+            plhs[1] = matrix(nt, nt, &am);
+        if (nlhs > 2)
+            plhs[2] = matrix(nt, n, &bm);
+        if (flex)
+            check(spacearm_flexible_base_discrete_step(s->flex, (int)scalar(prhs[5], "method"), a, len, b, len2,
+                                                       scalar(prhs[4], "h"), o, len, am, am ? nt * nt : 0, bm,
+                                                       bm ? nt * n : 0));
+        else
+            check(spacearm_discrete_step(s->ws, (int)scalar(prhs[5], "method"), a, len, b, len2,
+                                         scalar(prhs[4], "h"), o, len, am, am ? nt * nt : 0, bm, bm ? nt * n : 0));
     } else if (!strcmp(cmd, "simulate")) {
         /* [y, T] = spacearm_mex('simulate', handle, y, keys, values): the
            library's run specification; T = [t; y] per recorded sample */

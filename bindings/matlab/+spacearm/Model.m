@@ -189,6 +189,21 @@ classdef Model < handle
       if ~isempty(o.frame), f = obj.frame(o.frame); end
       D = spacearm_mex('derivative', obj.h, x, nu, key, f, double(o.nu_dot(:)), double(o.tau(:)));
     end
+    function [y1, A, B] = discrete_step(obj, y, tau, dt, method)
+      % One discrete step of the free-floating robot (the Simulator's step,
+      % spacearm_dynamics::discrete) and its tangent derivatives A =
+      % dx1/dx0 ((12 + 2 nv)^2, tangent [dr_b; dtheta_b; dq; dv_b; dw_b;
+      % dqd], dtheta_b world, on the left) and B = dx1/dtau; method 'rk4'
+      % (default) or 'semi-implicit'. Free root.
+      if nargin < 5, method = 'rk4'; end
+      [y1, A, B] = obj.discrete_call('discrete', y, tau, dt, method, nargout);
+    end
+    function [y1, A, B] = flex_discrete_step(obj, y, tau, dt, method)
+      % As discrete_step, on the flexible base of set_flexible_base (its
+      % spring-damper a base wrench of the state; an unmasked base).
+      if nargin < 5, method = 'rk4'; end
+      [y1, A, B] = obj.discrete_call('flex_discrete', y, tau, dt, method, nargout);
+    end
     function [y, T] = simulate(obj, y, varargin)
       % A simulation by the library's one run specification (as `spacearm
       % simulate` and Python's Model.simulate), from y = [x; nu]:
@@ -217,6 +232,18 @@ classdef Model < handle
     function k = derivative_keys()
       % The keys of `spacearm eval --derivatives` (the library's table).
       k = spacearm_mex('derivative_keys', 0);
+    end
+  end
+  methods (Access = private)
+    function [y1, A, B] = discrete_call(obj, cmd, y, tau, dt, method, nout)
+      k = find(strcmp(method, {'rk4', 'semi-implicit'})) - 1;
+      if isempty(k), error('spacearm:error', 'unknown step method `%s` (rk4, semi-implicit)', method); end
+      A = []; B = [];
+      switch max(nout, 1)
+        case 1, y1 = spacearm_mex(cmd, obj.h, double(y(:)), double(tau(:)), dt, k);
+        case 2, [y1, A] = spacearm_mex(cmd, obj.h, double(y(:)), double(tau(:)), dt, k);
+        otherwise, [y1, A, B] = spacearm_mex(cmd, obj.h, double(y(:)), double(tau(:)), dt, k);
+      end
     end
   end
   methods (Static, Access = private)

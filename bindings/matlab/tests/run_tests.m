@@ -76,9 +76,23 @@ function failed = run_tests(reference_file, urdf_file)
   r = raises(r, 'simulate with an unknown key', @() m.simulate([x; nu], 'law', 'passive', 'duration', 0.01, ...
              'dt', 0.001, 'gian', 2), '`gian`');
   r = raises(r, 'simulate with an unknown law', @() m.simulate([x; nu], 'law', 'magic', 'duration', 1, 'dt', 0.1), 'magic');
+  % discrete_step: the step of `step`, and B against central differences
+  % of `step` (the tangent's attitude rows from the quaternions).
+  h = 0.01;
+  [y1, A, B] = m.discrete_step([x; nu], tau, h);
+  r = near(r, 'discrete_step = step', y1, m.step([x; nu], tau, h), 1e-14);
+  Bfd = zeros(size(B));
+  for j = 1:numel(tau)
+    e = zeros(size(tau)); e(j) = 1e-6;
+    Bfd(:, j) = tangent_difference(m.step([x; nu], tau + e, h), m.step([x; nu], tau - e, h)) / 2e-6;
+  end
+  r = near(r, 'discrete_step B = d step / d tau', B, Bfd, 1e-7 * max(abs(B(:))));
+  r = check(r, 'discrete_step A size', isequal(size(A), [24 24]), mat2str(size(A)));
+  r = raises(r, 'discrete_step method', @() m.discrete_step([x; nu], tau, h, 'euler'), 'unknown step method');
   r = raises(r, 'flex_step before set_flexible_base', @() m.flex_step([x; nu], tau, 0.001), 'no flexible base');
   m.set_flexible_base(flex_K, flex_D);
   r = near(r, 'one flexible-base step', m.flex_step([x; nu], tau, 0.001), ref_flex_step, 1e-12);
+  r = near(r, 'flex_discrete_step = flex_step', m.flex_discrete_step([x; nu], tau, 0.001), ref_flex_step, 1e-12);
   r = raises(r, 'indefinite K_b', @() m.set_flexible_base(-flex_K, flex_D), 'stiffness');
   m.set_gravity([0; 0; -9.81]);
   r = near(r, 'c with gravity', m.nonlinear_effects(x, nu), ref_c_gravity, 1e-12);
@@ -138,4 +152,12 @@ function failed = run_tests(reference_file, urdf_file)
   r = raises(r, 'unknown root', @() spacearm.Model(urdf_file, 'root', 'rolling'), 'unknown root `rolling`');
   fprintf('%d passed, %d failed\n', r.passed, r.failed);
   failed = r.failed;
+end
+
+function t = tangent_difference(a, b)
+  % [dr_b; dtheta_b; the rest] of two flat states y = [r_b; Q_b; q; nu]:
+  % dtheta_b = 2 vec((Q_a - Q_b) (x) conj(Q_b)), Q = [w; x; y; z].
+  d = a(4:7) - b(4:7); c = [b(4); -b(5:7)];
+  v = d(1) * c(2:4) + c(1) * d(2:4) + cross(d(2:4), c(2:4));
+  t = [a(1:3) - b(1:3); 2 * v; a(8:end) - b(8:end)];
 end
