@@ -9,6 +9,10 @@
 //!   1e-9 of the largest entry of each matrix (forward dynamics where H is
 //!   positive definite and its condition number below 1e8: beyond, both
 //!   sides lose the digits to H⁻¹);
+//! - Pinocchio's `getFrameVelocityDerivatives` (LOCAL_WORLD_ALIGNED) of
+//!   the last link's frame that a joint carries, converted (∂(Jν)/∂x = dv_dq Ŝ + dv_dv Θ(ν)),
+//!   against `frame_twist_derivative_into` (and dv_dv Ŝ against the frame
+//!   Jacobian, `frame_pose_derivative_into`), within 1e-9;
 //! - central finite differences on the manifold (through
 //!   `integrate_tangent`, both signs) within 1e-6 of the largest entry:
 //!   RNEA at step 1e-6, forward dynamics by the fourth-order stencil at
@@ -24,13 +28,15 @@ use std::path::PathBuf;
 use std::process::Command;
 
 use common::*;
+use nalgebra::Matrix6xX;
 use nalgebra::{DMatrix, DVector};
 use serde_json::Value;
 use spacearm_dynamics::{
     aba, aba_derivatives, integrate_tangent, rnea, rnea_derivatives, AbaDerivatives,
     DerivativesData, DynamicsData, RneaDerivatives,
 };
-use spacearm_kinematics::State;
+use spacearm_kinematics::derivatives::{frame_pose_derivative_into, frame_twist_derivative_into};
+use spacearm_kinematics::{forward_velocity, KinematicsData, State};
 use spacearm_model::Model;
 use spacearm_test_support::external::{self, Outcome};
 
@@ -206,6 +212,7 @@ fn compare(fx: &Fixture, worst: &mut Worst) -> Result<(), String> {
                 FD_TOL,
             )?;
         }
+        frame_twist_check(fx, case, &s, &tag, worst)?;
         let cond = case["H_condition"].as_f64();
         if case["dfd_dx"].is_null() || cond.is_none_or(|c| c > 1e8) {
             continue;
@@ -260,6 +267,49 @@ fn compare(fx: &Fixture, worst: &mut Worst) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+/// The frame twist's derivative and the frame Jacobian (the pose's tangent
+/// Jacobian) against Pinocchio's getFrameVelocityDerivatives, converted.
+fn frame_twist_check(
+    fx: &Fixture,
+    case: &Value,
+    s: &State,
+    tag: &str,
+    worst: &mut Worst,
+) -> Result<(), String> {
+    let model = &fx.model;
+    let name = case["frame"].as_str().ok_or("no frame in the fixture")?;
+    let frame = model.frame_id(name).map_err(|e| e.to_string())?;
+    let mut kin = KinematicsData::new(model);
+    forward_velocity(model, &mut kin, s);
+    let d = 6 + model.nv();
+    let (mut twist, mut pose) = (Matrix6xX::zeros(d), Matrix6xX::zeros(d));
+    frame_twist_derivative_into(model, &kin, frame, &mut twist);
+    frame_pose_derivative_into(model, &kin, frame, &mut pose);
+    let as_dm = |m: &Matrix6xX<f64>| DMatrix::from_column_slice(6, d, m.as_slice());
+    // Pinocchio's joint columns to ours.
+    let columns = |v: &Value| {
+        let m = mat(v);
+        let mut out = DMatrix::zeros(6, d);
+        for c in 0..d {
+            out.set_column(fx.gen_index(c), &m.column(c));
+        }
+        out
+    };
+    let want = columns(&case["dframe_twist_dx"]);
+    // A frame at the base origin of a robot without joints: zero by
+    // analysis (rounding on both sides), nothing to compare relatively.
+    if want.amax() > 1e-9 {
+        worst.check("dframe_twist_dx", tag, &as_dm(&twist), &want, TOL)?;
+    }
+    worst.check(
+        "frame Jacobian (dframe_pose_dx)",
+        tag,
+        &as_dm(&pose),
+        &columns(&case["frame_jacobian"]),
+        TOL,
+    )
 }
 
 /// The central difference of `f` along the state tangent (`dx`, through

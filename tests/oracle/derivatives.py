@@ -8,7 +8,9 @@ it) writes OUT_DIR/<k>.json: random states with large velocities and
 Pinocchio's computeRNEADerivatives / computeABADerivatives converted to our
 tangent convention by the formulas of docs/CONVENTIONS.md (Derivatives):
 drne_dx, drne_dnu, H, dfd_dx, dfd_dnu, dfd_dtau, rows and columns in H's
-order with Pinocchio's joint order (the test maps joints by name).
+order with Pinocchio's joint order (the test maps joints by name), and
+getFrameVelocityDerivatives of the last link's frame that a joint carries (dframe_twist_dx,
+frame_jacobian, 6 × (6+n)).
 With --corpus, every URDF of the installed example-robot-data follows
 the ones named.
 OUT_DIR/index.json lists {urdf, loaded, reason, fixture} per URDF.
@@ -71,6 +73,31 @@ def convert(rob, qp, R, nu, nudot, tau):
         H=S.T @ M @ S,
         rne=S.T @ tau_pin,
     )
+    # The last link's frame twist [ṗ; ω] = B v_l (v_l Pinocchio's LOCAL
+    # frame velocity, B = blockdiag(R_f, R_f), R_f the frame's rotation):
+    # at fixed ν, ∂/∂x = B (dvl_dq Ŝ + dvl_dv Θ(ν)) + [δθ_k × ṗ; δθ_k × ω]
+    # per column k, δθ_k the frame Jacobian's angular column (the frame's
+    # rotation along column k; v_pin = Ŝ ν moves with the attitude).
+    # (Pinocchio's LOCAL_WORLD_ALIGNED linear partials are not ∂ṗ/∂q: they
+    # lack ω × ∂p/∂q, so the LOCAL ones are converted.)
+    # The last link carried by a joint (a frame on the base at its origin
+    # has a zero derivative, nothing to compare); else the last link.
+    carried = [f for f in rob.link_names if m.frames[rob.frame_ids[f]].parentJoint > 1]
+    frame = (carried or rob.link_names)[-1]
+    fid = rob.frame_ids[frame]
+    pin.computeForwardKinematicsDerivatives(m, data, qp, v_pin, a_pin)
+    pin.updateFramePlacements(m, data)
+    dvl_dq, dvl_dv = pin.getFrameVelocityDerivatives(m, data, fid, pin.ReferenceFrame.LOCAL)
+    rf = data.oMf[fid].rotation
+    B = np.zeros((6, 6))
+    B[0:3, 0:3], B[3:6, 3:6] = rf, rf
+    vw = B @ np.array(pin.getFrameVelocity(m, data, fid, pin.ReferenceFrame.LOCAL).vector)
+    jac = B @ np.array(dvl_dv) @ S
+    dtw = B @ (np.array(dvl_dq) @ S + np.array(dvl_dv) @ theta(nu))
+    for k in range(d):
+        dtw[0:3, k] += np.cross(jac[3:6, k], vw[0:3])
+        dtw[3:6, k] += np.cross(jac[3:6, k], vw[3:6])
+    out.update(frame=frame, dframe_twist_dx=dtw, frame_jacobian=jac)
     tau_full = np.concatenate([np.zeros(6), tau])
     tp = S @ tau_full
     ddq_dq, ddq_dv, minv = pin.computeABADerivatives(m, data, qp, v_pin, tp)
@@ -83,7 +110,8 @@ def convert(rob, qp, R, nu, nudot, tau):
     )
     # Where H is singular Pinocchio's forward dynamics is not finite:
     # those entries are left out (null).
-    return {k: v.tolist() if np.all(np.isfinite(v)) else None for k, v in out.items()}
+    return {k: v if isinstance(v, str) else v.tolist() if np.all(np.isfinite(v)) else None
+            for k, v in out.items()}
 
 
 def make_case(rob, rng, k):
