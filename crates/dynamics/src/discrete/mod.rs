@@ -542,19 +542,29 @@ fn mul_into(out: &mut DMatrix<f64>, a: &DMatrix<f64>, b: &DMatrix<f64>, beta: f6
     mul_slices(out.as_mut_slice(), a.as_slice(), b.as_slice(), dims, beta);
 }
 
-/// [`mul_into`] on column-major slices, `(m, k, n)` the dimensions.
+/// [`mul_into`] on column-major slices, `(m, k, n)` the dimensions. Each
+/// column of `a` is added over the rows between its first and last
+/// non-zero only (the flat rate Jacobian's configuration rows and the
+/// tangent maps are sparse), and zero entries of `b` are skipped.
 fn mul_slices(out: &mut [f64], a: &[f64], b: &[f64], (m, k, n): (usize, usize, usize), beta: f64) {
-    for j in 0..n {
-        let oc = &mut out[j * m..(j + 1) * m];
-        if beta == 0.0 {
-            oc.fill(0.0);
-        } else if beta != 1.0 {
-            oc.iter_mut().for_each(|o| *o *= beta);
-        }
-        for l in 0..k {
+    if beta == 0.0 {
+        out[..m * n].fill(0.0);
+    } else if beta != 1.0 {
+        out[..m * n].iter_mut().for_each(|o| *o *= beta);
+    }
+    for l in 0..k {
+        let col = &a[l * m..(l + 1) * m];
+        let Some(lo) = col.iter().position(|&x| x != 0.0) else {
+            // A zero column adds nothing (a NaN is not zero: it is kept).
+            continue;
+        };
+        let hi = m - col.iter().rev().position(|&x| x != 0.0).unwrap_or(0);
+        let col = &col[lo..hi];
+        for j in 0..n {
             let s = b[l + j * k];
             if s != 0.0 {
-                for (o, &x) in oc.iter_mut().zip(&a[l * m..(l + 1) * m]) {
+                let oc = &mut out[j * m + lo..j * m + hi];
+                for (o, &x) in oc.iter_mut().zip(col) {
                     *o += x * s;
                 }
             }
