@@ -90,19 +90,35 @@ impl Inputs {
             } else {
                 UnitQuaternion::identity()
             };
-            states.push(State {
+            let mut state = State {
                 base_position,
                 base_orientation,
                 q: DVector::from_fn(n, |_, _| uni()),
                 base_velocity,
                 base_angular_velocity,
                 qd: DVector::from_fn(n, |_, _| uni()),
-            });
-            accelerations.push(Acceleration {
+            };
+            let mut acc = Acceleration {
                 base_acceleration: Vector3::new(uni(), uni(), uni()),
                 base_angular_acceleration: Vector3::new(uni(), uni(), uni()),
                 qdd: DVector::from_fn(n, |_, _| uni()),
-            });
+            };
+            // A planar or fixed root: the base moves only as it allows.
+            let keep = model.root().base_indices();
+            for k in (0..6).filter(|k| !keep.contains(k)) {
+                let (v, a) = if k < 3 {
+                    (&mut state.base_velocity[k], &mut acc.base_acceleration[k])
+                } else {
+                    (
+                        &mut state.base_angular_velocity[k - 3],
+                        &mut acc.base_angular_acceleration[k - 3],
+                    )
+                };
+                *v = 0.0;
+                *a = 0.0;
+            }
+            states.push(state);
+            accelerations.push(acc);
             torques.push((0..n).map(|_| uni()).collect());
         }
         Self {
@@ -419,7 +435,12 @@ impl<'m> RateKernel<'m, TaskLaw<Command>> {
     /// The SVD-path law for `model` commanding `frame`.
     pub fn new(model: &'m Model, frame: FrameId) -> Result<Self, RnsError> {
         let n = model.dof();
-        let solver = if n == 6 {
+        // Square when the root's coupling rows and task rows make n (6 and
+        // 3 + 3 on the free root).
+        let root = model.root();
+        let rows = CouplingKind::Attitude.rows_on(root)
+            + spacearm_rns::task::task_axes(root, TaskSpace::Angular).len();
+        let solver = if n == rows {
             Solver::Inverse {
                 min_inverse_condition: 1e-12,
             }

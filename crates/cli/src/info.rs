@@ -187,6 +187,9 @@ pub fn report_json(model: &Model, path: &Path) -> Value {
         "name": model.name(),
         "file": path.display().to_string(),
         "dof": model.dof(),
+        "root": model.root().name(),
+        "nbase": model.nbase(),
+        "base_v_names": model.root().base_velocity_names(),
         "nq": model.nq(),
         "nv": model.nv(),
         "q_names": model.q_names(),
@@ -225,6 +228,17 @@ pub fn report_text(model: &Model, path: &Path) -> String {
     // Writing to a String cannot fail.
     let _ = writeln!(s, "robot       {} ({})", model.name(), path.display());
     let _ = writeln!(s, "dof         {}", model.dof());
+    let _ = writeln!(
+        s,
+        "root        {} (m_b = {}: {})",
+        model.root(),
+        model.nbase(),
+        if model.nbase() == 0 {
+            "no base freedom".to_string()
+        } else {
+            model.root().base_velocity_names().join(", ")
+        }
+    );
     let _ = writeln!(s, "bodies      {}", model.nbodies());
     let _ = writeln!(s, "total mass  {} kg", model.total_mass());
     let _ = writeln!(

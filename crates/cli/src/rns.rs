@@ -11,13 +11,20 @@
 //!
 //! | key | meaning | shape |
 //! |---|---|---|
-//! | `H_bm` | coupling inertia, rows [linear; angular about r_b] (SpaceDyn `HH(1:6,7:end)`) | 6×n |
-//! | `H_w_tilde` | H̃_ω = H_ω + M [r_bg]×[r_bg]×, attitude-only base inertia about the CoM | 3×3 |
-//! | `H_wm_tilde` | H̃_ωm = H_ωm − [r_bg]× H_vm, attitude-only coupling about the CoM | 3×n |
+//! | `root` | the root joint (`--root`: free, planar, fixed) | — |
+//! | `H_bm` | coupling inertia, rows [linear; angular about r_b] (SpaceDyn `HH(1:6,7:end)`); the root's rows (planar: x, y, ω_z; fixed: none) | 6×n (3×n, 0×n) |
+//! | `H_w_tilde` | H̃_ω = H_ω + M [r_bg]×[r_bg]×, attitude-only base inertia about the CoM (planar: the yaw-only H̃_ωz) | 3×3 (1×1, 0×0) |
+//! | `H_wm_tilde` | H̃_ωm = H_ωm − [r_bg]× H_vm, attitude-only coupling about the CoM (planar: the yaw-only H̃_ωz,m) | 3×n (1×n, 0×n) |
 //! | `J_Tg` | H_vm / M, joint rates to CoM velocity with the base held | 3×n |
 //! | `rns_full`, `rns_attitude` | RNS of H_bm and of H̃_ωm: `rank`, `dimension` = n − rank, `singular_values`, `basis` (the dimension's orthonormal vectors of n entries: the columns of the basis matrix) | — |
 //! | `eq16`, `eq17` | the stacked systems [H̃_ωm; J_v − J_Tg] and [H̃_ωm; J_ω] of `frame`: `singular_values`, `condition_number`, the same with every row scaled to unit norm (`..._row_equilibrated`, removing the mixed units kg m² against m or 1), `determinant` when square | (3+3)×n |
 //! | `max_coupling` | the right singular vector v₁ of H̃_ωm of the largest singular value (`direction`, sign: largest entry positive) and `base_angular_velocity` = −H̃_ω⁻¹ H̃_ωm v₁, the base rate it causes per unit joint rate with zero angular momentum about the CoM | n, 3 |
+//!
+//! On a planar root (`--root planar`, an air-bearing table) the couplings
+//! are the root's (H_bm's rows x, y, ω_z and the yaw-only H̃_ωz,m) and the
+//! tasks the planar ones (eq. 16 the hand's x and y velocity, eq. 17 its
+//! yaw rate); on a fixed root there are no coupling rows, the RNS is every
+//! joint rate and eqs. 16/17 are the plain J_v and J_ω.
 //!
 //! The linear task Jacobian of equation 16 is `J_v − J_Tg`, not the
 //! fixed-base J_v: on a free-floating base with the attitude held and zero
@@ -37,8 +44,8 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use serde_json::{json, Value};
 use spacearm::kinematics::State;
-use spacearm::model::nalgebra::{Dim, Matrix, RawStorage};
-use spacearm::model::{FrameId, Model};
+use spacearm::model::nalgebra::{DMatrix, Dim, Matrix, RawStorage};
+use spacearm::model::{FrameId, Model, Root};
 use spacearm::rns::{RankTolerance, ReactionNullSpace};
 
 use crate::cli_error::CliError;
@@ -159,6 +166,43 @@ fn system_json(c: &SystemConditioning, matrix: &str) -> Value {
     })
 }
 
+/// The attitude-only base inertia on the model's root: H̃_ω (3×3) on the
+/// free root, the yaw-only H̃_ωz (1×1) on a planar one, none (0×0) on a
+/// fixed one.
+fn attitude_base_inertia(model: &Model, a: &Analyzer) -> DMatrix<f64> {
+    let c = &a.ws.coupling;
+    match a.ws.rns.rows() {
+        3 => DMatrix::from_column_slice(3, 3, c.h_w_tilde.as_slice()),
+        1 => DMatrix::from_element(1, 1, c.yaw_inertia()),
+        _ => {
+            debug_assert_eq!(model.nbase(), 0);
+            DMatrix::zeros(0, 0)
+        }
+    }
+}
+
+/// The text labels of the couplings on the model's root: (whole base,
+/// attitude only, attitude base inertia).
+fn coupling_labels(model: &Model) -> [&'static str; 3] {
+    match model.root() {
+        Root::Free => [
+            "coupling inertia H_bm (6×n, rows [linear; angular about r_b], world)",
+            "attitude-only coupling H̃_ωm = H_ωm − [r_bg]× H_vm (3×n, about the CoM)",
+            "attitude-only base inertia H̃_ω (3×3, about the CoM)",
+        ],
+        Root::Planar => [
+            "coupling inertia H_bm on the planar root (3×n, rows x, y and ω_z about r_b, world)",
+            "yaw-only coupling H̃_ωz,m (1×n, the z row of H̃_ωm, about the CoM)",
+            "yaw-only base inertia H̃_ωz (1×1, about the CoM)",
+        ],
+        Root::Fixed => [
+            "coupling inertia on the fixed root (no base rows)",
+            "attitude-only coupling on the fixed root (no base rows)",
+            "attitude-only base inertia on the fixed root (none)",
+        ],
+    }
+}
+
 /// The JSON report (module documentation).
 /// What the two reports of `spacearm rns` are made from: the model, its
 /// file, the state, the end-effector frame, the analyzer and its metrics.
@@ -194,9 +238,10 @@ fn report_json(r: &Report) -> Result<Value, CliError> {
         "total_mass": num(c.total_mass),
         "com": vec_json(&a.ws.kin.center_of_mass(model)),
         "r_bg": vec_json(&c.r_bg),
-        "H_bm": rows_json(&c.h_bm),
-        "H_w_tilde": rows_json(&c.h_w_tilde),
-        "H_wm_tilde": rows_json(&c.h_wm_tilde),
+        "root": model.root().name(),
+        "H_bm": rows_json(a.full.coupling_matrix()),
+        "H_w_tilde": rows_json(&attitude_base_inertia(model, a)),
+        "H_wm_tilde": rows_json(a.ws.rns.coupling_matrix()),
         "J_Tg": rows_json(&c.j_tg),
         "rank_tolerance": {"relative": tol.relative, "absolute": tol.absolute},
         "rns_full": rns_json(&a.full, "H_bm"),
@@ -285,18 +330,14 @@ fn report_text(r: &Report) -> String {
         c.total_mass,
         fmt_list(c.r_bg.iter().copied())
     );
-    let _ = writeln!(
-        s,
-        "\ncoupling inertia H_bm (6×n, rows [linear; angular about r_b], world):"
-    );
-    fmt_matrix(&mut s, &c.h_bm);
-    let _ = writeln!(
-        s,
-        "attitude-only coupling H̃_ωm = H_ωm − [r_bg]× H_vm (3×n, about the CoM):"
-    );
-    fmt_matrix(&mut s, &c.h_wm_tilde);
-    let _ = writeln!(s, "attitude-only base inertia H̃_ω (3×3, about the CoM):");
-    fmt_matrix(&mut s, &c.h_w_tilde);
+    let labels = coupling_labels(model);
+    let _ = writeln!(s, "root        {}", model.root());
+    let _ = writeln!(s, "\n{}:", labels[0]);
+    fmt_matrix(&mut s, a.full.coupling_matrix());
+    let _ = writeln!(s, "{}:", labels[1]);
+    fmt_matrix(&mut s, a.ws.rns.coupling_matrix());
+    let _ = writeln!(s, "{}:", labels[2]);
+    fmt_matrix(&mut s, &attitude_base_inertia(model, a));
 
     let tol = RankTolerance::DEFAULT;
     let _ = writeln!(
@@ -304,8 +345,12 @@ fn report_text(r: &Report) -> String {
         "\nreaction null space (σ counts if > {:e} σ_max):",
         tol.relative
     );
-    text_rns(&mut s, "whole base, H_bm", &a.full);
-    text_rns(&mut s, "attitude only, H̃_ωm", &a.ws.rns);
+    let (full, attitude) = match model.root() {
+        Root::Planar => ("whole planar base, H_bm rows x, y, ω_z", "yaw only, H̃_ωz,m"),
+        _ => ("whole base, H_bm", "attitude only, H̃_ωm"),
+    };
+    text_rns(&mut s, full, &a.full);
+    text_rns(&mut s, attitude, &a.ws.rns);
 
     let _ = writeln!(
         s,

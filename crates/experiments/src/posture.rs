@@ -8,7 +8,7 @@ use nalgebra::{DMatrix, DVector, Matrix3xX, Vector3};
 use spacearm_kinematics::State;
 use spacearm_model::{FrameId, Model};
 use spacearm_rns::linalg::Svd;
-use spacearm_rns::task::{TaskConstrained, TaskSpace};
+use spacearm_rns::task::{task_axes, TaskConstrained, TaskSpace};
 use spacearm_rns::{CouplingKind, RankTolerance, ReactionNullSpace, RnsError, RnsWorkspace};
 use thiserror::Error;
 
@@ -79,21 +79,33 @@ pub struct PostureMetrics {
 }
 
 /// Preallocated workspaces of the analysis of one configuration (reused by
-/// `sweep` across postures).
+/// `sweep` across postures), on the model's root (docs/CONVENTIONS.md,
+/// "Root joint"): on the free root the attitude coupling H̃_ωm (3×n) and
+/// H_bm (6×n); on a planar root the yaw-only coupling H̃_ωz,m (1×n) and
+/// H_bm's rows x, y, ω_z (3×n), with the planar tasks (the hand's x, y
+/// velocity for eq. 16, its yaw rate for eq. 17); on a fixed root no
+/// coupling rows (every joint rate is reactionless) and the plain
+/// Jacobians.
 pub struct Analyzer {
-    /// Kinematics, H, the coupling blocks and the RNS of H̃_ωm.
+    /// Kinematics, H, the coupling blocks and the RNS of the attitude
+    /// coupling on the root (H̃_ωm; planar: H̃_ωz,m).
     pub ws: RnsWorkspace,
-    /// The RNS of H_bm.
+    /// The RNS of the root's whole base coupling (H_bm; planar: its rows
+    /// x, y, ω_z).
     pub full: ReactionNullSpace,
     task: TaskConstrained,
-    /// [H̃_ωm; J_v − J_Tg] of the last analysis.
+    /// [H̃_ωm; J_v − J_Tg] of the last analysis ((k + t)×n on the root).
     pub eq16: DMatrix<f64>,
-    /// [H̃_ωm; J_ω] of the last analysis.
+    /// [H̃_ωm; J_ω] of the last analysis ((k + t)×n on the root).
     pub eq17: DMatrix<f64>,
-    scaled: DMatrix<f64>,
-    svd: Svd,
+    scaled16: DMatrix<f64>,
+    scaled17: DMatrix<f64>,
+    svd16: Svd,
+    svd17: Svd,
     svd_att: Svd,
-    attitude_jacobian: Matrix3xX<f64>,
+    /// H̃_ω⁻¹ H̃_ωm (k×n; planar H̃_ωz⁻¹ H̃_ωz,m, 1×n; fixed 0×n).
+    attitude_jacobian: DMatrix<f64>,
+    attitude_jacobian3: Matrix3xX<f64>,
     scratch: Vec<f64>,
 }
 
@@ -119,16 +131,23 @@ impl Analyzer {
     pub fn new(model: &Model) -> Result<Self, AnalysisError> {
         let n = moving_joints(model)?;
         let tol = RankTolerance::DEFAULT;
+        let root = model.root();
+        let k = CouplingKind::Attitude.rows_on(root);
+        let r16 = k + task_axes(root, TaskSpace::Linear).len();
+        let r17 = k + task_axes(root, TaskSpace::Angular).len();
         Ok(Self {
             ws: RnsWorkspace::new(model, CouplingKind::Attitude, tol)?,
-            full: ReactionNullSpace::new(n, CouplingKind::Full, tol)?,
-            task: TaskConstrained::new(n, CouplingKind::Attitude),
-            eq16: DMatrix::zeros(6, n),
-            eq17: DMatrix::zeros(6, n),
-            scaled: DMatrix::zeros(6, n),
-            svd: Svd::new(6, n),
-            svd_att: Svd::new(3, n),
-            attitude_jacobian: Matrix3xX::zeros(n),
+            full: ReactionNullSpace::on_root(n, CouplingKind::Full, root, tol)?,
+            task: TaskConstrained::on_root(n, CouplingKind::Attitude, root),
+            eq16: DMatrix::zeros(r16, n),
+            eq17: DMatrix::zeros(r17, n),
+            scaled16: DMatrix::zeros(r16, n),
+            scaled17: DMatrix::zeros(r17, n),
+            svd16: Svd::new(r16, n),
+            svd17: Svd::new(r17, n),
+            svd_att: Svd::new(k.max(1), n),
+            attitude_jacobian: DMatrix::zeros(k, n),
+            attitude_jacobian3: Matrix3xX::zeros(n),
             scratch: vec![0.0; 36.max(n * n)],
         })
     }
@@ -145,6 +164,7 @@ impl Analyzer {
         self.ws.update(model, state)?;
         self.full.update(&self.ws.coupling)?;
         let c = &self.ws.coupling;
+        let coupling = self.ws.rns.coupling_matrix();
         for space in [TaskSpace::Linear, TaskSpace::Angular] {
             let j = self
                 .task
@@ -153,37 +173,44 @@ impl Analyzer {
                 TaskSpace::Linear => &mut self.eq16,
                 TaskSpace::Angular => &mut self.eq17,
             };
+            // [coupling (k rows); task Jacobian (t rows)], eqs. 16 and 17.
+            let k = coupling.nrows();
             for col in 0..n {
-                for r in 0..3 {
-                    target[(r, col)] = c.h_wm_tilde[(r, col)];
-                    target[(3 + r, col)] = j[(r, col)];
+                for r in 0..k {
+                    target[(r, col)] = coupling[(r, col)];
+                }
+                for r in 0..j.nrows() {
+                    target[(k + r, col)] = j[(r, col)];
                 }
             }
         }
         let eq16 = conditioning(
-            &mut self.svd,
-            &mut self.scaled,
+            &mut self.svd16,
+            &mut self.scaled16,
             &self.eq16,
             &mut self.scratch,
         )?;
         let eq17 = conditioning(
-            &mut self.svd,
-            &mut self.scaled,
+            &mut self.svd17,
+            &mut self.scaled17,
             &self.eq17,
             &mut self.scratch,
         )?;
-        c.attitude_jacobian_into(&mut self.attitude_jacobian)?;
+        self.update_attitude_jacobian(model)?;
         let base_rotation_per_joint = (0..n)
             .map(|j| self.attitude_jacobian.column(j).norm())
             .collect();
-        self.svd_att
-            .compute(&self.attitude_jacobian, "attitude Jacobian H̃_ω⁻¹ H̃_ωm")?;
-        let base_rotation_max = self
-            .svd_att
-            .singular_values()
-            .iter()
-            .copied()
-            .fold(0.0, f64::max);
+        let base_rotation_max = if self.attitude_jacobian.nrows() == 0 {
+            0.0
+        } else {
+            self.svd_att
+                .compute(&self.attitude_jacobian, "attitude Jacobian H̃_ω⁻¹ H̃_ωm")?;
+            self.svd_att
+                .singular_values()
+                .iter()
+                .copied()
+                .fold(0.0, f64::max)
+        };
         Ok(PostureMetrics {
             rns_dim_attitude: self.ws.rns.dim(),
             rns_dim_full: self.full.dim(),
@@ -193,6 +220,35 @@ impl Analyzer {
             base_rotation_per_joint,
             base_rotation_max,
         })
+    }
+
+    /// H̃_ω⁻¹ H̃_ωm (free root, 3×n), H̃_ωz⁻¹ H̃_ωz,m (planar root, 1×n:
+    /// the yaw rate per joint rate at zero angular momentum about the CoM
+    /// is its negative) or nothing (fixed root) at the last update.
+    fn update_attitude_jacobian(&mut self, model: &Model) -> Result<(), AnalysisError> {
+        let c = &self.ws.coupling;
+        match self.attitude_jacobian.nrows() {
+            0 => {}
+            1 => {
+                let h = c.yaw_inertia();
+                if h <= 0.0 {
+                    return Err(AnalysisError(format!(
+                        "the yaw-only base inertia H̃_ωz is {h}, it must be positive"
+                    )));
+                }
+                let row = c.yaw_coupling() / h;
+                self.attitude_jacobian.row_mut(0).copy_from(&row);
+            }
+            _ => {
+                c.attitude_jacobian_into(&mut self.attitude_jacobian3)?;
+                self.attitude_jacobian.copy_from(&self.attitude_jacobian3);
+            }
+        }
+        debug_assert_eq!(
+            self.attitude_jacobian.nrows(),
+            CouplingKind::Attitude.rows_on(model.root())
+        );
+        Ok(())
     }
 
     /// The maximum-coupling direction of the last analysis; `None` if
@@ -208,10 +264,13 @@ impl Analyzer {
             v = -v;
         }
         let sigma = rns.singular_values()[0];
-        let w = self
-            .ws
-            .coupling
-            .base_angular_velocity(&Vector3::zeros(), &v)?;
+        // ω_b = −(H̃_ω⁻¹ H̃_ωm) v (planar: the yaw rate about world z alone).
+        let rates = -(&self.attitude_jacobian * &v);
+        let w = match rates.len() {
+            3 => Vector3::new(rates[0], rates[1], rates[2]),
+            1 => Vector3::new(0.0, 0.0, rates[0]),
+            _ => Vector3::zeros(),
+        };
         Ok(Some(MaxCoupling {
             direction: v,
             singular_value: sigma,

@@ -86,6 +86,10 @@ pub struct SweepAnalyzer {
     sigma: Vec<f64>,
     attitude_jacobian: Matrix3xX<f64>,
     n: usize,
+    /// On a planar or fixed root (docs/CONVENTIONS.md, "Root joint") the
+    /// general analysis of the root's couplings and tasks; the fast path
+    /// below is the free root's.
+    general: Option<Box<crate::posture::Analyzer>>,
 }
 
 impl SweepAnalyzer {
@@ -100,6 +104,10 @@ impl SweepAnalyzer {
             sigma: vec![0.0; 6.max(n)],
             attitude_jacobian: Matrix3xX::zeros(n),
             n,
+            general: match model.root() {
+                spacearm_model::Root::Free => None,
+                _ => Some(Box::new(crate::posture::Analyzer::new(model)?)),
+            },
         })
     }
 
@@ -113,6 +121,10 @@ impl SweepAnalyzer {
         out: &mut SweepMetrics,
     ) -> Result<(), AnalysisError> {
         let n = self.n;
+        if let Some(general) = &mut self.general {
+            *out = SweepMetrics::from(&general.analyze(model, state, frame)?);
+            return Ok(());
+        }
         self.coupling
             .update_composite(model, &mut self.dynamics, state)?;
         let c = &self.coupling;

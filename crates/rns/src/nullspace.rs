@@ -225,6 +225,11 @@ impl ReactionNullSpace {
     /// An orthonormal basis of the RNS: n × (n − r), the right singular
     /// vectors of the zero (or below-tolerance) singular values.
     pub fn basis(&self) -> DMatrixView<'_, f64> {
+        if self.rows() == 0 {
+            // No coupling rows (a fixed root): the RNS is every joint
+            // rate, and the projector is the identity.
+            return self.projector.columns(0, self.n);
+        }
         self.svd.v().columns(self.rank, self.n - self.rank)
     }
 

@@ -73,6 +73,12 @@ impl<F: TaskCommand> LqTaskLaw<F> {
     ) -> Result<Self, RnsError> {
         crate::error::check_actuated(model, "the task-constrained RNS law (eqs. 16/17)")?;
         check_frame(model, frame)?;
+        if model.root() != spacearm_model::Root::Free {
+            return Err(RnsError::BadSetting(format!(
+                "the LQ fast path of eqs. 16/17 is the free root's; on the {} root use laws::TaskLaw (the root's couplings and tasks)",
+                model.root()
+            )));
+        }
         let n = model.dof();
         Ok(Self {
             frame,
