@@ -31,7 +31,7 @@ use crate::system::{FlexibleBaseModel, ForwardMethod};
 /// - ∂Δx_b/∂[δr_b; δθ_b] = E(φ) Rᵀ (δθ_b turns R_0ᵀ A_b on the left by
 ///   R_0ᵀ δθ_b, so δφ = J_l⁻¹(φ) R_0ᵀ δθ_b);
 /// - ∂(E(φ)ᵀ k)/∂φ for k = K_b Δx_b held: with J_l⁻¹(φ)ᵀ =
-///   I + ½ [φ]× + c(θ) [φ]×², `−½ [k]× + c′(θ)/θ (φ × (φ × k)) φᵀ +
+///   I + ½ \[φ\]× + c(θ) \[φ\]×², `−½ [k]× + c′(θ)/θ (φ × (φ × k)) φᵀ +
 ///   c(θ) ((φ·k) I + φ kᵀ − 2 k φᵀ)` on the angular rows;
 /// - ∂ẋ_b/∂[v_b; ω_b] = Rᵀ.
 pub fn spring_damper_jacobians(

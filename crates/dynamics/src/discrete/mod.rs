@@ -37,10 +37,10 @@
 //! `δν₁ = h F_x δx₀ + (I + h F_ν) δν₀ + h F_u δu`,
 //! `δx₁ = D δx₀ + h W δν₁`,
 //!
-//! D = blockdiag(I, R(M̂), I) and W = blockdiag(I, (I + [c]×)/(1 + |c|²), I)
+//! D = blockdiag(I, R(M̂), I) and W = blockdiag(I, (I + \[c\]×)/(1 + |c|²), I)
 //! with c = h ω_b,1 / 2 and M̂ the unit quaternion of [1; c] (the base
 //! attitude's update Q₁ ∝ [1; c] ⊗ Q₀, renormalized; R(M̂) =
-//! ((1 − |c|²) I + 2 c cᵀ + 2 [c]×)/(1 + |c|²)).
+//! ((1 − |c|²) I + 2 c cᵀ + 2 \[c\]×)/(1 + |c|²)).
 
 mod free_floating;
 mod kinematic;
@@ -506,8 +506,8 @@ impl DiscreteStep {
 }
 
 /// For the base attitude's semi-implicit update Q₁ ∝ [1; c] ⊗ Q₀ (c =
-/// h ω₁ / 2): W = (I + [c]×)/(1 + |c|²), the tangent's response to h δω₁,
-/// and R(M̂) = ((1 − |c|²) I + 2 c cᵀ + 2 [c]×)/(1 + |c|²), its response
+/// h ω₁ / 2): W = (I + \[c\]×)/(1 + |c|²), the tangent's response to h δω₁,
+/// and R(M̂) = ((1 − |c|²) I + 2 c cᵀ + 2 \[c\]×)/(1 + |c|²), its response
 /// to δθ₀.
 fn attitude_update_maps(c: [f64; 3]) -> ([[f64; 3]; 3], [[f64; 3]; 3]) {
     let c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
