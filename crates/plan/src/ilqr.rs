@@ -39,8 +39,15 @@ struct Riccati {
     vxx_b: DMatrix<f64>,
     tmp_u: DVector<f64>,
     tmp_ux: DMatrix<f64>,
-    /// One column of K while it is solved for.
+    /// A unit column while (Q_uu + μ I)⁻¹ is formed.
     col: Vec<f64>,
+    /// (Q_uu + μ I)⁻¹.
+    inv: DMatrix<f64>,
+    /// Aᵀ, Bᵀ, Kᵀ, Q_uxᵀ.
+    at: DMatrix<f64>,
+    bt: DMatrix<f64>,
+    kt: DMatrix<f64>,
+    quxt: DMatrix<f64>,
 }
 
 /// Per-knot derivatives, quadratics and gains, the Riccati blocks, the
@@ -96,6 +103,11 @@ impl Workspace {
                 tmp_u: DVector::zeros(nu),
                 tmp_ux: DMatrix::zeros(nu, ndx),
                 col: vec![0.0; nu],
+                inv: DMatrix::zeros(nu, nu),
+                at: DMatrix::zeros(ndx, ndx),
+                bt: DMatrix::zeros(nu, ndx),
+                kt: DMatrix::zeros(ndx, nu),
+                quxt: DMatrix::zeros(ndx, nu),
             },
             dx: DVector::zeros(ndx),
             du: DVector::zeros(nu),
@@ -154,6 +166,7 @@ pub(crate) fn inner_solve(
             return Ok(Inner::Budget);
         }
         // 1. Derivatives and quadratic models along the current rollout.
+        let t0 = Instant::now();
         for k in 0..n {
             p.model
                 .derivatives(
@@ -169,6 +182,7 @@ pub(crate) fn inner_solve(
         }
         p.terminal_quadratic(&traj.states[n], &mut ws.q[n])?;
         al.add(p, n, &traj.states[n], &mut ws.q[n])?;
+        let t1 = Instant::now();
         // 2. Backward pass, raising μ until every free block is positive definite.
         let (dv1, dv2) = loop {
             match backward(p, traj, ws, *mu) {
@@ -181,11 +195,13 @@ pub(crate) fn inner_solve(
                 }
             }
         };
+        let t2 = Instant::now();
+        let mut times = [(t1 - t0).as_secs_f64(), (t2 - t1).as_secs_f64(), 0.0];
         let expected = -(dv1 + dv2);
         let threshold = s.tolerance * (1.0 + m.abs());
         if expected <= threshold {
             record(
-                p, al, traj, history, ws.started, cost, m, 0.0, *mu, expected,
+                p, al, traj, history, ws.started, cost, m, 0.0, *mu, expected, times,
             )?;
             return Ok(Inner::Stationary);
         }
@@ -202,6 +218,7 @@ pub(crate) fn inner_solve(
             }
             alpha *= 0.5;
         }
+        times[2] = t2.elapsed().as_secs_f64();
         match accepted {
             Some((cc, mc)) => {
                 let drop = m - mc;
@@ -210,7 +227,7 @@ pub(crate) fn inner_solve(
                 m = mc;
                 *mu = (*mu / 10.0).max(s.regularization);
                 record(
-                    p, al, traj, history, ws.started, cost, m, alpha, *mu, expected,
+                    p, al, traj, history, ws.started, cost, m, alpha, *mu, expected, times,
                 )?;
                 if drop <= threshold {
                     return Ok(Inner::Stationary);
@@ -219,7 +236,7 @@ pub(crate) fn inner_solve(
             None => {
                 *mu *= 10.0;
                 record(
-                    p, al, traj, history, ws.started, cost, m, 0.0, *mu, expected,
+                    p, al, traj, history, ws.started, cost, m, 0.0, *mu, expected, times,
                 )?;
                 if *mu > s.max_regularization {
                     return Ok(Inner::NoDescent);
@@ -241,6 +258,7 @@ fn record(
     step: f64,
     mu: f64,
     expected: f64,
+    [derivatives_s, backward_s, rollout_s]: [f64; 3],
 ) -> Result<(), PlanError> {
     let ratio = if al.is_empty() {
         0.0
@@ -256,6 +274,9 @@ fn record(
         penalty: al.rho,
         expected_reduction: expected,
         time_s: started.elapsed().as_secs_f64(),
+        derivatives_s,
+        backward_s,
+        rollout_s,
     });
     Ok(())
 }
@@ -324,39 +345,39 @@ fn backward(p: &Problem<'_>, traj: &Trajectory, ws: &mut Workspace, mu: f64) -> 
     let (mut dv1, mut dv2) = (0.0, 0.0);
     for k in (0..n).rev() {
         let (a, b, q) = (&aa[k], &bb[k], &qq[k]);
+        // Transposes first: nalgebra's blocked product is the plain gemm.
+        a.transpose_to(&mut r.at);
+        b.transpose_to(&mut r.bt);
         r.qx.copy_from(&q.lx);
-        r.qx.gemv_tr(1.0, a, &r.vx, 1.0);
+        r.qx.gemv(1.0, &r.at, &r.vx, 1.0);
         r.qu.copy_from(&q.lu);
-        r.qu.gemv_tr(1.0, b, &r.vx, 1.0);
+        r.qu.gemv(1.0, &r.bt, &r.vx, 1.0);
         r.vxx_a.gemm(1.0, &r.vxx, a, 0.0);
         r.vxx_b.gemm(1.0, &r.vxx, b, 0.0);
         r.qxx.copy_from(&q.lxx);
-        r.qxx.gemm_tr(1.0, a, &r.vxx_a, 1.0);
+        r.qxx.gemm(1.0, &r.at, &r.vxx_a, 1.0);
         r.quu.copy_from(&q.luu);
-        r.quu.gemm_tr(1.0, b, &r.vxx_b, 1.0);
+        r.quu.gemm(1.0, &r.bt, &r.vxx_b, 1.0);
         r.qux.copy_from(&q.lux);
-        r.qux.gemm_tr(1.0, b, &r.vxx_a, 1.0);
+        r.qux.gemm(1.0, &r.bt, &r.vxx_a, 1.0);
         r.chol.copy_from(&r.quu);
         for i in 0..nu {
             r.chol[(i, i)] += mu;
         }
         let (kf, kk) = (&mut k_ff[k], &mut k_fb[k]);
         if *unbounded {
+            // (Q_uu + μ I)⁻¹ from its Cholesky factor, then k and K by products.
             if !cholesky_in_place(&mut r.chol) {
                 return None;
             }
-            kf.copy_from(&r.qu);
-            kf.neg_mut();
-            cholesky_solve(&r.chol, kf.as_mut_slice());
-            for c in 0..kk.ncols() {
-                for i in 0..nu {
-                    r.col[i] = -r.qux[(i, c)];
-                }
+            for c in 0..nu {
+                r.col.fill(0.0);
+                r.col[c] = 1.0;
                 cholesky_solve(&r.chol, &mut r.col);
-                for i in 0..nu {
-                    kk[(i, c)] = r.col[i];
-                }
+                r.inv.column_mut(c).copy_from_slice(&r.col);
             }
+            kf.gemv(-1.0, &r.inv, &r.qu, 0.0);
+            kk.gemm(-1.0, &r.inv, &r.qux, 0.0);
         } else {
             let u = &traj.controls[k];
             let lo = DVector::from_fn(nu, |i, _| p.control_lower[i] - u[i]);
@@ -378,15 +399,17 @@ fn backward(p: &Problem<'_>, traj: &Trajectory, ws: &mut Workspace, mu: f64) -> 
         dv2 += 0.5 * kf.dot(&r.tmp_u);
         // V_x = Q_x + Kᵀ (Q_uu k + Q_u) + Q_uxᵀ k
         r.tmp_u += &r.qu;
+        kk.transpose_to(&mut r.kt);
+        r.qux.transpose_to(&mut r.quxt);
         r.vx.copy_from(&r.qx);
-        r.vx.gemv_tr(1.0, kk, &r.tmp_u, 1.0);
-        r.vx.gemv_tr(1.0, &r.qux, kf, 1.0);
+        r.vx.gemv(1.0, &r.kt, &r.tmp_u, 1.0);
+        r.vx.gemv(1.0, &r.quxt, kf, 1.0);
         // V_xx = Q_xx + Kᵀ (Q_uu K + Q_ux) + Q_uxᵀ K, symmetrized
         r.tmp_ux.copy_from(&r.qux);
         r.tmp_ux.gemm(1.0, &r.quu, kk, 1.0);
         r.vxx.copy_from(&r.qxx);
-        r.vxx.gemm_tr(1.0, kk, &r.tmp_ux, 1.0);
-        r.vxx.gemm_tr(1.0, &r.qux, kk, 1.0);
+        r.vxx.gemm(1.0, &r.kt, &r.tmp_ux, 1.0);
+        r.vxx.gemm(1.0, &r.quxt, kk, 1.0);
         let d = r.vxx.nrows();
         for i in 0..d {
             for j in 0..i {

@@ -109,6 +109,13 @@ pub struct IterationRecord {
     pub expected_reduction: f64,
     /// Wall-clock time since the solve started (s).
     pub time_s: f64,
+    /// This iteration's time in the step derivatives A, B and the stage
+    /// quadratics (s).
+    pub derivatives_s: f64,
+    /// Its time in the backward pass, regularization retries included (s).
+    pub backward_s: f64,
+    /// Its time in the forward passes of the line search (s).
+    pub rollout_s: f64,
 }
 
 /// The result of [`solve`]: the best iterate and the report.
