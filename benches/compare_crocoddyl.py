@@ -38,6 +38,15 @@ Run (not on a shared machine: it times):
 
 (pin 4.0.0 and libpinocchio 4.0.0: beside pin 4.1.0 Crocoddyl 3.2.1's frame
 residuals crash.) `--json FILE` writes the numbers.
+
+`--weights W_POS,W_ROT,W_BASE,W_EFFORT` sets the four weights (default
+1e8,1e6,1e6,1e-2, the stiff formulation: from zero torques Crocoddyl's FDDP
+ends in a local minimum about 375 times costlier than spacearm's, and
+started from spacearm's solution it stays there, so both solvers share that
+minimum; `1e4,1e2,1e6,1e-2` is a formulation on which both reach the same
+minimum from zero torques). Each solver's iterations and the time to 1 %
+are reported; a solver that never gets within 1 % of the better cost has
+time_to_1pct_s = Infinity.
 """
 
 import argparse
@@ -217,7 +226,12 @@ def main():
     ap.add_argument("--repeat", type=int, default=1, help="solves per solver (the fastest counts)")
     ap.add_argument("--spacearm", default=str(ROOT / "target" / "release" / "spacearm"))
     ap.add_argument("--json", help="write the numbers to this file")
+    ap.add_argument("--weights", default=None,
+                    help="W_POS,W_ROT,W_BASE,W_EFFORT (1/m^2, 1/rad^2, 1/(rad^2 s), 1/((N m)^2 s))")
     a = ap.parse_args()
+    global W_POS, W_ROT, W_BASE, W_EFFORT
+    if a.weights:
+        W_POS, W_ROT, W_BASE, W_EFFORT = (float(x) for x in a.weights.split(","))
     p_goal, rpy_deg = goal()
     r_goal = pin.rpy.rpyToMatrix(*[math.radians(x) for x in rpy_deg])
     model, problem, nu = crocoddyl_problem(p_goal, r_goal)
@@ -235,6 +249,8 @@ def main():
     # spacearm's own per-iteration costs (the same formulation, its dynamics).
     t_sa = min(time_to(s[1], 1.01 * best) for s in sa)
     out = {
+        "weights": {"hand_translation": W_POS, "hand_rotation": W_ROT, "base_rotation": W_BASE,
+                    "effort": W_EFFORT},
         "crocoddyl": {"final_cost": j_croc, "iterations": croc[0][3], "solve_time_s": min(c[2] for c in croc),
                       "time_to_1pct_s": t_croc},
         "spacearm": {"final_cost": j_sa, "iterations": sa[0][3], "solve_time_s": min(s[2] for s in sa),

@@ -27,8 +27,19 @@
 //! hand_x,hand_y,hand_z` in s, deg, m, world frame, then the controls:
 //! `qdd1..6` in deg/s² or `tau1..6` in N m), `<case>_cost.svg`,
 //! `<case>_attitude.svg`, and `animation.html`. Exit status 1 when a case
-//! does not converge. The flexible-base case of issue #28
-//! (`flexible_no_residual`) is not built yet.
+//! does not converge.
+//!
+//! - `flexible_no_residual` (`spacearm_plan::trep`): on the TREP-like bed
+//!   (robots/trep.urdf on robots/trep.flex.toml, deflects in y at 2.19 Hz),
+//!   the hand 0.1 m along the soft direction in 3 s, a move the reactionless
+//!   path of eq. 10 cannot make (it stalls about 2.6 cm short); the plan
+//!   (torque-driven flexible base, joints at rest and base undeflected and
+//!   still at T) is replayed in the Simulator and held 10 s with the joints
+//!   held: `final_deflection_ratio` (largest |Δy| after T over the passive
+//!   move's peak) and `final_deflection_rate_ratio`, both below 1 %.
+//!   `flexible_no_residual.csv`: the replay and the hold (then `tau1..3`,
+//!   `deflection_y`). Its A, B are still central differences (a masked
+//!   base has no analytic discrete step yet; `spacearm_plan::flexible`).
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -40,6 +51,7 @@ use spacearm_plan::ets7::{
 };
 use spacearm_plan::run::{run_plan, PlanRun, PlanSummary};
 use spacearm_plan::spec::PlanSpec;
+use spacearm_plan::trep::{flexible_no_residual, FlexCaseConfig};
 use spacearm_report::plan::{plan_animation, write_plan_files};
 use spacearm_report::{self as report, Stop};
 
@@ -105,6 +117,40 @@ fn real_main(out: &Path) -> Result<(), Stop> {
         100.0 * TORQUE_LIMIT_FRACTION,
         bound / TORQUE_LIMIT_FRACTION
     );
+    let trep = report::load_flexible_robot("trep")?;
+    let flex = flexible_no_residual(&trep.model, &trep.params, &FlexCaseConfig::trep())
+        .map_err(|e| Stop::Failed(e.to_string()))?;
+    let fs = &flex.summary;
+    println!(
+        "flexible_no_residual converged {:5} iter {:4} cost {:11.4e} hand {:.3e} m | reactionless (eq. 10): {:.3e} m short ({}) | replay + 10 s hold: deflection ratio {:.2e}, rate ratio {:.2e} (passive peak {:.3e} m, {:.3e} m/s) diff {:8.1e}",
+        fs.converged,
+        fs.iterations,
+        fs.cost,
+        fs.replayed.final_hand_position_error_m,
+        fs.reactionless.hand_error_at_t_m,
+        fs.reactionless.outcome,
+        fs.replayed.final_deflection_ratio,
+        fs.replayed.final_deflection_rate_ratio,
+        fs.passive_peak_deflection_m,
+        fs.passive_peak_deflection_rate_m_s,
+        fs.max_state_difference,
+    );
+    {
+        let fb = spacearm_flexible_base::FlexibleBaseModel::new(
+            &trep.model,
+            trep.params.clone(),
+            &flex.states[0],
+        )
+        .map_err(|e| Stop::Failed(e.to_string()))?;
+        let path = out.join("flexible_no_residual.csv");
+        let file = std::fs::File::create(&path)
+            .map_err(|e| Stop::Failed(format!("{}: {e}", path.display())))?;
+        spacearm_plan::trep::write_csv(&flex, &fb, std::io::BufWriter::new(file))
+            .map_err(|e| Stop::Failed(format!("{}: {e}", path.display())))?;
+    }
+    let mut cases_json = serde_json::to_value(&summary).map_err(|e| Stop::Failed(e.to_string()))?;
+    cases_json["flexible_no_residual"] =
+        serde_json::to_value(fs).map_err(|e| Stop::Failed(e.to_string()))?;
     let goal = serde_json::json!({
         "hand_position": end.position,
         "hand_rpy_deg": end.rpy_deg,
@@ -113,7 +159,7 @@ fn real_main(out: &Path) -> Result<(), Stop> {
     report::write_summary(
         out,
         &serde_json::json!({
-            "cases": summary,
+            "cases": cases_json,
             "torque_limit_nm": bound,
             "least_disturbance_goal": goal,
         }),
@@ -128,7 +174,7 @@ fn real_main(out: &Path) -> Result<(), Stop> {
             100.0,
         )
     })?;
-    if cases.iter().all(|(_, r)| r.summary.converged) {
+    if cases.iter().all(|(_, r)| r.summary.converged) && fs.converged {
         Ok(())
     } else {
         Err(Stop::Failed(

@@ -67,6 +67,7 @@ pub mod boxqp;
 pub mod cost;
 mod error;
 pub mod ets7;
+pub mod flexible;
 pub mod floating;
 mod ilqr;
 mod lagrangian;
@@ -76,6 +77,7 @@ pub mod run;
 pub mod solver;
 pub mod spec;
 pub mod step;
+pub mod trep;
 pub mod warm;
 
 pub use cost::{Constraint, Knots, Residual, Term};
