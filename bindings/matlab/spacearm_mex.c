@@ -213,6 +213,16 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         mxFree(cmd);
         return;
     }
+    if (!strcmp(cmd, "derivative_keys")) { /* no model needed */
+        size_t count = 0, k;
+        while (spacearm_derivative_key(count))
+            count++;
+        plhs[0] = mxCreateCellMatrix(count, 1);
+        for (k = 0; k < count; k++)
+            mxSetCell(plhs[0], k, mxCreateString(spacearm_derivative_key(k)));
+        mxFree(cmd);
+        return;
+    }
     need(nrhs, 2, "spacearm_mex(command, handle, ...)");
     s = slot_of(prhs[1]);
     n = spacearm_model_nv(s->model);
@@ -417,6 +427,79 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         plhs[0] = mxDuplicateArray(prhs[2]);
         o = mxGetPr(plhs[0]);
         check(spacearm_flexible_base_step(s->flex, o, len, b, len2, scalar(prhs[4], "h")));
+    } else if (!strcmp(cmd, "derivative")) {
+        /* spacearm_mex('derivative', handle, x, nu, key, frame, nu_dot, tau) */
+        char *key;
+        size_t rows = 0, cols = 0;
+        int status;
+        set_state(s, nrhs, prhs);
+        need(nrhs, 8, "spacearm_mex('derivative', handle, x, nu, key, frame, nu_dot, tau)");
+        a = doubles(prhs[6], "nu_dot", &len);
+        b = doubles(prhs[7], "tau", &len2);
+        key = text(prhs[4], "key");
+        status = spacearm_eval_derivative(s->ws, key, frame_arg(prhs[5]), a, len, b, len2, NULL, 0, &rows, &cols);
+        if (status == SPACEARM_OK) {
+            plhs[0] = matrix(rows, cols, &o);
+            status = spacearm_eval_derivative(s->ws, key, frame_arg(prhs[5]), a, len, b, len2, o, rows * cols,
+                                              NULL, NULL);
+        }
+        mxFree(key);
+        check(status);
+    } else if (!strcmp(cmd, "simulate")) {
+        /* [y, T] = spacearm_mex('simulate', handle, y, keys, values): the
+           library's run specification; T = [t; y] per recorded sample */
+        SpacearmParams *p = NULL;
+        size_t k, count = 0;
+        int status;
+        need(nrhs, 5, "spacearm_mex('simulate', handle, y, keys, values)");
+        doubles(prhs[2], "y", &len);
+        if (!mxIsCell(prhs[3]) || !mxIsCell(prhs[4]) ||
+            mxGetNumberOfElements(prhs[3]) != mxGetNumberOfElements(prhs[4]))
+            mexErrMsgIdAndTxt("spacearm:argument", "simulate: keys and values must be cells of one length");
+        check(spacearm_params_new(&p));
+        status = SPACEARM_OK;
+        for (k = 0; k < mxGetNumberOfElements(prhs[3]) && status == SPACEARM_OK; k++) {
+            const mxArray *v = mxGetCell(prhs[4], k);
+            char *key = mxIsChar(mxGetCell(prhs[3], k)) ? mxArrayToString(mxGetCell(prhs[3], k)) : NULL;
+            if (!key) {
+                spacearm_params_free(p);
+                mexErrMsgIdAndTxt("spacearm:argument", "simulate: parameter names must be strings");
+            }
+            if (mxIsChar(v)) {
+                char *t = mxArrayToString(v);
+                status = spacearm_params_set_text(p, key, t);
+                mxFree(t);
+            } else if (mxIsLogical(v) && mxGetNumberOfElements(v) == 1) {
+                status = spacearm_params_set_number(p, key, mxIsLogicalScalarTrue(v) ? 1.0 : 0.0);
+            } else if (mxIsDouble(v) && !mxIsComplex(v) && mxGetNumberOfElements(v) == 1) {
+                status = spacearm_params_set_number(p, key, mxGetScalar(v));
+            } else if (mxIsDouble(v) && !mxIsComplex(v) && (mxGetM(v) == 1 || mxGetN(v) == 1)) {
+                status = spacearm_params_set_numbers(p, key, mxGetPr(v), mxGetNumberOfElements(v));
+            } else if (mxIsDouble(v) && !mxIsComplex(v)) {
+                status = spacearm_params_set_matrix(p, key, mxGetM(v), mxGetN(v), mxGetPr(v),
+                                                    mxGetNumberOfElements(v));
+            } else {
+                mxFree(key);
+                spacearm_params_free(p);
+                mexErrMsgIdAndTxt("spacearm:argument", "simulate: each value is a number, numbers or a name");
+            }
+            mxFree(key);
+        }
+        plhs[0] = mxDuplicateArray(prhs[2]);
+        o = mxGetPr(plhs[0]);
+        if (status == SPACEARM_OK && nlhs > 1) {
+            /* a first run sizes the recording (a run is deterministic), the second fills it */
+            status = spacearm_simulate(s->ws, p, o, len, NULL, 0, &count);
+            if (status == SPACEARM_OK) {
+                memcpy(o, mxGetPr(prhs[2]), len * sizeof(double));
+                plhs[1] = matrix(1 + len, count, &o2);
+                status = spacearm_simulate(s->ws, p, o, len, o2, (1 + len) * count, &count);
+            }
+        } else if (status == SPACEARM_OK) {
+            status = spacearm_simulate(s->ws, p, o, len, NULL, 0, NULL);
+        }
+        spacearm_params_free(p);
+        check(status);
     } else if (!strcmp(cmd, "step")) {
         need(nrhs, 5, "spacearm_mex('step', handle, y, tau, h)");
         doubles(prhs[2], "y", &len); /* checks the type */
