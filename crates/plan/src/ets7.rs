@@ -66,6 +66,7 @@ pub fn path_a_end(model: &Model) -> Result<PathAEnd, PlanError> {
 pub fn base_spec(horizon: f64, knots: usize) -> PlanSpec {
     PlanSpec {
         robot: "robots/ets7.urdf".into(),
+        root: None,
         frame: "hand".into(),
         model: ModelKind::Kinematic,
         controls: Default::default(),

@@ -8,6 +8,7 @@
 //!
 //! ```toml
 //! robot = "../robots/ets7.urdf"  # URDF, relative to the problem file
+//! root = "free"                  # the base: free (default; the planner's models are free-floating)
 //! frame = "hand"                 # the hand frame (default "hand")
 //! model = "kinematic"            # kinematic (default) | torque
 //! controls = "accelerations"     # kinematic model: accelerations (default, rad/s²) | rates (rad/s)
@@ -77,6 +78,12 @@ use spacearm_model::{rotation_from_rpy, Model};
 pub struct PlanSpec {
     /// The URDF (relative to the problem file).
     pub robot: String,
+    /// The base's root joint: "free" (the default and the only one the
+    /// planner's models take: the kinematic model is eq. 7's free base, the
+    /// torque model the free-floating step; a planar or fixed root is a
+    /// one-line error).
+    #[serde(default)]
+    pub root: Option<String>,
     /// The hand frame.
     #[serde(default = "default_frame")]
     pub frame: String,
@@ -343,6 +350,25 @@ impl PlanSpec {
     /// The problem on `model` (loaded from [`PlanSpec::robot`] by the caller).
     pub fn build<'a>(&self, model: &'a Model) -> Result<BuiltPlan<'a>, PlanError> {
         let n = model.dof();
+        match self.root.as_deref() {
+            None | Some("free") => {}
+            Some(r @ ("planar" | "fixed")) => {
+                return Err(bad(format!(
+                    "root = \"{r}\": the planner's models are free-floating (the kinematic model of eq. 7, the torque-driven free base); use root = \"free\""
+                )))
+            }
+            Some(r) => {
+                return Err(bad(format!(
+                    "root = \"{r}\" is not a root (free, planar or fixed; the planner takes free)"
+                )))
+            }
+        }
+        if model.root() != spacearm_model::Root::Free {
+            return Err(bad(format!(
+                "the robot has a {} root: the planner's models are free-floating",
+                model.root().name()
+            )));
+        }
         positive("horizon", self.horizon)?;
         if self.knots == 0 {
             return Err(bad(

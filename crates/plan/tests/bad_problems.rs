@@ -109,3 +109,16 @@ fn bad_files_and_warm_starts_are_refused() {
     s.start.q_deg[0] = f64::NAN;
     bad_problem(s.build(&model).map(|_| ()), "start.q_deg");
 }
+
+#[test]
+fn planar_and_fixed_roots_are_refused() {
+    let model = robot("ets7");
+    for r in ["planar", "fixed", "wobbly"] {
+        let mut s = small();
+        s.root = Some(r.into());
+        bad_problem(s.build(&model).map(|_| ()), &format!("root = \"{r}\""));
+    }
+    let mut s = small();
+    s.root = Some("free".into());
+    assert!(s.build(&model).is_ok());
+}
