@@ -159,7 +159,7 @@ impl Residual for BaseAttitude {
     }
     /// Exact: Q_b ⊕ δθ = exp(δθ) ⊗ Q_b turns r = φ into log(exp(δθ) exp(φ))
     /// = φ + J_l(φ)⁻¹ δθ + O(δθ²), with the left Jacobian's inverse
-    /// J_l⁻¹(φ) = I − ½[φ]× + (1/θ² − (1 + cos θ)/(2θ sin θ)) [φ]×², θ = |φ|.
+    /// J_l⁻¹(φ) = I − ½\[φ\]× + (1/θ² − (1 + cos θ)/(2θ sin θ)) \[φ\]×², θ = |φ|.
     fn jacobians(
         &mut self,
         space: &dyn PlanStep,

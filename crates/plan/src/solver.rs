@@ -4,12 +4,12 @@
 //!
 //! One inner iteration, at the current controls ū and the states x̄ they
 //! produce:
-//! 1. the step derivatives A_k, B_k ([`PlanStep::derivatives`], analytic: the
+//! 1. the step derivatives A_k, B_k ([`PlanStep::derivatives`](crate::step::PlanStep::derivatives), analytic: the
 //!    Simulator's step, [`crate::step`]) and
 //!    the Gauss–Newton quadratic model of the stage costs plus the
 //!    augmented-Lagrangian penalties of the constraints;
 //! 2. the backward pass: Q-function blocks, the box-QP for the feedforward
-//!    step k_k within the control bounds ([`box_qp`]), feedback K_k on the
+//!    step k_k within the control bounds ([`box_qp`](crate::boxqp::box_qp)), feedback K_k on the
 //!    free controls only, the value function's update; Levenberg
 //!    regularization μ I on Q_uu, raised when a free block is not positive
 //!    definite;
