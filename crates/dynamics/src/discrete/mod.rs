@@ -37,10 +37,10 @@
 //! `δν₁ = h F_x δx₀ + (I + h F_ν) δν₀ + h F_u δu`,
 //! `δx₁ = D δx₀ + h W δν₁`,
 //!
-//! D = blockdiag(I, R(M̂), I) and W = blockdiag(I, (I + [c]×)/(1 + |c|²), I)
+//! D = blockdiag(I, R(M̂), I) and W = blockdiag(I, (I + \[c\]×)/(1 + |c|²), I)
 //! with c = h ω_b,1 / 2 and M̂ the unit quaternion of [1; c] (the base
 //! attitude's update Q₁ ∝ [1; c] ⊗ Q₀, renormalized; R(M̂) =
-//! ((1 − |c|²) I + 2 c cᵀ + 2 [c]×)/(1 + |c|²)).
+//! ((1 − |c|²) I + 2 c cᵀ + 2 \[c\]×)/(1 + |c|²)).
 
 mod free_floating;
 mod kinematic;
@@ -506,8 +506,8 @@ impl DiscreteStep {
 }
 
 /// For the base attitude's semi-implicit update Q₁ ∝ [1; c] ⊗ Q₀ (c =
-/// h ω₁ / 2): W = (I + [c]×)/(1 + |c|²), the tangent's response to h δω₁,
-/// and R(M̂) = ((1 − |c|²) I + 2 c cᵀ + 2 [c]×)/(1 + |c|²), its response
+/// h ω₁ / 2): W = (I + \[c\]×)/(1 + |c|²), the tangent's response to h δω₁,
+/// and R(M̂) = ((1 − |c|²) I + 2 c cᵀ + 2 \[c\]×)/(1 + |c|²), its response
 /// to δθ₀.
 fn attitude_update_maps(c: [f64; 3]) -> ([[f64; 3]; 3], [[f64; 3]; 3]) {
     let c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
@@ -542,19 +542,29 @@ fn mul_into(out: &mut DMatrix<f64>, a: &DMatrix<f64>, b: &DMatrix<f64>, beta: f6
     mul_slices(out.as_mut_slice(), a.as_slice(), b.as_slice(), dims, beta);
 }
 
-/// [`mul_into`] on column-major slices, `(m, k, n)` the dimensions.
+/// [`mul_into`] on column-major slices, `(m, k, n)` the dimensions. Each
+/// column of `a` is added over the rows between its first and last
+/// non-zero only (the flat rate Jacobian's configuration rows and the
+/// tangent maps are sparse), and zero entries of `b` are skipped.
 fn mul_slices(out: &mut [f64], a: &[f64], b: &[f64], (m, k, n): (usize, usize, usize), beta: f64) {
-    for j in 0..n {
-        let oc = &mut out[j * m..(j + 1) * m];
-        if beta == 0.0 {
-            oc.fill(0.0);
-        } else if beta != 1.0 {
-            oc.iter_mut().for_each(|o| *o *= beta);
-        }
-        for l in 0..k {
+    if beta == 0.0 {
+        out[..m * n].fill(0.0);
+    } else if beta != 1.0 {
+        out[..m * n].iter_mut().for_each(|o| *o *= beta);
+    }
+    for l in 0..k {
+        let col = &a[l * m..(l + 1) * m];
+        let Some(lo) = col.iter().position(|&x| x != 0.0) else {
+            // A zero column adds nothing (a NaN is not zero: it is kept).
+            continue;
+        };
+        let hi = m - col.iter().rev().position(|&x| x != 0.0).unwrap_or(0);
+        let col = &col[lo..hi];
+        for j in 0..n {
             let s = b[l + j * k];
             if s != 0.0 {
-                for (o, &x) in oc.iter_mut().zip(&a[l * m..(l + 1) * m]) {
+                let oc = &mut out[j * m + lo..j * m + hi];
+                for (o, &x) in oc.iter_mut().zip(col) {
                     *o += x * s;
                 }
             }
