@@ -111,18 +111,18 @@ static mxArray *names(const char *(*get)(const SpacearmModel *, size_t), const S
     return c;
 }
 
-/* load: spacearm_mex('load', TEXT, IS_STRING, STRICT, REPAIR, BASE_FRAME, BASE_BODY) */
+/* load: spacearm_mex('load', TEXT, IS_STRING, STRICT, REPAIR, BASE_FRAME, BASE_BODY, ROOT) */
 static void load(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
 {
     SpacearmOptions *opts = NULL;
     SpacearmModel *model = NULL;
     SpacearmWorkspace *ws = NULL;
-    char *src, *frame;
+    char *src, *frame, *root;
     size_t blen;
     const double *body;
     int k, status;
     (void)nlhs;
-    need(nrhs, 7, "spacearm_mex('load', text, is_string, strict, repair, base_frame, base_body)");
+    need(nrhs, 8, "spacearm_mex('load', text, is_string, strict, repair, base_frame, base_body, root)");
     for (k = 0; k < MAX_MODELS && slots[k].model; k++)
         ;
     if (k == MAX_MODELS)
@@ -135,6 +135,10 @@ static void load(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     if (status == SPACEARM_OK && frame[0])
         status = spacearm_options_set_base_frame(opts, frame);
     mxFree(frame);
+    root = text(prhs[7], "root");
+    if (status == SPACEARM_OK && root[0])
+        status = spacearm_options_set_root(opts, root);
+    mxFree(root);
     body = doubles(prhs[6], "base_body", &blen);
     if (status == SPACEARM_OK && blen) {
         if (blen != 1 && blen != 4 && blen != 13) {
@@ -209,6 +213,16 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         mxFree(cmd);
         return;
     }
+    if (!strcmp(cmd, "derivative_keys")) { /* no model needed */
+        size_t count = 0, k;
+        while (spacearm_derivative_key(count))
+            count++;
+        plhs[0] = mxCreateCellMatrix(count, 1);
+        for (k = 0; k < count; k++)
+            mxSetCell(plhs[0], k, mxCreateString(spacearm_derivative_key(k)));
+        mxFree(cmd);
+        return;
+    }
     need(nrhs, 2, "spacearm_mex(command, handle, ...)");
     s = slot_of(prhs[1]);
     n = spacearm_model_nv(s->model);
@@ -233,6 +247,14 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         plhs[0] = mxCreateDoubleScalar(spacearm_model_total_mass(s->model));
     } else if (!strcmp(cmd, "joint_names")) {
         plhs[0] = names(spacearm_model_joint_name, s->model, n);
+    } else if (!strcmp(cmd, "q_names")) {
+        plhs[0] = names(spacearm_model_q_name, s->model, spacearm_model_nq(s->model));
+    } else if (!strcmp(cmd, "v_names")) {
+        plhs[0] = names(spacearm_model_v_name, s->model, n);
+    } else if (!strcmp(cmd, "base_names")) {
+        plhs[0] = names(spacearm_model_base_name, s->model, spacearm_model_nbase(s->model));
+    } else if (!strcmp(cmd, "root")) {
+        plhs[0] = mxCreateString(spacearm_model_root(s->model));
     } else if (!strcmp(cmd, "frame_names")) {
         plhs[0] = names(spacearm_model_frame_name, s->model, spacearm_model_nframes(s->model));
     } else if (!strcmp(cmd, "warnings")) {
@@ -322,8 +344,8 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     } else if (!strcmp(cmd, "momentum")) {
         set_state(s, nrhs, prhs);
         need(nrhs, 5, "spacearm_mex('momentum', handle, x, nu, about_com)");
-        plhs[0] = matrix(6, 1, &o);
-        check(spacearm_momentum(s->ws, scalar(prhs[4], "about_com") != 0, o, 6));
+        plhs[0] = matrix(spacearm_model_nbase(s->model), 1, &o);
+        check(spacearm_momentum(s->ws, scalar(prhs[4], "about_com") != 0, o, spacearm_model_nbase(s->model)));
     } else if (!strcmp(cmd, "pose")) {
         set_state(s, nrhs, prhs);
         need(nrhs, 5, "spacearm_mex('pose', handle, x, nu, frame)");
@@ -333,9 +355,9 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     } else if (!strcmp(cmd, "jacobian")) {
         set_state(s, nrhs, prhs);
         need(nrhs, 5, "spacearm_mex('jacobian', handle, x, nu, frame)");
-        plhs[0] = matrix(6, 6, &o);
+        plhs[0] = matrix(6, spacearm_model_nbase(s->model), &o);
         plhs[1] = matrix(6, n, &o2);
-        check(spacearm_frame_jacobian(s->ws, frame_arg(prhs[4]), o, 36, o2, 6 * n));
+        check(spacearm_frame_jacobian(s->ws, frame_arg(prhs[4]), o, 6 * spacearm_model_nbase(s->model), o2, 6 * n));
     } else if (!strcmp(cmd, "gj")) {
         set_state(s, nrhs, prhs);
         need(nrhs, 5, "spacearm_mex('gj', handle, x, nu, frame)");
@@ -405,6 +427,101 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         plhs[0] = mxDuplicateArray(prhs[2]);
         o = mxGetPr(plhs[0]);
         check(spacearm_flexible_base_step(s->flex, o, len, b, len2, scalar(prhs[4], "h")));
+    } else if (!strcmp(cmd, "derivative")) {
+        /* spacearm_mex('derivative', handle, x, nu, key, frame, nu_dot, tau) */
+        char *key;
+        size_t rows = 0, cols = 0;
+        int status;
+        set_state(s, nrhs, prhs);
+        need(nrhs, 8, "spacearm_mex('derivative', handle, x, nu, key, frame, nu_dot, tau)");
+        a = doubles(prhs[6], "nu_dot", &len);
+        b = doubles(prhs[7], "tau", &len2);
+        key = text(prhs[4], "key");
+        status = spacearm_eval_derivative(s->ws, key, frame_arg(prhs[5]), a, len, b, len2, NULL, 0, &rows, &cols);
+        if (status == SPACEARM_OK) {
+            plhs[0] = matrix(rows, cols, &o);
+            status = spacearm_eval_derivative(s->ws, key, frame_arg(prhs[5]), a, len, b, len2, o, rows * cols,
+                                              NULL, NULL);
+        }
+        mxFree(key);
+        check(status);
+    } else if (!strcmp(cmd, "discrete") || !strcmp(cmd, "flex_discrete")) {
+        /* [y_next, A, B] = spacearm_mex('discrete' | 'flex_discrete', handle, y, tau, h, method) */
+        size_t nt = 12 + 2 * n;
+        int flex = !strcmp(cmd, "flex_discrete");
+        double *am = NULL, *bm = NULL;
+        need(nrhs, 6, "spacearm_mex('discrete', handle, y, tau, h, method)");
+        if (flex && !s->flex)
+            mexErrMsgIdAndTxt("spacearm:error", "no flexible base: call set_flexible_base first");
+        a = doubles(prhs[2], "y", &len);
+        b = doubles(prhs[3], "tau", &len2);
+        plhs[0] = matrix(len, 1, &o);
+        if (nlhs > 1)
+            plhs[1] = matrix(nt, nt, &am);
+        if (nlhs > 2)
+            plhs[2] = matrix(nt, n, &bm);
+        if (flex)
+            check(spacearm_flexible_base_discrete_step(s->flex, (int)scalar(prhs[5], "method"), a, len, b, len2,
+                                                       scalar(prhs[4], "h"), o, len, am, am ? nt * nt : 0, bm,
+                                                       bm ? nt * n : 0));
+        else
+            check(spacearm_discrete_step(s->ws, (int)scalar(prhs[5], "method"), a, len, b, len2,
+                                         scalar(prhs[4], "h"), o, len, am, am ? nt * nt : 0, bm, bm ? nt * n : 0));
+    } else if (!strcmp(cmd, "simulate")) {
+        /* [y, T] = spacearm_mex('simulate', handle, y, keys, values): the
+           library's run specification; T = [t; y] per recorded sample */
+        SpacearmParams *p = NULL;
+        size_t k, count = 0;
+        int status;
+        need(nrhs, 5, "spacearm_mex('simulate', handle, y, keys, values)");
+        doubles(prhs[2], "y", &len);
+        if (!mxIsCell(prhs[3]) || !mxIsCell(prhs[4]) ||
+            mxGetNumberOfElements(prhs[3]) != mxGetNumberOfElements(prhs[4]))
+            mexErrMsgIdAndTxt("spacearm:argument", "simulate: keys and values must be cells of one length");
+        check(spacearm_params_new(&p));
+        status = SPACEARM_OK;
+        for (k = 0; k < mxGetNumberOfElements(prhs[3]) && status == SPACEARM_OK; k++) {
+            const mxArray *v = mxGetCell(prhs[4], k);
+            char *key = mxIsChar(mxGetCell(prhs[3], k)) ? mxArrayToString(mxGetCell(prhs[3], k)) : NULL;
+            if (!key) {
+                spacearm_params_free(p);
+                mexErrMsgIdAndTxt("spacearm:argument", "simulate: parameter names must be strings");
+            }
+            if (mxIsChar(v)) {
+                char *t = mxArrayToString(v);
+                status = spacearm_params_set_text(p, key, t);
+                mxFree(t);
+            } else if (mxIsLogical(v) && mxGetNumberOfElements(v) == 1) {
+                status = spacearm_params_set_number(p, key, mxIsLogicalScalarTrue(v) ? 1.0 : 0.0);
+            } else if (mxIsDouble(v) && !mxIsComplex(v) && mxGetNumberOfElements(v) == 1) {
+                status = spacearm_params_set_number(p, key, mxGetScalar(v));
+            } else if (mxIsDouble(v) && !mxIsComplex(v) && (mxGetM(v) == 1 || mxGetN(v) == 1)) {
+                status = spacearm_params_set_numbers(p, key, mxGetPr(v), mxGetNumberOfElements(v));
+            } else if (mxIsDouble(v) && !mxIsComplex(v)) {
+                status = spacearm_params_set_matrix(p, key, mxGetM(v), mxGetN(v), mxGetPr(v),
+                                                    mxGetNumberOfElements(v));
+            } else {
+                mxFree(key);
+                spacearm_params_free(p);
+                mexErrMsgIdAndTxt("spacearm:argument", "simulate: each value is a number, numbers or a name");
+            }
+            mxFree(key);
+        }
+        plhs[0] = mxDuplicateArray(prhs[2]);
+        o = mxGetPr(plhs[0]);
+        if (status == SPACEARM_OK && nlhs > 1) {
+            /* a first run sizes the recording (a run is deterministic), the second fills it */
+            status = spacearm_simulate(s->ws, p, o, len, NULL, 0, &count);
+            if (status == SPACEARM_OK) {
+                memcpy(o, mxGetPr(prhs[2]), len * sizeof(double));
+                plhs[1] = matrix(1 + len, count, &o2);
+                status = spacearm_simulate(s->ws, p, o, len, o2, (1 + len) * count, &count);
+            }
+        } else if (status == SPACEARM_OK) {
+            status = spacearm_simulate(s->ws, p, o, len, NULL, 0, NULL);
+        }
+        spacearm_params_free(p);
+        check(status);
     } else if (!strcmp(cmd, "step")) {
         need(nrhs, 5, "spacearm_mex('step', handle, y, tau, h)");
         doubles(prhs[2], "y", &len); /* checks the type */

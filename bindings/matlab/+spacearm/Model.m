@@ -4,20 +4,31 @@ classdef Model < handle
   %   m = spacearm.Model('robots/ets7.urdf')
   %   m = spacearm.Model(file, 'strict', true, 'repair', false, ...
   %                      'base_frame', 'link', 'base_body', [mass, com(3), inertia(9)])
+  %   m = spacearm.Model(file, 'root', 'planar')   % or 'fixed' ('free' is the default)
   %   m = spacearm.Model(urdf_text, 'string', true)
   %
   % States are world frame (docs/CONVENTIONS.md): x = [r_b; Q_b; q] with
   % the quaternion Q_b = [w; x; y; z] (7 + nq entries), nu = [v_b; w_b; qd]
-  % (6 + nv entries; [] for a state at rest). Matrices are as in SpaceDyn:
+  % (6 + nv entries; [] for a state at rest). On a planar root (an
+  % air-bearing table, docs/CONVENTIONS.md "Root joint") nu = [xd_b; yd_b;
+  % psid_b; qd] (3 + nv), on a fixed root nu = qd: nnu = nbase + nv, and H,
+  % c, rnea, aba, momentum (nbase) and J_b (6 x nbase) are the root's, as
+  % `spacearm eval --root`; x keeps 7 + nq entries (the base pose where
+  % the root holds it). Matrices are as in SpaceDyn:
   % H = calc_hh, c and rnea = r_ne, aba = f_dyn, generalized_jacobian =
   % calc_gj; frames are given by name. Errors are `spacearm:error` with the
   % library's one-line message.
   properties (SetAccess = private)
     nq      % joint position coordinates
     nv      % joint velocity coordinates
+    nbase   % m_b, the base's velocity coordinates: 6 (free), 3 (planar), 0 (fixed)
     nx      % length of x, 7 + nq
-    nnu     % length of nu, 6 + nv
+    nnu     % length of nu, nbase + nv
+    root    % the root joint: 'free', 'planar' or 'fixed'
     joint_names
+    q_names     % a name per joint configuration coordinate (nq)
+    v_names     % a name per joint velocity coordinate (nv)
+    base_names  % the names of nu's base entries (nbase): vx, vy, vz, wx, wy, wz
     frame_names
     warnings
     total_mass
@@ -34,13 +45,18 @@ classdef Model < handle
       p.addParameter('base_frame', '');
       p.addParameter('base_body', []);
       p.addParameter('string', false);
+      p.addParameter('root', 'free');
       p.parse(varargin{:});
       o = p.Results;
       obj.h = spacearm_mex('load', source, double(o.string), double(o.strict), ...
-                           double(o.repair), o.base_frame, double(o.base_body(:)'));
+                           double(o.repair), o.base_frame, double(o.base_body(:)'), o.root);
       s = spacearm_mex('sizes', obj.h);
-      obj.nq = s(1); obj.nv = s(2); obj.nx = s(4); obj.nnu = s(5);
+      obj.nq = s(1); obj.nv = s(2); obj.nbase = s(3); obj.nx = s(4); obj.nnu = s(5);
+      obj.root = spacearm_mex('root', obj.h);
       obj.joint_names = spacearm_mex('joint_names', obj.h);
+      obj.q_names = spacearm_mex('q_names', obj.h);
+      obj.v_names = spacearm_mex('v_names', obj.h);
+      obj.base_names = spacearm_mex('base_names', obj.h);
       obj.frame_names = spacearm_mex('frame_names', obj.h);
       obj.warnings = spacearm_mex('warnings', obj.h);
       obj.total_mass = spacearm_mex('mass', obj.h);
@@ -89,7 +105,8 @@ classdef Model < handle
       a = spacearm_mex('aba', obj.h, x, nu, tau, base_wrench);
     end
     function p = momentum(obj, x, nu, about)
-      % [P; L], L about the base origin ('base', default) or the CoM ('com').
+      % [P; L], L about the base origin ('base', default) or the CoM ('com');
+      % [P_x; P_y; L_z] on a planar root, [] on a fixed one.
       if nargin < 4, about = 'base'; end
       p = spacearm_mex('momentum', obj.h, x, nu, double(strcmp(about, 'com')));
     end
@@ -98,7 +115,7 @@ classdef Model < handle
       [p, R] = spacearm_mex('pose', obj.h, x, [], obj.frame(name));
     end
     function [Jb, Jm] = frame_jacobian(obj, x, name)
-      % J_b (6 x 6) and J_m (6 x nv), rows linear then angular.
+      % J_b (6 x nbase) and J_m (6 x nv), rows linear then angular.
       [Jb, Jm] = spacearm_mex('jacobian', obj.h, x, [], obj.frame(name));
     end
     function G = generalized_jacobian(obj, x, name)
@@ -152,9 +169,81 @@ classdef Model < handle
       % One RK4 step of dt s of y = [x; nu] on the flexible base.
       y = spacearm_mex('flex_step', obj.h, y, tau, dt);
     end
+    function D = derivative(obj, x, nu, key, varargin)
+      % A derivative of `spacearm eval --derivatives` (free root):
+      %   D = m.derivative(x, nu, 'dfd_dx', 'tau', tau)
+      %   D = m.derivative(x, nu, 'dframe_pose_dx', 'frame', 'hand')
+      % key: one of spacearm.Model.derivative_keys() (drne_dx, drne_dnu,
+      % dfd_dx, dfd_dnu, dfd_dtau, dmomentum_dx, ...); options 'nu_dot'
+      % (nnu, default zero), 'tau' (nv, default zero), 'frame' (a name, for
+      % the frame keys). Tangent columns [dr_b; dtheta_b; dq] or dnu, H's
+      % row order (docs/CONVENTIONS.md, Derivatives); the model's gravity.
+      p = inputParser;
+      p.FunctionName = 'spacearm.Model.derivative';
+      p.addParameter('nu_dot', []);
+      p.addParameter('tau', []);
+      p.addParameter('frame', '');
+      p.parse(varargin{:});
+      o = p.Results;
+      f = -1;
+      if ~isempty(o.frame), f = obj.frame(o.frame); end
+      D = spacearm_mex('derivative', obj.h, x, nu, key, f, double(o.nu_dot(:)), double(o.tau(:)));
+    end
+    function [y1, A, B] = discrete_step(obj, y, tau, dt, method)
+      % One discrete step of the free-floating robot (the Simulator's step,
+      % spacearm_dynamics::discrete) and its tangent derivatives A =
+      % dx1/dx0 ((12 + 2 nv)^2, tangent [dr_b; dtheta_b; dq; dv_b; dw_b;
+      % dqd], dtheta_b world, on the left) and B = dx1/dtau; method 'rk4'
+      % (default) or 'semi-implicit'. Free root.
+      if nargin < 5, method = 'rk4'; end
+      [y1, A, B] = obj.discrete_call('discrete', y, tau, dt, method, nargout);
+    end
+    function [y1, A, B] = flex_discrete_step(obj, y, tau, dt, method)
+      % As discrete_step, on the flexible base of set_flexible_base (its
+      % spring-damper a base wrench of the state; an unmasked base).
+      if nargin < 5, method = 'rk4'; end
+      [y1, A, B] = obj.discrete_call('flex_discrete', y, tau, dt, method, nargout);
+    end
+    function [y, T] = simulate(obj, y, varargin)
+      % A simulation by the library's one run specification (as `spacearm
+      % simulate` and Python's Model.simulate), from y = [x; nu]:
+      %   [y, T] = m.simulate(y0, 'law', 'pd', 'kp', 5, 'kd', 1, 'duration', 2, 'dt', 1e-3)
+      % with the keys of `spacearm simulate --params` (law, duration, dt,
+      % integrator, the law's parameters, base_wrench, ...), the model's
+      % gravity and wrenches (set_gravity, set_wrenches; held by the torque
+      % laws). y: the final state; T: (1 + numel(y)) x samples, column k =
+      % [t_k; y_k].
+      if mod(numel(varargin), 2)
+        error('spacearm:error', 'simulate: give the parameters as name, value pairs');
+      end
+      keys = varargin(1:2:end); values = varargin(2:2:end);
+      if nargout > 1
+        [y, T] = spacearm_mex('simulate', obj.h, double(y(:)), keys, values);
+      else
+        y = spacearm_mex('simulate', obj.h, double(y(:)), keys, values);
+      end
+    end
     function y = step(obj, y, tau, dt)
       % One RK4 step of dt s of y = [x; nu] under the joint torques tau.
       y = spacearm_mex('step', obj.h, y, tau, dt);
+    end
+  end
+  methods (Static)
+    function k = derivative_keys()
+      % The keys of `spacearm eval --derivatives` (the library's table).
+      k = spacearm_mex('derivative_keys', 0);
+    end
+  end
+  methods (Access = private)
+    function [y1, A, B] = discrete_call(obj, cmd, y, tau, dt, method, nout)
+      k = find(strcmp(method, {'rk4', 'semi-implicit'})) - 1;
+      if isempty(k), error('spacearm:error', 'unknown step method `%s` (rk4, semi-implicit)', method); end
+      A = []; B = [];
+      switch max(nout, 1)
+        case 1, y1 = spacearm_mex(cmd, obj.h, double(y(:)), double(tau(:)), dt, k);
+        case 2, [y1, A] = spacearm_mex(cmd, obj.h, double(y(:)), double(tau(:)), dt, k);
+        otherwise, [y1, A, B] = spacearm_mex(cmd, obj.h, double(y(:)), double(tau(:)), dt, k);
+      end
     end
   end
   methods (Static, Access = private)

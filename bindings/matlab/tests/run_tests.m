@@ -46,9 +46,53 @@ function failed = run_tests(reference_file, urdf_file)
   r = raises(r, 'unknown solver', @() m.task_rates(x, 'hand', task_rate, 'linear', 'magic'), 'unknown solver');
   y = m.step([x; nu], tau, 0.001);
   r = near(r, 'one RK4 step', y, ref_step, 1e-12);
+  % Every derivative of `spacearm eval --derivatives` (the library's table).
+  keys = spacearm.Model.derivative_keys();
+  r = check(r, 'derivative keys', numel(keys) == numel(fieldnames(ref_deriv)) && any(strcmp(keys, 'dfd_dx')), ...
+            strjoin(keys', ','));
+  for k = 1:numel(keys)
+    D = m.derivative(x, nu, keys{k}, 'nu_dot', nu_dot, 'tau', tau, 'frame', 'hand');
+    r = near(r, ['derivative ' keys{k}], D, ref_deriv.(keys{k}), 1e-12);
+  end
+  r = raises(r, 'a frame key without a frame', @() m.derivative(x, nu, 'dframe_pose_dx'), 'give a frame');
+  r = raises(r, 'an unknown derivative key', @() m.derivative(x, nu, 'dfoo'), 'unknown derivative key');
+  % simulate: the run specification; the constant law over 10 RK4 steps is
+  % 10 steps of `step` (the Simulator against the bare integrator), a base
+  % wrench held moves the base, T records [t; y] per step.
+  w = [0.5; -0.2; 0.1; 0.02; 0; -0.03];
+  y10 = [x; nu];
+  for k = 1:10, y10 = m.step(y10, tau, 0.001); end
+  [ys, T] = m.simulate([x; nu], 'law', 'constant', 'tau', tau, 'duration', 0.01, 'dt', 0.001);
+  r = near(r, 'simulate constant = 10 steps', ys, y10, 1e-12);
+  r = check(r, 'simulate records [t; y] per step', isequal(size(T), [1 + numel(y10), 11]), mat2str(size(T)));
+  r = near(r, 'simulate: the recorded times', T(1, :), 0:0.001:0.01, 1e-15);
+  r = near(r, 'simulate: the first sample is y0, the last the final y', T(2:end, [1 end]), [[x; nu] ys], 1e-15);
+  yw = m.simulate([x; nu], 'law', 'constant', 'tau', tau, 'duration', 0.01, 'dt', 0.001, 'base_wrench', w);
+  acc = m.aba(x, nu, tau, w) - m.aba(x, nu, tau);
+  r = check(r, 'simulate holds base_wrench', abs((yw(1) - ys(1)) / (0.5 * 0.01^2) - acc(1)) < 1e-3 * abs(acc(1)), ...
+            sprintf('%g vs %g', (yw(1) - ys(1)) / (0.5 * 0.01^2), acc(1)));
+  yp = m.simulate([x; nu], 'law', 'pd', 'kp', 2, 'kd', 0.5, 'duration', 0.01, 'dt', 0.001, 'integrator', 'rk4');
+  r = check(r, 'simulate pd moves the joints', numel(yp) == numel(ys) && all(isfinite(yp)), 'pd');
+  r = raises(r, 'simulate with an unknown key', @() m.simulate([x; nu], 'law', 'passive', 'duration', 0.01, ...
+             'dt', 0.001, 'gian', 2), '`gian`');
+  r = raises(r, 'simulate with an unknown law', @() m.simulate([x; nu], 'law', 'magic', 'duration', 1, 'dt', 0.1), 'magic');
+  % discrete_step: the step of `step`, and B against central differences
+  % of `step` (the tangent's attitude rows from the quaternions).
+  h = 0.01;
+  [y1, A, B] = m.discrete_step([x; nu], tau, h);
+  r = near(r, 'discrete_step = step', y1, m.step([x; nu], tau, h), 1e-14);
+  Bfd = zeros(size(B));
+  for j = 1:numel(tau)
+    e = zeros(size(tau)); e(j) = 1e-6;
+    Bfd(:, j) = tangent_difference(m.step([x; nu], tau + e, h), m.step([x; nu], tau - e, h)) / 2e-6;
+  end
+  r = near(r, 'discrete_step B = d step / d tau', B, Bfd, 1e-7 * max(abs(B(:))));
+  r = check(r, 'discrete_step A size', isequal(size(A), [24 24]), mat2str(size(A)));
+  r = raises(r, 'discrete_step method', @() m.discrete_step([x; nu], tau, h, 'euler'), 'unknown step method');
   r = raises(r, 'flex_step before set_flexible_base', @() m.flex_step([x; nu], tau, 0.001), 'no flexible base');
   m.set_flexible_base(flex_K, flex_D);
   r = near(r, 'one flexible-base step', m.flex_step([x; nu], tau, 0.001), ref_flex_step, 1e-12);
+  r = near(r, 'flex_discrete_step = flex_step', m.flex_discrete_step([x; nu], tau, 0.001), ref_flex_step, 1e-12);
   r = raises(r, 'indefinite K_b', @() m.set_flexible_base(-flex_K, flex_D), 'stiffness');
   m.set_gravity([0; 0; -9.81]);
   r = near(r, 'c with gravity', m.nonlinear_effects(x, nu), ref_c_gravity, 1e-12);
@@ -67,6 +111,53 @@ function failed = run_tests(reference_file, urdf_file)
   r = check(r, 'base_body option', abs(s.total_mass - ref_mass_with_base_body) < 1e-9, ...
         sprintf('%g vs %g', s.total_mass, ref_mass_with_base_body));
   clear s
+
+  % The root choice (docs/CONVENTIONS.md, "Root joint"): planar and fixed
+  % roots give `spacearm eval --root`'s numbers (root_planar, root_fixed).
+  for c = {{'planar', root_planar, 3}, {'fixed', root_fixed, 0}}
+    [name, ref, mb] = deal(c{1}{:});
+    t = ['root ' name ': '];
+    mr = spacearm.Model(urdf_file, 'root', name);
+    r = check(r, [t 'sizes'], mr.nbase == mb && mr.nnu == mb + 6 && mr.nx == 13 && ...
+              mr.nq == 6 && mr.nv == 6 && strcmp(mr.root, name), sprintf('nbase %d, nnu %d', mr.nbase, mr.nnu));
+    r = check(r, [t 'q_names, v_names'], isequal(mr.q_names(:)', ref.q_names) && ...
+              isequal(mr.v_names(:)', ref.v_names), strjoin(mr.q_names, ','));
+    r = check(r, [t 'base_names'], numel(mr.base_names) == mb && (mb == 0 || strcmp(mr.base_names{3}, 'wz')), ...
+              strjoin(mr.base_names, ','));
+    H = mr.crba(ref.x, ref.nu);
+    r = near(r, [t 'H'], H, ref.H, 1e-12);
+    r = near(r, [t 'c'], mr.nonlinear_effects(ref.x, ref.nu), ref.c, 1e-12);
+    r = near(r, [t 'rnea'], mr.rnea(ref.x, ref.nu, ref.nu_dot), ref.rne, 1e-12);
+    a = mr.aba(ref.x, ref.nu, ref.tau);
+    r = near(r, [t 'aba'], a, ref.fd, 1e-12);
+    r = near(r, [t 'rnea of aba gives back tau'], mr.rnea(ref.x, ref.nu, a), [zeros(mb, 1); ref.tau], 1e-10);
+    [p, R] = mr.frame_pose(ref.x, 'hand');
+    r = near(r, [t 'hand pose'], [p R], [ref.frame_position ref.frame_rotation], 1e-12);
+    [Jb, Jm] = mr.frame_jacobian(ref.x, 'hand');
+    r = near(r, [t 'J_m'], Jm, ref.J_m, 1e-12);
+    if mb > 0
+      r = near(r, [t 'momentum'], mr.momentum(ref.x, ref.nu), ref.momentum, 1e-12);
+      r = near(r, [t 'J_b'], Jb, ref.J_b, 1e-12);
+      r = near(r, [t 'GJ'], mr.generalized_jacobian(ref.x, 'hand'), ref.GJ, 1e-12);
+    else
+      r = check(r, [t 'no momentum, no J_b'], isempty(mr.momentum(ref.x, ref.nu)) && isempty(Jb), 'not empty');
+      r = near(r, [t 'GJ = J_m'], mr.generalized_jacobian(ref.x, 'hand'), ref.J_m, 1e-12);
+    end
+    y = mr.step([ref.x; ref.nu], ref.tau, 0.001);
+    r = check(r, [t 'step keeps the layout [x; nu]'], numel(y) == 13 + mb + 6 && y(3) == ref.x(3), 'size');
+    r = raises(r, [t 'the RNS is a free-root law'], @() mr.reactionless_rates(ref.x, xi), 'free root');
+    r = raises(r, [t 'nu of the free root'], @() mr.crba(ref.x, zeros(12, 1)), sprintf('`nu` has 12 entries where the model needs %d', mb + 6));
+    clear mr
+  end
+  r = raises(r, 'unknown root', @() spacearm.Model(urdf_file, 'root', 'rolling'), 'unknown root `rolling`');
   fprintf('%d passed, %d failed\n', r.passed, r.failed);
   failed = r.failed;
+end
+
+function t = tangent_difference(a, b)
+  % [dr_b; dtheta_b; the rest] of two flat states y = [r_b; Q_b; q; nu]:
+  % dtheta_b = 2 vec((Q_a - Q_b) (x) conj(Q_b)), Q = [w; x; y; z].
+  d = a(4:7) - b(4:7); c = [b(4); -b(5:7)];
+  v = d(1) * c(2:4) + c(1) * d(2:4) + cross(d(2:4), c(2:4));
+  t = [a(1:3) - b(1:3); 2 * v; a(8:end) - b(8:end)];
 end

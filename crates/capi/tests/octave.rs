@@ -208,7 +208,130 @@ fn reference_values() -> String {
         with_body.total_mass()
     )
     .unwrap();
+    // Every derivative of `spacearm eval --derivatives` at (x, nu, nu_dot,
+    // tau), frame `hand`, as ref_deriv.<key>.
+    let input = spacearm_experiments::state_json::StateFile {
+        state: s.clone(),
+        acceleration: acc.clone(),
+        tau: tau.clone(),
+        gravity: zero,
+        frame: Some(spacearm_experiments::state_json::NamedFrame {
+            name: "hand".into(),
+            id: hand,
+        }),
+    };
+    out.push_str("ref_deriv = struct();\n");
+    for (key, value) in spacearm_experiments::eval::derivative_report(&model, &input).unwrap() {
+        writeln!(
+            out,
+            "ref_deriv.{key} = {};",
+            octave_spacedyn::octave(&value)
+        )
+        .unwrap();
+    }
+    out.push_str(&root_reference("planar", PLANAR_STATE));
+    out.push_str(&root_reference("fixed", FIXED_STATE));
     out
+}
+
+/// The planar root's STATE.json (docs/CONVENTIONS.md, "Root joint").
+const PLANAR_STATE: &str = r#"{"base_position": [0.4, -0.3], "base_yaw": 0.7,
+  "q": [0.1, -0.4, 0.6, 0.2, -0.3, 0.5], "base_velocity": [0.01, -0.02], "base_yaw_rate": 0.003,
+  "qd": [0.05, -0.04, 0.06, 0.08, -0.05, 0.07], "base_acceleration": [0.1, -0.2],
+  "base_yaw_acceleration": 0.02, "qdd": [0.3, -0.1, 0.2, 0.0, 0.4, -0.5],
+  "tau": [1.0, -2.0, 0.5, 0.3, -0.1, 0.2], "frame": "hand"}"#;
+
+/// The fixed root's STATE.json (no base field).
+const FIXED_STATE: &str = r#"{"q": [0.1, -0.4, 0.6, 0.2, -0.3, 0.5],
+  "qd": [0.05, -0.04, 0.06, 0.08, -0.05, 0.07], "qdd": [0.3, -0.1, 0.2, 0.0, 0.4, -0.5],
+  "tau": [1.0, -2.0, 0.5, 0.3, -0.1, 0.2], "frame": "hand"}"#;
+
+/// `root_<root>.x`, `.nu`, `.nu_dot`, `.tau` (the C layout: x = [r_b; Q_b;
+/// q], ν_r and ν̇_r of the root) and every numeric key of `spacearm eval
+/// --root ROOT` on robots/ets7.urdf for the STATE.json `text`, as
+/// `root_<root>.<key>`.
+fn root_reference(root: &str, text: &str) -> String {
+    let opts = spacearm_model::LoadOptions::default().root(root.parse().unwrap());
+    let model = spacearm_model::Model::from_urdf_file_with(
+        spacearm_test_support::robots::robot_path("ets7"),
+        &opts,
+    )
+    .unwrap();
+    let input = spacearm_experiments::state_json::parse(text, &model).expect("state");
+    let report = spacearm_experiments::eval::evaluate(&model, &input).expect("eval");
+    let mut out = String::new();
+    let s = &input.state;
+    let q = s.base_orientation.quaternion();
+    let mut x = s.base_position.as_slice().to_vec();
+    x.extend([q.w, q.i, q.j, q.k]);
+    x.extend(s.q.iter());
+    let name = format!("root_{root}");
+    literal(&mut out, &format!("{name}.x"), &DVector::from_vec(x));
+    let select = |v: &DVector<f64>| spacearm_dynamics::root_select(&model, v);
+    literal(&mut out, &format!("{name}.nu"), &select(&s.nu()));
+    literal(
+        &mut out,
+        &format!("{name}.nu_dot"),
+        &select(&input.acceleration.to_vector()),
+    );
+    literal(&mut out, &format!("{name}.tau"), &input.tau);
+    for (key, value) in &report {
+        let numeric = value
+            .as_array()
+            .is_some_and(|a| !a.first().is_some_and(serde_json::Value::is_string));
+        if numeric {
+            writeln!(out, "{name}.{key} = {};", octave_spacedyn::octave(value)).unwrap();
+        } else if let Some(names) = value.as_array() {
+            let items: Vec<String> = names
+                .iter()
+                .map(|v| format!("'{}'", v.as_str().unwrap()))
+                .collect();
+            writeln!(out, "{name}.{key} = {{{}}};", items.join(", ")).unwrap();
+        }
+    }
+    out
+}
+
+/// The README's SpaceDyn-style script (`LP = ...; SV = init_SV(LP);
+/// disp(calc_hh(LP, SV))`, its `octave-cli --eval` command under "SpaceDyn
+/// scripts, unchanged"), run as written from the repository root with the
+/// MEX of `mex_dir` on the path: it succeeds and prints the (6+n)² matrix.
+fn readme_spacedyn_script_runs(mex_dir: &Path) {
+    let readme = std::fs::read_to_string(root().join("README.md")).expect("README.md");
+    let section = readme
+        .split("**SpaceDyn scripts, unchanged**")
+        .nth(1)
+        .expect("the README's SpaceDyn section");
+    let start = section
+        .find("octave-cli --eval \"")
+        .expect("an octave-cli command");
+    let command = section[start..].replace("\\\n", " ");
+    let script = command
+        .split('"')
+        .nth(1)
+        .expect("the quoted script")
+        .to_string();
+    assert!(script.contains("calc_hh(LP, SV)"), "{script}");
+    let run = Command::new("octave-cli")
+        .current_dir(root())
+        .args(["--norc", "--quiet", "--no-history", "--eval"])
+        .arg(format!("addpath({}); {script}", quote(mex_dir)))
+        .output()
+        .expect("octave-cli runs");
+    let text = String::from_utf8_lossy(&run.stdout);
+    assert!(
+        run.status.success(),
+        "the README's script failed: {script}\n{text}{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let numbers = text
+        .split_whitespace()
+        .filter(|w| w.parse::<f64>().is_ok())
+        .count();
+    assert!(
+        numbers >= 144,
+        "the README's script printed {numbers} numbers:\n{text}"
+    );
 }
 
 fn quote(p: &Path) -> String {
@@ -296,6 +419,7 @@ fn the_octave_suite_passes() -> Outcome {
         "not two `N passed, 0 failed` lines with N > 0 (got {counts:?}):\n{text}"
     );
     octave_spacedyn::compare_written_urdfs(&dir, &root());
+    readme_spacedyn_script_runs(&dir);
     let _ = std::fs::remove_dir_all(&dir);
     external::ran()
 }

@@ -4,11 +4,12 @@
 //!
 //! One inner iteration, at the current controls ū and the states x̄ they
 //! produce:
-//! 1. the step derivatives A_k, B_k ([`StepModel::step_derivatives`]) and
+//! 1. the step derivatives A_k, B_k ([`PlanStep::derivatives`](crate::step::PlanStep::derivatives), analytic: the
+//!    Simulator's step, [`crate::step`]) and
 //!    the Gauss–Newton quadratic model of the stage costs plus the
 //!    augmented-Lagrangian penalties of the constraints;
 //! 2. the backward pass: Q-function blocks, the box-QP for the feedforward
-//!    step k_k within the control bounds ([`box_qp`]), feedback K_k on the
+//!    step k_k within the control bounds ([`box_qp`](crate::boxqp::box_qp)), feedback K_k on the
 //!    free controls only, the value function's update; Levenberg
 //!    regularization μ I on Q_uu, raised when a free block is not positive
 //!    definite;
@@ -32,12 +33,10 @@
 //! limit without the constraints met; it then returns the best iterate
 //! (within tolerance and lowest cost if any; else smallest violation).
 
-use crate::boxqp::box_qp;
-use crate::cost::Knots;
 use crate::error::{check_len, PlanError};
-use crate::problem::{at_knot, Problem, Quadratic, Trajectory};
-use crate::step::StepModel;
-use nalgebra::{DMatrix, DVector};
+use crate::ilqr::{inner_solve, Inner, Workspace};
+use crate::lagrangian::Lagrangian;
+use crate::problem::{Problem, Trajectory};
 use serde::Serialize;
 use std::time::Instant;
 
@@ -110,6 +109,13 @@ pub struct IterationRecord {
     pub expected_reduction: f64,
     /// Wall-clock time since the solve started (s).
     pub time_s: f64,
+    /// This iteration's time in the step derivatives A, B and the stage
+    /// quadratics (s).
+    pub derivatives_s: f64,
+    /// Its time in the backward pass, regularization retries included (s).
+    pub backward_s: f64,
+    /// Its time in the forward passes of the line search (s).
+    pub rollout_s: f64,
 }
 
 /// The result of [`solve`]: the best iterate and the report.
@@ -163,13 +169,12 @@ pub fn solve(
     }
     let mut al = Lagrangian::new(problem, settings.penalty);
     let mut traj = problem.rollout(&controls)?;
-    let mut ws = Workspace::new(problem);
+    let mut ws = Workspace::new(problem, t_start);
     let mut history = Vec::new();
     let mut best: Option<(Trajectory, f64, f64)> = None;
     let mut mu = settings.regularization;
     let mut outer = 0;
     let mut prev_ratio = f64::INFINITY;
-    ws.started = t_start;
     let stop = loop {
         outer += 1;
         let inner = inner_solve(
@@ -250,372 +255,4 @@ fn check_settings(s: &SolverSettings) -> Result<(), PlanError> {
         )));
     }
     Ok(())
-}
-
-enum Inner {
-    Stationary,
-    NoDescent,
-    Budget,
-}
-
-/// The multipliers λ (per constraint, per knot) and the penalty ρ.
-struct Lagrangian {
-    rho: f64,
-    lambda: Vec<Vec<DVector<f64>>>,
-}
-
-impl Lagrangian {
-    fn new(p: &Problem<'_>, rho: f64) -> Self {
-        let lambda = p
-            .constraints
-            .iter()
-            .map(|c| vec![DVector::zeros(c.residual.dim()); p.knots + 1])
-            .collect();
-        Self { rho, lambda }
-    }
-
-    fn is_empty(&self) -> bool {
-        self.lambda.is_empty()
-    }
-
-    fn applies(knots: Knots, k: usize, n: usize) -> bool {
-        match knots {
-            Knots::Path => k >= 1,
-            Knots::Terminal => k == n,
-        }
-    }
-
-    /// Adds the penalties of the constraints at knot k (state x) to `q`.
-    fn add(
-        &self,
-        p: &mut Problem<'_>,
-        k: usize,
-        x: &[f64],
-        q: &mut Quadratic,
-    ) -> Result<(), PlanError> {
-        let n = p.knots;
-        let model: &dyn StepModel = &*p.model;
-        for (ci, c) in p.constraints.iter_mut().enumerate() {
-            if !Self::applies(c.knots, k, n) {
-                continue;
-            }
-            let m = c.residual.dim();
-            let (r, rx, ru) = q.buffers(m);
-            c.residual.evaluate(x, &[], r)?;
-            c.residual.jacobians(model, x, &[], rx, ru)?;
-            let lam = &self.lambda[ci][k];
-            let mut w = vec![0.0; m];
-            let mut shift = 0.0;
-            for i in 0..m {
-                let s = r[i] + lam[i] / self.rho;
-                let proj = s.max(c.lower[i]).min(c.upper[i]);
-                let active = s != proj || c.lower[i] == c.upper[i];
-                // ρ/2 (s − Π s)² − λ²/(2ρ) as ½ ρ (r − target)² with target = Π s − λ/ρ.
-                shift += lam[i] * lam[i] / (2.0 * self.rho);
-                if active {
-                    w[i] = self.rho;
-                    r[i] = s - proj;
-                } else {
-                    r[i] = 0.0;
-                }
-            }
-            q.add_least_squares(&w, 1.0, false);
-            q.l -= shift;
-        }
-        Ok(())
-    }
-
-    /// The penalty part of the merit at knot k.
-    fn merit(&self, p: &mut Problem<'_>, k: usize, x: &[f64]) -> Result<f64, PlanError> {
-        let n = p.knots;
-        let mut total = 0.0;
-        let mut r = Vec::new();
-        for (ci, c) in p.constraints.iter_mut().enumerate() {
-            if !Self::applies(c.knots, k, n) {
-                continue;
-            }
-            r.resize(c.residual.dim(), 0.0);
-            c.residual.evaluate(x, &[], &mut r)?;
-            for (i, ri) in r.iter().enumerate() {
-                let lam = self.lambda[ci][k][i];
-                let s = ri + lam / self.rho;
-                let d = s - s.max(c.lower[i]).min(c.upper[i]);
-                total += 0.5 * self.rho * d * d - lam * lam / (2.0 * self.rho);
-            }
-        }
-        Ok(total)
-    }
-
-    fn update_multipliers(
-        &mut self,
-        p: &mut Problem<'_>,
-        traj: &Trajectory,
-    ) -> Result<(), PlanError> {
-        let n = p.knots;
-        let mut r = Vec::new();
-        for (ci, c) in p.constraints.iter_mut().enumerate() {
-            for k in 0..=n {
-                if !Self::applies(c.knots, k, n) {
-                    continue;
-                }
-                r.resize(c.residual.dim(), 0.0);
-                c.residual.evaluate(&traj.states[k], &[], &mut r)?;
-                for (i, ri) in r.iter().enumerate() {
-                    let lam = self.lambda[ci][k][i];
-                    let s = ri + lam / self.rho;
-                    self.lambda[ci][k][i] = self.rho * (s - s.max(c.lower[i]).min(c.upper[i]));
-                }
-            }
-        }
-        Ok(())
-    }
-
-    /// The largest violation over its tolerance, over all constraints.
-    fn violation_ratio(&self, p: &mut Problem<'_>, traj: &Trajectory) -> Result<f64, PlanError> {
-        let v = p.violations(traj)?;
-        Ok(v.iter()
-            .zip(&p.constraints)
-            .map(|((_, v), c)| v / c.tolerance)
-            .fold(0.0, f64::max))
-    }
-}
-
-/// Per-knot derivatives and the backward pass's gains.
-struct Workspace {
-    a: Vec<DMatrix<f64>>,
-    b: Vec<DMatrix<f64>>,
-    q: Vec<Quadratic>,
-    k_ff: Vec<DVector<f64>>,
-    k_fb: Vec<DMatrix<f64>>,
-    started: Instant,
-}
-
-impl Workspace {
-    fn new(p: &Problem<'_>) -> Self {
-        let (ndx, nu, n) = (p.model.ndx(), p.model.nu(), p.knots);
-        Self {
-            a: vec![DMatrix::zeros(ndx, ndx); n],
-            b: vec![DMatrix::zeros(ndx, nu); n],
-            q: vec![Quadratic::new(ndx, nu); n + 1],
-            k_ff: vec![DVector::zeros(nu); n],
-            k_fb: vec![DMatrix::zeros(nu, ndx); n],
-            started: Instant::now(),
-        }
-    }
-}
-
-/// The merit: cost plus the penalties.
-fn merit(p: &mut Problem<'_>, al: &Lagrangian, traj: &Trajectory) -> Result<(f64, f64), PlanError> {
-    let (cost, _) = p.cost(traj)?;
-    let mut m = cost;
-    for k in 0..=p.knots {
-        m += al.merit(p, k, &traj.states[k])?;
-    }
-    Ok((cost, m))
-}
-
-fn inner_solve(
-    p: &mut Problem<'_>,
-    al: &mut Lagrangian,
-    traj: &mut Trajectory,
-    ws: &mut Workspace,
-    mu: &mut f64,
-    s: &SolverSettings,
-    history: &mut Vec<IterationRecord>,
-) -> Result<Inner, PlanError> {
-    let n = p.knots;
-    let (_, mut m) = merit(p, al, traj)?;
-    loop {
-        if history.len() >= s.max_iterations {
-            return Ok(Inner::Budget);
-        }
-        // 1. Derivatives and quadratic models along the current rollout.
-        for k in 0..n {
-            p.model
-                .step_derivatives(
-                    &traj.states[k],
-                    &traj.controls[k],
-                    &traj.states[k + 1],
-                    &mut ws.a[k],
-                    &mut ws.b[k],
-                )
-                .map_err(|e| at_knot(e, k))?;
-            let mut q = std::mem::replace(&mut ws.q[k], Quadratic::new(0, 0));
-            p.running_quadratic(&traj.states[k], &traj.controls[k], &mut q)?;
-            al.add(p, k, &traj.states[k], &mut q)?;
-            ws.q[k] = q;
-        }
-        let mut q = std::mem::replace(&mut ws.q[n], Quadratic::new(0, 0));
-        p.terminal_quadratic(&traj.states[n], &mut q)?;
-        al.add(p, n, &traj.states[n], &mut q)?;
-        ws.q[n] = q;
-        // 2. Backward pass, raising μ until every free block is positive definite.
-        let (dv1, dv2) = loop {
-            match backward(p, traj, ws, *mu) {
-                Some(dv) => break dv,
-                None => {
-                    *mu = (*mu * 10.0).max(1e-9);
-                    if *mu > s.max_regularization {
-                        return Ok(Inner::NoDescent);
-                    }
-                }
-            }
-        };
-        let expected = -(dv1 + dv2);
-        let threshold = s.tolerance * (1.0 + m.abs());
-        if expected <= threshold {
-            record(p, al, traj, history, ws.started, m, 0.0, *mu, expected)?;
-            return Ok(Inner::Stationary);
-        }
-        // 3. Forward pass with line search.
-        let mut alpha = 1.0;
-        let mut accepted = None;
-        while alpha >= s.min_step {
-            if let Ok(cand) = forward(p, traj, ws, alpha) {
-                if let Ok((_, mc)) = merit(p, al, &cand) {
-                    let want = -(alpha * dv1 + alpha * alpha * dv2);
-                    if mc < m && (m - mc) >= 1e-4 * want.max(0.0) {
-                        accepted = Some((cand, mc));
-                        break;
-                    }
-                }
-            }
-            alpha *= 0.5;
-        }
-        match accepted {
-            Some((cand, mc)) => {
-                let drop = m - mc;
-                *traj = cand;
-                m = mc;
-                *mu = (*mu / 10.0).max(s.regularization);
-                record(p, al, traj, history, ws.started, m, alpha, *mu, expected)?;
-                if drop <= threshold {
-                    return Ok(Inner::Stationary);
-                }
-            }
-            None => {
-                *mu *= 10.0;
-                record(p, al, traj, history, ws.started, m, 0.0, *mu, expected)?;
-                if *mu > s.max_regularization {
-                    return Ok(Inner::NoDescent);
-                }
-            }
-        }
-    }
-}
-
-#[allow(clippy::too_many_arguments)]
-fn record(
-    p: &mut Problem<'_>,
-    al: &Lagrangian,
-    traj: &Trajectory,
-    history: &mut Vec<IterationRecord>,
-    started: Instant,
-    merit: f64,
-    step: f64,
-    mu: f64,
-    expected: f64,
-) -> Result<(), PlanError> {
-    let (cost, _) = p.cost(traj)?;
-    let ratio = al.violation_ratio(p, traj)?;
-    history.push(IterationRecord {
-        cost,
-        merit,
-        violation_ratio: ratio,
-        step,
-        regularization: mu,
-        penalty: al.rho,
-        expected_reduction: expected,
-        time_s: started.elapsed().as_secs_f64(),
-    });
-    Ok(())
-}
-
-/// The backward pass; `None` if a free block of Q_uu + μ I is not positive
-/// definite. Returns (Σ kᵀ Q_u, ½ Σ kᵀ Q_uu k).
-fn backward(p: &Problem<'_>, traj: &Trajectory, ws: &mut Workspace, mu: f64) -> Option<(f64, f64)> {
-    let n = p.knots;
-    let nu = p.model.nu();
-    let mut vx = ws.q[n].lx.clone();
-    let mut vxx = ws.q[n].lxx.clone();
-    let (mut dv1, mut dv2) = (0.0, 0.0);
-    for k in (0..n).rev() {
-        let (a, b, q) = (&ws.a[k], &ws.b[k], &ws.q[k]);
-        let qx = &q.lx + a.transpose() * &vx;
-        let qu = &q.lu + b.transpose() * &vx;
-        let vxx_a = &vxx * a;
-        let vxx_b = &vxx * b;
-        let qxx = &q.lxx + a.transpose() * &vxx_a;
-        let quu = &q.luu + b.transpose() * &vxx_b;
-        let qux = &q.lux + b.transpose() * &vxx_a;
-        let mut quu_reg = quu.clone();
-        for i in 0..nu {
-            quu_reg[(i, i)] += mu;
-        }
-        let u = &traj.controls[k];
-        let lo = DVector::from_fn(nu, |i, _| p.control_lower[i] - u[i]);
-        let hi = DVector::from_fn(nu, |i, _| p.control_upper[i] - u[i]);
-        let sol = box_qp(&quu_reg, &qu, &lo, &hi, &ws.k_ff[k])?;
-        let kf = sol.x;
-        let mut kk = DMatrix::zeros(nu, a.ncols());
-        if let Some(f) = &sol.free_factor {
-            let idx: Vec<usize> = (0..nu).filter(|&i| sol.free[i]).collect();
-            let rhs = DMatrix::from_fn(idx.len(), a.ncols(), |r, c| qux[(idx[r], c)]);
-            let g = -f.solve(&rhs);
-            for (r, &i) in idx.iter().enumerate() {
-                kk.row_mut(i).copy_from(&g.row(r));
-            }
-        }
-        dv1 += kf.dot(&qu);
-        dv2 += 0.5 * kf.dot(&(&quu * &kf));
-        let kt = kk.transpose();
-        vx = &qx + &kt * (&quu * &kf) + &kt * &qu + qux.transpose() * &kf;
-        vxx = &qxx + &kt * &quu * &kk + &kt * &qux + qux.transpose() * &kk;
-        vxx = (&vxx + vxx.transpose()) * 0.5;
-        if !(vx.iter().all(|v| v.is_finite()) && vxx.iter().all(|v| v.is_finite())) {
-            return None;
-        }
-        ws.k_ff[k] = kf;
-        ws.k_fb[k] = kk;
-    }
-    Some((dv1, dv2))
-}
-
-/// The forward pass at step α.
-fn forward(
-    p: &mut Problem<'_>,
-    traj: &Trajectory,
-    ws: &Workspace,
-    alpha: f64,
-) -> Result<Trajectory, PlanError> {
-    let n = p.knots;
-    let (nx, ndx) = (p.model.nx(), p.model.ndx());
-    let mut states = Vec::with_capacity(n + 1);
-    let mut controls = Vec::with_capacity(n);
-    states.push(p.start.clone());
-    let mut dx = vec![0.0; ndx];
-    for k in 0..n {
-        p.model.difference(&traj.states[k], &states[k], &mut dx);
-        let dxv = DVector::from_column_slice(&dx);
-        let du = &ws.k_ff[k] * alpha + &ws.k_fb[k] * dxv;
-        let mut u: Vec<f64> = traj.controls[k]
-            .iter()
-            .zip(du.iter())
-            .map(|(u, d)| u + d)
-            .collect();
-        p.clamp_control(&mut u);
-        let mut next = vec![0.0; nx];
-        p.model
-            .step(&states[k], &u, &mut next)
-            .map_err(|e| at_knot(e, k))?;
-        if next.iter().any(|v| !v.is_finite()) {
-            return Err(PlanError::NonFinite {
-                what: "state".into(),
-                knot: k + 1,
-            });
-        }
-        states.push(next);
-        controls.push(u);
-    }
-    Ok(Trajectory { states, controls })
 }

@@ -345,7 +345,9 @@ class Model:
         frame_position, frame_rotation, J_b, J_m, GJ), numpy arrays for
         vectors and matrices; with ``derivatives=True`` also the keys of
         ``spacearm eval --derivatives`` (drne_dx, drne_dnu, dfd_dx,
-        dfd_dnu, dfd_dtau; docs/CONVENTIONS.md, Derivatives)."""
+        dfd_dnu, dfd_dtau, dmomentum_dx, dbase_twist_dx; with "frame" also
+        dframe_pose_dx, dframe_twist_dx, dgj_qd_dx; docs/CONVENTIONS.md,
+        Derivatives)."""
         if not isinstance(state, dict):
             raise ValueError("eval takes a dict of STATE.json keys")
         try:
@@ -546,9 +548,11 @@ def reach(model, frame, target, duration, *, law="gj", q=None, gain=None,
     singular eq. 16/17 system. Returns a dict of numpy arrays ``t`` (T,),
     ``q`` (T, n), ``frame_position`` (T, 3), ``base_position``, ``base_rpy``
     (T, 3), ``sigma`` (T,: the σ_min of the run's summary), and
-    ``max_base_attitude_deviation`` (rad) and ``report`` (stop,
-    goal_reached, time, remaining, initial_distance, final_hand_position,
-    min_sigma)."""
+    ``max_base_attitude_deviation`` (rad) and ``report``: the library's
+    reach result (as ``summary.json``'s ``reach`` of ``spacearm simulate``:
+    ``final_hand_position`` m, ``initial_distance_m``,
+    ``remaining_distance_m``, ``min_sigma``, ``reached``, ``stop_reason``)
+    and ``time`` (s, the last sample)."""
     r = _json.loads(_native.reach_json(
         model._m, str(frame), [float(x) for x in target], float(duration), str(law),
         None if q is None else [float(x) for x in q],
