@@ -3,12 +3,12 @@
 //! RNEA(x, ν, ν̇) = τ for every x, ν, so ∂ν̇/∂(x, ν) = −H⁻¹ ∂τ/∂(x, ν)
 //! ([`super::rnea_derivatives`]'s, which also gives H), and ∂ν̇/∂τ = H⁻¹.
 //!
-//! ν̇ itself comes from the same passes: at ν̇ = 0 they give the bias
-//! τ_0 = c − Jᵀ F_ext and H, so ν̇ = H⁻¹ ([0; τ] − τ_0) by H = L D Lᵀ;
-//! the accelerations and subtree forces of the passes are then moved to
-//! that ν̇ (a_i gains J_i ν̇, F_j gains I^c_j J_λ ν̇ plus the I^c S q̈ of its
-//! subtree's columns) before the column sweep, and the same factors give
-//! H⁻¹ — one set of passes, no separate articulated-body run.
+//! The passes run once, at ν̇ = 0 (they give H); ν̇ itself is
+//! [`crate::aba`]'s (the bits a simulator's step takes), and the
+//! accelerations and subtree forces of the passes are then moved to that
+//! ν̇ (a_i gains J_i ν̇, F_j gains I^c_j J_λ ν̇ plus the I^c S q̈ of its
+//! subtree's columns) before the column sweep; H = L D Lᵀ gives H⁻¹ —
+//! one set of passes.
 
 use nalgebra::{DMatrix, Vector3};
 use spacearm_kinematics::State;
@@ -90,26 +90,15 @@ fn derivatives(
     let zero = Vector3::zeros();
     passes(model, data, state, &[zero, zero], &nu[6..], gravity, ext);
     inertia_rows(model, data, &mut r.h);
-    // [0; τ] − τ_0, then ν̇ = H⁻¹ of it.
-    let f0 = data.f[0].to_array();
-    for (n, f) in nu.iter_mut().zip(f0) {
-        *n = -f;
-    }
-    for c in 6..d {
-        let f = &data.f[data.owner[c]];
-        nu[c] = tau[c - 6] - (data.s[c].lin.dot(&f.lin) + data.s[c].ang.dot(&f.ang));
-    }
     let hs = r.h.as_slice();
     let scale = (0..d).map(|k| hs[k * d + k].abs()).fold(0.0, f64::max);
     data.ldl
         .factor(hs, PIVOT_RTOL * scale)
         .map_err(|j| crate::cholesky::singular_inertia(model, j))?;
-    data.ldl.solve(nu);
-    if !all_finite(nu) {
-        return Err(DynamicsError::NonFinite {
-            what: "forward dynamics result",
-        });
-    }
+    // ν̇ by [`crate::aba`] itself: the very bits a simulator's step takes
+    // (the discrete steps differentiate exactly the step they run).
+    let fd = crate::aba(model, &mut data.dynamics, state, tau, gravity, ext)?;
+    nu.copy_from_slice(fd.as_slice());
     accelerate(model, data, nu);
     sweep(model, data, ext, r);
     data.ldl.inverse(out.dnu_dot_dtau.as_mut_slice());

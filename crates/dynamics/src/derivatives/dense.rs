@@ -1,5 +1,5 @@
 //! The dense steps of the forward-dynamics derivatives: H = L D Lᵀ without
-//! pivoting, ν̇ from it, H⁻¹ from it, and the products −H⁻¹ ∂τ/∂(x, ν).
+//! pivoting, H⁻¹ from it, and the products −H⁻¹ ∂τ/∂(x, ν).
 //!
 //! The factors and H⁻¹ are kept padded to p = d rounded up to a multiple
 //! of four (H extended by the identity), column-major, so that every inner
@@ -104,27 +104,6 @@ impl Ldl {
             }
         }
         Ok(())
-    }
-
-    /// `x ← H⁻¹ x` (d entries): L y = x, y /= D, Lᵀ x = y.
-    pub(crate) fn solve(&self, x: &mut [f64]) {
-        let (d, p) = (self.d, self.p);
-        let (l, u, x) = (&self.l[..p * p], &self.u[..p * p], &mut x[..d]);
-        for k in 0..d {
-            let xk = x[k];
-            for r in k + 1..d {
-                x[r] -= l[k * p + r] * xk;
-            }
-        }
-        for k in 0..d {
-            x[k] /= self.dd[k];
-        }
-        for k in (0..d).rev() {
-            let xk = x[k];
-            for r in 0..k {
-                x[r] -= u[k * p + r] * xk;
-            }
-        }
     }
 
     /// H⁻¹ from the factors into the padded `minv`, and into `inv` (d×d):

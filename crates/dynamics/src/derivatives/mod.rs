@@ -25,6 +25,24 @@
 //! X_J(q ⊕ δ) = X_J(q)·exp(S δ), so perturbing column k moves the subtree
 //! of its joint rigidly by the world twist S_k δ — a column-wise recursion
 //! that holds for every joint kind.
+//!
+//! Design of the kernels (what makes them cheap). One forward pass
+//! (placements, columns S_k, twists, accelerations, each body's inertia,
+//! net force and Coriolis-bias blocks in W_b) and one backward pass (the
+//! subtree sums I^c, F, P^c, M^c) give everything; the matrices are then
+//! filled column by column. The per-row vectors of a column's formula
+//! (I^c S_r, the angular half of B^cᵀ S_r, S_r) are stored as component
+//! rows, one contiguous array per component over the velocity columns,
+//! so the rows of a subtree T(j) (contiguous: bodies are numbered depth
+//! first) are one loop over contiguous memory per column, writing
+//! straight into the column-major results; on a serial chain the strict
+//! ancestors' rows are contiguous too. H is filled on and below its
+//! diagonal and mirrored. Forward dynamics runs the same passes once at
+//! ν̇ = 0 (H), takes ν̇ from the articulated-body pass (the simulator's
+//! bits), moves the passes' accelerations and subtree forces to that ν̇
+//! (a_i += J_i ν̇, and F_j by the subtree's I^c S ν̇), and factors
+//! H = L D Lᵀ for H⁻¹ and the products −H⁻¹ ∂τ/∂(x, ν) (dense.rs: padded four-row blocks and 4×4
+//! register tiles) — no second set of passes.
 
 mod aba;
 mod dense;
@@ -36,6 +54,7 @@ use nalgebra::{DMatrix, DVector, Matrix3, UnitQuaternion, Vector3};
 use spacearm_kinematics::State;
 use spacearm_model::{Model, Pose};
 
+use crate::data::DynamicsData;
 use crate::spatial::{BodyInertia, Force, Motion};
 
 pub use aba::aba_derivatives;
@@ -160,6 +179,8 @@ pub struct DerivativesData {
     pub(crate) da: Vec<Motion>,
     /// Σ (I^c S)_k ν̇_k over the columns of body i's subtree (the same).
     pub(crate) dy: Vec<Force>,
+    /// The forward dynamics workspace ([`crate::aba`]).
+    pub(crate) dynamics: DynamicsData,
     /// H = L D Lᵀ and H⁻¹ (forward dynamics).
     pub(crate) ldl: dense::Ldl,
 }
@@ -204,6 +225,7 @@ impl DerivativesData {
             rnea: RneaDerivatives::new(model),
             da: vec![Motion::ZERO; nb],
             dy: vec![Force::ZERO; nb],
+            dynamics: DynamicsData::new(model),
             ldl: dense::Ldl::new(d),
         }
     }
