@@ -26,15 +26,9 @@ pub unsafe extern "C" fn spacearm_model_nbodies(model: *const SpacearmModel) -> 
 
 /// The joint-kind code of `spacearm_model_body`: 0 none (the base), 1
 /// revolute (URDF revolute or continuous), 2 prismatic, 3 planar, 4
-/// floating, 5 spherical.
+/// floating, 5 spherical ([`JointKind::code`]).
 fn kind_code(kind: JointKind) -> i32 {
-    match kind {
-        JointKind::Revolute => 1,
-        JointKind::Prismatic => 2,
-        JointKind::Planar => 3,
-        JointKind::Floating => 4,
-        JointKind::Spherical => 5,
-    }
+    kind.code()
 }
 
 /// Body `body`'s structure: `*parent` its parent body (−1 for the base),

@@ -111,10 +111,9 @@ impl State {
     }
 }
 
-/// How far from 1 the norm of a joint quaternion in a state may be
-/// (`State::validate`): 1e-6, room for a quaternion written with seven
-/// significant digits.
-pub const QUATERNION_TOLERANCE: f64 = 1e-6;
+/// How far from 1 the norm of a joint quaternion in a state may be: the
+/// one rule of the joint model ([`spacearm_model::QUATERNION_TOLERANCE`]).
+pub use spacearm_model::QUATERNION_TOLERANCE;
 
 /// Checks that every joint quaternion in the configuration `q` (n_q
 /// entries) has unit norm within [`QUATERNION_TOLERANCE`].
@@ -125,7 +124,7 @@ pub fn check_joint_quaternions(model: &Model, q: &[f64]) -> Result<(), StateErro
         };
         let at = jm.idx_q + o;
         let norm = q[at..at + 4].iter().map(|x| x * x).sum::<f64>().sqrt();
-        if (norm - 1.0).abs() > QUATERNION_TOLERANCE {
+        if !spacearm_model::quaternion_is_unit(&q[at..at + 4]) {
             return Err(StateError::Quaternion {
                 joint: model.joints()[k - 1].name.clone(),
                 first: at,

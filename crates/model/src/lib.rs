@@ -47,7 +47,10 @@ mod warning;
 pub use armature::JointParameters;
 pub use builder::{BaseBody, JointSpec, JointType, LinkSpec, LoadOptions, ModelBuilder};
 pub use error::ModelError;
-pub use joint::{JointKind, JointModel, MotionPairAccess, SingleDof, SpatialAccess, UnitAxis};
+pub use joint::{
+    quaternion_is_unit, JointKind, JointModel, MotionPairAccess, SingleDof, SpatialAccess,
+    UnitAxis, QUATERNION_TOLERANCE,
+};
 pub use model::{
     BodyIndex, Frame, FrameId, Geometry, Joint, JointLimits, LinkInfo, Mimic, Model, Visual,
     NO_PARENT,

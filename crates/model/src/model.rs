@@ -326,17 +326,18 @@ impl Model {
     }
 
     /// The first joint whose unit quaternion in the configuration `q`
-    /// (n_q entries) is not one — |q|² not finite or outside [0.5, 2], the
-    /// bound the base attitude is held to (small drift from 1 is
-    /// normalised) — as (joint name, |q|²); `None` when all are.
+    /// (n_q entries) is not one by the one rule of
+    /// [`crate::QUATERNION_TOLERANCE`] (|Q| within 1e-6 of 1, finite), as
+    /// (joint name, |Q|²); `None` when all are.
     pub fn non_unit_quaternion(&self, q: &[f64]) -> Option<(&str, f64)> {
         self.joint_model[1..]
             .iter()
             .zip(&self.joints)
             .find_map(|(j, joint)| {
                 let o = j.idx_q + j.kind.quaternion()?;
-                let n2: f64 = q.get(o..o + 4)?.iter().map(|x| x * x).sum();
-                (!(0.5..=2.0).contains(&n2)).then_some((joint.name.as_str(), n2))
+                let qj = q.get(o..o + 4)?;
+                let n2: f64 = qj.iter().map(|x| x * x).sum();
+                (!crate::quaternion_is_unit(qj)).then_some((joint.name.as_str(), n2))
             })
     }
 

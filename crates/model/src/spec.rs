@@ -36,14 +36,7 @@ impl JointType {
     /// The joint kind of a moving type (`None` for fixed and unsupported
     /// types).
     pub fn kind(&self) -> Option<JointKind> {
-        match self {
-            JointType::Revolute | JointType::Continuous => Some(JointKind::Revolute),
-            JointType::Prismatic => Some(JointKind::Prismatic),
-            JointType::Planar => Some(JointKind::Planar),
-            JointType::Floating => Some(JointKind::Floating),
-            JointType::Spherical => Some(JointKind::Spherical),
-            JointType::Fixed | JointType::Unsupported(_) => None,
-        }
+        JointKind::of_type(self)
     }
 
     /// Whether the type reads its axis (revolute, continuous, prismatic:

@@ -21,7 +21,7 @@
 //! provably out of reach of the chain, whatever the joint angles.
 
 use nalgebra::{UnitQuaternion, Vector3};
-use spacearm_model::{FrameId, JointKind, Model, UnitAxis};
+use spacearm_model::{FrameId, Model, UnitAxis};
 
 /// The reach bound of a frame's chain (see the module documentation).
 #[derive(Debug, Clone, PartialEq)]
@@ -74,7 +74,7 @@ pub fn chain_reach(model: &Model, frame: FrameId, respect_limits: bool) -> Chain
             reach += model.tree_placement(b).translation.norm();
         }
         let kind = model.joint_kind(b);
-        if kind == JointKind::Prismatic {
+        if kind.is_length() {
             let l = &model.joints()[b - 1].limits;
             reach += if respect_limits {
                 l.lower.abs().max(l.upper.abs())

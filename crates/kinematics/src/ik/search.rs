@@ -3,7 +3,7 @@
 //! the parent module's documentation).
 
 use nalgebra::{DVector, Matrix6xX, Rotation3, UnitQuaternion, Vector3, Vector6};
-use spacearm_model::{JointKind, Model, Pose};
+use spacearm_model::{Model, Pose};
 
 use super::{chain_reach, IkError, IkOptions, IkProblem, IkSolution, STALL_WINDOW};
 use crate::fk::{forward_kinematics_raw, KinematicsData};
@@ -278,7 +278,7 @@ impl IkSolver {
         use std::f64::consts::{PI, TAU};
         for &k in &self.path {
             let unlimited = self.lower[k] == f64::NEG_INFINITY && self.upper[k] == f64::INFINITY;
-            if unlimited && model.joints()[k].kind == JointKind::Revolute {
+            if unlimited && model.joints()[k].kind.is_angle() {
                 let i = model.idx_q(k + 1);
                 self.q[i] -= TAU * ((self.q[i] + PI) / TAU).floor();
             }

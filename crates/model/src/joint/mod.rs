@@ -304,6 +304,25 @@ impl SingleDof {
     }
 }
 
+/// The one quaternion rule of a configuration (docs/CONVENTIONS.md,
+/// "Configuration layout"): a joint's unit quaternion [w, x, y, z] (a
+/// floating or spherical joint's, [`JointKind::quaternion`]) is accepted
+/// when its norm is within this tolerance of 1 — room for a quaternion
+/// written with seven significant digits — and refused otherwise with the
+/// one-line error naming the joint, never normalised silently. Every check
+/// applies it: `State::validate` (STATE.json, Python, C) and the
+/// kinematics and dynamics kernels' own input check
+/// ([`crate::Model::non_unit_quaternion`]); the algorithms then read the
+/// accepted quaternion normalised, Q/|Q|, and the integrators keep it unit.
+pub const QUATERNION_TOLERANCE: f64 = 1e-6;
+
+/// Whether the quaternion `q` (4 entries, [w, x, y, z]) satisfies the
+/// rule of [`QUATERNION_TOLERANCE`] (a non-finite one does not).
+pub fn quaternion_is_unit(q: &[f64]) -> bool {
+    let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+    (n - 1.0).abs() <= QUATERNION_TOLERANCE
+}
+
 impl JointKind {
     /// The one-DoF kind, `None` for planar, floating and spherical.
     #[inline(always)]
@@ -354,6 +373,46 @@ impl JointKind {
     #[inline]
     pub const fn actuated(self) -> bool {
         !matches!(self, JointKind::Planar | JointKind::Floating)
+    }
+
+    /// The kind of a moving joint type (`None` for fixed and unsupported
+    /// types): URDF revolute and continuous joints are revolute.
+    pub fn of_type(t: &crate::JointType) -> Option<JointKind> {
+        use crate::JointType as T;
+        match t {
+            T::Revolute | T::Continuous => Some(JointKind::Revolute),
+            T::Prismatic => Some(JointKind::Prismatic),
+            T::Planar => Some(JointKind::Planar),
+            T::Floating => Some(JointKind::Floating),
+            T::Spherical => Some(JointKind::Spherical),
+            T::Fixed | T::Unsupported(_) => None,
+        }
+    }
+
+    /// The stable numeric code of the kind (the C interface's
+    /// `spacearm_model_body`, 0 being the base): 1 revolute (URDF revolute
+    /// or continuous), 2 prismatic, 3 planar, 4 floating, 5 spherical.
+    pub const fn code(self) -> i32 {
+        match self {
+            JointKind::Revolute => 1,
+            JointKind::Prismatic => 2,
+            JointKind::Planar => 3,
+            JointKind::Floating => 4,
+            JointKind::Spherical => 5,
+        }
+    }
+
+    /// Whether the joint's one coordinate is an angle (revolute and
+    /// continuous joints): unlimited, it is 2π-periodic, so a solver may
+    /// wrap it into [−π, π] without changing the pose.
+    pub const fn is_angle(self) -> bool {
+        matches!(self, JointKind::Revolute)
+    }
+
+    /// Whether the joint's one coordinate is a length (prismatic joints):
+    /// it moves the child along its axis by as much as its limits allow.
+    pub const fn is_length(self) -> bool {
+        matches!(self, JointKind::Prismatic)
     }
 
     /// The columns of S_j in the child frame, in velocity order.

@@ -4,7 +4,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::{JointKind, JointModel, MotionPairAccess, SpatialAccess};
+use super::{JointKind, JointModel, MotionPairAccess, SpatialAccess, UnitAxis};
 use crate::model::JointLimits;
 use crate::pose::{rotation_from_rpy, Pose};
 
@@ -246,4 +246,36 @@ fn motion_step_and_projection_match_the_subspace_matrix() {
             assert_eq!(out[1 + k], st[k], "{kind:?}");
         }
     }
+}
+
+#[test]
+fn codes_are_stable_and_the_coordinate_predicates_follow_the_axes() {
+    use crate::JointType as T;
+    let kinds = [
+        JointKind::Revolute,
+        JointKind::Prismatic,
+        JointKind::Planar,
+        JointKind::Floating,
+        JointKind::Spherical,
+    ];
+    // The C interface's codes, fixed by its documentation.
+    assert_eq!(kinds.map(JointKind::code), [1, 2, 3, 4, 5]);
+    for k in kinds {
+        // One angular axis: an angle; one linear axis: a length.
+        let one = k.nv() == 1;
+        assert_eq!(
+            k.is_angle(),
+            one && matches!(k.axis(0), UnitAxis::Angular(_))
+        );
+        assert_eq!(
+            k.is_length(),
+            one && matches!(k.axis(0), UnitAxis::Linear(_))
+        );
+    }
+    assert_eq!(
+        JointKind::of_type(&T::Continuous),
+        Some(JointKind::Revolute)
+    );
+    assert_eq!(JointKind::of_type(&T::Fixed), None);
+    assert_eq!(JointKind::of_type(&T::Unsupported("gearbox".into())), None);
 }
