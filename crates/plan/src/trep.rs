@@ -140,10 +140,16 @@ pub struct FlexCaseSummary {
     pub cost: f64,
     /// The largest constraint violation (its units).
     pub max_constraint_violation: f64,
-    /// The base only translates (its attitude is locked): 0.
+    /// The largest angle of A_b(t_k) A_b(0)ᵀ over the knots (deg; the base
+    /// only translates, its attitude is locked by the mask).
     pub max_base_attitude_deviation_deg: f64,
     /// |p_hand(T) − p*| of the plan (m).
     pub final_hand_position_error_m: f64,
+    /// No hand orientation goal on the planar bed: none.
+    pub final_hand_orientation_error_deg: Option<f64>,
+    /// The angle of A_b(T) A_b(0)ᵀ of the plan (deg; the base attitude is
+    /// locked by the mask, so this is rounding).
+    pub final_base_attitude_error_deg: f64,
     /// The plan's own |Δy(T)| over the passive peak.
     pub final_deflection_ratio: f64,
     /// The passive move's peak |Δy| (m) and peak |ẏ| (m/s).
@@ -306,8 +312,20 @@ pub fn flexible_no_residual(
         solve_time_s: sol.solve_time_s,
         cost: sol.cost,
         max_constraint_violation: sol.max_constraint_violation,
-        max_base_attitude_deviation_deg: 0.0,
+        max_base_attitude_deviation_deg: traj
+            .states
+            .iter()
+            .map(|x| {
+                (crate::step::base_quaternion(x) * initial.base_orientation.inverse())
+                    .angle()
+                    .to_degrees()
+            })
+            .fold(0.0, f64::max),
         final_hand_position_error_m: (hand_at(model, &mut kin, &last)? - goal).norm(),
+        final_hand_orientation_error_deg: None,
+        final_base_attitude_error_deg: (last.base_orientation * initial.base_orientation.inverse())
+            .angle()
+            .to_degrees(),
         final_deflection_ratio: plan_defl / peak,
         passive_peak_deflection_m: peak,
         passive_peak_deflection_rate_m_s: peak_rate,
