@@ -271,6 +271,74 @@ fn empty_state_is_the_zero_state() {
     }
 }
 
+/// `--derivatives` with a frame prints every derivative key: the (6+n)²
+/// dynamics ones and the 6×(6+n) kinematic ones, `dframe_pose_dx` being
+/// [J_b J_m] (the tangent convention's identity, docs/CONVENTIONS.md); without
+/// a frame the frame keys are left out.
+#[test]
+fn derivatives_flag_prints_every_key() {
+    let tmp = TempDir::new("derivatives");
+    let urdf = root().join("robots/ets7.urdf");
+    let state = json!({"q": [0.1, -0.4, 0.7, 0.2, -0.3, 0.5], "qd": [0.3, -0.2, 0.1, 0.4, -0.5, 0.2],
+        "base_angular_velocity": [0.1, -0.2, 0.05], "frame": "hand"});
+    for (name, text, frame) in [
+        ("with_frame.json", state.to_string(), true),
+        (
+            "no_frame.json",
+            json!({"q": state["q"], "qd": state["qd"]}).to_string(),
+            false,
+        ),
+    ] {
+        let path = tmp.write(name, text.as_bytes());
+        let out = Command::new(env!("CARGO_BIN_EXE_spacearm"))
+            .args([
+                "eval",
+                urdf.to_str().unwrap(),
+                "--state",
+                path.to_str().unwrap(),
+                "--derivatives",
+            ])
+            .output()
+            .expect("run spacearm");
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let m: Map<String, Value> = serde_json::from_slice(&out.stdout).expect("one JSON object");
+        let shape = |k: &str| {
+            let rows = m[k].as_array().unwrap_or_else(|| panic!("{k} missing"));
+            (rows.len(), rows[0].as_array().unwrap().len())
+        };
+        for k in ["drne_dx", "drne_dnu", "dfd_dx", "dfd_dnu", "dfd_dtau"] {
+            assert_eq!(shape(k), (12, 12), "{k}");
+        }
+        for k in ["dmomentum_dx", "dbase_twist_dx"] {
+            assert_eq!(shape(k), (6, 12), "{k}");
+        }
+        for k in ["dframe_pose_dx", "dframe_twist_dx", "dgj_qd_dx"] {
+            assert_eq!(m.contains_key(k), frame, "{k}");
+            if frame {
+                assert_eq!(shape(k), (6, 12), "{k}");
+            }
+        }
+        if frame {
+            let pose = rows_flat(&m["dframe_pose_dx"], 6, 12);
+            let (jb, jm) = (rows_flat(&m["J_b"], 6, 6), rows_flat(&m["J_m"], 6, 6));
+            for r in 0..6 {
+                for c in 0..12 {
+                    let want = if c < 6 {
+                        jb[r * 6 + c]
+                    } else {
+                        jm[r * 6 + c - 6]
+                    };
+                    assert!((pose[r * 12 + c] - want).abs() <= 1e-12, "({r}, {c})");
+                }
+            }
+        }
+    }
+}
+
 /// A bad STATE.json: exit status 2, nothing on standard output, one line on
 /// standard error starting with `error: ` and containing every `needle`.
 #[track_caller]
