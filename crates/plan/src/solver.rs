@@ -4,12 +4,12 @@
 //!
 //! One inner iteration, at the current controls ū and the states x̄ they
 //! produce:
-//! 1. the step derivatives A_k, B_k ([`PlanStep::derivatives`], analytic: the
+//! 1. the step derivatives A_k, B_k ([`PlanStep::derivatives`](crate::step::PlanStep::derivatives), analytic: the
 //!    Simulator's step, [`crate::step`]) and
 //!    the Gauss–Newton quadratic model of the stage costs plus the
 //!    augmented-Lagrangian penalties of the constraints;
 //! 2. the backward pass: Q-function blocks, the box-QP for the feedforward
-//!    step k_k within the control bounds ([`box_qp`]), feedback K_k on the
+//!    step k_k within the control bounds ([`box_qp`](crate::boxqp::box_qp)), feedback K_k on the
 //!    free controls only, the value function's update; Levenberg
 //!    regularization μ I on Q_uu, raised when a free block is not positive
 //!    definite;
@@ -109,6 +109,13 @@ pub struct IterationRecord {
     pub expected_reduction: f64,
     /// Wall-clock time since the solve started (s).
     pub time_s: f64,
+    /// This iteration's time in the step derivatives A, B and the stage
+    /// quadratics (s).
+    pub derivatives_s: f64,
+    /// Its time in the backward pass, regularization retries included (s).
+    pub backward_s: f64,
+    /// Its time in the forward passes of the line search (s).
+    pub rollout_s: f64,
 }
 
 /// The result of [`solve`]: the best iterate and the report.
