@@ -2,6 +2,8 @@
 // Each test target uses a part of this module.
 #![allow(dead_code)]
 
+pub mod robot;
+
 use std::path::PathBuf;
 
 /// The repository root.
