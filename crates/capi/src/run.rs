@@ -49,11 +49,18 @@ pub unsafe extern "C" fn spacearm_params_free(params: *mut SpacearmParams) {
     }
 }
 
-/// Sets `key` of `params` to `value`.
-fn set(name: &str, params: *mut SpacearmParams, key: *const c_char, value: Value) -> i32 {
+/// Sets `key` of `params` to the value `value` makes, all inside the
+/// panic guard (reading the caller's arrays included).
+fn set(
+    name: &str,
+    params: *mut SpacearmParams,
+    key: *const c_char,
+    value: impl FnOnce() -> crate::error::Result<Value>,
+) -> i32 {
     guard(name, || {
         let p = unsafe { handle_mut(params, "params") }?;
         let key = unsafe { text(key, "key") }?;
+        let value = value()?;
         p.inner.set(key, value);
         Ok(())
     })
@@ -66,12 +73,9 @@ pub unsafe extern "C" fn spacearm_params_set_number(
     key: *const c_char,
     value: f64,
 ) -> i32 {
-    set(
-        "spacearm_params_set_number",
-        params,
-        key,
-        Value::Number(value),
-    )
+    set("spacearm_params_set_number", params, key, || {
+        Ok(Value::Number(value))
+    })
 }
 
 /// Sets `key` to the `len` numbers at `values` (`tau`, `xi`,
@@ -83,16 +87,11 @@ pub unsafe extern "C" fn spacearm_params_set_numbers(
     values: *const f64,
     len: usize,
 ) -> i32 {
-    let v = match unsafe { input(values, len, len, "values") } {
-        Ok(v) => v.to_vec(),
-        Err(e) => return guard("spacearm_params_set_numbers", || Err(e)),
-    };
-    set(
-        "spacearm_params_set_numbers",
-        params,
-        key,
-        Value::Numbers(v),
-    )
+    set("spacearm_params_set_numbers", params, key, || {
+        Ok(Value::Numbers(
+            unsafe { input(values, len, len, "values") }?.to_vec(),
+        ))
+    })
 }
 
 /// Sets `key` to the `rows` × `cols` matrix `values` (column-major,
@@ -106,19 +105,15 @@ pub unsafe extern "C" fn spacearm_params_set_matrix(
     values: *const f64,
     values_len: usize,
 ) -> i32 {
-    let v = match unsafe { input(values, values_len, rows * cols, "values") } {
+    set("spacearm_params_set_matrix", params, key, || {
+        let len = rows
+            .checked_mul(cols)
+            .ok_or_else(|| Error::argument(format!("values: {rows} × {cols} entries overflow")))?;
+        let v = unsafe { input(values, values_len, len, "values") }?;
         // Column-major in, row-major as the library's Value::Matrix holds it.
-        Ok(v) => (0..rows * cols)
-            .map(|k| v[(k % cols) * rows + k / cols])
-            .collect(),
-        Err(e) => return guard("spacearm_params_set_matrix", || Err(e)),
-    };
-    set(
-        "spacearm_params_set_matrix",
-        params,
-        key,
-        Value::Matrix(rows, cols, v),
-    )
+        let row_major = (0..len).map(|k| v[(k % cols) * rows + k / cols]).collect();
+        Ok(Value::Matrix(rows, cols, row_major))
+    })
 }
 
 /// Sets `key` to the name `value` (`law`, `integrator`, `coupling`,
@@ -129,11 +124,9 @@ pub unsafe extern "C" fn spacearm_params_set_text(
     key: *const c_char,
     value: *const c_char,
 ) -> i32 {
-    let v = match unsafe { text(value, "value") } {
-        Ok(v) => v.to_string(),
-        Err(e) => return guard("spacearm_params_set_text", || Err(e)),
-    };
-    set("spacearm_params_set_text", params, key, Value::Text(v))
+    set("spacearm_params_set_text", params, key, || {
+        Ok(Value::Text(unsafe { text(value, "value") }?.to_string()))
+    })
 }
 
 /// The flat state y = [x; ν_r] of `state` (the layout of

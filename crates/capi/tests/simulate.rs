@@ -208,3 +208,25 @@ fn a_constant_torque_run_is_the_steps_it_takes_with_its_loads_held() {
         spacearm_model_free(m);
     }
 }
+
+#[test]
+fn a_matrix_whose_size_overflows_is_an_argument_error_not_an_abort() {
+    unsafe {
+        let mut p = null_mut();
+        ok(spacearm_params_new(&mut p));
+        let k = key("gain");
+        let v = [1.0, 2.0];
+        let status = spacearm_params_set_matrix(p, k.as_ptr(), usize::MAX, 2, v.as_ptr(), v.len());
+        assert_eq!(status, SPACEARM_ERROR_ARGUMENT, "{}", last_error());
+        assert!(last_error().contains("overflow"), "{}", last_error());
+        // A null array with a non-zero length is an error too, inside the guard.
+        let status = spacearm_params_set_numbers(p, k.as_ptr(), null(), 3);
+        assert_ne!(status, SPACEARM_OK);
+        assert!(
+            last_error().starts_with("spacearm_params_set_numbers"),
+            "{}",
+            last_error()
+        );
+        spacearm_params_free(p);
+    }
+}
