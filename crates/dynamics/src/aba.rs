@@ -1,6 +1,7 @@
 //! Floating-base forward dynamics by the articulated-body algorithm, O(n)
 //! (SpaceDyn's `f_dyn` without the explicit H).
 
+use crate::spatial::dot6;
 use nalgebra::{DVector, Vector3, Vector6};
 use spacearm_kinematics::passes::{child_placement, child_velocity, placed_subspace};
 use spacearm_kinematics::spatial::compose;
@@ -210,12 +211,6 @@ pub fn aba<'a>(
 /// A pivot `|D_i|` at most this fraction of `|S_i|² max|I^A_i|` is zero up
 /// to rounding: H is singular along joint i.
 const PIVOT_RTOL: f64 = 1e-13;
-
-/// The dot product of two 6-vectors.
-#[inline(always)]
-fn dot6(a: &[f64; 6], b: &[f64; 6]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5]
-}
 
 /// What the first (forward) pass of ABA fills, by velocity-column node but
 /// `world` (by body): placements, columns S, velocities, velocity products

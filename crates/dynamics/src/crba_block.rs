@@ -12,9 +12,10 @@
 //! rows, chosen at run time where [`Isa::detected`] found AVX2). The tiled
 //! code is written once, generic over the lanes ([`Lanes`]).
 
-#[cfg(target_arch = "x86_64")]
 use crate::simd::{Avx2, F64x4};
 use crate::simd::{F64x2, Isa, Lanes};
+#[cfg(target_arch = "x86_64")]
+use crate::spatial::dot6;
 use crate::spatial::Motion;
 
 /// The instructions that fill the tiles of [`chain_joint_block`].
@@ -201,12 +202,6 @@ fn dots_x<V: Lanes>(t: V::Token, (sa, sb): (&[V; 6], &[V; 6]), f: &[&[f64]; 6]) 
         b = b + sb[c] * x;
     }
     (a, b)
-}
-
-/// `Σ_c s[c] f[c]`, left to right (the order of every tile path).
-#[inline(always)]
-fn dot6(s: &[f64; 6], f: &[f64; 6]) -> f64 {
-    s[0] * f[0] + s[1] * f[1] + s[2] * f[2] + s[3] * f[3] + s[4] * f[4] + s[5] * f[5]
 }
 
 /// The tiles of [`chain_joint_block`] below the diagonal tile of columns

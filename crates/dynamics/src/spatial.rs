@@ -16,6 +16,14 @@ pub use pair::{
     ForcePair, MotionPair,
 };
 
+/// `a · b` of two 6-vectors, summed left to right (the order every tuned
+/// path relies on for its bits: ABA's pivots, the CRBA tiles, the RNEA
+/// derivative sweep).
+#[inline(always)]
+pub(crate) fn dot6(a: &[f64; 6], b: &[f64; 6]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5]
+}
+
 /// `I v` of a rigid body whose inertia `r` (Model's form: mass, centroid
 /// c, inertia about c) and motion `v` are in the same frame: the momentum
 /// `[m (v + ω × c); I_c ω + c × m (v + ω × c)]` about the frame origin. As

@@ -400,7 +400,11 @@ fn accumulate(
     let (r, rx, ru) = q.buffers(m);
     t.residual.evaluate(x, u, r)?;
     t.residual.jacobians(model, x, u, rx, ru)?;
-    check_finite(r, &format!("residual of '{}'", t.name), 0)?;
+    // The message is formatted only on a failure (this runs at every knot
+    // of every iteration).
+    if !r.iter().all(|v| v.is_finite()) {
+        check_finite(r, &format!("residual of '{}'", t.name), 0)?;
+    }
     let uses_u = t.residual.uses_control() && !u.is_empty();
     q.add_least_squares(t.weights.as_slice(), scale, uses_u);
     Ok(())

@@ -22,6 +22,7 @@
 //! gravity included). B^c = [[0, 2[P^c]×], [0, M^c]] (P^c the subtree's
 //! linear momentum), so it is carried as a 3-vector and a 3×3.
 
+use crate::spatial::dot6;
 use nalgebra::{DMatrix, Matrix3, Vector3};
 use spacearm_kinematics::{Acceleration, State};
 use spacearm_model::{skew, Model, Pose};
@@ -533,12 +534,6 @@ const ROW_S: usize = 9;
 #[inline(always)]
 fn rows_column(rows: &[f64], d: usize, c: usize) -> [f64; 6] {
     [0, 1, 2, 3, 4, 5].map(|q| rows[q * d + c])
-}
-
-/// `a · b` of two 6-vectors, summed in order.
-#[inline(always)]
-fn dot6(a: &[f64; 6], b: &[f64; 6]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5]
 }
 
 /// What a column contributes to its rows in T(j): u_k's angular half,
