@@ -55,15 +55,6 @@ pub enum JointControl {
     Accelerations,
 }
 
-/// The integrator of one knot interval of the torque-driven model.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum StepIntegrator {
-    /// Semi-implicit (symplectic) Euler: ν first, then the configuration.
-    SemiImplicitEuler,
-    /// Classic RK4.
-    Rk4,
-}
-
 /// The flat-state layout of a free-floating model (see the module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct FloatingLayout {
@@ -398,11 +389,6 @@ impl<'a> Discrete<JointKinematics<'a>> {
         }
     }
 
-    /// The controls' kind.
-    pub fn control(&self) -> JointControl {
-        self.model().control
-    }
-
     /// The conserved momentum [P; L_O].
     pub fn momentum(&self) -> Momentum<AboutWorldOrigin> {
         self.model().inner.momentum()
@@ -415,8 +401,8 @@ pub type TorqueFloating<'a> = Discrete<FreeFloatingStep<'a>>;
 
 impl<'a> Discrete<FreeFloatingStep<'a>> {
     /// `model` driven by joint torques with knot interval `dt` (s), one step
-    /// of `integrator` per interval, no gravity, no external wrench.
-    pub fn new(model: &'a Model, dt: f64, integrator: StepIntegrator) -> Result<Self, PlanError> {
+    /// of `method` per interval, no gravity, no external wrench.
+    pub fn new(model: &'a Model, dt: f64, method: StepMethod) -> Result<Self, PlanError> {
         let step =
             FreeFloatingStep::new(model).map_err(|e| PlanError::BadProblem(e.to_string()))?;
         let names = model
@@ -424,10 +410,6 @@ impl<'a> Discrete<FreeFloatingStep<'a>> {
             .iter()
             .map(|j| format!("tau_{}", j.name))
             .collect();
-        let method = match integrator {
-            StepIntegrator::SemiImplicitEuler => StepMethod::SemiImplicitEuler,
-            StepIntegrator::Rk4 => StepMethod::Rk4,
-        };
         Self::from_model(step, method, dt, Manifold::FloatingBase, names)
     }
 
@@ -436,14 +418,6 @@ impl<'a> Discrete<FreeFloatingStep<'a>> {
         FloatingLayout {
             n: self.model().model().nv(),
             velocity: VelocityPart::Full,
-        }
-    }
-
-    /// The integrator of a knot interval.
-    pub fn integrator(&self) -> StepIntegrator {
-        match self.method() {
-            StepMethod::SemiImplicitEuler => StepIntegrator::SemiImplicitEuler,
-            StepMethod::Rk4 => StepIntegrator::Rk4,
         }
     }
 }

@@ -1,17 +1,24 @@
 //! The inner loop of [`crate::solver`]: one box-constrained iLQR solve of
 //! the augmented-Lagrangian merit at fixed multipliers and penalty. Every
 //! buffer is allocated once per solve ([`Workspace`]): the step
-//! derivatives, the stage quadratics, the gains, the Riccati recursion's
-//! blocks and the line search's candidate trajectory; an iteration
-//! allocates nothing but, with binding control bounds, the small box QP's
-//! vectors.
+//! derivatives, the gains, the Riccati recursion's blocks, the box QP's
+//! workspace and the line search's candidate trajectory; an iteration
+//! allocates nothing (`crates/plan/tests/allocations.rs` counts).
+//!
+//! The backward pass forms the stage quadratics of the cost and of the
+//! penalties on the fly, added into the Q blocks after the products with
+//! V' (nothing per knot is stored but A_k, B_k and the gains), and does its
+//! products with faer's matrix multiplication into the workspace's blocks.
 
-use crate::boxqp::box_qp;
+use crate::boxqp::BoxQp;
 use crate::error::PlanError;
 use crate::lagrangian::Lagrangian;
 use crate::problem::{at_knot, Problem, Quadratic, Trajectory};
 use crate::solver::{IterationRecord, SolverSettings};
+use faer::linalg::matmul::matmul;
+use faer::{Accum, MatMut, MatRef, Par};
 use nalgebra::{DMatrix, DVector};
+use spacearm_dynamics::HCholesky;
 use std::time::Instant;
 
 /// How an inner solve ended.
@@ -28,34 +35,30 @@ pub(crate) enum Inner {
 struct Riccati {
     vx: DVector<f64>,
     vxx: DMatrix<f64>,
-    qx: DVector<f64>,
-    qu: DVector<f64>,
-    qxx: DMatrix<f64>,
-    quu: DMatrix<f64>,
-    qux: DMatrix<f64>,
-    /// Q_uu + μ I, then its Cholesky factor (lower) on the unbounded path.
-    chol: DMatrix<f64>,
+    /// Q_x, Q_u, Q_xx, Q_uu, Q_ux: the products with V' first, then the
+    /// stage's cost and penalty models added in.
+    q: Quadratic,
+    /// V_xx' A, V_xx' B.
     vxx_a: DMatrix<f64>,
     vxx_b: DMatrix<f64>,
+    /// Q_uu + μ I and its factorization.
+    reg: DMatrix<f64>,
+    chol: HCholesky,
+    /// [Q_u Q_ux], then (Q_uu + μ I)⁻¹ [Q_u Q_ux] (one solve for k and K).
+    rhs: DMatrix<f64>,
     tmp_u: DVector<f64>,
     tmp_ux: DMatrix<f64>,
-    /// A unit column while (Q_uu + μ I)⁻¹ is formed.
-    col: Vec<f64>,
-    /// (Q_uu + μ I)⁻¹.
-    inv: DMatrix<f64>,
-    /// Aᵀ, Bᵀ, Kᵀ, Q_uxᵀ.
-    at: DMatrix<f64>,
-    bt: DMatrix<f64>,
-    kt: DMatrix<f64>,
-    quxt: DMatrix<f64>,
+    /// The box QP's workspace and bounds (relative to ū_k).
+    qp: BoxQp,
+    lo: DVector<f64>,
+    hi: DVector<f64>,
 }
 
-/// Per-knot derivatives, quadratics and gains, the Riccati blocks, the
-/// candidate trajectory of the line search.
+/// Per-knot derivatives and gains, the Riccati blocks, the candidate
+/// trajectory of the line search.
 pub(crate) struct Workspace {
     a: Vec<DMatrix<f64>>,
     b: Vec<DMatrix<f64>>,
-    q: Vec<Quadratic>,
     k_ff: Vec<DVector<f64>>,
     k_fb: Vec<DMatrix<f64>>,
     /// Scratch for the step the derivatives recompute.
@@ -81,7 +84,6 @@ impl Workspace {
         Self {
             a: vec![DMatrix::zeros(ndx, ndx); n],
             b: vec![DMatrix::zeros(ndx, nu); n],
-            q: vec![Quadratic::new(ndx, nu); n + 1],
             k_ff: vec![DVector::zeros(nu); n],
             k_fb: vec![DMatrix::zeros(nu, ndx); n],
             next: vec![0.0; nx],
@@ -92,22 +94,17 @@ impl Workspace {
             ric: Riccati {
                 vx: DVector::zeros(ndx),
                 vxx: DMatrix::zeros(ndx, ndx),
-                qx: DVector::zeros(ndx),
-                qu: DVector::zeros(nu),
-                qxx: DMatrix::zeros(ndx, ndx),
-                quu: DMatrix::zeros(nu, nu),
-                qux: DMatrix::zeros(nu, ndx),
-                chol: DMatrix::zeros(nu, nu),
+                q: Quadratic::new(ndx, nu),
                 vxx_a: DMatrix::zeros(ndx, ndx),
                 vxx_b: DMatrix::zeros(ndx, nu),
+                reg: DMatrix::zeros(nu, nu),
+                chol: HCholesky::new(nu),
+                rhs: DMatrix::zeros(nu, 1 + ndx),
                 tmp_u: DVector::zeros(nu),
                 tmp_ux: DMatrix::zeros(nu, ndx),
-                col: vec![0.0; nu],
-                inv: DMatrix::zeros(nu, nu),
-                at: DMatrix::zeros(ndx, ndx),
-                bt: DMatrix::zeros(nu, ndx),
-                kt: DMatrix::zeros(ndx, nu),
-                quxt: DMatrix::zeros(ndx, nu),
+                qp: BoxQp::new(nu),
+                lo: DVector::zeros(nu),
+                hi: DVector::zeros(nu),
             },
             dx: DVector::zeros(ndx),
             du: DVector::zeros(nu),
@@ -165,7 +162,7 @@ pub(crate) fn inner_solve(
         if history.len() >= s.max_iterations {
             return Ok(Inner::Budget);
         }
-        // 1. Derivatives and quadratic models along the current rollout.
+        // 1. The step derivatives along the current rollout.
         let t0 = Instant::now();
         for k in 0..n {
             p.model
@@ -177,15 +174,11 @@ pub(crate) fn inner_solve(
                     &mut ws.b[k],
                 )
                 .map_err(|e| at_knot(e, k))?;
-            p.running_quadratic(&traj.states[k], &traj.controls[k], &mut ws.q[k])?;
-            al.add(p, k, &traj.states[k], &mut ws.q[k])?;
         }
-        p.terminal_quadratic(&traj.states[n], &mut ws.q[n])?;
-        al.add(p, n, &traj.states[n], &mut ws.q[n])?;
         let t1 = Instant::now();
         // 2. Backward pass, raising μ until every free block is positive definite.
         let (dv1, dv2) = loop {
-            match backward(p, traj, ws, *mu) {
+            match backward(p, al, traj, ws, *mu)? {
                 Some(dv) => break dv,
                 None => {
                     *mu = (*mu * 10.0).max(1e-9);
@@ -225,7 +218,13 @@ pub(crate) fn inner_solve(
                 std::mem::swap(traj, &mut ws.cand);
                 cost = cc;
                 m = mc;
-                *mu = (*mu / 10.0).max(s.regularization);
+                // Levenberg–Marquardt schedule: a short step means the quadratic
+                // model over-reached (raise μ), a full step that it held (lower μ).
+                if alpha < 0.5 {
+                    *mu = (*mu * 4.0).max(s.short_step_regularization);
+                } else if alpha == 1.0 {
+                    *mu = (*mu / 10.0).max(s.regularization);
+                }
                 record(
                     p, al, traj, history, ws.started, cost, m, alpha, *mu, expected, times,
                 )?;
@@ -249,7 +248,7 @@ pub(crate) fn inner_solve(
 #[allow(clippy::too_many_arguments)]
 fn record(
     p: &mut Problem<'_>,
-    al: &Lagrangian,
+    al: &mut Lagrangian,
     traj: &Trajectory,
     history: &mut Vec<IterationRecord>,
     started: Instant,
@@ -281,148 +280,126 @@ fn record(
     Ok(())
 }
 
-/// Cholesky L Lᵀ = M of a small symmetric matrix, in place (the lower
-/// triangle); false if M is not positive definite.
-fn cholesky_in_place(m: &mut DMatrix<f64>) -> bool {
-    let n = m.nrows();
-    for j in 0..n {
-        let mut d = m[(j, j)];
-        for k in 0..j {
-            d -= m[(j, k)] * m[(j, k)];
-        }
-        if !(d > 0.0 && d.is_finite()) {
-            return false;
-        }
-        let d = d.sqrt();
-        m[(j, j)] = d;
-        for i in j + 1..n {
-            let mut v = m[(i, j)];
-            for k in 0..j {
-                v -= m[(i, k)] * m[(j, k)];
-            }
-            m[(i, j)] = v / d;
-        }
-    }
-    true
+/// A faer view of a column-major nalgebra matrix.
+fn view(m: &DMatrix<f64>) -> MatRef<'_, f64> {
+    MatRef::from_column_major_slice(m.as_slice(), m.nrows(), m.ncols())
 }
 
-/// Solves L Lᵀ x = b in place (L from [`cholesky_in_place`]).
-fn cholesky_solve(l: &DMatrix<f64>, x: &mut [f64]) {
-    let n = l.nrows();
-    for i in 0..n {
-        let mut v = x[i];
-        for k in 0..i {
-            v -= l[(i, k)] * x[k];
-        }
-        x[i] = v / l[(i, i)];
-    }
-    for i in (0..n).rev() {
-        let mut v = x[i];
-        for k in i + 1..n {
-            v -= l[(k, i)] * x[k];
-        }
-        x[i] = v / l[(i, i)];
-    }
+/// A mutable faer view of a column-major nalgebra matrix.
+fn view_mut(m: &mut DMatrix<f64>) -> MatMut<'_, f64> {
+    let (r, c) = m.shape();
+    MatMut::from_column_major_slice_mut(m.as_mut_slice(), r, c)
+}
+
+/// A faer column view of a vector.
+fn col(v: &DVector<f64>) -> MatRef<'_, f64> {
+    MatRef::from_column_major_slice(v.as_slice(), v.len(), 1)
+}
+
+/// A mutable faer column view of a vector.
+fn col_mut(v: &mut DVector<f64>) -> MatMut<'_, f64> {
+    let n = v.len();
+    MatMut::from_column_major_slice_mut(v.as_mut_slice(), n, 1)
 }
 
 /// The backward pass; `None` if a free block of Q_uu + μ I is not positive
 /// definite. Returns (Σ kᵀ Q_u, ½ Σ kᵀ Q_uu k).
-fn backward(p: &Problem<'_>, traj: &Trajectory, ws: &mut Workspace, mu: f64) -> Option<(f64, f64)> {
+fn backward(
+    p: &mut Problem<'_>,
+    al: &mut Lagrangian,
+    traj: &Trajectory,
+    ws: &mut Workspace,
+    mu: f64,
+) -> Result<Option<(f64, f64)>, PlanError> {
     let n = p.knots;
     let nu = p.model.nu();
     let Workspace {
         a: aa,
         b: bb,
-        q: qq,
         k_ff,
         k_fb,
         ric: r,
         unbounded,
         ..
     } = ws;
-    r.vx.copy_from(&qq[n].lx);
-    r.vxx.copy_from(&qq[n].lxx);
+    p.terminal_quadratic(&traj.states[n], &mut r.q)?;
+    al.add(p, n, &traj.states[n], &mut r.q)?;
+    r.vx.copy_from(&r.q.lx);
+    r.vxx.copy_from(&r.q.lxx);
     let (mut dv1, mut dv2) = (0.0, 0.0);
+    let seq = Par::Seq;
     for k in (0..n).rev() {
-        let (a, b, q) = (&aa[k], &bb[k], &qq[k]);
-        // Transposes first: nalgebra's blocked product is the plain gemm.
-        a.transpose_to(&mut r.at);
-        b.transpose_to(&mut r.bt);
-        r.qx.copy_from(&q.lx);
-        r.qx.gemv(1.0, &r.at, &r.vx, 1.0);
-        r.qu.copy_from(&q.lu);
-        r.qu.gemv(1.0, &r.bt, &r.vx, 1.0);
-        r.vxx_a.gemm(1.0, &r.vxx, a, 0.0);
-        r.vxx_b.gemm(1.0, &r.vxx, b, 0.0);
-        r.qxx.copy_from(&q.lxx);
-        r.qxx.gemm(1.0, &r.at, &r.vxx_a, 1.0);
-        r.quu.copy_from(&q.luu);
-        r.quu.gemm(1.0, &r.bt, &r.vxx_b, 1.0);
-        r.qux.copy_from(&q.lux);
-        r.qux.gemm(1.0, &r.bt, &r.vxx_a, 1.0);
-        r.chol.copy_from(&r.quu);
+        let (a, b) = (&aa[k], &bb[k]);
+        let (x, u) = (&traj.states[k], &traj.controls[k]);
+        // Q = ℓ + [A B]ᵀ V' [A B] (the products first, then ℓ added in).
+        let q = &mut r.q;
+        matmul(col_mut(&mut q.lx), Accum::Replace, view(a).transpose(), col(&r.vx), 1.0, seq);
+        matmul(col_mut(&mut q.lu), Accum::Replace, view(b).transpose(), col(&r.vx), 1.0, seq);
+        matmul(view_mut(&mut r.vxx_a), Accum::Replace, view(&r.vxx), view(a), 1.0, seq);
+        matmul(view_mut(&mut r.vxx_b), Accum::Replace, view(&r.vxx), view(b), 1.0, seq);
+        matmul(view_mut(&mut q.lxx), Accum::Replace, view(a).transpose(), view(&r.vxx_a), 1.0, seq);
+        matmul(view_mut(&mut q.luu), Accum::Replace, view(b).transpose(), view(&r.vxx_b), 1.0, seq);
+        matmul(view_mut(&mut q.lux), Accum::Replace, view(b).transpose(), view(&r.vxx_a), 1.0, seq);
+        q.l = 0.0;
+        p.add_running_quadratic(x, u, q)?;
+        al.add(p, k, x, q)?;
+        let q = &r.q;
+        r.reg.copy_from(&q.luu);
         for i in 0..nu {
-            r.chol[(i, i)] += mu;
+            r.reg[(i, i)] += mu;
         }
         let (kf, kk) = (&mut k_ff[k], &mut k_fb[k]);
         if *unbounded {
-            // (Q_uu + μ I)⁻¹ from its Cholesky factor, then k and K by products.
-            if !cholesky_in_place(&mut r.chol) {
-                return None;
+            // k = −(Q_uu + μ I)⁻¹ Q_u, K = −(Q_uu + μ I)⁻¹ Q_ux.
+            if r.chol.factorize(&r.reg).is_err() {
+                return Ok(None);
             }
-            for c in 0..nu {
-                r.col.fill(0.0);
-                r.col[c] = 1.0;
-                cholesky_solve(&r.chol, &mut r.col);
-                r.inv.column_mut(c).copy_from_slice(&r.col);
+            r.rhs.column_mut(0).copy_from(&q.lu);
+            r.rhs.columns_mut(1, q.lux.ncols()).copy_from(&q.lux);
+            if r.chol.solve_matrix_in_place(&mut r.rhs).is_err() {
+                return Ok(None);
             }
-            kf.gemv(-1.0, &r.inv, &r.qu, 0.0);
-            kk.gemm(-1.0, &r.inv, &r.qux, 0.0);
+            kf.copy_from(&r.rhs.column(0));
+            kf.neg_mut();
+            kk.copy_from(&r.rhs.columns(1, q.lux.ncols()));
+            kk.neg_mut();
         } else {
-            let u = &traj.controls[k];
-            let lo = DVector::from_fn(nu, |i, _| p.control_lower[i] - u[i]);
-            let hi = DVector::from_fn(nu, |i, _| p.control_upper[i] - u[i]);
-            let sol = box_qp(&r.chol, &r.qu, &lo, &hi, kf)?;
-            kf.copy_from(&sol.x);
-            kk.fill(0.0);
-            if let Some(f) = &sol.free_factor {
-                let idx: Vec<usize> = (0..nu).filter(|&i| sol.free[i]).collect();
-                let rhs = DMatrix::from_fn(idx.len(), kk.ncols(), |i, c| r.qux[(idx[i], c)]);
-                let g = -f.solve(&rhs);
-                for (i, &row) in idx.iter().enumerate() {
-                    kk.row_mut(row).copy_from(&g.row(i));
-                }
+            for i in 0..nu {
+                r.lo[i] = p.control_lower[i] - u[i];
+                r.hi[i] = p.control_upper[i] - u[i];
             }
+            if !r.qp.solve(&r.reg, &q.lu, &r.lo, &r.hi, kf) || !r.qp.free_gain(&q.lux, kk) {
+                return Ok(None);
+            }
+            kf.copy_from(&r.qp.x);
         }
-        dv1 += kf.dot(&r.qu);
-        r.tmp_u.gemv(1.0, &r.quu, kf, 0.0);
+        dv1 += kf.dot(&q.lu);
+        r.tmp_u.gemv(1.0, &q.luu, kf, 0.0);
         dv2 += 0.5 * kf.dot(&r.tmp_u);
         // V_x = Q_x + Kᵀ (Q_uu k + Q_u) + Q_uxᵀ k
-        r.tmp_u += &r.qu;
-        kk.transpose_to(&mut r.kt);
-        r.qux.transpose_to(&mut r.quxt);
-        r.vx.copy_from(&r.qx);
-        r.vx.gemv(1.0, &r.kt, &r.tmp_u, 1.0);
-        r.vx.gemv(1.0, &r.quxt, kf, 1.0);
-        // V_xx = Q_xx + Kᵀ (Q_uu K + Q_ux) + Q_uxᵀ K, symmetrized
-        r.tmp_ux.copy_from(&r.qux);
-        r.tmp_ux.gemm(1.0, &r.quu, kk, 1.0);
-        r.vxx.copy_from(&r.qxx);
-        r.vxx.gemm(1.0, &r.kt, &r.tmp_ux, 1.0);
-        r.vxx.gemm(1.0, &r.quxt, kk, 1.0);
+        r.tmp_u += &q.lu;
+        r.vx.copy_from(&q.lx);
+        matmul(col_mut(&mut r.vx), Accum::Add, view(kk).transpose(), col(&r.tmp_u), 1.0, seq);
+        matmul(col_mut(&mut r.vx), Accum::Add, view(&q.lux).transpose(), col(kf), 1.0, seq);
+        // V_xx = Q_xx + Kᵀ Q_uu K + Kᵀ Q_ux + Q_uxᵀ K = Q_xx + sym(Kᵀ (Q_uu K + 2 Q_ux)).
+        r.tmp_ux.copy_from(&q.lux);
+        matmul(view_mut(&mut r.tmp_ux), Accum::Add, view(&q.luu), view(kk), 1.0, seq);
+        r.tmp_ux += &q.lux;
+        r.vxx.copy_from(&q.lxx);
+        matmul(view_mut(&mut r.vxx), Accum::Add, view(kk).transpose(), view(&r.tmp_ux), 1.0, seq);
         let d = r.vxx.nrows();
-        for i in 0..d {
-            for j in 0..i {
+        for j in 0..d {
+            for i in 0..j {
                 let v = 0.5 * (r.vxx[(i, j)] + r.vxx[(j, i)]);
                 r.vxx[(i, j)] = v;
                 r.vxx[(j, i)] = v;
             }
         }
         if !(r.vx.iter().all(|v| v.is_finite()) && r.vxx.iter().all(|v| v.is_finite())) {
-            return None;
+            return Ok(None);
         }
     }
-    Some((dv1, dv2))
+    Ok(Some((dv1, dv2)))
 }
 
 /// The forward pass at step α into `ws.cand`: x̂_0 = x_0,

@@ -58,7 +58,8 @@ impl Lagrangian {
                 continue;
             }
             let m = c.residual.dim();
-            let (r, rx, ru) = q.buffers(m);
+            let slot = q.slot(m, 0);
+            let crate::problem::ResidualBuffers { r, rx, ru, .. } = q.buffers(slot);
             c.residual.evaluate(x, &[], r)?;
             c.residual.jacobians(model, x, &[], rx, ru)?;
             let lam = &self.lambda[ci][k];
@@ -79,7 +80,7 @@ impl Lagrangian {
                     r[i] = 0.0;
                 }
             }
-            q.add_least_squares(w, 1.0, false);
+            q.add_least_squares(slot, w, 1.0, false);
             q.l -= shift;
         }
         Ok(())
@@ -135,16 +136,24 @@ impl Lagrangian {
         Ok(())
     }
 
-    /// The largest violation over its tolerance, over all constraints.
+    /// The largest violation over its tolerance, over all constraints
+    /// (no allocation: it runs after every iteration).
     pub(crate) fn violation_ratio(
-        &self,
+        &mut self,
         p: &mut Problem<'_>,
         traj: &Trajectory,
     ) -> Result<f64, PlanError> {
-        let v = p.violations(traj)?;
-        Ok(v.iter()
-            .zip(&p.constraints)
-            .map(|((_, v), c)| v / c.tolerance)
-            .fold(0.0, f64::max))
+        let n = traj.states.len() - 1;
+        let mut worst: f64 = 0.0;
+        let r = &mut self.r;
+        for c in &mut p.constraints {
+            let from = if c.knots == Knots::Path { 1 } else { n };
+            for x in &traj.states[from..] {
+                r.resize(c.residual.dim(), 0.0);
+                c.residual.evaluate(x, &[], r)?;
+                worst = worst.max(c.violation(r) / c.tolerance);
+            }
+        }
+        Ok(worst)
     }
 }

@@ -61,11 +61,6 @@ impl<'a> Problem<'a> {
         }
     }
 
-    /// The horizon T = N Δt (s).
-    pub fn horizon(&self) -> f64 {
-        self.knots as f64 * self.model.dt()
-    }
-
     /// Checks everything that can be checked before solving: N ≥ 1, the
     /// start state's length and finiteness, weights finite and ≥ 0 of the
     /// residuals' lengths, bounds not NaN with lower ≤ upper, tolerances
@@ -277,6 +272,16 @@ impl<'a> Problem<'a> {
         q: &mut Quadratic,
     ) -> Result<(), PlanError> {
         q.clear();
+        self.add_running_quadratic(x, u, q)
+    }
+
+    /// Adds the running cost's Gauss–Newton model at (x, u) to `q`.
+    pub(crate) fn add_running_quadratic(
+        &mut self,
+        x: &[f64],
+        u: &[f64],
+        q: &mut Quadratic,
+    ) -> Result<(), PlanError> {
         let dt = self.model.dt();
         for t in &mut self.running {
             accumulate(&*self.model, t, x, u, dt, q)?;
@@ -308,9 +313,20 @@ pub(crate) struct Quadratic {
     pub(crate) lxx: DMatrix<f64>,
     pub(crate) luu: DMatrix<f64>,
     pub(crate) lux: DMatrix<f64>,
-    rx: DMatrix<f64>,
-    ru: DMatrix<f64>,
-    r: Vec<f64>,
+    /// A residual's value and Jacobians, one buffer per shape (rows,
+    /// control columns): terms of different sizes reallocate nothing.
+    jac: Vec<ResidualBuffers>,
+}
+
+/// r, ∂r/∂δx, ∂r/∂u of one residual shape.
+#[derive(Debug, Clone)]
+pub(crate) struct ResidualBuffers {
+    pub(crate) r: Vec<f64>,
+    pub(crate) rx: DMatrix<f64>,
+    pub(crate) ru: DMatrix<f64>,
+    /// The non-zero columns of a row of rx, of ru.
+    nzx: Vec<usize>,
+    nzu: Vec<usize>,
 }
 
 impl Quadratic {
@@ -322,9 +338,7 @@ impl Quadratic {
             lxx: DMatrix::zeros(ndx, ndx),
             luu: DMatrix::zeros(nu, nu),
             lux: DMatrix::zeros(nu, ndx),
-            rx: DMatrix::zeros(0, 0),
-            ru: DMatrix::zeros(0, 0),
-            r: Vec::new(),
+            jac: Vec::new(),
         }
     }
 
@@ -337,54 +351,87 @@ impl Quadratic {
         self.lux.fill(0.0);
     }
 
-    /// Adds scale · ½ Σ wᵢ rᵢ² with the Jacobians in self.rx, self.ru
-    /// (of the residual in self.r); `uses_u` adds the control blocks.
-    pub(crate) fn add_least_squares(&mut self, w: &[f64], scale: f64, uses_u: bool) {
-        let m = self.r.len();
-        let ndx = self.lx.len();
-        let nu = self.lu.len();
-        for i in 0..m {
+    /// Adds scale · ½ Σ wᵢ rᵢ² with the Jacobians of buffer `slot` (of the
+    /// residual in its r); `uses_u` adds the control blocks. Only the
+    /// non-zero Jacobian entries of each row enter the products (the
+    /// residuals' Jacobians are sparse: a few state columns, or the
+    /// identity in u).
+    pub(crate) fn add_least_squares(&mut self, slot: usize, w: &[f64], scale: f64, uses_u: bool) {
+        let Self {
+            l,
+            lx,
+            lu,
+            lxx,
+            luu,
+            lux,
+            jac,
+        } = self;
+        let ResidualBuffers {
+            r,
+            rx,
+            ru,
+            nzx,
+            nzu,
+        } = &mut jac[slot];
+        let ndx = lx.len();
+        let nu = lu.len();
+        for i in 0..r.len() {
             let wi = scale * w[i];
             if wi == 0.0 {
                 continue;
             }
-            let ri = self.r[i];
-            self.l += 0.5 * wi * ri * ri;
-            for a in 0..ndx {
-                let ja = self.rx[(i, a)];
-                if ja == 0.0 {
-                    continue;
-                }
-                self.lx[a] += wi * ja * ri;
-                for b in 0..ndx {
-                    self.lxx[(a, b)] += wi * ja * self.rx[(i, b)];
+            let ri = r[i];
+            *l += 0.5 * wi * ri * ri;
+            nzx.clear();
+            nzx.extend((0..ndx).filter(|&a| rx[(i, a)] != 0.0));
+            nzu.clear();
+            if uses_u {
+                nzu.extend((0..nu).filter(|&a| ru[(i, a)] != 0.0));
+            }
+            for &a in nzx.iter() {
+                let wa = wi * rx[(i, a)];
+                lx[a] += wa * ri;
+                for &b in nzx.iter() {
+                    lxx[(b, a)] += wa * rx[(i, b)];
                 }
             }
-            if uses_u {
-                for a in 0..nu {
-                    let ja = self.ru[(i, a)];
-                    if ja == 0.0 {
-                        continue;
-                    }
-                    self.lu[a] += wi * ja * ri;
-                    for b in 0..nu {
-                        self.luu[(a, b)] += wi * ja * self.ru[(i, b)];
-                    }
-                    for b in 0..ndx {
-                        self.lux[(a, b)] += wi * ja * self.rx[(i, b)];
-                    }
+            for &a in nzu.iter() {
+                let wa = wi * ru[(i, a)];
+                lu[a] += wa * ri;
+                for &b in nzu.iter() {
+                    luu[(b, a)] += wa * ru[(i, b)];
+                }
+                for &b in nzx.iter() {
+                    lux[(a, b)] += wa * rx[(i, b)];
                 }
             }
         }
     }
 
-    /// The residual buffer and its Jacobians, sized for a residual of `m`.
-    pub(crate) fn buffers(
-        &mut self,
-        m: usize,
-    ) -> (&mut Vec<f64>, &mut DMatrix<f64>, &mut DMatrix<f64>) {
-        self.r.resize(m, 0.0);
-        (&mut self.r, &mut self.rx, &mut self.ru)
+    /// The buffer slot for a residual of `m` entries at a knot with `nu`
+    /// controls (0 at the terminal knot), created on first use.
+    pub(crate) fn slot(&mut self, m: usize, nu: usize) -> usize {
+        if let Some(s) = self
+            .jac
+            .iter()
+            .position(|b| b.r.len() == m && b.ru.ncols() == nu)
+        {
+            return s;
+        }
+        let ndx = self.lx.len();
+        self.jac.push(ResidualBuffers {
+            r: vec![0.0; m],
+            rx: DMatrix::zeros(m, ndx),
+            ru: DMatrix::zeros(m, nu),
+            nzx: Vec::with_capacity(ndx),
+            nzu: Vec::with_capacity(nu),
+        });
+        self.jac.len() - 1
+    }
+
+    /// The buffers of `slot`.
+    pub(crate) fn buffers(&mut self, slot: usize) -> &mut ResidualBuffers {
+        &mut self.jac[slot]
     }
 }
 
@@ -396,8 +443,8 @@ fn accumulate(
     scale: f64,
     q: &mut Quadratic,
 ) -> Result<(), PlanError> {
-    let m = t.residual.dim();
-    let (r, rx, ru) = q.buffers(m);
+    let slot = q.slot(t.residual.dim(), u.len());
+    let ResidualBuffers { r, rx, ru, .. } = q.buffers(slot);
     t.residual.evaluate(x, u, r)?;
     t.residual.jacobians(model, x, u, rx, ru)?;
     // The message is formatted only on a failure (this runs at every knot
@@ -406,7 +453,7 @@ fn accumulate(
         check_finite(r, &format!("residual of '{}'", t.name), 0)?;
     }
     let uses_u = t.residual.uses_control() && !u.is_empty();
-    q.add_least_squares(t.weights.as_slice(), scale, uses_u);
+    q.add_least_squares(slot, t.weights.as_slice(), scale, uses_u);
     Ok(())
 }
 

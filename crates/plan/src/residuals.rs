@@ -11,19 +11,21 @@
 //! and, from [`crate::cost`], [`ControlEffort`](crate::cost::ControlEffort)
 //! (the controls' units) and
 //! [`StateCoordinates`](crate::cost::StateCoordinates) (joint positions in
-//! rad, joint rates in rad/s). [`BaseAttitude`]'s Jacobian is exact; the
-//! others are central differences on the
-//! tangent space (forward kinematics only).
+//! rad, joint rates in rad/s). The Jacobians of [`FramePosition`],
+//! [`FrameRotation`] and [`BaseAttitude`] are exact (the frame's world
+//! Jacobian, J_l⁻¹ of SO(3)); [`BaseAngularRate`]'s is central differences
+//! on the tangent space.
 
-use crate::cost::Residual;
+use crate::cost::{residual_differences, zeroed, Residual};
 use crate::error::PlanError;
 use crate::floating::{quat, FloatingLayout, StateReader};
 use crate::step::PlanStep;
-use nalgebra::DMatrix;
-use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
+use nalgebra::{DMatrix, Matrix3, Matrix6xX, UnitQuaternion, Vector3};
 use spacearm_dynamics::{AboutWorldOrigin, Momentum};
-use spacearm_kinematics::{forward_kinematics, KinematicsData, State};
-use spacearm_model::{FrameId, Model};
+use spacearm_flexible_base::deflection::left_jacobian_inverse;
+use spacearm_kinematics::ik::rotation_vector;
+use spacearm_kinematics::{forward_kinematics, frame_jacobian_into, KinematicsData, State};
+use spacearm_model::{skew, FrameId, Model};
 
 /// The world pose of a frame of a flat state.
 struct FramePose<'a> {
@@ -32,6 +34,8 @@ struct FramePose<'a> {
     frame: FrameId,
     kin: KinematicsData,
     state: State,
+    /// J_m of the frame (6 × n, world, rows linear then angular).
+    jm: Matrix6xX<f64>,
 }
 
 impl<'a> FramePose<'a> {
@@ -42,7 +46,15 @@ impl<'a> FramePose<'a> {
             frame,
             kin: KinematicsData::new(model),
             state: State::zero(model),
+            jm: Matrix6xX::zeros(model.dof()),
         }
+    }
+
+    /// The pose at `x` and the frame's Jacobian J_m into `self.jm`.
+    fn pose_and_jacobian(&mut self, x: &[f64]) -> spacearm_model::Pose {
+        let pose = self.pose(x);
+        frame_jacobian_into(self.model, &self.kin, self.frame, &mut self.jm);
+        pose
     }
 
     fn pose(&mut self, x: &[f64]) -> spacearm_model::Pose {
@@ -88,6 +100,36 @@ impl Residual for FramePosition<'_> {
     fn uses_control(&self) -> bool {
         false
     }
+    /// Exact on the floating-base tangent of its layout: δp_f = δr_b −
+    /// \[p_f − r_b\]× δθ_b + J_v δq (world; the tangent's base rotation
+    /// turns the whole robot about r_b). Central differences on another
+    /// model's tangent (the flexible base's reduced one).
+    fn jacobians(
+        &mut self,
+        space: &dyn PlanStep,
+        x: &[f64],
+        u: &[f64],
+        rx: &mut DMatrix<f64>,
+        ru: &mut DMatrix<f64>,
+    ) -> Result<(), PlanError> {
+        if space.ndx() != self.pose.layout.ndx() {
+            return residual_differences(self, space, x, u, rx, ru);
+        }
+        zeroed(rx, ru, 3, space.ndx(), u.len());
+        let p = self.pose.pose_and_jacobian(x).translation;
+        let arm = -skew(&(p - Vector3::new(x[0], x[1], x[2])));
+        let n = self.pose.jm.ncols();
+        for i in 0..3 {
+            rx[(i, i)] = 1.0;
+            for j in 0..3 {
+                rx[(i, 3 + j)] = arm[(i, j)];
+            }
+            for k in 0..n {
+                rx[(i, 6 + k)] = self.pose.jm[(i, k)];
+            }
+        }
+        Ok(())
+    }
 }
 
 /// r = log(R_f R_f*ᵀ): a frame's world orientation error (rad), the
@@ -112,23 +154,47 @@ impl<'a> FrameRotation<'a> {
     }
 }
 
-/// The rotation vector of R (angle in [0, π]).
-pub fn rotation_log(r: &Matrix3<f64>) -> Vector3<f64> {
-    Rotation3::from_matrix_unchecked(*r).scaled_axis()
-}
-
 impl Residual for FrameRotation<'_> {
     fn dim(&self) -> usize {
         3
     }
     fn evaluate(&mut self, x: &[f64], _u: &[f64], r: &mut [f64]) -> Result<(), PlanError> {
         let rot = self.pose.pose(x).rotation;
-        let e = rotation_log(&(rot * self.target.transpose()));
+        let e = rotation_vector(&(rot * self.target.transpose()));
         r.copy_from_slice(e.as_slice());
         Ok(())
     }
     fn uses_control(&self) -> bool {
         false
+    }
+    /// Exact on the floating-base tangent of its layout: R_f ⊕ δφ =
+    /// exp(δφ) R_f with δφ = δθ_b + J_ω δq (world), and log(exp(δφ) exp(r))
+    /// = r + J_l⁻¹(r) δφ + O(δφ²). Central differences on another model's
+    /// tangent.
+    fn jacobians(
+        &mut self,
+        space: &dyn PlanStep,
+        x: &[f64],
+        u: &[f64],
+        rx: &mut DMatrix<f64>,
+        ru: &mut DMatrix<f64>,
+    ) -> Result<(), PlanError> {
+        if space.ndx() != self.pose.layout.ndx() {
+            return residual_differences(self, space, x, u, rx, ru);
+        }
+        zeroed(rx, ru, 3, space.ndx(), u.len());
+        let rot = self.pose.pose_and_jacobian(x).rotation;
+        let jl = left_jacobian_inverse(&rotation_vector(&(rot * self.target.transpose())));
+        let n = self.pose.jm.ncols();
+        for i in 0..3 {
+            for j in 0..3 {
+                rx[(i, 3 + j)] = jl[(i, j)];
+            }
+            for k in 0..n {
+                rx[(i, 6 + k)] = (0..3).map(|j| jl[(i, j)] * self.pose.jm[(3 + j, k)]).sum();
+            }
+        }
+        Ok(())
     }
 }
 
@@ -168,24 +234,12 @@ impl Residual for BaseAttitude {
         rx: &mut DMatrix<f64>,
         ru: &mut DMatrix<f64>,
     ) -> Result<(), PlanError> {
-        crate::cost::zeroed(rx, ru, 3, space.ndx(), u.len());
+        zeroed(rx, ru, 3, space.ndx(), u.len());
         let phi = (quat(x) * self.target.inverse()).scaled_axis();
         let j = left_jacobian_inverse(&phi);
         rx.view_mut((0, 3), (3, 3)).copy_from(&j);
         Ok(())
     }
-}
-
-/// J_l⁻¹(φ) of SO(3) (see [`BaseAttitude`]'s Jacobian); series below 1e-4 rad.
-pub fn left_jacobian_inverse(phi: &Vector3<f64>) -> Matrix3<f64> {
-    let t = phi.norm();
-    let k = phi.cross_matrix();
-    let c = if t < 1e-4 {
-        1.0 / 12.0 + t * t / 720.0
-    } else {
-        1.0 / (t * t) - (1.0 + t.cos()) / (2.0 * t * t.sin())
-    };
-    Matrix3::identity() - 0.5 * k + c * k * k
 }
 
 /// r = ω_b, the base angular rate (rad/s, world): from the state on the
@@ -194,6 +248,8 @@ pub fn left_jacobian_inverse(phi: &Vector3<f64>) -> Matrix3<f64> {
 pub struct BaseAngularRate<'a> {
     reader: StateReader<'a>,
     state: State,
+    /// q̇ = 0 at the terminal knot of the rate layout.
+    zeros: Vec<f64>,
 }
 
 impl<'a> BaseAngularRate<'a> {
@@ -206,6 +262,7 @@ impl<'a> BaseAngularRate<'a> {
         Self {
             reader: StateReader::new(model, layout, momentum),
             state: State::zero(model),
+            zeros: Vec::new(),
         }
     }
 }
@@ -216,8 +273,8 @@ impl Residual for BaseAngularRate<'_> {
     }
     fn evaluate(&mut self, x: &[f64], u: &[f64], r: &mut [f64]) -> Result<(), PlanError> {
         let n = self.reader.layout().n;
-        let zeros = vec![0.0; n];
-        let rates = if u.len() == n { u } else { &zeros[..] };
+        self.zeros.resize(n, 0.0);
+        let rates = if u.len() == n { u } else { &self.zeros[..] };
         self.reader.read(x, rates, &mut self.state)?;
         r.copy_from_slice(self.state.base_angular_velocity.as_slice());
         Ok(())

@@ -246,7 +246,7 @@ fn errors_of(spec: &PlanSpec, model: &Model, frame: FrameId, states: &[State]) -
             rpy[1].to_radians(),
             rpy[2].to_radians(),
         ]);
-        crate::residuals::rotation_log(&(pose.rotation * r.transpose()))
+        spacearm_kinematics::ik::rotation_vector(&(pose.rotation * r.transpose()))
             .norm()
             .to_degrees()
     });

@@ -60,7 +60,7 @@
 use crate::cost::{Constraint, ControlEffort, StateCoordinates, Term};
 use crate::error::PlanError;
 use crate::floating::{
-    FloatingLayout, JointControl, KinematicFloating, StepIntegrator, TorqueFloating,
+    FloatingLayout, JointControl, KinematicFloating, TorqueFloating,
 };
 use crate::problem::Problem;
 use crate::residuals::{BaseAngularRate, BaseAttitude, FramePosition, FrameRotation};
@@ -68,6 +68,7 @@ use crate::solver::SolverSettings;
 use crate::warm;
 use nalgebra::{DVector, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
+use spacearm_dynamics::discrete::StepMethod;
 use spacearm_dynamics::Momentum;
 use spacearm_kinematics::State;
 use spacearm_model::{rotation_from_rpy, Model};
@@ -403,8 +404,8 @@ impl PlanSpec {
                 }
                 ModelKind::Torque => {
                     let i = match self.integrator {
-                        IntegratorKind::SemiImplicitEuler => StepIntegrator::SemiImplicitEuler,
-                        IntegratorKind::Rk4 => StepIntegrator::Rk4,
+                        IntegratorKind::SemiImplicitEuler => StepMethod::SemiImplicitEuler,
+                        IntegratorKind::Rk4 => StepMethod::Rk4,
                     };
                     let m = TorqueFloating::new(model, dt, i)?;
                     let l = m.layout();

@@ -8,7 +8,8 @@ use nalgebra::{DMatrix, DVector, UnitQuaternion};
 use spacearm_dynamics::{AboutWorldOrigin, Momentum};
 use spacearm_model::Model;
 use spacearm_plan::cost::{Constraint, ControlEffort, StateCoordinates, Term};
-use spacearm_plan::floating::{JointControl, KinematicFloating, StepIntegrator, TorqueFloating};
+use spacearm_dynamics::discrete::StepMethod;
+use spacearm_plan::floating::{JointControl, KinematicFloating, TorqueFloating};
 use spacearm_plan::residuals::{BaseAngularRate, BaseAttitude, FramePosition};
 use spacearm_plan::step::central_differences;
 use spacearm_plan::{solve, PlanStep, Problem, SolverSettings, StopReason};
@@ -80,7 +81,7 @@ fn step_derivatives_predict_the_step_to_second_order() {
         let u = vec![0.02, -0.01, 0.03, 0.0, 0.01, -0.02];
         check_step_derivatives(&mut m, &x, &u);
     }
-    for integ in [StepIntegrator::SemiImplicitEuler, StepIntegrator::Rk4] {
+    for integ in [StepMethod::SemiImplicitEuler, StepMethod::Rk4] {
         let mut m = TorqueFloating::new(&model, 0.05, integ).unwrap();
         let x = start_state(&model, m.layout());
         let u = vec![1.0, -2.0, 0.5, 0.3, -0.1, 0.2];
@@ -269,7 +270,7 @@ fn binding_joint_bound_is_met() {
 fn base_attitude_jacobian_matches_differences() {
     use spacearm_plan::cost::{residual_differences, Residual};
     let model = robot("ets7");
-    let m = TorqueFloating::new(&model, 0.05, StepIntegrator::SemiImplicitEuler).unwrap();
+    let m = TorqueFloating::new(&model, 0.05, StepMethod::SemiImplicitEuler).unwrap();
     let x = start_state(&model, m.layout());
     for angle in [0.7, 1e-6] {
         let target = UnitQuaternion::from_scaled_axis(
@@ -286,5 +287,46 @@ fn base_attitude_jacobian_matches_differences() {
             (&rx - &fx).amax()
         );
         assert!(rx.view((0, 3), (3, 3)).amax() > 0.9);
+    }
+}
+
+/// The exact Jacobians of the hand position and orientation residuals
+/// (world frame Jacobian, J_l⁻¹) equal central differences of the
+/// residuals, on both layouts, at a posture off the stand-by one and a
+/// 40° orientation error.
+#[test]
+fn frame_residual_jacobians_match_differences() {
+    use spacearm_plan::cost::{residual_differences, Residual};
+    use spacearm_plan::residuals::FrameRotation;
+    let model = robot("ets7");
+    let hand = model.frame_id("hand").unwrap();
+    let tm = TorqueFloating::new(&model, 0.05, StepMethod::SemiImplicitEuler).unwrap();
+    let km = KinematicFloating::new(&model, JointControl::Rates, 0.05, Momentum::zero()).unwrap();
+    let target_r = UnitQuaternion::from_scaled_axis(nalgebra::Vector3::new(0.3, -0.5, 0.8) * 0.9);
+    let check = |space: &dyn PlanStep, layout, r: &mut dyn Residual, x: &[f64]| {
+        let _ = layout;
+        let (mut rx, mut ru) = (DMatrix::zeros(0, 0), DMatrix::zeros(0, 0));
+        let (mut fx, mut fu) = (DMatrix::zeros(0, 0), DMatrix::zeros(0, 0));
+        r.jacobians(space, x, &[], &mut rx, &mut ru).unwrap();
+        residual_differences(r, space, x, &[], &mut fx, &mut fu).unwrap();
+        let err = (&rx - &fx).amax();
+        assert!(err < 1e-8 * (1.0 + fx.amax()), "{err:e}");
+        assert!(rx.amax() > 0.1);
+    };
+    for (space, layout) in [
+        (&tm as &dyn PlanStep, tm.layout()),
+        (&km as &dyn PlanStep, km.layout()),
+    ] {
+        let mut x = start_state(&model, layout);
+        // Off the stand-by posture, base turned and moved.
+        x[0] = 0.2;
+        x[2] = -0.1;
+        let q = UnitQuaternion::from_scaled_axis(nalgebra::Vector3::new(0.1, 0.2, -0.3));
+        x[3..7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
+        x[8] += 0.3;
+        let mut p = FramePosition::new(&model, layout, hand, nalgebra::Vector3::new(1.0, 2.0, 3.0));
+        check(space, layout, &mut p, &x);
+        let mut r = FrameRotation::new(&model, layout, hand, *target_r.to_rotation_matrix().matrix());
+        check(space, layout, &mut r, &x);
     }
 }
