@@ -327,7 +327,8 @@ pub(crate) unsafe fn discrete_step(
     };
     let n = model.nv();
     let len = 13 + model.nq() + n;
-    let nt = 12 + 2 * n;
+    // The step's tangent: 12 + 2 nv, or 2 (m + nv) on a masked flexible base.
+    let nt = spacearm_dynamics::discrete::StepModel::tangent_dim(sys);
     let y = unsafe { input(io.y, io.y_len, len, "y") }?;
     let tau = unsafe { input(io.tau, io.tau_len, n, "tau") }?;
     let next = unsafe { crate::ffi::output(io.y_next, io.y_next_len, len, "y_next") }?;

@@ -7,12 +7,27 @@
 //! (`[r_b, Q_b, q, v_b, ω_b, q̇]`), so the deflection's tangent is the
 //! base's, as its integrator defines it: δr_b (world) and δθ_b (a world
 //! rotation vector on the left, Q_b ← exp(δθ_b) ⊗ Q_b); Δx_b follows from
-//! them (docs/CONVENTIONS.md, *Derivatives*). Unmasked bases only (a mask
-//! constrains ν to a subspace: its step's tangent is another one).
+//! them (docs/CONVENTIONS.md, *Derivatives*).
+//!
+//! **A masked base** (some directions locked) holds the base twist to the
+//! subspace `[v_b; ω_b] = T_b ṡ`, T_b = blockdiag(R_0, R_0) B (B the 6×m
+//! selection of the allowed rest-frame directions [x y z roll pitch yaw]),
+//! so its step's tangent is the reduced one, `[δs, δq, δṡ, δq̇]` (2(m + n)):
+//! δs the deflection along the free directions (`[δr_b; δθ_b] = T_b δs`,
+//! world, δθ_b on the left), δṡ its rate. ν̇ is the
+//! [`FlexibleBaseSystem`]'s own (the mask-reduced Cholesky solve,
+//! [`crate::FlexForward`]), and the step projects the twist back onto the
+//! mask after each step as the system does, so the step is the system's bit
+//! for bit; A and B come from the composition on the subspace
+//! (`spacearm_dynamics::discrete::FreeFloatingStep`). The locked
+//! directions must be holonomic: any translations, and none, one or all
+//! three rotations (two free rotations are a one-line error — their
+//! velocity constraint is not integrable, so the locked rotation drifts and
+//! no reduced tangent describes the motion).
 //!
 //! [`FlexibleBaseSystem`]: crate::FlexibleBaseSystem
 
-use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use nalgebra::{DVector, Matrix3, Matrix6, Matrix6xX, Vector3, Vector6};
 use spacearm_dynamics::discrete::{BaseWrenchModel, FreeFloatingStep};
 use spacearm_dynamics::DynamicsError;
 use spacearm_kinematics::State;
@@ -20,7 +35,7 @@ use spacearm_model::skew;
 
 use crate::deflection::{left_jacobian_inverse, spring_damper_wrench, RestPose};
 use crate::error::FlexError;
-use crate::system::{FlexibleBaseModel, ForwardMethod};
+use crate::system::{project_base_twist, FlexForward, FlexibleBaseModel, ForwardMethod, Snapshot};
 
 /// The spring-damper wrench of a base pose and twist in the world,
 /// `[F_b; T_b] = R w_b` (R = blockdiag(R_0, R_0); w_b =
@@ -99,15 +114,29 @@ fn transposed_inverse_jacobian_derivative(phi: &Vector3<f64>, k: &Vector3<f64>) 
 }
 
 /// The spring-damper of a [`FlexibleBaseModel`] as a state-dependent base
-/// wrench with its Jacobians.
+/// wrench with its Jacobians; on a masked base also its subspace, the
+/// system's forward dynamics and its projection.
 #[derive(Debug, Clone)]
-struct SpringDamper {
+struct SpringDamper<'a> {
     rest: RestPose,
     stiffness: Matrix6<f64>,
     damping: Matrix6<f64>,
+    masked: Option<Masked<'a>>,
 }
 
-impl BaseWrenchModel for SpringDamper {
+/// What a masked base's step evaluates as the [`crate::FlexibleBaseSystem`]
+/// does: its snapshot and reduced forward dynamics.
+#[derive(Debug, Clone)]
+struct Masked<'a> {
+    fb: FlexibleBaseModel<'a>,
+    basis: Matrix6xX<f64>,
+    snap: Snapshot,
+    forward: FlexForward,
+    tau: DVector<f64>,
+    nu_dot: DVector<f64>,
+}
+
+impl BaseWrenchModel for SpringDamper<'_> {
     fn base_wrench(
         &mut self,
         state: &State,
@@ -144,6 +173,37 @@ impl BaseWrenchModel for SpringDamper {
             }
         }
     }
+
+    fn velocity_basis(&self) -> Option<Matrix6xX<f64>> {
+        self.masked.as_ref().map(|m| m.basis.clone())
+    }
+
+    /// The system's ν̇: its snapshot of `y`, then [`FlexForward`].
+    fn accelerations(
+        &mut self,
+        y: &[f64],
+        tau: &[f64],
+        nu_dot: &mut [f64],
+    ) -> Result<bool, DynamicsError> {
+        let Some(m) = self.masked.as_mut() else {
+            return Ok(false);
+        };
+        m.snap
+            .update(&m.fb, 0.0, y)
+            .map_err(|e| e.into_dynamics(0.0))?;
+        m.tau.as_mut_slice().copy_from_slice(tau);
+        m.forward
+            .accelerations(&m.fb, &m.snap, &m.tau, &mut m.nu_dot)
+            .map_err(|e| e.into_dynamics(0.0))?;
+        nu_dot.copy_from_slice(m.nu_dot.as_slice());
+        Ok(true)
+    }
+
+    fn project_velocity(&self, y: &mut [f64]) {
+        if let Some(m) = &self.masked {
+            project_base_twist(&m.fb, y);
+        }
+    }
 }
 
 impl<'a> FlexibleBaseModel<'a> {
@@ -153,22 +213,55 @@ impl<'a> FlexibleBaseModel<'a> {
     /// gravity, joint damping and spring-damper), with A and B by
     /// [`spacearm_dynamics::discrete::DiscreteStep`] and the
     /// forward-dynamics derivatives by
-    /// [`FreeFloatingStep::dynamics_derivatives`]. An unmasked base only
-    /// (a mask, or the reduced method, is a one-line error).
+    /// [`FreeFloatingStep::dynamics_derivatives`]. A masked base (or the
+    /// reduced method) steps on the reduced tangent of the module
+    /// documentation ([`FreeFloatingStep::base_basis`] gives T_b); two free
+    /// rotations of three are a one-line error.
     pub fn step_model(&self) -> Result<FreeFloatingStep<'a>, FlexError> {
-        if !self.mask().is_full() || self.method() == ForwardMethod::Reduced {
-            return Err(FlexError::BadSetting(
-                "the flexible-base step derivatives take an unmasked base (all six directions free, the articulated-body method)"
-                    .into(),
-            ));
+        if self.model().root() != spacearm_model::Root::Free {
+            return Err(FlexError::BadSetting(format!(
+                "the flexible-base step takes a free root (this model's is {}): the base's freedom is its mask",
+                self.model().root().name()
+            )));
         }
+        let mask = self.mask();
+        let masked = if self.method() == ForwardMethod::Reduced {
+            let rotations = (3..6).filter(|&k| mask.is_allowed(k)).count();
+            if rotations == 2 {
+                return Err(FlexError::BadSetting(format!(
+                    "the flexible-base step derivatives take a mask with none, one or all three rotations free (this one frees {}: two free rotations do not keep the third locked)",
+                    mask.names().join(", ")
+                )));
+            }
+            let r0 = self.rest().rotation;
+            let dirs: Vec<usize> = mask.indices().collect();
+            let mut basis = Matrix6xX::zeros(dirs.len());
+            for (j, &k) in dirs.iter().enumerate() {
+                let (row, axis) = if k < 3 { (0, k) } else { (3, k - 3) };
+                basis
+                    .fixed_view_mut::<3, 1>(row, j)
+                    .copy_from(&r0.column(axis));
+            }
+            let model = self.model();
+            Some(Masked {
+                fb: self.clone(),
+                basis,
+                snap: Snapshot::new(model),
+                forward: FlexForward::new(model),
+                tau: DVector::zeros(model.dof()),
+                nu_dot: DVector::zeros(6 + model.dof()),
+            })
+        } else {
+            None
+        };
         let spring = SpringDamper {
             rest: *self.rest(),
             stiffness: *self.params().stiffness(),
             damping: *self.params().damping(),
+            masked,
         };
         Ok(FreeFloatingStep::new(self.model())?
             .with_gravity(*self.gravity())?
-            .with_base_wrench(Box::new(spring)))
+            .with_base_wrench(Box::new(spring))?)
     }
 }

@@ -97,3 +97,41 @@ fn derivative_evaluations_do_not_allocate() {
     let mut y = sys.initial_vector(&start).expect("y");
     assert_eq!(steps_allocate(&mut sys, &mut y), 0, "ets7 passive");
 }
+
+/// The masked base's discrete step and its A, B (the trep bed, y only)
+/// allocate nothing once their buffers exist, both methods.
+#[test]
+fn masked_step_derivatives_do_not_allocate() {
+    use nalgebra::DMatrix;
+    use spacearm_dynamics::discrete::{DiscreteStep, StepMethod, StepModel};
+    let (model, params) = common::trep();
+    let s = common::trep_at(&model);
+    let fb = FlexibleBaseModel::new(&model, params, &s).expect("base");
+    let mut sys = fb.step_model().expect("step model");
+    let n = model.dof();
+    let mut y = vec![0.0; 13 + 2 * n];
+    spacearm_dynamics::integrate::pack_state(&s, &mut y);
+    y[7 + n + 6] = 0.4;
+    let u = vec![0.3; n];
+    let nt = sys.tangent_dim();
+    let (mut a, mut b, mut y1) = (DMatrix::zeros(nt, nt), DMatrix::zeros(nt, n), y.clone());
+    let mut steps =
+        [StepMethod::Rk4, StepMethod::SemiImplicitEuler].map(|m| DiscreteStep::new(&sys, m));
+    let mut run = |sys: &mut spacearm_dynamics::discrete::FreeFloatingStep| {
+        for st in &mut steps {
+            st.derivatives(sys, &y, &u, 0.01, &mut y1, &mut a, &mut b)
+                .expect("derivatives");
+            st.step(sys, &y, &u, 0.01, &mut y1).expect("step");
+        }
+    };
+    run(&mut sys);
+    let before = spacearm_test_support::allocation_count();
+    for _ in 0..5 {
+        run(&mut sys);
+    }
+    assert_eq!(
+        spacearm_test_support::allocation_count() - before,
+        0,
+        "the masked step allocated"
+    );
+}

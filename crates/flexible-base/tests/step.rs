@@ -279,14 +279,214 @@ fn flexible_step_is_the_systems_and_its_derivatives_match_differences() {
     }
 }
 
-/// A masked base is a one-line error, not wrong derivatives.
+/// T_b of a mask, built here from R_0's columns (the test's own).
+fn basis_of(fb: &FlexibleBaseModel<'_>) -> Vec<Vector6<f64>> {
+    let r0 = fb.rest().rotation;
+    fb.mask()
+        .indices()
+        .map(|k| {
+            let c = r0.column(k % 3);
+            if k < 3 {
+                Vector6::new(c[0], c[1], c[2], 0.0, 0.0, 0.0)
+            } else {
+                Vector6::new(0.0, 0.0, 0.0, c[0], c[1], c[2])
+            }
+        })
+        .collect()
+}
+
+/// `s ⊕ δ` for the reduced tangent [δs, δq, δṡ, δq̇] of the basis `t`:
+/// the full tangent T δ through [`plus`].
+fn plus_reduced(model: &Model, t: &[Vector6<f64>], s: &State, d: &[f64]) -> State {
+    let (m, n) = (t.len(), model.nv());
+    let mut full = vec![0.0; 12 + 2 * n];
+    for (j, tj) in t.iter().enumerate() {
+        for i in 0..6 {
+            full[i] += tj[i] * d[j];
+            full[6 + n + i] += tj[i] * d[m + n + j];
+        }
+    }
+    for k in 0..n {
+        full[6 + k] = d[m + k];
+        full[12 + n + k] = d[2 * m + n + k];
+    }
+    plus(model, s, &full)
+}
+
+/// `y₁ ⊖ y₀` read back on the basis `t` (Tᵀ of [`minus`]).
+fn minus_reduced(t: &[Vector6<f64>], n: usize, y1: &[f64], y0: &[f64]) -> Vec<f64> {
+    let full = minus(y1, y0);
+    let m = t.len();
+    let mut out = vec![0.0; 2 * (m + n)];
+    for (j, tj) in t.iter().enumerate() {
+        out[j] = (0..6).map(|i| tj[i] * full[i]).sum();
+        out[m + n + j] = (0..6).map(|i| tj[i] * full[6 + n + i]).sum();
+    }
+    for k in 0..n {
+        out[m + k] = full[6 + k];
+        out[2 * m + n + k] = full[12 + n + k];
+    }
+    out
+}
+
+/// A masked base's step ("masked flexible step model"): the
+/// FlexibleBaseSystem's under a constant torque bit for bit (both
+/// integrators), its tangent the free directions only, and A, B against
+/// central differences of the step on that tangent — on the trep bed (y
+/// only) and on ETS-VII with random masks of translations and none, one or
+/// three rotations, with random stiffness and damping in the free
+/// directions and gravity.
 #[test]
-fn masked_flexible_step_is_refused() {
+fn masked_flexible_step_is_the_systems_and_its_derivatives_match_differences() {
+    let (trep, trep_params) = common::trep();
+    let ets7 = robot("ets7");
+    let mut r = rng(77);
+    let cases: Vec<(&Model, BaseParameters)> = vec![
+        (&trep, trep_params),
+        (&ets7, random_masked(&mut r, &["x", "z", "yaw"])),
+        (&ets7, random_masked(&mut r, &["roll", "pitch", "yaw"])),
+        (&ets7, random_masked(&mut r, &["y", "pitch"])),
+        (&ets7, random_masked(&mut r, &["x", "y", "z"])),
+    ];
+    for (case, (model, params)) in cases.into_iter().enumerate() {
+        let n = model.nv();
+        let names = params.mask().names().join(" ");
+        let mut rest = State::zero(model);
+        rest.base_orientation = UnitQuaternion::from_euler_angles(0.3, -0.4, 1.1);
+        rest.base_position = Vector3::new(0.5, -0.2, 1.0);
+        let fb = FlexibleBaseModel::new(model, params, &rest)
+            .unwrap()
+            .with_gravity(Vector3::new(0.0, 0.0, -9.81))
+            .unwrap();
+        let t = basis_of(&fb);
+        let m = t.len();
+        // A state on the mask: deflected and moving in the free directions.
+        let mut defl = Vector6::zeros();
+        let mut rate = Vector6::zeros();
+        for k in fb.mask().indices() {
+            defl[k] = r.random_range(-0.2..0.2);
+            rate[k] = r.random_range(-0.5..0.5);
+        }
+        let q = DVector::from_fn(n, |_, _| r.random_range(-1.5..1.5));
+        let mut s = fb
+            .state_at(&q, &RestDisplacement::from_vector(defl))
+            .unwrap();
+        let w = fb.rest().to_world(&rate);
+        s.base_velocity = Vector3::new(w[0], w[1], w[2]);
+        s.base_angular_velocity = Vector3::new(w[3], w[4], w[5]);
+        s.qd = DVector::from_fn(n, |_, _| r.random_range(-1.0..1.0));
+        fb.check_state(&s).unwrap();
+        let u = DVector::from_fn(n, |i, _| (i as f64 * 1.3).cos() * 4.0);
+        let mut sys = fb.step_model().unwrap();
+        let tb = sys.base_basis();
+        assert_eq!(tb.ncols(), m);
+        for (j, tj) in t.iter().enumerate() {
+            assert!(
+                (tb.column(j) - tj).amax() < 1e-15,
+                "{names}: T_b column {j}"
+            );
+        }
+        let nt = sys.tangent_dim();
+        assert_eq!(nt, 2 * (m + n));
+        let y = flat(&s);
+        let h = 0.01;
+        for method in [StepMethod::Rk4, StepMethod::SemiImplicitEuler] {
+            let what = format!("case {case} [{names}] {method:?}");
+            let mut step = DiscreteStep::new(&sys, method);
+            let mut ours = vec![0.0; y.len()];
+            step.step(&mut sys, &y, u.as_slice(), h, &mut ours).unwrap();
+            let mut theirs = y.clone();
+            let mut flex = FlexibleBaseSystem::new(fb.clone(), ConstantTorque(u.clone()));
+            match method {
+                StepMethod::Rk4 => Rk4::new(y.len()).step(&mut flex, 0.0, &mut theirs, h),
+                StepMethod::SemiImplicitEuler => {
+                    SemiImplicitEuler::new(y.len()).step(&mut flex, 0.0, &mut theirs, h)
+                }
+            }
+            .unwrap();
+            assert!(ours == theirs, "{what}: the step differs from the system's");
+            let (mut a, mut b) = (DMatrix::zeros(nt, nt), DMatrix::zeros(nt, n));
+            let mut y1 = vec![0.0; y.len()];
+            step.derivatives(&mut sys, &y, u.as_slice(), h, &mut y1, &mut a, &mut b)
+                .unwrap();
+            assert!(
+                y1 == ours,
+                "{what}: the differentiated step is not the step"
+            );
+            let mut next = |s: &State, u: &DVector<f64>| {
+                let mut out = vec![0.0; y.len()];
+                step.step(&mut sys, &flat(s), u.as_slice(), h, &mut out)
+                    .unwrap();
+                out
+            };
+            let mut fd_a = DMatrix::zeros(nt, nt);
+            for k in 0..nt {
+                let mut d = vec![0.0; nt];
+                d[k] = EPS;
+                let p = minus_reduced(&t, n, &next(&plus_reduced(model, &t, &s, &d), &u), &y1);
+                d[k] = -EPS;
+                let mm = minus_reduced(&t, n, &next(&plus_reduced(model, &t, &s, &d), &u), &y1);
+                for row in 0..nt {
+                    fd_a[(row, k)] = (p[row] - mm[row]) / (2.0 * EPS);
+                }
+            }
+            let mut fd_b = DMatrix::zeros(nt, n);
+            for k in 0..n {
+                let (mut up, mut um) = (u.clone(), u.clone());
+                up[k] += EPS;
+                um[k] -= EPS;
+                let p = minus_reduced(&t, n, &next(&s, &up), &y1);
+                let mm = minus_reduced(&t, n, &next(&s, &um), &y1);
+                for row in 0..nt {
+                    fd_b[(row, k)] = (p[row] - mm[row]) / (2.0 * EPS);
+                }
+            }
+            assert!(rel(&format!("{what} A"), &a, &fd_a) < 1e-6);
+            assert!(rel(&format!("{what} B"), &b, &fd_b) < 1e-6);
+            // The step's own ⊕ / ⊖ are the test's.
+            let d: Vec<f64> = (0..nt).map(|k| 1e-3 * (k as f64 + 1.0).sin()).collect();
+            let mut moved = vec![0.0; y.len()];
+            sys.integrate(&y, &d, &mut moved);
+            let want = flat(&plus_reduced(model, &t, &s, &d));
+            let off = moved
+                .iter()
+                .zip(&want)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            assert!(off < 1e-14, "{what}: integrate off by {off:.1e}");
+            let mut back = vec![0.0; nt];
+            sys.difference(&y, &moved, &mut back);
+            let off = back
+                .iter()
+                .zip(&d)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            assert!(off < 1e-12, "{what}: difference off by {off:.1e}");
+        }
+    }
+}
+
+/// Random stiffness and damping (diagonal, rest frame) in the directions
+/// `free`, zero in the locked ones.
+fn random_masked(r: &mut impl Rng, free: &[&str]) -> BaseParameters {
+    let mask = DirectionMask::from_names(free).unwrap();
+    let (mut k, mut d) = ([0.0; 6], [0.0; 6]);
+    for i in mask.indices() {
+        k[i] = r.random_range(50.0..500.0);
+        d[i] = r.random_range(1.0..20.0);
+    }
+    BaseParameters::diagonal(k, d, mask).unwrap()
+}
+
+/// Two free rotations of three are a one-line error (their constraint is
+/// not holonomic), not wrong derivatives.
+#[test]
+fn masked_flexible_step_refuses_two_free_rotations() {
     let model = robot("ets7");
-    let mask = DirectionMask::from_names(&["roll", "pitch", "yaw"]).unwrap();
+    let mask = DirectionMask::from_names(&["x", "roll", "pitch"]).unwrap();
     let params =
-        BaseParameters::diagonal([0.0, 0.0, 0.0, 50.0, 50.0, 50.0], [0.0; 6], mask).unwrap();
+        BaseParameters::diagonal([10.0, 0.0, 0.0, 50.0, 50.0, 0.0], [0.0; 6], mask).unwrap();
     let fb = FlexibleBaseModel::new(&model, params, &State::zero(&model)).unwrap();
     let e = fb.step_model().unwrap_err().to_string();
-    assert!(e.contains("unmasked") && !e.contains('\n'), "{e}");
+    assert!(e.contains("two free rotations") && !e.contains('\n'), "{e}");
 }

@@ -4,12 +4,16 @@
 //! [`crate::simulate::FreeFloatingDynamics`] integrates under a constant
 //! torque law and a fixed wrench list.
 
-use nalgebra::{DMatrix, Matrix6, Vector3, Vector6};
+use nalgebra::{DMatrix, DVector, Matrix6, Matrix6xX, Vector3, Vector6};
 use spacearm_kinematics::State;
 use spacearm_model::{Model, Root};
 
 use super::kinematic::one_coordinate_joints;
-use super::layout::{flat_to_tangent_into, quaternion_to_rotation, tangent_to_flat_into};
+use super::layout::{
+    flat_to_tangent_into, quaternion_to_rotation, subspace_flat_to_tangent_into,
+    subspace_tangent_to_flat_into, tangent_to_flat_into,
+};
+use super::subspace::BaseSubspace;
 use super::StepModel;
 use crate::data::{DynamicsData, ExternalWrench};
 use crate::derivatives::{aba_derivatives, AbaDerivatives, DerivativesData};
@@ -35,12 +39,24 @@ use crate::simulate::apply_joint_damping;
 /// a flexible base's spring-damper for instance) enters through its
 /// derivatives w.r.t. the base pose and twist, through H⁻¹'s base columns.
 ///
-/// Limits: a free root (a planar or fixed root is a one-line error: its
-/// state's tangent is the root's, not the flat layout's), and joints of one
-/// coordinate each (revolute, prismatic; an inner floating, spherical or
-/// planar joint is a one-line error — its flat coordinates are not its
-/// tangent, and the Simulator's Munthe-Kaas stage corrections would have to
-/// be differentiated too).
+/// **A base held to a subspace** of its twists, `[v_b; ω_b] = T_b s` (T_b
+/// 6×m_b, world, constant): a planar root (m_b = 3, T_b the unit vectors
+/// of v_x, v_y, ω_z), a fixed root (m_b = 0), or a base model that gives a
+/// basis ([`BaseWrenchModel::velocity_basis`], a masked flexible base).
+/// The flat state stays the free layout (as the Simulator's); the tangent
+/// is the subspace's, `[δs, δq, δṡ, δq̇]` (2 (m_b + n)) with
+/// `[δr_b; δθ_b] = T_b δs` (δθ_b world, on the left) and `[δv_b; δω_b] =
+/// T_b δṡ` — on a planar root `[δx, δy, δψ, δq, δẋ, δẏ, δψ̇, δq̇]`, world.
+/// ν̇ is the Simulator's (`root_forward_dynamics` on a root, the base
+/// model's own route otherwise) and its derivatives come from RNEA's by
+/// the composition on the subspace (module `subspace`); both integrators
+/// take the flat route.
+///
+/// Limits: joints of one coordinate each (revolute, prismatic; an inner
+/// floating, spherical or planar joint is a one-line error — its flat
+/// coordinates are not its tangent, and the Simulator's Munthe-Kaas stage
+/// corrections would have to be differentiated too); a base model with a
+/// basis on a free root only.
 pub struct FreeFloatingStep<'a> {
     model: &'a Model,
     gravity: Vector3<f64>,
@@ -51,6 +67,11 @@ pub struct FreeFloatingStep<'a> {
     /// ∂[F_b; T_b]/∂[δr_b; δθ_b] and ∂[F_b; T_b]/∂[v_b; ω_b] of the base wrench.
     base_dx: Matrix6<f64>,
     base_dnu: Matrix6<f64>,
+    /// The base's subspace (a planar or fixed root, a constrained base
+    /// model); `None`: all six directions free.
+    sub: Option<BaseSubspace>,
+    /// ν̇ on the subspace (world, 6 + n).
+    nu_dot: DVector<f64>,
     state: State,
     tau: Vec<f64>,
     data: DynamicsData,
@@ -71,6 +92,32 @@ pub trait BaseWrenchModel {
         w: &mut Vector6<f64>,
         jac: Option<(&mut Matrix6<f64>, &mut Matrix6<f64>)>,
     ) -> Result<(), DynamicsError>;
+
+    /// For a base held to a constant subspace of its twists (a masked
+    /// flexible base): its basis T_b (6×m_b, world [v_b; ω_b], orthonormal
+    /// columns), read once by [`FreeFloatingStep::with_base_wrench`]. The
+    /// default, `None`: all six directions free.
+    fn velocity_basis(&self) -> Option<Matrix6xX<f64>> {
+        None
+    }
+
+    /// On a subspace: ν̇ (world, 6 + n) at the flat state `y` under the net
+    /// joint torques `tau` (the joint damping applied) into `nu_dot`, by
+    /// the very arithmetic of the base's own simulator (the step is then
+    /// that simulator's). `Ok(false)` (the default): the model has none.
+    fn accelerations(
+        &mut self,
+        _y: &[f64],
+        _tau: &[f64],
+        _nu_dot: &mut [f64],
+    ) -> Result<bool, DynamicsError> {
+        Ok(false)
+    }
+
+    /// Projects the flat state's base twist back onto the subspace after a
+    /// step, as the base's own simulator does (round-off only). The
+    /// default: nothing.
+    fn project_velocity(&self, _y: &mut [f64]) {}
 }
 
 impl std::fmt::Debug for FreeFloatingStep<'_> {
@@ -85,18 +132,17 @@ impl std::fmt::Debug for FreeFloatingStep<'_> {
 }
 
 impl<'a> FreeFloatingStep<'a> {
-    /// The step model of `model` (free root, one-coordinate joints), no
+    /// The step model of `model` (any root, one-coordinate joints), no
     /// gravity, no external wrench.
     pub fn new(model: &'a Model) -> Result<Self, DynamicsError> {
-        if model.root() != Root::Free {
-            return Err(DynamicsError::BadSetting(format!(
-                "the free-floating discrete step needs a free root (this model's is {}): \
-                 its state and tangent are the free base's",
-                model.root().name()
-            )));
-        }
         one_coordinate_joints(model)?;
+        let sub = match model.root() {
+            Root::Free => None,
+            _ => Some(BaseSubspace::of_root(model)?),
+        };
         Ok(Self {
+            sub,
+            nu_dot: DVector::zeros(6 + model.nv()),
             model,
             gravity: Vector3::zeros(),
             wrenches: Vec::new(),
@@ -152,24 +198,56 @@ impl<'a> FreeFloatingStep<'a> {
 
     /// The same with a base wrench of the state (added to the fixed ones at
     /// every evaluation, as the Simulator's base-wrench hook; differentiated
-    /// through [`BaseWrenchModel`]'s Jacobians).
-    pub fn with_base_wrench(mut self, base: Box<dyn BaseWrenchModel + 'a>) -> Self {
+    /// through [`BaseWrenchModel`]'s Jacobians), and the base held to the
+    /// model's subspace if it gives one ([`BaseWrenchModel::velocity_basis`];
+    /// on a free root only: a one-line error otherwise, as for a basis that
+    /// is not orthonormal).
+    pub fn with_base_wrench(
+        mut self,
+        base: Box<dyn BaseWrenchModel + 'a>,
+    ) -> Result<Self, DynamicsError> {
+        if let Some(tb) = base.velocity_basis() {
+            if self.model.root() != Root::Free {
+                return Err(DynamicsError::BadSetting(format!(
+                    "a base model with its own subspace needs a free root (this model's is {})",
+                    self.model.root().name()
+                )));
+            }
+            self.sub = Some(BaseSubspace::new(self.model, tb, false)?);
+        }
         self.base = Some(base);
-        self
+        Ok(self)
+    }
+
+    /// m_b: the base's degrees of freedom in the step's tangent (6 free, 3
+    /// planar, 0 fixed, the free directions of a constrained base).
+    pub fn base_dim(&self) -> usize {
+        self.sub.as_ref().map_or(6, BaseSubspace::dim)
+    }
+
+    /// T_b, the base's subspace (6×m_b, world; the identity for a free
+    /// base): `[δr_b; δθ_b] = T_b δs`, `[δv_b; δω_b] = T_b δṡ`.
+    pub fn base_basis(&self) -> Matrix6xX<f64> {
+        match &self.sub {
+            Some(s) => s.tb.clone(),
+            None => Matrix6xX::identity(6),
+        }
     }
 
     /// ν̇ = [v̇_b; ω̇_b; q̈] (world) at the flat state `y` under the joint
     /// torques `u`, with ∂ν̇/∂x, ∂ν̇/∂ν (the joint damping and the base
     /// wrench's dependence on the state included) and ∂ν̇/∂τ = H⁻¹ (its last
     /// n columns are ∂ν̇/∂u): the model's forward-dynamics derivatives in
-    /// the tangent of docs/CONVENTIONS.md (*Derivatives*).
+    /// the tangent of docs/CONVENTIONS.md (*Derivatives*). On a subspace
+    /// (see the type) in the free tangent as `T (∂ν̇_r/∂·) Tᵀ` (T =
+    /// blockdiag(T_b, I)): the root's `dfd_*` are `Tᵀ (·) T`.
     pub fn dynamics_derivatives(
         &mut self,
         y: &[f64],
         u: &[f64],
     ) -> Result<&AbaDerivatives, DynamicsError> {
         self.load(y, u, true)?;
-        self.differentiate()?;
+        self.differentiate(y)?;
         Ok(&self.out)
     }
 
@@ -224,7 +302,25 @@ impl<'a> FreeFloatingStep<'a> {
 
     /// ν̇ and its derivatives at the loaded state into `self.out`, the
     /// damping folded into ∂ν̇/∂q̇.
-    fn differentiate(&mut self) -> Result<(), DynamicsError> {
+    fn differentiate(&mut self, y: &[f64]) -> Result<(), DynamicsError> {
+        if self.sub.is_some() {
+            self.subspace_accelerations(y)?;
+            let base = self
+                .base
+                .is_some()
+                .then_some((&self.base_dx, &self.base_dnu));
+            let sub = self.sub.as_mut().expect("checked above");
+            return sub.differentiate(
+                self.model,
+                &mut self.derivs,
+                &self.state,
+                &self.nu_dot,
+                &self.gravity,
+                &self.loads,
+                base,
+                &mut self.out,
+            );
+        }
         aba_derivatives(
             self.model,
             &mut self.derivs,
@@ -260,6 +356,32 @@ impl<'a> FreeFloatingStep<'a> {
         }
         Ok(())
     }
+
+    /// ν̇ on the subspace at the loaded state into `self.nu_dot`, as the
+    /// Simulator computes it: the base model's own route, or on a root
+    /// `root_forward_dynamics` (`FreeFloatingDynamics`'s).
+    fn subspace_accelerations(&mut self, y: &[f64]) -> Result<(), DynamicsError> {
+        let sub = self.sub.as_ref().expect("a subspace");
+        if !sub.root {
+            let base = self.base.as_mut().expect("a subspace of a base model");
+            if !base.accelerations(y, &self.tau, self.nu_dot.as_mut_slice())? {
+                return Err(DynamicsError::BadSetting(
+                    "the constrained base model gives no accelerations on its subspace".into(),
+                ));
+            }
+            return Ok(());
+        }
+        let nu_dot_r = crate::root_forward_dynamics(
+            self.model,
+            &mut self.data,
+            &self.state,
+            &self.tau,
+            &self.gravity,
+            &self.loads,
+        )?;
+        self.nu_dot = crate::root_expand(self.model, &nu_dot_r)?;
+        Ok(())
+    }
 }
 
 impl StepModel for FreeFloatingStep<'_> {
@@ -268,7 +390,7 @@ impl StepModel for FreeFloatingStep<'_> {
     }
 
     fn tangent_dim(&self) -> usize {
-        12 + 2 * self.model.nv()
+        2 * (self.base_dim() + self.model.nv())
     }
 
     fn control_dim(&self) -> usize {
@@ -282,6 +404,13 @@ impl StepModel for FreeFloatingStep<'_> {
     /// `FreeFloatingDynamics::derivative` with τ_m = u.
     fn rate(&mut self, y: &[f64], u: &[f64], dy: &mut [f64]) -> Result<(), DynamicsError> {
         self.load(y, u, false)?;
+        let c = 7 + self.model.nv();
+        if self.sub.is_some() {
+            self.subspace_accelerations(y)?;
+            dy[c..].copy_from_slice(self.nu_dot.as_slice());
+            floating_base_configuration_rate(&y[..c], &y[c..], &mut dy[..c]);
+            return Ok(());
+        }
         let nu_dot = crate::aba(
             self.model,
             &mut self.data,
@@ -290,7 +419,6 @@ impl StepModel for FreeFloatingStep<'_> {
             &self.gravity,
             &self.loads,
         )?;
-        let c = 7 + self.model.nv();
         dy[c..].copy_from_slice(nu_dot.as_slice());
         floating_base_configuration_rate(&y[..c], &y[c..], &mut dy[..c]);
         Ok(())
@@ -305,7 +433,7 @@ impl StepModel for FreeFloatingStep<'_> {
         fu: &mut DMatrix<f64>,
     ) -> Result<(), DynamicsError> {
         self.load(y, u, true)?;
-        self.differentiate()?;
+        self.differentiate(y)?;
         let n = self.model.nv();
         let c = 7 + n;
         dy[c..].copy_from_slice(self.out.nu_dot.as_slice());
@@ -344,8 +472,12 @@ impl StepModel for FreeFloatingStep<'_> {
         fnu: &mut DMatrix<f64>,
         fu: &mut DMatrix<f64>,
     ) -> Result<bool, DynamicsError> {
+        if self.sub.is_some() {
+            // The tangent formula is the free base's.
+            return Ok(false);
+        }
         self.load(y, u, true)?;
-        self.differentiate()?;
+        self.differentiate(y)?;
         let n = self.model.nv();
         nu_dot.copy_from_slice(self.out.nu_dot.as_slice());
         fx.copy_from(&self.out.dnu_dot_dx);
@@ -355,14 +487,31 @@ impl StepModel for FreeFloatingStep<'_> {
     }
 
     fn tangent_to_flat(&self, y: &[f64], out: &mut DMatrix<f64>) {
-        tangent_to_flat_into(y, out);
+        match &self.sub {
+            Some(s) => subspace_tangent_to_flat_into(y, &s.tb, out),
+            None => tangent_to_flat_into(y, out),
+        }
     }
 
     fn flat_to_tangent(&self, y: &[f64], out: &mut DMatrix<f64>) {
-        flat_to_tangent_into(y, out);
+        match &self.sub {
+            Some(s) => subspace_flat_to_tangent_into(y, &s.tb, out),
+            None => flat_to_tangent_into(y, out),
+        }
     }
 
     fn normalize(&self, y: &mut [f64]) {
         normalize_base_quaternion(y);
+        if let Some(base) = &self.base {
+            base.project_velocity(y);
+        }
+    }
+
+    fn integrate(&self, y: &[f64], d: &[f64], out: &mut [f64]) {
+        super::layout::floating_integrate(y, d, self.sub.as_ref().map(|s| &s.tb), out);
+    }
+
+    fn difference(&self, y0: &[f64], y1: &[f64], out: &mut [f64]) {
+        super::layout::floating_difference(y0, y1, self.sub.as_ref().map(|s| &s.tb), out);
     }
 }

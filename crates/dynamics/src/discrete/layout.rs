@@ -4,7 +4,7 @@
 //!
 //! Quaternions [w, x, y, z], Hamilton product: `p ⊗ q = L(p) q = R(q) p`.
 
-use nalgebra::{DMatrix, Matrix4};
+use nalgebra::{DMatrix, Matrix4, Matrix6xX, Quaternion, UnitQuaternion, Vector3};
 
 /// `L(p)`: `p ⊗ q = L(p) q`.
 fn left(p: [f64; 4]) -> Matrix4<f64> {
@@ -120,6 +120,130 @@ pub(super) fn quaternion_to_rotation(y: &[f64]) -> [[f64; 4]; 3] {
     let n2 = w * w + x * x + yy * yy + z * z;
     let r = right([w, -x, -yy, -z]);
     std::array::from_fn(|i| std::array::from_fn(|j| 2.0 * r[(1 + i, j)] / n2))
+}
+
+/// On a base subspace `[v_b; ω_b] = T_b s` (T_b 6×m_b, world): `∂y/∂(tangent)`
+/// at the second-order flat `y` (13 + 2n) for the tangent `[δs, δq, δṡ,
+/// δq̇]` into `out` (flat × 2(m_b + n)): [`tangent_to_flat_into`] times
+/// blockdiag(T_b, I, T_b, I).
+pub fn subspace_tangent_to_flat_into(y: &[f64], tb: &Matrix6xX<f64>, out: &mut DMatrix<f64>) {
+    out.fill(0.0);
+    let (m, n) = (tb.ncols(), (y.len() - 13) / 2);
+    let c = 7 + n;
+    let r = right(quat(y));
+    for j in 0..m {
+        for i in 0..3 {
+            out[(i, j)] = tb[(i, j)];
+        }
+        for i in 0..4 {
+            out[(3 + i, j)] = (0..3).map(|k| 0.5 * r[(i, 1 + k)] * tb[(3 + k, j)]).sum();
+        }
+        for i in 0..6 {
+            out[(c + i, m + n + j)] = tb[(i, j)];
+        }
+    }
+    for k in 0..n {
+        out[(7 + k, m + k)] = 1.0;
+        out[(c + 6 + k, 2 * m + n + k)] = 1.0;
+    }
+}
+
+/// On a base subspace: the tangent `[δs, δq, δṡ, δq̇]` at the normalized
+/// `y` of a flat variation at `y` into `out` (2(m_b + n) × flat):
+/// blockdiag(T_bᵀ, I, T_bᵀ, I) times [`flat_to_tangent_into`] (T_b's
+/// columns orthonormal, so a variation along the subspace is read back
+/// exactly).
+pub fn subspace_flat_to_tangent_into(y: &[f64], tb: &Matrix6xX<f64>, out: &mut DMatrix<f64>) {
+    out.fill(0.0);
+    let (m, n) = (tb.ncols(), (y.len() - 13) / 2);
+    let c = 7 + n;
+    let e = quaternion_to_rotation(y);
+    for j in 0..m {
+        for i in 0..3 {
+            out[(j, i)] = tb[(i, j)];
+        }
+        for i in 0..4 {
+            out[(j, 3 + i)] = (0..3).map(|k| tb[(3 + k, j)] * e[k][i]).sum();
+        }
+        for i in 0..6 {
+            out[(m + n + j, c + i)] = tb[(i, j)];
+        }
+    }
+    for k in 0..n {
+        out[(m + k, 7 + k)] = 1.0;
+        out[(2 * m + n + k, c + 6 + k)] = 1.0;
+    }
+}
+
+fn unit(y: &[f64]) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_quaternion(Quaternion::new(y[3], y[4], y[5], y[6]))
+}
+
+/// `out = y ⊕ d` on the floating-base flat layout (either order, joints of
+/// one coordinate): r_b + δr_b, Q_b ← exp(δθ_b) ⊗ Q_b (world, left), the
+/// rest added; on a subspace (`tb`, second order) the tangent `[δs, δq,
+/// δṡ, δq̇]` is first mapped by blockdiag(T_b, I, T_b, I).
+pub fn floating_integrate(y: &[f64], d: &[f64], tb: Option<&Matrix6xX<f64>>, out: &mut [f64]) {
+    out.copy_from_slice(y);
+    let Some(tb) = tb else {
+        for k in 0..3 {
+            out[k] += d[k];
+        }
+        let q = UnitQuaternion::from_scaled_axis(Vector3::new(d[3], d[4], d[5])) * unit(y);
+        out[3..7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
+        for k in 7..y.len() {
+            out[k] += d[k - 1];
+        }
+        return;
+    };
+    let (m, n) = (tb.ncols(), (y.len() - 13) / 2);
+    let c = 7 + n;
+    let (mut x, mut v) = ([0.0; 6], [0.0; 6]);
+    for i in 0..6 {
+        x[i] = (0..m).map(|j| tb[(i, j)] * d[j]).sum();
+        v[i] = (0..m).map(|j| tb[(i, j)] * d[m + n + j]).sum();
+    }
+    for k in 0..3 {
+        out[k] += x[k];
+    }
+    let q = UnitQuaternion::from_scaled_axis(Vector3::new(x[3], x[4], x[5])) * unit(y);
+    out[3..7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
+    for k in 0..n {
+        out[7 + k] += d[m + k];
+        out[c + 6 + k] += d[2 * m + n + k];
+    }
+    for i in 0..6 {
+        out[c + i] += v[i];
+    }
+}
+
+/// `out = y₁ ⊖ y₀` ([`floating_integrate`]'s inverse): r₁ − r₀, the
+/// rotation vector of Q₁ ⊗ Q₀*, the rest subtracted; on a subspace the
+/// base parts read back by T_bᵀ.
+pub fn floating_difference(y0: &[f64], y1: &[f64], tb: Option<&Matrix6xX<f64>>, out: &mut [f64]) {
+    let mut x = [0.0; 6];
+    for k in 0..3 {
+        x[k] = y1[k] - y0[k];
+    }
+    let w = (unit(y1) * unit(y0).inverse()).scaled_axis();
+    x[3..6].copy_from_slice(w.as_slice());
+    let Some(tb) = tb else {
+        out[..6].copy_from_slice(&x);
+        for k in 7..y1.len() {
+            out[k - 1] = y1[k] - y0[k];
+        }
+        return;
+    };
+    let (m, n) = (tb.ncols(), (y0.len() - 13) / 2);
+    let c = 7 + n;
+    for j in 0..m {
+        out[j] = (0..6).map(|i| tb[(i, j)] * x[i]).sum();
+        out[m + n + j] = (0..6).map(|i| tb[(i, j)] * (y1[c + i] - y0[c + i])).sum();
+    }
+    for k in 0..n {
+        out[m + k] = y1[7 + k] - y0[7 + k];
+        out[2 * m + n + k] = y1[c + 6 + k] - y0[c + 6 + k];
+    }
 }
 
 #[cfg(test)]

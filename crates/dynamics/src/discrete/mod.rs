@@ -45,6 +45,7 @@
 mod free_floating;
 mod kinematic;
 mod layout;
+mod subspace;
 
 use nalgebra::DMatrix;
 
@@ -52,7 +53,10 @@ use crate::error::{check_len, check_shape, DynamicsError};
 
 pub use free_floating::{BaseWrenchModel, FreeFloatingStep};
 pub use kinematic::KinematicStep;
-pub use layout::{flat_to_tangent_into, tangent_to_flat_into};
+pub use layout::{
+    flat_to_tangent_into, floating_difference, floating_integrate, subspace_flat_to_tangent_into,
+    subspace_tangent_to_flat_into, tangent_to_flat_into,
+};
 
 /// The integration method of a step, as the Simulator's
 /// [`crate::simulate::IntegratorChoice`] fixed-step rules.
@@ -98,6 +102,18 @@ pub trait StepModel {
     /// Projects y back onto the manifold (renormalizes the quaternion), as
     /// the Simulator's system does after each step.
     fn normalize(&self, y: &mut [f64]);
+    /// `out = y ⊕ d`: the flat state reached from `y` along the tangent `d`
+    /// (the tangent A and B are written in). The default is the
+    /// floating-base layout's ([`floating_integrate`]: exp(δθ_b) ⊗ Q_b,
+    /// the rest added).
+    fn integrate(&self, y: &[f64], d: &[f64], out: &mut [f64]) {
+        floating_integrate(y, d, None, out);
+    }
+    /// `out = y₁ ⊖ y₀`, the inverse of [`StepModel::integrate`]; the
+    /// default is the floating-base layout's ([`floating_difference`]).
+    fn difference(&self, y0: &[f64], y1: &[f64], out: &mut [f64]) {
+        floating_difference(y0, y1, None, out);
+    }
     /// For a second-order model, the configuration rate `ẋ = g(x, ν)` the
     /// semi-implicit step uses ([`crate::integrate::OdeSystem::configuration_rate`]);
     /// the default is the floating-base layout's

@@ -50,7 +50,41 @@ pub(super) fn flat_minus(y1: &[f64], y0: &[f64], out: &mut [f64]) {
     }
 }
 
-/// A and B of `step` against central differences of the step.
+/// The full tangent (free base, 6 + n per order) of a root's tangent `d`
+/// (its base entries `base` of the free twist, then the joints; `second`:
+/// the velocity half follows the same way).
+pub(super) fn expand_root(base: &[usize], n: usize, second: bool, d: &[f64]) -> Vec<f64> {
+    let m = base.len();
+    let halves = if second { 2 } else { 1 };
+    let mut full = vec![0.0; halves * (6 + n)];
+    for h in 0..halves {
+        let (o, of) = (h * (m + n), h * (6 + n));
+        for (j, &k) in base.iter().enumerate() {
+            full[of + k] = d[o + j];
+        }
+        full[of + 6..of + 6 + n].copy_from_slice(&d[o + m..o + m + n]);
+    }
+    full
+}
+
+/// [`expand_root`]'s inverse: the root's entries of a full tangent.
+pub(super) fn reduce_root(base: &[usize], n: usize, second: bool, full: &[f64]) -> Vec<f64> {
+    let m = base.len();
+    let halves = if second { 2 } else { 1 };
+    let mut d = vec![0.0; halves * (m + n)];
+    for h in 0..halves {
+        let (o, of) = (h * (m + n), h * (6 + n));
+        for (j, &k) in base.iter().enumerate() {
+            d[o + j] = full[of + k];
+        }
+        d[o + m..o + m + n].copy_from_slice(&full[of + 6..of + 6 + n]);
+    }
+    d
+}
+
+/// A and B of `step` against central differences of the step, on the
+/// tangent of the model's root (the free base's entries `base`: 0..6 on a
+/// free root).
 pub(super) fn check_against_differences<M: StepModel>(
     name: &str,
     model: &mut M,
@@ -59,7 +93,22 @@ pub(super) fn check_against_differences<M: StepModel>(
     u: &[f64],
     h: f64,
 ) {
+    check_root_against_differences(name, &[0, 1, 2, 3, 4, 5], model, step, y, u, h)
+}
+
+/// [`check_against_differences`] on a root's tangent.
+pub(super) fn check_root_against_differences<M: StepModel>(
+    name: &str,
+    base: &[usize],
+    model: &mut M,
+    step: &mut DiscreteStep,
+    y: &[f64],
+    u: &[f64],
+    h: f64,
+) {
     let (ny, nt, nu) = (model.flat_dim(), model.tangent_dim(), model.control_dim());
+    let second = model.configuration_len().is_some();
+    let n = if second { (ny - 13) / 2 } else { ny - 7 };
     let (mut a, mut b) = (DMatrix::zeros(nt, nt), DMatrix::zeros(nt, nu));
     let mut y1 = vec![0.0; ny];
     step.derivatives(model, y, u, h, &mut y1, &mut a, &mut b)
@@ -68,6 +117,13 @@ pub(super) fn check_against_differences<M: StepModel>(
     step.step(model, y, u, h, &mut plain).unwrap();
     let same = y1.iter().zip(&plain).all(|(a, b)| a == b);
     assert!(same, "{name}: the differentiated step is not the step");
+    let flat_plus =
+        |y: &[f64], d: &[f64], out: &mut [f64]| flat_plus(y, &expand_root(base, n, second, d), out);
+    let flat_minus = |y1: &[f64], y0: &[f64], out: &mut [f64]| {
+        let mut full = vec![0.0; ny - 1];
+        flat_minus(y1, y0, &mut full);
+        out.copy_from_slice(&reduce_root(base, n, second, &full));
+    };
     let eps = 1e-6;
     let (mut yp, mut ym, mut sp, mut sm) =
         (vec![0.0; ny], vec![0.0; ny], vec![0.0; ny], vec![0.0; ny]);
@@ -370,20 +426,96 @@ fn semi_implicit_tangent_route_equals_the_flat_route() {
     }
 }
 
-/// A planar or fixed root and an inner multi-DoF joint are one-line
-/// errors, not wrong derivatives.
+/// On a planar and a fixed root the torque-driven step is the Simulator's
+/// (FreeFloatingDynamics, which solves the root's forward dynamics, under a
+/// constant torque law with gravity and wrenches) bit for bit, its tangent
+/// is the root's ([δx, δy, δψ, δq, δẋ, δẏ, δψ̇, δq̇] planar, [δq, δq̇]
+/// fixed), and A, B match central differences of the step on it.
+#[test]
+fn root_step_is_the_simulators_and_its_derivatives_match_differences() {
+    use spacearm_model::Root;
+    for (i, robot) in ["ets7", "ur5"].iter().enumerate() {
+        let path = spacearm_test_support::robot_path(robot);
+        for root in [Root::Planar, Root::Fixed] {
+            let mut opts = spacearm_model::LoadOptions::default().root(root);
+            if i == 0 {
+                opts = opts.damping("joint2", 0.4);
+            }
+            let model = Model::from_urdf_file_with(&path, &opts).unwrap();
+            let name = format!("{} on a {} root", model.name(), root.name());
+            let n = model.nv();
+            let mut r = rng(500 + i as u64);
+            let mut s = random_state(&model, &mut r, &StateSpread::moving(1.5));
+            // The root's twist only (planar: v_x, v_y, ω_z; fixed: none).
+            let keep = root.base_indices();
+            for k in 0..3 {
+                if !keep.contains(&k) {
+                    s.base_velocity[k] = 0.0;
+                }
+                if !keep.contains(&(3 + k)) {
+                    s.base_angular_velocity[k] = 0.0;
+                }
+            }
+            let u = random_dvec(&mut r, n, 2.0);
+            let g = Vector3::new(0.3, -1.2, -9.81);
+            let w = vec![ExternalWrench {
+                body: model.nbodies() - 1,
+                point_in_body: Vector3::new(0.1, -0.2, 0.05),
+                force: Vector3::new(1.0, -2.0, 0.5),
+                torque: Vector3::new(0.2, 0.1, -0.3),
+            }];
+            let mut sys = FreeFloatingStep::new(&model)
+                .unwrap()
+                .with_gravity(g)
+                .unwrap()
+                .with_external_wrenches(w.clone())
+                .unwrap();
+            assert_eq!(sys.tangent_dim(), 2 * (keep.len() + n), "{name}");
+            let mut y = vec![0.0; 13 + 2 * n];
+            pack_state(&s, &mut y);
+            let dt = 0.02;
+            for method in [StepMethod::Rk4, StepMethod::SemiImplicitEuler] {
+                let mut step = DiscreteStep::new(&sys, method);
+                let mut ours = vec![0.0; y.len()];
+                step.step(&mut sys, &y, u.as_slice(), dt, &mut ours)
+                    .unwrap();
+                let uu = u.clone();
+                let law = state_law(move |_, _, tau: &mut [f64]| {
+                    tau.copy_from_slice(uu.as_slice());
+                    Ok(())
+                });
+                let mut sim = crate::simulate::FreeFloatingDynamics::new(&model, law)
+                    .with_gravity(g)
+                    .with_external_wrenches(w.clone());
+                let mut theirs = y.clone();
+                match method {
+                    StepMethod::Rk4 => Rk4::new(y.len()).step(&mut sim, 0.0, &mut theirs, dt),
+                    StepMethod::SemiImplicitEuler => {
+                        SemiImplicitEuler::new(y.len()).step(&mut sim, 0.0, &mut theirs, dt)
+                    }
+                }
+                .unwrap();
+                assert!(
+                    ours == theirs,
+                    "{name} {method:?}: the step differs from the Simulator's"
+                );
+                check_root_against_differences(
+                    &name,
+                    keep,
+                    &mut sys,
+                    &mut step,
+                    &y,
+                    u.as_slice(),
+                    dt,
+                );
+            }
+        }
+    }
+}
+
+/// An inner multi-DoF joint is a one-line error, not wrong derivatives.
 #[test]
 fn free_floating_step_refuses_what_it_cannot_differentiate() {
-    let path = spacearm_test_support::robot_path("ets7");
-    for root in [spacearm_model::Root::Planar, spacearm_model::Root::Fixed] {
-        let opts = spacearm_model::LoadOptions {
-            root,
-            ..Default::default()
-        };
-        let m = Model::from_urdf_file_with(&path, &opts).unwrap();
-        let e = FreeFloatingStep::new(&m).unwrap_err().to_string();
-        assert!(e.contains("free root") && !e.contains('\n'), "{e}");
-    }
     let shape = spacearm_test_support::TreeShape::default();
     let m = spacearm_test_support::random_mixed_tree(7, 6, shape);
     assert!(!m.all_single_dof());

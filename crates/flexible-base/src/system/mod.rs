@@ -61,6 +61,7 @@ use crate::error::FlexError;
 
 mod run;
 
+pub(crate) use run::project_base_twist;
 pub use run::{energy, Energy, FlexibleBaseSystem, PowerBalance};
 
 /// Tolerance of the mask check on a state ([`FlexibleBaseModel::check_state`]):

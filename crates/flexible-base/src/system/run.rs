@@ -196,28 +196,7 @@ impl<'a, C: TorqueLaw<FlexibleBaseModel<'a>, Snapshot>> OdeSystem for FlexibleBa
 
     fn normalize(&self, y: &mut [f64]) {
         normalize_base_quaternion(y);
-        let mask = self.fb.mask();
-        if mask.is_full() {
-            return;
-        }
-        // Project the base twist back onto the allowed directions (removes
-        // round-off only: the dynamics keeps it there).
-        let n = self.fb.dof();
-        let o = 7 + n;
-        let mut w = Vector6::zeros();
-        for k in 0..6 {
-            w[k] = y[o + k];
-        }
-        let mut r = self.fb.rest().to_rest(&w);
-        for k in 0..6 {
-            if !mask.is_allowed(k) {
-                r[k] = 0.0;
-            }
-        }
-        let back = self.fb.rest().to_world(&r);
-        for k in 0..6 {
-            y[o + k] = back[k];
-        }
+        project_base_twist(&self.fb, y);
     }
 
     fn configuration_len(&self) -> Option<usize> {
@@ -271,5 +250,31 @@ impl<'a, C: TorqueLaw<FlexibleBaseModel<'a>, Snapshot>> SimulatedSystem
     fn joint_torque(&mut self, t: f64, y: &[f64]) -> Result<Option<&[f64]>, DynamicsError> {
         self.evaluate(t, y).map_err(|e| e.into_dynamics(t))?;
         Ok(Some(self.tau.as_slice()))
+    }
+}
+
+/// Projects the base twist of the flat state `y` (second-order layout)
+/// back onto the mask's allowed directions (rest frame), as
+/// [`FlexibleBaseSystem`]'s normalization does after each step: removes
+/// round-off only (the dynamics keeps it there). Nothing without a mask.
+pub(crate) fn project_base_twist(fb: &FlexibleBaseModel<'_>, y: &mut [f64]) {
+    let mask = fb.mask();
+    if mask.is_full() {
+        return;
+    }
+    let o = 7 + fb.dof();
+    let mut w = Vector6::zeros();
+    for k in 0..6 {
+        w[k] = y[o + k];
+    }
+    let mut r = fb.rest().to_rest(&w);
+    for k in 0..6 {
+        if !mask.is_allowed(k) {
+            r[k] = 0.0;
+        }
+    }
+    let back = fb.rest().to_world(&r);
+    for k in 0..6 {
+        y[o + k] = back[k];
     }
 }
