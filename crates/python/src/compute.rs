@@ -2,15 +2,25 @@
 //! J_m, the generalized Jacobian, H (CRBA), c, inverse (RNEA) and forward
 //! (ABA) dynamics with external wrenches at named frames, momentum. World
 //! frame, SpaceDyn's layout ν = [v_b; ω_b; q̇] (docs/CONVENTIONS.md).
+//!
+//! On a planar or fixed root (docs/CONVENTIONS.md, "Root joint") every
+//! quantity is the root's, over ν_r = [the root's m_b base entries; q̇]
+//! (m_b + n, as `spacearm eval --root` and the C API give them): H_r, c_r,
+//! τ_r, ν̇_r, the root's momentum (m_b), [J_b P | J_m] and the root's
+//! generalized Jacobian — the library's `spacearm_dynamics::root_*`
+//! functions; the free root keeps its allocation-free kernels.
 
+use nalgebra::{DMatrix, DVector};
 use nalgebra::{Vector3, Vector6};
 use numpy::{PyArrayDyn, PyReadonlyArrayDyn, PyReadwriteArrayDyn};
 use pyo3::prelude::*;
 use spacearm_dynamics::{
     aba, crba, generalized_jacobian, momentum, momentum_about_com, nonlinear_effects, rnea,
-    ExternalWrench,
+    root_forward_dynamics, root_generalized_jacobian, root_inertia, root_inverse_dynamics,
+    root_momentum, root_nonlinear_effects, root_select_columns, ExternalWrench,
 };
 use spacearm_kinematics::{forward_kinematics, frame_jacobian_into};
+use spacearm_model::Root;
 
 use crate::batch::{failed, put_rows, run, run_out, PerState, StateArgs, States};
 use crate::model::PyModel;
@@ -66,7 +76,7 @@ fn center_of_mass<'py>(
 
 /// A quantity of `frame` for every state, by `what`: `"pose"` (12:
 /// position (3), rotation world-from-frame (3×3, rows)), `"jacobian"`
-/// ([J_b | J_m], 6 × (6 + n), rows linear then angular: the frame origin's
+/// ([J_b | J_m], 6 × (m_b + n), rows linear then angular: the frame origin's
 /// twist is J_b [v_b; ω_b] + J_m q̇) or `"generalized_jacobian"` (J* = J_m −
 /// J_b H_b⁻¹ H_bm, 6 × n); into `out` when given.
 #[pyfunction]
@@ -82,6 +92,7 @@ fn frame_quantity<'py>(
     let f = model.frame(frame)?;
     let m = &*model.model;
     let n = m.dof();
+    let mb = m.nbase();
     let st = States::new(m, &state)?;
     match what {
         "pose" => run_out(py, m, &st, &[12], out, |w, _, out| {
@@ -91,25 +102,38 @@ fn frame_quantity<'py>(
             put_rows(&mut out[3..], &p.rotation);
             Ok(())
         }),
-        "jacobian" => run_out(py, m, &st, &[6, 6 + n], out, |w, _, out| {
+        "jacobian" => run_out(py, m, &st, &[6, mb + n], out, |w, _, out| {
             forward_kinematics(m, &mut w.kin, &w.state);
             let p = w.kin.frame_pose(m, f).translation;
             let jb = spacearm_kinematics::base_jacobian(&p, &w.state.base_position);
             frame_jacobian_into(m, &w.kin, f, &mut w.jm);
+            let jb = root_select_columns(m.root(), &jb);
             let j = &w.jm;
             for r in 0..6 {
-                for c in 0..6 {
-                    out[r * (6 + n) + c] = jb[(r, c)];
+                for c in 0..mb {
+                    out[r * (mb + n) + c] = jb[(r, c)];
                 }
                 for c in 0..n {
-                    out[r * (6 + n) + 6 + c] = j[(r, c)];
+                    out[r * (mb + n) + mb + c] = j[(r, c)];
                 }
             }
             Ok(())
         }),
         "generalized_jacobian" => run_out(py, m, &st, &[6, n], out, |w, _, out| {
-            let g = generalized_jacobian(m, &mut w.kin, &mut w.dynamics, &w.state, f)
-                .map_err(failed("the generalized Jacobian"))?;
+            let fail = failed("the generalized Jacobian");
+            if m.root() == Root::Free {
+                let g = generalized_jacobian(m, &mut w.kin, &mut w.dynamics, &w.state, f)
+                    .map_err(fail)?;
+                put_rows(out, &g);
+                return Ok(());
+            }
+            forward_kinematics(m, &mut w.kin, &w.state);
+            let p = w.kin.frame_pose(m, f).translation;
+            let jb = spacearm_kinematics::base_jacobian(&p, &w.state.base_position);
+            frame_jacobian_into(m, &w.kin, f, &mut w.jm);
+            let jm = DMatrix::from_column_slice(6, n, w.jm.as_slice());
+            let h = crba(m, &mut w.dynamics, &w.state).map_err(&fail)?;
+            let g = root_generalized_jacobian(m, h, &jb, &jm).map_err(fail)?;
             put_rows(out, &g);
             Ok(())
         }),
@@ -121,7 +145,8 @@ fn frame_quantity<'py>(
     }
 }
 
-/// H, the generalized inertia (6 + n, 6 + n) (SpaceDyn's `calc_hh`).
+/// H, the generalized inertia (m_b + n)² (SpaceDyn's `calc_hh`; H_r on a
+/// planar or fixed root).
 #[pyfunction]
 #[pyo3(signature = (model, state, out=None))]
 fn crba_<'py>(
@@ -132,16 +157,21 @@ fn crba_<'py>(
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     let m = &*model.model;
     let st = States::new(m, &state)?;
-    let d = 6 + m.dof();
+    let d = m.nbase() + m.dof();
     run_out(py, m, &st, &[d, d], out, |w, _, out| {
-        let h = crba(m, &mut w.dynamics, &w.state).map_err(failed("H"))?;
         // H is symmetric: its column-major storage is its row-major one.
-        out.copy_from_slice(h.as_slice());
+        if m.root() == Root::Free {
+            let h = crba(m, &mut w.dynamics, &w.state).map_err(failed("H"))?;
+            out.copy_from_slice(h.as_slice());
+        } else {
+            let h = root_inertia(m, &mut w.dynamics, &w.state).map_err(failed("H"))?;
+            out.copy_from_slice(h.as_slice());
+        }
         Ok(())
     })
 }
 
-/// c, the velocity and gravity terms (6 + n): inverse dynamics at ν̇ = 0.
+/// c, the velocity and gravity terms (m_b + n): inverse dynamics at ν̇ = 0.
 #[pyfunction]
 fn nonlinear_effects_<'py>(
     py: Python<'py>,
@@ -152,15 +182,22 @@ fn nonlinear_effects_<'py>(
     let m = &*model.model;
     let g = self::gravity(gravity)?;
     let st = States::new(m, &state)?;
-    run(py, m, &st, &[6 + m.dof()], |w, _, out| {
-        let c = nonlinear_effects(m, &mut w.dynamics, &w.state, &g).map_err(failed("c"))?;
-        out.copy_from_slice(c.as_slice());
+    run(py, m, &st, &[m.nbase() + m.dof()], |w, _, out| {
+        if m.root() == Root::Free {
+            let c = nonlinear_effects(m, &mut w.dynamics, &w.state, &g).map_err(failed("c"))?;
+            out.copy_from_slice(c.as_slice());
+        } else {
+            let c =
+                root_nonlinear_effects(m, &mut w.dynamics, &w.state, &g).map_err(failed("c"))?;
+            out.copy_from_slice(c.as_slice());
+        }
         Ok(())
     })
 }
 
 /// Inverse (`which="rnea"`) or forward (`"aba"`) dynamics with gravity and
-/// external `wrenches`, into `out` when given. RNEA: [F_b; T_b; τ] (6 + n)
+/// external `wrenches`, into `out` when given (sizes m_b + n: the root's
+/// entries on a planar or fixed root). RNEA: [F_b; T_b; τ] (6 + n)
 /// for ν̇ = `input` ([v̇_b; ω̇_b; q̈], world), T_b about the base origin
 /// (SpaceDyn's `r_ne`). ABA: ν̇ = [v̇_b; ω̇_b; q̈] (6 + n) for the joint
 /// torques τ = `input` (n), no base wrench besides `wrenches` (SpaceDyn's
@@ -180,14 +217,23 @@ fn dynamics<'py>(
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     let m = &*model.model;
     let n = m.dof();
+    let d = m.nbase() + n;
     let g = self::gravity(gravity)?;
     let ext = self::wrenches(model, &wrenches)?;
     let st = States::new(m, &state)?;
+    let free = m.root() == Root::Free;
     match which {
         "rnea" => {
-            let acc = PerState::new("acceleration", &input, &[6 + n], &st)?;
-            run_out(py, m, &st, &[6 + n], out, |w, k, out| {
+            let acc = PerState::new("acceleration", &input, &[d], &st)?;
+            run_out(py, m, &st, &[d], out, |w, k, out| {
                 let a = acc.at(k);
+                if !free {
+                    let a_r = DVector::from_column_slice(a);
+                    let f = root_inverse_dynamics(m, &mut w.dynamics, &w.state, &a_r, &g, &ext)
+                        .map_err(failed("inverse dynamics"))?;
+                    out.copy_from_slice(f.as_slice());
+                    return Ok(());
+                }
                 let acc_k = &mut w.acc;
                 acc_k.base_acceleration = Vector3::new(a[0], a[1], a[2]);
                 acc_k.base_angular_acceleration = Vector3::new(a[3], a[4], a[5]);
@@ -200,7 +246,14 @@ fn dynamics<'py>(
         }
         "aba" => {
             let tau = PerState::new("tau", &input, &[n], &st)?;
-            run_out(py, m, &st, &[6 + n], out, |w, k, out| {
+            run_out(py, m, &st, &[d], out, |w, k, out| {
+                if !free {
+                    let a =
+                        root_forward_dynamics(m, &mut w.dynamics, &w.state, tau.at(k), &g, &ext)
+                            .map_err(failed("forward dynamics"))?;
+                    out.copy_from_slice(a.as_slice());
+                    return Ok(());
+                }
                 let a = aba(m, &mut w.dynamics, &w.state, tau.at(k), &g, &ext)
                     .map_err(failed("forward dynamics"))?;
                 out.copy_from_slice(a.as_slice());
@@ -230,7 +283,20 @@ fn momentum_<'py>(
         }
     };
     let m = &*model.model;
+    let root = m.root();
+    if root != Root::Free && com {
+        return Err(value_error(format!(
+            "the momentum about the centre of mass is a free-root quantity; the model has the {root} root (give about=\"base\")"
+        )));
+    }
     let st = States::new(m, &state)?;
+    if root != Root::Free {
+        return run(py, m, &st, &[m.nbase()], |w, _, out| {
+            let v = root_momentum(m, &mut w.dynamics, &w.state).map_err(failed("the momentum"))?;
+            out.copy_from_slice(v.as_slice());
+            Ok(())
+        });
+    }
     run(py, m, &st, &[6], |w, _, out| {
         let v: Vector6<f64> = if com {
             momentum_about_com(m, &mut w.dynamics, &w.state)

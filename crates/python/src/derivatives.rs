@@ -61,6 +61,13 @@ fn dynamics_derivatives<'py>(
     out: Option<PyReadwriteArrayDyn<'py, f64>>,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     let m = &*model.model;
+    let root = m.root();
+    if root != spacearm_model::Root::Free {
+        return Err(crate::value_error(format!(
+            "{which}_derivatives are computed on the free root only; the model has the {root} root \
+             (Model.eval(state, derivatives=True) gives the root's derivative keys)"
+        )));
+    }
     let n = m.nv();
     let d = 6 + n;
     let g = self::gravity(gravity)?;

@@ -178,45 +178,55 @@ class Model:
         return p[..., :3], p[..., 3:].reshape(lead + (3, 3))
 
     def frame_jacobian(self, state, frame, out=None):
-        """(J_b (6, 6), J_m (6, n)) of ``frame``'s origin, rows linear then
-        angular: twist = J_b [v_b; w_b] + J_m qd. ``out``: a float64 array
-        of shape ([N,] 6, 6 + n) to write [J_b | J_m] into (no allocation;
-        the two results are views of it)."""
+        """(J_b (6, m_b), J_m (6, n)) of ``frame``'s origin, rows linear then
+        angular: twist = J_b [v_b; w_b] + J_m qd (on a planar root J_b's
+        columns are those of the base rates [xd, yd, yaw rate], on a fixed
+        root it has none). ``out``: a float64 array of shape ([N,] 6, m_b + n)
+        to write [J_b | J_m] into (no allocation; the two results are views
+        of it)."""
         j = _native.frame_quantity(self._m, state, str(frame), "jacobian", out)
-        return j[..., :6], j[..., 6:]
+        mb = self.nbase
+        return j[..., :mb], j[..., mb:]
 
     def generalized_jacobian(self, state, frame):
         """J* = J_m - J_b H_b^-1 H_bm (6, n) of ``frame`` (SpaceDyn's calc_gj):
-        the frame twist per joint rate with zero momentum."""
+        the frame twist per joint rate with zero momentum (the root's blocks
+        on a planar root, J_m on a fixed one)."""
         return _native.frame_quantity(self._m, state, str(frame), "generalized_jacobian")
 
     # -- dynamics ------------------------------------------------------------
     def crba(self, state, out=None):
-        """H, the generalized inertia (6 + n, 6 + n) (SpaceDyn's calc_hh);
-        written into ``out`` (float64, the result's shape) when given."""
+        """H, the generalized inertia (m_b + n, m_b + n) (SpaceDyn's calc_hh;
+        on a planar or fixed root the root's H_r, over [the root's base rates;
+        qd]: docs/CONVENTIONS.md "Root joint"); written into ``out`` (float64,
+        the result's shape) when given."""
         return _native.crba(self._m, state, out)
 
     def inertia_blocks(self, state):
-        """H's blocks {"H_b" (6, 6), "H_bm" (6, n), "H_m" (n, n)} (views)."""
+        """H's blocks {"H_b" (m_b, m_b), "H_bm" (m_b, n), "H_m" (n, n)} (views)."""
         h = self.crba(state)
-        return {"H_b": h[..., :6, :6], "H_bm": h[..., :6, 6:], "H_m": h[..., 6:, 6:]}
+        mb = self.nbase
+        return {"H_b": h[..., :mb, :mb], "H_bm": h[..., :mb, mb:], "H_m": h[..., mb:, mb:]}
 
     def nonlinear_effects(self, state, gravity=(0.0, 0.0, 0.0)):
-        """c (6 + n): inverse dynamics at zero acceleration (velocity terms and
-        gravity, world m/s^2)."""
+        """c (m_b + n): inverse dynamics at zero acceleration (velocity terms
+        and gravity, world m/s^2)."""
         return _native.nonlinear_effects(self._m, state, _vec3(gravity, "gravity"))
 
     def rnea(self, state, acceleration, gravity=(0.0, 0.0, 0.0), wrenches=None, out=None):
-        """Inverse dynamics [F_b; T_b; tau] (6 + n) for the acceleration
-        [dv_b; dw_b; qdd] (6 + n, world), T_b about the base origin.
+        """Inverse dynamics [F_b; T_b; tau] (m_b + n) for the acceleration
+        [dv_b; dw_b; qdd] (m_b + n, world), T_b about the base origin (on a
+        planar root [F_x; F_y; T_z; tau] for [xdd; ydd; yaw acc; qdd], on a
+        fixed root tau for qdd).
         wrenches: {frame: (force, torque)} (world, applied at the frame
         origin) or [(frame, force, torque)]. ``out``: as in :meth:`crba`."""
         return _native.dynamics(self._m, state, "rnea", _arr(acceleration, "acceleration"),
                                 _vec3(gravity, "gravity"), _wrenches(wrenches), out)
 
     def aba(self, state, tau, gravity=(0.0, 0.0, 0.0), wrenches=None, out=None):
-        """Forward dynamics [dv_b; dw_b; qdd] (6 + n) for joint torques tau
-        (n), no base actuation, external ``wrenches`` as in :meth:`rnea`,
+        """Forward dynamics [dv_b; dw_b; qdd] (m_b + n, the root's entries as
+        in :meth:`rnea`) for joint torques tau (n), no base actuation,
+        external ``wrenches`` as in :meth:`rnea`,
         ``out`` as in :meth:`crba`."""
         return _native.dynamics(self._m, state, "aba", _arr(tau, "tau"),
                                 _vec3(gravity, "gravity"), _wrenches(wrenches), out)
@@ -227,7 +237,9 @@ class Model:
         derivatives of :meth:`rnea` in the tangent convention of
         docs/CONVENTIONS.md (Derivatives: columns [dr_b; dtheta_b (world,
         on the left); dq] or dnu, H's order). ``out``: a (3, 6 + n, 6 + n)
-        array (leading N when batched) the three are written into."""
+        array (leading N when batched) the three are written into. Free
+        root only (an error on a planar or fixed one: ``eval(state,
+        derivatives=True)`` gives the root's derivative keys)."""
         r = _native.dynamics_derivatives(self._m, state, "rnea",
                                          _arr(acceleration, "acceleration"),
                                          _vec3(gravity, "gravity"), _wrenches(wrenches), out)
@@ -244,7 +256,10 @@ class Model:
 
     def momentum(self, state, about="base"):
         """[P; L] (6): linear momentum and angular momentum about the base
-        origin (``about="base"``, H[:6] nu) or the centre of mass ("com")."""
+        origin (``about="base"``, H[:6] nu) or the centre of mass ("com").
+        On a planar root [P_x; P_y; L_z] (3, L_z about the world z axis
+        through the base origin), on a fixed root empty; "com" is a
+        free-root quantity (an error on the others)."""
         return _native.momentum(self._m, state, about)
 
     # -- reaction null space ---------------------------------------------------

@@ -1,0 +1,141 @@
+"""The planar and fixed roots through the Python package, against Pinocchio
+(pin 4.1) built from the same URDF with JointModelPlanar as the root joint
+(planar) and with no root joint (fixed): H, c, inverse and forward
+dynamics, the root's momentum, the frame Jacobian and the generalized
+Jacobian, within 1e-10 of each quantity's largest entry.
+
+Conversion (docs/CONVENTIONS.md, "Root joint"): spacearm's planar root
+velocities [xd, yd] are world-frame, Pinocchio's planar joint velocity is
+the base frame's, v_pin = T^-1 nu_r with T = diag(Rz(yaw) (2x2), 1, I_n);
+so H_r = T^-T M T^-1 and tau_r = T^-T tau_pin. The states keep the base's
+linear velocity zero (the yaw rate and the joint rates are not), where
+nudot_r = T vdot_pin holds without the rotating-frame term."""
+
+import numpy as np
+import pytest
+
+import spacearm
+from conftest import ROBOTS, need
+
+TOL = 1e-10
+CASES = ["ets7", "ur5"]
+
+
+@pytest.fixture(scope="module")
+def pin():
+    try:
+        import pinocchio
+    except ImportError as e:
+        need("Pinocchio (pip install pin==4.1.0)", str(e))
+    return pinocchio
+
+
+def close(ours, ref, what):
+    ours, ref = np.asarray(ours), np.asarray(ref)
+    assert ours.shape == ref.shape, f"{what}: shape {ours.shape} vs {ref.shape}"
+    err = float(np.abs(ours - ref).max()) / max(1.0, float(np.abs(ref).max()))
+    assert err <= TOL, f"{what}: max relative error {err:.3e} > {TOL:g}"
+
+
+def last_link(model):
+    return model.link_names[-1]
+
+
+def yaw_quat(psi):
+    return np.array([np.cos(psi / 2), 0.0, 0.0, np.sin(psi / 2)])
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_fixed_root_against_pinocchio_fixed_base(pin, name):
+    path = str(ROBOTS / f"{name}.urdf")
+    m = spacearm.Model.from_urdf(path, root="fixed")
+    assert m.root == "fixed" and m.nbase == 0
+    pm = pin.buildModelFromUrdf(path)
+    pd = pm.createData()
+    n = m.dof
+    assert pm.nv == n
+    rng = np.random.default_rng(11)
+    frame = last_link(m)
+    fid = pm.getFrameId(frame)
+    for k in range(3):
+        q, qd = rng.uniform(-1.5, 1.5, n), rng.uniform(-1, 1, n)
+        qdd, tau = rng.uniform(-1, 1, n), rng.uniform(-5, 5, n)
+        g = np.array([0.0, 0.0, -9.81]) if k % 2 else np.zeros(3)
+        pm.gravity.linear = g
+        st = spacearm.State(q, qd)
+        close(m.crba(st), pin.crba(pm, pd, q), "H (fixed)")
+        close(m.nonlinear_effects(st, g), pin.nonLinearEffects(pm, pd, q, qd), "c (fixed)")
+        close(m.rnea(st, qdd, g), pin.rnea(pm, pd, q, qd, qdd), "rne (fixed)")
+        close(m.aba(st, tau, g), pin.aba(pm, pd, q, qd, tau), "fd (fixed)")
+        assert m.momentum(st).shape == (0,)
+        pin.computeJointJacobians(pm, pd, q)
+        pin.updateFramePlacements(pm, pd)
+        J = pin.getFrameJacobian(pm, pd, fid, pin.LOCAL_WORLD_ALIGNED)
+        j_b, j_m = m.frame_jacobian(st, frame)
+        assert j_b.shape == (6, 0)
+        close(j_m, J, "J_m (fixed)")
+        close(m.generalized_jacobian(st, frame), J, "GJ (fixed) = J_m")
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_planar_root_against_pinocchio_planar_joint(pin, name):
+    path = str(ROBOTS / f"{name}.urdf")
+    m = spacearm.Model.from_urdf(path, root="planar")
+    assert m.root == "planar" and m.nbase == 3
+    pm = pin.buildModelFromUrdf(path, pin.JointModelPlanar())
+    pd = pm.createData()
+    n = m.dof
+    assert pm.nv == 3 + n and pm.nq == 4 + n
+    rng = np.random.default_rng(12)
+    frame = last_link(m)
+    fid = pm.getFrameId(frame)
+    for k in range(3):
+        x, y, psi = rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-np.pi, np.pi)
+        q, qd = rng.uniform(-1.5, 1.5, n), rng.uniform(-1, 1, n)
+        wz = rng.uniform(-1, 1)
+        nudot_r = rng.uniform(-1, 1, 3 + n)
+        tau = rng.uniform(-5, 5, n)
+        g = np.array([0.0, 0.0, -9.81]) if k % 2 else np.zeros(3)
+        pm.gravity.linear = g
+        c, s = np.cos(psi), np.sin(psi)
+        T = np.eye(3 + n)
+        T[:2, :2] = [[c, -s], [s, c]]
+        Ti = np.linalg.inv(T)
+        qp = np.concatenate([[x, y, c, s], q])
+        vp = np.concatenate([[0.0, 0.0, wz], qd])
+        st = spacearm.State(q, qd, base_position=[x, y, 0.0], base_quaternion=yaw_quat(psi),
+                            base_velocity=np.zeros(3), base_angular_velocity=[0.0, 0.0, wz])
+        M = pin.crba(pm, pd, qp)
+        M = np.triu(M) + np.triu(M, 1).T
+        close(m.crba(st), Ti.T @ M @ Ti, "H_r (planar)")
+        close(m.nonlinear_effects(st, g), Ti.T @ pin.nonLinearEffects(pm, pd, qp, vp),
+              "c_r (planar)")
+        close(m.rnea(st, nudot_r, g), Ti.T @ pin.rnea(pm, pd, qp, vp, Ti @ nudot_r),
+              "rne (planar)")
+        close(m.aba(st, tau, g),
+              T @ pin.aba(pm, pd, qp, vp, np.concatenate([np.zeros(3), tau])), "fd (planar)")
+        # The root's momentum [P_x, P_y, L_z] (L_z about world z through r_b)
+        # from Pinocchio's centroidal momentum (about the CoM, world axes).
+        hg = pin.computeCentroidalMomentum(pm, pd, qp, vp)
+        com = pin.centerOfMass(pm, pd, qp)
+        L_b = hg.angular + np.cross(com - np.array([x, y, 0.0]), hg.linear)
+        close(m.momentum(st), [hg.linear[0], hg.linear[1], L_b[2]], "momentum (planar)")
+        pin.computeJointJacobians(pm, pd, qp)
+        pin.updateFramePlacements(pm, pd)
+        J = pin.getFrameJacobian(pm, pd, fid, pin.LOCAL_WORLD_ALIGNED) @ Ti
+        j_b, j_m = m.frame_jacobian(st, frame)
+        close(np.hstack([j_b, j_m]), J, "[J_b P | J_m] (planar)")
+        H_r = Ti.T @ M @ Ti
+        gj = J[:, 3:] - J[:, :3] @ np.linalg.solve(H_r[:3, :3], H_r[:3, 3:])
+        close(m.generalized_jacobian(st, frame), gj, "GJ (planar)")
+
+
+def test_root_only_errors():
+    m = spacearm.Model.from_urdf(ROBOTS / "ets7.urdf", root="planar")
+    st = spacearm.State(np.zeros(m.dof))
+    with pytest.raises(ValueError, match="free-root quantity"):
+        m.momentum(st, about="com")
+    with pytest.raises(ValueError, match="free root only"):
+        m.aba_derivatives(st, np.zeros(m.dof))
+    with pytest.raises(ValueError, match="acceleration"):
+        m.rnea(st, np.zeros(6 + m.dof))
