@@ -168,8 +168,12 @@ pub fn report_json(model: &Model, path: &Path) -> Value {
                 "upper": finite(j.limits.upper),
                 "velocity": finite(j.limits.velocity),
                 "effort": finite(j.limits.effort),
-                "armature": model.armature()[k],
-                "damping": model.damping()[k],
+                "idx_q": model.idx_q(k + 1),
+                "idx_v": model.idx_v(k + 1),
+                "nq": model.joint_model(k + 1).nq(),
+                "nv": model.joint_model(k + 1).nv(),
+                "armature": per_coordinate(model.armature(), model, k),
+                "damping": per_coordinate(model.damping(), model, k),
                 "mimic": j.mimic.as_ref().map(|m| json!({
                     "joint": m.target_name,
                     "multiplier": m.multiplier,
@@ -279,9 +283,10 @@ pub fn report_text(model: &Model, path: &Path) -> String {
 
     let _ = writeln!(
         s,
-        "\njoints (q index, name, type, parent -> child, axis in child link, limits):"
+        "\njoints (first q index, name, type, parent -> child, axis in child link, limits):"
     );
     for (k, j) in model.joints().iter().enumerate() {
+        let iq = model.idx_q(k + 1);
         let a = &j.axis_in_link;
         let mimic = j.mimic.as_ref().map_or(String::new(), |m| {
             format!(
@@ -289,15 +294,22 @@ pub fn report_text(model: &Model, path: &Path) -> String {
                 m.target_name, m.multiplier, m.offset
             )
         });
-        let (arm, damp) = (model.armature()[k], model.damping()[k]);
-        let mimic = if arm != 0.0 || damp != 0.0 {
+        let (arm, damp) = (
+            per_coordinate(model.armature(), model, k),
+            per_coordinate(model.damping(), model, k),
+        );
+        let zero = |v: &Value| {
+            v.as_array()
+                .map_or(v == &json!(0.0), |a| a.iter().all(|x| x == &json!(0.0)))
+        };
+        let mimic = if !zero(&arm) || !zero(&damp) {
             format!("{mimic}  armature {arm}, damping {damp}")
         } else {
             mimic
         };
         let _ = writeln!(
             s,
-            "  {k:>4}  {:<16} {:<10} {} -> {}  axis [{}, {}, {}]  {}{mimic}",
+            "  {iq:>4}  {:<16} {:<10} {} -> {}  axis [{}, {}, {}]  {}{mimic}",
             j.name,
             joint_type(j),
             j.parent_link,
@@ -456,5 +468,18 @@ mod tests {
         ] {
             assert!(t.contains(needle), "{needle:?} missing from\n{t}");
         }
+    }
+}
+
+/// A per-velocity-coordinate entry (armature, damping) of joint `k` (body
+/// `k + 1`): the number for a one-coordinate joint, the joint's entries as
+/// an array for a multi-DoF one (its n_v coordinates from `idx_v`).
+fn per_coordinate(values: &[f64], model: &Model, k: usize) -> Value {
+    let jm = model.joint_model(k + 1);
+    let v = &values[jm.idx_v..jm.idx_v + jm.nv()];
+    if v.len() == 1 {
+        json!(v[0])
+    } else {
+        json!(v)
     }
 }

@@ -96,6 +96,46 @@ fn armature_from_the_option_a_file_and_beside_the_urdf() {
     assert_eq!(info["joints"][0]["armature"], 0.5);
 }
 
+/// On a tree with multi-DoF joints each joint's entry is its own
+/// coordinates' (the velocity coordinates from its `idx_v`), not the
+/// entry at its joint index.
+#[test]
+fn armature_of_joints_after_a_multi_dof_joint() {
+    let urdf = root().join("tests/multi_dof_urdf/planar_floating_arm.urdf");
+    let u = urdf.to_str().unwrap();
+    let info = json_ok(&["info", u, "--json", "--armature", "extend=0.3,elbow=0.2"]);
+    let joints = info["joints"].as_array().unwrap();
+    let by_name = |n: &str| joints.iter().find(|j| j["name"] == n).unwrap().clone();
+    let (table, elbow, extend, drift) = (
+        by_name("table"),
+        by_name("elbow"),
+        by_name("extend"),
+        by_name("drift"),
+    );
+    assert_eq!(table["armature"], serde_json::json!([0.0, 0.0, 0.0]));
+    assert_eq!(
+        (table["idx_q"].as_u64(), table["nq"].as_u64()),
+        (Some(1), Some(3))
+    );
+    assert_eq!(elbow["armature"], 0.2);
+    assert_eq!(extend["armature"], 0.3);
+    assert_eq!(
+        (elbow["idx_q"].as_u64(), elbow["idx_v"].as_u64()),
+        (Some(4), Some(4))
+    );
+    assert_eq!(
+        (drift["nq"].as_u64(), drift["nv"].as_u64()),
+        (Some(7), Some(6))
+    );
+    assert_eq!(drift["armature"].as_array().map(Vec::len), Some(6));
+    // v_names puts elbow at q̇ entry 4 and extend at 5 (their idx_v).
+    let v_names = info["v_names"].as_array().unwrap();
+    assert_eq!(
+        (v_names[4].as_str(), v_names[5].as_str()),
+        (Some("elbow"), Some("extend"))
+    );
+}
+
 #[test]
 fn bad_armature_is_a_one_line_error() {
     let tmp = TempDir::new("armature_bad");
