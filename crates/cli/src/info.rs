@@ -342,6 +342,19 @@ pub fn report_text(model: &Model, path: &Path) -> String {
     s
 }
 
+/// A per-velocity-coordinate entry (armature, damping) of joint `k` (body
+/// `k + 1`): the number for a one-coordinate joint, the joint's entries as
+/// an array for a multi-DoF one (its n_v coordinates from `idx_v`).
+fn per_coordinate(values: &[f64], model: &Model, k: usize) -> Value {
+    let jm = model.joint_model(k + 1);
+    let v = &values[jm.idx_v..jm.idx_v + jm.nv()];
+    if v.len() == 1 {
+        json!(v[0])
+    } else {
+        json!(v)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use std::f64::consts::FRAC_PI_2;
@@ -468,18 +481,5 @@ mod tests {
         ] {
             assert!(t.contains(needle), "{needle:?} missing from\n{t}");
         }
-    }
-}
-
-/// A per-velocity-coordinate entry (armature, damping) of joint `k` (body
-/// `k + 1`): the number for a one-coordinate joint, the joint's entries as
-/// an array for a multi-DoF one (its n_v coordinates from `idx_v`).
-fn per_coordinate(values: &[f64], model: &Model, k: usize) -> Value {
-    let jm = model.joint_model(k + 1);
-    let v = &values[jm.idx_v..jm.idx_v + jm.nv()];
-    if v.len() == 1 {
-        json!(v[0])
-    } else {
-        json!(v)
     }
 }
