@@ -428,6 +428,7 @@ pub unsafe extern "C" fn spacearm_model_base_name(
     model: *const SpacearmModel,
     k: usize,
 ) -> *const c_char {
+    // Root::BASE_TWIST_NAMES as C strings (checked equal in the tests).
     const NAMES: [&std::ffi::CStr; 6] = [c"vx", c"vy", c"vz", c"wx", c"wy", c"wz"];
     size_of(model, std::ptr::null(), |m| {
         m.model

@@ -137,15 +137,10 @@ fn write_state(model: &Model, state: &State, y: &mut [f64]) {
     y[..3].copy_from_slice(state.base_position.as_slice());
     y[3..7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
     y[7..7 + nq].copy_from_slice(state.q.as_slice());
-    let twist = [
-        state.base_velocity.as_slice(),
-        state.base_angular_velocity.as_slice(),
-    ]
-    .concat();
+    let (v, w) = (state.base_velocity, state.base_angular_velocity);
+    let twist = [v.x, v.y, v.z, w.x, w.y, w.z];
     let c = 7 + nq;
-    for (k, &i) in base.iter().enumerate() {
-        y[c + k] = twist[i];
-    }
+    model.root().select_base(&twist, &mut y[c..c + base.len()]);
     y[c + base.len()..].copy_from_slice(state.qd.as_slice());
 }
 

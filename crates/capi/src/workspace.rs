@@ -193,16 +193,17 @@ pub(crate) fn read_state(
     state.base_orientation = unit_quaternion(&x[3..7], "x")?;
     state.base_position = Vector3::new(x[0], x[1], x[2]);
     state.q.copy_from_slice(&x[7..7 + nq]);
-    let mut twist = [0.0; 6];
-    let base = model.root().base_indices();
-    if let Some(v) = nu {
-        for (k, &i) in base.iter().enumerate() {
-            twist[i] = v[k];
+    let mb = model.nbase();
+    let twist = match nu {
+        Some(v) => {
+            state.qd.copy_from_slice(&v[mb..mb + n]);
+            model.root().expand_base(&v[..mb])
         }
-        state.qd.copy_from_slice(&v[base.len()..base.len() + n]);
-    } else {
-        state.qd.fill(0.0);
-    }
+        None => {
+            state.qd.fill(0.0);
+            [0.0; 6]
+        }
+    };
     state.base_velocity = Vector3::new(twist[0], twist[1], twist[2]);
     state.base_angular_velocity = Vector3::new(twist[3], twist[4], twist[5]);
     Ok(())
@@ -211,14 +212,11 @@ pub(crate) fn read_state(
 /// Reads ν̇_r = [the root's m_b base entries; q̈] (m_b + nv) into `acc`
 /// (ν̇ = P ν̇_r; zero where the root has no freedom).
 pub(crate) fn set_acceleration(model: &Model, a: &[f64], acc: &mut Acceleration) {
-    let base = model.root().base_indices();
-    let mut twist = [0.0; 6];
-    for (k, &i) in base.iter().enumerate() {
-        twist[i] = a[k];
-    }
+    let mb = model.nbase();
+    let twist = model.root().expand_base(&a[..mb]);
     acc.base_acceleration = Vector3::new(twist[0], twist[1], twist[2]);
     acc.base_angular_acceleration = Vector3::new(twist[3], twist[4], twist[5]);
-    acc.qdd.as_mut_slice().copy_from_slice(&a[base.len()..]);
+    acc.qdd.as_mut_slice().copy_from_slice(&a[mb..]);
 }
 
 /// Sets the state every query reads: `x` = [r_b (3, world, m); Q_b (4,
@@ -333,7 +331,8 @@ pub unsafe extern "C" fn spacearm_free_floating_step(
     guard("spacearm_free_floating_step", || {
         let ws = unsafe { handle_mut(workspace, "workspace") }?;
         let (nq, n) = (ws.model().nq(), ws.model().nv());
-        let base = ws.model().root().base_indices();
+        let root = ws.model().root();
+        let base = root.base_indices();
         let tau = unsafe { input(tau, tau_len, n, "tau") }?;
         let wrench = unsafe { optional(base_wrench, 6, 6, "base_wrench") }?;
         let y = unsafe { crate::ffi::output(y, y_len, 7 + nq + base.len() + n, "y") }?;
@@ -345,9 +344,7 @@ pub unsafe extern "C" fn spacearm_free_floating_step(
         let full = &mut ws.y_full;
         full.fill(0.0);
         full[..c].copy_from_slice(&y[..c]);
-        for (k, &i) in base.iter().enumerate() {
-            full[c + i] = y[c + k];
-        }
+        full[c..c + 6].copy_from_slice(&root.expand_base(&y[c..c + base.len()]));
         full[c + 6..].copy_from_slice(&y[c + base.len()..]);
         let ff = &mut ws.free_floating;
         {
@@ -362,9 +359,7 @@ pub unsafe extern "C" fn spacearm_free_floating_step(
             .step(&mut ff.system, 0.0, full, h)
             .map_err(|e| Error::compute("the free-floating step")(&e))?;
         y[..c].copy_from_slice(&full[..c]);
-        for (k, &i) in base.iter().enumerate() {
-            y[c + k] = full[c + i];
-        }
+        root.select_base(&full[c..c + 6], &mut y[c..c + base.len()]);
         y[c + base.len()..].copy_from_slice(&full[c + 6..]);
         Ok(())
     })

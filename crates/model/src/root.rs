@@ -63,10 +63,35 @@ impl Root {
         }
     }
 
+    /// The names of the free base twist's entries [v_b; ω_b] (world
+    /// frame), in order: `vx` ... `wz`.
+    pub const BASE_TWIST_NAMES: [&'static str; 6] = ["vx", "vy", "vz", "wx", "wy", "wz"];
+
     /// The names of ν_r's base entries (world frame): `vx` ... `wz`.
     pub fn base_velocity_names(self) -> Vec<&'static str> {
-        const NAMES: [&str; 6] = ["vx", "vy", "vz", "wx", "wy", "wz"];
-        self.base_indices().iter().map(|&k| NAMES[k]).collect()
+        self.base_indices()
+            .iter()
+            .map(|&k| Self::BASE_TWIST_NAMES[k])
+            .collect()
+    }
+
+    /// P_b ν_b,r: the free base twist [v_b; ω_b] (6, world) whose root
+    /// entries are `base_r` (the root's m_b entries, in ν_r order) and
+    /// whose other entries are zero.
+    pub fn expand_base(self, base_r: &[f64]) -> [f64; 6] {
+        let mut twist = [0.0; 6];
+        for (&i, &v) in self.base_indices().iter().zip(base_r) {
+            twist[i] = v;
+        }
+        twist
+    }
+
+    /// P_bᵀ [v_b; ω_b]: the root's m_b entries (ν_r order) of a free base
+    /// twist `twist` (6, world) into `out` (its first m_b entries).
+    pub fn select_base(self, twist: &[f64], out: &mut [f64]) {
+        for (o, &i) in out.iter_mut().zip(self.base_indices()) {
+            *o = twist[i];
+        }
     }
 
     /// Indices into the free ν (6 + n) of ν_r's entries (m_b + n): the
@@ -132,6 +157,25 @@ impl crate::Model {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn base_expansion_and_selection_are_p_and_p_transpose() {
+        let twist = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+        for r in Root::ALL {
+            let mut sel = [0.0; 6];
+            r.select_base(&twist, &mut sel);
+            let m = r.nbase();
+            let want: Vec<f64> = r.base_indices().iter().map(|&i| twist[i]).collect();
+            assert_eq!(&sel[..m], want.as_slice(), "{r}");
+            // P_bᵀ P_b = I on the root's entries; P_b P_bᵀ zeroes the rest.
+            let back = r.expand_base(&sel[..m]);
+            for k in 0..6 {
+                let kept = r.base_indices().contains(&k);
+                assert_eq!(back[k], if kept { twist[k] } else { 0.0 }, "{r} entry {k}");
+            }
+        }
+        assert_eq!(Root::Planar.base_velocity_names(), ["vx", "vy", "wz"]);
+    }
 
     #[test]
     fn names_sizes_and_selection() {
