@@ -258,10 +258,13 @@ int32_t spacearm_flexible_base_step(SpacearmFlexibleBase *flex,
 // derivatives: from `y` (13 + nq + nv, the layout of
 // `spacearm_flexible_base_step`) under the joint torques `tau` (nv) held
 // for `h` s, `method` `SPACEARM_STEP_RK4` or
-// `SPACEARM_STEP_SEMI_IMPLICIT_EULER`, into `y_next`; `a` (nt × nt, nt =
-// 12 + 2 nv) and `b` (nt × nv), column-major, each null when not wanted,
-// as `spacearm_discrete_step`. An unmasked base (all six directions free).
-// Allocates.
+// `SPACEARM_STEP_SEMI_IMPLICIT_EULER`, into `y_next`; `a` (nt × nt) and
+// `b` (nt × nv), column-major, each null when not wanted, as
+// `spacearm_discrete_step`. nt = 12 + 2 nv for an unmasked base; a masked
+// base steps on the free directions only, nt = 2 (m + nv) with m the
+// mask's free directions, the tangent [δs; δq; δṡ; δq̇] (δs along the
+// free rest-frame directions, in the mask's order x y z roll pitch yaw).
+// Two free rotations of three are an argument error. Allocates.
 int32_t spacearm_flexible_base_discrete_step(SpacearmFlexibleBase *flex,
                                              int32_t method,
                                              const double *y,
