@@ -108,9 +108,7 @@ impl From<AnalysisError> for CliError {
 }
 
 /// A finite number as JSON; `null` otherwise.
-pub(crate) fn num(x: f64) -> Value {
-    serde_json::Number::from_f64(x).map_or(Value::Null, Value::Number)
-}
+pub(crate) use spacearm::experiments::eval::json_number as num;
 
 /// A vector (any column or row) as a JSON array (`null` for non-finite
 /// entries).

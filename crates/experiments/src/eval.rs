@@ -196,6 +196,13 @@ fn number(x: f64) -> Option<Value> {
     serde_json::Number::from_f64(x).map(Value::Number)
 }
 
+/// A finite number as JSON; `null` otherwise (JSON has no NaN or ∞): the
+/// summaries' and the CLI reports' number, where a non-finite value is
+/// reported rather than refused.
+pub fn json_number(x: f64) -> Value {
+    number(x).unwrap_or(Value::Null)
+}
+
 /// A vector (any column) as a JSON array; `None` if an entry is not finite.
 fn column<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(m: &Matrix<f64, R, C, S>) -> Option<Value> {
     m.iter()

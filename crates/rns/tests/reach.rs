@@ -463,3 +463,37 @@ fn bad_settings_are_errors() {
     .unwrap_err();
     assert!(!e.to_string().contains('\n'));
 }
+
+/// The stop of a reach from its event's name: each limit side reports the
+/// URDF limit of that side (a rate stop the velocity limit), the joint by
+/// its index in the event name; no event is the goal only when reached.
+#[test]
+fn reach_stop_from_event_names_each_limit_side() {
+    let model = Model::from_urdf_file(spacearm_test_support::robot_path("ur5")).unwrap();
+    let j = &model.joints()[2];
+    let stop = |name: &str| ReachStop::from_event(&model, Some(name), 0.5, false);
+    for (side, want) in [
+        ("upper", j.limits.upper),
+        ("lower", j.limits.lower),
+        ("rate", j.limits.velocity),
+    ] {
+        assert_eq!(
+            stop(&format!("{side}:2")),
+            ReachStop::JointLimit {
+                joint: j.name.clone(),
+                limit: want
+            },
+            "{side}"
+        );
+    }
+    assert_eq!(stop("singular"), ReachStop::Singular { sigma: 0.5 });
+    assert_eq!(stop("goal"), ReachStop::Goal);
+    assert_eq!(
+        ReachStop::from_event(&model, None, 0.0, true),
+        ReachStop::Goal
+    );
+    assert_eq!(
+        ReachStop::from_event(&model, None, 0.0, false),
+        ReachStop::TimeOut
+    );
+}

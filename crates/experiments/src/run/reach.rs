@@ -186,26 +186,12 @@ pub(super) fn run(
     let last = pose_at(traj.states.last().unwrap_or(initial));
     let remaining = distance(rl, target, &last);
     let reached = remaining <= REACH_GOAL_TOLERANCE;
-    let stop = match traj.stopped_by() {
-        Some(ev) if ev.name == "singular" => ReachStop::Singular {
-            sigma: sigmas.last().copied().unwrap_or(0.0),
-        },
-        Some(ev) => {
-            let (side, j) = ev.name.split_once(':').unwrap_or(("upper", "0"));
-            let j: usize = j.parse().unwrap_or(0);
-            let l = m.joints()[j].limits;
-            ReachStop::JointLimit {
-                joint: m.joints()[j].name.clone(),
-                limit: match side {
-                    "upper" => l.upper,
-                    "lower" => l.lower,
-                    _ => l.velocity,
-                },
-            }
-        }
-        None if reached => ReachStop::Goal,
-        None => ReachStop::TimeOut,
-    };
+    let stop = ReachStop::from_event(
+        m,
+        traj.stopped_by().map(|ev| ev.name.as_str()),
+        sigmas.last().copied().unwrap_or(0.0),
+        reached,
+    );
     Ok((
         traj,
         stats,

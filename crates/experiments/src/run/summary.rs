@@ -9,10 +9,7 @@ use spacearm_rns::laws::RnsMotion;
 
 use super::{Base, Law, ReachResult, RunSpec, FEEDFORWARD_STEP};
 
-/// A finite number as JSON; `null` otherwise.
-fn num(x: f64) -> Value {
-    serde_json::Number::from_f64(x).map_or(Value::Null, Value::Number)
-}
+use crate::eval::json_number as num;
 
 /// Numbers as a JSON array (`null` for non-finite entries).
 fn nums<'a>(xs: impl IntoIterator<Item = &'a f64>) -> Value {

@@ -102,6 +102,44 @@ pub enum ReachStop {
     TimeOut,
 }
 
+impl ReachStop {
+    /// Why a reach run ended, from the name of the event that stopped it
+    /// (`stopped_by`): `goal`; `singular` (σ_min = `last_sigma`, the last
+    /// sample's); `upper:k`, `lower:k` or `rate:k` of
+    /// [`crate::reach::joint_limit_events`] (joint k's position or rate
+    /// limit); no event: [`ReachStop::Goal`] when the run ended `reached`,
+    /// [`ReachStop::TimeOut`] otherwise.
+    pub fn from_event(
+        model: &Model,
+        stopped_by: Option<&str>,
+        last_sigma: f64,
+        reached: bool,
+    ) -> Self {
+        match stopped_by {
+            None if reached => ReachStop::Goal,
+            None => ReachStop::TimeOut,
+            Some("goal") => ReachStop::Goal,
+            Some("singular") => ReachStop::Singular { sigma: last_sigma },
+            Some(name) => {
+                let (side, j) = name.split_once(':').unwrap_or(("upper", "0"));
+                let joint = j.parse::<usize>().ok().and_then(|j| model.joints().get(j));
+                let Some(joint) = joint else {
+                    return ReachStop::TimeOut;
+                };
+                let l = joint.limits;
+                ReachStop::JointLimit {
+                    joint: joint.name.clone(),
+                    limit: match side {
+                        "upper" => l.upper,
+                        "lower" => l.lower,
+                        _ => l.velocity,
+                    },
+                }
+            }
+        }
+    }
+}
+
 impl std::fmt::Display for ReachStop {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
@@ -331,22 +369,12 @@ pub fn reactionless_reach(
         .iter()
         .map(|s| stacked_sigma(&mut meter, model, &goal, s))
         .collect::<Result<Vec<_>, _>>()?;
-    let stop = match traj.stopped_by() {
-        None => ReachStop::TimeOut,
-        Some(ev) if ev.name == "goal" => ReachStop::Goal,
-        Some(ev) if ev.name == "singular" => ReachStop::Singular {
-            sigma: sigma.last().copied().unwrap_or(0.0),
-        },
-        Some(ev) => {
-            let (side, j) = ev.name.split_once(':').unwrap_or(("upper", "0"));
-            let j: usize = j.parse().unwrap_or(0);
-            let l = model.joints()[j].limits;
-            ReachStop::JointLimit {
-                joint: model.joints()[j].name.clone(),
-                limit: if side == "upper" { l.upper } else { l.lower },
-            }
-        }
-    };
+    let stop = ReachStop::from_event(
+        model,
+        traj.stopped_by().map(|ev| ev.name.as_str()),
+        sigma.last().copied().unwrap_or(0.0),
+        false,
+    );
     spacearm_kinematics::forward_kinematics(model, &mut kin, &last);
     let remaining = remaining(&goal, &kin.frame_pose(model, frame));
     let time = traj.time.last().copied().unwrap_or(0.0);
