@@ -9,7 +9,9 @@
 //! While every joint has one degree of freedom each operation is the plain
 //! vector arithmetic of a vector space, in the same order.
 
-use spacearm_model::{JointKind, Model};
+use spacearm_model::{JointKind, Model, SpatialAccess};
+
+use crate::spatial::Motion;
 
 /// `out = x ⊕ u` for a robot configuration `x = [r_b, Q_b, q]` (7 + n_q)
 /// and a configuration tangent `u = [ṙ_b, Q̇_b, q̇]` (7 + n_v): the base by
@@ -74,36 +76,14 @@ pub fn correct_configuration_stage(model: &Model, u: &[f64], k: &mut [f64]) {
     }
 }
 
-/// A joint's velocity entries as a 6-vector twist [linear; angular] in the
-/// child frame (S_j v).
-fn twist(kind: JointKind, v: &[f64]) -> [f64; 6] {
-    let mut m = [0.0; 6];
+/// A joint's velocity entries as a twist [linear; angular] in the child
+/// frame (S_j v).
+fn twist(kind: JointKind, v: &[f64]) -> Motion {
+    let mut m = Motion::ZERO;
     for (c, a) in kind.axes().iter().enumerate() {
-        m[a.component()] = v[c];
+        m.add_component(a.component(), v[c]);
     }
     m
-}
-
-/// `a × b` for two motions [linear; angular]: `[a_ω × b_l + a_l × b_ω; a_ω × b_ω]`.
-fn cross_motion(a: &[f64; 6], b: &[f64; 6]) -> [f64; 6] {
-    let x = |p: [f64; 3], q: [f64; 3]| {
-        [
-            p[1] * q[2] - p[2] * q[1],
-            p[2] * q[0] - p[0] * q[2],
-            p[0] * q[1] - p[1] * q[0],
-        ]
-    };
-    let (al, aw) = ([a[0], a[1], a[2]], [a[3], a[4], a[5]]);
-    let (bl, bw) = ([b[0], b[1], b[2]], [b[3], b[4], b[5]]);
-    let (l1, l2, w) = (x(aw, bl), x(al, bw), x(aw, bw));
-    [
-        l1[0] + l2[0],
-        l1[1] + l2[1],
-        l1[2] + l2[2],
-        w[0],
-        w[1],
-        w[2],
-    ]
 }
 
 /// The stage correction of one joint of kind `kind` (its first n_v,j
@@ -112,13 +92,13 @@ fn cross_motion(a: &[f64; 6], b: &[f64; 6]) -> [f64; 6] {
 /// ([`correct_configuration_stage`]).
 pub fn correct_joint_stage(kind: JointKind, u: &[f64], k: &mut [f64]) {
     let (uu, xi) = (twist(kind, u), twist(kind, k));
-    let b1 = cross_motion(&uu, &xi);
-    let b2 = cross_motion(&uu, &b1);
+    let b1 = uu.cross_motion(&xi);
+    let b2 = uu.cross_motion(&b1);
     // The subspace of every kind is a Lie subalgebra (R, se(2), so(3),
     // se(3)): the brackets stay in it, so Sᵀ reads them back exactly.
     for (c, a) in kind.axes().iter().enumerate() {
         let i = a.component();
-        k[c] = xi[i] + 0.5 * b1[i] + b2[i] / 12.0;
+        k[c] = xi.component(i) + 0.5 * b1.component(i) + b2.component(i) / 12.0;
     }
 }
 
@@ -252,21 +232,4 @@ macro_rules! robot_manifold_methods {
             m.second_order.then(|| m.configuration_tangent_len())
         }
     };
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn cross_motion_is_the_bracket_of_se3() {
-        // [e_ωz, e_vx] = e_vy (a rotation about z turns x into y).
-        let a = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
-        let b = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
-        assert_eq!(cross_motion(&a, &b), [0.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
-        // [e_ωx, e_ωy] = e_ωz.
-        let a = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0];
-        let b = [0.0, 0.0, 0.0, 0.0, 1.0, 0.0];
-        assert_eq!(cross_motion(&a, &b), [0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
-    }
 }
