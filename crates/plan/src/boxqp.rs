@@ -83,10 +83,8 @@ impl BoxQp {
             if self.idx.is_empty() {
                 break;
             }
-            if self.last != self.free || self.factored == 0 {
-                if !self.factor(h) {
-                    return false;
-                }
+            if (self.last != self.free || self.factored == 0) && !self.factor(h) {
+                return false;
             }
             self.last.copy_from_slice(&self.free);
             let nf = self.idx.len();
@@ -111,7 +109,9 @@ impl BoxQp {
             while alpha > 1e-12 {
                 let mut slope = 0.0;
                 for i in 0..n {
-                    let t = (self.x[i] + alpha * self.dir[i]).max(lower[i]).min(upper[i]);
+                    let t = (self.x[i] + alpha * self.dir[i])
+                        .max(lower[i])
+                        .min(upper[i]);
                     self.trial[i] = t;
                     slope += self.grad[i] * (t - self.x[i]);
                 }
@@ -167,7 +167,13 @@ impl BoxQp {
     }
 
     /// The gradient g + H x, the free set and its indices at `x`.
-    fn free_set(&mut self, h: &DMatrix<f64>, g: &DVector<f64>, lo: &DVector<f64>, hi: &DVector<f64>) {
+    fn free_set(
+        &mut self,
+        h: &DMatrix<f64>,
+        g: &DVector<f64>,
+        lo: &DVector<f64>,
+        hi: &DVector<f64>,
+    ) {
         self.grad.copy_from(g);
         self.grad.gemv(1.0, h, &self.x, 1.0);
         self.idx.clear();

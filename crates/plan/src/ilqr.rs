@@ -333,13 +333,62 @@ fn backward(
         let (x, u) = (&traj.states[k], &traj.controls[k]);
         // Q = ℓ + [A B]ᵀ V' [A B] (the products first, then ℓ added in).
         let q = &mut r.q;
-        matmul(col_mut(&mut q.lx), Accum::Replace, view(a).transpose(), col(&r.vx), 1.0, seq);
-        matmul(col_mut(&mut q.lu), Accum::Replace, view(b).transpose(), col(&r.vx), 1.0, seq);
-        matmul(view_mut(&mut r.vxx_a), Accum::Replace, view(&r.vxx), view(a), 1.0, seq);
-        matmul(view_mut(&mut r.vxx_b), Accum::Replace, view(&r.vxx), view(b), 1.0, seq);
-        matmul(view_mut(&mut q.lxx), Accum::Replace, view(a).transpose(), view(&r.vxx_a), 1.0, seq);
-        matmul(view_mut(&mut q.luu), Accum::Replace, view(b).transpose(), view(&r.vxx_b), 1.0, seq);
-        matmul(view_mut(&mut q.lux), Accum::Replace, view(b).transpose(), view(&r.vxx_a), 1.0, seq);
+        matmul(
+            col_mut(&mut q.lx),
+            Accum::Replace,
+            view(a).transpose(),
+            col(&r.vx),
+            1.0,
+            seq,
+        );
+        matmul(
+            col_mut(&mut q.lu),
+            Accum::Replace,
+            view(b).transpose(),
+            col(&r.vx),
+            1.0,
+            seq,
+        );
+        matmul(
+            view_mut(&mut r.vxx_a),
+            Accum::Replace,
+            view(&r.vxx),
+            view(a),
+            1.0,
+            seq,
+        );
+        matmul(
+            view_mut(&mut r.vxx_b),
+            Accum::Replace,
+            view(&r.vxx),
+            view(b),
+            1.0,
+            seq,
+        );
+        matmul(
+            view_mut(&mut q.lxx),
+            Accum::Replace,
+            view(a).transpose(),
+            view(&r.vxx_a),
+            1.0,
+            seq,
+        );
+        matmul(
+            view_mut(&mut q.luu),
+            Accum::Replace,
+            view(b).transpose(),
+            view(&r.vxx_b),
+            1.0,
+            seq,
+        );
+        matmul(
+            view_mut(&mut q.lux),
+            Accum::Replace,
+            view(b).transpose(),
+            view(&r.vxx_a),
+            1.0,
+            seq,
+        );
         q.l = 0.0;
         p.add_running_quadratic(x, u, q)?;
         al.add(p, k, x, q)?;
@@ -379,14 +428,42 @@ fn backward(
         // V_x = Q_x + Kᵀ (Q_uu k + Q_u) + Q_uxᵀ k
         r.tmp_u += &q.lu;
         r.vx.copy_from(&q.lx);
-        matmul(col_mut(&mut r.vx), Accum::Add, view(kk).transpose(), col(&r.tmp_u), 1.0, seq);
-        matmul(col_mut(&mut r.vx), Accum::Add, view(&q.lux).transpose(), col(kf), 1.0, seq);
+        matmul(
+            col_mut(&mut r.vx),
+            Accum::Add,
+            view(kk).transpose(),
+            col(&r.tmp_u),
+            1.0,
+            seq,
+        );
+        matmul(
+            col_mut(&mut r.vx),
+            Accum::Add,
+            view(&q.lux).transpose(),
+            col(kf),
+            1.0,
+            seq,
+        );
         // V_xx = Q_xx + Kᵀ Q_uu K + Kᵀ Q_ux + Q_uxᵀ K = Q_xx + sym(Kᵀ (Q_uu K + 2 Q_ux)).
         r.tmp_ux.copy_from(&q.lux);
-        matmul(view_mut(&mut r.tmp_ux), Accum::Add, view(&q.luu), view(kk), 1.0, seq);
+        matmul(
+            view_mut(&mut r.tmp_ux),
+            Accum::Add,
+            view(&q.luu),
+            view(kk),
+            1.0,
+            seq,
+        );
         r.tmp_ux += &q.lux;
         r.vxx.copy_from(&q.lxx);
-        matmul(view_mut(&mut r.vxx), Accum::Add, view(kk).transpose(), view(&r.tmp_ux), 1.0, seq);
+        matmul(
+            view_mut(&mut r.vxx),
+            Accum::Add,
+            view(kk).transpose(),
+            view(&r.tmp_ux),
+            1.0,
+            seq,
+        );
         let d = r.vxx.nrows();
         for j in 0..d {
             for i in 0..j {

@@ -59,9 +59,7 @@
 
 use crate::cost::{Constraint, ControlEffort, StateCoordinates, Term};
 use crate::error::PlanError;
-use crate::floating::{
-    FloatingLayout, JointControl, KinematicFloating, TorqueFloating,
-};
+use crate::floating::{FloatingLayout, JointControl, KinematicFloating, TorqueFloating};
 use crate::problem::Problem;
 use crate::residuals::{BaseAngularRate, BaseAttitude, FramePosition, FrameRotation};
 use crate::solver::SolverSettings;

@@ -57,7 +57,10 @@ fn allocations(text: &str, iterations: usize) -> (usize, usize, f64) {
     let before = allocation_count();
     let sol = solve(&mut built.problem, initial, &built.settings).unwrap();
     let count = allocation_count() - before;
-    assert_eq!(sol.outer_iterations, 1, "the limit must stop the first outer loop");
+    assert_eq!(
+        sol.outer_iterations, 1,
+        "the limit must stop the first outer loop"
+    );
     let bound = sol
         .trajectory
         .controls
@@ -74,7 +77,11 @@ fn iterations_allocate_nothing() {
         allocations(text, 1);
         let (a4, i4, _) = allocations(text, few);
         let (a8, i8, bound) = allocations(text, more);
-        assert_eq!((i4, i8), (few, more), "{name}: the limit must stop both solves");
+        assert_eq!(
+            (i4, i8),
+            (few, more),
+            "{name}: the limit must stop both solves"
+        );
         assert_eq!(
             a4,
             a8,
@@ -83,7 +90,10 @@ fn iterations_allocate_nothing() {
             a8 as i64 - a4 as i64
         );
         if name == "torque" {
-            assert!((bound - 0.05).abs() < 1e-12, "the torque bounds must bind: |τ| ≤ {bound}");
+            assert!(
+                (bound - 0.05).abs() < 1e-12,
+                "the torque bounds must bind: |τ| ≤ {bound}"
+            );
         }
     }
 }

@@ -5,10 +5,10 @@
 //! with a finite best iterate.
 
 use nalgebra::{DMatrix, DVector, UnitQuaternion};
+use spacearm_dynamics::discrete::StepMethod;
 use spacearm_dynamics::{AboutWorldOrigin, Momentum};
 use spacearm_model::Model;
 use spacearm_plan::cost::{Constraint, ControlEffort, StateCoordinates, Term};
-use spacearm_dynamics::discrete::StepMethod;
 use spacearm_plan::floating::{JointControl, KinematicFloating, TorqueFloating};
 use spacearm_plan::residuals::{BaseAngularRate, BaseAttitude, FramePosition};
 use spacearm_plan::step::central_differences;
@@ -326,7 +326,12 @@ fn frame_residual_jacobians_match_differences() {
         x[8] += 0.3;
         let mut p = FramePosition::new(&model, layout, hand, nalgebra::Vector3::new(1.0, 2.0, 3.0));
         check(space, layout, &mut p, &x);
-        let mut r = FrameRotation::new(&model, layout, hand, *target_r.to_rotation_matrix().matrix());
+        let mut r = FrameRotation::new(
+            &model,
+            layout,
+            hand,
+            *target_r.to_rotation_matrix().matrix(),
+        );
         check(space, layout, &mut r, &x);
     }
 }
