@@ -19,13 +19,13 @@
 //! = J*, the generalized Jacobian; at zero momentum V = J* q̇, so
 //! `∂(J* q̇)/∂x` is `∂V/∂x` there.
 
-use nalgebra::{Matrix6, Matrix6xX, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, Matrix6xX, Vector3, Vector6};
 use spacearm_kinematics::derivatives::{
     frame_pose_derivative_into, frame_twist_derivative_into, momentum_derivative_into,
     MomentumDerivativeData,
 };
 use spacearm_kinematics::{forward_velocity, KinematicsData, State};
-use spacearm_model::{FrameId, Model};
+use spacearm_model::{FrameId, Model, Root};
 
 use crate::crba::crba;
 use crate::data::DynamicsData;
@@ -92,6 +92,9 @@ impl KinematicModelDerivatives {
         s.qd.copy_from(&state.qd);
         let h = crba(model, &mut self.data, &self.state)?;
         let about_base = momentum.about_base(&state.base_position);
+        if model.root() != Root::Free {
+            return self.compute_on_root(model, momentum);
+        }
         let twist = base_twist_from_inertia(h, &about_base, state.qd.as_slice())?;
         let chol = h_b_cholesky(h)?;
         let n = model.nv();
@@ -101,6 +104,23 @@ impl KinematicModelDerivatives {
         }
         self.state.base_velocity = twist.fixed_rows::<3>(0).into_owned();
         self.state.base_angular_velocity = twist.fixed_rows::<3>(3).into_owned();
+        self.conserved_derivative(model, momentum);
+        for c in 0..6 + n {
+            let col: Vector6<f64> = self.dh.fixed_view::<6, 1>(0, c).into_owned();
+            self.dnub_dx.set_column(c, &(-chol.solve(&col)));
+        }
+        if !all_finite(self.dnub_dx.as_slice()) {
+            return Err(DynamicsError::NonFinite {
+                what: "base twist derivative",
+            });
+        }
+        Ok(())
+    }
+
+    /// `T ∂h_O/∂x` into `self.dh` at the state (its base twist set): the
+    /// momentum's derivative at fixed ν plus `(0, e_m × P)` on the δr_b
+    /// columns (module docs).
+    fn conserved_derivative(&mut self, model: &Model, momentum: &Momentum<AboutWorldOrigin>) {
         forward_velocity(model, &mut self.kin, &self.state);
         momentum_derivative_into(model, &self.kin, &mut self.mom, &mut self.dh);
         let p = momentum.to_vector().fixed_rows::<3>(0).into_owned();
@@ -113,9 +133,53 @@ impl KinematicModelDerivatives {
                 col[3 + r] += add[r];
             }
         }
-        for c in 0..6 + n {
-            let col: Vector6<f64> = self.dh.fixed_view::<6, 1>(0, c).into_owned();
-            self.dnub_dx.set_column(c, &(-chol.solve(&col)));
+    }
+
+    /// [`Self::compute`] on a planar or fixed root (docs/CONVENTIONS.md,
+    /// "Root joint"): only the root's m_b rows of the momentum are
+    /// conserved and the base moves along them, `ν_b = P_b ν_r`, so
+    /// `∂ν_r/∂x_r = −H_b,r⁻¹ P_bᵀ (T ∂h_O/∂x) P` and `∂ν_r/∂q̇ =
+    /// −H_b,r⁻¹ P_bᵀ H_bm` (H_b,r = P_bᵀ H_b P_b), handed on in the free
+    /// rows and columns (`P_b (·) Pᵀ`: zero off the root's). `self.data`
+    /// holds H.
+    fn compute_on_root(
+        &mut self,
+        model: &Model,
+        momentum: &Momentum<AboutWorldOrigin>,
+    ) -> Result<(), DynamicsError> {
+        let root = model.root();
+        let rows = root.base_indices();
+        let n = model.nv();
+        let h = self.data.h();
+        let about_base = momentum.about_base(&self.state.base_position);
+        let twist = crate::root_base_twist(root, h, &about_base, self.state.qd.as_slice())?;
+        self.state.base_velocity = twist.fixed_rows::<3>(0).into_owned();
+        self.state.base_angular_velocity = twist.fixed_rows::<3>(3).into_owned();
+        self.dnub_dx.fill(0.0);
+        self.dnub_dqd.fill(0.0);
+        if rows.is_empty() {
+            return Ok(());
+        }
+        // m_b = 3 (planar): H_b,r on the stack.
+        let hbr = Matrix3::from_fn(|i, j| h[(rows[i], rows[j])]);
+        let chol = hbr
+            .cholesky()
+            .ok_or(DynamicsError::NotPositiveDefinite { what: "H_b (root)" })?;
+        for j in 0..n {
+            let col = Vector3::from_fn(|i, _| h[(rows[i], 6 + j)]);
+            let x = -chol.solve(&col);
+            for (i, &r) in rows.iter().enumerate() {
+                self.dnub_dqd[(r, j)] = x[i];
+            }
+        }
+        self.conserved_derivative(model, momentum);
+        let cols = rows.iter().copied().chain(6..6 + n);
+        for c in cols {
+            let col = Vector3::from_fn(|i, _| self.dh[(rows[i], c)]);
+            let x = -chol.solve(&col);
+            for (i, &r) in rows.iter().enumerate() {
+                self.dnub_dx[(r, c)] = x[i];
+            }
         }
         if !all_finite(self.dnub_dx.as_slice()) {
             return Err(DynamicsError::NonFinite {

@@ -3,13 +3,13 @@
 //! (eq. 7) — what [`crate::simulate::MomentumKinematics`] integrates, with
 //! its rate law replaced by u.
 
-use nalgebra::{DMatrix, Vector3};
+use nalgebra::{DMatrix, Matrix6xX, Vector3};
 use spacearm_kinematics::State;
-use spacearm_model::Model;
+use spacearm_model::{Model, Root};
 
 use super::layout::{
     flat_to_tangent_into, half_omega_left, omega_to_quaternion_rate, quaternion_to_rotation,
-    tangent_to_flat_into,
+    subspace_flat_to_tangent, subspace_tangent_to_flat, tangent_to_flat_into,
 };
 use super::StepModel;
 use crate::crba::crba;
@@ -17,7 +17,6 @@ use crate::data::DynamicsData;
 use crate::error::{check_len, DynamicsError};
 use crate::integrate::{normalize_base_quaternion, quaternion_rate_world, unpack_configuration};
 use crate::kinematic_derivatives::KinematicModelDerivatives;
-use crate::momentum::base_twist_from_inertia;
 use crate::momentum_types::{AboutWorldOrigin, Momentum};
 
 /// The kinematic model's step: flat state `[r_b, Q_b, q]` (7 + n, the
@@ -25,9 +24,16 @@ use crate::momentum_types::{AboutWorldOrigin, Momentum};
 /// (6 + n), control u = q̇ (n), a conserved momentum about the world origin.
 /// RK4 only (a first-order model). Models whose joints all have one
 /// coordinate (q flat = its tangent).
+///
+/// On a planar or fixed root only the root's m_b momentum rows are
+/// conserved and the base moves along them (as `MomentumKinematics`):
+/// the tangent is the root's, `[δs; δq]` (m_b + n) with `[δr_b; δθ_b] =
+/// P_b δs` — `[δx, δy, δψ, δq]` planar (world), δq fixed.
 #[derive(Debug, Clone)]
 pub struct KinematicStep<'a> {
     model: &'a Model,
+    /// P_b on a planar or fixed root.
+    root: Option<Matrix6xX<f64>>,
     momentum: Momentum<AboutWorldOrigin>,
     state: State,
     data: DynamicsData,
@@ -44,8 +50,17 @@ impl<'a> KinematicStep<'a> {
         momentum: Momentum<AboutWorldOrigin>,
     ) -> Result<Self, DynamicsError> {
         one_coordinate_joints(model)?;
+        let root = (model.root() != Root::Free).then(|| {
+            let idx = model.root().base_indices();
+            let mut p = Matrix6xX::zeros(idx.len());
+            for (j, &k) in idx.iter().enumerate() {
+                p[(k, j)] = 1.0;
+            }
+            p
+        });
         Ok(Self {
             model,
+            root,
             momentum,
             state: State::zero(model),
             data: DynamicsData::new(model),
@@ -96,7 +111,7 @@ impl StepModel for KinematicStep<'_> {
     }
 
     fn tangent_dim(&self) -> usize {
-        6 + self.model.nv()
+        self.model.nbase() + self.model.nv()
     }
 
     fn control_dim(&self) -> usize {
@@ -112,7 +127,7 @@ impl StepModel for KinematicStep<'_> {
         self.load(y, u)?;
         let h = crba(self.model, &mut self.data, &self.state)?;
         let about_base = self.momentum.about_base(&self.state.base_position);
-        let twist = base_twist_from_inertia(h, &about_base, u)?;
+        let twist = crate::root_base_twist(self.model.root(), h, &about_base, u)?;
         configuration_rate(y, twist.as_slice(), u, dy);
         Ok(())
     }
@@ -172,11 +187,25 @@ impl StepModel for KinematicStep<'_> {
     }
 
     fn tangent_to_flat(&self, y: &[f64], out: &mut DMatrix<f64>) {
-        tangent_to_flat_into(y, out);
+        match &self.root {
+            Some(p) => subspace_tangent_to_flat(y, p, false, out),
+            None => tangent_to_flat_into(y, out),
+        }
     }
 
     fn flat_to_tangent(&self, y: &[f64], out: &mut DMatrix<f64>) {
-        flat_to_tangent_into(y, out);
+        match &self.root {
+            Some(p) => subspace_flat_to_tangent(y, p, false, out),
+            None => flat_to_tangent_into(y, out),
+        }
+    }
+
+    fn integrate(&self, y: &[f64], d: &[f64], out: &mut [f64]) {
+        super::layout::integrate(y, d, self.root.as_ref(), false, out);
+    }
+
+    fn difference(&self, y0: &[f64], y1: &[f64], out: &mut [f64]) {
+        super::layout::difference(y0, y1, self.root.as_ref(), false, out);
     }
 
     fn normalize(&self, y: &mut [f64]) {

@@ -127,8 +127,19 @@ pub(super) fn quaternion_to_rotation(y: &[f64]) -> [[f64; 4]; 3] {
 /// δq̇]` into `out` (flat × 2(m_b + n)): [`tangent_to_flat_into`] times
 /// blockdiag(T_b, I, T_b, I).
 pub fn subspace_tangent_to_flat_into(y: &[f64], tb: &Matrix6xX<f64>, out: &mut DMatrix<f64>) {
+    subspace_tangent_to_flat(y, tb, true, out)
+}
+
+/// [`subspace_tangent_to_flat_into`] for either layout (`second`: with
+/// the velocities; else `[r_b, Q_b, q]` against `[δs, δq]`).
+pub(super) fn subspace_tangent_to_flat(
+    y: &[f64],
+    tb: &Matrix6xX<f64>,
+    second: bool,
+    out: &mut DMatrix<f64>,
+) {
     out.fill(0.0);
-    let (m, n) = (tb.ncols(), (y.len() - 13) / 2);
+    let (m, n) = (tb.ncols(), order_joints(y, second));
     let c = 7 + n;
     let r = right(quat(y));
     for j in 0..m {
@@ -138,13 +149,26 @@ pub fn subspace_tangent_to_flat_into(y: &[f64], tb: &Matrix6xX<f64>, out: &mut D
         for i in 0..4 {
             out[(3 + i, j)] = (0..3).map(|k| 0.5 * r[(i, 1 + k)] * tb[(3 + k, j)]).sum();
         }
-        for i in 0..6 {
-            out[(c + i, m + n + j)] = tb[(i, j)];
+        if second {
+            for i in 0..6 {
+                out[(c + i, m + n + j)] = tb[(i, j)];
+            }
         }
     }
     for k in 0..n {
         out[(7 + k, m + k)] = 1.0;
-        out[(c + 6 + k, 2 * m + n + k)] = 1.0;
+        if second {
+            out[(c + 6 + k, 2 * m + n + k)] = 1.0;
+        }
+    }
+}
+
+/// n, the joint coordinates of a flat floating-base state (one each).
+fn order_joints(y: &[f64], second: bool) -> usize {
+    if second {
+        (y.len() - 13) / 2
+    } else {
+        y.len() - 7
     }
 }
 
@@ -154,8 +178,18 @@ pub fn subspace_tangent_to_flat_into(y: &[f64], tb: &Matrix6xX<f64>, out: &mut D
 /// columns orthonormal, so a variation along the subspace is read back
 /// exactly).
 pub fn subspace_flat_to_tangent_into(y: &[f64], tb: &Matrix6xX<f64>, out: &mut DMatrix<f64>) {
+    subspace_flat_to_tangent(y, tb, true, out)
+}
+
+/// [`subspace_flat_to_tangent_into`] for either layout.
+pub(super) fn subspace_flat_to_tangent(
+    y: &[f64],
+    tb: &Matrix6xX<f64>,
+    second: bool,
+    out: &mut DMatrix<f64>,
+) {
     out.fill(0.0);
-    let (m, n) = (tb.ncols(), (y.len() - 13) / 2);
+    let (m, n) = (tb.ncols(), order_joints(y, second));
     let c = 7 + n;
     let e = quaternion_to_rotation(y);
     for j in 0..m {
@@ -165,13 +199,17 @@ pub fn subspace_flat_to_tangent_into(y: &[f64], tb: &Matrix6xX<f64>, out: &mut D
         for i in 0..4 {
             out[(j, 3 + i)] = (0..3).map(|k| tb[(3 + k, j)] * e[k][i]).sum();
         }
-        for i in 0..6 {
-            out[(m + n + j, c + i)] = tb[(i, j)];
+        if second {
+            for i in 0..6 {
+                out[(m + n + j, c + i)] = tb[(i, j)];
+            }
         }
     }
     for k in 0..n {
         out[(m + k, 7 + k)] = 1.0;
-        out[(2 * m + n + k, c + 6 + k)] = 1.0;
+        if second {
+            out[(2 * m + n + k, c + 6 + k)] = 1.0;
+        }
     }
 }
 
@@ -184,6 +222,17 @@ fn unit(y: &[f64]) -> UnitQuaternion<f64> {
 /// rest added; on a subspace (`tb`, second order) the tangent `[δs, δq,
 /// δṡ, δq̇]` is first mapped by blockdiag(T_b, I, T_b, I).
 pub fn floating_integrate(y: &[f64], d: &[f64], tb: Option<&Matrix6xX<f64>>, out: &mut [f64]) {
+    integrate(y, d, tb, true, out)
+}
+
+/// [`floating_integrate`] for either layout.
+pub(super) fn integrate(
+    y: &[f64],
+    d: &[f64],
+    tb: Option<&Matrix6xX<f64>>,
+    second: bool,
+    out: &mut [f64],
+) {
     out.copy_from_slice(y);
     let Some(tb) = tb else {
         for k in 0..3 {
@@ -196,12 +245,14 @@ pub fn floating_integrate(y: &[f64], d: &[f64], tb: Option<&Matrix6xX<f64>>, out
         }
         return;
     };
-    let (m, n) = (tb.ncols(), (y.len() - 13) / 2);
+    let (m, n) = (tb.ncols(), order_joints(y, second));
     let c = 7 + n;
     let (mut x, mut v) = ([0.0; 6], [0.0; 6]);
     for i in 0..6 {
         x[i] = (0..m).map(|j| tb[(i, j)] * d[j]).sum();
-        v[i] = (0..m).map(|j| tb[(i, j)] * d[m + n + j]).sum();
+        if second {
+            v[i] = (0..m).map(|j| tb[(i, j)] * d[m + n + j]).sum();
+        }
     }
     for k in 0..3 {
         out[k] += x[k];
@@ -210,10 +261,14 @@ pub fn floating_integrate(y: &[f64], d: &[f64], tb: Option<&Matrix6xX<f64>>, out
     out[3..7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
     for k in 0..n {
         out[7 + k] += d[m + k];
-        out[c + 6 + k] += d[2 * m + n + k];
     }
-    for i in 0..6 {
-        out[c + i] += v[i];
+    if second {
+        for k in 0..n {
+            out[c + 6 + k] += d[2 * m + n + k];
+        }
+        for i in 0..6 {
+            out[c + i] += v[i];
+        }
     }
 }
 
@@ -221,6 +276,17 @@ pub fn floating_integrate(y: &[f64], d: &[f64], tb: Option<&Matrix6xX<f64>>, out
 /// rotation vector of Q₁ ⊗ Q₀*, the rest subtracted; on a subspace the
 /// base parts read back by T_bᵀ.
 pub fn floating_difference(y0: &[f64], y1: &[f64], tb: Option<&Matrix6xX<f64>>, out: &mut [f64]) {
+    difference(y0, y1, tb, true, out)
+}
+
+/// [`floating_difference`] for either layout.
+pub(super) fn difference(
+    y0: &[f64],
+    y1: &[f64],
+    tb: Option<&Matrix6xX<f64>>,
+    second: bool,
+    out: &mut [f64],
+) {
     let mut x = [0.0; 6];
     for k in 0..3 {
         x[k] = y1[k] - y0[k];
@@ -234,15 +300,21 @@ pub fn floating_difference(y0: &[f64], y1: &[f64], tb: Option<&Matrix6xX<f64>>, 
         }
         return;
     };
-    let (m, n) = (tb.ncols(), (y0.len() - 13) / 2);
+    let (m, n) = (tb.ncols(), order_joints(y0, second));
     let c = 7 + n;
     for j in 0..m {
         out[j] = (0..6).map(|i| tb[(i, j)] * x[i]).sum();
-        out[m + n + j] = (0..6).map(|i| tb[(i, j)] * (y1[c + i] - y0[c + i])).sum();
     }
     for k in 0..n {
         out[m + k] = y1[7 + k] - y0[7 + k];
-        out[2 * m + n + k] = y1[c + 6 + k] - y0[c + 6 + k];
+    }
+    if second {
+        for j in 0..m {
+            out[m + n + j] = (0..6).map(|i| tb[(i, j)] * (y1[c + i] - y0[c + i])).sum();
+        }
+        for k in 0..n {
+            out[2 * m + n + k] = y1[c + 6 + k] - y0[c + 6 + k];
+        }
     }
 }
 

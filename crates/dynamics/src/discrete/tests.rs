@@ -524,3 +524,52 @@ fn free_floating_step_refuses_what_it_cannot_differentiate() {
         assert!(e.contains("one-coordinate"), "{e}");
     }
 }
+
+/// On a planar and a fixed root the kinematic model's RK4 step is the
+/// Simulator's (MomentumKinematics, which conserves the root's momentum
+/// rows only) bit for bit, its tangent is the root's ([δx, δy, δψ, δq],
+/// δq), and A, B match central differences of the step on it, at a
+/// non-zero momentum.
+#[test]
+fn root_kinematic_step_is_the_simulators_and_its_derivatives_match_differences() {
+    use spacearm_model::Root;
+    for (i, robot) in ["ets7", "ur5"].iter().enumerate() {
+        let path = spacearm_test_support::robot_path(robot);
+        for root in [Root::Planar, Root::Fixed] {
+            let opts = spacearm_model::LoadOptions::default().root(root);
+            let model = Model::from_urdf_file_with(&path, &opts).unwrap();
+            let name = format!("{} on a {} root (kinematic)", model.name(), root.name());
+            let n = model.nv();
+            let mut r = rng(600 + i as u64);
+            let s = random_state(&model, &mut r, &StateSpread::moving(1.0));
+            let free = Model::from_urdf_file(&path).unwrap();
+            let h = momentum_about_world_origin(&free, &mut DynamicsData::new(&free), &s).unwrap();
+            let u = random_dvec(&mut r, n, 1.0);
+            let mut y = vec![0.0; 7 + n];
+            pack_configuration(&s, &mut y);
+            let mut sys = KinematicStep::new(&model, h).unwrap();
+            let keep = root.base_indices();
+            assert_eq!(sys.tangent_dim(), keep.len() + n, "{name}");
+            let mut step = DiscreteStep::new(&sys, StepMethod::Rk4);
+            let dt = 0.05;
+            let mut ours = vec![0.0; 7 + n];
+            step.step(&mut sys, &y, u.as_slice(), dt, &mut ours)
+                .unwrap();
+            let uu = u.clone();
+            let law = state_law(move |_, _, qd: &mut [f64]| {
+                qd.copy_from_slice(uu.as_slice());
+                Ok(())
+            });
+            let mut sim = MomentumKinematics::new(&model, law, h);
+            let mut theirs = y.clone();
+            Rk4::new(7 + n)
+                .step(&mut sim, 0.0, &mut theirs, dt)
+                .unwrap();
+            assert!(
+                ours == theirs,
+                "{name}: the step differs from the Simulator's"
+            );
+            check_root_against_differences(&name, keep, &mut sys, &mut step, &y, u.as_slice(), dt);
+        }
+    }
+}
