@@ -11,11 +11,11 @@
 //! library's `spacearm_dynamics::root_*` functions. The free root keeps
 //! its allocation-free path.
 
-use nalgebra::{DMatrix, DVector, Vector3};
+use nalgebra::{DVector, Vector3};
 use spacearm_dynamics::{
     aba, crba, generalized_jacobian, momentum, momentum_about_com, nonlinear_effects, rnea,
-    root_forward_dynamics, root_generalized_jacobian, root_inverse_dynamics, root_momentum,
-    root_nonlinear_effects, root_select_columns, root_select_matrix, ExternalWrench,
+    root_forward_dynamics, root_inverse_dynamics, root_momentum, root_nonlinear_effects,
+    root_select_columns, root_select_matrix, ExternalWrench,
 };
 use spacearm_kinematics::{base_jacobian, forward_kinematics, frame_jacobian_into};
 use spacearm_model::Root;
@@ -338,21 +338,8 @@ pub unsafe extern "C" fn spacearm_generalized_jacobian(
     with_ws("spacearm_generalized_jacobian", workspace, |ws, n| {
         let f = frame_index(&ws.model, frame)?;
         let out = unsafe { output(gj, gj_len, 6 * n, "gj") }?;
-        let fail =
-            |e: spacearm_dynamics::DynamicsError| Error::compute("the generalized Jacobian")(&e);
-        if ws.model.root() == Root::Free {
-            let g = generalized_jacobian(&ws.model, &mut ws.kin, &mut ws.dynamics, &ws.state, f)
-                .map_err(fail)?;
-            out.copy_from_slice(g.as_slice());
-            return Ok(());
-        }
-        forward_kinematics(&ws.model, &mut ws.kin, &ws.state);
-        let p = ws.kin.frame_pose(&ws.model, f).translation;
-        let j_b = base_jacobian(&p, &ws.state.base_position);
-        frame_jacobian_into(&ws.model, &ws.kin, f, &mut ws.jm);
-        let j_m = DMatrix::from_column_slice(6, n, ws.jm.as_slice());
-        let h = crba(&ws.model, &mut ws.dynamics, &ws.state).map_err(fail)?;
-        let g = root_generalized_jacobian(&ws.model, h, &j_b, &j_m).map_err(fail)?;
+        let g = generalized_jacobian(&ws.model, &mut ws.kin, &mut ws.dynamics, &ws.state, f)
+            .map_err(|e| Error::compute("the generalized Jacobian")(&e))?;
         out.copy_from_slice(g.as_slice());
         Ok(())
     })

@@ -216,8 +216,10 @@ pub fn base_coupling(h: &DMatrix<f64>) -> Result<Matrix6xX<f64>, DynamicsError> 
 /// (Umetani & Yoshida; SpaceDyn's `calc_gj`): with zero system momentum, the
 /// frame's world twist is `J* q̇`; a momentum [P; L_b] ≠ 0 (L_b about the
 /// base origin) adds the drift `J_b H_b⁻¹ [P; L_b]` (the resolved-rate laws
-/// of `spacearm_rns::reach` subtract it). Runs forward kinematics and
-/// [`crba`].
+/// of `spacearm_rns::reach` subtract it). On a planar root the root's
+/// J*_r = J_m − J_b P H_b,r⁻¹ H_bm,r (zero [P_x; P_y; L_z]), on a fixed
+/// root J_m ([`crate::root_generalized_jacobian`]). Runs forward
+/// kinematics and [`crba`].
 pub fn generalized_jacobian(
     model: &Model,
     kin: &mut KinematicsData,
@@ -228,6 +230,11 @@ pub fn generalized_jacobian(
     spacearm_kinematics::forward_kinematics(model, kin, state);
     let j = frame_jacobian(model, kin, frame);
     let h = crba(model, data, state)?;
+    if model.root() != spacearm_model::Root::Free {
+        let j_m = DMatrix::from_column_slice(6, model.dof(), j.j_m.as_slice());
+        let g = crate::root_generalized_jacobian(model, h, &j.j_b, &j_m)?;
+        return Ok(Matrix6xX::from_column_slice(g.as_slice()));
+    }
     let k = base_coupling(h)?;
     Ok(j.j_m - j.j_b * k)
 }

@@ -37,12 +37,11 @@
 //! With derivatives asked for (`spacearm eval --derivatives`), the keys of
 //! [`derivatives`] follow ([`derivative_report`]).
 
-use nalgebra::DMatrix;
 use nalgebra::{Dim, Matrix, RawStorage};
 use serde_json::Value;
 use spacearm_dynamics::{aba, base_coupling, crba, nonlinear_effects, rnea, DynamicsData};
 use spacearm_dynamics::{
-    root_forward_dynamics, root_generalized_jacobian, root_inverse_dynamics, root_momentum,
+    generalized_jacobian, root_forward_dynamics, root_inverse_dynamics, root_momentum,
     root_nonlinear_effects, root_select, root_select_columns, root_select_matrix,
 };
 use spacearm_kinematics::{forward_kinematics, frame_jacobian, KinematicsData};
@@ -167,8 +166,8 @@ fn root_report(
         }
         put(out, "J_m", rows(&j.j_m))?;
         if !fixed {
-            let j_m = DMatrix::from_iterator(6, model.dof(), j.j_m.iter().copied());
-            let gj = root_generalized_jacobian(model, &h, &j.j_b, &j_m).map_err(failed("GJ"))?;
+            let gj =
+                generalized_jacobian(model, kin, dyn_data, st, frame.id).map_err(failed("GJ"))?;
             put(out, "GJ", rows(&gj))?;
         }
     }

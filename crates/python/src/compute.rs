@@ -10,14 +10,14 @@
 //! generalized Jacobian — the library's `spacearm_dynamics::root_*`
 //! functions; the free root keeps its allocation-free kernels.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 use nalgebra::{Vector3, Vector6};
 use numpy::{PyArrayDyn, PyReadonlyArrayDyn, PyReadwriteArrayDyn};
 use pyo3::prelude::*;
 use spacearm_dynamics::{
     aba, crba, generalized_jacobian, momentum, momentum_about_com, nonlinear_effects, rnea,
-    root_forward_dynamics, root_generalized_jacobian, root_inertia, root_inverse_dynamics,
-    root_momentum, root_nonlinear_effects, root_select_columns, ExternalWrench,
+    root_forward_dynamics, root_inertia, root_inverse_dynamics, root_momentum,
+    root_nonlinear_effects, root_select_columns, ExternalWrench,
 };
 use spacearm_kinematics::{forward_kinematics, frame_jacobian_into};
 use spacearm_model::Root;
@@ -120,20 +120,8 @@ fn frame_quantity<'py>(
             Ok(())
         }),
         "generalized_jacobian" => run_out(py, m, &st, &[6, n], out, |w, _, out| {
-            let fail = failed("the generalized Jacobian");
-            if m.root() == Root::Free {
-                let g = generalized_jacobian(m, &mut w.kin, &mut w.dynamics, &w.state, f)
-                    .map_err(fail)?;
-                put_rows(out, &g);
-                return Ok(());
-            }
-            forward_kinematics(m, &mut w.kin, &w.state);
-            let p = w.kin.frame_pose(m, f).translation;
-            let jb = spacearm_kinematics::base_jacobian(&p, &w.state.base_position);
-            frame_jacobian_into(m, &w.kin, f, &mut w.jm);
-            let jm = DMatrix::from_column_slice(6, n, w.jm.as_slice());
-            let h = crba(m, &mut w.dynamics, &w.state).map_err(&fail)?;
-            let g = root_generalized_jacobian(m, h, &jb, &jm).map_err(fail)?;
+            let g = generalized_jacobian(m, &mut w.kin, &mut w.dynamics, &w.state, f)
+                .map_err(failed("the generalized Jacobian"))?;
             put_rows(out, &g);
             Ok(())
         }),
