@@ -19,6 +19,9 @@ use super::{AbaDerivatives, DerivativesData, RneaDerivatives};
 use crate::data::ExternalWrench;
 use crate::error::{check_len, check_shape, DynamicsError};
 use crate::passes::{all_finite, check_bodies, check_state};
+#[cfg(target_arch = "x86_64")]
+use crate::simd::{Avx2, F64x4};
+use crate::simd::{F64x2, Lanes};
 use crate::spatial::{Force, Motion};
 
 /// ∂ν̇/∂x, ∂ν̇/∂ν and ∂ν̇/∂τ = H⁻¹ of forward dynamics ([`crate::aba`]: joint
@@ -71,9 +74,72 @@ pub fn aba_derivatives(
     res
 }
 
-/// [`aba_derivatives`] once the sizes are checked, the RNEA results in `r`.
+/// [`aba_derivatives`] once the sizes are checked, the RNEA results in `r`,
+/// on the workspace's instruction set ([`DerivativesData::isa`]): the AVX2
+/// build of the same source where the CPU has it — the same operations in
+/// the same order (no FMA), so the same bits.
 #[allow(clippy::too_many_arguments)]
 fn derivatives(
+    model: &Model,
+    data: &mut DerivativesData,
+    state: &State,
+    tau: &[f64],
+    gravity: &Vector3<f64>,
+    ext: &[ExternalWrench],
+    r: &mut RneaDerivatives,
+    out: &mut AbaDerivatives,
+) -> Result<(), DynamicsError> {
+    match data.isa.avx2() {
+        #[cfg(target_arch = "x86_64")]
+        Some(avx2) => {
+            // SAFETY: the `Avx2` token is made only where the CPU check
+            // found AVX2: the CPU runs `derivatives_avx2`'s instructions.
+            unsafe { derivatives_avx2(avx2, model, data, state, tau, gravity, ext, r, out) }
+        }
+        _ => derivatives_base(model, data, state, tau, gravity, ext, r, out),
+    }
+}
+
+/// [`derivatives_on`] in the baseline build.
+#[allow(clippy::too_many_arguments)]
+#[inline(never)]
+fn derivatives_base(
+    model: &Model,
+    data: &mut DerivativesData,
+    state: &State,
+    tau: &[f64],
+    gravity: &Vector3<f64>,
+    ext: &[ExternalWrench],
+    r: &mut RneaDerivatives,
+    out: &mut AbaDerivatives,
+) -> Result<(), DynamicsError> {
+    derivatives_on::<F64x2>((), model, data, state, tau, gravity, ext, r, out)
+}
+
+/// [`derivatives_on`] compiled with AVX2 enabled (no FMA).
+#[cfg(target_arch = "x86_64")]
+#[allow(clippy::too_many_arguments)]
+#[target_feature(enable = "avx2")]
+fn derivatives_avx2(
+    avx2: Avx2,
+    model: &Model,
+    data: &mut DerivativesData,
+    state: &State,
+    tau: &[f64],
+    gravity: &Vector3<f64>,
+    ext: &[ExternalWrench],
+    r: &mut RneaDerivatives,
+    out: &mut AbaDerivatives,
+) -> Result<(), DynamicsError> {
+    derivatives_on::<F64x4>(avx2, model, data, state, tau, gravity, ext, r, out)
+}
+
+/// The body of [`derivatives`], inlined into each build, its dense steps
+/// on the vectors `V` (made from `t`).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn derivatives_on<V: Lanes>(
+    t: V::Token,
     model: &Model,
     data: &mut DerivativesData,
     state: &State,
@@ -92,8 +158,8 @@ fn derivatives(
     inertia_rows(model, data, &mut r.h);
     let hs = r.h.as_slice();
     let scale = (0..d).map(|k| hs[k * d + k].abs()).fold(0.0, f64::max);
-    data.ldl
-        .factor(hs, PIVOT_RTOL * scale)
+    data.inv
+        .invert::<V>(t, hs, PIVOT_RTOL * scale)
         .map_err(|j| crate::cholesky::singular_inertia(model, j))?;
     // ν̇ by [`crate::aba`] itself: the very bits a simulator's step takes
     // (the discrete steps differentiate exactly the step they run).
@@ -101,11 +167,16 @@ fn derivatives(
     nu.copy_from_slice(fd.as_slice());
     accelerate(model, data, nu);
     sweep(model, data, ext, r);
-    data.ldl.inverse(out.dnu_dot_dtau.as_mut_slice());
-    data.ldl
-        .neg_mul(r.dtau_dx.as_slice(), 3, out.dnu_dot_dx.as_mut_slice());
-    data.ldl
-        .neg_mul(r.dtau_dnu.as_slice(), 3, out.dnu_dot_dnu.as_mut_slice());
+    data.inv.inverse_into(out.dnu_dot_dtau.as_mut_slice());
+    // The δr_b and v_b columns of ∂τ/∂x and ∂τ/∂ν are zero.
+    data.inv.neg_mul2::<V>(
+        t,
+        r.dtau_dx.as_slice(),
+        r.dtau_dnu.as_slice(),
+        3,
+        out.dnu_dot_dx.as_mut_slice(),
+        out.dnu_dot_dnu.as_mut_slice(),
+    );
     let finite = all_finite(out.dnu_dot_dx.as_slice())
         && all_finite(out.dnu_dot_dnu.as_slice())
         && all_finite(out.dnu_dot_dtau.as_slice());
@@ -125,6 +196,7 @@ const PIVOT_RTOL: f64 = 1e-13;
 /// (W_b): a_i += J_i ν̇ (Δa_i = Δa_λ + S_i ν̇_i, Δa_0 = [v̇_b; ω̇_b]) and
 /// F_j += I^c_j Δa_λ + Σ_{k in T(j)} (I^c S)_k ν̇_k (the base: I^c_0 Δa_0
 /// plus every joint column's), which is Σ_{i in T(j)} I_i Δa_i.
+#[inline(always)]
 fn accelerate(model: &Model, data: &mut DerivativesData, nu: &[f64]) {
     let nb = model.nbodies();
     let d = 6 + model.nv();

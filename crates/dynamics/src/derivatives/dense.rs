@@ -1,201 +1,264 @@
-//! The dense steps of the forward-dynamics derivatives: H = L D Lᵀ without
-//! pivoting, H⁻¹ from it, and the products −H⁻¹ ∂τ/∂(x, ν).
+//! The dense steps of the forward-dynamics derivatives: H⁻¹ by symmetric
+//! Gauss–Jordan sweeps, and the products −H⁻¹ ∂τ/∂(x, ν).
 //!
-//! The factors and H⁻¹ are kept padded to p = d rounded up to a multiple
-//! of four (H extended by the identity), column-major, so that every inner
-//! step works on whole blocks of four rows (`[f64; 4]`: straight vector
-//! instructions, no loop remainder) instead of on columns of varying
-//! length: for d of a dozen, the loop overhead of the short columns costs
-//! more than their arithmetic. L is stored twice, by columns (`l`) and by
-//! rows (`u` = Lᵀ by columns), zero on and above its diagonal, so a block
-//! that straddles the diagonal is updated by zeros. Every entry is summed
-//! in one fixed order, so every instruction set gives the same bits.
+//! Sweeping pivot k of a symmetric A (Goodnight's sweep operator) with
+//! D = a_kk is
+//!
+//! `a_ij ← a_ij − a_ik a_kj / D` (i, j ≠ k), `a_kj ← a_kj / D`,
+//! `a_ik ← a_ik / D`, `a_kk ← −1 / D`,
+//!
+//! and sweeping every pivot in order turns H into −H⁻¹ in place: d³
+//! multiply-adds in one loop over whole columns, with no triangular
+//! factors and no separate inverse. The pivots met are those of
+//! H = L D Lᵀ without pivoting (each is the Schur complement's leading
+//! entry), so a near-zero one is the same singular-H error. −H⁻¹ is what
+//! the products want (−H⁻¹ b without a negation), and H⁻¹ itself is its
+//! negation.
+//!
+//! The matrix is stored in panels of four rows: panel b holds rows
+//! 4b..4b + 4 of every column as one `[f64; 4]` per column (the rows past
+//! d are zero and stay zero), so every inner step is a whole block of four
+//! rows (straight vector instructions, no loop remainder) over contiguous
+//! memory with no index arithmetic — for d of a dozen, the loop overhead of
+//! short columns costs more than their arithmetic. Every entry is summed
+//! in one fixed order, so every instruction set gives the same bits
+//! (the kernels are written once over [`Lanes`]: two lanes in the baseline
+//! build, four in the AVX2 one).
 
-/// Four rows.
+use crate::simd::Lanes;
+
+/// Four rows of one column.
 type Block = [f64; 4];
 
-/// The four entries of `x` from `at`.
+/// `x −= w · f`, [`Lanes::N`] rows at a time (`w` loaded by the caller).
 #[inline(always)]
-fn block(x: &[f64], at: usize) -> Block {
-    let b = &x[at..at + 4];
-    [b[0], b[1], b[2], b[3]]
+fn sub_scaled<V: Lanes>(t: V::Token, x: &mut [f64], w: V, f: f64) {
+    (V::load(t, x) - w * V::splat(t, f)).store(x);
 }
 
-/// `x[at..at + 4] −= a · k`.
-#[inline(always)]
-fn sub_block(x: &mut [f64], at: usize, a: &Block, k: f64) {
-    let b = &mut x[at..at + 4];
-    for i in 0..4 {
-        b[i] -= a[i] * k;
-    }
-}
-
-/// H = L D Lᵀ of a (6 + n_v)² symmetric matrix and H⁻¹ from it, padded
-/// (module docs). Allocated once per model.
+/// −H⁻¹ of a (6 + n_v)² symmetric H in panels of four rows (module docs).
+/// Allocated once per model.
 #[derive(Debug, Clone)]
-pub(crate) struct Ldl {
+pub(crate) struct Inverse {
     /// d, H's size.
     d: usize,
-    /// p, d rounded up to a multiple of four.
-    p: usize,
-    /// L by columns (p×p), zero on and above the diagonal.
-    l: Vec<f64>,
-    /// Lᵀ by columns (p×p), zero on and below the diagonal.
-    u: Vec<f64>,
-    /// D (p).
-    dd: Vec<f64>,
-    /// The column being factored (p).
-    w: Vec<f64>,
-    /// H⁻¹ (p×p, column-major).
-    minv: Vec<f64>,
+    /// The number of panels, ⌈d / 4⌉.
+    nb: usize,
+    /// The matrix by panels: entry (r, c) is `a[(r / 4) · d + c][r % 4]`;
+    /// H, then −H⁻¹ once [`Inverse::invert`] has run.
+    a: Vec<Block>,
+    /// Column k of the pivot being swept, by panels.
+    w: Vec<Block>,
+    /// Row k over D of the pivot being swept (zero at k).
+    f: Vec<f64>,
 }
 
-impl Ldl {
-    /// A factorization of d×d matrices.
+impl Inverse {
+    /// The inverse of d×d matrices.
     pub(crate) fn new(d: usize) -> Self {
-        let p = d.div_ceil(4) * 4;
+        let nb = d.div_ceil(4);
         Self {
             d,
-            p,
-            l: vec![0.0; p * p],
-            u: vec![0.0; p * p],
-            dd: vec![1.0; p],
-            w: vec![0.0; p],
-            minv: vec![0.0; p * p],
+            nb,
+            a: vec![[0.0; 4]; nb * d],
+            w: vec![[0.0; 4]; nb],
+            f: vec![0.0; d],
         }
     }
 
-    /// Factors `h` (d×d, column-major, symmetric), left-looking, column by
-    /// column: with w_k = L_jk D_k, `L_{·j} D_j = H_{·j} − Σ_{k<j} L_{·k} w_k`
-    /// below the diagonal. On a pivot |D_j| ≤ `tol` (or not finite), `Err(j)`.
-    pub(crate) fn factor(&mut self, h: &[f64], tol: f64) -> Result<(), usize> {
-        let (d, p) = (self.d, self.p);
-        let (h, l, u, dd, w) = (
+    /// Sweeps `h` (d×d, column-major, symmetric) into −H⁻¹. On a pivot
+    /// |D_k| ≤ `tol` (or not finite), `Err(k)`.
+    #[inline(always)]
+    pub(crate) fn invert<V: Lanes>(
+        &mut self,
+        t: V::Token,
+        h: &[f64],
+        tol: f64,
+    ) -> Result<(), usize> {
+        let (d, nb) = (self.d, self.nb);
+        let (h, a, w, f) = (
             &h[..d * d],
-            &mut self.l[..p * p],
-            &mut self.u[..p * p],
-            &mut self.dd[..p],
-            &mut self.w[..p],
+            &mut self.a[..nb * d],
+            &mut self.w[..nb],
+            &mut self.f[..d],
         );
-        for j in 0..d {
-            let first = j / 4 * 4;
-            w[first..d].copy_from_slice(&h[j * d + first..(j + 1) * d]);
-            w[d..].fill(0.0);
-            for k in 0..j {
-                let ljk = l[k * p + j];
-                if ljk == 0.0 {
-                    continue;
+        for (panel, rb) in a.chunks_exact_mut(d).zip(0..nb) {
+            for (x, col) in panel.iter_mut().zip(h.chunks_exact(d)) {
+                *x = std::array::from_fn(|i| col.get(4 * rb + i).copied().unwrap_or(0.0));
+            }
+        }
+        for k in 0..d {
+            let (kb, kl) = (k / 4, k % 4);
+            let dk = a[kb * d + k][kl];
+            if dk.abs() <= tol || !dk.is_finite() {
+                return Err(k);
+            }
+            let inv = 1.0 / dk;
+            for (wb, panel) in w.iter_mut().zip(a.chunks_exact(d)) {
+                *wb = panel[k];
+            }
+            for (fj, x) in f.iter_mut().zip(&a[kb * d..(kb + 1) * d]) {
+                *fj = x[kl] * inv;
+            }
+            f[k] = 0.0;
+            for (panel, wb) in a.chunks_exact_mut(d).zip(w.iter()) {
+                for o in (0..4).step_by(V::N) {
+                    let wv = V::load(t, &wb[o..]);
+                    for (x, &fj) in panel.iter_mut().zip(f.iter()) {
+                        sub_scaled(t, &mut x[o..], wv, fj);
+                    }
                 }
-                let wk = ljk * dd[k];
-                for b in (first..p).step_by(4) {
-                    let lk = block(l, k * p + b);
-                    sub_block(w, b, &lk, wk);
-                }
             }
-            let dj = w[j];
-            if dj.abs() <= tol || !dj.is_finite() {
-                return Err(j);
+            for (x, &fj) in a[kb * d..(kb + 1) * d].iter_mut().zip(f.iter()) {
+                x[kl] = fj;
             }
-            dd[j] = dj;
-            for r in j + 1..d {
-                let x = w[r] / dj;
-                l[j * p + r] = x;
-                u[r * p + j] = x;
+            for (panel, wb) in a.chunks_exact_mut(d).zip(w.iter()) {
+                panel[k] = wb.map(|x| x * inv);
             }
+            a[kb * d + k][kl] = -inv;
         }
         Ok(())
     }
 
-    /// H⁻¹ from the factors into the padded `minv`, and into `inv` (d×d):
-    /// column c's rows c.. by L y = e_c, y /= D and Lᵀ x = y (from the
-    /// bottom up), the rows above c from the columns before (H⁻¹
-    /// symmetric).
-    pub(crate) fn inverse(&mut self, inv: &mut [f64]) {
-        let (d, p) = (self.d, self.p);
-        let (l, u, dd, minv) = (
-            &self.l[..p * p],
-            &self.u[..p * p],
-            &self.dd[..p],
-            &mut self.minv[..p * p],
-        );
-        for c in 0..d {
-            let (before, y) = minv.split_at_mut(c * p);
-            let y = &mut y[..p];
-            let first = c / 4 * 4;
-            y[first..].fill(0.0);
-            y[c] = 1.0;
-            for k in c..d {
-                let yk = y[k];
-                for b in (k / 4 * 4..p).step_by(4) {
-                    let lk = block(l, k * p + b);
-                    sub_block(y, b, &lk, yk);
-                }
-            }
-            for b in (first..p).step_by(4) {
-                let db = block(dd, b);
-                for i in 0..4 {
-                    y[b + i] /= db[i];
-                }
-            }
-            for k in (c..d).rev() {
-                let xk = y[k];
-                for b in (first..=k / 4 * 4).step_by(4) {
-                    let uk = block(u, k * p + b);
-                    sub_block(y, b, &uk, xk);
-                }
-            }
-            for r in 0..c {
-                y[r] = before[r * p + c];
-            }
-            inv[c * d..(c + 1) * d].copy_from_slice(&y[..d]);
-        }
-    }
-
-    /// `out[:, c] = −H⁻¹ · b[:, c]` for the columns c in `from..d` of the
-    /// d×d column-major `b`, `out[:, c] = 0` before `from` (b's zero
-    /// columns), from the padded H⁻¹ of [`Ldl::inverse`]: tiles of four
-    /// rows × four columns (the last columns one by one), each entry
-    /// summed over k = 0..d in order.
-    pub(crate) fn neg_mul(&self, b: &[f64], from: usize, out: &mut [f64]) {
-        let d = self.d;
-        let (b, out) = (&b[..d * d], &mut out[..d * d]);
-        out[..from * d].fill(0.0);
-        let mut c = from;
-        while c + 4 <= d {
-            self.tile::<4>(b, c, out);
-            c += 4;
-        }
-        while c < d {
-            self.tile::<1>(b, c, out);
-            c += 1;
-        }
-    }
-
-    /// The columns c..c + TC of [`Ldl::neg_mul`].
+    /// H⁻¹ into `inv` (d×d, column-major), from [`Inverse::invert`]'s −H⁻¹.
     #[inline(always)]
-    fn tile<const TC: usize>(&self, b: &[f64], c: usize, out: &mut [f64]) {
-        let (d, p) = (self.d, self.p);
-        let a = &self.minv[..p * p];
-        let bc: [&[f64]; TC] = std::array::from_fn(|t| &b[(c + t) * d..(c + t + 1) * d]);
-        for r in (0..p).step_by(4) {
-            let mut acc = [[0.0f64; 4]; TC];
-            for k in 0..d {
-                let ak = block(a, k * p + r);
-                for t in 0..TC {
-                    let bk = bc[t][k];
-                    for i in 0..4 {
-                        acc[t][i] += ak[i] * bk;
-                    }
-                }
-            }
-            for (t, col) in acc.iter().enumerate() {
-                let o = &mut out[(c + t) * d..(c + t + 1) * d];
-                for (i, x) in col.iter().enumerate() {
-                    if r + i < d {
-                        o[r + i] = -x;
+    pub(crate) fn inverse_into(&self, inv: &mut [f64]) {
+        let d = self.d;
+        let (a, inv) = (&self.a[..self.nb * d], &mut inv[..d * d]);
+        for (panel, rb) in a.chunks_exact(d).zip(0..) {
+            for (x, col) in panel.iter().zip(inv.chunks_exact_mut(d)) {
+                for (i, v) in x.iter().enumerate() {
+                    if let Some(o) = col.get_mut(4 * rb + i) {
+                        *o = -v;
                     }
                 }
             }
         }
+    }
+
+    /// `out1[:, c] = −H⁻¹ b1[:, c]` and `out2[:, c] = −H⁻¹ b2[:, c]` for
+    /// the columns c in `from..d` of the d×d column-major `b1`, `b2`, and
+    /// zero before `from` (the b's zero columns): the columns of both in
+    /// one run of tiles of four columns × four rows (the last ones one by
+    /// one), each entry summed over k = 0..d in order.
+    #[inline(always)]
+    pub(crate) fn neg_mul2<V: Lanes>(
+        &self,
+        t: V::Token,
+        b1: &[f64],
+        b2: &[f64],
+        from: usize,
+        out1: &mut [f64],
+        out2: &mut [f64],
+    ) {
+        let d = self.d;
+        let (b1, b2, out1, out2) = (
+            &b1[..d * d],
+            &b2[..d * d],
+            &mut out1[..d * d],
+            &mut out2[..d * d],
+        );
+        out1[..from * d].fill(0.0);
+        out2[..from * d].fill(0.0);
+        let mut bs = b1
+            .chunks_exact(d)
+            .skip(from)
+            .chain(b2.chunks_exact(d).skip(from));
+        let mut os = out1
+            .chunks_exact_mut(d)
+            .skip(from)
+            .chain(out2.chunks_exact_mut(d).skip(from));
+        let mut left = 2 * (d - from);
+        while left >= 4 {
+            let b: [&[f64]; 4] = std::array::from_fn(|_| bs.next().unwrap_or(&[]));
+            let o: [&mut [f64]; 4] = std::array::from_fn(|_| os.next().unwrap_or(&mut []));
+            self.tile::<V, 4>(t, b, o);
+            left -= 4;
+        }
+        for (b, o) in bs.zip(os) {
+            self.tile::<V, 1>(t, [b], [o]);
+        }
+    }
+
+    /// The columns `o[c] = −H⁻¹ b[c]` of [`Inverse::neg_mul2`], [`Lanes::N`]
+    /// rows at a time.
+    #[inline(always)]
+    fn tile<V: Lanes, const TC: usize>(
+        &self,
+        t: V::Token,
+        b: [&[f64]; TC],
+        mut o: [&mut [f64]; TC],
+    ) {
+        let d = self.d;
+        let b = b.map(|x| &x[..d]);
+        for (panel, rb) in self.a[..self.nb * d].chunks_exact(d).zip(0..) {
+            let panel = &panel[..d];
+            for off in (0..4).step_by(V::N) {
+                let mut acc = [V::splat(t, 0.0); TC];
+                for k in 0..d {
+                    let ak = V::load(t, &panel[k][off..]);
+                    for c in 0..TC {
+                        acc[c] = acc[c] + ak * V::splat(t, b[c][k]);
+                    }
+                }
+                for (col, x) in o.iter_mut().zip(&acc) {
+                    for l in 0..V::N {
+                        if let Some(out) = col.get_mut(4 * rb + off + l) {
+                            *out = x.lane(l);
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::simd::F64x2;
+    use nalgebra::DMatrix;
+
+    /// −H⁻¹ by the sweeps is the inverse (H⁻¹ H = 1), for sizes on and off
+    /// the four-row panels, and the products are −H⁻¹ b.
+    #[test]
+    fn sweeps_invert_and_the_products_multiply() {
+        for d in [1, 3, 4, 5, 8, 12, 13, 17] {
+            let x = DMatrix::from_fn(d, d, |i, j| ((i * 7 + j * 3) % 11) as f64 / 11.0 - 0.4);
+            let h = &x * x.transpose() + DMatrix::identity(d, d);
+            let mut inv = Inverse::new(d);
+            inv.invert::<F64x2>((), h.as_slice(), 1e-12).unwrap();
+            let mut hi = DMatrix::zeros(d, d);
+            inv.inverse_into(hi.as_mut_slice());
+            assert!(
+                (&hi * &h - DMatrix::identity(d, d)).amax() < 1e-12,
+                "d = {d}"
+            );
+            let b1 = DMatrix::from_fn(d, d, |i, j| (i as f64 - j as f64 * 0.5).sin());
+            let b2 = DMatrix::from_fn(d, d, |i, j| (i as f64 * 0.3 + j as f64).cos());
+            let from = d.min(3);
+            let (mut o1, mut o2) = (DMatrix::zeros(d, d), DMatrix::zeros(d, d));
+            inv.neg_mul2::<F64x2>(
+                (),
+                b1.as_slice(),
+                b2.as_slice(),
+                from,
+                o1.as_mut_slice(),
+                o2.as_mut_slice(),
+            );
+            for (b, o) in [(&b1, &o1), (&b2, &o2)] {
+                let mut want = -&hi * b;
+                want.columns_mut(0, from).fill(0.0);
+                assert!((o - want).amax() < 1e-12, "d = {d}");
+            }
+        }
+    }
+
+    /// A zero pivot is the error of its row.
+    #[test]
+    fn a_zero_pivot_is_named() {
+        let h = DMatrix::from_row_slice(3, 3, &[1.0, 1.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
+        let got = Inverse::new(3).invert::<F64x2>((), h.as_slice(), 1e-12);
+        assert_eq!(got, Err(1));
     }
 }

@@ -55,6 +55,7 @@ use spacearm_kinematics::State;
 use spacearm_model::{Model, Pose};
 
 use crate::data::DynamicsData;
+use crate::simd::Isa;
 use crate::spatial::{BodyInertia, Force, Motion};
 
 pub use aba::aba_derivatives;
@@ -181,8 +182,11 @@ pub struct DerivativesData {
     pub(crate) dy: Vec<Force>,
     /// The forward dynamics workspace ([`crate::aba`]).
     pub(crate) dynamics: DynamicsData,
-    /// H = L D Lᵀ and H⁻¹ (forward dynamics).
-    pub(crate) ldl: dense::Ldl,
+    /// −H⁻¹ by symmetric sweeps (forward dynamics).
+    pub(crate) inv: dense::Inverse,
+    /// The instruction set the kernels run on ([`Isa::detected`]; the
+    /// tests set each of [`Isa::available`] and compare the bits).
+    pub(crate) isa: Isa,
 }
 
 impl DerivativesData {
@@ -226,7 +230,8 @@ impl DerivativesData {
             da: vec![Motion::ZERO; nb],
             dy: vec![Force::ZERO; nb],
             dynamics: DynamicsData::new(model),
-            ldl: dense::Ldl::new(d),
+            inv: dense::Inverse::new(d),
+            isa: Isa::detected(),
         }
     }
 }

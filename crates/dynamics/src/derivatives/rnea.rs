@@ -31,6 +31,8 @@ use super::{DerivativesData, RneaDerivatives};
 use crate::data::ExternalWrench;
 use crate::error::{check_len, check_shape, DynamicsError};
 use crate::passes::{all_finite, check_bodies, check_state};
+#[cfg(target_arch = "x86_64")]
+use crate::simd::Avx2;
 use crate::spatial::{BodyInertia, Force, Motion};
 
 /// ∂τ/∂x, ∂τ/∂ν and ∂τ/∂ν̇ = H of inverse dynamics ([`crate::rnea`]) at the
@@ -86,9 +88,70 @@ pub fn rnea_derivatives(
 }
 
 /// [`rnea_derivatives`] with ν̇ given as the base's [v̇_b, ω̇_b] (world) and
-/// q̈, sizes checked by the caller.
+/// q̈, sizes checked by the caller, on the workspace's instruction set
+/// ([`DerivativesData::isa`]): the AVX2 build of the same source where the
+/// CPU has it — the same operations in the same order (no FMA), so the
+/// same bits.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn derivatives_at(
+    model: &Model,
+    data: &mut DerivativesData,
+    state: &State,
+    base_acc: &[Vector3<f64>; 2],
+    qdd: &[f64],
+    gravity: &Vector3<f64>,
+    ext: &[ExternalWrench],
+    out: &mut RneaDerivatives,
+) -> Result<(), DynamicsError> {
+    match data.isa.avx2() {
+        #[cfg(target_arch = "x86_64")]
+        Some(avx2) => {
+            // SAFETY: the `Avx2` token is made only where the CPU check
+            // found AVX2: the CPU runs `derivatives_avx2`'s instructions.
+            unsafe { derivatives_avx2(avx2, model, data, state, base_acc, qdd, gravity, ext, out) }
+        }
+        _ => derivatives_base(model, data, state, base_acc, qdd, gravity, ext, out),
+    }
+}
+
+/// [`derivatives_on`] in the baseline build.
+#[allow(clippy::too_many_arguments)]
+#[inline(never)]
+fn derivatives_base(
+    model: &Model,
+    data: &mut DerivativesData,
+    state: &State,
+    base_acc: &[Vector3<f64>; 2],
+    qdd: &[f64],
+    gravity: &Vector3<f64>,
+    ext: &[ExternalWrench],
+    out: &mut RneaDerivatives,
+) -> Result<(), DynamicsError> {
+    derivatives_on(model, data, state, base_acc, qdd, gravity, ext, out)
+}
+
+/// [`derivatives_on`] compiled with AVX2 enabled (no FMA).
+#[cfg(target_arch = "x86_64")]
+#[allow(clippy::too_many_arguments)]
+#[target_feature(enable = "avx2")]
+fn derivatives_avx2(
+    _: Avx2,
+    model: &Model,
+    data: &mut DerivativesData,
+    state: &State,
+    base_acc: &[Vector3<f64>; 2],
+    qdd: &[f64],
+    gravity: &Vector3<f64>,
+    ext: &[ExternalWrench],
+    out: &mut RneaDerivatives,
+) -> Result<(), DynamicsError> {
+    derivatives_on(model, data, state, base_acc, qdd, gravity, ext, out)
+}
+
+/// The body of [`derivatives_at`], inlined into each build.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn derivatives_on(
     model: &Model,
     data: &mut DerivativesData,
     state: &State,
@@ -142,6 +205,7 @@ fn bias_mul(p: &Vector3<f64>, m: &Matrix3<f64>, u: &Motion) -> Force {
 
 /// The forward and backward passes: placements, columns, twists,
 /// accelerations, and every subtree's I^c, F, P^c and M^c.
+#[inline(always)]
 pub(crate) fn passes(
     model: &Model,
     data: &mut DerivativesData,
@@ -290,6 +354,7 @@ fn body_terms(
 /// base columns' joint rows (I^c_r S_r)_c (I^c symmetric), the joint
 /// block's lower triangle H_rk = S_k·(I^c_j S_r) for r in T(j), its upper
 /// one by symmetry. Depends on the placements and twists only (not on ν̇).
+#[inline(always)]
 pub(crate) fn inertia_rows(model: &Model, data: &mut DerivativesData, h: &mut DMatrix<f64>) {
     let d = 6 + model.nv();
     let DerivativesData {
@@ -357,6 +422,7 @@ pub(crate) fn inertia_rows(model: &Model, data: &mut DerivativesData, h: &mut DM
 /// The column sweep: per-column vectors, then ∂τ/∂x and ∂τ/∂ν column by
 /// column (each column's rows in T(j) in one loop over the contiguous
 /// component rows of [`inertia_rows`]), and τ.
+#[inline(always)]
 pub(crate) fn sweep(
     model: &Model,
     data: &mut DerivativesData,

@@ -210,3 +210,40 @@ fn aba_derivatives_match_finite_differences() {
         }
     }
 }
+
+/// Every instruction set gives the same bits (the AVX2 build runs the same
+/// operations in the same order): RNEA's and forward dynamics' derivatives
+/// on each of [`Isa::available`] against the baseline's.
+#[test]
+fn every_instruction_set_gives_the_same_bits() {
+    let mut r = rng(2727);
+    let g = Vector3::new(0.5, -1.0, -9.81);
+    let bits = |m: &DMatrix<f64>| m.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    for (name, model) in models() {
+        let (s, acc) = draw(&model, &mut r);
+        let tau = random_dvec(&mut r, model.nv(), 2.0);
+        let ext = wrench(&model);
+        let mut want = None;
+        for isa in crate::simd::Isa::available() {
+            let mut data = DerivativesData::new(&model);
+            data.isa = isa;
+            let mut rd = RneaDerivatives::new(&model);
+            rnea_derivatives(&model, &mut data, &s, &acc, &g, &ext, &mut rd).unwrap();
+            let mut ad = AbaDerivatives::new(&model);
+            let fd = aba_derivatives(&model, &mut data, &s, tau.as_slice(), &g, &ext, &mut ad);
+            let got = [&rd.dtau_dx, &rd.dtau_dnu, &rd.h]
+                .map(bits)
+                .into_iter()
+                .chain(fd.ok().map(|_| {
+                    [&ad.dnu_dot_dx, &ad.dnu_dot_dnu, &ad.dnu_dot_dtau]
+                        .map(bits)
+                        .concat()
+                }))
+                .collect::<Vec<_>>();
+            match &want {
+                None => want = Some(got),
+                Some(w) => assert!(*w == got, "{name}: {isa:?} differs from the baseline"),
+            }
+        }
+    }
+}
