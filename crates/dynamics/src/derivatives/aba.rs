@@ -3,18 +3,15 @@
 //! RNEA(x, ν, ν̇) = τ for every x, ν, so ∂ν̇/∂(x, ν) = −H⁻¹ ∂τ/∂(x, ν)
 //! ([`super::rnea_derivatives`]'s, which also gives H), and ∂ν̇/∂τ = H⁻¹.
 //!
-//! The passes run once, at ν̇ = 0 (they give H); ν̇ itself is
-//! [`crate::aba`]'s (the bits a simulator's step takes), and the
-//! accelerations and subtree forces of the passes are then moved to that
-//! ν̇ (a_i gains J_i ν̇, F_j gains I^c_j J_λ ν̇ plus the I^c S q̈ of its
-//! subtree's columns) before the column sweep; H = L D Lᵀ gives H⁻¹ —
-//! one set of passes.
+//! ν̇ itself is [`crate::aba`]'s (the bits a simulator's step takes); the
+//! passes then run once, at that ν̇ (they give ∂τ/∂(x, ν) and H), and the
+//! symmetric sweeps of dense.rs turn H into −H⁻¹ — one set of passes.
 
 use nalgebra::{DMatrix, Vector3};
 use spacearm_kinematics::State;
 use spacearm_model::Model;
 
-use super::rnea::{inertia_rows, passes, sweep, ROWS};
+use super::rnea::{inertia_rows, passes, sweep};
 use super::{AbaDerivatives, DerivativesData, RneaDerivatives};
 use crate::data::ExternalWrench;
 use crate::error::{check_len, check_shape, DynamicsError};
@@ -22,7 +19,6 @@ use crate::passes::{all_finite, check_bodies, check_state};
 #[cfg(target_arch = "x86_64")]
 use crate::simd::{Avx2, F64x4};
 use crate::simd::{F64x2, Lanes};
-use crate::spatial::{Force, Motion};
 
 /// ∂ν̇/∂x, ∂ν̇/∂ν and ∂ν̇/∂τ = H⁻¹ of forward dynamics ([`crate::aba`]: joint
 /// torques `tau` (n_v), gravity `gravity` (world), world-frame external
@@ -150,22 +146,24 @@ fn derivatives_on<V: Lanes>(
     out: &mut AbaDerivatives,
 ) -> Result<(), DynamicsError> {
     let d = 6 + model.nv();
+    // ν̇ by [`crate::aba`] itself: the very bits a simulator's step takes
+    // (the discrete steps differentiate exactly the step they run); a
+    // singular H is its error.
+    let fd = crate::aba(model, &mut data.dynamics, state, tau, gravity, ext)?;
     let nu = out.nu_dot.as_mut_slice();
-    // The passes at ν̇ = 0: the bias τ_0 in F, and H.
-    nu.fill(0.0);
-    let zero = Vector3::zeros();
-    passes(model, data, state, &[zero, zero], &nu[6..], gravity, ext);
+    nu.copy_from_slice(fd.as_slice());
+    // The passes at that ν̇ (RNEA(x, ν, ν̇) = τ there), H, and −H⁻¹.
+    let base_acc = [
+        Vector3::new(nu[0], nu[1], nu[2]),
+        Vector3::new(nu[3], nu[4], nu[5]),
+    ];
+    passes(model, data, state, &base_acc, &nu[6..], gravity, ext);
     inertia_rows(model, data, &mut r.h);
     let hs = r.h.as_slice();
     let scale = (0..d).map(|k| hs[k * d + k].abs()).fold(0.0, f64::max);
     data.inv
         .invert::<V>(t, hs, PIVOT_RTOL * scale)
         .map_err(|j| crate::cholesky::singular_inertia(model, j))?;
-    // ν̇ by [`crate::aba`] itself: the very bits a simulator's step takes
-    // (the discrete steps differentiate exactly the step they run).
-    let fd = crate::aba(model, &mut data.dynamics, state, tau, gravity, ext)?;
-    nu.copy_from_slice(fd.as_slice());
-    accelerate(model, data, nu);
     sweep(model, data, ext, r);
     data.inv.inverse_into(out.dnu_dot_dtau.as_mut_slice());
     // The δr_b and v_b columns of ∂τ/∂x and ∂τ/∂ν are zero.
@@ -191,59 +189,6 @@ fn derivatives_on<V: Lanes>(
 /// A pivot |D_k| at most this fraction of H's largest diagonal entry is
 /// zero up to rounding (the pivot test of [`crate::aba`]).
 const PIVOT_RTOL: f64 = 1e-13;
-
-/// The passes' accelerations and subtree forces moved from ν̇ = 0 to `nu`
-/// (W_b): a_i += J_i ν̇ (Δa_i = Δa_λ + S_i ν̇_i, Δa_0 = [v̇_b; ω̇_b]) and
-/// F_j += I^c_j Δa_λ + Σ_{k in T(j)} (I^c S)_k ν̇_k (the base: I^c_0 Δa_0
-/// plus every joint column's), which is Σ_{i in T(j)} I_i Δa_i.
-#[inline(always)]
-fn accelerate(model: &Model, data: &mut DerivativesData, nu: &[f64]) {
-    let nb = model.nbodies();
-    let d = 6 + model.nv();
-    let parents = model.parents();
-    let DerivativesData {
-        a,
-        ic,
-        f,
-        s,
-        rows,
-        da,
-        dy,
-        ..
-    } = data;
-    let rows = &rows[..ROWS * d];
-    da[0] = Motion {
-        lin: Vector3::new(nu[0], nu[1], nu[2]),
-        ang: Vector3::new(nu[3], nu[4], nu[5]),
-    };
-    dy[0] = Force::ZERO;
-    for i in 1..nb {
-        let jm = model.joint_model(i);
-        let (mut m, mut y) = (da[parents[i]], [0.0; 6]);
-        for c in 6 + jm.idx_v..6 + jm.idx_v + jm.nv() {
-            m = m + s[c] * nu[c];
-            for (q, yq) in y.iter_mut().enumerate() {
-                *yq += rows[q * d + c] * nu[c];
-            }
-        }
-        da[i] = m;
-        dy[i] = Force {
-            lin: Vector3::new(y[0], y[1], y[2]),
-            ang: Vector3::new(y[3], y[4], y[5]),
-        };
-    }
-    for i in (1..nb).rev() {
-        let yi = dy[i];
-        dy[parents[i]] += yi;
-    }
-    for i in 0..nb {
-        let lam = if i == 0 { da[0] } else { da[parents[i]] };
-        let df = ic[i].mul_motion(&lam);
-        f[i].lin += df.lin + dy[i].lin;
-        f[i].ang += df.ang + dy[i].ang;
-        a[i] = a[i] + da[i];
-    }
-}
 
 impl RneaDerivatives {
     /// Zero-sized results (a placeholder; allocates nothing).

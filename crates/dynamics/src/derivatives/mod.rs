@@ -175,11 +175,6 @@ pub struct DerivativesData {
     pub(crate) k: Vec<Force>,
     /// The RNEA derivatives the forward-dynamics composition uses.
     pub(crate) rnea: RneaDerivatives,
-    /// J_i ν̇, body i's acceleration change from ν̇ = 0 to forward
-    /// dynamics' ν̇ (forward dynamics only).
-    pub(crate) da: Vec<Motion>,
-    /// Σ (I^c S)_k ν̇_k over the columns of body i's subtree (the same).
-    pub(crate) dy: Vec<Force>,
     /// The forward dynamics workspace ([`crate::aba`]).
     pub(crate) dynamics: DynamicsData,
     /// −H⁻¹ by symmetric sweeps (forward dynamics).
@@ -227,8 +222,6 @@ impl DerivativesData {
             g: vec![Force::ZERO; d],
             k: vec![Force::ZERO; d],
             rnea: RneaDerivatives::new(model),
-            da: vec![Motion::ZERO; nb],
-            dy: vec![Force::ZERO; nb],
             dynamics: DynamicsData::new(model),
             inv: dense::Inverse::new(d),
             isa: Isa::detected(),
