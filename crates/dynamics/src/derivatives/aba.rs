@@ -11,7 +11,7 @@ use nalgebra::{DMatrix, Vector3};
 use spacearm_kinematics::State;
 use spacearm_model::Model;
 
-use super::rnea::{inertia_rows, passes, sweep};
+use super::rnea::{inertia_rows, passes, passes_after_aba, sweep};
 use super::{AbaDerivatives, DerivativesData, RneaDerivatives};
 use crate::data::ExternalWrench;
 use crate::error::{check_len, check_shape, DynamicsError};
@@ -157,7 +157,11 @@ fn derivatives_on<V: Lanes>(
         Vector3::new(nu[0], nu[1], nu[2]),
         Vector3::new(nu[3], nu[4], nu[5]),
     ];
-    passes(model, data, state, &base_acc, &nu[6..], gravity, ext);
+    if model.all_single_dof() {
+        passes_after_aba(model, data, ext);
+    } else {
+        passes(model, data, state, &base_acc, &nu[6..], gravity, ext);
+    }
     inertia_rows(model, data, &mut r.h);
     let hs = r.h.as_slice();
     let scale = (0..d).map(|k| hs[k * d + k].abs()).fold(0.0, f64::max);

@@ -36,6 +36,15 @@ fn sub_scaled<V: Lanes>(t: V::Token, x: &mut [f64], w: V, f: f64) {
     (V::load(t, x) - w * V::splat(t, f)).store(x);
 }
 
+/// The first `rows.len()` (at most four) entries of `x` into `rows`.
+#[inline(always)]
+fn put(rows: &mut [f64], x: &Block) {
+    match <&mut Block>::try_from(&mut *rows) {
+        Ok(all) => *all = *x,
+        Err(_) => rows.copy_from_slice(&x[..rows.len()]),
+    }
+}
+
 /// −H⁻¹ of a (6 + n_v)² symmetric H in panels of four rows (module docs).
 /// Allocated once per model.
 #[derive(Debug, Clone)]
@@ -125,13 +134,9 @@ impl Inverse {
     pub(crate) fn inverse_into(&self, inv: &mut [f64]) {
         let d = self.d;
         let (a, inv) = (&self.a[..self.nb * d], &mut inv[..d * d]);
-        for (panel, rb) in a.chunks_exact(d).zip(0..) {
-            for (x, col) in panel.iter().zip(inv.chunks_exact_mut(d)) {
-                for (i, v) in x.iter().enumerate() {
-                    if let Some(o) = col.get_mut(4 * rb + i) {
-                        *o = -v;
-                    }
-                }
+        for (c, col) in inv.chunks_exact_mut(d).enumerate() {
+            for (rows, panel) in col.chunks_mut(4).zip(a.chunks_exact(d)) {
+                put(rows, &panel[c].map(|x| -x));
             }
         }
     }
@@ -193,6 +198,7 @@ impl Inverse {
         let b = b.map(|x| &x[..d]);
         for (panel, rb) in self.a[..self.nb * d].chunks_exact(d).zip(0..) {
             let panel = &panel[..d];
+            let mut blocks = [[0.0; 4]; TC];
             for off in (0..4).step_by(V::N) {
                 let mut acc = [V::splat(t, 0.0); TC];
                 for k in 0..d {
@@ -201,12 +207,13 @@ impl Inverse {
                         acc[c] = acc[c] + ak * V::splat(t, b[c][k]);
                     }
                 }
-                for (col, x) in o.iter_mut().zip(&acc) {
-                    for l in 0..V::N {
-                        if let Some(out) = col.get_mut(4 * rb + off + l) {
-                            *out = x.lane(l);
-                        }
-                    }
+                for (x, v) in blocks.iter_mut().zip(&acc) {
+                    v.store(&mut x[off..]);
+                }
+            }
+            for (col, x) in o.iter_mut().zip(&blocks) {
+                if let Some(rows) = col.chunks_mut(4).nth(rb) {
+                    put(rows, x);
                 }
             }
         }

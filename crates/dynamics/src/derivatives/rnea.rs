@@ -245,14 +245,7 @@ pub(crate) fn passes(
     };
     v[0] = v0;
     a[0] = a0;
-    for (c, sc) in s.iter_mut().take(6).enumerate() {
-        let mut e = [0.0; 6];
-        e[c] = 1.0;
-        *sc = Motion {
-            lin: Vector3::new(e[0], e[1], e[2]),
-            ang: Vector3::new(e[3], e[4], e[5]),
-        };
-    }
+    s[..6].copy_from_slice(&UNIT_COLUMNS);
     body_terms(
         &inertias[0],
         &x[0],
@@ -293,6 +286,88 @@ pub(crate) fn passes(
         v[i] = vi;
         a[i] = ai;
     }
+    backward(model, data, ext);
+}
+
+/// [`passes`] at forward dynamics' ν̇ from the kinematics that
+/// [`crate::aba`] has just left in [`DerivativesData::dynamics`] (the same
+/// W_b quantities: placements, columns, twists, accelerations with gravity
+/// as −g), for a tree of 1-DoF joints (node i of ABA's column tree is body
+/// i): only each body's terms and the backward pass are computed.
+#[inline(always)]
+pub(crate) fn passes_after_aba(model: &Model, data: &mut DerivativesData, ext: &[ExternalWrench]) {
+    let nb = model.nbodies();
+    let inertias = &model.inertias()[..nb];
+    let DerivativesData {
+        x,
+        v,
+        a,
+        ic,
+        f,
+        p,
+        m,
+        s,
+        dynamics,
+        ..
+    } = data;
+    let (x, v, a, ic, f, p, m) = (
+        &mut x[..nb],
+        &mut v[..nb],
+        &mut a[..nb],
+        &mut ic[..nb],
+        &mut f[..nb],
+        &mut p[..nb],
+        &mut m[..nb],
+    );
+    let (xw, vw, aw, sw) = (
+        &dynamics.x_world[..nb],
+        &dynamics.v_world[..nb],
+        &dynamics.a_world[..nb],
+        &dynamics.s_world[..nb],
+    );
+    s[..6].copy_from_slice(&UNIT_COLUMNS);
+    s[6..6 + nb - 1].copy_from_slice(&sw[1..]);
+    x.copy_from_slice(xw);
+    v.copy_from_slice(vw);
+    a.copy_from_slice(aw);
+    for i in 0..nb {
+        body_terms(
+            &inertias[i],
+            &x[i],
+            &v[i],
+            &a[i],
+            &mut ic[i],
+            &mut f[i],
+            &mut p[i],
+            &mut m[i],
+        );
+    }
+    backward(model, data, ext);
+}
+
+/// The base's columns S_0..S_5: the unit vectors.
+const UNIT_COLUMNS: [Motion; 6] = {
+    let mut out = [Motion::ZERO; 6];
+    let mut c = 0;
+    while c < 6 {
+        let mut e = [0.0; 6];
+        e[c] = 1.0;
+        out[c] = Motion {
+            lin: Vector3::new(e[0], e[1], e[2]),
+            ang: Vector3::new(e[3], e[4], e[5]),
+        };
+        c += 1;
+    }
+    out
+};
+
+/// The end of the passes: the world wrenches subtracted from their bodies'
+/// net forces, then the subtree sums I^c, F, P^c and M^c.
+#[inline(always)]
+fn backward(model: &Model, data: &mut DerivativesData, ext: &[ExternalWrench]) {
+    let nb = model.nbodies();
+    let parents = model.parents();
+    let DerivativesData { x, ic, f, p, m, .. } = data;
     for w in ext {
         // The world force at its point (W_b), moment about r_b.
         let xb = &x[w.body];
