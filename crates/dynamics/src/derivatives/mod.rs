@@ -55,6 +55,7 @@ use spacearm_kinematics::State;
 use spacearm_model::{Model, Pose};
 
 use crate::data::DynamicsData;
+use crate::simd::Isa;
 use crate::spatial::{BodyInertia, Force, Motion};
 
 pub use aba::aba_derivatives;
@@ -174,15 +175,13 @@ pub struct DerivativesData {
     pub(crate) k: Vec<Force>,
     /// The RNEA derivatives the forward-dynamics composition uses.
     pub(crate) rnea: RneaDerivatives,
-    /// J_i ν̇, body i's acceleration change from ν̇ = 0 to forward
-    /// dynamics' ν̇ (forward dynamics only).
-    pub(crate) da: Vec<Motion>,
-    /// Σ (I^c S)_k ν̇_k over the columns of body i's subtree (the same).
-    pub(crate) dy: Vec<Force>,
     /// The forward dynamics workspace ([`crate::aba`]).
     pub(crate) dynamics: DynamicsData,
-    /// H = L D Lᵀ and H⁻¹ (forward dynamics).
-    pub(crate) ldl: dense::Ldl,
+    /// −H⁻¹ by symmetric sweeps (forward dynamics).
+    pub(crate) inv: dense::Inverse,
+    /// The instruction set the kernels run on ([`Isa::detected`]; the
+    /// tests set each of [`Isa::available`] and compare the bits).
+    pub(crate) isa: Isa,
 }
 
 impl DerivativesData {
@@ -223,10 +222,9 @@ impl DerivativesData {
             g: vec![Force::ZERO; d],
             k: vec![Force::ZERO; d],
             rnea: RneaDerivatives::new(model),
-            da: vec![Motion::ZERO; nb],
-            dy: vec![Force::ZERO; nb],
             dynamics: DynamicsData::new(model),
-            ldl: dense::Ldl::new(d),
+            inv: dense::Inverse::new(d),
+            isa: Isa::detected(),
         }
     }
 }
