@@ -49,7 +49,7 @@ fn profile(spec: &PlanSpec, run: &PlanRun) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
     (0..spec.knots)
         .map(|k| match spec.model {
             ModelKind::Kinematic => (run.planned[k].qd.iter().copied().collect(), us[k].clone()),
-            ModelKind::Torque => (
+            ModelKind::Torque | ModelKind::Flexible => (
                 (0..us[k].len())
                     .map(|j| (run.planned[k + 1].q[j] - run.planned[k].q[j]) / dt)
                     .collect(),

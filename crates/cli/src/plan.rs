@@ -1,23 +1,24 @@
 //! `spacearm plan PROBLEM.toml [--out DIR] [--no-animation]`: solves an
-//! optimal motion plan on a free-floating robot (the problem file's schema:
-//! `spacearm::plan::spec`, also in docs/GUIDE.md) with the library's solver
-//! (`spacearm::plan::run::run_plan`) and writes, as `simulate` does:
+//! optimal motion plan on a free-floating robot or a flexible base (the
+//! problem file's schema: `spacearm::plan::spec`, also in docs/GUIDE.md)
+//! with the library's run (`spacearm::plan::run::run_plan_with`, its files
+//! by `spacearm_report::plan::write_plan_run`) and writes, as `simulate` does:
 //! `plan.csv` (the plan at the knots: `t,q1..qn,roll,pitch,yaw,hand_x,
 //! hand_y,hand_z` in s, deg, m, world frame, then the controls `qdd1..` in
 //! deg/s², `qd1..` in deg/s or `tau1..` in N m), `plan_replayed.csv` (the
 //! Simulator's open-loop replay), `summary.json` (cost and its terms,
 //! iterations, solve time, constraint violations, terminal errors of the
 //! plan and of the replay, `converged`), `plan_cost.svg`,
-//! `plan_attitude.svg` and `animation.html`. The robot path is relative to
-//! the problem file. A plan that did not converge is still written (the
+//! `plan_attitude.svg` and `animation.html`. The robot (and flex file)
+//! paths are relative to the problem file. A plan that did not converge is still written (the
 //! best iterate) and the command exits with status 1 and one error line.
 
 use std::path::PathBuf;
 
 use clap::Args;
-use spacearm::plan::run::run_plan;
+use spacearm::plan::run::run_plan_with;
 use spacearm::plan::spec::PlanSpec;
-use spacearm_report::plan::{plan_animation, write_plan_files};
+use spacearm_report::plan::write_plan_run;
 
 use crate::cli_error::{load_robot, CliError};
 
@@ -51,23 +52,15 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
     let frame = model
         .frame_id(&spec.frame)
         .map_err(|e| CliError::new(format!("{file}: frame '{}': {e}", spec.frame)))?;
-    let run = run_plan(&spec, &model).map_err(|e| CliError::new(format!("{file}: {e}")))?;
-    std::fs::create_dir_all(&args.out)
-        .map_err(|e| CliError::new(format!("cannot create {}: {e}", args.out.display())))?;
-    write_plan_files(&args.out, "plan", &model, frame, &run).map_err(stop)?;
-    let json = serde_json::to_string_pretty(&run.summary)
-        .map_err(|e| CliError::new(format!("summary.json: {e}")))?;
-    std::fs::write(args.out.join("summary.json"), json + "\n")
-        .map_err(|e| CliError::new(format!("cannot write summary.json: {e}")))?;
-    if !args.no_animation {
-        let anim = plan_animation(&robot, &model, "spacearm plan", &[("plan", &run)], 1.0)
-            .map_err(|e| CliError::new(format!("animation.html: {e}")))?;
-        for w in anim
-            .write_html(&args.out.join("animation.html"))
-            .map_err(|e| CliError::new(format!("animation.html: {e}")))?
-        {
-            eprintln!("warning: {w}");
-        }
+    let base = spec
+        .load_base(&dir)
+        .map_err(|e| CliError::new(format!("{file}: {e}")))?;
+    let run = run_plan_with(&spec, &model, base.as_ref())
+        .map_err(|e| CliError::new(format!("{file}: {e}")))?;
+    for w in
+        write_plan_run(&args.out, &robot, &model, frame, &run, !args.no_animation).map_err(stop)?
+    {
+        eprintln!("warning: {w}");
     }
     let s = &run.summary;
     let opt = |v: Option<f64>| v.map_or("-".to_string(), |x| format!("{x:.3e}"));
@@ -89,6 +82,14 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
         s.replayed.errors.max_base_attitude_deviation_deg,
         s.replayed.max_state_difference,
     ))?;
+    if let (Some(d), Some(r)) = (
+        s.replayed.errors.final_base_deflection,
+        s.replayed.errors.final_base_deflection_rate,
+    ) {
+        crate::write_stdout(&format!(
+            "replayed base deflection at T {d:.3e} (m or rad), its rate {r:.3e}\n"
+        ))?;
+    }
     if s.converged {
         Ok(())
     } else {

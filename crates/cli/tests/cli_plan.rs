@@ -206,3 +206,60 @@ fn bad_problem_files_are_one_line_errors() {
         assert!(!out.join("summary.json").exists(), "case {i}");
     }
 }
+
+/// A flexible-base problem file (`model = "flexible"`, the flex file beside
+/// it; examples/plan/trep_flexible.toml at 30 knots): the program's
+/// `summary.json` is the library's run on the same file (iterations, cost,
+/// the replayed deflection at T), and a missing flex file is a one-line
+/// error naming it.
+#[test]
+fn flexible_base_problem_file_is_the_library_run() {
+    let dir = TempDir::new("plan-flex");
+    let root = robot("trep.urdf").parent().unwrap().to_path_buf();
+    let example = root.join("../examples/plan/trep_flexible.toml");
+    let text = std::fs::read_to_string(&example)
+        .unwrap()
+        .replace("knots = 60", "knots = 30")
+        .replace(
+            "\"../../robots/trep.urdf\"",
+            &format!("\"{}\"", robot("trep.urdf").display()),
+        )
+        .replace(
+            "\"../../robots/trep.flex.toml\"",
+            &format!("\"{}\"", root.join("trep.flex.toml").display()),
+        );
+    let file = dir.write("p.toml", &text);
+    let out = dir.path("out");
+    let args = |f: &std::path::Path| {
+        spacearm(&[
+            "plan",
+            f.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--no-animation",
+        ])
+    };
+    let o = args(&file);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s = read_json(&out.join("summary.json"));
+    assert_eq!(s["converged"], Value::Bool(true));
+    let spec = spacearm::plan::spec::PlanSpec::from_toml(&text).unwrap();
+    let model = spacearm::model::Model::from_urdf_file(robot("trep.urdf")).unwrap();
+    let base = spec.load_base(&root).unwrap();
+    let run = spacearm::plan::run::run_plan_with(&spec, &model, base.as_ref()).unwrap();
+    assert_eq!(
+        s["iterations"].as_u64().unwrap() as usize,
+        run.summary.iterations
+    );
+    let cost = s["cost"].as_f64().unwrap();
+    assert!((cost - run.summary.cost).abs() <= 1e-12 * run.summary.cost.abs());
+    let d = s["replayed"]["final_base_deflection"].as_f64().unwrap();
+    let lib = run.summary.replayed.errors.final_base_deflection.unwrap();
+    assert!((d - lib).abs() <= 1e-12 * lib, "{d} {lib}");
+    assert!(d <= 1e-6, "{d}");
+    let missing = dir.write("q.toml", &text.replace("trep.flex.toml", "none.flex.toml"));
+    let o = args(&missing);
+    assert_eq!(o.status.code(), Some(2));
+    let e = one_error_line(&o);
+    assert!(e.contains("none.flex.toml"), "{e}");
+}

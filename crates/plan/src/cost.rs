@@ -108,19 +108,6 @@ impl<'a> Term<'a> {
             residual: Box::new(residual),
         }
     }
-
-    /// A term with a weight per residual entry.
-    pub fn with_weights(
-        name: impl Into<String>,
-        weights: DVector<f64>,
-        residual: impl Residual + 'a,
-    ) -> Self {
-        Self {
-            name: name.into(),
-            weights,
-            residual: Box::new(residual),
-        }
-    }
 }
 
 /// Where a constraint applies.

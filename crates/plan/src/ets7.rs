@@ -69,6 +69,7 @@ pub fn base_spec(horizon: f64, knots: usize) -> PlanSpec {
         root: None,
         frame: "hand".into(),
         model: ModelKind::Kinematic,
+        flex: None,
         controls: Default::default(),
         integrator: Default::default(),
         horizon,

@@ -29,13 +29,15 @@
 
 use crate::error::PlanError;
 pub(crate) use crate::step::base_quaternion as quat;
-use crate::step::{Discrete, Manifold};
+use crate::step::Discrete;
 use nalgebra::{DMatrix, Vector3, Vector6};
 use spacearm_dynamics::discrete::{
-    flat_to_tangent_into, tangent_to_flat_into, FreeFloatingStep, KinematicStep, StepMethod,
-    StepModel,
+    flat_to_tangent_into, floating_difference, floating_integrate, tangent_to_flat_into,
+    FreeFloatingStep, KinematicStep, StepMethod, StepModel,
 };
-use spacearm_dynamics::integrate::{normalize_base_quaternion, unpack_configuration, unpack_state};
+use spacearm_dynamics::integrate::{
+    normalize_base_quaternion, pack_configuration, pack_state, unpack_configuration, unpack_state,
+};
 use spacearm_dynamics::simulate::LawError;
 use spacearm_dynamics::{
     base_twist_from_momentum, crba, AboutWorldOrigin, DynamicsData, DynamicsError,
@@ -109,34 +111,28 @@ impl FloatingLayout {
         }
     }
 
-    /// `out = x ⊕ δx` ([`Manifold::FloatingBase`]).
+    /// `out = x ⊕ δx` (the floating-base tangent: exp(δθ_b) ⊗ Q_b, the
+    /// rest added; [`floating_integrate`]).
     pub fn integrate(&self, x: &[f64], dx: &[f64], out: &mut [f64]) {
-        Manifold::FloatingBase.integrate(x, dx, out)
+        floating_integrate(x, dx, None, out)
     }
 
-    /// `out = x1 ⊖ x0` ([`Manifold::FloatingBase`]).
+    /// `out = x1 ⊖ x0` ([`floating_difference`]).
     pub fn difference(&self, x0: &[f64], x1: &[f64], out: &mut [f64]) {
-        Manifold::FloatingBase.difference(x0, x1, out)
+        floating_difference(x0, x1, None, out)
     }
 
-    /// The flat state of a robot state (its velocity part as the layout has it).
+    /// The flat state of a robot state (its velocity part as the layout
+    /// has it): [`pack_configuration`], then q̇ or [`pack_state`].
     pub fn pack(&self, state: &State, x: &mut [f64]) {
-        let n = self.n;
-        x[0..3].copy_from_slice(state.base_position.as_slice());
-        let q = state.base_orientation;
-        x[3] = q.w;
-        x[4] = q.i;
-        x[5] = q.j;
-        x[6] = q.k;
-        x[7..7 + n].copy_from_slice(state.q.as_slice());
+        let c = 7 + self.n;
         match self.velocity {
-            VelocityPart::None => {}
-            VelocityPart::JointRates => x[7 + n..].copy_from_slice(state.qd.as_slice()),
-            VelocityPart::Full => {
-                x[7 + n..10 + n].copy_from_slice(state.base_velocity.as_slice());
-                x[10 + n..13 + n].copy_from_slice(state.base_angular_velocity.as_slice());
-                x[13 + n..].copy_from_slice(state.qd.as_slice());
+            VelocityPart::None => pack_configuration(state, x),
+            VelocityPart::JointRates => {
+                pack_configuration(state, &mut x[..c]);
+                x[c..].copy_from_slice(state.qd.as_slice());
             }
+            VelocityPart::Full => pack_state(state, x),
         }
     }
 }
@@ -375,7 +371,7 @@ impl<'a> Discrete<JointKinematics<'a>> {
             .map(|j| format!("{unit}_{}", j.name))
             .collect();
         let m = JointKinematics::new(model, control, momentum)?;
-        Self::from_model(m, StepMethod::Rk4, dt, Manifold::FloatingBase, names)
+        Self::from_model(m, StepMethod::Rk4, dt, names)
     }
 
     /// The layout of x.
@@ -410,7 +406,7 @@ impl<'a> Discrete<FreeFloatingStep<'a>> {
             .iter()
             .map(|j| format!("tau_{}", j.name))
             .collect();
-        Self::from_model(step, method, dt, Manifold::FloatingBase, names)
+        Self::from_model(step, method, dt, names)
     }
 
     /// The layout of x.

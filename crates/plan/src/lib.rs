@@ -84,4 +84,4 @@ pub use cost::{Constraint, Knots, Residual, Term};
 pub use error::PlanError;
 pub use problem::{Problem, Trajectory};
 pub use solver::{solve, IterationRecord, Solution, SolverSettings, StopReason};
-pub use step::{Discrete, Manifold, PlanStep};
+pub use step::{Discrete, PlanStep};

@@ -9,6 +9,7 @@
 //! rounding; `replayed.max_state_difference` reports how far apart they are.
 
 use crate::error::PlanError;
+use crate::flexible::replay_flexible;
 use crate::floating::{
     held_rate_law, held_torque_law, FloatingLayout, HeldControl, StateReader, VelocityPart,
 };
@@ -21,6 +22,7 @@ use spacearm_dynamics::simulate::{
     FreeFloatingDynamics, IntegratorChoice, MomentumKinematics, SimulationConfig, Simulator,
 };
 use spacearm_dynamics::Momentum;
+use spacearm_flexible_base::{BaseParameters, FlexibleBaseModel};
 use spacearm_kinematics::{forward_kinematics, KinematicsData, State};
 use spacearm_model::{rotation_from_rpy, rpy_from_rotation, FrameId, Model};
 use std::cell::RefCell;
@@ -42,6 +44,13 @@ pub struct Errors {
     pub final_base_attitude_error_deg: f64,
     /// The largest |q̇| at T (rad/s).
     pub final_joint_rate: f64,
+    /// Flexible model: the largest base deflection from the rest pose at T
+    /// over the free directions (m, or rad along a rotation; rest frame).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub final_base_deflection: Option<f64>,
+    /// Flexible model: the largest deflection rate at T (m/s, or rad/s).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub final_base_deflection_rate: Option<f64>,
 }
 
 /// The replayed plan's errors and its distance from the plan.
@@ -118,9 +127,21 @@ pub struct PlanRun {
     pub control_scale: f64,
 }
 
-/// Builds, solves, replays and summarizes `spec` on `model`.
+/// Builds, solves, replays and summarizes `spec` on `model` (a
+/// free-floating model; [`run_plan_with`] for the flexible one).
 pub fn run_plan(spec: &PlanSpec, model: &Model) -> Result<PlanRun, PlanError> {
-    let mut built = spec.build(model)?;
+    run_plan_with(spec, model, None)
+}
+
+/// Builds, solves, replays and summarizes `spec` on `model` and, for the
+/// flexible model, its base `base` ([`PlanSpec::load_base`]): the run of
+/// `spacearm plan` and of Python's `spacearm.plan`.
+pub fn run_plan_with(
+    spec: &PlanSpec,
+    model: &Model,
+    base: Option<&BaseParameters>,
+) -> Result<PlanRun, PlanError> {
+    let mut built = spec.build_with(model, base)?;
     let solution = solve(
         &mut built.problem,
         built.initial_controls.clone(),
@@ -147,12 +168,16 @@ pub fn run_plan(spec: &PlanSpec, model: &Model) -> Result<PlanRun, PlanError> {
         reader.read(x, &rates, &mut s)?;
         planned.push(s);
     }
-    let replayed = replay(spec, model, layout, &built.start, &traj.controls)?;
+    let replayed = match &built.flexible {
+        Some(fb) => replay_flexible(fb, dt, &built.start, &traj.controls)?,
+        None => replay(spec, model, layout, &built.start, &traj.controls)?,
+    };
     let frame = model
         .frame_id(&spec.frame)
         .map_err(|e| PlanError::BadProblem(e.to_string()))?;
-    let errors = errors_of(spec, model, frame, &planned);
-    let replay_errors = errors_of(spec, model, frame, &replayed);
+    let fb = built.flexible.as_ref();
+    let errors = errors_of(spec, model, frame, &planned, fb)?;
+    let replay_errors = errors_of(spec, model, frame, &replayed, fb)?;
     let mut diff: f64 = 0.0;
     let mut xp = vec![0.0; 7 + layout.n];
     let mut xr = vec![0.0; 7 + layout.n];
@@ -217,7 +242,7 @@ fn values(v: &[(String, f64)]) -> Vec<TermValue> {
 /// deg/s², rates in deg/s (as `ets7_reach`'s CSV), torques in N m.
 fn control_columns(spec: &PlanSpec, model: &Model) -> (Vec<String>, f64) {
     let (prefix, scale) = match (spec.model, spec.controls) {
-        (ModelKind::Torque, _) => ("tau", 1.0),
+        (ModelKind::Torque | ModelKind::Flexible, _) => ("tau", 1.0),
         (_, crate::spec::ControlKind::Rates) => ("qd", 180.0 / std::f64::consts::PI),
         (_, crate::spec::ControlKind::Accelerations) => ("qdd", 180.0 / std::f64::consts::PI),
     };
@@ -225,8 +250,15 @@ fn control_columns(spec: &PlanSpec, model: &Model) -> (Vec<String>, f64) {
     (cols, scale)
 }
 
-/// The errors of a state sequence against the spec's goals.
-fn errors_of(spec: &PlanSpec, model: &Model, frame: FrameId, states: &[State]) -> Errors {
+/// The errors of a state sequence against the spec's goals (and the
+/// flexible base's deflection at T).
+fn errors_of(
+    spec: &PlanSpec,
+    model: &Model,
+    frame: FrameId,
+    states: &[State],
+    fb: Option<&FlexibleBaseModel<'_>>,
+) -> Result<Errors, PlanError> {
     let a0 = states[0].base_orientation;
     let max_dev = states
         .iter()
@@ -251,7 +283,21 @@ fn errors_of(spec: &PlanSpec, model: &Model, frame: FrameId, states: &[State]) -
             .to_degrees()
     });
     let target: UnitQuaternion<f64> = g.base_rpy_deg.map(base_attitude).unwrap_or(a0);
-    Errors {
+    let (defl, rate) = match fb {
+        Some(fb) => {
+            let d = fb
+                .deflection(last)
+                .map_err(|e| PlanError::BadProblem(e.to_string()))?;
+            let v = fb.twist(last);
+            let free: Vec<usize> = fb.mask().indices().collect();
+            (
+                Some(free.iter().map(|&k| d[k].abs()).fold(0.0, f64::max)),
+                Some(free.iter().map(|&k| v[k].abs()).fold(0.0, f64::max)),
+            )
+        }
+        None => (None, None),
+    };
+    Ok(Errors {
         max_base_attitude_deviation_deg: max_dev.to_degrees(),
         final_hand_position_error_m: pos,
         final_hand_orientation_error_deg: rot,
@@ -259,7 +305,9 @@ fn errors_of(spec: &PlanSpec, model: &Model, frame: FrameId, states: &[State]) -
             .angle()
             .to_degrees(),
         final_joint_rate: last.qd.amax(),
-    }
+        final_base_deflection: defl,
+        final_base_deflection_rate: rate,
+    })
 }
 
 /// The plan's controls replayed open-loop in the Simulator from `start`

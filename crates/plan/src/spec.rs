@@ -10,13 +10,14 @@
 //! robot = "../robots/ets7.urdf"  # URDF, relative to the problem file
 //! root = "free"                  # the base: free (default; the planner's models are free-floating)
 //! frame = "hand"                 # the hand frame (default "hand")
-//! model = "kinematic"            # kinematic (default) | torque
+//! model = "kinematic"            # kinematic (default) | torque | flexible (torque-driven flexible base)
+//! flex = "../robots/trep.flex.toml"  # flexible: the base's flex file (as `simulate --flex` takes it), relative to the problem file
 //! controls = "accelerations"     # kinematic model: accelerations (default, rad/s²) | rates (rad/s)
-//! integrator = "semi_implicit_euler"  # torque model: semi_implicit_euler (default) | rk4; the kinematic model uses RK4
+//! integrator = "semi_implicit_euler"  # torque model: semi_implicit_euler (default) | rk4; the kinematic and flexible models use RK4
 //! horizon = 20.0                 # T (s)
 //! knots = 100                    # N knot intervals, Δt = T/N
 //!
-//! [start]                        # at rest, base at the origin with identity attitude, zero momentum
+//! [start]                        # at rest, base at the origin with identity attitude, zero momentum (flexible: at the rest pose)
 //! q_deg = [0, -30, 60, -30, 10, 0]
 //!
 //! [goal]                         # every entry optional
@@ -31,6 +32,9 @@
 //! joint_tolerance_deg = 1e-3
 //! rest = true                    # joint rates zero at T (default true; not with rate controls)
 //! rest_tolerance = 1e-5          # rad/s
+//! base_still = true              # flexible: base deflection and its rate zero at T (default true)
+//! deflection_tolerance = 1e-6    # m (rad for a rotation)
+//! deflection_rate_tolerance = 1e-6  # m/s (rad/s)
 //!
 //! [weights]                      # running terms, per second (× Δt per knot)
 //! base_attitude = 1e4            # ½ w |log(A_b A_b(0)ᵀ)|², 1/(rad² s)
@@ -47,7 +51,7 @@
 //! base_attitude_deg = 1e-3       # |log(A_b A_b(0)ᵀ)|ᵢ ≤ value at every knot (deg)
 //!
 //! [warm_start]
-//! kind = "zero"                  # zero (default) | line | loop
+//! kind = "zero"                  # zero (default) | line | loop (free-floating models)
 //! line_to_deg = [...]            # line: the joint-space line to this posture (deg), cycloidal profile
 //! loop_joints = [2, 3]           # loop: two joints (1-based) round an ellipse, back to the start
 //! loop_amplitude_deg = [5, 5]
@@ -59,7 +63,10 @@
 
 use crate::cost::{Constraint, ControlEffort, StateCoordinates, Term};
 use crate::error::PlanError;
-use crate::floating::{FloatingLayout, JointControl, KinematicFloating, TorqueFloating};
+use crate::flexible::{BaseDeflection, FlexibleFloating};
+use crate::floating::{
+    FloatingLayout, JointControl, KinematicFloating, TorqueFloating, VelocityPart,
+};
 use crate::problem::Problem;
 use crate::residuals::{BaseAngularRate, BaseAttitude, FramePosition, FrameRotation};
 use crate::solver::SolverSettings;
@@ -68,6 +75,7 @@ use nalgebra::{DVector, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use spacearm_dynamics::discrete::StepMethod;
 use spacearm_dynamics::Momentum;
+use spacearm_flexible_base::{BaseParameters, FlexibleBaseModel};
 use spacearm_kinematics::State;
 use spacearm_model::{rotation_from_rpy, Model};
 
@@ -89,6 +97,10 @@ pub struct PlanSpec {
     /// The model.
     #[serde(default)]
     pub model: ModelKind,
+    /// The flexible model's base: a flex file (as `simulate --flex` takes
+    /// it), relative to the problem file.
+    #[serde(default)]
+    pub flex: Option<String>,
     /// The kinematic model's controls.
     #[serde(default)]
     pub controls: ControlKind,
@@ -131,6 +143,9 @@ pub enum ModelKind {
     Kinematic,
     /// The torque-driven free-floating model.
     Torque,
+    /// The torque-driven flexible base (the flex file's spring-damper,
+    /// masked directions locked; [`crate::flexible`]).
+    Flexible,
 }
 
 /// The kinematic model's controls.
@@ -190,6 +205,12 @@ pub struct GoalSpec {
     pub rest: bool,
     /// Its tolerance (rad/s).
     pub rest_tolerance: f64,
+    /// Flexible model: the base undeflected and still at T.
+    pub base_still: bool,
+    /// Its deflection tolerance (m, or rad along a rotation).
+    pub deflection_tolerance: f64,
+    /// Its deflection-rate tolerance (m/s, or rad/s).
+    pub deflection_rate_tolerance: f64,
 }
 
 impl Default for GoalSpec {
@@ -206,6 +227,9 @@ impl Default for GoalSpec {
             joint_tolerance_deg: 1e-3,
             rest: true,
             rest_tolerance: 1e-5,
+            base_still: true,
+            deflection_tolerance: 1e-6,
+            deflection_rate_tolerance: 1e-6,
         }
     }
 }
@@ -314,13 +338,15 @@ pub struct BuiltPlan<'a> {
     pub start: State,
     /// The solver settings.
     pub settings: SolverSettings,
+    /// The flexible model's robot and base (its replay and deflections).
+    pub flexible: Option<FlexibleBaseModel<'a>>,
 }
 
-fn bad(m: impl Into<String>) -> PlanError {
+pub(crate) fn bad(m: impl Into<String>) -> PlanError {
     PlanError::BadProblem(m.into())
 }
 
-fn finite(what: &str, v: &[f64]) -> Result<(), PlanError> {
+pub(crate) fn finite(what: &str, v: &[f64]) -> Result<(), PlanError> {
     match v.iter().find(|x| !x.is_finite()) {
         Some(x) => Err(bad(format!("{what} has the non-finite entry {x}"))),
         None => Ok(()),
@@ -346,8 +372,38 @@ impl PlanSpec {
         self.horizon / self.knots as f64
     }
 
-    /// The problem on `model` (loaded from [`PlanSpec::robot`] by the caller).
+    /// The flexible model's base parameters: the flex file [`PlanSpec::flex`]
+    /// read relative to `dir` (the problem file's directory); `None` for
+    /// the free-floating models.
+    pub fn load_base(&self, dir: &std::path::Path) -> Result<Option<BaseParameters>, PlanError> {
+        match (self.model, &self.flex) {
+            (ModelKind::Flexible, Some(f)) => {
+                let path = dir.join(f);
+                BaseParameters::from_toml_file(&path)
+                    .map(Some)
+                    .map_err(|e| bad(format!("flex file {}: {e}", path.display())))
+            }
+            (ModelKind::Flexible, None) => Err(bad(
+                "model = \"flexible\" needs flex = \"FILE.flex.toml\" (the base, as `simulate --flex` takes it)",
+            )),
+            (_, Some(_)) => Err(bad("flex is the flexible model's base: it needs model = \"flexible\"")),
+            (_, None) => Ok(None),
+        }
+    }
+
+    /// The problem on `model` (loaded from [`PlanSpec::robot`] by the
+    /// caller), a free-floating model.
     pub fn build<'a>(&self, model: &'a Model) -> Result<BuiltPlan<'a>, PlanError> {
+        self.build_with(model, None)
+    }
+
+    /// The problem on `model` and, for the flexible model, its base `base`
+    /// ([`PlanSpec::load_base`]).
+    pub fn build_with<'a>(
+        &self,
+        model: &'a Model,
+        base: Option<&BaseParameters>,
+    ) -> Result<BuiltPlan<'a>, PlanError> {
         let n = model.dof();
         match self.root.as_deref() {
             None | Some("free") => {}
@@ -389,27 +445,69 @@ impl PlanSpec {
         for (k, d) in self.start.q_deg.iter().enumerate() {
             start.q[k] = d.to_radians();
         }
-        let (model_box, layout): (Box<dyn crate::step::PlanStep + 'a>, FloatingLayout) =
-            match self.model {
-                ModelKind::Kinematic => {
-                    let c = match self.controls {
-                        ControlKind::Accelerations => JointControl::Accelerations,
-                        ControlKind::Rates => JointControl::Rates,
-                    };
-                    let m = KinematicFloating::new(model, c, dt, Momentum::zero())?;
-                    let l = m.layout();
-                    (Box::new(m), l)
+        // The base tangent's dimension before δq (6, or the flexible base's
+        // free directions) and the flexible base's terminal constraints.
+        let mut base_dim = 6;
+        let mut still = Vec::new();
+        let mut flexible = None;
+        let (model_box, layout): (Box<dyn crate::step::PlanStep + 'a>, FloatingLayout) = match self
+            .model
+        {
+            ModelKind::Flexible => {
+                let base = base.ok_or_else(|| {
+                        bad("model = \"flexible\" needs its base (PlanSpec::load_base reads the flex file)")
+                    })?;
+                let fb = FlexibleBaseModel::new(model, base.clone(), &start)
+                    .map_err(|e| bad(e.to_string()))?;
+                start.base_position = fb.rest().position;
+                start.base_orientation = UnitQuaternion::from_matrix(&fb.rest().rotation);
+                let rest = BaseDeflection::rest_state(&fb, &start);
+                let m = FlexibleFloating::new(fb.clone(), dt)?;
+                flexible = Some(fb);
+                base_dim = m.free_directions();
+                if self.goal.base_still {
+                    let g = &self.goal;
+                    positive("goal.deflection_tolerance", g.deflection_tolerance)?;
+                    positive(
+                        "goal.deflection_rate_tolerance",
+                        g.deflection_rate_tolerance,
+                    )?;
+                    still.push(Constraint::terminal_equality(
+                        "base deflection at T",
+                        g.deflection_tolerance,
+                        BaseDeflection::new(&m, rest.clone(), false),
+                    ));
+                    still.push(Constraint::terminal_equality(
+                        "base deflection rate at T",
+                        g.deflection_rate_tolerance,
+                        BaseDeflection::new(&m, rest, true),
+                    ));
                 }
-                ModelKind::Torque => {
-                    let i = match self.integrator {
-                        IntegratorKind::SemiImplicitEuler => StepMethod::SemiImplicitEuler,
-                        IntegratorKind::Rk4 => StepMethod::Rk4,
-                    };
-                    let m = TorqueFloating::new(model, dt, i)?;
-                    let l = m.layout();
-                    (Box::new(m), l)
-                }
-            };
+                let l = FloatingLayout {
+                    n,
+                    velocity: VelocityPart::Full,
+                };
+                (Box::new(m), l)
+            }
+            ModelKind::Kinematic => {
+                let c = match self.controls {
+                    ControlKind::Accelerations => JointControl::Accelerations,
+                    ControlKind::Rates => JointControl::Rates,
+                };
+                let m = KinematicFloating::new(model, c, dt, Momentum::zero())?;
+                let l = m.layout();
+                (Box::new(m), l)
+            }
+            ModelKind::Torque => {
+                let i = match self.integrator {
+                    IntegratorKind::SemiImplicitEuler => StepMethod::SemiImplicitEuler,
+                    IntegratorKind::Rk4 => StepMethod::Rk4,
+                };
+                let m = TorqueFloating::new(model, dt, i)?;
+                let l = m.layout();
+                (Box::new(m), l)
+            }
+        };
         let rate_controls =
             self.model == ModelKind::Kinematic && self.controls == ControlKind::Rates;
         let mut x0 = vec![0.0; layout.nx()];
@@ -461,7 +559,11 @@ impl PlanSpec {
                 .push(Term::new("effort", w.effort, ControlEffort::new(nu)));
         }
         let qd_flat: Vec<usize> = (0..n).filter_map(|k| layout.qd_index(k)).collect();
-        let qd_tan: Vec<usize> = qd_flat.iter().map(|i| i - 1).collect();
+        let qd_tan: Vec<usize> = match self.model {
+            ModelKind::Flexible => (0..n).map(|k| 2 * base_dim + n + k).collect(),
+            _ => qd_flat.iter().map(|i| i - 1).collect(),
+        };
+        let q_tan: Vec<usize> = (0..n).map(|k| base_dim + k).collect();
         if w.joint_rates > 0.0 {
             if rate_controls {
                 return Err(bad("weights.joint_rates needs a state with joint rates: use weights.effort with rate controls"));
@@ -472,36 +574,23 @@ impl PlanSpec {
                 StateCoordinates::new(qd_flat.clone(), qd_tan.clone(), vec![0.0; n]),
             ));
         }
-        self.add_goals(
-            model,
-            layout,
-            frame,
-            &mut problem,
-            rate_controls,
-            &qd_flat,
-            &qd_tan,
-        )?;
-        self.add_limits(
-            model,
-            layout,
-            a0,
-            &mut problem,
-            rate_controls,
-            &qd_flat,
-            &qd_tan,
-        )?;
+        let tangents = [&q_tan[..], &qd_flat, &qd_tan];
+        self.add_goals(model, layout, frame, &mut problem, rate_controls, tangents)?;
+        problem.constraints.extend(still);
+        self.add_limits(model, layout, a0, &mut problem, rate_controls, tangents)?;
         let settings = SolverSettings {
             max_iterations: self.solver.max_iterations,
             tolerance: self.solver.tolerance,
             ..SolverSettings::default()
         };
-        let initial_controls = self.warm(&mut problem, layout, &start)?;
+        let initial_controls = warm::from_spec(self, &mut problem, layout, &start)?;
         Ok(BuiltPlan {
             problem,
             initial_controls,
             layout,
             start,
             settings,
+            flexible,
         })
     }
 
@@ -513,8 +602,7 @@ impl PlanSpec {
         frame: spacearm_model::FrameId,
         p: &mut Problem<'a>,
         rate_controls: bool,
-        qd_flat: &[usize],
-        qd_tan: &[usize],
+        [q_tan, qd_flat, qd_tan]: [&[usize]; 3],
     ) -> Result<(), PlanError> {
         let g = &self.goal;
         let n = layout.n;
@@ -590,7 +678,7 @@ impl PlanSpec {
                 g.joint_tolerance_deg.to_radians(),
                 StateCoordinates::new(
                     (0..n).map(|k| layout.q_index(k)).collect(),
-                    (0..n).map(|k| layout.q_index(k) - 1).collect(),
+                    q_tan.to_vec(),
                     q.iter().map(|d| d.to_radians()).collect(),
                 ),
             ));
@@ -619,8 +707,7 @@ impl PlanSpec {
         a0: UnitQuaternion<f64>,
         p: &mut Problem<'a>,
         rate_controls: bool,
-        qd_flat: &[usize],
-        qd_tan: &[usize],
+        [q_tan, qd_flat, qd_tan]: [&[usize]; 3],
     ) -> Result<(), PlanError> {
         let l = &self.limits;
         let n = layout.n;
@@ -635,7 +722,7 @@ impl PlanSpec {
                 1e-6,
                 StateCoordinates::new(
                     (0..n).map(|k| layout.q_index(k)).collect(),
-                    (0..n).map(|k| layout.q_index(k) - 1).collect(),
+                    q_tan.to_vec(),
                     vec![0.0; n],
                 ),
             ));
@@ -656,8 +743,10 @@ impl PlanSpec {
             }
         }
         if let Some(t) = &l.joint_torques {
-            if self.model != ModelKind::Torque {
-                return Err(bad("limits.joint_torques needs model = \"torque\""));
+            if self.model == ModelKind::Kinematic {
+                return Err(bad(
+                    "limits.joint_torques needs model = \"torque\" or \"flexible\"",
+                ));
             }
             if t.len() != n {
                 return Err(bad(format!(
@@ -685,81 +774,6 @@ impl PlanSpec {
             ));
         }
         Ok(())
-    }
-
-    fn warm(
-        &self,
-        p: &mut Problem<'_>,
-        layout: FloatingLayout,
-        start: &State,
-    ) -> Result<Vec<Vec<f64>>, PlanError> {
-        let n = layout.n;
-        let w = &self.warm_start;
-        let q0: Vec<f64> = start.q.iter().copied().collect();
-        let (qs, qds) = match w.kind {
-            WarmKind::Zero => return Ok(vec![vec![0.0; n]; self.knots]),
-            WarmKind::Line => {
-                let to = w.line_to_deg.as_ref().ok_or_else(|| {
-                    bad("warm_start.kind = \"line\" needs warm_start.line_to_deg")
-                })?;
-                if to.len() != n {
-                    return Err(bad(format!(
-                        "warm_start.line_to_deg has {} entries, the robot has {n} joints",
-                        to.len()
-                    )));
-                }
-                finite("warm_start.line_to_deg", to)?;
-                let q1: Vec<f64> = to.iter().map(|d| d.to_radians()).collect();
-                warm::joint_line(&q0, &q1, self.knots, self.horizon)
-            }
-            WarmKind::Loop => {
-                let j = w.loop_joints.ok_or_else(|| {
-                    bad("warm_start.kind = \"loop\" needs warm_start.loop_joints")
-                })?;
-                let a = w.loop_amplitude_deg.ok_or_else(|| {
-                    bad("warm_start.kind = \"loop\" needs warm_start.loop_amplitude_deg")
-                })?;
-                finite("warm_start.loop_amplitude_deg", &a)?;
-                if j[0] == 0 || j[1] == 0 || j[0] > n || j[1] > n || j[0] == j[1] {
-                    return Err(bad(format!(
-                        "warm_start.loop_joints must be two different joints in 1..={n}, got {j:?}"
-                    )));
-                }
-                warm::joint_loop(
-                    &q0,
-                    (j[0] - 1, j[1] - 1),
-                    (a[0].to_radians(), a[1].to_radians()),
-                    self.knots,
-                    self.horizon,
-                )
-            }
-        };
-        // The path as flat states (base left at the start: only the joints are tracked).
-        let mut path = Vec::with_capacity(self.knots + 1);
-        let mut s = start.clone();
-        let mut track: Vec<usize> = (0..n).map(|k| layout.q_index(k) - 1).collect();
-        track.extend((0..n).filter_map(|k| layout.qd_index(k)).map(|i| i - 1));
-        for (q, qd) in qs.iter().zip(&qds) {
-            s.q.copy_from_slice(q);
-            s.qd.copy_from_slice(qd);
-            let mut x = vec![0.0; layout.nx()];
-            layout.pack(&s, &mut x);
-            path.push(x);
-        }
-        // Rate controls: the line's own rates (mid-interval) as the guess.
-        let guess: Vec<Vec<f64>> = (0..self.knots)
-            .map(|k| {
-                (0..n)
-                    .map(|j| (qs[k + 1][j] - qs[k][j]) / self.dt())
-                    .collect()
-            })
-            .collect();
-        let g = if layout.velocity == crate::floating::VelocityPart::None {
-            Some(&guess[..])
-        } else {
-            None
-        };
-        Ok(warm::track_path(p, &path, &track, g)?.controls)
     }
 }
 

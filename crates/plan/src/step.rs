@@ -6,16 +6,17 @@
 //! the quaternion renormalized at the end) with its analytic tangent
 //! derivatives A = ∂x_{k+1}/∂δx_k, B = ∂x_{k+1}/∂u_k. [`Discrete`] puts
 //! one behind the object-safe [`PlanStep`] the [`Problem`](crate::Problem)
-//! holds, with the knot interval Δt and the state manifold's ⊕ / ⊖
-//! ([`Manifold`]; the tangent convention of docs/CONVENTIONS.md,
-//! *Derivatives*: δθ_b world, on the left).
+//! holds, with the knot interval Δt and the step model's own ⊕ / ⊖
+//! ([`StepModel::integrate`], [`StepModel::difference`]; the tangent
+//! convention of docs/CONVENTIONS.md, *Derivatives*: δθ_b world, on the
+//! left; a masked flexible base's reduced tangent).
 //!
 //! [`central_differences`] differentiates any [`PlanStep`] by central
 //! differences on the tangent space: the tests check the analytic A, B
 //! against it; the solver never calls it.
 
 use crate::error::PlanError;
-use nalgebra::{DMatrix, Quaternion, UnitQuaternion, Vector3};
+use nalgebra::{DMatrix, Quaternion, UnitQuaternion};
 use spacearm_dynamics::discrete::{DiscreteStep, StepMethod, StepModel};
 
 /// The step of the central differences on the tangent space, relative to
@@ -59,74 +60,6 @@ pub trait PlanStep {
     }
 }
 
-/// The state manifold of a flat layout.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Manifold {
-    /// `[r_b (3), Q_b (4, [w, x, y, z]), rest]` against `[δr_b, δθ_b, δrest]`:
-    /// Q_b ⊕ δθ_b = exp(δθ_b) ⊗ Q_b (world, left), the rest Euclidean.
-    FloatingBase,
-    /// Every coordinate Euclidean (x ⊕ δx = x + δx).
-    Euclidean,
-}
-
-impl Manifold {
-    /// The tangent dimension of a flat state of length `nx`.
-    pub fn ndx(self, nx: usize) -> usize {
-        match self {
-            Manifold::FloatingBase => nx - 1,
-            Manifold::Euclidean => nx,
-        }
-    }
-
-    /// `out = x ⊕ δx`.
-    pub fn integrate(self, x: &[f64], dx: &[f64], out: &mut [f64]) {
-        match self {
-            Manifold::Euclidean => {
-                for ((o, x), d) in out.iter_mut().zip(x).zip(dx) {
-                    *o = x + d;
-                }
-            }
-            Manifold::FloatingBase => {
-                for i in 0..3 {
-                    out[i] = x[i] + dx[i];
-                }
-                let r = UnitQuaternion::from_scaled_axis(Vector3::new(dx[3], dx[4], dx[5]))
-                    * base_quaternion(x);
-                out[3] = r.w;
-                out[4] = r.i;
-                out[5] = r.j;
-                out[6] = r.k;
-                for i in 7..x.len() {
-                    out[i] = x[i] + dx[i - 1];
-                }
-            }
-        }
-    }
-
-    /// `out = x1 ⊖ x0`.
-    pub fn difference(self, x0: &[f64], x1: &[f64], out: &mut [f64]) {
-        match self {
-            Manifold::Euclidean => {
-                for ((o, a), b) in out.iter_mut().zip(x0).zip(x1) {
-                    *o = b - a;
-                }
-            }
-            Manifold::FloatingBase => {
-                for i in 0..3 {
-                    out[i] = x1[i] - x0[i];
-                }
-                let d = (base_quaternion(x1) * base_quaternion(x0).inverse()).scaled_axis();
-                out[3] = d.x;
-                out[4] = d.y;
-                out[5] = d.z;
-                for i in 7..x0.len() {
-                    out[i - 1] = x1[i] - x0[i];
-                }
-            }
-        }
-    }
-}
-
 /// The base attitude Q_b of a flat floating-base state.
 pub(crate) fn base_quaternion(x: &[f64]) -> UnitQuaternion<f64> {
     UnitQuaternion::from_quaternion(Quaternion::new(x[3], x[4], x[5], x[6]))
@@ -140,18 +73,16 @@ pub struct Discrete<M> {
     model: M,
     stepper: DiscreteStep,
     dt: f64,
-    manifold: Manifold,
     names: Vec<String>,
 }
 
 impl<M: StepModel> Discrete<M> {
-    /// `model` stepped by `method` over `dt` seconds, on `manifold`, its
-    /// controls named `names` (one per control).
+    /// `model` stepped by `method` over `dt` seconds, its controls named
+    /// `names` (one per control).
     pub fn from_model(
         model: M,
         method: StepMethod,
         dt: f64,
-        manifold: Manifold,
         names: Vec<String>,
     ) -> Result<Self, PlanError> {
         check_dt(dt)?;
@@ -160,13 +91,9 @@ impl<M: StepModel> Discrete<M> {
                 "semi-implicit Euler needs a second-order model (use RK4)".into(),
             ));
         }
-        if names.len() != model.control_dim()
-            || manifold.ndx(model.flat_dim()) != model.tangent_dim()
-        {
+        if names.len() != model.control_dim() {
             return Err(PlanError::BadProblem(format!(
-                "step model of {} states, {} tangents, {} controls does not match {} control names on {manifold:?}",
-                model.flat_dim(),
-                model.tangent_dim(),
+                "step model of {} controls does not match {} control names",
                 model.control_dim(),
                 names.len()
             )));
@@ -176,7 +103,6 @@ impl<M: StepModel> Discrete<M> {
             model,
             stepper,
             dt,
-            manifold,
             names,
         })
     }
@@ -223,10 +149,10 @@ impl<M: StepModel> PlanStep for Discrete<M> {
             .map_err(|source| PlanError::Step { knot: 0, source })
     }
     fn integrate(&self, x: &[f64], dx: &[f64], out: &mut [f64]) {
-        self.manifold.integrate(x, dx, out)
+        self.model.integrate(x, dx, out)
     }
     fn difference(&self, x0: &[f64], x1: &[f64], out: &mut [f64]) {
-        self.manifold.difference(x0, x1, out)
+        self.model.difference(x0, x1, out)
     }
     fn control_names(&self) -> Vec<String> {
         self.names.clone()

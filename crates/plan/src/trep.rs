@@ -17,8 +17,8 @@
 
 use crate::cost::{Constraint, ControlEffort, StateCoordinates, Term};
 use crate::error::PlanError;
-use crate::flexible::{held_flex_torque_law, FlexibleFloating};
-use crate::floating::{FloatingLayout, HeldControl, VelocityPart};
+use crate::flexible::FlexibleFloating;
+use crate::floating::{FloatingLayout, VelocityPart};
 use crate::problem::Problem;
 use crate::residuals::FramePosition;
 use crate::solver::{solve, IterationRecord, SolverSettings, StopReason};
@@ -423,37 +423,15 @@ fn replay_and_hold(
 ) -> Result<Replay, PlanError> {
     let n = fb.dof();
     let dt = cfg.horizon / cfg.knots as f64;
-    let held = Rc::new(RefCell::new(HeldControl {
-        value: controls[0].clone(),
-        slope: vec![0.0; n],
-        t0: 0.0,
-    }));
-    let h = held.clone();
-    let us = controls.to_vec();
-    let observer = move |t: f64, _y: &[f64]| {
-        let k = ((t / dt).round() as usize).min(us.len() - 1);
-        h.borrow_mut().value.copy_from_slice(&us[k]);
-    };
-    let sys = FlexibleBaseSystem::new(fb.clone(), held_flex_torque_law(held));
-    let replay = Simulator::new(sys, SimulationConfig::rk4(dt, cfg.horizon))
-        .map_err(fail)?
-        .on_step(observer)
-        .run(initial)
-        .map_err(fail)?;
-    if replay.states.len() != cfg.knots + 1 {
-        return Err(fail(format!(
-            "the replay recorded {} states for {} knots",
-            replay.states.len(),
-            cfg.knots + 1
-        )));
-    }
+    let replay_time: Vec<f64> = (0..=cfg.knots).map(|k| k as f64 * dt).collect();
+    let replay_states = crate::flexible::replay_flexible(fb, dt, initial, controls)?;
     let mut diff: f64 = 0.0;
     let mut y = vec![0.0; 13 + 2 * n];
-    for (s, x) in replay.states.iter().zip(planned) {
+    for (s, x) in replay_states.iter().zip(planned) {
         pack_state(s, &mut y);
         diff = y.iter().zip(x).fold(diff, |m, (a, b)| m.max((a - b).abs()));
     }
-    let end = replay.states[cfg.knots].clone();
+    let end = replay_states[cfg.knots].clone();
     let hold = RateTracking::new(
         fb.model(),
         BoxedFlexLaw::new(HoldJoints {
@@ -470,8 +448,8 @@ fn replay_and_hold(
         .map_err(fail)?
         .run(&end)
         .map_err(fail)?;
-    let mut times = replay.time.clone();
-    let mut states = replay.states;
+    let mut times = replay_time;
+    let mut states = replay_states;
     times.extend(after.time.iter().skip(1));
     states.extend(after.states.into_iter().skip(1));
     Ok((times, states, diff))

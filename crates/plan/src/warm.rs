@@ -11,15 +11,12 @@
 //! docs on single shooting).
 
 use crate::error::{check_len, PlanError};
+use crate::floating::{FloatingLayout, VelocityPart};
 use crate::problem::{at_knot, Problem, Trajectory};
+use crate::spec::{bad, finite, PlanSpec, WarmKind};
 use nalgebra::{DMatrix, DVector};
-
-/// The cycloidal rest-to-rest profile s(τ) ∈ [0, 1] and ds/dτ, τ ∈ [0, 1].
-pub fn cycloidal(tau: f64) -> (f64, f64) {
-    let tau = tau.clamp(0.0, 1.0);
-    let w = 2.0 * std::f64::consts::PI;
-    (tau - (w * tau).sin() / w, 1.0 - (w * tau).cos())
-}
+use spacearm_experiments::ets7::cycloidal;
+use spacearm_kinematics::State;
 
 /// Joint positions and rates at the knots t_k = k T / N, k = 0..=N, of the
 /// joint-space line from `q0` to `q1` with the cycloidal profile (at rest at
@@ -150,4 +147,87 @@ pub fn shift_controls(previous: &[Vec<f64>], by: usize) -> Vec<Vec<f64>> {
     (0..n)
         .map(|k| previous[(k + by).min(n.saturating_sub(1))].clone())
         .collect()
+}
+
+/// The initial controls of `spec`'s warm start on problem `p` (see the
+/// module docs of [`crate::spec`]).
+pub(crate) fn from_spec(
+    spec: &PlanSpec,
+    p: &mut Problem<'_>,
+    layout: FloatingLayout,
+    start: &State,
+) -> Result<Vec<Vec<f64>>, PlanError> {
+    let n = layout.n;
+    let w = &spec.warm_start;
+    let q0: Vec<f64> = start.q.iter().copied().collect();
+    if w.kind != WarmKind::Zero && spec.model == crate::spec::ModelKind::Flexible {
+        return Err(bad(
+            "the flexible model starts from zero torques (warm_start.kind = \"zero\")",
+        ));
+    }
+    let (qs, qds) = match w.kind {
+        WarmKind::Zero => return Ok(vec![vec![0.0; n]; spec.knots]),
+        WarmKind::Line => {
+            let to = w
+                .line_to_deg
+                .as_ref()
+                .ok_or_else(|| bad("warm_start.kind = \"line\" needs warm_start.line_to_deg"))?;
+            if to.len() != n {
+                return Err(bad(format!(
+                    "warm_start.line_to_deg has {} entries, the robot has {n} joints",
+                    to.len()
+                )));
+            }
+            finite("warm_start.line_to_deg", to)?;
+            let q1: Vec<f64> = to.iter().map(|d| d.to_radians()).collect();
+            joint_line(&q0, &q1, spec.knots, spec.horizon)
+        }
+        WarmKind::Loop => {
+            let j = w
+                .loop_joints
+                .ok_or_else(|| bad("warm_start.kind = \"loop\" needs warm_start.loop_joints"))?;
+            let a = w.loop_amplitude_deg.ok_or_else(|| {
+                bad("warm_start.kind = \"loop\" needs warm_start.loop_amplitude_deg")
+            })?;
+            finite("warm_start.loop_amplitude_deg", &a)?;
+            if j[0] == 0 || j[1] == 0 || j[0] > n || j[1] > n || j[0] == j[1] {
+                return Err(bad(format!(
+                    "warm_start.loop_joints must be two different joints in 1..={n}, got {j:?}"
+                )));
+            }
+            joint_loop(
+                &q0,
+                (j[0] - 1, j[1] - 1),
+                (a[0].to_radians(), a[1].to_radians()),
+                spec.knots,
+                spec.horizon,
+            )
+        }
+    };
+    // The path as flat states (base left at the start: only the joints are tracked).
+    let mut path = Vec::with_capacity(spec.knots + 1);
+    let mut s = start.clone();
+    let mut track: Vec<usize> = (0..n).map(|k| layout.q_index(k) - 1).collect();
+    track.extend((0..n).filter_map(|k| layout.qd_index(k)).map(|i| i - 1));
+    for (q, qd) in qs.iter().zip(&qds) {
+        s.q.copy_from_slice(q);
+        s.qd.copy_from_slice(qd);
+        let mut x = vec![0.0; layout.nx()];
+        layout.pack(&s, &mut x);
+        path.push(x);
+    }
+    // Rate controls: the line's own rates (mid-interval) as the guess.
+    let guess: Vec<Vec<f64>> = (0..spec.knots)
+        .map(|k| {
+            (0..n)
+                .map(|j| (qs[k + 1][j] - qs[k][j]) / spec.dt())
+                .collect()
+        })
+        .collect();
+    let g = if layout.velocity == VelocityPart::None {
+        Some(&guess[..])
+    } else {
+        None
+    };
+    Ok(track_path(p, &path, &track, g)?.controls)
 }

@@ -335,3 +335,31 @@ fn frame_residual_jacobians_match_differences() {
         check(space, layout, &mut r, &x);
     }
 }
+
+/// Receding horizon (MPC): after two knots of a solved plan, the problem
+/// from the state reached, warm-started from the previous controls
+/// shifted by two knots (`warm::shift_controls`), starts far below a cold
+/// start from there and converges to a cost no higher than the shifted
+/// guess's.
+#[test]
+fn receding_horizon_resolve_from_the_shifted_solution() {
+    use spacearm_plan::warm::shift_controls;
+    let model = robot("ets7");
+    let mut p = small_problem(&model, 12, 0.05);
+    let settings = SolverSettings::default();
+    let cold = solve(&mut p, vec![vec![0.0; 6]; 12], &settings).unwrap();
+    assert!(cold.converged, "{:?}", cold.stop);
+    p.start = cold.trajectory.states[2].clone();
+    let guess = shift_controls(&cold.trajectory.controls, 2);
+    let rolled = p.rollout(&guess).unwrap();
+    let (guess_cost, _) = p.cost(&rolled).unwrap();
+    let warm = solve(&mut p, guess, &settings).unwrap();
+    assert!(warm.converged, "{:?}", warm.stop);
+    assert!(warm.cost <= guess_cost, "{} > {guess_cost}", warm.cost);
+    let zeros = p.rollout(&vec![vec![0.0; 6]; 12]).unwrap();
+    let (zero_cost, _) = p.cost(&zeros).unwrap();
+    assert!(
+        guess_cost < 0.5 * zero_cost,
+        "{guess_cost} against {zero_cost}"
+    );
+}

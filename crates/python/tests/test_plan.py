@@ -69,3 +69,28 @@ def test_bad_problem_files_are_value_errors(tmp_path):
         path = small_problem(tmp_path, **replace)
         with pytest.raises(ValueError, match=msg):
             spacearm.plan(str(path))
+
+
+def test_flexible_base_plan_matches_the_command_line(tmp_path):
+    """A flexible-base problem file (model = "flexible", its flex file
+    beside it): spacearm.plan gives the command line's result, and the
+    replayed base is still at T."""
+    text = (ROOT / "examples" / "plan" / "trep_flexible.toml").read_text()
+    text = text.replace("knots = 60", "knots = 30")
+    text = text.replace('"../../robots/', f'"{(ROOT / "robots").as_posix()}/')
+    path = tmp_path / "flex.toml"
+    path.write_text(text)
+    r = spacearm.plan(str(path))
+    s = r["summary"]
+    assert s["converged"]
+    assert s["replayed"]["final_base_deflection"] <= 1e-6
+    assert r["controls"].shape == (30, 3)
+    out = tmp_path / "out"
+    subprocess.run([spacearm_bin(), "plan", str(path), "--out", str(out), "--no-animation"],
+                   capture_output=True, text=True, check=True)
+    cli = json.loads((out / "summary.json").read_text())
+    assert cli["iterations"] == s["iterations"]
+    assert abs(cli["cost"] - s["cost"]) <= 1e-12 * abs(s["cost"])
+    with pytest.raises(ValueError, match="flex"):
+        path.write_text(text.replace('flex = ', '# flex = '))
+        spacearm.plan(str(path))

@@ -12,7 +12,7 @@ use spacearm_model::{rpy_from_rotation, FrameId, Model};
 use spacearm_plan::run::{write_csv, PlanRun};
 use spacearm_viewer::{Animation, Samples, ViewerError};
 
-use crate::{write_line_chart, Panel, Stop};
+use crate::{write_line_chart, write_summary, Panel, Stop};
 
 /// Writes the CSV files and SVG charts of `run` under `out` with the file
 /// stem `name` (see the module docs).
@@ -63,6 +63,33 @@ pub fn write_plan_files(
         &Panel::new("base attitude (deg)", &run.times, &att).padded(1e-4),
     )?;
     Ok(())
+}
+
+/// Everything `spacearm plan` writes under `out` (created): the files of
+/// [`write_plan_files`] with the stem `plan`, `summary.json` (the run's
+/// [`PlanSummary`](spacearm_plan::run::PlanSummary)) and, unless
+/// `animation` is false, `animation.html` of the plan on the robot of
+/// `urdf`. Returns the animation's warnings.
+pub fn write_plan_run(
+    out: &Path,
+    urdf: &Path,
+    model: &Model,
+    frame: FrameId,
+    run: &PlanRun,
+    animation: bool,
+) -> Result<Vec<String>, Stop> {
+    std::fs::create_dir_all(out).map_err(|e| Stop::write(&out.display().to_string(), &e))?;
+    write_plan_files(out, "plan", model, frame, run)?;
+    write_summary(out, &run.summary)?;
+    if !animation {
+        return Ok(Vec::new());
+    }
+    let anim = plan_animation(urdf, model, "spacearm plan", &[("plan", run)], 1.0)
+        .map_err(|e| Stop::Failed(format!("animation.html: {e}")))?;
+    let warnings = anim
+        .write_html(&out.join("animation.html"))
+        .map_err(|e| Stop::Failed(format!("animation.html: {e}")))?;
+    Ok(warnings)
 }
 
 /// The animation page of several plans side by side (planned states),
