@@ -601,3 +601,55 @@ fn discrete_step_derivatives_do_not_allocate() {
     }
     assert_eq!(allocations() - before, 0, "discrete steps allocated");
 }
+
+/// The same on a tree with multi-DoF joints (the joints' retraction and
+/// stage-correction derivatives included). (On a planar or fixed root ν̇
+/// is `root_forward_dynamics`'s, the Simulator's own, which allocates its
+/// results.)
+#[test]
+fn multi_dof_step_derivatives_do_not_allocate() {
+    use nalgebra::DMatrix;
+    use spacearm_dynamics::discrete::{
+        DiscreteStep, FreeFloatingStep, KinematicStep, StepMethod, StepModel,
+    };
+    let mixed = spacearm_test_support::random_mixed_tree(41, 7, Default::default());
+    assert!(!mixed.all_single_dof());
+    {
+        let model = &mixed;
+        let s = State::zero(model);
+        let mut sys = FreeFloatingStep::new(model).unwrap();
+        let mut kin = KinematicStep::new(model, spacearm_dynamics::Momentum::zero()).unwrap();
+        let mut y = vec![0.0; sys.flat_dim()];
+        spacearm_dynamics::integrate::pack_state(&s, &mut y);
+        let n = model.nv();
+        let u = vec![0.3; n];
+        let mut steps =
+            [StepMethod::Rk4, StepMethod::SemiImplicitEuler].map(|m| DiscreteStep::new(&sys, m));
+        let mut ks = DiscreteStep::new(&kin, StepMethod::Rk4);
+        let (nt, mut y1) = (sys.tangent_dim(), vec![0.0; y.len()]);
+        let (mut a, mut b) = (DMatrix::zeros(nt, nt), DMatrix::zeros(nt, n));
+        let nk = kin.tangent_dim();
+        let (mut ka, mut kb) = (DMatrix::zeros(nk, nk), DMatrix::zeros(nk, n));
+        let c = kin.flat_dim();
+        let mut yk1 = vec![0.0; c];
+        let mut run = |sys: &mut FreeFloatingStep, kin: &mut KinematicStep| {
+            for s in &mut steps {
+                s.derivatives(sys, &y, &u, 0.01, &mut y1, &mut a, &mut b)
+                    .unwrap();
+                s.step(sys, &y, &u, 0.01, &mut y1).unwrap();
+            }
+            ks.derivatives(kin, &y[..c], &u, 0.01, &mut yk1, &mut ka, &mut kb)
+                .unwrap();
+        };
+        run(&mut sys, &mut kin);
+        let before = allocations();
+        for _ in 0..3 {
+            run(&mut sys, &mut kin);
+        }
+        assert_eq!(
+            allocations() - before,
+            0,
+            "multi-DoF discrete steps allocated"
+        );
+    }
+}

@@ -6,9 +6,8 @@
 
 use nalgebra::{DMatrix, DVector, Matrix6, Matrix6xX, Vector3, Vector6};
 use spacearm_kinematics::State;
-use spacearm_model::{Model, Root};
+use spacearm_model::{JointKind, Model, Root};
 
-use super::kinematic::one_coordinate_joints;
 use super::layout::{
     flat_to_tangent_into, quaternion_to_rotation, subspace_flat_to_tangent_into,
     subspace_tangent_to_flat_into, tangent_to_flat_into,
@@ -18,13 +17,16 @@ use super::StepModel;
 use crate::data::{DynamicsData, ExternalWrench};
 use crate::derivatives::{aba_derivatives, AbaDerivatives, DerivativesData};
 use crate::error::{check_len, DynamicsError};
-use crate::integrate::{floating_base_configuration_rate, normalize_base_quaternion, unpack_state};
+use crate::integrate::{
+    floating_base_configuration_rate, normalize_base_quaternion, unpack_state, RobotManifold,
+};
 use crate::simulate::apply_joint_damping;
 
 /// The free-floating model's step: flat state `[r_b, Q_b, q, v_b, ω_b, q̇]`
-/// (13 + 2n, the second-order layout of [`crate::integrate`]), tangent
-/// `[δr_b, δθ_b, δq, δv_b, δω_b, δq̇]` (12 + 2n; δθ_b world, on the left),
-/// control u = τ_m (n joint torques). The rate is
+/// (13 + n_q + n_v, the second-order layout of [`crate::integrate`]),
+/// tangent `[δr_b, δθ_b, δq, δv_b, δω_b, δq̇]` (12 + 2 n_v; δθ_b world, on
+/// the left; δq each joint's local tangent, docs/CONVENTIONS.md
+/// *Derivatives*), control u = τ_m (n_v joint torques). The rate is
 /// `ẏ = [v_b, ½ [0; ω_b] ⊗ Q_b, q̇, ν̇]` with ν̇ = FD(x, ν, τ_m − d q̇) by
 /// [`crate::aba`] (the joints' viscous damping d of [`Model::damping`], as
 /// the Simulator adds it), gravity g and the fixed external wrenches.
@@ -50,13 +52,19 @@ use crate::simulate::apply_joint_damping;
 /// ν̇ is the Simulator's (`root_forward_dynamics` on a root, the base
 /// model's own route otherwise) and its derivatives come from RNEA's by
 /// the composition on the subspace (module `subspace`); both integrators
-/// take the flat route.
+/// take the flat route. (On a root, ν̇ by `root_forward_dynamics`
+/// allocates its results, as in the Simulator; the rest of the step does
+/// not.)
 ///
-/// Limits: joints of one coordinate each (revolute, prismatic; an inner
-/// floating, spherical or planar joint is a one-line error — its flat
-/// coordinates are not its tangent, and the Simulator's Munthe-Kaas stage
-/// corrections would have to be differentiated too); a base model with a
-/// basis on a free root only.
+/// **Multi-DoF joints** (an inner floating, spherical or planar joint,
+/// n_q ≠ n_v): the step moves them as the Simulator does (each by its
+/// joint model's manifold step, the Runge–Kutta–Munthe-Kaas stage
+/// corrections included), and [`DiscreteStep`](super::DiscreteStep)
+/// differentiates that retraction and correction on the joint's local
+/// tangent (module `lie`); both integrators take the flat route.
+///
+/// Limits: a base model with a basis on a free root only (a one-line
+/// error otherwise).
 pub struct FreeFloatingStep<'a> {
     model: &'a Model,
     gravity: Vector3<f64>,
@@ -132,10 +140,9 @@ impl std::fmt::Debug for FreeFloatingStep<'_> {
 }
 
 impl<'a> FreeFloatingStep<'a> {
-    /// The step model of `model` (any root, one-coordinate joints), no
-    /// gravity, no external wrench.
+    /// The step model of `model` (any root, any joints), no gravity, no
+    /// external wrench.
     pub fn new(model: &'a Model) -> Result<Self, DynamicsError> {
-        one_coordinate_joints(model)?;
         let sub = match model.root() {
             Root::Free => None,
             _ => Some(BaseSubspace::of_root(model)?),
@@ -271,7 +278,7 @@ impl<'a> FreeFloatingStep<'a> {
     /// its Jacobians).
     fn load(&mut self, y: &[f64], u: &[f64], jac: bool) -> Result<(), DynamicsError> {
         let n = self.model.nv();
-        check_len("y", y.len(), 13 + 2 * n)?;
+        check_len("y", y.len(), 13 + self.model.nq() + n)?;
         check_len("u", u.len(), n)?;
         if !u.iter().all(|x| x.is_finite()) {
             return Err(DynamicsError::NonFinite {
@@ -384,8 +391,31 @@ impl<'a> FreeFloatingStep<'a> {
     }
 }
 
+impl FreeFloatingStep<'_> {
+    fn manifold(&self) -> RobotManifold<'_> {
+        RobotManifold {
+            model: self.model,
+            second_order: true,
+        }
+    }
+}
+
+/// The multi-DoF joints of `model` and their first entry in rate
+/// coordinates (7 + idx_v).
+pub(super) fn manifold_joints(model: &Model) -> Vec<(JointKind, usize)> {
+    model.joint_models()[1..]
+        .iter()
+        .filter(|jm| jm.nv() > 1)
+        .map(|jm| (jm.kind, 7 + jm.idx_v))
+        .collect()
+}
+
 impl StepModel for FreeFloatingStep<'_> {
     fn flat_dim(&self) -> usize {
+        13 + self.model.nq() + self.model.nv()
+    }
+
+    fn rate_dim(&self) -> usize {
         13 + 2 * self.model.nv()
     }
 
@@ -398,17 +428,33 @@ impl StepModel for FreeFloatingStep<'_> {
     }
 
     fn configuration_len(&self) -> Option<usize> {
+        Some(7 + self.model.nq())
+    }
+
+    fn configuration_rate_len(&self) -> Option<usize> {
         Some(7 + self.model.nv())
+    }
+
+    fn retract(&self, y: &[f64], u: &[f64], out: &mut [f64]) {
+        self.manifold().retract(y, u, out);
+    }
+
+    fn correct_stage(&self, u: &[f64], k: &mut [f64]) {
+        self.manifold().correct_stage(u, k);
+    }
+
+    fn manifold_joints(&self) -> Vec<(JointKind, usize)> {
+        manifold_joints(self.model)
     }
 
     /// `FreeFloatingDynamics::derivative` with τ_m = u.
     fn rate(&mut self, y: &[f64], u: &[f64], dy: &mut [f64]) -> Result<(), DynamicsError> {
         self.load(y, u, false)?;
-        let c = 7 + self.model.nv();
+        let (c, cr) = (7 + self.model.nq(), 7 + self.model.nv());
         if self.sub.is_some() {
             self.subspace_accelerations(y)?;
-            dy[c..].copy_from_slice(self.nu_dot.as_slice());
-            floating_base_configuration_rate(&y[..c], &y[c..], &mut dy[..c]);
+            dy[cr..].copy_from_slice(self.nu_dot.as_slice());
+            floating_base_configuration_rate(&y[..c], &y[c..], &mut dy[..cr]);
             return Ok(());
         }
         let nu_dot = crate::aba(
@@ -419,8 +465,8 @@ impl StepModel for FreeFloatingStep<'_> {
             &self.gravity,
             &self.loads,
         )?;
-        dy[c..].copy_from_slice(nu_dot.as_slice());
-        floating_base_configuration_rate(&y[..c], &y[c..], &mut dy[..c]);
+        dy[cr..].copy_from_slice(nu_dot.as_slice());
+        floating_base_configuration_rate(&y[..c], &y[c..], &mut dy[..cr]);
         Ok(())
     }
 
@@ -435,9 +481,9 @@ impl StepModel for FreeFloatingStep<'_> {
         self.load(y, u, true)?;
         self.differentiate(y)?;
         let n = self.model.nv();
-        let c = 7 + n;
-        dy[c..].copy_from_slice(self.out.nu_dot.as_slice());
-        floating_base_configuration_rate(&y[..c], &y[c..], &mut dy[..c]);
+        let (c, cr) = (7 + self.model.nq(), 7 + n);
+        dy[cr..].copy_from_slice(self.out.nu_dot.as_slice());
+        floating_base_configuration_rate(&y[..c], &y[c..], &mut dy[..cr]);
         // The configuration rows (fills the rest with zeros).
         super::layout::configuration_rate_jacobian(&y[..c], &y[c..], fy);
         // The ν̇ rows: the tangent columns, the attitude's through E(Q).
@@ -445,20 +491,20 @@ impl StepModel for FreeFloatingStep<'_> {
         let (dx, dnu) = (&self.out.dnu_dot_dx, &self.out.dnu_dot_dnu);
         for r in 0..6 + n {
             for k in 0..3 {
-                fy[(c + r, k)] = dx[(r, k)];
+                fy[(cr + r, k)] = dx[(r, k)];
             }
             for j in 0..4 {
-                fy[(c + r, 3 + j)] = (0..3).map(|k| dx[(r, 3 + k)] * e[k][j]).sum();
+                fy[(cr + r, 3 + j)] = (0..3).map(|k| dx[(r, 3 + k)] * e[k][j]).sum();
             }
             for k in 0..n {
-                fy[(c + r, 7 + k)] = dx[(r, 6 + k)];
+                fy[(cr + r, 7 + k)] = dx[(r, 6 + k)];
             }
             for k in 0..6 + n {
-                fy[(c + r, c + k)] = dnu[(r, k)];
+                fy[(cr + r, cr + k)] = dnu[(r, k)];
             }
         }
         fu.fill(0.0);
-        fu.view_mut((c, 0), (6 + n, n))
+        fu.view_mut((cr, 0), (6 + n, n))
             .copy_from(&self.out.dnu_dot_dtau.columns(6, n));
         Ok(())
     }
@@ -472,8 +518,9 @@ impl StepModel for FreeFloatingStep<'_> {
         fnu: &mut DMatrix<f64>,
         fu: &mut DMatrix<f64>,
     ) -> Result<bool, DynamicsError> {
-        if self.sub.is_some() {
-            // The tangent formula is the free base's.
+        if self.sub.is_some() || !self.model.all_single_dof() {
+            // The tangent formula is the free base's with one-coordinate
+            // joints.
             return Ok(false);
         }
         self.load(y, u, true)?;
@@ -508,10 +555,12 @@ impl StepModel for FreeFloatingStep<'_> {
     }
 
     fn integrate(&self, y: &[f64], d: &[f64], out: &mut [f64]) {
-        super::layout::floating_integrate(y, d, self.sub.as_ref().map(|s| &s.tb), out);
+        let tb = self.sub.as_ref().map(|s| &s.tb);
+        super::layout::integrate(y, d, tb, true, Some(self.model), out);
     }
 
     fn difference(&self, y0: &[f64], y1: &[f64], out: &mut [f64]) {
-        super::layout::floating_difference(y0, y1, self.sub.as_ref().map(|s| &s.tb), out);
+        let tb = self.sub.as_ref().map(|s| &s.tb);
+        super::layout::difference(y0, y1, tb, true, Some(self.model), out);
     }
 }

@@ -5,7 +5,7 @@
 
 use nalgebra::{DMatrix, Matrix6xX, Vector3};
 use spacearm_kinematics::State;
-use spacearm_model::{Model, Root};
+use spacearm_model::{JointKind, Model, Root};
 
 use super::layout::{
     flat_to_tangent_into, half_omega_left, omega_to_quaternion_rate, quaternion_to_rotation,
@@ -15,15 +15,17 @@ use super::StepModel;
 use crate::crba::crba;
 use crate::data::DynamicsData;
 use crate::error::{check_len, DynamicsError};
-use crate::integrate::{normalize_base_quaternion, quaternion_rate_world, unpack_configuration};
+use crate::integrate::{
+    normalize_base_quaternion, quaternion_rate_world, unpack_configuration, RobotManifold,
+};
 use crate::kinematic_derivatives::KinematicModelDerivatives;
 use crate::momentum_types::{AboutWorldOrigin, Momentum};
 
 /// The kinematic model's step: flat state `[r_b, Q_b, q]` (7 + n, the
 /// first-order layout of [`crate::integrate`]), tangent `[δr_b, δθ_b, δq]`
 /// (6 + n), control u = q̇ (n), a conserved momentum about the world origin.
-/// RK4 only (a first-order model). Models whose joints all have one
-/// coordinate (q flat = its tangent).
+/// RK4 only (a first-order model). A multi-DoF joint's flat q (n_q,j) is
+/// stepped on its manifold, its tangent its n_v,j local entries.
 ///
 /// On a planar or fixed root only the root's m_b momentum rows are
 /// conserved and the base moves along them (as `MomentumKinematics`):
@@ -42,14 +44,11 @@ pub struct KinematicStep<'a> {
 
 impl<'a> KinematicStep<'a> {
     /// The model of `model` with the conserved momentum `momentum` (about
-    /// the world origin, as `MomentumKinematics` takes it). A model with a
-    /// multi-coordinate joint is an error (its flat layout is not q's
-    /// tangent).
+    /// the world origin, as `MomentumKinematics` takes it).
     pub fn new(
         model: &'a Model,
         momentum: Momentum<AboutWorldOrigin>,
     ) -> Result<Self, DynamicsError> {
-        one_coordinate_joints(model)?;
         let root = (model.root() != Root::Free).then(|| {
             let idx = model.root().base_indices();
             let mut p = Matrix6xX::zeros(idx.len());
@@ -75,25 +74,13 @@ impl<'a> KinematicStep<'a> {
 
     fn load(&mut self, y: &[f64], u: &[f64]) -> Result<(), DynamicsError> {
         let n = self.model.nv();
-        check_len("y", y.len(), 7 + n)?;
+        check_len("y", y.len(), 7 + self.model.nq())?;
         check_len("u", u.len(), n)?;
         unpack_configuration(y, &mut self.state);
         self.state.qd.copy_from_slice(u);
         self.state.base_velocity = Vector3::zeros();
         self.state.base_angular_velocity = Vector3::zeros();
         Ok(())
-    }
-}
-
-/// Refuses a model with a joint of more than one coordinate.
-pub(super) fn one_coordinate_joints(model: &Model) -> Result<(), DynamicsError> {
-    if model.all_single_dof() {
-        Ok(())
-    } else {
-        Err(DynamicsError::BadSetting(
-            "discrete-step derivatives take one-coordinate joints only (revolute, prismatic) for now"
-                .into(),
-        ))
     }
 }
 
@@ -105,9 +92,34 @@ fn configuration_rate(y: &[f64], twist: &[f64], qd: &[f64], dy: &mut [f64]) {
     dy[7..7 + qd.len()].copy_from_slice(qd);
 }
 
+impl KinematicStep<'_> {
+    fn manifold(&self) -> RobotManifold<'_> {
+        RobotManifold {
+            model: self.model,
+            second_order: false,
+        }
+    }
+}
+
 impl StepModel for KinematicStep<'_> {
     fn flat_dim(&self) -> usize {
+        7 + self.model.nq()
+    }
+
+    fn rate_dim(&self) -> usize {
         7 + self.model.nv()
+    }
+
+    fn retract(&self, y: &[f64], u: &[f64], out: &mut [f64]) {
+        self.manifold().retract(y, u, out);
+    }
+
+    fn correct_stage(&self, u: &[f64], k: &mut [f64]) {
+        self.manifold().correct_stage(u, k);
+    }
+
+    fn manifold_joints(&self) -> Vec<(JointKind, usize)> {
+        super::free_floating::manifold_joints(self.model)
     }
 
     fn tangent_dim(&self) -> usize {
@@ -201,11 +213,11 @@ impl StepModel for KinematicStep<'_> {
     }
 
     fn integrate(&self, y: &[f64], d: &[f64], out: &mut [f64]) {
-        super::layout::integrate(y, d, self.root.as_ref(), false, out);
+        super::layout::integrate(y, d, self.root.as_ref(), false, Some(self.model), out);
     }
 
     fn difference(&self, y0: &[f64], y1: &[f64], out: &mut [f64]) {
-        super::layout::difference(y0, y1, self.root.as_ref(), false, out);
+        super::layout::difference(y0, y1, self.root.as_ref(), false, Some(self.model), out);
     }
 
     fn normalize(&self, y: &mut [f64]) {

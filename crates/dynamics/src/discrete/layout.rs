@@ -1,10 +1,12 @@
 //! The floating-base flat layout `[r_b, Q_b, q, (ν)]` ([`crate::integrate`])
 //! against the tangent `[δr_b, δθ_b, δq, (δν)]` (docs/CONVENTIONS.md,
-//! *Derivatives*), for one-coordinate joints (q flat = its tangent).
+//! *Derivatives*), in the rate coordinates of a step (a multi-DoF joint's
+//! entries its local tangent, the base quaternion's its four flat ones).
 //!
 //! Quaternions [w, x, y, z], Hamilton product: `p ⊗ q = L(p) q = R(q) p`.
 
 use nalgebra::{DMatrix, Matrix4, Matrix6xX, Quaternion, UnitQuaternion, Vector3};
+use spacearm_model::Model;
 
 /// `L(p)`: `p ⊗ q = L(p) q`.
 fn left(p: [f64; 4]) -> Matrix4<f64> {
@@ -69,8 +71,9 @@ pub fn flat_to_tangent_into(y: &[f64], out: &mut DMatrix<f64>) {
 /// ([`crate::integrate::floating_base_configuration_rate`]) at `(x, v)`.
 pub fn configuration_rate_jacobian(x: &[f64], v: &[f64], out: &mut DMatrix<f64>) {
     out.fill(0.0);
-    let c = x.len();
-    let n = c - 7;
+    // In rate coordinates: the configuration's 7 + n_v entries, then ν.
+    let n = v.len() - 6;
+    let c = 7 + n;
     for k in 0..3 {
         out[(k, c + k)] = 1.0;
     }
@@ -123,7 +126,7 @@ pub(super) fn quaternion_to_rotation(y: &[f64]) -> [[f64; 4]; 3] {
 }
 
 /// On a base subspace `[v_b; ω_b] = T_b s` (T_b 6×m_b, world): `∂y/∂(tangent)`
-/// at the second-order flat `y` (13 + 2n) for the tangent `[δs, δq, δṡ,
+/// at the second-order flat `y` (13 + n_q + n_v) for the tangent `[δs, δq, δṡ,
 /// δq̇]` into `out` (flat × 2(m_b + n)): [`tangent_to_flat_into`] times
 /// blockdiag(T_b, I, T_b, I).
 pub fn subspace_tangent_to_flat_into(y: &[f64], tb: &Matrix6xX<f64>, out: &mut DMatrix<f64>) {
@@ -139,7 +142,7 @@ pub(super) fn subspace_tangent_to_flat(
     out: &mut DMatrix<f64>,
 ) {
     out.fill(0.0);
-    let (m, n) = (tb.ncols(), order_joints(y, second));
+    let (m, n) = (tb.ncols(), rate_joints(out.nrows(), second));
     let c = 7 + n;
     let r = right(quat(y));
     for j in 0..m {
@@ -160,6 +163,15 @@ pub(super) fn subspace_tangent_to_flat(
         if second {
             out[(c + 6 + k, 2 * m + n + k)] = 1.0;
         }
+    }
+}
+
+/// n_v from the length `len` of the rate coordinates.
+fn rate_joints(len: usize, second: bool) -> usize {
+    if second {
+        (len - 13) / 2
+    } else {
+        len - 7
     }
 }
 
@@ -189,7 +201,7 @@ pub(super) fn subspace_flat_to_tangent(
     out: &mut DMatrix<f64>,
 ) {
     out.fill(0.0);
-    let (m, n) = (tb.ncols(), order_joints(y, second));
+    let (m, n) = (tb.ncols(), rate_joints(out.ncols(), second));
     let c = 7 + n;
     let e = quaternion_to_rotation(y);
     for j in 0..m {
@@ -222,98 +234,147 @@ fn unit(y: &[f64]) -> UnitQuaternion<f64> {
 /// rest added; on a subspace (`tb`, second order) the tangent `[δs, δq,
 /// δṡ, δq̇]` is first mapped by blockdiag(T_b, I, T_b, I).
 pub fn floating_integrate(y: &[f64], d: &[f64], tb: Option<&Matrix6xX<f64>>, out: &mut [f64]) {
-    integrate(y, d, tb, true, out)
-}
-
-/// [`floating_integrate`] for either layout.
-pub(super) fn integrate(
-    y: &[f64],
-    d: &[f64],
-    tb: Option<&Matrix6xX<f64>>,
-    second: bool,
-    out: &mut [f64],
-) {
-    out.copy_from_slice(y);
-    let Some(tb) = tb else {
-        for k in 0..3 {
-            out[k] += d[k];
-        }
-        let q = UnitQuaternion::from_scaled_axis(Vector3::new(d[3], d[4], d[5])) * unit(y);
-        out[3..7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
-        for k in 7..y.len() {
-            out[k] += d[k - 1];
-        }
-        return;
-    };
-    let (m, n) = (tb.ncols(), order_joints(y, second));
-    let c = 7 + n;
-    let (mut x, mut v) = ([0.0; 6], [0.0; 6]);
-    for i in 0..6 {
-        x[i] = (0..m).map(|j| tb[(i, j)] * d[j]).sum();
-        if second {
-            v[i] = (0..m).map(|j| tb[(i, j)] * d[m + n + j]).sum();
-        }
-    }
-    for k in 0..3 {
-        out[k] += x[k];
-    }
-    let q = UnitQuaternion::from_scaled_axis(Vector3::new(x[3], x[4], x[5])) * unit(y);
-    out[3..7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
-    for k in 0..n {
-        out[7 + k] += d[m + k];
-    }
-    if second {
-        for k in 0..n {
-            out[c + 6 + k] += d[2 * m + n + k];
-        }
-        for i in 0..6 {
-            out[c + i] += v[i];
-        }
-    }
+    integrate(y, d, tb, true, None, out)
 }
 
 /// `out = y₁ ⊖ y₀` ([`floating_integrate`]'s inverse): r₁ − r₀, the
 /// rotation vector of Q₁ ⊗ Q₀*, the rest subtracted; on a subspace the
 /// base parts read back by T_bᵀ.
 pub fn floating_difference(y0: &[f64], y1: &[f64], tb: Option<&Matrix6xX<f64>>, out: &mut [f64]) {
-    difference(y0, y1, tb, true, out)
+    difference(y0, y1, tb, true, None, out)
 }
 
-/// [`floating_difference`] for either layout.
+/// The sizes of a layout: (m_b, n_q, n_v) for the state `y` (`model` gives
+/// the joints when they are not all of one coordinate).
+fn sizes(
+    y: &[f64],
+    tb: Option<&Matrix6xX<f64>>,
+    second: bool,
+    model: Option<&Model>,
+) -> (usize, usize, usize) {
+    let m = tb.map_or(6, |t| t.ncols());
+    match model {
+        Some(model) => (m, model.nq(), model.nv()),
+        None => {
+            let n = order_joints(y, second);
+            (m, n, n)
+        }
+    }
+}
+
+/// [`floating_integrate`] for either layout and any joints (`model`: each
+/// multi-DoF joint by its `JointKind::integrate`).
+pub(super) fn integrate(
+    y: &[f64],
+    d: &[f64],
+    tb: Option<&Matrix6xX<f64>>,
+    second: bool,
+    model: Option<&Model>,
+    out: &mut [f64],
+) {
+    let (m, nq, nv) = sizes(y, tb, second, model);
+    let (mut x, mut v) = ([0.0; 6], [0.0; 6]);
+    for i in 0..6 {
+        match tb {
+            Some(tb) => {
+                x[i] = (0..m).map(|j| tb[(i, j)] * d[j]).sum();
+                if second {
+                    v[i] = (0..m).map(|j| tb[(i, j)] * d[m + nv + j]).sum();
+                }
+            }
+            None => {
+                x[i] = d[i];
+                if second {
+                    v[i] = d[6 + nv + i];
+                }
+            }
+        }
+    }
+    for k in 0..3 {
+        out[k] = y[k] + x[k];
+    }
+    let q = UnitQuaternion::from_scaled_axis(Vector3::new(x[3], x[4], x[5])) * unit(y);
+    out[3..7].copy_from_slice(&[q.w, q.i, q.j, q.k]);
+    let dq = &d[m..m + nv];
+    match model.filter(|m| !m.all_single_dof()) {
+        Some(model) => {
+            for jm in &model.joint_models()[1..] {
+                let a = 7 + jm.idx_q;
+                jm.kind.integrate(
+                    &y[a..a + jm.nq()],
+                    &dq[jm.idx_v..jm.idx_v + jm.nv()],
+                    &mut out[a..a + jm.nq()],
+                );
+            }
+        }
+        None => {
+            for k in 0..nq {
+                out[7 + k] = y[7 + k] + dq[k];
+            }
+        }
+    }
+    if second {
+        let c = 7 + nq;
+        for i in 0..6 {
+            out[c + i] = y[c + i] + v[i];
+        }
+        for k in 0..nv {
+            out[c + 6 + k] = y[c + 6 + k] + d[2 * m + nv + k];
+        }
+    }
+}
+
+/// [`floating_difference`] for either layout and any joints.
 pub(super) fn difference(
     y0: &[f64],
     y1: &[f64],
     tb: Option<&Matrix6xX<f64>>,
     second: bool,
+    model: Option<&Model>,
     out: &mut [f64],
 ) {
+    let (m, nq, nv) = sizes(y0, tb, second, model);
     let mut x = [0.0; 6];
     for k in 0..3 {
         x[k] = y1[k] - y0[k];
     }
     let w = (unit(y1) * unit(y0).inverse()).scaled_axis();
     x[3..6].copy_from_slice(w.as_slice());
-    let Some(tb) = tb else {
-        out[..6].copy_from_slice(&x);
-        for k in 7..y1.len() {
-            out[k - 1] = y1[k] - y0[k];
-        }
-        return;
-    };
-    let (m, n) = (tb.ncols(), order_joints(y0, second));
-    let c = 7 + n;
+    let c = 7 + nq;
+    let v: [f64; 6] = std::array::from_fn(|i| if second { y1[c + i] - y0[c + i] } else { 0.0 });
     for j in 0..m {
-        out[j] = (0..6).map(|i| tb[(i, j)] * x[i]).sum();
+        let (a, b) = match tb {
+            Some(tb) => (
+                (0..6).map(|i| tb[(i, j)] * x[i]).sum(),
+                (0..6).map(|i| tb[(i, j)] * v[i]).sum(),
+            ),
+            None => (x[j], v[j]),
+        };
+        out[j] = a;
+        if second {
+            out[m + nv + j] = b;
+        }
     }
-    for k in 0..n {
-        out[m + k] = y1[7 + k] - y0[7 + k];
+    match model.filter(|m| !m.all_single_dof()) {
+        Some(model) => {
+            for jm in &model.joint_models()[1..] {
+                let (a, b) = (7 + jm.idx_q, m + jm.idx_v);
+                jm.kind.difference(
+                    &y0[a..a + jm.nq()],
+                    &y1[a..a + jm.nq()],
+                    &mut out[b..b + jm.nv()],
+                );
+            }
+        }
+        None => {
+            for k in 0..nq {
+                out[m + k] = y1[7 + k] - y0[7 + k];
+            }
+        }
     }
     if second {
-        for j in 0..m {
-            out[m + n + j] = (0..6).map(|i| tb[(i, j)] * (y1[c + i] - y0[c + i])).sum();
-        }
-        for k in 0..n {
-            out[2 * m + n + k] = y1[c + 6 + k] - y0[c + 6 + k];
+        for k in 0..nv {
+            out[2 * m + nv + k] = y1[c + 6 + k] - y0[c + 6 + k];
         }
     }
 }

@@ -11,14 +11,24 @@
 //! The step is **exactly the one the [`crate::simulate::Simulator`] runs**:
 //! the same flat layout (`[r_b, Q_b, q, ν]`, [`crate::integrate`]), the
 //! same stage arithmetic as [`crate::integrate::Rk4`] and
-//! [`crate::integrate::SemiImplicitEuler`] (tests compare the two), the
-//! quaternion renormalized at the end. Its derivative is the chain rule
-//! through that arithmetic on the flat coordinates, with the flat rate
-//! Jacobians `∂ẏ/∂y`, `∂ẏ/∂u` of the model ([`StepModel::rate_jacobians`],
-//! from the analytic derivatives of the dynamics), entered from the tangent
-//! at x_k (`δQ = ½ [0; δθ] ⊗ Q`) and read back into the tangent at x_{k+1}
+//! [`crate::integrate::SemiImplicitEuler`] (tests compare the two), each
+//! multi-DoF joint moved by its manifold step with the Munthe-Kaas stage
+//! corrections, the quaternion renormalized at the end. Its derivative is
+//! the chain rule through that arithmetic in the **rate coordinates** (the
+//! flat ones, with a multi-DoF joint's n_q,j coordinates replaced by its
+//! n_v,j local tangent entries, as the Simulator's stage rates), with the
+//! rate Jacobians `∂ẏ/∂y`, `∂ẏ/∂u` of the model
+//! ([`StepModel::rate_jacobians`], from the analytic derivatives of the
+//! dynamics), through each joint's retraction and stage correction
+//! (module `lie`: Ad_{Exp(−u)}, the right Jacobian J_r(u) and the
+//! correction's two partials), entered from the tangent at x_k
+//! (`δQ = ½ [0; δθ] ⊗ Q`) and read back into the tangent at x_{k+1}
 //! (`δθ = 2 vec(δQ ⊗ Q*) / |Q|²`, which also differentiates the
 //! renormalization).
+//!
+//! A model whose base is held to a subspace (a planar or fixed root, a
+//! masked flexible base: [`FreeFloatingStep`]) keeps the free flat layout
+//! and steps on the subspace's tangent.
 //!
 //! The API: a model implements [`StepModel`] (a small trait: dimensions, the
 //! rate, its flat Jacobians, the tangent maps); [`DiscreteStep`] owns the
@@ -45,9 +55,11 @@
 mod free_floating;
 mod kinematic;
 mod layout;
+mod lie;
 mod subspace;
 
 use nalgebra::DMatrix;
+use spacearm_model::JointKind;
 
 use crate::error::{check_len, check_shape, DynamicsError};
 
@@ -82,10 +94,42 @@ pub trait StepModel {
     /// For a second-order model `y = [x; ν]`, the flat configuration length
     /// (`Some(7 + n_q)`); `None` for a first-order model.
     fn configuration_len(&self) -> Option<usize>;
-    /// `ẏ = f(y, u)` into `dy`.
+    /// Length of a rate ẏ (and of the variations the step carries, the
+    /// "rate coordinates": the flat layout's, with a multi-DoF joint's
+    /// n_q,j coordinates replaced by its n_v,j local tangent entries, as
+    /// [`crate::integrate::OdeSystem::tangent_dim`]). Default:
+    /// [`StepModel::flat_dim`].
+    fn rate_dim(&self) -> usize {
+        self.flat_dim()
+    }
+    /// For a second-order model, the configuration's length in rate
+    /// coordinates (`7 + n_v`). Default: [`StepModel::configuration_len`].
+    fn configuration_rate_len(&self) -> Option<usize> {
+        self.configuration_len()
+    }
+    /// `out = y ⊕ u` for a rate-sized `u` (the Simulator's
+    /// [`crate::integrate::OdeSystem::retract`]). Default: `y + u`.
+    fn retract(&self, y: &[f64], u: &[f64], out: &mut [f64]) {
+        for ((o, &a), &b) in out.iter_mut().zip(y).zip(u) {
+            *o = a + b;
+        }
+    }
+    /// The Simulator's stage correction of a stage rate `k` evaluated at
+    /// `y ⊕ u` ([`crate::integrate::OdeSystem::correct_stage`]). Default:
+    /// nothing.
+    fn correct_stage(&self, _u: &[f64], _k: &mut [f64]) {}
+    /// The joints whose manifold is not a vector space (n_v,j > 1): their
+    /// kind and their first entry in rate coordinates; the step
+    /// differentiates their retraction and stage correction (module
+    /// `lie`). Default: none.
+    fn manifold_joints(&self) -> Vec<(JointKind, usize)> {
+        Vec::new()
+    }
+    /// `ẏ = f(y, u)` into `dy` (rate coordinates).
     fn rate(&mut self, y: &[f64], u: &[f64], dy: &mut [f64]) -> Result<(), DynamicsError>;
-    /// `ẏ` into `dy` and the flat Jacobians `fy = ∂ẏ/∂y` (flat × flat) and
-    /// `fu = ∂ẏ/∂u` (flat × control).
+    /// `ẏ` into `dy` and the flat Jacobians `fy = ∂ẏ/∂y` (rate × rate: a
+    /// multi-DoF joint's columns its local tangent) and `fu = ∂ẏ/∂u` (rate
+    /// × control).
     fn rate_jacobians(
         &mut self,
         y: &[f64],
@@ -94,10 +138,10 @@ pub trait StepModel {
         fy: &mut DMatrix<f64>,
         fu: &mut DMatrix<f64>,
     ) -> Result<(), DynamicsError>;
-    /// `∂y/∂(tangent)` at `y` (flat × tangent).
+    /// `∂y/∂(tangent)` at `y` (rate coordinates × tangent).
     fn tangent_to_flat(&self, y: &[f64], out: &mut DMatrix<f64>);
-    /// The tangent at the normalized `y` of a flat variation at `y` (tangent
-    /// × flat).
+    /// The tangent at the normalized `y` of a variation at `y` in rate
+    /// coordinates (tangent × rate).
     fn flat_to_tangent(&self, y: &[f64], out: &mut DMatrix<f64>);
     /// Projects y back onto the manifold (renormalizes the quaternion), as
     /// the Simulator's system does after each step.
@@ -153,11 +197,18 @@ pub trait StepModel {
 pub struct DiscreteStep {
     method: StepMethod,
     ny: usize,
-    /// The flat configuration length (0 for a first-order model).
+    /// The rate coordinates' length.
+    nr: usize,
+    /// The flat configuration length (0 for a first-order model), and in
+    /// rate coordinates.
     nc: usize,
+    ncr: usize,
     nt: usize,
     nu: usize,
     k: [Vec<f64>; 4],
+    /// The stage displacement u (rate coordinates) of the current point.
+    u: Vec<f64>,
+    joints: Vec<(JointKind, usize)>,
     tmp: Vec<f64>,
     fy: DMatrix<f64>,
     fu: DMatrix<f64>,
@@ -183,27 +234,33 @@ impl DiscreteStep {
     /// Buffers for `model`'s dimensions and the method `method`.
     pub fn new(model: &impl StepModel, method: StepMethod) -> Self {
         let (ny, nt, nu) = (model.flat_dim(), model.tangent_dim(), model.control_dim());
-        let z = || DMatrix::zeros(ny, ny + nu);
+        let nr = model.rate_dim();
+        let z = || DMatrix::zeros(nr, nr + nu);
         let nc = model.configuration_len().unwrap_or(0);
+        let ncr = model.configuration_rate_len().unwrap_or(0);
         // ν's length (second order): the flat entries past the configuration.
         let nv = if nc > 0 { ny - nc } else { 0 };
         Self {
             method,
             ny,
+            nr,
             nc,
+            ncr,
             nt,
             nu,
-            k: std::array::from_fn(|_| vec![0.0; ny]),
+            k: std::array::from_fn(|_| vec![0.0; nr]),
+            u: vec![0.0; nr],
+            joints: model.manifold_joints(),
             tmp: vec![0.0; ny],
-            fy: DMatrix::zeros(ny, ny),
-            fu: DMatrix::zeros(ny, nu),
+            fy: DMatrix::zeros(nr, nr),
+            fu: DMatrix::zeros(nr, nu),
             dk: std::array::from_fn(|_| z()),
             dtmp: z(),
-            e: DMatrix::zeros(ny, nt),
-            p: DMatrix::zeros(nt, ny),
-            py: DMatrix::zeros(nt, ny + nu),
-            g: DMatrix::zeros(nc, ny),
-            gx: DMatrix::zeros(nc, ny + nu),
+            e: DMatrix::zeros(nr, nt),
+            p: DMatrix::zeros(nt, nr),
+            py: DMatrix::zeros(nt, nr + nu),
+            g: DMatrix::zeros(ncr, nr),
+            gx: DMatrix::zeros(ncr, nr + nu),
             vx: DMatrix::zeros(nv, nt.saturating_sub(nv)),
             vnu: DMatrix::zeros(nv, nv),
             vu: DMatrix::zeros(nv, nu),
@@ -224,6 +281,7 @@ impl DiscreteStep {
         y_next: &[f64],
     ) -> Result<(), DynamicsError> {
         check_len("y", model.flat_dim(), self.ny)?;
+        check_len("rate", model.rate_dim(), self.nr)?;
         check_len("y", y.len(), self.ny)?;
         check_len("y_next", y_next.len(), self.ny)?;
         check_len("u", u.len(), self.nu)?;
@@ -282,15 +340,15 @@ impl DiscreteStep {
         model.tangent_to_flat(y, &mut self.e);
         model.flat_to_tangent(y_next, &mut self.p);
         mul_into(&mut self.py, &self.p, &self.dtmp, 0.0);
-        let ny = self.ny;
+        let nr = self.nr;
         mul_slices(
             a.as_mut_slice(),
-            &self.py.as_slice()[..self.nt * ny],
+            &self.py.as_slice()[..self.nt * nr],
             self.e.as_slice(),
-            (self.nt, ny, self.nt),
+            (self.nt, nr, self.nt),
             0.0,
         );
-        b.copy_from(&self.py.columns(self.ny, self.nu));
+        b.copy_from(&self.py.columns(nr, self.nu));
         model.normalize(y_next);
         check_finite(a, b)
     }
@@ -311,7 +369,7 @@ impl DiscreteStep {
     ) -> Result<bool, DynamicsError> {
         let (c, nv) = (self.nc, self.ny - self.nc);
         let nx = self.nt - nv;
-        if nx != nv || c != nx + 1 {
+        if nx != nv || c != nx + 1 || self.nr != self.ny {
             return Ok(false);
         }
         let nu_dot = &mut self.k[0][c..];
@@ -408,13 +466,13 @@ impl DiscreteStep {
         let point: &[f64] = if point_is_y { y } else { &self.tmp };
         if diff {
             model.rate_jacobians(point, u, &mut self.k[i], &mut self.fy, &mut self.fu)?;
-            let ny = self.ny;
+            let nr = self.nr;
             if point_is_y {
-                self.dk[i].columns_mut(0, ny).copy_from(&self.fy);
-                self.dk[i].columns_mut(ny, self.nu).copy_from(&self.fu);
+                self.dk[i].columns_mut(0, nr).copy_from(&self.fy);
+                self.dk[i].columns_mut(nr, self.nu).copy_from(&self.fu);
             } else {
                 mul_into(&mut self.dk[i], &self.fy, &self.dtmp, 0.0);
-                let mut du = self.dk[i].columns_mut(ny, self.nu);
+                let mut du = self.dk[i].columns_mut(nr, self.nu);
                 du += &self.fu;
             }
         } else {
@@ -423,18 +481,91 @@ impl DiscreteStep {
         Ok(())
     }
 
-    /// `tmp = y + a k_i` and with `diff` `dtmp = [I 0] + a dk_i`.
-    fn stage_point(&mut self, y: &[f64], a: f64, i: usize, diff: bool) {
-        for ((o, &y), &k) in self.tmp.iter_mut().zip(y).zip(&self.k[i]) {
-            *o = y + a * k;
+    /// `u = a k_i`, `tmp = y ⊕ u` and with `diff` `dtmp = [I 0] + a dk_i`,
+    /// its multi-DoF joints' rows then through their retraction
+    /// ([`Self::retract_rows`]).
+    fn stage_point<M: StepModel + ?Sized>(
+        &mut self,
+        model: &M,
+        y: &[f64],
+        a: f64,
+        i: usize,
+        diff: bool,
+    ) {
+        for (o, &k) in self.u.iter_mut().zip(&self.k[i]) {
+            *o = a * k;
         }
+        model.retract(y, &self.u, &mut self.tmp);
         if diff {
             self.dtmp.copy_from(&self.dk[i]);
             self.dtmp.scale_mut(a);
-            for r in 0..self.ny {
+            for r in 0..self.nr {
                 self.dtmp[(r, r)] += 1.0;
             }
+            self.retract_rows(0, self.nr);
         }
+    }
+
+    /// `dtmp` holds `[I 0] + δu` (rate coordinates, u = `self.u`): each
+    /// multi-DoF joint's rows (at or after `from`, before `to`) become
+    /// `Ad_{Exp(−u)} [I 0] + J_r(u) δu`, the variation of `y ⊕ u` in its
+    /// local tangent at the new point (module `lie`).
+    fn retract_rows(&mut self, from: usize, to: usize) {
+        let cols = self.dtmp.ncols();
+        for &(kind, off) in &self.joints {
+            if off < from || off >= to {
+                continue;
+            }
+            let nv = kind.nv();
+            let (ad, jr) = lie::retract_maps(kind, &self.u[off..off + nv]);
+            for col in 0..cols {
+                let mut x = [0.0; 6];
+                for (r, xr) in x.iter_mut().enumerate().take(nv) {
+                    *xr = self.dtmp[(off + r, col)] - f64::from(u8::from(col == off + r));
+                }
+                for r in 0..nv {
+                    let mut v: f64 = (0..nv).map(|l| jr[r][l] * x[l]).sum();
+                    if (off..off + nv).contains(&col) {
+                        v += ad[r][col - off];
+                    }
+                    self.dtmp[(off + r, col)] = v;
+                }
+            }
+        }
+    }
+
+    /// After stage `i` at `y ⊕ u` (u = `self.u` = `a k_prev`): the
+    /// Simulator's stage correction of `k_i`, and with `diff` its
+    /// derivative on the multi-DoF joints' rows of `dk_i`,
+    /// `∂C/∂ξ dk_i + ∂C/∂u a dk_prev`.
+    fn correct<M: StepModel + ?Sized>(
+        &mut self,
+        model: &M,
+        i: usize,
+        prev: usize,
+        a: f64,
+        diff: bool,
+    ) {
+        if diff {
+            let cols = self.dk[i].ncols();
+            for &(kind, off) in &self.joints {
+                let nv = kind.nv();
+                let (dxi, du) =
+                    lie::correction_maps(kind, &self.u[off..off + nv], &self.k[i][off..off + nv]);
+                for col in 0..cols {
+                    let (mut x, mut d) = ([0.0; 6], [0.0; 6]);
+                    for r in 0..nv {
+                        x[r] = self.dk[i][(off + r, col)];
+                        d[r] = a * self.dk[prev][(off + r, col)];
+                    }
+                    for r in 0..nv {
+                        self.dk[i][(off + r, col)] =
+                            (0..nv).map(|l| dxi[r][l] * x[l] + du[r][l] * d[l]).sum();
+                    }
+                }
+            }
+        }
+        model.correct_stage(&self.u, &mut self.k[i]);
     }
 
     fn rk4<M: StepModel + ?Sized>(
@@ -449,17 +580,21 @@ impl DiscreteStep {
         // The arithmetic of crate::integrate::Rk4Stages::run.
         let hh = 0.5 * h;
         self.stage(model, 0, true, y, u, diff)?;
-        self.stage_point(y, hh, 0, diff);
+        self.stage_point(model, y, hh, 0, diff);
         self.stage(model, 1, false, y, u, diff)?;
-        self.stage_point(y, hh, 1, diff);
+        self.correct(model, 1, 0, hh, diff);
+        self.stage_point(model, y, hh, 1, diff);
         self.stage(model, 2, false, y, u, diff)?;
-        self.stage_point(y, h, 2, diff);
+        self.correct(model, 2, 1, hh, diff);
+        self.stage_point(model, y, h, 2, diff);
         self.stage(model, 3, false, y, u, diff)?;
+        self.correct(model, 3, 2, h, diff);
         let h6 = h / 6.0;
         let [k1, k2, k3, k4] = &self.k;
-        for i in 0..y.len() {
-            y_next[i] = y[i] + h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+        for i in 0..self.nr {
+            self.u[i] = h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
         }
+        model.retract(y, &self.u, y_next);
         if diff {
             let [d1, d2, d3, d4] = &self.dk;
             for ((((o, a), b), c), d) in self
@@ -472,9 +607,10 @@ impl DiscreteStep {
             {
                 *o = h6 * (a + 2.0 * (b + c) + d);
             }
-            for r in 0..self.ny {
+            for r in 0..self.nr {
                 self.dtmp[(r, r)] += 1.0;
             }
+            self.retract_rows(0, self.nr);
         }
         Ok(())
     }
@@ -491,32 +627,38 @@ impl DiscreteStep {
         // The arithmetic of crate::integrate::SemiImplicitStages::run:
         // ν₁ = ν₀ + h ν̇(x₀, ν₀, u), then x₁ = x₀ + h g(x₀, ν₁) with the
         // layout's configuration rate g.
-        let c = self.nc;
+        let (c, cr) = (self.nc, self.ncr);
         self.stage(model, 0, true, y, u, diff)?;
         y_next.copy_from_slice(y);
-        for i in c..y.len() {
-            y_next[i] += h * self.k[0][i];
+        for (yi, &k) in y_next[c..].iter_mut().zip(&self.k[0][cr..]) {
+            *yi += h * k;
         }
-        let (x, v) = y_next.split_at_mut(c);
-        model.configuration_rate(x, v, &mut self.tmp[..c]);
+        let (x, v) = y_next.split_at(c);
+        // u = [h g(x₀, ν₁); 0], the Simulator's configuration step.
+        model.configuration_rate(x, v, &mut self.u[..cr]);
+        for d in &mut self.u[..cr] {
+            *d *= h;
+        }
+        self.u[cr..].fill(0.0);
         if diff {
             // d(x₀, ν₁)/d(y₀, u): x rows [I 0], ν rows [0 I] + h dk₁.
             self.dtmp.copy_from(&self.dk[0]);
             self.dtmp.scale_mut(h);
-            self.dtmp.rows_mut(0, c).fill(0.0);
-            for r in 0..self.ny {
+            self.dtmp.rows_mut(0, cr).fill(0.0);
+            for r in 0..self.nr {
                 self.dtmp[(r, r)] += 1.0;
             }
-            // d x₁ = [I 0] + h G d(x₀, ν₁), G = ∂g/∂(x, ν) at (x₀, ν₁).
+            // d x₁ = [I 0] + h G d(x₀, ν₁), G = ∂g/∂(x, ν) at (x₀, ν₁),
+            // then the joints' retraction by u.
             model.configuration_rate_jacobian(x, v, &mut self.g);
-            self.gx.copy_from(&self.dtmp.rows(0, c));
+            self.gx.copy_from(&self.dtmp.rows(0, cr));
             self.g.scale_mut(h);
             mul_into(&mut self.gx, &self.g, &self.dtmp, 1.0);
-            self.dtmp.rows_mut(0, c).copy_from(&self.gx);
+            self.dtmp.rows_mut(0, cr).copy_from(&self.gx);
+            self.retract_rows(0, cr);
         }
-        for (xi, d) in x.iter_mut().zip(&self.tmp[..c]) {
-            *xi += h * d;
-        }
+        model.retract(y_next, &self.u, &mut self.tmp);
+        y_next[..c].copy_from_slice(&self.tmp[..c]);
         Ok(())
     }
 }
@@ -599,3 +741,5 @@ fn check_finite(a: &DMatrix<f64>, b: &DMatrix<f64>) -> Result<(), DynamicsError>
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_multi;

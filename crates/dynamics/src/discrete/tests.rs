@@ -513,18 +513,6 @@ fn root_step_is_the_simulators_and_its_derivatives_match_differences() {
     }
 }
 
-/// An inner multi-DoF joint is a one-line error, not wrong derivatives.
-#[test]
-fn free_floating_step_refuses_what_it_cannot_differentiate() {
-    let shape = spacearm_test_support::TreeShape::default();
-    let m = spacearm_test_support::random_mixed_tree(7, 6, shape);
-    assert!(!m.all_single_dof());
-    {
-        let e = FreeFloatingStep::new(&m).unwrap_err().to_string();
-        assert!(e.contains("one-coordinate"), "{e}");
-    }
-}
-
 /// On a planar and a fixed root the kinematic model's RK4 step is the
 /// Simulator's (MomentumKinematics, which conserves the root's momentum
 /// rows only) bit for bit, its tangent is the root's ([δx, δy, δψ, δq],
