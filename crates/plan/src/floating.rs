@@ -112,12 +112,13 @@ impl FloatingLayout {
     }
 
     /// `out = x ⊕ δx` (the floating-base tangent: exp(δθ_b) ⊗ Q_b, the
-    /// rest added; [`floating_integrate`]).
+    /// rest added; [`floating_integrate`], the second-order layout
+    /// [`VelocityPart::Full`]).
     pub fn integrate(&self, x: &[f64], dx: &[f64], out: &mut [f64]) {
         floating_integrate(x, dx, None, out)
     }
 
-    /// `out = x1 ⊖ x0` ([`floating_difference`]).
+    /// `out = x1 ⊖ x0` ([`floating_difference`], the second-order layout).
     pub fn difference(&self, x0: &[f64], x1: &[f64], out: &mut [f64]) {
         floating_difference(x0, x1, None, out)
     }
@@ -339,6 +340,23 @@ impl StepModel for JointKinematics<'_> {
     }
     fn tangent_to_flat(&self, y: &[f64], out: &mut DMatrix<f64>) {
         tangent_to_flat_into(y, out);
+    }
+    /// The configuration [r_b, Q_b, q] as [`KinematicStep`]'s, q̇
+    /// (accelerations) added.
+    fn integrate(&self, y: &[f64], d: &[f64], out: &mut [f64]) {
+        let c = 7 + self.n;
+        self.inner.integrate(&y[..c], &d[..c - 1], &mut out[..c]);
+        for k in c..y.len() {
+            out[k] = y[k] + d[k - 1];
+        }
+    }
+    /// The configuration as [`KinematicStep`]'s, q̇ subtracted.
+    fn difference(&self, y0: &[f64], y1: &[f64], out: &mut [f64]) {
+        let c = 7 + self.n;
+        self.inner.difference(&y0[..c], &y1[..c], &mut out[..c - 1]);
+        for k in c..y0.len() {
+            out[k - 1] = y1[k] - y0[k];
+        }
     }
     fn flat_to_tangent(&self, y: &[f64], out: &mut DMatrix<f64>) {
         flat_to_tangent_into(y, out);

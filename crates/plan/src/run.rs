@@ -17,7 +17,7 @@ use crate::solver::{solve, Solution, StopReason};
 use crate::spec::{base_attitude, ModelKind, PlanSpec};
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::Serialize;
-use spacearm_dynamics::integrate::pack_configuration;
+use spacearm_dynamics::integrate::pack_state;
 use spacearm_dynamics::simulate::{
     FreeFloatingDynamics, IntegratorChoice, MomentumKinematics, SimulationConfig, Simulator,
 };
@@ -178,20 +178,25 @@ pub fn run_plan_with(
     let fb = built.flexible.as_ref();
     let errors = errors_of(spec, model, frame, &planned, fb)?;
     let replay_errors = errors_of(spec, model, frame, &replayed, fb)?;
-    let mut diff: f64 = 0.0;
-    let mut xp = vec![0.0; 7 + layout.n];
-    let mut xr = vec![0.0; 7 + layout.n];
-    let cfg = FloatingLayout {
+    // The configuration and joint rates compared (the kinematic model's
+    // base twist follows from them): x_plan ⊖ x_replay on the second-order
+    // layout with the base twist left out.
+    let full = FloatingLayout {
         n: layout.n,
-        velocity: VelocityPart::None,
+        velocity: VelocityPart::Full,
     };
-    let mut d = vec![0.0; cfg.ndx()];
+    let mut diff: f64 = 0.0;
+    let mut xp = vec![0.0; full.nx()];
+    let mut xr = vec![0.0; full.nx()];
+    let mut d = vec![0.0; full.ndx()];
     for (p, r) in planned.iter().zip(&replayed) {
-        pack_configuration(p, &mut xp);
-        pack_configuration(r, &mut xr);
-        cfg.difference(&xp, &xr, &mut d);
+        pack_state(p, &mut xp);
+        pack_state(r, &mut xr);
+        let c = 7 + layout.n;
+        xp[c..c + 6].fill(0.0);
+        xr[c..c + 6].fill(0.0);
+        full.difference(&xp, &xr, &mut d);
         diff = d.iter().fold(diff, |m, v| m.max(v.abs()));
-        diff = (&p.qd - &r.qd).amax().max(diff);
     }
     let (control_columns, control_scale) = control_columns(spec, model);
     let summary = PlanSummary {
