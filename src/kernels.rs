@@ -70,6 +70,30 @@ pub struct Inputs {
     pub torques: Vec<Vec<f64>>,
 }
 
+/// A configuration q (n_q entries) from uniform numbers in [−1, 1): one per
+/// joint coordinate while every joint has one degree of freedom (the
+/// inputs as before multi-DoF joints existed); a multi-DoF joint's from
+/// its random configuration ([`JointKind::random`](spacearm_model::JointKind::random):
+/// unit quaternions).
+fn random_configuration(model: &Model, uni: &mut dyn FnMut() -> f64) -> DVector<f64> {
+    if model.all_single_dof() {
+        return DVector::from_fn(model.nq(), |_, _| uni());
+    }
+    let mut q = DVector::zeros(model.nq());
+    for jm in &model.joint_models()[1..] {
+        let out = &mut q.as_mut_slice()[jm.idx_q..jm.idx_q + jm.nq()];
+        match jm.nq() {
+            1 => out[0] = uni(),
+            _ => {
+                let mut unit = || 0.5 * (uni() + 1.0);
+                jm.kind
+                    .random(&spacearm_model::JointLimits::NONE, &mut unit, out)
+            }
+        }
+    }
+    q
+}
+
 impl Inputs {
     /// `count` seeded random inputs for `model`.
     pub fn random(model: &Model, count: usize, seed: u64) -> Self {
@@ -93,7 +117,7 @@ impl Inputs {
             let mut state = State {
                 base_position,
                 base_orientation,
-                q: DVector::from_fn(n, |_, _| uni()),
+                q: random_configuration(model, &mut uni),
                 base_velocity,
                 base_angular_velocity,
                 qd: DVector::from_fn(n, |_, _| uni()),
@@ -309,7 +333,7 @@ impl<'m> Rk4Kernel<'m> {
 
     /// The steps of `sys` from `states`.
     pub fn with_system(sys: FreeFloatingDynamics<'m>, states: &[State]) -> Self {
-        let dim = sys.dim();
+        let (dim, rk4) = (sys.dim(), Rk4::for_system(&sys));
         let starts = states
             .iter()
             .map(|st| {
@@ -320,7 +344,7 @@ impl<'m> Rk4Kernel<'m> {
             .collect();
         Self {
             sys,
-            rk4: Rk4::new(dim),
+            rk4,
             starts,
             y: vec![0.0; dim],
         }

@@ -21,7 +21,7 @@ use spacearm_kinematics::{
     forward_acceleration, forward_kinematics, forward_velocity, frame_jacobian_into,
     point_jacobian_into, Acceleration, JointJacobians, KinematicsData, State,
 };
-use spacearm_model::{FrameId, Model};
+use spacearm_model::{FrameId, Model, Root};
 use spacearm_rns::{CouplingInertia, CouplingKind, LqNullSpace, RankTolerance};
 
 /// The system allocator, counting the allocations of threads that asked.
@@ -245,6 +245,33 @@ fn algorithms_do_not_allocate_after_set_up() {
         assert_alloc_free(&tag("Rk4::step of FreeFloatingDynamics"), |k| {
             rk4.step(pick(k)).unwrap();
         });
+        // The same step on a planar and on a fixed root (the Cholesky
+        // solve of H_r, docs/CONVENTIONS.md "Root joint"), from the states
+        // with the base velocities those roots lack set to zero.
+        for root in [Root::Planar, Root::Fixed] {
+            let on_root = model.with_root(root);
+            let keep = root.base_indices();
+            let sts_root: Vec<State> = sts
+                .iter()
+                .map(|s| {
+                    let mut s = s.clone();
+                    for k in (0..6).filter(|k| !keep.contains(k)) {
+                        match k {
+                            0..=2 => s.base_velocity[k] = 0.0,
+                            _ => s.base_angular_velocity[k - 3] = 0.0,
+                        }
+                    }
+                    s
+                })
+                .collect();
+            let sys = FreeFloatingDynamics::new(&on_root, pd_torques)
+                .with_gravity(g)
+                .with_external_wrenches(ext.to_vec());
+            let mut rk4 = Rk4Kernel::with_system(sys, &sts_root);
+            assert_alloc_free(&tag(&format!("Rk4::step on the {root} root")), |k| {
+                rk4.step(pick(k)).unwrap();
+            });
+        }
         // The RNS rate command of equation 17 (attitude coupling, angular
         // task of the end frame; least squares in the RNS unless n = 6).
         if n >= 3 {

@@ -23,8 +23,10 @@
 use std::hint::black_box;
 use std::process::ExitCode;
 
-use spacearm::kernels::{end_frame, time_calls, Kernels, RnsKernel, RnsSvdKernel, STATES};
-use spacearm::model::Model;
+use spacearm::kernels::{
+    end_frame, time_calls, Inputs, Kernels, Rk4Kernel, RnsKernel, RnsSvdKernel, SEED, STATES,
+};
+use spacearm::model::{Model, Root};
 
 fn main() -> ExitCode {
     match run() {
@@ -103,12 +105,28 @@ fn run() -> Result<(), String> {
     let rns_us = time_calls(rounds, calls, |k| {
         let _ = black_box(rns.solve(&states[k]));
     });
+    // One RK4 step of the PD-torque simulation on the free, planar and
+    // fixed roots (ABA; the Cholesky solve of H_r on the other two).
+    let mut rk4 = Vec::new();
+    for root in [Root::Free, Root::Planar, Root::Fixed] {
+        let on_root = model.with_root(root);
+        let inputs = Inputs::random(&on_root, STATES, SEED);
+        let mut step = Rk4Kernel::new(&on_root, &inputs.states);
+        step.check()?;
+        rk4.push(time_calls(rounds, calls, |k| {
+            let _ = black_box(step.step(k));
+        }));
+    }
     println!(
         "{{\"robot\": \"{}\", \"dof\": {}, \"rnea_us\": {rnea}, \"crba_us\": {crba}, \"aba_us\": {aba}, \
          \"rnea_derivatives_us\": {rnea_d}, \"aba_derivatives_us\": {aba_d}, \
-         \"jacobians_us\": {jacobians}, \"fk_us\": {fk}, \"rns_us\": {rns_us}}}",
+         \"jacobians_us\": {jacobians}, \"fk_us\": {fk}, \"rns_us\": {rns_us}, \
+         \"rk4_step_us\": {}, \"rk4_step_planar_us\": {}, \"rk4_step_fixed_us\": {}}}",
         model.name(),
-        model.dof()
+        model.dof(),
+        rk4[0],
+        rk4[1],
+        rk4[2]
     );
     Ok(())
 }

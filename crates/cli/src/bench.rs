@@ -5,8 +5,8 @@
 //! through 256 random states, after a warm-up of `N / 10` calls; the
 //! reported time is the best mean over `R` rounds (5 by default), the same
 //! protocol as `../shared/tools/pinocchio-bench` so that the two read as a
-//! ratio. The base is free-floating, gravity is zero, there are no external
-//! wrenches. The states are seeded, so every run times the same inputs.
+//! ratio. The base is on the run's root (free-floating unless `--root`),
+//! gravity is zero, there are no external wrenches. The states are seeded, so every run times the same inputs.
 //!
 //! Timed: forward kinematics (`fk_us`), FK plus the joint Jacobians in one
 //! 6×(6+n) matrix (`jacobians_us`, what Pinocchio's `computeJointJacobians`
@@ -17,8 +17,10 @@
 //! the RNS rate command of the seed's equation 17 (`rns_us`: reactionless
 //! joint rates turning the end frame, [H̃_ωm; J_ω] q̇ = [0; ω_des], from the
 //! configuration, on the O(n)/LQ path; `rns_svd_us` the same on the SVD
-//! path) and one RK4 step of the torque-controlled free-floating
-//! simulation (`rk4_step_us`). An algorithm that cannot run on the robot
+//! path) and one RK4 step of the torque-controlled simulation on the run's
+//! root (`rk4_step_us`; the free-floating base: four ABA calls) and on a
+//! planar and a fixed root (`rk4_step_planar_us`, `rk4_step_fixed_us`:
+//! four Cholesky solves of the root's H_r). An algorithm that cannot run on the robot
 //! is reported as `null` (JSON) or `n/a` with the reason.
 
 use std::hint::black_box;
@@ -27,9 +29,10 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use serde_json::{json, Value};
 use spacearm::kernels::{
-    end_frame, time_calls, Inputs, Kernels, RateKernel, Rk4Kernel, RnsKernel, RnsSvdKernel, STATES,
+    end_frame, time_calls, Inputs, Kernels, RateKernel, Rk4Kernel, RnsKernel, RnsSvdKernel, SEED,
+    STATES,
 };
-use spacearm::model::Model;
+use spacearm::model::{Model, Root};
 use spacearm::rns::laws::RateLaw;
 use spacearm::rns::RnsError;
 
@@ -141,9 +144,27 @@ pub fn measure(model: &Model, rounds: usize, calls: usize) -> Result<Report, Str
     ));
     report.push((
         "rk4_step_us",
-        "RK4 step, free-floating, PD torques (4 ABA)",
+        "RK4 step on the run's root (free: 4 ABA), PD torques",
         time_rk4(model, inp, rounds, calls),
     ));
+    // The same step on the planar and fixed roots (the Cholesky solve of
+    // H_r, docs/CONVENTIONS.md "Root joint"), from inputs those roots allow.
+    for (key, label, root) in [
+        (
+            "rk4_step_planar_us",
+            "the same on a planar root (4 Cholesky solves of H_r)",
+            Root::Planar,
+        ),
+        (
+            "rk4_step_fixed_us",
+            "the same on a fixed root (4 Cholesky solves of H_m)",
+            Root::Fixed,
+        ),
+    ] {
+        let on_root = model.with_root(root);
+        let inp = Inputs::random(&on_root, STATES, SEED);
+        report.push((key, label, time_rk4(&on_root, &inp, rounds, calls)));
+    }
     Ok(report)
 }
 
@@ -236,21 +257,22 @@ pub fn report_text(
     report: &Report,
 ) -> String {
     let mut s = format!(
-        "{} ({}): {} DOF, {} bodies, free-floating base\n\
+        "{} ({}): {} DOF, {} bodies, {} root\n\
          best of {rounds} rounds of {calls} calls, cycling through {STATES} random states\n",
         model.name(),
         path.display(),
         model.dof(),
         model.nbodies(),
+        model.root(),
     );
     for (key, label, t) in report {
         let value = match t {
             Timing::Micros(us) => format!("{us:10.3} us"),
             Timing::Unavailable(_) => format!("{:>10}   ", "n/a"),
         };
-        s.push_str(&format!("{key:<13} {value}  {label}\n"));
+        s.push_str(&format!("{key:<19} {value}  {label}\n"));
         if let Timing::Unavailable(why) = t {
-            s.push_str(&format!("{:<13} {:>13}  ({why})\n", "", ""));
+            s.push_str(&format!("{:<19} {:>13}  ({why})\n", "", ""));
         }
     }
     s
@@ -320,8 +342,10 @@ mod tests {
                 v["notes"]
             );
         }
-        let rk4 = &v["rk4_step_us"];
-        assert!(rk4.as_f64().is_some_and(|t| t > 0.0), "{rk4}");
+        for key in ["rk4_step_us", "rk4_step_planar_us", "rk4_step_fixed_us"] {
+            let rk4 = &v[key];
+            assert!(rk4.as_f64().is_some_and(|t| t > 0.0), "{key}: {rk4}");
+        }
         let text = report_text(m, Path::new("two.urdf"), 1, 10, &r);
         assert!(text.contains("rnea_us"), "{text}");
     }

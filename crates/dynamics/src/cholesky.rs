@@ -9,13 +9,14 @@ use faer::linalg::cholesky::llt;
 use faer::{MatMut, MatRef, Par};
 use nalgebra::{DMatrix, DVector, Vector3};
 use spacearm_kinematics::State;
-use spacearm_model::Model;
+use spacearm_model::{Model, Root};
 
 use crate::crba::crba;
 use crate::data::{DynamicsData, ExternalWrench};
 use crate::error::{check_len, DynamicsError};
 use crate::passes::{all_finite, check_forward_inputs};
 use crate::rnea::rnea_base_still;
+use crate::root::check_root_state;
 
 /// A reusable Cholesky factorization `H = L Lᵀ` of a symmetric positive
 /// definite matrix (the generalized inertia H, (6+n)×(6+n), for
@@ -103,6 +104,13 @@ impl HCholesky {
         Self::new(6 + model.dof())
     }
 
+    /// Storage for the (m_b+n)×(m_b+n) H_r = Pᵀ H P of `model`'s root
+    /// (docs/CONVENTIONS.md, "Root joint"; H itself on a free root): what
+    /// [`forward_dynamics_cholesky`] takes.
+    pub fn for_root(model: &Model) -> Self {
+        Self::new(model.nbase() + model.dof())
+    }
+
     /// The matrix dimension (6 + n for H).
     pub fn dim(&self) -> usize {
         self.dim
@@ -119,23 +127,46 @@ impl HCholesky {
     /// [`DynamicsError::NotPositiveDefinite`] when a pivot is not positive.
     /// After an error, solves fail until the next successful factorization.
     pub fn factorize(&mut self, h: &DMatrix<f64>) -> Result<(), DynamicsError> {
+        self.factorize_selected(h, Root::Free)
+    }
+
+    /// Factorizes H_r = Pᵀ H P = L Lᵀ, the rows and columns of the free
+    /// (6+n)×(6+n) `h` that `root` keeps ([`Root::velocity_index`]; all of
+    /// them on a free root, [`HCholesky::factorize`]), without forming H_r.
+    /// The errors of [`HCholesky::factorize`]; [`HCholesky::weak_row`]
+    /// counts in H_r's rows.
+    pub fn factorize_selected(
+        &mut self,
+        h: &DMatrix<f64>,
+        root: Root,
+    ) -> Result<(), DynamicsError> {
         self.factorized = false;
         self.weak_row = None;
         let d = self.dim;
-        if h.nrows() != d || h.ncols() != d {
+        let full = d + 6 - root.nbase();
+        if h.nrows() != full || h.ncols() != full {
             return Err(DynamicsError::Length {
                 field: "H (rows × columns)",
-                expected: d * d,
+                expected: full * full,
                 got: h.nrows() * h.ncols(),
             });
         }
-        if !all_finite(h.as_slice()) {
+        if root == Root::Free {
+            // nalgebra's storage is column-major, as the faer view below.
+            self.l.copy_from_slice(h.as_slice());
+        } else {
+            for c in 0..d {
+                let hc = root.velocity_index(c);
+                for r in 0..d {
+                    self.l[c * d + r] = h[(root.velocity_index(r), hc)];
+                }
+            }
+        }
+        if !all_finite(&self.l) {
             return Err(DynamicsError::NonFinite {
                 what: "matrix to factorize",
             });
         }
-        // nalgebra's storage is column-major, as the faer view below.
-        self.l.copy_from_slice(h.as_slice());
         let a = MatMut::from_column_major_slice_mut(self.l.as_mut_slice(), d, d);
         let stack = MemStack::new(self.scratch.as_mut_slice());
         let res = llt::factor::cholesky_in_place(
@@ -164,7 +195,8 @@ impl HCholesky {
         self.factorized = true;
         self.weak_row = (0..d).find(|&r| {
             let p = self.l[r * d + r];
-            p * p <= PIVOT_RTOL * h[(r, r)].abs()
+            let k = root.velocity_index(r);
+            p * p <= PIVOT_RTOL * h[(k, k)].abs()
         });
         Ok(())
     }
@@ -241,10 +273,14 @@ impl HCholesky {
 /// ν̇ = 0. The base wrench is zero apart from the wrenches in `ext` (a base
 /// wrench is an [`ExternalWrench::on_base`]). ν̇ = [v̇_b; ω̇_b; q̈], v̇_b and
 /// ω̇_b world-frame time derivatives; the same quantity as [`crate::aba`],
-/// in O(n³). `chol` must be sized for the model
-/// ([`HCholesky::for_model`]); after the call it holds the factorization of
-/// H. Result in `data` ([`DynamicsData::generalized_acceleration`]); no
-/// allocation.
+/// in O(n³). On the model's root (docs/CONVENTIONS.md, "Root joint"): on a
+/// planar or fixed root the solve is H_r ν̇_r = Pᵀ([0; τ] − c + Σ Jᵀ F_ext)
+/// and the result ν̇ = P ν̇_r (zero where the root has no freedom; the
+/// state's base velocity must be one the root allows). `chol` must be
+/// sized for the root ([`HCholesky::for_root`]; [`HCholesky::for_model`]
+/// on a free root); after the call it holds the factorization of H_r.
+/// Result in `data` ([`DynamicsData::generalized_acceleration`], 6 + n);
+/// no allocation.
 #[allow(clippy::too_many_arguments)]
 pub fn forward_dynamics_cholesky<'a>(
     model: &Model,
@@ -256,32 +292,67 @@ pub fn forward_dynamics_cholesky<'a>(
     ext: &[ExternalWrench],
 ) -> Result<&'a DVector<f64>, DynamicsError> {
     let n = model.dof();
-    check_len("Cholesky workspace dimension", chol.dim(), 6 + n)?;
+    let root = model.root();
+    check_len(
+        "Cholesky workspace dimension (m_b + n)",
+        chol.dim(),
+        root.nbase() + n,
+    )?;
     check_forward_inputs(model, state, tau, ext)?;
     if !all_finite(tau) {
         return Err(DynamicsError::NonFinite { what: "tau" });
     }
+    if root != Root::Free {
+        check_root_state(model, state)?;
+    }
     rnea_base_still(model, data, state, None, gravity, ext)?;
     crba(model, data, state)?;
     // A singular H (massless subtree, massless base) or an indefinite one
-    // (a negative principal moment): name which, and the direction.
-    match chol.factorize(&data.h) {
+    // (a negative principal moment): name which, and the direction (in the
+    // free row numbering).
+    match chol.factorize_selected(&data.h, root) {
         Err(DynamicsError::NotPositiveDefinite { .. }) => {
-            let row = chol.weak_row().unwrap_or(0);
+            let row = root.velocity_index(chol.weak_row().unwrap_or(0));
             return Err(not_positive_definite(model, &data.h, row));
         }
         Err(e) => return Err(e),
         Ok(()) => {}
     }
     if let Some(r) = chol.weak_row() {
-        return Err(not_positive_definite(model, &data.h, r));
+        return Err(not_positive_definite(
+            model,
+            &data.h,
+            root.velocity_index(r),
+        ));
     }
+    // [0; τ] − (c − Σ Jᵀ F_ext), the free layout, in ν̇.
     for k in 0..6 {
         data.nu_dot[k] = -data.tau[k];
     }
     for k in 0..n {
         data.nu_dot[6 + k] = tau[k] - data.tau[6 + k];
     }
-    chol.solve_in_place(&mut data.nu_dot)?;
+    if root == Root::Free {
+        chol.solve_in_place(&mut data.nu_dot)?;
+        return Ok(&data.nu_dot);
+    }
+    // Pᵀ of it into the factor's right-hand side, solved, and P back: the
+    // root's entries are in increasing order, so the gather and the
+    // scatter can both run in place front to back / back to front.
+    let d = chol.dim();
+    for k in 0..d {
+        let from = root.velocity_index(k);
+        data.nu_dot[k] = data.nu_dot[from];
+    }
+    chol.solve_slice(&mut data.nu_dot.as_mut_slice()[..d], 1)?;
+    for k in (0..d).rev() {
+        let to = root.velocity_index(k);
+        data.nu_dot[to] = data.nu_dot[k];
+    }
+    for k in 0..6 {
+        if !root.base_indices().contains(&k) {
+            data.nu_dot[k] = 0.0;
+        }
+    }
     Ok(&data.nu_dot)
 }

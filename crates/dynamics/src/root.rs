@@ -15,7 +15,7 @@ use nalgebra::{DMatrix, DVector, Dim, Matrix, Matrix6, RawStorage, Vector3};
 use spacearm_kinematics::{Acceleration, State};
 use spacearm_model::{Model, Root};
 
-use crate::cholesky::not_positive_definite;
+use crate::cholesky::{forward_dynamics_cholesky, HCholesky};
 use crate::error::{check_len, DynamicsError};
 use crate::{aba, crba, nonlinear_effects, rnea, DynamicsData, ExternalWrench};
 
@@ -59,12 +59,11 @@ pub fn root_expand(model: &Model, v_r: &DVector<f64>) -> Result<DVector<f64>, Dy
 /// one-line error naming the field.
 pub fn check_root_state(model: &Model, state: &State) -> Result<(), DynamicsError> {
     let root = model.root();
-    let twist = [
-        state.base_velocity.as_slice(),
-        state.base_angular_velocity.as_slice(),
-    ]
-    .concat();
-    for (k, &x) in twist.iter().enumerate() {
+    let twist = state
+        .base_velocity
+        .iter()
+        .chain(state.base_angular_velocity.iter());
+    for (k, &x) in twist.enumerate() {
         if x != 0.0 && !root.base_indices().contains(&k) {
             return Err(DynamicsError::RootLacks {
                 root: root.name(),
@@ -130,8 +129,12 @@ pub fn root_inverse_dynamics(
 /// Forward dynamics on the model's root: ν̇_r (m_b + n, world) for the
 /// joint torques τ (n), no base force or torque beyond `ext`. On a free
 /// root this is [`aba`]; on a planar or fixed root the Cholesky solve of
-/// H_r ν̇_r = Pᵀ([0; τ] − c + Σ Jᵀ F_ext) (a singular or indefinite H_r is
-/// the error naming its direction).
+/// H_r ν̇_r = Pᵀ([0; τ] − c + Σ Jᵀ F_ext) of
+/// [`forward_dynamics_cholesky`] (a singular or indefinite H_r is the
+/// error naming its direction). Allocates the result and the
+/// factorization's storage; a simulation holds an [`HCholesky`]
+/// ([`HCholesky::for_root`]) and calls [`forward_dynamics_cholesky`],
+/// which does not allocate.
 pub fn root_forward_dynamics(
     model: &Model,
     data: &mut DynamicsData,
@@ -143,51 +146,9 @@ pub fn root_forward_dynamics(
     if model.root() == Root::Free {
         return Ok(aba(model, data, state, tau, gravity, ext)?.clone());
     }
-    check_root_state(model, state)?;
-    check_len("tau", tau.len(), model.dof())?;
-    if !tau.iter().all(|x| x.is_finite()) {
-        return Err(DynamicsError::NonFinite { what: "tau" });
-    }
-    let n = model.dof();
-    // [0; τ] − (c − Σ Jᵀ F_ext): RNEA at ν̇ = 0 with the wrenches.
-    let still = Acceleration::zero(model);
-    let mut rhs = -rnea(model, data, state, &still, gravity, ext)?.clone();
-    for k in 0..n {
-        rhs[6 + k] += tau[k];
-    }
-    let h = crba(model, data, state)?.clone();
-    let idx = model.root_velocity_indices();
-    let h_r = root_select_matrix(model, &h);
-    let chol = h_r.clone().cholesky().ok_or_else(|| {
-        // The first failing pivot, in the free row numbering for the name.
-        let row = first_bad_pivot(&h_r);
-        not_positive_definite(model, &h, idx[row])
-    })?;
-    let x = chol.solve(&root_select(model, &rhs));
-    if !x.iter().all(|v| v.is_finite()) {
-        return Err(DynamicsError::NonFinite {
-            what: "root forward dynamics result",
-        });
-    }
-    Ok(x)
-}
-
-/// The row of the first non-positive pivot of a plain Cholesky of `h`.
-fn first_bad_pivot(h: &DMatrix<f64>) -> usize {
-    let d = h.nrows();
-    let mut l = DMatrix::<f64>::zeros(d, d);
-    for j in 0..d {
-        let s = h[(j, j)] - (0..j).map(|k| l[(j, k)] * l[(j, k)]).sum::<f64>();
-        if s.is_nan() || s <= 1e-13 * h[(j, j)].abs() {
-            return j;
-        }
-        l[(j, j)] = s.sqrt();
-        for i in j + 1..d {
-            l[(i, j)] =
-                (h[(i, j)] - (0..j).map(|k| l[(i, k)] * l[(j, k)]).sum::<f64>()) / l[(j, j)];
-        }
-    }
-    d.saturating_sub(1)
+    let mut chol = HCholesky::for_root(model);
+    let nu_dot = forward_dynamics_cholesky(model, data, &mut chol, state, tau, gravity, ext)?;
+    Ok(root_select(model, nu_dot))
 }
 
 /// The base momentum on the model's root, the first m_b rows of H_r ν_r

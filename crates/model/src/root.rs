@@ -69,6 +69,19 @@ impl Root {
         self.base_indices().iter().map(|&k| NAMES[k]).collect()
     }
 
+    /// The index into the free ν (6 + n) of ν_r's entry `k`: the k-th base
+    /// entry for k < m_b, else 6 + (k − m_b) (an entry of
+    /// [`Root::velocity_indices`], without the vector).
+    #[inline]
+    pub const fn velocity_index(self, k: usize) -> usize {
+        let b = self.base_indices();
+        if k < b.len() {
+            b[k]
+        } else {
+            6 + k - b.len()
+        }
+    }
+
     /// Indices into the free ν (6 + n) of ν_r's entries (m_b + n): the
     /// base entries, then 6..6 + n.
     pub fn velocity_indices(self, n: usize) -> Vec<usize> {
@@ -111,6 +124,15 @@ impl crate::LoadOptions {
 }
 
 impl crate::Model {
+    /// The same robot on another root joint: a copy of `self` whose root is
+    /// `root`, as [`LoadOptions::root`](crate::LoadOptions::root) would have
+    /// loaded it (the load warnings stay those of `self`).
+    pub fn with_root(&self, root: Root) -> Self {
+        let mut m = self.clone();
+        m.root = root;
+        m
+    }
+
     /// The base's root joint (free, planar or fixed).
     pub fn root(&self) -> Root {
         self.root
@@ -150,6 +172,10 @@ mod tests {
         );
         assert_eq!(Root::Planar.velocity_indices(2), vec![0, 1, 5, 6, 7]);
         assert_eq!(Root::Fixed.velocity_indices(2), vec![6, 7]);
+        for r in Root::ALL {
+            let idx = r.velocity_indices(3);
+            assert!((0..idx.len()).all(|k| r.velocity_index(k) == idx[k]), "{r}");
+        }
         let e = "rolling".parse::<Root>().unwrap_err().to_string();
         assert!(e.contains("rolling") && e.contains("planar"), "{e}");
     }

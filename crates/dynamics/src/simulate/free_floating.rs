@@ -5,13 +5,14 @@ use super::system::{
     check_joint_vector, check_sizes, check_stage, law_error, pack_checked, Loads, SimulatedSystem,
 };
 use crate::aba::aba;
+use crate::cholesky::{forward_dynamics_cholesky, HCholesky};
 use crate::data::DynamicsData;
 use crate::error::DynamicsError;
 use crate::integrate::{floating_base_configuration_rate, unpack_state, OdeSystem};
 use nalgebra::DVector;
 use nalgebra::Vector3;
 use spacearm_kinematics::State;
-use spacearm_model::Model;
+use spacearm_model::{Model, Root};
 
 /// Torque-level free-floating dynamics in the second-order layout
 /// `y = [r_b, Q_b, q, v_b, ω_b, q̇]` (13 + 2n): `ẏ = [v_b, ½[0; ω_b]⊗Q_b, q̇, ν̇]`
@@ -33,6 +34,9 @@ pub struct FreeFloatingDynamics<'a> {
     gravity: Vector3<f64>,
     torque: Box<dyn TorqueLaw + 'a>,
     loads: Loads<'a>,
+    /// The factorization of H_r on a planar or fixed root (`None` on the
+    /// free root, which takes ABA).
+    chol: Option<HCholesky>,
 }
 
 impl<'a> FreeFloatingDynamics<'a> {
@@ -47,6 +51,7 @@ impl<'a> FreeFloatingDynamics<'a> {
             gravity: Vector3::zeros(),
             torque: Box::new(torque),
             loads: Loads::new(),
+            chol: (model.root() != Root::Free).then(|| HCholesky::for_root(model)),
         }
     }
 
@@ -111,31 +116,28 @@ impl OdeSystem for FreeFloatingDynamics<'_> {
         self.eval_torque(t)?;
         self.loads.gather(t, &self.state)?;
         let (c, ct) = (7 + self.model.nq(), 7 + self.model.nv());
-        if self.model.root() == spacearm_model::Root::Free {
-            let nu_dot = aba(
+        let nu_dot = match &mut self.chol {
+            None => aba(
                 self.model,
                 &mut self.data,
                 &self.state,
                 self.tau.as_slice(),
                 &self.gravity,
                 &self.loads.buf,
-            )?;
-            dy[ct..].copy_from_slice(nu_dot.as_slice());
-        } else {
+            )?,
             // A planar or fixed root: ν̇ = P ν̇_r (docs/CONVENTIONS.md,
             // "Root joint"), the base staying on its plane (or still).
-            let nu_dot_r = crate::root_forward_dynamics(
+            Some(chol) => forward_dynamics_cholesky(
                 self.model,
                 &mut self.data,
+                chol,
                 &self.state,
                 self.tau.as_slice(),
                 &self.gravity,
                 &self.loads.buf,
-            )?;
-            let nu_dot = crate::root_expand(self.model, &nu_dot_r)?;
-            self.data.nu_dot.copy_from(&nu_dot);
-            dy[ct..].copy_from_slice(nu_dot.as_slice());
-        }
+            )?,
+        };
+        dy[ct..].copy_from_slice(nu_dot.as_slice());
         floating_base_configuration_rate(&y[..c], &y[c..], &mut dy[..ct]);
         Ok(())
     }
