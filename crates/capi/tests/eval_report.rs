@@ -142,6 +142,11 @@ fn same_report(root: &str, text: &str) {
         assert_eq!(spacearm_model_nx(m), 7 + n, "{root}: nx");
         let name = |p: *const std::ffi::c_char| std::ffi::CStr::from_ptr(p).to_str().unwrap();
         assert_eq!(name(spacearm_model_root(m)), root);
+        assert_eq!(report["root"], Value::from(root));
+        assert_eq!(report["nbase"], Value::from(spacearm_model_nbase(m)));
+        assert_eq!(report["nq"], Value::from(spacearm_model_nq(m)));
+        assert_eq!(report["nv"], Value::from(spacearm_model_nv(m)));
+        compared.extend(["root", "nbase", "nq", "nv"]);
         let names =
             |get: unsafe extern "C" fn(*const SpacearmModel, usize) -> *const std::ffi::c_char,
              count: usize| {
@@ -163,6 +168,13 @@ fn same_report(root: &str, text: &str) {
             model.root().base_velocity_names(),
             "{root}: base names"
         );
+        let want: Vec<String> = serde_json::from_value(report["base_v_names"].clone()).unwrap();
+        assert_eq!(
+            names(spacearm_model_base_name, mb),
+            want,
+            "{root}: base_v_names"
+        );
+        compared.push("base_v_names");
         assert!(spacearm_model_base_name(m, mb).is_null());
         ok(spacearm_workspace_new(m, &mut ws));
         let s = &input.state;

@@ -7,6 +7,10 @@
 //!
 //! | key | meaning | shape |
 //! |---|---|---|
+//! | `root` | the root joint: `free`, `planar` or `fixed` | string |
+//! | `nbase` | m_b, the base's velocity entries on that root (6, 3, 0) | number |
+//! | `base_v_names` | a name per base velocity entry, ν_r order | m_b |
+//! | `nq`, `nv` | n_q and n_v: configuration and velocity coordinates of the joints | numbers |
 //! | `joint_names` | joint order of every per-joint entry | n |
 //! | `q_names` | a name per configuration coordinate, q order | n_q |
 //! | `v_names` | a name per velocity coordinate (q̇, τ, joint rows of H) | n_v |

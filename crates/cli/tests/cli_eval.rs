@@ -210,11 +210,12 @@ fn eval_matches_pinocchio_fixtures() {
                     for key in frame_keys {
                         assert!(!out.contains_key(key), "{tag}: {key} without a frame");
                     }
-                    // joint_names, q_names, v_names and the six quantities.
-                    assert_eq!(out.len(), 9, "{tag}: keys {:?}", out.keys());
+                    // root, nbase, base_v_names, nq, nv, joint_names,
+                    // q_names, v_names and the six quantities.
+                    assert_eq!(out.len(), 14, "{tag}: keys {:?}", out.keys());
                     continue;
                 };
-                assert_eq!(out.len(), 9 + frame_keys.len(), "{tag}: {:?}", out.keys());
+                assert_eq!(out.len(), 14 + frame_keys.len(), "{tag}: {:?}", out.keys());
                 assert_eq!(out["frame"], json!(f));
                 let r = &c["frames"][f];
                 assert_close(

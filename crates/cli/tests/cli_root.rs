@@ -81,6 +81,14 @@ fn eval_on_planar_and_fixed_roots_reduces_the_free_quantities() {
         "planar",
     ]);
     let f = json_of(&["eval", &u, "--state", free.to_str().unwrap()]);
+    // eval names the root and counts its base entries and coordinates.
+    for (out, root, nbase) in [(&p, "planar", 3), (&f, "free", 6)] {
+        assert_eq!(out["root"], root);
+        assert_eq!(out["nbase"], nbase);
+        assert_eq!(out["base_v_names"].as_array().map(Vec::len), Some(nbase));
+        assert_eq!((out["nq"].as_u64(), out["nv"].as_u64()), (Some(6), Some(6)));
+    }
+    assert_eq!(p["base_v_names"], serde_json::json!(["vx", "vy", "wz"]));
     let idx = [0usize, 1, 5, 6, 7, 8, 9, 10, 11];
     let (hp, hf) = (p["H"].as_array().unwrap(), f["H"].as_array().unwrap());
     assert_eq!(hp.len(), 9);
@@ -115,6 +123,11 @@ fn eval_on_planar_and_fixed_roots_reduces_the_free_quantities() {
         "fixed",
     ]);
     assert_eq!(x["H"].as_array().unwrap().len(), 6);
+    assert_eq!(
+        (&x["root"], &x["nbase"]),
+        (&Value::from("fixed"), &Value::from(0))
+    );
+    assert_eq!(x["base_v_names"], serde_json::json!([]));
     assert!(x.get("momentum").is_none() && x.get("GJ").is_none());
     // A base field the root lacks names itself.
     let bad = dir.write("bad.json", PLANAR_STATE);

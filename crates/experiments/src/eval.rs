@@ -10,6 +10,10 @@
 //!
 //! | key | meaning | shape |
 //! |---|---|---|
+//! | `root` | the root joint: `free`, `planar` or `fixed` (docs/CONVENTIONS.md "Root joint") | string |
+//! | `nbase` | m_b, the base's velocity entries on that root (6, 3, 0) | number |
+//! | `base_v_names` | a name per base velocity entry, ν_r order | m_b |
+//! | `nq`, `nv` | n_q and n_v: configuration and velocity coordinates of the joints | numbers |
 //! | `joint_names` | joint order of every per-joint entry | n |
 //! | `q_names` | a name per configuration coordinate, q order (`Model::q_names`) | n_q |
 //! | `v_names` | a name per velocity coordinate, the order of q̇, τ and the joint rows of H (`Model::v_names`) | n_v |
@@ -92,10 +96,19 @@ pub fn evaluate(
     let mut dyn_data = DynamicsData::new(model);
     forward_kinematics(model, &mut kin, st);
 
-    let mut out = Vec::new();
-    out.push(("joint_names", Value::from(model.joint_names())));
-    out.push(("q_names", Value::from(model.q_names())));
-    out.push(("v_names", Value::from(model.v_names())));
+    let mut out = vec![
+        ("root", Value::from(model.root().name())),
+        ("nbase", Value::from(model.nbase())),
+        (
+            "base_v_names",
+            Value::from(model.root().base_velocity_names()),
+        ),
+        ("nq", Value::from(model.nq())),
+        ("nv", Value::from(model.nv())),
+        ("joint_names", Value::from(model.joint_names())),
+        ("q_names", Value::from(model.q_names())),
+        ("v_names", Value::from(model.v_names())),
+    ];
     put(&mut out, "com", column(&kin.center_of_mass(model)))?;
 
     if model.root() != Root::Free {

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import spacearm
-from conftest import ROBOTS, SHIPPED, spacearm_bin
+from conftest import ROOT, ROBOTS, SHIPPED, spacearm_bin
 
 
 def run_eval(robot, state, tmp_path):
@@ -48,7 +48,8 @@ def test_eval_is_the_cli_eval(robots, robot, tmp_path):
     ours = model.eval(s)
     assert list(ours) == list(ref)
     for key, value in ref.items():
-        if key in ("joint_names", "frame"):
+        if key in ("root", "nbase", "nq", "nv", "base_v_names", "joint_names", "q_names",
+                   "v_names", "frame"):
             assert ours[key] == value
         else:
             np.testing.assert_array_equal(ours[key], np.asarray(value), err_msg=key)
@@ -71,6 +72,27 @@ def test_eval_is_the_cli_eval(robots, robot, tmp_path):
     np.testing.assert_allclose(jb, ref["J_b"], rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(spacearm.calc_je(model, st, s["frame"]), ref["J_m"], atol=1e-12)
     np.testing.assert_allclose(spacearm.calc_gj(model, st, s["frame"]), ref["GJ"], atol=1e-9)
+
+
+def test_eval_names_the_root_and_counts_the_coordinates():
+    """`root`, `nbase`, `base_v_names`, `nq` and `nv` of Model.eval: the
+    root asked for, m_b = 6, 3, 0 with that many base names and the size
+    of H, and n_q ≠ n_v on a tree with an inner planar and floating joint
+    (counted here from the URDF's joint types: 1 + 3 + 1 + 1 + 7 and
+    1 + 3 + 1 + 1 + 6)."""
+    for root, nbase in [("free", 6), ("planar", 3), ("fixed", 0)]:
+        m = spacearm.Model.from_urdf(str(ROBOTS / "ets7.urdf"), root=root)
+        out = m.eval({"q": [0.1] * 6})
+        assert out["root"] == root
+        assert out["nbase"] == nbase and len(out["base_v_names"]) == nbase
+        assert (out["nq"], out["nv"]) == (6, 6)
+        assert out["H"].shape == (nbase + 6, nbase + 6)
+    m = spacearm.Model.from_urdf(str(ROOT / "tests" / "multi_dof_urdf" / "planar_floating_arm.urdf"))
+    q = [0.1, 0.2, -0.1, 0.3, 0.4, 0.05, 0.5, -0.2, 0.1, 1.0, 0.0, 0.0, 0.0]
+    out = m.eval({"q": q})
+    assert (out["root"], out["nq"], out["nv"]) == ("free", 13, 12)
+    assert len(out["q_names"]) == 13 and len(out["v_names"]) == 12
+    assert out["H"].shape == (18, 18)
 
 
 def test_eval_errors_are_the_cli_messages(robots, tmp_path):

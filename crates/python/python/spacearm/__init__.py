@@ -340,8 +340,9 @@ class Model:
     # -- STATE.json ----------------------------------------------------------
     def eval(self, state, derivatives=False):
         """``spacearm eval`` on a STATE.json dict: the same keys in and out
-        (joint_names, q_names, v_names (lists of str), com, H, c, rne, fd,
-        momentum; with "frame" also
+        (root (str: free, planar or fixed), nbase, nq, nv (int),
+        base_v_names, joint_names, q_names, v_names (lists of str), com, H,
+        c, rne, fd, momentum; with "frame" also
         frame_position, frame_rotation, J_b, J_m, GJ), numpy arrays for
         vectors and matrices; with ``derivatives=True`` also the keys of
         ``spacearm eval --derivatives`` (drne_dx, drne_dnu, dfd_dx,
@@ -356,10 +357,15 @@ class Model:
             raise ValueError(f"state: {e}") from None
         out = _json.loads(_native.eval_json(self._m, text, derivatives))
         for key, value in out.items():
-            if key not in ("joint_names", "q_names", "v_names", "frame"):
+            if key in ("nbase", "nq", "nv"):
+                out[key] = int(value)
+            elif key not in _EVAL_NAMES:
                 out[key] = _np.asarray(value, dtype=float)
         return out
 
+
+# The eval keys that hold names, not numbers.
+_EVAL_NAMES = ("root", "base_v_names", "joint_names", "q_names", "v_names", "frame")
 
 _SIM_ARRAYS = ("tau", "q_target", "xi", "gain", "task_rate", "reach_target", "deflection")
 
