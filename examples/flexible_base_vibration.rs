@@ -208,6 +208,7 @@ fn write_outputs(out: &Path, r: &VibrationResult, flex: &Path) -> Result<(), Sto
         // Every 5th sample (5 ms).
         let mut tr = spacearm_dynamics::simulate::Trajectory {
             joint_names: run.trajectory.joint_names.clone(),
+            velocity_names: run.trajectory.velocity_names.clone(),
             ..Default::default()
         };
         for k in (0..run.trajectory.len()).step_by(5) {

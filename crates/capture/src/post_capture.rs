@@ -63,6 +63,26 @@ pub fn rate_limited_joint_limits(
         .collect())
 }
 
+/// `Ok` when every joint of `model` has one coordinate; else the one-line
+/// error naming the first that has more, for a post-capture `law` that
+/// drives joint positions against a safe posture and joint limits (one
+/// number per joint).
+fn one_coordinate_joints(model: &Model, law: &str) -> Result<(), CaptureError> {
+    match model.joint_models()[1..].iter().position(|jm| jm.nq() != 1) {
+        None => Ok(()),
+        Some(k) => {
+            let j = &model.joints()[k];
+            Err(bad(format!(
+                "{law} drives joints of one coordinate toward a safe posture and within their \
+                 limits, but joint `{}` ({}) has {} (post = \"free\" leaves the joints free)",
+                j.name,
+                j.kind.type_name(j.continuous),
+                j.kind.nq()
+            )))
+        }
+    }
+}
+
 /// The smallest margin of `state` to the limits (one per joint, see
 /// [`rate_limited_joint_limits`]) over the joints `joints`: min over k of
 /// (q_k − lower_k − margin), (upper_k − q_k − margin) in rad and
@@ -108,6 +128,7 @@ impl MomentumDistribution {
         gain: f64,
     ) -> Result<Self, CaptureError> {
         spacearm_rns::error::check_actuated(model, "the momentum distribution (eq. 9)")?;
+        one_coordinate_joints(model, "the momentum distribution (eq. 9)")?;
         let n = model.dof();
         if joints.is_empty() || joints.iter().any(|&k| k >= n) {
             return Err(bad(format!(
@@ -220,6 +241,7 @@ impl WheelHandover {
         duration: f64,
     ) -> Result<Self, CaptureError> {
         spacearm_rns::error::check_actuated(model, "the reaction-wheel hand-over")?;
+        one_coordinate_joints(model, "the reaction-wheel hand-over")?;
         let n = model.dof();
         if wheels.iter().any(|&w| w >= n || arm.contains(&w))
             || wheels[0] == wheels[1]

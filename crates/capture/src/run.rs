@@ -221,8 +221,9 @@ impl CaptureRun {
     }
 
     /// Writes the run as CSV: `t`, then for every body `<name>_` + `r_x..z`
-    /// (base position, m), `Q_w..z` (attitude), `q_<joint>`, `v_x..z`,
-    /// `w_x..z` (base twist, world), `qd_<joint>`, then the scene's `P_x..z`,
+    /// (base position, m), `Q_w..z` (attitude), `q_<coordinate>` (n_q,
+    /// `Model::q_names`), `v_x..z`, `w_x..z` (base twist, world),
+    /// `qd_<coordinate>` (n_v, `Model::v_names`), then the scene's `P_x..z`,
     /// `L_x..z` (about the world origin), `T` and `grasped` (0/1).
     pub fn write_csv<W: std::io::Write>(&self, scene: &Scene, mut w: W) -> std::io::Result<()> {
         let mut head = vec!["t".to_string()];
@@ -231,14 +232,9 @@ impl CaptureRun {
             head.extend(
                 ["r_x", "r_y", "r_z", "Q_w", "Q_x", "Q_y", "Q_z"].map(|c| format!("{n}_{c}")),
             );
-            head.extend(b.model.joints().iter().map(|j| format!("{n}_q_{}", j.name)));
+            head.extend(b.model.q_names().iter().map(|j| format!("{n}_q_{j}")));
             head.extend(["v_x", "v_y", "v_z", "w_x", "w_y", "w_z"].map(|c| format!("{n}_{c}")));
-            head.extend(
-                b.model
-                    .joints()
-                    .iter()
-                    .map(|j| format!("{n}_qd_{}", j.name)),
-            );
+            head.extend(b.model.v_names().iter().map(|j| format!("{n}_qd_{j}")));
         }
         head.extend(["P_x", "P_y", "P_z", "L_x", "L_y", "L_z", "T", "grasped"].map(String::from));
         let head: Vec<String> = head

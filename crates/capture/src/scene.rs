@@ -118,16 +118,6 @@ impl Scene {
     /// Adds a robot (any model) named `name`; returns its index.
     pub fn add_robot(&mut self, name: &str, model: Model) -> Result<usize, CaptureError> {
         self.check_name(name)?;
-        if let Some(k) = model.joint_models()[1..].iter().position(|jm| jm.nv() != 1) {
-            let j = &model.joints()[k];
-            return Err(CaptureError::Scene(format!(
-                "robot `{name}`: joint `{}` ({}) has {} velocity coordinates; a capture scene \
-                 takes robots whose joints have one degree of freedom each",
-                j.name,
-                j.kind.type_name(j.continuous),
-                j.kind.nv()
-            )));
-        }
         self.bodies.push(SceneBody {
             name: name.to_string(),
             model,

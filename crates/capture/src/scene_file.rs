@@ -186,13 +186,21 @@ fn body_model(
 }
 
 fn body_state(role: &str, e: &BodyEntry, model: &Model) -> Result<State, CaptureError> {
-    let n = model.dof();
     let mut s = State::zero(model);
-    for (field, v) in [("q", &e.q), ("qd", &e.qd)] {
+    // q has n_q entries, q̇ n_v (the same n with one coordinate per joint).
+    for (field, v, n, what) in [
+        ("q", &e.q, model.nq(), "configuration coordinates (n_q)"),
+        ("qd", &e.qd, model.nv(), "velocity coordinates (n_v)"),
+    ] {
         if let Some(v) = v {
             if v.len() != n {
+                let what = if model.all_single_dof() {
+                    "joints"
+                } else {
+                    what
+                };
                 return Err(err(format!(
-                    "`{role}.{field}` has {} entries, the model has {n} joints",
+                    "`{role}.{field}` has {} entries, the model has {n} {what}",
                     v.len()
                 )));
             }
@@ -215,6 +223,9 @@ fn body_state(role: &str, e: &BodyEntry, model: &Model) -> Result<State, Capture
     s.base_orientation = UnitQuaternion::from_matrix(&rotation_from_rpy([rpy.x, rpy.y, rpy.z]));
     s.base_velocity = v3("base_velocity", e.base_velocity)?;
     s.base_angular_velocity = v3("base_angular_velocity", e.base_angular_velocity)?;
+    // A joint quaternion of q (a floating or spherical joint) must be unit.
+    s.validate(model)
+        .map_err(|e| err(format!("`{role}`: {e}")))?;
     Ok(s)
 }
 

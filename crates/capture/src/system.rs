@@ -11,7 +11,7 @@
 use nalgebra::{DVector, Vector3, Vector6};
 use spacearm_dynamics::integrate::{
     floating_base_configuration_rate, normalize_base_quaternion, pack_state, unpack_state,
-    OdeSystem,
+    OdeSystem, RobotManifold,
 };
 use spacearm_dynamics::simulate::{
     check_layout, momentum_and_energy, validate_robot_state, Event, LawError, SimulatedSystem,
@@ -25,8 +25,13 @@ use crate::error::CaptureError;
 use crate::scene::{Scene, SceneState};
 
 struct Slot<'a> {
+    /// Where the body's layout starts in y, and its length 13 + n_q + n_v.
     offset: usize,
     len: usize,
+    /// Where its tangent starts in ẏ (and a step), and its length
+    /// 13 + 2 n_v (the same as y's while every joint has one coordinate).
+    toffset: usize,
+    tlen: usize,
     data: DynamicsData,
     kin: KinematicsData,
     state: State,
@@ -44,20 +49,24 @@ pub struct SceneDynamics<'a> {
     slots: Vec<Slot<'a>>,
     contacts: Vec<(ContactPair, NormalForce)>,
     dim: usize,
+    tangent_dim: usize,
 }
 
 impl<'a> SceneDynamics<'a> {
     /// The scene with every body torque-free and no contact.
     pub fn new(scene: &'a Scene) -> Self {
-        let mut offset = 0;
+        let (mut offset, mut toffset) = (0, 0);
         let slots = scene
             .bodies()
             .iter()
             .map(|b| {
-                let len = 13 + 2 * b.model.dof();
+                let len = 13 + b.model.nq() + b.model.nv();
+                let tlen = 13 + 2 * b.model.nv();
                 let s = Slot {
                     offset,
                     len,
+                    toffset,
+                    tlen,
                     data: DynamicsData::new(&b.model),
                     kin: KinematicsData::new(&b.model),
                     state: State::zero(&b.model),
@@ -66,6 +75,7 @@ impl<'a> SceneDynamics<'a> {
                     wrenches: Vec::with_capacity(8),
                 };
                 offset += len;
+                toffset += tlen;
                 s
             })
             .collect();
@@ -74,6 +84,7 @@ impl<'a> SceneDynamics<'a> {
             slots,
             contacts: Vec::new(),
             dim: offset,
+            tangent_dim: toffset,
         }
     }
 
@@ -98,6 +109,7 @@ impl<'a> SceneDynamics<'a> {
         force.validate()?;
         self.contacts.push((pair, force));
         self.dim += 3;
+        self.tangent_dim += 3;
         Ok(self)
     }
 
@@ -109,6 +121,21 @@ impl<'a> SceneDynamics<'a> {
     fn bodies_len(&self) -> usize {
         self.slots.iter().map(|s| s.len).sum()
     }
+
+    /// The bodies' part of a tangent (before the contact impulses).
+    fn bodies_tangent_len(&self) -> usize {
+        self.slots.iter().map(|s| s.tlen).sum()
+    }
+
+    /// Body `k`'s configuration manifold (its joints', its base's SE(3)),
+    /// second order.
+    fn manifold(&self, k: usize) -> RobotManifold<'a> {
+        let scene: &'a Scene = self.scene;
+        RobotManifold {
+            model: &scene.bodies()[k].model,
+            second_order: true,
+        }
+    }
 }
 
 impl OdeSystem for SceneDynamics<'_> {
@@ -116,10 +143,14 @@ impl OdeSystem for SceneDynamics<'_> {
         self.dim
     }
 
+    fn tangent_dim(&self) -> usize {
+        self.tangent_dim
+    }
+
     fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), DynamicsError> {
-        if y.len() != self.dim || dy.len() != self.dim {
+        if y.len() != self.dim || dy.len() != self.tangent_dim {
             return Err(DynamicsError::Length {
-                field: "y",
+                field: "y / dy",
                 expected: self.dim,
                 got: y.len(),
             });
@@ -146,7 +177,7 @@ impl OdeSystem for SceneDynamics<'_> {
                 slot.tau.as_mut_slice(),
             );
         }
-        let base = self.bodies_len();
+        let base = self.bodies_tangent_len();
         for (k, (pair, force)) in self.contacts.iter().enumerate() {
             let (ia, ib) = (pair.point.body, pair.surface.body());
             let g = geometry_from_kinematics(pair, scene, &self.slots[ia].kin, &self.slots[ib].kin);
@@ -191,10 +222,10 @@ impl OdeSystem for SceneDynamics<'_> {
                 &Vector3::zeros(),
                 &slot.wrenches,
             )?;
-            let c = 7 + body.model.dof();
-            let (o, l) = (slot.offset, slot.len);
-            floating_base_configuration_rate(&y[o..o + c], &y[o + c..o + l], &mut dy[o..o + c]);
-            dy[o + c..o + l].copy_from_slice(nu_dot.as_slice());
+            let (c, ct) = (7 + body.model.nq(), 7 + body.model.nv());
+            let (o, l, to, tl) = (slot.offset, slot.len, slot.toffset, slot.tlen);
+            floating_base_configuration_rate(&y[o..o + c], &y[o + c..o + l], &mut dy[to..to + ct]);
+            dy[to + ct..to + tl].copy_from_slice(nu_dot.as_slice());
         }
         Ok(())
     }
@@ -202,6 +233,49 @@ impl OdeSystem for SceneDynamics<'_> {
     fn normalize(&self, y: &mut [f64]) {
         for s in &self.slots {
             normalize_base_quaternion(&mut y[s.offset..s.offset + s.len]);
+        }
+    }
+
+    // Each body on its own manifold (a multi-DoF joint's quaternion stays
+    // unit, docs/CONVENTIONS.md), the contact impulses a vector space.
+    fn retract(&self, y: &[f64], u: &[f64], out: &mut [f64]) {
+        for (k, s) in self.slots.iter().enumerate() {
+            let (p, t) = (s.offset..s.offset + s.len, s.toffset..s.toffset + s.tlen);
+            self.manifold(k).retract(&y[p.clone()], &u[t], &mut out[p]);
+        }
+        let (b, tb) = (self.bodies_len(), self.bodies_tangent_len());
+        for ((o, &a), &d) in out[b..].iter_mut().zip(&y[b..]).zip(&u[tb..]) {
+            *o = a + d;
+        }
+    }
+
+    fn difference(&self, y0: &[f64], y1: &[f64], out: &mut [f64]) {
+        for (k, s) in self.slots.iter().enumerate() {
+            let (p, t) = (s.offset..s.offset + s.len, s.toffset..s.toffset + s.tlen);
+            self.manifold(k)
+                .difference(&y0[p.clone()], &y1[p], &mut out[t]);
+        }
+        let (b, tb) = (self.bodies_len(), self.bodies_tangent_len());
+        for ((o, &a), &c) in out[tb..].iter_mut().zip(&y0[b..]).zip(&y1[b..]) {
+            *o = c - a;
+        }
+    }
+
+    fn correct_stage(&self, u: &[f64], k: &mut [f64]) {
+        for (i, s) in self.slots.iter().enumerate() {
+            let t = s.toffset..s.toffset + s.tlen;
+            self.manifold(i).correct_stage(&u[t.clone()], &mut k[t]);
+        }
+    }
+
+    fn tangent_magnitude(&self, y: &[f64], out: &mut [f64]) {
+        for (k, s) in self.slots.iter().enumerate() {
+            let (p, t) = (s.offset..s.offset + s.len, s.toffset..s.toffset + s.tlen);
+            self.manifold(k).tangent_magnitude(&y[p], &mut out[t]);
+        }
+        let (b, tb) = (self.bodies_len(), self.bodies_tangent_len());
+        for (o, v) in out[tb..].iter_mut().zip(&y[b..]) {
+            *o = v.abs();
         }
     }
 }
@@ -284,9 +358,22 @@ impl SimulatedSystem for SceneDynamics<'_> {
             .iter()
             .flat_map(|b| {
                 b.model
-                    .joints()
-                    .iter()
-                    .map(move |j| format!("{}/{}", b.name, j.name))
+                    .q_names()
+                    .into_iter()
+                    .map(move |j| format!("{}/{j}", b.name))
+            })
+            .collect()
+    }
+
+    fn velocity_names(&self) -> Vec<String> {
+        self.scene
+            .bodies()
+            .iter()
+            .flat_map(|b| {
+                b.model
+                    .v_names()
+                    .into_iter()
+                    .map(move |j| format!("{}/{j}", b.name))
             })
             .collect()
     }

@@ -34,14 +34,19 @@
 //!
 //! # Output (in DIR, created if needed)
 //!
-//! - `sweep.csv`: one row per sample, `sample`, `q_<joint>` (rad), `rns_dim`,
+//! - `sweep.csv`: one row per sample, `sample`, `q_<coordinate>` (rad or m;
+//!   one per entry of q, `Model::q_names`: the joint's name, or
+//!   `joint.qw` .. for a multi-DoF joint), `rns_dim`,
 //!   `coupling_sigma_max`, `coupling_sigma_min` (of H̃_ωm), `eq17_sigma_min`,
 //!   `eq17_sigma_max`, `eq17_condition`, `eq17_condition_eq`,
 //!   `eq16_sigma_min`, `eq16_condition`, `eq16_condition_eq`,
-//!   `base_rotation_max`, `base_rotation_<joint>`; numbers in Rust's
-//!   shortest round-trip form (`inf` for an infinite condition number).
+//!   `base_rotation_max`, `base_rotation_<coordinate>` (one per joint rate,
+//!   `Model::v_names`); numbers in Rust's shortest round-trip form (`inf`
+//!   for an infinite condition number). A passive joint (planar or
+//!   floating inside the tree) is the one-line error naming it.
 //! - `heatmap.svg`: log10 of `eq17_condition_eq` over the two chosen joints
-//!   (`--joints`, names or 0-based q indices, default the first two; capped
+//!   (`--joints`, names or 0-based joint indices, joints of one coordinate,
+//!   default the first two; capped
 //!   at 16, numerical singularity). On the grid, one cell per sample; for
 //!   random postures, the mean over the samples in each of B×B bins
 //!   (B = ⌊√(N/4)⌋ clamped to [1, 50]; empty bins grey). Dark is well
@@ -63,8 +68,7 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use serde_json::json;
 use spacearm::experiments::sweep::{
-    csv_header, joint_range, metrics_header, stream_samples, Plan, SampleSummary, StreamColumns,
-    METRIC_COLUMNS,
+    csv_header, metrics_header, stream_samples, Plan, SampleSummary, StreamColumns, METRIC_COLUMNS,
 };
 use spacearm::model::{FrameId, Model};
 
@@ -93,9 +97,9 @@ pub struct SweepArgs {
     /// Task frame of equations 16 and 17 (default: the model's last frame).
     #[arg(long, value_name = "NAME")]
     pub frame: Option<String>,
-    /// The two joints of the heat map (and of the grid): names or 0-based q
-    /// indices, e.g. `--joints 1,2` or `--joints joint2,joint3` (default:
-    /// the first two).
+    /// The two joints of the heat map (and of the grid), each of one
+    /// coordinate: names or 0-based joint indices, e.g. `--joints 1,2` or
+    /// `--joints joint2,joint3` (default: the first two).
     #[arg(long, value_name = "I,J", value_delimiter = ',')]
     pub joints: Option<Vec<String>>,
     /// Sample the two joints on a regular K×K grid (N = K²) instead of at
@@ -118,31 +122,49 @@ pub struct SweepArgs {
 /// Largest log10 condition number drawn (σ_min/σ_max below round-off).
 const LOG_CONDITION_CAP: f64 = 16.0;
 
-/// A joint given by name or 0-based index.
+/// A joint given by name or 0-based index (in the list of joints), of one
+/// coordinate: a heat map's axis is one joint position.
 fn joint_arg(model: &Model, s: &str) -> Result<usize, CliError> {
     let s = s.trim();
-    if let Ok(k) = s.parse::<usize>() {
-        if k < model.dof() {
-            return Ok(k);
+    let joints = model.joints();
+    let k = if let Ok(k) = s.parse::<usize>() {
+        if k >= joints.len() {
+            return Err(CliError::new(format!(
+                "`--joints`: index {k} out of range (0-based, the robot has {} joints: {})",
+                joints.len(),
+                model.joint_names().join(", ")
+            )));
         }
+        k
+    } else {
+        model.joint_index(s).map_err(|_| {
+            CliError::new(format!(
+                "`--joints`: no joint `{s}` (joints: {}; or give 0-based indices)",
+                model.joint_names().join(", ")
+            ))
+        })?
+    };
+    let kind = model.joint_model(k + 1).kind;
+    if kind.nq() != 1 {
         return Err(CliError::new(format!(
-            "`--joints`: index {k} out of range (0-based, the robot has {} joints: {})",
-            model.dof(),
-            model.joint_names().join(", ")
+            "`--joints`: joint `{}` ({}) has {} coordinates; the heat map and the grid take \
+             joints of one coordinate",
+            joints[k].name,
+            kind.type_name(false),
+            kind.nq()
         )));
     }
-    model.joint_index(s).map_err(|_| {
-        CliError::new(format!(
-            "`--joints`: no joint `{s}` (joints: {}; or give 0-based indices)",
-            model.joint_names().join(", ")
-        ))
-    })
+    Ok(k)
+}
+
+/// The q index of joint k (its coordinate, a one-coordinate joint).
+fn coordinate_of(model: &Model, k: usize) -> usize {
+    model.idx_q(k + 1)
 }
 
 /// Runs the sweep and writes the outputs.
 pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let model = crate::cli_error::load_robot(&args.robot)?;
-    let n = model.dof();
     if args.samples == 0 {
         return Err(CliError::new("`--samples` must be at least 1"));
     }
@@ -172,13 +194,19 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
             }
             Some((a, b))
         }
-        None if n >= 2 => Some((0, 1)),
-        None => None,
+        // The first two joints of one coordinate.
+        None => {
+            let mut one = (0..model.joints().len()).filter(|&k| model.joint_model(k + 1).nq() == 1);
+            one.next().zip(one.next())
+        }
     };
-    let ranges: Vec<(f64, f64)> = (0..n).map(|k| joint_range(&model, k)).collect();
-    let grid = if args.grid {
-        let (a, b) =
-            pair.ok_or_else(|| CliError::new("`--grid` needs a robot with at least two joints"))?;
+    let mut plan = Plan::random(&model, args.seed);
+    // The heat-map joints' coordinates in q.
+    let pair_q = pair.map(|(a, b)| (coordinate_of(&model, a), coordinate_of(&model, b)));
+    plan.grid = if args.grid {
+        let (a, b) = pair_q.ok_or_else(|| {
+            CliError::new("`--grid` needs a robot with at least two joints of one coordinate")
+        })?;
         let kk = (args.samples as f64).sqrt().round() as usize;
         if kk * kk != args.samples {
             return Err(CliError::new(format!(
@@ -188,13 +216,14 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
                 (kk + 1).pow(2)
             )));
         }
-        let mut base = vec![0.0; n];
+        let mut base = model.neutral_configuration();
         if let Some(p) = &args.state {
             let s = state_json::load(p, &model)?;
             base.copy_from_slice(s.state.q.as_slice());
         } else {
-            for (q, &(lo, hi)) in base.iter_mut().zip(&ranges) {
-                *q = q.clamp(lo, hi);
+            for jm in model.joint_models()[1..].iter().filter(|jm| jm.nq() == 1) {
+                let (lo, hi) = plan.ranges[jm.idx_q];
+                base[jm.idx_q] = base[jm.idx_q].clamp(lo, hi);
             }
         }
         Some((a, b, kk, base))
@@ -206,12 +235,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         }
         None
     };
-    let plan = Plan {
-        ranges,
-        seed: args.seed,
-        grid,
-    };
-    check_size(args.samples, n)?;
+    check_size(args.samples, model.nq())?;
     std::fs::create_dir_all(&args.out)
         .map_err(|e| CliError::new(format!("cannot create {}: {e}", args.out.display())))?;
 
@@ -229,7 +253,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         String::new()
     };
     writeln!(csv, "{}{extra}", csv_header(&model)).map_err(fail)?;
-    let mut maps = MapCells::new(&plan, pair, total);
+    let mut maps = MapCells::new(&plan, pair_q, total);
     let mut stats = Stats::default();
     let mut write_error = None;
     let streamed = stream_samples(
@@ -238,7 +262,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         frame,
         0..total,
         StreamColumns {
-            pair,
+            pair: pair_q,
             metrics: args.metrics,
         },
         &mut |first, rows, sums| {
@@ -267,7 +291,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     if let Some((a, b)) = pair {
         draw_maps(&args.out, &model, &plan, (a, b), &maps)?;
     } else {
-        notes.push("one joint only: no heat map");
+        notes.push("fewer than two joints of one coordinate: no heat map");
     }
     write_summary(args, &model, frame, &plan, pair, &stats, wall)?;
     let (lo, hi) = stats.eq17_condition_eq;
@@ -603,6 +627,7 @@ mod tests {
             ranges: vec![(0.0, 1.0), (0.0, 1.0)],
             seed: 0,
             grid: None,
+            multi_dof: Vec::new(),
         };
         // 16 samples: 2×2 bins.
         let mut c = MapCells::new(&plan, Some((0, 1)), 16);

@@ -2,7 +2,9 @@
 //! a robot (three.js inlined; opens from disk with no network).
 //!
 //! Each `--trajectory` is a trajectory.csv of `spacearm simulate` (columns
-//! `t`, `r_b_x..z`, `Q_b_w..z`, `q_<joint>`, world frame, SI); several are
+//! `t`, `r_b_x..z`, `Q_b_w..z`, `q_<coordinate>` — one per entry of q,
+//! a floating or spherical joint's position and quaternion included —
+//! world frame, SI); several are
 //! shown side by side (or `--overlay`), labelled by their file's folder
 //! name. Runs are decimated to at most 60 samples per simulated second and
 //! 2000 per trajectory. `--exaggerate K` multiplies the base attitude's

@@ -8,8 +8,9 @@
 //! ETS-VII example's page (Path A and Path B, base rotation ×20) is under
 //! 3 MB and its drawn base tilts only in Path B (scene state and pixels of
 //! the base alone); the Panda of example-robot-data renders its Collada
-//! meshes in a page under 20 MB; a robot, a second robot and a target body
-//! share a panel at their given poses. Also the `view` command's bad-input
+//! meshes in a page under 20 MB; a robot, a second robot, a target body and
+//! a robot with an inner floating joint (its child drawn where the joint's
+//! position puts it) share a panel at their given poses. Also the `view` command's bad-input
 //! errors and `simulate --no-animation`.
 //!
 //! A `harness = false` target (spacearm_test_support::external): outside
@@ -141,12 +142,43 @@ fn bodies_page(page: &Path, samples: &Samples) -> Vec<String> {
     );
     anim.add_robot("trep", &trep_urdf, &trep, &trep_samples)
         .unwrap();
+    // A robot with an inner planar and floating joint (n_q 13 ≠ n_v 12),
+    // its base held at (0, −6, 0): the floating joint's child `target`
+    // starts at the joint's <origin xyz="-1.5 0.3 0.2" rpy="0.5 0.1 -0.4">
+    // and its position p = R_originᵀ (0.5 t, 0, 0) (in the joint frame)
+    // moves it along world +x by 1 m in 2 s while its quaternion turns.
+    let drift_urdf = common::root().join("tests/multi_dof_urdf/planar_floating_arm.urdf");
+    let drift = Model::from_urdf_file(&drift_urdf).unwrap();
+    let r_origin = UnitQuaternion::from_euler_angles(0.5, 0.1, -0.4);
+    let at = drift.idx_q(drift.joint_index("drift").unwrap() + 1);
+    let drift_samples = Samples {
+        samples: times
+            .iter()
+            .map(|&t| {
+                let mut q = DVector::from_vec(drift.neutral_configuration());
+                let p = r_origin.inverse() * Vector3::new(0.5 * t, 0.0, 0.0);
+                let r = UnitQuaternion::from_euler_angles(0.4 * t, -0.3 * t, 0.7 * t);
+                q.rows_mut(at, 7)
+                    .copy_from_slice(&[p.x, p.y, p.z, r.w, r.i, r.j, r.k]);
+                Sample {
+                    time: t,
+                    base_position: Vector3::new(0.0, -6.0, 0.0),
+                    base_orientation: UnitQuaternion::identity(),
+                    q,
+                }
+            })
+            .collect(),
+    };
+    anim.add_robot("drifting", &drift_urdf, &drift, &drift_samples)
+        .unwrap();
     anim.write_html(page).unwrap();
     vec![
         "0,1,target,0,4,0,0".into(),
         "0,1,target,2,4,0,0.5".into(),
         "0,2,base,0,0,6,0".into(),
         "0,2,base,2,1,6,0".into(),
+        "0,3,target,0,-1.5,-5.7,0.2".into(),
+        "0,3,target,2,-0.5,-5.7,0.2".into(),
     ]
 }
 
@@ -332,8 +364,8 @@ fn page_in_headless_chromium() -> Outcome {
     let text = String::from_utf8_lossy(&out.stdout);
     println!("{text}{}", String::from_utf8_lossy(&out.stderr));
     assert!(out.status.success(), "browser checks failed:\n{text}");
-    // 5 (page) + 5 (missing) + 6 (tilt) + 4 + 3 (bodies) [+ 6 (meshes)].
-    let expected = 23 + if panda { 6 } else { 0 };
+    // 5 (page) + 5 (missing) + 6 (tilt) + 6 + 3 (bodies) [+ 6 (meshes)].
+    let expected = 25 + if panda { 6 } else { 0 };
     assert!(
         text.contains(&format!("{expected} passed, 0 failed")),
         "{text}"

@@ -594,7 +594,7 @@ impl<'de> Deserialize<'de> for NoDuplicateKeys {
 }
 
 mod root;
-pub use root::PLANAR_KEYS;
+pub use root::{to_value, PLANAR_KEYS};
 
 #[cfg(test)]
 mod tests;

@@ -6,20 +6,29 @@
 //!
 //! Postures (base at the origin, identity attitude: the metrics do not
 //! depend on the base pose):
-//! - random: each joint uniform within its URDF limits (joints without
-//!   limits: [−π, π] rad for revolute, [−1, 1] m for prismatic); sample k
-//!   draws from the ChaCha8 generator seeded with the seed on stream k, so a
-//!   sample does not depend on which samples are computed with it, nor on
-//!   the number of threads;
-//! - grid: two joints on a K×K grid spanning their ranges, the others at a
-//!   base posture; sample k is grid point (k mod K, k div K).
+//! - random: each one-coordinate joint uniform within its URDF limits
+//!   (joints without limits: [−π, π] rad for revolute, [−1, 1] m for
+//!   prismatic); a multi-DoF joint (spherical; docs/CONVENTIONS.md, *Joint
+//!   model and coordinates*) at its random configuration
+//!   (`JointKind::random`: a quaternion uniform on the unit sphere); sample
+//!   k draws from the ChaCha8 generator seeded with the seed on stream k,
+//!   so a sample does not depend on which samples are computed with it,
+//!   nor on the number of threads;
+//! - grid: two one-coordinate joints on a K×K grid spanning their ranges,
+//!   the others at a base posture; sample k is grid point (k mod K, k div K).
 //!
-//! CSV columns: `sample`, `q_<joint>` (rad), `rns_dim`,
+//! CSV columns: `sample`, `q_<coordinate>` (rad or m, one per entry of q,
+//! named by `Model::q_names`: the joint's name for a one-coordinate joint,
+//! `q_shoulder.qw` .. for a spherical one), `rns_dim`,
 //! `coupling_sigma_max`, `coupling_sigma_min` (of H̃_ωm), `eq17_sigma_min`,
 //! `eq17_sigma_max`, `eq17_condition`, `eq17_condition_eq`,
 //! `eq16_sigma_min`, `eq16_condition`, `eq16_condition_eq`,
-//! `base_rotation_max`, `base_rotation_<joint>`; numbers in Rust's shortest
-//! round-trip form (`inf` for an infinite condition number).
+//! `base_rotation_max`, `base_rotation_<coordinate>` (one per joint rate,
+//! named by `Model::v_names`); numbers in Rust's shortest round-trip form
+//! (`inf` for an infinite condition number). A robot with a passive joint
+//! (a planar or floating joint inside the tree) is refused with the
+//! one-line error naming it: the reaction null space assumes every joint
+//! rate is commanded.
 //!
 //! Opt-in columns (`spacearm sweep --metrics`, [`METRIC_COLUMNS`]), appended
 //! after those: the dynamic-singularity measures of
@@ -36,7 +45,7 @@ use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use spacearm_dynamics::simulate::csv_name;
 use spacearm_kinematics::State;
-use spacearm_model::{FrameId, Model};
+use spacearm_model::{FrameId, JointKind, JointLimits, Model};
 
 use spacearm_rns::reach::{SingularityMeasures, SingularityMeter};
 
@@ -45,42 +54,80 @@ use crate::shortest::push_shortest;
 use crate::sweep_metrics::{SweepAnalyzer, SweepMetrics};
 
 /// The sampling range of joint k: its limits, or [−π, π] / [−1, 1] when
-/// unlimited.
+/// unlimited (a multi-DoF joint's: that of its first coordinate).
 pub fn joint_range(model: &Model, k: usize) -> (f64, f64) {
     let j = &model.joints()[k];
     j.kind.range_within(&j.limits, false)
 }
 
+/// The sampling range of every configuration coordinate (n_q, q order): a
+/// one-coordinate joint's [`joint_range`]; a multi-DoF joint's
+/// coordinates' default ranges (`JointKind::default_range`: [−1, 1] m for a
+/// position, [−π, π] for θ, [−1, 1] for a quaternion component).
+pub fn coordinate_ranges(model: &Model) -> Vec<(f64, f64)> {
+    let mut ranges = Vec::with_capacity(model.nq());
+    for (k, jm) in model.joint_models()[1..].iter().enumerate() {
+        match jm.nq() {
+            1 => ranges.push(joint_range(model, k)),
+            nq => ranges.extend((0..nq).map(|c| jm.kind.default_range(c))),
+        }
+    }
+    ranges
+}
+
 /// The posture plan: how sample k's q is made.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plan {
-    /// The sampling range of every joint ([`joint_range`]).
+    /// The sampling range of every configuration coordinate (n_q,
+    /// [`coordinate_ranges`]).
     pub ranges: Vec<(f64, f64)>,
     /// Seed of the random postures (sample k uses stream k).
     pub seed: u64,
-    /// (joint a, joint b, K, base posture) for the grid; `None`: random.
+    /// (q index a, q index b, K, base posture q (n_q)) for the grid, a and
+    /// b the coordinates of two one-coordinate joints; `None`: random.
     pub grid: Option<(usize, usize, usize, Vec<f64>)>,
+    /// The multi-DoF joints, (kind, idx_q) in q order, drawn by
+    /// `JointKind::random` (empty when every joint has one coordinate).
+    pub multi_dof: Vec<(JointKind, usize)>,
 }
 
 impl Plan {
     /// The random plan of `model` with `seed`.
     pub fn random(model: &Model, seed: u64) -> Self {
         Self {
-            ranges: (0..model.dof()).map(|k| joint_range(model, k)).collect(),
+            ranges: coordinate_ranges(model),
             seed,
             grid: None,
+            multi_dof: model.joint_models()[1..]
+                .iter()
+                .filter(|jm| jm.kind.single_dof().is_none())
+                .map(|jm| (jm.kind, jm.idx_q))
+                .collect(),
         }
     }
 
-    /// Writes sample k's joint positions q (n entries) into `q`.
+    /// Writes sample k's configuration q (n_q entries) into `q`.
     pub fn posture(&self, k: usize, q: &mut [f64]) {
         match &self.grid {
             None => {
                 let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
                 rng.set_stream(k as u64);
-                for (qj, &(lo, hi)) in q.iter_mut().zip(&self.ranges) {
-                    let u: f64 = rng.random();
-                    *qj = lo + (hi - lo) * u;
+                let mut uniform = || rng.random::<f64>();
+                let mut multi = self.multi_dof.iter().peekable();
+                let mut c = 0;
+                while c < q.len().min(self.ranges.len()) {
+                    match multi.next_if(|&&(_, at)| at == c) {
+                        Some(&(kind, _)) => {
+                            let end = (c + kind.nq()).min(q.len());
+                            kind.random(&JointLimits::NONE, &mut uniform, &mut q[c..end]);
+                            c = end;
+                        }
+                        None => {
+                            let (lo, hi) = self.ranges[c];
+                            q[c] = lo + (hi - lo) * uniform();
+                            c += 1;
+                        }
+                    }
                 }
             }
             Some((a, b, kk, base)) => {
@@ -100,7 +147,7 @@ impl Plan {
     }
 }
 
-/// A sample: its q (n) and its metrics.
+/// A sample: its q (n_q) and its metrics.
 pub type Sample = (Vec<f64>, PostureMetrics);
 
 /// Analyzes the samples `samples` of `plan` with the task frame `frame`, in
@@ -135,9 +182,10 @@ pub fn analyze_samples(
 
 /// The CSV header line (module documentation), without the line end.
 pub fn csv_header(model: &Model) -> String {
-    let names: Vec<String> = model.joint_names().iter().map(|s| csv_name(s)).collect();
+    let q_names: Vec<String> = model.q_names().iter().map(|s| csv_name(s)).collect();
+    let v_names: Vec<String> = model.v_names().iter().map(|s| csv_name(s)).collect();
     let mut h = vec!["sample".to_string()];
-    h.extend(names.iter().map(|j| format!("q_{j}")));
+    h.extend(q_names.iter().map(|j| format!("q_{j}")));
     for c in [
         "rns_dim",
         "coupling_sigma_max",
@@ -153,7 +201,7 @@ pub fn csv_header(model: &Model) -> String {
     ] {
         h.push(c.into());
     }
-    h.extend(names.iter().map(|j| format!("base_rotation_{j}")));
+    h.extend(v_names.iter().map(|j| format!("base_rotation_{j}")));
     h.join(",")
 }
 
@@ -306,7 +354,7 @@ pub fn stream_samples(
     if metrics {
         SingularityMeter::new(model, frame).map_err(meter_error)?;
     }
-    let n = model.dof();
+    let (n, nq) = (model.nv(), model.nq());
     // The rows and summaries of samples first..last, one piece per task.
     let compute = |block: Range<usize>| -> Result<Vec<Piece>, AnalysisError> {
         let (first, last) = (block.start, block.end);
@@ -325,10 +373,10 @@ pub fn stream_samples(
                 |(analyzer, state, m, meter), t| {
                     let analyzer = analyzer.as_mut().map_err(|e| e.clone())?;
                     let (a, b) = (first + t * TASK, last.min(first + (t + 1) * TASK));
-                    // 2n + 12 fields (4 more with the metrics) of usually at
-                    // most 24 bytes (a shortest f64 in the sweep's ranges and
-                    // its comma): as a rule no reallocation.
-                    let fields = 2 * n + 12 + if meter.is_some() { 4 } else { 0 };
+                    // n_q + n_v + 12 fields (4 more with the metrics) of
+                    // usually at most 24 bytes (a shortest f64 in the sweep's
+                    // ranges and its comma): as a rule no reallocation.
+                    let fields = nq + n + 12 + if meter.is_some() { 4 } else { 0 };
                     let mut text = Vec::with_capacity((b - a) * 24 * fields);
                     let mut sums = Vec::with_capacity(b - a);
                     for k in a..b {
@@ -514,6 +562,7 @@ mod tests {
             ranges: vec![(-1.0, 1.0), (0.0, 2.0)],
             seed: 0,
             grid: Some((0, 1, 3, vec![0.0, 0.0])),
+            multi_dof: Vec::new(),
         };
         let mut q = vec![0.0; 2];
         plan.posture(0, &mut q);

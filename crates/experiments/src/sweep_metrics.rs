@@ -96,6 +96,8 @@ impl SweepAnalyzer {
     /// Workspaces for `model` (at least one joint).
     pub fn new(model: &Model) -> Result<Self, AnalysisError> {
         let n = moving_joints(model)?;
+        // The fast path's refusal of a passive joint, as RnsWorkspace's.
+        spacearm_rns::error::check_actuated(model, "the reaction null-space method")?;
         Ok(Self {
             dynamics: DynamicsData::new(model),
             coupling: CouplingInertia::zeros(n),

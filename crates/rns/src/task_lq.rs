@@ -27,7 +27,7 @@
 //! failing: the commanded motion loses the direction the posture cannot
 //! realize without reaction.
 
-use nalgebra::{Matrix3xX, Vector3};
+use nalgebra::Matrix3xX;
 use spacearm_dynamics::DynamicsData;
 use spacearm_kinematics::State;
 use spacearm_model::{FrameId, Model, Pose, NO_PARENT};
@@ -149,19 +149,20 @@ pub fn task_jacobian_rows(
     let mut k = f.body;
     while k != 0 && k != NO_PARENT {
         let w = &placements[k];
-        let a = Vector3::new(w.rotation[(0, 2)], w.rotation[(1, 2)], w.rotation[(2, 2)]);
-        // The joint's column seen at the hand p: [a × (p − o); a] or [a; 0].
-        let (lin, ang) = model
-            .joint_kind(k)
-            .axis(0)
-            .spatial(&a, &(w.translation - p));
-        let col = match space {
-            TaskSpace::Angular => ang,
-            TaskSpace::Linear => lin,
-        };
-        let c = model.idx_v(k);
-        for r in 0..3 {
-            out[r * n + c] = col[r];
+        let jm = model.joint_model(k);
+        // Each of the joint's columns seen at the hand p, its body axis a
+        // in W_b: [a × (p − o); a] or [a; 0].
+        for c in 0..jm.nv() {
+            let a = jm.world_direction(c, &w.rotation);
+            let (lin, ang) = jm.kind.axis(c).spatial(&a, &(w.translation - p));
+            let col = match space {
+                TaskSpace::Angular => ang,
+                TaskSpace::Linear => lin,
+            };
+            let c = jm.idx_v + c;
+            for r in 0..3 {
+                out[r * n + c] = col[r];
+            }
         }
         k = parents[k];
     }

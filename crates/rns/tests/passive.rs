@@ -48,3 +48,41 @@ fn every_actuation_law_refuses_a_passive_joint_by_name() {
     .err();
     names_the_slider(e.expect("the LQ law refuses"));
 }
+
+/// The hand-motion laws: resolved-rate reach (generalized and fixed-base
+/// Jacobian) and the reactionless reach law of eqs. 16/17 refuse the
+/// passive joint by name too (the variant, not just an error).
+#[test]
+fn the_reach_laws_refuse_a_passive_joint_by_name() {
+    use spacearm_rns::reach::{
+        reactionless_reach_law, HandSetpoint, ReachGoal, ReachJacobian, ResolvedRate,
+        ResolvedRateOptions, SingularityDamping, TaskRows,
+    };
+    let m = floating_inner();
+    let frame = m.frame_id("carriage").unwrap();
+    let hold = |_: f64| HandSetpoint {
+        position: Vector3::new(0.0, 0.0, 0.5),
+        rotation: nalgebra::Matrix3::identity(),
+        linear_velocity: Vector3::zeros(),
+        angular_velocity: Vector3::zeros(),
+    };
+    for jacobian in [ReachJacobian::Generalized, ReachJacobian::FixedBase] {
+        for rows in [TaskRows::Position, TaskRows::Pose] {
+            let options = ResolvedRateOptions::feedforward(jacobian, rows);
+            let e = ResolvedRate::new(&m, frame, hold, options).err();
+            names_the_slider(e.expect("resolved-rate reach refuses"));
+        }
+    }
+    let initial = spacearm_kinematics::State::zero(&m);
+    let e = reactionless_reach_law(
+        &m,
+        frame,
+        &initial,
+        ReachGoal::Position(Vector3::new(0.1, 0.0, 0.5)),
+        1.0,
+        1.0,
+        SingularityDamping::default(),
+    )
+    .err();
+    names_the_slider(e.expect("the reactionless reach law refuses"));
+}

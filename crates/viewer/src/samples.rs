@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use nalgebra::{DVector, Quaternion, UnitQuaternion, Vector3};
-use spacearm_dynamics::simulate::Trajectory;
+use spacearm_dynamics::simulate::{csv_name, Trajectory};
 use spacearm_kinematics::State;
 use spacearm_model::{Model, Pose};
 
@@ -18,7 +18,9 @@ pub struct Sample {
     pub base_position: Vector3<f64>,
     /// Q_b: base attitude, world-from-base.
     pub base_orientation: UnitQuaternion<f64>,
-    /// q: joint positions, model joint order.
+    /// q: the joint configuration (n_q entries, `Model::q_names` order; a
+    /// floating or spherical joint's position and unit quaternion
+    /// [w, x, y, z], docs/CONVENTIONS.md).
     pub q: DVector<f64>,
 }
 
@@ -70,15 +72,16 @@ impl Samples {
         }
     }
 
-    /// Joint positions per sample (0 for a rigid body; that of the first
-    /// sample).
+    /// Configuration coordinates per sample, n_q (0 for a rigid body; that
+    /// of the first sample).
     pub fn dof(&self) -> usize {
         self.samples.first().map_or(0, |s| s.q.len())
     }
 
     /// Reads a trajectory.csv of `spacearm simulate` (columns `t`,
-    /// `r_b_x..z`, `Q_b_w..z`, `q_<joint>` for every joint of `model`;
-    /// other columns ignored). Errors name the file and line.
+    /// `r_b_x..z`, `Q_b_w..z`, `q_<coordinate>` for every configuration
+    /// coordinate of `model`, named by `Model::q_names`; other columns
+    /// ignored). Errors name the file and line.
     pub fn from_csv_file(path: &Path, model: &Model) -> Result<Samples, String> {
         let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
         Samples::from_csv_str(&text, model).map_err(|e| format!("{}: {e}", path.display()))
@@ -103,19 +106,8 @@ impl Samples {
         ] {
             idx.push(find(c)?);
         }
-        for j in model.joints() {
-            let name: String = j
-                .name
-                .chars()
-                .map(|c| {
-                    if matches!(c, ',' | '"' | '\n' | '\r') {
-                        '_'
-                    } else {
-                        c
-                    }
-                })
-                .collect();
-            idx.push(find(&format!("q_{name}"))?);
+        for name in model.q_names() {
+            idx.push(find(&format!("q_{}", csv_name(&name)))?);
         }
         let mut out = Samples::default();
         for (no, line) in lines {

@@ -280,7 +280,7 @@ fn actor_json(anim: &Animation, fig: &Figure, actor: &Actor) -> Result<Value, Vi
     }
     let kept = actor.samples.decimated(anim.rate, anim.max_frames);
     let first = &kept.samples[0];
-    let dof = fig.model.as_ref().map_or(0, |m| m.dof());
+    let dof = fig.model.as_ref().map_or(0, |m| m.nq());
     let mut data = fig.model.as_ref().map(|m| KinematicsData::new(m));
     let rest = actor.flexible.map(|r| {
         r.unwrap_or_else(|| {
@@ -297,7 +297,7 @@ fn actor_json(anim: &Animation, fig: &Figure, actor: &Actor) -> Result<Value, Vi
     for s in &kept.samples {
         if s.q.len() != dof {
             return Err(err(format!(
-                "{} joint positions, `{}` has {dof}",
+                "{} configuration coordinates, `{}` has {dof} (n_q)",
                 s.q.len(),
                 fig.name
             )));
@@ -374,7 +374,7 @@ pub(crate) fn build(anim: &Animation) -> Result<(String, Vec<String>), ViewerErr
                     time: 0.0,
                     base_position: Vector3::zeros(),
                     base_orientation: UnitQuaternion::identity(),
-                    q: nalgebra::DVector::zeros(model.dof()),
+                    q: nalgebra::DVector::from_vec(model.neutral_configuration()),
                 }],
             },
             flexible: None,

@@ -79,8 +79,10 @@
 //!
 //! - `trajectory.csv`: one row per recorded sample (1 + duration/dt/record_every
 //!   rows), columns `t`, `r_b_x..z`, `roll`, `pitch`, `yaw`, `Q_b_w..z`,
-//!   `q_<joint>`, `v_b_x..z`, `w_b_x..z`, `qd_<joint>`, `tau_<joint>`
-//!   (dynamic runs), `P_x..z`, `L_x..z` (momentum about the world origin),
+//!   `q_<coordinate>` (one per entry of q, `Model::q_names`: the joint's
+//!   name, or `joint.x` .. `joint.qz` for a planar, floating or spherical
+//!   joint), `v_b_x..z`, `w_b_x..z`, `qd_<coordinate>` and `tau_<coordinate>`
+//!   (one per joint rate, `Model::v_names`; τ in dynamic runs), `P_x..z`, `L_x..z` (momentum about the world origin),
 //!   `T` (kinetic energy); SI units, radians.
 //! - `summary.json`: the settings, `final_state` (a valid STATE.json),
 //!   the largest base deviation from the start (attitude angle, position;

@@ -8,19 +8,6 @@ use spacearm::experiments::run::Law;
 // Output
 // ---------------------------------------------------------------------------
 
-/// The state as a STATE.json object.
-fn state_json_value(s: &State) -> Value {
-    let q = s.base_orientation.quaternion();
-    json!({
-        "base_position": vec_json(&s.base_position),
-        "base_quaternion": slice_json(&[q.w, q.i, q.j, q.k]),
-        "q": vec_json(&s.q),
-        "base_velocity": vec_json(&s.base_velocity),
-        "base_angular_velocity": vec_json(&s.base_angular_velocity),
-        "qd": vec_json(&s.qd),
-    })
-}
-
 /// Largest |H_bm q̇| (linear, angular about r_b) over the samples: the scale
 /// of the momentum the arm exchanges with the base.
 fn coupling_momentum_scale(model: &Model, traj: &Trajectory) -> Result<(f64, f64), CliError> {
@@ -109,9 +96,9 @@ pub(super) fn write_outputs(
         "settings": settings_json(spec, controller),
         "joint_names": model.joint_names(),
         "samples": traj.len(),
-        "initial_state": state_json_value(initial),
+        "initial_state": spacearm::experiments::state_json::to_value(model, initial),
         "final_time": t_final,
-        "final_state": state_json_value(last),
+        "final_state": spacearm::experiments::state_json::to_value(model, last),
         "final_base_rpy": slice_json(&rpy_from_rotation(&last.base_rotation())),
         "max_base_deviation": {
             "attitude_rad": num(max_att),
@@ -188,8 +175,14 @@ pub(super) fn write_outputs(
 fn draw_plots(out: &Path, model: &Model, controller: &str, o: &RunOutput) -> Result<(), CliError> {
     let traj = &o.trajectory;
     let t = &traj.time;
-    let names = model.joint_names();
-    let per_joint = |f: &dyn Fn(&State, usize) -> f64, prefix: &str| -> Vec<(String, Vec<f64>)> {
+    // A series per configuration coordinate (q, Model::q_names) and per
+    // velocity coordinate (q̇, Model::v_names): the joints' names while
+    // every joint has one coordinate.
+    let (q_names, v_names) = (model.q_names(), model.v_names());
+    let per_joint = |names: &[String],
+                     f: &dyn Fn(&State, usize) -> f64,
+                     prefix: &str|
+     -> Vec<(String, Vec<f64>)> {
         names
             .iter()
             .enumerate()
@@ -207,8 +200,11 @@ fn draw_plots(out: &Path, model: &Model, controller: &str, o: &RunOutput) -> Res
         &format!("{title}, joints"),
         t,
         &[
-            Panel::new("q (rad or m)", per_joint(&|st, k| st.q[k], "")),
-            Panel::new("q̇ (rad/s or m/s)", per_joint(&|st, k| st.qd[k], "")),
+            Panel::new("q (rad or m)", per_joint(&q_names, &|st, k| st.q[k], "")),
+            Panel::new(
+                "q̇ (rad/s or m/s)",
+                per_joint(&v_names, &|st, k| st.qd[k], ""),
+            ),
         ],
     )?;
     let axis = |f: &dyn Fn(&State) -> [f64; 3], labels: [&str; 3]| -> Vec<(String, Vec<f64>)> {

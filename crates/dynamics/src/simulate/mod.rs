@@ -42,6 +42,7 @@ pub use laws::{
 pub use prescribed::{JointMotion, PrescribedJointDynamics};
 pub use simulator::Simulator;
 pub use system::{
-    apply_joint_damping, check_layout, robot_joint_names, validate_robot_state, SimulatedSystem,
+    apply_joint_damping, check_layout, robot_joint_names, robot_velocity_names,
+    validate_robot_state, SimulatedSystem,
 };
 pub use trajectory::{csv_name, Trajectory};

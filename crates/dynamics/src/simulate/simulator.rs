@@ -193,7 +193,10 @@ impl<'e, S: SimulatedSystem> Simulator<'e, S> {
     /// Runs from `initial` at `t0` for `duration` (or to a stopping event)
     /// and returns the recording.
     pub fn run(&mut self, initial: &S::State) -> Result<Trajectory<S::State>, DynamicsError> {
-        let mut traj = Trajectory::with_joint_names(self.system.joint_names());
+        let mut traj = Trajectory::with_coordinate_names(
+            self.system.joint_names(),
+            self.system.velocity_names(),
+        );
         self.run_into(initial, &mut traj)?;
         Ok(traj)
     }

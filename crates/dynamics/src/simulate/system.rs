@@ -40,8 +40,14 @@ pub trait SimulatedSystem: OdeSystem {
     /// Names the first entry of the flat state `y` that is not finite or
     /// exceeds `bound` in magnitude; `None` if all are fine.
     fn check_flat(&self, y: &[f64], bound: f64) -> Option<String>;
-    /// Joint names (CSV columns of a recording).
+    /// A name per configuration coordinate (the `q_` CSV columns of a
+    /// recording).
     fn joint_names(&self) -> Vec<String>;
+    /// A name per velocity coordinate (the `qd_` and `tau_` columns); by
+    /// default [`SimulatedSystem::joint_names`] (one coordinate per joint).
+    fn velocity_names(&self) -> Vec<String> {
+        self.joint_names()
+    }
     /// The joint torques τ at `(t, y)` if the system has them (evaluates the
     /// controller or the hybrid dynamics once more); `None` for a kinematic
     /// system.
@@ -95,6 +101,10 @@ macro_rules! one_robot_system {
 
         fn joint_names(&self) -> Vec<String> {
             super::system::robot_joint_names(self.$model)
+        }
+
+        fn velocity_names(&self) -> Vec<String> {
+            super::system::robot_velocity_names(self.$model)
         }
 
         fn momentum_and_energy(
@@ -210,9 +220,18 @@ macro_rules! load_builders {
 }
 pub(super) use load_builders;
 
-/// The joint names of `model` in q order.
+/// A name per configuration coordinate of `model`, q order
+/// (`Model::q_names`: the joint names while every joint has one
+/// coordinate), the `q_` columns of its recordings.
 pub fn robot_joint_names(model: &Model) -> Vec<String> {
-    model.joints().iter().map(|j| j.name.clone()).collect()
+    model.q_names()
+}
+
+/// A name per velocity coordinate of the robot (`Model::v_names`: the joint
+/// names while every joint has one degree of freedom), the `qd_`/`tau_`
+/// columns of its recordings.
+pub fn robot_velocity_names(model: &Model) -> Vec<String> {
+    model.v_names()
 }
 
 pub(super) fn law_error(time: f64, source: LawError) -> DynamicsError {

@@ -15,8 +15,13 @@ use std::path::Path;
 /// that occurred. Vectors not requested stay empty.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trajectory<X = State> {
-    /// Joint names in `q` order (CSV header).
+    /// A name per configuration coordinate, `q` order (the `q_` columns of
+    /// the CSV; `Model::q_names`: the joint names while every joint has one
+    /// coordinate).
     pub joint_names: Vec<String>,
+    /// A name per velocity coordinate, `q̇` and τ order (the `qd_` and
+    /// `tau_` columns; `Model::v_names`); empty: the same as `joint_names`.
+    pub velocity_names: Vec<String>,
     /// t (s).
     pub time: Vec<f64>,
     /// The state at each time (world frame).
@@ -38,10 +43,19 @@ impl<X> Default for Trajectory<X> {
 }
 
 impl<X> Trajectory<X> {
-    /// An empty trajectory with these joint names.
+    /// An empty trajectory with these joint names (one coordinate each:
+    /// the same names for q, q̇ and τ).
     pub fn with_joint_names(joint_names: Vec<String>) -> Self {
+        Self::with_coordinate_names(joint_names, Vec::new())
+    }
+
+    /// An empty trajectory with a name per configuration coordinate
+    /// (`q_names`, n_q) and per velocity coordinate (`v_names`, n_v; empty:
+    /// the same as `q_names`).
+    pub fn with_coordinate_names(joint_names: Vec<String>, velocity_names: Vec<String>) -> Self {
         Self {
             joint_names,
+            velocity_names,
             time: Vec::new(),
             states: Vec::new(),
             torque: Vec::new(),
@@ -86,13 +100,19 @@ pub fn csv_name(s: &str) -> String {
 impl Trajectory<State> {
     /// An empty trajectory for `model`.
     pub fn new(model: &Model) -> Self {
-        Self::with_joint_names(super::system::robot_joint_names(model))
+        Self::with_coordinate_names(
+            super::system::robot_joint_names(model),
+            super::system::robot_velocity_names(model),
+        )
     }
 
     /// The CSV header line's columns: `t`, `r_b_x..z`, `roll`, `pitch`, `yaw`
-    /// (URDF fixed-axis convention of A_b), `Q_b_w..z`, `q_<joint>`, `v_b_x..z`,
-    /// `w_b_x..z` (ω_b), `qd_<joint>`, then if recorded `tau_<joint>`,
-    /// `P_x..z`, `L_x..z` (about the world origin), `T`.
+    /// (URDF fixed-axis convention of A_b), `Q_b_w..z`, `q_<coordinate>`
+    /// (n_q, [`Trajectory::joint_names`]), `v_b_x..z`, `w_b_x..z` (ω_b),
+    /// `qd_<coordinate>` (n_v, [`Trajectory::velocity_names`]), then if
+    /// recorded `tau_<coordinate>` (n_v), `P_x..z`, `L_x..z` (about the
+    /// world origin), `T`. With one coordinate per joint every coordinate
+    /// is named by its joint.
     pub fn csv_columns(&self) -> Vec<String> {
         let mut h: Vec<String> = ["t", "r_b_x", "r_b_y", "r_b_z", "roll", "pitch", "yaw"]
             .iter()
@@ -101,6 +121,11 @@ impl Trajectory<State> {
             .collect();
         let names: Vec<String> = self.joint_names.iter().map(|s| csv_name(s)).collect();
         h.extend(names.iter().map(|j| format!("q_{j}")));
+        let names: Vec<String> = if self.velocity_names.is_empty() {
+            names
+        } else {
+            self.velocity_names.iter().map(|s| csv_name(s)).collect()
+        };
         h.extend(
             ["v_b_x", "v_b_y", "v_b_z", "w_b_x", "w_b_y", "w_b_z"]
                 .iter()

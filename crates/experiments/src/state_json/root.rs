@@ -164,3 +164,47 @@ mod tests {
         assert!(e.contains("`base_yaw_rate`") && e.contains("free"), "{e}");
     }
 }
+
+/// `state` as a STATE.json object for `model`'s root, which [`super::parse`]
+/// reads back to the same numbers (shortest round-trip floats): on a free
+/// root `base_position`, `base_quaternion`, `q`, `base_velocity`,
+/// `base_angular_velocity`, `qd`; on a planar root `base_position` [x, y],
+/// `base_yaw` (of A_b), `q`, `base_velocity` [ẋ, ẏ], `base_yaw_rate` (ω_b,z),
+/// `qd`; on a fixed root `q` and `qd`. q has n_q entries (joint
+/// quaternions as they are), `qd` n_v.
+pub fn to_value(model: &Model, state: &spacearm_kinematics::State) -> Value {
+    let list = |v: &[f64]| Value::from(v.to_vec());
+    let mut map = Map::new();
+    let (r, v, w) = (
+        &state.base_position,
+        &state.base_velocity,
+        &state.base_angular_velocity,
+    );
+    match model.root() {
+        Root::Free => {
+            let q = state.base_orientation.quaternion();
+            map.insert("base_position".into(), list(r.as_slice()));
+            map.insert("base_quaternion".into(), list(&[q.w, q.i, q.j, q.k]));
+        }
+        Root::Planar => {
+            let a = state.base_rotation();
+            map.insert("base_position".into(), list(&[r.x, r.y]));
+            map.insert("base_yaw".into(), Value::from(a[(1, 0)].atan2(a[(0, 0)])));
+        }
+        Root::Fixed => {}
+    }
+    map.insert("q".into(), list(state.q.as_slice()));
+    match model.root() {
+        Root::Free => {
+            map.insert("base_velocity".into(), list(v.as_slice()));
+            map.insert("base_angular_velocity".into(), list(w.as_slice()));
+        }
+        Root::Planar => {
+            map.insert("base_velocity".into(), list(&[v.x, v.y]));
+            map.insert("base_yaw_rate".into(), Value::from(w.z));
+        }
+        Root::Fixed => {}
+    }
+    map.insert("qd".into(), list(state.qd.as_slice()));
+    Value::Object(map)
+}

@@ -99,7 +99,7 @@ impl<'a, L: RateLaw<FlexibleBaseModel<'a>, Snapshot>> RateTracking<L> {
         h: f64,
         plus: bool,
     ) -> Result<(), FlexError> {
-        advance_state(&snap.state, h, &mut self.probe_state);
+        advance_state(fb.model(), &snap.state, h, &mut self.probe_state);
         self.probe
             .update_from_state(fb, snap.t + h, &self.probe_state)?;
         let out = if plus { &mut self.qd_p } else { &mut self.qd_m };
@@ -148,17 +148,34 @@ impl<'a, L: RateLaw<FlexibleBaseModel<'a>, Snapshot>> TorqueLaw<FlexibleBaseMode
     }
 }
 
-/// `out` = `s` advanced by `h` along its velocity: q + h q̇, r_b + h v_b,
-/// Q_b ← exp(h ω_b) ⊗ Q_b; velocities copied. No allocation.
-pub fn advance_state(s: &State, h: f64, out: &mut State) {
+/// `out` = `s` of `model` advanced by `h` along its velocity: q ⊕ h q̇
+/// (q + h q̇ with one coordinate per joint; a multi-DoF joint along its
+/// manifold, `JointKind::integrate`), r_b + h v_b, Q_b ← exp(h ω_b) ⊗ Q_b;
+/// velocities copied. No allocation.
+pub fn advance_state(model: &Model, s: &State, h: f64, out: &mut State) {
     out.base_position = s.base_position + s.base_velocity * h;
     out.base_orientation =
         UnitQuaternion::from_scaled_axis(s.base_angular_velocity * h) * s.base_orientation;
     out.base_velocity = s.base_velocity;
     out.base_angular_velocity = s.base_angular_velocity;
-    for k in 0..s.q.len() {
-        out.q[k] = s.q[k] + h * s.qd[k];
-        out.qd[k] = s.qd[k];
+    out.qd.copy_from(&s.qd);
+    if model.all_single_dof() {
+        for k in 0..s.q.len() {
+            out.q[k] = s.q[k] + h * s.qd[k];
+        }
+        return;
+    }
+    let mut step = [0.0; 6];
+    for jm in &model.joint_models()[1..] {
+        let (q, nv) = (jm.idx_q..jm.idx_q + jm.nq(), jm.nv());
+        for (x, v) in step.iter_mut().zip(jm.v(s.qd.as_slice())) {
+            *x = h * v;
+        }
+        jm.kind.integrate(
+            &s.q.as_slice()[q.clone()],
+            &step[..nv],
+            &mut out.q.as_mut_slice()[q],
+        );
     }
 }
 

@@ -31,8 +31,13 @@
 //!   exactly zero).
 //!
 //! The state is the second-order floating-base layout of the dynamics crate,
-//! `y = [r_b, Q_b, q, v_b, ω_b, q̇]` (13 + 2n), so the integrators, the
-//! simulator and its recording apply unchanged.
+//! `y = [r_b, Q_b, q, v_b, ω_b, q̇]` (13 + n_q + n_v; 13 + 2n with one
+//! coordinate per joint), integrated on each joint's manifold (a spherical
+//! or floating joint's quaternion stays unit; docs/CONVENTIONS.md, *Joint
+//! model and coordinates*), so the integrators, the simulator and its
+//! recording apply unchanged. A passive inner joint (planar, floating)
+//! gets the torque the law gives it (zero for the passive law); the laws
+//! built on the reaction null space refuse it by name.
 //!
 //! # Energy
 //!
@@ -43,7 +48,7 @@
 use nalgebra::{DMatrix, DVector, Matrix6, Matrix6xX, Vector3, Vector6};
 use spacearm_dynamics::integrate::{
     floating_base_configuration_rate, normalize_base_quaternion, pack_state, unpack_state,
-    OdeSystem,
+    OdeSystem, RobotManifold,
 };
 use spacearm_dynamics::simulate::{
     check_layout, momentum_and_energy, robot_joint_names, validate_robot_state, SimulatedSystem,
@@ -104,16 +109,6 @@ impl<'a> FlexibleBaseModel<'a> {
         initial
             .validate(model)
             .map_err(|e| FlexError::BadSetting(e.to_string()))?;
-        if let Some(jm) = model.joint_models()[1..].iter().position(|jm| jm.nv() != 1) {
-            let j = &model.joints()[jm];
-            return Err(FlexError::BadSetting(format!(
-                "joint `{}` ({}) has {} velocity coordinates: the flexible base takes arms \
-                 whose joints have one degree of freedom each",
-                j.name,
-                j.kind.type_name(j.continuous),
-                j.kind.nv()
-            )));
-        }
         let rest = match params.rest() {
             Some(p) => RestPose::from_pose(p),
             None => RestPose::from_base(initial.base_position, initial.base_orientation),
@@ -155,7 +150,7 @@ impl<'a> FlexibleBaseModel<'a> {
         self.model
     }
 
-    /// n, the number of joints.
+    /// n (n_v), the number of joint velocity coordinates.
     pub fn dof(&self) -> usize {
         self.model.dof()
     }
@@ -235,10 +230,10 @@ impl<'a> FlexibleBaseModel<'a> {
         q: &DVector<f64>,
         delta_x_b: &RestDisplacement,
     ) -> Result<State, FlexError> {
-        if q.len() != self.dof() {
+        if q.len() != self.model.nq() {
             return Err(FlexError::Length {
                 field: "q",
-                expected: self.dof(),
+                expected: self.model.nq(),
                 got: q.len(),
             });
         }
@@ -314,11 +309,11 @@ impl Snapshot {
         t: f64,
         y: &[f64],
     ) -> Result<(), FlexError> {
-        let n = fb.dof();
-        if y.len() != 13 + 2 * n {
+        let dim = 13 + fb.model().nq() + fb.model().nv();
+        if y.len() != dim {
             return Err(FlexError::Length {
                 field: "y",
-                expected: 13 + 2 * n,
+                expected: dim,
                 got: y.len(),
             });
         }

@@ -125,11 +125,11 @@ impl<'a, C: TorqueLaw<FlexibleBaseModel<'a>, Snapshot>> FlexibleBaseSystem<'a, C
         &self.nu_dot
     }
 
-    /// The flat state (second-order layout, 13 + 2n) of `state`, after
-    /// checking it against the mask.
+    /// The flat state (second-order layout, 13 + n_q + n_v) of `state`,
+    /// after checking it against the mask.
     pub fn initial_vector(&self, state: &State) -> Result<Vec<f64>, FlexError> {
         self.fb.check_state(state)?;
-        let mut y = vec![0.0; 13 + 2 * self.fb.dof()];
+        let mut y = vec![0.0; self.dim()];
         pack_state(state, &mut y);
         Ok(y)
     }
@@ -173,26 +173,39 @@ impl<'a, C: TorqueLaw<FlexibleBaseModel<'a>, Snapshot>> FlexibleBaseSystem<'a, C
     }
 }
 
+impl<'a, C> FlexibleBaseSystem<'a, C> {
+    /// The robot's configuration manifold (each joint's, the base's SE(3)),
+    /// second order.
+    fn manifold(&self) -> RobotManifold<'_> {
+        RobotManifold {
+            model: self.fb.model(),
+            second_order: true,
+        }
+    }
+}
+
 impl<'a, C: TorqueLaw<FlexibleBaseModel<'a>, Snapshot>> OdeSystem for FlexibleBaseSystem<'a, C> {
     fn dim(&self) -> usize {
-        13 + 2 * self.fb.dof()
+        13 + self.fb.model().nq() + self.fb.model().nv()
     }
 
     fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), DynamicsError> {
-        let n = self.fb.dof();
-        if dy.len() != 13 + 2 * n {
+        let model = self.fb.model();
+        let (c, ct) = (7 + model.nq(), 7 + model.nv());
+        if dy.len() != self.tangent_dim() {
             return Err(DynamicsError::Length {
                 field: "dy",
-                expected: 13 + 2 * n,
+                expected: self.tangent_dim(),
                 got: dy.len(),
             });
         }
         self.evaluate(t, y).map_err(|e| e.into_dynamics(t))?;
-        let (x, v) = y.split_at(7 + n);
-        floating_base_configuration_rate(x, v, &mut dy[..7 + n]);
-        dy[7 + n..].copy_from_slice(self.nu_dot.as_slice());
+        floating_base_configuration_rate(&y[..c], &y[c..], &mut dy[..ct]);
+        dy[ct..].copy_from_slice(self.nu_dot.as_slice());
         Ok(())
     }
+
+    spacearm_dynamics::robot_manifold_methods!();
 
     fn normalize(&self, y: &mut [f64]) {
         normalize_base_quaternion(y);
@@ -202,8 +215,7 @@ impl<'a, C: TorqueLaw<FlexibleBaseModel<'a>, Snapshot>> OdeSystem for FlexibleBa
         }
         // Project the base twist back onto the allowed directions (removes
         // round-off only: the dynamics keeps it there).
-        let n = self.fb.dof();
-        let o = 7 + n;
+        let o = 7 + self.fb.model().nq();
         let mut w = Vector6::zeros();
         for k in 0..6 {
             w[k] = y[o + k];
@@ -221,7 +233,7 @@ impl<'a, C: TorqueLaw<FlexibleBaseModel<'a>, Snapshot>> OdeSystem for FlexibleBa
     }
 
     fn configuration_len(&self) -> Option<usize> {
-        Some(7 + self.fb.dof())
+        Some(7 + self.fb.model().nq())
     }
 }
 
@@ -259,6 +271,10 @@ impl<'a, C: TorqueLaw<FlexibleBaseModel<'a>, Snapshot>> SimulatedSystem
 
     fn joint_names(&self) -> Vec<String> {
         robot_joint_names(self.fb.model())
+    }
+
+    fn velocity_names(&self) -> Vec<String> {
+        spacearm_dynamics::simulate::robot_velocity_names(self.fb.model())
     }
 
     fn momentum_and_energy(
