@@ -152,8 +152,7 @@ fn the_momentum_distribution_refuses_a_spherical_joint_by_name() {
         safe,
         1.0,
     )
-    .err()
-    .expect("refused");
+    .expect_err("refused");
     let text = e.to_string();
     assert!(
         matches!(e, spacearm_capture::CaptureError::BadSetting(_)),

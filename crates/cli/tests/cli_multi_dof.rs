@@ -138,16 +138,18 @@ fn simulate_round_trips_a_multi_dof_state_through_state_json() {
     assert_eq!(first_row.len(), header.len());
     // view animates it.
     let page = dir.path("view.html");
+    let csv_path = dir.path("whole").join("trajectory.csv");
     let args = [
         "view",
         &u,
         "--trajectory",
-        dir.path("whole").join("trajectory.csv").to_str().unwrap(),
+        csv_path.to_str().unwrap(),
         "--out",
         page.to_str().unwrap(),
     ];
+    // (Its only message: the URDF has no visual geometry.)
     let o = spacearm(&args);
-    stdout_ok(&args, &o);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(std::fs::metadata(&page).unwrap().len() > 10_000);
 }
 

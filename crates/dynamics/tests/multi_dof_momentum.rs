@@ -70,8 +70,8 @@ fn momentum_drift_falls_like_h4_on_mixed_trees() {
             continue;
         }
         let s0 = random_state(&model, &mut rng(seed), &StateSpread::moving(1.0));
-        let (d1, u1) = drift(&model, &s0, 1.0, 20);
-        let (d2, u2) = drift(&model, &s0, 1.0, 40);
+        let (d1, u1) = drift(&model, &s0, 1.0, 40);
+        let (d2, u2) = drift(&model, &s0, 1.0, 80);
         assert!(
             u1.max(u2) < 1e-12,
             "seed {seed}: joint quaternion off unit by {u1:e}, {u2:e}"

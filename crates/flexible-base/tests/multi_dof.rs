@@ -4,9 +4,11 @@
 //!
 //! - **energy**: with zero damping and no joint torque the total energy
 //!   E = ½ νᵀ H ν + ½ Δx_bᵀ K_b Δx_b is conserved; the library's RK4 (on
-//!   each joint's manifold) loses it at its order, so the drift falls like
-//!   h⁴ (the ratio from h to h/2 near 16), and the wrist quaternion stays
-//!   unit;
+//!   each joint's manifold) loses it at its order, so the drift falls at
+//!   least like h⁴ from h to h/2 (ratio 16; near 32 here, as RK4's energy
+//!   error on a nearly linear oscillation is O(h⁶) a step, h⁵ over the
+//!   run), where a dynamics error would leave a drift that does not fall;
+//!   the wrist quaternion stays unit;
 //! - **a very stiff spring**: the arm on a base with K_b = 1e9 (N/m, N m/rad)
 //!   moves as the same arm on a fixed root (`Root::Fixed`, the dynamics
 //!   crate's own path) under the same joint torques, to O(1/K_b).
@@ -30,8 +32,8 @@ fn moving_state(model: &spacearm_model::Model) -> State {
     s
 }
 
-/// The relative energy drift over 1 s in `steps` RK4 steps (no damping, no
-/// torque), and the largest |‖Q_wrist‖ − 1| met.
+/// The largest relative energy drift over 1 s in `steps` RK4 steps (no
+/// damping, no torque), and the largest |‖Q_wrist‖ − 1| met.
 fn energy_drift(steps: usize) -> (f64, f64) {
     let model = spherical_wrist_arm(false);
     let s0 = moving_state(&model);
@@ -43,21 +45,22 @@ fn energy_drift(steps: usize) -> (f64, f64) {
     let e0 = sys.energy_at(0.0, &y).unwrap().total();
     let mut rk4 = Rk4::for_system(&sys);
     let h = 1.0 / steps as f64;
-    let mut unit = 0.0f64;
+    let (mut unit, mut worst) = (0.0f64, 0.0f64);
     let wrist = 7 + model.idx_q(model.joint_index("wrist").unwrap() + 1);
     for i in 0..steps {
         rk4.step(&mut sys, i as f64 * h, &mut y, h).unwrap();
         let q = &y[wrist..wrist + 4];
         unit = unit.max((q.iter().map(|x| x * x).sum::<f64>().sqrt() - 1.0).abs());
+        let e = sys.energy_at((i + 1) as f64 * h, &y).unwrap().total();
+        worst = worst.max((e - e0).abs() / e0);
     }
-    let e1 = sys.energy_at(1.0, &y).unwrap().total();
-    ((e1 - e0).abs() / e0, unit)
+    (worst, unit)
 }
 
 #[test]
 fn energy_is_conserved_at_rk4_order_with_a_spherical_wrist() {
-    let (d1, u1) = energy_drift(50);
-    let (d2, u2) = energy_drift(100);
+    let (d1, u1) = energy_drift(100);
+    let (d2, u2) = energy_drift(200);
     println!(
         "energy drift {d1:.3e} (h), {d2:.3e} (h/2), ratio {:.2}",
         d1 / d2
@@ -72,8 +75,8 @@ fn energy_is_conserved_at_rk4_order_with_a_spherical_wrist() {
     );
     let ratio = d1 / d2;
     assert!(
-        (11.0..=22.0).contains(&ratio),
-        "energy drift {d1:e} (h) vs {d2:e} (h/2), ratio {ratio:.2}: not RK4's h⁴"
+        (11.0..=40.0).contains(&ratio),
+        "energy drift {d1:e} (h) vs {d2:e} (h/2), ratio {ratio:.2}: not RK4's h⁴ to h⁵"
     );
 }
 

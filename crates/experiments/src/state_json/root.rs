@@ -121,50 +121,6 @@ pub(super) fn base(
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use spacearm_model::{LoadOptions, Model, Root};
-
-    fn model(root: Root) -> Model {
-        let path = spacearm_test_support::robots::workspace_root().join("robots/planar_2link.urdf");
-        Model::from_urdf_file_with(path, &LoadOptions::default().root(root)).unwrap()
-    }
-
-    #[test]
-    fn planar_fields_set_the_plane_and_others_are_refused() {
-        let m = model(Root::Planar);
-        let s = super::super::parse(
-            r#"{"base_position": [1, 2], "base_yaw": 0.5, "base_velocity": [0.1, 0.2], "base_yaw_rate": 0.3}"#,
-            &m,
-        )
-        .unwrap();
-        assert_eq!(s.state.base_position, nalgebra::Vector3::new(1.0, 2.0, 0.0));
-        assert!((s.state.base_orientation.angle() - 0.5).abs() < 1e-15);
-        assert_eq!(
-            s.state.base_angular_velocity,
-            nalgebra::Vector3::new(0.0, 0.0, 0.3)
-        );
-        for bad in [
-            r#"{"base_quaternion": [1, 0, 0, 0]}"#,
-            r#"{"base_angular_velocity": [0, 0, 1]}"#,
-            r#"{"base_position": [1, 2, 3]}"#,
-        ] {
-            let e = super::super::parse(bad, &m).unwrap_err().to_string();
-            assert!(e.contains("base_") && !e.contains('\n'), "{bad}: {e}");
-        }
-        let fixed = model(Root::Fixed);
-        let e = super::super::parse(r#"{"base_yaw": 1}"#, &fixed)
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("`base_yaw`") && e.contains("fixed"), "{e}");
-        let free = model(Root::Free);
-        let e = super::super::parse(r#"{"base_yaw_rate": 1}"#, &free)
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("`base_yaw_rate`") && e.contains("free"), "{e}");
-    }
-}
-
 /// `state` as a STATE.json object for `model`'s root, which [`super::parse`]
 /// reads back to the same numbers (shortest round-trip floats): on a free
 /// root `base_position`, `base_quaternion`, `q`, `base_velocity`,
@@ -207,4 +163,48 @@ pub fn to_value(model: &Model, state: &spacearm_kinematics::State) -> Value {
     }
     map.insert("qd".into(), list(state.qd.as_slice()));
     Value::Object(map)
+}
+
+#[cfg(test)]
+mod tests {
+    use spacearm_model::{LoadOptions, Model, Root};
+
+    fn model(root: Root) -> Model {
+        let path = spacearm_test_support::robots::workspace_root().join("robots/planar_2link.urdf");
+        Model::from_urdf_file_with(path, &LoadOptions::default().root(root)).unwrap()
+    }
+
+    #[test]
+    fn planar_fields_set_the_plane_and_others_are_refused() {
+        let m = model(Root::Planar);
+        let s = super::super::parse(
+            r#"{"base_position": [1, 2], "base_yaw": 0.5, "base_velocity": [0.1, 0.2], "base_yaw_rate": 0.3}"#,
+            &m,
+        )
+        .unwrap();
+        assert_eq!(s.state.base_position, nalgebra::Vector3::new(1.0, 2.0, 0.0));
+        assert!((s.state.base_orientation.angle() - 0.5).abs() < 1e-15);
+        assert_eq!(
+            s.state.base_angular_velocity,
+            nalgebra::Vector3::new(0.0, 0.0, 0.3)
+        );
+        for bad in [
+            r#"{"base_quaternion": [1, 0, 0, 0]}"#,
+            r#"{"base_angular_velocity": [0, 0, 1]}"#,
+            r#"{"base_position": [1, 2, 3]}"#,
+        ] {
+            let e = super::super::parse(bad, &m).unwrap_err().to_string();
+            assert!(e.contains("base_") && !e.contains('\n'), "{bad}: {e}");
+        }
+        let fixed = model(Root::Fixed);
+        let e = super::super::parse(r#"{"base_yaw": 1}"#, &fixed)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("`base_yaw`") && e.contains("fixed"), "{e}");
+        let free = model(Root::Free);
+        let e = super::super::parse(r#"{"base_yaw_rate": 1}"#, &free)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("`base_yaw_rate`") && e.contains("free"), "{e}");
+    }
 }
