@@ -37,12 +37,18 @@
 //! first) are one loop over contiguous memory per column, writing
 //! straight into the column-major results; on a serial chain the strict
 //! ancestors' rows are contiguous too. H is filled on and below its
-//! diagonal and mirrored. Forward dynamics runs the same passes once at
-//! ν̇ = 0 (H), takes ν̇ from the articulated-body pass (the simulator's
-//! bits), moves the passes' accelerations and subtree forces to that ν̇
-//! (a_i += J_i ν̇, and F_j by the subtree's I^c S ν̇), and factors
-//! H = L D Lᵀ for H⁻¹ and the products −H⁻¹ ∂τ/∂(x, ν) (dense.rs: padded four-row blocks and 4×4
-//! register tiles) — no second set of passes.
+//! diagonal and mirrored. Forward dynamics takes ν̇ from [`crate::aba`]
+//! (the simulator's bits), runs the passes once at that ν̇ — on a tree of
+//! 1-DoF joints from ABA's own placements, columns, twists and
+//! accelerations, so only each body's terms are computed — and turns H
+//! into −H⁻¹ by symmetric Gauss–Jordan sweeps (dense.rs: d³ multiply-adds
+//! on panels of four rows, no triangular factors), which gives H⁻¹ by a
+//! negation and −H⁻¹ ∂τ/∂(x, ν) as one run of 4×4 register tiles over the
+//! columns of both (the δr_b and v_b columns, zero, skipped) — no second
+//! set of passes. Both kernels are compiled twice from one source, the
+//! baseline and an AVX2 build chosen by [`crate::simd::Isa`]'s one CPU
+//! check (the dense steps over [`crate::simd::Lanes`]: two lanes or four),
+//! the same operations in the same order on each, so the same bits.
 
 mod aba;
 mod dense;

@@ -444,6 +444,9 @@ pub(crate) fn inertia_rows(model: &Model, data: &mut DerivativesData, h: &mut DM
         ..
     } = data;
     let rows = &mut rows[..ROWS * d];
+    let nb = model.nbodies();
+    let (ic, p, m, sub_end) = (&ic[..nb], &p[..nb], &m[..nb], &sub_end[..nb]);
+    let (s, owner) = (&s[..d], &owner[..d]);
     for c in 6..d {
         let j = owner[c];
         let sc = s[c];
@@ -528,6 +531,29 @@ pub(crate) fn sweep(
     } = data;
     let chain = *chain;
     let rows = &rows[..ROWS * d];
+    // Every slice cut to its length once (body-indexed to nb, column-
+    // indexed to d): one bounds check per index instead of one per array.
+    let nb = model.nbodies();
+    let parents = &parents[..nb];
+    let (x, v, a, ic, f, p, m, sub_end) = (
+        &x[..nb],
+        &v[..nb],
+        &a[..nb],
+        &ic[..nb],
+        &f[..nb],
+        &p[..nb],
+        &m[..nb],
+        &sub_end[..nb],
+    );
+    let (s, owner, u, z, psi, g, k) = (
+        &s[..d],
+        &owner[..d],
+        &mut u[..d],
+        &mut z[..d],
+        &mut psi[..d],
+        &mut g[..d],
+        &mut k[..d],
+    );
     let (v0, a0) = (v[0], a[0]);
     for c in 3..d {
         let j = owner[c];
