@@ -447,8 +447,9 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
         check(status);
     } else if (!strcmp(cmd, "discrete") || !strcmp(cmd, "flex_discrete")) {
         /* [y_next, A, B] = spacearm_mex('discrete' | 'flex_discrete', handle, y, tau, h, method) */
-        size_t nt = 12 + 2 * n;
         int flex = !strcmp(cmd, "flex_discrete");
+        /* the step's tangent: the root's 2 nnu, or the flexible base's (its free directions) */
+        size_t nt = flex ? spacearm_flexible_base_step_tangent_dim(s->flex) : 2 * nnu;
         double *am = NULL, *bm = NULL;
         need(nrhs, 6, "spacearm_mex('discrete', handle, y, tau, h, method)");
         if (flex && !s->flex)

@@ -191,16 +191,18 @@ classdef Model < handle
     end
     function [y1, A, B] = discrete_step(obj, y, tau, dt, method)
       % One discrete step of the free-floating robot (the Simulator's step,
-      % spacearm_dynamics::discrete) and its tangent derivatives A =
-      % dx1/dx0 ((12 + 2 nv)^2, tangent [dr_b; dtheta_b; dq; dv_b; dw_b;
-      % dqd], dtheta_b world, on the left) and B = dx1/dtau; method 'rk4'
-      % (default) or 'semi-implicit'. Free root.
+      % spacearm_dynamics::discrete) from y = [x; nu_r] and its tangent
+      % derivatives A = dx1/dx0 ((2 nnu)^2, the root's tangent: free
+      % [dr_b; dtheta_b; dq; dv_b; dw_b; dqd], dtheta_b world, on the
+      % left; planar [dx; dy; dpsi; dq; ...]) and B = dx1/dtau; method
+      % 'rk4' (default) or 'semi-implicit'.
       if nargin < 5, method = 'rk4'; end
       [y1, A, B] = obj.discrete_call('discrete', y, tau, dt, method, nargout);
     end
     function [y1, A, B] = flex_discrete_step(obj, y, tau, dt, method)
       % As discrete_step, on the flexible base of set_flexible_base (its
-      % spring-damper a base wrench of the state; an unmasked base).
+      % spring-damper a base wrench of the state); on a masked base the
+      % tangent is the free directions' only, [ds; dq; dsd; dqd].
       if nargin < 5, method = 'rk4'; end
       [y1, A, B] = obj.discrete_call('flex_discrete', y, tau, dt, method, nargout);
     end

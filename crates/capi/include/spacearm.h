@@ -195,15 +195,18 @@ int32_t spacearm_eval_derivative(SpacearmWorkspace *workspace,
 
 // One discrete step of the torque-driven free-floating robot
 // (`spacearm_dynamics::discrete`, the step the Simulator takes) and its
-// tangent derivatives, for planners and estimators: from `y` = [r_b; Q_b;
-// q; v_b; ω_b; q̇] (`y_len` = 13 + nq + nv) under the joint torques `tau`
-// (nv) held for `h` s, with the workspace's gravity and external
-// wrenches, `method` `SPACEARM_STEP_RK4` or
-// `SPACEARM_STEP_SEMI_IMPLICIT_EULER`, into `y_next` (`y_len`); `a` =
-// ∂x_{k+1}/∂x_k (nt × nt, nt = 12 + 2 nv, the tangent [δr_b; δθ_b (world,
-// left); δq; δv_b; δω_b; δq̇]) and `b` = ∂x_{k+1}/∂τ (nt × nv), both
-// column-major, each null when not wanted. Free root, one-coordinate
-// joints. Allocates (the step's buffers).
+// tangent derivatives, for planners and estimators: from `y` = [x; ν_r]
+// = [r_b; Q_b; q; ν_r] (`y_len` = 7 + nq + nnu, the layout of
+// `spacearm_free_floating_step`; on the free root [r_b; Q_b; q; v_b; ω_b;
+// q̇]) under the joint torques `tau` (nv) held for `h` s, with the
+// workspace's gravity and external wrenches, `method`
+// `SPACEARM_STEP_RK4` or `SPACEARM_STEP_SEMI_IMPLICIT_EULER`, into
+// `y_next` (`y_len`); `a` = ∂x_{k+1}/∂x_k (nt × nt, nt = 2 nnu = 2 (m_b +
+// nv), the root's tangent [δs; δq; δṡ; δq̇]: on the free root [δr_b; δθ_b
+// (world, left); δq; δv_b; δω_b; δq̇], on a planar one [δx; δy; δψ; δq;
+// δẋ; δẏ; δψ̇; δq̇], world; δq each joint's local tangent, nv entries) and
+// `b` = ∂x_{k+1}/∂τ (nt × nv), both column-major, each null when not
+// wanted. Allocates (the step's buffers).
 int32_t spacearm_discrete_step(SpacearmWorkspace *workspace,
                                int32_t method,
                                const double *y,
@@ -251,6 +254,11 @@ int32_t spacearm_flexible_base_step(SpacearmFlexibleBase *flex,
                                     const double *tau,
                                     size_t tau_len,
                                     double h);
+
+// nt, the tangent length of `spacearm_flexible_base_discrete_step`'s A
+// and B: 12 + 2 nv for an unmasked base, 2 (m + nv) on a mask with m free
+// directions (0 for a null handle).
+size_t spacearm_flexible_base_step_tangent_dim(const SpacearmFlexibleBase *flex);
 
 // One discrete step of the robot on its flexible base
 // (`FlexibleBaseModel::step_model`: the free-floating step with the

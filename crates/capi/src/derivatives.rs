@@ -22,7 +22,7 @@ use spacearm_kinematics::Acceleration;
 
 use crate::error::Error;
 use crate::ffi::{input, optional, optional_output, text};
-use crate::query::with_free_ws;
+use crate::query::{with_free_ws, with_ws};
 use crate::workspace::SpacearmWorkspace;
 
 /// The derivative kernels' workspace and results (one per C workspace).
@@ -242,15 +242,18 @@ pub const SPACEARM_STEP_SEMI_IMPLICIT_EULER: i32 = 1;
 
 /// One discrete step of the torque-driven free-floating robot
 /// (`spacearm_dynamics::discrete`, the step the Simulator takes) and its
-/// tangent derivatives, for planners and estimators: from `y` = [r_b; Q_b;
-/// q; v_b; ω_b; q̇] (`y_len` = 13 + nq + nv) under the joint torques `tau`
-/// (nv) held for `h` s, with the workspace's gravity and external
-/// wrenches, `method` `SPACEARM_STEP_RK4` or
-/// `SPACEARM_STEP_SEMI_IMPLICIT_EULER`, into `y_next` (`y_len`); `a` =
-/// ∂x_{k+1}/∂x_k (nt × nt, nt = 12 + 2 nv, the tangent [δr_b; δθ_b (world,
-/// left); δq; δv_b; δω_b; δq̇]) and `b` = ∂x_{k+1}/∂τ (nt × nv), both
-/// column-major, each null when not wanted. Free root, one-coordinate
-/// joints. Allocates (the step's buffers).
+/// tangent derivatives, for planners and estimators: from `y` = [x; ν_r]
+/// = [r_b; Q_b; q; ν_r] (`y_len` = 7 + nq + nnu, the layout of
+/// `spacearm_free_floating_step`; on the free root [r_b; Q_b; q; v_b; ω_b;
+/// q̇]) under the joint torques `tau` (nv) held for `h` s, with the
+/// workspace's gravity and external wrenches, `method`
+/// `SPACEARM_STEP_RK4` or `SPACEARM_STEP_SEMI_IMPLICIT_EULER`, into
+/// `y_next` (`y_len`); `a` = ∂x_{k+1}/∂x_k (nt × nt, nt = 2 nnu = 2 (m_b +
+/// nv), the root's tangent [δs; δq; δṡ; δq̇]: on the free root [δr_b; δθ_b
+/// (world, left); δq; δv_b; δω_b; δq̇], on a planar one [δx; δy; δψ; δq;
+/// δẋ; δẏ; δψ̇; δq̇], world; δq each joint's local tangent, nv entries) and
+/// `b` = ∂x_{k+1}/∂τ (nt × nv), both column-major, each null when not
+/// wanted. Allocates (the step's buffers).
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn spacearm_discrete_step(
@@ -268,7 +271,7 @@ pub unsafe extern "C" fn spacearm_discrete_step(
     b: *mut f64,
     b_len: usize,
 ) -> i32 {
-    with_free_ws("spacearm_discrete_step", workspace, |ws, _| {
+    with_ws("spacearm_discrete_step", workspace, |ws, _| {
         let model = std::sync::Arc::clone(&ws.model);
         let fail = |e: spacearm_dynamics::DynamicsError| Error::compute("the discrete step")(&e);
         let mut sys = FreeFloatingStep::new(&model)
@@ -325,9 +328,14 @@ pub(crate) unsafe fn discrete_step(
             )))
         }
     };
-    let n = model.nv();
-    let len = 13 + model.nq() + n;
-    // The step's tangent: 12 + 2 nv, or 2 (m + nv) on a masked flexible base.
+    let (nq, n) = (model.nq(), model.nv());
+    // y = [x; ν_r] (the workspace's layout; ν_r = ν on the free root and
+    // on a flexible base) against the library's flat [x; ν], ν = P ν_r.
+    let root = model.root();
+    let mb = root.nbase();
+    let (c, len) = (7 + nq, 7 + nq + mb + n);
+    // The step's tangent: 2 (m_b + nv) on a root, 2 (m + nv) on a masked
+    // flexible base (12 + 2 nv unmasked).
     let nt = spacearm_dynamics::discrete::StepModel::tangent_dim(sys);
     let y = unsafe { input(io.y, io.y_len, len, "y") }?;
     let tau = unsafe { input(io.tau, io.tau_len, n, "tau") }?;
@@ -335,15 +343,25 @@ pub(crate) unsafe fn discrete_step(
     let a = unsafe { optional_output(io.a, io.a_len, nt * nt, "a") }?;
     let b = unsafe { optional_output(io.b, io.b_len, nt * n, "b") }?;
     crate::workspace::check_step(io.h)?;
+    let mut full = vec![0.0; 13 + nq + n];
+    full[..c].copy_from_slice(&y[..c]);
+    full[c..c + 6].copy_from_slice(&root.expand_base(&y[c..c + mb]));
+    full[c + 6..].copy_from_slice(&y[c + mb..]);
+    let mut full_next = vec![0.0; full.len()];
     let fail = |e: spacearm_dynamics::DynamicsError| Error::compute("the discrete step")(&e);
     let mut step = DiscreteStep::new(sys, method);
     if a.is_none() && b.is_none() {
-        return step.step(sys, y, tau, io.h, next).map_err(fail);
+        step.step(sys, &full, tau, io.h, &mut full_next)
+            .map_err(fail)?;
+    } else {
+        let (mut am, mut bm) = (DMatrix::zeros(nt, nt), DMatrix::zeros(nt, n));
+        step.derivatives(sys, &full, tau, io.h, &mut full_next, &mut am, &mut bm)
+            .map_err(fail)?;
+        put(a, &am);
+        put(b, &bm);
     }
-    let (mut am, mut bm) = (DMatrix::zeros(nt, nt), DMatrix::zeros(nt, n));
-    step.derivatives(sys, y, tau, io.h, next, &mut am, &mut bm)
-        .map_err(fail)?;
-    put(a, &am);
-    put(b, &bm);
+    next[..c].copy_from_slice(&full_next[..c]);
+    root.select_base(&full_next[c..c + 6], &mut next[c..c + mb]);
+    next[c + mb..].copy_from_slice(&full_next[c + 6..]);
     Ok(())
 }

@@ -166,6 +166,24 @@ pub unsafe extern "C" fn spacearm_flexible_base_step(
     })
 }
 
+/// nt, the tangent length of `spacearm_flexible_base_discrete_step`'s A
+/// and B: 12 + 2 nv for an unmasked base, 2 (m + nv) on a mask with m free
+/// directions (0 for a null handle).
+#[no_mangle]
+pub unsafe extern "C" fn spacearm_flexible_base_step_tangent_dim(
+    flex: *const SpacearmFlexibleBase,
+) -> usize {
+    if flex.is_null() {
+        return 0;
+    }
+    let fx = unsafe { &*flex };
+    let m = match fx.base.method() {
+        spacearm_flexible_base::ForwardMethod::Reduced => fx.base.mask().indices().count(),
+        _ => 6,
+    };
+    2 * (m + fx.model.nv())
+}
+
 /// One discrete step of the robot on its flexible base
 /// (`FlexibleBaseModel::step_model`: the free-floating step with the
 /// spring-damper as a base wrench of the state) and its tangent

@@ -254,3 +254,124 @@ fn the_flexible_base_discrete_step_is_its_step_and_b_its_difference() {
         spacearm_model_free(m);
     }
 }
+
+/// On a planar root `spacearm_discrete_step` takes y = [x; ν_r] (the
+/// workspace's layout): its step is `spacearm_free_floating_step`'s, and
+/// A, B are in the root's tangent [δx; δy; δψ; δq; δẋ; δẏ; δψ̇; δq̇] (nt =
+/// 2 nnu) — B and A's ν_r columns against central differences of that
+/// step.
+#[test]
+fn the_discrete_step_on_a_planar_root_is_its_step_in_the_roots_tangent() {
+    let path = CString::new(robot_path("ets7").to_str().unwrap()).unwrap();
+    let planar = CString::new("planar").unwrap();
+    let (mut m, mut ws, mut o) = (null_mut(), null_mut(), null_mut());
+    unsafe {
+        ok(spacearm_options_new(&mut o));
+        ok(spacearm_options_set_root(o, planar.as_ptr()));
+        ok(spacearm_model_from_urdf_file(path.as_ptr(), o, &mut m));
+        spacearm_options_free(o);
+        ok(spacearm_workspace_new(m, &mut ws));
+        let n = spacearm_model_nv(m);
+        let nnu = spacearm_model_nnu(m);
+        assert_eq!(nnu, 3 + n);
+        let nt = 2 * nnu;
+        // x = [r_b; Q_b (yaw 0.4); q], ν_r = [ẋ; ẏ; ψ̇; q̇].
+        let (s, c) = ((0.2f64).sin(), (0.2f64).cos());
+        let mut y = vec![0.1, -0.2, 0.0, c, 0.0, 0.0, s];
+        y.extend((0..n).map(|k| 0.3 * (k as f64 + 1.0).sin()));
+        y.extend([0.05, -0.03, 0.2]);
+        y.extend((0..n).map(|k| 0.4 * (k as f64).cos()));
+        let tau: Vec<f64> = (0..n).map(|k| 0.5 * (k as f64).cos()).collect();
+        let h = 0.01;
+        let step = |y: &[f64], tau: &[f64]| {
+            let mut out = y.to_vec();
+            ok(spacearm_free_floating_step(
+                ws,
+                out.as_mut_ptr(),
+                out.len(),
+                tau.as_ptr(),
+                n,
+                null(),
+                h,
+            ));
+            out
+        };
+        // The root's tangent difference: δx, δy, the yaw difference, the rest.
+        let root_tangent = |a: &[f64], b: &[f64]| {
+            let qa = Quaternion::new(a[3], a[4], a[5], a[6]);
+            let qb = Quaternion::new(b[3], b[4], b[5], b[6]);
+            let d = (qa - qb) * qb.conjugate();
+            let mut t = vec![a[0] - b[0], a[1] - b[1], 2.0 * d.k];
+            t.extend((7..a.len()).map(|k| a[k] - b[k]));
+            t
+        };
+        let mut next = vec![0.0; y.len()];
+        let (mut a, mut b) = (vec![0.0; nt * nt], vec![0.0; nt * n]);
+        for method in [SPACEARM_STEP_RK4, SPACEARM_STEP_SEMI_IMPLICIT_EULER] {
+            ok(spacearm_discrete_step(
+                ws,
+                method,
+                y.as_ptr(),
+                y.len(),
+                tau.as_ptr(),
+                n,
+                h,
+                next.as_mut_ptr(),
+                next.len(),
+                a.as_mut_ptr(),
+                a.len(),
+                b.as_mut_ptr(),
+                b.len(),
+            ));
+        }
+        // The last call was semi-implicit Euler; RK4 again for the comparison.
+        ok(spacearm_discrete_step(
+            ws,
+            SPACEARM_STEP_RK4,
+            y.as_ptr(),
+            y.len(),
+            tau.as_ptr(),
+            n,
+            h,
+            next.as_mut_ptr(),
+            next.len(),
+            a.as_mut_ptr(),
+            a.len(),
+            b.as_mut_ptr(),
+            b.len(),
+        ));
+        let plain = step(&y, &tau);
+        assert!(
+            next == plain,
+            "the planar discrete step is not the workspace's step"
+        );
+        let eps = 1e-6;
+        let scale = |m: &[f64]| m.iter().fold(1e-12f64, |s, x| s.max(x.abs()));
+        let mut worst: f64 = 0.0;
+        for j in 0..n {
+            let (mut up, mut dn) = (tau.clone(), tau.clone());
+            up[j] += eps;
+            dn[j] -= eps;
+            let d = root_tangent(&step(&y, &up), &step(&y, &dn));
+            for i in 0..nt {
+                worst = worst.max((b[i + nt * j] - d[i] / (2.0 * eps)).abs() / scale(&b));
+            }
+        }
+        for j in 0..nnu {
+            let (mut up, mut dn) = (y.clone(), y.clone());
+            up[7 + n + j] += eps;
+            dn[7 + n + j] -= eps;
+            let d = root_tangent(&step(&up, &tau), &step(&dn, &tau));
+            let col = nnu + j;
+            for i in 0..nt {
+                worst = worst.max((a[i + nt * col] - d[i] / (2.0 * eps)).abs() / scale(&a));
+            }
+        }
+        assert!(
+            worst < 1e-7,
+            "planar A/B against finite differences: {worst:e}"
+        );
+        spacearm_workspace_free(ws);
+        spacearm_model_free(m);
+    }
+}
