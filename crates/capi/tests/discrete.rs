@@ -251,6 +251,79 @@ fn the_flexible_base_discrete_step_is_its_step_and_b_its_difference() {
         }
         assert!(worst < 1e-7, "B against finite differences: {worst:e}");
         spacearm_flexible_base_free(fx);
+        // A base that deflects in y only: the tangent [δs_y; δq; δṡ_y; δq̇]
+        // (nt = 2 (1 + n)), the step the flexible base's own.
+        let mask = [0i32, 1, 0, 0, 0, 0];
+        ok(spacearm_flexible_base_new(
+            m,
+            k.as_ptr(),
+            d.as_ptr(),
+            mask.as_ptr(),
+            null(),
+            null(),
+            &mut fx,
+        ));
+        let nt = spacearm_flexible_base_step_tangent_dim(fx);
+        assert_eq!(nt, 2 * (1 + n));
+        let mut y = vec![0.0, 0.01, 0.0, 1.0, 0.0, 0.0, 0.0];
+        y.extend(s.q.iter());
+        y.extend([0.0, 0.05, 0.0, 0.0, 0.0, 0.0]);
+        y.extend(s.qd.iter());
+        let step = |y: &[f64], tau: &[f64]| {
+            let mut out = y.to_vec();
+            ok(spacearm_flexible_base_step(
+                fx,
+                out.as_mut_ptr(),
+                out.len(),
+                tau.as_ptr(),
+                n,
+                h,
+            ));
+            out
+        };
+        let (mut a, mut b) = (vec![0.0; nt * nt], vec![0.0; nt * n]);
+        ok(spacearm_flexible_base_discrete_step(
+            fx,
+            SPACEARM_STEP_RK4,
+            y.as_ptr(),
+            y.len(),
+            tau.as_ptr(),
+            n,
+            h,
+            next.as_mut_ptr(),
+            next.len(),
+            a.as_mut_ptr(),
+            a.len(),
+            b.as_mut_ptr(),
+            b.len(),
+        ));
+        assert!(
+            next == step(&y, &tau),
+            "the masked discrete step is not the base's step"
+        );
+        // The reduced rows of the full tangent difference.
+        let rows: Vec<usize> = [1]
+            .into_iter()
+            .chain(6..6 + n)
+            .chain([6 + n + 1])
+            .chain(12 + n..12 + 2 * n)
+            .collect();
+        let scale = b.iter().fold(1e-12f64, |a, x| a.max(x.abs()));
+        let mut worst: f64 = 0.0;
+        for j in 0..n {
+            let (mut up, mut dn) = (tau.clone(), tau.clone());
+            up[j] += eps;
+            dn[j] -= eps;
+            let t = tangent(&step(&y, &up), &step(&y, &dn), n);
+            for (i, &r) in rows.iter().enumerate() {
+                worst = worst.max((b[i + nt * j] - t[r] / (2.0 * eps)).abs() / scale);
+            }
+        }
+        assert!(
+            worst < 1e-7,
+            "masked B against finite differences: {worst:e}"
+        );
+        spacearm_flexible_base_free(fx);
         spacearm_model_free(m);
     }
 }
