@@ -11,7 +11,11 @@
 //! - `getFrameVelocityDerivatives` (LOCAL), converted by the script to our
 //!   tangent convention (docs/CONVENTIONS.md, *Derivatives*), against
 //!   `kinematics::derivatives::frame_twist_derivative_into` (∂/∂x) and the
-//!   frame Jacobian (∂/∂ν).
+//!   frame Jacobian (∂/∂ν);
+//! - `computeCentroidalDynamicsDerivatives`' dh_dq (with the centroidal
+//!   map and the CoM Jacobian), converted by the script to ∂[P; L]/∂x at
+//!   fixed ν (L about r_b, eval's `dmomentum_dx`), against
+//!   `kinematics::derivatives::momentum_derivative_into`.
 //!
 //! Skipped (counted as ignored, with the reason) without a Python with
 //! `pin` (`SPACEARM_PYTHON`), a failure under `CI=true`
@@ -26,7 +30,10 @@ use common::*;
 use nalgebra::{DMatrix, Matrix3, Matrix6xX, SMatrix, Vector3};
 use serde_json::Value;
 use spacearm_dynamics::{joint_torque_regressor, PARAMETERS_PER_BODY};
-use spacearm_kinematics::derivatives::{frame_pose_derivative_into, frame_twist_derivative_into};
+use spacearm_kinematics::derivatives::{
+    frame_pose_derivative_into, frame_twist_derivative_into, momentum_derivative_into,
+    MomentumDerivativeData,
+};
 use spacearm_kinematics::{forward_velocity, KinematicsData};
 use spacearm_model::FrameId;
 use spacearm_test_support::external::{self, Outcome};
@@ -95,6 +102,7 @@ fn compare() -> Outcome {
     );
     let json: Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     let (mut worst_y, mut worst_dx, mut worst_dnu) = (0.0f64, 0.0f64, 0.0f64);
+    let mut worst_mom = 0.0f64;
     for robot in json["robots"].as_array().unwrap() {
         let model =
             spacearm_model::Model::from_urdf_file(root().join(robot["urdf"].as_str().unwrap()))
@@ -114,6 +122,7 @@ fn compare() -> Outcome {
         let model = &fx.model;
         let nb = model.nbodies();
         let mut kin = KinematicsData::new(model);
+        let mut mom = MomentumDerivativeData::new(model);
         for c in fx.cases() {
             let s = fx.state(c);
             let acc = fx.acceleration(c);
@@ -172,10 +181,16 @@ fn compare() -> Outcome {
             let e = rel(&got, &cols(&mat(&c["dtwist_dnu"])));
             assert!(e < TOL, "{}: ∂V/∂ν off by {e:.3e}", fx.name);
             worst_dnu = worst_dnu.max(e);
+            // The momentum's derivative (eval's dmomentum_dx).
+            momentum_derivative_into(model, &kin, &mut mom, &mut d);
+            let got = DMatrix::from_column_slice(6, d.ncols(), d.as_slice());
+            let e = rel(&got, &cols(&mat(&c["dmomentum_dx"])));
+            assert!(e < TOL, "{}: dmomentum_dx off by {e:.3e}", fx.name);
+            worst_mom = worst_mom.max(e);
         }
     }
     println!(
-        "largest relative errors: torque regressor {worst_y:.2e}, ∂V/∂x {worst_dx:.2e}, ∂V/∂ν {worst_dnu:.2e}"
+        "largest relative errors: torque regressor {worst_y:.2e}, ∂V/∂x {worst_dx:.2e}, ∂V/∂ν {worst_dnu:.2e}, ∂[P; L]/∂x {worst_mom:.2e}"
     );
     external::ran()
 }

@@ -8,7 +8,9 @@ few random states with large velocities: Pinocchio's
 `computeJointTorqueRegressor` with its rows converted to ours (Sᵀ Y_pin,
 docs/CONVENTIONS.md) and the world placement of each of its joint frames
 (the columns' parameters are in those frames; the Rust side rotates them
-into our body frames), and `getFrameVelocityDerivatives` (LOCAL) of the
+into our body frames), `computeCentroidalDynamicsDerivatives`' dh_dq
+converted to ∂[P; L_b]/∂x (below, in `case`), and
+`getFrameVelocityDerivatives` (LOCAL) of the
 last link frame converted to our tangent convention (docs/CONVENTIONS.md,
 *Derivatives*):
 
@@ -79,7 +81,21 @@ def case(rob, rng, k):
     dx = R2 @ (dv_dq @ S + dv_dv @ dS)
     dx[0:3, :] -= skew(Rp @ vl[0:3]) @ Jw
     dx[3:6, :] -= skew(Rp @ vl[3:6]) @ Jw
+    # The momentum's derivative at fixed ν, [P; L about r_b] (world): from
+    # the centroidal momentum h_g = A_g v (world axes, about the CoM c) and
+    # its derivative dh_dq, converted as the twist above, then shifted to
+    # r_b: L_b = L_g + (c − r_b) × P.
+    dh_dq = np.array(pin.computeCentroidalDynamicsDerivatives(m, d, qp, v_pin, a_pin)[0])
+    ag = np.array(pin.computeCentroidalMap(m, d, qp))
+    hg = ag @ v_pin
+    c = np.array(pin.centerOfMass(m, d, qp))
+    jc = np.array(pin.jacobianCenterOfMass(m, d, qp)) @ S
+    dhg = dh_dq @ S + ag @ dS
+    dr = np.zeros((3, 6 + n))
+    dr[:, 0:3] = np.eye(3)
+    dmom = np.vstack([dhg[0:3], dhg[3:6] + skew(c - r_b) @ dhg[0:3] - skew(hg[0:3]) @ (jc - dr)])
     return dict(
+        dmomentum_dx=dmom.tolist(),
         base_position=r_b.tolist(),
         base_quaternion=quat.tolist(),
         **motion_fields(q, nu, nudot, np.zeros(n), g),
