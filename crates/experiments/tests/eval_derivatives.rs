@@ -246,7 +246,7 @@ fn derivative_keys_on_planar_and_fixed_roots_match_differences() {
             let d = idx.len();
             let nb = allowed.len();
             for key in ["dbase_twist_dx", "dgj_qd_dx"] {
-                assert!(!rep.contains_key(key), "{name}: {key} on a non-free root");
+                assert_eq!(rep.contains_key(key), nb > 0, "{name}: {key}");
             }
             assert_eq!(rep.contains_key("dmomentum_dx"), nb > 0, "{name}");
             let h = mat(&rep["H"]);
@@ -329,7 +329,71 @@ fn derivative_keys_on_planar_and_fixed_roots_match_differences() {
             );
             if nb > 0 {
                 check(&name, "dmomentum_dx", &mat(&rep["dmomentum_dx"]), &fdx[4]);
+                let (bt, gj) = root_kinematic_differences(&model, &input, eps);
+                check(&name, "dbase_twist_dx", &mat(&rep["dbase_twist_dx"]), &bt);
+                check(&name, "dgj_qd_dx", &mat(&rep["dgj_qd_dx"]), &gj);
             }
         }
     }
+}
+
+/// Central differences along the planar root's tangent of eq. 7 on the
+/// root (the base rates [ẋ_b; ẏ_b; ψ̇_b] that hold the state's P_x, P_y
+/// and L_z about the world z axis at fixed q̇: H_b,r⁻¹ (h_b − H_bm,r q̇),
+/// h_b = [P_x; P_y; L_Oz − (r_b × P)_z]) and of the hand velocity GJ q̇,
+/// from the report's plain H, momentum and GJ.
+fn root_kinematic_differences(
+    model: &Model,
+    input: &StateFile,
+    eps: f64,
+) -> (DMatrix<f64>, DMatrix<f64>) {
+    let n = model.nv();
+    let idx = model.root_velocity_indices();
+    let r0 = report(model, input, false);
+    let m0 = col(&r0["momentum"]);
+    let b0 = input.state.base_position;
+    let (px, py) = (m0[0], m0[1]);
+    let l_oz = m0[2] + b0.x * py - b0.y * px;
+    let kinematic = |i: &StateFile| {
+        let r = report(model, i, false);
+        let h = mat(&r["H"]);
+        let b = i.state.base_position;
+        let hb = DVector::from_column_slice(&[px, py, l_oz - (b.x * py - b.y * px)]);
+        let rhs = hb - h.view((0, 3), (3, n)) * &i.state.qd;
+        let twist = h
+            .view((0, 0), (3, 3))
+            .into_owned()
+            .lu()
+            .solve(&rhs)
+            .unwrap();
+        (twist, mat(&r["GJ"]) * &i.state.qd)
+    };
+    // At the state, eq. 7's base rates are the state's own.
+    let (t0, _) = kinematic(input);
+    let s = &input.state;
+    let own = [
+        s.base_velocity.x,
+        s.base_velocity.y,
+        s.base_angular_velocity.z,
+    ];
+    for k in 0..3 {
+        assert!(
+            (t0[k] - own[k]).abs() < 1e-9 * t0.amax().max(1.0),
+            "{t0} vs {own:?}"
+        );
+    }
+    let (mut bt, mut gj) = (DMatrix::zeros(3, idx.len()), DMatrix::zeros(6, idx.len()));
+    for (c, &k) in idx.iter().enumerate() {
+        let side = |sign: f64| {
+            let mut dx = vec![0.0; 6 + n];
+            dx[k] = sign * eps;
+            let mut i = input.clone();
+            i.state = integrate_tangent(model, &input.state, &dx);
+            kinematic(&i)
+        };
+        let ((tp, gp), (tm, gm)) = (side(1.0), side(-1.0));
+        bt.set_column(c, &((tp - tm) / (2.0 * eps)));
+        gj.set_column(c, &((gp - gm) / (2.0 * eps)));
+    }
+    (bt, gj)
 }

@@ -27,8 +27,11 @@
 //! δq] (planar) or δq (fixed), ν_r, τ_r; `dfd_*` differentiate the root's
 //! forward dynamics (−H_r⁻¹ Pᵀ ∂τ/∂(x, ν) P at ν̇ = P ν̇_r, and H_r⁻¹),
 //! `dmomentum_dx` has the root's momentum rows ([P_x; P_y; L_z]; left out
-//! on a fixed root, as `momentum`), and `dbase_twist_dx`, `dgj_qd_dx`
-//! (the free base's momentum conservation) are left out.
+//! on a fixed root, as `momentum`), `dbase_twist_dx` the root's base rows
+//! [ẋ_b; ẏ_b; ψ̇_b] of eq. 7 on the root (the root's momentum rows P_x,
+//! P_y and L_z about the world z axis held) and `dgj_qd_dx` the root's
+//! generalized Jacobian (`GJ`); the last two are left out on a fixed root,
+//! as `GJ` is.
 //!
 //! The last three only with a `frame`. At the state, eq. 7's base twist is
 //! the state's own (its momentum is the one held), so `dbase_twist_dx` is
@@ -331,10 +334,11 @@ pub const DERIVATIVE_KEYS: &[DerivativeKey] = &[
     DerivativeKey {
         key: "dbase_twist_dx",
         needs_frame: false,
-        roots: Roots::Free,
+        roots: Roots::NotFixed,
         compute: |c| {
             let kd = c.kinematic_model(false)?;
-            Ok(six_rows(c.model, |m| m.copy_from(kd.dbase_twist_dx())))
+            let m = six_rows(c.model, |m| m.copy_from(kd.dbase_twist_dx()));
+            Ok(c.select(&m, c.model.root().base_indices()))
         },
     },
     DerivativeKey {
@@ -362,7 +366,7 @@ pub const DERIVATIVE_KEYS: &[DerivativeKey] = &[
     DerivativeKey {
         key: "dgj_qd_dx",
         needs_frame: true,
-        roots: Roots::Free,
+        roots: Roots::NotFixed,
         compute: |c| {
             let (model, frame) = (c.model, c.frame()?);
             let mut kd = c.kinematic_model(true)?;
@@ -370,7 +374,7 @@ pub const DERIVATIVE_KEYS: &[DerivativeKey] = &[
             let mut dx = Matrix6xX::zeros(6 + model.nv());
             kd.frame_twist_into(model, frame, &mut dx, &mut dqd)
                 .map_err(failed("the generalized Jacobian's derivative"))?;
-            Ok(DMatrix::from_column_slice(6, dx.ncols(), dx.as_slice()))
+            Ok(c.columns(&DMatrix::from_column_slice(6, dx.ncols(), dx.as_slice())))
         },
     },
 ];
