@@ -229,15 +229,18 @@ fn unit(y: &[f64]) -> UnitQuaternion<f64> {
     UnitQuaternion::from_quaternion(Quaternion::new(y[3], y[4], y[5], y[6]))
 }
 
-/// `out = y ⊕ d` on the floating-base flat layout (either order, joints of
-/// one coordinate): r_b + δr_b, Q_b ← exp(δθ_b) ⊗ Q_b (world, left), the
+/// `out = y ⊕ d` on the second-order floating-base flat layout
+/// `[r_b, Q_b, q, v_b, ω_b, q̇]` (13 + 2n entries, joints of one
+/// coordinate; `d` the tangent 2(6 + n), or 2(m_b + n) on a subspace —
+/// the sizes of the step model, not checked here): r_b + δr_b, Q_b ← exp(δθ_b) ⊗ Q_b (world, left), the
 /// rest added; on a subspace (`tb`, second order) the tangent `[δs, δq,
 /// δṡ, δq̇]` is first mapped by blockdiag(T_b, I, T_b, I).
 pub fn floating_integrate(y: &[f64], d: &[f64], tb: Option<&Matrix6xX<f64>>, out: &mut [f64]) {
     integrate(y, d, tb, true, None, out)
 }
 
-/// `out = y₁ ⊖ y₀` ([`floating_integrate`]'s inverse): r₁ − r₀, the
+/// `out = y₁ ⊖ y₀` ([`floating_integrate`]'s inverse, the same
+/// second-order layout and sizes): r₁ − r₀, the
 /// rotation vector of Q₁ ⊗ Q₀*, the rest subtracted; on a subspace the
 /// base parts read back by T_bᵀ.
 pub fn floating_difference(y0: &[f64], y1: &[f64], tb: Option<&Matrix6xX<f64>>, out: &mut [f64]) {
