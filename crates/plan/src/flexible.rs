@@ -31,7 +31,7 @@ use std::rc::Rc;
 type HeldLaw<'a> = Box<dyn TorqueLaw<FlexibleBaseModel<'a>, Snapshot> + 'a>;
 
 /// The torque law τ = the held value (the knot's control), for the
-/// replay in the [`FlexibleBaseSystem`](spacearm_flexible_base::FlexibleBaseSystem).
+/// replay in the [`FlexibleBaseSystem`].
 pub fn held_flex_torque_law<'a>(held: SharedControl) -> HeldLaw<'a> {
     Box::new(
         move |_t: f64,
@@ -192,7 +192,7 @@ impl Residual for BaseDeflection {
 }
 
 /// The plan's torques replayed open-loop in the Simulator on the
-/// [`FlexibleBaseSystem`](spacearm_flexible_base::FlexibleBaseSystem) from
+/// [`FlexibleBaseSystem`] from
 /// `initial` (RK4, step `dt`, each knot's torque held over its interval),
 /// sampled at the knots.
 pub fn replay_flexible(
