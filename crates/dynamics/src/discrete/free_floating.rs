@@ -52,9 +52,8 @@ use crate::simulate::apply_joint_damping;
 /// ν̇ is the Simulator's (`root_forward_dynamics` on a root, the base
 /// model's own route otherwise) and its derivatives come from RNEA's by
 /// the composition on the subspace (module `subspace`); both integrators
-/// take the flat route. (On a root, ν̇ by `root_forward_dynamics`
-/// allocates its results, as in the Simulator; the rest of the step does
-/// not.)
+/// take the flat route (on a root ν̇ by `forward_dynamics_cholesky` into
+/// the step's own factorization: nothing is allocated).
 ///
 /// **Multi-DoF joints** (an inner floating, spherical or planar joint,
 /// n_q ≠ n_v): the step moves them as the Simulator does (each by its
@@ -80,6 +79,9 @@ pub struct FreeFloatingStep<'a> {
     sub: Option<BaseSubspace>,
     /// ν̇ on the subspace (world, 6 + n).
     nu_dot: DVector<f64>,
+    /// The root's H_r factorization for ν̇ on a planar or fixed root (the
+    /// Simulator's `forward_dynamics_cholesky` route, allocation-free).
+    root_chol: crate::cholesky::HCholesky,
     state: State,
     tau: Vec<f64>,
     data: DynamicsData,
@@ -150,6 +152,7 @@ impl<'a> FreeFloatingStep<'a> {
         Ok(Self {
             sub,
             nu_dot: DVector::zeros(6 + model.nv()),
+            root_chol: crate::cholesky::HCholesky::for_root(model),
             model,
             gravity: Vector3::zeros(),
             wrenches: Vec::new(),
@@ -366,7 +369,7 @@ impl<'a> FreeFloatingStep<'a> {
 
     /// ν̇ on the subspace at the loaded state into `self.nu_dot`, as the
     /// Simulator computes it: the base model's own route, or on a root
-    /// `root_forward_dynamics` (`FreeFloatingDynamics`'s).
+    /// `forward_dynamics_cholesky` (`FreeFloatingDynamics`'s route).
     fn subspace_accelerations(&mut self, y: &[f64]) -> Result<(), DynamicsError> {
         let sub = self.sub.as_ref().expect("a subspace");
         if !sub.root {
@@ -378,15 +381,24 @@ impl<'a> FreeFloatingStep<'a> {
             }
             return Ok(());
         }
-        let nu_dot_r = crate::root_forward_dynamics(
+        // ν̇ = P ν̇_r (zero off the root's entries), as
+        // `root_forward_dynamics` gives it, without its allocations.
+        let nu_dot = crate::cholesky::forward_dynamics_cholesky(
             self.model,
             &mut self.data,
+            &mut self.root_chol,
             &self.state,
             &self.tau,
             &self.gravity,
             &self.loads,
         )?;
-        self.nu_dot = crate::root_expand(self.model, &nu_dot_r)?;
+        let root = self.model.root();
+        self.nu_dot.fill(0.0);
+        for &k in root.base_indices() {
+            self.nu_dot[k] = nu_dot[k];
+        }
+        let n = self.model.nv();
+        self.nu_dot.rows_mut(6, n).copy_from(&nu_dot.rows(6, n));
         Ok(())
     }
 }
