@@ -603,9 +603,7 @@ fn discrete_step_derivatives_do_not_allocate() {
 }
 
 /// The same on a tree with multi-DoF joints (the joints' retraction and
-/// stage-correction derivatives included). (On a planar or fixed root ν̇
-/// is `root_forward_dynamics`'s, the Simulator's own, which allocates its
-/// results.)
+/// stage-correction derivatives included).
 #[test]
 fn multi_dof_step_derivatives_do_not_allocate() {
     use nalgebra::DMatrix;
@@ -650,6 +648,51 @@ fn multi_dof_step_derivatives_do_not_allocate() {
             allocations() - before,
             0,
             "multi-DoF discrete steps allocated"
+        );
+    }
+}
+
+/// The torque-driven step and its A, B on a planar and a fixed root (ν̇
+/// by `forward_dynamics_cholesky` into the step's own factorization, the
+/// derivatives on the root's subspace) allocate nothing once their buffers
+/// exist, both methods.
+#[test]
+fn root_step_derivatives_do_not_allocate() {
+    use nalgebra::DMatrix;
+    use spacearm_dynamics::discrete::{DiscreteStep, FreeFloatingStep, StepMethod, StepModel};
+    use spacearm_model::{LoadOptions, Root};
+    for root in [Root::Planar, Root::Fixed] {
+        let path = spacearm_test_support::robot_path("ets7");
+        let model = Model::from_urdf_file_with(&path, &LoadOptions::default().root(root)).unwrap();
+        let mut s = State::zero(&model);
+        s.q.iter_mut()
+            .enumerate()
+            .for_each(|(k, q)| *q = 0.2 * k as f64);
+        let mut sys = FreeFloatingStep::new(&model).unwrap();
+        let mut y = vec![0.0; sys.flat_dim()];
+        spacearm_dynamics::integrate::pack_state(&s, &mut y);
+        let n = model.nv();
+        let u = vec![0.3; n];
+        let mut steps =
+            [StepMethod::Rk4, StepMethod::SemiImplicitEuler].map(|m| DiscreteStep::new(&sys, m));
+        let (nt, mut y1) = (sys.tangent_dim(), vec![0.0; y.len()]);
+        let (mut a, mut b) = (DMatrix::zeros(nt, nt), DMatrix::zeros(nt, n));
+        let mut run = |sys: &mut FreeFloatingStep| {
+            for st in &mut steps {
+                st.derivatives(sys, &y, &u, 0.01, &mut y1, &mut a, &mut b)
+                    .unwrap();
+                st.step(sys, &y, &u, 0.01, &mut y1).unwrap();
+            }
+        };
+        run(&mut sys);
+        let before = allocations();
+        for _ in 0..3 {
+            run(&mut sys);
+        }
+        assert_eq!(
+            allocations() - before,
+            0,
+            "{root} root: discrete steps allocated"
         );
     }
 }
