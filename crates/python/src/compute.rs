@@ -17,7 +17,7 @@ use pyo3::prelude::*;
 use spacearm_dynamics::{
     aba, crba, generalized_jacobian, momentum, momentum_about_com, nonlinear_effects, rnea,
     root_forward_dynamics, root_inertia, root_inverse_dynamics, root_momentum,
-    root_nonlinear_effects, root_select_columns, ExternalWrench,
+    root_nonlinear_effects, ExternalWrench,
 };
 use spacearm_kinematics::{forward_kinematics, frame_jacobian_into};
 use spacearm_model::Root;
@@ -107,11 +107,10 @@ fn frame_quantity<'py>(
             let p = w.kin.frame_pose(m, f).translation;
             let jb = spacearm_kinematics::base_jacobian(&p, &w.state.base_position);
             frame_jacobian_into(m, &w.kin, f, &mut w.jm);
-            let jb = root_select_columns(m.root(), &jb);
-            let j = &w.jm;
+            let (base, j) = (m.root().base_indices(), &w.jm);
             for r in 0..6 {
-                for c in 0..mb {
-                    out[r * (mb + n) + c] = jb[(r, c)];
+                for (c, &k) in base.iter().enumerate() {
+                    out[r * (mb + n) + c] = jb[(r, k)];
                 }
                 for c in 0..n {
                     out[r * (mb + n) + mb + c] = j[(r, c)];
