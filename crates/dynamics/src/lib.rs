@@ -58,7 +58,9 @@ pub mod reference;
 mod regressor;
 mod rnea;
 mod root;
-pub mod simd;
+/// The one SIMD layer and CPU check of the tuned kernels (kept in the
+/// kinematics crate, whose passes use it too; re-exported at its old place).
+pub use spacearm_kinematics::simd;
 pub mod simulate;
 // Internal spatial algebra (its module doc says so), not part of the API.
 // Its scalar forms that only its unit tests call (the references of the

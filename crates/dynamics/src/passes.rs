@@ -14,7 +14,9 @@ use crate::spatial::{BodyInertia, Force, Motion};
 /// The base attitude must be a unit quaternion: a zero one (what normalizing
 /// a diverged state gives) would make A_b a zero matrix and every
 /// world-frame result meaningless; a NaN one is non-finite. The bound is
-/// loose so that small drift from 1 is accepted.
+/// loose so that small drift from 1 is accepted. Inlined: a size-independent
+/// share of every call.
+#[inline]
 pub(crate) fn check_state(model: &Model, state: &State) -> Result<(), DynamicsError> {
     check_len("q", state.q.len(), model.nq())?;
     check_len("qd", state.qd.len(), model.nv())?;

@@ -87,6 +87,15 @@ struct PassInputs<'a> {
 /// the instruction set `isa` ([`Isa::detected`] for every caller; the tests
 /// run each). Inlined into each caller (a size-independent share of the
 /// call: the passes themselves are out of line).
+///
+/// The result is finite exactly when its first six entries [F_b; T_b] are
+/// (without armature): every body's net force f_i reaches the base's f_0
+/// through the backward pass's products and sums (`ᵖX_i* f_i`, then
+/// `A_b f_0`), and each keeps a NaN or an infinity (NaN·x, ∞·0 and ∞ − ∞
+/// are NaN; ∞ + x and ∞·x are infinite for finite x ≠ 0), so a non-finite
+/// τ_j = S_jᵀ f_i, a component of f_i, makes [F_b; T_b] non-finite. The
+/// armature term armature_k q̈_k is added after the passes and could
+/// overflow on its own: with armature every entry is checked.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn rnea_on(
@@ -118,14 +127,21 @@ pub(crate) fn rnea_on(
         (false, true) => run_passes::<false, true>(isa, model, data, inp),
     }
     // The rotors' reflected inertia: τ_k += armature_k q̈_k (Pinocchio's
-    // RNEA with `model.armature`).
-    if let Some(qdd) = qdd {
+    // RNEA with `model.armature`); a model without any skips the loop.
+    let armature = qdd.filter(|_| model.has_armature());
+    if let Some(qdd) = armature {
         let tau = &mut data.tau.as_mut_slice()[6..];
         for ((t, a), x) in tau.iter_mut().zip(model.armature()).zip(qdd) {
             *t += a * x;
         }
     }
-    if !all_finite(&data.tau.as_slice()[..6 + model.dof()]) {
+    let tau = data.tau.as_slice();
+    let checked = if armature.is_some() {
+        6 + model.dof()
+    } else {
+        6
+    };
+    if !all_finite(&tau[..checked]) {
         return Err(DynamicsError::NonFinite {
             what: "inverse dynamics result",
         });
@@ -226,15 +242,16 @@ fn passes<const QDD: bool, const EXT: bool>(
     for i in 1..nb {
         let p = parents[i];
         let j = joints[i];
-        let x = joint_placement(&tree[i], j, q[i - 1]);
+        // Each result is stored as soon as it is made (x, then m, then f):
+        // fewer values held across the step, fewer spills.
+        x_parent[i] = joint_placement(&tree[i], j, q[i - 1]);
         // v_i = ⁱX_p v_p + S_i q̇_i and a_i = ⁱX_p a_p + v_i × S_i q̇_i +
         // S_i q̈_i in body coordinates. Both at once: (v, a) side by side,
         // lane 0 the twist, lane 1 the acceleration.
-        let mut m = motion_pair_to_child(&x, &va_body[p]);
+        let mut m = motion_pair_to_child(&x_parent[i], &va_body[p]);
         j.motion_step(&mut m, qd[i - 1], QDD.then(|| qdd[i - 1]));
-        f_body[i] = net_force::<EXT>(&inertias[i], &m, ext, i);
-        x_parent[i] = x;
         va_body[i] = m;
+        f_body[i] = net_force::<EXT>(&inertias[i], &m, ext, i);
     }
     // The forces in pair layout ([f_lin_k, f_ang_k]): R reaches both
     // halves in one pass.

@@ -3,10 +3,13 @@
 //! world angular velocity, for ν = [v_b; ω_b; q̇].
 
 use nalgebra::{Matrix3xX, Matrix6, Matrix6xX, Vector3};
-use spacearm_model::{skew, BodyIndex, FrameId, Model, NO_PARENT};
+use spacearm_model::{skew, BodyIndex, FrameId, Model, Pose, NO_PARENT};
 
 use crate::fk::KinematicsData;
 use crate::passes::{motion_subspace, placed_subspace};
+#[cfg(target_arch = "x86_64")]
+use crate::simd::Avx2;
+use crate::simd::Isa;
 
 /// J_b (6×6): base twist [v_b; ω_b] to the twist of a point p rigidly
 /// attached to the base motion, `[I, −[p − r_b]×; 0, I]`.
@@ -230,21 +233,28 @@ impl JointJacobians {
     }
 
     /// Every column from the world poses of `data` (after forward
-    /// kinematics). Allocation-free.
+    /// kinematics). Allocation-free. The 1-DoF columns run in the AVX2
+    /// build where the CPU has it ([`Isa`]; the same bits).
     pub fn update_from_poses(&mut self, model: &Model, data: &KinematicsData) {
+        self.update_from_poses_on(Isa::detected(), model, data)
+    }
+
+    /// [`JointJacobians::update_from_poses`] on the instruction set `isa`.
+    #[inline]
+    pub(crate) fn update_from_poses_on(&mut self, isa: Isa, model: &Model, data: &KinematicsData) {
         self.base_columns(&data.world[0].translation);
         if !model.all_single_dof() {
             return self.joint_columns_general(model, data);
         }
-        let nb = model.nbodies();
-        let kinds = &model.single_dof_kinds()[..nb];
-        let world = &data.world[..nb];
-        let cols = self.j.as_mut_slice();
-        let joint_cols = &mut cols[36..];
-        // Column 6 + i − 1 of joint i, straight from body i's world pose.
-        let bodies = world[1..].iter().zip(&kinds[1..]);
-        for ((w, kind), c) in bodies.zip(joint_cols.chunks_exact_mut(6)) {
-            c.copy_from_slice(&placed_subspace(*kind, w).to_array());
+        let cols = &mut self.j.as_mut_slice()[36..];
+        match isa.avx2() {
+            #[cfg(target_arch = "x86_64")]
+            Some(avx2) => {
+                // SAFETY: the `Avx2` token is made only where the CPU check
+                // found AVX2: the CPU runs `joint_columns_avx2`'s instructions.
+                unsafe { joint_columns_avx2(avx2, model, &data.world, cols) }
+            }
+            _ => joint_columns_base(model, &data.world, cols),
         }
     }
 
@@ -296,5 +306,32 @@ impl JointJacobians {
             let w = Vector3::new(c[3], c[4], c[5]);
             (v + w.cross(point), w)
         });
+    }
+}
+
+/// [`joint_columns`] in the baseline build, out of line like its AVX2 build.
+#[inline(never)]
+fn joint_columns_base(model: &Model, world: &[Pose], cols: &mut [f64]) {
+    joint_columns(model, world, cols)
+}
+
+/// [`joint_columns`] compiled with AVX2 enabled (no FMA), in VEX form.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn joint_columns_avx2(_: Avx2, model: &Model, world: &[Pose], cols: &mut [f64]) {
+    joint_columns(model, world, cols)
+}
+
+/// The 1-DoF joint columns into `cols` (the matrix after its six base
+/// columns): column 6 + i − 1 of joint i, straight from body i's world
+/// pose, S_i = [o_i × a_i; a_i] or [a_i; 0].
+#[inline(always)]
+fn joint_columns(model: &Model, world: &[Pose], cols: &mut [f64]) {
+    let nb = model.nbodies();
+    let kinds = &model.single_dof_kinds()[..nb];
+    let world = &world[..nb];
+    let bodies = world[1..].iter().zip(&kinds[1..]);
+    for ((w, kind), c) in bodies.zip(cols.chunks_exact_mut(6)) {
+        c.copy_from_slice(&placed_subspace(*kind, w).to_array());
     }
 }

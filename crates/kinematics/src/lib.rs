@@ -27,7 +27,10 @@
 //! dynamics crate shares: placements (`ᵖX_i`, `ᵒX_i`), joint motion
 //! subspaces S_i and velocities. [`spatial`] holds the spatial motion and
 //! force vectors they produce; [`sincos`] the sine and cosine of the joint
-//! angles they all start from.
+//! angles they all start from. [`simd`] is the one SIMD layer and CPU check
+//! of every tuned kernel (the placement pass and the joint Jacobians here,
+//! RNEA, CRBA and the derivatives in the dynamics crate, the sweep's Jacobi
+//! batch): each runs in a baseline and an AVX2 build of one source.
 
 #![warn(missing_docs)]
 // Algorithms are passes over the parent array indexing several per-body
@@ -40,6 +43,7 @@ mod fk;
 pub mod ik;
 mod jacobian;
 pub mod passes;
+pub mod simd;
 pub mod spatial;
 mod state;
 

@@ -17,6 +17,9 @@
 use nalgebra::Vector3;
 use spacearm_model::{Model, Pose, SingleDof, UnitAxis};
 
+#[cfg(target_arch = "x86_64")]
+use crate::simd::Avx2;
+use crate::simd::Isa;
 use crate::spatial::{compose, Motion};
 
 /// `ᵖX_i(q_i)`: a body's placement in its parent's frame for a one-DoF
@@ -43,11 +46,49 @@ pub fn child_placement(parent: &Pose, tree: &Pose, kind: SingleDof, qi: f64) -> 
 ///
 /// `q` holds n_q entries; with a multi-DoF joint the pass goes over the
 /// joint models ([`JointModel::placement`](spacearm_model::JointModel::placement)).
+/// The 1-DoF pass runs in the AVX2 build where the CPU has it ([`Isa`]):
+/// the same operations in the same order, so the same bits.
 #[inline]
 pub fn placement_pass(model: &Model, base: &Pose, q: &[f64], out: &mut [Pose]) {
+    placement_pass_on(Isa::detected(), model, base, q, out)
+}
+
+/// [`placement_pass`] on the instruction set `isa` (the tests run each).
+#[inline]
+pub(crate) fn placement_pass_on(isa: Isa, model: &Model, base: &Pose, q: &[f64], out: &mut [Pose]) {
     if !model.all_single_dof() {
         return placement_pass_general(model, base, q, out);
     }
+    match isa.avx2() {
+        #[cfg(target_arch = "x86_64")]
+        Some(avx2) => {
+            // SAFETY: the `Avx2` token is made only where the CPU check
+            // found AVX2: the CPU runs `placement_chain_avx2`'s instructions.
+            unsafe { placement_chain_avx2(avx2, model, base, q, out) }
+        }
+        _ => placement_chain_base(model, base, q, out),
+    }
+}
+
+/// [`placement_chain`] in the baseline build, out of line like its AVX2
+/// build.
+#[inline(never)]
+fn placement_chain_base(model: &Model, base: &Pose, q: &[f64], out: &mut [Pose]) {
+    placement_chain(model, base, q, out)
+}
+
+/// [`placement_chain`] compiled with AVX2 enabled (no FMA: Rust never
+/// contracts a multiply and an add), in VEX three-operand form.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn placement_chain_avx2(_: Avx2, model: &Model, base: &Pose, q: &[f64], out: &mut [Pose]) {
+    placement_chain(model, base, q, out)
+}
+
+/// The 1-DoF placement pass ([`placement_pass`] on a model whose joints
+/// all have one degree of freedom).
+#[inline(always)]
+fn placement_chain(model: &Model, base: &Pose, q: &[f64], out: &mut [Pose]) {
     let nb = model.nbodies();
     // Every slice cut to its length once: no bounds checks in the loop.
     // The 1-DoF fast path: joint i's coordinate is q[i − 1].
@@ -165,5 +206,56 @@ fn velocity_pass_general(model: &Model, s: &[Motion], qd: &[f64], v: &mut [Motio
             vi = vi + s[first + k] * qd[j.idx_v + k];
         }
         v[first..first + j.nv()].fill(vi);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{JointJacobians, KinematicsData};
+    use nalgebra::{UnitQuaternion, Vector3};
+    use spacearm_test_support::{random_tree, urdf_models};
+
+    /// Every instruction set's build of the placement pass and of the
+    /// joint-Jacobian columns gives the baseline build's bits, on every
+    /// shipped 1-DoF robot and on random trees with prismatic joints and
+    /// branches. (On a CPU without AVX2 only the baseline runs.)
+    #[test]
+    fn every_instruction_set_gives_the_same_placements_and_columns() {
+        let mut models: Vec<Model> = urdf_models().into_iter().map(|(_, m)| m).collect();
+        models.extend((0..4).map(|k| random_tree(90 + k, 12)));
+        let mut x = 0.37_f64;
+        let mut next = move || {
+            x = (x * 7.31 + 0.113).fract();
+            4.0 * x - 2.0
+        };
+        let bits = |data: &KinematicsData, jac: &JointJacobians| -> Vec<u64> {
+            let poses = data.world.iter();
+            let pose_bits = poses.flat_map(|p| p.rotation.iter().chain(p.translation.iter()));
+            let jac_bits = jac.matrix().iter();
+            pose_bits.chain(jac_bits).map(|v| v.to_bits()).collect()
+        };
+        for model in models.iter().filter(|m| m.all_single_dof()) {
+            let mut data = KinematicsData::new(model);
+            let mut jac = JointJacobians::new(model);
+            for trial in 0..4 {
+                let q: Vec<f64> = (0..model.nq()).map(|_| 2.0 * next()).collect();
+                let rot = UnitQuaternion::from_euler_angles(next(), next(), next());
+                let base = Pose::new(
+                    rot.to_rotation_matrix().into_inner(),
+                    Vector3::new(next(), next(), next()),
+                );
+                let mut want = None;
+                for isa in Isa::available() {
+                    placement_pass_on(isa, model, &base, &q, &mut data.world);
+                    jac.update_from_poses_on(isa, model, &data);
+                    let got = bits(&data, &jac);
+                    match &want {
+                        None => want = Some(got),
+                        Some(w) => assert!(*w == got, "{} {isa:?} trial {trial}", model.name()),
+                    }
+                }
+            }
+        }
     }
 }

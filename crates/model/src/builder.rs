@@ -654,6 +654,7 @@ fn assemble(builder: &ModelBuilder) -> Result<Model, ModelError> {
             .cloned()
             .collect(),
         warnings,
+        has_armature: armature.iter().any(|&a| a != 0.0),
         armature,
         damping,
         root: options.root,

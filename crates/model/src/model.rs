@@ -188,6 +188,8 @@ pub struct Model {
     pub(crate) warnings: Vec<ModelWarning>,
     /// Armature per velocity coordinate (q̇ order).
     pub(crate) armature: Vec<f64>,
+    /// Some armature entry is non-zero ([`Model::has_armature`]).
+    pub(crate) has_armature: bool,
     /// Viscous damping per velocity coordinate (q̇ order).
     pub(crate) damping: Vec<f64>,
     /// The root joint of the base.
@@ -504,6 +506,13 @@ impl Model {
     /// `ROBOT.joints.toml`, [`crate::JointParameters`]).
     pub fn armature(&self) -> &[f64] {
         &self.armature
+    }
+
+    /// `true` when some joint has a non-zero armature ([`Model::armature`]):
+    /// without one, inverse dynamics skips the τ_k += armature_k q̈_k loop.
+    #[inline]
+    pub fn has_armature(&self) -> bool {
+        self.has_armature
     }
 
     /// Viscous joint damping d, one entry per velocity coordinate in q̇

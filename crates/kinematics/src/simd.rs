@@ -1,6 +1,9 @@
 //! The one SIMD layer of the tuned kernels (RNEA's pair forms, the CRBA
-//! chain block's tiles, the sweep's Jacobi batch in `spacearm-rns`): two
-//! small vector types and one CPU-feature check.
+//! chain block's tiles, the sweep's Jacobi batch in `spacearm-rns`, and the
+//! AVX2 builds of the placement pass and the joint Jacobians here): two
+//! small vector types and one CPU-feature check. It lives in the kinematics
+//! crate so that the kinematic passes share the check; the dynamics crate
+//! re-exports it as `spacearm_dynamics::simd`.
 //!
 //! - [`F64x2`]: two f64 lanes, the same number of two spatial vectors or of
 //!   two matrices side by side. Its operations are SSE2 instructions on
