@@ -195,3 +195,58 @@ fn bad_armature_or_damping_is_a_one_line_error_naming_the_joint() {
         }
     }
 }
+
+/// RNEA's result is a non-finite error whenever an entry is not finite:
+/// a NaN or an infinity in a leaf joint's rate or acceleration (which
+/// reaches τ of that joint first, then the base wrench), with and without
+/// armature, and an armature term a_k q̈_k that overflows on its own (the
+/// passes' result finite, τ_k = ∞). Finite inputs give a finite result.
+#[test]
+fn a_non_finite_inverse_dynamics_result_is_an_error() {
+    let non_finite = |r: Result<&DVector<f64>, _>| {
+        matches!(r, Err(spacearm_dynamics::DynamicsError::NonFinite { .. }))
+    };
+    for arm in [[0.0; 3], [0.3, 0.12, 2.5]] {
+        let model = branched(arm);
+        let mut d = DynamicsData::new(&model);
+        let g = Vector3::new(0.0, 0.0, -9.81);
+        let s = moving_state(&model);
+        let acc = Acceleration {
+            qdd: DVector::from_vec(vec![0.2, -0.1, 0.4]),
+            ..Acceleration::zero(&model)
+        };
+        assert!(rnea(&model, &mut d, &s, &acc, &g, &[]).is_ok());
+        // Joint c (the prismatic leaf, q̇ index 2) and joint b (a revolute leaf).
+        for (k, bad) in [(2, f64::NAN), (2, f64::INFINITY), (1, f64::NEG_INFINITY)] {
+            let mut sk = s.clone();
+            sk.qd[k] = bad;
+            assert!(
+                non_finite(rnea(&model, &mut d, &sk, &acc, &g, &[])),
+                "q̇_{k} = {bad}"
+            );
+            let mut ak = acc.clone();
+            ak.qdd[k] = bad;
+            assert!(
+                non_finite(rnea(&model, &mut d, &s, &ak, &g, &[])),
+                "q̈_{k} = {bad}"
+            );
+        }
+    }
+    // The passes' result is finite (ordinary masses, q̈_c = 4), but the
+    // armature term a_c q̈_c = 4 · f64::MAX overflows.
+    let model = branched([0.0, 0.0, f64::MAX]);
+    let mut d = DynamicsData::new(&model);
+    let s = moving_state(&model);
+    let acc = Acceleration {
+        qdd: DVector::from_vec(vec![0.2, -0.1, 4.0]),
+        ..Acceleration::zero(&model)
+    };
+    assert!(non_finite(rnea(
+        &model,
+        &mut d,
+        &s,
+        &acc,
+        &Vector3::zeros(),
+        &[]
+    )));
+}
