@@ -9,7 +9,14 @@
 //! tiago_no_hand, romeo_laas_small) load as written with a warning, as in
 //! Pinocchio; where their H is indefinite, ABA is compared with Pinocchio's
 //! ABA entry by entry and the Cholesky route must give
-//! `DynamicsError::IndefiniteInertia`. Each robot is compared once more with
+//! `DynamicsError::IndefiniteInertia`. Where Pinocchio's H is singular
+//! (condition > 1e12) both forward-dynamics routes must give the clear
+//! `DynamicsError::SingularInertia` naming a joint, and every other
+//! quantity is still compared: romeo and romeo_laas_small, whose H has an
+//! exact zero eigenvalue because joints carry massless, inertia-free
+//! subtrees (romeo's hands and fingers; romeo_laas_small's
+//! `l_gripper_joint`, `r_gripper_joint`) — forward dynamics is undefined
+//! there, and Pinocchio's ABA returns NaN on both. Each robot is compared once more with
 //! a joint armature (Pinocchio's `model.armature`, `LoadOptions::armature`
 //! here): H, c, inverse and forward dynamics, momentum and the Jacobians.
 //!
@@ -226,6 +233,10 @@ fn corpus() -> Outcome {
     for (what, (e, tag)) in &errors.0 {
         println!("  max relative error {what:<10} {e:.3e}  ({tag})");
     }
+    println!(
+        "forward dynamics undefined (H singular here and in Pinocchio; every other quantity compared): {}",
+        indefinite.singular.iter().cloned().collect::<Vec<_>>().join(", ")
+    );
     println!("with a joint armature (Pinocchio's model.armature), {armature_robots} robots:");
     for (what, (e, tag)) in &armature_errors.0 {
         println!("  max relative error {what:<10} {e:.3e}  ({tag})");
@@ -257,6 +268,9 @@ fn corpus() -> Outcome {
 struct Indefinite {
     cases: usize,
     robots: std::collections::BTreeSet<String>,
+    /// The robots whose forward dynamics is undefined (H singular here
+    /// and in Pinocchio).
+    singular: std::collections::BTreeSet<String>,
 }
 
 /// Compares one robot's cases; errors go to `errors`, a refusal to `Err`.
@@ -336,6 +350,7 @@ fn compare(fx: &Fixture, errors: &mut Errors, indefinite: &mut Indefinite) -> Re
                     errors.record("fd residual", &tag, r.amax() / scale);
                 }
                 Err(DynamicsError::SingularInertia { direction, .. }) if cond > 1e12 => {
+                    indefinite.singular.insert(fx.name.clone());
                     println!("  {tag}: {path}: singular H (Pinocchio's condition {cond:.1e}), along {direction}");
                 }
                 Err(e) => return Err(format!("{path} (H condition {cond:.1e}): {e}")),
