@@ -53,7 +53,7 @@ use nalgebra::{DVector, Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3}
 use serde::de::{Deserialize, Deserializer, IgnoredAny, MapAccess, Visitor};
 use serde_json::{Map, Value};
 use spacearm_kinematics::{Acceleration, State};
-use spacearm_model::{FrameId, Model};
+use spacearm_model::{FrameId, Model, Root};
 use thiserror::Error;
 
 /// The keys of STATE.json, in documentation order.
@@ -197,7 +197,7 @@ pub fn parse_with_extra(
         } else if !KEYS.contains(&key.as_str()) && !root::PLANAR_KEYS.contains(&key.as_str()) {
             return Err(StateJsonError::UnknownKey {
                 key: key.clone(),
-                hint: hint(key, extra),
+                hint: hint(key, extra, model.root()),
             });
         }
     }
@@ -461,16 +461,23 @@ pub fn unit_quaternion(a: [f64; 4]) -> Result<UnitQuaternion<f64>, String> {
     Ok(UnitQuaternion::from_quaternion(q))
 }
 
-/// " (did you mean `k`?)" for a near miss, else the list of keys.
-fn hint(key: &str, extra: &[&str]) -> String {
-    let known: Vec<&str> = KEYS.iter().chain(extra).copied().collect();
+/// " (did you mean `k`?)" for a near miss among the keys `root` takes,
+/// else the list of those keys.
+fn hint(key: &str, extra: &[&str], root: Root) -> String {
+    let known: Vec<&str> = root::keys(root)
+        .into_iter()
+        .chain(extra.iter().copied())
+        .collect();
     let best = known
         .iter()
         .map(|k| (edit_distance(&key.to_lowercase(), k), *k))
         .min();
     match best {
         Some((d, k)) if d <= 3 => format!(" (did you mean `{k}`?)"),
-        _ => format!(" (STATE.json keys: {})", known.join(", ")),
+        _ => format!(
+            " (STATE.json keys on the {root} root: {})",
+            known.join(", ")
+        ),
     }
 }
 
@@ -594,7 +601,7 @@ impl<'de> Deserialize<'de> for NoDuplicateKeys {
 }
 
 mod root;
-pub use root::{to_value, PLANAR_KEYS};
+pub use root::{keys, to_value, PLANAR_KEYS};
 
 #[cfg(test)]
 mod tests;

@@ -33,6 +33,23 @@ const BASE_KEYS: [&str; 6] = [
     "base_yaw_acceleration",
 ];
 
+/// The STATE.json keys a model with the root `root` takes, in
+/// documentation order ([`super::KEYS`] on a free root; a planar root's
+/// base keys in place of the free base's; no base key on a fixed root).
+pub fn keys(root: Root) -> Vec<&'static str> {
+    let free = super::KEYS.iter().copied();
+    match root {
+        Root::Free => free.collect(),
+        Root::Planar => free
+            .filter(|k| !FREE_ONLY.contains(k))
+            .chain(PLANAR_KEYS)
+            .collect(),
+        Root::Fixed => free
+            .filter(|k| !FREE_ONLY.contains(k) && !BASE_KEYS.contains(k))
+            .collect(),
+    }
+}
+
 /// The base part of a state: pose, twist and twist rate, world frame.
 pub(super) struct Base {
     pub position: Vector3<f64>,
@@ -206,5 +223,34 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("`base_yaw_rate`") && e.contains("free"), "{e}");
+    }
+
+    #[test]
+    fn an_unknown_key_is_answered_with_the_keys_of_the_models_root() {
+        let unknown = |root: Root, key: &str| {
+            super::super::parse(&format!(r#"{{"{key}": 1}}"#), &model(root))
+                .unwrap_err()
+                .to_string()
+        };
+        let e = unknown(Root::Planar, "completely_unrelated_name");
+        assert!(
+            e.contains("planar root")
+                && e.contains("base_yaw_rate")
+                && !e.contains("base_quaternion"),
+            "{e}"
+        );
+        let e = unknown(Root::Fixed, "completely_unrelated_name");
+        assert!(
+            e.contains("fixed root") && e.contains("qdd") && !e.contains("base_"),
+            "{e}"
+        );
+        let e = unknown(Root::Free, "completely_unrelated_name");
+        assert!(
+            e.contains("base_quaternion") && !e.contains("base_yaw"),
+            "{e}"
+        );
+        // A near miss is matched among the root's own keys.
+        let e = unknown(Root::Planar, "base_yaw_rat");
+        assert!(e.contains("did you mean `base_yaw_rate`"), "{e}");
     }
 }
