@@ -14,10 +14,24 @@ use crate::spatial::{BodyInertia, Force, Motion};
 /// The base attitude must be a unit quaternion: a zero one (what normalizing
 /// a diverged state gives) would make A_b a zero matrix and every
 /// world-frame result meaningless; a NaN one is non-finite. The bound is
-/// loose so that small drift from 1 is accepted. Inlined: a size-independent
-/// share of every call.
-#[inline]
+/// loose so that small drift from 1 is accepted. The common case (sizes
+/// right, attitude unit, 1-DoF joints) is a few inlined comparisons; the
+/// rest, and every error, out of line.
+#[inline(always)]
 pub(crate) fn check_state(model: &Model, state: &State) -> Result<(), DynamicsError> {
+    let n2 = state.base_orientation.coords.norm_squared();
+    let sizes = state.q.len() == model.nq() && state.qd.len() == model.nv();
+    // False for a NaN n2 too.
+    if sizes && (0.5..=2.0).contains(&n2) && model.all_single_dof() {
+        return Ok(());
+    }
+    check_state_in_full(model, state)
+}
+
+/// [`check_state`]'s every check, with its error.
+#[cold]
+#[inline(never)]
+fn check_state_in_full(model: &Model, state: &State) -> Result<(), DynamicsError> {
     check_len("q", state.q.len(), model.nq())?;
     check_len("qd", state.qd.len(), model.nv())?;
     let n2 = state.base_orientation.coords.norm_squared();

@@ -11,10 +11,11 @@ use crate::error::{check_len, DynamicsError};
 use crate::passes::{all_finite, check_state, external_forces};
 #[cfg(target_arch = "x86_64")]
 use crate::simd::Avx2;
+use crate::simd::F64x2;
 use crate::simd::Isa;
 use crate::spatial::{
-    force_pair_rotate, force_pair_to_parent, motion_pair_to_child, newton_euler_force_pair, Force,
-    ForcePair, Motion, MotionPair,
+    force_pair_rotate, force_pair_to_parent, mat_t_mul_x2, motion_pair_to_child,
+    newton_euler_force_pair, Force, ForcePair, MotionPair, Vector3x2,
 };
 
 /// Inverse dynamics: the base wrench and joint torques `[F_b; T_b; τ]` that
@@ -136,12 +137,11 @@ pub(crate) fn rnea_on(
         }
     }
     let tau = data.tau.as_slice();
-    let checked = if armature.is_some() {
-        6 + model.dof()
-    } else {
-        6
+    let finite = match (armature, tau.first_chunk::<6>()) {
+        (None, Some(base)) => all_finite(base),
+        _ => all_finite(&tau[..6 + model.dof()]),
     };
-    if !all_finite(&tau[..checked]) {
+    if !finite {
         return Err(DynamicsError::NonFinite {
             what: "inverse dynamics result",
         });
@@ -271,16 +271,19 @@ fn passes<const QDD: bool, const EXT: bool>(
 #[inline(always)]
 fn base_motion(rb: &Matrix3<f64>, inp: PassInputs) -> MotionPair {
     let state = inp.state;
-    let rbt = rb.transpose();
-    let v0 = Motion {
-        lin: rbt * state.base_velocity,
-        ang: rbt * state.base_angular_velocity,
+    // A_bᵀ applied to (v_b, v̇_b − g) and to (ω_b, ω̇_b), each pair at once.
+    let lin = Vector3x2::new(&state.base_velocity, &(inp.base_acceleration - inp.gravity));
+    let ang = Vector3x2::new(&state.base_angular_velocity, inp.base_angular_acceleration);
+    let mut m = MotionPair {
+        lin: mat_t_mul_x2(rb, &lin),
+        ang: mat_t_mul_x2(rb, &ang),
     };
-    let a0 = Motion {
-        lin: rbt * (inp.base_acceleration - inp.gravity) - v0.ang.cross(&v0.lin),
-        ang: rbt * inp.base_angular_acceleration,
-    };
-    MotionPair::new(&v0, &a0)
+    // a_lin −= ω_l × v_l (the twist's own lanes; lane 0 less +0 keeps its bits).
+    let c = m.ang.first().cross(&m.lin.first());
+    for k in 0..3 {
+        m.lin[k] = m.lin[k] - F64x2::new(0.0, c[k]);
+    }
+    m
 }
 
 /// `[F_b; T_b] = [A_b f_lin; A_b f_ang]` into `tau[..6]`, f_0 (the base's

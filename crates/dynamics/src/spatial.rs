@@ -12,8 +12,8 @@ pub use spacearm_kinematics::spatial::{cross, mat_mul, mat_t_mul, Force, Motion}
 
 mod pair;
 pub use pair::{
-    force_pair_rotate, force_pair_to_parent, motion_pair_to_child, newton_euler_force_pair,
-    ForcePair, MotionPair,
+    force_pair_rotate, force_pair_to_parent, mat_t_mul_x2, motion_pair_to_child,
+    newton_euler_force_pair, ForcePair, MotionPair, Vector3x2,
 };
 
 /// `a · b` of two 6-vectors, summed left to right (the order every tuned
