@@ -58,9 +58,10 @@ pub mod reference;
 mod regressor;
 mod rnea;
 mod root;
-/// The one SIMD layer and CPU check of the tuned kernels (kept in the
-/// kinematics crate, whose passes use it too; re-exported at its old place).
-pub use spacearm_kinematics::simd;
+/// The one SIMD layer and CPU check of the tuned kernels (kept in the model
+/// crate, where the joint angles' sine and cosine use it; re-exported at its
+/// old place).
+pub use spacearm_model::simd;
 pub mod simulate;
 // Internal spatial algebra (its module doc says so), not part of the API.
 // Its scalar forms that only its unit tests call (the references of the

@@ -27,10 +27,11 @@
 //! dynamics crate shares: placements (`ᵖX_i`, `ᵒX_i`), joint motion
 //! subspaces S_i and velocities. [`spatial`] holds the spatial motion and
 //! force vectors they produce; [`sincos`] the sine and cosine of the joint
-//! angles they all start from. [`simd`] is the one SIMD layer and CPU check
-//! of every tuned kernel (the placement pass and the joint Jacobians here,
-//! RNEA, CRBA and the derivatives in the dynamics crate, the sweep's Jacobi
-//! batch): each runs in a baseline and an AVX2 build of one source.
+//! angles they all start from. [`simd`] (from the model crate) is the one
+//! SIMD layer and CPU check of every tuned kernel (the placement pass and
+//! the joint Jacobians here, RNEA, CRBA and the derivatives in the dynamics
+//! crate, the sweep's Jacobi batch): each runs in a baseline and an AVX2
+//! build of one source.
 
 #![warn(missing_docs)]
 // Algorithms are passes over the parent array indexing several per-body
@@ -43,7 +44,6 @@ mod fk;
 pub mod ik;
 mod jacobian;
 pub mod passes;
-pub mod simd;
 pub mod spatial;
 mod state;
 
@@ -58,6 +58,10 @@ pub use jacobian::{
     point_jacobian_into, FrameJacobian, JointJacobians,
 };
 pub use passes::joint_placement;
+/// The one SIMD layer and CPU check of the tuned kernels (kept in the model
+/// crate, where the joint angles' sine and cosine use it; re-exported here
+/// and as `spacearm_dynamics::simd`).
+pub use spacearm_model::simd;
 /// The sine and cosine of the joint angles (kept in the model crate, where
 /// the joint model computes `X_J(q)`; re-exported at its old place).
 pub use spacearm_model::sincos;

@@ -38,6 +38,7 @@ mod model;
 mod pose;
 mod prepass;
 mod root;
+pub mod simd;
 pub mod sincos;
 mod spec;
 mod urdf;

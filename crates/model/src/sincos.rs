@@ -35,6 +35,8 @@
 // more than a double holds.
 #![allow(clippy::excessive_precision)]
 
+use crate::simd::F64x2;
+
 /// 2/π rounded to the nearest double.
 const FRAC_2_PI: f64 = std::f64::consts::FRAC_2_PI;
 /// 1.5·2⁵²: adding it rounds a number below 2⁵¹ in magnitude to an
@@ -131,17 +133,17 @@ fn sin_cos_fallback(x: f64) -> (f64, f64) {
 #[inline(always)]
 fn reduced(r: f64, t: f64) -> [f64; 2] {
     let z = r * r;
-    let mut p = [S6, C6];
+    let zz = F64x2::splat(z);
+    // [S(z), C(z)] by Horner's rule, both at each step.
+    let mut p = F64x2::new(S6, C6);
     for (a, b) in [(S5, C5), (S4, C4), (S3, C3), (S2, C2), (S1, C1)] {
-        p = [p[0] * z + a, p[1] * z + b];
+        p = p * zz + F64x2::new(a, b);
     }
     let half = 0.5 * z;
     let h = 1.0 - half;
-    let lead = [r, h];
-    let m = [z * r, z * z];
-    let small = [half * t - t, r * t - ((1.0 - h) - half)];
-    [
-        lead[0] - (small[0] - m[0] * p[0]),
-        lead[1] - (small[1] - m[1] * p[1]),
-    ]
+    let lead = F64x2::new(r, h);
+    // [z r, z z] and [half t − t, r t − ((1 − h) − half)].
+    let m = F64x2::new(r, z) * zz;
+    let small = F64x2::new(half, r) * F64x2::splat(t) - F64x2::new(t, (1.0 - h) - half);
+    (lead - (small - m * p)).0
 }

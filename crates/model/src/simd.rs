@@ -1,9 +1,10 @@
-//! The one SIMD layer of the tuned kernels (RNEA's pair forms, the CRBA
-//! chain block's tiles, the sweep's Jacobi batch in `spacearm-rns`, and the
-//! AVX2 builds of the placement pass and the joint Jacobians here): two
-//! small vector types and one CPU-feature check. It lives in the kinematics
-//! crate so that the kinematic passes share the check; the dynamics crate
-//! re-exports it as `spacearm_dynamics::simd`.
+//! The one SIMD layer of the tuned kernels (the joint angles' sine and
+//! cosine in [`crate::sincos`], RNEA's pair forms, the CRBA chain block's
+//! tiles, the sweep's Jacobi batch in `spacearm-rns`, and the AVX2 builds
+//! of the kinematic placement pass and the joint Jacobians): two small
+//! vector types and one CPU-feature check. It lives in the model crate,
+//! beside `sincos`, so that every crate above shares it;
+//! `spacearm_kinematics::simd` and `spacearm_dynamics::simd` re-export it.
 //!
 //! - [`F64x2`]: two f64 lanes, the same number of two spatial vectors or of
 //!   two matrices side by side. Its operations are SSE2 instructions on
