@@ -15,7 +15,8 @@
 //!   [`base_twist_from_momentum`] is the seed's eq. 7 solved for ẋ_b;
 //! - [`rnea_derivatives`], [`aba_derivatives`]: analytic ∂τ/∂(x, ν) and
 //!   ∂ν̇/∂(x, ν, τ) in the tangent convention of docs/CONVENTIONS.md
-//!   ([`derivatives`]);
+//!   ([`derivatives`]); [`root_rnea_derivatives`], [`root_aba_derivatives`]:
+//!   the same on the model's root (planar, fixed) in the root's tangent;
 //! - [`KinematicModelDerivatives`]: ∂ of eq. 7's base twist and of a frame's
 //!   twist (∂(J* q̇)/∂x) w.r.t. the configuration under the kinematic model;
 //! - [`discrete`]: discrete-time steps (RK4, semi-implicit Euler) exactly as the
@@ -75,8 +76,9 @@ pub use coriolis::*;
 pub use crba::{coupling_blocks, crba, GeneralizedInertia};
 pub use data::{DynamicsData, ExternalWrench};
 pub use derivatives::{
-    aba_derivatives, integrate_tangent, rnea_derivatives, AbaDerivatives, DerivativesData,
-    RneaDerivatives,
+    aba_derivatives, integrate_tangent, rnea_derivatives, root_aba_derivatives,
+    root_rnea_derivatives, AbaDerivatives, DerivativesData, RneaDerivatives, RootAbaDerivatives,
+    RootRneaDerivatives,
 };
 pub use error::{check_eq, check_non_negative, check_positive, DynamicsError};
 pub use hybrid::{hybrid_dynamics, hybrid_dynamics_into, HybridResult};

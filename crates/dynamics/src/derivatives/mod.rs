@@ -53,6 +53,7 @@
 mod aba;
 mod dense;
 mod rnea;
+mod root;
 #[cfg(test)]
 mod tests;
 
@@ -66,6 +67,10 @@ use crate::spatial::{BodyInertia, Force, Motion};
 
 pub use aba::aba_derivatives;
 pub use rnea::rnea_derivatives;
+pub use root::{
+    root_aba_derivatives, root_rnea_derivatives, RootAbaDerivatives, RootRneaDerivatives,
+};
+pub(crate) use root::{subspace_derivatives, Which};
 
 /// ∂τ/∂x, ∂τ/∂ν and ∂τ/∂ν̇ = H of inverse dynamics, τ = [F_b; T_b; τ_m]
 /// (world force on the base, world torque about r_b, joint torques), each

@@ -147,7 +147,7 @@ impl<'a> FreeFloatingStep<'a> {
     pub fn new(model: &'a Model) -> Result<Self, DynamicsError> {
         let sub = match model.root() {
             Root::Free => None,
-            _ => Some(BaseSubspace::of_root(model)?),
+            _ => Some(BaseSubspace::of_root(model)),
         };
         Ok(Self {
             sub,
@@ -223,7 +223,7 @@ impl<'a> FreeFloatingStep<'a> {
                     self.model.root().name()
                 )));
             }
-            self.sub = Some(BaseSubspace::new(self.model, tb, false)?);
+            self.sub = Some(BaseSubspace::new(self.model, tb)?);
         }
         self.base = Some(base);
         Ok(self)
@@ -239,7 +239,7 @@ impl<'a> FreeFloatingStep<'a> {
     /// base): `[δr_b; δθ_b] = T_b δs`, `[δv_b; δω_b] = T_b δṡ`.
     pub fn base_basis(&self) -> Matrix6xX<f64> {
         match &self.sub {
-            Some(s) => s.tb.clone(),
+            Some(s) => s.basis().clone(),
             None => Matrix6xX::identity(6),
         }
     }
@@ -547,14 +547,14 @@ impl StepModel for FreeFloatingStep<'_> {
 
     fn tangent_to_flat(&self, y: &[f64], out: &mut DMatrix<f64>) {
         match &self.sub {
-            Some(s) => subspace_tangent_to_flat_into(y, &s.tb, out),
+            Some(s) => subspace_tangent_to_flat_into(y, s.basis(), out),
             None => tangent_to_flat_into(y, out),
         }
     }
 
     fn flat_to_tangent(&self, y: &[f64], out: &mut DMatrix<f64>) {
         match &self.sub {
-            Some(s) => subspace_flat_to_tangent_into(y, &s.tb, out),
+            Some(s) => subspace_flat_to_tangent_into(y, s.basis(), out),
             None => flat_to_tangent_into(y, out),
         }
     }
@@ -567,12 +567,12 @@ impl StepModel for FreeFloatingStep<'_> {
     }
 
     fn integrate(&self, y: &[f64], d: &[f64], out: &mut [f64]) {
-        let tb = self.sub.as_ref().map(|s| &s.tb);
+        let tb = self.sub.as_ref().map(|s| s.basis());
         super::layout::integrate(y, d, tb, true, Some(self.model), out);
     }
 
     fn difference(&self, y0: &[f64], y1: &[f64], out: &mut [f64]) {
-        let tb = self.sub.as_ref().map(|s| &s.tb);
+        let tb = self.sub.as_ref().map(|s| s.basis());
         super::layout::difference(y0, y1, tb, true, Some(self.model), out);
     }
 }

@@ -25,7 +25,8 @@
 //! On a planar or fixed root (docs/CONVENTIONS.md, "Root joint") rows
 //! and columns are the root's, as `H`'s: the tangent δx_r = [δx; δy; δψ;
 //! δq] (planar) or δq (fixed), ν_r, τ_r; `dfd_*` differentiate the root's
-//! forward dynamics (−H_r⁻¹ Pᵀ ∂τ/∂(x, ν) P at ν̇ = P ν̇_r, and H_r⁻¹),
+//! forward dynamics (−H_r⁻¹ Pᵀ ∂τ/∂(x, ν) P at ν̇ = P ν̇_r, and H_r⁻¹;
+//! the library's [`root_rnea_derivatives`] and [`root_aba_derivatives`]),
 //! `dmomentum_dx` has the root's momentum rows ([P_x; P_y; L_z]; left out
 //! on a fixed root, as `momentum`), `dbase_twist_dx` the root's base rows
 //! [ẋ_b; ẏ_b; ψ̇_b] of eq. 7 on the root (the root's momentum rows P_x,
@@ -41,15 +42,13 @@ use nalgebra::{DMatrix, Matrix6xX};
 use serde_json::Value;
 use spacearm_dynamics::simulate::momentum_about_world_origin;
 use spacearm_dynamics::{
-    aba_derivatives, rnea_derivatives, root_expand, root_forward_dynamics, root_select,
-    AbaDerivatives, DerivativesData, DynamicsData, KinematicModelDerivatives, Momentum,
-    RneaDerivatives,
+    root_aba_derivatives, root_rnea_derivatives, root_select, DerivativesData, DynamicsData,
+    KinematicModelDerivatives, Momentum, RootAbaDerivatives, RootRneaDerivatives,
 };
 use spacearm_kinematics::derivatives::{
     frame_pose_derivative_into, frame_twist_derivative_into, momentum_derivative_into,
     MomentumDerivativeData,
 };
-use spacearm_kinematics::Acceleration;
 use spacearm_kinematics::{forward_velocity, KinematicsData};
 use spacearm_model::{FrameId, Model, Root};
 
@@ -64,13 +63,9 @@ pub struct DerivativeContext<'a> {
     /// The state, ν̇, τ, gravity and frame of the STATE.json.
     pub input: &'a StateFile,
     data: DerivativesData,
-    rnea: Option<RneaDerivatives>,
-    aba: Option<AbaDerivatives>,
-    /// On a planar or fixed root: [∂ν̇_r/∂x_r, ∂ν̇_r/∂ν_r, H_r⁻¹].
-    root_fd: Option<[DMatrix<f64>; 3]>,
+    rnea: Option<RootRneaDerivatives>,
+    aba: Option<RootAbaDerivatives>,
     kin: Option<KinematicsData>,
-    /// The root's velocity columns (all 6 + n on a free root).
-    idx: Vec<usize>,
 }
 
 impl<'a> DerivativeContext<'a> {
@@ -82,75 +77,19 @@ impl<'a> DerivativeContext<'a> {
             data: DerivativesData::new(model),
             rnea: None,
             aba: None,
-            root_fd: None,
             kin: None,
-            idx: model.root_velocity_indices(),
         }
     }
 
     /// `m`'s rows `rows` and the root's columns (P's selection).
     fn select(&self, m: &DMatrix<f64>, rows: &[usize]) -> DMatrix<f64> {
-        DMatrix::from_fn(rows.len(), self.idx.len(), |i, j| m[(rows[i], self.idx[j])])
-    }
-
-    /// Pᵀ M P: the root's rows and columns of a free (6+n)×(6+n) matrix.
-    fn square(&self, m: &DMatrix<f64>) -> DMatrix<f64> {
-        self.select(m, &self.idx)
+        let idx = self.model.root_velocity_indices();
+        DMatrix::from_fn(rows.len(), idx.len(), |i, j| m[(rows[i], idx[j])])
     }
 
     /// The root's columns of a 6 × (6+n) matrix (all six rows).
     fn columns(&self, m: &DMatrix<f64>) -> DMatrix<f64> {
         self.select(m, &[0, 1, 2, 3, 4, 5])
-    }
-
-    /// Forward dynamics' derivatives on a planar or fixed root, by the
-    /// composition on the root: Pᵀ RNEA(x, P ν_r, P ν̇_r) = τ_r for all x,
-    /// ν_r, so ∂ν̇_r/∂(x_r, ν_r) = −H_r⁻¹ Pᵀ ∂τ/∂(x, ν) P at ν̇ = P FD_r,
-    /// and ∂ν̇_r/∂τ_r = H_r⁻¹.
-    fn root_fd(&mut self) -> Result<&[DMatrix<f64>; 3], EvalError> {
-        if self.root_fd.is_none() {
-            let (model, i) = (self.model, self.input);
-            let fd = root_forward_dynamics(
-                model,
-                &mut DynamicsData::new(model),
-                &i.state,
-                i.tau.as_slice(),
-                &i.gravity,
-                &[],
-            )
-            .map_err(failed("fd"))?;
-            let acc = Acceleration::from_vector(&root_expand(model, &fd).map_err(failed("fd"))?);
-            let mut out = RneaDerivatives::new(model);
-            rnea_derivatives(
-                model,
-                &mut self.data,
-                &i.state,
-                &acc,
-                &i.gravity,
-                &[],
-                &mut out,
-            )
-            .map_err(failed("the forward dynamics derivatives"))?;
-            let hinv = self
-                .square(&out.h)
-                .cholesky()
-                .ok_or_else(|| EvalError("the root's H_r is not positive definite".into()))?
-                .inverse();
-            let dx = -(&hinv * self.square(&out.dtau_dx));
-            let dnu = -(&hinv * self.square(&out.dtau_dnu));
-            self.root_fd = Some([dx, dnu, hinv]);
-        }
-        Ok(self.root_fd.as_ref().expect("computed above"))
-    }
-
-    /// `k` of forward dynamics' derivatives (0: ∂ν̇/∂x, 1: ∂ν̇/∂ν, 2:
-    /// ∂ν̇/∂τ), on the model's root.
-    fn fd(&mut self, k: usize) -> Result<DMatrix<f64>, EvalError> {
-        if self.model.root() != Root::Free {
-            return Ok(self.root_fd()?[k].clone());
-        }
-        let a = self.aba()?;
-        Ok([&a.dnu_dot_dx, &a.dnu_dot_dnu, &a.dnu_dot_dtau][k].clone())
     }
 
     /// The poses and velocities of the state ([`forward_velocity`]).
@@ -189,25 +128,18 @@ impl<'a> DerivativeContext<'a> {
         Ok(kd)
     }
 
-    /// RNEA's derivatives at the state's ν̇ and gravity.
-    pub fn rnea(&mut self) -> Result<&RneaDerivatives, EvalError> {
+    /// RNEA's derivatives on the model's root at the state's ν̇ (its root
+    /// entries ν̇_r, as `rne`'s) and gravity.
+    pub fn rnea(&mut self) -> Result<&RootRneaDerivatives, EvalError> {
         if self.rnea.is_none() {
-            let mut out = RneaDerivatives::new(self.model);
+            let mut out = RootRneaDerivatives::new(self.model);
             let i = self.input;
-            // On a planar or fixed root, ν̇ = P ν̇_r (as `rne`'s).
-            let acc = if self.model.root() == Root::Free {
-                i.acceleration.clone()
-            } else {
-                let nu_dot_r = root_select(self.model, &i.acceleration.to_vector());
-                Acceleration::from_vector(
-                    &root_expand(self.model, &nu_dot_r).map_err(failed("rne"))?,
-                )
-            };
-            rnea_derivatives(
+            let nu_dot_r = root_select(self.model, &i.acceleration.to_vector());
+            root_rnea_derivatives(
                 self.model,
                 &mut self.data,
                 &i.state,
-                &acc,
+                nu_dot_r.as_slice(),
                 &i.gravity,
                 &[],
                 &mut out,
@@ -218,12 +150,13 @@ impl<'a> DerivativeContext<'a> {
         Ok(self.rnea.as_ref().expect("computed above"))
     }
 
-    /// Forward dynamics' derivatives at the state's τ and gravity.
-    pub fn aba(&mut self) -> Result<&AbaDerivatives, EvalError> {
+    /// Forward dynamics' derivatives on the model's root at the state's τ
+    /// and gravity.
+    pub fn aba(&mut self) -> Result<&RootAbaDerivatives, EvalError> {
         if self.aba.is_none() {
-            let mut out = AbaDerivatives::new(self.model);
+            let mut out = RootAbaDerivatives::new(self.model);
             let i = self.input;
-            aba_derivatives(
+            root_aba_derivatives(
                 self.model,
                 &mut self.data,
                 &i.state,
@@ -287,37 +220,31 @@ pub const DERIVATIVE_KEYS: &[DerivativeKey] = &[
         key: "drne_dx",
         needs_frame: false,
         roots: Roots::All,
-        compute: |c| {
-            let m = c.rnea()?.dtau_dx.clone();
-            Ok(c.square(&m))
-        },
+        compute: |c| Ok(c.rnea()?.dtau_dx.clone()),
     },
     DerivativeKey {
         key: "drne_dnu",
         needs_frame: false,
         roots: Roots::All,
-        compute: |c| {
-            let m = c.rnea()?.dtau_dnu.clone();
-            Ok(c.square(&m))
-        },
+        compute: |c| Ok(c.rnea()?.dtau_dnu.clone()),
     },
     DerivativeKey {
         key: "dfd_dx",
         needs_frame: false,
         roots: Roots::All,
-        compute: |c| c.fd(0),
+        compute: |c| Ok(c.aba()?.dnu_dot_dx.clone()),
     },
     DerivativeKey {
         key: "dfd_dnu",
         needs_frame: false,
         roots: Roots::All,
-        compute: |c| c.fd(1),
+        compute: |c| Ok(c.aba()?.dnu_dot_dnu.clone()),
     },
     DerivativeKey {
         key: "dfd_dtau",
         needs_frame: false,
         roots: Roots::All,
-        compute: |c| c.fd(2),
+        compute: |c| Ok(c.aba()?.dnu_dot_dtau.clone()),
     },
     DerivativeKey {
         key: "dmomentum_dx",
