@@ -14,8 +14,9 @@ use spacearm::kernels::{pd_torques, Rk4Kernel, RnsKernel, RnsSvdKernel};
 use spacearm_dynamics::simulate::FreeFloatingDynamics;
 use spacearm_dynamics::{
     aba, aba_derivatives, crba, hybrid_dynamics_into, kinetic_energy, momentum, nonlinear_effects,
-    rnea, rnea_derivatives, AbaDerivatives, DerivativesData, DynamicsData, DynamicsError,
-    ExternalWrench, RneaDerivatives,
+    rnea, rnea_derivatives, root_aba_derivatives, root_rnea_derivatives, AbaDerivatives,
+    DerivativesData, DynamicsData, DynamicsError, ExternalWrench, RneaDerivatives,
+    RootAbaDerivatives, RootRneaDerivatives,
 };
 use spacearm_kinematics::{
     forward_acceleration, forward_kinematics, forward_velocity, frame_jacobian_into,
@@ -122,6 +123,63 @@ fn the_counter_sees_allocations() {
         black_box(vec![1.0f64; 16]);
     });
     assert!(n >= 1, "the counting allocator missed an allocation");
+}
+
+/// The derivatives on every root (`root_rnea_derivatives`,
+/// `root_aba_derivatives`) allocate nothing once their results exist: the
+/// planar and fixed roots' composition and the free root's kernels.
+#[test]
+fn root_derivatives_do_not_allocate() {
+    for name in ["ets7", "ur5", "dual_arm"] {
+        for root in [Root::Free, Root::Planar, Root::Fixed] {
+            let model = robot(name).with_root(root);
+            let keep = root.base_indices();
+            let sts: Vec<State> = states(&model)
+                .into_iter()
+                .map(|mut s| {
+                    for k in 0..3 {
+                        if !keep.contains(&k) {
+                            s.base_velocity[k] = 0.0;
+                        }
+                        if !keep.contains(&(3 + k)) {
+                            s.base_angular_velocity[k] = 0.0;
+                        }
+                    }
+                    s
+                })
+                .collect();
+            let d = model.nbase() + model.dof();
+            let acc: Vec<Vec<f64>> = (0..sts.len())
+                .map(|k| (0..d).map(|i| ((i + k) as f64 * 0.7).sin()).collect())
+                .collect();
+            let g = Vector3::new(0.0, 0.0, -9.81);
+            let ext = [ExternalWrench::at_frame(
+                &model,
+                FrameId(model.frames().len() - 1),
+                Vector3::new(1.0, -2.0, 0.5),
+                Vector3::new(0.1, 0.0, -0.2),
+            )];
+            let tau = vec![0.3; model.dof()];
+            let mut der = DerivativesData::new(&model);
+            let mut rd = RootRneaDerivatives::new(&model);
+            let mut ad = RootAbaDerivatives::new(&model);
+            let pick = |k: usize| k % sts.len();
+            assert_alloc_free(
+                &format!("{name}, {root} root: root_rnea_derivatives"),
+                |k| {
+                    let s = &sts[pick(k)];
+                    root_rnea_derivatives(&model, &mut der, s, &acc[pick(k)], &g, &ext, &mut rd)
+                        .unwrap();
+                    black_box(&rd);
+                },
+            );
+            assert_alloc_free(&format!("{name}, {root} root: root_aba_derivatives"), |k| {
+                let s = &sts[pick(k)];
+                root_aba_derivatives(&model, &mut der, s, &tau, &g, &ext, &mut ad).unwrap();
+                black_box(&ad);
+            });
+        }
+    }
 }
 
 #[test]

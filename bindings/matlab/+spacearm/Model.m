@@ -123,7 +123,9 @@ classdef Model < handle
       G = spacearm_mex('gj', obj.h, x, [], obj.frame(name));
     end
     function qd = reactionless_rates(obj, x, xi, kind)
-      % Eq. 10: qd = P xi, kind 'attitude' (default, H~_wm) or 'full' (H_bm).
+      % Eq. 10: qd = P xi, kind 'attitude' (default, H~_wm; on a planar root
+      % the yaw-only H~_wz,m) or 'full' (H_bm; a planar root's x, y, wz rows).
+      % On a fixed root P = E.
       if nargin < 4, kind = 'attitude'; end
       qd = spacearm_mex('reactionless', obj.h, x, [], spacearm.Model.kind(kind), xi);
     end
@@ -170,14 +172,15 @@ classdef Model < handle
       y = spacearm_mex('flex_step', obj.h, y, tau, dt);
     end
     function D = derivative(obj, x, nu, key, varargin)
-      % A derivative of `spacearm eval --derivatives` (free root):
+      % A derivative of `spacearm eval --derivatives` on the model's root:
       %   D = m.derivative(x, nu, 'dfd_dx', 'tau', tau)
       %   D = m.derivative(x, nu, 'dframe_pose_dx', 'frame', 'hand')
       % key: one of spacearm.Model.derivative_keys() (drne_dx, drne_dnu,
       % dfd_dx, dfd_dnu, dfd_dtau, dmomentum_dx, ...); options 'nu_dot'
       % (nnu, default zero), 'tau' (nv, default zero), 'frame' (a name, for
-      % the frame keys). Tangent columns [dr_b; dtheta_b; dq] or dnu, H's
-      % row order (docs/CONVENTIONS.md, Derivatives); the model's gravity.
+      % the frame keys). Tangent columns [dr_b; dtheta_b; dq] (free root),
+      % [dx; dy; dpsi; dq] (planar), dq (fixed), or dnu_r, H_r's row order
+      % (docs/CONVENTIONS.md, Derivatives); the model's gravity.
       p = inputParser;
       p.FunctionName = 'spacearm.Model.derivative';
       p.addParameter('nu_dot', []);

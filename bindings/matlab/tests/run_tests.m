@@ -145,7 +145,26 @@ function failed = run_tests(reference_file, urdf_file)
     end
     y = mr.step([ref.x; ref.nu], ref.tau, 0.001);
     r = check(r, [t 'step keeps the layout [x; nu]'], numel(y) == 13 + mb + 6 && y(3) == ref.x(3), 'size');
-    r = raises(r, [t 'the RNS is a free-root law'], @() mr.reactionless_rates(ref.x, xi), 'free root');
+    % The RNS on the root (the C laws on the root's coupling rows): the
+    % full kind's reactionless rates leave the root's momentum zero with
+    % the base still (planar [P_x; P_y; L_z]); on a fixed root P = E.
+    qd0 = mr.reactionless_rates(ref.x, xi, 'full');
+    if mb > 0
+      r = near(r, [t 'reactionless rates: zero root momentum'], mr.momentum(ref.x, [zeros(mb, 1); qd0]), zeros(mb, 1), 1e-12);
+    else
+      r = near(r, [t 'reactionless rates on a fixed root: every rate'], qd0, xi, 1e-12);
+    end
+    r = raises(r, [t 'eq. 16 stacks the free root''s coupling'], @() mr.task_rates(ref.x, 'hand', [0.01; 0; 0]), 'free root');
+    % Every derivative `eval --derivatives` gives on the root.
+    dk = fieldnames(ref.deriv);
+    for k = 1:numel(dk)
+      D = mr.derivative(ref.x, ref.nu, dk{k}, 'nu_dot', ref.nu_dot, 'tau', ref.tau, 'frame', 'hand');
+      r = near(r, [t 'derivative ' dk{k}], D, ref.deriv.(dk{k}), 1e-12);
+    end
+    r = check(r, [t 'derivative keys'], any(strcmp(dk, 'dfd_dx')) && (mb > 0 || ~any(strcmp(dk, 'dmomentum_dx'))), strjoin(dk', ','));
+    if mb == 0
+      r = raises(r, [t 'no momentum derivative'], @() mr.derivative(ref.x, ref.nu, 'dmomentum_dx'), 'fixed root');
+    end
     r = raises(r, [t 'nu of the free root'], @() mr.crba(ref.x, zeros(12, 1)), sprintf('`nu` has 12 entries where the model needs %d', mb + 6));
     clear mr
   end

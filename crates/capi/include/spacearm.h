@@ -77,10 +77,12 @@
 // A bug in the library (a caught panic); the message says where.
 #define SPACEARM_ERROR_INTERNAL 6
 
-// The attitude RNS: H = H̃_ωm (3×n).
+// The attitude RNS: H = H̃_ωm (3×n); on a planar root the yaw-only
+// coupling H̃_ωz,m (1×n), on a fixed root none (0×n).
 #define SPACEARM_RNS_ATTITUDE 0
 
-// The full RNS: H = H_bm (6×n).
+// The full RNS: H = H_bm (6×n); on a planar root its x, y, ω_z rows
+// (3×n), on a fixed root none (0×n).
 #define SPACEARM_RNS_FULL 1
 
 // Eq. 16: the task is the frame's linear velocity (J_v − J_Tg).
@@ -139,10 +141,11 @@ const char *spacearm_version(void);
 // an unchanged count means the section allocated nothing.
 uint64_t spacearm_allocation_count(void);
 
-// ∂τ/∂x into `dtau_dx` and ∂τ/∂ν into `dtau_dnu` (each nnu × nnu,
-// column-major; null: not wanted) of the inverse dynamics
-// (`spacearm_inverse_dynamics`) at ν̇ = `nu_dot` (nnu), with the
-// workspace's gravity and external wrenches. ∂τ/∂ν̇ is H (`spacearm_crba`).
+// ∂τ_r/∂x_r into `dtau_dx` and ∂τ_r/∂ν_r into `dtau_dnu` (each nnu ×
+// nnu, column-major; null: not wanted) of the inverse dynamics
+// (`spacearm_inverse_dynamics`, on the model's root) at ν̇_r = `nu_dot`
+// (nnu), with the workspace's gravity and external wrenches. ∂τ_r/∂ν̇_r
+// is H_r (`spacearm_crba`).
 int32_t spacearm_rnea_derivatives(SpacearmWorkspace *workspace,
                                   const double *nu_dot,
                                   size_t nu_dot_len,
@@ -151,11 +154,11 @@ int32_t spacearm_rnea_derivatives(SpacearmWorkspace *workspace,
                                   double *dtau_dnu,
                                   size_t dtau_dnu_len);
 
-// ∂ν̇/∂x into `dnu_dot_dx`, ∂ν̇/∂ν into `dnu_dot_dnu` and ∂ν̇/∂τ = H⁻¹ into
-// `minv` (each nnu × nnu, column-major; null: not wanted) of the forward
-// dynamics (`spacearm_forward_dynamics` without a base wrench) at the
-// joint torques `tau` (nv), with the workspace's gravity and external
-// wrenches.
+// ∂ν̇_r/∂x_r into `dnu_dot_dx`, ∂ν̇_r/∂ν_r into `dnu_dot_dnu` and
+// ∂ν̇_r/∂τ_r = H_r⁻¹ into `minv` (each nnu × nnu, column-major; null: not
+// wanted) of the forward dynamics on the model's root
+// (`spacearm_forward_dynamics` without a base wrench) at the joint
+// torques `tau` (nv), with the workspace's gravity and external wrenches.
 int32_t spacearm_aba_derivatives(SpacearmWorkspace *workspace,
                                  const double *tau,
                                  size_t tau_len,
@@ -175,12 +178,13 @@ const char *spacearm_derivative_key(size_t k);
 // The derivative `key` of `spacearm eval --derivatives` (a name of
 // `spacearm_derivative_key`; docs in spacearm_experiments::eval::derivatives:
 // tangent columns δx = [δr_b; δθ_b; δq] or δν, H's row order) at the
-// workspace's state and gravity, with ν̇ `nu_dot` (nnu; null: zero), τ
+// workspace's state and gravity, with ν̇_r `nu_dot` (nnu; null: zero), τ
 // `tau` (nv; null: zero) and, for the frame keys, the frame `frame` (−1:
-// none), computed as `eval` computes it (no external wrench). `*rows`
-// and `*cols` (each may be null) receive its shape; `out` (null: only the
-// shape) receives it column-major, `out_len` = rows × cols. Allocates.
-// Free root only.
+// none), computed as `eval` computes it (no external wrench), on the
+// model's root (rows and columns the root's, nnu; a key `eval` leaves
+// out on the root is an argument error naming it). `*rows` and `*cols`
+// (each may be null) receive its shape; `out` (null: only the shape)
+// receives it column-major, `out_len` = rows × cols. Allocates.
 int32_t spacearm_eval_derivative(SpacearmWorkspace *workspace,
                                  const char *key,
                                  int32_t frame,
@@ -309,9 +313,12 @@ int32_t spacearm_options_set_triangle_slack(SpacearmOptions *options, double sla
 // table: world x, y and yaw) or "fixed"; [`spacearm_model_nbase`] then
 // gives m_b = 6, 3 or 0 and every ν, H and force vector of the workspace
 // has m_b + nv entries (`spacearm_model_nnu`): the root's quantities, as
-// `spacearm eval --root`. The RNS laws, the derivatives and the flexible
-// base compute on the free root only (another is an argument error
-// naming it).
+// `spacearm eval --root`; so do the derivatives (nnu × nnu, the root's
+// tangent) and the RNS laws of eqs. 9–12 (on a planar root the attitude
+// kind is the yaw-only coupling, 1 row, and the full kind the x, y, ω_z
+// rows; on a fixed root no row). The task-constrained rates of eqs. 16
+// and 17 and the flexible base compute on the free root only (another is
+// an argument error naming it).
 int32_t spacearm_options_set_root(SpacearmOptions *options, const char *root);
 
 // Expresses the base pose and twist at `link` (rigidly attached to the

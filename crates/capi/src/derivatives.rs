@@ -1,17 +1,21 @@
 //! The analytic derivatives of inverse and forward dynamics at the
-//! workspace's state (`spacearm_dynamics::rnea_derivatives`,
-//! `aba_derivatives`), written into caller-owned nnu × nnu column-major
-//! arrays, in the tangent convention of docs/CONVENTIONS.md
-//! (*Derivatives*): columns δx = [δr_b; δθ_b (world, on the left); δq] or
-//! δν, rows and columns in H's order. The kernels' workspace is made at
-//! the first call; later calls allocate nothing. On the free root only (a
-//! planar or fixed root is an argument error naming it).
+//! workspace's state on the model's root
+//! (`spacearm_dynamics::root_rnea_derivatives`, `root_aba_derivatives`:
+//! the free kernels on the free root), written into caller-owned
+//! nnu × nnu column-major arrays (nnu = m_b + nv,
+//! `spacearm_model_nnu`), in the tangent convention of
+//! docs/CONVENTIONS.md (*Derivatives*): columns δx_r = [δr_b; δθ_b (world,
+//! on the left); δq] on the free root, [δx; δy; δψ (world); δq] on a
+//! planar root, δq on a fixed root, or δν_r, rows and columns in H_r's
+//! order. The kernels' workspace is made at the first call; later calls
+//! allocate nothing.
 
 use std::ffi::c_char;
 
 use nalgebra::{DMatrix, DVector};
 use spacearm_dynamics::{
-    aba_derivatives, rnea_derivatives, AbaDerivatives, DerivativesData, RneaDerivatives,
+    root_aba_derivatives, root_rnea_derivatives, DerivativesData, RootAbaDerivatives,
+    RootRneaDerivatives,
 };
 use spacearm_model::Model;
 
@@ -22,22 +26,22 @@ use spacearm_kinematics::Acceleration;
 
 use crate::error::Error;
 use crate::ffi::{input, optional, optional_output, text};
-use crate::query::{with_free_ws, with_ws};
+use crate::query::with_ws;
 use crate::workspace::SpacearmWorkspace;
 
 /// The derivative kernels' workspace and results (one per C workspace).
 pub(crate) struct DerivativeWork {
     data: DerivativesData,
-    rnea: RneaDerivatives,
-    aba: AbaDerivatives,
+    rnea: RootRneaDerivatives,
+    aba: RootAbaDerivatives,
 }
 
 impl DerivativeWork {
     pub(crate) fn new(model: &Model) -> Box<Self> {
         Box::new(Self {
             data: DerivativesData::new(model),
-            rnea: RneaDerivatives::new(model),
-            aba: AbaDerivatives::new(model),
+            rnea: RootRneaDerivatives::new(model),
+            aba: RootAbaDerivatives::new(model),
         })
     }
 }
@@ -49,10 +53,11 @@ fn put(out: Option<&mut [f64]>, m: &DMatrix<f64>) {
     }
 }
 
-/// ∂τ/∂x into `dtau_dx` and ∂τ/∂ν into `dtau_dnu` (each nnu × nnu,
-/// column-major; null: not wanted) of the inverse dynamics
-/// (`spacearm_inverse_dynamics`) at ν̇ = `nu_dot` (nnu), with the
-/// workspace's gravity and external wrenches. ∂τ/∂ν̇ is H (`spacearm_crba`).
+/// ∂τ_r/∂x_r into `dtau_dx` and ∂τ_r/∂ν_r into `dtau_dnu` (each nnu ×
+/// nnu, column-major; null: not wanted) of the inverse dynamics
+/// (`spacearm_inverse_dynamics`, on the model's root) at ν̇_r = `nu_dot`
+/// (nnu), with the workspace's gravity and external wrenches. ∂τ_r/∂ν̇_r
+/// is H_r (`spacearm_crba`).
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_rnea_derivatives(
     workspace: *mut SpacearmWorkspace,
@@ -63,21 +68,20 @@ pub unsafe extern "C" fn spacearm_rnea_derivatives(
     dtau_dnu: *mut f64,
     dtau_dnu_len: usize,
 ) -> i32 {
-    with_free_ws("spacearm_rnea_derivatives", workspace, |ws, n| {
-        let d = 6 + n;
+    with_ws("spacearm_rnea_derivatives", workspace, |ws, _| {
+        let d = ws.nnu();
         let a = unsafe { input(nu_dot, nu_dot_len, d, "nu_dot") }?;
         let dx = unsafe { optional_output(dtau_dx, dtau_dx_len, d * d, "dtau_dx") }?;
         let dn = unsafe { optional_output(dtau_dnu, dtau_dnu_len, d * d, "dtau_dnu") }?;
-        crate::workspace::set_acceleration(&ws.model, a, &mut ws.acc);
         let model = std::sync::Arc::clone(&ws.model);
         let w = ws
             .derivatives
             .get_or_insert_with(|| DerivativeWork::new(&model));
-        rnea_derivatives(
+        root_rnea_derivatives(
             &model,
             &mut w.data,
             &ws.state,
-            &ws.acc,
+            a,
             &ws.gravity,
             &ws.wrenches,
             &mut w.rnea,
@@ -89,11 +93,11 @@ pub unsafe extern "C" fn spacearm_rnea_derivatives(
     })
 }
 
-/// ∂ν̇/∂x into `dnu_dot_dx`, ∂ν̇/∂ν into `dnu_dot_dnu` and ∂ν̇/∂τ = H⁻¹ into
-/// `minv` (each nnu × nnu, column-major; null: not wanted) of the forward
-/// dynamics (`spacearm_forward_dynamics` without a base wrench) at the
-/// joint torques `tau` (nv), with the workspace's gravity and external
-/// wrenches.
+/// ∂ν̇_r/∂x_r into `dnu_dot_dx`, ∂ν̇_r/∂ν_r into `dnu_dot_dnu` and
+/// ∂ν̇_r/∂τ_r = H_r⁻¹ into `minv` (each nnu × nnu, column-major; null: not
+/// wanted) of the forward dynamics on the model's root
+/// (`spacearm_forward_dynamics` without a base wrench) at the joint
+/// torques `tau` (nv), with the workspace's gravity and external wrenches.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn spacearm_aba_derivatives(
@@ -107,8 +111,8 @@ pub unsafe extern "C" fn spacearm_aba_derivatives(
     minv: *mut f64,
     minv_len: usize,
 ) -> i32 {
-    with_free_ws("spacearm_aba_derivatives", workspace, |ws, n| {
-        let d = 6 + n;
+    with_ws("spacearm_aba_derivatives", workspace, |ws, n| {
+        let d = ws.nnu();
         let tau = unsafe { input(tau, tau_len, n, "tau") }?;
         let dx = unsafe { optional_output(dnu_dot_dx, dnu_dot_dx_len, d * d, "dnu_dot_dx") }?;
         let dn = unsafe { optional_output(dnu_dot_dnu, dnu_dot_dnu_len, d * d, "dnu_dot_dnu") }?;
@@ -117,7 +121,7 @@ pub unsafe extern "C" fn spacearm_aba_derivatives(
         let w = ws
             .derivatives
             .get_or_insert_with(|| DerivativeWork::new(&model));
-        aba_derivatives(
+        root_aba_derivatives(
             &model,
             &mut w.data,
             &ws.state,
@@ -157,12 +161,13 @@ pub extern "C" fn spacearm_derivative_key(k: usize) -> *const c_char {
 /// The derivative `key` of `spacearm eval --derivatives` (a name of
 /// `spacearm_derivative_key`; docs in spacearm_experiments::eval::derivatives:
 /// tangent columns δx = [δr_b; δθ_b; δq] or δν, H's row order) at the
-/// workspace's state and gravity, with ν̇ `nu_dot` (nnu; null: zero), τ
+/// workspace's state and gravity, with ν̇_r `nu_dot` (nnu; null: zero), τ
 /// `tau` (nv; null: zero) and, for the frame keys, the frame `frame` (−1:
-/// none), computed as `eval` computes it (no external wrench). `*rows`
-/// and `*cols` (each may be null) receive its shape; `out` (null: only the
-/// shape) receives it column-major, `out_len` = rows × cols. Allocates.
-/// Free root only.
+/// none), computed as `eval` computes it (no external wrench), on the
+/// model's root (rows and columns the root's, nnu; a key `eval` leaves
+/// out on the root is an argument error naming it). `*rows` and `*cols`
+/// (each may be null) receive its shape; `out` (null: only the shape)
+/// receives it column-major, `out_len` = rows × cols. Allocates.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn spacearm_eval_derivative(
@@ -178,7 +183,7 @@ pub unsafe extern "C" fn spacearm_eval_derivative(
     rows: *mut usize,
     cols: *mut usize,
 ) -> i32 {
-    with_free_ws("spacearm_eval_derivative", workspace, |ws, n| {
+    with_ws("spacearm_eval_derivative", workspace, |ws, n| {
         let name = unsafe { text(key, "key") }?;
         let entry = DERIVATIVE_KEYS
             .iter()
@@ -191,6 +196,12 @@ pub unsafe extern "C" fn spacearm_eval_derivative(
                 ))
             })?;
         let model = std::sync::Arc::clone(&ws.model);
+        if !entry.roots.admits(model.root()) {
+            return Err(Error::argument(format!(
+                "`{name}` is not given on the {} root (as `spacearm eval --derivatives`)",
+                model.root()
+            )));
+        }
         let frame = if frame < 0 {
             None
         } else {
@@ -206,7 +217,7 @@ pub unsafe extern "C" fn spacearm_eval_derivative(
             )));
         }
         let mut acceleration = Acceleration::zero(&model);
-        if let Some(a) = unsafe { optional(nu_dot, nu_dot_len, 6 + n, "nu_dot") }? {
+        if let Some(a) = unsafe { optional(nu_dot, nu_dot_len, ws.nnu(), "nu_dot") }? {
             crate::workspace::set_acceleration(&model, a, &mut acceleration);
         }
         let tau = unsafe { optional(tau, tau_len, n, "tau") }?

@@ -147,9 +147,12 @@ pub unsafe extern "C" fn spacearm_options_set_triangle_slack(
 /// table: world x, y and yaw) or "fixed"; [`spacearm_model_nbase`] then
 /// gives m_b = 6, 3 or 0 and every ν, H and force vector of the workspace
 /// has m_b + nv entries (`spacearm_model_nnu`): the root's quantities, as
-/// `spacearm eval --root`. The RNS laws, the derivatives and the flexible
-/// base compute on the free root only (another is an argument error
-/// naming it).
+/// `spacearm eval --root`; so do the derivatives (nnu × nnu, the root's
+/// tangent) and the RNS laws of eqs. 9–12 (on a planar root the attitude
+/// kind is the yaw-only coupling, 1 row, and the full kind the x, y, ω_z
+/// rows; on a fixed root no row). The task-constrained rates of eqs. 16
+/// and 17 and the flexible base compute on the free root only (another is
+/// an argument error naming it).
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_options_set_root(
     options: *mut SpacearmOptions,

@@ -8,8 +8,14 @@
 //! attitude, zero angular momentum about the centre of mass) or
 //! `SPACEARM_RNS_FULL` (H = H_bm, k = 6 rows [linear; angular about r_b]).
 //!
-//! On the free root only: on a planar or fixed root each is an argument
-//! error naming the root.
+//! On the model's root (docs/CONVENTIONS.md, "Root joint";
+//! `spacearm_rns::CouplingKind::rows_on`), as the CLI and Python: on a
+//! planar root the attitude kind is the yaw-only coupling H̃_ωz,m (k = 1,
+//! the base yaw kept while the base translates) and the full kind the
+//! root's H_bm,r (k = 3 rows x, y, ω_z); on a fixed root k = 0 (every
+//! joint rate is reactionless: P = E). The task-constrained rates of eqs.
+//! 16 and 17 stack the free root's H̃_ωm (3 rows): on the free root only
+//! (another root is an argument error naming it).
 
 use nalgebra::{DMatrix, DVector, Vector3};
 use spacearm_kinematics::State;
@@ -20,12 +26,14 @@ use spacearm_rns::{CouplingKind, RankTolerance, RnsWorkspace, Solver};
 use crate::error::{Error, Result};
 use crate::ffi::{input, optional, output};
 use crate::model::frame_index;
-use crate::query::with_free_ws;
+use crate::query::{with_free_ws, with_ws};
 use crate::workspace::SpacearmWorkspace;
 
-/// The attitude RNS: H = H̃_ωm (3×n).
+/// The attitude RNS: H = H̃_ωm (3×n); on a planar root the yaw-only
+/// coupling H̃_ωz,m (1×n), on a fixed root none (0×n).
 pub const SPACEARM_RNS_ATTITUDE: i32 = 0;
-/// The full RNS: H = H_bm (6×n).
+/// The full RNS: H = H_bm (6×n); on a planar root its x, y, ω_z rows
+/// (3×n), on a fixed root none (0×n).
 pub const SPACEARM_RNS_FULL: i32 = 1;
 /// Eq. 16: the task is the frame's linear velocity (J_v − J_Tg).
 pub const SPACEARM_TASK_LINEAR: i32 = 0;
@@ -84,8 +92,9 @@ fn with_rns(
     kind: i32,
     body: impl FnOnce(&mut RnsWorkspace, Scratch<'_>, usize, usize) -> Result<()>,
 ) -> i32 {
-    with_free_ws(name, workspace, |ws, n| {
+    with_ws(name, workspace, |ws, n| {
         let kind = coupling(kind)?;
+        let k = kind.rows_on(ws.model.root());
         let rns = updated(&mut ws.rns, &ws.model, &ws.state, kind)?;
         let (k_vector, gain) = &mut ws.rate_scratch[usize::from(kind == CouplingKind::Full)];
         let scratch = Scratch {
@@ -93,7 +102,7 @@ fn with_rns(
             k_vector,
             gain,
         };
-        body(rns, scratch, n, kind.rows())
+        body(rns, scratch, n, k)
     })
 }
 

@@ -93,7 +93,8 @@ pub struct SpacearmWorkspace {
     /// Joint-space scratch vectors (ξ, C_m, Δx_b, q̇ in and out).
     pub(crate) vectors: [DVector<f64>; 3],
     /// Scratch of the rate laws by RNS kind (attitude, k = 3; full, k = 6):
-    /// C_m or Δx_b (k) and the gain G (k×k), so eqs. 9, 11 and 12 allocate
+    /// C_m or Δx_b (k, the kind's rows on the model's root) and the gain
+    /// G (k×k), per kind (attitude, full), so eqs. 9, 11 and 12 allocate
     /// nothing per call.
     pub(crate) rate_scratch: [(DVector<f64>, DMatrix<f64>); 2],
     /// The derivative kernels' workspace (made at their first use).
@@ -148,10 +149,10 @@ pub unsafe extern "C" fn spacearm_workspace_new(
             rns: [None, None],
             task: TaskConstrained::new(n, CouplingKind::Attitude),
             vectors: std::array::from_fn(|_| DVector::zeros(n)),
-            rate_scratch: [
-                (DVector::zeros(3), DMatrix::zeros(3, 3)),
-                (DVector::zeros(6), DMatrix::zeros(6, 6)),
-            ],
+            rate_scratch: [CouplingKind::Attitude, CouplingKind::Full].map(|kind| {
+                let k = kind.rows_on(model.root());
+                (DVector::zeros(k), DMatrix::zeros(k, k))
+            }),
             derivatives: None,
             model,
         };

@@ -260,6 +260,7 @@ fn same_report(root: &str, text: &str) {
         if mb > 0 {
             check("GJ", &out[..6 * n]);
         }
+        root_derivatives(root, ws, f, &model, &input);
         spacearm_workspace_free(ws);
         spacearm_model_free(m);
     }
@@ -269,6 +270,103 @@ fn same_report(root: &str, text: &str) {
             compared.contains(key) || *key == "frame",
             "{root}: the report has a key `{key}` the C interface was not checked for"
         );
+    }
+}
+
+/// On the workspace's root: the derivative kernels
+/// (`spacearm_rnea_derivatives`, `spacearm_aba_derivatives`, nnu × nnu)
+/// and every key `spacearm_eval_derivative` gives equal the report of
+/// `spacearm eval --derivatives` on that root; a key the root lacks is an
+/// argument error naming it.
+unsafe fn root_derivatives(
+    root: &str,
+    ws: *mut SpacearmWorkspace,
+    frame: i32,
+    model: &spacearm_model::Model,
+    input: &state_json::StateFile,
+) {
+    use spacearm_capi::derivatives::*;
+    let report: std::collections::HashMap<&str, Value> =
+        spacearm_experiments::eval::derivative_report(model, input)
+            .expect("derivative report")
+            .into_iter()
+            .collect();
+    let d = model.nbase() + model.nv();
+    let acc = spacearm_dynamics::root_select(model, &input.acceleration.to_vector());
+    let mut m = [vec![0.0; d * d], vec![0.0; d * d], vec![0.0; d * d]];
+    let [a, b, c] = &mut m;
+    ok(spacearm_rnea_derivatives(
+        ws,
+        acc.as_ptr(),
+        d,
+        a.as_mut_ptr(),
+        d * d,
+        b.as_mut_ptr(),
+        d * d,
+    ));
+    same(&format!("{root}: drne_dx"), &report["drne_dx"], a);
+    same(&format!("{root}: drne_dnu"), &report["drne_dnu"], b);
+    let n = model.nv();
+    ok(spacearm_aba_derivatives(
+        ws,
+        input.tau.as_ptr(),
+        n,
+        a.as_mut_ptr(),
+        d * d,
+        b.as_mut_ptr(),
+        d * d,
+        c.as_mut_ptr(),
+        d * d,
+    ));
+    same(&format!("{root}: dfd_dx"), &report["dfd_dx"], a);
+    same(&format!("{root}: dfd_dnu"), &report["dfd_dnu"], b);
+    same(&format!("{root}: dfd_dtau"), &report["dfd_dtau"], c);
+    let mut k = 0;
+    while let Some(p) = spacearm_derivative_key(k).as_ref() {
+        k += 1;
+        let key = std::ffi::CStr::from_ptr(p).to_str().unwrap();
+        let (mut r, mut cols) = (0usize, 0usize);
+        let status = spacearm_eval_derivative(
+            ws,
+            p,
+            frame,
+            acc.as_ptr(),
+            d,
+            input.tau.as_ptr(),
+            n,
+            null_mut(),
+            0,
+            &mut r,
+            &mut cols,
+        );
+        let Some(want) = report.get(key) else {
+            assert_eq!(
+                status,
+                spacearm_capi::error::SPACEARM_ERROR_ARGUMENT,
+                "{root}: {key}"
+            );
+            let msg = std::ffi::CStr::from_ptr(spacearm_capi::error::spacearm_last_error())
+                .to_string_lossy()
+                .into_owned();
+            assert!(msg.contains(key) && msg.contains(root), "{msg}");
+            continue;
+        };
+        ok(status);
+        let mut out = vec![0.0; r * cols];
+        ok(spacearm_eval_derivative(
+            ws,
+            p,
+            frame,
+            acc.as_ptr(),
+            d,
+            input.tau.as_ptr(),
+            n,
+            out.as_mut_ptr(),
+            out.len(),
+            null_mut(),
+            null_mut(),
+        ));
+        same(&format!("{root}: {key}"), want, &out);
     }
 }
 

@@ -249,7 +249,8 @@ const FIXED_STATE: &str = r#"{"q": [0.1, -0.4, 0.6, 0.2, -0.3, 0.5],
 /// `root_<root>.x`, `.nu`, `.nu_dot`, `.tau` (the C layout: x = [r_b; Q_b;
 /// q], ν_r and ν̇_r of the root) and every numeric key of `spacearm eval
 /// --root ROOT` on robots/ets7.urdf for the STATE.json `text`, as
-/// `root_<root>.<key>`.
+/// `root_<root>.<key>`, and every key of `eval --derivatives` there as
+/// `root_<root>.deriv.<key>`.
 fn root_reference(root: &str, text: &str) -> String {
     let opts = spacearm_model::LoadOptions::default().root(root.parse().unwrap());
     let model = spacearm_model::Model::from_urdf_file_with(
@@ -275,6 +276,17 @@ fn root_reference(root: &str, text: &str) -> String {
         &select(&input.acceleration.to_vector()),
     );
     literal(&mut out, &format!("{name}.tau"), &input.tau);
+    // Every derivative key `eval --derivatives` gives on the root, as
+    // root_<root>.deriv.<key> (rows and columns the root's).
+    writeln!(out, "{name}.deriv = struct();").unwrap();
+    for (key, value) in spacearm_experiments::eval::derivative_report(&model, &input).unwrap() {
+        writeln!(
+            out,
+            "{name}.deriv.{key} = {};",
+            octave_spacedyn::octave(&value)
+        )
+        .unwrap();
+    }
     for (key, value) in &report {
         let numeric = value
             .as_array()

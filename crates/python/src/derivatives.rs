@@ -1,14 +1,17 @@
-//! Analytic derivatives of inverse and forward dynamics, one state or a
-//! batch (`spacearm_dynamics::rnea_derivatives`, `aba_derivatives`), in the
+//! Analytic derivatives of inverse and forward dynamics on the model's
+//! root, one state or a batch (`spacearm_dynamics::root_rnea_derivatives`,
+//! `root_aba_derivatives`: the free kernels on a free root), in the
 //! tangent convention of docs/CONVENTIONS.md (*Derivatives*): columns
-//! δx = [δr_b; δθ_b (world, on the left); δq] or δν, rows and columns in
-//! H's order.
+//! δx_r = [δr_b; δθ_b (world, on the left); δq] on a free root,
+//! [δx; δy; δψ; δq] on a planar one, δq on a fixed one, or δν_r, rows
+//! and columns in H_r's order (m_b + n).
 
-use nalgebra::{DMatrix, Vector3};
+use nalgebra::DMatrix;
 use numpy::{PyArrayDyn, PyReadonlyArrayDyn, PyReadwriteArrayDyn};
 use pyo3::prelude::*;
 use spacearm_dynamics::{
-    aba_derivatives, rnea_derivatives, AbaDerivatives, DerivativesData, RneaDerivatives,
+    root_aba_derivatives, root_rnea_derivatives, DerivativesData, RootAbaDerivatives,
+    RootRneaDerivatives,
 };
 use spacearm_model::Model;
 
@@ -21,16 +24,16 @@ use crate::unknown;
 /// first use: most batches never ask for derivatives).
 pub struct DerivativeWork {
     data: DerivativesData,
-    rnea: RneaDerivatives,
-    aba: AbaDerivatives,
+    rnea: RootRneaDerivatives,
+    aba: RootAbaDerivatives,
 }
 
 impl DerivativeWork {
     fn new(model: &Model) -> Box<Self> {
         Box::new(Self {
             data: DerivativesData::new(model),
-            rnea: RneaDerivatives::new(model),
-            aba: AbaDerivatives::new(model),
+            rnea: RootRneaDerivatives::new(model),
+            aba: RootAbaDerivatives::new(model),
         })
     }
 }
@@ -43,10 +46,11 @@ fn put_three(out: &mut [f64], m: [&DMatrix<f64>; 3]) {
     }
 }
 
-/// `which="rnea"`: [∂τ/∂x, ∂τ/∂ν, H] (3, 6 + n, 6 + n) of inverse dynamics
-/// at ν̇ = `input` (6 + n, world); `which="aba"`: [∂ν̇/∂x, ∂ν̇/∂ν, H⁻¹]
-/// (3, 6 + n, 6 + n) of forward dynamics at the joint torques `input` (n).
-/// Gravity and world `wrenches` at frames as in `dynamics`.
+/// `which="rnea"`: [∂τ_r/∂x_r, ∂τ_r/∂ν_r, H_r] (3, m_b + n, m_b + n) of
+/// inverse dynamics on the root at ν̇_r = `input` (m_b + n, world);
+/// `which="aba"`: [∂ν̇_r/∂x_r, ∂ν̇_r/∂ν_r, H_r⁻¹] (3, m_b + n, m_b + n) of
+/// forward dynamics at the joint torques `input` (n). Gravity and world
+/// `wrenches` at frames as in `dynamics`.
 #[pyfunction]
 #[pyo3(signature = (model, state, which, input, gravity, wrenches, out=None))]
 #[allow(clippy::too_many_arguments)]
@@ -61,15 +65,8 @@ fn dynamics_derivatives<'py>(
     out: Option<PyReadwriteArrayDyn<'py, f64>>,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     let m = &*model.model;
-    let root = m.root();
-    if root != spacearm_model::Root::Free {
-        return Err(crate::value_error(format!(
-            "{which}_derivatives are computed on the free root only; the model has the {root} root \
-             (Model.eval(state, derivatives=True) gives the root's derivative keys)"
-        )));
-    }
     let n = m.nv();
-    let d = 6 + n;
+    let d = m.nbase() + n;
     let g = self::gravity(gravity)?;
     let ext = self::wrenches(model, &wrenches)?;
     let st = States::new(m, &state)?;
@@ -77,12 +74,8 @@ fn dynamics_derivatives<'py>(
         "rnea" => {
             let acc = PerState::new("acceleration", &input, &[d], &st)?;
             run_out(py, m, &st, &[3, d, d], out, |w, k, out| {
-                let a = acc.at(k);
-                w.acc.base_acceleration = Vector3::new(a[0], a[1], a[2]);
-                w.acc.base_angular_acceleration = Vector3::new(a[3], a[4], a[5]);
-                w.acc.qdd.as_mut_slice().copy_from_slice(&a[6..]);
                 let dw = w.derivatives.get_or_insert_with(|| DerivativeWork::new(m));
-                rnea_derivatives(m, &mut dw.data, &w.state, &w.acc, &g, &ext, &mut dw.rnea)
+                root_rnea_derivatives(m, &mut dw.data, &w.state, acc.at(k), &g, &ext, &mut dw.rnea)
                     .map_err(failed("the inverse dynamics derivatives"))?;
                 put_three(out, [&dw.rnea.dtau_dx, &dw.rnea.dtau_dnu, &dw.rnea.h]);
                 Ok(())
@@ -92,7 +85,7 @@ fn dynamics_derivatives<'py>(
             let tau = PerState::new("tau", &input, &[n], &st)?;
             run_out(py, m, &st, &[3, d, d], out, |w, k, out| {
                 let dw = w.derivatives.get_or_insert_with(|| DerivativeWork::new(m));
-                aba_derivatives(m, &mut dw.data, &w.state, tau.at(k), &g, &ext, &mut dw.aba)
+                root_aba_derivatives(m, &mut dw.data, &w.state, tau.at(k), &g, &ext, &mut dw.aba)
                     .map_err(failed("the forward dynamics derivatives"))?;
                 let a = &dw.aba;
                 put_three(out, [&a.dnu_dot_dx, &a.dnu_dot_dnu, &a.dnu_dot_dtau]);

@@ -2,7 +2,14 @@
 (pin 4.1) built from the same URDF with JointModelPlanar as the root joint
 (planar) and with no root joint (fixed): H, c, inverse and forward
 dynamics, the root's momentum, the frame Jacobian and the generalized
-Jacobian, within 1e-10 of each quantity's largest entry.
+Jacobian, within 1e-10 of each quantity's largest entry; the derivatives
+on the root (rnea_derivatives, aba_derivatives): on a fixed root
+Pinocchio's computeRNEADerivatives / computeABADerivatives directly (the
+fixed root's tangent is dq), on both roots the numbers of eval's
+derivative keys, a batch its states one by one, and H_r^-1 H_r = I. (On
+the planar root the derivatives are checked against central differences
+of the root's own dynamics, crates/dynamics/tests/root_derivatives.rs,
+which this file checks against Pinocchio's JointModelPlanar.)
 
 Conversion (docs/CONVENTIONS.md, "Root joint"): spacearm's planar root
 velocities [xd, yd] are world-frame, Pinocchio's planar joint velocity is
@@ -135,7 +142,97 @@ def test_root_only_errors():
     st = spacearm.State(np.zeros(m.dof))
     with pytest.raises(ValueError, match="free-root quantity"):
         m.momentum(st, about="com")
-    with pytest.raises(ValueError, match="free root only"):
-        m.aba_derivatives(st, np.zeros(m.dof))
     with pytest.raises(ValueError, match="acceleration"):
         m.rnea(st, np.zeros(6 + m.dof))
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_fixed_root_derivatives_against_pinocchio(pin, name):
+    path = str(ROBOTS / f"{name}.urdf")
+    m = spacearm.Model.from_urdf(path, root="fixed")
+    pm = pin.buildModelFromUrdf(path)
+    pd = pm.createData()
+    n = m.dof
+    rng = np.random.default_rng(13)
+    q, qd = rng.uniform(-1.5, 1.5, (3, n)), rng.uniform(-3, 3, (3, n))
+    qdd, tau = rng.uniform(-2, 2, (3, n)), rng.uniform(-5, 5, (3, n))
+    g = np.array([0.0, 0.0, -9.81])
+    pm.gravity.linear = g
+    st = spacearm.State(q, qd)
+    dx, dnu, h = m.rnea_derivatives(st, qdd, gravity=g)
+    fx, fnu, minv = m.aba_derivatives(st, tau, gravity=g)
+    assert dx.shape == (3, n, n) and minv.shape == (3, n, n)
+    for k in range(3):
+        r_q, r_v, r_a = pin.computeRNEADerivatives(pm, pd, q[k], qd[k], qdd[k])
+        close(dx[k], r_q, "dtau_dq (fixed)")
+        close(dnu[k], r_v, "dtau_dv (fixed)")
+        close(h[k], np.triu(r_a) + np.triu(r_a, 1).T, "M (fixed)")
+        a_q, a_v, a_minv = pin.computeABADerivatives(pm, pd, q[k], qd[k], tau[k])
+        close(fx[k], a_q, "ddq_dq (fixed)")
+        close(fnu[k], a_v, "ddq_dv (fixed)")
+        close(minv[k], np.triu(a_minv) + np.triu(a_minv, 1).T, "Minv (fixed)")
+
+
+@pytest.mark.parametrize("root", ["planar", "fixed"])
+@pytest.mark.parametrize("name", CASES)
+def test_root_derivatives_equal_eval_and_one_by_one(name, root):
+    m = spacearm.Model.from_urdf(ROBOTS / f"{name}.urdf", root=root)
+    n, mb = m.dof, m.nbase
+    d = mb + n
+    rng = np.random.default_rng(14)
+    k_n = 3
+    q, qd = rng.uniform(-1.5, 1.5, (k_n, n)), rng.uniform(-3, 3, (k_n, n))
+    acc, tau = rng.uniform(-2, 2, (k_n, d)), rng.uniform(-5, 5, (k_n, n))
+    g = (0.1, -0.2, -9.81)
+    bases = []
+    for k in range(k_n):
+        if root == "planar":
+            bases.append({"base_position": list(rng.uniform(-1, 1, 2)),
+                          "base_yaw": float(rng.uniform(-3, 3)),
+                          "base_velocity": list(rng.uniform(-2, 2, 2)),
+                          "base_yaw_rate": float(rng.uniform(-2, 2))})
+        else:
+            bases.append({})
+
+    def state(k):
+        b = bases[k]
+        if root == "fixed":
+            return spacearm.State(q[k], qd[k])
+        x, y = b["base_position"]
+        return spacearm.State(q[k], qd[k], base_position=[x, y, 0.0],
+                              base_quaternion=yaw_quat(b["base_yaw"]),
+                              base_velocity=b["base_velocity"] + [0.0],
+                              base_angular_velocity=[0.0, 0.0, b["base_yaw_rate"]])
+
+    one = [(m.rnea_derivatives(state(k), acc[k], gravity=g),
+            m.aba_derivatives(state(k), tau[k], gravity=g)) for k in range(k_n)]
+    for k in range(k_n):
+        (dx, dnu, h), (fx, fnu, minv) = one[k]
+        assert dx.shape == (d, d) and minv.shape == (d, d)
+        close(h, m.crba(state(k)), f"H_r ({root})")
+        close(minv @ h, np.eye(d), f"H_r^-1 H_r ({root})")
+        base_acc = {}
+        if root == "planar":
+            base_acc = {"base_acceleration": list(acc[k][:2]),
+                        "base_yaw_acceleration": float(acc[k][2])}
+        rep = m.eval({"q": list(q[k]), "qd": list(qd[k]), **bases[k], **base_acc,
+                      "qdd": list(acc[k][mb:]), "tau": list(tau[k]), "gravity": list(g)},
+                     derivatives=True)
+        for key, got in [("drne_dx", dx), ("drne_dnu", dnu), ("dfd_dx", fx),
+                         ("dfd_dnu", fnu), ("dfd_dtau", minv)]:
+            want = np.asarray(rep[key])
+            assert want.shape == (d, d), key
+            np.testing.assert_allclose(got, want, rtol=0, atol=1e-12 * np.abs(want).max(),
+                                       err_msg=f"{name} {root} {key}")
+    if root == "fixed":
+        st = spacearm.State(q, qd)
+    else:
+        st = spacearm.State(q, qd,
+                            base_position=[[*b["base_position"], 0.0] for b in bases],
+                            base_quaternion=[yaw_quat(b["base_yaw"]) for b in bases],
+                            base_velocity=[[*b["base_velocity"], 0.0] for b in bases],
+                            base_angular_velocity=[[0.0, 0.0, b["base_yaw_rate"]] for b in bases])
+    batch = (m.rnea_derivatives(st, acc, gravity=g), m.aba_derivatives(st, tau, gravity=g))
+    for k in range(k_n):
+        for b, o in zip(batch[0] + batch[1], one[k][0] + one[k][1]):
+            np.testing.assert_array_equal(b[k], o)

@@ -233,23 +233,27 @@ class Model:
 
     def rnea_derivatives(self, state, acceleration, gravity=(0.0, 0.0, 0.0), wrenches=None,
                          out=None):
-        """(dtau_dx, dtau_dnu, H), each (6 + n, 6 + n): the analytic
-        derivatives of :meth:`rnea` in the tangent convention of
-        docs/CONVENTIONS.md (Derivatives: columns [dr_b; dtheta_b (world,
-        on the left); dq] or dnu, H's order). ``out``: a (3, 6 + n, 6 + n)
-        array (leading N when batched) the three are written into. Free
-        root only (an error on a planar or fixed one: ``eval(state,
-        derivatives=True)`` gives the root's derivative keys)."""
+        """(dtau_dx, dtau_dnu, H), each (m_b + n, m_b + n): the analytic
+        derivatives of :meth:`rnea` on the model's root in the tangent
+        convention of docs/CONVENTIONS.md (Derivatives: columns
+        [dr_b; dtheta_b (world, on the left); dq] on a free root,
+        [dx; dy; dyaw (about world z, on the left); dq] on a planar root,
+        dq on a fixed root, or dnu_r; rows and columns in H's order;
+        ``acceleration`` m_b + n as in :meth:`rnea`). The same numbers as
+        ``eval(state, derivatives=True)``'s drne_dx, drne_dnu. ``out``: a
+        (3, m_b + n, m_b + n) array (leading N when batched) the three are
+        written into."""
         r = _native.dynamics_derivatives(self._m, state, "rnea",
                                          _arr(acceleration, "acceleration"),
                                          _vec3(gravity, "gravity"), _wrenches(wrenches), out)
         return r[..., 0, :, :], r[..., 1, :, :], r[..., 2, :, :]
 
     def aba_derivatives(self, state, tau, gravity=(0.0, 0.0, 0.0), wrenches=None, out=None):
-        """(dfd_dx, dfd_dnu, H^-1), each (6 + n, 6 + n): the analytic
-        derivatives of :meth:`aba` (d nudot / d x, d nudot / d nu, and
-        d nudot / d [F_b; T_b; tau] = H^-1) in the convention of
-        :meth:`rnea_derivatives`."""
+        """(dfd_dx, dfd_dnu, H^-1), each (m_b + n, m_b + n): the analytic
+        derivatives of :meth:`aba` on the model's root (d nudot_r / d x_r,
+        d nudot_r / d nu_r, and d nudot_r / d tau_r = H_r^-1, tau_r the
+        root's [F_b; T_b; tau] entries) in the convention of
+        :meth:`rnea_derivatives`; eval's dfd_dx, dfd_dnu, dfd_dtau."""
         r = _native.dynamics_derivatives(self._m, state, "aba", _arr(tau, "tau"),
                                          _vec3(gravity, "gravity"), _wrenches(wrenches), out)
         return r[..., 0, :, :], r[..., 1, :, :], r[..., 2, :, :]
