@@ -341,10 +341,29 @@ pub(crate) fn subspace_derivatives(
         (&out.free.dtau_dnu, &mut out.dnu_dot_dnu),
     ] {
         reduce(&mut red.work, &red.tb, mat, &mut red.g);
-        dst.gemm(-1.0, &out.dnu_dot_dtau, &red.g, 0.0);
+        neg_mul_into(dst, &out.dnu_dot_dtau, &red.g);
     }
     red.select(&red.nu, &mut out.nu_dot);
     Ok(())
+}
+
+/// `out = −a b` (square, column-major; nalgebra's product would take
+/// matrixmultiply's packing buffers from the heap).
+fn neg_mul_into(out: &mut DMatrix<f64>, a: &DMatrix<f64>, b: &DMatrix<f64>) {
+    let k = a.nrows();
+    let (o, a, b) = (out.as_mut_slice(), a.as_slice(), b.as_slice());
+    o.fill(0.0);
+    for j in 0..k {
+        let col = &mut o[j * k..(j + 1) * k];
+        for l in 0..k {
+            let x = b[j * k + l];
+            if x != 0.0 {
+                for (c, &y) in col.iter_mut().zip(&a[l * k..(l + 1) * k]) {
+                    *c -= y * x;
+                }
+            }
+        }
+    }
 }
 
 /// The sizes of `out` against the root's k = m_b + n_v.
