@@ -11,10 +11,11 @@ use crate::error::{check_len, DynamicsError};
 use crate::passes::{all_finite, check_state, external_forces};
 #[cfg(target_arch = "x86_64")]
 use crate::simd::Avx2;
+use crate::simd::F64x2;
 use crate::simd::Isa;
 use crate::spatial::{
-    force_pair_rotate, force_pair_to_parent, motion_pair_to_child, newton_euler_force_pair, Force,
-    ForcePair, Motion, MotionPair,
+    force_pair_rotate, force_pair_to_parent, mat_t_mul_x2, motion_pair_to_child,
+    newton_euler_force_pair, Force, ForcePair, MotionPair, Vector3x2,
 };
 
 /// Inverse dynamics: the base wrench and joint torques `[F_b; T_b; τ]` that
@@ -87,6 +88,15 @@ struct PassInputs<'a> {
 /// the instruction set `isa` ([`Isa::detected`] for every caller; the tests
 /// run each). Inlined into each caller (a size-independent share of the
 /// call: the passes themselves are out of line).
+///
+/// The result is finite exactly when its first six entries [F_b; T_b] are
+/// (without armature): every body's net force f_i reaches the base's f_0
+/// through the backward pass's products and sums (`ᵖX_i* f_i`, then
+/// `A_b f_0`), and each keeps a NaN or an infinity (NaN·x, ∞·0 and ∞ − ∞
+/// are NaN; ∞ + x and ∞·x are infinite for finite x ≠ 0), so a non-finite
+/// τ_j = S_jᵀ f_i, a component of f_i, makes [F_b; T_b] non-finite. The
+/// armature term armature_k q̈_k is added after the passes and could
+/// overflow on its own: with armature every entry is checked.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(crate) fn rnea_on(
@@ -118,14 +128,20 @@ pub(crate) fn rnea_on(
         (false, true) => run_passes::<false, true>(isa, model, data, inp),
     }
     // The rotors' reflected inertia: τ_k += armature_k q̈_k (Pinocchio's
-    // RNEA with `model.armature`).
-    if let Some(qdd) = qdd {
+    // RNEA with `model.armature`); a model without any skips the loop.
+    let armature = qdd.filter(|_| model.has_armature());
+    if let Some(qdd) = armature {
         let tau = &mut data.tau.as_mut_slice()[6..];
         for ((t, a), x) in tau.iter_mut().zip(model.armature()).zip(qdd) {
             *t += a * x;
         }
     }
-    if !all_finite(&data.tau.as_slice()[..6 + model.dof()]) {
+    let tau = data.tau.as_slice();
+    let finite = match (armature, tau.first_chunk::<6>()) {
+        (None, Some(base)) => all_finite(base),
+        _ => all_finite(&tau[..6 + model.dof()]),
+    };
+    if !finite {
         return Err(DynamicsError::NonFinite {
             what: "inverse dynamics result",
         });
@@ -226,15 +242,16 @@ fn passes<const QDD: bool, const EXT: bool>(
     for i in 1..nb {
         let p = parents[i];
         let j = joints[i];
-        let x = joint_placement(&tree[i], j, q[i - 1]);
+        // Each result is stored as soon as it is made (x, then m, then f):
+        // fewer values held across the step, fewer spills.
+        x_parent[i] = joint_placement(&tree[i], j, q[i - 1]);
         // v_i = ⁱX_p v_p + S_i q̇_i and a_i = ⁱX_p a_p + v_i × S_i q̇_i +
         // S_i q̈_i in body coordinates. Both at once: (v, a) side by side,
         // lane 0 the twist, lane 1 the acceleration.
-        let mut m = motion_pair_to_child(&x, &va_body[p]);
+        let mut m = motion_pair_to_child(&x_parent[i], &va_body[p]);
         j.motion_step(&mut m, qd[i - 1], QDD.then(|| qdd[i - 1]));
-        f_body[i] = net_force::<EXT>(&inertias[i], &m, ext, i);
-        x_parent[i] = x;
         va_body[i] = m;
+        f_body[i] = net_force::<EXT>(&inertias[i], &m, ext, i);
     }
     // The forces in pair layout ([f_lin_k, f_ang_k]): R reaches both
     // halves in one pass.
@@ -254,16 +271,19 @@ fn passes<const QDD: bool, const EXT: bool>(
 #[inline(always)]
 fn base_motion(rb: &Matrix3<f64>, inp: PassInputs) -> MotionPair {
     let state = inp.state;
-    let rbt = rb.transpose();
-    let v0 = Motion {
-        lin: rbt * state.base_velocity,
-        ang: rbt * state.base_angular_velocity,
+    // A_bᵀ applied to (v_b, v̇_b − g) and to (ω_b, ω̇_b), each pair at once.
+    let lin = Vector3x2::new(&state.base_velocity, &(inp.base_acceleration - inp.gravity));
+    let ang = Vector3x2::new(&state.base_angular_velocity, inp.base_angular_acceleration);
+    let mut m = MotionPair {
+        lin: mat_t_mul_x2(rb, &lin),
+        ang: mat_t_mul_x2(rb, &ang),
     };
-    let a0 = Motion {
-        lin: rbt * (inp.base_acceleration - inp.gravity) - v0.ang.cross(&v0.lin),
-        ang: rbt * inp.base_angular_acceleration,
-    };
-    MotionPair::new(&v0, &a0)
+    // a_lin −= ω_l × v_l (the twist's own lanes; lane 0 less +0 keeps its bits).
+    let c = m.ang.first().cross(&m.lin.first());
+    for k in 0..3 {
+        m.lin[k] = m.lin[k] - F64x2::new(0.0, c[k]);
+    }
+    m
 }
 
 /// `[F_b; T_b] = [A_b f_lin; A_b f_ang]` into `tau[..6]`, f_0 (the base's
