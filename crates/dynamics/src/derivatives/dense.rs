@@ -20,7 +20,14 @@
 //! d are zero and stay zero), so every inner step is a whole block of four
 //! rows (straight vector instructions, no loop remainder) over contiguous
 //! memory with no index arithmetic — for d of a dozen, the loop overhead of
-//! short columns costs more than their arithmetic. Every entry is summed
+//! short columns costs more than their arithmetic. The panels go in groups
+//! of up to four (sixteen rows, a compile-time count): a pivot's update is
+//! one run over the columns j with the group's blocks of column k held in
+//! registers (a_kj / D read from column k, H being symmetric, and row k's
+//! a_kj / D made in the same run by a scale on its lane), and a product is
+//! a run over k with a tile of two columns by the group's rows held in
+//! registers — no index arithmetic and no bounds checks inside either.
+//! Every entry is summed
 //! in one fixed order, so every instruction set gives the same bits
 //! (the kernels are written once over [`Lanes`]: two lanes in the baseline
 //! build, four in the AVX2 one).
@@ -30,10 +37,23 @@ use crate::simd::Lanes;
 /// Four rows of one column.
 type Block = [f64; 4];
 
-/// `x −= w · f`, [`Lanes::N`] rows at a time (`w` loaded by the caller).
-#[inline(always)]
-fn sub_scaled<V: Lanes>(t: V::Token, x: &mut [f64], w: V, f: f64) {
-    (V::load(t, x) - w * V::splat(t, f)).store(x);
+/// The panels in groups of at most four, `(first, count)`: the unit of
+/// the inner loops (a group's blocks of one column stay in registers).
+fn groups(nb: usize) -> impl Iterator<Item = (usize, usize)> {
+    (0..nb).step_by(4).map(move |p| (p, (nb - p).min(4)))
+}
+
+/// `$f::<V, G, ...>(args)` with the group size `G` (1..=4) the constant
+/// of `$g`.
+macro_rules! by_group {
+    ($g:expr, $f:ident::<$v:ty $(, $rest:tt)*>($($arg:expr),* $(,)?)) => {
+        match $g {
+            1 => $f::<$v, 1 $(, $rest)*>($($arg),*),
+            2 => $f::<$v, 2 $(, $rest)*>($($arg),*),
+            3 => $f::<$v, 3 $(, $rest)*>($($arg),*),
+            _ => $f::<$v, 4 $(, $rest)*>($($arg),*),
+        }
+    };
 }
 
 /// The first `rows.len()` (at most four) entries of `x` into `rows`.
@@ -41,7 +61,22 @@ fn sub_scaled<V: Lanes>(t: V::Token, x: &mut [f64], w: V, f: f64) {
 fn put(rows: &mut [f64], x: &Block) {
     match <&mut Block>::try_from(&mut *rows) {
         Ok(all) => *all = *x,
-        Err(_) => rows.copy_from_slice(&x[..rows.len()]),
+        // One store per row (a loop here would become a call to memcpy).
+        Err(_) => match rows {
+            [a, b, c] => (*a, *b, *c) = (x[0], x[1], x[2]),
+            [a, b] => (*a, *b) = (x[0], x[1]),
+            [a] => *a = x[0],
+            _ => {}
+        },
+    }
+}
+
+/// `rows` (at most four) as a block, zero past their end.
+#[inline(always)]
+fn take(rows: &[f64]) -> Block {
+    match <&Block>::try_from(rows) {
+        Ok(all) => *all,
+        Err(_) => std::array::from_fn(|i| rows.get(i).copied().unwrap_or(0.0)),
     }
 }
 
@@ -56,10 +91,9 @@ pub(crate) struct Inverse {
     /// The matrix by panels: entry (r, c) is `a[(r / 4) · d + c][r % 4]`;
     /// H, then −H⁻¹ once [`Inverse::invert`] has run.
     a: Vec<Block>,
-    /// Column k of the pivot being swept, by panels.
-    w: Vec<Block>,
-    /// Row k over D of the pivot being swept (zero at k).
-    f: Vec<f64>,
+    /// a_jk / D of the pivot k being swept, j by panels (zero at k and
+    /// past d).
+    f: Vec<Block>,
 }
 
 impl Inverse {
@@ -70,13 +104,15 @@ impl Inverse {
             d,
             nb,
             a: vec![[0.0; 4]; nb * d],
-            w: vec![[0.0; 4]; nb],
-            f: vec![0.0; d],
+            f: vec![[0.0; 4]; nb],
         }
     }
 
     /// Sweeps `h` (d×d, column-major, symmetric) into −H⁻¹. On a pivot
-    /// |D_k| ≤ `tol` (or not finite), `Err(k)`.
+    /// |D_k| ≤ `tol` (or not finite), `Err(k)`. Row k over D is taken
+    /// from column k (H is symmetric), so a pivot's update is
+    /// a_ij −= a_ik (a_jk / D), column by column over every group of
+    /// panels.
     #[inline(always)]
     pub(crate) fn invert<V: Lanes>(
         &mut self,
@@ -85,15 +121,14 @@ impl Inverse {
         tol: f64,
     ) -> Result<(), usize> {
         let (d, nb) = (self.d, self.nb);
-        let (h, a, w, f) = (
-            &h[..d * d],
-            &mut self.a[..nb * d],
-            &mut self.w[..nb],
-            &mut self.f[..d],
-        );
-        for (panel, rb) in a.chunks_exact_mut(d).zip(0..nb) {
-            for (x, col) in panel.iter_mut().zip(h.chunks_exact(d)) {
-                *x = std::array::from_fn(|i| col.get(4 * rb + i).copied().unwrap_or(0.0));
+        let (h, a, f) = (&h[..d * d], &mut self.a[..nb * d], &mut self.f[..nb]);
+        let full = d / 4;
+        for (c, col) in h.chunks_exact(d).enumerate() {
+            for p in 0..full {
+                a[p * d + c] = take(&col[4 * p..4 * p + 4]);
+            }
+            if full < nb {
+                a[full * d + c] = take(&col[4 * full..]);
             }
         }
         for k in 0..d {
@@ -103,26 +138,22 @@ impl Inverse {
                 return Err(k);
             }
             let inv = 1.0 / dk;
-            for (wb, panel) in w.iter_mut().zip(a.chunks_exact(d)) {
-                *wb = panel[k];
+            for (fb, panel) in f.iter_mut().zip(a.chunks_exact(d)) {
+                *fb = panel[k].map(|x| x * inv);
             }
-            for (fj, x) in f.iter_mut().zip(&a[kb * d..(kb + 1) * d]) {
-                *fj = x[kl] * inv;
+            f[kb][kl] = 0.0;
+            let fs = f.as_flattened();
+            for (p0, g) in groups(nb) {
+                // Row k over D in the same run over the columns.
+                let row = k.wrapping_sub(4 * p0);
+                by_group!(
+                    g,
+                    pivot_update::<V>(t, &mut a[p0 * d..], d, k, fs, row, inv)
+                );
             }
-            f[k] = 0.0;
-            for (panel, wb) in a.chunks_exact_mut(d).zip(w.iter()) {
-                for o in (0..4).step_by(V::N) {
-                    let wv = V::load(t, &wb[o..]);
-                    for (x, &fj) in panel.iter_mut().zip(f.iter()) {
-                        sub_scaled(t, &mut x[o..], wv, fj);
-                    }
-                }
-            }
-            for (x, &fj) in a[kb * d..(kb + 1) * d].iter_mut().zip(f.iter()) {
-                x[kl] = fj;
-            }
-            for (panel, wb) in a.chunks_exact_mut(d).zip(w.iter()) {
-                panel[k] = wb.map(|x| x * inv);
+            // Column k over D, then a_kk = −1/D.
+            for (panel, fb) in a.chunks_exact_mut(d).zip(f.iter()) {
+                panel[k] = *fb;
             }
             a[kb * d + k][kl] = -inv;
         }
@@ -134,9 +165,13 @@ impl Inverse {
     pub(crate) fn inverse_into(&self, inv: &mut [f64]) {
         let d = self.d;
         let (a, inv) = (&self.a[..self.nb * d], &mut inv[..d * d]);
+        let full = d / 4;
         for (c, col) in inv.chunks_exact_mut(d).enumerate() {
-            for (rows, panel) in col.chunks_mut(4).zip(a.chunks_exact(d)) {
-                put(rows, &panel[c].map(|x| -x));
+            for p in 0..full {
+                put(&mut col[4 * p..4 * p + 4], &a[p * d + c].map(|x| -x));
+            }
+            if full < self.nb {
+                put(&mut col[4 * full..], &a[full * d + c].map(|x| -x));
             }
         }
     }
@@ -144,8 +179,9 @@ impl Inverse {
     /// `out1[:, c] = −H⁻¹ b1[:, c]` and `out2[:, c] = −H⁻¹ b2[:, c]` for
     /// the columns c in `from..d` of the d×d column-major `b1`, `b2`, and
     /// zero before `from` (the b's zero columns): the columns of both in
-    /// one run of tiles of four columns × four rows (the last ones one by
-    /// one), each entry summed over k = 0..d in order.
+    /// one run of tiles of two columns by a group of panels (the last
+    /// column alone if their number is odd), each entry summed over
+    /// k = 0..d in order.
     #[inline(always)]
     pub(crate) fn neg_mul2<V: Lanes>(
         &self,
@@ -173,48 +209,118 @@ impl Inverse {
             .chunks_exact_mut(d)
             .skip(from)
             .chain(out2.chunks_exact_mut(d).skip(from));
-        let mut left = 2 * (d - from);
-        while left >= 4 {
-            let b: [&[f64]; 4] = std::array::from_fn(|_| bs.next().unwrap_or(&[]));
-            let o: [&mut [f64]; 4] = std::array::from_fn(|_| os.next().unwrap_or(&mut []));
-            self.tile::<V, 4>(t, b, o);
-            left -= 4;
-        }
-        for (b, o) in bs.zip(os) {
-            self.tile::<V, 1>(t, [b], [o]);
-        }
-    }
-
-    /// The columns `o[c] = −H⁻¹ b[c]` of [`Inverse::neg_mul2`], [`Lanes::N`]
-    /// rows at a time.
-    #[inline(always)]
-    fn tile<V: Lanes, const TC: usize>(
-        &self,
-        t: V::Token,
-        b: [&[f64]; TC],
-        mut o: [&mut [f64]; TC],
-    ) {
-        let d = self.d;
-        let b = b.map(|x| &x[..d]);
-        for (panel, rb) in self.a[..self.nb * d].chunks_exact(d).zip(0..) {
-            let panel = &panel[..d];
-            let mut blocks = [[0.0; 4]; TC];
-            for off in (0..4).step_by(V::N) {
-                let mut acc = [V::splat(t, 0.0); TC];
-                for k in 0..d {
-                    let ak = V::load(t, &panel[k][off..]);
-                    for c in 0..TC {
-                        acc[c] = acc[c] + ak * V::splat(t, b[c][k]);
+        let a = &self.a[..self.nb * d];
+        while let (Some(b0), Some(o0)) = (bs.next(), os.next()) {
+            match (bs.next(), os.next()) {
+                (Some(b1), Some(o1)) => {
+                    let (b, mut o) = ([b0, b1], [o0, o1]);
+                    for (p0, g) in groups(self.nb) {
+                        by_group!(g, tile::<V, 2>(t, &a[p0 * d..], d, p0, &b, &mut o));
                     }
                 }
-                for (x, v) in blocks.iter_mut().zip(&acc) {
-                    v.store(&mut x[off..]);
+                _ => {
+                    let (b, mut o) = ([b0], [o0]);
+                    for (p0, g) in groups(self.nb) {
+                        by_group!(g, tile::<V, 1>(t, &a[p0 * d..], d, p0, &b, &mut o));
+                    }
                 }
             }
-            for (col, x) in o.iter_mut().zip(&blocks) {
-                if let Some(rows) = col.chunks_mut(4).nth(rb) {
-                    put(rows, x);
+        }
+    }
+}
+
+/// A block as vectors: [`Lanes::N`] rows each, the first 4 / N used.
+#[inline(always)]
+fn lanes<V: Lanes>(t: V::Token, x: &Block) -> [V; 2] {
+    [V::load(t, x), V::load(t, &x[4 - V::N..])]
+}
+
+/// One pivot's update of the `G` panels at the start of `a` (each d
+/// blocks, the pivot's column k among them), in one run over the columns
+/// j, [`Lanes::N`] rows at a time: `x_j ← x_j ∘ s − w' · f_j`, where w'
+/// is their blocks of column k with row k's entry zero (held in registers
+/// while j runs) and s is one but 1/D on row k (`row` = k − the group's
+/// first row; no lane where the group does not hold it): the rows
+/// a_ij −= a_ik a_kj / D and row k's a_kj / D at once (f_k = 0 leaves
+/// column k but for row k).
+#[inline(always)]
+fn pivot_update<V: Lanes, const G: usize>(
+    t: V::Token,
+    a: &mut [Block],
+    d: usize,
+    k: usize,
+    f: &[f64],
+    row: usize,
+    inv: f64,
+) {
+    let mut panels = a.chunks_exact_mut(d);
+    // Each cut to d (a short one panics here, once): no checks in the loop.
+    let mut panels: [&mut [Block]; G] =
+        std::array::from_fn(|_| &mut panels.next().unwrap_or(&mut [])[..d]);
+    let (ri, rl) = (row / 4, row % 4);
+    let zero = V::splat(t, 0.0);
+    let (mut w, mut s) = ([[zero; 2]; G], [[zero; 2]; G]);
+    for i in 0..G {
+        let (mut wb, mut sb) = (panels[i][k], [1.0; 4]);
+        if i == ri {
+            (wb[rl], sb[rl]) = (0.0, inv);
+        }
+        (w[i], s[i]) = (lanes::<V>(t, &wb), lanes::<V>(t, &sb));
+    }
+    for j in 0..d {
+        let fv = V::splat(t, f[j]);
+        for ((panel, wv), sv) in panels.iter_mut().zip(&w).zip(&s) {
+            let x = &mut panel[j];
+            for h in 0..4 / V::N {
+                let o = h * V::N;
+                (V::load(t, &x[o..]) * sv[h] - wv[h] * fv).store(&mut x[o..]);
+            }
+        }
+    }
+}
+
+/// The columns `o[c] = −H⁻¹ b[c]` of [`Inverse::neg_mul2`] on the rows
+/// of the `G` panels at the start of `a` (panels `p0..p0 + G`), their
+/// sums held in registers while k runs.
+#[inline(always)]
+fn tile<V: Lanes, const G: usize, const TC: usize>(
+    t: V::Token,
+    a: &[Block],
+    d: usize,
+    p0: usize,
+    b: &[&[f64]; TC],
+    o: &mut [&mut [f64]; TC],
+) {
+    let mut panels = a.chunks_exact(d);
+    let panels: [&[Block]; G] = std::array::from_fn(|_| &panels.next().unwrap_or(&[])[..d]);
+    let b = b.map(|x| &x[..d]);
+    let mut acc = [[[V::splat(t, 0.0); 2]; G]; TC];
+    for k in 0..d {
+        let bk: [V; TC] = std::array::from_fn(|c| V::splat(t, b[c][k]));
+        for (i, panel) in panels.iter().enumerate() {
+            let ak = lanes::<V>(t, &panel[k]);
+            for (h, av) in ak.iter().enumerate().take(4 / V::N) {
+                for c in 0..TC {
+                    acc[c][i][h] = acc[c][i][h] + *av * bk[c];
                 }
+            }
+        }
+    }
+    // Constant indices into the sums (the loops unrolled): they stay in
+    // registers.
+    for c in 0..TC {
+        for i in 0..G {
+            let r0 = 4 * (p0 + i);
+            if r0 + 4 <= d {
+                for h in 0..4 / V::N {
+                    acc[c][i][h].store(&mut o[c][r0 + h * V::N..]);
+                }
+            } else if r0 < d {
+                let mut x = [0.0; 4];
+                for h in 0..4 / V::N {
+                    acc[c][i][h].store(&mut x[h * V::N..]);
+                }
+                put(&mut o[c][r0..], &x);
             }
         }
     }
@@ -230,7 +336,7 @@ mod tests {
     /// the four-row panels, and the products are −H⁻¹ b.
     #[test]
     fn sweeps_invert_and_the_products_multiply() {
-        for d in [1, 3, 4, 5, 8, 12, 13, 17] {
+        for d in [1, 3, 4, 5, 8, 12, 13, 17, 20, 33, 38] {
             let x = DMatrix::from_fn(d, d, |i, j| ((i * 7 + j * 3) % 11) as f64 / 11.0 - 0.4);
             let h = &x * x.transpose() + DMatrix::identity(d, d);
             let mut inv = Inverse::new(d);
