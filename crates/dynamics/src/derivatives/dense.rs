@@ -201,29 +201,38 @@ impl Inverse {
         );
         out1[..from * d].fill(0.0);
         out2[..from * d].fill(0.0);
-        let mut bs = b1
-            .chunks_exact(d)
-            .skip(from)
-            .chain(b2.chunks_exact(d).skip(from));
-        let mut os = out1
-            .chunks_exact_mut(d)
-            .skip(from)
-            .chain(out2.chunks_exact_mut(d).skip(from));
-        let a = &self.a[..self.nb * d];
-        while let (Some(b0), Some(o0)) = (bs.next(), os.next()) {
-            match (bs.next(), os.next()) {
-                (Some(b1), Some(o1)) => {
-                    let (b, mut o) = ([b0, b1], [o0, o1]);
-                    for (p0, g) in groups(self.nb) {
-                        by_group!(g, tile::<V, 2>(t, &a[p0 * d..], d, p0, &b, &mut o));
-                    }
-                }
-                _ => {
-                    let (b, mut o) = ([b0], [o0]);
-                    for (p0, g) in groups(self.nb) {
-                        by_group!(g, tile::<V, 1>(t, &a[p0 * d..], d, p0, &b, &mut o));
-                    }
-                }
+        // Columns q = 0..2m over both (m = d − from each), in pairs.
+        let (a, nb, m) = (&self.a[..self.nb * d], self.nb, d - from);
+        let col = |q: usize| {
+            if q < m {
+                (&b1[(from + q) * d..][..d], (from + q) * d)
+            } else {
+                (&b2[(from + q - m) * d..][..d], (from + q - m) * d)
+            }
+        };
+        let mut q = 0;
+        while q + 1 < 2 * m {
+            let ((x, i), (y, j)) = (col(q), col(q + 1));
+            let (u, v) = if q + 1 < m {
+                let (u, v) = out1[i..j + d].split_at_mut(d);
+                (u, v)
+            } else if q >= m {
+                let (u, v) = out2[i..j + d].split_at_mut(d);
+                (u, v)
+            } else {
+                (&mut out1[i..i + d], &mut out2[j..j + d])
+            };
+            let (b, mut o) = ([x, y], [u, v]);
+            for (p0, g) in groups(nb) {
+                by_group!(g, tile::<V, 2>(t, &a[p0 * d..], d, p0, &b, &mut o));
+            }
+            q += 2;
+        }
+        if q < 2 * m {
+            let (x, i) = col(q);
+            let (b, mut o) = ([x], [&mut out2[i..i + d]]);
+            for (p0, g) in groups(nb) {
+                by_group!(g, tile::<V, 1>(t, &a[p0 * d..], d, p0, &b, &mut o));
             }
         }
     }

@@ -298,6 +298,13 @@ pub(crate) fn passes(
 pub(crate) fn passes_after_aba(model: &Model, data: &mut DerivativesData, ext: &[ExternalWrench]) {
     let nb = model.nbodies();
     let inertias = &model.inertias()[..nb];
+    // ABA's placements, twists and accelerations (nb entries each on a
+    // 1-DoF tree, every one rewritten by each call of crate::aba) become
+    // the workspace's by a swap of the vectors, not a copy.
+    let dynamics = &mut data.dynamics;
+    std::mem::swap(&mut data.x, &mut dynamics.x_world);
+    std::mem::swap(&mut data.v, &mut dynamics.v_world);
+    std::mem::swap(&mut data.a, &mut dynamics.a_world);
     let DerivativesData {
         x,
         v,
@@ -311,25 +318,16 @@ pub(crate) fn passes_after_aba(model: &Model, data: &mut DerivativesData, ext: &
         ..
     } = data;
     let (x, v, a, ic, f, p, m) = (
-        &mut x[..nb],
-        &mut v[..nb],
-        &mut a[..nb],
+        &x[..nb],
+        &v[..nb],
+        &a[..nb],
         &mut ic[..nb],
         &mut f[..nb],
         &mut p[..nb],
         &mut m[..nb],
     );
-    let (xw, vw, aw, sw) = (
-        &dynamics.x_world[..nb],
-        &dynamics.v_world[..nb],
-        &dynamics.a_world[..nb],
-        &dynamics.s_world[..nb],
-    );
     s[..6].copy_from_slice(&UNIT_COLUMNS);
-    s[6..6 + nb - 1].copy_from_slice(&sw[1..]);
-    x.copy_from_slice(xw);
-    v.copy_from_slice(vw);
-    a.copy_from_slice(aw);
+    s[6..6 + nb - 1].copy_from_slice(&dynamics.s_world[1..nb]);
     for i in 0..nb {
         body_terms(
             &inertias[i],
