@@ -39,25 +39,6 @@ pub(crate) fn with_ws(
     })
 }
 
-/// As [`with_ws`], for the quantities the library computes on the free
-/// root only (the RNS laws, the derivatives): another root is an argument
-/// error naming it.
-pub(crate) fn with_free_ws(
-    name: &str,
-    workspace: *mut SpacearmWorkspace,
-    body: impl FnOnce(&mut SpacearmWorkspace, usize) -> Result<()>,
-) -> i32 {
-    with_ws(name, workspace, |ws, n| {
-        let root = ws.model().root();
-        if root != Root::Free {
-            return Err(Error::argument(format!(
-                "computed on the free root only; the model has the {root} root (load it with the free root)"
-            )));
-        }
-        body(ws, n)
-    })
-}
-
 /// r_g, the system centre of mass (3, world, m) into `com`.
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_center_of_mass(

@@ -14,8 +14,12 @@
 //! the base yaw kept while the base translates) and the full kind the
 //! root's H_bm,r (k = 3 rows x, y, ω_z); on a fixed root k = 0 (every
 //! joint rate is reactionless: P = E). The task-constrained rates of eqs.
-//! 16 and 17 stack the free root's H̃_ωm (3 rows): on the free root only
-//! (another root is an argument error naming it).
+//! 16 and 17 take the attitude kind's rows and the root's task rows
+//! (`spacearm_rns::task::task_axes`: on a planar root the hand's x, y
+//! velocity or its yaw rate; `spacearm_rns::task::TaskConstrained::rates`,
+//! the assembly the CLI and Python use); a system that is not square (a
+//! fixed root, or more joints than rows) is solved by least squares in
+//! the RNS and needs the pinv or dls solver.
 
 use nalgebra::{DMatrix, DVector, Vector3};
 use spacearm_kinematics::State;
@@ -26,7 +30,7 @@ use spacearm_rns::{CouplingKind, RankTolerance, RnsWorkspace, Solver};
 use crate::error::{Error, Result};
 use crate::ffi::{input, optional, output};
 use crate::model::frame_index;
-use crate::query::{with_free_ws, with_ws};
+use crate::query::with_ws;
 use crate::workspace::SpacearmWorkspace;
 
 /// The attitude RNS: H = H̃_ωm (3×n); on a planar root the yaw-only
@@ -262,7 +266,9 @@ fn solver(kind: i32, param: f64) -> Result<Solver> {
 /// Eqs. 16 (`space` = `SPACEARM_TASK_LINEAR`, task J_v − J_Tg) and 17
 /// (`SPACEARM_TASK_ANGULAR`, task J_ω): the joint rates q̇ (n) of the
 /// stacked system [H̃_ωm; J] q̇ = [0; `task_rate`] at frame `frame`
-/// (`task_rate`: 3, world), solved by `solver` with its `param`, into `qd`.
+/// (`task_rate`: 3, world; on a planar root the coupling is the yaw-only
+/// H̃_ωz,m and the task rows x, y of the linear rate or z of the angular
+/// one), solved by `solver` with its `param`, into `qd`.
 #[no_mangle]
 pub unsafe extern "C" fn spacearm_rns_task_rates(
     workspace: *mut SpacearmWorkspace,
@@ -275,7 +281,7 @@ pub unsafe extern "C" fn spacearm_rns_task_rates(
     qd: *mut f64,
     qd_len: usize,
 ) -> i32 {
-    with_free_ws("spacearm_rns_task_rates", workspace, |ws, n| {
+    with_ws("spacearm_rns_task_rates", workspace, |ws, n| {
         let f = frame_index(&ws.model, frame)?;
         let space = match space {
             SPACEARM_TASK_LINEAR => TaskSpace::Linear,
@@ -290,13 +296,13 @@ pub unsafe extern "C" fn spacearm_rns_task_rates(
         let r = unsafe { input(task_rate, task_rate_len, 3, "task_rate") }?;
         let out = unsafe { output(qd, qd_len, n, "qd") }?;
         let rns = updated(&mut ws.rns, &ws.model, &ws.state, CouplingKind::Attitude)?;
-        ws.task
-            .task_jacobian(&ws.model, &rns.kin, &rns.coupling, f, space)
-            .map_err(|e| Error::compute("the task Jacobian")(&e))?;
         let q = &mut ws.vectors[2];
         ws.task
-            .solve_stacked_last(
-                &rns.coupling.h_wm_tilde,
+            .rates(
+                &ws.model,
+                rns,
+                f,
+                space,
                 &Vector3::new(r[0], r[1], r[2]),
                 &s,
                 q,

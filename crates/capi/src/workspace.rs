@@ -147,7 +147,7 @@ pub unsafe extern "C" fn spacearm_workspace_new(
             jm: Matrix6xX::zeros(n),
             y_full: vec![0.0; 13 + model.nq() + n],
             rns: [None, None],
-            task: TaskConstrained::new(n, CouplingKind::Attitude),
+            task: TaskConstrained::on_root(n, CouplingKind::Attitude, model.root()),
             vectors: std::array::from_fn(|_| DVector::zeros(n)),
             rate_scratch: [CouplingKind::Attitude, CouplingKind::Full].map(|kind| {
                 let k = kind.rows_on(model.root());

@@ -449,3 +449,83 @@ fn rns_rates_keep_the_base_still() {
         "space 5",
     );
 }
+
+/// Eq. 16 on an air-bearing (planar) root through the C interface: the
+/// yaw-only coupling keeps the base yaw (zero momentum: ν_b = −H_b⁻¹ H_bm q̇
+/// of the root's H_r) while the hand moves at the commanded x, y velocity
+/// (J_b P ν_b + J_m q̇), both from the Rust library's H_r and frame
+/// Jacobian, not from the task code.
+#[test]
+fn task_rates_on_a_planar_root_keep_the_base_yaw() {
+    let path = CString::new(robot_path("airbearing_planar").to_str().unwrap()).unwrap();
+    let planar = CString::new("planar").unwrap();
+    let hand_name = CString::new("hand").unwrap();
+    let (mut m, mut ws, mut o) = (null_mut(), null_mut(), null_mut());
+    let q = [0.3, -0.5, 0.8];
+    // x = [r_b; Q_b; q], ν_r = [ẋ; ẏ; ψ̇; q̇] (the root's layout).
+    let mut x = vec![0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
+    x.extend(q);
+    let nu = [0.0; 6];
+    let v = [0.05, -0.02, 0.7];
+    let mut qd = [0.0; 3];
+    unsafe {
+        ok(spacearm_options_new(&mut o));
+        ok(spacearm_options_set_root(o, planar.as_ptr()));
+        ok(spacearm_model_from_urdf_file(path.as_ptr(), o, &mut m));
+        spacearm_options_free(o);
+        ok(spacearm_workspace_new(m, &mut ws));
+        ok(spacearm_workspace_set_state(
+            ws,
+            x.as_ptr(),
+            x.len(),
+            nu.as_ptr(),
+            nu.len(),
+        ));
+        let mut hand = 0;
+        ok(spacearm_model_frame_id(m, hand_name.as_ptr(), &mut hand));
+        ok(spacearm_rns_task_rates(
+            ws,
+            hand,
+            SPACEARM_TASK_LINEAR,
+            v.as_ptr(),
+            3,
+            SPACEARM_SOLVER_INVERSE,
+            0.0,
+            qd.as_mut_ptr(),
+            3,
+        ));
+        spacearm_workspace_free(ws);
+        spacearm_model_free(m);
+    }
+    let model = spacearm_model::Model::from_urdf_file_with(
+        robot_path("airbearing_planar"),
+        &spacearm_model::LoadOptions::default().root(spacearm_model::Root::Planar),
+    )
+    .unwrap();
+    let mut s = State::zero(&model);
+    s.q.copy_from_slice(&q);
+    let mut dd = spacearm_dynamics::DynamicsData::new(&model);
+    let h = spacearm_dynamics::root_inertia(&model, &mut dd, &s)
+        .unwrap()
+        .clone();
+    let qd = DVector::from_column_slice(&qd);
+    let hb = h.view((0, 0), (3, 3)).into_owned();
+    let nu_b = -hb.lu().solve(&(h.view((0, 3), (3, 3)) * &qd)).unwrap();
+    assert!(
+        nu_b[2].abs() < 1e-14 * qd.amax(),
+        "base yaw rate {}",
+        nu_b[2]
+    );
+    // The hand's twist J_b P ν_b + J_m q̇ (the base moving on its plane).
+    let mut kin = spacearm_kinematics::KinematicsData::new(&model);
+    spacearm_kinematics::forward_kinematics(&model, &mut kin, &s);
+    let j = spacearm_kinematics::frame_jacobian(&model, &kin, model.frame_id("hand").unwrap());
+    let mut vh = &j.j_m * &qd;
+    for (c, &k) in model.root().base_indices().iter().enumerate() {
+        vh += j.j_b.column(k) * nu_b[c];
+    }
+    assert!(
+        (vh[0] - v[0]).abs() < 1e-13 && (vh[1] - v[1]).abs() < 1e-13,
+        "{vh}"
+    );
+}

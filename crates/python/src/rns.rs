@@ -214,7 +214,10 @@ pub fn solver(name: &str, param: Option<f64>) -> PyResult<Solver> {
 }
 
 /// Eq. 16 (`space="linear"`, task J_v − J_Tg) or eq. 17 (`"angular"`, J_ω):
-/// the joint rates q̇ (n) of [H̃_ωm; J] q̇ = [0; task_rate] at `frame`.
+/// the joint rates q̇ (n) of [H̃_ωm; J] q̇ = [0; task_rate] at `frame`, on
+/// the model's root (`TaskConstrained::rates`: on a planar root the
+/// yaw-only coupling and the task's x, y rows or its yaw rate; on a fixed
+/// root the task alone, solved by least squares: "pinv" or "dls").
 #[pyfunction]
 #[pyo3(signature = (model, state, frame, task_rate, space, solver, param))]
 #[allow(clippy::too_many_arguments)]
@@ -245,13 +248,14 @@ fn task_rates<'py>(
     let rate = PerState::new("task_rate", &task_rate, &[3], &st)?;
     run(py, m, &st, &[n], |w, i, out| {
         let ws = workspace(m, w, CouplingKind::Attitude)?;
-        let mut task = TaskConstrained::new(n, CouplingKind::Attitude);
-        task.task_jacobian(m, &ws.kin, &ws.coupling, f, space)
-            .map_err(failed("the task Jacobian"))?;
-        let r = rate.at(i);
+        let mut task = TaskConstrained::on_root(n, CouplingKind::Attitude, m.root());
         let mut qd = DVector::zeros(n);
-        task.solve_stacked_last(
-            &ws.coupling.h_wm_tilde,
+        let r = rate.at(i);
+        task.rates(
+            m,
+            ws,
+            f,
+            space,
             &Vector3::new(r[0], r[1], r[2]),
             &s,
             &mut qd,

@@ -236,3 +236,37 @@ def test_root_derivatives_equal_eval_and_one_by_one(name, root):
     for k in range(k_n):
         for b, o in zip(batch[0] + batch[1], one[k][0] + one[k][1]):
             np.testing.assert_array_equal(b[k], o)
+
+
+def test_task_rates_on_the_planar_and_fixed_roots():
+    """Eq. 16 on the root (the library's TaskConstrained::rates): on the
+    air-bearing table the yaw-only coupling keeps the base yaw (zero
+    momentum: nu_b = -H_b^-1 H_bm qd from the root's H_r) while the hand
+    moves at the commanded x, y velocity (the root's generalized Jacobian);
+    on a fixed root the hand velocity J_v qd is the command (least squares,
+    pinv). Checked through H and the Jacobians, not the task code."""
+    m = spacearm.Model.from_urdf(str(ROBOTS / "airbearing_planar.urdf"), root="planar")
+    st = m.zero_state()
+    st.q[:] = [0.3, -0.5, 0.8]
+    v = np.array([0.05, -0.02, 0.7])  # z is not a planar task row
+    qd = m.task_rates(st, "hand", v, space="linear")
+    h = m.crba(st)
+    nu_b = -np.linalg.solve(h[:3, :3], h[:3, 3:] @ qd)
+    assert abs(nu_b[2]) < 1e-14 * np.abs(qd).max()
+    gj = m.generalized_jacobian(st, "hand")
+    np.testing.assert_allclose(gj[:2] @ qd, v[:2], atol=1e-13)
+    # The yaw rate of the hand (eq. 17's planar row) with the base yaw kept.
+    qd = m.task_rates(st, "hand", [0.0, 0.0, 0.2], space="angular", solver="pinv")
+    nu_b = -np.linalg.solve(h[:3, :3], h[:3, 3:] @ qd)
+    assert abs(nu_b[2]) < 1e-13 * np.abs(qd).max()
+    np.testing.assert_allclose(gj[5] @ qd, 0.2, atol=1e-13)
+
+    f = spacearm.Model.from_urdf(str(ROBOTS / "ur5.urdf"), root="fixed")
+    st = f.zero_state()
+    st.q[:] = [0.1, 0.5, -0.5, 0.3, 0.2, 0.1]
+    v = np.array([0.1, 0.0, -0.05])
+    qd = f.task_rates(st, "tool0", v, space="linear", solver="pinv")
+    _, jm = f.frame_jacobian(st, "tool0")
+    np.testing.assert_allclose(jm[:3] @ qd, v, atol=1e-12)
+    with pytest.raises(spacearm.SpacearmError, match="least-squares solver.*pinv"):
+        f.task_rates(st, "tool0", v, space="linear")

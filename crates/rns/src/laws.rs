@@ -300,42 +300,42 @@ impl<F: TaskCommand> TaskLaw<F> {
     /// The stacked (or in-RNS least-squares) solve into `out` at the
     /// configuration of `state`.
     fn evaluate(&mut self, model: &Model, t: f64, state: &State) -> Result<(), RnsError> {
-        let n = self.out.len();
         self.ws.update(model, state)?;
         let pose = self.ws.kin.frame_pose(model, self.frame);
         let command = (self.command)(t, state, &pose);
-        check_finite("task command", command.as_slice())?;
-        self.task.task_jacobian(
-            model,
-            &self.ws.kin,
-            &self.ws.coupling,
-            self.frame,
-            self.space,
-        )?;
-        // The root's task rows of the world command (all three, or x, y /
-        // the yaw rate on a planar root).
-        let axes = task_axes(model.root(), self.space);
-        for (r, &a) in axes.iter().enumerate() {
-            self.command_rows[r] = command[a];
-        }
-        let v = &self.command_rows;
-        let k = self.ws.rns.rows();
         let info = if let Some(d) = &self.task_damping {
-            let r = self
-                .task
-                .solve_in_null_space_damped_last(&self.ws.rns, v, d, &mut self.out)?;
+            check_finite("task command", command.as_slice())?;
+            self.task.task_jacobian(
+                model,
+                &self.ws.kin,
+                &self.ws.coupling,
+                self.frame,
+                self.space,
+            )?;
+            // The root's task rows of the world command (all three, or
+            // x, y / the yaw rate on a planar root).
+            let axes = task_axes(model.root(), self.space);
+            for (r, &a) in axes.iter().enumerate() {
+                self.command_rows[r] = command[a];
+            }
+            let r = self.task.solve_in_null_space_damped_last(
+                &self.ws.rns,
+                &self.command_rows,
+                d,
+                &mut self.out,
+            )?;
             self.last_task_sigma = r.sigma;
             r.info
-        } else if k + axes.len() == n && k == self.task.rows() {
-            self.task.solve_stacked_last(
-                self.ws.rns.coupling_matrix(),
-                v,
+        } else {
+            self.task.rates(
+                model,
+                &self.ws,
+                self.frame,
+                self.space,
+                &command,
                 &self.solver,
                 &mut self.out,
             )?
-        } else {
-            self.task
-                .solve_in_null_space_last(&self.ws.rns, v, &self.solver, &mut self.out)?
         };
         self.stats.push(info);
         Ok(())

@@ -137,7 +137,7 @@ impl Solver {
     pub fn require_least_squares(&self, what: &str) -> Result<(), RnsError> {
         if matches!(self, Solver::Inverse { .. } | Solver::Adjoint { .. }) {
             return Err(RnsError::BadSetting(format!(
-                "{what} needs Solver::PseudoInverse or Solver::DampedLeastSquares"
+                "{what} needs a least-squares solver: the pseudo-inverse (`pinv`, Solver::PseudoInverse) or damped least squares (`dls`, Solver::DampedLeastSquares)"
             )));
         }
         Ok(())

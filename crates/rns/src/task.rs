@@ -25,7 +25,7 @@
 //! Jacobian applies. A non-zero initial linear momentum adds the drift P/M
 //! to the hand velocity: the command is then relative to the centre of mass.
 
-use nalgebra::{DMatrix, DVector, Dim, Matrix, Matrix6xX, RawStorage, U1};
+use nalgebra::{DMatrix, DVector, Dim, Matrix, Matrix6xX, RawStorage, Vector3, U1};
 use spacearm_kinematics::{frame_jacobian_into, KinematicsData};
 use spacearm_model::{FrameId, Model, Root};
 
@@ -35,6 +35,7 @@ use crate::error::{check_finite, check_len, check_shape, RnsError};
 use crate::nullspace::{CouplingKind, ReactionNullSpace};
 use crate::reach::SingularityDamping;
 use crate::solve::{LinearSolver, SolveInfo, Solver};
+use crate::workspace::RnsWorkspace;
 
 /// Which half of a frame's world twist the task commands.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -98,6 +99,8 @@ pub struct TaskConstrained {
     restricted_solver: LinearSolver,
     rhs3: DVector<f64>,
     tmp: DVector<f64>,
+    /// The root's task rows of a world command ([`TaskConstrained::rates`]).
+    command_rows: DVector<f64>,
 }
 
 impl TaskConstrained {
@@ -124,6 +127,7 @@ impl TaskConstrained {
             restricted_solver: LinearSolver::new(3, n),
             rhs3: DVector::zeros(3),
             tmp: DVector::zeros(n),
+            command_rows: DVector::zeros(3),
         }
     }
 
@@ -157,6 +161,7 @@ impl TaskConstrained {
         self.restricted = DMatrix::zeros(t, n);
         self.restricted_solver = LinearSolver::new(t, n);
         self.rhs3 = DVector::zeros(t);
+        self.command_rows = DVector::zeros(t);
     }
 
     /// Checks the task Jacobian (t×n) and rate (t, finite) and copies the
@@ -209,6 +214,48 @@ impl TaskConstrained {
             )?,
         }
         Ok(&self.task_jacobian)
+    }
+
+    /// The task-constrained reactionless rates of eqs. 16 and 17 on the
+    /// root these workspaces are for: `[H; J] q̇ = [0; v]`, H the RNS
+    /// coupling of `ws` (H̃_ωm or H_bm on the free root; on a planar root
+    /// the yaw-only coupling H̃_ωz,m or H_bm,r, on a fixed root none), J the
+    /// task Jacobian of `frame` in `space` ([`TaskConstrained::task_jacobian`])
+    /// and v the root's task rows ([`task_axes`]) of the world `command`
+    /// (the frame's linear or angular velocity). A square stacked system is
+    /// solved by `solver`; another by least squares inside the RNS
+    /// ([`TaskConstrained::solve_in_null_space`]: `solver` must then be
+    /// [`Solver::PseudoInverse`] or [`Solver::DampedLeastSquares`]). `ws`
+    /// must have been updated at the state (its kinematics and coupling);
+    /// q̇ into `qd` (n). The one assembly behind [`crate::laws::TaskLaw`],
+    /// the Python package's `task_rates` and the C API's
+    /// `spacearm_rns_task_rates`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn rates(
+        &mut self,
+        model: &Model,
+        ws: &RnsWorkspace,
+        frame: FrameId,
+        space: TaskSpace,
+        command: &Vector3<f64>,
+        solver: &Solver,
+        qd: &mut DVector<f64>,
+    ) -> Result<SolveInfo, RnsError> {
+        check_finite("task command", command.as_slice())?;
+        self.task_jacobian(model, &ws.kin, &ws.coupling, frame, space)?;
+        let axes = task_axes(self.root, space);
+        let mut v = std::mem::take(&mut self.command_rows);
+        for (r, &a) in axes.iter().enumerate() {
+            v[r] = command[a];
+        }
+        let square = ws.rns.rows() + axes.len() == self.n && ws.rns.rows() == self.k;
+        let out = if square {
+            self.solve_stacked_last(ws.rns.coupling_matrix(), &v, solver, qd)
+        } else {
+            self.solve_in_null_space_last(&ws.rns, &v, solver, qd)
+        };
+        self.command_rows = v;
+        out
     }
 
     /// The task Jacobian of the last [`TaskConstrained::task_jacobian`] call.

@@ -228,7 +228,7 @@ impl EndEffectorLaw {
         solver.validate()?;
         if matches!(solver, Solver::Inverse { .. } | Solver::Adjoint { .. }) {
             return Err(FlexError::BadSetting(
-                "the end-effector law needs Solver::PseudoInverse or Solver::DampedLeastSquares"
+                "the end-effector law needs a least-squares solver: the pseudo-inverse (`pinv`, Solver::PseudoInverse) or damped least squares (`dls`, Solver::DampedLeastSquares)"
                     .into(),
             ));
         }
