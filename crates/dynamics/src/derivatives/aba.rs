@@ -169,7 +169,8 @@ fn derivatives_on<V: Lanes>(
         .invert::<V>(t, hs, PIVOT_RTOL * scale)
         .map_err(|j| crate::cholesky::singular_inertia(model, j))?;
     sweep(model, data, ext, r);
-    data.inv.inverse_into(out.dnu_dot_dtau.as_mut_slice());
+    data.inv
+        .inverse_into::<V>(t, out.dnu_dot_dtau.as_mut_slice());
     // The δr_b and v_b columns of ∂τ/∂x and ∂τ/∂ν are zero.
     data.inv.neg_mul2::<V>(
         t,

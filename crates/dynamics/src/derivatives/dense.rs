@@ -162,16 +162,20 @@ impl Inverse {
 
     /// H⁻¹ into `inv` (d×d, column-major), from [`Inverse::invert`]'s −H⁻¹.
     #[inline(always)]
-    pub(crate) fn inverse_into(&self, inv: &mut [f64]) {
-        let d = self.d;
-        let (a, inv) = (&self.a[..self.nb * d], &mut inv[..d * d]);
-        let full = d / 4;
-        for (c, col) in inv.chunks_exact_mut(d).enumerate() {
-            for p in 0..full {
-                put(&mut col[4 * p..4 * p + 4], &a[p * d + c].map(|x| -x));
-            }
-            if full < self.nb {
-                put(&mut col[4 * full..], &a[full * d + c].map(|x| -x));
+    pub(crate) fn inverse_into<V: Lanes>(&self, t: V::Token, inv: &mut [f64]) {
+        let (d, nb) = (self.d, self.nb);
+        let (a, inv) = (&self.a[..nb * d], &mut inv[..d * d]);
+        let (full, minus) = (d / 4, V::splat(t, -1.0));
+        for (p, panel) in a.chunks_exact(d).enumerate() {
+            for (c, x) in panel.iter().enumerate() {
+                let rows = &mut inv[c * d + 4 * p..(c + 1) * d];
+                if p < full {
+                    for h in 0..4 / V::N {
+                        (V::load(t, &x[h * V::N..]) * minus).store(&mut rows[h * V::N..]);
+                    }
+                } else {
+                    put(rows, &x.map(|x| -x));
+                }
             }
         }
     }
@@ -351,7 +355,7 @@ mod tests {
             let mut inv = Inverse::new(d);
             inv.invert::<F64x2>((), h.as_slice(), 1e-12).unwrap();
             let mut hi = DMatrix::zeros(d, d);
-            inv.inverse_into(hi.as_mut_slice());
+            inv.inverse_into::<F64x2>((), hi.as_mut_slice());
             assert!(
                 (&hi * &h - DMatrix::identity(d, d)).amax() < 1e-12,
                 "d = {d}"

@@ -40,12 +40,15 @@
 //! diagonal and mirrored. Forward dynamics takes ν̇ from [`crate::aba`]
 //! (the simulator's bits), runs the passes once at that ν̇ — on a tree of
 //! 1-DoF joints from ABA's own placements, columns, twists and
-//! accelerations, so only each body's terms are computed — and turns H
-//! into −H⁻¹ by symmetric Gauss–Jordan sweeps (dense.rs: d³ multiply-adds
-//! on panels of four rows, no triangular factors), which gives H⁻¹ by a
-//! negation and −H⁻¹ ∂τ/∂(x, ν) as one run of 4×4 register tiles over the
-//! columns of both (the δr_b and v_b columns, zero, skipped) — no second
-//! set of passes. Both kernels are compiled twice from one source, the
+//! accelerations (its vectors swapped into the workspace, not copied), so
+//! only each body's terms are computed — and turns H into −H⁻¹ by
+//! symmetric Gauss–Jordan sweeps (dense.rs: d³ multiply-adds on panels of
+//! four rows in groups of up to four, no triangular factors; each pivot
+//! one run over the columns with the group's blocks of its column, and
+//! its row's scale, in registers), which gives H⁻¹ by a negation and
+//! −H⁻¹ ∂τ/∂(x, ν) as one run of register tiles (two columns by up to
+//! sixteen rows) over the columns of both (the δr_b and v_b columns,
+//! zero, skipped) — no second set of passes. Both kernels are compiled twice from one source, the
 //! baseline and an AVX2 build chosen by [`crate::simd::Isa`]'s one CPU
 //! check (the dense steps over [`crate::simd::Lanes`]: two lanes or four),
 //! the same operations in the same order on each, so the same bits.
