@@ -545,7 +545,9 @@ int32_t spacearm_rns_suppression_rates(SpacearmWorkspace *workspace,
 // Eqs. 16 (`space` = `SPACEARM_TASK_LINEAR`, task J_v − J_Tg) and 17
 // (`SPACEARM_TASK_ANGULAR`, task J_ω): the joint rates q̇ (n) of the
 // stacked system [H̃_ωm; J] q̇ = [0; `task_rate`] at frame `frame`
-// (`task_rate`: 3, world), solved by `solver` with its `param`, into `qd`.
+// (`task_rate`: 3, world; on a planar root the coupling is the yaw-only
+// H̃_ωz,m and the task rows x, y of the linear rate or z of the angular
+// one), solved by `solver` with its `param`, into `qd`.
 int32_t spacearm_rns_task_rates(SpacearmWorkspace *workspace,
                                 int32_t frame,
                                 int32_t space,
