@@ -154,7 +154,18 @@ function failed = run_tests(reference_file, urdf_file)
     else
       r = near(r, [t 'reactionless rates on a fixed root: every rate'], qd0, xi, 1e-12);
     end
-    r = raises(r, [t 'eq. 16 stacks the free root''s coupling'], @() mr.task_rates(ref.x, 'hand', [0.01; 0; 0]), 'free root');
+    % Eq. 16 on the root (the root's coupling and task rows, more joints
+    % than rows: least squares in the RNS): the hand moves at the command
+    % with zero momentum (planar: its x, y rows through GJ; fixed: J_v).
+    v16 = [0.01; -0.02; 0.005];
+    r = raises(r, [t 'eq. 16 on 6 joints needs a least-squares solver'], @() mr.task_rates(ref.x, 'hand', v16, 'linear'), 'least-squares solver');
+    q16 = mr.task_rates(ref.x, 'hand', v16, 'linear', 'pinv');
+    if mb > 0
+      G = mr.generalized_jacobian(ref.x, 'hand');
+      r = near(r, [t 'eq. 16: the hand''s x, y velocity'], G(1:2, :) * q16, v16(1:2), 1e-12);
+    else
+      r = near(r, [t 'eq. 16: the hand velocity'], Jm(1:3, :) * q16, v16, 1e-12);
+    end
     % Every derivative `eval --derivatives` gives on the root.
     dk = fieldnames(ref.deriv);
     for k = 1:numel(dk)
