@@ -11,6 +11,9 @@ use spacearm_model::{Model, Pose};
 use crate::data::{DynamicsData, ExternalWrench};
 use crate::error::DynamicsError;
 use crate::passes::{all_finite, base_in_world_at_base, check_forward_inputs};
+#[cfg(target_arch = "x86_64")]
+use crate::simd::Avx2;
+use crate::simd::Isa;
 use crate::spatial::{BodyInertia, Motion, Sym6};
 
 /// Forward dynamics: ν̇ = [v̇_b; ω̇_b; q̈] of the free-floating system under
@@ -44,6 +47,72 @@ pub fn aba<'a>(
     ext: &[ExternalWrench],
 ) -> Result<&'a DVector<f64>, DynamicsError> {
     check_forward_inputs(model, state, tau, ext)?;
+    aba_on(Isa::detected(), model, data, state, tau, gravity, ext)?;
+    Ok(&data.nu_dot)
+}
+
+/// [`aba`]'s passes (inputs checked) on the instruction set `isa`: the
+/// baseline build or, where the CPU has it, an AVX2 build of the same
+/// source (no FMA: the same operations in the same order, the same bits).
+#[inline]
+pub(crate) fn aba_on(
+    isa: Isa,
+    model: &Model,
+    data: &mut DynamicsData,
+    state: &State,
+    tau: &[f64],
+    gravity: &Vector3<f64>,
+    ext: &[ExternalWrench],
+) -> Result<(), DynamicsError> {
+    match isa.avx2() {
+        #[cfg(target_arch = "x86_64")]
+        Some(avx2) => {
+            // SAFETY: the `Avx2` token is made only where the CPU check
+            // found AVX2: the CPU runs `aba_avx2`'s instructions.
+            unsafe { aba_avx2(avx2, model, data, state, tau, gravity, ext) }
+        }
+        _ => aba_base(model, data, state, tau, gravity, ext),
+    }
+}
+
+/// [`aba_passes`] in the baseline build, out of line like its AVX2 build.
+#[inline(never)]
+fn aba_base(
+    model: &Model,
+    data: &mut DynamicsData,
+    state: &State,
+    tau: &[f64],
+    gravity: &Vector3<f64>,
+    ext: &[ExternalWrench],
+) -> Result<(), DynamicsError> {
+    aba_passes(model, data, state, tau, gravity, ext)
+}
+
+/// [`aba_passes`] compiled with AVX2 enabled, in VEX three-operand form.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn aba_avx2(
+    _: Avx2,
+    model: &Model,
+    data: &mut DynamicsData,
+    state: &State,
+    tau: &[f64],
+    gravity: &Vector3<f64>,
+    ext: &[ExternalWrench],
+) -> Result<(), DynamicsError> {
+    aba_passes(model, data, state, tau, gravity, ext)
+}
+
+/// ABA's three passes into `data.nu_dot` (the inputs checked by [`aba`]).
+#[inline(always)]
+fn aba_passes(
+    model: &Model,
+    data: &mut DynamicsData,
+    state: &State,
+    tau: &[f64],
+    gravity: &Vector3<f64>,
+    ext: &[ExternalWrench],
+) -> Result<(), DynamicsError> {
     // All spatial quantities are in the world-aligned frame whose origin is
     // the base origin r_b at this instant (Pinocchio's WORLD convention,
     // shifted to r_b): articulated inertias of children then add to their
@@ -205,7 +274,7 @@ pub fn aba<'a>(
             what: "forward dynamics result",
         });
     }
-    Ok(&data.nu_dot)
+    Ok(())
 }
 
 /// A pivot `|D_i|` at most this fraction of `|S_i|² max|I^A_i|` is zero up
@@ -299,5 +368,54 @@ fn forward_general(model: &Model, state: &State, f: Forward) {
         f.art[last] = Sym6::from_inertia(&ii);
         f.art_bias[last] = vi.cross_force(&ii.mul_motion(&vi)).to_array();
         f.world[i] = w;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use spacearm_test_support::StateSpread;
+    use spacearm_test_support::{random_dvec, random_state, random_tree, rng, urdf_models};
+
+    /// Every instruction set's build of ABA gives the baseline build's
+    /// bits (ν̇ and the pivots, columns and accelerations the derivatives
+    /// read), on every robot and random trees, with and without gravity
+    /// and an external wrench. (On a CPU without AVX2 only the baseline
+    /// runs.)
+    #[test]
+    fn every_instruction_set_gives_the_same_bits() {
+        let mut models: Vec<Model> = urdf_models().into_iter().map(|(_, m)| m).collect();
+        models.extend((0..4).map(|k| random_tree(80 + k, 12)));
+        let mut r = rng(23);
+        for model in &models {
+            let mut data = DynamicsData::new(model);
+            for trial in 0..4 {
+                let s = random_state(model, &mut r, &StateSpread::moving(1.5));
+                let tau = random_dvec(&mut r, model.dof(), 2.0);
+                let g = Vector3::new(0.0, 0.0, -9.81 * (trial % 2) as f64);
+                let ext = [ExternalWrench {
+                    body: model.nbodies() - 1,
+                    point_in_body: Vector3::new(0.1, 0.0, -0.05),
+                    force: Vector3::new(1.0, -2.0, 0.5),
+                    torque: Vector3::new(0.2, 0.1, -0.3),
+                }];
+                let ext: &[ExternalWrench] = if trial < 2 { &ext } else { &[] };
+                let mut want: Option<Vec<u64>> = None;
+                for isa in crate::simd::Isa::available() {
+                    let ok = aba_on(isa, model, &mut data, &s, tau.as_slice(), &g, ext).is_ok();
+                    let mut got: Vec<u64> = data.nu_dot.iter().map(|x| x.to_bits()).collect();
+                    got.extend(data.d_inv.iter().map(|x| x.to_bits()));
+                    got.extend(data.art_tau.iter().map(|x| x.to_bits()));
+                    for m in data.a_world.iter().chain(&data.s_world) {
+                        got.extend(m.to_array().iter().map(|x| x.to_bits()));
+                    }
+                    got.push(ok as u64);
+                    match &want {
+                        None => want = Some(got),
+                        Some(w) => assert!(*w == got, "{} {isa:?} trial {trial}", model.name()),
+                    }
+                }
+            }
+        }
     }
 }
