@@ -363,6 +363,8 @@ pub struct Work {
     pub acc: Acceleration,
     /// The derivative kernels' workspace, made on first use.
     pub derivatives: Option<Box<crate::derivatives::DerivativeWork>>,
+    /// The task-constrained rates' workspace (eqs. 16/17), made on first use.
+    pub task: Option<spacearm_rns::task::TaskConstrained>,
 }
 
 impl Work {
@@ -376,6 +378,7 @@ impl Work {
             jm: Matrix6xX::zeros(model.dof()),
             acc: Acceleration::zero(model),
             derivatives: None,
+            task: None,
         }
     }
 }

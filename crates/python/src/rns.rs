@@ -247,11 +247,15 @@ fn task_rates<'py>(
     let st = States::new(m, &state)?;
     let rate = PerState::new("task_rate", &task_rate, &[3], &st)?;
     run(py, m, &st, &[n], |w, i, out| {
+        // The worker's task workspace, out of `w` while the RNS one is lent.
+        let mut task = w
+            .task
+            .take()
+            .unwrap_or_else(|| TaskConstrained::on_root(n, CouplingKind::Attitude, m.root()));
         let ws = workspace(m, w, CouplingKind::Attitude)?;
-        let mut task = TaskConstrained::on_root(n, CouplingKind::Attitude, m.root());
-        let mut qd = DVector::zeros(n);
         let r = rate.at(i);
-        task.rates(
+        let mut qd = DVector::zeros(n);
+        let res = task.rates(
             m,
             ws,
             f,
@@ -259,8 +263,9 @@ fn task_rates<'py>(
             &Vector3::new(r[0], r[1], r[2]),
             &s,
             &mut qd,
-        )
-        .map_err(failed("the task-constrained rates"))?;
+        );
+        w.task = Some(task);
+        res.map_err(failed("the task-constrained rates"))?;
         out.copy_from_slice(qd.as_slice());
         Ok(())
     })

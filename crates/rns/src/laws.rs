@@ -12,7 +12,7 @@ use crate::maneuver::{AttitudeFeedback, MaximumCoupling};
 use crate::nullspace::CouplingKind;
 use crate::reach::SingularityDamping;
 use crate::solve::{SolveInfo, Solver};
-use crate::task::{task_axes, TaskConstrained, TaskSpace};
+use crate::task::{TaskConstrained, TaskSpace};
 use crate::workspace::RnsWorkspace;
 
 pub use spacearm_dynamics::simulate::{LawError, RateLaw};
@@ -207,8 +207,6 @@ pub struct TaskLaw<F> {
     task_damping: Option<SingularityDamping>,
     last_task_sigma: f64,
     command: F,
-    /// The root's task rows of the last command ([`task_axes`]).
-    command_rows: DVector<f64>,
     out: DVector<f64>,
     stats: SolveStats,
 }
@@ -237,7 +235,6 @@ impl<F: TaskCommand> TaskLaw<F> {
             task_damping: None,
             last_task_sigma: f64::INFINITY,
             command,
-            command_rows: DVector::zeros(task_axes(model.root(), space).len()),
             out: DVector::zeros(n),
             stats: SolveStats::default(),
         })
@@ -303,35 +300,19 @@ impl<F: TaskCommand> TaskLaw<F> {
         self.ws.update(model, state)?;
         let pose = self.ws.kin.frame_pose(model, self.frame);
         let command = (self.command)(t, state, &pose);
+        let (ws, frame, space) = (&self.ws, self.frame, self.space);
         let info = if let Some(d) = &self.task_damping {
-            check_finite("task command", command.as_slice())?;
-            self.task.task_jacobian(
-                model,
-                &self.ws.kin,
-                &self.ws.coupling,
-                self.frame,
-                self.space,
-            )?;
-            // The root's task rows of the world command (all three, or
-            // x, y / the yaw rate on a planar root).
-            let axes = task_axes(model.root(), self.space);
-            for (r, &a) in axes.iter().enumerate() {
-                self.command_rows[r] = command[a];
-            }
-            let r = self.task.solve_in_null_space_damped_last(
-                &self.ws.rns,
-                &self.command_rows,
-                d,
-                &mut self.out,
-            )?;
+            let r = self
+                .task
+                .rates_damped(model, ws, frame, space, &command, d, &mut self.out)?;
             self.last_task_sigma = r.sigma;
             r.info
         } else {
             self.task.rates(
                 model,
-                &self.ws,
-                self.frame,
-                self.space,
+                ws,
+                frame,
+                space,
                 &command,
                 &self.solver,
                 &mut self.out,

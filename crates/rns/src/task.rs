@@ -241,14 +241,8 @@ impl TaskConstrained {
         solver: &Solver,
         qd: &mut DVector<f64>,
     ) -> Result<SolveInfo, RnsError> {
-        check_finite("task command", command.as_slice())?;
-        self.task_jacobian(model, &ws.kin, &ws.coupling, frame, space)?;
-        let axes = task_axes(self.root, space);
-        let mut v = std::mem::take(&mut self.command_rows);
-        for (r, &a) in axes.iter().enumerate() {
-            v[r] = command[a];
-        }
-        let square = ws.rns.rows() + axes.len() == self.n && ws.rns.rows() == self.k;
+        let v = self.command_task_rows(model, ws, frame, space, command)?;
+        let square = ws.rns.rows() + v.len() == self.n && ws.rns.rows() == self.k;
         let out = if square {
             self.solve_stacked_last(ws.rns.coupling_matrix(), &v, solver, qd)
         } else {
@@ -256,6 +250,47 @@ impl TaskConstrained {
         };
         self.command_rows = v;
         out
+    }
+
+    /// As [`TaskConstrained::rates`], with the reactionless constraint
+    /// exact and only the task damped by `damping`, whatever the system's
+    /// shape ([`TaskConstrained::solve_in_null_space_damped`]; the reach
+    /// laws).
+    #[allow(clippy::too_many_arguments)]
+    pub fn rates_damped(
+        &mut self,
+        model: &Model,
+        ws: &RnsWorkspace,
+        frame: FrameId,
+        space: TaskSpace,
+        command: &Vector3<f64>,
+        damping: &SingularityDamping,
+        qd: &mut DVector<f64>,
+    ) -> Result<DampedTaskSolve, RnsError> {
+        let v = self.command_task_rows(model, ws, frame, space, command)?;
+        let out = self.solve_in_null_space_damped_last(&ws.rns, &v, damping, qd);
+        self.command_rows = v;
+        out
+    }
+
+    /// The task Jacobian of `frame` at `ws`'s state and the root's task rows
+    /// of the world `command`, in the buffer taken out of `self` (the
+    /// caller puts it back).
+    fn command_task_rows(
+        &mut self,
+        model: &Model,
+        ws: &RnsWorkspace,
+        frame: FrameId,
+        space: TaskSpace,
+        command: &Vector3<f64>,
+    ) -> Result<DVector<f64>, RnsError> {
+        check_finite("task command", command.as_slice())?;
+        self.task_jacobian(model, &ws.kin, &ws.coupling, frame, space)?;
+        let mut v = std::mem::take(&mut self.command_rows);
+        for (r, &a) in task_axes(self.root, space).iter().enumerate() {
+            v[r] = command[a];
+        }
+        Ok(v)
     }
 
     /// The task Jacobian of the last [`TaskConstrained::task_jacobian`] call.
