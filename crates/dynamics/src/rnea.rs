@@ -363,12 +363,14 @@ fn net_force<const EXT: bool>(
     ext: &[Force],
     i: usize,
 ) -> ForcePair {
-    let mut f = newton_euler_force_pair(r, m);
+    let f = newton_euler_force_pair(r, m);
     if EXT {
-        f.lin -= ext[i].lin;
-        f.ang -= ext[i].ang;
+        let e = ForcePair::new(&ext[i].lin, &ext[i].ang);
+        return ForcePair {
+            c: Vector3x2([f.c[0] - e.c[0], f.c[1] - e.c[1], f.c[2] - e.c[2]]),
+        };
     }
-    ForcePair::new(&f.lin, &f.ang)
+    f
 }
 
 /// c = [c_b; c_m]: Coriolis, centrifugal and (when `gravity` is non-zero)

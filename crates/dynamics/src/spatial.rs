@@ -446,7 +446,7 @@ mod tests {
             assert_eq!(mbits(&m.first()), mbits(&cv), "{k}");
             assert_eq!(mbits(&m.second()), mbits(&ca), "{k}");
             let pair = MotionPair::new(&v, &a);
-            let f = newton_euler_force_pair(&r, &pair);
+            let f = newton_euler_force_pair(&r, &pair).to_force();
             assert_eq!(bits(&f), bits(&newton_euler_force(&r, &v, &a)), "{k}");
             let fp = force_pair_to_parent(&x, &ForcePair::new(&f.lin, &f.ang));
             assert_eq!(

@@ -34,9 +34,26 @@ pub fn joint_placement(tree: &Pose, kind: SingleDof, qi: f64) -> Pose {
 
 /// `ᵒX_i = ᵒX_p · ᵖX_i(q)`: a body's placement in the common frame O from
 /// its parent's placement `parent` in O (one step of [`placement_pass`]).
+/// The product [`compose`] takes two columns at a time: `ᵖX_i(q)` in
+/// row-pair layout ([`SingleDof::placement_row_pairs`]: rows `(R_j0, R_j1)`
+/// and `(R_j2, p_j)`), each row i of the result `Σ_j ᵒR_p[i, j] · row j` —
+/// the same operations in the same order as [`compose`], so the same bits.
 #[inline(always)]
 pub fn child_placement(parent: &Pose, tree: &Pose, kind: SingleDof, qi: f64) -> Pose {
-    compose(parent, &joint_placement(tree, kind, qi))
+    let rows = kind.placement_row_pairs(tree, qi);
+    let (r, p) = (&parent.rotation, &parent.translation);
+    let mut out = Pose::IDENTITY;
+    for i in 0..3 {
+        let row = |h: usize| {
+            rows[0][h].scale(r[(i, 0)]) + rows[1][h].scale(r[(i, 1)]) + rows[2][h].scale(r[(i, 2)])
+        };
+        let (a, b) = (row(0), row(1));
+        out.rotation[(i, 0)] = a[0];
+        out.rotation[(i, 1)] = a[1];
+        out.rotation[(i, 2)] = b[0];
+        out.translation[i] = b[1] + p[i];
+    }
+    out
 }
 
 /// The placement pass: `out[0] = base` (the base's placement in the common

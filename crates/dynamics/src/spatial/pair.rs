@@ -63,6 +63,17 @@ impl Vector3x2 {
         ])
     }
 
+    /// `(b × u, b × w)`, the operations of [`cross`]`(b, ·)` in each lane.
+    #[inline(always)]
+    pub fn cross_from(&self, b: &Vector3<f64>) -> Vector3x2 {
+        let a = &self.0;
+        Vector3x2([
+            a[2].scale(b.y) - a[1].scale(b.z),
+            a[0].scale(b.z) - a[2].scale(b.x),
+            a[1].scale(b.x) - a[0].scale(b.y),
+        ])
+    }
+
     /// `(u, w + m)`: `m` added to the second vector only (the first keeps
     /// its bits, signed zeros included).
     #[inline(always)]
@@ -178,21 +189,37 @@ pub fn motion_pair_to_child(x: &Pose, m: &MotionPair) -> MotionPair {
 }
 
 /// [`newton_euler_force`](super::newton_euler_force) of the twist v = [v_o;
-/// ω] and acceleration a = [a_o; α] of a [`MotionPair`]: v_c = v_o + ω × c
-/// and a_o + α × c are one pair operation, I_c ω and I_c α another; then F
-/// = m (a_o + α × c + ω × v_c) and the moment about the origin
-/// I_c α + ω × (I_c ω) + c × F.
+/// ω] and acceleration a = [a_o; α] of a [`MotionPair`], in pair layout:
+/// v_c = v_o + ω × c and a_o + α × c are one pair operation, I_c ω and
+/// I_c α another, ω × v_c and ω × (I_c ω) a third; then F = m (a_o + α × c
+/// + ω × v_c) and the moment about the origin I_c α + ω × (I_c ω) + c × F.
+/// The last sum is formed as `n' − F × c` (F × c = −(c × F) and x − (−y) =
+/// x + y exactly) so that it lands in the second lane without a shuffle,
+/// the first lane less +0 keeping its bits.
 #[inline(always)]
-pub fn newton_euler_force_pair(r: &RigidInertia, m: &MotionPair) -> Force {
+pub fn newton_euler_force_pair(r: &RigidInertia, m: &MotionPair) -> ForcePair {
     let c = &r.com;
     // (v_c, a_o + α × c) and (I_c ω, I_c α).
     let at_com = m.lin + m.ang.cross(c);
     let i_c = mat_mul_x2(&r.inertia, &m.ang);
     let w = m.ang.first();
-    let f = (at_com.second() + cross(&w, &at_com.first())) * r.mass;
-    Force {
-        lin: f,
-        ang: i_c.second() + cross(&w, &i_c.first()) + cross(c, &f),
+    // u = (v_c, I_c ω) and s = (a_o + α × c, I_c α), component by component.
+    let (mut u, mut s) = (Vector3x2::ZERO, Vector3x2::ZERO);
+    for k in 0..3 {
+        (u[k], s[k]) = F64x2::zip(at_com[k], i_c[k]);
+    }
+    // (a_c + ω × v_c, I_c α + ω × I_c ω), then F = m (…) in the first lane
+    // (the second times 1: exact).
+    let sum = s + u.cross_from(&w);
+    let scale = F64x2::new(r.mass, 1.0);
+    let fx = Vector3x2([sum[0] * scale, sum[1] * scale, sum[2] * scale]);
+    let f_cross_c = cross(&fx.first(), c);
+    ForcePair {
+        c: Vector3x2([
+            fx[0] - F64x2::new(0.0, f_cross_c.x),
+            fx[1] - F64x2::new(0.0, f_cross_c.y),
+            fx[2] - F64x2::new(0.0, f_cross_c.z),
+        ]),
     }
 }
 

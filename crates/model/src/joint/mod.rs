@@ -42,6 +42,7 @@ use nalgebra::{Matrix3, Matrix6xX, Vector3};
 
 use crate::model::JointLimits;
 use crate::pose::Pose;
+use crate::simd::F64x2;
 use crate::sincos::sin_cos;
 
 /// The kind of a moving joint.
@@ -248,6 +249,33 @@ impl SingleDof {
                 tree.rotation,
                 tree.translation + tree.rotation.column(2) * qi,
             ),
+        }
+    }
+
+    /// [`SingleDof::placement`] in row-pair layout: row j of `[R | p]` as
+    /// the two pairs `(R_j0, R_j1)` and `(R_j2, p_j)` — the same numbers by
+    /// the same operations, for a composition that forms two columns at once
+    /// (`spacearm_kinematics::passes::child_placement`). A revolute joint's
+    /// first pair is `(T_j0, T_j1) c + (T_j1, T_j0) (s, −s)` (x + (−y) is x − y).
+    #[inline(always)]
+    pub fn placement_row_pairs(self, tree: &Pose, qi: f64) -> [[F64x2; 2]; 3] {
+        let (r, t) = (&tree.rotation, &tree.translation);
+        match self {
+            SingleDof::Revolute => {
+                let (s, c) = sin_cos(qi);
+                let (cc, sn) = (F64x2::splat(c), F64x2::new(s, -s));
+                core::array::from_fn(|j| {
+                    let a = F64x2::new(r[(j, 0)], r[(j, 1)]);
+                    let b = F64x2::new(r[(j, 1)], r[(j, 0)]);
+                    [a * cc + b * sn, F64x2::new(r[(j, 2)], t[j])]
+                })
+            }
+            SingleDof::Prismatic => core::array::from_fn(|j| {
+                [
+                    F64x2::new(r[(j, 0)], r[(j, 1)]),
+                    F64x2::new(r[(j, 2)], t[j] + r[(j, 2)] * qi),
+                ]
+            }),
         }
     }
 
