@@ -25,7 +25,7 @@ use crate::spatial::{BodyInertia, Force, ForcePair, Motion, MotionPair, Sym6};
 #[derive(Debug, Clone)]
 pub struct DynamicsData {
     /// `ᵖX_i`: body i's placement in its parent's frame (Pinocchio's `liMi`);
-    /// entry 0 is the base's world pose (A_b, r_b). RNEA.
+    /// entry 0 is unused (the backward pass reads entries 1..nb). RNEA.
     pub(crate) x_parent: Vec<Pose>,
     /// Body i's placement in W_b (Pinocchio's `oMi` at r_b); entry 0 is
     /// (A_b, 0). CRBA, ABA, the Coriolis matrix, RNEA with external wrenches.

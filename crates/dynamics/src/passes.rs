@@ -8,6 +8,7 @@ use spacearm_model::{Model, Pose};
 
 use crate::data::{DynamicsData, ExternalWrench};
 use crate::error::{check_len, DynamicsError};
+use crate::simd::F64x2;
 use crate::spatial::{BodyInertia, Force, Motion};
 
 /// Checks the sizes of a state against the model, and its base attitude.
@@ -157,4 +158,17 @@ pub(crate) fn all_finite(v: &[f64]) -> bool {
         .iter()
         .fold(0u64, |acc, x| acc | ((x.to_bits() & EXP) + ONE));
     any >> 63 == 0
+}
+
+/// [`all_finite`] of six entries (RNEA's [F_b; T_b]) in fewer
+/// instructions: x − x is +0 for a finite x and NaN for ±∞ and NaN, and a
+/// sum of such terms is 0 exactly when every one is (no overflow).
+#[inline]
+pub(crate) fn all_finite6(v: &[f64; 6]) -> bool {
+    let d = |k: usize| {
+        let x = F64x2::new(v[k], v[k + 1]);
+        x - x
+    };
+    let s = d(0) + d(2) + d(4);
+    s[0] + s[1] == 0.0
 }

@@ -4,11 +4,11 @@
 use nalgebra::{DVector, Matrix3, Vector3};
 use spacearm_kinematics::passes::joint_placement;
 use spacearm_kinematics::{Acceleration, State};
-use spacearm_model::{Model, Pose, RigidInertia};
+use spacearm_model::{Model, RigidInertia};
 
 use crate::data::{DynamicsData, ExternalWrench};
 use crate::error::{check_len, DynamicsError};
-use crate::passes::{all_finite, check_state, external_forces};
+use crate::passes::{all_finite, all_finite6, check_state, external_forces};
 #[cfg(target_arch = "x86_64")]
 use crate::simd::Avx2;
 use crate::simd::F64x2;
@@ -138,7 +138,7 @@ pub(crate) fn rnea_on(
     }
     let tau = data.tau.as_slice();
     let finite = match (armature, tau.first_chunk::<6>()) {
-        (None, Some(base)) => all_finite(base),
+        (None, Some(base)) => all_finite6(base),
         _ => all_finite(&tau[..6 + model.dof()]),
     };
     if !finite {
@@ -235,7 +235,6 @@ fn passes<const QDD: bool, const EXT: bool>(
     let ext: &[Force] = if EXT { &f_ext_body[..nb] } else { &[] };
     let tau = &mut tau.as_mut_slice()[..6 + n];
     let rb = state.base_rotation();
-    x_parent[0] = Pose::new(rb, state.base_position);
     let va0 = base_motion(&rb, inp);
     va_body[0] = va0;
     f_body[0] = net_force::<EXT>(&inertias[0], &va0, ext, 0);
@@ -330,7 +329,6 @@ fn passes_general<const QDD: bool, const EXT: bool>(
     let ext: &[Force] = if EXT { f_ext_body } else { &[] };
     let tau = tau.as_mut_slice();
     let rb = state.base_rotation();
-    x_parent[0] = Pose::new(rb, state.base_position);
     va_body[0] = base_motion(&rb, inp);
     f_body[0] = net_force::<EXT>(&inertias[0], &va_body[0], ext, 0);
     for i in 1..model.nbodies() {

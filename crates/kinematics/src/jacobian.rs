@@ -211,11 +211,14 @@ pub struct JointJacobians {
 }
 
 impl JointJacobians {
-    /// A zero 6×(6+n) matrix for `model`.
+    /// The matrix for `model` before any state: zero joint columns and the
+    /// base columns at r_b = 0, `[E, 0; 0, E]` (the constant entries of the
+    /// base columns are written here once; each update writes the six that
+    /// depend on r_b).
     pub fn new(model: &Model) -> Self {
-        Self {
-            j: Matrix6xX::zeros(6 + model.dof()),
-        }
+        let mut j = Matrix6xX::zeros(6 + model.dof());
+        j.fixed_columns_mut::<6>(0).fill_with_identity();
+        Self { j }
     }
 
     /// The 6×(6+n) matrix (world frame, about the world origin).
@@ -273,19 +276,16 @@ impl JointJacobians {
         }
     }
 
-    /// The base columns `[E, [r_b]×; 0, E]` for the base origin `rb`.
+    /// The base columns `[E, [r_b]×; 0, E]` for the base origin `rb`: the
+    /// six entries of `[r_b]×` (the rest, E and 0, is constant and written
+    /// by [`JointJacobians::new`]; nothing else writes these columns).
     #[inline]
     fn base_columns(&mut self, rb: &Vector3<f64>) {
-        // [E, [r_b]×; 0, E], column-major.
-        let base: [f64; 36] = [
-            1.0, 0.0, 0.0, 0.0, 0.0, 0.0, //
-            0.0, 1.0, 0.0, 0.0, 0.0, 0.0, //
-            0.0, 0.0, 1.0, 0.0, 0.0, 0.0, //
-            0.0, rb.z, -rb.y, 1.0, 0.0, 0.0, //
-            -rb.z, 0.0, rb.x, 0.0, 1.0, 0.0, //
-            rb.y, -rb.x, 0.0, 0.0, 0.0, 1.0,
-        ];
-        self.j.as_mut_slice()[..36].copy_from_slice(&base);
+        // Column-major: column 3 + k holds [r_b]×'s column k in rows 0..3.
+        let b = &mut self.j.as_mut_slice()[18..36];
+        (b[1], b[2]) = (rb.z, -rb.y);
+        (b[6], b[8]) = (-rb.z, rb.x);
+        (b[12], b[13]) = (rb.y, -rb.x);
     }
 
     /// J_m (6×n, `[ṗ; ω]` of the world point `point` fixed on body `body`

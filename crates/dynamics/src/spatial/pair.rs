@@ -74,15 +74,15 @@ impl Vector3x2 {
         ])
     }
 
-    /// `(u, w + m)`: `m` added to the second vector only (the first keeps
-    /// its bits, signed zeros included).
+    /// `(u, w − m)`: `m` taken from the second vector only, as `x_k − (0,
+    /// m_k)` (the first lane less +0 keeps its bits, signed zeros included).
     #[inline(always)]
-    pub fn add_to_second(&self, m: &Vector3<f64>) -> Vector3x2 {
+    pub fn sub_from_second(&self, m: &Vector3<f64>) -> Vector3x2 {
         let x = &self.0;
         Vector3x2([
-            F64x2::new(x[0][0], x[0][1] + m.x),
-            F64x2::new(x[1][0], x[1][1] + m.y),
-            F64x2::new(x[2][0], x[2][1] + m.z),
+            x[0] - F64x2::new(0.0, m.x),
+            x[1] - F64x2::new(0.0, m.y),
+            x[2] - F64x2::new(0.0, m.z),
         ])
     }
 }
@@ -213,13 +213,8 @@ pub fn newton_euler_force_pair(r: &RigidInertia, m: &MotionPair) -> ForcePair {
     let sum = s + u.cross_from(&w);
     let scale = F64x2::new(r.mass, 1.0);
     let fx = Vector3x2([sum[0] * scale, sum[1] * scale, sum[2] * scale]);
-    let f_cross_c = cross(&fx.first(), c);
     ForcePair {
-        c: Vector3x2([
-            fx[0] - F64x2::new(0.0, f_cross_c.x),
-            fx[1] - F64x2::new(0.0, f_cross_c.y),
-            fx[2] - F64x2::new(0.0, f_cross_c.z),
-        ]),
+        c: fx.sub_from_second(&cross(&fx.first(), c)),
     }
 }
 
@@ -268,9 +263,10 @@ impl AddAssign for ForcePair {
 #[inline(always)]
 pub fn force_pair_to_parent(x: &Pose, f: &ForcePair) -> ForcePair {
     let rf = mat_mul_x2(&x.rotation, &f.c);
-    let shift = cross(&x.translation, &rf.first());
+    // R f_ang + p × R f_lin as R f_ang − (R f_lin) × p (x − (−y) = x + y).
+    let shift = cross(&rf.first(), &x.translation);
     ForcePair {
-        c: rf.add_to_second(&shift),
+        c: rf.sub_from_second(&shift),
     }
 }
 
