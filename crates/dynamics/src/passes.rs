@@ -161,14 +161,12 @@ pub(crate) fn all_finite(v: &[f64]) -> bool {
 }
 
 /// [`all_finite`] of six entries (RNEA's [F_b; T_b]) in fewer
-/// instructions: x − x is +0 for a finite x and NaN for ±∞ and NaN, and a
-/// sum of such terms is 0 exactly when every one is (no overflow).
+/// instructions: x · 0 is ±0 for a finite x and NaN for ±∞ and NaN, and a
+/// sum of such terms is ±0 (equal to 0) exactly when every one is (no
+/// overflow).
 #[inline]
 pub(crate) fn all_finite6(v: &[f64; 6]) -> bool {
-    let d = |k: usize| {
-        let x = F64x2::new(v[k], v[k + 1]);
-        x - x
-    };
+    let d = |k: usize| F64x2::new(v[k], v[k + 1]) * F64x2::ZERO;
     let s = d(0) + d(2) + d(4);
     s[0] + s[1] == 0.0
 }

@@ -191,11 +191,11 @@ pub fn motion_pair_to_child(x: &Pose, m: &MotionPair) -> MotionPair {
 /// [`newton_euler_force`](super::newton_euler_force) of the twist v = [v_o;
 /// ω] and acceleration a = [a_o; α] of a [`MotionPair`], in pair layout:
 /// v_c = v_o + ω × c and a_o + α × c are one pair operation, I_c ω and
-/// I_c α another, ω × v_c and ω × (I_c ω) a third; then F = m (a_o + α × c
-/// + ω × v_c) and the moment about the origin I_c α + ω × (I_c ω) + c × F.
-/// The last sum is formed as `n' − F × c` (F × c = −(c × F) and x − (−y) =
-/// x + y exactly) so that it lands in the second lane without a shuffle,
-/// the first lane less +0 keeping its bits.
+/// I_c α another, ω × v_c and ω × (I_c ω) a third; then the force
+/// F = m (a_o + α × c + ω × v_c) and the moment about the origin
+/// I_c α + ω × (I_c ω) + c × F. The last sum is formed as `n' − F × c`
+/// (F × c = −(c × F) and x − (−y) = x + y exactly) so that it lands in the
+/// second lane without a shuffle, the first lane less +0 keeping its bits.
 #[inline(always)]
 pub fn newton_euler_force_pair(r: &RigidInertia, m: &MotionPair) -> ForcePair {
     let c = &r.com;
