@@ -1,7 +1,7 @@
 //! Floating-base forward dynamics by the articulated-body algorithm, O(n)
 //! (SpaceDyn's `f_dyn` without the explicit H).
 
-use crate::spatial::dot6;
+use crate::spatial::{dot6, newton_euler_force};
 use nalgebra::{DVector, Vector3, Vector6};
 use spacearm_kinematics::passes::{child_placement, child_velocity, placed_subspace};
 use spacearm_kinematics::spatial::compose;
@@ -126,6 +126,15 @@ fn aba_passes(
     // column and the joint's velocity product V_p × S_j q̇_j at its first,
     // so that every pivot D is a scalar (the n_v,j × n_v,j block
     // eliminated one column at a time).
+    //
+    // The velocity products enter once, in the first pass: with
+    // κ_i = κ_λ(i) + c_i (κ_0 = 0) the sum of the c_k = V_k × S_k q̇_k on
+    // the path to node i, A_i = Â_i + κ_i where Â_i = Â_λ(i) + S_i q̈_i
+    // (Â_0 = A_0). Body i's bias force is taken at κ_i,
+    // p_i = I_i κ_i + V_i ×* I_i V_i, and then p^A_i = p_i + I^A_i κ_i in
+    // Featherstone's terms, u_i = τ_i − S_iᵀ p^A_i, and a child adds
+    // p^a = p^A + U u / D to its parent: the I^a c term of each backward
+    // step (a 6×6 product) is gone, and q̈_i = (u_i − U_iᵀ Â_λ(i)) / D_i.
     let DynamicsData {
         x_world,
         s_world,
@@ -148,13 +157,14 @@ fn aba_passes(
     let i0 = BodyInertia::from_rigid_placed(&model.inertias()[0], &base);
     x_world[0] = base;
     v_world[0] = v0;
+    c_world[0] = Motion::ZERO;
     art[0] = Sym6::from_inertia(&i0);
     art_bias[0] = v0.cross_force(&i0.mul_motion(&v0)).to_array();
     let fwd = Forward {
         world: x_world,
         s: s_world,
         v: v_world,
-        c: c_world,
+        kappa: c_world,
         art,
         art_bias,
     };
@@ -171,11 +181,11 @@ fn aba_passes(
     let parents = &model.column_parents()[..nb];
     let tau = &tau[..n];
     let armature = &model.armature()[..n];
-    let (world, s, a, c, art, art_bias, art_u, d_inv, uu) = (
+    let (world, s, a, kappa, art, art_bias, art_u, d_inv, uu) = (
         &x_world[..],
         &s_world[..nb],
         &mut a_world[..nb],
-        &c_world[..nb],
+        &mut c_world[..nb],
         &mut art[..nb],
         &mut art_bias[..nb],
         &mut art_u[..nb],
@@ -219,29 +229,30 @@ fn aba_passes(
         let di = 1.0 / d;
         let ui_tau = tau[i - 1] - dot6(&si, &art_bias[i]);
         let wi: [f64; 6] = std::array::from_fn(|k| ui[k] * di);
-        // I^a = I^A − U Uᵀ / D and p^a = p^A + I^a c + U u / D, both added to
-        // the parent's as they are (one frame for all bodies).
+        // I^a = I^A − U Uᵀ / D and p^a = p^A + U u / D (κ in p^A), both
+        // added to the parent's as they are (one frame for all bodies).
         let p = parents[i];
         // Parents precede their children (`p < i`).
         let (lo, hi) = art.split_at_mut(i);
-        let iac = hi[0].articulate_into(&ui, &wi, &c[i].to_array(), &mut lo[p]);
+        hi[0].articulate_into(&ui, &wi, &mut lo[p]);
         let pi = art_bias[i];
         let pp = &mut art_bias[p];
         for k in 0..6 {
-            pp[k] += pi[k] + iac[k] + wi[k] * ui_tau;
+            pp[k] += pi[k] + wi[k] * ui_tau;
         }
         art_u[i] = ui;
         d_inv[i] = di;
         uu[i] = ui_tau;
     }
-    if !all_finite(&art[0].0) {
-        return Err(DynamicsError::NonFinite {
-            what: "articulated inertia of the base (the configuration is not finite)",
-        });
-    }
     let Some(a0) = art[0].solve(&art_bias[0]) else {
         // Error path only: the base's articulated inertia is solved by an
-        // LDLᵀ that needs positive pivots; name why it has none.
+        // LDLᵀ that needs positive finite pivots (so a finite matrix);
+        // name why it has none.
+        if !all_finite(&art[0].0) {
+            return Err(DynamicsError::NonFinite {
+                what: "articulated inertia of the base (the configuration is not finite)",
+            });
+        }
         let eig = art[0].to_matrix().symmetric_eigenvalues();
         let direction = "the base (its articulated inertia)".to_string();
         return Err(if eig.min() < -1e-9 * eig.amax() {
@@ -255,12 +266,15 @@ fn aba_passes(
     };
     let a0 = -Vector6::from(a0);
     a[0] = Motion::from_vector(&a0);
+    // κ_i is read once, by node i: its place then holds Â_i (Â_0 = A_0).
+    kappa[0] = a[0];
     for i in 1..nb {
-        let mut ai = a[parents[i]] + c[i];
+        let mut ai = kappa[parents[i]];
         let qdd = (uu[i] - dot6(&art_u[i], &ai.to_array())) * d_inv[i];
         ai.lin += s[i].lin * qdd;
         ai.ang += s[i].ang * qdd;
-        a[i] = ai;
+        a[i] = ai + kappa[i];
+        kappa[i] = ai;
         nu_dot[5 + i] = qdd;
     }
     // The base's spatial acceleration at r_b to world time derivatives:
@@ -282,13 +296,14 @@ fn aba_passes(
 const PIVOT_RTOL: f64 = 1e-13;
 
 /// What the first (forward) pass of ABA fills, by velocity-column node but
-/// `world` (by body): placements, columns S, velocities, velocity products
-/// c, and each body's own inertia and bias force (at its last node).
+/// `world` (by body): placements, columns S, velocities, the summed
+/// velocity products κ (entry 0 zero, set), and each body's own inertia
+/// and bias force p_i = I_i κ_i + V_i ×* I_i V_i (at its last node).
 struct Forward<'a> {
     world: &'a mut [Pose],
     s: &'a mut [Motion],
     v: &'a mut [Motion],
-    c: &'a mut [Motion],
+    kappa: &'a mut [Motion],
     art: &'a mut [Sym6],
     art_bias: &'a mut [[f64; 6]],
 }
@@ -308,11 +323,11 @@ fn forward_single_dof(model: &Model, state: &State, f: Forward) {
         &model.inertias()[..nb],
     );
     let (q, qd) = (&state.q.as_slice()[..n], &state.qd.as_slice()[..n]);
-    let (world, s, v, c, art, art_bias) = (
+    let (world, s, v, kappa, art, art_bias) = (
         &mut f.world[..nb],
         &mut f.s[..nb],
         &mut f.v[..nb],
-        &mut f.c[..nb],
+        &mut f.kappa[..nb],
         &mut f.art[..nb],
         &mut f.art_bias[..nb],
     );
@@ -322,13 +337,16 @@ fn forward_single_dof(model: &Model, state: &State, f: Forward) {
         let j = joints[i];
         let w = child_placement(&world[p], &tree[i], j, q[i - 1]);
         let si = placed_subspace(j, &w);
-        let ii = BodyInertia::from_rigid_placed(&inertias[i], &w);
+        let (ii, ri) = BodyInertia::from_rigid_placed_centroidal(&inertias[i], &w);
         let qdi = qd[i - 1];
         let vi = child_velocity(&v[p], &si, qdi);
-        // c_i = V_i × S_i q̇_i (S_i q̇_i shared with the velocity step).
-        c[i] = vi.cross_motion(&(si * qdi));
+        // κ_i = κ_p + c_i, c_i = V_i × S_i q̇_i (S_i q̇_i shared with the
+        // velocity step).
+        let ki = kappa[p] + vi.cross_motion(&(si * qdi));
         art[i] = Sym6::from_inertia(&ii);
-        art_bias[i] = vi.cross_force(&ii.mul_motion(&vi)).to_array();
+        // p_i = I_i κ_i + V_i ×* I_i V_i, by Newton–Euler at the centroid.
+        art_bias[i] = newton_euler_force(&ri, &vi, &ki).to_array();
+        kappa[i] = ki;
         world[i] = w;
         s[i] = si;
         v[i] = vi;
@@ -338,9 +356,9 @@ fn forward_single_dof(model: &Model, state: &State, f: Forward) {
 /// The first pass for any joint kind, over the joint models: body i's
 /// placement, its columns S (nodes idx_v + 1 ..= idx_v + n_v,j), its
 /// velocity V_i = V_p + S_j q̇_j (on every node of the body), the
-/// velocity product c = V_i × S_j q̇_j (= V_p × S_j q̇_j) on its first node
-/// and zero on the others, its inertia and bias force on its last node and
-/// zero (massless columns) on the others. Entry 0 is set.
+/// velocity product c = V_i × S_j q̇_j (= V_p × S_j q̇_j) added to κ on its
+/// first node (κ the same on the others), its inertia and bias force on its
+/// last node and zero (massless columns) on the others. Entry 0 is set.
 #[cold]
 #[inline(never)]
 fn forward_general(model: &Model, state: &State, f: Forward) {
@@ -357,16 +375,16 @@ fn forward_general(model: &Model, state: &State, f: Forward) {
             f.s[first + k] = sk;
         }
         let vi = f.v[cp[first]] + u;
-        let ii = BodyInertia::from_rigid_placed(&model.inertias()[i], &w);
+        let (ii, ri) = BodyInertia::from_rigid_placed_centroidal(&model.inertias()[i], &w);
+        let ki = f.kappa[cp[first]] + vi.cross_motion(&u);
         for node in first..=last {
             f.v[node] = vi;
-            f.c[node] = Motion::ZERO;
+            f.kappa[node] = ki;
             f.art[node] = Sym6::ZERO;
             f.art_bias[node] = [0.0; 6];
         }
-        f.c[first] = vi.cross_motion(&u);
         f.art[last] = Sym6::from_inertia(&ii);
-        f.art_bias[last] = vi.cross_force(&ii.mul_motion(&vi)).to_array();
+        f.art_bias[last] = newton_euler_force(&ri, &vi, &ki).to_array();
         f.world[i] = w;
     }
 }

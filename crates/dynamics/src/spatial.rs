@@ -133,6 +133,14 @@ impl BodyInertia {
     /// `I_o = R I_c Rᵀ + m (|c'|² E − c' c'ᵀ)` (parallel axes).
     #[inline(always)]
     pub fn from_rigid_placed(r: &RigidInertia, x: &Pose) -> BodyInertia {
+        Self::from_rigid_placed_centroidal(r, x).0
+    }
+
+    /// [`BodyInertia::from_rigid_placed`] and, on the way, the same body in
+    /// the Model's form in O: mass m, centroid c' = R c + p and the inertia
+    /// about it R I_c Rᵀ (for [`newton_euler_force`] in O).
+    #[inline(always)]
+    pub fn from_rigid_placed_centroidal(r: &RigidInertia, x: &Pose) -> (BodyInertia, RigidInertia) {
         let rot = &x.rotation;
         let c = rot * r.com + x.translation;
         let m = r.mass;
@@ -140,17 +148,26 @@ impl BodyInertia {
         let y = rot * r.inertia;
         let mc = c * m;
         let d = c.dot(&mc);
-        let e = |i: usize, j: usize| {
+        let ic = |i: usize, j: usize| {
             y[(i, 0)] * rot[(j, 0)] + y[(i, 1)] * rot[(j, 1)] + y[(i, 2)] * rot[(j, 2)]
-                - mc[i] * c[j]
         };
-        let (i00, i11, i22) = (e(0, 0) + d, e(1, 1) + d, e(2, 2) + d);
-        let (i01, i02, i12) = (e(0, 1), e(0, 2), e(1, 2));
-        BodyInertia {
-            m,
-            h: mc,
-            io: Matrix3::new(i00, i01, i02, i01, i11, i12, i02, i12, i22),
-        }
+        let (c00, c11, c22) = (ic(0, 0), ic(1, 1), ic(2, 2));
+        let (c01, c02, c12) = (ic(0, 1), ic(0, 2), ic(1, 2));
+        let e = |cij: f64, i: usize, j: usize| cij - mc[i] * c[j];
+        let (i00, i11, i22) = (e(c00, 0, 0) + d, e(c11, 1, 1) + d, e(c22, 2, 2) + d);
+        let (i01, i02, i12) = (e(c01, 0, 1), e(c02, 0, 2), e(c12, 1, 2));
+        (
+            BodyInertia {
+                m,
+                h: mc,
+                io: Matrix3::new(i00, i01, i02, i01, i11, i12, i02, i12, i22),
+            },
+            RigidInertia {
+                mass: m,
+                com: c,
+                inertia: Matrix3::new(c00, c01, c02, c01, c11, c12, c02, c12, c22),
+            },
+        )
     }
 
     /// The same inertia in the parent frame, for `ᵖX_c = x`.

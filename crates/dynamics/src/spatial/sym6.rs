@@ -119,40 +119,28 @@ impl Sym6 {
     }
 
     /// The articulated-inertia step of one body in one pass over its 21
-    /// entries: with `I^a = M − u wᵀ` (w a multiple of u), adds I^a to
-    /// `parent` and returns `I^a c` — the fused form of [`Sym6::sub_outer`],
-    /// [`Sym6::add`] and [`Sym6::mul_vec`] for a matrix that is not needed
-    /// afterwards (M itself is left as it is).
+    /// entries: adds `I^a = M − u wᵀ` (w a multiple of u) to `parent` — the
+    /// fused form of [`Sym6::sub_outer`] and an addition for a matrix that
+    /// is not needed afterwards (M itself is left as it is).
     #[inline(always)]
-    pub fn articulate_into(
-        &self,
-        u: &[f64; 6],
-        w: &[f64; 6],
-        c: &[f64; 6],
-        parent: &mut Sym6,
-    ) -> [f64; 6] {
+    pub fn articulate_into(&self, u: &[f64; 6], w: &[f64; 6], parent: &mut Sym6) {
         let (m, pm) = (&self.0, &mut parent.0);
-        let mut out = [0.0; 6];
         let mut k = 0;
         for r in 0..6 {
             for col in r..6 {
-                let a = m[k] - u[r] * w[col];
-                pm[k] += a;
-                out[r] += a * c[col];
-                if col != r {
-                    out[col] += a * c[r];
-                }
+                pm[k] += m[k] - u[r] * w[col];
                 k += 1;
             }
         }
-        out
     }
 
     /// `M⁻¹ b` by the LDLᵀ factorization of M, or `None` unless M is
-    /// (numerically) positive definite: a pivot that is not positive, or NaN.
-    /// Written out column by column (each step's loops have constant
-    /// bounds, so the whole solve is straight-line code: ABA's base step).
-    #[inline]
+    /// (numerically) positive definite and finite: a pivot that is not
+    /// positive, infinite or NaN (every entry of M enters some pivot, so
+    /// finite positive pivots mean a finite M). Written out column by
+    /// column (each step's loops have constant bounds, so the whole solve is
+    /// straight-line code: ABA's base step).
+    #[inline(always)]
     pub fn solve(&self, b: &[f64; 6]) -> Option<[f64; 6]> {
         // l[i][k] (k < i) is L's strict lower triangle, d the pivots.
         let mut l = [[0.0f64; 6]; 6];
@@ -183,17 +171,18 @@ impl Sym6 {
         Some(x)
     }
 
-    /// Column J of the LDLᵀ factorization (columns before J done):
-    /// d_J = M_JJ − Σ_k l_Jk² d_k and l_iJ = (M_iJ − Σ_k l_ik l_Jk d_k) / d_J;
-    /// false if d_J is not positive (or NaN).
+    /// Column J of the LDLᵀ factorization (columns before J done): with
+    /// t_k = l_Jk d_k, d_J = M_JJ − Σ_k l_Jk t_k and
+    /// l_iJ = (M_iJ − Σ_k l_ik t_k) / d_J; false unless 0 < d_J < ∞.
     #[inline(always)]
     fn ldl_column<const J: usize>(&self, l: &mut [[f64; 6]; 6], d: &mut [f64; 6]) -> bool {
+        let t: [f64; J] = std::array::from_fn(|k| l[J][k] * d[k]);
         let mut dj = self.0[sym6_index(J, J)];
         for k in 0..J {
-            dj -= l[J][k] * l[J][k] * d[k];
+            dj -= l[J][k] * t[k];
         }
         // Also rejects NaN.
-        if dj.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+        if !(dj > 0.0 && dj < f64::INFINITY) {
             return false;
         }
         d[J] = dj;
@@ -201,7 +190,7 @@ impl Sym6 {
         for i in J + 1..6 {
             let mut x = self.0[sym6_index(J, i)];
             for k in 0..J {
-                x -= l[i][k] * l[J][k] * d[k];
+                x -= l[i][k] * t[k];
             }
             l[i][J] = x * inv;
         }
@@ -271,15 +260,10 @@ mod tests {
         let dmv = Vector6::from_column_slice(&mv);
         let expect = dense - dmv * dmv.transpose() * 0.5;
         assert!((t.to_matrix() - expect).norm() < 1e-13);
-        // The fused step: I^a = M − u wᵀ added to a parent, I^a c returned.
+        // The fused step: I^a = M − u wᵀ added to a parent.
         let mut parent = s;
-        let c = [0.7, -0.2, 1.3, -0.4, 0.9, 0.15];
-        let iac = s.articulate_into(&mv, &w, &c, &mut parent);
+        s.articulate_into(&mv, &w, &mut parent);
         assert!((parent.to_matrix() - (dense + expect)).norm() < 1e-13);
-        let e = expect * Vector6::from_column_slice(&c);
-        for r in 0..6 {
-            assert!((iac[r] - e[r]).abs() < 1e-13, "{r}: {} {}", iac[r], e[r]);
-        }
     }
 
     #[test]
@@ -303,6 +287,12 @@ mod tests {
         let mut nan = s;
         nan.0[0] = f64::NAN;
         assert!(nan.solve(&b).is_none());
+        // An infinite entry, on the diagonal or off it.
+        for k in [0, 3, 20] {
+            let mut inf = s;
+            inf.0[k] = f64::INFINITY;
+            assert!(inf.solve(&b).is_none(), "{k}");
+        }
         assert!(Sym6::ZERO.solve(&b).is_none());
     }
 }
