@@ -6,7 +6,7 @@ use nalgebra::{Matrix3xX, Matrix6, Matrix6xX, Vector3};
 use spacearm_model::{skew, BodyIndex, FrameId, Model, Pose, NO_PARENT};
 
 use crate::fk::KinematicsData;
-use crate::passes::{motion_subspace, placed_subspace};
+use crate::passes::{motion_subspace, placed_subspace, placement_and_columns_on};
 #[cfg(target_arch = "x86_64")]
 use crate::simd::Avx2;
 use crate::simd::Isa;
@@ -229,10 +229,31 @@ impl JointJacobians {
     /// Forward kinematics of `state` into `data` (positions only), then
     /// every column ([`JointJacobians::update_from_poses`]).
     /// Allocation-free.
+    ///
+    /// With 1-DoF joints one forward pass places each body and writes its
+    /// column (the same operations as the two steps, so the same bits).
     #[inline]
     pub fn compute(&mut self, model: &Model, data: &mut KinematicsData, state: &crate::State) {
-        crate::fk::forward_kinematics(model, data, state);
-        self.update_from_poses(model, data);
+        self.compute_on(Isa::detected(), model, data, state)
+    }
+
+    /// [`JointJacobians::compute`] on the instruction set `isa`.
+    #[inline]
+    pub(crate) fn compute_on(
+        &mut self,
+        isa: Isa,
+        model: &Model,
+        data: &mut KinematicsData,
+        state: &crate::State,
+    ) {
+        if !model.all_single_dof() {
+            crate::fk::forward_kinematics(model, data, state);
+            return self.update_from_poses_on(isa, model, data);
+        }
+        self.base_columns(&state.base_position);
+        let base = Pose::new(state.base_rotation(), state.base_position);
+        let cols = &mut self.j.as_mut_slice()[36..];
+        placement_and_columns_on(isa, model, &base, state.q.as_slice(), &mut data.world, cols);
     }
 
     /// Every column from the world poses of `data` (after forward

@@ -76,36 +76,86 @@ pub(crate) fn placement_pass_on(isa: Isa, model: &Model, base: &Pose, q: &[f64],
     if !model.all_single_dof() {
         return placement_pass_general(model, base, q, out);
     }
+    placement_chain_on::<false>(isa, model, base, q, out, &mut [])
+}
+
+/// The placement pass of a model of 1-DoF joints with each body's column
+/// S_i in O about O's origin ([`placed_subspace`], `[o_i × a_i; a_i]` or
+/// `[a_i; 0]`) written into `cols[6 (i − 1)..6 i]` as soon as the body is
+/// placed (the joint Jacobians' columns: one forward pass, the pose still
+/// in registers).
+#[inline]
+pub(crate) fn placement_and_columns_on(
+    isa: Isa,
+    model: &Model,
+    base: &Pose,
+    q: &[f64],
+    out: &mut [Pose],
+    cols: &mut [f64],
+) {
+    placement_chain_on::<true>(isa, model, base, q, out, cols)
+}
+
+/// [`placement_chain`] on `isa`: the AVX2 build where the CPU has it.
+#[inline(always)]
+fn placement_chain_on<const COLS: bool>(
+    isa: Isa,
+    model: &Model,
+    base: &Pose,
+    q: &[f64],
+    out: &mut [Pose],
+    cols: &mut [f64],
+) {
     match isa.avx2() {
         #[cfg(target_arch = "x86_64")]
         Some(avx2) => {
             // SAFETY: the `Avx2` token is made only where the CPU check
             // found AVX2: the CPU runs `placement_chain_avx2`'s instructions.
-            unsafe { placement_chain_avx2(avx2, model, base, q, out) }
+            unsafe { placement_chain_avx2::<COLS>(avx2, model, base, q, out, cols) }
         }
-        _ => placement_chain_base(model, base, q, out),
+        _ => placement_chain_base::<COLS>(model, base, q, out, cols),
     }
 }
 
 /// [`placement_chain`] in the baseline build, out of line like its AVX2
 /// build.
 #[inline(never)]
-fn placement_chain_base(model: &Model, base: &Pose, q: &[f64], out: &mut [Pose]) {
-    placement_chain(model, base, q, out)
+fn placement_chain_base<const COLS: bool>(
+    model: &Model,
+    base: &Pose,
+    q: &[f64],
+    out: &mut [Pose],
+    cols: &mut [f64],
+) {
+    placement_chain::<COLS>(model, base, q, out, cols)
 }
 
 /// [`placement_chain`] compiled with AVX2 enabled (no FMA: Rust never
 /// contracts a multiply and an add), in VEX three-operand form.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn placement_chain_avx2(_: Avx2, model: &Model, base: &Pose, q: &[f64], out: &mut [Pose]) {
-    placement_chain(model, base, q, out)
+fn placement_chain_avx2<const COLS: bool>(
+    _: Avx2,
+    model: &Model,
+    base: &Pose,
+    q: &[f64],
+    out: &mut [Pose],
+    cols: &mut [f64],
+) {
+    placement_chain::<COLS>(model, base, q, out, cols)
 }
 
 /// The 1-DoF placement pass ([`placement_pass`] on a model whose joints
-/// all have one degree of freedom).
+/// all have one degree of freedom); with `COLS`, each body's column S_i
+/// into `cols` as well ([`placement_and_columns_on`]).
 #[inline(always)]
-fn placement_chain(model: &Model, base: &Pose, q: &[f64], out: &mut [Pose]) {
+fn placement_chain<const COLS: bool>(
+    model: &Model,
+    base: &Pose,
+    q: &[f64],
+    out: &mut [Pose],
+    cols: &mut [f64],
+) {
     let nb = model.nbodies();
     // Every slice cut to its length once: no bounds checks in the loop.
     // The 1-DoF fast path: joint i's coordinate is q[i − 1].
@@ -115,9 +165,14 @@ fn placement_chain(model: &Model, base: &Pose, q: &[f64], out: &mut [Pose]) {
         &model.tree_placements()[..nb],
     );
     let (q, out) = (&q[..nb - 1], &mut out[..nb]);
+    let mut cols = cols.chunks_exact_mut(6);
     out[0] = *base;
     for i in 1..nb {
-        out[i] = child_placement(&out[parents[i]], &tree[i], kinds[i], q[i - 1]);
+        let x = child_placement(&out[parents[i]], &tree[i], kinds[i], q[i - 1]);
+        out[i] = x;
+        if let (true, Some(c)) = (COLS, cols.next()) {
+            c.copy_from_slice(&placed_subspace(kinds[i], &x).to_array());
+        }
     }
 }
 
@@ -229,7 +284,7 @@ fn velocity_pass_general(model: &Model, s: &[Motion], qd: &[f64], v: &mut [Motio
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{JointJacobians, KinematicsData};
+    use crate::{JointJacobians, KinematicsData, State};
     use nalgebra::{UnitQuaternion, Vector3};
     use spacearm_test_support::{random_tree, urdf_models};
 
@@ -263,14 +318,28 @@ mod tests {
                     Vector3::new(next(), next(), next()),
                 );
                 let mut want = None;
+                let mut state = State::zero(model);
+                state.base_position = base.translation;
+                state.base_orientation = rot;
+                state.q.copy_from_slice(&q);
+                // The placement of the base as `compute` forms it.
+                let base = Pose::new(state.base_rotation(), base.translation);
                 for isa in Isa::available() {
                     placement_pass_on(isa, model, &base, &q, &mut data.world);
                     jac.update_from_poses_on(isa, model, &data);
                     let got = bits(&data, &jac);
+                    // The fused pass (placements and columns at once).
+                    jac.compute_on(isa, model, &mut data, &state);
+                    let fused = bits(&data, &jac);
                     match &want {
                         None => want = Some(got),
                         Some(w) => assert!(*w == got, "{} {isa:?} trial {trial}", model.name()),
                     }
+                    assert!(
+                        want.as_ref() == Some(&fused),
+                        "{} {isa:?} fused, trial {trial}",
+                        model.name()
+                    );
                 }
             }
         }
