@@ -5,11 +5,17 @@ use nalgebra::{DMatrix, DMatrixView, Matrix6, Matrix6xX};
 use spacearm_kinematics::State;
 use spacearm_model::Model;
 
+use spacearm_kinematics::passes::placement_pass;
+
 use crate::crba_block::chain_joint_block;
 use crate::data::DynamicsData;
 use crate::error::DynamicsError;
-use crate::passes::{all_finite, check_state, world_pass};
+use crate::passes::{all_finite, base_in_world_at_base, check_state, world_pass};
+use crate::simd::Isa;
+
+mod chain;
 use crate::spatial::{BodyInertia, Motion};
+use chain::chain_pass;
 
 /// H, (6+n)×(6+n), for ν = [v_b; ω_b; q̇] (world frame): kinetic energy
 /// `T = ½ νᵀ H ν`, blocks `H = [H_b H_bm; H_bmᵀ H_m]`; the joint armature
@@ -46,40 +52,59 @@ pub fn crba<'a>(
     // only): a multi-DoF joint is a chain of massless columns at one
     // placement, its body's inertia at the last one.
     let parents = model.column_parents();
-    world_pass(
-        model,
-        state,
-        &mut data.x_world,
-        &mut data.s_world,
-        &mut data.composite,
-    );
     let serial = is_serial(parents);
-    let hs = data.h.as_mut_slice();
-    if !serial {
-        // Entries between joints on different branches stay zero.
-        hs.fill(0.0);
-    }
-    let (composite, s_world) = (&mut data.composite, &data.s_world);
-    let norms = composite_columns(parents, composite, s_world, hs, ld);
-    write_inertia(&composite[0], hs, ld);
-    if !serial {
-        path_joint_block(parents, s_world, hs, ld);
-    } else if model.dof() >= LONG_CHAIN {
-        chain_joint_block(s_world, hs, ld);
+    let long = model.dof() >= LONG_CHAIN;
+    let bounded = if serial && model.all_single_dof() {
+        // The 1-DoF chains (every shipped arm): one backward pass, the
+        // composite inertia a running sum, short chains' H_m rows in it.
+        let x = &mut data.x_world;
+        placement_pass(model, &base_in_world_at_base(state), state.q.as_slice(), x);
+        let hs = data.h.as_mut_slice();
+        let s = &mut data.s_world;
+        let bounded = chain_pass(Isa::detected(), model, x, s, hs, ld, !long);
+        if long {
+            chain_joint_block(s, hs, ld);
+        }
+        bounded
     } else {
-        // Its columns are too short for the vector loops of
-        // `chain_joint_block` to pay.
-        serial_joint_block(s_world, hs, ld);
-    }
-    if !h_is_finite(&composite[0], norms, hs) {
+        world_pass(
+            model,
+            state,
+            &mut data.x_world,
+            &mut data.s_world,
+            &mut data.composite,
+        );
+        let hs = data.h.as_mut_slice();
+        if !serial {
+            // Entries between joints on different branches stay zero.
+            hs.fill(0.0);
+        }
+        let (composite, s_world) = (&mut data.composite, &data.s_world);
+        let norms = composite_columns(parents, composite, s_world, hs, ld);
+        write_inertia(&composite[0], hs, ld);
+        if !serial {
+            path_joint_block(parents, s_world, hs, ld);
+        } else if long {
+            chain_joint_block(s_world, hs, ld);
+        } else {
+            // Its columns are too short for the vector loops of
+            // `chain_joint_block` to pay.
+            serial_joint_block(s_world, hs, ld);
+        }
+        entries_bounded(&composite[0], norms)
+    };
+    let hs = data.h.as_mut_slice();
+    if !bounded && !all_finite(hs) {
         return Err(DynamicsError::NonFinite {
             what: "generalized inertia",
         });
     }
     // Joint armature (reflected rotor inertia, finite and ≥ 0 by the
     // loader) on H_m's diagonal, as Pinocchio's `model.armature`.
-    for (k, a) in model.armature().iter().enumerate() {
-        hs[(6 + k) * ld + 6 + k] += a;
+    if model.has_armature() {
+        for (k, a) in model.armature().iter().enumerate() {
+            hs[(6 + k) * ld + 6 + k] += a;
+        }
     }
     Ok(&data.h)
 }
@@ -210,7 +235,7 @@ fn sum_squares(v: &[f64; 6]) -> f64 {
 /// The top-left 6×6 block of H (column-major, leading dimension `ld`):
 /// `H_b = [[m E, −[h]×], [[h]×, I_o]]` of the whole system `c` = I^c_0 in
 /// W_b (about r_b).
-#[inline]
+#[inline(always)]
 fn write_inertia(c: &BodyInertia, hs: &mut [f64], ld: usize) {
     let (m, h, io) = (c.m, &c.h, &c.io);
     let cols: [[f64; 6]; 6] = [
@@ -232,18 +257,24 @@ fn write_inertia(c: &BodyInertia, hs: &mut [f64], ld: usize) {
 /// `(Σ|S_i|², Σ|F_i|²)` are finite, so is every S_i and F_i, and by
 /// Cauchy–Schwarz every partial sum of a dot product is at most
 /// `√(Σ|S|²) √(Σ|F|²)` in size: below half the largest double, no entry of
-/// H_m can overflow. Otherwise (a non-finite input, or entries beyond
-/// ~1e154) the entries of `hs` themselves are checked.
-#[inline]
+/// H_m can overflow ([`entries_bounded`]). Otherwise (a non-finite input, or
+/// entries beyond ~1e154) the entries of `hs` themselves are checked.
+#[cfg(test)]
 fn h_is_finite(total: &BodyInertia, norms: (f64, f64), hs: &[f64]) -> bool {
+    entries_bounded(total, norms) || all_finite(hs)
+}
+
+/// The O(n) part of the finiteness check of H (see `h_is_finite`):
+/// I^c_0 is finite and the Cauchy–Schwarz bound of every entry of H_m from
+/// `norms` = `(Σ|S_i|², Σ|F_i|²)` is below half the largest double. When
+/// false, the caller reads every entry.
+#[inline(always)]
+fn entries_bounded(total: &BodyInertia, norms: (f64, f64)) -> bool {
     let (ss, ff) = norms;
     let total_ok =
         all_finite(&[total.m, total.h.x, total.h.y, total.h.z]) && all_finite(total.io.as_slice());
     let bound = ss.sqrt() * ff.sqrt();
-    if total_ok && bound <= 0.5 * f64::MAX {
-        return true;
-    }
-    all_finite(hs)
+    total_ok && bound <= 0.5 * f64::MAX
 }
 
 /// H_m of a short serial chain: the ancestors of joint i are joints
