@@ -11,7 +11,7 @@ use crate::crba_block::chain_joint_block;
 use crate::data::DynamicsData;
 use crate::error::DynamicsError;
 use crate::passes::{all_finite, base_in_world_at_base, check_state, world_pass};
-use crate::simd::Isa;
+use crate::simd::{F64x2, Isa};
 
 mod chain;
 use crate::spatial::{BodyInertia, Motion};
@@ -336,14 +336,15 @@ fn is_serial(parents: &[usize]) -> bool {
 }
 
 /// `Sᵀ f`: the power of a force `f` = `[lin; ang]` on a motion (both in
-/// one frame). Summed as two interleaved halves (entries 0, 2, 4 and
-/// 1, 3, 5), which the compiler turns into three two-lane products and
-/// adds.
-#[inline]
+/// one frame). Summed as two interleaved halves, `(s₀f₀ + s₂f₂) + s₄f₄`
+/// and `(s₁f₁ + s₃f₃) + s₅f₅`, the two lanes of three pair products
+/// ([`F64x2`]), then added.
+#[inline(always)]
 fn dot(s: &Motion, f: &[f64; 6]) -> f64 {
-    let even = s.lin.x * f[0] + s.lin.z * f[2] + s.ang.y * f[4];
-    let odd = s.lin.y * f[1] + s.ang.x * f[3] + s.ang.z * f[5];
-    even + odd
+    let s = s.to_array();
+    let pair = |k: usize| F64x2::load(&s[k..]) * F64x2::load(&f[k..]);
+    let halves = pair(0) + pair(2) + pair(4);
+    halves[0] + halves[1]
 }
 
 /// Named views of the blocks of H (the seed's notation).
@@ -559,6 +560,45 @@ mod tests {
                     .zip(h.as_slice())
                     .all(|(a, b)| a.to_bits() == b.to_bits());
                 assert!(same, "n = {n}: the {path:?} path differs from crba's");
+            }
+        }
+    }
+
+    #[test]
+    fn every_instruction_set_gives_the_same_bits() {
+        // The chain pass (`chain::chain_pass`) on every instruction set
+        // the CPU runs, on short chains (H_m's rows in the pass) and long
+        // ones (the tiles after it), gives the bits of crba's H, which
+        // `crba_checked` holds to the plain CRBA.
+        for n in [1, 2, 6, 7, LONG_CHAIN - 1, LONG_CHAIN, LONG_CHAIN + 5] {
+            let model = chain(n);
+            let mut data = DynamicsData::new(&model);
+            let state = posed(&model);
+            let h = crba_checked(&model, &mut data, &state);
+            let ld = 6 + n;
+            for isa in Isa::available() {
+                let mut hs = vec![f64::NAN; ld * ld];
+                let base = crate::passes::base_in_world_at_base(&state);
+                placement_pass(&model, &base, state.q.as_slice(), &mut data.x_world);
+                let s = &mut data.s_world;
+                let long = n >= LONG_CHAIN;
+                assert!(chain_pass(
+                    isa,
+                    &model,
+                    &data.x_world,
+                    s,
+                    &mut hs,
+                    ld,
+                    !long
+                ));
+                if long {
+                    chain_joint_block(s, &mut hs, ld);
+                }
+                let same = hs
+                    .iter()
+                    .zip(h.as_slice())
+                    .all(|(a, b)| a.to_bits() == b.to_bits());
+                assert!(same, "n = {n}: {isa:?} differs from crba's H");
             }
         }
     }
