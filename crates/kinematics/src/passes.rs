@@ -33,13 +33,22 @@ pub fn joint_placement(tree: &Pose, kind: SingleDof, qi: f64) -> Pose {
 }
 
 /// `ᵒX_i = ᵒX_p · ᵖX_i(q)`: a body's placement in the common frame O from
-/// its parent's placement `parent` in O (one step of [`placement_pass`]).
-/// The product [`compose`] takes two columns at a time: `ᵖX_i(q)` in
-/// row-pair layout ([`SingleDof::placement_row_pairs`]: rows `(R_j0, R_j1)`
-/// and `(R_j2, p_j)`), each row i of the result `Σ_j ᵒR_p[i, j] · row j` —
-/// the same operations in the same order as [`compose`], so the same bits.
+/// its parent's placement `parent` in O (one step of [`placement_pass`],
+/// which forms the same product two columns at a time,
+/// [`child_placement_by_row_pairs`]: the same bits).
 #[inline(always)]
 pub fn child_placement(parent: &Pose, tree: &Pose, kind: SingleDof, qi: f64) -> Pose {
+    compose(parent, &joint_placement(tree, kind, qi))
+}
+
+/// [`child_placement`] two columns at a time: `ᵖX_i(q)` in row-pair
+/// layout ([`SingleDof::placement_row_pairs`]: rows `(R_j0, R_j1)` and
+/// `(R_j2, p_j)`), each row i of the result `Σ_j ᵒR_p[i, j] · row j` — the
+/// same operations in the same order as [`compose`], so the same bits
+/// (fewer instructions in the placement pass; a caller that keeps the pose
+/// in registers for more work may do better with [`child_placement`]).
+#[inline(always)]
+pub fn child_placement_by_row_pairs(parent: &Pose, tree: &Pose, kind: SingleDof, qi: f64) -> Pose {
     let rows = kind.placement_row_pairs(tree, qi);
     let (r, p) = (&parent.rotation, &parent.translation);
     let mut out = Pose::IDENTITY;
@@ -168,7 +177,7 @@ fn placement_chain<const COLS: bool>(
     let mut cols = cols.chunks_exact_mut(6);
     out[0] = *base;
     for i in 1..nb {
-        let x = child_placement(&out[parents[i]], &tree[i], kinds[i], q[i - 1]);
+        let x = child_placement_by_row_pairs(&out[parents[i]], &tree[i], kinds[i], q[i - 1]);
         out[i] = x;
         if let (true, Some(c)) = (COLS, cols.next()) {
             c.copy_from_slice(&placed_subspace(kinds[i], &x).to_array());
