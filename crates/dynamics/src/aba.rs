@@ -3,7 +3,7 @@
 
 use crate::spatial::{dot6, newton_euler_force};
 use nalgebra::{DVector, Vector3, Vector6};
-use spacearm_kinematics::passes::{child_placement, child_velocity, placed_subspace};
+use spacearm_kinematics::passes::{child_velocity, joint_placement, placed_subspace};
 use spacearm_kinematics::spatial::compose;
 use spacearm_kinematics::State;
 use spacearm_model::{Model, Pose};
@@ -335,7 +335,10 @@ fn forward_single_dof(model: &Model, state: &State, f: Forward) {
         let p = parents[i];
         // The 1-DoF fast path: joint i's coordinates at i − 1.
         let j = joints[i];
-        let w = child_placement(&world[p], &tree[i], j, q[i - 1]);
+        // ᵒX_i = ᵒX_p · ᵖX_i(q_i) by `compose` (the operations and bits of
+        // `child_placement`, whose row-pair form counts about 40 more
+        // instructions per body inside this loop).
+        let w = compose(&world[p], &joint_placement(&tree[i], j, q[i - 1]));
         let si = placed_subspace(j, &w);
         let (ii, ri) = BodyInertia::from_rigid_placed_centroidal(&inertias[i], &w);
         let qdi = qd[i - 1];
