@@ -47,8 +47,10 @@ pub struct DynamicsData {
     pub(crate) v_world: Vec<Motion>,
     /// A_i: body i's spatial acceleration in W_b, gravity entered as −g. ABA.
     pub(crate) a_world: Vec<Motion>,
-    /// c_i = V_i × S_i q̇_i, the velocity-product acceleration of joint i in
-    /// W_b (entry 0 unused). ABA.
+    /// ABA's velocity-product accelerations in W_b: first κ_i = κ_λ(i) +
+    /// V_i × S_i q̇_i (the sum of the c_k = V_k × S_k q̇_k on the path to
+    /// node i, κ_0 = 0), then, in the last pass, Â_i = Â_λ(i) + S_i q̈_i
+    /// (Â_0 = A_0), so that A_i = Â_i + κ_i. ABA.
     pub(crate) c_world: Vec<Motion>,
     /// f_i: the net force body i's subtree transmits to it through joint i
     /// (entry 0: on the base), body coordinates, in pair layout
